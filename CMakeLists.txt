@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.16)
+# C as well as CXX: VTK's CMake package with Debian's MPI build needs it (DESIGN.md section 5).
+project(PrefilteredScattering VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(BUILD_SHARED_LIBS ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # Rendering tests must not be Debug: VTK's test driver then enables floating-point traps and
+  # Mesa llvmpipe dies with SIGFPE creating the context (DESIGN.md section 5).
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+
+option(PSS_WITH_PARAVIEW "Build against ParaView 5.11's VTK (and the ParaView plugin)" OFF)
+option(BUILD_TESTING "Build the tests" ON)
+include(CTest)
+
+find_package(glm REQUIRED)
+
+# The GPU-free core first: it needs neither VTK nor GL.
+add_subdirectory(Rendering/Core)
+
+# The VTK modules the project uses (the modules' vtk.module files, the examples, the tests).
+set(pss_vtk_components
+  CommonCore CommonDataModel CommonMath
+  FiltersCore FiltersSources
+  IOImage IOLegacy
+  RenderingCore RenderingOpenGL2)
+
+if (PSS_WITH_PARAVIEW)
+  # Order matters: ParaView's package wants Python found first, and RemotingViews keeps it
+  # from requiring Qt (DESIGN.md section 5).
+  find_package(Python3 COMPONENTS Interpreter Development)
+  find_package(ParaView REQUIRED COMPONENTS RemotingViews)
+  find_package(VTK REQUIRED COMPONENTS ${pss_vtk_components})
+  set(pss_vtk_flavour "ParaView ${ParaView_VERSION}")
+else ()
+  # Name the components: a bare find_package(VTK) pulls in every module's dependencies, Qt too.
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${pss_vtk_components})
+  set(pss_vtk_flavour "VTK ${VTK_VERSION}")
+endif ()
+message(STATUS "PrefilteredScattering: building against ${pss_vtk_flavour}")
+
+set(pss_cmake_destination ${CMAKE_INSTALL_LIBDIR}/cmake/PrefilteredScattering)
+vtk_module_scan(
+  MODULE_FILES
+    ${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module
+    ${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module
+  REQUEST_MODULES PSS::RenderingScattering PSS::FiltersScattering
+  PROVIDES_MODULES pss_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${pss_modules}
+  PACKAGE PrefilteredScattering
+  INSTALL_EXPORT PSS
+  TARGET_NAMESPACE PSS
+  HEADERS_DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pss
+  CMAKE_DESTINATION ${pss_cmake_destination}
+  TEST_DIRECTORY_NAME NONE)
+
+add_subdirectory(Examples)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()
+
+# The CMake package: find_package(PrefilteredScattering) in another project.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/PrefilteredScatteringConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/PrefilteredScatteringConfig.cmake
+  INSTALL_DESTINATION ${pss_cmake_destination})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/PrefilteredScatteringConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${CMAKE_BINARY_DIR}/PrefilteredScatteringConfig.cmake
+  ${CMAKE_BINARY_DIR}/PrefilteredScatteringConfigVersion.cmake
+  DESTINATION ${pss_cmake_destination})

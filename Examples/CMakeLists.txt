@@ -1,0 +1,15 @@
+# Built-in scenes (a small library the demo, the render CLI and the tests share) and programs.
+set(pss_data_dir "${PROJECT_SOURCE_DIR}/Data")
+
+add_library(pssScenes STATIC Scenes/pssScenes.cxx Scenes/pssScenes.h)
+set_target_properties(pssScenes PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(pssScenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Scenes)
+target_compile_definitions(pssScenes PRIVATE PSS_DATA_DIR="${pss_data_dir}")
+target_link_libraries(pssScenes PUBLIC
+  VTK::CommonCore VTK::RenderingCore
+  PRIVATE VTK::FiltersCore VTK::FiltersSources VTK::IOLegacy VTK::CommonDataModel)
+
+add_executable(pss-demo Demo/pss-demo.cxx)
+target_link_libraries(pss-demo PRIVATE pssScenes
+  VTK::RenderingOpenGL2 VTK::IOImage VTK::RenderingCore VTK::CommonCore)
+vtk_module_autoinit(TARGETS pss-demo MODULES VTK::RenderingOpenGL2)

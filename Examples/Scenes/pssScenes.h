@@ -1,0 +1,50 @@
+/**
+ * @file pssScenes.h
+ * @brief The built-in scenes, each chosen to stress something (README, "Scenes").
+ *
+ * - `scaffold` (default): the isosurface of Data/porous_scaffold.vtk, a porous gyroid volume of
+ *   the kind micro-CT gives, over a ground plane: light shafts through its channels.
+ * - `spheres`: spheres over a ground plane, simple enough to check against closed forms.
+ */
+#ifndef pssScenes_h
+#define pssScenes_h
+
+#include <string>
+#include <vector>
+
+class vtkRenderer;
+
+namespace pss
+{
+namespace scenes
+{
+
+/// A scene's default camera and light; callers override what the user sets.
+struct SceneDefaults
+{
+  double CameraPosition[3] = { 0, 0, 10 };
+  double CameraFocalPoint[3] = { 0, 0, 0 };
+  double CameraViewUp[3] = { 0, 1, 0 };
+  double CameraViewAngle = 30.0;
+  double LightDirection[3] = { 0, -1, 0 }; ///< the direction the light travels
+  double LightIntensity = 1.0;
+  double LightColor[3] = { 1, 1, 1 };
+};
+
+/// Names of the built-in scenes; the first is the default.
+std::vector<std::string> SceneNames();
+
+/// Directory of the project's data files: $PSS_DATA_DIR if set, else the source tree's Data/.
+std::string DataDirectory();
+
+/**
+ * Adds scene @p name's actors and its directional light to @p renderer and fills @p defaults.
+ * Returns false with a message in @p error for an unknown name or unreadable data.
+ */
+bool BuildScene(const std::string& name, vtkRenderer* renderer, SceneDefaults& defaults,
+  std::string& error);
+
+} // namespace scenes
+} // namespace pss
+
+#endif

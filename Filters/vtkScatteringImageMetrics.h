@@ -1,0 +1,58 @@
+/**
+ * @class   vtkScatteringImageMetrics
+ * @brief   Error of an image against a reference, as the accuracy tests and the benchmark
+ *          report it.
+ *
+ * Compare() takes two vtkImageData of equal dimensions and component count (any scalar type;
+ * values are compared as floats, all components together) and computes, through
+ * OpenImageIO's ImageBufAlgo::compare:
+ * - RMSError and MaxError: the root-mean-square and largest absolute difference;
+ * - ReferenceRMS: the root-mean-square of the reference's values;
+ * - RelativeRMSError = RMSError / ReferenceRMS, and RelativeMaxError = MaxError / ReferenceRMS
+ *   (0 when the reference is black and the images agree, +inf when it is black and they don't).
+ *
+ * Mismatched or missing inputs are reported with vtkErrorMacro; Compare() then returns false
+ * and the results are NaN.
+ */
+#ifndef vtkScatteringImageMetrics_h
+#define vtkScatteringImageMetrics_h
+
+#include "pssFiltersScatteringModule.h" // for export macro
+#include "vtkObject.h"
+
+class vtkImageData;
+
+class PSSFILTERSSCATTERING_EXPORT vtkScatteringImageMetrics : public vtkObject
+{
+public:
+  static vtkScatteringImageMetrics* New();
+  vtkTypeMacro(vtkScatteringImageMetrics, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Compares @p image with @p reference; true on success.
+  bool Compare(vtkImageData* image, vtkImageData* reference);
+
+  ///@{
+  /// Results of the last Compare() (NaN before the first, or after a failed one).
+  vtkGetMacro(RMSError, double);
+  vtkGetMacro(MaxError, double);
+  vtkGetMacro(ReferenceRMS, double);
+  double GetRelativeRMSError() const;
+  double GetRelativeMaxError() const;
+  ///@}
+
+protected:
+  vtkScatteringImageMetrics() = default;
+  ~vtkScatteringImageMetrics() override = default;
+
+  double RMSError = vtkScatteringImageMetrics::NaN();
+  double MaxError = vtkScatteringImageMetrics::NaN();
+  double ReferenceRMS = vtkScatteringImageMetrics::NaN();
+
+private:
+  static double NaN();
+  vtkScatteringImageMetrics(const vtkScatteringImageMetrics&) = delete;
+  void operator=(const vtkScatteringImageMetrics&) = delete;
+};
+
+#endif

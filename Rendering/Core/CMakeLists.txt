@@ -1,0 +1,38 @@
+# The GPU-free core: every formula of the method, C++17 and GLM only (no GL, no VTK), so that
+# it builds and is unit-tested anywhere and serves as the oracle of the GPU stages.
+set(pss_core_sources
+  EpipolarGeometry.cxx
+  FourierBasis.cxx
+  LinearRectification.cxx
+  Rectification.cxx
+  ReprojectionRectification.cxx
+  ScatteringOracle.cxx
+  ScatteringPhysics.cxx
+  TransmittanceWeights.cxx)
+set(pss_core_headers
+  EpipolarGeometry.h
+  FourierBasis.h
+  LinearRectification.h
+  Rectification.h
+  ReprojectionRectification.h
+  ScatteringOracle.h
+  ScatteringPhysics.h
+  TransmittanceWeights.h)
+
+add_library(pssScatteringCore ${pss_core_sources} ${pss_core_headers})
+add_library(PSS::ScatteringCore ALIAS pssScatteringCore)
+set_target_properties(pssScatteringCore PROPERTIES
+  EXPORT_NAME ScatteringCore
+  POSITION_INDEPENDENT_CODE ON
+  VERSION ${PROJECT_VERSION})
+target_compile_features(pssScatteringCore PUBLIC cxx_std_17)
+target_include_directories(pssScatteringCore PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pss/Core>)
+target_link_libraries(pssScatteringCore PUBLIC glm::glm)
+
+install(TARGETS pssScatteringCore EXPORT PSS
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${pss_core_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pss/Core)

@@ -1,0 +1,85 @@
+#ifndef pss_Rectification_h
+#define pss_Rectification_h
+/**
+ * @file Rectification.h
+ * @brief What both rectifications of a directional light's shadow map provide (Sec. 3.2, 6.1).
+ *
+ * A rectified shadow map has one row per epipolar slice and columns running along the view
+ * rays from the eye outwards; its depth is a function of a view ray's angle to the light, so
+ * that it is constant along every view ray (Fig. 2). Coordinates here are normalised:
+ * Column and Row in [0, 1] across the map, Depth in [0, 1] with 0 towards the light.
+ * A view ray's depth lies in [Margin, 1 - Margin]: the truncated Fourier series of the step
+ * jumps at |z_i - z| = 1 (DESIGN.md section 3), and the margin keeps every (ray, blocker) pair
+ * away from that jump. Blockers outside the range are clamped to [0, 1].
+ */
+
+#include "EpipolarGeometry.h"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace pss
+{
+
+/// Normalised rectified coordinates of a point.
+struct RectifiedCoordinates
+{
+  double Column = 0.0;
+  double Row = 0.0;
+  double Depth = 0.0;
+};
+
+class Rectification
+{
+public:
+  virtual ~Rectification() = default;
+
+  /// False when the construction failed (degenerate configuration); nothing else is usable then.
+  bool IsValid() const { return this->Valid; }
+
+  const CameraFrustum& Camera() const { return this->View; }
+  const glm::dvec3& LightDirection() const { return this->Light; }
+  double DepthMargin() const { return this->Margin; }
+
+  /// Rectified coordinates of world point x (Depth unclamped).
+  virtual RectifiedCoordinates ToRectified(const glm::dvec3& x) const = 0;
+
+  /**
+   * Distances from the eye along unit view direction @p omega at the boundaries of the
+   * @p columns texels of its row: columns + 1 values, the first 0 (every ray is integrated from
+   * the eye, DESIGN.md section 2).
+   */
+  virtual std::vector<double> RayTexelBoundaries(const glm::dvec3& omega, int columns) const = 0;
+
+  /**
+   * Unit direction of the reference ray of the slice at normalised row @p row: the bisectrix
+   * of the slice's two limit view rays (Sec. 4.1), whose step is Delta_opt.
+   */
+  virtual glm::dvec3 ReferenceRay(double row) const = 0;
+
+  /// Delta_opt of a row (Sec. 4.1): the reference ray's length of the first texel.
+  double DeltaOpt(double row, int columns) const;
+
+  /**
+   * Sec. 5 (after Baran et al. 2010): the smallest number of slices for which every pixel
+   * centre of a width x height image lies within half a pixel of a slice. With rows spaced
+   * 1/N apart, a pixel is at most (1/(2N)) / |grad Row| pixels from the nearest slice, so
+   * N = 1 / min |grad Row| over the image, which the screen border and a coarse interior grid
+   * sample. Clamped to [1, maxSlices].
+   */
+  int SliceCount(int width, int height, int maxSlices = 8192) const;
+
+  /// Clamp of a blocker's depth into the map (Sec. 3.2; GL_DEPTH_CLAMP on the GPU).
+  static double ClampBlockerDepth(double z);
+
+protected:
+  CameraFrustum View;
+  glm::dvec3 Light{ 0.0, 0.0, -1.0 };
+  double Margin = 0.1;
+  bool Valid = false;
+};
+
+} // namespace pss
+
+#endif

@@ -1,0 +1,132 @@
+#include "ScatteringOracle.h"
+
+#include "FourierBasis.h"
+#include "ScatteringPhysics.h"
+#include "TransmittanceWeights.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pss
+{
+
+RectifiedShadowMap::RectifiedShadowMap(int columns, int rows, float initial)
+  : Columns(columns)
+  , Rows(rows)
+  , Depth(size_t(columns) * rows, initial)
+{
+}
+
+std::vector<int> RegionStarts(int columns, int regions)
+{
+  regions = std::clamp(regions, 1, std::max(1, columns));
+  std::vector<int> starts(size_t(regions) + 1);
+  for (int j = 0; j <= regions; ++j)
+  {
+    starts[j] = int((long long)columns * j / regions);
+  }
+  return starts;
+}
+
+void FilteredBasis::Fetch(double column, double row, double columnLow, double columnHigh,
+  std::vector<double>& out) const
+{
+  const int n = 2 * this->Coefficients;
+  out.assign(size_t(n), 0.0);
+  const double x = std::clamp(column, columnLow, columnHigh) - 0.5;
+  const double y = std::clamp(row, 0.5, this->Rows - 0.5) - 0.5;
+  const int x0 = std::clamp(int(std::floor(x)), 0, this->Columns - 1);
+  const int y0 = std::clamp(int(std::floor(y)), 0, this->Rows - 1);
+  const int x1 = std::min(x0 + 1, this->Columns - 1);
+  const int y1 = std::min(y0 + 1, this->Rows - 1);
+  const double fx = std::clamp(x - x0, 0.0, 1.0);
+  const double fy = std::clamp(y - y0, 0.0, 1.0);
+  const double w[4] = { (1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy };
+  const float* t[4] = { this->At(x0, y0), this->At(x1, y0), this->At(x0, y1), this->At(x1, y1) };
+  for (int c = 0; c < 4; ++c)
+  {
+    if (w[c] == 0.0)
+    {
+      continue;
+    }
+    for (int k = 0; k < n; ++k)
+    {
+      out[k] += w[c] * t[c][k];
+    }
+  }
+}
+
+void PrefilterRow(const RectifiedShadowMap& map, int row, const std::vector<double>& boundaries,
+  double sigmaT, FilteredBasis& out)
+{
+  const int n = 2 * out.Coefficients;
+  std::vector<double> basis;
+  std::vector<double> average(static_cast<std::size_t>(n));
+  for (size_t j = 0; j + 1 < out.Regions.size(); ++j)
+  {
+    const int begin = out.Regions[j];
+    const int end = out.Regions[j + 1];
+    std::fill(average.begin(), average.end(), 0.0);
+    for (int i = begin; i < end; ++i)
+    {
+      FourierBasis(map.At(i, row), out.Coefficients, basis);
+      // Sec. 5: running weighted average; the share of texel i in the weight of [begin, i].
+      const double share =
+        NormalisedTexelShare(boundaries[begin], boundaries[i], boundaries[i + 1], sigmaT);
+      float* dst = &out.Values[(size_t(row) * out.Columns + i) * n];
+      for (int k = 0; k < n; ++k)
+      {
+        average[k] += (basis[k] - average[k]) * share;
+        dst[k] = float(average[k]);
+      }
+    }
+  }
+}
+
+double EvaluateRay(
+  const FilteredBasis& basis, const OracleRay& ray, double sigmaT, bool ringingSuppression)
+{
+  std::vector<double> a;
+  FourierRayCoefficients(ray.Depth, basis.Coefficients, a);
+  std::vector<double> p;
+  const double hit = std::clamp(ray.HitColumn, 0.0, double(basis.Columns));
+  double fraction = 0.0;
+  for (size_t j = 0; j + 1 < basis.Regions.size(); ++j)
+  {
+    const int begin = basis.Regions[j];
+    const int end = basis.Regions[j + 1];
+    if (begin >= hit && j > 0)
+    {
+      break;
+    }
+    const bool whole = hit >= end;
+    // Prefix value up to column position u sits at texel centre u - 0.5 (texel i holds the sum
+    // up to its far boundary i + 1).
+    const double at = whole ? end - 0.5 : hit - 0.5;
+    basis.Fetch(at, ray.Row, begin + 0.5, end - 0.5, p);
+    const double v = ClampVisibility(ReconstructVisibility(a, p.data()), ringingSuppression);
+    const double tEnd = whole ? ray.Boundaries[end] : ray.HitDistance;
+    fraction += SegmentScatteringWeight(sigmaT, ray.Boundaries[begin], tEnd) * v;
+  }
+  return fraction;
+}
+
+double MarchRay(const RectifiedShadowMap& map, const OracleRay& ray, double sigmaT)
+{
+  const int row = std::clamp(int(std::floor(ray.Row)), 0, map.Rows - 1);
+  const double hit = std::clamp(ray.HitColumn, 0.0, double(map.Columns));
+  double fraction = 0.0;
+  for (int i = 0; i < map.Columns && i < hit; ++i)
+  {
+    const bool lit = ray.Depth < map.At(i, row);
+    if (!lit)
+    {
+      continue;
+    }
+    const double tEnd = (i + 1 <= hit) ? ray.Boundaries[i + 1] : ray.HitDistance;
+    fraction += SegmentScatteringWeight(sigmaT, ray.Boundaries[i], tEnd);
+  }
+  return fraction;
+}
+
+} // namespace pss

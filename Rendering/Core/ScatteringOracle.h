@@ -1,0 +1,114 @@
+#ifndef pss_ScatteringOracle_h
+#define pss_ScatteringOracle_h
+/**
+ * @file ScatteringOracle.h
+ * @brief CPU oracle of the whole method on a rectified shadow map (Sec. 4.1, 5), and a CPU
+ * brute-force march over the same map. The GPU stages implement these formulas; tests compare
+ * their outputs with these texel by texel.
+ *
+ * Stage 2, prefilter: for each row and region, the normalised prefix sums
+ *   P_k(s) = sum_(i<=s) B_k(z_i) T(i, Delta_opt) / sum_(i<=s) T(i, Delta_opt)
+ * accumulated in double (the GPU accumulates in fp32 whatever the storage precision).
+ * Stage 3, evaluate: for a view ray, per region in front of its hit,
+ *   weight(region) * clamp(0.5 + a(z) . P(bilinear fetch at the hit or the region's end)),
+ * with weight = Integral over the region's part of the ray of sigma_t exp(-sigma_t t) dt from
+ * the ray's own distances (for one region: 1 - exp(-sigma_t s), Sec. 5). The result is the
+ * scattered fraction: multiply by E * albedo * phase for the radiance of DESIGN.md section 2.
+ */
+
+#include <cstddef>
+#include <vector>
+
+namespace pss
+{
+
+/// Rectified shadow map: depth per texel in [0, 1] (0 towards the light), row-major.
+struct RectifiedShadowMap
+{
+  int Columns = 0;
+  int Rows = 0;
+  std::vector<float> Depth;
+
+  RectifiedShadowMap() = default;
+  RectifiedShadowMap(int columns, int rows, float initial = 1.0f);
+  float& At(int column, int row) { return this->Depth[std::size_t(row) * this->Columns + column]; }
+  float At(int column, int row) const { return this->Depth[std::size_t(row) * this->Columns + column]; }
+};
+
+/// First column of each of @p regions uniform regions of a row, then the row's end (Sec. 5).
+std::vector<int> RegionStarts(int columns, int regions);
+
+/// The filtered-basis textures (Sec. 4.1): per texel a filtered-basis vector of 2M values.
+struct FilteredBasis
+{
+  int Columns = 0;
+  int Rows = 0;
+  int Coefficients = 16; ///< M: frequencies; 2M values per texel
+  std::vector<int> Regions; ///< RegionStarts(Columns, number of regions)
+  std::vector<float> Values; ///< [(row * Columns + column) * 2M + value]
+
+  const float* At(int column, int row) const
+  {
+    return &this->Values[(std::size_t(row) * this->Columns + column) * 2 * this->Coefficients];
+  }
+  /// Bilinear fetch in texel coordinates (centre of texel i at i + 0.5) with clamp-to-edge in
+  /// rows and clamping of the column coordinate to [columnLow, columnHigh], as the GPU's
+  /// hardware filter does once the shader has clamped the coordinate into a region.
+  void Fetch(double column, double row, double columnLow, double columnHigh,
+    std::vector<double>& out) const;
+};
+
+/**
+ * Stage 2 (Sec. 5): prefilter a rectified shadow map. @p rowBoundaries(row) gives the
+ * reference ray's distances at the Columns + 1 texel boundaries of that row (uniform steps of
+ * Delta_opt for the reprojection rectification, exact harmonic steps for the linear one).
+ */
+template <typename RowBoundaries>
+FilteredBasis Prefilter(const RectifiedShadowMap& map, const RowBoundaries& rowBoundaries,
+  int coefficients, int regions, double sigmaT);
+
+/// Prefilter of one row: @p boundaries has map.Columns + 1 entries.
+void PrefilterRow(const RectifiedShadowMap& map, int row, const std::vector<double>& boundaries,
+  double sigmaT, FilteredBasis& out);
+
+/// A view ray as the composite stage sees it.
+struct OracleRay
+{
+  double Row = 0.5;        ///< row coordinate in texels (centre of row j at j + 0.5)
+  double HitColumn = 0.0;  ///< column coordinate of the first hit in texels, in [0, Columns]
+  double Depth = 0.5;      ///< the ray's rectified depth z
+  double HitDistance = 0.0; ///< distance from the eye to the hit
+  std::vector<double> Boundaries; ///< the ray's own distances at the Columns + 1 boundaries
+};
+
+/// Stage 3: the scattered fraction of a ray from the filtered-basis textures.
+double EvaluateRay(
+  const FilteredBasis& basis, const OracleRay& ray, double sigmaT, bool ringingSuppression);
+
+/**
+ * Brute force over the same map: the exact integral of sigma_t exp(-sigma_t t) V(t) along the
+ * ray, V from the nearest row and each column's stored depth (lit iff z < z_i), with the
+ * ray's own distances.
+ */
+double MarchRay(const RectifiedShadowMap& map, const OracleRay& ray, double sigmaT);
+
+template <typename RowBoundaries>
+FilteredBasis Prefilter(const RectifiedShadowMap& map, const RowBoundaries& rowBoundaries,
+  int coefficients, int regions, double sigmaT)
+{
+  FilteredBasis out;
+  out.Columns = map.Columns;
+  out.Rows = map.Rows;
+  out.Coefficients = coefficients;
+  out.Regions = RegionStarts(map.Columns, regions);
+  out.Values.assign(std::size_t(map.Columns) * map.Rows * 2 * coefficients, 0.0f);
+  for (int row = 0; row < map.Rows; ++row)
+  {
+    PrefilterRow(map, row, rowBoundaries(row), sigmaT, out);
+  }
+  return out;
+}
+
+} // namespace pss
+
+#endif

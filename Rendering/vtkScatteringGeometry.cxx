@@ -1,0 +1,82 @@
+#include "vtkScatteringGeometry.h"
+
+#include "vtkCamera.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkRenderer.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkScatteringGeometry);
+
+void vtkScatteringGeometry::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}
+
+vtkLight* vtkScatteringGeometry::FindScatteringLight(vtkRenderer* renderer)
+{
+  if (!renderer)
+  {
+    return nullptr;
+  }
+  vtkLightCollection* lights = renderer->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (light->GetSwitch() && !light->LightTypeIsHeadlight() && !light->LightTypeIsCameraLight())
+    {
+      return light;
+    }
+  }
+  return nullptr;
+}
+
+bool vtkScatteringGeometry::GetLightTravelDirection(vtkLight* light, double direction[3])
+{
+  if (!light)
+  {
+    return false;
+  }
+  double position[3], focal[3];
+  light->GetTransformedPosition(position);
+  light->GetTransformedFocalPoint(focal);
+  double d[3] = { focal[0] - position[0], focal[1] - position[1], focal[2] - position[2] };
+  const double length = vtkMath::Norm(d);
+  if (!(length > 0.0))
+  {
+    return false;
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    direction[i] = d[i] / length;
+  }
+  return true;
+}
+
+pss::CameraFrustum vtkScatteringGeometry::GetCameraFrustum(vtkCamera* camera, double aspect)
+{
+  double eye[3], focal[3], up[3], range[2];
+  camera->GetPosition(eye);
+  camera->GetFocalPoint(focal);
+  camera->GetViewUp(up);
+  camera->GetClippingRange(range);
+  double viewAngle = camera->GetViewAngle();
+  if (camera->GetUseHorizontalViewAngle() && aspect > 0.0)
+  {
+    const double halfWidth = std::tan(vtkMath::RadiansFromDegrees(0.5 * viewAngle));
+    viewAngle = 2.0 * vtkMath::DegreesFromRadians(std::atan(halfWidth / aspect));
+  }
+  return pss::CameraFrustum::LookAt(glm::dvec3(eye[0], eye[1], eye[2]),
+    glm::dvec3(focal[0], focal[1], focal[2]), glm::dvec3(up[0], up[1], up[2]),
+    viewAngle, aspect, range[0], range[1]);
+}
+
+bool vtkScatteringGeometry::IsSupportedCamera(vtkCamera* camera)
+{
+  return camera && !camera->GetParallelProjection();
+}

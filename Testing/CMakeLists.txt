@@ -1,0 +1,3 @@
+# Test suites: Core/ (GoogleTest, no GL), VTK/ (VTK classes, no GL), Rendering/ (under a display).
+add_subdirectory(Core)
+add_subdirectory(VTK)

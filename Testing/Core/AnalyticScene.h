@@ -1,0 +1,82 @@
+// Analytic test scene for the core tests: spheres over a ground plane, with exact ray
+// intersections. It builds rectified shadow maps from the geometry (the CPU stand-in for the
+// GPU's shadow-map render) and gives the exact scattering integral by a fine march with exact
+// shadow rays, the ground truth the oracle must converge to.
+#ifndef pss_AnalyticScene_h
+#define pss_AnalyticScene_h
+
+#include "Rectification.h"
+#include "ScatteringOracle.h"
+
+#include <glm/glm.hpp>
+
+#include <random>
+#include <vector>
+
+namespace pss
+{
+namespace test
+{
+
+struct Sphere
+{
+  glm::dvec3 Center;
+  double Radius;
+};
+
+struct AnalyticScene
+{
+  std::vector<Sphere> Spheres;
+  double GroundHeight = 0.0; ///< plane y = GroundHeight, facing +y
+  bool HasGround = true;
+
+  /// The spheres-over-a-plane scene at @p scale (positions and sizes multiplied by it).
+  static AnalyticScene SpheresOverPlane(double scale = 1.0);
+
+  /// Distance along unit direction d from origin o to the first surface, or +inf.
+  double Intersect(const glm::dvec3& o, const glm::dvec3& d) const;
+  /// True if point x sees the light (nothing between it and the light along -lightDirection).
+  bool Lit(const glm::dvec3& x, const glm::dvec3& lightDirection) const;
+};
+
+/// Camera of the spheres scene at @p scale.
+CameraFrustum SpheresCamera(double scale = 1.0, double aspect = 16.0 / 9.0);
+
+/// Light direction of the spheres scene (travel direction, unit).
+glm::dvec3 SpheresLight();
+
+/**
+ * Rectified shadow map of @p scene under @p rect, columns x rows: per texel the depth of the
+ * first blocker on the light ray through the texel centre, clamped to [0, 1] (1 = none).
+ * Works for both rectifications by searching each texel's light ray in world space.
+ */
+RectifiedShadowMap RenderRectifiedShadowMap(
+  const AnalyticScene& scene, const Rectification& rect, int columns, int rows);
+
+/// A pixel's view ray for the oracle: row, hit column, depth, boundaries (its own distances).
+bool MakeOracleRay(const AnalyticScene& scene, const Rectification& rect, int columns, int rows,
+  const glm::dvec3& direction, OracleRay& ray);
+
+/// Exact scattered fraction along a view ray by a fine midpoint march with shadow rays.
+double ExactScatteredFraction(const AnalyticScene& scene, const glm::dvec3& eye,
+  const glm::dvec3& direction, double hitDistance, const glm::dvec3& light, double sigmaT,
+  int steps);
+
+/// Relative RMSE of @p values against @p reference (RMSE / RMS of the reference).
+double RelativeRMSE(const std::vector<double>& values, const std::vector<double>& reference);
+
+/// Random configurations: a camera looking somewhere and a light direction.
+struct RandomConfiguration
+{
+  CameraFrustum Camera;
+  glm::dvec3 Light;
+};
+RandomConfiguration MakeRandomConfiguration(std::mt19937& rng);
+
+/// A random direction inside the view cone of @p camera.
+glm::dvec3 RandomViewDirection(const CameraFrustum& camera, std::mt19937& rng);
+
+} // namespace test
+} // namespace pss
+
+#endif

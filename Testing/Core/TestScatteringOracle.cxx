@@ -1,0 +1,280 @@
+// Sec. 4.1 and 5: the CPU oracle of the whole method (prefilter, evaluate) against the
+// brute-force march over the same rectified shadow map and against the exact integral.
+#include "AnalyticScene.h"
+#include "FourierBasis.h"
+#include "LinearRectification.h"
+#include "ReprojectionRectification.h"
+#include "ScatteringOracle.h"
+#include "ScatteringPhysics.h"
+#include "TransmittanceWeights.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+using namespace pss;
+using namespace pss::test;
+
+namespace
+{
+OracleRay UniformRay(int columns, double delta, double hitColumn, double depth, double row = 0.5)
+{
+  OracleRay ray;
+  ray.Row = row;
+  ray.HitColumn = hitColumn;
+  ray.Depth = depth;
+  ray.Boundaries = UniformTexelBoundaries(columns, delta);
+  ray.HitDistance = hitColumn * delta;
+  return ray;
+}
+
+// A one-row map with blockers at depth 0.3 over columns [a, b) of every 64: a comb of shafts.
+RectifiedShadowMap CombRow(int columns)
+{
+  RectifiedShadowMap map(columns, 1, 1.0f);
+  for (int i = 0; i < columns; ++i)
+  {
+    const double x = double(i) / columns;
+    if (std::fmod(x * 8.0, 1.0) < 0.4)
+    {
+      map.At(i, 0) = 0.3f + 0.2f * float(x);
+    }
+  }
+  return map;
+}
+}
+
+TEST(ScatteringOracle, NoOccludersGivesTheClosedForm)
+{
+  // An empty texel stores depth 1; a ray at depth z then reconstructs the square wave
+  // 0.5 + sum_k 2 sin(c_k z) / c_k, which ripples around 1 by at most 1 / (pi^2 M d), d the
+  // distance of z from 0 and 1. The ringing suppression's scale of 1.04 lifts every ripple of
+  // less than 4% to 1 before the clamp, so with it the closed form is met exactly; without it
+  // the error stays within the ripple bound.
+  constexpr double Pi = 3.14159265358979323846;
+  for (int m : { 8, 16, 32, 64 })
+  {
+    for (double sigma : { 0.0, 1e-4, 0.3, 5.0 })
+    {
+      const int columns = 128;
+      const double delta = 0.1;
+      RectifiedShadowMap map(columns, 2, 1.0f);
+      auto rows = [&](int) { return UniformTexelBoundaries(columns, delta); };
+      for (int regions : { 1, 2, 3 })
+      {
+        const FilteredBasis basis = Prefilter(map, rows, m, regions, sigma);
+        for (double hit : { 0.3, 17.0, 77.5, 128.0 })
+        {
+          for (double z : { 0.1, 0.5, 0.9 })
+          {
+            const OracleRay ray = UniformRay(columns, delta, hit, z);
+            const double closed = OneMinusExp(sigma * ray.HitDistance);
+            const double ripple = 1.0 / (Pi * Pi * m * std::min(z, 1.0 - z));
+            EXPECT_NEAR(EvaluateRay(basis, ray, sigma, true), closed, 1e-6)
+              << "M " << m << " sigma " << sigma << " regions " << regions << " hit " << hit;
+            EXPECT_NEAR(EvaluateRay(basis, ray, sigma, false), closed, ripple * closed + 1e-6)
+              << "M " << m << " sigma " << sigma << " regions " << regions << " hit " << hit;
+            EXPECT_NEAR(MarchRay(map, ray, sigma), closed, 1e-12);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(ScatteringOracle, FilteredBasisIsTheNormalisedPrefixSum)
+{
+  // Texel by texel against the definition of Sec. 5, computed independently here.
+  const int columns = 64, m = 16;
+  const double sigma = 0.8, delta = 0.05;
+  const RectifiedShadowMap map = CombRow(columns);
+  const FilteredBasis basis =
+    Prefilter(map, [&](int) { return UniformTexelBoundaries(columns, delta); }, m, 1, sigma);
+  std::vector<double> b;
+  std::vector<double> sum(2 * m, 0.0);
+  double weights = 0.0;
+  for (int i = 0; i < columns; ++i)
+  {
+    FourierBasis(map.At(i, 0), m, b);
+    const double w = TransmittanceWeight(i, delta, sigma);
+    weights += w;
+    for (int k = 0; k < 2 * m; ++k)
+    {
+      sum[k] += b[k] * w;
+      ASSERT_NEAR(basis.At(i, 0)[k], sum[k] / weights, 1e-6) << "texel " << i << " value " << k;
+    }
+  }
+}
+
+TEST(ScatteringOracle, ConvergesToTheMarchAsMGrows)
+{
+  // The same map, the reference ray's own steps: the only error left is the truncated series.
+  // Ray depths stay 0.1 away from the blockers' depths (0.3 to 0.5): where a ray's depth equals
+  // a blocker's, the series sits on its jump, where it converges to 0.5 for every M (Gibbs),
+  // so there the error does not fall with M; that case is the whole-method test's below.
+  const int columns = 1024;
+  const RectifiedShadowMap map = CombRow(columns);
+  const double delta = 2.0 / columns;
+  double previous = 1e9;
+  for (int m : { 8, 16, 32, 64 })
+  {
+    for (double sigma : { 0.2, 2.0 })
+    {
+      const FilteredBasis basis =
+        Prefilter(map, [&](int) { return UniformTexelBoundaries(columns, delta); }, m, 1, sigma);
+      double error = 0.0, norm = 0.0;
+      for (double z : { 0.15, 0.2, 0.6, 0.7, 0.85 })
+      {
+        for (int hit = 16; hit <= columns; hit += 16)
+        {
+          const OracleRay ray = UniformRay(columns, delta, hit, z);
+          const double march = MarchRay(map, ray, sigma);
+          const double oracle = EvaluateRay(basis, ray, sigma, false);
+          error += (oracle - march) * (oracle - march);
+          norm += march * march;
+        }
+      }
+      const double rel = std::sqrt(error / norm);
+      std::printf("M = %2d, sigma_t = %.1f: relative RMS error against the march %.4f\n", m, sigma, rel);
+      if (sigma == 2.0)
+      {
+        EXPECT_LT(rel, 0.7 * previous) << "M = " << m;
+        previous = rel;
+      }
+    }
+  }
+  EXPECT_LT(previous, 0.01); // M = 64
+}
+
+TEST(ScatteringOracle, RegionsAgreeWithOneRegion)
+{
+  const int columns = 300, m = 32;
+  const double sigma = 1.5, delta = 0.01;
+  const RectifiedShadowMap map = CombRow(columns);
+  auto rows = [&](int) { return UniformTexelBoundaries(columns, delta); };
+  const FilteredBasis one = Prefilter(map, rows, m, 1, sigma);
+  for (int regions : { 2, 3 })
+  {
+    const FilteredBasis split = Prefilter(map, rows, m, regions, sigma);
+    double worst = 0.0, worstMarch = 0.0, worstOne = 0.0;
+    for (double z : { 0.2, 0.5, 0.8 })
+    {
+      for (int hit = 5; hit <= columns; hit += 5)
+      {
+        const OracleRay ray = UniformRay(columns, delta, hit, z);
+        const double a = EvaluateRay(one, ray, sigma, false);
+        const double b = EvaluateRay(split, ray, sigma, false);
+        const double march = MarchRay(map, ray, sigma);
+        worst = std::max(worst, std::abs(a - b));
+        worstMarch = std::max(worstMarch, std::abs(b - march));
+        worstOne = std::max(worstOne, std::abs(a - march));
+      }
+    }
+    std::printf("%d regions: max |split - one| %.4f, max error vs march: split %.4f, one %.4f\n",
+      regions, worst, worstMarch, worstOne);
+    EXPECT_LT(worst, 0.03);
+    EXPECT_LT(worstMarch, 1.2 * worstOne + 1e-3); // splitting costs no accuracy
+  }
+}
+
+TEST(ScatteringOracle, ExtremeExtinction)
+{
+  const int columns = 64;
+  const RectifiedShadowMap map = CombRow(columns);
+  auto rows = [&](int) { return UniformTexelBoundaries(columns, 0.1); };
+  for (double sigma : { 0.0, 1e4 })
+  {
+    const FilteredBasis basis = Prefilter(map, rows, 16, 2, sigma);
+    for (float v : basis.Values)
+    {
+      ASSERT_TRUE(std::isfinite(v));
+    }
+    for (double hit : { 0.0, 0.5, 31.0, 64.0 })
+    {
+      const OracleRay ray = UniformRay(columns, 0.1, hit, 0.4);
+      const double f = EvaluateRay(basis, ray, sigma, true);
+      ASSERT_TRUE(std::isfinite(f));
+      ASSERT_GE(f, 0.0);
+      ASSERT_LE(f, 1.0);
+      if (sigma == 0.0)
+      {
+        EXPECT_EQ(f, 0.0); // no medium, no scattering
+      }
+    }
+  }
+  // Opaque medium: all light comes from the first texel, which is in shadow (blocker 0.3 < 0.4).
+  const FilteredBasis dense = Prefilter(map, rows, 64, 1, 1e4);
+  EXPECT_NEAR(EvaluateRay(dense, UniformRay(columns, 0.1, 64.0, 0.4), 1e4, false), 0.0, 0.05);
+  EXPECT_NEAR(MarchRay(map, UniformRay(columns, 0.1, 64.0, 0.4), 1e4), 0.0, 1e-12);
+}
+
+namespace
+{
+struct PipelineError
+{
+  double VersusExact;
+  double MarchVersusExact;
+};
+
+// The whole method on the spheres scene: shadow map from the geometry, prefilter, evaluate per
+// pixel; against the exact integral (fine march with exact shadow rays).
+PipelineError RunPipeline(const Rectification& rect, int m, int columns, int rows, double sigma,
+  const std::vector<glm::dvec3>& directions, const std::vector<double>& exact)
+{
+  const AnalyticScene scene = AnalyticScene::SpheresOverPlane();
+  const RectifiedShadowMap map = RenderRectifiedShadowMap(scene, rect, columns, rows);
+  const FilteredBasis basis = Prefilter(
+    map, [&](int row) { return rect.RayTexelBoundaries(rect.ReferenceRay((row + 0.5) / rows), columns); },
+    m, 1, sigma);
+  std::vector<double> oracle, march;
+  for (const auto& d : directions)
+  {
+    OracleRay ray;
+    MakeOracleRay(scene, rect, columns, rows, d, ray);
+    oracle.push_back(EvaluateRay(basis, ray, sigma, false));
+    march.push_back(MarchRay(map, ray, sigma));
+  }
+  return { RelativeRMSE(oracle, exact), RelativeRMSE(march, exact) };
+}
+}
+
+TEST(ScatteringOracle, WholeMethodConvergesToTheExactIntegral)
+{
+  // Thin medium as in DESIGN.md section 3's independent simulation: the error left is the
+  // series truncation and the map resolution, both of which must fall.
+  const double sigma = 0.02;
+  const CameraFrustum cam = SpheresCamera(1.0, 16.0 / 9.0);
+  const AnalyticScene scene = AnalyticScene::SpheresOverPlane();
+  std::vector<glm::dvec3> directions;
+  std::vector<double> exact;
+  const int w = 48, h = 27;
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      const glm::dvec3 d = cam.PixelDirection(x + 0.5, y + 0.5, w, h);
+      const double s = std::min(scene.Intersect(cam.Eye, d), cam.Far / glm::dot(d, cam.Forward));
+      directions.push_back(d);
+      exact.push_back(ExactScatteredFraction(scene, cam.Eye, d, s, SpheresLight(), sigma, 4000));
+    }
+  }
+  const ReprojectionRectification reprojection(cam, SpheresLight());
+  const LinearRectification linear(cam, SpheresLight());
+  for (const Rectification* rect : { (const Rectification*)&reprojection, (const Rectification*)&linear })
+  {
+    const char* name = rect == &reprojection ? "reprojection" : "linear";
+    double previous = 1e9;
+    const int settings[][2] = { { 8, 128 }, { 16, 256 }, { 32, 512 }, { 64, 1024 } };
+    for (const auto& s : settings)
+    {
+      const PipelineError e = RunPipeline(*rect, s[0], s[1], s[1], sigma, directions, exact);
+      std::printf("%s M = %2d, %4d^2: oracle vs exact %.4f, march over the map vs exact %.4f\n",
+        name, s[0], s[1], e.VersusExact, e.MarchVersusExact);
+      EXPECT_LT(e.VersusExact, previous) << name << " M = " << s[0];
+      previous = e.VersusExact;
+    }
+    EXPECT_LT(previous, 0.01) << name; // M = 64, 1024^2
+  }
+}
