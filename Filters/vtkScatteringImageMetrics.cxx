@@ -80,7 +80,10 @@ bool vtkScatteringImageMetrics::Compare(vtkImageData* image, vtkImageData* refer
     vtkErrorMacro("Could not convert the images for OpenImageIO.");
     return false;
   }
-  const auto diff = OIIO::ImageBufAlgo::compare(bufA, bufB, 0.0f, 0.0f);
+  // Thresholds at +inf: OpenImageIO sets `error` whenever a value exceeds the fail threshold,
+  // and we want the statistics, not a pass/fail verdict.
+  const float never = std::numeric_limits<float>::infinity();
+  const auto diff = OIIO::ImageBufAlgo::compare(bufA, bufB, never, never);
   if (diff.error)
   {
     vtkErrorMacro("OpenImageIO compare failed: " << OIIO::geterror());
