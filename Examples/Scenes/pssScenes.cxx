@@ -68,6 +68,7 @@ bool BuildScaffold(vtkRenderer* renderer, SceneDefaults& d, std::string& error)
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(0.93, 0.87, 0.74);
   actor->GetProperty()->SetSpecular(0.2);
+  actor->GetProperty()->SetAmbient(0.25); // faces turned from the light stay readable
   renderer->AddActor(actor);
   AddGround(renderer, 12.0, 0.0);
 
@@ -97,6 +98,7 @@ bool BuildSpheres(vtkRenderer* renderer, SceneDefaults& d)
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(0.8, 0.3, 0.25);
+    actor->GetProperty()->SetAmbient(0.2);
     renderer->AddActor(actor);
   }
   AddGround(renderer, 15.0, 0.0);
