@@ -105,6 +105,10 @@ bool vtkScatteringImageMetrics::Compare(vtkImageData* image, vtkImageData* refer
 
 double vtkScatteringImageMetrics::GetRelativeRMSError() const
 {
+  if (std::isnan(this->RMSError) || std::isnan(this->ReferenceRMS))
+  {
+    return NaN();
+  }
   if (this->ReferenceRMS > 0.0)
   {
     return this->RMSError / this->ReferenceRMS;
@@ -114,6 +118,10 @@ double vtkScatteringImageMetrics::GetRelativeRMSError() const
 
 double vtkScatteringImageMetrics::GetRelativeMaxError() const
 {
+  if (std::isnan(this->MaxError) || std::isnan(this->ReferenceRMS))
+  {
+    return NaN();
+  }
   if (this->ReferenceRMS > 0.0)
   {
     return this->MaxError / this->ReferenceRMS;

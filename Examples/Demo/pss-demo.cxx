@@ -2,7 +2,6 @@
 // Until the scattering pass exists the image shows the scene without scattering.
 #include "pssScenes.h"
 
-#include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
@@ -42,12 +41,7 @@ int main(int argc, char* argv[])
     std::cerr << "pss-demo: " << error << "\n";
     return 1;
   }
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(view.CameraPosition);
-  camera->SetFocalPoint(view.CameraFocalPoint);
-  camera->SetViewUp(view.CameraViewUp);
-  camera->SetViewAngle(view.CameraViewAngle);
-  renderer->ResetCameraClippingRange();
+  pss::scenes::ApplyCamera(view, renderer);
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);

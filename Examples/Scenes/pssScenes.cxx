@@ -1,6 +1,7 @@
 #include "pssScenes.h"
 
 #include "vtkActor.h"
+#include "vtkCamera.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
@@ -122,6 +123,16 @@ std::string DataDirectory()
 {
   const char* env = std::getenv("PSS_DATA_DIR");
   return env && *env ? std::string(env) : std::string(PSS_DATA_DIR);
+}
+
+void ApplyCamera(const SceneDefaults& d, vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(d.CameraPosition);
+  camera->SetFocalPoint(d.CameraFocalPoint);
+  camera->SetViewUp(d.CameraViewUp);
+  camera->SetViewAngle(d.CameraViewAngle);
+  renderer->ResetCameraClippingRange();
 }
 
 bool BuildScene(const std::string& name, vtkRenderer* renderer, SceneDefaults& defaults,

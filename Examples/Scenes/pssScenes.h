@@ -44,6 +44,9 @@ std::string DataDirectory();
 bool BuildScene(const std::string& name, vtkRenderer* renderer, SceneDefaults& defaults,
   std::string& error);
 
+/// Sets the renderer's active camera from @p defaults and resets its clipping range.
+void ApplyCamera(const SceneDefaults& defaults, vtkRenderer* renderer);
+
 } // namespace scenes
 } // namespace pss
 

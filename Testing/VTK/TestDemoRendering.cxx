@@ -2,7 +2,6 @@
 // there (enough pixels differ from the background), not everything is covered, no GL error.
 #include "pssScenes.h"
 
-#include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderWindow.h"
@@ -25,12 +24,7 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "FAILED: %s\n", error.c_str());
     return 1;
   }
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(view.CameraPosition);
-  camera->SetFocalPoint(view.CameraFocalPoint);
-  camera->SetViewUp(view.CameraViewUp);
-  camera->SetViewAngle(view.CameraViewAngle);
-  renderer->ResetCameraClippingRange();
+  pss::scenes::ApplyCamera(view, renderer);
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);

@@ -7,21 +7,12 @@
 #include "vtkNew.h"
 #include "vtkRenderer.h"
 
+#include "pssTestCheck.h"
+
 #include <cmath>
 #include <cstdio>
 
-namespace
-{
-int failures = 0;
-void Check(bool ok, const char* what)
-{
-  if (!ok)
-  {
-    std::fprintf(stderr, "FAILED: %s\n", what);
-    ++failures;
-  }
-}
-}
+using pss::test::Check;
 
 int main()
 {
@@ -93,6 +84,6 @@ int main()
   Check(!vtkScatteringGeometry::IsSupportedCamera(cam), "parallel projection not supported");
   Check(!vtkScatteringGeometry::IsSupportedCamera(nullptr), "null camera not supported");
 
-  std::printf("%s\n", failures ? "TestScatteringGeometry failed" : "TestScatteringGeometry passed");
-  return failures ? 1 : 0;
+  std::printf("%s\n", pss::test::Failures() ? "TestScatteringGeometry failed" : "TestScatteringGeometry passed");
+  return pss::test::Failures() ? 1 : 0;
 }

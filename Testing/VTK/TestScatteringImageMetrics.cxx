@@ -7,20 +7,15 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 
+#include "pssTestCheck.h"
+
 #include <cmath>
 #include <cstdio>
 
+using pss::test::Check;
+
 namespace
 {
-int failures = 0;
-void Check(bool ok, const char* what)
-{
-  if (!ok)
-  {
-    std::fprintf(stderr, "FAILED: %s\n", what);
-    ++failures;
-  }
-}
 
 vtkImageData* MakeImage(int w, int h, int channels, float base, float bump)
 {
@@ -60,6 +55,7 @@ int main()
   vtkImageData* gray = MakeImage(10, 10, 1, 0.5f, 0.0f);
   Check(!metrics->Compare(small, reference), "size mismatch rejected");
   Check(std::isnan(metrics->GetRMSError()), "NaN after a failed compare");
+  Check(std::isnan(metrics->GetRelativeRMSError()), "relative NaN after a failed compare");
   Check(!metrics->Compare(gray, reference), "channel mismatch rejected");
   Check(!metrics->Compare(nullptr, reference), "null rejected");
   vtkObject::GlobalWarningDisplayOn();
@@ -68,6 +64,6 @@ int main()
   {
     i->Delete();
   }
-  std::printf("%s\n", failures ? "TestScatteringImageMetrics failed" : "TestScatteringImageMetrics passed");
-  return failures ? 1 : 0;
+  std::printf("%s\n", pss::test::Failures() ? "TestScatteringImageMetrics failed" : "TestScatteringImageMetrics passed");
+  return pss::test::Failures() ? 1 : 0;
 }
