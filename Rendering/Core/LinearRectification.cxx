@@ -32,9 +32,8 @@ LinearRectification::LinearRectification(
   // are ratios of linear functions, so their extremes over the cone lie on its corner rays.
   const auto dirs = camera.CornerDirections();
   const double inf = std::numeric_limits<double>::infinity();
-  this->QMin = this->HMin = this->N = this->F = inf;
-  this->QMax = this->HMax = -inf;
-  this->F = -inf;
+  this->QMin = this->HMin = this->N = inf;
+  this->QMax = this->HMax = this->F = -inf;
   bool positive = true;
   for (const auto& d : dirs)
   {
@@ -65,8 +64,7 @@ LinearRectification::LinearRectification(
   const glm::dvec4 rowY(qs * this->S - qo * this->B, 0.0);
   const glm::dvec4 rowZ(hs * L + ((2.0 * m - 1.0) - hs * this->HMin) * this->B, 0.0);
   const glm::dvec4 rowW(this->B, 0.0);
-  glm::dmat4 onP(1.0);
-  onP = glm::transpose(glm::dmat4(rowX, rowY, rowZ, rowW));
+  const glm::dmat4 onP = glm::transpose(glm::dmat4(rowX, rowY, rowZ, rowW));
   glm::dmat4 translate(1.0);
   translate[3] = glm::dvec4(-camera.Eye, 1.0);
   this->WorldToClip = onP * translate;
