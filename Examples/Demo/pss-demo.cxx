@@ -33,7 +33,6 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.02, 0.025, 0.035);
-  renderer->AutomaticLightCreationOff();
   pss::scenes::SceneDefaults view;
   std::string error;
   if (!pss::scenes::BuildScene(scene, renderer, view, error))

@@ -139,6 +139,8 @@ bool BuildScene(const std::string& name, vtkRenderer* renderer, SceneDefaults& d
   std::string& error)
 {
   defaults = SceneDefaults();
+  // Each scene brings its own light; VTK's automatic headlight would add a second one.
+  renderer->AutomaticLightCreationOff();
   if (name == "scaffold")
   {
     return BuildScaffold(renderer, defaults, error);

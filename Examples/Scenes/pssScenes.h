@@ -38,7 +38,8 @@ std::vector<std::string> SceneNames();
 std::string DataDirectory();
 
 /**
- * Adds scene @p name's actors and its directional light to @p renderer and fills @p defaults.
+ * Adds scene @p name's actors and its directional light to @p renderer (switching VTK's
+ * automatic light creation off) and fills @p defaults.
  * Returns false with a message in @p error for an unknown name or unreadable data.
  */
 bool BuildScene(const std::string& name, vtkRenderer* renderer, SceneDefaults& defaults,

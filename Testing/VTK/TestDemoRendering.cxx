@@ -16,7 +16,6 @@ int main(int argc, char* argv[])
   const std::string scene = argc > 1 ? argv[1] : "scaffold";
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0, 0, 0);
-  renderer->AutomaticLightCreationOff();
   pss::scenes::SceneDefaults view;
   std::string error;
   if (!pss::scenes::BuildScene(scene, renderer, view, error))
