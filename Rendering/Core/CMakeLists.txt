@@ -3,6 +3,7 @@
 set(pss_core_sources
   EpipolarGeometry.cxx
   FourierBasis.cxx
+  LightShadowProjection.cxx
   LinearRectification.cxx
   Rectification.cxx
   ReprojectionRectification.cxx
@@ -12,6 +13,7 @@ set(pss_core_sources
 set(pss_core_headers
   EpipolarGeometry.h
   FourierBasis.h
+  LightShadowProjection.h
   LinearRectification.h
   Rectification.h
   ReprojectionRectification.h

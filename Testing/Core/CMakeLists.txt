@@ -7,6 +7,7 @@ add_executable(pssCoreTests
   TestEpipolarGeometry.cxx
   TestExtremes.cxx
   TestFourierBasis.cxx
+  TestLightShadowProjection.cxx
   TestLinearRectification.cxx
   TestReprojectionRectification.cxx
   TestScatteringOracle.cxx

@@ -1,0 +1,84 @@
+#include "LightShadowProjection.h"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+namespace pss
+{
+namespace
+{
+struct Extent3
+{
+  glm::dvec3 Min{ std::numeric_limits<double>::max() };
+  glm::dvec3 Max{ -std::numeric_limits<double>::max() };
+  void Add(const glm::dvec3& p)
+  {
+    this->Min = glm::min(this->Min, p);
+    this->Max = glm::max(this->Max, p);
+  }
+};
+
+/// Coordinates (E1, E2, L) of x relative to the eye.
+glm::dvec3 InFrame(const EpipolarFrame& f, const glm::dvec3& x)
+{
+  const glm::dvec3 p = x - f.Origin;
+  return { glm::dot(p, f.E1), glm::dot(p, f.E2), glm::dot(p, f.Light) };
+}
+}
+
+DirectionalShadowProjection MakeDirectionalShadowProjection(const CameraFrustum& camera,
+  const glm::dvec3& lightDirection, const double* sceneBounds, double pad)
+{
+  DirectionalShadowProjection s;
+  s.Frame = EpipolarFrame::Make(camera.Eye, glm::normalize(lightDirection));
+
+  Extent3 frustum;
+  frustum.Add(InFrame(s.Frame, camera.Eye));
+  for (const glm::dvec3& d : camera.CornerDirections())
+  {
+    frustum.Add(InFrame(s.Frame, camera.Eye + camera.Near * d));
+    frustum.Add(InFrame(s.Frame, camera.Eye + camera.Far * d));
+  }
+  Extent3 box = frustum;
+  double vUpstream = frustum.Min.z;
+  if (sceneBounds)
+  {
+    Extent3 scene;
+    for (int i = 0; i < 8; ++i)
+    {
+      scene.Add(InFrame(s.Frame,
+        { sceneBounds[(i & 1) ? 1 : 0], sceneBounds[(i & 2) ? 3 : 2], sceneBounds[(i & 4) ? 5 : 4] }));
+    }
+    box.Min = glm::max(frustum.Min, scene.Min);
+    box.Max = glm::min(frustum.Max, scene.Max);
+    s.HasBlockers = box.Min.x < box.Max.x && box.Min.y < box.Max.y && scene.Min.z < frustum.Max.z;
+    vUpstream = std::min(vUpstream, scene.Min.z);
+  }
+  if (!s.HasBlockers)
+  {
+    box = frustum; // any valid projection; the map is cleared to "no blocker"
+  }
+  const glm::dvec3 size = glm::max(box.Max - box.Min, glm::dvec3(1e-12));
+  const double vSize = std::max(frustum.Max.z - vUpstream, 1e-12);
+  s.UMin = box.Min.x - pad * size.x;
+  s.UMax = box.Max.x + pad * size.x;
+  s.WMin = box.Min.y - pad * size.y;
+  s.WMax = box.Max.y + pad * size.y;
+  s.VNear = vUpstream - pad * vSize;
+  s.VFar = frustum.Max.z + pad * vSize;
+
+  // Rows of the matrix: clip = 2 (coordinate - min) / (max - min) - 1 on each frame axis.
+  const auto row = [&](const glm::dvec3& axis, double lo, double hi) {
+    const double k = 2.0 / (hi - lo);
+    return glm::dvec4(k * axis, -k * glm::dot(axis, camera.Eye) - k * lo - 1.0);
+  };
+  const glm::dvec4 rx = row(s.Frame.E1, s.UMin, s.UMax);
+  const glm::dvec4 ry = row(s.Frame.E2, s.WMin, s.WMax);
+  const glm::dvec4 rz = row(s.Frame.Light, s.VNear, s.VFar);
+  // glm is column-major: element [column][row].
+  s.WorldToClip = glm::transpose(glm::dmat4(rx, ry, rz, glm::dvec4(0, 0, 0, 1)));
+  return s;
+}
+
+} // namespace pss

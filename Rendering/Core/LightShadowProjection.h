@@ -1,0 +1,49 @@
+#ifndef pss_LightShadowProjection_h
+#define pss_LightShadowProjection_h
+/**
+ * @file LightShadowProjection.h
+ * @brief The standard (unrectified) shadow map of a directional light (Sec. 3.2): an
+ * orthographic projection along the light that covers everything that can shadow the camera
+ * frustum, as tightly as the scene allows.
+ *
+ * Laterally (across the light) it covers the camera frustum's footprint, intersected with the
+ * scene's footprint: outside the scene there is nothing to cast a shadow, outside the frustum
+ * nothing to receive one. Along the light it runs from the most upstream scene point to the
+ * most downstream frustum point: blockers downstream of the whole frustum shadow nothing in it.
+ * Depth is linear in v = (x - eye).L, the coordinate of the epipolar frame (EpipolarGeometry.h),
+ * so that the rectification can turn a stored depth back into a blocker position exactly.
+ */
+
+#include "EpipolarGeometry.h"
+
+#include <glm/glm.hpp>
+
+namespace pss
+{
+
+struct DirectionalShadowProjection
+{
+  /// World to OpenGL clip space (w = 1); window depth d = (v - VNear) / (VFar - VNear).
+  glm::dmat4 WorldToClip{ 1.0 };
+  EpipolarFrame Frame;
+  double UMin = -1.0, UMax = 1.0; ///< extent along Frame.E1 (relative to the eye)
+  double WMin = -1.0, WMax = 1.0; ///< extent along Frame.E2 (relative to the eye)
+  double VNear = 0.0, VFar = 1.0; ///< extent along the light (relative to the eye)
+  /// False when scene and frustum footprints do not overlap: nothing can shadow the frustum.
+  bool HasBlockers = false;
+
+  /// v = (x - eye).L of window depth d in [0, 1].
+  double DepthToV(double d) const { return this->VNear + d * (this->VFar - this->VNear); }
+};
+
+/**
+ * @p sceneBounds: the axis-aligned bounds of everything that casts shadows (xmin, xmax, ymin,
+ * ymax, zmin, zmax), or nullptr for none. @p pad widens every extent by this fraction of its
+ * size, so that geometry on the border is not clipped by rounding.
+ */
+DirectionalShadowProjection MakeDirectionalShadowProjection(const CameraFrustum& camera,
+  const glm::dvec3& lightDirection, const double* sceneBounds, double pad = 0.01);
+
+} // namespace pss
+
+#endif
