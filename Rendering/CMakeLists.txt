@@ -1,9 +1,44 @@
 # PSS::RenderingScattering: the passes and their GPU code. The GPU-free core (Core/) is a
 # plain library that this module links; it holds every formula.
 set(classes
+  vtkPrefilteredScatteringPass
+  vtkRayMarchedScatteringPass
+  vtkScatteringCapturePass
+  vtkScatteringPass)
+
+# The adapter from VTK's camera and lights to the core speaks in core (GLM) types: C++ only.
+set(nowrap_classes
   vtkScatteringGeometry)
+# Helpers of the passes: not wrapped, not installed.
+set(private_classes
+  vtkLightDepthMap)
+set(private_headers
+  vtkScatteringFrameInput.h
+  vtkScatteringGL.h)
+set(private_sources
+  vtkScatteringGL.cxx)
+
+# Shaders live as files (shaders/*.glsl) and are embedded at build time as C strings named
+# after the file (pssPrefilter.comp.glsl -> const char* pssPrefilter).
+set(shaders
+  shaders/pssCompositeCommon.glsl
+  shaders/pssCompositePrefiltered.glsl
+  shaders/pssCompositeRayMarched.glsl
+  shaders/pssPrefilter.comp.glsl
+  shaders/pssRectifyReprojection.comp.glsl
+  shaders/pssScatteringCommon.glsl)
+set(shader_sources)
+set(shader_headers)
+foreach (shader IN LISTS shaders)
+  vtk_encode_string(INPUT ${shader} HEADER_OUTPUT header SOURCE_OUTPUT source)
+  list(APPEND shader_sources ${source})
+  list(APPEND shader_headers ${header})
+endforeach ()
 
 vtk_module_add_module(PSS::RenderingScattering
-  # The geometry adapter speaks in core (GLM) types: C++ only.
-  NOWRAP_CLASSES ${classes})
+  CLASSES ${classes}
+  NOWRAP_CLASSES ${nowrap_classes}
+  PRIVATE_CLASSES ${private_classes}
+  SOURCES ${private_sources} ${shader_sources}
+  PRIVATE_HEADERS ${private_headers} ${shader_headers})
 vtk_module_link(PSS::RenderingScattering PUBLIC PSS::ScatteringCore)

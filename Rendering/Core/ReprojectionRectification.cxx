@@ -66,8 +66,13 @@ std::vector<double> ReprojectionRectification::RayTexelBoundaries(
 glm::dvec3 ReprojectionRectification::ReferenceRay(double row) const
 {
   const glm::dvec3 u = this->EpiFrame.SliceDirection(this->PhiOfRow(row));
-  double lo, hi;
-  SliceLimitAngles(this->View, this->Light, u, lo, hi);
+  double lo = this->Extent.ThetaMin, hi = this->Extent.ThetaMax;
+  if (!SliceLimitAngles(this->View, this->Light, u, lo, hi))
+  {
+    // A row centre just outside the cone (rounding at the border): the middle angle.
+    lo = this->Extent.ThetaMin;
+    hi = this->Extent.ThetaMax;
+  }
   return SliceRayDirection(this->Light, u, 0.5 * (lo + hi));
 }
 

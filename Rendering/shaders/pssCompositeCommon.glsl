@@ -1,0 +1,52 @@
+// Stage 3, shared by both passes: each pixel's view ray, and the composite of DESIGN.md
+// section 2, L = L_surface exp(-sigma_t s) + E sigma_s f Integral_0^s exp(-sigma_t t) V dt.
+// The pass provides float pssScatteredFraction(vec3 omega, float s): the integral times
+// sigma_t, i.e. the scattered fraction of the oracle (ScatteringOracle EvaluateRay).
+uniform sampler2D pssSceneColor;
+uniform sampler2D pssSceneDepth;
+uniform mat4 pssClipToEye;    // camera clip space to world, relative to the eye (no far offset)
+uniform vec3 pssLight;        // unit direction the light travels
+uniform vec3 pssRadianceScale; // E * albedo * scattering scale
+uniform float pssSigmaT;
+uniform float pssAnisotropy;
+uniform float pssMaxDistance; // 0: the far plane
+uniform int pssScatteringOnly;
+
+// ScatteringPhysics HenyeyGreensteinPhase (isotropic for g = 0).
+float pssPhase(float g, float cosTheta)
+{
+  float denom = 1.0 + g * g - 2.0 * g * clamp(cosTheta, -1.0, 1.0);
+  return (1.0 - g * g) / (4.0 * pssPi * denom * sqrt(denom));
+}
+
+// The pixel's unit view direction and the distance s from the eye to its first surface, or
+// to the far plane, or MaxDistance where that is shorter.
+void pssPixelRay(vec2 tc, out vec3 omega, out float s, out float depth)
+{
+  depth = texture(pssSceneDepth, tc).r;
+  vec4 p = pssClipToEye * vec4(2.0 * tc - 1.0, 2.0 * depth - 1.0, 1.0);
+  vec3 ray = p.xyz / p.w;
+  s = length(ray);
+  omega = ray / s;
+  if (pssMaxDistance > 0.0)
+  {
+    s = min(s, pssMaxDistance);
+  }
+}
+
+float pssScatteredFraction(vec3 omega, float s);
+
+void pssComposite(vec2 tc)
+{
+  vec3 omega;
+  float s;
+  float depth;
+  pssPixelRay(tc, omega, s, depth);
+  // cos of the angle between the light's travel and the direction towards the camera.
+  vec3 inscatter = pssRadianceScale * pssPhase(pssAnisotropy, dot(pssLight, -omega)) *
+    pssScatteredFraction(omega, s);
+  vec4 surface = texture(pssSceneColor, tc);
+  gl_FragData[0] = pssScatteringOnly != 0 ? vec4(inscatter, 1.0)
+                                          : vec4(surface.rgb * exp(-pssSigmaT * s) + inscatter, surface.a);
+  gl_FragDepth = depth;
+}

@@ -1,0 +1,32 @@
+// The reference: march the view ray in pssSteps uniform segments from the eye to s; a segment
+// counts when its midpoint is lit in the light's standard shadow map, with its exact weight
+// exp(-sigma_t a) - exp(-sigma_t b) (closed form over the segment), so that with enough steps
+// and a fine enough map the sum converges to the exact integral of DESIGN.md section 2.
+uniform sampler2D pssLightDepth;
+uniform mat4 pssLightEyeToClip; // eye-relative world position to the light map's clip space
+uniform int pssSteps;
+
+float pssScatteredFraction(vec3 omega, float s)
+{
+  ivec2 size = textureSize(pssLightDepth, 0);
+  vec4 origin = pssLightEyeToClip * vec4(0.0, 0.0, 0.0, 1.0);
+  vec4 direction = pssLightEyeToClip * vec4(omega, 0.0);
+  float dt = s / float(pssSteps);
+  float fraction = 0.0;
+  for (int j = 0; j < pssSteps; ++j)
+  {
+    float ta = float(j) * dt;
+    vec4 clip = origin + (ta + 0.5 * dt) * direction;
+    vec3 p = 0.5 * clip.xyz + 0.5;
+    bool lit = true;
+    if (all(greaterThanEqual(p.xy, vec2(0.0))) && all(lessThan(p.xy, vec2(1.0))))
+    {
+      lit = p.z <= texelFetch(pssLightDepth, ivec2(p.xy * vec2(size)), 0).r;
+    }
+    if (lit)
+    {
+      fraction += pssSegmentWeight(pssSigmaT, ta, ta + dt);
+    }
+  }
+  return fraction;
+}

@@ -1,0 +1,60 @@
+// Stage 2 (Sec. 4.1, 5): one invocation per rectified row and region. Along the row, the
+// Fourier basis of each texel's depth (Appendix A) enters a running transmittance-weighted
+// average: the normalised prefix sums, written into the filtered-basis textures
+// (ScatteringOracle PrefilterRow). Sums are kept in fp32 whatever the storage precision.
+// PSS_LAYERS (M/2) and PSS_IMAGE_FORMAT are defined by the pass.
+layout(local_size_x = 64) in;
+layout(r32f, binding = 0) uniform readonly image2D pssRectifiedShadowMap;
+layout(PSS_IMAGE_FORMAT, binding = 1) uniform writeonly image2DArray pssFilteredBasis;
+// Per row, the reference ray's distance at texel boundary u as (x + y u) / (z + w u): uniform
+// steps Delta_opt for the reprojection rectification (Sec. 4.1), a projective (harmonic)
+// sequence for the linear one (Sec. 6.1). Boundary 0 is the eye.
+layout(std430, binding = 2) readonly buffer pssRowRays
+{
+  vec4 pssRowRay[];
+};
+uniform int pssColumns;
+uniform int pssRows;
+uniform int pssRegions;
+uniform int pssRegionStart[4];
+uniform float pssSigmaT;
+
+float pssRowDistance(vec4 m, int u)
+{
+  return u == 0 ? 0.0 : (m.x + m.y * float(u)) / (m.z + m.w * float(u));
+}
+
+void main()
+{
+  int id = int(gl_GlobalInvocationID.x);
+  if (id >= pssRows * pssRegions)
+  {
+    return;
+  }
+  int row = id % pssRows;
+  int region = id / pssRows;
+  int begin = pssRegionStart[region];
+  int end = pssRegionStart[region + 1];
+  vec4 ray = pssRowRay[row];
+  float tStart = pssRowDistance(ray, begin);
+  float tPrev = tStart;
+  vec4 average[PSS_LAYERS];
+  for (int l = 0; l < PSS_LAYERS; ++l)
+  {
+    average[l] = vec4(0.0);
+  }
+  for (int i = begin; i < end; ++i)
+  {
+    float z = imageLoad(pssRectifiedShadowMap, ivec2(i, row)).r;
+    float tCur = pssRowDistance(ray, i + 1);
+    float share = pssTexelShare(tStart, tPrev, tCur, pssSigmaT);
+    for (int l = 0; l < PSS_LAYERS; ++l)
+    {
+      vec2 c = pssLayerFrequencies(l) * z;
+      vec4 basis = vec4(sin(c.x), cos(c.x), sin(c.y), cos(c.y));
+      average[l] += (basis - average[l]) * share;
+      imageStore(pssFilteredBasis, ivec3(i, row, l), average[l]);
+    }
+    tPrev = tCur;
+  }
+}

@@ -1,0 +1,53 @@
+// Stage 1b (Sec. 3.2, Baran et al. 2010): resample the light's standard shadow map into the
+// rectified shadow map. Texel (column, row) is the light ray (phi, r) of slice phi at distance
+// r from the light axis through the eye; it stores the rectified depth of the angle theta_b at
+// which the eye sees that light ray's first blocker (ReprojectionRectification::ToRectified).
+// No blocker: depth 1, lit for every view ray.
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(r32f, binding = 0) uniform writeonly image2D pssRectifiedShadowMap;
+uniform sampler2D pssLightDepth;
+uniform mat4 pssLightEyeToClip; // eye-relative world position to the light map's clip space
+uniform vec3 pssFrameE1;
+uniform vec3 pssFrameE2;
+uniform float pssPhiMin;
+uniform float pssPhiRange;
+uniform float pssRMax;
+uniform float pssThetaMax;
+uniform float pssThetaSpan;
+uniform float pssMargin;
+uniform float pssVNear;
+uniform float pssVFar;
+uniform int pssColumns;
+uniform int pssRows;
+uniform int pssHasBlockers;
+
+void main()
+{
+  ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+  if (texel.x >= pssColumns || texel.y >= pssRows)
+  {
+    return;
+  }
+  float depth = 1.0;
+  if (pssHasBlockers != 0)
+  {
+    float phi = pssPhiMin + (float(texel.y) + 0.5) / float(pssRows) * pssPhiRange;
+    float r = (float(texel.x) + 0.5) / float(pssColumns) * pssRMax;
+    vec3 p = r * (cos(phi) * pssFrameE1 + sin(phi) * pssFrameE2); // on the eye's plane, v = 0
+    vec4 clip = pssLightEyeToClip * vec4(p, 1.0);
+    vec2 uv = 0.5 * clip.xy + 0.5;
+    if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(1.0))))
+    {
+      ivec2 size = textureSize(pssLightDepth, 0);
+      float d = texelFetch(pssLightDepth, ivec2(uv * vec2(size)), 0).r;
+      if (d < 1.0)
+      {
+        float vBlocker = pssVNear + d * (pssVFar - pssVNear); // LightShadowProjection DepthToV
+        float thetaBlocker = atan(r, vBlocker);
+        depth = clamp(pssMargin + (1.0 - 2.0 * pssMargin) * (pssThetaMax - thetaBlocker) / pssThetaSpan,
+          0.0, 1.0);
+      }
+    }
+  }
+  imageStore(pssRectifiedShadowMap, texel, vec4(depth));
+}

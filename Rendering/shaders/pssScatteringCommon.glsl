@@ -1,0 +1,40 @@
+// The core's formulas in GLSL, shared by every stage (compute and fragment). Each function
+// names its counterpart in Rendering/Core; the tests compare the two.
+const float pssPi = 3.14159265358979;
+
+// ScatteringPhysics OneMinusExp: 1 - exp(-x), accurate for small x (DESIGN.md section 3).
+float pssOneMinusExp(float x)
+{
+  return x < 1e-3 ? x * (1.0 - x * (0.5 - x / 6.0)) : 1.0 - exp(-x);
+}
+
+// ScatteringPhysics SegmentScatteringWeight: Integral_a^b sigma_t exp(-sigma_t t) dt.
+float pssSegmentWeight(float sigmaT, float a, float b)
+{
+  return exp(-sigmaT * a) * pssOneMinusExp(sigmaT * (b - a));
+}
+
+// TransmittanceWeights NormalisedTexelShare: the update factor of the running normalised
+// prefix sum (Sec. 5), with the plain-average limit for a vanishing optical depth.
+float pssTexelShare(float tStart, float tPrev, float tCur, float sigmaT)
+{
+  float whole = tCur - tStart;
+  if (!(whole > 0.0))
+  {
+    return 1.0;
+  }
+  float wholeWeight = pssOneMinusExp(sigmaT * whole);
+  // fp32: below 1e-7 the length ratio equals the weight ratio to float precision.
+  if (wholeWeight < 1e-7)
+  {
+    return (tCur - tPrev) / whole;
+  }
+  return pssSegmentWeight(sigmaT, tPrev - tStart, tCur - tStart) / wholeWeight;
+}
+
+// FourierBasis: the frequencies of filtered-basis layer l, c_k for k = 2l+1 and 2l+2
+// (Appendix A, c_k = pi (2k - 1)). Layer l stores (sin c1 z, cos c1 z, sin c2 z, cos c2 z).
+vec2 pssLayerFrequencies(int l)
+{
+  return pssPi * vec2(float(4 * l + 1), float(4 * l + 3));
+}

@@ -1,0 +1,399 @@
+#include "vtkPrefilteredScatteringPass.h"
+
+#include "vtkLightDepthMap.h"
+#include "vtkScatteringFrameInput.h"
+#include "vtkScatteringGL.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkTextureUnitManager.h"
+#include "vtk_glew.h"
+
+#include "FourierBasis.h"
+#include "ReprojectionRectification.h"
+#include "ScatteringOracle.h"
+
+#include "pssCompositePrefiltered.h"
+#include "pssPrefilter.h"
+#include "pssRectifyReprojection.h"
+#include "pssScatteringCommon.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkPrefilteredScatteringPass);
+
+/// The pass's own GL objects (stages 1b and 2).
+struct vtkPrefilteredScatteringPass::Resources
+{
+  vtkSmartPointer<vtkTextureObject> RectifiedShadowMap; // R32F, columns x rows
+  pss::gl::ArrayTexture FilteredBasis;                  // RGBA x M/2 layers
+  pss::gl::StorageBuffer RowRays;
+  pss::gl::ComputeProgram RectifyProgram;
+  pss::gl::ComputeProgram PrefilterProgram;
+};
+
+namespace
+{
+glm::vec3 ToFloat(const glm::dvec3& v)
+{
+  return glm::vec3(v);
+}
+
+/// Builds (or keeps) a compute program from its source; errors go to @p log.
+bool Ready(pss::gl::ComputeProgram& program, const std::string& source, std::string& log)
+{
+  return (program.IsBuilt() && program.Source() == source) || program.Build(source, log);
+}
+}
+
+vtkPrefilteredScatteringPass::vtkPrefilteredScatteringPass()
+  : GL(new Resources)
+{
+}
+
+vtkPrefilteredScatteringPass::~vtkPrefilteredScatteringPass() = default;
+
+void vtkPrefilteredScatteringPass::SetNumberOfCoefficients(int m)
+{
+  if (!pss::IsSupportedCoefficientCount(m))
+  {
+    vtkErrorMacro("NumberOfCoefficients must be 8, 16, 32 or 64, not " << m);
+    return;
+  }
+  if (m != this->NumberOfCoefficients)
+  {
+    this->NumberOfCoefficients = m;
+    this->Modified();
+  }
+}
+
+void vtkPrefilteredScatteringPass::SetStoragePrecision(int bits)
+{
+  if (bits != 8 && bits != 16 && bits != 32)
+  {
+    vtkErrorMacro("StoragePrecision must be 8, 16 or 32 bits, not " << bits);
+    return;
+  }
+  if (bits != this->StoragePrecision)
+  {
+    this->StoragePrecision = bits;
+    this->Modified();
+  }
+}
+
+bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
+{
+  auto rect = std::make_unique<pss::ReprojectionRectification>(frame.Camera, frame.LightDirection);
+  if (!rect->IsValid())
+  {
+    this->WarnOnce("the rectification is degenerate for this camera and light: rendering "
+                   "without scattering");
+    return false;
+  }
+
+  // Stages 1 and 2 depend on the geometry, the light, the camera, the size and the pass's
+  // parameters only: when none changed, the filtered-basis textures are still right.
+  const pss::CameraFrustum& c = frame.Camera;
+  std::vector<double> key = { double(frame.GeometryTime), double(this->GetMTime()),
+    double(frame.Width), double(frame.Height), c.ViewAngle, c.Aspect, c.Near, c.Far };
+  for (const glm::dvec3& v : { c.Eye, c.Forward, c.Up, frame.LightDirection })
+  {
+    key.insert(key.end(), { v.x, v.y, v.z });
+  }
+  if (key == this->PrefilterKey && this->GL->FilteredBasis.Width() > 0)
+  {
+    return true;
+  }
+
+  int columns = this->ShadowMapSize[0], rows = this->ShadowMapSize[1];
+  if (columns <= 0)
+  {
+    columns = std::min(std::max(frame.Width, frame.Height), 1024);
+  }
+  if (rows <= 0)
+  {
+    rows = std::min(rect->SliceCount(frame.Width, frame.Height), 1024);
+  }
+  columns = std::clamp(columns, 4, 8192);
+  rows = std::clamp(rows, 2, 8192);
+  this->LastShadowMapSize[0] = columns;
+  this->LastShadowMapSize[1] = rows;
+
+  // Sec. 4.1: one reference ray per slice, its step Delta_opt; a row's distances are then
+  // u * Delta_opt, written as the projective form (0 + Delta u) / (1 + 0 u) of the shader.
+  this->RowSteps.resize(static_cast<size_t>(rows));
+  std::vector<float> rowRays(size_t(4) * rows);
+  for (int row = 0; row < rows; ++row)
+  {
+    double delta = rect->DeltaOpt((row + 0.5) / rows, columns);
+    if (!std::isfinite(delta) || delta <= 0.0)
+    {
+      delta = 1e30; // a slice along the light axis: its texels never end
+    }
+    this->RowSteps[row] = delta;
+    rowRays[4 * row + 0] = 0.0f;
+    rowRays[4 * row + 1] = float(std::min(delta, 1e30));
+    rowRays[4 * row + 2] = 1.0f;
+    rowRays[4 * row + 3] = 0.0f;
+  }
+  this->LastRectification = std::move(rect);
+
+  // Stage 1: the light's standard shadow map, as fine as the rectified map needs it.
+  const int lightMapSize = std::clamp(2 * std::max(columns, rows), 512, 4096);
+  this->BeginStage("shadow map");
+  this->GetLightDepthMap()->Render(frame.Renderer, frame.Shadow.WorldToClip, lightMapSize,
+    lightMapSize, frame.Shadow.HasBlockers);
+  this->EndStage();
+
+  this->BeginStage("rectification");
+  const bool rectified = this->Rectify(frame, lightMapSize);
+  this->EndStage();
+  if (!rectified)
+  {
+    return false;
+  }
+  this->GL->RowRays.Upload(rowRays);
+  this->BeginStage("prefilter");
+  const bool prefiltered = this->Prefilter();
+  this->EndStage();
+  if (!prefiltered)
+  {
+    return false;
+  }
+  this->PrefilterKey = key;
+  ++this->PrefilterCount;
+  return true;
+}
+
+bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame, int lightMapSize)
+{
+  vtkOpenGLRenderWindow* window = this->GetContext();
+  const int columns = this->LastShadowMapSize[0], rows = this->LastShadowMapSize[1];
+  Resources& gl = *this->GL;
+  if (!gl.RectifiedShadowMap)
+  {
+    gl.RectifiedShadowMap = vtkSmartPointer<vtkTextureObject>::New();
+    gl.RectifiedShadowMap->SetContext(window);
+    gl.RectifiedShadowMap->SetFormat(GL_RED);
+    gl.RectifiedShadowMap->SetInternalFormat(GL_R32F);
+    gl.RectifiedShadowMap->SetDataType(GL_FLOAT);
+    gl.RectifiedShadowMap->Allocate2D(columns, rows, 1, VTK_FLOAT);
+  }
+  gl.RectifiedShadowMap->Resize(columns, rows);
+
+  std::string log;
+  const std::string source =
+    std::string("#version 430\n") + pssScatteringCommon + pssRectifyReprojection;
+  if (!Ready(gl.RectifyProgram, source, log))
+  {
+    vtkErrorMacro("could not build the rectification compute shader:\n" << log);
+    return false;
+  }
+  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->LastRectification);
+  const pss::ReprojectionBounds& b = rect.Bounds();
+  pss::gl::ComputeProgram& p = gl.RectifyProgram;
+  p.Use(window);
+  vtkTextureObject* lightDepth = this->GetLightDepthMap()->GetDepthTexture();
+  lightDepth->Activate();
+  p.SetInt("pssLightDepth", lightDepth->GetTextureUnit());
+  const glm::mat4 lightEyeToClip(frame.LightEyeToClip);
+  p.SetMat4("pssLightEyeToClip", glm::value_ptr(lightEyeToClip));
+  p.SetVec3("pssFrameE1", glm::value_ptr(ToFloat(rect.Frame().E1)));
+  p.SetVec3("pssFrameE2", glm::value_ptr(ToFloat(rect.Frame().E2)));
+  p.SetFloat("pssPhiMin", float(b.PhiMin));
+  p.SetFloat("pssPhiRange", float(b.PhiMax - b.PhiMin));
+  p.SetFloat("pssRMax", float(b.RMax));
+  p.SetFloat("pssThetaMax", float(b.ThetaMax));
+  p.SetFloat("pssThetaSpan", float(b.ThetaMax - b.ThetaMin));
+  p.SetFloat("pssMargin", float(rect.DepthMargin()));
+  p.SetFloat("pssVNear", float(frame.Shadow.VNear));
+  p.SetFloat("pssVFar", float(frame.Shadow.VFar));
+  p.SetInt("pssColumns", columns);
+  p.SetInt("pssRows", rows);
+  p.SetInt("pssHasBlockers", frame.Shadow.HasBlockers ? 1 : 0);
+  glBindImageTexture(0, gl.RectifiedShadowMap->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  p.Dispatch2D(columns, rows, 8);
+  // The prefilter reads the map with imageLoad. (llvmpipe dispatches synchronously, so no
+  // test here can catch a missing barrier: DESIGN.md section 5.)
+  glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  lightDepth->Deactivate();
+  (void)lightMapSize;
+  vtkOpenGLCheckErrorMacro("failed after the rectification");
+  return true;
+}
+
+bool vtkPrefilteredScatteringPass::Prefilter()
+{
+  vtkOpenGLRenderWindow* window = this->GetContext();
+  Resources& gl = *this->GL;
+  const int columns = this->LastShadowMapSize[0], rows = this->LastShadowMapSize[1];
+  const int layers = this->NumberOfCoefficients / 2;
+  std::string error;
+  if (!gl.FilteredBasis.Allocate(columns, rows, layers,
+        pss::gl::FilteredBasisInternalFormat(this->StoragePrecision), error))
+  {
+    vtkErrorMacro("cannot allocate the filtered-basis textures: " << error
+                                                                  << "; use a smaller ShadowMapSize or NumberOfCoefficients");
+    return false;
+  }
+  const std::string source = "#version 430\n#define PSS_LAYERS " + std::to_string(layers) +
+    "\n#define PSS_IMAGE_FORMAT " + pss::gl::FilteredBasisImageFormat(this->StoragePrecision) +
+    "\n" + pssScatteringCommon + pssPrefilter;
+  if (!Ready(gl.PrefilterProgram, source, error))
+  {
+    vtkErrorMacro("could not build the prefilter compute shader:\n" << error);
+    return false;
+  }
+  const std::vector<int> starts = pss::RegionStarts(columns, this->NumberOfRegions);
+  int regionStart[4] = { columns, columns, columns, columns };
+  std::copy(starts.begin(), starts.end(), regionStart);
+  pss::gl::ComputeProgram& p = gl.PrefilterProgram;
+  p.Use(window);
+  p.SetInt("pssColumns", columns);
+  p.SetInt("pssRows", rows);
+  p.SetInt("pssRegions", int(starts.size()) - 1);
+  p.SetInts("pssRegionStart", 4, regionStart);
+  p.SetFloat("pssSigmaT", float(this->Extinction));
+  glBindImageTexture(0, gl.RectifiedShadowMap->GetHandle(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32F);
+  gl.FilteredBasis.BindImage(1, GL_WRITE_ONLY);
+  gl.RowRays.Bind(2);
+  p.Dispatch1D(rows * (int(starts.size()) - 1), 64);
+  // The composite samples the textures; tests read them back with glGetTexImage.
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+  vtkOpenGLCheckErrorMacro("failed after the prefilter");
+  return true;
+}
+
+std::string vtkPrefilteredScatteringPass::GetScatteredFractionSource()
+{
+  return "#define PSS_LAYERS " + std::to_string(this->NumberOfCoefficients / 2) + "\n" +
+    pssCompositePrefiltered;
+}
+
+void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
+  vtkShaderProgram* program, const FrameInput&)
+{
+  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->LastRectification);
+  const pss::ReprojectionBounds& b = rect.Bounds();
+  const int columns = this->LastShadowMapSize[0];
+  this->BasisTextureUnit = this->GetContext()->GetTextureUnitManager()->Allocate();
+  this->GL->FilteredBasis.BindSampler(this->GetContext()->GetState(), this->BasisTextureUnit);
+  program->SetUniformi("pssFilteredBasis", this->BasisTextureUnit);
+  program->SetUniform3f("pssFrameE1", glm::value_ptr(ToFloat(rect.Frame().E1)));
+  program->SetUniform3f("pssFrameE2", glm::value_ptr(ToFloat(rect.Frame().E2)));
+  program->SetUniformf("pssPhiMid", float(0.5 * (b.PhiMin + b.PhiMax)));
+  program->SetUniformf("pssPhiRange", float(b.PhiMax - b.PhiMin));
+  program->SetUniformf("pssRMax", float(b.RMax));
+  program->SetUniformf("pssThetaMax", float(b.ThetaMax));
+  program->SetUniformf("pssThetaSpan", float(b.ThetaMax - b.ThetaMin));
+  program->SetUniformf("pssMargin", float(rect.DepthMargin()));
+  program->SetUniformi("pssColumns", columns);
+  const std::vector<int> starts = pss::RegionStarts(columns, this->NumberOfRegions);
+  int regionStart[4] = { columns, columns, columns, columns };
+  std::copy(starts.begin(), starts.end(), regionStart);
+  program->SetUniformi("pssRegions", int(starts.size()) - 1);
+  program->SetUniform1iv("pssRegionStart", 4, regionStart);
+  program->SetUniformi("pssRingingSuppression", this->RingingSuppression ? 1 : 0);
+}
+
+void vtkPrefilteredScatteringPass::FinishComposite()
+{
+  if (this->BasisTextureUnit >= 0)
+  {
+    vtkOpenGLState* state = this->GetContext()->GetState();
+    state->vtkglActiveTexture(GL_TEXTURE0 + this->BasisTextureUnit);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+    this->GetContext()->GetTextureUnitManager()->Free(this->BasisTextureUnit);
+    this->BasisTextureUnit = -1;
+  }
+}
+
+bool vtkPrefilteredScatteringPass::ReadRectifiedShadowMap(pss::RectifiedShadowMap& out)
+{
+  if (!this->GL->RectifiedShadowMap || this->LastShadowMapSize[0] <= 0)
+  {
+    vtkErrorMacro("no rectified shadow map: render a frame with scattering first");
+    return false;
+  }
+  out = pss::RectifiedShadowMap(this->LastShadowMapSize[0], this->LastShadowMapSize[1]);
+  glBindTexture(GL_TEXTURE_2D, this->GL->RectifiedShadowMap->GetHandle());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RED, GL_FLOAT, out.Depth.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return true;
+}
+
+bool vtkPrefilteredScatteringPass::ReadFilteredBasis(pss::FilteredBasis& out)
+{
+  const pss::gl::ArrayTexture& tex = this->GL->FilteredBasis;
+  if (tex.Width() <= 0)
+  {
+    vtkErrorMacro("no filtered-basis textures: render a frame with scattering first");
+    return false;
+  }
+  std::vector<float> layers;
+  tex.Read(layers);
+  out.Columns = tex.Width();
+  out.Rows = tex.Height();
+  out.Coefficients = 2 * tex.Layers();
+  out.Regions = pss::RegionStarts(out.Columns, this->NumberOfRegions);
+  const int n = 2 * out.Coefficients;
+  out.Values.assign(size_t(out.Columns) * out.Rows * n, 0.0f);
+  for (int l = 0; l < tex.Layers(); ++l)
+  {
+    for (size_t texel = 0; texel < size_t(out.Columns) * out.Rows; ++texel)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        out.Values[texel * n + 4 * l + k] = layers[(size_t(l) * out.Columns * out.Rows + texel) * 4 + k];
+      }
+    }
+  }
+  return true;
+}
+
+long long vtkPrefilteredScatteringPass::GetTextureMemoryBytes()
+{
+  long long bytes = this->Superclass::GetTextureMemoryBytes() + this->GL->FilteredBasis.Bytes();
+  if (this->GL->RectifiedShadowMap)
+  {
+    bytes += 4LL * this->LastShadowMapSize[0] * this->LastShadowMapSize[1];
+  }
+  return bytes;
+}
+
+void vtkPrefilteredScatteringPass::ReleaseScatteringResources(vtkWindow* w)
+{
+  Resources& gl = *this->GL;
+  if (gl.RectifiedShadowMap)
+  {
+    gl.RectifiedShadowMap->ReleaseGraphicsResources(w);
+    gl.RectifiedShadowMap = nullptr;
+  }
+  gl.FilteredBasis.Release();
+  gl.RowRays.Release();
+  gl.RectifyProgram.Release();
+  gl.PrefilterProgram.Release();
+  this->PrefilterKey.clear();
+}
+
+void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfCoefficients: " << this->NumberOfCoefficients << "\n";
+  os << indent << "ShadowMapSize: " << this->ShadowMapSize[0] << " x " << this->ShadowMapSize[1]
+     << (this->ShadowMapSize[0] <= 0 || this->ShadowMapSize[1] <= 0 ? " (0: from the screen)" : "")
+     << "\n";
+  os << indent << "StoragePrecision: " << this->StoragePrecision << " bit\n";
+  os << indent << "NumberOfRegions: " << this->NumberOfRegions << "\n";
+  os << indent << "RingingSuppression: " << (this->RingingSuppression ? "On" : "Off") << "\n";
+  os << indent << "LastShadowMapSize: " << this->LastShadowMapSize[0] << " x "
+     << this->LastShadowMapSize[1] << "\n";
+}

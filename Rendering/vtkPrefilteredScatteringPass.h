@@ -1,0 +1,157 @@
+/**
+ * @class   vtkPrefilteredScatteringPass
+ * @brief   God rays in constant time per pixel: prefiltered single scattering (Klehm, Seidel,
+ *          Eisemann, I3D 2014) for a directional light.
+ *
+ * Each frame, after its delegate rendered the scene (vtkScatteringPass):
+ *  1. the light's shadow map (vtkLightDepthMap) is resampled by a compute pass into the
+ *     *rectified shadow map* (Sec. 3.2): rows are epipolar slices, columns run along the view
+ *     rays from the eye outwards, depth is a view ray's angle to the light;
+ *  2. a compute pass, one invocation per row and region, *prefilters* it (Sec. 4.1, 5): the
+ *     Fourier basis of each texel's depth, weighted by the transmittance with the slice's
+ *     Delta_opt, summed into normalised prefix sums, the *filtered-basis textures*;
+ *  3. the composite evaluates, per pixel, the *ray coefficients* a_k, fetches the filtered
+ *     basis at the first hit, and takes one dot product per region (Sec. 4.2, 5).
+ * Stages 1 and 2 are skipped when light, geometry, camera and parameters are unchanged.
+ *
+ * The formulas are those of the GPU-free core (Rendering/Core), which the tests compare with
+ * the GPU's textures texel by texel.
+ *
+ * @sa vtkRayMarchedScatteringPass (the reference) vtkScatteringPass (medium parameters)
+ */
+#ifndef vtkPrefilteredScatteringPass_h
+#define vtkPrefilteredScatteringPass_h
+
+#include "pssRenderingScatteringModule.h" // for export macro
+#include "vtkScatteringPass.h"
+
+#include <memory> // for std::unique_ptr
+
+#ifndef __VTK_WRAP__
+namespace pss
+{
+class Rectification;
+struct FilteredBasis;
+struct RectifiedShadowMap;
+namespace gl
+{
+class ArrayTexture;
+class ComputeProgram;
+class StorageBuffer;
+}
+}
+#endif
+
+class PSSRENDERINGSCATTERING_EXPORT vtkPrefilteredScatteringPass : public vtkScatteringPass
+{
+public:
+  static vtkPrefilteredScatteringPass* New();
+  vtkTypeMacro(vtkPrefilteredScatteringPass, vtkScatteringPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * M, the number of Fourier frequencies: 8, 16, 32 or 64 (2M values per texel; DESIGN.md
+   * section 3). More is sharper shadows at more memory and prefilter time. Default 16, the
+   * paper's. Other values are refused with an error and leave it unchanged.
+   */
+  void SetNumberOfCoefficients(int m);
+  vtkGetMacro(NumberOfCoefficients, int);
+  ///@}
+
+  ///@{
+  /**
+   * Size of the rectified shadow map: columns along the view rays, rows (epipolar slices).
+   * 0 derives the size from the screen (Sec. 5): columns = min(largest screen side, 1024),
+   * rows = min(slices for half a pixel of error, 1024); bilinear filtering between slices
+   * lets the map be smaller than the slice count. Default (0, 0), range [0, 8192] each.
+   */
+  vtkSetVector2Macro(ShadowMapSize, int);
+  vtkGetVector2Macro(ShadowMapSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Bits per stored filtered-basis value: 8 or 16 (signed normalised) or 32 (float). The
+   * prefix sums are accumulated in fp32 whatever this is. Default 16. Other values are
+   * refused with an error and leave it unchanged.
+   */
+  void SetStoragePrecision(int bits);
+  vtkGetMacro(StoragePrecision, int);
+  ///@}
+
+  ///@{
+  /**
+   * Independent regions per row (Sec. 5): each restarts the prefix sum, which keeps distant
+   * blockers from blurring near ones, at one more lookup per region. Default 1, range [1, 3].
+   */
+  vtkSetClampMacro(NumberOfRegions, int, 1, 3);
+  vtkGetMacro(NumberOfRegions, int);
+  ///@}
+
+  ///@{
+  /**
+   * Ringing suppression of Sec. 4.2: 1.04 (V - 0.5) + 0.52, then the clamp to [0, 1]. Hides
+   * the Fourier series' ripple at small M, but biases the result (DESIGN.md section 3).
+   * Default on.
+   */
+  vtkSetMacro(RingingSuppression, bool);
+  vtkGetMacro(RingingSuppression, bool);
+  vtkBooleanMacro(RingingSuppression, bool);
+  ///@}
+
+  /// Size of the rectified shadow map the last frame used (columns, rows).
+  vtkGetVector2Macro(LastShadowMapSize, int);
+  /// Times stages 1 and 2 ran (they are skipped when nothing changed).
+  vtkGetMacro(PrefilterCount, int);
+
+  long long GetTextureMemoryBytes() override;
+
+#ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * For tests, with the render window's context current, after a frame: the rectification
+   * of the last frame, the reference ray's step Delta_opt of each row (Sec. 4.1), and the
+   * GPU's rectified shadow map and filtered-basis textures read back into the core's types.
+   */
+  const pss::Rectification* GetLastRectification() const { return this->LastRectification.get(); }
+  const std::vector<double>& GetRowReferenceSteps() const { return this->RowSteps; }
+  bool ReadRectifiedShadowMap(pss::RectifiedShadowMap& out);
+  bool ReadFilteredBasis(pss::FilteredBasis& out);
+  ///@}
+#endif
+
+protected:
+  vtkPrefilteredScatteringPass();
+  ~vtkPrefilteredScatteringPass() override;
+
+  bool PrepareScattering(const vtkRenderState* s, const FrameInput& frame) override;
+  std::string GetScatteredFractionSource() override;
+  void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
+  void FinishComposite() override;
+  void ReleaseScatteringResources(vtkWindow* w) override;
+
+  int NumberOfCoefficients = 16;
+  int ShadowMapSize[2] = { 0, 0 };
+  int StoragePrecision = 16;
+  int NumberOfRegions = 1;
+  bool RingingSuppression = true;
+
+private:
+  vtkPrefilteredScatteringPass(const vtkPrefilteredScatteringPass&) = delete;
+  void operator=(const vtkPrefilteredScatteringPass&) = delete;
+
+  struct Resources;
+  bool Rectify(const FrameInput& frame, int lightMapSize);
+  bool Prefilter();
+
+  std::unique_ptr<Resources> GL;
+  std::unique_ptr<pss::Rectification> LastRectification;
+  std::vector<double> RowSteps;
+  std::vector<double> PrefilterKey;
+  int LastShadowMapSize[2] = { 0, 0 };
+  int PrefilterCount = 0;
+  int BasisTextureUnit = -1;
+};
+
+#endif

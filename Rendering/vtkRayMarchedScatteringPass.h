@@ -1,0 +1,60 @@
+/**
+ * @class   vtkRayMarchedScatteringPass
+ * @brief   The reference for single scattering: a standard shadow map and a per-pixel march.
+ *
+ * Same medium parameters and physics as vtkPrefilteredScatteringPass (vtkScatteringPass).
+ * Each pixel's view ray is cut into StepCount uniform segments from the eye to its first hit;
+ * a segment counts when its midpoint is lit in the light's shadow map, with the exact weight
+ * exp(-sigma_t a) - exp(-sigma_t b) of the segment. With enough steps and a fine enough map it
+ * converges to the exact integral of DESIGN.md section 2: it is the accuracy reference and
+ * the speed baseline. Its cost grows with StepCount per pixel.
+ *
+ * @sa vtkPrefilteredScatteringPass
+ */
+#ifndef vtkRayMarchedScatteringPass_h
+#define vtkRayMarchedScatteringPass_h
+
+#include "pssRenderingScatteringModule.h" // for export macro
+#include "vtkScatteringPass.h"
+
+class PSSRENDERINGSCATTERING_EXPORT vtkRayMarchedScatteringPass : public vtkScatteringPass
+{
+public:
+  static vtkRayMarchedScatteringPass* New();
+  vtkTypeMacro(vtkRayMarchedScatteringPass, vtkScatteringPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Segments per view ray. Default 256, range [1, 65536].
+  vtkSetClampMacro(StepCount, int, 1, 65536);
+  vtkGetMacro(StepCount, int);
+  ///@}
+
+  ///@{
+  /**
+   * Size of the light's shadow map in texels. 0 means 2048 in that direction. Default (0, 0),
+   * range [0, 16384] each.
+   */
+  vtkSetVector2Macro(ShadowMapSize, int);
+  vtkGetVector2Macro(ShadowMapSize, int);
+  ///@}
+
+protected:
+  vtkRayMarchedScatteringPass() = default;
+  ~vtkRayMarchedScatteringPass() override = default;
+
+  bool PrepareScattering(const vtkRenderState* s, const FrameInput& frame) override;
+  std::string GetScatteredFractionSource() override;
+  void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
+  void FinishComposite() override;
+  void ReleaseScatteringResources(vtkWindow*) override {}
+
+  int StepCount = 256;
+  int ShadowMapSize[2] = { 0, 0 };
+
+private:
+  vtkRayMarchedScatteringPass(const vtkRayMarchedScatteringPass&) = delete;
+  void operator=(const vtkRayMarchedScatteringPass&) = delete;
+};
+
+#endif

@@ -1,0 +1,58 @@
+/**
+ * @class   vtkScatteringCapturePass
+ * @brief   Keeps its delegate's output in float: renders it into an RGBA32F colour and a
+ *          32-bit depth target, reads both back, and copies them to the framebuffer.
+ *
+ * Render windows store 8 bits per channel; the scattering-only image of a scattering pass
+ * (DESIGN.md section 2, in the light's units) needs its float values for EXR output, the
+ * tests and the benchmark. Chain it outermost: capture -> scattering pass -> scene.
+ * Pixel rows run bottom to top, as OpenGL's.
+ */
+#ifndef vtkScatteringCapturePass_h
+#define vtkScatteringCapturePass_h
+
+#include "pssRenderingScatteringModule.h" // for export macro
+#include "vtkImageProcessingPass.h"
+#include "vtkNew.h"          // for members
+#include "vtkSmartPointer.h" // for members
+
+class vtkFloatArray;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLQuadHelper;
+class vtkTextureObject;
+
+class PSSRENDERINGSCATTERING_EXPORT vtkScatteringCapturePass : public vtkImageProcessingPass
+{
+public:
+  static vtkScatteringCapturePass* New();
+  vtkTypeMacro(vtkScatteringCapturePass, vtkImageProcessingPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// RGBA floats of the last frame, width x height tuples, bottom row first.
+  vtkFloatArray* GetColor() { return this->Color; }
+  /// Window depth ([0, 1], 1 = far plane) of the last frame, one value per pixel.
+  vtkFloatArray* GetDepth() { return this->Depth; }
+  /// Size of the last frame.
+  vtkGetVector2Macro(Size, int);
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+protected:
+  vtkScatteringCapturePass();
+  ~vtkScatteringCapturePass() override;
+
+private:
+  vtkScatteringCapturePass(const vtkScatteringCapturePass&) = delete;
+  void operator=(const vtkScatteringCapturePass&) = delete;
+
+  vtkNew<vtkFloatArray> Color;
+  vtkNew<vtkFloatArray> Depth;
+  int Size[2] = { 0, 0 };
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkSmartPointer<vtkTextureObject> ColorTexture;
+  vtkSmartPointer<vtkTextureObject> DepthTexture;
+  vtkOpenGLQuadHelper* CopyQuad = nullptr;
+};
+
+#endif

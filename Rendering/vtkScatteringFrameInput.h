@@ -1,0 +1,38 @@
+// What one frame's scattering stages need (vtkScatteringPass::FrameInput), computed once per
+// frame from the renderer, its camera and its light. Internal to the passes; C++ only.
+#ifndef vtkScatteringFrameInput_h
+#define vtkScatteringFrameInput_h
+
+#include "vtkScatteringPass.h"
+
+#include "EpipolarGeometry.h"
+#include "LightShadowProjection.h"
+
+#include <glm/glm.hpp>
+
+class vtkLight;
+class vtkRenderer;
+
+struct vtkScatteringPass::FrameInput
+{
+  vtkRenderer* Renderer = nullptr;
+  vtkLight* Light = nullptr;
+  int Width = 0;
+  int Height = 0;
+  /// The camera frustum, its far plane at MaxDistance where that is nearer.
+  pss::CameraFrustum Camera;
+  glm::dvec3 LightDirection{ 0.0, 0.0, -1.0 }; ///< unit, the way the light travels
+  glm::dvec3 Irradiance{ 1.0 };              ///< E = Intensity * DiffuseColor
+  /// Camera clip space to world coordinates relative to the eye (the shaders work relative
+  /// to the eye, so that scenes far from the origin keep their precision).
+  glm::dmat4 ClipToEye{ 1.0 };
+  bool HasSceneBounds = false;
+  double SceneBounds[6] = { 0, 0, 0, 0, 0, 0 };
+  /// The light's standard shadow map (Sec. 3.2) and its matrix from eye-relative world.
+  pss::DirectionalShadowProjection Shadow;
+  glm::dmat4 LightEyeToClip{ 1.0 };
+  /// Latest change of anything drawn (props, their mappers and data): cache key.
+  vtkMTimeType GeometryTime = 0;
+};
+
+#endif

@@ -1,0 +1,111 @@
+/**
+ * @file vtkScatteringGL.h
+ * @brief The raw OpenGL objects the scattering passes need and VTK 9.1 does not wrap: compute
+ * programs, 2D array textures and shader storage buffers (compute helpers came with VTK 9.4,
+ * DESIGN.md section 5). Internal to the passes; each object lives in one context and must be
+ * released with that context current (the passes do it in ReleaseGraphicsResources).
+ */
+#ifndef vtkScatteringGL_h
+#define vtkScatteringGL_h
+
+#include <string>
+#include <vector>
+
+class vtkOpenGLRenderWindow;
+class vtkOpenGLState;
+
+namespace pss
+{
+namespace gl
+{
+
+/// A linked compute program (glCreateShader(GL_COMPUTE_SHADER)).
+class ComputeProgram
+{
+public:
+  ComputeProgram() = default;
+  ComputeProgram(const ComputeProgram&) = delete;
+  ComputeProgram& operator=(const ComputeProgram&) = delete;
+  ~ComputeProgram() = default; // Release() must run with the context current
+
+  /// Compiles and links @p source; on failure returns false with the driver's log in @p log.
+  bool Build(const std::string& source, std::string& log);
+  bool IsBuilt() const { return this->Handle != 0; }
+  /// The source it was built from (to rebuild only when it changes).
+  const std::string& Source() const { return this->BuiltSource; }
+  /// Makes it current; VTK's shader cache is told first, so that its next bind is not skipped.
+  void Use(vtkOpenGLRenderWindow* window);
+  void SetInt(const char* name, int value);
+  void SetInts(const char* name, int count, const int* values);
+  void SetFloat(const char* name, float value);
+  void SetVec3(const char* name, const float value[3]);
+  void SetMat4(const char* name, const float columnMajor[16]);
+  /// glDispatchCompute over @p invocations threads in x (rounded up to the local size).
+  void Dispatch1D(int invocations, int localSize);
+  void Dispatch2D(int width, int height, int localSize);
+  void Release();
+
+private:
+  unsigned int Handle = 0;
+  std::string BuiltSource;
+};
+
+/// GL internal format of the filtered-basis storage for 8, 16 or 32 bit per value, and the
+/// matching image format qualifier of imageStore (DESIGN.md section 5: they must agree).
+/// Normalised sums lie in [-1, 1]: 8 and 16 bit are signed normalised, 32 bit is float.
+unsigned int FilteredBasisInternalFormat(int bits);
+const char* FilteredBasisImageFormat(int bits);
+
+/// A 2D array texture of RGBA texels (glTexStorage3D), linearly filtered, clamped to its edge.
+class ArrayTexture
+{
+public:
+  ArrayTexture() = default;
+  ArrayTexture(const ArrayTexture&) = delete;
+  ArrayTexture& operator=(const ArrayTexture&) = delete;
+
+  /// (Re)allocates when size or format changed; returns false with GL's error if it failed.
+  bool Allocate(int width, int height, int layers, unsigned int internalFormat, std::string& error);
+  int Width() const { return this->Size[0]; }
+  int Height() const { return this->Size[1]; }
+  int Layers() const { return this->Size[2]; }
+  unsigned int InternalFormat() const { return this->Format; }
+  /// Bytes of texture memory (4 values per texel per layer).
+  long long Bytes() const;
+  /// Binds every layer to image unit @p unit for imageStore (layered = GL_TRUE).
+  void BindImage(unsigned int unit, unsigned int access) const;
+  /// Binds it for sampling on texture unit @p unit (through VTK's state cache).
+  void BindSampler(vtkOpenGLState* state, int unit) const;
+  /// Reads layer-major RGBA floats: [layer][row][column][4].
+  void Read(std::vector<float>& out) const;
+  void Release();
+
+private:
+  unsigned int Handle = 0;
+  unsigned int Format = 0;
+  int Size[3] = { 0, 0, 0 };
+};
+
+/// A shader storage buffer of floats.
+class StorageBuffer
+{
+public:
+  StorageBuffer() = default;
+  StorageBuffer(const StorageBuffer&) = delete;
+  StorageBuffer& operator=(const StorageBuffer&) = delete;
+  void Upload(const std::vector<float>& values);
+  void Bind(unsigned int binding) const;
+  void Release();
+
+private:
+  unsigned int Handle = 0;
+  size_t Capacity = 0;
+};
+
+/// Human-readable name of a GL error code ("GL_OUT_OF_MEMORY"), for error messages.
+std::string ErrorName(unsigned int error);
+
+} // namespace gl
+} // namespace pss
+
+#endif

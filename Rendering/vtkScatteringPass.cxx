@@ -1,0 +1,449 @@
+#include "vtkScatteringPass.h"
+
+#include "vtkScatteringFrameInput.h"
+#include "vtkLightDepthMap.h"
+#include "vtkScatteringGeometry.h"
+
+#include "vtkCamera.h"
+#include "vtkLight.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkProp.h"
+#include "vtkPropCollection.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "pssCompositeCommon.h"
+#include "pssScatteringCommon.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <chrono>
+
+namespace
+{
+double NowMilliseconds()
+{
+  return std::chrono::duration<double, std::milli>(
+    std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+
+glm::dmat4 ToGlm(vtkMatrix4x4* m)
+{
+  glm::dmat4 g;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      g[c][r] = m->GetElement(r, c);
+    }
+  }
+  return g;
+}
+
+bool IsFinite(const glm::dmat4& m)
+{
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      if (!std::isfinite(m[c][r]))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+void SetMatrix(vtkShaderProgram* program, const char* name, const glm::dmat4& m)
+{
+  glm::mat4 f(m);
+  program->SetUniformMatrix4x4(name, glm::value_ptr(f));
+}
+}
+
+vtkScatteringPass::vtkScatteringPass()
+  : LightDepthMap(vtkSmartPointer<vtkLightDepthMap>::New())
+{
+}
+
+vtkScatteringPass::~vtkScatteringPass()
+{
+  delete this->CompositeQuad;
+  delete this->CopyQuad;
+}
+
+void vtkScatteringPass::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  this->Stages.clear();
+  if (!this->DelegatePass)
+  {
+    vtkWarningMacro("no delegate pass: nothing to render");
+    return;
+  }
+  vtkRenderer* renderer = s->GetRenderer();
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  if (this->Context && this->Context != window)
+  {
+    // Resources live in one context; a pass moved to another window starts afresh.
+    this->ReleaseGraphicsResources(this->Context);
+  }
+  this->Context = window;
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+
+  int x, y, width, height;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
+  this->BeginStage("scene");
+  this->RenderScene(s, width, height);
+  this->EndStage();
+
+  FrameInput frame;
+  const bool scatter =
+    this->MakeFrameInput(s, width, height, frame) && this->PrepareScattering(s, frame);
+  state->vtkglViewport(x, y, width, height);
+  state->vtkglScissor(x, y, width, height);
+  this->BeginStage("composite");
+  this->Composite(scatter ? &frame : nullptr);
+  this->EndStage();
+  this->LastFrameScattered = scatter;
+
+  for (Stage& stage : this->Stages)
+  {
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(stage.Query, GL_QUERY_RESULT, &ns);
+    stage.QueryMilliseconds = 1e-6 * double(ns);
+  }
+  vtkOpenGLCheckErrorMacro("failed after Render");
+}
+
+void vtkScatteringPass::RenderScene(const vtkRenderState* s, int width, int height)
+{
+  if (!this->SceneFramebuffer)
+  {
+    // Half float colour: a tone-mapping pass after this one gets the scene's full range.
+    this->SceneColor = vtkSmartPointer<vtkTextureObject>::New();
+    this->SceneColor->SetContext(this->Context);
+    this->SceneColor->SetFormat(GL_RGBA);
+    this->SceneColor->SetInternalFormat(GL_RGBA16F);
+    this->SceneColor->SetDataType(GL_FLOAT);
+    this->SceneColor->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->SceneColor->SetMagnificationFilter(vtkTextureObject::Nearest);
+    this->SceneColor->Allocate2D(width, height, 4, VTK_FLOAT);
+    this->SceneDepth = vtkSmartPointer<vtkTextureObject>::New();
+    this->SceneDepth->SetContext(this->Context);
+    this->SceneDepth->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->SceneDepth->SetMagnificationFilter(vtkTextureObject::Nearest);
+    this->SceneDepth->AllocateDepth(width, height, vtkTextureObject::Float32);
+    this->SceneFramebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->SceneFramebuffer->SetContext(this->Context);
+  }
+  this->SceneColor->Resize(width, height);
+  this->SceneDepth->Resize(width, height);
+
+  this->SceneFramebuffer->SaveCurrentBindingsAndBuffers();
+  this->SceneFramebuffer->Bind();
+  this->SceneFramebuffer->AddColorAttachment(0, this->SceneColor);
+  this->SceneFramebuffer->ActivateDrawBuffers(1);
+  this->SceneFramebuffer->AddDepthAttachment(this->SceneDepth);
+  this->SceneFramebuffer->StartNonOrtho(width, height);
+  this->DelegatePass->Render(s);
+  this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+  this->SceneFramebuffer->UnBind();
+  this->SceneFramebuffer->RestorePreviousBindingsAndBuffers();
+}
+
+bool vtkScatteringPass::MakeFrameInput(
+  const vtkRenderState* s, int width, int height, FrameInput& frame)
+{
+  if (this->Extinction <= 0.0 || this->Albedo <= 0.0 || this->ScatteringScale <= 0.0)
+  {
+    return false; // nothing scatters: copying the scene is the whole frame
+  }
+  vtkRenderer* renderer = s->GetRenderer();
+  vtkLight* light = vtkScatteringGeometry::FindScatteringLight(renderer);
+  if (!light)
+  {
+    this->WarnOnce("the renderer has no light that is switched on and is not a headlight: "
+                   "rendering without scattering");
+    return false;
+  }
+  if (light->GetPositional())
+  {
+    this->WarnOnce("positional (point and spot) lights are not supported yet: rendering "
+                   "without scattering");
+    return false;
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
+  if (!vtkScatteringGeometry::IsSupportedCamera(camera))
+  {
+    this->WarnOnce("parallel projection is not supported: rendering without scattering");
+    return false;
+  }
+  double direction[3];
+  if (!vtkScatteringGeometry::GetLightTravelDirection(light, direction))
+  {
+    this->WarnOnce("the light's position and focal point coincide: it has no direction");
+    return false;
+  }
+  frame.Renderer = renderer;
+  frame.Light = light;
+  frame.Width = width;
+  frame.Height = height;
+  const double aspect = renderer->GetTiledAspectRatio();
+  frame.Camera = vtkScatteringGeometry::GetCameraFrustum(camera, aspect);
+  if (this->MaxDistance > 0.0)
+  {
+    frame.Camera.Far =
+      std::max(std::min(frame.Camera.Far, this->MaxDistance), 1.001 * frame.Camera.Near);
+  }
+  frame.LightDirection = glm::dvec3(direction[0], direction[1], direction[2]);
+  const double* color = light->GetDiffuseColor();
+  frame.Irradiance = light->GetIntensity() * glm::dvec3(color[0], color[1], color[2]);
+
+  const glm::dmat4 worldToClip = ToGlm(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
+  frame.ClipToEye = glm::translate(glm::dmat4(1.0), -frame.Camera.Eye) * glm::inverse(worldToClip);
+
+  renderer->ComputeVisiblePropBounds(frame.SceneBounds);
+  frame.HasSceneBounds = vtkMath::AreBoundsInitialized(frame.SceneBounds);
+  frame.Shadow = pss::MakeDirectionalShadowProjection(
+    frame.Camera, frame.LightDirection, frame.HasSceneBounds ? frame.SceneBounds : nullptr);
+  frame.LightEyeToClip =
+    frame.Shadow.WorldToClip * glm::translate(glm::dmat4(1.0), frame.Camera.Eye);
+  if (!IsFinite(frame.ClipToEye) || !IsFinite(frame.LightEyeToClip))
+  {
+    this->WarnOnce("the camera or light matrices are not finite (degenerate camera or scene "
+                   "bounds): rendering without scattering");
+    return false;
+  }
+
+  frame.GeometryTime = renderer->GetViewProps()->GetMTime();
+  vtkCollectionSimpleIterator it;
+  renderer->GetViewProps()->InitTraversal(it);
+  while (vtkProp* p = renderer->GetViewProps()->GetNextProp(it))
+  {
+    frame.GeometryTime = std::max(frame.GeometryTime, p->GetRedrawMTime());
+  }
+  return true;
+}
+
+void vtkScatteringPass::Composite(const FrameInput* frame)
+{
+  vtkOpenGLState* state = this->Context->GetState();
+  vtkOpenGLQuadHelper*& quad = frame ? this->CompositeQuad : this->CopyQuad;
+  std::string source;
+  if (frame)
+  {
+    source = std::string(pssScatteringCommon) + pssCompositeCommon +
+      this->GetScatteredFractionSource();
+    if (quad && source != this->CompositeSource)
+    {
+      delete quad;
+      quad = nullptr;
+    }
+  }
+  if (!quad)
+  {
+    std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
+    if (frame)
+    {
+      vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl", source);
+      vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", "  pssComposite(texCoord);\n");
+      this->CompositeSource = source;
+    }
+    else
+    {
+      // No scattering this frame: the scene as it is (or nothing scattered, in black).
+      vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
+        "uniform sampler2D pssSceneColor;\nuniform sampler2D pssSceneDepth;\n"
+        "uniform int pssScatteringOnly;\n");
+      vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl",
+        "  gl_FragData[0] = pssScatteringOnly != 0 ? vec4(0.0, 0.0, 0.0, 1.0)\n"
+        "                                          : texture(pssSceneColor, texCoord);\n"
+        "  gl_FragDepth = texture(pssSceneDepth, texCoord).r;\n");
+    }
+    quad = new vtkOpenGLQuadHelper(this->Context,
+      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), "");
+  }
+  else
+  {
+    this->Context->GetShaderCache()->ReadyShaderProgram(quad->Program);
+  }
+  vtkShaderProgram* program = quad->Program;
+  if (!program || !program->GetCompiled())
+  {
+    vtkErrorMacro("could not build the composite shader program");
+    return;
+  }
+
+  this->SceneColor->Activate();
+  this->SceneDepth->Activate();
+  program->SetUniformi("pssSceneColor", this->SceneColor->GetTextureUnit());
+  program->SetUniformi("pssSceneDepth", this->SceneDepth->GetTextureUnit());
+  program->SetUniformi("pssScatteringOnly", this->ScatteringOnly ? 1 : 0);
+  if (frame)
+  {
+    SetMatrix(program, "pssClipToEye", frame->ClipToEye);
+    const float light[3] = { float(frame->LightDirection.x), float(frame->LightDirection.y),
+      float(frame->LightDirection.z) };
+    program->SetUniform3f("pssLight", light);
+    const glm::dvec3 scale = this->ScatteringScale * this->Albedo * frame->Irradiance;
+    const float radiance[3] = { float(scale.x), float(scale.y), float(scale.z) };
+    program->SetUniform3f("pssRadianceScale", radiance);
+    program->SetUniformf("pssSigmaT", float(this->Extinction));
+    program->SetUniformf("pssAnisotropy", float(this->Anisotropy));
+    program->SetUniformf("pssMaxDistance", float(this->MaxDistance));
+    this->SetScatteredFractionUniforms(program, *frame);
+  }
+
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+  quad->Render();
+
+  if (frame)
+  {
+    this->FinishComposite();
+  }
+  this->SceneDepth->Deactivate();
+  this->SceneColor->Deactivate();
+}
+
+void vtkScatteringPass::WarnOnce(const std::string& message)
+{
+  if (message != this->LastWarning)
+  {
+    vtkWarningMacro(<< message);
+    this->LastWarning = message;
+  }
+}
+
+void vtkScatteringPass::BeginStage(const char* name)
+{
+  if (!this->Timing)
+  {
+    return;
+  }
+  Stage stage;
+  stage.Name = name;
+  if (this->QueryPool.size() <= this->Stages.size())
+  {
+    GLuint q = 0;
+    glGenQueries(1, &q);
+    this->QueryPool.push_back(q);
+  }
+  stage.Query = this->QueryPool[this->Stages.size()];
+  glFinish();
+  stage.WallStart = NowMilliseconds();
+  glBeginQuery(GL_TIME_ELAPSED, stage.Query);
+  this->Stages.push_back(stage);
+}
+
+void vtkScatteringPass::EndStage()
+{
+  if (!this->Timing || this->Stages.empty())
+  {
+    return;
+  }
+  glEndQuery(GL_TIME_ELAPSED);
+  glFinish();
+  this->Stages.back().WallMilliseconds = NowMilliseconds() - this->Stages.back().WallStart;
+}
+
+const char* vtkScatteringPass::GetStageName(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfStages() ? this->Stages[i].Name.c_str() : nullptr;
+}
+
+const char* vtkScatteringPass::GetStageTimerKind() const
+{
+  const bool queries = !this->Stages.empty() &&
+    std::all_of(this->Stages.begin(), this->Stages.end(),
+      [](const Stage& s) { return s.QueryMilliseconds > 0.0; });
+  return queries ? "timer query" : "wall clock";
+}
+
+double vtkScatteringPass::GetStageMilliseconds(int i) const
+{
+  if (i < 0 || i >= this->GetNumberOfStages())
+  {
+    return 0.0;
+  }
+  return std::string(this->GetStageTimerKind()) == "timer query" ? this->Stages[i].QueryMilliseconds
+                                                                 : this->Stages[i].WallMilliseconds;
+}
+
+long long vtkScatteringPass::GetTextureMemoryBytes()
+{
+  long long bytes = 0;
+  if (this->SceneColor)
+  {
+    bytes += 8LL * this->SceneColor->GetWidth() * this->SceneColor->GetHeight();
+    bytes += 4LL * this->SceneDepth->GetWidth() * this->SceneDepth->GetHeight();
+  }
+  if (vtkTextureObject* map = this->LightDepthMap->GetDepthTexture())
+  {
+    bytes += 4LL * map->GetWidth() * map->GetHeight();
+  }
+  return bytes;
+}
+
+void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Superclass::ReleaseGraphicsResources(w);
+  this->ReleaseScatteringResources(w);
+  this->LightDepthMap->ReleaseGraphicsResources(w);
+  delete this->CompositeQuad;
+  this->CompositeQuad = nullptr;
+  delete this->CopyQuad;
+  this->CopyQuad = nullptr;
+  this->CompositeSource.clear();
+  if (this->SceneFramebuffer)
+  {
+    this->SceneFramebuffer->ReleaseGraphicsResources(w);
+    this->SceneColor->ReleaseGraphicsResources(w);
+    this->SceneDepth->ReleaseGraphicsResources(w);
+  }
+  this->SceneFramebuffer = nullptr;
+  this->SceneColor = nullptr;
+  this->SceneDepth = nullptr;
+  if (!this->QueryPool.empty())
+  {
+    glDeleteQueries(static_cast<GLsizei>(this->QueryPool.size()), this->QueryPool.data());
+    this->QueryPool.clear();
+  }
+  this->Stages.clear();
+  this->Context = nullptr;
+}
+
+void vtkScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Extinction: " << this->Extinction << "\n";
+  os << indent << "Albedo: " << this->Albedo << "\n";
+  os << indent << "Anisotropy: " << this->Anisotropy << "\n";
+  os << indent << "MaxDistance: " << this->MaxDistance << "\n";
+  os << indent << "ScatteringScale: " << this->ScatteringScale << "\n";
+  os << indent << "ScatteringOnly: " << (this->ScatteringOnly ? "On" : "Off") << "\n";
+  os << indent << "Timing: " << (this->Timing ? "On" : "Off") << "\n";
+  os << indent << "LastFrameScattered: " << (this->LastFrameScattered ? "yes" : "no") << "\n";
+}
