@@ -29,8 +29,8 @@ add_subdirectory(Rendering/Core)
 # The VTK modules the project uses (the modules' vtk.module files, the examples, the tests).
 set(pss_vtk_components
   CommonCore CommonDataModel CommonMath
-  FiltersCore FiltersSources
-  IOImage IOLegacy
+  FiltersCore FiltersGeometry FiltersSources
+  IOGeometry IOImage IOLegacy IOPLY IOXML
   RenderingCore RenderingOpenGL2)
 
 if (PSS_WITH_PARAVIEW)

@@ -13,3 +13,9 @@ add_executable(pss-demo Demo/pss-demo.cxx)
 target_link_libraries(pss-demo PRIVATE pssScenes
   VTK::RenderingOpenGL2 VTK::IOImage VTK::RenderingCore VTK::CommonCore)
 vtk_module_autoinit(TARGETS pss-demo MODULES VTK::RenderingOpenGL2)
+
+add_executable(pss-render Render/pss-render.cxx)
+target_link_libraries(pss-render PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
+  VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel
+  VTK::FiltersGeometry VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML)
+vtk_module_autoinit(TARGETS pss-render MODULES VTK::RenderingOpenGL2)

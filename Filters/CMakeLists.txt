@@ -5,5 +5,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(pss_oiio REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 
 vtk_module_add_module(PSS::FiltersScattering
-  CLASSES vtkScatteringImageMetrics)
+  CLASSES vtkScatteringImageIO vtkScatteringImageMetrics)
 vtk_module_link(PSS::FiltersScattering PRIVATE PkgConfig::pss_oiio)

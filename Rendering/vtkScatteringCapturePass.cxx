@@ -1,6 +1,8 @@
 #include "vtkScatteringCapturePass.h"
 
 #include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -14,6 +16,8 @@
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
+
+#include <algorithm>
 
 vtkStandardNewMacro(vtkScatteringCapturePass);
 
@@ -119,6 +123,28 @@ void vtkScatteringCapturePass::Render(const vtkRenderState* s)
   this->DepthTexture->Deactivate();
   this->ColorTexture->Deactivate();
   vtkOpenGLCheckErrorMacro("failed after Render");
+}
+
+bool vtkScatteringCapturePass::GetColorImage(vtkImageData* image, int components)
+{
+  if (!image || components < 1 || components > 4 || this->Size[0] <= 0)
+  {
+    vtkErrorMacro("GetColorImage needs an image, 1 to 4 components, and a rendered frame");
+    return false;
+  }
+  const vtkIdType n = vtkIdType(this->Size[0]) * this->Size[1];
+  vtkNew<vtkFloatArray> scalars;
+  scalars->SetNumberOfComponents(components);
+  scalars->SetNumberOfTuples(n);
+  const float* rgba = this->Color->GetPointer(0);
+  float* out = scalars->GetPointer(0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    std::copy_n(rgba + 4 * i, components, out + components * i);
+  }
+  image->SetDimensions(this->Size[0], this->Size[1], 1);
+  image->GetPointData()->SetScalars(scalars);
+  return true;
 }
 
 void vtkScatteringCapturePass::ReleaseGraphicsResources(vtkWindow* w)

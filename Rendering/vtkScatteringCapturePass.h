@@ -17,6 +17,7 @@
 #include "vtkSmartPointer.h" // for members
 
 class vtkFloatArray;
+class vtkImageData;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkTextureObject;
@@ -32,6 +33,11 @@ public:
   vtkFloatArray* GetColor() { return this->Color; }
   /// Window depth ([0, 1], 1 = far plane) of the last frame, one value per pixel.
   vtkFloatArray* GetDepth() { return this->Depth; }
+  /**
+   * The last frame's colour as a 2D image of float scalars with @p components (1 to 4;
+   * default 3, RGB), bottom row first. Returns false before the first frame.
+   */
+  bool GetColorImage(vtkImageData* image, int components = 3);
   /// Size of the last frame.
   vtkGetVector2Macro(Size, int);
 

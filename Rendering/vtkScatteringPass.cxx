@@ -328,6 +328,11 @@ void vtkScatteringPass::Composite(const FrameInput* frame)
   this->SceneColor->Deactivate();
 }
 
+vtkLightDepthMap* vtkScatteringPass::GetLightDepthMap()
+{
+  return this->LightDepthMap;
+}
+
 void vtkScatteringPass::WarnOnce(const std::string& message)
 {
   if (message != this->LastWarning)

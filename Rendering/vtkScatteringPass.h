@@ -154,7 +154,7 @@ protected:
   void BeginStage(const char* name);
   void EndStage();
 
-  vtkLightDepthMap* GetLightDepthMap() { return this->LightDepthMap; }
+  vtkLightDepthMap* GetLightDepthMap();
   /// A warning, once until a different one is raised (not once per frame).
   void WarnOnce(const std::string& message);
   vtkOpenGLRenderWindow* GetContext() { return this->Context; }

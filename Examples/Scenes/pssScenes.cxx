@@ -1,6 +1,13 @@
 #include "pssScenes.h"
 
 #include "vtkActor.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkCellArray.h"
+#include "vtkCubeSource.h"
+#include "vtkCylinderSource.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
 #include "vtkCamera.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
@@ -13,8 +20,10 @@
 #include "vtkSphereSource.h"
 #include "vtkStructuredPointsReader.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <random>
 
 namespace pss
 {
@@ -112,11 +121,151 @@ bool BuildSpheres(vtkRenderer* renderer, SceneDefaults& d)
   AddSceneLight(renderer, d);
   return true;
 }
+vtkActor* AddPolyData(vtkRenderer* renderer, vtkAlgorithmOutput* port, double r, double g, double b)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(port);
+  mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  actor->GetProperty()->SetAmbient(0.2);
+  renderer->AddActor(actor);
+  return actor;
+}
+
+void AddBox(vtkRenderer* renderer, const double bounds[6], double r, double g, double b)
+{
+  vtkNew<vtkCubeSource> box;
+  box->SetBounds(bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]);
+  AddPolyData(renderer, box->GetOutputPort(), r, g, b);
+}
+
+// Shafts through openings: two rows of columns under a roof of beams with gaps between them.
+bool BuildColonnade(vtkRenderer* renderer, SceneDefaults& d)
+{
+  AddGround(renderer, 30.0, 0.0);
+  for (int side = -1; side <= 1; side += 2)
+  {
+    for (int i = 0; i < 9; ++i)
+    {
+      vtkNew<vtkCylinderSource> column;
+      column->SetCenter(3.2 * side, 3.0, -12.0 + 3.0 * i);
+      column->SetRadius(0.45);
+      column->SetHeight(6.0);
+      column->SetResolution(24);
+      AddPolyData(renderer, column->GetOutputPort(), 0.85, 0.82, 0.76);
+    }
+    const double architrave[6] = { 3.2 * side - 0.6, 3.2 * side + 0.6, 6.0, 6.6, -13.0, 13.0 };
+    AddBox(renderer, architrave, 0.8, 0.77, 0.7);
+  }
+  for (int i = 0; i < 13; ++i)
+  {
+    const double z = -12.5 + 2.0 * i;
+    const double beam[6] = { -4.2, 4.2, 6.6, 7.0, z, z + 1.1 };
+    AddBox(renderer, beam, 0.75, 0.72, 0.66);
+  }
+  const double eye[3] = { 1.2, 1.8, 15.0 }, focal[3] = { -0.4, 3.2, -4.0 };
+  const double light[3] = { -0.55, -0.72, 0.42 };
+  std::copy(eye, eye + 3, d.CameraPosition);
+  std::copy(focal, focal + 3, d.CameraFocalPoint);
+  std::copy(light, light + 3, d.LightDirection);
+  d.CameraViewAngle = 50.0;
+  AddSceneLight(renderer, d);
+  return true;
+}
+
+// Thin prisms (six-sided) from a to b: trunks and branches of the forest.
+void AddStick(vtkPoints* points, vtkCellArray* polys, const double a[3], const double b[3], double radius)
+{
+  double axis[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double length = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  for (double& v : axis)
+  {
+    v /= length;
+  }
+  // Two unit vectors perpendicular to the axis.
+  double u[3] = { std::abs(axis[0]) < 0.9 ? 1.0 : 0.0, std::abs(axis[0]) < 0.9 ? 0.0 : 1.0, 0.0 };
+  double dotUA = u[0] * axis[0] + u[1] * axis[1] + u[2] * axis[2];
+  for (int i = 0; i < 3; ++i)
+  {
+    u[i] -= dotUA * axis[i];
+  }
+  const double nu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for (double& v : u)
+  {
+    v /= nu;
+  }
+  const double w[3] = { axis[1] * u[2] - axis[2] * u[1], axis[2] * u[0] - axis[0] * u[2],
+    axis[0] * u[1] - axis[1] * u[0] };
+  const vtkIdType base = points->GetNumberOfPoints();
+  for (int end = 0; end < 2; ++end)
+  {
+    const double* c = end ? b : a;
+    const double rr = end ? 0.6 * radius : radius; // tapering
+    for (int k = 0; k < 6; ++k)
+    {
+      const double phi = k * 3.14159265358979 / 3.0;
+      points->InsertNextPoint(c[0] + rr * (std::cos(phi) * u[0] + std::sin(phi) * w[0]),
+        c[1] + rr * (std::cos(phi) * u[1] + std::sin(phi) * w[1]),
+        c[2] + rr * (std::cos(phi) * u[2] + std::sin(phi) * w[2]));
+    }
+  }
+  for (int k = 0; k < 6; ++k)
+  {
+    const vtkIdType quad[4] = { base + k, base + (k + 1) % 6, base + 6 + (k + 1) % 6, base + 6 + k };
+    polys->InsertNextCell(4, quad);
+  }
+  const vtkIdType cap[6] = { base + 6, base + 7, base + 8, base + 9, base + 10, base + 11 };
+  polys->InsertNextCell(6, cap);
+}
+
+// Thousands of thin occluders: the high-depth-complexity case (Sec. 7, San Miguel).
+bool BuildForest(vtkRenderer* renderer, SceneDefaults& d, int trees)
+{
+  AddGround(renderer, 40.0, 0.0);
+  std::mt19937 rng(2014);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  const double half = 6.0 + 0.12 * std::sqrt(double(trees)); // constant density
+  for (int t = 0; t < trees; ++t)
+  {
+    const double x = -half + 2 * half * unit(rng), z = -half + 2 * half * unit(rng);
+    const double height = 4.0 + 4.0 * unit(rng);
+    const double foot[3] = { x, -0.1, z }, top[3] = { x + 0.3 * (unit(rng) - 0.5), height, z };
+    AddStick(points, polys, foot, top, 0.06 + 0.06 * unit(rng));
+    for (int b = 0; b < 3; ++b) // a few branches reaching out from the upper trunk
+    {
+      const double y = height * (0.5 + 0.45 * unit(rng)), angle = 6.2831853 * unit(rng);
+      const double reach = 0.6 + 0.9 * unit(rng);
+      const double from[3] = { x, y, z };
+      const double to[3] = { x + reach * std::cos(angle), y + 0.5 * reach, z + reach * std::sin(angle) };
+      AddStick(points, polys, from, to, 0.03);
+    }
+  }
+  vtkNew<vtkPolyData> sticks;
+  sticks->SetPoints(points);
+  sticks->SetPolys(polys);
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(sticks);
+  normals->SetFeatureAngle(70.0);
+  AddPolyData(renderer, normals->GetOutputPort(), 0.45, 0.34, 0.24);
+
+  const double eye[3] = { 0.0, 2.2, half + 6.0 }, focal[3] = { 0.0, 3.0, 0.0 };
+  const double light[3] = { 0.62, -0.45, -0.64 };
+  std::copy(eye, eye + 3, d.CameraPosition);
+  std::copy(focal, focal + 3, d.CameraFocalPoint);
+  std::copy(light, light + 3, d.LightDirection);
+  d.CameraViewAngle = 45.0;
+  AddSceneLight(renderer, d);
+  return true;
+}
 }
 
 std::vector<std::string> SceneNames()
 {
-  return { "scaffold", "spheres" };
+  return { "scaffold", "spheres", "colonnade", "forest" };
 }
 
 std::string DataDirectory()
@@ -148,6 +297,20 @@ bool BuildScene(const std::string& name, vtkRenderer* renderer, SceneDefaults& d
   if (name == "spheres")
   {
     return BuildSpheres(renderer, defaults);
+  }
+  if (name == "colonnade")
+  {
+    return BuildColonnade(renderer, defaults);
+  }
+  if (name == "forest" || name.rfind("forest:", 0) == 0)
+  {
+    const int trees = name == "forest" ? 2000 : std::atoi(name.c_str() + 7);
+    if (trees < 1 || trees > 200000)
+    {
+      error = "forest:N needs 1 <= N <= 200000 trees, got '" + name + "'";
+      return false;
+    }
+    return BuildForest(renderer, defaults, trees);
   }
   error = "unknown scene '" + name + "' (built-in scenes:";
   for (const auto& n : SceneNames())

@@ -5,6 +5,9 @@
  * - `scaffold` (default): the isosurface of Data/porous_scaffold.vtk, a porous gyroid volume of
  *   the kind micro-CT gives, over a ground plane: light shafts through its channels.
  * - `spheres`: spheres over a ground plane, simple enough to check against closed forms.
+ * - `colonnade`: two rows of columns under a roof of beams: shafts through openings.
+ * - `forest` (or `forest:N` for N trees, default 2000): thousands of thin trunks and branches,
+ *   the high-depth-complexity case where min-max acceleration structures fail (Sec. 7).
  */
 #ifndef pssScenes_h
 #define pssScenes_h

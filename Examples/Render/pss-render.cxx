@@ -1,0 +1,465 @@
+// pss-render: renders one frame of a scene with god rays offscreen and writes it. It is how
+// users, the benchmark and external checks drive the passes; `pss-render --help` lists the
+// flags. Every medium and quality flag sets the pass's own parameter (one place for each).
+#include "pssScenes.h"
+#include "vtkPrefilteredScatteringPass.h"
+#include "vtkRayMarchedScatteringPass.h"
+#include "vtkScatteringCapturePass.h"
+#include "vtkScatteringImageIO.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDataSetSurfaceFilter.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkPLYReader.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkSTLReader.h"
+#include "vtkDataSetReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace
+{
+const char* Usage = R"(usage: pss-render [flags]
+  --scene NAME|FILE          built-in scene (scaffold spheres colonnade forest forest:N), or a
+                             mesh file (.vtp .vtk .ply .obj .stl); default scaffold
+  --size WxH                 default 1280x720
+  --camera-position X,Y,Z  --camera-focal-point X,Y,Z  --camera-view-up X,Y,Z
+  --camera-view-angle DEG    vertical, as vtkCamera   --clipping-range NEAR,FAR
+  --light-direction X,Y,Z    direction the light travels   --light-intensity I  --light-color R,G,B
+  --extinction S  --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
+  --method prefiltered|raymarch   --coefficients M  --shadow-map WxH  --precision 8|16|32
+  --regions N  --steps N (raymarch)  --no-ringing-suppression
+  --output FILE.png|FILE.exr      default pss-render.png
+  --scattering-only               the in-scattered term alone (linear float; use .exr)
+  --timing                        milliseconds per stage of a full frame, after a warm-up
+  --frames N                      with --timing: median over N frames (default 1)
+Unset camera and light flags take the scene's defaults.
+)";
+
+struct BadFlag : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+std::vector<double> Numbers(const std::string& flag, const std::string& text, size_t count, char sep = ',')
+{
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, sep))
+  {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !std::isfinite(x))
+    {
+      throw BadFlag(flag + " " + text + ": '" + item + "' is not a finite number");
+    }
+    v.push_back(x);
+  }
+  if (v.size() != count)
+  {
+    throw BadFlag(flag + " " + text + ": expected " + std::to_string(count) + " values separated by '" +
+      std::string(1, sep) + "'");
+  }
+  return v;
+}
+
+int Integer(const std::string& flag, const std::string& text)
+{
+  const double x = Numbers(flag, text, 1)[0];
+  if (x != std::floor(x) || std::abs(x) > 1e9)
+  {
+    throw BadFlag(flag + " " + text + ": expected an integer");
+  }
+  return int(x);
+}
+
+bool EndsWith(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// A mesh file as the scene: its surface, a light from above, the camera framing it.
+bool BuildMeshScene(const std::string& file, vtkRenderer* renderer, pss::scenes::SceneDefaults& d,
+  std::string& error)
+{
+  if (!std::ifstream(file).good())
+  {
+    error = "--scene " + file + ": not a built-in scene and not a readable file";
+    return false;
+  }
+  vtkSmartPointer<vtkAlgorithm> reader;
+  std::string lower = file;
+  std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+  if (EndsWith(lower, ".vtp"))
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else if (EndsWith(lower, ".vtk"))
+  {
+    auto r = vtkSmartPointer<vtkDataSetReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else if (EndsWith(lower, ".ply"))
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else if (EndsWith(lower, ".obj"))
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else if (EndsWith(lower, ".stl"))
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else
+  {
+    error = "--scene " + file + ": unknown mesh format (use .vtp .vtk .ply .obj .stl)";
+    return false;
+  }
+  vtkNew<vtkDataSetSurfaceFilter> surface;
+  surface->SetInputConnection(reader->GetOutputPort());
+  surface->Update();
+  if (surface->GetOutput()->GetNumberOfCells() == 0)
+  {
+    error = "--scene " + file + ": no surface cells could be read";
+    return false;
+  }
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(surface->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetAmbient(0.2);
+  renderer->AddActor(actor);
+  renderer->AutomaticLightCreationOff();
+
+  double b[6];
+  surface->GetOutput()->GetBounds(b);
+  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const double r = 0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                     (b[5] - b[4]) * (b[5] - b[4]));
+  d = pss::scenes::SceneDefaults();
+  std::copy(c, c + 3, d.CameraFocalPoint);
+  d.CameraPosition[0] = c[0] + 1.2 * r;
+  d.CameraPosition[1] = c[1] + 0.8 * r;
+  d.CameraPosition[2] = c[2] + 2.4 * r;
+  const double light[3] = { -0.3, -0.85, -0.43 };
+  std::copy(light, light + 3, d.LightDirection);
+  vtkNew<vtkLight> sun;
+  sun->SetLightTypeToSceneLight();
+  sun->SetPositional(false);
+  renderer->AddLight(sun);
+  return true;
+}
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  std::map<std::string, std::string> flags;
+  const std::vector<std::string> valued = { "--scene", "--size", "--camera-position",
+    "--camera-focal-point", "--camera-view-up", "--camera-view-angle", "--clipping-range",
+    "--light-direction", "--light-intensity", "--light-color", "--extinction", "--albedo",
+    "--anisotropy", "--max-distance", "--scattering-scale", "--method", "--coefficients",
+    "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames" };
+  const std::vector<std::string> switches = { "--no-ringing-suppression", "--scattering-only",
+    "--timing", "--help" };
+  try
+  {
+    for (int i = 1; i < argc; ++i)
+    {
+      const std::string a = argv[i];
+      if (std::find(switches.begin(), switches.end(), a) != switches.end())
+      {
+        flags[a] = "1";
+      }
+      else if (std::find(valued.begin(), valued.end(), a) != valued.end())
+      {
+        if (i + 1 >= argc)
+        {
+          throw BadFlag(a + ": missing value");
+        }
+        flags[a] = argv[++i];
+      }
+      else
+      {
+        throw BadFlag(a + ": unknown flag (see --help)");
+      }
+    }
+    if (flags.count("--help"))
+    {
+      std::printf("%s", Usage);
+      return 0;
+    }
+    const auto has = [&](const char* f) { return flags.count(f) > 0; };
+    const auto get = [&](const char* f, const char* fallback) {
+      return has(f) ? flags[f] : std::string(fallback);
+    };
+
+    // The scene.
+    vtkNew<vtkOpenGLRenderer> renderer;
+    renderer->SetBackground(0.02, 0.02, 0.03);
+    pss::scenes::SceneDefaults view;
+    std::string error;
+    const std::string scene = get("--scene", "scaffold");
+    const std::vector<std::string> names = pss::scenes::SceneNames();
+    const bool builtIn = std::find(names.begin(), names.end(), scene) != names.end() ||
+      scene.rfind("forest:", 0) == 0;
+    if (!(builtIn ? pss::scenes::BuildScene(scene, renderer, view, error)
+                  : BuildMeshScene(scene, renderer, view, error)))
+    {
+      throw BadFlag(builtIn ? "--scene " + error : error);
+    }
+    const std::vector<double> size = Numbers("--size", get("--size", "1280x720"), 2, 'x');
+    if (size[0] < 1 || size[1] < 1 || size[0] > 16384 || size[1] > 16384)
+    {
+      throw BadFlag("--size " + flags["--size"] + ": width and height must be in [1, 16384]");
+    }
+    const auto vec3 = [&](const char* f, double* out) {
+      if (has(f))
+      {
+        const std::vector<double> v = Numbers(f, flags[f], 3);
+        std::copy(v.begin(), v.end(), out);
+      }
+    };
+    vec3("--camera-position", view.CameraPosition);
+    vec3("--camera-focal-point", view.CameraFocalPoint);
+    vec3("--camera-view-up", view.CameraViewUp);
+    vec3("--light-direction", view.LightDirection);
+    vec3("--light-color", view.LightColor);
+    if (has("--camera-view-angle"))
+    {
+      view.CameraViewAngle = Numbers("--camera-view-angle", flags["--camera-view-angle"], 1)[0];
+      if (view.CameraViewAngle <= 0.0 || view.CameraViewAngle >= 180.0)
+      {
+        throw BadFlag("--camera-view-angle: must be in (0, 180) degrees");
+      }
+    }
+    if (has("--light-intensity"))
+    {
+      view.LightIntensity = Numbers("--light-intensity", flags["--light-intensity"], 1)[0];
+    }
+    const double* ld = view.LightDirection;
+    if (ld[0] * ld[0] + ld[1] * ld[1] + ld[2] * ld[2] <= 0.0)
+    {
+      throw BadFlag("--light-direction: must not be the zero vector");
+    }
+    pss::scenes::ApplyCamera(view, renderer);
+    if (has("--clipping-range"))
+    {
+      const std::vector<double> r = Numbers("--clipping-range", flags["--clipping-range"], 2);
+      if (!(r[0] > 0.0 && r[1] > r[0]))
+      {
+        throw BadFlag("--clipping-range: needs 0 < NEAR < FAR");
+      }
+      renderer->GetActiveCamera()->SetClippingRange(r[0], r[1]);
+    }
+    vtkLight* light = vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(0));
+    light->SetPosition(-ld[0], -ld[1], -ld[2]);
+    light->SetFocalPoint(0, 0, 0);
+    light->SetIntensity(view.LightIntensity);
+    light->SetColor(view.LightColor);
+
+    // The passes: capture (float) -> scattering -> the scene.
+    const std::string method = get("--method", "prefiltered");
+    vtkSmartPointer<vtkScatteringPass> scattering;
+    vtkNew<vtkPrefilteredScatteringPass> prefiltered;
+    vtkNew<vtkRayMarchedScatteringPass> raymarched;
+    if (method == "prefiltered")
+    {
+      scattering = prefiltered.GetPointer();
+    }
+    else if (method == "raymarch")
+    {
+      scattering = raymarched.GetPointer();
+    }
+    else
+    {
+      throw BadFlag("--method " + method + ": expected prefiltered or raymarch");
+    }
+    // Sets a pass parameter and checks the pass kept it (it clamps or refuses bad values).
+    const auto setChecked = [&](const char* f, double value, auto set, auto getBack) {
+      set(value);
+      if (std::abs(getBack() - value) > 1e-12 * std::max(1.0, std::abs(value)))
+      {
+        throw BadFlag(std::string(f) + " " + flags[f] + ": out of range (the pass kept " +
+          std::to_string(getBack()) + ")");
+      }
+    };
+    const auto number = [&](const char* f) { return Numbers(f, flags[f], 1)[0]; };
+    if (has("--extinction"))
+      setChecked("--extinction", number("--extinction"), [&](double v) { scattering->SetExtinction(v); },
+        [&] { return scattering->GetExtinction(); });
+    if (has("--albedo"))
+      setChecked("--albedo", number("--albedo"), [&](double v) { scattering->SetAlbedo(v); },
+        [&] { return scattering->GetAlbedo(); });
+    if (has("--anisotropy"))
+      setChecked("--anisotropy", number("--anisotropy"), [&](double v) { scattering->SetAnisotropy(v); },
+        [&] { return scattering->GetAnisotropy(); });
+    if (has("--max-distance"))
+      setChecked("--max-distance", number("--max-distance"), [&](double v) { scattering->SetMaxDistance(v); },
+        [&] { return scattering->GetMaxDistance(); });
+    if (has("--scattering-scale"))
+      setChecked("--scattering-scale", number("--scattering-scale"),
+        [&](double v) { scattering->SetScatteringScale(v); }, [&] { return scattering->GetScatteringScale(); });
+    scattering->SetScatteringOnly(has("--scattering-only"));
+
+    const bool isPrefiltered = method == "prefiltered";
+    for (const char* f : { "--coefficients", "--precision", "--regions", "--no-ringing-suppression" })
+    {
+      if (has(f) && !isPrefiltered)
+      {
+        throw BadFlag(std::string(f) + ": only for --method prefiltered");
+      }
+    }
+    if (has("--steps") && isPrefiltered)
+    {
+      throw BadFlag("--steps: only for --method raymarch");
+    }
+    if (has("--coefficients"))
+    {
+      const int m = Integer("--coefficients", flags["--coefficients"]);
+      if (m != 8 && m != 16 && m != 32 && m != 64)
+      {
+        throw BadFlag("--coefficients " + flags["--coefficients"] + ": expected 8, 16, 32 or 64");
+      }
+      prefiltered->SetNumberOfCoefficients(m);
+    }
+    if (has("--precision"))
+    {
+      const int bits = Integer("--precision", flags["--precision"]);
+      if (bits != 8 && bits != 16 && bits != 32)
+      {
+        throw BadFlag("--precision " + flags["--precision"] + ": expected 8, 16 or 32");
+      }
+      prefiltered->SetStoragePrecision(bits);
+    }
+    if (has("--regions"))
+      setChecked("--regions", Integer("--regions", flags["--regions"]),
+        [&](double v) { prefiltered->SetNumberOfRegions(int(v)); },
+        [&] { return double(prefiltered->GetNumberOfRegions()); });
+    prefiltered->SetRingingSuppression(!has("--no-ringing-suppression"));
+    if (has("--steps"))
+      setChecked("--steps", Integer("--steps", flags["--steps"]),
+        [&](double v) { raymarched->SetStepCount(int(v)); }, [&] { return double(raymarched->GetStepCount()); });
+    if (has("--shadow-map"))
+    {
+      const std::vector<double> m = Numbers("--shadow-map", flags["--shadow-map"], 2, 'x');
+      if (m[0] < 1 || m[1] < 1 || m[0] > 8192 || m[1] > 8192 || m[0] != std::floor(m[0]) ||
+        m[1] != std::floor(m[1]))
+      {
+        throw BadFlag("--shadow-map " + flags["--shadow-map"] + ": expected WxH, integers in [1, 8192]");
+      }
+      prefiltered->SetShadowMapSize(int(m[0]), int(m[1]));
+      raymarched->SetShadowMapSize(int(m[0]), int(m[1]));
+    }
+    const int frames = has("--frames") ? Integer("--frames", flags["--frames"]) : 1;
+    if (frames < 1 || frames > 10000)
+    {
+      throw BadFlag("--frames: must be in [1, 10000]");
+    }
+    const std::string output = get("--output", "pss-render.png");
+    if (!EndsWith(output, ".png") && !EndsWith(output, ".exr"))
+    {
+      throw BadFlag("--output " + output + ": the name must end in .png or .exr");
+    }
+
+    vtkNew<vtkRenderStepsPass> sceneSteps;
+    scattering->SetDelegatePass(sceneSteps);
+    vtkNew<vtkScatteringCapturePass> capture;
+    capture->SetDelegatePass(scattering);
+    renderer->SetPass(capture);
+
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetSize(int(size[0]), int(size[1]));
+    window->AddRenderer(renderer);
+    window->Render();
+
+    if (has("--timing"))
+    {
+      // Warm-up done (shader compiles); each timed frame recomputes every stage.
+      scattering->TimingOn();
+      std::map<std::string, std::vector<double>> times;
+      std::vector<std::string> order;
+      for (int f = 0; f < frames; ++f)
+      {
+        scattering->Modified();
+        window->Render();
+        for (int i = 0; i < scattering->GetNumberOfStages(); ++i)
+        {
+          const std::string name = scattering->GetStageName(i);
+          if (!times.count(name))
+          {
+            order.push_back(name);
+          }
+          times[name].push_back(scattering->GetStageMilliseconds(i));
+        }
+      }
+      double total = 0.0;
+      for (const std::string& name : order)
+      {
+        const double ms = Median(times[name]);
+        total += ms;
+        std::printf("stage %-14s %10.3f ms\n", name.c_str(), ms);
+      }
+      std::printf("stage %-14s %10.3f ms\n", "total", total);
+      std::printf("timer: %s, median of %d frame(s); texture memory %lld bytes\n",
+        scattering->GetStageTimerKind(), frames, scattering->GetTextureMemoryBytes());
+    }
+    if (!scattering->GetLastFrameScattered())
+    {
+      std::fprintf(stderr, "pss-render: warning: the frame has no scattering (see the warnings)\n");
+    }
+
+    vtkNew<vtkImageData> image;
+    vtkNew<vtkScatteringImageIO> io;
+    if (!capture->GetColorImage(image, 3) || !io->Write(image, output.c_str()))
+    {
+      std::fprintf(stderr, "pss-render: could not write %s\n", output.c_str());
+      return 1;
+    }
+    std::printf("wrote %s (%dx%d, %s, %s)\n", output.c_str(), int(size[0]), int(size[1]),
+      method.c_str(), has("--scattering-only") ? "scattering only" : "composited");
+    return 0;
+  }
+  catch (const BadFlag& e)
+  {
+    std::fprintf(stderr, "pss-render: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,114 @@
+#include "vtkScatteringImageIO.h"
+
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkScatteringImageIO);
+
+namespace
+{
+std::string Extension(const std::string& name)
+{
+  const size_t dot = name.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : name.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+}
+
+bool vtkScatteringImageIO::Write(vtkImageData* image, const char* fileName)
+{
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  if (!scalars || !fileName)
+  {
+    vtkErrorMacro("Write needs an image with scalars and a file name");
+    return false;
+  }
+  const std::string ext = Extension(fileName);
+  if (ext != "png" && ext != "exr")
+  {
+    vtkErrorMacro("cannot write '" << fileName << "': the name must end in .png or .exr");
+    return false;
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  const int width = dims[0], height = dims[1], channels = scalars->GetNumberOfComponents();
+  if (channels < 1 || channels > 4 || dims[2] != 1)
+  {
+    vtkErrorMacro("Write needs a 2D image with 1 to 4 components");
+    return false;
+  }
+  // Top row first in the file.
+  std::vector<float> pixels(size_t(width) * height * channels);
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      for (int c = 0; c < channels; ++c)
+      {
+        pixels[(size_t(height - 1 - y) * width + x) * channels + c] =
+          float(scalars->GetComponent(vtkIdType(y) * width + x, c));
+      }
+    }
+  }
+  auto out = OIIO::ImageOutput::create(fileName);
+  if (!out)
+  {
+    vtkErrorMacro("cannot write '" << fileName << "': " << OIIO::geterror());
+    return false;
+  }
+  const OIIO::TypeDesc type = ext == "png" ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
+  const OIIO::ImageSpec spec(width, height, channels, type);
+  // OIIO converts float to 8 bit by clamping to [0, 1] and rounding.
+  if (!out->open(fileName, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) ||
+    !out->close())
+  {
+    vtkErrorMacro("cannot write '" << fileName << "': " << out->geterror());
+    return false;
+  }
+  return true;
+}
+
+bool vtkScatteringImageIO::Read(const char* fileName, vtkImageData* image)
+{
+  if (!fileName || !image)
+  {
+    vtkErrorMacro("Read needs a file name and an image");
+    return false;
+  }
+  auto in = OIIO::ImageInput::open(fileName);
+  if (!in)
+  {
+    vtkErrorMacro("cannot read '" << fileName << "': " << OIIO::geterror());
+    return false;
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  std::vector<float> pixels(size_t(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
+  {
+    vtkErrorMacro("cannot read '" << fileName << "': " << in->geterror());
+    return false;
+  }
+  vtkNew<vtkFloatArray> scalars;
+  scalars->SetNumberOfComponents(spec.nchannels);
+  scalars->SetNumberOfTuples(vtkIdType(spec.width) * spec.height);
+  for (int y = 0; y < spec.height; ++y)
+  {
+    std::copy_n(&pixels[size_t(spec.height - 1 - y) * spec.width * spec.nchannels],
+      size_t(spec.width) * spec.nchannels, scalars->GetPointer(vtkIdType(y) * spec.width * spec.nchannels));
+  }
+  image->SetDimensions(spec.width, spec.height, 1);
+  image->GetPointData()->SetScalars(scalars);
+  return true;
+}
