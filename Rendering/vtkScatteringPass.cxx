@@ -381,9 +381,12 @@ const char* vtkScatteringPass::GetStageName(int i) const
 
 const char* vtkScatteringPass::GetStageTimerKind() const
 {
+  // A timer query that reads about 0 while the wall clock measured the stage measures
+  // nothing (Mesa llvmpipe runs compute synchronously, outside its queries): trust the
+  // queries only when every stage's reads at least 5% of its wall-clock time.
   const bool queries = !this->Stages.empty() &&
     std::all_of(this->Stages.begin(), this->Stages.end(),
-      [](const Stage& s) { return s.QueryMilliseconds > 0.0; });
+      [](const Stage& s) { return s.QueryMilliseconds >= 0.05 * s.WallMilliseconds; });
   return queries ? "timer query" : "wall clock";
 }
 
@@ -395,6 +398,16 @@ double vtkScatteringPass::GetStageMilliseconds(int i) const
   }
   return std::string(this->GetStageTimerKind()) == "timer query" ? this->Stages[i].QueryMilliseconds
                                                                  : this->Stages[i].WallMilliseconds;
+}
+
+double vtkScatteringPass::GetStageWallMilliseconds(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfStages() ? this->Stages[i].WallMilliseconds : 0.0;
+}
+
+double vtkScatteringPass::GetStageQueryMilliseconds(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfStages() ? this->Stages[i].QueryMilliseconds : 0.0;
 }
 
 long long vtkScatteringPass::GetTextureMemoryBytes()

@@ -118,6 +118,8 @@ public:
   const char* GetStageName(int i) const;
   double GetStageMilliseconds(int i) const;
   const char* GetStageTimerKind() const;
+  double GetStageWallMilliseconds(int i) const;
+  double GetStageQueryMilliseconds(int i) const;
   ///@}
 
   /// True if the last frame added scattering (false: it only copied the scene).

@@ -414,7 +414,7 @@ int main(int argc, char* argv[])
     {
       // Warm-up done (shader compiles); each timed frame recomputes every stage.
       scattering->TimingOn();
-      std::map<std::string, std::vector<double>> times;
+      std::map<std::string, std::vector<double>> times, wall, query;
       std::vector<std::string> order;
       for (int f = 0; f < frames; ++f)
       {
@@ -428,6 +428,8 @@ int main(int argc, char* argv[])
             order.push_back(name);
           }
           times[name].push_back(scattering->GetStageMilliseconds(i));
+          wall[name].push_back(scattering->GetStageWallMilliseconds(i));
+          query[name].push_back(scattering->GetStageQueryMilliseconds(i));
         }
       }
       double total = 0.0;
@@ -435,7 +437,8 @@ int main(int argc, char* argv[])
       {
         const double ms = Median(times[name]);
         total += ms;
-        std::printf("stage %-14s %10.3f ms\n", name.c_str(), ms);
+        std::printf("stage %-14s %10.3f ms   (wall clock %.3f, timer query %.3f)\n", name.c_str(), ms,
+          Median(wall[name]), Median(query[name]));
       }
       std::printf("stage %-14s %10.3f ms\n", "total", total);
       std::printf("timer: %s, median of %d frame(s); texture memory %lld bytes\n",

@@ -80,7 +80,7 @@ bool BuildScaffold(vtkRenderer* renderer, SceneDefaults& d, std::string& error)
   actor->GetProperty()->SetSpecular(0.2);
   actor->GetProperty()->SetAmbient(0.25); // faces turned from the light stay readable
   renderer->AddActor(actor);
-  AddGround(renderer, 12.0, 0.0);
+  AddGround(renderer, 12.0, -2.5); // the sample floats above the floor: shafts below it
 
   const double eye[3] = { 7.5, 3.0, 8.5 }, focal[3] = { 0.0, 1.6, 0.0 };
   const double light[3] = { 0.35, -0.80, -0.49 };
@@ -165,8 +165,8 @@ bool BuildColonnade(vtkRenderer* renderer, SceneDefaults& d)
     const double beam[6] = { -4.2, 4.2, 6.6, 7.0, z, z + 1.1 };
     AddBox(renderer, beam, 0.75, 0.72, 0.66);
   }
-  const double eye[3] = { 1.2, 1.8, 15.0 }, focal[3] = { -0.4, 3.2, -4.0 };
-  const double light[3] = { -0.55, -0.72, 0.42 };
+  const double eye[3] = { 0.0, 2.0, 16.0 }, focal[3] = { 0.0, 3.2, -4.0 };
+  const double light[3] = { -0.45, -0.85, 0.27 };
   std::copy(eye, eye + 3, d.CameraPosition);
   std::copy(focal, focal + 3, d.CameraFocalPoint);
   std::copy(light, light + 3, d.LightDirection);
@@ -228,7 +228,7 @@ bool BuildForest(vtkRenderer* renderer, SceneDefaults& d, int trees)
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> polys;
-  const double half = 6.0 + 0.12 * std::sqrt(double(trees)); // constant density
+  const double half = 6.0 + 0.3 * std::sqrt(double(trees)); // constant density
   for (int t = 0; t < trees; ++t)
   {
     const double x = -half + 2 * half * unit(rng), z = -half + 2 * half * unit(rng);
@@ -252,8 +252,8 @@ bool BuildForest(vtkRenderer* renderer, SceneDefaults& d, int trees)
   normals->SetFeatureAngle(70.0);
   AddPolyData(renderer, normals->GetOutputPort(), 0.45, 0.34, 0.24);
 
-  const double eye[3] = { 0.0, 2.2, half + 6.0 }, focal[3] = { 0.0, 3.0, 0.0 };
-  const double light[3] = { 0.62, -0.45, -0.64 };
+  const double eye[3] = { 2.0, 1.7, half + 9.0 }, focal[3] = { 0.0, 4.5, 0.0 };
+  const double light[3] = { 0.35, -0.5, 0.79 };
   std::copy(eye, eye + 3, d.CameraPosition);
   std::copy(focal, focal + 3, d.CameraFocalPoint);
   std::copy(light, light + 3, d.LightDirection);

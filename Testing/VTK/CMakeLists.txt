@@ -18,3 +18,12 @@ endforeach ()
 add_test(NAME Rendering.DemoWritesPNG
   COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:pss-demo>
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/demo-test.png -P ${CMAKE_CURRENT_SOURCE_DIR}/RunDemo.cmake)
+
+# The passes, rendered (under Xvfb): GPU against the core's oracle and against closed forms.
+foreach (name TestClosedForm)
+  add_executable(${name} ${name}.cxx)
+  target_link_libraries(${name} PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
+    VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::opengl)
+  vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2)
+  add_test(NAME Rendering.${name} COMMAND ${name})
+endforeach ()

@@ -1,0 +1,104 @@
+// With no occluders, both passes must give the closed form of DESIGN.md section 2,
+//   L = E * albedo * f(cos) * (1 - exp(-sigma_t s)),
+// per pixel and colour channel, s the distance to the far plane (or MaxDistance), to 1e-3
+// relative. The prefiltered pass reaches it with ringing suppression on: the clamp then
+// removes the Fourier series' ripple around V = 1 (docs/decisions.md); without it the ripple
+// is measured and bounded instead.
+#include "pssTestRendering.h"
+#include "vtkPrefilteredScatteringPass.h"
+#include "vtkRayMarchedScatteringPass.h"
+
+#include "EpipolarGeometry.h"
+#include "ScatteringPhysics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+using namespace pss::test;
+
+namespace
+{
+/// Largest error relative to the closed form over all pixels and channels.
+double MaxRelativeError(ScatteringView& v, vtkScatteringPass* pass, const double color[3], double intensity)
+{
+  vtkSmartPointer<vtkImageData> image = v.Render();
+  vtkFloatArray* rgb = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+  int dims[3];
+  image->GetDimensions(dims);
+  const pss::CameraFrustum camera =
+    vtkScatteringGeometry::GetCameraFrustum(v.Renderer->GetActiveCamera(), double(dims[0]) / dims[1]);
+  const glm::dvec3 light = v.LightDirection();
+  double worst = 0.0;
+  for (int y = 0; y < dims[1]; ++y)
+  {
+    for (int x = 0; x < dims[0]; ++x)
+    {
+      const glm::dvec3 omega = camera.PixelDirection(x + 0.5, y + 0.5, dims[0], dims[1]);
+      double s = camera.Far / glm::dot(omega, camera.Forward);
+      if (pass->GetMaxDistance() > 0.0)
+      {
+        s = std::min(s, pass->GetMaxDistance());
+      }
+      const double f = pass->GetAnisotropy() == 0.0
+        ? pss::IsotropicPhase()
+        : pss::HenyeyGreensteinPhase(pass->GetAnisotropy(), glm::dot(light, -omega));
+      for (int c = 0; c < 3; ++c)
+      {
+        const double expected = intensity * color[c] * pass->GetAlbedo() * f *
+          pss::OneMinusExp(pass->GetExtinction() * s);
+        const double got = rgb->GetComponent(vtkIdType(y) * dims[0] + x, c);
+        worst = std::max(worst, std::abs(got - expected) / expected);
+      }
+    }
+  }
+  return worst;
+}
+}
+
+int main()
+{
+  const double color[3] = { 1.0, 0.8, 0.5 }, intensity = 1.5;
+  struct Medium
+  {
+    double Anisotropy, MaxDistance;
+  };
+  for (const Medium medium : { Medium{ 0.0, 0.0 }, Medium{ 0.6, 12.0 } })
+  {
+    vtkNew<vtkPrefilteredScatteringPass> prefiltered;
+    vtkNew<vtkRayMarchedScatteringPass> raymarched;
+    raymarched->SetStepCount(64);
+    for (vtkScatteringPass* pass : { static_cast<vtkScatteringPass*>(prefiltered), static_cast<vtkScatteringPass*>(raymarched) })
+    {
+      ScatteringView v;
+      if (!v.Setup("", pass, 160, 90))
+      {
+        return 1;
+      }
+      vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
+      light->SetColor(color[0], color[1], color[2]);
+      light->SetIntensity(intensity);
+      pass->SetExtinction(0.08);
+      pass->SetAlbedo(0.7);
+      pass->SetAnisotropy(medium.Anisotropy);
+      pass->SetMaxDistance(medium.MaxDistance);
+      pass->ScatteringOnlyOn();
+      const double error = MaxRelativeError(v, pass, color, intensity);
+      std::printf("%s, g %.1f, max distance %g: max relative error %.2e\n", pass->GetClassName(),
+        medium.Anisotropy, medium.MaxDistance, error);
+      Check(pass->GetLastFrameScattered(), "the frame has scattering");
+      Check(error < 1e-3, "closed form to 1e-3");
+      if (pass == prefiltered.GetPointer())
+      {
+        // Without suppression the series ripples around 1 by up to 1/(pi^2 M d) at distance d
+        // of the ray's depth from the ends of [0, 1] (d >= margin 0.1): 0.063 for M = 16.
+        prefiltered->RingingSuppressionOff();
+        const double ripple = MaxRelativeError(v, pass, color, intensity);
+        std::printf("  without ringing suppression: max relative error %.2e\n", ripple);
+        Check(ripple < 1.0 / (M_PI * M_PI * 16 * 0.1), "ripple within its bound");
+      }
+      Check(GLErrors(v.Window) == 0, "no GL error");
+    }
+  }
+  return Failures() != 0;
+}

@@ -1,0 +1,137 @@
+// What the rendering tests share: a window with a scattering pass between the scene and a
+// float capture, a counter of VTK errors and warnings, and the GL error check.
+#ifndef pssTestRendering_h
+#define pssTestRendering_h
+
+#include "pssScenes.h"
+#include "pssTestCheck.h"
+#include "vtkScatteringCapturePass.h"
+#include "vtkScatteringGeometry.h"
+#include "vtkScatteringPass.h"
+
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkPointData.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkSmartPointer.h"
+#include "vtk_glew.h"
+
+#include <string>
+
+namespace pss
+{
+namespace test
+{
+
+/// Counts the error and warning events of the objects it observes.
+class EventCounter : public vtkCommand
+{
+public:
+  static EventCounter* New() { return new EventCounter; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
+    this->Last = data ? static_cast<const char*>(data) : "";
+  }
+  void Observe(vtkObject* o)
+  {
+    o->AddObserver(vtkCommand::ErrorEvent, this);
+    o->AddObserver(vtkCommand::WarningEvent, this);
+  }
+  int Errors = 0;
+  int Warnings = 0;
+  std::string Last;
+};
+
+/// Number of pending GL errors in the window's context (clears them).
+inline int GLErrors(vtkRenderWindow* window)
+{
+  window->MakeCurrent();
+  int n = 0;
+  while (glGetError() != GL_NO_ERROR && n < 100)
+  {
+    ++n;
+  }
+  return n;
+}
+
+/// A renderer and offscreen window: capture -> pass -> the scene's render steps.
+struct ScatteringView
+{
+  vtkNew<vtkOpenGLRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderStepsPass> Steps;
+  vtkNew<vtkScatteringCapturePass> Capture;
+  vtkSmartPointer<vtkScatteringPass> Pass;
+  scenes::SceneDefaults View;
+
+  /// @p scene: a built-in scene name, or "" for an empty scene with one directional light.
+  bool Setup(const std::string& scene, vtkScatteringPass* pass, int width, int height)
+  {
+    this->Renderer->SetBackground(0.0, 0.0, 0.0);
+    if (scene.empty())
+    {
+      this->Renderer->AutomaticLightCreationOff();
+      vtkNew<vtkLight> light;
+      light->SetLightTypeToSceneLight();
+      light->SetPositional(false);
+      light->SetPosition(0.3, 0.85, 0.43); // travels towards the origin: (-0.3, -0.85, -0.43)
+      light->SetFocalPoint(0, 0, 0);
+      this->Renderer->AddLight(light);
+      vtkCamera* camera = this->Renderer->GetActiveCamera();
+      camera->SetPosition(0, 4, 11);
+      camera->SetFocalPoint(0, 1, 0);
+      camera->SetViewUp(0, 1, 0);
+      camera->SetViewAngle(40);
+      camera->SetClippingRange(0.5, 30.0);
+    }
+    else
+    {
+      std::string error;
+      if (!scenes::BuildScene(scene, this->Renderer, this->View, error))
+      {
+        Check(false, error.c_str());
+        return false;
+      }
+      scenes::ApplyCamera(this->View, this->Renderer);
+    }
+    this->Pass = pass;
+    pass->SetDelegatePass(this->Steps);
+    this->Capture->SetDelegatePass(pass);
+    this->Renderer->SetPass(this->Capture);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->SetSize(width, height);
+    this->Window->AddRenderer(this->Renderer);
+    return true;
+  }
+
+  /// Renders a frame and returns its float RGB image.
+  vtkSmartPointer<vtkImageData> Render()
+  {
+    this->Window->Render();
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    this->Capture->GetColorImage(image, 3);
+    return image;
+  }
+
+  /// The scattering light's direction of travel.
+  glm::dvec3 LightDirection()
+  {
+    double d[3] = { 0, 0, -1 };
+    vtkScatteringGeometry::GetLightTravelDirection(
+      vtkScatteringGeometry::FindScatteringLight(this->Renderer), d);
+    return { d[0], d[1], d[2] };
+  }
+};
+
+} // namespace test
+} // namespace pss
+
+#endif
