@@ -20,10 +20,21 @@ add_test(NAME Rendering.DemoWritesPNG
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/demo-test.png -P ${CMAKE_CURRENT_SOURCE_DIR}/RunDemo.cmake)
 
 # The passes, rendered (under Xvfb): GPU against the core's oracle and against closed forms.
-foreach (name TestClosedForm)
+foreach (name TestClosedForm TestPrefilterOracle TestScatteringAccuracy)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
     VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::opengl)
   vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2)
-  add_test(NAME Rendering.${name} COMMAND ${name})
+  if (NOT name STREQUAL "TestScatteringAccuracy")
+    add_test(NAME Rendering.${name} COMMAND ${name})
+  endif ()
+endforeach ()
+# Bounds on the relative RMSE of the default configuration (M 16) against ray marching, per
+# scene: about 1.3 times what was measured (docs/decisions.md). Thin, many occluders carry the
+# most high-frequency visibility along the rays, which M = 16 frequencies smooth.
+foreach (scene_bound spheres:0.006 scaffold:0.02 colonnade:0.08 forest:0.12)
+  string(REPLACE ":" ";" pair ${scene_bound})
+  list(GET pair 0 scene)
+  list(GET pair 1 bound)
+  add_test(NAME Rendering.Accuracy.${scene} COMMAND TestScatteringAccuracy ${scene} ${bound})
 endforeach ()

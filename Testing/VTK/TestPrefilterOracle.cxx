@@ -1,0 +1,132 @@
+// The GPU stages against the core's oracle (ScatteringOracle.h), on the spheres scene:
+//  - stage 2: the filtered-basis textures read back, texel by texel, against the oracle's
+//    prefilter of the same (read-back) rectified shadow map with the same Delta_opt per row;
+//  - stage 3: each pixel's scattered fraction against the oracle's evaluation of that pixel's
+//    view ray on the GPU's own filtered basis.
+// Tolerances per storage precision: 8 bit stores [-1, 1] in steps of 1/127 (rounding error
+// 1/254 = 0.0039); 16 bit in steps of 1/32767; fp32 accumulation over a row of 256 texels
+// differs from the oracle's double by about 1e-6 per texel (running average, bounded
+// weights), 1e-4 leaves room for the GPU's sin/cos.
+#include "pssTestRendering.h"
+#include "vtkPrefilteredScatteringPass.h"
+
+#include "Rectification.h"
+#include "ScatteringOracle.h"
+#include "ScatteringPhysics.h"
+#include "TransmittanceWeights.h"
+
+#include "vtkMatrix4x4.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+using namespace pss::test;
+
+namespace
+{
+double BasisTolerance(int bits)
+{
+  return bits == 8 ? 0.5 / 127 + 1e-4 : bits == 16 ? 0.5 / 32767 + 1e-4 : 1e-4;
+}
+
+/// Percentile p in [0, 1] of the values.
+double Percentile(std::vector<double> v, double p)
+{
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[std::min(v.size() - 1, size_t(p * v.size()))];
+}
+}
+
+int main()
+{
+  const int width = 320, height = 180, columns = 256, rows = 160;
+  for (int regions : { 1, 3 })
+  {
+    for (int bits : { 8, 16, 32 })
+    {
+      vtkNew<vtkPrefilteredScatteringPass> pass;
+      ScatteringView v;
+      if (!v.Setup("spheres", pass, width, height))
+      {
+        return 1;
+      }
+      pass->SetShadowMapSize(columns, rows);
+      pass->SetStoragePrecision(bits);
+      pass->SetNumberOfRegions(regions);
+      pass->SetExtinction(0.08);
+      pass->ScatteringOnlyOn();
+      vtkSmartPointer<vtkImageData> image = v.Render();
+      Check(pass->GetLastFrameScattered(), "the frame has scattering");
+      v.Window->MakeCurrent();
+
+      // Stage 2, texel by texel.
+      pss::RectifiedShadowMap map;
+      pss::FilteredBasis gpu;
+      if (!pass->ReadRectifiedShadowMap(map) || !pass->ReadFilteredBasis(gpu))
+      {
+        return 1;
+      }
+      const long shadowed = std::count_if(map.Depth.begin(), map.Depth.end(), [](float z) { return z < 1.0f; });
+      const std::vector<double>& steps = pass->GetRowReferenceSteps();
+      const pss::FilteredBasis cpu = pss::Prefilter(
+        map, [&](int row) { return pss::UniformTexelBoundaries(columns, steps[row]); },
+        pass->GetNumberOfCoefficients(), regions, pass->GetExtinction());
+      double basisError = 0.0;
+      for (size_t i = 0; i < cpu.Values.size(); ++i)
+      {
+        basisError = std::max(basisError, double(std::abs(gpu.Values[i] - cpu.Values[i])));
+      }
+
+      // Stage 3, pixel by pixel: the oracle's EvaluateRay on the GPU's textures.
+      const pss::Rectification& rect = *pass->GetLastRectification();
+      vtkCamera* camera = v.Renderer->GetActiveCamera();
+      vtkNew<vtkMatrix4x4> clipToWorld;
+      clipToWorld->DeepCopy(camera->GetCompositeProjectionTransformMatrix(double(width) / height, -1, 1));
+      clipToWorld->Invert();
+      const glm::dvec3 eye = rect.Camera().Eye;
+      const double radiance = pass->GetAlbedo() * pss::IsotropicPhase(); // E = 1, white
+      vtkFloatArray* rgb = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+      vtkFloatArray* depth = v.Capture->GetDepth();
+      std::vector<double> errors;
+      for (int y = 0; y < height; y += 2)
+      {
+        for (int x = 0; x < width; x += 2)
+        {
+          const vtkIdType i = vtkIdType(y) * width + x;
+          double ndc[4] = { 2.0 * (x + 0.5) / width - 1.0, 2.0 * (y + 0.5) / height - 1.0,
+            2.0 * depth->GetValue(i) - 1.0, 1.0 };
+          double world[4];
+          clipToWorld->MultiplyPoint(ndc, world);
+          const glm::dvec3 ray = glm::dvec3(world[0], world[1], world[2]) / world[3] - eye;
+          const double s = glm::length(ray);
+          const glm::dvec3 omega = ray / s;
+          pss::OracleRay o;
+          const pss::RectifiedCoordinates at = rect.ToRectified(eye + s * omega);
+          o.Row = at.Row * rows;
+          o.Depth = at.Depth;
+          o.HitColumn = at.Column * columns;
+          o.HitDistance = s;
+          o.Boundaries = rect.RayTexelBoundaries(omega, columns);
+          const double expected =
+            pss::EvaluateRay(gpu, o, pass->GetExtinction(), pass->GetRingingSuppression());
+          errors.push_back(std::abs(rgb->GetComponent(i, 0) / radiance - expected));
+        }
+      }
+      const double p99 = Percentile(errors, 0.99), worst = Percentile(errors, 1.0);
+      std::printf("regions %d, %2d bit: %ld shadowed texels; filtered basis max |GPU - oracle| "
+                  "%.2e (tolerance %.2e); scattered fraction |GPU - oracle| 99%% %.2e, max %.2e\n",
+        regions, bits, shadowed, basisError, BasisTolerance(bits), p99, worst);
+      Check(shadowed > columns * rows / 50, "the rectified map holds the spheres' shadows");
+      Check(basisError <= BasisTolerance(bits), "filtered basis matches the oracle");
+      // The composite's own arithmetic is fp32 (row, depth, weights): 99% of the pixels agree
+      // to 2e-4 of the fraction (which is up to about 1 here), all to 1e-3 (a float row
+      // coordinate that lands in the neighbouring slice at a shadow edge; measured 1.4e-4).
+      Check(p99 <= 2e-4, "composite matches the oracle (99th percentile)");
+      Check(worst <= 1e-3, "composite matches the oracle (every pixel)");
+      Check(GLErrors(v.Window) == 0, "no GL error");
+    }
+  }
+  return Failures() != 0;
+}

@@ -1,0 +1,93 @@
+// On a built-in scene: the prefiltered scattering-only image against the ray-marched one at a
+// high step count and a fine shadow map. The error (RMSE relative to the reference's RMS)
+// must stay under a bound and fall as M and the rectified map grow. Ringing suppression is
+// off for the convergence sequence (with it the error plateaus: DESIGN.md section 3); its
+// effect is measured at M = 16 and must be visible.
+#include "pssTestRendering.h"
+#include "vtkPrefilteredScatteringPass.h"
+#include "vtkRayMarchedScatteringPass.h"
+#include "vtkScatteringImageMetrics.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+using namespace pss::test;
+
+namespace
+{
+const int Width = 320, Height = 180;
+const double Extinction = 0.08;
+
+vtkSmartPointer<vtkImageData> Render(const std::string& scene, vtkScatteringPass* pass)
+{
+  ScatteringView v;
+  if (!v.Setup(scene, pass, Width, Height))
+  {
+    return nullptr;
+  }
+  pass->SetExtinction(Extinction);
+  pass->ScatteringOnlyOn();
+  vtkSmartPointer<vtkImageData> image = v.Render();
+  Check(pass->GetLastFrameScattered(), "the frame has scattering");
+  Check(GLErrors(v.Window) == 0, "no GL error");
+  return image;
+}
+
+double RelativeError(vtkImageData* image, vtkImageData* reference)
+{
+  vtkNew<vtkScatteringImageMetrics> metrics;
+  metrics->Compare(image, reference);
+  return metrics->GetRelativeRMSError();
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const std::string scene = argc > 1 ? argv[1] : "spheres";
+  // Bound on the relative RMSE at M = 16 with the screen-derived map (the defaults): stated
+  // per scene in docs/decisions.md from the measurements this test prints.
+  const double bound = argc > 2 ? std::atof(argv[2]) : 0.05;
+
+  vtkNew<vtkRayMarchedScatteringPass> reference;
+  reference->SetStepCount(1024);
+  reference->SetShadowMapSize(4096, 4096);
+  vtkSmartPointer<vtkImageData> ref = Render(scene, reference);
+  if (!ref)
+  {
+    return 1;
+  }
+
+  struct Config
+  {
+    int M, Columns, Rows;
+  };
+  double previous = 1e30;
+  std::printf("scene %s, %dx%d, sigma_t %g, against ray marching (1024 steps, 4096^2 map):\n",
+    scene.c_str(), Width, Height, Extinction);
+  for (const Config c : { Config{ 8, 128, 128 }, Config{ 16, 256, 256 }, Config{ 32, 512, 512 },
+         Config{ 64, 1024, 1024 } })
+  {
+    vtkNew<vtkPrefilteredScatteringPass> pass;
+    pass->SetNumberOfCoefficients(c.M);
+    pass->SetShadowMapSize(c.Columns, c.Rows);
+    pass->SetStoragePrecision(32);
+    pass->RingingSuppressionOff();
+    const double error = RelativeError(Render(scene, pass), ref);
+    std::printf("  M %2d, map %4dx%-4d: relative RMSE %.4f\n", c.M, c.Columns, c.Rows, error);
+    Check(error < previous, "the error falls as M and the map grow");
+    previous = error;
+  }
+
+  vtkNew<vtkPrefilteredScatteringPass> defaults;
+  const double defaultError = RelativeError(Render(scene, defaults), ref);
+  vtkNew<vtkPrefilteredScatteringPass> noSuppression;
+  noSuppression->RingingSuppressionOff();
+  const double plainError = RelativeError(Render(scene, noSuppression), ref);
+  std::printf("  defaults (M 16, map from the screen, 16 bit, suppression on): %.4f (bound %.3f); "
+              "suppression off: %.4f\n",
+    defaultError, bound, plainError);
+  Check(defaultError < bound, "default configuration within its bound");
+  Check(std::abs(defaultError - plainError) > 1e-4, "ringing suppression changes the image");
+  return Failures() != 0;
+}
