@@ -38,3 +38,18 @@ foreach (scene_bound spheres:0.006 scaffold:0.02 colonnade:0.08 forest:0.12)
   list(GET pair 1 bound)
   add_test(NAME Rendering.Accuracy.${scene} COMMAND TestScatteringAccuracy ${scene} ${bound})
 endforeach ()
+
+# Regression images: baselines under Testing/Data/Baseline, looked at before they were
+# committed; the image of a failed (or baseline-less) run goes to the build's Testing/Temporary.
+add_executable(TestScatteringRegression TestScatteringRegression.cxx)
+target_link_libraries(TestScatteringRegression PRIVATE pssScenes PSS::RenderingScattering
+  VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::TestingRendering)
+vtk_module_autoinit(TARGETS TestScatteringRegression MODULES VTK::RenderingOpenGL2)
+set(pss_baselines ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline)
+set(pss_test_temp ${CMAKE_BINARY_DIR}/Testing/Temporary)
+file(MAKE_DIRECTORY ${pss_test_temp})
+foreach (case scaffold spheres colonnade forest spheres-raymarch chain)
+  add_test(NAME Rendering.Regression.${case}
+    COMMAND TestScatteringRegression ${case} ${pss_baselines}/TestScatteringRegression-${case}.png
+      ${pss_test_temp})
+endforeach ()
