@@ -20,7 +20,7 @@ add_test(NAME Rendering.DemoWritesPNG
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/demo-test.png -P ${CMAKE_CURRENT_SOURCE_DIR}/RunDemo.cmake)
 
 # The passes, rendered (under Xvfb): GPU against the core's oracle and against closed forms.
-foreach (name TestClosedForm TestPrefilterOracle TestScatteringAccuracy)
+foreach (name TestClosedForm TestPassRobustness TestPrefilterOracle TestScatteringAccuracy)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
     VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::opengl)
@@ -53,3 +53,14 @@ foreach (case scaffold spheres colonnade forest spheres-raymarch chain)
     COMMAND TestScatteringRegression ${case} ${pss_baselines}/TestScatteringRegression-${case}.png
       ${pss_test_temp})
 endforeach ()
+
+# Image files through OpenImageIO, and the render CLI end to end.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(pss_test_oiio REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
+add_executable(TestScatteringImageIO TestScatteringImageIO.cxx)
+target_link_libraries(TestScatteringImageIO PRIVATE PSS::FiltersScattering VTK::CommonCore
+  VTK::CommonDataModel PkgConfig::pss_test_oiio)
+add_test(NAME VTK.TestScatteringImageIO COMMAND TestScatteringImageIO ${pss_test_temp})
+add_test(NAME Rendering.RenderCLI
+  COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:pss-render> -DWORKDIR=${pss_test_temp}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderCLI.cmake)
