@@ -10,7 +10,7 @@ target_link_libraries(pssScenes PUBLIC
   PRIVATE VTK::FiltersCore VTK::FiltersSources VTK::IOLegacy VTK::CommonDataModel)
 
 add_executable(pss-demo Demo/pss-demo.cxx)
-target_link_libraries(pss-demo PRIVATE pssScenes
+target_link_libraries(pss-demo PRIVATE pssScenes PSS::RenderingScattering
   VTK::RenderingOpenGL2 VTK::IOImage VTK::RenderingCore VTK::CommonCore)
 vtk_module_autoinit(TARGETS pss-demo MODULES VTK::RenderingOpenGL2)
 

@@ -1,11 +1,15 @@
-// pss-demo: renders the default scene offscreen and writes a PNG (`./pss demo`).
-// Until the scattering pass exists the image shows the scene without scattering.
+// pss-demo: renders the scientific scene (the porous scaffold) with god rays offscreen and
+// writes a PNG (`./pss demo`). The medium is chosen for the picture: a thin haze (sigma_t
+// 0.06 per unit, the sample is 3.2 units wide), forward scattering (g 0.5) and the in-scattered
+// light scaled by 2.5 so that the shafts read in 8 bits.
 #include "pssScenes.h"
+#include "vtkPrefilteredScatteringPass.h"
 
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <cstring>
@@ -31,7 +35,7 @@ int main(int argc, char* argv[])
     }
   }
 
-  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkOpenGLRenderer> renderer;
   renderer->SetBackground(0.02, 0.025, 0.035);
   pss::scenes::SceneDefaults view;
   std::string error;
@@ -41,6 +45,14 @@ int main(int argc, char* argv[])
     return 1;
   }
   pss::scenes::ApplyCamera(view, renderer);
+
+  vtkNew<vtkRenderStepsPass> sceneSteps;
+  vtkNew<vtkPrefilteredScatteringPass> scattering;
+  scattering->SetDelegatePass(sceneSteps);
+  scattering->SetExtinction(0.06);
+  scattering->SetAnisotropy(0.5);
+  scattering->SetScatteringScale(2.5);
+  renderer->SetPass(scattering);
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);

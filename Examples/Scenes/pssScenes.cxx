@@ -78,12 +78,13 @@ bool BuildScaffold(vtkRenderer* renderer, SceneDefaults& d, std::string& error)
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(0.93, 0.87, 0.74);
   actor->GetProperty()->SetSpecular(0.2);
-  actor->GetProperty()->SetAmbient(0.25); // faces turned from the light stay readable
+  actor->GetProperty()->SetAmbient(0.35); // faces turned from the light stay readable
   renderer->AddActor(actor);
   AddGround(renderer, 12.0, -2.5); // the sample floats above the floor: shafts below it
 
-  const double eye[3] = { 7.5, 3.0, 8.5 }, focal[3] = { 0.0, 1.6, 0.0 };
-  const double light[3] = { 0.35, -0.80, -0.49 };
+  // Looking towards the light, which falls through the channels: shafts below the sample.
+  const double eye[3] = { 10.0, 3.5, 9.0 }, focal[3] = { 0.0, 0.2, 0.0 };
+  const double light[3] = { 0.55, -0.55, 0.62 };
   std::copy(eye, eye + 3, d.CameraPosition);
   std::copy(focal, focal + 3, d.CameraFocalPoint);
   std::copy(light, light + 3, d.LightDirection);

@@ -32,7 +32,7 @@ endforeach ()
 # Bounds on the relative RMSE of the default configuration (M 16) against ray marching, per
 # scene: about 1.3 times what was measured (docs/decisions.md). Thin, many occluders carry the
 # most high-frequency visibility along the rays, which M = 16 frequencies smooth.
-foreach (scene_bound spheres:0.006 scaffold:0.02 colonnade:0.08 forest:0.12)
+foreach (scene_bound spheres:0.006 scaffold:0.027 colonnade:0.08 forest:0.12)
   string(REPLACE ":" ";" pair ${scene_bound})
   list(GET pair 0 scene)
   list(GET pair 1 bound)

@@ -91,7 +91,10 @@ int main(int argc0, char* argv0[])
   std::string args[] = { argv0[0], "-V", baseline, "-T", tempDir };
   char* argv[] = { &args[0][0], &args[1][0], &args[2][0], &args[3][0], &args[4][0] };
   int argc = 5;
-  const int result = vtkRegressionTestImageThreshold(window, 15);
+  // Threshold 2: the same stack renders these images identically (error 0, VTK 9.1 against
+  // ParaView 5.11), while a different camera on the hazy scaffold scored only 12.7; 2 leaves
+  // room for another driver's rounding and still fails a changed view.
+  const int result = vtkRegressionTestImageThreshold(window, 2);
   pss::test::Check(result == vtkTesting::PASSED, "image matches its baseline");
   return pss::test::Failures() != 0;
 }
