@@ -19,3 +19,6 @@ target_link_libraries(pss-render PRIVATE pssScenes PSS::RenderingScattering PSS:
   VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel
   VTK::FiltersGeometry VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML)
 vtk_module_autoinit(TARGETS pss-render MODULES VTK::RenderingOpenGL2)
+
+add_executable(pss-compare Compare/pss-compare.cxx)
+target_link_libraries(pss-compare PRIVATE PSS::FiltersScattering VTK::CommonCore VTK::CommonDataModel)
