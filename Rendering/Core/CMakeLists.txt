@@ -6,6 +6,7 @@ set(pss_core_sources
   LightShadowProjection.cxx
   LinearRectification.cxx
   Rectification.cxx
+  RectificationSelection.cxx
   ReprojectionRectification.cxx
   ScatteringOracle.cxx
   ScatteringPhysics.cxx
@@ -16,6 +17,7 @@ set(pss_core_headers
   LightShadowProjection.h
   LinearRectification.h
   Rectification.h
+  RectificationSelection.h
   ReprojectionRectification.h
   ScatteringOracle.h
   ScatteringPhysics.h

@@ -8,7 +8,7 @@ namespace pss
 {
 
 LinearRectification::LinearRectification(
-  const CameraFrustum& camera, const glm::dvec3& lightDirection, double margin)
+  const CameraFrustum& camera, const glm::dvec3& lightDirection, double margin, double nearRatio)
 {
   this->View = camera;
   this->Light = glm::normalize(lightDirection);
@@ -48,6 +48,7 @@ LinearRectification::LinearRectification(
     this->N = std::min(this->N, camera.Near * w);
     this->F = std::max(this->F, camera.Far * w);
   }
+  this->N = std::max(this->N, std::clamp(nearRatio, 0.0, 0.9) * this->F);
   this->Valid = positive && std::isfinite(this->HMax - this->HMin) &&
     this->QMax > this->QMin && this->HMax > this->HMin && this->F > this->N && this->N > 0.0;
   if (!this->Valid)
@@ -91,16 +92,27 @@ RectifiedCoordinates LinearRectification::ToRectified(const glm::dvec3& x) const
   return r;
 }
 
+glm::dvec4 LinearRectification::TexelDistanceForm(const glm::dvec3& omega, int columns) const
+{
+  // t = DepthAtColumn(u / columns) / (omega . b) = (f n / wb) / (f - (f - n) u / columns).
+  const double n = this->N, f = this->F;
+  const double wb = glm::dot(omega, this->B);
+  if (!(wb > 0.0))
+  {
+    return { 1e30, 0.0, 1.0, 0.0 }; // a ray that never crosses the light frustum
+  }
+  return { f * n / wb, 0.0, f, -(f - n) / columns };
+}
+
 std::vector<double> LinearRectification::RayTexelBoundaries(
   const glm::dvec3& omega, int columns) const
 {
-  const double n = this->N, f = this->F;
-  const double wb = glm::dot(omega, this->B);
+  // Boundary 0 is the eye: the stretch from it to w = n belongs to the first column.
+  const glm::dvec4 form = this->TexelDistanceForm(omega, columns);
   std::vector<double> t(static_cast<size_t>(columns) + 1);
-  t[0] = 0.0; // the stretch from the eye to w = n belongs to the first column
-  for (int i = 1; i <= columns; ++i)
+  for (int i = 0; i <= columns; ++i)
   {
-    t[i] = wb > 0.0 ? DepthAtColumn(double(i) / columns, n, f) / wb : 1e300;
+    t[i] = TexelDistance(form, i);
   }
   return t;
 }

@@ -34,11 +34,18 @@ namespace pss
 class LinearRectification : public Rectification
 {
 public:
-  LinearRectification(
-    const CameraFrustum& camera, const glm::dvec3& lightDirection, double margin = 0.1);
+  /**
+   * @p nearRatio: the light frustum's near plane is at least this fraction of its far plane
+   * (0: the camera's near plane decides). A larger near plane spends fewer columns next to the
+   * eye, where the harmonic columns crowd, and more far away (Sec. 6.1, "non-linearity"); the
+   * stretch from the eye to it is the first column.
+   */
+  LinearRectification(const CameraFrustum& camera, const glm::dvec3& lightDirection,
+    double margin = 0.1, double nearRatio = 0.0);
 
   RectifiedCoordinates ToRectified(const glm::dvec3& x) const override;
   std::vector<double> RayTexelBoundaries(const glm::dvec3& omega, int columns) const override;
+  glm::dvec4 TexelDistanceForm(const glm::dvec3& omega, int columns) const override;
   glm::dvec3 ReferenceRay(double row) const override;
 
   /**

@@ -12,6 +12,11 @@ double Rectification::DeltaOpt(double row, int columns) const
   return t[1] - t[0];
 }
 
+double Rectification::TexelDistance(const glm::dvec4& form, double u)
+{
+  return u <= 0.0 ? 0.0 : (form.x + form.y * u) / (form.z + form.w * u);
+}
+
 double Rectification::ClampBlockerDepth(double z)
 {
   return std::clamp(z, 0.0, 1.0);

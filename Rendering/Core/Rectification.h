@@ -53,6 +53,17 @@ public:
   virtual std::vector<double> RayTexelBoundaries(const glm::dvec3& omega, int columns) const = 0;
 
   /**
+   * The same distances in closed form, as the shaders evaluate them: boundary u >= 1 of the
+   * ray along @p omega lies at t(u) = (x + y u) / (z + w u), boundary 0 at the eye. Uniform
+   * steps (reprojection) are (0, Delta, 1, 0); the linear rectification's harmonic ones are
+   * projective in u (Sec. 6.1, DESIGN.md section 3).
+   */
+  virtual glm::dvec4 TexelDistanceForm(const glm::dvec3& omega, int columns) const = 0;
+
+  /// t(u) of a TexelDistanceForm (0 for u <= 0).
+  static double TexelDistance(const glm::dvec4& form, double u);
+
+  /**
    * Unit direction of the reference ray of the slice at normalised row @p row: the bisectrix
    * of the slice's two limit view rays (Sec. 4.1), whose step is Delta_opt.
    */

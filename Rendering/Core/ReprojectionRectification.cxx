@@ -47,18 +47,23 @@ RectifiedCoordinates ReprojectionRectification::ToRectified(const glm::dvec3& x)
   return c;
 }
 
-std::vector<double> ReprojectionRectification::RayTexelBoundaries(
-  const glm::dvec3& omega, int columns) const
+glm::dvec4 ReprojectionRectification::TexelDistanceForm(const glm::dvec3& omega, int columns) const
 {
   // r = t sin(theta): uniform columns in r are uniform steps Delta_r / sin(theta) along the ray.
   const double sinTheta = std::sin(AngleToLight(omega, this->Light));
   const double deltaR = this->Extent.RMax / columns;
-  // A ray along the axis never leaves column 0: its texels are infinitely long.
-  const double step = sinTheta > 0.0 ? deltaR / sinTheta : 1e300;
+  // A ray along the axis never leaves column 0: its texels are (nearly) infinitely long.
+  return { 0.0, sinTheta > 0.0 ? std::min(deltaR / sinTheta, 1e30) : 1e30, 1.0, 0.0 };
+}
+
+std::vector<double> ReprojectionRectification::RayTexelBoundaries(
+  const glm::dvec3& omega, int columns) const
+{
+  const glm::dvec4 form = this->TexelDistanceForm(omega, columns);
   std::vector<double> t(static_cast<size_t>(columns) + 1);
   for (int i = 0; i <= columns; ++i)
   {
-    t[i] = std::min(i * step, 1e300);
+    t[i] = TexelDistance(form, i);
   }
   return t;
 }

@@ -208,5 +208,24 @@ glm::dvec3 RandomViewDirection(const CameraFrustum& camera, std::mt19937& rng)
   return camera.PixelDirection(u(rng), u(rng), 1, 1);
 }
 
+PipelineError RunPipeline(const Rectification& rect, int m, int columns, int rows, double sigma,
+  const std::vector<glm::dvec3>& directions, const std::vector<double>& exact)
+{
+  const AnalyticScene scene = AnalyticScene::SpheresOverPlane();
+  const RectifiedShadowMap map = RenderRectifiedShadowMap(scene, rect, columns, rows);
+  const FilteredBasis basis = Prefilter(
+    map, [&](int row) { return rect.RayTexelBoundaries(rect.ReferenceRay((row + 0.5) / rows), columns); },
+    m, 1, sigma);
+  std::vector<double> oracle, march;
+  for (const auto& d : directions)
+  {
+    OracleRay ray;
+    MakeOracleRay(scene, rect, columns, rows, d, ray);
+    oracle.push_back(EvaluateRay(basis, ray, sigma, false));
+    march.push_back(MarchRay(map, ray, sigma));
+  }
+  return { RelativeRMSE(oracle, exact), RelativeRMSE(march, exact) };
+}
+
 } // namespace test
 } // namespace pss

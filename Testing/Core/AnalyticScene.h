@@ -62,6 +62,21 @@ double ExactScatteredFraction(const AnalyticScene& scene, const glm::dvec3& eye,
   const glm::dvec3& direction, double hitDistance, const glm::dvec3& light, double sigmaT,
   int steps);
 
+/// Relative RMSE of the whole method and of a march over the same map, against the exact.
+struct PipelineError
+{
+  double VersusExact;
+  double MarchVersusExact;
+};
+
+/**
+ * The whole method on the spheres scene: rectified map from the geometry, prefilter with the
+ * reference rays' distances, evaluation per direction (ringing suppression off); against
+ * @p exact (ExactScatteredFraction per direction).
+ */
+PipelineError RunPipeline(const Rectification& rect, int m, int columns, int rows, double sigma,
+  const std::vector<glm::dvec3>& directions, const std::vector<double>& exact);
+
 /// Relative RMSE of @p values against @p reference (RMSE / RMS of the reference).
 double RelativeRMSE(const std::vector<double>& values, const std::vector<double>& reference);
 

@@ -9,6 +9,7 @@ add_executable(pssCoreTests
   TestFourierBasis.cxx
   TestLightShadowProjection.cxx
   TestLinearRectification.cxx
+  TestRectificationChoice.cxx
   TestReprojectionRectification.cxx
   TestScatteringOracle.cxx
   TestSliceCount.cxx

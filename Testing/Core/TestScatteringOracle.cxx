@@ -210,36 +210,6 @@ TEST(ScatteringOracle, ExtremeExtinction)
   EXPECT_NEAR(MarchRay(map, UniformRay(columns, 0.1, 64.0, 0.4), 1e4), 0.0, 1e-12);
 }
 
-namespace
-{
-struct PipelineError
-{
-  double VersusExact;
-  double MarchVersusExact;
-};
-
-// The whole method on the spheres scene: shadow map from the geometry, prefilter, evaluate per
-// pixel; against the exact integral (fine march with exact shadow rays).
-PipelineError RunPipeline(const Rectification& rect, int m, int columns, int rows, double sigma,
-  const std::vector<glm::dvec3>& directions, const std::vector<double>& exact)
-{
-  const AnalyticScene scene = AnalyticScene::SpheresOverPlane();
-  const RectifiedShadowMap map = RenderRectifiedShadowMap(scene, rect, columns, rows);
-  const FilteredBasis basis = Prefilter(
-    map, [&](int row) { return rect.RayTexelBoundaries(rect.ReferenceRay((row + 0.5) / rows), columns); },
-    m, 1, sigma);
-  std::vector<double> oracle, march;
-  for (const auto& d : directions)
-  {
-    OracleRay ray;
-    MakeOracleRay(scene, rect, columns, rows, d, ray);
-    oracle.push_back(EvaluateRay(basis, ray, sigma, false));
-    march.push_back(MarchRay(map, ray, sigma));
-  }
-  return { RelativeRMSE(oracle, exact), RelativeRMSE(march, exact) };
-}
-}
-
 TEST(ScatteringOracle, WholeMethodConvergesToTheExactIntegral)
 {
   // Thin medium as in DESIGN.md section 3's independent simulation: the error left is the

@@ -1,0 +1,40 @@
+#include "RectificationSelection.h"
+
+#include "LinearRectification.h"
+#include "ReprojectionRectification.h"
+
+namespace pss
+{
+
+bool LinearRectificationSuitable(const CameraFrustum& camera, const glm::dvec3& lightDirection)
+{
+  const EpipolarFrame frame = EpipolarFrame::Make(camera.Eye, glm::normalize(lightDirection));
+  const ReprojectionBounds b = ComputeReprojectionBounds(camera, frame);
+  return !b.FullCircle() && b.ThetaMin >= LinearMinAngleAlongLight &&
+    3.14159265358979323846 - b.ThetaMax >= LinearMinAngleAgainstLight;
+}
+
+RectificationChoice SelectRectification(const CameraFrustum& camera,
+  const glm::dvec3& lightDirection, RectificationMode mode, double margin)
+{
+  RectificationChoice choice;
+  if (mode != RectificationMode::Reprojection)
+  {
+    auto linear =
+      std::make_unique<LinearRectification>(camera, lightDirection, margin, LinearNearRatio);
+    const bool usable = linear->IsValid() &&
+      (mode == RectificationMode::Linear || LinearRectificationSuitable(camera, lightDirection));
+    if (usable)
+    {
+      choice.Chosen = std::move(linear);
+      choice.Linear = true;
+      return choice;
+    }
+    choice.FellBack = mode == RectificationMode::Linear;
+  }
+  choice.Chosen =
+    std::make_unique<ReprojectionRectification>(camera, lightDirection, margin);
+  return choice;
+}
+
+} // namespace pss

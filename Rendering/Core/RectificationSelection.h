@@ -1,0 +1,65 @@
+#ifndef pss_RectificationSelection_h
+#define pss_RectificationSelection_h
+/**
+ * @file RectificationSelection.h
+ * @brief Which rectification a frame uses (Sec. 6.1): the linear matrix where it is sound,
+ * the reprojection of a standard shadow map where it degenerates.
+ *
+ * The linear construction needs every view ray on the positive side of the light frustum
+ * (w = p.b > 0): it fails outright when the light axis pierces the view cone (the light in
+ * view or behind the camera), and its rows and depths stretch without bound as a view ray
+ * approaches the axis. Auto uses it only while every view ray keeps away from the axis:
+ *   - at least LinearMinAngleAlongLight (15 deg) from the light's travel direction (the light
+ *     behind the camera), and
+ *   - at least LinearMinAngleAgainstLight (5 deg) from the direction towards the light,
+ * and the reprojection otherwise, which works everywhere. The angles are measured
+ * (Core.RectificationChoice.SwitchingAngle, whole method against the exact integral, M 16,
+ * 256^2): with the light behind, the linear error is 0.85% at 12.5 deg and 10.7% at 10 deg
+ * (reprojection 0.8%); looking into the light it stays at 0.66% down to 4 deg, 0.85% at 3 deg,
+ * 1.4% at 1 deg (reprojection 0.65%). Each threshold keeps a margin above the breakdown.
+ */
+
+#include "Rectification.h"
+
+#include <memory>
+
+namespace pss
+{
+
+enum class RectificationMode
+{
+  Auto,
+  Linear,
+  Reprojection
+};
+
+struct RectificationChoice
+{
+  std::unique_ptr<Rectification> Chosen;
+  bool Linear = false;
+  /// True when Linear was asked for but is impossible here (then it is the reprojection).
+  bool FellBack = false;
+};
+
+/// Auto's thresholds (radians), see the file comment.
+constexpr double LinearMinAngleAlongLight = 15.0 * 3.14159265358979323846 / 180.0;
+constexpr double LinearMinAngleAgainstLight = 5.0 * 3.14159265358979323846 / 180.0;
+
+/**
+ * The light frustum's near plane as a fraction of its far plane for the linear rectification:
+ * 1/32, measured best (Core.RectificationChoice.LightFrustumNearPlane: error 1.63% against
+ * 2.19% with the camera's near plane, and 12.5% at 1/8, where the first column swallows the
+ * near scene).
+ */
+constexpr double LinearNearRatio = 1.0 / 32.0;
+
+/// True if Auto uses the linear rectification for this camera and light.
+bool LinearRectificationSuitable(const CameraFrustum& camera, const glm::dvec3& lightDirection);
+
+/// The rectification of @p mode (Auto by the criterion above); @p margin: the depth margin.
+RectificationChoice SelectRectification(const CameraFrustum& camera,
+  const glm::dvec3& lightDirection, RectificationMode mode, double margin = 0.1);
+
+} // namespace pss
+
+#endif
