@@ -14,6 +14,8 @@
 #include "vtk_glew.h"
 
 #include "FourierBasis.h"
+#include "LinearRectification.h"
+#include "RectificationSelection.h"
 #include "ReprojectionRectification.h"
 #include "ScatteringOracle.h"
 
@@ -22,6 +24,7 @@
 #include "pssRectifyReprojection.h"
 #include "pssScatteringCommon.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -90,8 +93,18 @@ void vtkPrefilteredScatteringPass::SetStoragePrecision(int bits)
 
 bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
 {
-  auto rect = std::make_unique<pss::ReprojectionRectification>(frame.Camera, frame.LightDirection);
-  if (!rect->IsValid())
+  const pss::RectificationMode mode = this->Rectification == RECTIFICATION_LINEAR
+    ? pss::RectificationMode::Linear
+    : this->Rectification == RECTIFICATION_REPROJECTION ? pss::RectificationMode::Reprojection
+                                                         : pss::RectificationMode::Auto;
+  pss::RectificationChoice choice =
+    pss::SelectRectification(frame.Camera, frame.LightDirection, mode);
+  if (choice.FellBack)
+  {
+    this->WarnOnce("the linear rectification cannot be built for this view (the light axis is "
+                   "in the view cone): using the reprojection");
+  }
+  if (!choice.Chosen->IsValid())
   {
     this->WarnOnce("the rectification is degenerate for this camera and light: rendering "
                    "without scattering");
@@ -111,6 +124,7 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   {
     return true;
   }
+  const pss::Rectification& rect = *choice.Chosen;
 
   int columns = this->ShadowMapSize[0], rows = this->ShadowMapSize[1];
   if (columns <= 0)
@@ -119,45 +133,53 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   }
   if (rows <= 0)
   {
-    rows = std::min(rect->SliceCount(frame.Width, frame.Height), 1024);
+    rows = std::min(rect.SliceCount(frame.Width, frame.Height), 1024);
   }
   columns = std::clamp(columns, 4, 8192);
   rows = std::clamp(rows, 2, 8192);
   this->LastShadowMapSize[0] = columns;
   this->LastShadowMapSize[1] = rows;
 
-  // Sec. 4.1: one reference ray per slice, its step Delta_opt; a row's distances are then
-  // u * Delta_opt, written as the projective form (0 + Delta u) / (1 + 0 u) of the shader.
-  this->RowSteps.resize(static_cast<size_t>(rows));
+  // Sec. 4.1: one reference ray per slice, the bisectrix of its limit rays; its texel
+  // distances (uniform steps Delta_opt, or the linear map's harmonic ones) weight the row.
+  this->RowForms.resize(size_t(4) * rows);
   std::vector<float> rowRays(size_t(4) * rows);
   for (int row = 0; row < rows; ++row)
   {
-    double delta = rect->DeltaOpt((row + 0.5) / rows, columns);
-    if (!std::isfinite(delta) || delta <= 0.0)
+    const glm::dvec4 form = rect.TexelDistanceForm(rect.ReferenceRay((row + 0.5) / rows), columns);
+    for (int k = 0; k < 4; ++k)
     {
-      delta = 1e30; // a slice along the light axis: its texels never end
+      const double value = std::isfinite(form[k]) ? std::clamp(form[k], -1e30, 1e30) : 1e30;
+      this->RowForms[4 * row + k] = value;
+      rowRays[4 * row + k] = float(value);
     }
-    this->RowSteps[row] = delta;
-    rowRays[4 * row + 0] = 0.0f;
-    rowRays[4 * row + 1] = float(std::min(delta, 1e30));
-    rowRays[4 * row + 2] = 1.0f;
-    rowRays[4 * row + 3] = 0.0f;
   }
-  this->LastRectification = std::move(rect);
+  this->LastFrameLinear = choice.Linear;
+  this->LastRectification = std::move(choice.Chosen);
 
-  // Stage 1: the light's standard shadow map, as fine as the rectified map needs it.
-  const int lightMapSize = std::clamp(2 * std::max(columns, rows), 512, 4096);
-  this->BeginStage("shadow map");
-  this->GetLightDepthMap()->Render(frame.Renderer, frame.Shadow.WorldToClip, lightMapSize,
-    lightMapSize, frame.Shadow.HasBlockers);
-  this->EndStage();
-
-  this->BeginStage("rectification");
-  const bool rectified = this->Rectify(frame, lightMapSize);
-  this->EndStage();
-  if (!rectified)
+  if (this->LastFrameLinear)
   {
-    return false;
+    // Stage 1 (Sec. 6.1): the shadow map is born rectified; no resampling stage.
+    const auto& linear = static_cast<const pss::LinearRectification&>(*this->LastRectification);
+    this->BeginStage("shadow map");
+    this->GetLightDepthMap()->Render(frame.Renderer, linear.Matrix(), columns, rows);
+    this->EndStage();
+  }
+  else
+  {
+    // Stage 1: the light's standard shadow map, as fine as the rectified map needs it.
+    const int lightMapSize = std::clamp(2 * std::max(columns, rows), 512, 4096);
+    this->BeginStage("shadow map");
+    this->GetLightDepthMap()->Render(frame.Renderer, frame.Shadow.WorldToClip, lightMapSize,
+      lightMapSize, frame.Shadow.HasBlockers);
+    this->EndStage();
+    this->BeginStage("rectification");
+    const bool rectified = this->Rectify(frame);
+    this->EndStage();
+    if (!rectified)
+    {
+      return false;
+    }
   }
   this->GL->RowRays.Upload(rowRays);
   this->BeginStage("prefilter");
@@ -172,7 +194,13 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   return true;
 }
 
-bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame, int lightMapSize)
+vtkTextureObject* vtkPrefilteredScatteringPass::GetRectifiedShadowMap()
+{
+  return this->LastFrameLinear ? this->GetLightDepthMap()->GetDepthTexture()
+                               : this->GL->RectifiedShadowMap.GetPointer();
+}
+
+bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame)
 {
   vtkOpenGLRenderWindow* window = this->GetContext();
   const int columns = this->LastShadowMapSize[0], rows = this->LastShadowMapSize[1];
@@ -220,11 +248,10 @@ bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame, int lightMap
   p.SetInt("pssHasBlockers", frame.Shadow.HasBlockers ? 1 : 0);
   glBindImageTexture(0, gl.RectifiedShadowMap->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   p.Dispatch2D(columns, rows, 8);
-  // The prefilter reads the map with imageLoad. (llvmpipe dispatches synchronously, so no
+  // The prefilter reads the map with texelFetch. (llvmpipe dispatches synchronously, so no
   // test here can catch a missing barrier: DESIGN.md section 5.)
-  glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   lightDepth->Deactivate();
-  (void)lightMapSize;
   vtkOpenGLCheckErrorMacro("failed after the rectification");
   return true;
 }
@@ -261,10 +288,13 @@ bool vtkPrefilteredScatteringPass::Prefilter()
   p.SetInt("pssRegions", int(starts.size()) - 1);
   p.SetInts("pssRegionStart", 4, regionStart);
   p.SetFloat("pssSigmaT", float(this->Extinction));
-  glBindImageTexture(0, gl.RectifiedShadowMap->GetHandle(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32F);
+  vtkTextureObject* map = this->GetRectifiedShadowMap();
+  map->Activate();
+  p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
   gl.FilteredBasis.BindImage(1, GL_WRITE_ONLY);
   gl.RowRays.Bind(2);
   p.Dispatch1D(rows * (int(starts.size()) - 1), 64);
+  map->Deactivate();
   // The composite samples the textures; tests read them back with glGetTexImage.
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
   vtkOpenGLCheckErrorMacro("failed after the prefilter");
@@ -280,12 +310,29 @@ std::string vtkPrefilteredScatteringPass::GetScatteredFractionSource()
 void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   vtkShaderProgram* program, const FrameInput&)
 {
-  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->LastRectification);
-  const pss::ReprojectionBounds& b = rect.Bounds();
   const int columns = this->LastShadowMapSize[0];
   this->BasisTextureUnit = this->GetContext()->GetTextureUnitManager()->Allocate();
   this->GL->FilteredBasis.BindSampler(this->GetContext()->GetState(), this->BasisTextureUnit);
   program->SetUniformi("pssFilteredBasis", this->BasisTextureUnit);
+  program->SetUniformi("pssColumns", columns);
+  const std::vector<int> starts = pss::RegionStarts(columns, this->NumberOfRegions);
+  int regionStart[4] = { columns, columns, columns, columns };
+  std::copy(starts.begin(), starts.end(), regionStart);
+  program->SetUniformi("pssRegions", int(starts.size()) - 1);
+  program->SetUniform1iv("pssRegionStart", 4, regionStart);
+  program->SetUniformi("pssRingingSuppression", this->RingingSuppression ? 1 : 0);
+  program->SetUniformi("pssLinearRectification", this->LastFrameLinear ? 1 : 0);
+  if (this->LastFrameLinear)
+  {
+    const auto& linear = static_cast<const pss::LinearRectification&>(*this->LastRectification);
+    glm::mat4 eyeToClip(linear.Matrix() * glm::translate(glm::dmat4(1.0), linear.Camera().Eye));
+    program->SetUniformMatrix4x4("pssRectification", glm::value_ptr(eyeToClip));
+    program->SetUniformf("pssNear", float(linear.NearDistance()));
+    program->SetUniformf("pssFar", float(linear.FarDistance()));
+    return;
+  }
+  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->LastRectification);
+  const pss::ReprojectionBounds& b = rect.Bounds();
   program->SetUniform3f("pssFrameE1", glm::value_ptr(ToFloat(rect.Frame().E1)));
   program->SetUniform3f("pssFrameE2", glm::value_ptr(ToFloat(rect.Frame().E2)));
   program->SetUniformf("pssPhiMid", float(0.5 * (b.PhiMin + b.PhiMax)));
@@ -294,13 +341,6 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   program->SetUniformf("pssThetaMax", float(b.ThetaMax));
   program->SetUniformf("pssThetaSpan", float(b.ThetaMax - b.ThetaMin));
   program->SetUniformf("pssMargin", float(rect.DepthMargin()));
-  program->SetUniformi("pssColumns", columns);
-  const std::vector<int> starts = pss::RegionStarts(columns, this->NumberOfRegions);
-  int regionStart[4] = { columns, columns, columns, columns };
-  std::copy(starts.begin(), starts.end(), regionStart);
-  program->SetUniformi("pssRegions", int(starts.size()) - 1);
-  program->SetUniform1iv("pssRegionStart", 4, regionStart);
-  program->SetUniformi("pssRingingSuppression", this->RingingSuppression ? 1 : 0);
 }
 
 void vtkPrefilteredScatteringPass::FinishComposite()
@@ -317,15 +357,16 @@ void vtkPrefilteredScatteringPass::FinishComposite()
 
 bool vtkPrefilteredScatteringPass::ReadRectifiedShadowMap(pss::RectifiedShadowMap& out)
 {
-  if (!this->GL->RectifiedShadowMap || this->LastShadowMapSize[0] <= 0)
+  if (!this->GetRectifiedShadowMap() || this->LastShadowMapSize[0] <= 0)
   {
     vtkErrorMacro("no rectified shadow map: render a frame with scattering first");
     return false;
   }
   out = pss::RectifiedShadowMap(this->LastShadowMapSize[0], this->LastShadowMapSize[1]);
-  glBindTexture(GL_TEXTURE_2D, this->GL->RectifiedShadowMap->GetHandle());
+  glBindTexture(GL_TEXTURE_2D, this->GetRectifiedShadowMap()->GetHandle());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glGetTexImage(GL_TEXTURE_2D, 0, GL_RED, GL_FLOAT, out.Depth.data());
+  glGetTexImage(GL_TEXTURE_2D, 0, this->LastFrameLinear ? GL_DEPTH_COMPONENT : GL_RED, GL_FLOAT,
+    out.Depth.data());
   glBindTexture(GL_TEXTURE_2D, 0);
   return true;
 }
@@ -394,6 +435,11 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StoragePrecision: " << this->StoragePrecision << " bit\n";
   os << indent << "NumberOfRegions: " << this->NumberOfRegions << "\n";
   os << indent << "RingingSuppression: " << (this->RingingSuppression ? "On" : "Off") << "\n";
+  os << indent << "Rectification: "
+     << (this->Rectification == RECTIFICATION_AUTO ? "Auto"
+                                                     : this->Rectification == RECTIFICATION_LINEAR ? "Linear"
+                                                                                                  : "Reprojection")
+     << (this->LastFrameLinear ? " (last frame: linear)" : " (last frame: reprojection)") << "\n";
   os << indent << "LastShadowMapSize: " << this->LastShadowMapSize[0] << " x "
      << this->LastShadowMapSize[1] << "\n";
 }

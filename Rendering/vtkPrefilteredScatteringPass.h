@@ -4,9 +4,11 @@
  *          Eisemann, I3D 2014) for a directional light.
  *
  * Each frame, after its delegate rendered the scene (vtkScatteringPass):
- *  1. the light's shadow map (vtkLightDepthMap) is resampled by a compute pass into the
- *     *rectified shadow map* (Sec. 3.2): rows are epipolar slices, columns run along the view
- *     rays from the eye outwards, depth is a view ray's angle to the light;
+ *  1. the *rectified shadow map* (Sec. 3.2): rows are epipolar slices, columns run along the
+ *     view rays from the eye outwards, depth is a function of a view ray's angle to the light.
+ *     With the linear rectification (Sec. 6.1) the shadow map is rendered directly through its
+ *     matrix (vtkLightDepthMap, depth clamped); with the reprojection, a standard shadow map is
+ *     resampled by a compute pass. Rectification chooses (Auto: linear where it is sound);
  *  2. a compute pass, one invocation per row and region, *prefilters* it (Sec. 4.1, 5): the
  *     Fourier basis of each texel's depth, weighted by the transmittance with the slice's
  *     Delta_opt, summed into normalised prefix sums, the *filtered-basis textures*;
@@ -100,6 +102,33 @@ public:
   vtkBooleanMacro(RingingSuppression, bool);
   ///@}
 
+  enum RectificationModes
+  {
+    RECTIFICATION_AUTO = 0,
+    RECTIFICATION_LINEAR = 1,
+    RECTIFICATION_REPROJECTION = 2
+  };
+
+  ///@{
+  /**
+   * How the shadow map is rectified. Auto (the default) renders it rectified with the linear
+   * matrix of Sec. 6.1 (no resampling pass) while every view ray stays at least 15 deg from
+   * the light's direction of travel and 5 deg from the direction towards the light, and
+   * resamples a standard shadow map (reprojection, Sec. 3.2) otherwise: the linear
+   * construction degenerates as view rays approach the light axis (pss::SelectRectification
+   * has the measurements). Linear forces it wherever it can be built (a warning where not);
+   * Reprojection always resamples.
+   */
+  vtkSetClampMacro(Rectification, int, RECTIFICATION_AUTO, RECTIFICATION_REPROJECTION);
+  vtkGetMacro(Rectification, int);
+  void SetRectificationToAuto() { this->SetRectification(RECTIFICATION_AUTO); }
+  void SetRectificationToLinear() { this->SetRectification(RECTIFICATION_LINEAR); }
+  void SetRectificationToReprojection() { this->SetRectification(RECTIFICATION_REPROJECTION); }
+  ///@}
+
+  /// True if the last frame used the linear rectification.
+  vtkGetMacro(LastFrameLinear, bool);
+
   /// Size of the rectified shadow map the last frame used (columns, rows).
   vtkGetVector2Macro(LastShadowMapSize, int);
   /// Times stages 1 and 2 ran (they are skipped when nothing changed).
@@ -111,11 +140,12 @@ public:
   ///@{
   /**
    * For tests, with the render window's context current, after a frame: the rectification
-   * of the last frame, the reference ray's step Delta_opt of each row (Sec. 4.1), and the
-   * GPU's rectified shadow map and filtered-basis textures read back into the core's types.
+   * of the last frame, each row's reference-ray texel distances (Sec. 4.1) as the 4 numbers
+   * of pss::Rectification::TexelDistanceForm per row, and the GPU's rectified shadow map and
+   * filtered-basis textures read back into the core's types.
    */
   const pss::Rectification* GetLastRectification() const { return this->LastRectification.get(); }
-  const std::vector<double>& GetRowReferenceSteps() const { return this->RowSteps; }
+  const std::vector<double>& GetRowTexelDistanceForms() const { return this->RowForms; }
   bool ReadRectifiedShadowMap(pss::RectifiedShadowMap& out);
   bool ReadFilteredBasis(pss::FilteredBasis& out);
   ///@}
@@ -136,18 +166,22 @@ protected:
   int StoragePrecision = 16;
   int NumberOfRegions = 1;
   bool RingingSuppression = true;
+  int Rectification = RECTIFICATION_AUTO;
 
 private:
   vtkPrefilteredScatteringPass(const vtkPrefilteredScatteringPass&) = delete;
   void operator=(const vtkPrefilteredScatteringPass&) = delete;
 
   struct Resources;
-  bool Rectify(const FrameInput& frame, int lightMapSize);
+  bool Rectify(const FrameInput& frame);
   bool Prefilter();
+  /// The rectified shadow map the prefilter reads (R32F or the linear depth texture).
+  vtkTextureObject* GetRectifiedShadowMap();
 
   std::unique_ptr<Resources> GL;
   std::unique_ptr<pss::Rectification> LastRectification;
-  std::vector<double> RowSteps;
+  std::vector<double> RowForms;
+  bool LastFrameLinear = false;
   std::vector<double> PrefilterKey;
   int LastShadowMapSize[2] = { 0, 0 };
   int PrefilterCount = 0;

@@ -7,10 +7,14 @@
 #include "vtkScatteringCapturePass.h"
 #include "vtkScatteringImageIO.h"
 
+#include "ScatteringOracle.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDataSetSurfaceFilter.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkNew.h"
@@ -49,6 +53,9 @@ const char* Usage = R"(usage: pss-render [flags]
   --extinction S  --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
   --method prefiltered|raymarch   --coefficients M  --shadow-map WxH  --precision 8|16|32
   --regions N  --steps N (raymarch)  --no-ringing-suppression
+  --rectification auto|linear|reprojection   (prefiltered; default auto)
+  --rectified-map FILE.png|exr    also write the rectified shadow map (prefiltered; a row per
+                                  epipolar slice, columns along the rays, depth as grey)
   --output FILE.png|FILE.exr      default pss-render.png
   --scattering-only               the in-scattered term alone (linear float; use .exr)
   --timing                        milliseconds per stage of a full frame, after a warm-up
@@ -195,7 +202,8 @@ int main(int argc, char* argv[])
     "--camera-focal-point", "--camera-view-up", "--camera-view-angle", "--clipping-range",
     "--light-direction", "--light-intensity", "--light-color", "--extinction", "--albedo",
     "--anisotropy", "--max-distance", "--scattering-scale", "--method", "--coefficients",
-    "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames" };
+    "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames",
+    "--rectification", "--rectified-map" };
   const std::vector<std::string> switches = { "--no-ringing-suppression", "--scattering-only",
     "--timing", "--help" };
   try
@@ -339,7 +347,9 @@ int main(int argc, char* argv[])
     scattering->SetScatteringOnly(has("--scattering-only"));
 
     const bool isPrefiltered = method == "prefiltered";
-    for (const char* f : { "--coefficients", "--precision", "--regions", "--no-ringing-suppression" })
+    for (const char* f :
+      { "--coefficients", "--precision", "--regions", "--no-ringing-suppression", "--rectification",
+        "--rectified-map" })
     {
       if (has(f) && !isPrefiltered)
       {
@@ -373,6 +383,18 @@ int main(int argc, char* argv[])
         [&](double v) { prefiltered->SetNumberOfRegions(int(v)); },
         [&] { return double(prefiltered->GetNumberOfRegions()); });
     prefiltered->SetRingingSuppression(!has("--no-ringing-suppression"));
+    if (has("--rectification"))
+    {
+      const std::string mode = flags["--rectification"];
+      if (mode == "auto")
+        prefiltered->SetRectificationToAuto();
+      else if (mode == "linear")
+        prefiltered->SetRectificationToLinear();
+      else if (mode == "reprojection")
+        prefiltered->SetRectificationToReprojection();
+      else
+        throw BadFlag("--rectification " + mode + ": expected auto, linear or reprojection");
+    }
     if (has("--steps"))
       setChecked("--steps", Integer("--steps", flags["--steps"]),
         [&](double v) { raymarched->SetStepCount(int(v)); }, [&] { return double(raymarched->GetStepCount()); });
@@ -451,13 +473,36 @@ int main(int argc, char* argv[])
 
     vtkNew<vtkImageData> image;
     vtkNew<vtkScatteringImageIO> io;
+    if (has("--rectified-map"))
+    {
+      window->MakeCurrent();
+      pss::RectifiedShadowMap map;
+      if (!prefiltered->GetLastFrameScattered() || !prefiltered->ReadRectifiedShadowMap(map))
+      {
+        std::fprintf(stderr, "pss-render: no rectified shadow map to write\n");
+        return 1;
+      }
+      vtkNew<vtkFloatArray> depth;
+      depth->SetNumberOfTuples(vtkIdType(map.Depth.size()));
+      std::copy(map.Depth.begin(), map.Depth.end(), depth->GetPointer(0));
+      vtkNew<vtkImageData> mapImage;
+      mapImage->SetDimensions(map.Columns, map.Rows, 1);
+      mapImage->GetPointData()->SetScalars(depth);
+      if (!io->Write(mapImage, flags["--rectified-map"].c_str()))
+      {
+        return 1;
+      }
+    }
     if (!capture->GetColorImage(image, 3) || !io->Write(image, output.c_str()))
     {
       std::fprintf(stderr, "pss-render: could not write %s\n", output.c_str());
       return 1;
     }
+    const std::string methodName = !isPrefiltered ? method
+      : prefiltered->GetLastFrameLinear()           ? "prefiltered, linear rectification"
+                                                    : "prefiltered, reprojection";
     std::printf("wrote %s (%dx%d, %s, %s)\n", output.c_str(), int(size[0]), int(size[1]),
-      method.c_str(), has("--scattering-only") ? "scattering only" : "composited");
+      methodName.c_str(), has("--scattering-only") ? "scattering only" : "composited");
     return 0;
   }
   catch (const BadFlag& e)

@@ -46,12 +46,16 @@ constexpr double LinearMinAngleAlongLight = 15.0 * 3.14159265358979323846 / 180.
 constexpr double LinearMinAngleAgainstLight = 5.0 * 3.14159265358979323846 / 180.0;
 
 /**
- * The light frustum's near plane as a fraction of its far plane for the linear rectification:
- * 1/32, measured best (Core.RectificationChoice.LightFrustumNearPlane: error 1.63% against
- * 2.19% with the camera's near plane, and 12.5% at 1/8, where the first column swallows the
- * near scene).
+ * The light frustum's near plane as a fraction of its far plane for the linear rectification;
+ * 0 keeps the paper's construction (fitted to the camera's near plane). Raising it moves
+ * columns from next to the eye out to the far field, but the stretch from the eye to the near
+ * plane becomes the first column, n / (omega . b) long on each ray: measured, 1/32 lowers the
+ * error on the spheres scene, where nothing is near the eye (Core.RectificationChoice.
+ * LightFrustumNearPlane: 1.63% against 2.19%), and ruins the colonnade, where the camera
+ * stands among the columns (the map alone: 40% against 1.9%, Rendering.RectifiedMap.colonnade).
+ * Which is right depends on where the scene's detail is, so the default stays 0.
  */
-constexpr double LinearNearRatio = 1.0 / 32.0;
+constexpr double LinearNearRatio = 0.0;
 
 /// True if Auto uses the linear rectification for this camera and light.
 bool LinearRectificationSuitable(const CameraFrustum& camera, const glm::dvec3& lightDirection);

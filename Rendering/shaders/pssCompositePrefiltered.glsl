@@ -15,6 +15,12 @@ uniform int pssColumns;
 uniform int pssRegions;
 uniform int pssRegionStart[4];
 uniform int pssRingingSuppression;
+// The linear rectification (Sec. 6.1) instead of the reprojection: its matrix from
+// eye-relative world to the rectified map's clip space, and its near and far planes.
+uniform int pssLinearRectification;
+uniform mat4 pssRectification;
+uniform float pssNear;
+uniform float pssFar;
 
 // EpipolarGeometry WrapAngle, to [-pi, pi).
 float pssWrapAngle(float a)
@@ -22,17 +28,46 @@ float pssWrapAngle(float a)
   return a - 2.0 * pssPi * floor((a + pssPi) / (2.0 * pssPi));
 }
 
-float pssScatteredFraction(vec3 omega, float s)
+// Rectification TexelDistanceForm: t(u) = (x + y u) / (z + w u), boundary 0 at the eye.
+float pssTexelDistance(vec4 form, float u)
 {
+  return u <= 0.0 ? 0.0 : (form.x + form.y * u) / (form.z + form.w * u);
+}
+
+// A view ray in the rectified map (Rectification ToRectified): its row (normalised), depth z,
+// the column of its hit at distance s (in texels), and its texel distances.
+void pssRayInMap(vec3 omega, float s, out float row, out float z, out float hit, out vec4 form)
+{
+  float columns = float(pssColumns);
+  if (pssLinearRectification != 0)
+  {
+    // Row and depth are constant along the ray: read them at distance 1 (LinearRectification).
+    vec4 c = pssRectification * vec4(omega, 1.0);
+    row = 0.5 * (c.y / c.w + 1.0);
+    z = 0.5 * (c.z / c.w + 1.0);
+    float wb = max(c.w, 1e-30); // omega . b, > 0 on the whole frustum
+    // Inverse of LinearRectification DepthAtColumn at w = s wb; the eye's stretch is column 0.
+    hit = clamp((pssFar - pssFar * pssNear / (s * wb)) / (pssFar - pssNear), 0.0, 1.0) * columns;
+    form = vec4(pssFar * pssNear / wb, 0.0, pssFar, -(pssFar - pssNear) / columns);
+    return;
+  }
   float cosTheta = clamp(dot(omega, pssLight), -1.0, 1.0);
   float theta = acos(cosTheta);
   float sinTheta = sqrt(max(1.0 - cosTheta * cosTheta, 0.0));
   float phi = atan(dot(omega, pssFrameE2), dot(omega, pssFrameE1));
-  float row = (pssWrapAngle(phi - pssPhiMid) + 0.5 * pssPhiRange) / pssPhiRange;
-  float z = pssMargin + (1.0 - 2.0 * pssMargin) * (pssThetaMax - theta) / pssThetaSpan;
-  // ReprojectionRectification RayTexelBoundaries: r = t sin(theta), uniform in r.
-  float texelLength = sinTheta > 0.0 ? pssRMax / (float(pssColumns) * sinTheta) : 1e30;
-  float hit = min(s / texelLength, float(pssColumns));
+  row = (pssWrapAngle(phi - pssPhiMid) + 0.5 * pssPhiRange) / pssPhiRange;
+  z = pssMargin + (1.0 - 2.0 * pssMargin) * (pssThetaMax - theta) / pssThetaSpan;
+  // ReprojectionRectification: r = t sin(theta), uniform in r.
+  float texelLength = sinTheta > 0.0 ? min(pssRMax / (columns * sinTheta), 1e30) : 1e30;
+  hit = min(s / texelLength, columns);
+  form = vec4(0.0, texelLength, 1.0, 0.0);
+}
+
+float pssScatteredFraction(vec3 omega, float s)
+{
+  float row, z, hit;
+  vec4 form;
+  pssRayInMap(omega, s, row, z, hit, form);
 
   vec4 a[PSS_LAYERS]; // FourierRayCoefficients, layer by layer like the basis
   for (int l = 0; l < PSS_LAYERS; ++l)
@@ -66,8 +101,8 @@ float pssScatteredFraction(vec3 omega, float s)
       v = 1.04 * (v - 0.5) + 0.52; // FourierBasis SuppressRinging (Sec. 4.2)
     }
     v = clamp(v, 0.0, 1.0);
-    float tEnd = whole ? end * texelLength : s;
-    fraction += pssSegmentWeight(pssSigmaT, begin * texelLength, tEnd) * v;
+    float tEnd = whole ? pssTexelDistance(form, end) : s;
+    fraction += pssSegmentWeight(pssSigmaT, pssTexelDistance(form, begin), tEnd) * v;
   }
   return fraction;
 }

@@ -4,7 +4,9 @@
 // (ScatteringOracle PrefilterRow). Sums are kept in fp32 whatever the storage precision.
 // PSS_LAYERS (M/2) and PSS_IMAGE_FORMAT are defined by the pass.
 layout(local_size_x = 64) in;
-layout(r32f, binding = 0) uniform readonly image2D pssRectifiedShadowMap;
+// The rectified shadow map: the R32F texture of the reprojection, or the depth texture the
+// linear rectification rendered directly (both read texel by texel).
+uniform sampler2D pssRectifiedShadowMap;
 layout(PSS_IMAGE_FORMAT, binding = 1) uniform writeonly image2DArray pssFilteredBasis;
 // Per row, the reference ray's distance at texel boundary u as (x + y u) / (z + w u): uniform
 // steps Delta_opt for the reprojection rectification (Sec. 4.1), a projective (harmonic)
@@ -45,7 +47,7 @@ void main()
   }
   for (int i = begin; i < end; ++i)
   {
-    float z = imageLoad(pssRectifiedShadowMap, ivec2(i, row)).r;
+    float z = texelFetch(pssRectifiedShadowMap, ivec2(i, row), 0).r;
     float tCur = pssRowDistance(ray, i + 1);
     float share = pssTexelShare(tStart, tPrev, tCur, pssSigmaT);
     for (int l = 0; l < PSS_LAYERS; ++l)

@@ -106,10 +106,9 @@ TEST(RectificationChoice, LightFrustumNearPlane)
     }
   }
   std::printf("best near/far ratio %.4f: error %.4f (camera's near plane: %.4f)\n", bestRatio, best, atZero);
-  EXPECT_LT(best, atZero);
-  // The product's choice is within 2% of the best measured here.
-  const LinearRectification chosen(cam, SpheresLight(), 0.1, LinearNearRatio);
-  EXPECT_LT(RunPipeline(chosen, 16, 256, 256, Sigma, pixels.Directions, pixels.Exact).VersusExact, 1.02 * best);
+  // With nothing near the eye, a larger near plane helps (see LinearNearRatio for the scene
+  // where it does not).
+  EXPECT_LT(best, 0.9 * atZero);
 }
 
 TEST(RectificationChoice, SwitchingAngle)

@@ -20,18 +20,30 @@ add_test(NAME Rendering.DemoWritesPNG
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/demo-test.png -P ${CMAKE_CURRENT_SOURCE_DIR}/RunDemo.cmake)
 
 # The passes, rendered (under Xvfb): GPU against the core's oracle and against closed forms.
-foreach (name TestClosedForm TestPassRobustness TestPrefilterOracle TestScatteringAccuracy)
+foreach (name TestClosedForm TestPassRobustness TestPrefilterOracle TestRectifiedShadowMap TestScatteringAccuracy)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
     VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::opengl)
   vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2)
-  if (NOT name STREQUAL "TestScatteringAccuracy")
+  if (NOT name MATCHES "TestScatteringAccuracy|TestRectifiedShadowMap")
     add_test(NAME Rendering.${name} COMMAND ${name})
   endif ()
 endforeach ()
 # Bounds on the relative RMSE of the default configuration (M 16) against ray marching, per
 # scene: about 1.3 times what was measured (docs/decisions.md). Thin, many occluders carry the
 # most high-frequency visibility along the rays, which M = 16 frequencies smooth.
+# Stage 1 alone, both rectifications (TestRectifiedShadowMap): the oracle's exact march over
+# the GPU's 512^2 rectified map against ray marching; bounds 1.5 times what was measured.
+foreach (case spheres:reprojection:0.002 spheres:linear:0.011 scaffold:reprojection:0.006
+    scaffold:linear:0.02 colonnade:reprojection:0.04 colonnade:linear:0.03
+    forest:reprojection:0.1 forest:linear:0.115)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 scene)
+  list(GET parts 1 mode)
+  list(GET parts 2 bound)
+  add_test(NAME Rendering.RectifiedMap.${scene}.${mode}
+    COMMAND TestRectifiedShadowMap ${scene} ${mode} ${bound})
+endforeach ()
 foreach (scene_bound spheres:0.006 scaffold:0.027 colonnade:0.08 forest:0.12)
   string(REPLACE ":" ";" pair ${scene_bound})
   list(GET pair 0 scene)

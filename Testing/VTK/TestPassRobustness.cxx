@@ -93,21 +93,29 @@ int main()
     Check(MaxDifference(before, after) < 1e-6, "same image after ReleaseGraphicsResources");
     Check(GLErrors(v.Window) == 0, "no GL error after ReleaseGraphicsResources");
 
-    // Timing: every stage is named and measured.
+    // Timing: every stage is named and measured; the linear rectification renders the map
+    // rectified, so it has no rectification (resampling) stage (Sec. 6.1).
     pass->TimingOn();
-    pass->Modified();
-    v.Render();
-    std::ostringstream stages;
-    for (int i = 0; i < pass->GetNumberOfStages(); ++i)
+    for (const bool linear : { false, true })
     {
-      stages << pass->GetStageName(i) << "=" << pass->GetStageMilliseconds(i) << " ";
-      Check(pass->GetStageMilliseconds(i) >= 0.0, "stage time measured");
+      pass->SetRectification(linear ? vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR
+                                    : vtkPrefilteredScatteringPass::RECTIFICATION_REPROJECTION);
+      v.Render();
+      std::ostringstream stages;
+      for (int i = 0; i < pass->GetNumberOfStages(); ++i)
+      {
+        stages << pass->GetStageName(i) << "=" << pass->GetStageMilliseconds(i) << " ";
+        Check(pass->GetStageMilliseconds(i) >= 0.0, "stage time measured");
+      }
+      std::printf("%s stages (%s): %s\n", linear ? "linear" : "reprojection",
+        pass->GetStageTimerKind(), stages.str().c_str());
+      Check(stages.str().find("shadow map=") != std::string::npos &&
+          stages.str().find("prefilter=") != std::string::npos &&
+          stages.str().find("composite=") != std::string::npos,
+        "shadow map, prefilter and composite are timed");
+      Check((stages.str().find("rectification=") != std::string::npos) == !linear,
+        "a rectification stage exactly for the reprojection");
     }
-    std::printf("stages (%s): %s\n", pass->GetStageTimerKind(), stages.str().c_str());
-    Check(stages.str().find("rectification=") != std::string::npos &&
-        stages.str().find("prefilter=") != std::string::npos &&
-        stages.str().find("composite=") != std::string::npos,
-      "rectification, prefilter and composite are timed");
     std::ostringstream print;
     pass->Print(print);
     Check(print.str().find("NumberOfCoefficients: 16") != std::string::npos, "PrintSelf");

@@ -13,9 +13,7 @@
 #include "Rectification.h"
 #include "ScatteringOracle.h"
 #include "ScatteringPhysics.h"
-#include "TransmittanceWeights.h"
 
-#include "vtkMatrix4x4.h"
 
 #include <algorithm>
 #include <cmath>
@@ -42,11 +40,14 @@ double Percentile(std::vector<double> v, double p)
 int main()
 {
   const int width = 320, height = 180, columns = 256, rows = 160;
+  for (int mode : { vtkPrefilteredScatteringPass::RECTIFICATION_REPROJECTION,
+         vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR })
   for (int regions : { 1, 3 })
   {
     for (int bits : { 8, 16, 32 })
     {
       vtkNew<vtkPrefilteredScatteringPass> pass;
+      pass->SetRectification(mode);
       ScatteringView v;
       if (!v.Setup("spheres", pass, width, height))
       {
@@ -69,9 +70,17 @@ int main()
         return 1;
       }
       const long shadowed = std::count_if(map.Depth.begin(), map.Depth.end(), [](float z) { return z < 1.0f; });
-      const std::vector<double>& steps = pass->GetRowReferenceSteps();
-      const pss::FilteredBasis cpu = pss::Prefilter(
-        map, [&](int row) { return pss::UniformTexelBoundaries(columns, steps[row]); },
+      const std::vector<double>& forms = pass->GetRowTexelDistanceForms();
+      const auto rowBoundaries = [&](int row) {
+        const glm::dvec4 form(forms[4 * row], forms[4 * row + 1], forms[4 * row + 2], forms[4 * row + 3]);
+        std::vector<double> t(size_t(columns) + 1);
+        for (int u = 0; u <= columns; ++u)
+        {
+          t[u] = pss::Rectification::TexelDistance(form, u);
+        }
+        return t;
+      };
+      const pss::FilteredBasis cpu = pss::Prefilter(map, rowBoundaries,
         pass->GetNumberOfCoefficients(), regions, pass->GetExtinction());
       double basisError = 0.0;
       for (size_t i = 0; i < cpu.Values.size(); ++i)
@@ -81,43 +90,25 @@ int main()
 
       // Stage 3, pixel by pixel: the oracle's EvaluateRay on the GPU's textures.
       const pss::Rectification& rect = *pass->GetLastRectification();
-      vtkCamera* camera = v.Renderer->GetActiveCamera();
-      vtkNew<vtkMatrix4x4> clipToWorld;
-      clipToWorld->DeepCopy(camera->GetCompositeProjectionTransformMatrix(double(width) / height, -1, 1));
-      clipToWorld->Invert();
-      const glm::dvec3 eye = rect.Camera().Eye;
       const double radiance = pass->GetAlbedo() * pss::IsotropicPhase(); // E = 1, white
       vtkFloatArray* rgb = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
-      vtkFloatArray* depth = v.Capture->GetDepth();
       std::vector<double> errors;
       for (int y = 0; y < height; y += 2)
       {
         for (int x = 0; x < width; x += 2)
         {
-          const vtkIdType i = vtkIdType(y) * width + x;
-          double ndc[4] = { 2.0 * (x + 0.5) / width - 1.0, 2.0 * (y + 0.5) / height - 1.0,
-            2.0 * depth->GetValue(i) - 1.0, 1.0 };
-          double world[4];
-          clipToWorld->MultiplyPoint(ndc, world);
-          const glm::dvec3 ray = glm::dvec3(world[0], world[1], world[2]) / world[3] - eye;
-          const double s = glm::length(ray);
-          const glm::dvec3 omega = ray / s;
-          pss::OracleRay o;
-          const pss::RectifiedCoordinates at = rect.ToRectified(eye + s * omega);
-          o.Row = at.Row * rows;
-          o.Depth = at.Depth;
-          o.HitColumn = at.Column * columns;
-          o.HitDistance = s;
-          o.Boundaries = rect.RayTexelBoundaries(omega, columns);
+          const pss::OracleRay o = PixelOracleRay(v, rect, columns, rows, x, y);
           const double expected =
             pss::EvaluateRay(gpu, o, pass->GetExtinction(), pass->GetRingingSuppression());
-          errors.push_back(std::abs(rgb->GetComponent(i, 0) / radiance - expected));
+          errors.push_back(std::abs(rgb->GetComponent(vtkIdType(y) * width + x, 0) / radiance - expected));
         }
       }
       const double p99 = Percentile(errors, 0.99), worst = Percentile(errors, 1.0);
-      std::printf("regions %d, %2d bit: %ld shadowed texels; filtered basis max |GPU - oracle| "
+      Check(pass->GetLastFrameLinear() == (mode == vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR),
+        "the rectification asked for");
+      std::printf("%s, regions %d, %2d bit: %ld shadowed texels; filtered basis max |GPU - oracle| "
                   "%.2e (tolerance %.2e); scattered fraction |GPU - oracle| 99%% %.2e, max %.2e\n",
-        regions, bits, shadowed, basisError, BasisTolerance(bits), p99, worst);
+        pass->GetLastFrameLinear() ? "linear" : "reprojection", regions, bits, shadowed, basisError, BasisTolerance(bits), p99, worst);
       Check(shadowed > columns * rows / 50, "the rectified map holds the spheres' shadows");
       Check(basisError <= BasisTolerance(bits), "filtered basis matches the oracle");
       // The composite's own arithmetic is fp32 (row, depth, weights): 99% of the pixels agree

@@ -9,11 +9,15 @@
 #include "vtkScatteringGeometry.h"
 #include "vtkScatteringPass.h"
 
+#include "Rectification.h"
+#include "ScatteringOracle.h"
+
 #include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
@@ -130,6 +134,38 @@ struct ScatteringView
     return { d[0], d[1], d[2] };
   }
 };
+
+/**
+ * The oracle's view of pixel (x, y) of the last captured frame: its row, depth and hit column
+ * in @p rect's map of columns x rows texels, from the captured depth (in double).
+ */
+inline pss::OracleRay PixelOracleRay(ScatteringView& v, const pss::Rectification& rect,
+  int columns, int rows, int x, int y)
+{
+  int size[2];
+  v.Capture->GetSize(size);
+  vtkNew<vtkMatrix4x4> clipToWorld;
+  clipToWorld->DeepCopy(v.Renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+    double(size[0]) / size[1], -1, 1));
+  clipToWorld->Invert();
+  const double depth = v.Capture->GetDepth()->GetValue(vtkIdType(y) * size[0] + x);
+  double ndc[4] = { 2.0 * (x + 0.5) / size[0] - 1.0, 2.0 * (y + 0.5) / size[1] - 1.0,
+    2.0 * depth - 1.0, 1.0 };
+  double world[4];
+  clipToWorld->MultiplyPoint(ndc, world);
+  const glm::dvec3 eye = rect.Camera().Eye;
+  const glm::dvec3 ray = glm::dvec3(world[0], world[1], world[2]) / world[3] - eye;
+  const double s = glm::length(ray);
+  const glm::dvec3 omega = ray / s;
+  pss::OracleRay o;
+  const pss::RectifiedCoordinates at = rect.ToRectified(eye + s * omega);
+  o.Row = at.Row * rows;
+  o.Depth = at.Depth;
+  o.HitColumn = at.Column * columns;
+  o.HitDistance = s;
+  o.Boundaries = rect.RayTexelBoundaries(omega, columns);
+  return o;
+}
 
 } // namespace test
 } // namespace pss

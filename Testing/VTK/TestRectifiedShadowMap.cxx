@@ -1,0 +1,78 @@
+// Stage 1 on its own: does the GPU's rectified shadow map hold the scene's shadows? The
+// oracle's brute-force march over the read-back map (ScatteringOracle MarchRay: exact
+// visibility from the map, each pixel's own texel distances, no Fourier series) against the
+// ray-marched pass (its own standard shadow map, 1024 steps). What is left is the map's
+// resolution: TestRectifiedShadowMap SCENE [reprojection|linear] BOUND.
+#include "pssTestRendering.h"
+#include "vtkPrefilteredScatteringPass.h"
+#include "vtkRayMarchedScatteringPass.h"
+
+#include "ScatteringPhysics.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+using namespace pss::test;
+
+int main(int argc, char* argv[])
+{
+  const std::string scene = argc > 1 ? argv[1] : "spheres";
+  const bool linear = argc > 2 && std::string(argv[2]) == "linear";
+  const double bound = argc > 3 ? std::atof(argv[3]) : 0.05;
+  const int width = 240, height = 135, columns = 512, rows = 512;
+  const double sigma = 0.08;
+
+  vtkNew<vtkRayMarchedScatteringPass> reference;
+  reference->SetStepCount(1024);
+  reference->SetShadowMapSize(4096, 4096);
+  reference->SetExtinction(sigma);
+  reference->ScatteringOnlyOn();
+  ScatteringView r;
+  if (!r.Setup(scene, reference, width, height))
+  {
+    return 1;
+  }
+  vtkSmartPointer<vtkImageData> ref = r.Render();
+
+  vtkNew<vtkPrefilteredScatteringPass> pass;
+  pass->SetRectification(linear ? vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR
+                                : vtkPrefilteredScatteringPass::RECTIFICATION_REPROJECTION);
+  pass->SetShadowMapSize(columns, rows);
+  pass->SetExtinction(sigma);
+  pass->ScatteringOnlyOn();
+  ScatteringView v;
+  if (!v.Setup(scene, pass, width, height))
+  {
+    return 1;
+  }
+  v.Render();
+  Check(pass->GetLastFrameLinear() == linear, "the rectification asked for");
+  v.Window->MakeCurrent();
+  pss::RectifiedShadowMap map;
+  if (!pass->ReadRectifiedShadowMap(map))
+  {
+    return 1;
+  }
+  const double radiance = pass->GetAlbedo() * pss::IsotropicPhase();
+  vtkFloatArray* rgb = vtkFloatArray::SafeDownCast(ref->GetPointData()->GetScalars());
+  double se = 0.0, sr = 0.0;
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      const pss::OracleRay o = PixelOracleRay(v, *pass->GetLastRectification(), columns, rows, x, y);
+      const double march = pss::MarchRay(map, o, sigma);
+      const double expected = rgb->GetComponent(vtkIdType(y) * width + x, 0) / radiance;
+      se += (march - expected) * (march - expected);
+      sr += expected * expected;
+    }
+  }
+  const double error = std::sqrt(se / sr);
+  std::printf("%s, %s map %dx%d: march over the map against ray marching: relative RMSE %.4f (bound %.3f)\n",
+    scene.c_str(), linear ? "linear" : "reprojection", columns, rows, error, bound);
+  Check(error < bound, "the rectified map holds the scene's shadows");
+  return Failures() != 0;
+}
