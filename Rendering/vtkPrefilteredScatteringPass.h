@@ -113,7 +113,7 @@ public:
   /**
    * How the shadow map is rectified. Auto (the default) renders it rectified with the linear
    * matrix of Sec. 6.1 (no resampling pass) while every view ray stays at least 15 deg from
-   * the light's direction of travel and 5 deg from the direction towards the light, and
+   * the light's direction of travel and 10 deg from the direction towards the light, and
    * resamples a standard shadow map (reprojection, Sec. 3.2) otherwise: the linear
    * construction degenerates as view rays approach the light axis (pss::SelectRectification
    * has the measurements). Linear forces it wherever it can be built (a warning where not);

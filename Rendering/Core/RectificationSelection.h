@@ -11,12 +11,14 @@
  * approaches the axis. Auto uses it only while every view ray keeps away from the axis:
  *   - at least LinearMinAngleAlongLight (15 deg) from the light's travel direction (the light
  *     behind the camera), and
- *   - at least LinearMinAngleAgainstLight (5 deg) from the direction towards the light,
- * and the reprojection otherwise, which works everywhere. The angles are measured
- * (Core.RectificationChoice.SwitchingAngle, whole method against the exact integral, M 16,
- * 256^2): with the light behind, the linear error is 0.85% at 12.5 deg and 10.7% at 10 deg
- * (reprojection 0.8%); looking into the light it stays at 0.66% down to 4 deg, 0.85% at 3 deg,
- * 1.4% at 1 deg (reprojection 0.65%). Each threshold keeps a margin above the breakdown.
+ *   - at least LinearMinAngleAgainstLight (10 deg) from the direction towards the light,
+ * and the reprojection otherwise, which works everywhere. The angles are measured: in the
+ * core (Core.RectificationChoice.SwitchingAngle, whole method against the exact integral,
+ * M 16, 256^2), with the light behind, the linear error is 0.85% at 12.5 deg and 10.7% at
+ * 10 deg (reprojection 0.8%); looking into the light it stays at 0.66% down to 4 deg (1.4% at
+ * 1 deg). On the GPU (Rendering.TestRectificationModes, spheres with a low light, 512^2) the
+ * linear error looking into the light is 1.6% at 8 deg and 4.8% at 6 deg against 1.3% for
+ * the reprojection, hence 10 deg on that side too.
  */
 
 #include "Rectification.h"
@@ -43,7 +45,7 @@ struct RectificationChoice
 
 /// Auto's thresholds (radians), see the file comment.
 constexpr double LinearMinAngleAlongLight = 15.0 * 3.14159265358979323846 / 180.0;
-constexpr double LinearMinAngleAgainstLight = 5.0 * 3.14159265358979323846 / 180.0;
+constexpr double LinearMinAngleAgainstLight = 10.0 * 3.14159265358979323846 / 180.0;
 
 /**
  * The light frustum's near plane as a fraction of its far plane for the linear rectification;

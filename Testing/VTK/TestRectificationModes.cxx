@@ -105,23 +105,29 @@ vtkSmartPointer<vtkRayMarchedScatteringPass> Reference()
 int main()
 {
   // 1. Random views of the spheres scene: eye on a ring around it, light from the upper
-  // hemisphere; three views aimed close to the light (into it and away from it).
+  // hemisphere; then views on both sides of Auto's criterion with a low light: looking into
+  // it (3 to 8 deg from the light direction) and with it behind the camera (12 to 18 deg).
   std::mt19937 rng(2014);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<View> views;
-  for (int i = 0; i < 10; ++i)
+  for (int i = 0; i < 8; ++i)
   {
     const double a = 6.2832 * u(rng), h = 1.0 + 5.0 * u(rng), r = 9.0 + 5.0 * u(rng);
     const glm::dvec3 light = glm::normalize(glm::dvec3(u(rng) - 0.5, -0.3 - u(rng), u(rng) - 0.5));
-    const glm::dvec3 eye(r * std::cos(a), h, r * std::sin(a));
-    glm::dvec3 focal(0.0, 1.0, 0.0);
-    if (i >= 7)
-    {
-      // Aim within a few degrees of the criterion: into the light, or along it.
-      const glm::dvec3 axis = i == 9 ? light : -light;
-      focal = eye + glm::normalize(glm::normalize(focal - eye) + (1.5 + 0.3 * i) * axis);
-    }
-    views.push_back({ eye, focal, light });
+    views.push_back({ glm::dvec3(r * std::cos(a), h, r * std::sin(a)), { 0.0, 1.0, 0.0 }, light });
+  }
+  const glm::dvec3 lowLight = glm::normalize(glm::dvec3(-0.3, -0.4, -0.87));
+  const glm::dvec3 down = glm::normalize(glm::cross(lowLight, glm::cross(glm::dvec3(0, -1, 0), lowLight)));
+  for (const double minAngle : { 3.0, 4.5, 6.0, 8.0, -12.0, -14.0, -16.0, -18.0 })
+  {
+    // Tilted in the view-up plane: the axis is half the vertical view angle (15 deg) off the
+    // view direction at the frustum's top or bottom face. Negative: the light behind.
+    const bool behind = minAngle < 0.0;
+    const double beta = (15.0 + std::abs(minAngle)) * M_PI / 180.0;
+    const glm::dvec3 axis = behind ? lowLight : -lowLight;
+    const glm::dvec3 eye = behind ? glm::dvec3(0.5, 3.0, 13.0) : glm::dvec3(0.5, 1.5, -9.0);
+    const glm::dvec3 forward = std::cos(beta) * axis + std::sin(beta) * down;
+    views.push_back({ eye, eye + forward, lowLight });
   }
   const auto reference = RenderViews(Reference(), views);
   const auto linear = RenderViews(Prefiltered(vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR), views);
@@ -139,8 +145,12 @@ int main()
     const double ea = RelativeError(automatic[i], reference[i]);
     vtkNew<vtkScatteringImageMetrics> level;
     level->Compare(reference[i], reference[i]);
-    std::printf("view %zu (%s for auto; reference RMS %.4f): linear %.4f, reprojection %.4f, auto %.4f\n", i,
-      suitable ? "linear" : "reprojection", level->GetReferenceRMS(), el, er, ea);
+    const pss::ReprojectionBounds b = pss::ComputeReprojectionBounds(
+      camera, pss::EpipolarFrame::Make(camera.Eye, views[i].Light));
+    std::printf("view %2zu (%5.1f deg from the light's travel, %5.1f from the light; %s for auto; "
+                "reference RMS %.4f): linear %.4f, reprojection %.4f, auto %.4f\n",
+      i, b.ThetaMin * 180 / M_PI, 180 - b.ThetaMax * 180 / M_PI, suitable ? "linear" : "reprojection",
+      level->GetReferenceRMS(), el, er, ea);
     Check(level->GetReferenceRMS() > 1e-3, "the view shows scattered light");
     Check(Finite(automatic[i]) && Finite(linear[i]) && Finite(reprojection[i]), "finite images");
     if (suitable)
@@ -153,30 +163,26 @@ int main()
   // Bounds: 1.5 times the largest error measured over these views (docs/decisions.md).
   std::printf("worst: linear where Auto takes it %.4f, reprojection %.4f, auto %.4f\n", worstLinear,
     worstReprojection, worstAuto);
-  Check(worstLinear < 0.03, "linear within its bound where Auto uses it");
-  Check(worstReprojection < 0.03, "reprojection within its bound everywhere");
-  Check(worstAuto < 0.03, "auto within its bound everywhere");
+  // Measured 1.16%, 1.33%, 1.33% (512^2, M 16, 160x90).
+  Check(worstLinear < 0.02, "linear within its bound where Auto uses it");
+  Check(worstReprojection < 0.02, "reprojection within its bound everywhere");
+  Check(worstAuto < 0.02, "auto within its bound everywhere");
 
-  // 2. Sweep across the switch: turn the camera towards the light in steps of 0.25 deg
-  // through the 5 deg criterion; neighbouring frames must not jump more at the switch than
-  // the bound.
+  // 2. Sweep across the switch: turn the camera towards the low light in steps of 0.25 deg
+  // through Auto's 10 deg criterion; neighbouring frames must not jump more at the switch
+  // than the bound.
   {
-    const glm::dvec3 light = glm::normalize(glm::dvec3(-0.3, -0.85, -0.43));
-    const glm::dvec3 eye(0.0, 1.5, -9.0);
-    const glm::dvec3 up(0, 1, 0);
     std::vector<View> sweep;
     std::vector<bool> usesLinear;
+    const glm::dvec3 eye(0.5, 1.5, -9.0);
     for (int k = 0; k <= 24; ++k)
     {
-      // Angle between the view direction and the direction towards the light.
-      const double halfView = 15.0; // half the vertical view angle of 30 deg
-      const double beta = (halfView + 2.0 + 0.25 * k) * M_PI / 180.0;
-      const glm::dvec3 side = glm::normalize(glm::cross(-light, glm::cross(up, -light)));
-      const glm::dvec3 forward = std::cos(beta) * -light - std::sin(beta) * side;
-      sweep.push_back({ eye, eye + forward, light });
-      const pss::CameraFrustum camera =
-        pss::CameraFrustum::LookAt(eye, eye + forward, up, 30.0, double(Width) / Height, 0.1, 100.0);
-      usesLinear.push_back(pss::LinearRectificationSuitable(camera, light));
+      const double beta = (15.0 + 7.0 + 0.25 * k) * M_PI / 180.0; // 7 .. 13 deg from the light
+      const glm::dvec3 forward = std::cos(beta) * -lowLight + std::sin(beta) * down;
+      sweep.push_back({ eye, eye + forward, lowLight });
+      const pss::CameraFrustum camera = pss::CameraFrustum::LookAt(
+        eye, eye + forward, { 0, 1, 0 }, 30.0, double(Width) / Height, 0.1, 100.0);
+      usesLinear.push_back(pss::LinearRectificationSuitable(camera, lowLight));
     }
     auto pass = Prefiltered(vtkPrefilteredScatteringPass::RECTIFICATION_AUTO);
     const auto frames = RenderViews(pass, sweep);
@@ -198,11 +204,28 @@ int main()
         elsewhere = std::max(elsewhere, step);
       }
     }
+    // The jump itself, without the camera's motion: both modes at the first frame past the
+    // switch.
+    size_t first = 1;
+    while (first < usesLinear.size() && usesLinear[first] == usesLinear[first - 1])
+    {
+      ++first;
+    }
+    const std::vector<View> at = { sweep[std::min(first, sweep.size() - 1)] };
+    const auto asLinear = RenderViews(Prefiltered(vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR), at);
+    const auto asReprojection =
+      RenderViews(Prefiltered(vtkPrefilteredScatteringPass::RECTIFICATION_REPROJECTION), at);
+    const double jump = RelativeError(asLinear[0], asReprojection[0]);
     std::printf("sweep: %d switch(es); largest frame-to-frame change at the switch %.4f, "
-                "elsewhere %.4f, of the ray-marched reference %.4f\n",
-      switches, atSwitch, elsewhere, refStep);
+                "elsewhere %.4f, of the ray-marched reference %.4f; linear against reprojection "
+                "at the switch %.4f\n",
+      switches, atSwitch, elsewhere, refStep, jump);
     Check(switches == 1, "the sweep crosses the criterion once");
-    Check(atSwitch < 0.02, "no visible jump at the switch (2% relative RMS)");
+    // Bounds: the change at the switch stays within the camera motion's own frame-to-frame
+    // change (1.2 times the largest elsewhere, measured 5.0% against 5.3%), and the two modes
+    // differ there by less than 2% relative RMS.
+    Check(atSwitch <= 1.2 * std::max(elsewhere, refStep), "no jump at the switch beyond the motion");
+    Check(jump < 0.02, "linear and reprojection agree at the switch");
   }
 
   // 3. A slab above the camera, outside its view, with the light coming from above: its
