@@ -64,6 +64,29 @@ vtk_module_build(
   CMAKE_DESTINATION ${pss_cmake_destination}
   TEST_DIRECTORY_NAME NONE)
 
+# Python: a package "prefilteredscattering" of our wrapped modules, against Debian's VTK 9.1
+# and python3-vtk9 (in ParaView the plugin's classes are reached through proxies instead).
+if (NOT PSS_WITH_PARAVIEW)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+  vtk_module_python_default_destination(pss_python_destination)
+  vtk_module_wrap_python(
+    MODULES ${pss_modules}
+    TARGET PSS::Python
+    PYTHON_PACKAGE prefilteredscattering
+    MODULE_DESTINATION ${pss_python_destination}
+    CMAKE_DESTINATION ${pss_cmake_destination}
+    LIBRARY_DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    INSTALL_HEADERS OFF
+    INSTALL_EXPORT PSSPython
+    BUILD_STATIC OFF)
+  # The package's __init__ gathers the modules: from prefilteredscattering import vtk...
+  set(pss_python_dir ${CMAKE_BINARY_DIR}/${pss_python_destination}/prefilteredscattering)
+  configure_file(Wrapping/Python/__init__.py ${pss_python_dir}/__init__.py COPYONLY)
+  install(FILES Wrapping/Python/__init__.py
+    DESTINATION ${pss_python_destination}/prefilteredscattering)
+  set(PSS_PYTHONPATH ${CMAKE_BINARY_DIR}/${pss_python_destination})
+endif ()
+
 add_subdirectory(Examples)
 if (BUILD_TESTING)
   add_subdirectory(Testing)

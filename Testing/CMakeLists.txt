@@ -1,4 +1,8 @@
-# Test suites: Core/ (GoogleTest, no GL), VTK/ (VTK classes, no GL), Rendering/ (under a display).
+# Test suites: Core/ (GoogleTest, no GL), VTK/ (VTK classes and rendering under a display),
+# Install/ (the CMake package), Python/ (the wrapped package, VTK 9.1 only), Plugin/ (ParaView).
 add_subdirectory(Core)
 add_subdirectory(VTK)
 add_subdirectory(Install)
+if (NOT PSS_WITH_PARAVIEW)
+  add_subdirectory(Python)
+endif ()

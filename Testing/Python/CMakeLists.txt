@@ -1,0 +1,21 @@
+# Python tests, against Debian's VTK 9.1 (python3-vtk9 unpacked in .deps) and our package.
+# They run the system's /usr/bin/python3, whose ABI Debian's vtkmodules are built for.
+set(pss_vtk_python ${VTK_PREFIX_PATH}/${VTK_PYTHONPATH})
+if (NOT EXISTS ${pss_vtk_python})
+  get_filename_component(pss_vtk_python "${VTK_DIR}/../../../python3/dist-packages" ABSOLUTE)
+endif ()
+set(pss_python_env
+  "PYTHONPATH=${pss_vtk_python}:${PSS_PYTHONPATH}"
+  "LD_LIBRARY_PATH=${VTK_PREFIX_PATH}/lib/x86_64-linux-gnu:${CMAKE_BINARY_DIR}/lib")
+
+add_test(NAME Python.TestPythonPass
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/TestPythonPass.py
+    -B ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline -T ${CMAKE_BINARY_DIR}/Testing/Temporary)
+add_test(NAME Python.ExampleGodRays
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/Examples/Python/god_rays.py
+    --output ${CMAKE_BINARY_DIR}/Testing/Temporary/god_rays.png --size 320 180)
+add_test(NAME Python.ExampleSlider
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/Examples/Python/slider.py --frames 3)
+set_tests_properties(Python.TestPythonPass Python.ExampleGodRays Python.ExampleSlider
+  PROPERTIES ENVIRONMENT "${pss_python_env}")
+set_tests_properties(Python.ExampleSlider PROPERTIES PASS_REGULAR_EXPRESSION "extinction 0.300: scattered True")

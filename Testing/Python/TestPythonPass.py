@@ -1,0 +1,113 @@
+#!/usr/bin/env python3
+"""The Python face of the product: every parameter round-trips and clamps, wrong types and
+values give an error (never a crash), and a rendered image matches its baseline (VTK's Python
+testing helpers). Run: TestPythonPass.py -B <baseline dir> -T <temporary dir>."""
+import os
+import sys
+
+from vtkmodules.test import Testing
+from vtkmodules.test.ErrorObserver import vtkErrorObserver
+from vtkmodules.vtkRenderingCore import vtkRenderWindow
+from vtkmodules.vtkRenderingOpenGL2 import vtkOpenGLRenderer
+
+from prefilteredscattering import (vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass,
+                                   vtkScatteringCapturePass, vtkScatteringImageIO,
+                                   vtkScatteringImageMetrics)
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "Examples", "Python"))
+from god_rays import add_god_rays, build_scene  # noqa: E402
+
+
+class TestPythonPass(Testing.vtkTest):
+    def test_parameters_round_trip_and_clamp(self):
+        p = vtkPrefilteredScatteringPass()
+        # Defaults, as documented.
+        self.assertEqual((p.GetExtinction(), p.GetAlbedo(), p.GetAnisotropy()), (0.05, 1.0, 0.0))
+        self.assertEqual((p.GetMaxDistance(), p.GetScatteringScale()), (0.0, 1.0))
+        self.assertEqual((p.GetNumberOfCoefficients(), p.GetStoragePrecision()), (16, 16))
+        self.assertEqual((p.GetNumberOfRegions(), p.GetRingingSuppression()), (1, True))
+        self.assertEqual(p.GetShadowMapSize(), (0, 0))
+        self.assertEqual(p.GetRectification(), p.RECTIFICATION_AUTO)
+        # Round trips.
+        for name, value in (("Extinction", 0.2), ("Albedo", 0.5), ("Anisotropy", -0.4),
+                            ("MaxDistance", 12.5), ("ScatteringScale", 3.0),
+                            ("NumberOfCoefficients", 64), ("StoragePrecision", 8),
+                            ("NumberOfRegions", 2), ("RingingSuppression", False),
+                            ("ScatteringOnly", True), ("Timing", True),
+                            ("Rectification", p.RECTIFICATION_REPROJECTION)):
+            getattr(p, "Set" + name)(value)
+            self.assertEqual(getattr(p, "Get" + name)(), value, name)
+        p.SetShadowMapSize(512, 256)
+        self.assertEqual(p.GetShadowMapSize(), (512, 256))
+        p.SetRectificationToLinear()
+        self.assertEqual(p.GetRectification(), p.RECTIFICATION_LINEAR)
+        # Clamping to the documented ranges.
+        for name, value, clamped in (("Extinction", -1.0, 0.0), ("Albedo", 2.0, 1.0),
+                                     ("Anisotropy", 1.0, 0.99), ("NumberOfRegions", 9, 3),
+                                     ("Rectification", 7, p.RECTIFICATION_REPROJECTION)):
+            getattr(p, "Set" + name)(value)
+            self.assertEqual(getattr(p, "Get" + name)(), clamped, name)
+        r = vtkRayMarchedScatteringPass()
+        self.assertEqual(r.GetStepCount(), 256)
+        r.SetStepCount(0)
+        self.assertEqual(r.GetStepCount(), 1)
+
+    def test_wrong_type_and_value_are_errors(self):
+        p = vtkPrefilteredScatteringPass()
+        with self.assertRaises(TypeError):
+            p.SetExtinction("thick")
+        with self.assertRaises(TypeError):
+            p.SetNumberOfCoefficients(16.5)
+        errors = vtkErrorObserver()
+        p.AddObserver("ErrorEvent", errors)
+        p.SetNumberOfCoefficients(7)
+        errors.check_error("must be 8, 16, 32 or 64")
+        self.assertEqual(p.GetNumberOfCoefficients(), 16)
+        p.SetStoragePrecision(12)
+        errors.check_error("must be 8, 16 or 32")
+        self.assertEqual(p.GetStoragePrecision(), 16)
+        io = vtkScatteringImageIO()
+        io.AddObserver("ErrorEvent", errors)
+        self.assertFalse(io.Write(None, "x.png"))
+        errors.check_error("needs an image")
+
+    def test_image_against_baseline(self):
+        renderer = vtkOpenGLRenderer()
+        renderer.SetBackground(0.02, 0.02, 0.03)
+        build_scene(renderer)
+        scattering = add_god_rays(renderer)
+        window = vtkRenderWindow()
+        window.SetSize(400, 225)
+        window.SetOffScreenRendering(True)
+        window.AddRenderer(renderer)
+        window.Render()
+        self.assertTrue(scattering.GetLastFrameScattered())
+        # Threshold 0.15, VTK's default for its Python tests (identical renders score 0).
+        Testing.compareImage(window, Testing.getAbsImagePath("TestPythonPass.png"), 0.15)
+
+    def test_float_capture_and_metrics(self):
+        renderer = vtkOpenGLRenderer()
+        build_scene(renderer)
+        scattering = add_god_rays(renderer, scale=1.0)
+        scattering.ScatteringOnlyOn()
+        capture = vtkScatteringCapturePass()
+        capture.SetDelegatePass(scattering)
+        renderer.SetPass(capture)
+        window = vtkRenderWindow()
+        window.SetSize(64, 36)
+        window.SetOffScreenRendering(True)
+        window.AddRenderer(renderer)
+        window.Render()
+        from vtkmodules.vtkCommonDataModel import vtkImageData
+        image = vtkImageData()
+        self.assertTrue(capture.GetColorImage(image, 3))
+        metrics = vtkScatteringImageMetrics()
+        self.assertTrue(metrics.Compare(image, image))
+        self.assertEqual(metrics.GetRMSError(), 0.0)
+        # In-scattered light of a white light, albedo 1: at most 1/(4 pi) of E, and some.
+        self.assertGreater(metrics.GetReferenceRMS(), 1e-3)
+        self.assertLess(metrics.GetReferenceRMS(), 1.0 / (4 * 3.14159265))
+
+
+if __name__ == "__main__":
+    Testing.main([(TestPythonPass, "test")])

@@ -1,0 +1,20 @@
+"""Prefiltered single scattering (Klehm, Seidel, Eisemann 2014) for VTK: god rays as render passes.
+
+    from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass
+    from prefilteredscattering import vtkPrefilteredScatteringPass
+
+    scattering = vtkPrefilteredScatteringPass()
+    scattering.SetDelegatePass(vtkRenderStepsPass())
+    scattering.SetExtinction(0.05)
+    renderer.SetPass(scattering)
+
+Every class of the C++ modules is here: the passes (vtkPrefilteredScatteringPass,
+vtkRayMarchedScatteringPass, their base vtkScatteringPass, vtkScatteringCapturePass) and the
+image helpers (vtkScatteringImageIO, vtkScatteringImageMetrics).
+"""
+
+# The passes need VTK's OpenGL implementation registered, as any VTK rendering script does.
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+
+from .pssRenderingScattering import *  # noqa: F401,F403
+from .pssFiltersScattering import *  # noqa: F401,F403
