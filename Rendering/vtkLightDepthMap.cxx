@@ -129,14 +129,8 @@ int vtkLightDepthMap::Render(
 void vtkLightDepthMap::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Opaque->ReleaseGraphicsResources(window);
-  if (this->Framebuffer)
-  {
-    this->Framebuffer->ReleaseGraphicsResources(window);
-  }
-  if (this->DepthTexture)
-  {
-    this->DepthTexture->ReleaseGraphicsResources(window);
-  }
+  // Deleted, not released with the window: they free themselves through their resource
+  // callbacks, also when the window has been finalized before (ParaView's view teardown).
   this->Framebuffer = nullptr;
   this->DepthTexture = nullptr;
 }

@@ -410,18 +410,24 @@ long long vtkPrefilteredScatteringPass::GetTextureMemoryBytes()
   return bytes;
 }
 
-void vtkPrefilteredScatteringPass::ReleaseScatteringResources(vtkWindow* w)
+void vtkPrefilteredScatteringPass::ReleaseScatteringResources(vtkWindow*, bool contextCurrent)
 {
   Resources& gl = *this->GL;
-  if (gl.RectifiedShadowMap)
+  gl.RectifiedShadowMap = nullptr; // frees itself through its resource callback
+  if (contextCurrent)
   {
-    gl.RectifiedShadowMap->ReleaseGraphicsResources(w);
-    gl.RectifiedShadowMap = nullptr;
+    gl.FilteredBasis.Release();
+    gl.RowRays.Release();
+    gl.RectifyProgram.Release();
+    gl.PrefilterProgram.Release();
   }
-  gl.FilteredBasis.Release();
-  gl.RowRays.Release();
-  gl.RectifyProgram.Release();
-  gl.PrefilterProgram.Release();
+  else
+  {
+    gl.FilteredBasis.Abandon();
+    gl.RowRays.Abandon();
+    gl.RectifyProgram.Abandon();
+    gl.PrefilterProgram.Abandon();
+  }
   this->PrefilterKey.clear();
 }
 

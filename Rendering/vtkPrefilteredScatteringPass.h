@@ -159,7 +159,7 @@ protected:
   std::string GetScatteredFractionSource() override;
   void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishComposite() override;
-  void ReleaseScatteringResources(vtkWindow* w) override;
+  void ReleaseScatteringResources(vtkWindow* w, bool contextCurrent) override;
 
   int NumberOfCoefficients = 16;
   int ShadowMapSize[2] = { 0, 0 };

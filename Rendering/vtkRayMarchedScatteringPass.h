@@ -47,7 +47,7 @@ protected:
   std::string GetScatteredFractionSource() override;
   void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishComposite() override;
-  void ReleaseScatteringResources(vtkWindow*) override {}
+  void ReleaseScatteringResources(vtkWindow*, bool) override {}
 
   int StepCount = 256;
   int ShadowMapSize[2] = { 0, 0 };

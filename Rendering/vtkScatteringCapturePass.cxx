@@ -152,12 +152,8 @@ void vtkScatteringCapturePass::ReleaseGraphicsResources(vtkWindow* w)
   this->Superclass::ReleaseGraphicsResources(w);
   delete this->CopyQuad;
   this->CopyQuad = nullptr;
-  if (this->Framebuffer)
-  {
-    this->Framebuffer->ReleaseGraphicsResources(w);
-    this->ColorTexture->ReleaseGraphicsResources(w);
-    this->DepthTexture->ReleaseGraphicsResources(w);
-  }
+  // Deleted rather than released with @p w: they free themselves through their resource
+  // callbacks, also after the window was finalized.
   this->Framebuffer = nullptr;
   this->ColorTexture = nullptr;
   this->DepthTexture = nullptr;

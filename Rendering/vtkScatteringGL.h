@@ -44,6 +44,8 @@ public:
   void Dispatch1D(int invocations, int localSize);
   void Dispatch2D(int width, int height, int localSize);
   void Release();
+  /// Forgets the object without GL calls: its context is gone, and the object with it.
+  void Abandon() { this->Handle = 0; this->BuiltSource.clear(); }
 
 private:
   unsigned int Handle = 0;
@@ -79,6 +81,12 @@ public:
   /// Reads layer-major RGBA floats: [layer][row][column][4].
   void Read(std::vector<float>& out) const;
   void Release();
+  /// Forgets the texture without GL calls (its context is gone).
+  void Abandon()
+  {
+    this->Handle = this->Format = 0;
+    this->Size[0] = this->Size[1] = this->Size[2] = 0;
+  }
 
 private:
   unsigned int Handle = 0;
@@ -96,6 +104,8 @@ public:
   void Upload(const std::vector<float>& values);
   void Bind(unsigned int binding) const;
   void Release();
+  /// Forgets the buffer without GL calls (its context is gone).
+  void Abandon() { this->Handle = 0; this->Capacity = 0; }
 
 private:
   unsigned int Handle = 0;

@@ -428,27 +428,26 @@ long long vtkScatteringPass::GetTextureMemoryBytes()
 void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->Superclass::ReleaseGraphicsResources(w);
-  this->ReleaseScatteringResources(w);
+  // VTK calls this with the context current, or (ParaView tearing a view down) after the
+  // window has been finalized. VTK's own GL objects free themselves through their resource
+  // callbacks when they are deleted; raw GL objects are deleted only with a live context.
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(w);
+  const bool contextCurrent = window && window->IsCurrent();
+  this->ReleaseScatteringResources(w, contextCurrent);
   this->LightDepthMap->ReleaseGraphicsResources(w);
   delete this->CompositeQuad;
   this->CompositeQuad = nullptr;
   delete this->CopyQuad;
   this->CopyQuad = nullptr;
   this->CompositeSource.clear();
-  if (this->SceneFramebuffer)
-  {
-    this->SceneFramebuffer->ReleaseGraphicsResources(w);
-    this->SceneColor->ReleaseGraphicsResources(w);
-    this->SceneDepth->ReleaseGraphicsResources(w);
-  }
   this->SceneFramebuffer = nullptr;
   this->SceneColor = nullptr;
   this->SceneDepth = nullptr;
-  if (!this->QueryPool.empty())
+  if (!this->QueryPool.empty() && contextCurrent)
   {
     glDeleteQueries(static_cast<GLsizei>(this->QueryPool.size()), this->QueryPool.data());
-    this->QueryPool.clear();
   }
+  this->QueryPool.clear();
   this->Stages.clear();
   this->Context = nullptr;
 }

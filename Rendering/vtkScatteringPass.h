@@ -149,8 +149,11 @@ protected:
   virtual void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) = 0;
   /// Releases the textures bound by SetScatteredFractionUniforms.
   virtual void FinishComposite() {}
-  /// Releases the subclass's own GL resources.
-  virtual void ReleaseScatteringResources(vtkWindow* w) = 0;
+  /**
+   * Releases the subclass's own GL resources; raw GL objects are deleted only when
+   * @p contextCurrent (else their context is gone, and they with it).
+   */
+  virtual void ReleaseScatteringResources(vtkWindow* w, bool contextCurrent) = 0;
 
   /// Stage timing: call BeginStage before and EndStage after each stage.
   void BeginStage(const char* name);

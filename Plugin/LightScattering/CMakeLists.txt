@@ -1,0 +1,7 @@
+paraview_add_plugin(LightScattering
+  REQUIRED_ON_CLIENT
+  REQUIRED_ON_SERVER
+  VERSION "${PROJECT_VERSION}"
+  MODULES PSS::LightScatteringView
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Views/vtk.module"
+  XML_DOCUMENTATION OFF)

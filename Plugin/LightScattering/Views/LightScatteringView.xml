@@ -1,0 +1,160 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="views">
+    <RenderViewProxy name="LightScatteringRenderView" class="vtkPVLightScatteringView"
+        label="Render View (Light Scattering)"
+        processes="client|renderserver|dataserver"
+        base_proxygroup="views" base_proxyname="RenderView">
+      <Documentation short_help="Render view with god rays">
+        ParaView's render view plus single scattering of a directional light (the sun) in a
+        homogeneous medium: volumetric light shafts, after Prefiltered Single Scattering
+        (Klehm, Seidel, Eisemann, I3D 2014), at constant cost per pixel.
+      </Documentation>
+
+      <IntVectorProperty name="ScatteringMethod" command="SetScatteringMethod"
+          number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry text="Prefiltered" value="0"/>
+          <Entry text="Ray marched (reference)" value="1"/>
+        </EnumerationDomain>
+        <Documentation>
+          Prefiltered: the paper's method, constant cost per pixel. Ray marched: a per-pixel
+          march with StepCount steps through a standard shadow map, the accuracy reference.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Extinction" command="SetExtinction"
+          number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0" max="2"/>
+        <Documentation>Extinction coefficient sigma_t of the medium, per world unit. 0 is vacuum.
+          Default 0.05; the pass accepts up to 1e6.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Albedo" command="SetAlbedo"
+          number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Single-scattering albedo sigma_s / sigma_t. Default 1.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Anisotropy" command="SetAnisotropy"
+          number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="-0.99" max="0.99"/>
+        <Documentation>Henyey-Greenstein g: 0 isotropic, above 0 brightest looking into the
+          light. Default 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxDistance" command="SetMaxDistance"
+          number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Scatter only this far from the eye, in world units; 0 means up to the far
+          clipping plane. Default 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ScatteringScale" command="SetScatteringScale"
+          number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Factor on the in-scattered light; 1 is physical, in the light's units.
+          Default 1.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ScatteringOnly" command="SetScatteringOnly"
+          number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Show the in-scattered light alone. Default off.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NumberOfCoefficients" command="SetNumberOfCoefficients"
+          number_of_elements="1" default_values="16">
+        <EnumerationDomain name="enum">
+          <Entry text="8" value="8"/>
+          <Entry text="16" value="16"/>
+          <Entry text="32" value="32"/>
+          <Entry text="64" value="64"/>
+        </EnumerationDomain>
+        <Documentation>M, the Fourier frequencies of the prefiltered visibility (2M values per
+          texel): sharper shadows for more memory and time. Default 16.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ShadowMapSize" command="SetShadowMapSize"
+          number_of_elements="2" default_values="0 0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0 0" max="8192 8192"/>
+        <Documentation>Prefiltered: the rectified shadow map's columns (along the view rays) and
+          rows (epipolar slices); ray marched: the shadow map's size. 0 derives it from the
+          screen (prefiltered) or uses 2048 (ray marched). Default 0 0.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="StoragePrecision" command="SetStoragePrecision"
+          number_of_elements="1" default_values="16" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry text="8 bit" value="8"/>
+          <Entry text="16 bit" value="16"/>
+          <Entry text="32 bit" value="32"/>
+        </EnumerationDomain>
+        <Documentation>Bits per stored filtered-basis value. Default 16.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfRegions" command="SetNumberOfRegions"
+          number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="3"/>
+        <Documentation>Independent prefix sums per slice: one more lookup each. Default 1.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RingingSuppression" command="SetRingingSuppression"
+          number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>The paper's ringing suppression (a bias). Default on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Rectification" command="SetRectification"
+          number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry text="Auto" value="0"/>
+          <Entry text="Linear" value="1"/>
+          <Entry text="Reprojection" value="2"/>
+        </EnumerationDomain>
+        <Documentation>How the shadow map is rectified: Auto uses the linear matrix where it is
+          sound, the reprojection near the light axis. Default Auto.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="StepCount" command="SetStepCount"
+          number_of_elements="1" default_values="256" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="4096"/>
+        <Documentation>Ray marched: segments per view ray. Default 256.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SunEnabled" command="SetSunEnabled"
+          number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>The view's directional light, the one that scatters. Default on.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SunDirection" command="SetSunDirection"
+          number_of_elements="3" default_values="-0.3 -0.85 -0.43">
+        <Documentation>The direction the sunlight travels, in world coordinates.
+          Default -0.3 -0.85 -0.43.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SunIntensity" command="SetSunIntensity"
+          number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>The sun's intensity; times its colour, the irradiance E. Default 1.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SunColor" command="SetSunColor"
+          number_of_elements="3" default_values="1 1 1">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SunEnabled" value="1"/>
+        </Hints>
+        <Documentation>The sun's colour. Default white.</Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Light Scattering">
+        <Property name="ScatteringMethod"/>
+        <Property name="Extinction"/>
+        <Property name="Albedo"/>
+        <Property name="Anisotropy"/>
+        <Property name="MaxDistance"/>
+        <Property name="ScatteringScale"/>
+        <Property name="ScatteringOnly"/>
+        <Property name="NumberOfCoefficients"/>
+        <Property name="ShadowMapSize"/>
+        <Property name="StoragePrecision"/>
+        <Property name="NumberOfRegions"/>
+        <Property name="RingingSuppression"/>
+        <Property name="Rectification"/>
+        <Property name="StepCount"/>
+      </PropertyGroup>
+      <PropertyGroup label="Sun">
+        <Property name="SunEnabled"/>
+        <Property name="SunDirection"/>
+        <Property name="SunIntensity"/>
+        <Property name="SunColor"/>
+      </PropertyGroup>
+    </RenderViewProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,127 @@
+#include "vtkPVLightScatteringView.h"
+
+#include "vtkLight.h"
+#include "vtkObjectFactory.h"
+#include "vtkPVSynchronizedRenderer.h"
+#include "vtkPrefilteredScatteringPass.h"
+#include "vtkRayMarchedScatteringPass.h"
+
+vtkStandardNewMacro(vtkPVLightScatteringView);
+
+vtkPVLightScatteringView::vtkPVLightScatteringView()
+{
+  this->Sun->SetLightTypeToSceneLight();
+  this->Sun->SetPositional(false);
+  this->SetSunDirection(-0.3, -0.85, -0.43);
+  this->AddLight(this->Sun);
+  // ParaView sets the pass's delegate (its camera pass and the geometry).
+  this->SynchronizedRenderers->SetImageProcessingPass(this->Prefiltered);
+}
+
+vtkPVLightScatteringView::~vtkPVLightScatteringView()
+{
+  this->RemoveLight(this->Sun);
+}
+
+void vtkPVLightScatteringView::SetScatteringMethod(int method)
+{
+  method = method == 1 ? 1 : 0;
+  if (method != this->ScatteringMethod)
+  {
+    this->ScatteringMethod = method;
+    this->SynchronizedRenderers->SetImageProcessingPass(this->GetScatteringPass());
+    this->Modified();
+  }
+}
+
+vtkScatteringPass* vtkPVLightScatteringView::GetScatteringPass()
+{
+  return this->ScatteringMethod == 1 ? static_cast<vtkScatteringPass*>(this->RayMarched)
+                                     : static_cast<vtkScatteringPass*>(this->Prefiltered);
+}
+
+// The medium: the same on both passes, so that switching the method compares like with like.
+#define pssForwardToBoth(Name, Type)                                                            \
+  void vtkPVLightScatteringView::Set##Name(Type value)                                          \
+  {                                                                                              \
+    this->Prefiltered->Set##Name(value);                                                         \
+    this->RayMarched->Set##Name(value);                                                          \
+  }
+pssForwardToBoth(Extinction, double);
+pssForwardToBoth(Albedo, double);
+pssForwardToBoth(Anisotropy, double);
+pssForwardToBoth(MaxDistance, double);
+pssForwardToBoth(ScatteringScale, double);
+#undef pssForwardToBoth
+
+void vtkPVLightScatteringView::SetScatteringOnly(int value)
+{
+  this->Prefiltered->SetScatteringOnly(value != 0);
+  this->RayMarched->SetScatteringOnly(value != 0);
+}
+
+void vtkPVLightScatteringView::SetNumberOfCoefficients(int value)
+{
+  this->Prefiltered->SetNumberOfCoefficients(value);
+}
+
+void vtkPVLightScatteringView::SetShadowMapSize(int columns, int rows)
+{
+  this->Prefiltered->SetShadowMapSize(columns, rows);
+  this->RayMarched->SetShadowMapSize(columns, rows);
+}
+
+void vtkPVLightScatteringView::SetStoragePrecision(int value)
+{
+  this->Prefiltered->SetStoragePrecision(value);
+}
+
+void vtkPVLightScatteringView::SetNumberOfRegions(int value)
+{
+  this->Prefiltered->SetNumberOfRegions(value);
+}
+
+void vtkPVLightScatteringView::SetRingingSuppression(int value)
+{
+  this->Prefiltered->SetRingingSuppression(value != 0);
+}
+
+void vtkPVLightScatteringView::SetRectification(int value)
+{
+  this->Prefiltered->SetRectification(value);
+}
+
+void vtkPVLightScatteringView::SetStepCount(int value)
+{
+  this->RayMarched->SetStepCount(value);
+}
+
+void vtkPVLightScatteringView::SetSunEnabled(int enabled)
+{
+  this->Sun->SetSwitch(enabled != 0);
+}
+
+void vtkPVLightScatteringView::SetSunDirection(double x, double y, double z)
+{
+  // A directional light travels from its position towards its focal point.
+  this->Sun->SetPosition(-x, -y, -z);
+  this->Sun->SetFocalPoint(0.0, 0.0, 0.0);
+}
+
+void vtkPVLightScatteringView::SetSunIntensity(double intensity)
+{
+  this->Sun->SetIntensity(intensity);
+}
+
+void vtkPVLightScatteringView::SetSunColor(double r, double g, double b)
+{
+  this->Sun->SetColor(r, g, b);
+}
+
+void vtkPVLightScatteringView::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ScatteringMethod: " << (this->ScatteringMethod ? "ray-marched" : "prefiltered")
+     << "\n";
+  this->GetScatteringPass()->PrintSelf(os, indent.GetNextIndent());
+}

@@ -1,0 +1,79 @@
+/**
+ * @class   vtkPVLightScatteringView
+ * @brief   ParaView's render view with god rays: "Render View (Light Scattering)".
+ *
+ * A vtkPVRenderView whose image processing pass is a scattering pass (DESIGN.md section 5):
+ * vtkPrefilteredScatteringPass, or the ray-marched reference. Every parameter is forwarded to
+ * both passes, which hold the values and their ranges (one parameter, one place); the
+ * server-manager XML (LightScatteringView.xml) exposes them as properties with the passes'
+ * defaults. The view owns a directional scene light, the sun, that lights the surfaces and
+ * scatters; ParaView's light kit and headlight are camera lights and do not scatter.
+ */
+#ifndef vtkPVLightScatteringView_h
+#define vtkPVLightScatteringView_h
+
+#include "pssLightScatteringViewModule.h" // for export macro
+#include "vtkNew.h"                       // for members
+#include "vtkPVRenderView.h"
+
+class vtkLight;
+class vtkPrefilteredScatteringPass;
+class vtkRayMarchedScatteringPass;
+class vtkScatteringPass;
+
+class PSSLIGHTSCATTERINGVIEW_EXPORT vtkPVLightScatteringView : public vtkPVRenderView
+{
+public:
+  static vtkPVLightScatteringView* New();
+  vtkTypeMacro(vtkPVLightScatteringView, vtkPVRenderView);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// 0: prefiltered (default), 1: ray-marched reference.
+  void SetScatteringMethod(int method);
+  /// The pass in use.
+  vtkScatteringPass* GetScatteringPass();
+
+  ///@{
+  /// Medium (vtkScatteringPass), forwarded to both passes.
+  void SetExtinction(double value);
+  void SetAlbedo(double value);
+  void SetAnisotropy(double value);
+  void SetMaxDistance(double value);
+  void SetScatteringScale(double value);
+  void SetScatteringOnly(int value);
+  ///@}
+
+  ///@{
+  /// Quality (vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass).
+  void SetNumberOfCoefficients(int value);
+  void SetShadowMapSize(int columns, int rows);
+  void SetStoragePrecision(int value);
+  void SetNumberOfRegions(int value);
+  void SetRingingSuppression(int value);
+  void SetRectification(int value);
+  void SetStepCount(int value);
+  ///@}
+
+  ///@{
+  /// The sun: a directional scene light, travelling along SunDirection.
+  void SetSunEnabled(int enabled);
+  void SetSunDirection(double x, double y, double z);
+  void SetSunIntensity(double intensity);
+  void SetSunColor(double r, double g, double b);
+  ///@}
+
+protected:
+  vtkPVLightScatteringView();
+  ~vtkPVLightScatteringView() override;
+
+private:
+  vtkPVLightScatteringView(const vtkPVLightScatteringView&) = delete;
+  void operator=(const vtkPVLightScatteringView&) = delete;
+
+  vtkNew<vtkPrefilteredScatteringPass> Prefiltered;
+  vtkNew<vtkRayMarchedScatteringPass> RayMarched;
+  vtkNew<vtkLight> Sun;
+  int ScatteringMethod = 0;
+};
+
+#endif

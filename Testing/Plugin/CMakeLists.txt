@@ -1,0 +1,28 @@
+# The ParaView plugin under pvpython, pvbatch, client-server and the GUI (ParaView
+# configuration only; run under Xvfb by ./pss test).
+find_program(PSS_PVPYTHON pvpython REQUIRED)
+find_program(PSS_PVBATCH pvbatch REQUIRED)
+find_program(PSS_PVSERVER pvserver REQUIRED)
+find_program(PSS_PARAVIEW paraview REQUIRED)
+set(plugin ${PSS_PLUGIN_DIR}/LightScattering.so)
+set(temp ${CMAKE_BINARY_DIR}/Testing/Temporary)
+set(script ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginView.py)
+set(baseline ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/TestPluginView.png)
+
+add_test(NAME Plugin.pvpython
+  COMMAND ${PSS_PVPYTHON} ${script} --plugin ${plugin} --baseline ${baseline}
+    --output ${temp}/plugin-pvpython.png --state ${temp}/plugin.pvsm)
+add_test(NAME Plugin.pvbatch
+  COMMAND ${PSS_PVBATCH} ${script} --plugin ${plugin} --baseline ${baseline}
+    --output ${temp}/plugin-pvbatch.png)
+add_test(NAME Plugin.ClientServer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/RunClientServer.sh ${PSS_PVSERVER} ${PSS_PVPYTHON} 11171
+    ${script} --plugin ${plugin} --baseline ${baseline} --output ${temp}/plugin-cs.png)
+add_test(NAME Plugin.GUI
+  COMMAND ${PSS_PARAVIEW} --dr --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_create_view.py --exit)
+set_tests_properties(Plugin.GUI PROPERTIES
+  ENVIRONMENT "PV_PLUGIN_PATH=${PSS_PLUGIN_DIR}"
+  PASS_REGULAR_EXPRESSION "LightScatteringRenderView created in the GUI: Render View \\(Light Scattering\\)")
+# ParaView's session and ports: one at a time.
+set_tests_properties(Plugin.pvpython Plugin.pvbatch Plugin.ClientServer Plugin.GUI
+  PROPERTIES RUN_SERIAL ON)

@@ -1,0 +1,107 @@
+"""The ParaView plugin end to end, run by pvpython or pvbatch:
+
+    TestPluginView.py --plugin LightScattering.so --baseline B.png --output OUT.png
+        [--url cs://localhost:PORT]        client-server: the plugin on both sides
+        [--state STATE.pvsm]               save non-default properties, reset, load, compare
+
+It loads the plugin, creates "Render View (Light Scattering)", sets properties, renders the
+spheres scene, and compares the screenshot with the baseline (VTK's thresholded image
+difference, as VTK's own tests)."""
+import argparse
+import os
+
+import paraview.simple
+from paraview.simple import *  # noqa: F401,F403
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkImagingCore import vtkImageDifference
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--plugin", required=True)
+parser.add_argument("--baseline", required=True)
+parser.add_argument("--output", required=True)
+parser.add_argument("--url")
+parser.add_argument("--state")
+parser.add_argument("--threshold", type=float, default=0.15)
+args = parser.parse_args()
+
+if args.url:
+    Connect(args.url.split("://")[1].split(":")[0], int(args.url.rsplit(":", 1)[1]))
+    LoadPlugin(args.plugin, remote=True, ns=globals())
+LoadPlugin(args.plugin, remote=False, ns=globals())
+
+NON_DEFAULT = {"Extinction": 0.08, "ScatteringScale": 5.0, "Anisotropy": 0.3,
+               "NumberOfCoefficients": 32, "StoragePrecision": 32, "SunIntensity": 1.2}
+
+
+def make_scene():
+    view = CreateView("LightScatteringRenderView")
+    view.ViewSize = [400, 225]
+    view.OrientationAxesVisibility = 0
+    view.Background = [0.02, 0.02, 0.03]
+    for name, value in NON_DEFAULT.items():
+        setattr(view, name, value)
+    view.SunDirection = [-0.5, -0.6, 0.62]
+    for center, radius in (([0, 1, 0], 1.0), ([-2.6, 0.7, 1.2], 0.7), ([2.4, 0.8, -1.0], 0.8)):
+        display = Show(Sphere(Center=center, Radius=radius, ThetaResolution=48, PhiResolution=24), view)
+        display.DiffuseColor = [0.8, 0.3, 0.25]
+    Show(Plane(Origin=[-15, 0, -15], Point1=[15, 0, -15], Point2=[-15, 0, 15]), view)
+    # After the first Show, which resets the camera.
+    view.CameraPosition = [0, 4, 11]
+    view.CameraFocalPoint = [0, 1, 0]
+    view.CameraViewUp = [0, 1, 0]
+    view.CameraViewAngle = 40
+    view.CameraParallelProjection = 0
+    return view
+
+
+def screenshot(view, path):
+    Render(view)
+    SaveScreenshot(path, view, ImageResolution=[400, 225])
+
+
+def difference(a, b):
+    readers = []
+    for path in (a, b):
+        r = vtkPNGReader()
+        r.SetFileName(path)
+        r.Update()
+        readers.append(r)
+    d = vtkImageDifference()
+    d.SetInputConnection(readers[0].GetOutputPort())
+    d.SetImageConnection(readers[1].GetOutputPort())
+    d.Update()
+    return d.GetThresholdedError()
+
+
+# The scene sets its own camera: no reset on the first render (as ParaView's own tests).
+paraview.simple._DisableFirstRenderCameraReset()
+view = make_scene()
+# The properties are the view's: a default left alone is the pass's default.
+assert view.GetProperty("NumberOfRegions").GetData() == 1
+assert view.Rectification == "Auto", view.Rectification
+screenshot(view, args.output)
+
+if args.state:
+    SaveState(args.state)
+    ResetSession()
+    LoadPlugin(args.plugin, remote=False, ns=globals())
+    LoadState(args.state)
+    view = GetActiveView()
+    assert view.GetXMLName() == "LightScatteringRenderView", view.GetXMLName()
+    for name, value in NON_DEFAULT.items():
+        got = view.SMProxy.GetProperty(name).GetElement(0)
+        assert abs(float(got) - value) < 1e-12, (name, got, value)
+    reloaded = args.output.replace(".png", "-reloaded.png")
+    screenshot(view, reloaded)
+    error = difference(reloaded, args.output)
+    print("state file: properties restored; image difference after reload %g" % error)
+    assert error <= args.threshold, error
+
+# Failures raise: pvpython exits non-zero on them. (No sys.exit: ParaView 5.11's pvpython
+# crashes in its teardown after sys.exit, even with only its own render view.)
+if not os.path.exists(args.baseline):
+    raise RuntimeError("baseline %s is missing; the image is %s" % (args.baseline, args.output))
+error = difference(args.output, args.baseline)
+print("image difference against %s: %g (threshold %g)" % (args.baseline, error, args.threshold))
+if error > args.threshold:
+    raise RuntimeError("the image differs from its baseline: %g > %g" % (error, args.threshold))
