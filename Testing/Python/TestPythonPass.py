@@ -52,6 +52,28 @@ class TestPythonPass(Testing.vtkTest):
         r.SetStepCount(0)
         self.assertEqual(r.GetStepCount(), 1)
 
+    def test_plugin_defaults_are_the_passes(self):
+        """The ParaView view's XML states the passes' defaults (one parameter, one place)."""
+        import xml.etree.ElementTree as ElementTree
+        xml = os.path.join(os.path.dirname(__file__), "..", "..", "Plugin", "LightScattering",
+                           "Views", "LightScatteringView.xml")
+        prefiltered, raymarched = vtkPrefilteredScatteringPass(), vtkRayMarchedScatteringPass()
+        checked = 0
+        for prop in ElementTree.parse(xml).getroot().iter():
+            name, defaults = prop.get("name"), prop.get("default_values")
+            if defaults is None or name is None:
+                continue
+            for p in (prefiltered, raymarched):
+                getter = getattr(p, "Get" + name, None)
+                if getter is None:
+                    continue
+                value = getter()
+                value = list(value) if isinstance(value, tuple) else [value]
+                self.assertEqual([float(v) for v in value], [float(d) for d in defaults.split()],
+                                 name)
+                checked += 1
+        self.assertGreaterEqual(checked, 12)
+
     def test_wrong_type_and_value_are_errors(self):
         p = vtkPrefilteredScatteringPass()
         with self.assertRaises(TypeError):
