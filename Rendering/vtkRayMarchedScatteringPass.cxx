@@ -17,6 +17,10 @@ vtkStandardNewMacro(vtkRayMarchedScatteringPass);
 
 bool vtkRayMarchedScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
 {
+  if (!this->Shadows)
+  {
+    return true; // no shadow map needed
+  }
   const int width = this->ShadowMapSize[0] > 0 ? std::min(this->ShadowMapSize[0], 16384) : 2048;
   const int height = this->ShadowMapSize[1] > 0 ? std::min(this->ShadowMapSize[1], 16384) : 2048;
   this->BeginStage("shadow map");
@@ -34,23 +38,30 @@ std::string vtkRayMarchedScatteringPass::GetScatteredFractionSource()
 void vtkRayMarchedScatteringPass::SetScatteredFractionUniforms(
   vtkShaderProgram* program, const FrameInput& frame)
 {
-  vtkTextureObject* lightDepth = this->GetLightDepthMap()->GetDepthTexture();
-  lightDepth->Activate();
-  program->SetUniformi("pssLightDepth", lightDepth->GetTextureUnit());
+  if (vtkTextureObject* lightDepth = this->Shadows ? this->GetLightDepthMap()->GetDepthTexture() : nullptr)
+  {
+    lightDepth->Activate();
+    program->SetUniformi("pssLightDepth", lightDepth->GetTextureUnit());
+  }
   glm::mat4 lightEyeToClip(frame.LightEyeToClip);
   program->SetUniformMatrix4x4("pssLightEyeToClip", glm::value_ptr(lightEyeToClip));
   program->SetUniformi("pssSteps", this->StepCount);
+  program->SetUniformi("pssShadows", this->Shadows ? 1 : 0);
 }
 
 void vtkRayMarchedScatteringPass::FinishComposite()
 {
-  this->GetLightDepthMap()->GetDepthTexture()->Deactivate();
+  if (this->Shadows)
+  {
+    this->GetLightDepthMap()->GetDepthTexture()->Deactivate();
+  }
 }
 
 void vtkRayMarchedScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "StepCount: " << this->StepCount << "\n";
+  os << indent << "Shadows: " << (this->Shadows ? "On" : "Off") << "\n";
   os << indent << "ShadowMapSize: " << this->ShadowMapSize[0] << " x " << this->ShadowMapSize[1]
      << "\n";
 }

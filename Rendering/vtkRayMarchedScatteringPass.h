@@ -32,6 +32,17 @@ public:
 
   ///@{
   /**
+   * With Shadows off every point is lit: the unshadowed closed form
+   * E albedo f (1 - exp(-sigma_t s)) exactly (the segment weights telescope), the other end of
+   * the "shadow signal" the benchmark measures errors against. Default on.
+   */
+  vtkSetMacro(Shadows, bool);
+  vtkGetMacro(Shadows, bool);
+  vtkBooleanMacro(Shadows, bool);
+  ///@}
+
+  ///@{
+  /**
    * Size of the light's shadow map in texels. 0 means 2048 in that direction. Default (0, 0),
    * range [0, 16384] each.
    */
@@ -50,6 +61,7 @@ protected:
   void ReleaseScatteringResources(vtkWindow*, bool) override {}
 
   int StepCount = 256;
+  bool Shadows = true;
   int ShadowMapSize[2] = { 0, 0 };
 
 private:

@@ -52,7 +52,8 @@ const char* Usage = R"(usage: pss-render [flags]
   --light-direction X,Y,Z    direction the light travels   --light-intensity I  --light-color R,G,B
   --extinction S  --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
   --method prefiltered|raymarch   --coefficients M  --shadow-map WxH  --precision 8|16|32
-  --regions N  --steps N (raymarch)  --no-ringing-suppression
+  --regions N  --steps N (raymarch)  --no-ringing-suppression  --no-shadows (raymarch:
+                             every point lit, the unshadowed closed form)
   --rectification auto|linear|reprojection   (prefiltered; default auto)
   --rectified-map FILE.png|exr    also write the rectified shadow map (prefiltered; a row per
                                   epipolar slice, columns along the rays, depth as grey)
@@ -205,7 +206,7 @@ int main(int argc, char* argv[])
     "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames",
     "--rectification", "--rectified-map" };
   const std::vector<std::string> switches = { "--no-ringing-suppression", "--scattering-only",
-    "--timing", "--help" };
+    "--timing", "--help", "--no-shadows" };
   try
   {
     for (int i = 1; i < argc; ++i)
@@ -356,10 +357,14 @@ int main(int argc, char* argv[])
         throw BadFlag(std::string(f) + ": only for --method prefiltered");
       }
     }
-    if (has("--steps") && isPrefiltered)
+    for (const char* f : { "--steps", "--no-shadows" })
     {
-      throw BadFlag("--steps: only for --method raymarch");
+      if (has(f) && isPrefiltered)
+      {
+        throw BadFlag(std::string(f) + ": only for --method raymarch");
+      }
     }
+    raymarched->SetShadows(!has("--no-shadows"));
     if (has("--coefficients"))
     {
       const int m = Integer("--coefficients", flags["--coefficients"]);

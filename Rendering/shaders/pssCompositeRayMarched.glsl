@@ -5,6 +5,7 @@
 uniform sampler2D pssLightDepth;
 uniform mat4 pssLightEyeToClip; // eye-relative world position to the light map's clip space
 uniform int pssSteps;
+uniform int pssShadows; // 0: everything lit (the unshadowed closed form)
 
 float pssScatteredFraction(vec3 omega, float s)
 {
@@ -19,7 +20,7 @@ float pssScatteredFraction(vec3 omega, float s)
     vec4 clip = origin + (ta + 0.5 * dt) * direction;
     vec3 p = 0.5 * clip.xyz + 0.5;
     bool lit = true;
-    if (all(greaterThanEqual(p.xy, vec2(0.0))) && all(lessThan(p.xy, vec2(1.0))))
+    if (pssShadows != 0 && all(greaterThanEqual(p.xy, vec2(0.0))) && all(lessThan(p.xy, vec2(1.0))))
     {
       lit = p.z <= texelFetch(pssLightDepth, ivec2(p.xy * vec2(size)), 0).r;
     }

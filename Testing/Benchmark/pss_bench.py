@@ -1,0 +1,371 @@
+#!/usr/bin/env python3
+"""The speed/accuracy trade, measured (./pss bench): renders the built-in scenes with
+pss-render, compares each scattering-only image with a converged ray-marched reference through
+pss-compare (OpenImageIO), and writes results.csv, report.md and plots into the output folder.
+
+    pss_bench.py --bin build/vtk9.1/bin --out bench [--quick | --full]
+
+--quick: two scenes at 960x540, a reduced sweep (under ten minutes on a 2-core machine).
+default: every scene at 960x540 and 1920x1080, the full sweep.  --full: also 3840x2160.
+Times are medians over 20 frames after a warm-up frame, per stage, from pss-render --timing
+(GL timer queries where they measure, else glFinish and the wall clock: the report says which).
+"""
+import argparse
+import csv
+import json
+import os
+import platform
+import re
+import subprocess
+import sys
+import time
+
+FRAMES = 20
+
+
+def parse_args():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--bin", required=True, help="folder with pss-render and pss-compare")
+    p.add_argument("--out", required=True)
+    mode = p.add_mutually_exclusive_group()
+    mode.add_argument("--quick", action="store_true")
+    mode.add_argument("--full", action="store_true")
+    return p.parse_args()
+
+
+class Bench:
+    def __init__(self, args):
+        self.args = args
+        self.render_exe = os.path.join(args.bin, "pss-render")
+        self.compare_exe = os.path.join(args.bin, "pss-compare")
+        self.images = os.path.join(args.out, "images")
+        os.makedirs(self.images, exist_ok=True)
+        self.rows = []
+        self.done = 0
+        self.total = 0
+        self.started = time.time()
+
+    def progress(self, text):
+        elapsed = time.time() - self.started
+        print("[bench %3d/%d %5.0fs] %s" % (self.done, self.total, elapsed, text), file=sys.stderr,
+              flush=True)
+
+    def render(self, scene, size, method, options, name, frames=FRAMES):
+        """One pss-render run: stage medians (ms), memory, and the EXR it wrote."""
+        out = os.path.join(self.images, name + ".exr")
+        cmd = [self.render_exe, "--scene", scene, "--size", size, "--method", method,
+               "--scattering-only", "--output", out] + options
+        if frames:
+            cmd += ["--timing", "--frames", str(frames)]
+        result = subprocess.run(cmd, capture_output=True, text=True)
+        if result.returncode != 0:
+            raise RuntimeError("%s failed:\n%s%s" % (" ".join(cmd), result.stdout, result.stderr))
+        stages, kind, memory = {}, "", 0
+        for line in result.stdout.splitlines():
+            m = re.match(r"stage (.+?)\s+([0-9.]+) ms", line)
+            if m:
+                stages[m.group(1).strip()] = float(m.group(2))
+            m = re.match(r"timer: (.+?), median.*texture memory (\d+) bytes", line)
+            if m:
+                kind, memory = m.group(1), int(m.group(2))
+        return {"exr": out, "stages": stages, "timer": kind, "memory": memory,
+                "linear": "linear rectification" in result.stdout}
+
+    def compare(self, image, reference):
+        out = subprocess.run([self.compare_exe, image, reference], capture_output=True, text=True,
+                             check=True).stdout.split()
+        values = dict(zip(out[0::2], (float(v) for v in out[1::2])))
+        return values
+
+    def measure(self, scene, size, method, options, label, reference, signal):
+        self.done += 1
+        name = "%s-%s-%s-%s" % (scene.replace(":", ""), size, method, label)
+        r = self.render(scene, size, method, options, name)
+        c = self.compare(r["exr"], reference)
+        stages = r["stages"]
+        scattering_ms = stages.get("total", 0.0) - stages.get("scene", 0.0)
+        row = {"scene": scene, "size": size, "method": method, "config": label,
+               "options": " ".join(options), "rectification": "linear" if r["linear"] else
+               ("reprojection" if method == "prefiltered" else ""),
+               "relative_rmse": c["relative_rmse"], "relative_max": c["relative_max"],
+               "shadow_relative_rmse": c["rmse"] / signal if signal > 0 else float("nan"),
+               "scattering_ms": scattering_ms, "total_ms": stages.get("total", 0.0),
+               "timer": r["timer"], "texture_bytes": r["memory"]}
+        for stage in ("scene", "shadow map", "rectification", "prefilter", "composite"):
+            row[stage.replace(" ", "_") + "_ms"] = stages.get(stage, 0.0)
+        self.rows.append(row)
+        self.progress("%s %s %s %-28s %8.1f ms  error %.4f" % (scene, size, method, label,
+                                                              scattering_ms, row["relative_rmse"]))
+        return row
+
+
+def prefiltered_sweep(quick):
+    """(label, pss-render options) of the prefiltered configurations."""
+    configs = [("default", [])]
+    for m in ((8, 32, 64) if quick else (8, 32, 64)):
+        configs.append(("M%d" % m, ["--coefficients", str(m)]))
+    for n in ((256, 512, 2048) if quick else (256, 512, 1024, 2048, 4096)):
+        configs.append(("map%d" % n, ["--shadow-map", "%dx%d" % (n, n)]))
+    for bits in (8, 32):
+        configs.append(("%dbit" % bits, ["--precision", str(bits)]))
+    for regions in ((3,) if quick else (2, 3)):
+        configs.append(("regions%d" % regions, ["--regions", str(regions)]))
+    configs.append(("no-suppression", ["--no-ringing-suppression"]))
+    for mode in ("linear", "reprojection"):
+        configs.append(("rect-" + mode, ["--rectification", mode]))
+    if not quick:
+        configs += [("M32-map512-nosupp", ["--coefficients", "32", "--shadow-map", "512x512",
+                                           "--no-ringing-suppression"]),
+                    ("M64-map1024-32bit-nosupp", ["--coefficients", "64", "--shadow-map",
+                                                  "1024x1024", "--precision", "32",
+                                                  "--no-ringing-suppression"]),
+                    ("M8-map256-8bit", ["--coefficients", "8", "--shadow-map", "256x256",
+                                        "--precision", "8"])]
+    return configs
+
+
+def raymarch_sweep(quick):
+    steps = (16, 64, 256, 1024) if quick else (16, 32, 64, 128, 256, 512, 1024, 2048)
+    return [("steps%d" % s, ["--steps", str(s)]) for s in steps]
+
+
+def pareto(rows):
+    """Rows not beaten in both time and error."""
+    front = []
+    for r in sorted(rows, key=lambda r: (r["scattering_ms"], r["relative_rmse"])):
+        if not front or r["relative_rmse"] < front[-1]["relative_rmse"]:
+            front.append(r)
+    return front
+
+
+def headline(rows, scene, size):
+    """Fastest prefiltered and fastest ray-marched run at least as accurate as the
+    prefiltered default configuration."""
+    mine = [r for r in rows if r["scene"] == scene and r["size"] == size]
+    default = next(r for r in mine if r["method"] == "prefiltered" and r["config"] == "default")
+    target = default["relative_rmse"]
+    pre = [r for r in mine if r["method"] == "prefiltered" and r["relative_rmse"] <= target]
+    ray = [r for r in mine if r["method"] == "raymarch" and r["relative_rmse"] <= target]
+    best_pre = min(pre, key=lambda r: r["scattering_ms"])
+    best_ray = min(ray, key=lambda r: r["scattering_ms"]) if ray else None
+    return {"scene": scene, "size": size, "target_error": target,
+            "prefiltered": best_pre["config"], "prefiltered_ms": best_pre["scattering_ms"],
+            "raymarch": best_ray["config"] if best_ray else None,
+            "raymarch_ms": best_ray["scattering_ms"] if best_ray else None,
+            "ratio": best_ray["scattering_ms"] / best_pre["scattering_ms"] if best_ray else None}
+
+
+def environment():
+    info = {"python": platform.python_version(), "machine": platform.machine()}
+    try:
+        out = subprocess.run(["glxinfo", "-B"], capture_output=True, text=True).stdout
+        for key in ("OpenGL renderer string", "OpenGL core profile version string", "Device"):
+            m = re.search(key + r": (.*)", out)
+            if m:
+                info[key] = m.group(1).strip()
+    except OSError:
+        pass
+    try:
+        cpu = open("/proc/cpuinfo").read()
+        info["cpu"] = re.search(r"model name\s*: (.*)", cpu).group(1)
+        info["cores"] = str(cpu.count("processor\t:"))
+    except (OSError, AttributeError):
+        pass
+    renderer = info.get("OpenGL renderer string", "")
+    info["device"] = "CPU (software rasterizer)" if re.search("llvmpipe|softpipe|swrast", renderer) \
+        else "GPU"
+    return info
+
+
+def main():
+    args = parse_args()
+    quick = args.quick
+    bench = Bench(args)
+    scenes = ("spheres", "forest") if quick else ("spheres", "scaffold", "colonnade", "forest")
+    sizes = ("960x540",) if quick else ("960x540", "1920x1080") + (("3840x2160",) if args.full else ())
+    pre, ray = prefiltered_sweep(quick), raymarch_sweep(quick)
+    forest_sizes = (250, 1000, 4000) if quick else (250, 1000, 4000, 16000)
+    map_sizes = (256, 512, 1024, 2048) if quick else (256, 512, 1024, 2048, 4096)
+    screens = ("480x270", "960x540") if quick else ("480x270", "960x540", "1920x1080")
+    bench.total = len(scenes) * len(sizes) * (len(pre) + len(ray) + 1) + \
+        2 * len(forest_sizes) + len(map_sizes) + 2 * len(screens)
+    convergence, signals = {}, {}
+
+    def reference(scene, size):
+        """Ray marching well past convergence, checked by doubling steps and map."""
+        key = (scene, size)
+        if key not in signals:
+            steps, n = (1024, 2048) if quick else (2048, 4096)
+            base = "%s-%s-reference" % (scene.replace(":", ""), size)
+            ref = bench.render(scene, size, "raymarch", ["--steps", str(steps), "--shadow-map",
+                               "%dx%d" % (n, n)], base, frames=0)["exr"]
+            fine = bench.render(scene, size, "raymarch", ["--steps", str(2 * steps), "--shadow-map",
+                                "%dx%d" % (2 * n, 2 * n)], base + "-doubled", frames=0)["exr"]
+            unshadowed = bench.render(scene, size, "raymarch", ["--no-shadows"], base + "-unshadowed",
+                                      frames=0)["exr"]
+            convergence[key] = {"steps": steps, "map": n,
+                                "doubled_change": bench.compare(ref, fine)["relative_rmse"]}
+            signals[key] = (ref, bench.compare(unshadowed, ref)["rmse"])
+            bench.progress("reference %s %s: %d steps, %d^2; doubling both changes it by %.5f"
+                           % (scene, size, steps, n, convergence[key]["doubled_change"]))
+        return signals[key]
+
+    for scene in scenes:
+        for size in sizes:
+            ref, signal = reference(scene, size)
+            for label, options in pre:
+                bench.measure(scene, size, "prefiltered", options, label, ref, signal)
+            for label, options in ray:
+                bench.measure(scene, size, "raymarch", options, label, ref, signal)
+
+    # Scaling: screen pixels, shadow-map size, depth complexity.
+    scaling = {"screen": [], "map": [], "forest": []}
+    for screen in screens:
+        ref, signal = reference("spheres", screen)
+        for method, options in (("prefiltered", []), ("raymarch", ["--steps", "256"])):
+            r = bench.measure("spheres", screen, method, options, "scaling", ref, signal)
+            scaling["screen"].append((screen, method, r["scattering_ms"]))
+    ref, signal = reference("spheres", "960x540")
+    for n in map_sizes:
+        r = bench.measure("spheres", "960x540", "prefiltered", ["--shadow-map", "%dx%d" % (n, n)],
+                          "scaling-map%d" % n, ref, signal)
+        scaling["map"].append((n, r["prefilter_ms"], r["scattering_ms"]))
+    for trees in forest_sizes:
+        scene = "forest:%d" % trees
+        ref, signal = reference(scene, "960x540")
+        for method, options in (("prefiltered", []), ("raymarch", ["--steps", "256"])):
+            r = bench.measure(scene, "960x540", method, options, "scaling", ref, signal)
+            scaling["forest"].append((trees, method, r["scattering_ms"], r["composite_ms"]))
+
+    write_outputs(args.out, bench, scenes, sizes, convergence, scaling, quick)
+
+
+def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick):
+    rows = bench.rows
+    with open(os.path.join(out, "results.csv"), "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        writer.writeheader()
+        writer.writerows(rows)
+    heads = [headline(rows, s, z) for s in scenes for z in sizes]
+    env = environment()
+    plots = make_plots(out, rows, scenes, sizes, scaling)
+
+    lines = ["# Benchmark: the speed/accuracy trade", "",
+             "`./pss bench%s`, %s. Every number below is measured in this run." %
+             (" --quick" if quick else "", time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())), "",
+             "## Machine", ""]
+    for k, v in env.items():
+        lines.append("- %s: %s" % (k, v))
+    kinds = sorted({r["timer"] for r in rows})
+    lines += ["- stage timing: %s (medians of %d frames after a warm-up frame; on Mesa llvmpipe "
+              "the GL timer queries read about 0 for compute, so each stage is bracketed by "
+              "glFinish and timed by the wall clock there)" % (", ".join(kinds), FRAMES), "",
+              "Absolute times on a software rasterizer mean little; ratios measured side by side "
+              "mean a lot.", "", "## References", "",
+              "| scene | size | steps | map | change when both are doubled |", "|---|---|---|---|---|"]
+    for (scene, size), c in sorted(convergence.items()):
+        lines.append("| %s | %s | %d | %d² | %.4f%% |" % (scene, size, c["steps"], c["map"],
+                                                        100 * c["doubled_change"]))
+    lines += ["", "## Headline", "",
+              "Per scene: the fastest prefiltered and the fastest ray-marched configuration that "
+              "reach the error of the prefiltered default (M 16, map from the screen), scattering "
+              "time (frame minus scene rendering).", "",
+              "| scene | size | error | prefiltered | ms | ray marched | ms | ratio |",
+              "|---|---|---|---|---|---|---|---|"]
+    for h in heads:
+        lines.append("| %s | %s | %.4f | %s | %.1f | %s | %s | %s |" % (
+            h["scene"], h["size"], h["target_error"], h["prefiltered"], h["prefiltered_ms"],
+            h["raymarch"] or "not reached", "%.1f" % h["raymarch_ms"] if h["raymarch_ms"] else "-",
+            "%.2fx" % h["ratio"] if h["ratio"] else "-"))
+    lines += ["", "The paper reports about 20x against min-max ray marching on a complex scene, "
+              "1.8x on a simple one, and 2.24 ms at 1920x1080 with a 1024² map and M 16 on a 2013 "
+              "GPU (Fig. 7); our baseline is brute-force ray marching, not min-max.", "",
+              "## All configurations", "",
+              "| scene | size | method | config | rectification | rel. RMSE | rel. max | / shadow signal "
+              "| scattering ms | shadow map | rectification | prefilter | composite | texture MB |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append("| %s | %s | %s | %s | %s | %.4f | %.3f | %.3f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |"
+                     % (r["scene"], r["size"], r["method"], r["config"], r["rectification"],
+                        r["relative_rmse"], r["relative_max"], r["shadow_relative_rmse"],
+                        r["scattering_ms"], r["shadow_map_ms"], r["rectification_ms"],
+                        r["prefilter_ms"], r["composite_ms"], r["texture_bytes"] / 1e6))
+    lines += ["", "## Scaling", ""]
+    for plot in plots:
+        lines.append("![%s](%s)" % (plot, plot))
+    lines += ["", "Screen size (spheres, scattering ms): " + ", ".join(
+        "%s %s %.1f" % s for s in scaling["screen"]),
+        "", "Map size (spheres 960x540, prefilter ms): " + ", ".join(
+        "%d² %.1f" % (n, p) for n, p, _ in scaling["map"]),
+        "", "Depth complexity (forest:N, 960x540, scattering ms): " + ", ".join(
+        "%d trees %s %.1f" % (t, m, ms) for t, m, ms, _ in scaling["forest"]), ""]
+    with open(os.path.join(out, "report.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("\n".join(lines[lines.index("## Headline"):lines.index("## All configurations")]))
+    summary = {"rows": len(rows), "headline": heads, "device": env.get("device"),
+               "renderer": env.get("OpenGL renderer string")}
+    print("PSS_BENCH_SUMMARY " + json.dumps(summary))
+
+
+def make_plots(out, rows, scenes, sizes, scaling):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib is missing: no plots", file=sys.stderr)
+        return []
+    names = []
+    for scene in scenes:
+        for size in sizes:
+            fig, ax = plt.subplots(figsize=(6, 4))
+            for method, marker in (("prefiltered", "o"), ("raymarch", "s")):
+                mine = [r for r in rows if r["scene"] == scene and r["size"] == size and
+                        r["method"] == method and not r["config"].startswith("scaling")]
+                ax.scatter([r["scattering_ms"] for r in mine], [r["relative_rmse"] for r in mine],
+                           marker=marker, label=method)
+                front = pareto(mine)
+                ax.plot([r["scattering_ms"] for r in front], [r["relative_rmse"] for r in front])
+                for r in mine:
+                    ax.annotate(r["config"], (r["scattering_ms"], r["relative_rmse"]), fontsize=6)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_xlabel("scattering time per frame (ms)")
+            ax.set_ylabel("relative RMSE against the reference")
+            ax.set_title("%s %s: error against time" % (scene, size))
+            ax.legend()
+            name = "pareto-%s-%s.png" % (scene.replace(":", ""), size)
+            fig.tight_layout()
+            fig.savefig(os.path.join(out, name), dpi=110)
+            plt.close(fig)
+            names.append(name)
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    for method in ("prefiltered", "raymarch"):
+        pts = [(int(s.split("x")[0]) * int(s.split("x")[1]), ms) for s, m, ms in scaling["screen"]
+               if m == method]
+        axes[0].plot([p for p, _ in pts], [ms / p * 1e6 for p, ms in pts], "o-", label=method)
+        pts = [(t, ms) for t, m, ms, _ in scaling["forest"] if m == method]
+        axes[2].plot([t for t, _ in pts], [ms for _, ms in pts], "o-", label=method)
+    axes[0].set_xlabel("screen pixels")
+    axes[0].set_ylabel("ns per pixel")
+    axes[0].set_title("time per pixel against screen size")
+    axes[1].plot([n * n for n, _, _ in scaling["map"]], [p for _, p, _ in scaling["map"]], "o-")
+    axes[1].set_xlabel("shadow-map texels")
+    axes[1].set_ylabel("prefilter ms")
+    axes[1].set_title("prefilter against map size")
+    axes[2].set_xlabel("trees (forest:N)")
+    axes[2].set_ylabel("scattering ms")
+    axes[2].set_title("time against depth complexity")
+    for ax in axes:
+        ax.set_xscale("log")
+    axes[0].legend()
+    axes[2].legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "scaling.png"), dpi=110)
+    plt.close(fig)
+    names.append("scaling.png")
+    return names
+
+
+if __name__ == "__main__":
+    main()
