@@ -91,6 +91,35 @@ void vtkPrefilteredScatteringPass::SetStoragePrecision(int bits)
   }
 }
 
+void vtkPrefilteredScatteringPass::ApplyPreset(int preset)
+{
+  switch (preset)
+  {
+    case PRESET_FAST:
+      this->SetNumberOfCoefficients(8);
+      this->SetStoragePrecision(8);
+      this->SetShadowMapSize(256, 256);
+      this->SetRingingSuppression(true);
+      break;
+    case PRESET_BALANCED:
+      this->SetNumberOfCoefficients(16);
+      this->SetStoragePrecision(16);
+      this->SetShadowMapSize(0, 0);
+      this->SetRingingSuppression(true);
+      break;
+    case PRESET_ACCURATE:
+      this->SetNumberOfCoefficients(32);
+      this->SetStoragePrecision(16);
+      this->SetShadowMapSize(0, 0);
+      this->SetRingingSuppression(false);
+      break;
+    default:
+      vtkErrorMacro("unknown preset " << preset << " (PRESET_FAST, PRESET_BALANCED, PRESET_ACCURATE)");
+      return;
+  }
+  this->SetNumberOfRegions(1);
+}
+
 bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
 {
   const pss::RectificationMode mode = this->Rectification == RECTIFICATION_LINEAR

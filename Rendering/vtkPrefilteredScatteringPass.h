@@ -126,6 +126,22 @@ public:
   void SetRectificationToReprojection() { this->SetRectification(RECTIFICATION_REPROJECTION); }
   ///@}
 
+  enum Presets
+  {
+    PRESET_FAST = 0,
+    PRESET_BALANCED = 1,
+    PRESET_ACCURATE = 2
+  };
+
+  /**
+   * Sets the quality parameters to a preset chosen from the benchmark's Pareto front
+   * (README, "Presets"): Fast: M 8, 8 bit, a 256x256 map; Balanced: the defaults (M 16,
+   * 16 bit, map from the screen, ringing suppression); Accurate: M 32, 16 bit, map from the
+   * screen, no ringing suppression (its bias stops the error from falling with M). Medium
+   * parameters and the rectification mode are left as they are.
+   */
+  void ApplyPreset(int preset);
+
   /// True if the last frame used the linear rectification.
   vtkGetMacro(LastFrameLinear, bool);
 

@@ -55,6 +55,7 @@ const char* Usage = R"(usage: pss-render [flags]
   --regions N  --steps N (raymarch)  --no-ringing-suppression  --no-shadows (raymarch:
                              every point lit, the unshadowed closed form)
   --rectification auto|linear|reprojection   (prefiltered; default auto)
+  --preset fast|balanced|accurate (prefiltered; applied before the flags above)
   --rectified-map FILE.png|exr    also write the rectified shadow map (prefiltered; a row per
                                   epipolar slice, columns along the rays, depth as grey)
   --output FILE.png|FILE.exr      default pss-render.png
@@ -204,7 +205,7 @@ int main(int argc, char* argv[])
     "--light-direction", "--light-intensity", "--light-color", "--extinction", "--albedo",
     "--anisotropy", "--max-distance", "--scattering-scale", "--method", "--coefficients",
     "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames",
-    "--rectification", "--rectified-map" };
+    "--rectification", "--rectified-map", "--preset" };
   const std::vector<std::string> switches = { "--no-ringing-suppression", "--scattering-only",
     "--timing", "--help", "--no-shadows" };
   try
@@ -350,7 +351,7 @@ int main(int argc, char* argv[])
     const bool isPrefiltered = method == "prefiltered";
     for (const char* f :
       { "--coefficients", "--precision", "--regions", "--no-ringing-suppression", "--rectification",
-        "--rectified-map" })
+        "--rectified-map", "--preset" })
     {
       if (has(f) && !isPrefiltered)
       {
@@ -365,6 +366,18 @@ int main(int argc, char* argv[])
       }
     }
     raymarched->SetShadows(!has("--no-shadows"));
+    if (has("--preset"))
+    {
+      const std::string preset = flags["--preset"];
+      if (preset == "fast")
+        prefiltered->ApplyPreset(vtkPrefilteredScatteringPass::PRESET_FAST);
+      else if (preset == "balanced")
+        prefiltered->ApplyPreset(vtkPrefilteredScatteringPass::PRESET_BALANCED);
+      else if (preset == "accurate")
+        prefiltered->ApplyPreset(vtkPrefilteredScatteringPass::PRESET_ACCURATE);
+      else
+        throw BadFlag("--preset " + preset + ": expected fast, balanced or accurate");
+    }
     if (has("--coefficients"))
     {
       const int m = Integer("--coefficients", flags["--coefficients"]);
@@ -387,7 +400,10 @@ int main(int argc, char* argv[])
       setChecked("--regions", Integer("--regions", flags["--regions"]),
         [&](double v) { prefiltered->SetNumberOfRegions(int(v)); },
         [&] { return double(prefiltered->GetNumberOfRegions()); });
-    prefiltered->SetRingingSuppression(!has("--no-ringing-suppression"));
+    if (has("--no-ringing-suppression"))
+    {
+      prefiltered->RingingSuppressionOff();
+    }
     if (has("--rectification"))
     {
       const std::string mode = flags["--rectification"];

@@ -77,11 +77,14 @@ class Bench:
         values = dict(zip(out[0::2], (float(v) for v in out[1::2])))
         return values
 
-    def measure(self, scene, size, method, options, label, reference, signal):
+    def measure(self, scene, size, method, options, label, reference=None, signal=0.0):
+        """One configuration; without a reference only its time (scaling runs)."""
         self.done += 1
         name = "%s-%s-%s-%s" % (scene.replace(":", ""), size, method, label)
         r = self.render(scene, size, method, options, name)
-        c = self.compare(r["exr"], reference)
+        nan = float("nan")
+        c = self.compare(r["exr"], reference) if reference else \
+            {"relative_rmse": nan, "relative_max": nan, "rmse": nan}
         stages = r["stages"]
         scattering_ms = stages.get("total", 0.0) - stages.get("scene", 0.0)
         row = {"scene": scene, "size": size, "method": method, "config": label,
@@ -102,9 +105,11 @@ class Bench:
 def prefiltered_sweep(quick):
     """(label, pss-render options) of the prefiltered configurations."""
     configs = [("default", [])]
-    for m in ((8, 32, 64) if quick else (8, 32, 64)):
+    for preset in ("fast", "accurate"):  # balanced is the default
+        configs.append(("preset-" + preset, ["--preset", preset]))
+    for m in ((8, 64) if quick else (8, 32, 64)):
         configs.append(("M%d" % m, ["--coefficients", str(m)]))
-    for n in ((256, 512, 2048) if quick else (256, 512, 1024, 2048, 4096)):
+    for n in ((256, 512) if quick else (256, 512, 1024, 2048, 4096)):
         configs.append(("map%d" % n, ["--shadow-map", "%dx%d" % (n, n)]))
     for bits in (8, 32):
         configs.append(("%dbit" % bits, ["--precision", str(bits)]))
@@ -141,7 +146,8 @@ def pareto(rows):
 def headline(rows, scene, size):
     """Fastest prefiltered and fastest ray-marched run at least as accurate as the
     prefiltered default configuration."""
-    mine = [r for r in rows if r["scene"] == scene and r["size"] == size]
+    mine = [r for r in rows if r["scene"] == scene and r["size"] == size and
+            not r["config"].startswith("scaling")]
     default = next(r for r in mine if r["method"] == "prefiltered" and r["config"] == "default")
     target = default["relative_rmse"]
     pre = [r for r in mine if r["method"] == "prefiltered" and r["relative_rmse"] <= target]
@@ -187,7 +193,7 @@ def main():
     forest_sizes = (250, 1000, 4000) if quick else (250, 1000, 4000, 16000)
     map_sizes = (256, 512, 1024, 2048) if quick else (256, 512, 1024, 2048, 4096)
     screens = ("480x270", "960x540") if quick else ("480x270", "960x540", "1920x1080")
-    bench.total = len(scenes) * len(sizes) * (len(pre) + len(ray) + 1) + \
+    bench.total = len(scenes) * len(sizes) * (len(pre) + len(ray)) + \
         2 * len(forest_sizes) + len(map_sizes) + 2 * len(screens)
     convergence, signals = {}, {}
 
@@ -195,12 +201,14 @@ def main():
         """Ray marching well past convergence, checked by doubling steps and map."""
         key = (scene, size)
         if key not in signals:
-            steps, n = (1024, 2048) if quick else (2048, 4096)
+            # Past every swept configuration (ray marching up to 1024 / 2048 steps, 2048^2 map).
+            steps, n = (2048, 4096) if quick else (4096, 4096)
             base = "%s-%s-reference" % (scene.replace(":", ""), size)
             ref = bench.render(scene, size, "raymarch", ["--steps", str(steps), "--shadow-map",
                                "%dx%d" % (n, n)], base, frames=0)["exr"]
             fine = bench.render(scene, size, "raymarch", ["--steps", str(2 * steps), "--shadow-map",
-                                "%dx%d" % (2 * n, 2 * n)], base + "-doubled", frames=0)["exr"]
+                                "%dx%d" % (min(2 * n, 8192), min(2 * n, 8192))], base + "-doubled",
+                                frames=0)["exr"]
             unshadowed = bench.render(scene, size, "raymarch", ["--no-shadows"], base + "-unshadowed",
                                       frames=0)["exr"]
             convergence[key] = {"steps": steps, "map": n,
@@ -221,20 +229,16 @@ def main():
     # Scaling: screen pixels, shadow-map size, depth complexity.
     scaling = {"screen": [], "map": [], "forest": []}
     for screen in screens:
-        ref, signal = reference("spheres", screen)
         for method, options in (("prefiltered", []), ("raymarch", ["--steps", "256"])):
-            r = bench.measure("spheres", screen, method, options, "scaling", ref, signal)
+            r = bench.measure("spheres", screen, method, options, "scaling")
             scaling["screen"].append((screen, method, r["scattering_ms"]))
-    ref, signal = reference("spheres", "960x540")
     for n in map_sizes:
         r = bench.measure("spheres", "960x540", "prefiltered", ["--shadow-map", "%dx%d" % (n, n)],
-                          "scaling-map%d" % n, ref, signal)
+                          "scaling-map%d" % n)
         scaling["map"].append((n, r["prefilter_ms"], r["scattering_ms"]))
     for trees in forest_sizes:
-        scene = "forest:%d" % trees
-        ref, signal = reference(scene, "960x540")
         for method, options in (("prefiltered", []), ("raymarch", ["--steps", "256"])):
-            r = bench.measure(scene, "960x540", method, options, "scaling", ref, signal)
+            r = bench.measure("forest:%d" % trees, "960x540", method, options, "scaling")
             scaling["forest"].append((trees, method, r["scattering_ms"], r["composite_ms"]))
 
     write_outputs(args.out, bench, scenes, sizes, convergence, scaling, quick)
@@ -297,8 +301,8 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick):
         "%s %s %.1f" % s for s in scaling["screen"]),
         "", "Map size (spheres 960x540, prefilter ms): " + ", ".join(
         "%d² %.1f" % (n, p) for n, p, _ in scaling["map"]),
-        "", "Depth complexity (forest:N, 960x540, scattering ms): " + ", ".join(
-        "%d trees %s %.1f" % (t, m, ms) for t, m, ms, _ in scaling["forest"]), ""]
+        "", "Depth complexity (forest:N, 960x540, scattering ms / composite or march ms): " +
+        ", ".join("%d trees %s %.1f / %.1f" % f for f in scaling["forest"]), ""]
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(lines))
     print("\n".join(lines[lines.index("## Headline"):lines.index("## All configurations")]))
@@ -344,7 +348,8 @@ def make_plots(out, rows, scenes, sizes, scaling):
         pts = [(int(s.split("x")[0]) * int(s.split("x")[1]), ms) for s, m, ms in scaling["screen"]
                if m == method]
         axes[0].plot([p for p, _ in pts], [ms / p * 1e6 for p, ms in pts], "o-", label=method)
-        pts = [(t, ms) for t, m, ms, _ in scaling["forest"] if m == method]
+        # The per-pixel stage: the composite (prefiltered) or the march (ray marched).
+        pts = [(t, ms) for t, m, _, ms in scaling["forest"] if m == method]
         axes[2].plot([t for t, _ in pts], [ms for _, ms in pts], "o-", label=method)
     axes[0].set_xlabel("screen pixels")
     axes[0].set_ylabel("ns per pixel")
@@ -354,8 +359,8 @@ def make_plots(out, rows, scenes, sizes, scaling):
     axes[1].set_ylabel("prefilter ms")
     axes[1].set_title("prefilter against map size")
     axes[2].set_xlabel("trees (forest:N)")
-    axes[2].set_ylabel("scattering ms")
-    axes[2].set_title("time against depth complexity")
+    axes[2].set_ylabel("composite / march ms")
+    axes[2].set_title("per-pixel time against depth complexity")
     for ax in axes:
         ax.set_xscale("log")
     axes[0].legend()

@@ -56,6 +56,19 @@
         <Documentation>Show the in-scattered light alone. Default off.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="Preset" command="SetPreset"
+          number_of_elements="1" default_values="-1">
+        <EnumerationDomain name="enum">
+          <Entry text="Custom" value="-1"/>
+          <Entry text="Fast" value="0"/>
+          <Entry text="Balanced" value="1"/>
+          <Entry text="Accurate" value="2"/>
+        </EnumerationDomain>
+        <Documentation>A speed/accuracy preset from the benchmark (README, "Presets"): Fast
+          (M 8, 8 bit, 256x256 map), Balanced (the defaults), Accurate (M 32, no ringing
+          suppression). A preset overrides NumberOfCoefficients, StoragePrecision, ShadowMapSize
+          and RingingSuppression when chosen; Custom (the default) leaves them to you.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfCoefficients" command="SetNumberOfCoefficients"
           number_of_elements="1" default_values="16">
         <EnumerationDomain name="enum">
@@ -141,6 +154,7 @@
         <Property name="MaxDistance"/>
         <Property name="ScatteringScale"/>
         <Property name="ScatteringOnly"/>
+        <Property name="Preset"/>
         <Property name="NumberOfCoefficients"/>
         <Property name="ShadowMapSize"/>
         <Property name="StoragePrecision"/>

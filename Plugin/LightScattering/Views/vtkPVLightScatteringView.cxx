@@ -96,6 +96,15 @@ void vtkPVLightScatteringView::SetStepCount(int value)
   this->RayMarched->SetStepCount(value);
 }
 
+void vtkPVLightScatteringView::SetPreset(int preset)
+{
+  if (preset >= vtkPrefilteredScatteringPass::PRESET_FAST &&
+    preset <= vtkPrefilteredScatteringPass::PRESET_ACCURATE)
+  {
+    this->Prefiltered->ApplyPreset(preset);
+  }
+}
+
 void vtkPVLightScatteringView::SetSunEnabled(int enabled)
 {
   this->Sun->SetSwitch(enabled != 0);

@@ -52,6 +52,12 @@ public:
   void SetRingingSuppression(int value);
   void SetRectification(int value);
   void SetStepCount(int value);
+  /**
+   * -1: custom (the properties above); 0, 1, 2: vtkPrefilteredScatteringPass::ApplyPreset
+   * (Fast, Balanced, Accurate), which then overrides M, precision, map size and ringing
+   * suppression.
+   */
+  void SetPreset(int preset);
   ///@}
 
   ///@{
