@@ -47,6 +47,15 @@ class TestPythonPass(Testing.vtkTest):
                                      ("Rectification", 7, p.RECTIFICATION_REPROJECTION)):
             getattr(p, "Set" + name)(value)
             self.assertEqual(getattr(p, "Get" + name)(), clamped, name)
+        # Presets set the quality parameters together (README, "Presets").
+        p.ApplyPreset(p.PRESET_FAST)
+        self.assertEqual((p.GetNumberOfCoefficients(), p.GetStoragePrecision(),
+                          p.GetShadowMapSize()), (8, 8, (256, 256)))
+        p.ApplyPreset(p.PRESET_ACCURATE)
+        self.assertEqual((p.GetNumberOfCoefficients(), p.GetRingingSuppression()), (32, False))
+        p.ApplyPreset(p.PRESET_BALANCED)
+        self.assertEqual((p.GetNumberOfCoefficients(), p.GetStoragePrecision(),
+                          p.GetShadowMapSize(), p.GetRingingSuppression()), (16, 16, (0, 0), True))
         r = vtkRayMarchedScatteringPass()
         self.assertEqual(r.GetStepCount(), 256)
         r.SetStepCount(0)
