@@ -20,6 +20,7 @@
 #include "vtkSphereSource.h"
 #include "vtkStructuredPointsReader.h"
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -43,6 +44,16 @@ void AddGround(vtkRenderer* renderer, double halfSize, double height)
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(0.55, 0.52, 0.48);
   renderer->AddActor(actor);
+}
+
+// A scene's default camera and the direction its light travels.
+void SetView(SceneDefaults& d, const std::array<double, 3>& eye, const std::array<double, 3>& focal,
+  const std::array<double, 3>& light, double viewAngle)
+{
+  std::copy(eye.begin(), eye.end(), d.CameraPosition);
+  std::copy(focal.begin(), focal.end(), d.CameraFocalPoint);
+  std::copy(light.begin(), light.end(), d.LightDirection);
+  d.CameraViewAngle = viewAngle;
 }
 
 void AddSceneLight(vtkRenderer* renderer, const SceneDefaults& d)
@@ -83,12 +94,7 @@ bool BuildScaffold(vtkRenderer* renderer, SceneDefaults& d, std::string& error)
   AddGround(renderer, 12.0, -2.5); // the sample floats above the floor: shafts below it
 
   // Looking towards the light, which falls through the channels: shafts below the sample.
-  const double eye[3] = { 10.0, 3.5, 9.0 }, focal[3] = { 0.0, 0.2, 0.0 };
-  const double light[3] = { 0.55, -0.55, 0.62 };
-  std::copy(eye, eye + 3, d.CameraPosition);
-  std::copy(focal, focal + 3, d.CameraFocalPoint);
-  std::copy(light, light + 3, d.LightDirection);
-  d.CameraViewAngle = 40.0;
+  SetView(d, { 10.0, 3.5, 9.0 }, { 0.0, 0.2, 0.0 }, { 0.55, -0.55, 0.62 }, 40.0);
   AddSceneLight(renderer, d);
   return true;
 }
@@ -113,12 +119,7 @@ bool BuildSpheres(vtkRenderer* renderer, SceneDefaults& d)
     renderer->AddActor(actor);
   }
   AddGround(renderer, 15.0, 0.0);
-  const double eye[3] = { 0.0, 4.0, 11.0 }, focal[3] = { 0.0, 1.0, 0.0 };
-  const double light[3] = { -0.3, -0.85, -0.43 };
-  std::copy(eye, eye + 3, d.CameraPosition);
-  std::copy(focal, focal + 3, d.CameraFocalPoint);
-  std::copy(light, light + 3, d.LightDirection);
-  d.CameraViewAngle = 40.0;
+  SetView(d, { 0.0, 4.0, 11.0 }, { 0.0, 1.0, 0.0 }, { -0.3, -0.85, -0.43 }, 40.0);
   AddSceneLight(renderer, d);
   return true;
 }
@@ -166,12 +167,7 @@ bool BuildColonnade(vtkRenderer* renderer, SceneDefaults& d)
     const double beam[6] = { -4.2, 4.2, 6.6, 7.0, z, z + 1.1 };
     AddBox(renderer, beam, 0.75, 0.72, 0.66);
   }
-  const double eye[3] = { 0.0, 2.0, 16.0 }, focal[3] = { 0.0, 3.2, -4.0 };
-  const double light[3] = { -0.45, -0.85, 0.27 };
-  std::copy(eye, eye + 3, d.CameraPosition);
-  std::copy(focal, focal + 3, d.CameraFocalPoint);
-  std::copy(light, light + 3, d.LightDirection);
-  d.CameraViewAngle = 50.0;
+  SetView(d, { 0.0, 2.0, 16.0 }, { 0.0, 3.2, -4.0 }, { -0.45, -0.85, 0.27 }, 50.0);
   AddSceneLight(renderer, d);
   return true;
 }
@@ -253,12 +249,7 @@ bool BuildForest(vtkRenderer* renderer, SceneDefaults& d, int trees)
   normals->SetFeatureAngle(70.0);
   AddPolyData(renderer, normals->GetOutputPort(), 0.45, 0.34, 0.24);
 
-  const double eye[3] = { 2.0, 1.7, half + 9.0 }, focal[3] = { 0.0, 4.5, 0.0 };
-  const double light[3] = { 0.35, -0.5, 0.79 };
-  std::copy(eye, eye + 3, d.CameraPosition);
-  std::copy(focal, focal + 3, d.CameraFocalPoint);
-  std::copy(light, light + 3, d.LightDirection);
-  d.CameraViewAngle = 45.0;
+  SetView(d, { 2.0, 1.7, half + 9.0 }, { 0.0, 4.5, 0.0 }, { 0.35, -0.5, 0.79 }, 45.0);
   AddSceneLight(renderer, d);
   return true;
 }

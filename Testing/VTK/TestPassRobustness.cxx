@@ -17,18 +17,6 @@ using namespace pss::test;
 
 namespace
 {
-bool Finite(vtkImageData* image)
-{
-  vtkDataArray* a = image->GetPointData()->GetScalars();
-  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
-  {
-    if (!std::isfinite(a->GetVariantValue(i).ToDouble()))
-    {
-      return false;
-    }
-  }
-  return true;
-}
 
 double MaxDifference(vtkImageData* a, vtkImageData* b)
 {

@@ -65,25 +65,7 @@ std::vector<vtkSmartPointer<vtkImageData>> RenderViews(vtkScatteringPass* pass,
   return images;
 }
 
-double RelativeError(vtkImageData* image, vtkImageData* reference)
-{
-  vtkNew<vtkScatteringImageMetrics> metrics;
-  metrics->Compare(image, reference);
-  return metrics->GetRelativeRMSError();
-}
 
-bool Finite(vtkImageData* image)
-{
-  vtkDataArray* a = image->GetPointData()->GetScalars();
-  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
-  {
-    if (!std::isfinite(a->GetVariantValue(i).ToDouble()))
-    {
-      return false;
-    }
-  }
-  return true;
-}
 
 vtkSmartPointer<vtkPrefilteredScatteringPass> Prefiltered(int mode)
 {

@@ -34,12 +34,6 @@ vtkSmartPointer<vtkImageData> Render(const std::string& scene, vtkScatteringPass
   return image;
 }
 
-double RelativeError(vtkImageData* image, vtkImageData* reference)
-{
-  vtkNew<vtkScatteringImageMetrics> metrics;
-  metrics->Compare(image, reference);
-  return metrics->GetRelativeRMSError();
-}
 }
 
 int main(int argc, char* argv[])

@@ -7,6 +7,7 @@
 #include "pssTestCheck.h"
 #include "vtkScatteringCapturePass.h"
 #include "vtkScatteringGeometry.h"
+#include "vtkScatteringImageMetrics.h"
 #include "vtkScatteringPass.h"
 
 #include "Rectification.h"
@@ -27,6 +28,7 @@
 #include "vtkSmartPointer.h"
 #include "vtk_glew.h"
 
+#include <cmath>
 #include <string>
 
 namespace pss
@@ -134,6 +136,28 @@ struct ScatteringView
     return { d[0], d[1], d[2] };
   }
 };
+
+/// True if every value of the image's scalars is finite.
+inline bool Finite(vtkImageData* image)
+{
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    if (!std::isfinite(a->GetVariantValue(i).ToDouble()))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Relative RMSE of @p image against @p reference (vtkScatteringImageMetrics, OpenImageIO).
+inline double RelativeError(vtkImageData* image, vtkImageData* reference)
+{
+  vtkNew<vtkScatteringImageMetrics> metrics;
+  metrics->Compare(image, reference);
+  return metrics->GetRelativeRMSError();
+}
 
 /**
  * The oracle's view of pixel (x, y) of the last captured frame: its row, depth and hit column
