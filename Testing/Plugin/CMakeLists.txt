@@ -23,6 +23,10 @@ add_test(NAME Plugin.GUI
 set_tests_properties(Plugin.GUI PROPERTIES
   ENVIRONMENT "PV_PLUGIN_PATH=${PSS_PLUGIN_DIR}"
   PASS_REGULAR_EXPRESSION "LightScatteringRenderView created in the GUI: Render View \\(Light Scattering\\)")
+# These load the plugin themselves: with PV_PLUGIN_PATH set (./pss env sets it) ParaView would
+# load it at startup already, and a second LoadPlugin of the same plugin fails on the server.
+set_tests_properties(Plugin.pvpython Plugin.pvbatch Plugin.ClientServer
+  PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=")
 # ParaView's session and ports: one at a time.
 set_tests_properties(Plugin.pvpython Plugin.pvbatch Plugin.ClientServer Plugin.GUI
   PROPERTIES RUN_SERIAL ON)
