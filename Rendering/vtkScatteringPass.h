@@ -110,9 +110,11 @@ public:
   ///@{
   /**
    * The stages timed in the last frame (with Timing on): names ("scene", "shadow map",
-   * "rectification", "prefilter", "composite", "march"), milliseconds, and how they were
-   * measured: "timer query", or "wall clock" where the timer queries read 0 (Mesa llvmpipe
-   * runs compute synchronously and its queries measure nothing).
+   * "rectification" (reprojection only), "prefilter", "composite"; for the ray-marched pass
+   * the march is its composite), milliseconds, and how they were measured: "timer query", or
+   * "wall clock" where the timer queries read about 0 (under 5% of the wall clock: Mesa
+   * llvmpipe runs compute synchronously and its queries measure nothing). The wall-clock and
+   * query times are both kept (GetStageWallMilliseconds, GetStageQueryMilliseconds).
    */
   int GetNumberOfStages() const { return static_cast<int>(this->Stages.size()); }
   const char* GetStageName(int i) const;
