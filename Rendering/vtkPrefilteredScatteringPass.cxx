@@ -126,8 +126,8 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
     ? pss::RectificationMode::Linear
     : this->Rectification == RECTIFICATION_REPROJECTION ? pss::RectificationMode::Reprojection
                                                          : pss::RectificationMode::Auto;
-  pss::RectificationChoice choice =
-    pss::SelectRectification(frame.Camera, frame.LightDirection, mode);
+  pss::RectificationChoice choice = pss::SelectRectification(frame.Camera, frame.LightDirection,
+    mode, frame.HasSceneBounds ? frame.SceneBounds : nullptr);
   if (choice.FellBack)
   {
     this->WarnOnce("the linear rectification cannot be built for this view (the light axis is "

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace pss
 {
 
-LinearRectification::LinearRectification(
-  const CameraFrustum& camera, const glm::dvec3& lightDirection, double margin, double nearRatio)
+LinearRectification::LinearRectification(const CameraFrustum& camera,
+  const glm::dvec3& lightDirection, double margin, double nearRatio, const double* sceneBounds)
 {
   this->View = camera;
   this->Light = glm::normalize(lightDirection);
@@ -49,6 +51,15 @@ LinearRectification::LinearRectification(
     this->F = std::max(this->F, camera.Far * w);
   }
   this->N = std::max(this->N, std::clamp(nearRatio, 0.0, 0.9) * this->F);
+  if (sceneBounds && positive)
+  {
+    // Nothing nearer than this can cast or receive a shadow; keep a small distance to it.
+    const double nearest = NearestShadowingDepth(camera, L, this->B, sceneBounds);
+    if (std::isfinite(nearest))
+    {
+      this->N = std::max(this->N, std::min(0.99 * nearest, 0.5 * this->F));
+    }
+  }
   this->Valid = positive && std::isfinite(this->HMax - this->HMin) &&
     this->QMax > this->QMin && this->HMax > this->HMin && this->F > this->N && this->N > 0.0;
   if (!this->Valid)
@@ -69,6 +80,65 @@ LinearRectification::LinearRectification(
   glm::dmat4 translate(1.0);
   translate[3] = glm::dvec4(-camera.Eye, 1.0);
   this->WorldToClip = onP * translate;
+}
+
+double LinearRectification::NearestShadowingDepth(const CameraFrustum& camera,
+  const glm::dvec3& light, const glm::dvec3& b, const double sceneBounds[6])
+{
+  // Constraints a . (x, lambda) >= c on z = (x - eye, lambda).
+  std::vector<std::pair<glm::dvec4, double>> constraints;
+  const auto dirs = camera.CornerDirections();
+  constraints.push_back({ glm::dvec4(camera.Forward, 0.0), camera.Near });
+  constraints.push_back({ glm::dvec4(-camera.Forward, 0.0), -camera.Far });
+  for (int i = 0; i < 4; ++i)
+  {
+    glm::dvec3 n = glm::cross(dirs[i], dirs[(i + 1) % 4]);
+    if (glm::dot(n, camera.Forward) < 0.0)
+    {
+      n = -n; // inward
+    }
+    constraints.push_back({ glm::dvec4(n, 0.0), 0.0 });
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    // bmin <= eye + p - lambda L <= bmax on this axis.
+    glm::dvec4 row(0.0);
+    row[axis] = 1.0;
+    row.w = -light[axis];
+    constraints.push_back({ row, sceneBounds[2 * axis] - camera.Eye[axis] });
+    constraints.push_back({ -row, camera.Eye[axis] - sceneBounds[2 * axis + 1] });
+  }
+  constraints.push_back({ glm::dvec4(0.0, 0.0, 0.0, 1.0), 0.0 }); // lambda >= 0
+
+  const double scale = std::max(1.0, camera.Far);
+  double best = std::numeric_limits<double>::infinity();
+  const size_t m = constraints.size();
+  for (size_t i = 0; i < m; ++i)
+    for (size_t j = i + 1; j < m; ++j)
+      for (size_t k = j + 1; k < m; ++k)
+        for (size_t l = k + 1; l < m; ++l)
+        {
+          // The vertex where four constraints hold with equality.
+          const glm::dmat4 a = glm::transpose(glm::dmat4(constraints[i].first,
+            constraints[j].first, constraints[k].first, constraints[l].first));
+          if (std::abs(glm::determinant(a)) < 1e-12)
+          {
+            continue;
+          }
+          const glm::dvec4 z = glm::inverse(a) *
+            glm::dvec4(constraints[i].second, constraints[j].second, constraints[k].second,
+              constraints[l].second);
+          bool feasible = true;
+          for (const auto& con : constraints)
+          {
+            feasible = feasible && glm::dot(con.first, z) >= con.second - 1e-9 * scale;
+          }
+          if (feasible)
+          {
+            best = std::min(best, glm::dot(glm::dvec3(z), b));
+          }
+        }
+  return std::isfinite(best) ? best : -std::numeric_limits<double>::infinity();
 }
 
 double LinearRectification::DepthAtColumn(double column, double n, double f)

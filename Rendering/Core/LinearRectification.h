@@ -39,9 +39,13 @@ public:
    * (0: the camera's near plane decides). A larger near plane spends fewer columns next to the
    * eye, where the harmonic columns crowd, and more far away (Sec. 6.1, "non-linearity"); the
    * stretch from the eye to it is the first column.
+   * @p sceneBounds (xmin, xmax, ymin, ymax, zmin, zmax of everything that casts shadows, or
+   * nullptr): the near plane moves out to the nearest w at which anything of the scene can
+   * shadow the view (NearestShadowingDepth), since nothing closer can cast or receive a
+   * shadow; this gives the far field the columns the empty near field does not need.
    */
   LinearRectification(const CameraFrustum& camera, const glm::dvec3& lightDirection,
-    double margin = 0.1, double nearRatio = 0.0);
+    double margin = 0.1, double nearRatio = 0.0, const double* sceneBounds = nullptr);
 
   RectifiedCoordinates ToRectified(const glm::dvec3& x) const override;
   std::vector<double> RayTexelBoundaries(const glm::dvec3& omega, int columns) const override;
@@ -66,6 +70,15 @@ public:
    * with x = 2 column - 1. A view ray reaches it at t = w / (omega . b).
    */
   static double DepthAtColumn(double column, double n, double f);
+
+  /**
+   * The smallest w = (x - eye).b of any point x of the view frustum that the scene's box can
+   * shadow: x in the frustum with x - lambda L in the box for some lambda >= 0 (the box swept
+   * downstream along the light). A linear program in (x, lambda), solved by enumerating the
+   * vertices of its 13 constraints. Returns -infinity when no such point exists.
+   */
+  static double NearestShadowingDepth(const CameraFrustum& camera, const glm::dvec3& light,
+    const glm::dvec3& b, const double sceneBounds[6]);
 
   /// Smallest angle between a view ray and the light axis; the degeneracy measure.
   double MinAngleToLightAxis() const { return this->MinAngle; }

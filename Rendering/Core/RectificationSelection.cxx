@@ -15,13 +15,14 @@ bool LinearRectificationSuitable(const CameraFrustum& camera, const glm::dvec3& 
 }
 
 RectificationChoice SelectRectification(const CameraFrustum& camera,
-  const glm::dvec3& lightDirection, RectificationMode mode, double margin)
+  const glm::dvec3& lightDirection, RectificationMode mode, const double* sceneBounds,
+  double margin)
 {
   RectificationChoice choice;
   if (mode != RectificationMode::Reprojection)
   {
     auto linear =
-      std::make_unique<LinearRectification>(camera, lightDirection, margin, LinearNearRatio);
+      std::make_unique<LinearRectification>(camera, lightDirection, margin, LinearNearRatio, sceneBounds);
     const bool usable = linear->IsValid() &&
       (mode == RectificationMode::Linear || LinearRectificationSuitable(camera, lightDirection));
     if (usable)

@@ -62,9 +62,14 @@ constexpr double LinearNearRatio = 0.0;
 /// True if Auto uses the linear rectification for this camera and light.
 bool LinearRectificationSuitable(const CameraFrustum& camera, const glm::dvec3& lightDirection);
 
-/// The rectification of @p mode (Auto by the criterion above); @p margin: the depth margin.
+/**
+ * The rectification of @p mode (Auto by the criterion above); @p sceneBounds (or nullptr)
+ * fits the linear light frustum's near plane to the scene (LinearRectification);
+ * @p margin: the depth margin.
+ */
 RectificationChoice SelectRectification(const CameraFrustum& camera,
-  const glm::dvec3& lightDirection, RectificationMode mode, double margin = 0.1);
+  const glm::dvec3& lightDirection, RectificationMode mode, const double* sceneBounds = nullptr,
+  double margin = 0.1);
 
 } // namespace pss
 

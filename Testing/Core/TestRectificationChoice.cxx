@@ -109,6 +109,35 @@ TEST(RectificationChoice, LightFrustumNearPlane)
   // With nothing near the eye, a larger near plane helps (see LinearNearRatio for the scene
   // where it does not).
   EXPECT_LT(best, 0.9 * atZero);
+
+  // Fitted to the scene: the nearest w at which the scene's box can shadow the view (the
+  // spheres scene's box: the ground of +-15 and the spheres up to 3.2).
+  const double box[6] = { -15, 15, 0, 3.2, -15, 15 };
+  const LinearRectification fitted(cam, SpheresLight(), 0.1, 0.0, box);
+  const LinearRectification plain(cam, SpheresLight(), 0.1, 0.0);
+  const std::vector<double> t = fitted.RayTexelBoundaries(fitted.ReferenceRay(0.5), 256);
+  const double fittedError = RunPipeline(fitted, 16, 256, 256, Sigma, pixels.Directions, pixels.Exact).VersusExact;
+  std::printf("fitted to the scene's box: near %.3f (camera's %.3f), far texel %.4f, error %.4f\n",
+    fitted.NearDistance(), plain.NearDistance(), t[256] - t[255], fittedError);
+  EXPECT_GE(fitted.NearDistance(), plain.NearDistance());
+  EXPECT_LE(fittedError, atZero * 1.001);
+}
+
+TEST(RectificationChoice, NearestShadowingDepthIsTheNearestPointTheBoxCanShadow)
+{
+  // A box entirely behind the camera along the light cannot shadow the view: nothing.
+  const CameraFrustum cam = CameraFrustum::LookAt(
+    { 0, 0, 0 }, { 0, 0, -1 }, { 0, 1, 0 }, 40.0, 1.0, 0.5, 20.0);
+  const glm::dvec3 light(0, -1, 0); // straight down
+  const glm::dvec3 b(0, 0, -1);     // the view direction, perpendicular to the light
+  const double below[6] = { -50, 50, -100, -60, -50, 50 };
+  EXPECT_FALSE(std::isfinite(LinearRectification::NearestShadowingDepth(cam, light, b, below)));
+  // A slab above the camera shadows everything under it, from the near plane on.
+  const double roof[6] = { -50, 50, 10, 11, -50, 50 };
+  EXPECT_NEAR(LinearRectification::NearestShadowingDepth(cam, light, b, roof), 0.5, 1e-9);
+  // A wall starting 5 units ahead: the nearest point it shadows is 5 units ahead.
+  const double wall[6] = { -50, 50, -50, 50, -8, -5 };
+  EXPECT_NEAR(LinearRectification::NearestShadowingDepth(cam, light, b, wall), 5.0, 1e-9);
 }
 
 TEST(RectificationChoice, SwitchingAngle)

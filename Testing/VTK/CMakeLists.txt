@@ -35,7 +35,7 @@ endforeach ()
 # most high-frequency visibility along the rays, which M = 16 frequencies smooth.
 # Stage 1 alone, both rectifications (TestRectifiedShadowMap): the oracle's exact march over
 # the GPU's 512^2 rectified map against ray marching; bounds 1.5 times what was measured.
-foreach (case spheres:reprojection:0.002 spheres:linear:0.011 scaffold:reprojection:0.006
+foreach (case spheres:reprojection:0.002 spheres:linear:0.004 scaffold:reprojection:0.006
     scaffold:linear:0.02 colonnade:reprojection:0.04 colonnade:linear:0.03
     forest:reprojection:0.1 forest:linear:0.115)
   string(REPLACE ":" ";" parts ${case})
