@@ -1,6 +1,7 @@
 #include "vtkLightDepthMap.h"
 
 #include "vtkCamera.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpaquePass.h"
@@ -114,6 +115,12 @@ int vtkLightDepthMap::Render(
     rendered = this->Opaque->GetNumberOfRenderedProps();
     renderer->SetActiveCamera(viewCamera);
     renderer->SetAutomaticLightCreation(autoLight);
+    // The props' shader programs cache their lighting uniforms (light directions in view
+    // coordinates) by time stamp (vtkOpenGLRenderer::UpdateLightingUniforms): drawn through
+    // the light camera they may now hold its view of the lights, and a view camera older than
+    // it would not refresh them. A modified light collection makes the next frame's lights
+    // pass refresh them for the view camera.
+    renderer->GetLights()->Modified();
   }
 
   this->Framebuffer->UnBind();
