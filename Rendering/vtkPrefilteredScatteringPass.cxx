@@ -49,6 +49,15 @@ glm::vec3 ToFloat(const glm::dvec3& v)
   return glm::vec3(v);
 }
 
+/// The uniform int[4] of region starts (Sec. 5), padded with @p columns; returns the count.
+int RegionStartUniform(int columns, int regions, int out[4])
+{
+  const std::vector<int> starts = pss::RegionStarts(columns, regions);
+  std::fill(out, out + 4, columns);
+  std::copy(starts.begin(), starts.end(), out);
+  return int(starts.size()) - 1;
+}
+
 /// Builds (or keeps) a compute program from its source; errors go to @p log.
 bool Ready(pss::gl::ComputeProgram& program, const std::string& source, std::string& log)
 {
@@ -122,6 +131,12 @@ void vtkPrefilteredScatteringPass::ApplyPreset(int preset)
 
 bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
 {
+  // Stages 1 and 2 depend on what the frame key holds only: when it did not change, the
+  // filtered-basis textures (and the rectification they were made with) are still right.
+  if (frame.Key == this->PrefilterKey && this->GL->FilteredBasis.Width() > 0)
+  {
+    return true;
+  }
   const pss::RectificationMode mode = this->Rectification == RECTIFICATION_LINEAR
     ? pss::RectificationMode::Linear
     : this->Rectification == RECTIFICATION_REPROJECTION ? pss::RectificationMode::Reprojection
@@ -138,20 +153,6 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
     this->WarnOnce("the rectification is degenerate for this camera and light: rendering "
                    "without scattering");
     return false;
-  }
-
-  // Stages 1 and 2 depend on the geometry, the light, the camera, the size and the pass's
-  // parameters only: when none changed, the filtered-basis textures are still right.
-  const pss::CameraFrustum& c = frame.Camera;
-  std::vector<double> key = { double(frame.GeometryTime), double(this->GetMTime()),
-    double(frame.Width), double(frame.Height), c.ViewAngle, c.Aspect, c.Near, c.Far };
-  for (const glm::dvec3& v : { c.Eye, c.Forward, c.Up, frame.LightDirection })
-  {
-    key.insert(key.end(), { v.x, v.y, v.z });
-  }
-  if (key == this->PrefilterKey && this->GL->FilteredBasis.Width() > 0)
-  {
-    return true;
   }
   const pss::Rectification& rect = *choice.Chosen;
 
@@ -218,7 +219,7 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   {
     return false;
   }
-  this->PrefilterKey = key;
+  this->PrefilterKey = frame.Key;
   ++this->PrefilterCount;
   return true;
 }
@@ -307,14 +308,13 @@ bool vtkPrefilteredScatteringPass::Prefilter()
     vtkErrorMacro("could not build the prefilter compute shader:\n" << error);
     return false;
   }
-  const std::vector<int> starts = pss::RegionStarts(columns, this->NumberOfRegions);
-  int regionStart[4] = { columns, columns, columns, columns };
-  std::copy(starts.begin(), starts.end(), regionStart);
+  int regionStart[4];
+  const int regions = RegionStartUniform(columns, this->NumberOfRegions, regionStart);
   pss::gl::ComputeProgram& p = gl.PrefilterProgram;
   p.Use(window);
   p.SetInt("pssColumns", columns);
   p.SetInt("pssRows", rows);
-  p.SetInt("pssRegions", int(starts.size()) - 1);
+  p.SetInt("pssRegions", regions);
   p.SetInts("pssRegionStart", 4, regionStart);
   p.SetFloat("pssSigmaT", float(this->Extinction));
   vtkTextureObject* map = this->GetRectifiedShadowMap();
@@ -322,7 +322,7 @@ bool vtkPrefilteredScatteringPass::Prefilter()
   p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
   gl.FilteredBasis.BindImage(1, GL_WRITE_ONLY);
   gl.RowRays.Bind(2);
-  p.Dispatch1D(rows * (int(starts.size()) - 1), 64);
+  p.Dispatch1D(rows * regions, 64);
   map->Deactivate();
   // The composite samples the textures; tests read them back with glGetTexImage.
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
@@ -344,10 +344,8 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   this->GL->FilteredBasis.BindSampler(this->GetContext()->GetState(), this->BasisTextureUnit);
   program->SetUniformi("pssFilteredBasis", this->BasisTextureUnit);
   program->SetUniformi("pssColumns", columns);
-  const std::vector<int> starts = pss::RegionStarts(columns, this->NumberOfRegions);
-  int regionStart[4] = { columns, columns, columns, columns };
-  std::copy(starts.begin(), starts.end(), regionStart);
-  program->SetUniformi("pssRegions", int(starts.size()) - 1);
+  int regionStart[4];
+  program->SetUniformi("pssRegions", RegionStartUniform(columns, this->NumberOfRegions, regionStart));
   program->SetUniform1iv("pssRegionStart", 4, regionStart);
   program->SetUniformi("pssRingingSuppression", this->RingingSuppression ? 1 : 0);
   program->SetUniformi("pssLinearRectification", this->LastFrameLinear ? 1 : 0);

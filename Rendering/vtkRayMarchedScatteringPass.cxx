@@ -21,12 +21,18 @@ bool vtkRayMarchedScatteringPass::PrepareScattering(const vtkRenderState*, const
   {
     return true; // no shadow map needed
   }
+  // The shadow map depends on what the frame key holds only.
+  if (frame.Key == this->ShadowMapKey && this->GetLightDepthMap()->GetDepthTexture())
+  {
+    return true;
+  }
   const int width = this->ShadowMapSize[0] > 0 ? std::min(this->ShadowMapSize[0], 16384) : 2048;
   const int height = this->ShadowMapSize[1] > 0 ? std::min(this->ShadowMapSize[1], 16384) : 2048;
   this->BeginStage("shadow map");
   this->GetLightDepthMap()->Render(
     frame.Renderer, frame.Shadow.WorldToClip, width, height, frame.Shadow.HasBlockers);
   this->EndStage();
+  this->ShadowMapKey = frame.Key;
   return true;
 }
 

@@ -7,7 +7,8 @@
  * a segment counts when its midpoint is lit in the light's shadow map, with the exact weight
  * exp(-sigma_t a) - exp(-sigma_t b) of the segment. With enough steps and a fine enough map it
  * converges to the exact integral of DESIGN.md section 2: it is the accuracy reference and
- * the speed baseline. Its cost grows with StepCount per pixel.
+ * the speed baseline. Its cost grows with StepCount per pixel. The shadow map is rendered
+ * again only when light, geometry, camera, size or parameters changed.
  *
  * @sa vtkPrefilteredScatteringPass
  */
@@ -58,7 +59,7 @@ protected:
   std::string GetScatteredFractionSource() override;
   void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishComposite() override;
-  void ReleaseScatteringResources(vtkWindow*, bool) override {}
+  void ReleaseScatteringResources(vtkWindow*, bool) override { this->ShadowMapKey.clear(); }
 
   int StepCount = 256;
   bool Shadows = true;
@@ -66,6 +67,7 @@ protected:
 
 private:
   vtkRayMarchedScatteringPass(const vtkRayMarchedScatteringPass&) = delete;
+  std::vector<double> ShadowMapKey; ///< frame key of the shadow map in the light depth map
   void operator=(const vtkRayMarchedScatteringPass&) = delete;
 };
 

@@ -10,6 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include <vector>
+
 class vtkLight;
 class vtkRenderer;
 
@@ -31,8 +33,12 @@ struct vtkScatteringPass::FrameInput
   /// The light's standard shadow map (Sec. 3.2) and its matrix from eye-relative world.
   pss::DirectionalShadowProjection Shadow;
   glm::dmat4 LightEyeToClip{ 1.0 };
-  /// Latest change of anything drawn (props, their mappers and data): cache key.
-  vtkMTimeType GeometryTime = 0;
+  /**
+   * What the light-space stages (shadow map, rectification, prefilter) depend on: the
+   * geometry's latest change, the pass's parameters, the size, the camera and the light.
+   * When it equals the last frame's, their results are still right.
+   */
+  std::vector<double> Key;
 };
 
 #endif

@@ -234,12 +234,19 @@ bool vtkScatteringPass::MakeFrameInput(
     return false;
   }
 
-  frame.GeometryTime = renderer->GetViewProps()->GetMTime();
+  vtkMTimeType geometryTime = renderer->GetViewProps()->GetMTime();
   vtkCollectionSimpleIterator it;
   renderer->GetViewProps()->InitTraversal(it);
   while (vtkProp* p = renderer->GetViewProps()->GetNextProp(it))
   {
-    frame.GeometryTime = std::max(frame.GeometryTime, p->GetRedrawMTime());
+    geometryTime = std::max(geometryTime, p->GetRedrawMTime());
+  }
+  const pss::CameraFrustum& c = frame.Camera;
+  frame.Key = { double(geometryTime), double(this->GetMTime()), double(width), double(height),
+    c.ViewAngle, c.Aspect, c.Near, c.Far };
+  for (const glm::dvec3& v : { c.Eye, c.Forward, c.Up, frame.LightDirection })
+  {
+    frame.Key.insert(frame.Key.end(), { v.x, v.y, v.z });
   }
   return true;
 }
@@ -248,12 +255,11 @@ void vtkScatteringPass::Composite(const FrameInput* frame)
 {
   vtkOpenGLState* state = this->Context->GetState();
   vtkOpenGLQuadHelper*& quad = frame ? this->CompositeQuad : this->CopyQuad;
-  std::string source;
+  std::string fractionSource; // the subclass's part; the common parts never change
   if (frame)
   {
-    source = std::string(pssScatteringCommon) + pssCompositeCommon +
-      this->GetScatteredFractionSource();
-    if (quad && source != this->CompositeSource)
+    fractionSource = this->GetScatteredFractionSource();
+    if (quad && fractionSource != this->CompositeSource)
     {
       delete quad;
       quad = nullptr;
@@ -264,9 +270,10 @@ void vtkScatteringPass::Composite(const FrameInput* frame)
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
     if (frame)
     {
-      vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl", source);
+      vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
+        std::string(pssScatteringCommon) + pssCompositeCommon + fractionSource);
       vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", "  pssComposite(texCoord);\n");
-      this->CompositeSource = source;
+      this->CompositeSource = fractionSource;
     }
     else
     {

@@ -189,7 +189,7 @@ private:
   vtkSmartPointer<vtkLightDepthMap> LightDepthMap;
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;
   vtkOpenGLQuadHelper* CopyQuad = nullptr;
-  std::string CompositeSource;
+  std::string CompositeSource; ///< GetScatteredFractionSource() of the composite built
   std::string LastWarning;
   bool LastFrameScattered = false;
 

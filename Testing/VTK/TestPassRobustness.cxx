@@ -109,6 +109,33 @@ int main()
     Check(print.str().find("NumberOfCoefficients: 16") != std::string::npos, "PrintSelf");
   }
 
+  // The ray-marched pass renders its shadow map again only when something changed.
+  {
+    vtkNew<vtkRayMarchedScatteringPass> pass;
+    events->Observe(pass);
+    ScatteringView v;
+    v.Setup("spheres", pass, 200, 120);
+    pass->TimingOn();
+    const auto hasShadowMapStage = [&] {
+      for (int i = 0; i < pass->GetNumberOfStages(); ++i)
+      {
+        if (std::string(pass->GetStageName(i)) == "shadow map")
+        {
+          return true;
+        }
+      }
+      return false;
+    };
+    vtkSmartPointer<vtkImageData> first = v.Render();
+    Check(hasShadowMapStage(), "the first frame renders the shadow map");
+    vtkSmartPointer<vtkImageData> again = v.Render();
+    Check(!hasShadowMapStage(), "an unchanged frame reuses it");
+    Check(MaxDifference(first, again) == 0.0, "and gives the same image");
+    vtkScatteringGeometry::FindScatteringLight(v.Renderer)->SetPosition(0.2, 1.0, 0.4);
+    v.Render();
+    Check(hasShadowMapStage(), "a light change renders it again");
+  }
+
   // Two render windows at once, each with its pass, rendered in turn.
   {
     vtkNew<vtkPrefilteredScatteringPass> a;
