@@ -13,9 +13,11 @@ set(nowrap_classes
 set(private_classes
   vtkLightDepthMap)
 set(private_headers
+  vtkScatteringDelegateTarget.h
   vtkScatteringFrameInput.h
   vtkScatteringGL.h)
 set(private_sources
+  vtkScatteringDelegateTarget.cxx
   vtkScatteringGL.cxx)
 
 # Shaders live as files (shaders/*.glsl) and are embedded at build time as C strings named

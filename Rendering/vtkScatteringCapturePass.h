@@ -14,13 +14,20 @@
 #include "pssRenderingScatteringModule.h" // for export macro
 #include "vtkImageProcessingPass.h"
 #include "vtkNew.h"          // for members
-#include "vtkSmartPointer.h" // for members
+
+#include <memory> // for std::unique_ptr
 
 class vtkFloatArray;
 class vtkImageData;
-class vtkOpenGLFramebufferObject;
-class vtkOpenGLQuadHelper;
-class vtkTextureObject;
+#ifndef __VTK_WRAP__
+namespace pss
+{
+namespace gl
+{
+class DelegateTarget;
+}
+}
+#endif
 
 class PSSRENDERINGSCATTERING_EXPORT vtkScatteringCapturePass : public vtkImageProcessingPass
 {
@@ -55,10 +62,7 @@ private:
   vtkNew<vtkFloatArray> Color;
   vtkNew<vtkFloatArray> Depth;
   int Size[2] = { 0, 0 };
-  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
-  vtkSmartPointer<vtkTextureObject> ColorTexture;
-  vtkSmartPointer<vtkTextureObject> DepthTexture;
-  vtkOpenGLQuadHelper* CopyQuad = nullptr;
+  std::unique_ptr<pss::gl::DelegateTarget> Target;
 };
 
 #endif

@@ -12,13 +12,11 @@
 
 #include <vector>
 
-class vtkLight;
 class vtkRenderer;
 
 struct vtkScatteringPass::FrameInput
 {
   vtkRenderer* Renderer = nullptr;
-  vtkLight* Light = nullptr;
   int Width = 0;
   int Height = 0;
   /// The camera frustum, its far plane at MaxDistance where that is nearer.

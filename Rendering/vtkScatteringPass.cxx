@@ -2,6 +2,7 @@
 
 #include "vtkScatteringFrameInput.h"
 #include "vtkLightDepthMap.h"
+#include "vtkScatteringDelegateTarget.h"
 #include "vtkScatteringGeometry.h"
 
 #include "vtkCamera.h"
@@ -9,7 +10,6 @@
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkOpenGLError.h"
-#include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderUtilities.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -77,14 +77,15 @@ void SetMatrix(vtkShaderProgram* program, const char* name, const glm::dmat4& m)
 }
 
 vtkScatteringPass::vtkScatteringPass()
-  : LightDepthMap(vtkSmartPointer<vtkLightDepthMap>::New())
+  // Half float colour: a tone-mapping pass after this one gets the scene's full range.
+  : Scene(new pss::gl::DelegateTarget(GL_RGBA16F))
+  , LightDepthMap(vtkSmartPointer<vtkLightDepthMap>::New())
 {
 }
 
 vtkScatteringPass::~vtkScatteringPass()
 {
   delete this->CompositeQuad;
-  delete this->CopyQuad;
 }
 
 void vtkScatteringPass::Render(const vtkRenderState* s)
@@ -112,7 +113,7 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   int x, y, width, height;
   renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
   this->BeginStage("scene");
-  this->RenderScene(s, width, height);
+  this->NumberOfRenderedProps += this->Scene->Render(s, this->DelegatePass, width, height);
   this->EndStage();
 
   FrameInput frame;
@@ -121,7 +122,15 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   state->vtkglViewport(x, y, width, height);
   state->vtkglScissor(x, y, width, height);
   this->BeginStage("composite");
-  this->Composite(scatter ? &frame : nullptr);
+  if (scatter)
+  {
+    this->Composite(frame);
+  }
+  else
+  {
+    // No scattering this frame: the scene as it is (or, scattering only, black).
+    this->Scene->CopyToFramebuffer(this->ScatteringOnly);
+  }
   this->EndStage();
   this->LastFrameScattered = scatter;
 
@@ -132,42 +141,6 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
     stage.QueryMilliseconds = 1e-6 * double(ns);
   }
   vtkOpenGLCheckErrorMacro("failed after Render");
-}
-
-void vtkScatteringPass::RenderScene(const vtkRenderState* s, int width, int height)
-{
-  if (!this->SceneFramebuffer)
-  {
-    // Half float colour: a tone-mapping pass after this one gets the scene's full range.
-    this->SceneColor = vtkSmartPointer<vtkTextureObject>::New();
-    this->SceneColor->SetContext(this->Context);
-    this->SceneColor->SetFormat(GL_RGBA);
-    this->SceneColor->SetInternalFormat(GL_RGBA16F);
-    this->SceneColor->SetDataType(GL_FLOAT);
-    this->SceneColor->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->SceneColor->SetMagnificationFilter(vtkTextureObject::Nearest);
-    this->SceneColor->Allocate2D(width, height, 4, VTK_FLOAT);
-    this->SceneDepth = vtkSmartPointer<vtkTextureObject>::New();
-    this->SceneDepth->SetContext(this->Context);
-    this->SceneDepth->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->SceneDepth->SetMagnificationFilter(vtkTextureObject::Nearest);
-    this->SceneDepth->AllocateDepth(width, height, vtkTextureObject::Float32);
-    this->SceneFramebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    this->SceneFramebuffer->SetContext(this->Context);
-  }
-  this->SceneColor->Resize(width, height);
-  this->SceneDepth->Resize(width, height);
-
-  this->SceneFramebuffer->SaveCurrentBindingsAndBuffers();
-  this->SceneFramebuffer->Bind();
-  this->SceneFramebuffer->AddColorAttachment(0, this->SceneColor);
-  this->SceneFramebuffer->ActivateDrawBuffers(1);
-  this->SceneFramebuffer->AddDepthAttachment(this->SceneDepth);
-  this->SceneFramebuffer->StartNonOrtho(width, height);
-  this->DelegatePass->Render(s);
-  this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
-  this->SceneFramebuffer->UnBind();
-  this->SceneFramebuffer->RestorePreviousBindingsAndBuffers();
 }
 
 bool vtkScatteringPass::MakeFrameInput(
@@ -204,7 +177,6 @@ bool vtkScatteringPass::MakeFrameInput(
     return false;
   }
   frame.Renderer = renderer;
-  frame.Light = light;
   frame.Width = width;
   frame.Height = height;
   const double aspect = renderer->GetTiledAspectRatio();
@@ -251,88 +223,66 @@ bool vtkScatteringPass::MakeFrameInput(
   return true;
 }
 
-void vtkScatteringPass::Composite(const FrameInput* frame)
+void vtkScatteringPass::Composite(const FrameInput& frame)
 {
   vtkOpenGLState* state = this->Context->GetState();
-  vtkOpenGLQuadHelper*& quad = frame ? this->CompositeQuad : this->CopyQuad;
-  std::string fractionSource; // the subclass's part; the common parts never change
-  if (frame)
+  // Rebuilt only when the subclass's part changes (M, the method); the common parts are fixed.
+  const std::string fractionSource = this->GetScatteredFractionSource();
+  if (this->CompositeQuad && fractionSource != this->CompositeSource)
   {
-    fractionSource = this->GetScatteredFractionSource();
-    if (quad && fractionSource != this->CompositeSource)
-    {
-      delete quad;
-      quad = nullptr;
-    }
+    delete this->CompositeQuad;
+    this->CompositeQuad = nullptr;
   }
-  if (!quad)
+  if (!this->CompositeQuad)
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
-    if (frame)
-    {
-      vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
-        std::string(pssScatteringCommon) + pssCompositeCommon + fractionSource);
-      vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", "  pssComposite(texCoord);\n");
-      this->CompositeSource = fractionSource;
-    }
-    else
-    {
-      // No scattering this frame: the scene as it is (or nothing scattered, in black).
-      vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
-        "uniform sampler2D pssSceneColor;\nuniform sampler2D pssSceneDepth;\n"
-        "uniform int pssScatteringOnly;\n");
-      vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl",
-        "  gl_FragData[0] = pssScatteringOnly != 0 ? vec4(0.0, 0.0, 0.0, 1.0)\n"
-        "                                          : texture(pssSceneColor, texCoord);\n"
-        "  gl_FragDepth = texture(pssSceneDepth, texCoord).r;\n");
-    }
-    quad = new vtkOpenGLQuadHelper(this->Context,
+    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
+      std::string(pssScatteringCommon) + pssCompositeCommon + fractionSource);
+    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", "  pssComposite(texCoord);\n");
+    this->CompositeSource = fractionSource;
+    this->CompositeQuad = new vtkOpenGLQuadHelper(this->Context,
       vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), "");
   }
   else
   {
-    this->Context->GetShaderCache()->ReadyShaderProgram(quad->Program);
+    this->Context->GetShaderCache()->ReadyShaderProgram(this->CompositeQuad->Program);
   }
-  vtkShaderProgram* program = quad->Program;
+  vtkShaderProgram* program = this->CompositeQuad->Program;
   if (!program || !program->GetCompiled())
   {
     vtkErrorMacro("could not build the composite shader program");
     return;
   }
 
-  this->SceneColor->Activate();
-  this->SceneDepth->Activate();
-  program->SetUniformi("pssSceneColor", this->SceneColor->GetTextureUnit());
-  program->SetUniformi("pssSceneDepth", this->SceneDepth->GetTextureUnit());
+  vtkTextureObject* color = this->Scene->Color();
+  vtkTextureObject* depth = this->Scene->Depth();
+  color->Activate();
+  depth->Activate();
+  program->SetUniformi("pssSceneColor", color->GetTextureUnit());
+  program->SetUniformi("pssSceneDepth", depth->GetTextureUnit());
   program->SetUniformi("pssScatteringOnly", this->ScatteringOnly ? 1 : 0);
-  if (frame)
-  {
-    SetMatrix(program, "pssClipToEye", frame->ClipToEye);
-    const float light[3] = { float(frame->LightDirection.x), float(frame->LightDirection.y),
-      float(frame->LightDirection.z) };
-    program->SetUniform3f("pssLight", light);
-    const glm::dvec3 scale = this->ScatteringScale * this->Albedo * frame->Irradiance;
-    const float radiance[3] = { float(scale.x), float(scale.y), float(scale.z) };
-    program->SetUniform3f("pssRadianceScale", radiance);
-    program->SetUniformf("pssSigmaT", float(this->Extinction));
-    program->SetUniformf("pssAnisotropy", float(this->Anisotropy));
-    program->SetUniformf("pssMaxDistance", float(this->MaxDistance));
-    this->SetScatteredFractionUniforms(program, *frame);
-  }
+  SetMatrix(program, "pssClipToEye", frame.ClipToEye);
+  const float light[3] = { float(frame.LightDirection.x), float(frame.LightDirection.y),
+    float(frame.LightDirection.z) };
+  program->SetUniform3f("pssLight", light);
+  const glm::dvec3 scale = this->ScatteringScale * this->Albedo * frame.Irradiance;
+  const float radiance[3] = { float(scale.x), float(scale.y), float(scale.z) };
+  program->SetUniform3f("pssRadianceScale", radiance);
+  program->SetUniformf("pssSigmaT", float(this->Extinction));
+  program->SetUniformf("pssAnisotropy", float(this->Anisotropy));
+  program->SetUniformf("pssMaxDistance", float(this->MaxDistance));
+  this->SetScatteredFractionUniforms(program, frame);
 
   vtkOpenGLState::ScopedglDepthMask depthMask(state);
   state->vtkglEnable(GL_DEPTH_TEST);
   state->vtkglDepthMask(GL_TRUE);
   state->vtkglDisable(GL_BLEND);
   state->vtkglClear(GL_DEPTH_BUFFER_BIT);
-  quad->Render();
+  this->CompositeQuad->Render();
 
-  if (frame)
-  {
-    this->FinishComposite();
-  }
-  this->SceneDepth->Deactivate();
-  this->SceneColor->Deactivate();
+  this->FinishComposite();
+  depth->Deactivate();
+  color->Deactivate();
 }
 
 vtkLightDepthMap* vtkScatteringPass::GetLightDepthMap()
@@ -419,12 +369,7 @@ double vtkScatteringPass::GetStageQueryMilliseconds(int i) const
 
 long long vtkScatteringPass::GetTextureMemoryBytes()
 {
-  long long bytes = 0;
-  if (this->SceneColor)
-  {
-    bytes += 8LL * this->SceneColor->GetWidth() * this->SceneColor->GetHeight();
-    bytes += 4LL * this->SceneDepth->GetWidth() * this->SceneDepth->GetHeight();
-  }
+  long long bytes = this->Scene->Bytes();
   if (vtkTextureObject* map = this->LightDepthMap->GetDepthTexture())
   {
     bytes += 4LL * map->GetWidth() * map->GetHeight();
@@ -444,12 +389,8 @@ void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
   this->LightDepthMap->ReleaseGraphicsResources(w);
   delete this->CompositeQuad;
   this->CompositeQuad = nullptr;
-  delete this->CopyQuad;
-  this->CopyQuad = nullptr;
   this->CompositeSource.clear();
-  this->SceneFramebuffer = nullptr;
-  this->SceneColor = nullptr;
-  this->SceneDepth = nullptr;
+  this->Scene->Release();
   if (!this->QueryPool.empty() && contextCurrent)
   {
     glDeleteQueries(static_cast<GLsizei>(this->QueryPool.size()), this->QueryPool.data());

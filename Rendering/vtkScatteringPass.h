@@ -31,11 +31,20 @@
 #include "vtkImageProcessingPass.h"
 #include "vtkSmartPointer.h" // for members
 
+#include <memory> // for std::unique_ptr
 #include <string> // for stage names
 #include <vector> // for stage times
 
+#ifndef __VTK_WRAP__
+namespace pss
+{
+namespace gl
+{
+class DelegateTarget;
+}
+}
+#endif
 class vtkLightDepthMap;
-class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
@@ -178,17 +187,13 @@ private:
   vtkScatteringPass(const vtkScatteringPass&) = delete;
   void operator=(const vtkScatteringPass&) = delete;
 
-  void RenderScene(const vtkRenderState* s, int width, int height);
   bool MakeFrameInput(const vtkRenderState* s, int width, int height, FrameInput& frame);
-  void Composite(const FrameInput* frame);
+  void Composite(const FrameInput& frame);
 
   vtkOpenGLRenderWindow* Context = nullptr;
-  vtkSmartPointer<vtkOpenGLFramebufferObject> SceneFramebuffer;
-  vtkSmartPointer<vtkTextureObject> SceneColor;
-  vtkSmartPointer<vtkTextureObject> SceneDepth;
+  std::unique_ptr<pss::gl::DelegateTarget> Scene; ///< the delegate's colour and depth
   vtkSmartPointer<vtkLightDepthMap> LightDepthMap;
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;
-  vtkOpenGLQuadHelper* CopyQuad = nullptr;
   std::string CompositeSource; ///< GetScatteredFractionSource() of the composite built
   std::string LastWarning;
   bool LastFrameScattered = false;

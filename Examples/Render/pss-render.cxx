@@ -117,39 +117,23 @@ bool BuildMeshScene(const std::string& file, vtkRenderer* renderer, pss::scenes:
     error = "--scene " + file + ": not a built-in scene and not a readable file";
     return false;
   }
-  vtkSmartPointer<vtkAlgorithm> reader;
   std::string lower = file;
   std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+  const auto open = [&file](auto r) {
+    r->SetFileName(file.c_str());
+    return vtkSmartPointer<vtkAlgorithm>(r);
+  };
+  vtkSmartPointer<vtkAlgorithm> reader;
   if (EndsWith(lower, ".vtp"))
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(file.c_str());
-    reader = r;
-  }
+    reader = open(vtkSmartPointer<vtkXMLPolyDataReader>::New());
   else if (EndsWith(lower, ".vtk"))
-  {
-    auto r = vtkSmartPointer<vtkDataSetReader>::New();
-    r->SetFileName(file.c_str());
-    reader = r;
-  }
+    reader = open(vtkSmartPointer<vtkDataSetReader>::New());
   else if (EndsWith(lower, ".ply"))
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(file.c_str());
-    reader = r;
-  }
+    reader = open(vtkSmartPointer<vtkPLYReader>::New());
   else if (EndsWith(lower, ".obj"))
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(file.c_str());
-    reader = r;
-  }
+    reader = open(vtkSmartPointer<vtkOBJReader>::New());
   else if (EndsWith(lower, ".stl"))
-  {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(file.c_str());
-    reader = r;
-  }
+    reader = open(vtkSmartPointer<vtkSTLReader>::New());
   else
   {
     error = "--scene " + file + ": unknown mesh format (use .vtp .vtk .ply .obj .stl)";

@@ -76,4 +76,5 @@ target_link_libraries(TestScatteringImageIO PRIVATE PSS::FiltersScattering VTK::
 add_test(NAME VTK.TestScatteringImageIO COMMAND TestScatteringImageIO ${pss_test_temp})
 add_test(NAME Rendering.RenderCLI
   COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:pss-render> -DWORKDIR=${pss_test_temp}
+    -DDATA=${PROJECT_SOURCE_DIR}/Data
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderCLI.cmake)

@@ -30,6 +30,15 @@ expect_failure(--output --output frame.jpg)
 expect_failure(--light-direction --light-direction 0,0,0)
 expect_failure(--extinction --extinction)
 
+# A mesh file as the scene (the scaffold's volume, read by vtkDataSetReader, its surface).
+execute_process(COMMAND "${RENDER}" --scene "${DATA}/porous_scaffold.vtk" --size 160x90
+    --output "${WORKDIR}/cli-mesh.png"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE err)
+if (NOT rc EQUAL 0 OR NOT EXISTS "${WORKDIR}/cli-mesh.png" OR err MATCHES "no scattering")
+  message(FATAL_ERROR "pss-render --scene FILE failed (${rc}):\n${log}\n${err}")
+endif ()
+expect_failure(--scene --scene "${DATA}/generate_scaffold.py")
+
 foreach (format png exr)
   set(out "${WORKDIR}/cli-test.${format}")
   file(REMOVE "${out}")
