@@ -49,7 +49,7 @@ double vtkScatteringImageMetrics::NaN()
 
 bool vtkScatteringImageMetrics::Compare(vtkImageData* image, vtkImageData* reference)
 {
-  this->RMSError = this->MaxError = this->ReferenceRMS = NaN();
+  this->RMSError = this->MaxError = this->MeanError = this->FailFraction = this->ReferenceRMS = NaN();
   if (!image || !reference)
   {
     vtkErrorMacro("Compare needs an image and a reference; got a null pointer.");
@@ -83,8 +83,10 @@ bool vtkScatteringImageMetrics::Compare(vtkImageData* image, vtkImageData* refer
   // Thresholds at +inf: OpenImageIO sets `error` whenever a value exceeds the fail threshold,
   // and we want the statistics, not a pass/fail verdict.
   const float never = std::numeric_limits<float>::infinity();
-  const auto diff = OIIO::ImageBufAlgo::compare(bufA, bufB, never, never);
-  if (diff.error)
+  const float fail = this->FailThreshold < 1e30 ? float(this->FailThreshold) : never;
+  const auto diff = OIIO::ImageBufAlgo::compare(bufA, bufB, fail, never);
+  // `error` is also set when pixels fail the threshold: then it is a result, not a failure.
+  if (diff.error && diff.nfail == 0)
   {
     vtkErrorMacro("OpenImageIO compare failed: " << OIIO::geterror());
     return false;
@@ -99,6 +101,9 @@ bool vtkScatteringImageMetrics::Compare(vtkImageData* image, vtkImageData* refer
   }
   this->RMSError = diff.rms_error;
   this->MaxError = diff.maxerror;
+  this->MeanError = diff.meanerror;
+  const double pixels = double(bufA.spec().width) * bufA.spec().height;
+  this->FailFraction = pixels > 0.0 ? double(diff.nfail) / pixels : 0.0;
   this->ReferenceRMS = count ? std::sqrt(sumSquares / count) : 0.0;
   return true;
 }
@@ -134,5 +139,8 @@ void vtkScatteringImageMetrics::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RMSError: " << this->RMSError << "\n";
   os << indent << "MaxError: " << this->MaxError << "\n";
+  os << indent << "MeanError: " << this->MeanError << "\n";
+  os << indent << "FailThreshold: " << this->FailThreshold << "\n";
+  os << indent << "FailFraction: " << this->FailFraction << "\n";
   os << indent << "ReferenceRMS: " << this->ReferenceRMS << "\n";
 }

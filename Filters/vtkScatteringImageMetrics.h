@@ -6,7 +6,10 @@
  * Compare() takes two vtkImageData of equal dimensions and component count (any scalar type;
  * values are compared as floats, all components together) and computes, through
  * OpenImageIO's ImageBufAlgo::compare:
- * - RMSError and MaxError: the root-mean-square and largest absolute difference;
+ * - RMSError, MeanError and MaxError: the root-mean-square, mean and largest absolute
+ *   difference;
+ * - FailFraction: the fraction of pixels where some component differs by more than
+ *   FailThreshold (default +inf: none);
  * - ReferenceRMS: the root-mean-square of the reference's values;
  * - RelativeRMSError = RMSError / ReferenceRMS, and RelativeMaxError = MaxError / ReferenceRMS
  *   (0 when the reference is black and the images agree, +inf when it is black and they don't).
@@ -29,6 +32,12 @@ public:
   vtkTypeMacro(vtkScatteringImageMetrics, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  ///@{
+  /// Absolute difference above which a pixel counts in FailFraction. Default +inf.
+  vtkSetMacro(FailThreshold, double);
+  vtkGetMacro(FailThreshold, double);
+  ///@}
+
   /// Compares @p image with @p reference; true on success.
   bool Compare(vtkImageData* image, vtkImageData* reference);
 
@@ -36,6 +45,8 @@ public:
   /// Results of the last Compare() (NaN before the first, or after a failed one).
   vtkGetMacro(RMSError, double);
   vtkGetMacro(MaxError, double);
+  vtkGetMacro(MeanError, double);
+  vtkGetMacro(FailFraction, double);
   vtkGetMacro(ReferenceRMS, double);
   double GetRelativeRMSError() const;
   double GetRelativeMaxError() const;
@@ -47,6 +58,9 @@ protected:
 
   double RMSError = vtkScatteringImageMetrics::NaN();
   double MaxError = vtkScatteringImageMetrics::NaN();
+  double MeanError = vtkScatteringImageMetrics::NaN();
+  double FailFraction = vtkScatteringImageMetrics::NaN();
+  double FailThreshold = 1e300;
   double ReferenceRMS = vtkScatteringImageMetrics::NaN();
 
 private:

@@ -213,7 +213,7 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   }
   this->GL->RowRays.Upload(rowRays);
   this->BeginStage("prefilter");
-  const bool prefiltered = this->Prefilter();
+  const bool prefiltered = this->Prefilter(frame);
   this->EndStage();
   if (!prefiltered)
   {
@@ -286,7 +286,7 @@ bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame)
   return true;
 }
 
-bool vtkPrefilteredScatteringPass::Prefilter()
+bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
 {
   vtkOpenGLRenderWindow* window = this->GetContext();
   Resources& gl = *this->GL;
@@ -316,7 +316,7 @@ bool vtkPrefilteredScatteringPass::Prefilter()
   p.SetInt("pssRows", rows);
   p.SetInt("pssRegions", regions);
   p.SetInts("pssRegionStart", 4, regionStart);
-  p.SetFloat("pssSigmaT", float(this->Extinction));
+  p.SetFloat("pssSigmaT", float(frame.SigmaT));
   vtkTextureObject* map = this->GetRectifiedShadowMap();
   map->Activate();
   p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());

@@ -190,7 +190,7 @@ private:
 
   struct Resources;
   bool Rectify(const FrameInput& frame);
-  bool Prefilter();
+  bool Prefilter(const FrameInput& frame);
   /// The rectified shadow map the prefilter reads (R32F or the linear depth texture).
   vtkTextureObject* GetRectifiedShadowMap();
 

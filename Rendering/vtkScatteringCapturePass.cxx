@@ -39,16 +39,17 @@ void vtkScatteringCapturePass::Render(const vtkRenderState* s)
   vtkRenderer* renderer = s->GetRenderer();
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
-  int x, y, w, h;
-  renderer->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+  int viewport[4];
+  pss::gl::DelegateTarget::GetViewport(s, viewport);
+  const int x = viewport[0], y = viewport[1], w = viewport[2], h = viewport[3];
   this->Size[0] = w;
   this->Size[1] = h;
-  this->NumberOfRenderedProps = this->Target->Render(s, this->DelegatePass, w, h, [&] {
+  this->NumberOfRenderedProps = this->Target->Render(s, this->DelegatePass, [&] {
     this->Color->SetNumberOfTuples(vtkIdType(w) * h);
     this->Depth->SetNumberOfTuples(vtkIdType(w) * h);
     state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, this->Color->GetPointer(0));
-    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, this->Depth->GetPointer(0));
+    glReadPixels(x, y, w, h, GL_RGBA, GL_FLOAT, this->Color->GetPointer(0));
+    glReadPixels(x, y, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, this->Depth->GetPointer(0));
     this->Color->Modified();
     this->Depth->Modified();
   });

@@ -1,5 +1,6 @@
 #include "vtkScatteringDelegateTarget.h"
 
+#include "vtkFrameBufferObjectBase.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderUtilities.h"
@@ -13,6 +14,7 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <string>
 
 namespace pss
@@ -30,14 +32,34 @@ DelegateTarget::~DelegateTarget()
   delete this->CopyQuad;
 }
 
-int DelegateTarget::Render(const vtkRenderState* s, vtkRenderPass* delegate, int width,
-  int height, const std::function<void()>& whileBound)
+void DelegateTarget::GetViewport(const vtkRenderState* s, int viewport[4])
+{
+  if (vtkFrameBufferObjectBase* fbo = s->GetFrameBuffer())
+  {
+    int size[2];
+    fbo->GetLastSize(size);
+    viewport[0] = viewport[1] = 0;
+    viewport[2] = size[0];
+    viewport[3] = size[1];
+    return;
+  }
+  s->GetRenderer()->GetTiledSizeAndOrigin(viewport + 2, viewport + 3, viewport, viewport + 1);
+}
+
+int DelegateTarget::Render(
+  const vtkRenderState* s, vtkRenderPass* delegate, const std::function<void()>& whileBound)
 {
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
-  if (!this->Framebuffer || window != this->Context)
+  GetViewport(s, this->Viewport);
+  const int* actual = window->GetActualSize();
+  const int width = std::max({ actual[0], this->Viewport[0] + this->Viewport[2], 1 });
+  const int height = std::max({ actual[1], this->Viewport[1] + this->Viewport[3], 1 });
+  const bool depthStencil = window->GetStencilCapable() != 0;
+  if (!this->Framebuffer || window != this->Context || depthStencil != this->DepthStencil)
   {
     this->Release();
     this->Context = window;
+    this->DepthStencil = depthStencil;
     this->ColorTexture = vtkSmartPointer<vtkTextureObject>::New();
     this->ColorTexture->SetContext(window);
     this->ColorTexture->SetFormat(GL_RGBA);
@@ -50,7 +72,17 @@ int DelegateTarget::Render(const vtkRenderState* s, vtkRenderPass* delegate, int
     this->DepthTexture->SetContext(window);
     this->DepthTexture->SetMinificationFilter(vtkTextureObject::Nearest);
     this->DepthTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    this->DepthTexture->AllocateDepth(width, height, vtkTextureObject::Float32);
+    // The window's own depth formats (vtkOpenGLFramebufferObject::PopulateFramebuffer with
+    // 32 bits): a depth blit between different formats is GL_INVALID_OPERATION, and the volume
+    // mapper's CaptureDepthTexture blits into one of these two.
+    if (depthStencil)
+    {
+      this->DepthTexture->AllocateDepthStencil(width, height);
+    }
+    else
+    {
+      this->DepthTexture->AllocateDepth(width, height, vtkTextureObject::Fixed32);
+    }
     this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     this->Framebuffer->SetContext(window);
   }
@@ -62,7 +94,15 @@ int DelegateTarget::Render(const vtkRenderState* s, vtkRenderPass* delegate, int
   this->Framebuffer->AddColorAttachment(0, this->ColorTexture);
   this->Framebuffer->ActivateDrawBuffers(1);
   this->Framebuffer->AddDepthAttachment(this->DepthTexture);
+  if (depthStencil)
+  {
+    // VTK 9.1 attaches depth only; the same texture is the stencil (vtkLabeledContourMapper
+    // and other stencil users in the delegate need it).
+    glFramebufferTexture2D(
+      GL_DRAW_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_TEXTURE_2D, this->DepthTexture->GetHandle(), 0);
+  }
   this->Framebuffer->StartNonOrtho(width, height);
+  // The delegate's camera pass sets the viewport and scissor to this->Viewport and clears it.
   delegate->Render(s);
   if (whileBound)
   {
@@ -82,8 +122,9 @@ bool DelegateTarget::CopyToFramebuffer(bool black)
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
       "uniform sampler2D pssColor;\nuniform sampler2D pssDepth;\nuniform int pssBlack;\n");
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl",
-      "  gl_FragData[0] = pssBlack != 0 ? vec4(0.0, 0.0, 0.0, 1.0) : texture(pssColor, texCoord);\n"
-      "  gl_FragDepth = texture(pssDepth, texCoord).r;\n");
+      "  ivec2 texel = ivec2(gl_FragCoord.xy);\n"
+      "  gl_FragData[0] = pssBlack != 0 ? vec4(0.0, 0.0, 0.0, 1.0) : texelFetch(pssColor, texel, 0);\n"
+      "  gl_FragDepth = texelFetch(pssDepth, texel, 0).r;\n");
     this->CopyQuad = new vtkOpenGLQuadHelper(this->Context,
       vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), "");
   }

@@ -33,15 +33,30 @@ public:
   ~DelegateTarget();
 
   /**
-   * Renders @p delegate into the textures (created or resized to width x height); runs
+   * The viewport the frame draws in, as vtkCameraPass sets it for the delegate: the renderer's
+   * tiled viewport in window pixels (its origin need not be 0: renderers side by side, tiles
+   * of a large screenshot), or (0, 0, size) of the framebuffer object the state names.
+   */
+  static void GetViewport(const vtkRenderState* s, int viewport[4]);
+
+  /**
+   * Renders @p delegate into the textures, which cover the window (or the state's framebuffer
+   * object) so that the delegate draws at the viewport's own pixels: VTK's volume mapper and
+   * order-independent translucency blit the depth of exactly that rectangle, and their blits
+   * need the depth format of the window's framebuffer, which these textures have (24-bit depth
+   * with 8-bit stencil where the window is stencil-capable, else 32-bit fixed point). Runs
    * @p whileBound with them still bound (for read-backs). Returns the props rendered.
    */
-  int Render(const vtkRenderState* s, vtkRenderPass* delegate, int width, int height,
+  int Render(const vtkRenderState* s, vtkRenderPass* delegate,
     const std::function<void()>& whileBound = {});
+
+  /// The viewport of the last Render (x, y, width, height).
+  const int* GetLastViewport() const { return this->Viewport; }
 
   /**
    * Draws the colour (black if @p black) and the depth into the framebuffer that is bound,
-   * over the viewport that is set. Returns false, after reporting, if its shader failed.
+   * over the viewport that is set, pixel for pixel (gl_FragCoord addresses the textures).
+   * Returns false, after reporting, if its shader failed.
    */
   bool CopyToFramebuffer(bool black);
 
@@ -55,6 +70,8 @@ public:
 
 private:
   unsigned int ColorFormat;
+  bool DepthStencil = false;
+  int Viewport[4] = { 0, 0, 0, 0 };
   vtkOpenGLRenderWindow* Context = nullptr;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkTextureObject> ColorTexture;

@@ -5,6 +5,8 @@
 #include "vtkScatteringDelegateTarget.h"
 #include "vtkScatteringGeometry.h"
 
+#include "MediumScale.h"
+
 #include "vtkCamera.h"
 #include "vtkLight.h"
 #include "vtkMath.h"
@@ -69,6 +71,14 @@ bool IsFinite(const glm::dmat4& m)
   return true;
 }
 
+/// The factor on E sigma_s f F per channel: ScatteringScale, albedo, E, and pi unless
+/// ScatteringOnly (vtkScatteringPass::GetSurfaceShadingFactor).
+glm::dvec3 InScatteringScale(vtkScatteringPass* pass, const glm::dvec3& irradiance)
+{
+  const double shading = pass->GetScatteringOnly() ? 1.0 : vtkScatteringPass::GetSurfaceShadingFactor();
+  return shading * pass->GetScatteringScale() * pass->GetAlbedo() * irradiance;
+}
+
 void SetMatrix(vtkShaderProgram* program, const char* name, const glm::dmat4& m)
 {
   glm::mat4 f(m);
@@ -110,11 +120,11 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
 
-  int x, y, width, height;
-  renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
   this->BeginStage("scene");
-  this->NumberOfRenderedProps += this->Scene->Render(s, this->DelegatePass, width, height);
+  this->NumberOfRenderedProps += this->Scene->Render(s, this->DelegatePass);
   this->EndStage();
+  const int* viewport = this->Scene->GetLastViewport();
+  const int x = viewport[0], y = viewport[1], width = viewport[2], height = viewport[3];
 
   FrameInput frame;
   const bool scatter =
@@ -146,8 +156,11 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
 bool vtkScatteringPass::MakeFrameInput(
   const vtkRenderState* s, int width, int height, FrameInput& frame)
 {
-  if (this->Extinction <= 0.0 || this->Albedo <= 0.0 || this->ScatteringScale <= 0.0)
+  const bool vacuum = this->ExtinctionMode == EXTINCTION_ABSOLUTE ? this->Extinction <= 0.0
+                                                                   : this->OpticalDepth <= 0.0;
+  if (vacuum || this->Albedo <= 0.0 || this->ScatteringScale <= 0.0)
   {
+    this->EffectiveExtinction = this->ExtinctionMode == EXTINCTION_ABSOLUTE ? this->Extinction : 0.0;
     return false; // nothing scatters: copying the scene is the whole frame
   }
   vtkRenderer* renderer = s->GetRenderer();
@@ -195,6 +208,16 @@ bool vtkScatteringPass::MakeFrameInput(
 
   renderer->ComputeVisiblePropBounds(frame.SceneBounds);
   frame.HasSceneBounds = vtkMath::AreBoundsInitialized(frame.SceneBounds);
+  frame.SigmaT = this->ExtinctionMode == EXTINCTION_ABSOLUTE
+    ? this->Extinction
+    : pss::ExtinctionFromOpticalDepth(this->OpticalDepth,
+        frame.HasSceneBounds ? pss::BoxDiagonal(frame.SceneBounds) : 0.0,
+        frame.Camera.Far - frame.Camera.Near);
+  this->EffectiveExtinction = frame.SigmaT;
+  if (!(frame.SigmaT > 0.0))
+  {
+    return false; // a scene without extent and a degenerate camera: vacuum
+  }
   frame.Shadow = pss::MakeDirectionalShadowProjection(
     frame.Camera, frame.LightDirection, frame.HasSceneBounds ? frame.SceneBounds : nullptr);
   frame.LightEyeToClip =
@@ -215,12 +238,51 @@ bool vtkScatteringPass::MakeFrameInput(
   }
   const pss::CameraFrustum& c = frame.Camera;
   frame.Key = { double(geometryTime), double(this->GetMTime()), double(width), double(height),
-    c.ViewAngle, c.Aspect, c.Near, c.Far };
+    c.ViewAngle, c.Aspect, c.Near, c.Far, frame.SigmaT };
   for (const glm::dvec3& v : { c.Eye, c.Forward, c.Up, frame.LightDirection })
   {
     frame.Key.insert(frame.Key.end(), { v.x, v.y, v.z });
   }
+  this->DiagnoseMedium(frame);
   return true;
+}
+
+double vtkScatteringPass::GetSurfaceShadingFactor()
+{
+  return vtkMath::Pi();
+}
+
+void vtkScatteringPass::DiagnoseMedium(const FrameInput& frame)
+{
+  // Issue 10: say once why an image looks as it does. Bounds from the box and the camera only
+  // (MediumScale.h): they are sure when they speak, and cost no read-back.
+  const char* remedy = this->ExtinctionMode == EXTINCTION_ABSOLUTE
+    ? "Extinction (per world unit; or use the relative mode, OpticalDepth)"
+    : "OpticalDepth";
+  if (frame.HasSceneBounds && pss::IsMediumOpaque(frame.SigmaT, frame.Camera.Eye, frame.SceneBounds))
+  {
+    this->WarnOnce(std::string("the medium is effectively opaque: the transmittance to every "
+                               "visible prop is under 1e-3 (sigma_t ") +
+      std::to_string(frame.SigmaT) + " per world unit, the nearest prop " +
+      std::to_string(pss::DistanceToBox(frame.Camera.Eye, frame.SceneBounds)) +
+      " units away); lower " + remedy);
+    return;
+  }
+  double longest = frame.Camera.Far * glm::length(frame.Camera.CornerDirections()[0]);
+  if (frame.HasSceneBounds)
+  {
+    longest = std::min(longest, pss::DistanceToFarthestCorner(frame.Camera.Eye, frame.SceneBounds));
+    // Background pixels reach the far plane: at least the distance along the view axis.
+    longest = std::max(longest, this->MaxDistance > 0.0 ? std::min(this->MaxDistance, frame.Camera.Far) : frame.Camera.Far);
+  }
+  const glm::dvec3 scale = InScatteringScale(this, frame.Irradiance);
+  const double brightest = pss::MaxInScatteredRadiance(
+    std::max({ scale.x, scale.y, scale.z }), frame.SigmaT, this->Anisotropy, longest);
+  if (brightest < pss::InvisibleRadiance)
+  {
+    this->WarnOnce(std::string("the in-scattered light is under 1/255 everywhere (at most ") +
+      std::to_string(brightest) + "): raise " + remedy + " or ScatteringScale");
+  }
 }
 
 void vtkScatteringPass::Composite(const FrameInput& frame)
@@ -265,10 +327,10 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   const float light[3] = { float(frame.LightDirection.x), float(frame.LightDirection.y),
     float(frame.LightDirection.z) };
   program->SetUniform3f("pssLight", light);
-  const glm::dvec3 scale = this->ScatteringScale * this->Albedo * frame.Irradiance;
+  const glm::dvec3 scale = InScatteringScale(this, frame.Irradiance);
   const float radiance[3] = { float(scale.x), float(scale.y), float(scale.z) };
   program->SetUniform3f("pssRadianceScale", radiance);
-  program->SetUniformf("pssSigmaT", float(this->Extinction));
+  program->SetUniformf("pssSigmaT", float(frame.SigmaT));
   program->SetUniformf("pssAnisotropy", float(this->Anisotropy));
   program->SetUniformf("pssMaxDistance", float(this->MaxDistance));
   this->SetScatteredFractionUniforms(program, frame);
@@ -403,7 +465,11 @@ void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
 void vtkScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "ExtinctionMode: "
+     << (this->ExtinctionMode == EXTINCTION_ABSOLUTE ? "Absolute" : "Relative") << "\n";
+  os << indent << "OpticalDepth: " << this->OpticalDepth << "\n";
   os << indent << "Extinction: " << this->Extinction << "\n";
+  os << indent << "EffectiveExtinction: " << this->EffectiveExtinction << "\n";
   os << indent << "Albedo: " << this->Albedo << "\n";
   os << indent << "Anisotropy: " << this->Anisotropy << "\n";
   os << indent << "MaxDistance: " << this->MaxDistance << "\n";

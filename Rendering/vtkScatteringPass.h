@@ -6,12 +6,18 @@
  * A vtkImageProcessingPass: its delegate renders the scene (colour and depth) into textures;
  * the subclass computes the scattered fraction per pixel; the composite writes, per pixel,
  *
- *   L = L_surface exp(-sigma_t s) + ScatteringScale * E * albedo * f * F
+ *   L = L_surface exp(-sigma_t s) + pi * ScatteringScale * E * albedo * f * F
  *
  * with F = Integral_0^s sigma_t exp(-sigma_t t) V(t) dt the scattered fraction, s the distance
  * from the eye to the first surface (or the far plane, or MaxDistance when that is set and
  * shorter), E = Intensity * DiffuseColor of the light, f the Henyey-Greenstein phase function
- * (DESIGN.md section 2). Colour and depth are written, so passes after it keep working.
+ * (DESIGN.md section 2); the scattering-only output drops the pi (see ScatteringScale).
+ * Colour and depth are written, so passes after it keep working.
+ *
+ * The medium is stated relative to the scene by default (ExtinctionMode, OpticalDepth), so
+ * that a scene in any unit shows its geometry and its shafts; one warning says when the medium
+ * hides every surface or scatters too little to see (a bound from the scene's box, no
+ * read-back).
  *
  * The scattering light is the renderer's first light that is switched on and is not a
  * headlight (vtkScatteringGeometry::FindScatteringLight). Directional lights only for now: a
@@ -56,14 +62,52 @@ public:
   vtkTypeMacro(vtkScatteringPass, vtkImageProcessingPass);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// How the medium's extinction is stated (ExtinctionMode).
+  enum ExtinctionModes
+  {
+    EXTINCTION_RELATIVE = 0, ///< OpticalDepth across the visible scene (the default)
+    EXTINCTION_ABSOLUTE = 1  ///< Extinction per world unit
+  };
+
   ///@{
   /**
-   * Extinction coefficient sigma_t of the medium, per world unit. Default 0.05, range
-   * [0, 1e6]. 0 is vacuum: no scattering, no attenuation.
+   * How the medium is stated. EXTINCTION_RELATIVE (the default): by OpticalDepth, the optical
+   * depth across the diagonal of the visible props' bounds, from which the pass derives sigma_t
+   * every frame; the same settings then look the same for a scene in Angstrom or in parsec.
+   * EXTINCTION_ABSOLUTE: by Extinction, sigma_t per world unit, for users who know their medium.
+   * GetEffectiveExtinction tells the sigma_t either gave in the last frame.
+   */
+  vtkSetClampMacro(ExtinctionMode, int, EXTINCTION_RELATIVE, EXTINCTION_ABSOLUTE);
+  vtkGetMacro(ExtinctionMode, int);
+  void SetExtinctionModeToRelative() { this->SetExtinctionMode(EXTINCTION_RELATIVE); }
+  void SetExtinctionModeToAbsolute() { this->SetExtinctionMode(EXTINCTION_ABSOLUTE); }
+  ///@}
+
+  ///@{
+  /**
+   * Optical depth sigma_t * D of the medium across the diagonal D of the visible props'
+   * bounds (the camera's clipping range where there are no visible props), used when
+   * ExtinctionMode is EXTINCTION_RELATIVE. Default 1: light crossing the whole scene keeps
+   * e^-1 = 37% of itself, so the geometry stays clear while shafts read (chosen by looking at
+   * the built-in scenes and ParaView's sources at 0.15 to 2; README, "Choosing the medium").
+   * Range [0, 1e4]; 0 is vacuum.
+   */
+  vtkSetClampMacro(OpticalDepth, double, 0.0, 1e4);
+  vtkGetMacro(OpticalDepth, double);
+  ///@}
+
+  ///@{
+  /**
+   * Extinction coefficient sigma_t of the medium, per world unit, used when ExtinctionMode is
+   * EXTINCTION_ABSOLUTE. Default 0.05, range [0, 1e6]. 0 is vacuum: no scattering, no
+   * attenuation.
    */
   vtkSetClampMacro(Extinction, double, 0.0, 1e6);
   vtkGetMacro(Extinction, double);
   ///@}
+
+  /// sigma_t per world unit that the last frame used (from either mode); 0 before any frame.
+  vtkGetMacro(EffectiveExtinction, double);
 
   ///@{
   /// Single-scattering albedo rho = sigma_s / sigma_t. Default 1 (no absorption), range [0, 1].
@@ -91,8 +135,14 @@ public:
 
   ///@{
   /**
-   * Factor on the in-scattered light. Default 1: then the scattering-only output is exactly
-   * the quantity of DESIGN.md section 2 in the light's units. Range [0, 1e6].
+   * Factor on the in-scattered light. Default 2 (1 is the physical medium on VTK's shading
+   * scale; 2 lets shafts read beside lit surfaces, chosen with OpticalDepth by looking at the
+   * images). The scattering-only output is
+   * ScatteringScale times the physical in-scattered radiance of DESIGN.md section 2, in the
+   * light's units (E = Intensity x DiffuseColor). The composite shows it on the scale of VTK's
+   * surface shading, which lights a white surface facing a light of intensity I with I: that
+   * is pi times the physical radiance of a white Lambertian surface (E / pi), so the composite
+   * adds SurfaceShadingFactor (pi) times the scattering-only value. Range [0, 1e6].
    */
   vtkSetClampMacro(ScatteringScale, double, 0.0, 1e6);
   vtkGetMacro(ScatteringScale, double);
@@ -132,6 +182,13 @@ public:
   double GetStageWallMilliseconds(int i) const;
   double GetStageQueryMilliseconds(int i) const;
   ///@}
+
+  /**
+   * The factor, pi, between the composite's in-scattered light and the physical one: VTK's
+   * shading shows a white Lambertian surface under irradiance E as E instead of E / pi, and the
+   * composite puts the medium on that same scale (see ScatteringScale).
+   */
+  static double GetSurfaceShadingFactor();
 
   /// True if the last frame added scattering (false: it only copied the scene).
   vtkGetMacro(LastFrameScattered, bool);
@@ -175,11 +232,13 @@ protected:
   void WarnOnce(const std::string& message);
   vtkOpenGLRenderWindow* GetContext() { return this->Context; }
 
+  int ExtinctionMode = EXTINCTION_RELATIVE;
+  double OpticalDepth = 1.0;
   double Extinction = 0.05;
   double Albedo = 1.0;
   double Anisotropy = 0.0;
   double MaxDistance = 0.0;
-  double ScatteringScale = 1.0;
+  double ScatteringScale = 2.0;
   bool ScatteringOnly = false;
   bool Timing = false;
 
@@ -188,6 +247,9 @@ private:
   void operator=(const vtkScatteringPass&) = delete;
 
   bool MakeFrameInput(const vtkRenderState* s, int width, int height, FrameInput& frame);
+  /// The opaque and invisible warnings (issue 10), from bounds of the frame's look.
+  void DiagnoseMedium(const FrameInput& frame);
+
   void Composite(const FrameInput& frame);
 
   vtkOpenGLRenderWindow* Context = nullptr;
@@ -196,6 +258,7 @@ private:
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;
   std::string CompositeSource; ///< GetScatteredFractionSource() of the composite built
   std::string LastWarning;
+  double EffectiveExtinction = 0.0;
   bool LastFrameScattered = false;
 
   struct Stage

@@ -50,7 +50,10 @@ const char* Usage = R"(usage: pss-render [flags]
   --camera-position X,Y,Z  --camera-focal-point X,Y,Z  --camera-view-up X,Y,Z
   --camera-view-angle DEG    vertical, as vtkCamera   --clipping-range NEAR,FAR
   --light-direction X,Y,Z    direction the light travels   --light-intensity I  --light-color R,G,B
-  --extinction S  --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
+  --optical-depth T          the medium relative to the scene: optical depth T across the
+                             visible bounds' diagonal (the pass's default mode, T = 0.3)
+  --extinction S             the medium in world units: sigma_t S per unit (absolute mode)
+  --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
   --method prefiltered|raymarch   --coefficients M  --shadow-map WxH  --precision 8|16|32
   --regions N  --steps N (raymarch)  --no-ringing-suppression  --no-shadows (raymarch:
                              every point lit, the unshadowed closed form)
@@ -186,7 +189,7 @@ int main(int argc, char* argv[])
   std::map<std::string, std::string> flags;
   const std::vector<std::string> valued = { "--scene", "--size", "--camera-position",
     "--camera-focal-point", "--camera-view-up", "--camera-view-angle", "--clipping-range",
-    "--light-direction", "--light-intensity", "--light-color", "--extinction", "--albedo",
+    "--light-direction", "--light-intensity", "--light-color", "--extinction", "--optical-depth", "--albedo",
     "--anisotropy", "--max-distance", "--scattering-scale", "--method", "--coefficients",
     "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames",
     "--rectification", "--rectified-map", "--preset" };
@@ -315,9 +318,17 @@ int main(int argc, char* argv[])
       }
     };
     const auto number = [&](const char* f) { return Numbers(f, flags[f], 1)[0]; };
+    if (has("--extinction") && has("--optical-depth"))
+      throw BadFlag("--extinction and --optical-depth: give one (absolute or relative medium)");
     if (has("--extinction"))
+    {
+      scattering->SetExtinctionModeToAbsolute();
       setChecked("--extinction", number("--extinction"), [&](double v) { scattering->SetExtinction(v); },
         [&] { return scattering->GetExtinction(); });
+    }
+    if (has("--optical-depth"))
+      setChecked("--optical-depth", number("--optical-depth"),
+        [&](double v) { scattering->SetOpticalDepth(v); }, [&] { return scattering->GetOpticalDepth(); });
     if (has("--albedo"))
       setChecked("--albedo", number("--albedo"), [&](double v) { scattering->SetAlbedo(v); },
         [&] { return scattering->GetAlbedo(); });
@@ -506,8 +517,9 @@ int main(int argc, char* argv[])
     const std::string methodName = !isPrefiltered ? method
       : prefiltered->GetLastFrameLinear()           ? "prefiltered, linear rectification"
                                                     : "prefiltered, reprojection";
-    std::printf("wrote %s (%dx%d, %s, %s)\n", output.c_str(), int(size[0]), int(size[1]),
-      methodName.c_str(), has("--scattering-only") ? "scattering only" : "composited");
+    std::printf("wrote %s (%dx%d, %s, %s, sigma_t %g per world unit)\n", output.c_str(),
+      int(size[0]), int(size[1]), methodName.c_str(),
+      has("--scattering-only") ? "scattering only" : "composited", scattering->GetEffectiveExtinction());
     return 0;
   }
   catch (const BadFlag& e)

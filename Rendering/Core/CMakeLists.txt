@@ -5,6 +5,7 @@ set(pss_core_sources
   FourierBasis.cxx
   LightShadowProjection.cxx
   LinearRectification.cxx
+  MediumScale.cxx
   Rectification.cxx
   RectificationSelection.cxx
   ReprojectionRectification.cxx
@@ -16,6 +17,7 @@ set(pss_core_headers
   FourierBasis.h
   LightShadowProjection.h
   LinearRectification.h
+  MediumScale.h
   Rectification.h
   RectificationSelection.h
   ReprojectionRectification.h

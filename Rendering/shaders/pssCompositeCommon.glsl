@@ -23,7 +23,7 @@ float pssPhase(float g, float cosTheta)
 // to the far plane, or MaxDistance where that is shorter.
 void pssPixelRay(vec2 tc, out vec3 omega, out float s, out float depth)
 {
-  depth = texture(pssSceneDepth, tc).r;
+  depth = texelFetch(pssSceneDepth, ivec2(gl_FragCoord.xy), 0).r;
   vec4 p = pssClipToEye * vec4(2.0 * tc - 1.0, 2.0 * depth - 1.0, 1.0);
   vec3 ray = p.xyz / p.w;
   s = length(ray);
@@ -45,7 +45,9 @@ void pssComposite(vec2 tc)
   // cos of the angle between the light's travel and the direction towards the camera.
   vec3 inscatter = pssRadianceScale * pssPhase(pssAnisotropy, dot(pssLight, -omega)) *
     pssScatteredFraction(omega, s);
-  vec4 surface = texture(pssSceneColor, tc);
+  // The scene's textures cover the window: the pixel addresses them (the viewport need not
+  // start at 0); tc spans the viewport and gives the clip coordinates.
+  vec4 surface = texelFetch(pssSceneColor, ivec2(gl_FragCoord.xy), 0);
   gl_FragData[0] = pssScatteringOnly != 0 ? vec4(inscatter, 1.0)
                                           : vec4(surface.rgb * exp(-pssSigmaT * s) + inscatter, surface.a);
   gl_FragDepth = depth;

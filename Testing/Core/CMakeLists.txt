@@ -9,6 +9,7 @@ add_executable(pssCoreTests
   TestFourierBasis.cxx
   TestLightShadowProjection.cxx
   TestLinearRectification.cxx
+  TestMediumScale.cxx
   TestRectificationChoice.cxx
   TestReprojectionRectification.cxx
   TestScatteringOracle.cxx

@@ -56,7 +56,7 @@ endforeach ()
 # committed; the image of a failed (or baseline-less) run goes to the build's Testing/Temporary.
 add_executable(TestScatteringRegression TestScatteringRegression.cxx)
 target_link_libraries(TestScatteringRegression PRIVATE pssScenes PSS::RenderingScattering
-  VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::TestingRendering)
+  PSS::FiltersScattering VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore)
 vtk_module_autoinit(TARGETS TestScatteringRegression MODULES VTK::RenderingOpenGL2)
 set(pss_baselines ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline)
 set(pss_test_temp ${CMAKE_BINARY_DIR}/Testing/Temporary)

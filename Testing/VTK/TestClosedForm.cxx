@@ -78,6 +78,7 @@ int main()
       vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
       light->SetColor(color[0], color[1], color[2]);
       light->SetIntensity(intensity);
+      pass->SetExtinctionModeToAbsolute();
       pass->SetExtinction(0.08);
       pass->SetAlbedo(0.7);
       pass->SetAnisotropy(medium.Anisotropy);

@@ -56,6 +56,7 @@ int main()
       pass->SetShadowMapSize(columns, rows);
       pass->SetStoragePrecision(bits);
       pass->SetNumberOfRegions(regions);
+      pass->SetExtinctionModeToAbsolute();
       pass->SetExtinction(0.08);
       pass->ScatteringOnlyOn();
       vtkSmartPointer<vtkImageData> image = v.Render();

@@ -53,6 +53,7 @@ std::vector<vtkSmartPointer<vtkImageData>> RenderViews(vtkScatteringPass* pass,
   {
     v.Renderer->AddActor(extra);
   }
+  pass->SetExtinctionModeToAbsolute();
   pass->SetExtinction(0.08);
   pass->ScatteringOnlyOn();
   std::vector<vtkSmartPointer<vtkImageData>> images;

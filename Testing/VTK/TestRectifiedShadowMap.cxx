@@ -28,6 +28,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkRayMarchedScatteringPass> reference;
   reference->SetStepCount(1024);
   reference->SetShadowMapSize(4096, 4096);
+  reference->SetExtinctionModeToAbsolute();
   reference->SetExtinction(sigma);
   reference->ScatteringOnlyOn();
   ScatteringView r;
@@ -41,6 +42,7 @@ int main(int argc, char* argv[])
   pass->SetRectification(linear ? vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR
                                 : vtkPrefilteredScatteringPass::RECTIFICATION_REPROJECTION);
   pass->SetShadowMapSize(columns, rows);
+  pass->SetExtinctionModeToAbsolute();
   pass->SetExtinction(sigma);
   pass->ScatteringOnlyOn();
   ScatteringView v;

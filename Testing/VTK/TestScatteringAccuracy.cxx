@@ -26,6 +26,7 @@ vtkSmartPointer<vtkImageData> Render(const std::string& scene, vtkScatteringPass
   {
     return nullptr;
   }
+  pass->SetExtinctionModeToAbsolute();
   pass->SetExtinction(Extinction);
   pass->ScatteringOnlyOn();
   vtkSmartPointer<vtkImageData> image = v.Render();

@@ -1,0 +1,76 @@
+#include "MediumScale.h"
+
+#include "ScatteringPhysics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pss
+{
+
+double BoxDiagonal(const double bounds[6])
+{
+  double sum = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double extent = bounds[2 * a + 1] - bounds[2 * a];
+    if (!(extent >= 0.0) || !std::isfinite(extent))
+    {
+      return 0.0;
+    }
+    sum += extent * extent;
+  }
+  return std::sqrt(sum);
+}
+
+double DistanceToBox(const glm::dvec3& point, const double bounds[6])
+{
+  glm::dvec3 d(0.0);
+  for (int a = 0; a < 3; ++a)
+  {
+    d[a] = std::max({ bounds[2 * a] - point[a], 0.0, point[a] - bounds[2 * a + 1] });
+  }
+  return glm::length(d);
+}
+
+double DistanceToFarthestCorner(const glm::dvec3& point, const double bounds[6])
+{
+  glm::dvec3 d(0.0);
+  for (int a = 0; a < 3; ++a)
+  {
+    d[a] = std::max(std::abs(point[a] - bounds[2 * a]), std::abs(point[a] - bounds[2 * a + 1]));
+  }
+  return glm::length(d);
+}
+
+double ExtinctionFromOpticalDepth(double opticalDepth, double sceneLength, double fallbackLength)
+{
+  const auto usable = [](double length) { return length > 0.0 && std::isfinite(length); };
+  const double length = usable(sceneLength) ? sceneLength : fallbackLength;
+  if (!usable(length) || !(opticalDepth > 0.0))
+  {
+    return 0.0;
+  }
+  const double sigmaT = opticalDepth / length;
+  return std::isfinite(sigmaT) ? sigmaT : 0.0;
+}
+
+double MaxHenyeyGreensteinPhase(double g)
+{
+  const double a = std::min(std::abs(g), 0.999);
+  return HenyeyGreensteinPhase(a, 1.0);
+}
+
+bool IsMediumOpaque(double sigmaT, const glm::dvec3& eye, const double bounds[6])
+{
+  const double d = DistanceToBox(eye, bounds);
+  return d > 0.0 && Transmittance(sigmaT, d) < OpaqueTransmittance;
+}
+
+double MaxInScatteredRadiance(
+  double radianceScale, double sigmaT, double anisotropy, double longestRay)
+{
+  return radianceScale * MaxHenyeyGreensteinPhase(anisotropy) * OneMinusExp(sigmaT * longestRay);
+}
+
+} // namespace pss

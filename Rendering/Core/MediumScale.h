@@ -1,0 +1,69 @@
+#ifndef pss_MediumScale_h
+#define pss_MediumScale_h
+/**
+ * @file MediumScale.h
+ * @brief The medium stated relative to the scene, and what a frame can tell about its look
+ * before it is drawn (DESIGN.md section 2, "Units and scale").
+ *
+ * Scientific data come in any unit, so a default extinction in world units fogs out a scene
+ * in millimetres and vanishes in one in kilometres. The relative statement is an optical depth
+ * across the scene: sigma_t = tau / D, D the diagonal of the visible bounds. Every formula of
+ * the method is invariant under x -> k x, sigma_t -> sigma_t / k, so a scene and its scaled copy
+ * render the same image.
+ *
+ * The diagnostics are bounds from the scene's box and the camera, computed on the CPU without a
+ * read-back: they can say "every surface is fogged out" or "nothing scatters visibly" for sure,
+ * and stay silent where they cannot tell.
+ */
+
+#include <glm/glm.hpp>
+
+namespace pss
+{
+
+/// Diagonal length of an axis-aligned box (xmin, xmax, ymin, ymax, zmin, zmax); 0 when the
+/// box is empty (a minimum above its maximum) or not finite.
+double BoxDiagonal(const double bounds[6]);
+
+/// Distance from @p point to the nearest point of the box; 0 inside it.
+double DistanceToBox(const glm::dvec3& point, const double bounds[6]);
+
+/// Distance from @p point to the farthest corner of the box.
+double DistanceToFarthestCorner(const glm::dvec3& point, const double bounds[6]);
+
+/**
+ * sigma_t of a medium whose optical depth across the length @p sceneLength is
+ * @p opticalDepth: opticalDepth / sceneLength. Where the scene has no length (empty, a point)
+ * @p fallbackLength is used (the passes give the camera's clipping range); 0 when neither is
+ * positive and finite, so that a degenerate frame gets vacuum, never Inf.
+ */
+double ExtinctionFromOpticalDepth(double opticalDepth, double sceneLength, double fallbackLength);
+
+/// The largest value of the Henyey-Greenstein phase function over all angles:
+/// (1 + |g|) / (4 pi (1 - |g|)^2), at the angle the lobe points to.
+double MaxHenyeyGreensteinPhase(double g);
+
+/// Transmittances below this are "opaque" to the diagnostics (issue 10: 1e-3).
+constexpr double OpaqueTransmittance = 1e-3;
+
+/// In-scattered values below one 8-bit step are "invisible" to the diagnostics.
+constexpr double InvisibleRadiance = 1.0 / 255.0;
+
+/**
+ * True if the medium hides every surface in the box: the transmittance from @p eye to the
+ * box's nearest point is under OpaqueTransmittance. False whenever the eye is inside the box
+ * (a surface may then be arbitrarily near): the test never warns wrongly.
+ */
+bool IsMediumOpaque(double sigmaT, const glm::dvec3& eye, const double bounds[6]);
+
+/**
+ * An upper bound of the in-scattered radiance of any pixel: @p radianceScale (the largest
+ * channel of the factor on E sigma_s f F, i.e. scale times albedo times E) times the phase
+ * function's maximum times (1 - exp(-sigma_t s_max)), s_max the longest view ray.
+ */
+double MaxInScatteredRadiance(
+  double radianceScale, double sigmaT, double anisotropy, double longestRay);
+
+} // namespace pss
+
+#endif

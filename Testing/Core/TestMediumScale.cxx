@@ -1,0 +1,117 @@
+// The medium stated relative to the scene and the look diagnostics (MediumScale.h, issue 10).
+#include "MediumScale.h"
+#include "ScatteringPhysics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace
+{
+void ScaledBox(double k, double out[6])
+{
+  const double unit[6] = { -1.0, 3.0, 0.0, 2.0, -0.5, 0.5 };
+  for (int i = 0; i < 6; ++i)
+  {
+    out[i] = k * unit[i];
+  }
+}
+}
+
+TEST(MediumScale, OpticalDepthAcrossTheSceneIsTheSameAtEveryScale)
+{
+  const double tau = 0.3;
+  for (double k : { 1e-6, 1e-3, 1.0, 235.0, 1e6 })
+  {
+    double box[6];
+    ScaledBox(k, box);
+    const double diagonal = pss::BoxDiagonal(box);
+    EXPECT_NEAR(diagonal, k * std::sqrt(16.0 + 4.0 + 1.0), 1e-12 * k);
+    const double sigmaT = pss::ExtinctionFromOpticalDepth(tau, diagonal, 1.0);
+    // The transmittance across the scene does not depend on its unit.
+    EXPECT_NEAR(pss::Transmittance(sigmaT, diagonal), std::exp(-tau), 1e-12) << "scale " << k;
+    // And the scene and its scaled copy see the same optical depth at the same relative spot.
+    const glm::dvec3 eye = k * glm::dvec3(10.0, 1.0, 0.0);
+    EXPECT_NEAR(sigmaT * pss::DistanceToBox(eye, box), tau * 7.0 / std::sqrt(21.0), 1e-9);
+  }
+}
+
+TEST(MediumScale, DegenerateScenesFallBackAndNeverGiveInf)
+{
+  const double point[6] = { 1, 1, 2, 2, 3, 3 };
+  EXPECT_EQ(pss::BoxDiagonal(point), 0.0);
+  EXPECT_DOUBLE_EQ(pss::ExtinctionFromOpticalDepth(0.5, 0.0, 10.0), 0.05);
+  const double empty[6] = { 1, -1, 1, -1, 1, -1 }; // vtkMath::UninitializeBounds
+  EXPECT_EQ(pss::BoxDiagonal(empty), 0.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double bad[6] = { 0, nan, 0, 1, 0, 1 };
+  EXPECT_EQ(pss::BoxDiagonal(bad), 0.0);
+  EXPECT_EQ(pss::ExtinctionFromOpticalDepth(0.5, 0.0, 0.0), 0.0);
+  EXPECT_EQ(pss::ExtinctionFromOpticalDepth(0.5, nan, nan), 0.0);
+  EXPECT_EQ(pss::ExtinctionFromOpticalDepth(0.0, 2.0, 1.0), 0.0);
+  EXPECT_EQ(pss::ExtinctionFromOpticalDepth(nan, 2.0, 1.0), 0.0);
+  // A huge depth over a denormal length overflows to Inf: vacuum instead.
+  EXPECT_EQ(pss::ExtinctionFromOpticalDepth(1e300, 1e-300, 1.0), 0.0);
+}
+
+TEST(MediumScale, BoxDistances)
+{
+  const double box[6] = { 0, 2, 0, 2, 0, 2 };
+  EXPECT_EQ(pss::DistanceToBox(glm::dvec3(1.0), box), 0.0);
+  EXPECT_DOUBLE_EQ(pss::DistanceToBox(glm::dvec3(5.0, 1.0, 1.0), box), 3.0);
+  EXPECT_DOUBLE_EQ(pss::DistanceToBox(glm::dvec3(3.0, 3.0, 1.0), box), std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(pss::DistanceToFarthestCorner(glm::dvec3(1.0), box), std::sqrt(3.0));
+  EXPECT_DOUBLE_EQ(pss::DistanceToFarthestCorner(glm::dvec3(-1.0, 0.0, 0.0), box), std::sqrt(9.0 + 8.0));
+}
+
+TEST(MediumScale, OpaqueOnlyWhenEverySurfaceIsFoggedOut)
+{
+  // Issue 10's ParaView case: the Wavelet contour 200 units away, sigma_t 0.05 per unit.
+  const double box[6] = { -10, 10, -10, 10, -10, 10 };
+  const glm::dvec3 far(0.0, 0.0, 210.0);
+  EXPECT_TRUE(pss::IsMediumOpaque(0.05, far, box));     // e^-10
+  EXPECT_FALSE(pss::IsMediumOpaque(0.005, far, box));   // e^-1
+  // Inside the box a surface may be at any distance: never claimed opaque.
+  EXPECT_FALSE(pss::IsMediumOpaque(1e6, glm::dvec3(0.0), box));
+  // The threshold itself: transmittance just above and below 1e-3 at distance 200.
+  const double critical = -std::log(pss::OpaqueTransmittance) / 200.0;
+  EXPECT_FALSE(pss::IsMediumOpaque(0.999 * critical, far, box));
+  EXPECT_TRUE(pss::IsMediumOpaque(1.001 * critical, far, box));
+}
+
+TEST(MediumScale, PhaseMaximumBoundsEveryAngle)
+{
+  for (double g : { -0.99, -0.5, 0.0, 0.3, 0.9 })
+  {
+    const double top = pss::MaxHenyeyGreensteinPhase(g);
+    for (int i = 0; i <= 100; ++i)
+    {
+      const double c = -1.0 + 0.02 * i;
+      EXPECT_LE(pss::HenyeyGreensteinPhase(g, c), top * (1.0 + 1e-12)) << g << " " << c;
+    }
+    EXPECT_NEAR(top, pss::HenyeyGreensteinPhase(g, g >= 0.0 ? 1.0 : -1.0), 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(pss::MaxHenyeyGreensteinPhase(0.0), pss::IsotropicPhase());
+}
+
+TEST(MediumScale, InScatteredBoundCoversTheClosedForm)
+{
+  // The unshadowed closed form (DESIGN.md section 2) at any ray length and angle stays under
+  // the bound, and the bound is reached by the brightest, longest ray.
+  const double sigmaT = 0.02, scale = 3.0, g = 0.4, longest = 150.0;
+  const double bound = pss::MaxInScatteredRadiance(scale, sigmaT, g, longest);
+  for (double s : { 1.0, 50.0, 150.0 })
+  {
+    for (double c : { -1.0, 0.0, 1.0 })
+    {
+      const double value =
+        scale * pss::HenyeyGreensteinPhase(g, c) * pss::UnshadowedScatteredFraction(1.0, sigmaT, s);
+      EXPECT_LE(value, bound * (1.0 + 1e-12));
+    }
+  }
+  EXPECT_NEAR(bound,
+    scale * pss::HenyeyGreensteinPhase(g, 1.0) * pss::UnshadowedScatteredFraction(1.0, sigmaT, longest),
+    1e-12);
+  EXPECT_EQ(pss::MaxInScatteredRadiance(scale, 0.0, g, longest), 0.0);
+}

@@ -1,0 +1,84 @@
+// Regression images against baselines, with a verdict that fails a wrong image.
+//
+// VTK 9.1's vtkRegressionTestImageThreshold scored the colonnade against the *forest's*
+// baseline 0.026 (passing at its threshold 2): its error is an average over shifted, smoothed
+// neighbourhoods, and our dark hazy images differ little by that measure. The verdict here is
+// per pixel, in 8-bit levels, through OpenImageIO's compare (vtkScatteringImageMetrics):
+// the mean absolute difference at most MeanLevels, and at most FailFraction of the pixels off
+// by more than FailLevels in some channel. The same stack renders these images identically
+// (0 levels, VTK 9.1 against ParaView 5.11's VTK); a changed default or view exceeds both.
+#ifndef pssTestBaseline_h
+#define pssTestBaseline_h
+
+#include "pssTestCheck.h"
+#include "vtkScatteringImageMetrics.h"
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPNGWriter.h"
+#include "vtkRenderWindow.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <cstdio>
+#include <string>
+
+namespace pss
+{
+namespace test
+{
+
+struct BaselineTolerance
+{
+  double MeanLevels = 0.5;
+  double FailLevels = 16.0;
+  double FailFraction = 0.002;
+};
+
+/// Compares the window's image (RGB) with the PNG @p baseline. Writes the image to
+/// @p tempDir/@p name.png whatever the verdict (a failed or missing baseline can be looked at
+/// and, once understood, copied over). Returns true if it matches.
+inline bool MatchesBaseline(vtkRenderWindow* window, const std::string& baseline,
+  const std::string& tempDir, const std::string& name, BaselineTolerance tolerance = {})
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  const std::string output = tempDir + "/" + name + ".png";
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(output.c_str());
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->Write();
+  if (!vtksys::SystemTools::FileExists(baseline))
+  {
+    std::fprintf(stderr, "FAILED: baseline %s is missing; the image is %s\n", baseline.c_str(),
+      output.c_str());
+    return false;
+  }
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(baseline.c_str());
+  reader->Update();
+  vtkNew<vtkScatteringImageMetrics> metrics;
+  metrics->SetFailThreshold(tolerance.FailLevels);
+  if (!metrics->Compare(grab->GetOutput(), reader->GetOutput()))
+  {
+    std::fprintf(stderr, "FAILED: %s cannot be compared with %s\n", output.c_str(), baseline.c_str());
+    return false;
+  }
+  const bool match = metrics->GetMeanError() <= tolerance.MeanLevels &&
+    metrics->GetFailFraction() <= tolerance.FailFraction;
+  std::printf("%s against %s: mean %.3f levels, %.4f%% of pixels off by more than %g levels, "
+              "max %g (tolerance: mean %g, %.2f%%)\n",
+    output.c_str(), baseline.c_str(), metrics->GetMeanError(), 100.0 * metrics->GetFailFraction(),
+    tolerance.FailLevels, metrics->GetMaxError(), tolerance.MeanLevels,
+    100.0 * tolerance.FailFraction);
+  return match;
+}
+
+} // namespace test
+} // namespace pss
+
+#endif
