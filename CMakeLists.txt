@@ -31,7 +31,8 @@ set(pss_vtk_components
   CommonCore CommonDataModel CommonMath
   FiltersCore FiltersGeometry FiltersSources
   IOGeometry IOImage IOLegacy IOPLY IOXML
-  RenderingCore RenderingOpenGL2 TestingRendering)
+  CommonComputationalGeometry ImagingCore RenderingCore RenderingOpenGL2
+  RenderingFreeType RenderingVolume RenderingVolumeOpenGL2 TestingRendering)
 
 if (PSS_WITH_PARAVIEW)
   # Order matters: ParaView's package wants Python found first, and RemotingViews keeps it

@@ -120,9 +120,11 @@ bool DelegateTarget::CopyToFramebuffer(bool black)
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
-      "uniform sampler2D pssColor;\nuniform sampler2D pssDepth;\nuniform int pssBlack;\n");
+      "uniform sampler2D pssColor;\nuniform sampler2D pssDepth;\nuniform int pssBlack;\n"
+      "uniform ivec2 pssOrigin;\nuniform ivec2 pssSize;\n");
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl",
-      "  ivec2 texel = ivec2(gl_FragCoord.xy);\n"
+      // The viewport's pixel (gl_FragCoord.xy, through texCoord, which VTK's quad binds).
+      "  ivec2 texel = pssOrigin + ivec2(texCoord * vec2(pssSize));\n"
       "  gl_FragData[0] = pssBlack != 0 ? vec4(0.0, 0.0, 0.0, 1.0) : texelFetch(pssColor, texel, 0);\n"
       "  gl_FragDepth = texelFetch(pssDepth, texel, 0).r;\n");
     this->CopyQuad = new vtkOpenGLQuadHelper(this->Context,
@@ -151,6 +153,10 @@ bool DelegateTarget::CopyToFramebuffer(bool black)
   program->SetUniformi("pssColor", this->ColorTexture->GetTextureUnit());
   program->SetUniformi("pssDepth", this->DepthTexture->GetTextureUnit());
   program->SetUniformi("pssBlack", black ? 1 : 0);
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  program->SetUniform2i("pssOrigin", viewport);
+  program->SetUniform2i("pssSize", viewport + 2);
   this->CopyQuad->Render();
   this->DepthTexture->Deactivate();
   this->ColorTexture->Deactivate();

@@ -71,9 +71,12 @@ pss::CameraFrustum vtkScatteringGeometry::GetCameraFrustum(vtkCamera* camera, do
     const double halfWidth = std::tan(vtkMath::RadiansFromDegrees(0.5 * viewAngle));
     viewAngle = 2.0 * vtkMath::DegreesFromRadians(std::atan(halfWidth / aspect));
   }
-  return pss::CameraFrustum::LookAt(glm::dvec3(eye[0], eye[1], eye[2]),
+  pss::CameraFrustum frustum = pss::CameraFrustum::LookAt(glm::dvec3(eye[0], eye[1], eye[2]),
     glm::dvec3(focal[0], focal[1], focal[2]), glm::dvec3(up[0], up[1], up[2]),
     viewAngle, aspect, range[0], range[1]);
+  const double* center = camera->GetWindowCenter();
+  frustum.WindowCenter = glm::dvec2(center[0], center[1]);
+  return frustum;
 }
 
 bool vtkScatteringGeometry::IsSupportedCamera(vtkCamera* camera)

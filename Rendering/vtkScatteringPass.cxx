@@ -211,7 +211,7 @@ bool vtkScatteringPass::MakeFrameInput(
   frame.SigmaT = this->ExtinctionMode == EXTINCTION_ABSOLUTE
     ? this->Extinction
     : pss::ExtinctionFromOpticalDepth(this->OpticalDepth,
-        frame.HasSceneBounds ? pss::BoxDiagonal(frame.SceneBounds) : 0.0,
+        frame.HasSceneBounds ? pss::DistanceToFarthestCorner(frame.Camera.Eye, frame.SceneBounds) : 0.0,
         frame.Camera.Far - frame.Camera.Near);
   this->EffectiveExtinction = frame.SigmaT;
   if (!(frame.SigmaT > 0.0))
@@ -238,7 +238,7 @@ bool vtkScatteringPass::MakeFrameInput(
   }
   const pss::CameraFrustum& c = frame.Camera;
   frame.Key = { double(geometryTime), double(this->GetMTime()), double(width), double(height),
-    c.ViewAngle, c.Aspect, c.Near, c.Far, frame.SigmaT };
+    c.ViewAngle, c.Aspect, c.Near, c.Far, c.WindowCenter.x, c.WindowCenter.y, frame.SigmaT };
   for (const glm::dvec3& v : { c.Eye, c.Forward, c.Up, frame.LightDirection })
   {
     frame.Key.insert(frame.Key.end(), { v.x, v.y, v.z });

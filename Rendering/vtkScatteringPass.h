@@ -72,9 +72,11 @@ public:
   ///@{
   /**
    * How the medium is stated. EXTINCTION_RELATIVE (the default): by OpticalDepth, the optical
-   * depth across the diagonal of the visible props' bounds, from which the pass derives sigma_t
-   * every frame; the same settings then look the same for a scene in Angstrom or in parsec.
-   * EXTINCTION_ABSOLUTE: by Extinction, sigma_t per world unit, for users who know their medium.
+   * depth along the longest view ray through the visible props (from the eye to the farthest
+   * corner of their bounds), from which the pass derives sigma_t every frame; the same settings
+   * then look the same for a scene in Angstrom or in parsec, and from any camera distance (the
+   * medium follows the view: use the absolute mode for a medium fixed in the scene while the
+   * camera moves). EXTINCTION_ABSOLUTE: by Extinction, sigma_t per world unit.
    * GetEffectiveExtinction tells the sigma_t either gave in the last frame.
    */
   vtkSetClampMacro(ExtinctionMode, int, EXTINCTION_RELATIVE, EXTINCTION_ABSOLUTE);
@@ -85,12 +87,12 @@ public:
 
   ///@{
   /**
-   * Optical depth sigma_t * D of the medium across the diagonal D of the visible props'
-   * bounds (the camera's clipping range where there are no visible props), used when
-   * ExtinctionMode is EXTINCTION_RELATIVE. Default 1: light crossing the whole scene keeps
-   * e^-1 = 37% of itself, so the geometry stays clear while shafts read (chosen by looking at
-   * the built-in scenes and ParaView's sources at 0.15 to 2; README, "Choosing the medium").
-   * Range [0, 1e4]; 0 is vacuum.
+   * Optical depth sigma_t * D of the medium along the longest view ray through the visible
+   * props, D the distance from the eye to the farthest corner of their bounds (the camera's
+   * clipping range where there are no visible props), used when ExtinctionMode is
+   * EXTINCTION_RELATIVE. Default 1: the farthest surface keeps at least e^-1 = 37% of its
+   * light, nearer ones more, and shafts read (chosen by looking at the built-in scenes and
+   * users' scenes at 0.15 to 2; README, "Choosing the medium"). Range [0, 1e4]; 0 is vacuum.
    */
   vtkSetClampMacro(OpticalDepth, double, 0.0, 1e4);
   vtkGetMacro(OpticalDepth, double);

@@ -55,12 +55,17 @@ def build_scene(renderer):
     renderer.ResetCameraClippingRange()
 
 
-def add_god_rays(renderer, extinction=0.08, scale=5.0):
-    """The pass renders the scene with VTK's usual steps, then adds the scattered light."""
+def add_god_rays(renderer, optical_depth=None, extinction=None):
+    """The pass renders the scene with VTK's usual steps, then adds the scattered light.
+    By default the medium is relative to the scene (OpticalDepth 1 along the longest view ray
+    through it); pass extinction (per world unit) for an absolute medium."""
     scattering = vtkPrefilteredScatteringPass()
     scattering.SetDelegatePass(vtkRenderStepsPass())
-    scattering.SetExtinction(extinction)   # per world unit
-    scattering.SetScatteringScale(scale)   # brighter than physical, to see it in 8 bits
+    if extinction is not None:
+        scattering.SetExtinctionModeToAbsolute()
+        scattering.SetExtinction(extinction)
+    elif optical_depth is not None:
+        scattering.SetOpticalDepth(optical_depth)
     renderer.SetPass(scattering)
     return scattering
 
@@ -69,13 +74,16 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--output", default="god_rays.png")
     parser.add_argument("--size", type=int, nargs=2, default=(960, 540))
-    parser.add_argument("--extinction", type=float, default=0.08)
+    parser.add_argument("--optical-depth", type=float, default=None,
+                        help="the medium relative to the scene (default: the pass's, 1)")
+    parser.add_argument("--extinction", type=float, default=None,
+                        help="the medium per world unit instead (absolute mode)")
     args = parser.parse_args()
 
     renderer = vtkOpenGLRenderer()
     renderer.SetBackground(0.02, 0.02, 0.03)
     build_scene(renderer)
-    add_god_rays(renderer, args.extinction)
+    add_god_rays(renderer, args.optical_depth, args.extinction)
     window = vtkRenderWindow()
     window.SetSize(*args.size)
     window.SetOffScreenRendering(True)

@@ -58,6 +58,7 @@ def main():
     interactor.SetRenderWindow(window)
 
     def set_extinction(value):
+        scattering.SetExtinctionModeToAbsolute()
         scattering.SetExtinction(value)
         window.Render()
 

@@ -44,16 +44,18 @@ std::array<glm::dvec3, 4> CameraFrustum::CornerDirections() const
   const double ty = std::tan(0.5 * this->ViewAngle * Pi / 180.0);
   const double tx = ty * this->Aspect;
   const glm::dvec3 r = this->Right();
-  return { this->Forward - tx * r - ty * this->Up, this->Forward + tx * r - ty * this->Up,
-    this->Forward + tx * r + ty * this->Up, this->Forward - tx * r + ty * this->Up };
+  const double x0 = (this->WindowCenter.x - 1.0) * tx, x1 = (this->WindowCenter.x + 1.0) * tx;
+  const double y0 = (this->WindowCenter.y - 1.0) * ty, y1 = (this->WindowCenter.y + 1.0) * ty;
+  return { this->Forward + x0 * r + y0 * this->Up, this->Forward + x1 * r + y0 * this->Up,
+    this->Forward + x1 * r + y1 * this->Up, this->Forward + x0 * r + y1 * this->Up };
 }
 
 glm::dvec3 CameraFrustum::PixelDirection(double x, double y, int w, int h) const
 {
   const double ty = std::tan(0.5 * this->ViewAngle * Pi / 180.0);
   const double tx = ty * this->Aspect;
-  const double ndcX = 2.0 * x / w - 1.0;
-  const double ndcY = 2.0 * y / h - 1.0;
+  const double ndcX = 2.0 * x / w - 1.0 + this->WindowCenter.x;
+  const double ndcY = 2.0 * y / h - 1.0 + this->WindowCenter.y;
   return glm::normalize(this->Forward + ndcX * tx * this->Right() + ndcY * ty * this->Up);
 }
 
@@ -66,7 +68,9 @@ bool CameraFrustum::ConeContains(const glm::dvec3& d) const
   }
   const double ty = std::tan(0.5 * this->ViewAngle * Pi / 180.0);
   const double tx = ty * this->Aspect;
-  return std::abs(glm::dot(d, this->Right())) <= tx * f && std::abs(glm::dot(d, this->Up)) <= ty * f;
+  const double x = glm::dot(d, this->Right()) / f - this->WindowCenter.x * tx;
+  const double y = glm::dot(d, this->Up) / f - this->WindowCenter.y * ty;
+  return std::abs(x) <= tx && std::abs(y) <= ty;
 }
 
 EpipolarFrame EpipolarFrame::Make(const glm::dvec3& eye, const glm::dvec3& lightDirection)

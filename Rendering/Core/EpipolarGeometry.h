@@ -32,6 +32,13 @@ struct CameraFrustum
   double Aspect = 1.0;                  ///< width / height
   double Near = 0.1;
   double Far = 100.0;
+  /**
+   * vtkCamera's WindowCenter: the image window's centre in units of its half size, (0, 0)
+   * for the usual frustum centred on Forward. Tiles of a large screenshot (VTK's
+   * vtkWindowToImageFilter, ParaView's SaveScreenshot) render off-axis frusta this way:
+   * x in [(c.x - 1), (c.x + 1)] tan(angle / 2) aspect, likewise y.
+   */
+  glm::dvec2 WindowCenter{ 0.0 };
 
   /// Builds an orthonormal frame from vtkCamera-style inputs (view-up need not be orthogonal).
   static CameraFrustum LookAt(const glm::dvec3& eye, const glm::dvec3& focalPoint,

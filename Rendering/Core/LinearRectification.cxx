@@ -90,10 +90,12 @@ double LinearRectification::NearestShadowingDepth(const CameraFrustum& camera,
   const auto dirs = camera.CornerDirections();
   constraints.push_back({ glm::dvec4(camera.Forward, 0.0), camera.Near });
   constraints.push_back({ glm::dvec4(-camera.Forward, 0.0), -camera.Far });
+  // The cone's own centre, not Forward: an off-axis frustum (a tile) need not contain Forward.
+  const glm::dvec3 centre = dirs[0] + dirs[1] + dirs[2] + dirs[3];
   for (int i = 0; i < 4; ++i)
   {
     glm::dvec3 n = glm::cross(dirs[i], dirs[(i + 1) % 4]);
-    if (glm::dot(n, camera.Forward) < 0.0)
+    if (glm::dot(n, centre) < 0.0)
     {
       n = -n; // inward
     }

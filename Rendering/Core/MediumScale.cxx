@@ -8,21 +8,6 @@
 namespace pss
 {
 
-double BoxDiagonal(const double bounds[6])
-{
-  double sum = 0.0;
-  for (int a = 0; a < 3; ++a)
-  {
-    const double extent = bounds[2 * a + 1] - bounds[2 * a];
-    if (!(extent >= 0.0) || !std::isfinite(extent))
-    {
-      return 0.0;
-    }
-    sum += extent * extent;
-  }
-  return std::sqrt(sum);
-}
-
 double DistanceToBox(const glm::dvec3& point, const double bounds[6])
 {
   glm::dvec3 d(0.0);
@@ -38,6 +23,10 @@ double DistanceToFarthestCorner(const glm::dvec3& point, const double bounds[6])
   glm::dvec3 d(0.0);
   for (int a = 0; a < 3; ++a)
   {
+    if (!(bounds[2 * a + 1] >= bounds[2 * a]) || !std::isfinite(bounds[2 * a + 1] - bounds[2 * a]))
+    {
+      return 0.0;
+    }
     d[a] = std::max(std::abs(point[a] - bounds[2 * a]), std::abs(point[a] - bounds[2 * a + 1]));
   }
   return glm::length(d);

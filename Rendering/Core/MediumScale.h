@@ -7,9 +7,12 @@
  *
  * Scientific data come in any unit, so a default extinction in world units fogs out a scene
  * in millimetres and vanishes in one in kilometres. The relative statement is an optical depth
- * across the scene: sigma_t = tau / D, D the diagonal of the visible bounds. Every formula of
- * the method is invariant under x -> k x, sigma_t -> sigma_t / k, so a scene and its scaled copy
- * render the same image.
+ * along the longest view ray through the scene: sigma_t = tau / D, D the distance from the eye
+ * to the farthest corner of the visible bounds, so the farthest surface keeps at least e^-tau of
+ * its light however far the camera was reset. (The bounds' diagonal alone fogs out a scene
+ * seen from ResetCamera's distance, about twice the diagonal: measured, contrast 0.12 of the
+ * plain view at tau 1.) Every formula of the method is invariant under x -> k x,
+ * sigma_t -> sigma_t / k, so a scene and its scaled copy render the same image.
  *
  * The diagnostics are bounds from the scene's box and the camera, computed on the CPU without a
  * read-back: they can say "every surface is fogged out" or "nothing scatters visibly" for sure,
@@ -21,14 +24,11 @@
 namespace pss
 {
 
-/// Diagonal length of an axis-aligned box (xmin, xmax, ymin, ymax, zmin, zmax); 0 when the
-/// box is empty (a minimum above its maximum) or not finite.
-double BoxDiagonal(const double bounds[6]);
-
 /// Distance from @p point to the nearest point of the box; 0 inside it.
 double DistanceToBox(const glm::dvec3& point, const double bounds[6]);
 
-/// Distance from @p point to the farthest corner of the box.
+/// Distance from @p point to the farthest corner of the box (xmin, xmax, ymin, ymax, zmin,
+/// zmax); 0 when the box is empty (a minimum above its maximum) or not finite.
 double DistanceToFarthestCorner(const glm::dvec3& point, const double bounds[6]);
 
 /**

@@ -158,3 +158,33 @@ TEST(EpipolarGeometry, SliceLimitAnglesBracketTheSlice)
     }
   }
 }
+
+TEST(CameraFrustum, OffAxisWindowCenterIsATileOfTheFullFrustum)
+{
+  // A 2x2 tiling of a 40-degree frustum (as vtkWindowToImageFilter renders it): the top-right
+  // tile has window centre (1, 1) relative to its own half size and half the angle's tangent.
+  const CameraFrustum full = CameraFrustum::LookAt(
+    glm::dvec3(1.0, 2.0, 3.0), glm::dvec3(1.0, 2.0, -7.0), glm::dvec3(0.0, 1.0, 0.0), 40.0, 1.5, 0.5, 50.0);
+  CameraFrustum tile = full;
+  tile.ViewAngle = 2.0 * std::atan(0.5 * std::tan(20.0 * M_PI / 180.0)) * 180.0 / M_PI;
+  tile.WindowCenter = glm::dvec2(1.0, 1.0);
+  const auto fullCorners = full.CornerDirections();
+  const auto tileCorners = tile.CornerDirections();
+  // The tile's upper-right corner is the full frustum's, its lower-left the full centre.
+  EXPECT_NEAR(glm::length(tileCorners[2] - fullCorners[2]), 0.0, 1e-12);
+  EXPECT_NEAR(glm::length(tileCorners[0] - full.Forward), 0.0, 1e-12);
+  // Every pixel of the tile is in its cone and in the full one; the full centre's opposite
+  // quadrant is not in the tile.
+  for (double x : { 0.5, 50.0, 99.5 })
+  {
+    for (double y : { 0.5, 30.0, 59.5 })
+    {
+      const glm::dvec3 d = tile.PixelDirection(x, y, 100, 60);
+      EXPECT_TRUE(tile.ConeContains(d)) << x << " " << y;
+      EXPECT_TRUE(full.ConeContains(d)) << x << " " << y;
+      // The same ray is pixel (100 + x, 60 + y) of the full 200 x 120 image.
+      EXPECT_NEAR(glm::length(d - full.PixelDirection(100.0 + x, 60.0 + y, 200, 120)), 0.0, 1e-12);
+    }
+  }
+  EXPECT_FALSE(tile.ConeContains(full.PixelDirection(20.0, 20.0, 200, 120)));
+}

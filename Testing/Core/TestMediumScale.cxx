@@ -26,27 +26,27 @@ TEST(MediumScale, OpticalDepthAcrossTheSceneIsTheSameAtEveryScale)
   {
     double box[6];
     ScaledBox(k, box);
-    const double diagonal = pss::BoxDiagonal(box);
-    EXPECT_NEAR(diagonal, k * std::sqrt(16.0 + 4.0 + 1.0), 1e-12 * k);
-    const double sigmaT = pss::ExtinctionFromOpticalDepth(tau, diagonal, 1.0);
-    // The transmittance across the scene does not depend on its unit.
-    EXPECT_NEAR(pss::Transmittance(sigmaT, diagonal), std::exp(-tau), 1e-12) << "scale " << k;
-    // And the scene and its scaled copy see the same optical depth at the same relative spot.
     const glm::dvec3 eye = k * glm::dvec3(10.0, 1.0, 0.0);
-    EXPECT_NEAR(sigmaT * pss::DistanceToBox(eye, box), tau * 7.0 / std::sqrt(21.0), 1e-9);
+    const double longest = pss::DistanceToFarthestCorner(eye, box);
+    EXPECT_NEAR(longest, k * std::sqrt(121.0 + 1.0 + 0.25), 1e-12 * k);
+    const double sigmaT = pss::ExtinctionFromOpticalDepth(tau, longest, 1.0);
+    // The transmittance along the longest ray does not depend on the scene's unit.
+    EXPECT_NEAR(pss::Transmittance(sigmaT, longest), std::exp(-tau), 1e-12) << "scale " << k;
+    // And the scene and its scaled copy see the same optical depth at the same relative spot.
+    EXPECT_NEAR(sigmaT * pss::DistanceToBox(eye, box), tau * 7.0 / std::sqrt(122.25), 1e-9);
   }
 }
 
 TEST(MediumScale, DegenerateScenesFallBackAndNeverGiveInf)
 {
   const double point[6] = { 1, 1, 2, 2, 3, 3 };
-  EXPECT_EQ(pss::BoxDiagonal(point), 0.0);
+  EXPECT_EQ(pss::DistanceToFarthestCorner(glm::dvec3(1.0, 2.0, 3.0), point), 0.0);
   EXPECT_DOUBLE_EQ(pss::ExtinctionFromOpticalDepth(0.5, 0.0, 10.0), 0.05);
   const double empty[6] = { 1, -1, 1, -1, 1, -1 }; // vtkMath::UninitializeBounds
-  EXPECT_EQ(pss::BoxDiagonal(empty), 0.0);
+  EXPECT_EQ(pss::DistanceToFarthestCorner(glm::dvec3(0.0), empty), 0.0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double bad[6] = { 0, nan, 0, 1, 0, 1 };
-  EXPECT_EQ(pss::BoxDiagonal(bad), 0.0);
+  EXPECT_EQ(pss::DistanceToFarthestCorner(glm::dvec3(0.0), bad), 0.0);
   EXPECT_EQ(pss::ExtinctionFromOpticalDepth(0.5, 0.0, 0.0), 0.0);
   EXPECT_EQ(pss::ExtinctionFromOpticalDepth(0.5, nan, nan), 0.0);
   EXPECT_EQ(pss::ExtinctionFromOpticalDepth(0.0, 2.0, 1.0), 0.0);

@@ -5,7 +5,7 @@
         [--state STATE.pvsm]               save non-default properties, reset, load, compare
 
 It loads the plugin, creates "Render View (Light Scattering)", sets properties, renders the
-spheres scene, and compares the screenshot with the baseline (VTK's thresholded image
+spheres scene, and compares the screenshot with the baseline (mean absolute difference in levels
 difference, as VTK's own tests)."""
 import argparse
 import os
@@ -13,7 +13,6 @@ import os
 import paraview.simple
 from paraview.simple import *  # noqa: F401,F403
 from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.vtkImagingCore import vtkImageDifference
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--plugin", required=True)
@@ -21,7 +20,7 @@ parser.add_argument("--baseline", required=True)
 parser.add_argument("--output", required=True)
 parser.add_argument("--url")
 parser.add_argument("--state")
-parser.add_argument("--threshold", type=float, default=0.15)
+parser.add_argument("--threshold", type=float, default=0.5)  # mean levels
 args = parser.parse_args()
 
 if args.url:
@@ -29,7 +28,7 @@ if args.url:
     LoadPlugin(args.plugin, remote=True, ns=globals())
 LoadPlugin(args.plugin, remote=False, ns=globals())
 
-NON_DEFAULT = {"Extinction": 0.08, "ScatteringScale": 5.0, "Anisotropy": 0.3,
+NON_DEFAULT = {"OpticalDepth": 1.5, "ScatteringScale": 3.0, "Anisotropy": 0.3,
                "NumberOfCoefficients": 32, "StoragePrecision": 32, "SunIntensity": 1.2}
 
 
@@ -60,17 +59,18 @@ def screenshot(view, path):
 
 
 def difference(a, b):
-    readers = []
+    """Mean absolute difference in 8-bit levels (the verdict of Testing/VTK/pssTestBaseline.h:
+    VTK's thresholded image error let very different images pass)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    images = []
     for path in (a, b):
         r = vtkPNGReader()
         r.SetFileName(path)
         r.Update()
-        readers.append(r)
-    d = vtkImageDifference()
-    d.SetInputConnection(readers[0].GetOutputPort())
-    d.SetImageConnection(readers[1].GetOutputPort())
-    d.Update()
-    return d.GetThresholdedError()
+        images.append(vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(float))
+    if images[0].shape != images[1].shape:
+        return float("inf")
+    return float(abs(images[0] - images[1]).mean())
 
 
 # The scene sets its own camera: no reset on the first render (as ParaView's own tests).

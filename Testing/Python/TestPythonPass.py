@@ -7,7 +7,8 @@ import sys
 
 from vtkmodules.test import Testing
 from vtkmodules.test.ErrorObserver import vtkErrorObserver
-from vtkmodules.vtkRenderingCore import vtkRenderWindow
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkWindowToImageFilter
 from vtkmodules.vtkRenderingOpenGL2 import vtkOpenGLRenderer
 
 from prefilteredscattering import (vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass,
@@ -23,7 +24,8 @@ class TestPythonPass(Testing.vtkTest):
         p = vtkPrefilteredScatteringPass()
         # Defaults, as documented.
         self.assertEqual((p.GetExtinction(), p.GetAlbedo(), p.GetAnisotropy()), (0.05, 1.0, 0.0))
-        self.assertEqual((p.GetMaxDistance(), p.GetScatteringScale()), (0.0, 1.0))
+        self.assertEqual((p.GetMaxDistance(), p.GetScatteringScale()), (0.0, 2.0))
+        self.assertEqual((p.GetExtinctionMode(), p.GetOpticalDepth()), (p.EXTINCTION_RELATIVE, 1.0))
         self.assertEqual((p.GetNumberOfCoefficients(), p.GetStoragePrecision()), (16, 16))
         self.assertEqual((p.GetNumberOfRegions(), p.GetRingingSuppression()), (1, True))
         self.assertEqual(p.GetShadowMapSize(), (0, 0))
@@ -113,13 +115,31 @@ class TestPythonPass(Testing.vtkTest):
         window.AddRenderer(renderer)
         window.Render()
         self.assertTrue(scattering.GetLastFrameScattered())
-        # Threshold 0.15, VTK's default for its Python tests (identical renders score 0).
-        Testing.compareImage(window, Testing.getAbsImagePath("TestPythonPass.png"), 0.15)
+        # The verdict of the C++ regression tests (Testing/VTK/pssTestBaseline.h): per pixel,
+        # in 8-bit levels; VTK's thresholded image error let very different images pass.
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(window)
+        grab.SetInputBufferTypeToRGB()
+        grab.ReadFrontBufferOff()
+        grab.Update()
+        writer = vtkPNGWriter()
+        writer.SetFileName(os.path.join(Testing.VTK_TEMP_DIR, "TestPythonPass.png"))
+        writer.SetInputConnection(grab.GetOutputPort())
+        writer.Write()
+        reader = vtkPNGReader()
+        reader.SetFileName(Testing.getAbsImagePath("TestPythonPass.png"))
+        reader.Update()
+        metrics = vtkScatteringImageMetrics()
+        metrics.SetFailThreshold(16.0)
+        self.assertTrue(metrics.Compare(grab.GetOutput(), reader.GetOutput()))
+        self.assertLessEqual(metrics.GetMeanError(), 0.5)
+        self.assertLessEqual(metrics.GetFailFraction(), 0.002)
 
     def test_float_capture_and_metrics(self):
         renderer = vtkOpenGLRenderer()
         build_scene(renderer)
-        scattering = add_god_rays(renderer, scale=1.0)
+        scattering = add_god_rays(renderer)
+        scattering.SetScatteringScale(1.0)
         scattering.ScatteringOnlyOn()
         capture = vtkScatteringCapturePass()
         capture.SetDelegatePass(scattering)

@@ -78,3 +78,17 @@ add_test(NAME Rendering.RenderCLI
   COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:pss-render> -DWORKDIR=${pss_test_temp}
     -DDATA=${PROJECT_SOURCE_DIR}/Data
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderCLI.cmake)
+
+# Scenes a user brings, at the pass's defaults (issue 10): scales, volumes, translucency,
+# points, lines and labels, viewports and tiled screenshots.
+add_executable(TestUserScenes TestUserScenes.cxx)
+target_link_libraries(TestUserScenes PRIVATE PSS::RenderingScattering PSS::FiltersScattering
+  VTK::CommonComputationalGeometry VTK::FiltersSources VTK::ImagingCore VTK::IOImage
+  VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::RenderingCore
+  VTK::RenderingFreeType VTK::CommonCore VTK::opengl)
+vtk_module_autoinit(TARGETS TestUserScenes
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingFreeType)
+foreach (case scale volume translucent viewports tiles)
+  add_test(NAME Rendering.UserScene.${case}
+    COMMAND TestUserScenes ${case} ${pss_baselines} ${pss_test_temp})
+endforeach ()

@@ -109,6 +109,9 @@ struct ScatteringView
       scenes::ApplyCamera(this->View, this->Renderer);
     }
     this->Pass = pass;
+    // The comparisons here are physical (closed forms, the oracle, ray marching): scale 1,
+    // not the default's boost for the eye (vtkScatteringPass::ScatteringScale).
+    pass->SetScatteringScale(1.0);
     pass->SetDelegatePass(this->Steps);
     this->Capture->SetDelegatePass(pass);
     this->Renderer->SetPass(this->Capture);

@@ -5,7 +5,7 @@
 
     scattering = vtkPrefilteredScatteringPass()
     scattering.SetDelegatePass(vtkRenderStepsPass())
-    scattering.SetExtinction(0.05)
+    scattering.SetOpticalDepth(1.0)   # along the longest view ray: any unit
     renderer.SetPass(scattering)
 
 Every class of the C++ modules is here: the passes (vtkPrefilteredScatteringPass,

@@ -21,11 +21,30 @@
           march with StepCount steps through a standard shadow map, the accuracy reference.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ExtinctionMode" command="SetExtinctionMode"
+          number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry text="Relative to the scene" value="0"/>
+          <Entry text="Per world unit" value="1"/>
+        </EnumerationDomain>
+        <Documentation>
+          How the medium is stated. Relative (the default): by Optical Depth along the longest
+          view ray through the visible data, so any unit (Angstrom to parsec) shows its geometry
+          and its shafts. Per world unit: by Extinction, for a medium fixed in the scene.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="OpticalDepth" command="SetOpticalDepth"
+          number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="5"/>
+        <Documentation>Optical depth of the medium from the camera to the farthest corner of the
+          visible data's bounds (Extinction Mode: relative). Default 1: the farthest surface keeps
+          at least 37% of its light. 0 is vacuum; the pass accepts up to 1e4.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Extinction" command="SetExtinction"
           number_of_elements="1" default_values="0.05">
         <DoubleRangeDomain name="range" min="0" max="2"/>
-        <Documentation>Extinction coefficient sigma_t of the medium, per world unit. 0 is vacuum.
-          Default 0.05; the pass accepts up to 1e6.</Documentation>
+        <Documentation>Extinction coefficient sigma_t of the medium, per world unit (Extinction
+          Mode: per world unit). 0 is vacuum. Default 0.05; the pass accepts up to 1e6.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Albedo" command="SetAlbedo"
           number_of_elements="1" default_values="1">
@@ -45,10 +64,12 @@
           clipping plane. Default 0.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ScatteringScale" command="SetScatteringScale"
-          number_of_elements="1" default_values="1">
+          number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Factor on the in-scattered light; 1 is physical, in the light's units.
-          Default 1.</Documentation>
+        <Documentation>Factor on the in-scattered light. 1 shows the physical medium on the
+          scale of ParaView's surface shading (pi times the physical radiance, as surfaces are
+          shown); the default 2 lets shafts read beside lit surfaces. The scattering-only output
+          is the physical radiance times this factor.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ScatteringOnly" command="SetScatteringOnly"
           number_of_elements="1" default_values="0" panel_visibility="advanced">
@@ -148,6 +169,8 @@
 
       <PropertyGroup label="Light Scattering">
         <Property name="ScatteringMethod"/>
+        <Property name="ExtinctionMode"/>
+        <Property name="OpticalDepth"/>
         <Property name="Extinction"/>
         <Property name="Albedo"/>
         <Property name="Anisotropy"/>

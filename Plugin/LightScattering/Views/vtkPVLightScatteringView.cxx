@@ -47,6 +47,8 @@ vtkScatteringPass* vtkPVLightScatteringView::GetScatteringPass()
     this->Prefiltered->Set##Name(value);                                                         \
     this->RayMarched->Set##Name(value);                                                          \
   }
+pssForwardToBoth(ExtinctionMode, int);
+pssForwardToBoth(OpticalDepth, double);
 pssForwardToBoth(Extinction, double);
 pssForwardToBoth(Albedo, double);
 pssForwardToBoth(Anisotropy, double);

@@ -35,6 +35,8 @@ public:
 
   ///@{
   /// Medium (vtkScatteringPass), forwarded to both passes.
+  void SetExtinctionMode(int value);
+  void SetOpticalDepth(double value);
   void SetExtinction(double value);
   void SetAlbedo(double value);
   void SetAnisotropy(double value);
