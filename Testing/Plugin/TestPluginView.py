@@ -6,7 +6,7 @@
 
 It loads the plugin, creates "Render View (Light Scattering)", sets properties, renders the
 spheres scene, and compares the screenshot with the baseline (mean absolute difference in levels
-difference, as VTK's own tests)."""
+of 8 bits)."""
 import argparse
 import os
 
@@ -28,7 +28,7 @@ if args.url:
     LoadPlugin(args.plugin, remote=True, ns=globals())
 LoadPlugin(args.plugin, remote=False, ns=globals())
 
-NON_DEFAULT = {"OpticalDepth": 1.5, "ScatteringScale": 3.0, "Anisotropy": 0.3,
+NON_DEFAULT = {"OpticalDepth": 0.6, "ScatteringScale": 1.5, "Anisotropy": 0.3,
                "NumberOfCoefficients": 32, "StoragePrecision": 32, "SunIntensity": 1.2}
 
 

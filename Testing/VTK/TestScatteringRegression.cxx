@@ -80,7 +80,15 @@ int main(int argc0, char* argv0[])
   pss::test::Check(scattering->GetLastFrameScattered(), "the frame has scattering");
 
 
-  pss::test::Check(pss::test::MatchesBaseline(window, baseline, tempDir, "TestScatteringRegression-" + name),
+  pss::test::BaselineTolerance tolerance;
+  if (chain)
+  {
+    // vtkSSAOPass itself differs between VTK 9.1 and ParaView 5.11's VTK: measured 1.47 levels
+    // mean, max 17, 0.001% of pixels over 16, with the same pass on top.
+    tolerance.MeanLevels = 2.0;
+  }
+  pss::test::Check(pss::test::MatchesBaseline(
+                     window, baseline, tempDir, "TestScatteringRegression-" + name, tolerance),
     "image matches its baseline");
   return pss::test::Failures() != 0;
 }
