@@ -49,9 +49,9 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderStepsPass> sceneSteps;
   vtkNew<vtkPrefilteredScatteringPass> scattering;
   scattering->SetDelegatePass(sceneSteps);
-  scattering->SetExtinction(0.06);
+  // The pass's defaults for the medium (optical depth 1 along the longest view ray, scale 2):
+  // the demo is what a user sees first. Forward scattering, as haze does, towards the light.
   scattering->SetAnisotropy(0.5);
-  scattering->SetScatteringScale(2.5);
   renderer->SetPass(scattering);
 
   vtkNew<vtkRenderWindow> window;
