@@ -83,8 +83,7 @@ bool vtkScatteringImageMetrics::Compare(vtkImageData* image, vtkImageData* refer
   // Thresholds at +inf: OpenImageIO sets `error` whenever a value exceeds the fail threshold,
   // and we want the statistics, not a pass/fail verdict.
   const float never = std::numeric_limits<float>::infinity();
-  const float fail = this->FailThreshold < 1e30 ? float(this->FailThreshold) : never;
-  const auto diff = OIIO::ImageBufAlgo::compare(bufA, bufB, fail, never);
+  const auto diff = OIIO::ImageBufAlgo::compare(bufA, bufB, float(this->FailThreshold), never);
   // `error` is also set when pixels fail the threshold: then it is a result, not a failure.
   if (diff.error && diff.nfail == 0)
   {

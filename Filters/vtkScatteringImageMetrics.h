@@ -23,6 +23,8 @@
 #include "pssFiltersScatteringModule.h" // for export macro
 #include "vtkObject.h"
 
+#include <limits> // for the default FailThreshold
+
 class vtkImageData;
 
 class PSSFILTERSSCATTERING_EXPORT vtkScatteringImageMetrics : public vtkObject
@@ -60,7 +62,7 @@ protected:
   double MaxError = vtkScatteringImageMetrics::NaN();
   double MeanError = vtkScatteringImageMetrics::NaN();
   double FailFraction = vtkScatteringImageMetrics::NaN();
-  double FailThreshold = 1e300;
+  double FailThreshold = std::numeric_limits<double>::infinity();
   double ReferenceRMS = vtkScatteringImageMetrics::NaN();
 
 private:

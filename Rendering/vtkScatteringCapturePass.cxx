@@ -39,12 +39,11 @@ void vtkScatteringCapturePass::Render(const vtkRenderState* s)
   vtkRenderer* renderer = s->GetRenderer();
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
-  int viewport[4];
-  pss::gl::DelegateTarget::GetViewport(s, viewport);
-  const int x = viewport[0], y = viewport[1], w = viewport[2], h = viewport[3];
-  this->Size[0] = w;
-  this->Size[1] = h;
+  const int* viewport = this->Target->GetLastViewport(); // set by Render before whileBound
   this->NumberOfRenderedProps = this->Target->Render(s, this->DelegatePass, [&] {
+    const int x = viewport[0], y = viewport[1], w = viewport[2], h = viewport[3];
+    this->Size[0] = w;
+    this->Size[1] = h;
     this->Color->SetNumberOfTuples(vtkIdType(w) * h);
     this->Depth->SetNumberOfTuples(vtkIdType(w) * h);
     state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -54,8 +53,8 @@ void vtkScatteringCapturePass::Render(const vtkRenderState* s)
     this->Depth->Modified();
   });
   // Show what was captured: colour and depth to the framebuffer this pass was called with.
-  state->vtkglViewport(x, y, w, h);
-  state->vtkglScissor(x, y, w, h);
+  state->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  state->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
   this->Target->CopyToFramebuffer(false);
   vtkOpenGLCheckErrorMacro("failed after Render");
 }

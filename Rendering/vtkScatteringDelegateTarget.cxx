@@ -153,8 +153,8 @@ bool DelegateTarget::CopyToFramebuffer(bool black)
   program->SetUniformi("pssColor", this->ColorTexture->GetTextureUnit());
   program->SetUniformi("pssDepth", this->DepthTexture->GetTextureUnit());
   program->SetUniformi("pssBlack", black ? 1 : 0);
-  GLint viewport[4];
-  glGetIntegerv(GL_VIEWPORT, viewport);
+  int viewport[4];
+  state->vtkglGetIntegerv(GL_VIEWPORT, viewport); // vtkOpenGLState's cache: no GL round trip
   program->SetUniform2i("pssOrigin", viewport);
   program->SetUniform2i("pssSize", viewport + 2);
   this->CopyQuad->Render();

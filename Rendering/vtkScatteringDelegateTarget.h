@@ -33,13 +33,6 @@ public:
   ~DelegateTarget();
 
   /**
-   * The viewport the frame draws in, as vtkCameraPass sets it for the delegate: the renderer's
-   * tiled viewport in window pixels (its origin need not be 0: renderers side by side, tiles
-   * of a large screenshot), or (0, 0, size) of the framebuffer object the state names.
-   */
-  static void GetViewport(const vtkRenderState* s, int viewport[4]);
-
-  /**
    * Renders @p delegate into the textures, which cover the window (or the state's framebuffer
    * object) so that the delegate draws at the viewport's own pixels: VTK's volume mapper and
    * order-independent translucency blit the depth of exactly that rectangle, and their blits
@@ -50,7 +43,12 @@ public:
   int Render(const vtkRenderState* s, vtkRenderPass* delegate,
     const std::function<void()>& whileBound = {});
 
-  /// The viewport of the last Render (x, y, width, height).
+  /**
+   * The viewport of the last Render (x, y, width, height), as vtkCameraPass sets it for the
+   * delegate: the renderer's tiled viewport in window pixels (its origin need not be 0:
+   * renderers side by side, tiles of a large screenshot), or (0, 0, size) of the framebuffer
+   * object the state names. Set before @p whileBound runs.
+   */
   const int* GetLastViewport() const { return this->Viewport; }
 
   /**
@@ -69,6 +67,8 @@ public:
   void Release();
 
 private:
+  static void GetViewport(const vtkRenderState* s, int viewport[4]);
+
   unsigned int ColorFormat;
   bool DepthStencil = false;
   int Viewport[4] = { 0, 0, 0, 0 };

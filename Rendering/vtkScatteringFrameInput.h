@@ -23,7 +23,8 @@ struct vtkScatteringPass::FrameInput
   pss::CameraFrustum Camera;
   glm::dvec3 LightDirection{ 0.0, 0.0, -1.0 }; ///< unit, the way the light travels
   glm::dvec3 Irradiance{ 1.0 };              ///< E = Intensity * DiffuseColor
-  /// sigma_t per world unit: Extinction, or OpticalDepth across the visible bounds.
+  /// sigma_t per world unit: Extinction, or OpticalDepth along the longest view ray through
+  /// the visible props (MediumScale.h).
   double SigmaT = 0.0;
   /// Camera clip space to world coordinates relative to the eye (the shaders work relative
   /// to the eye, so that scenes far from the origin keep their precision).

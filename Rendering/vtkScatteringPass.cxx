@@ -158,9 +158,9 @@ bool vtkScatteringPass::MakeFrameInput(
 {
   const bool vacuum = this->ExtinctionMode == EXTINCTION_ABSOLUTE ? this->Extinction <= 0.0
                                                                    : this->OpticalDepth <= 0.0;
+  this->EffectiveExtinction = 0.0;
   if (vacuum || this->Albedo <= 0.0 || this->ScatteringScale <= 0.0)
   {
-    this->EffectiveExtinction = this->ExtinctionMode == EXTINCTION_ABSOLUTE ? this->Extinction : 0.0;
     return false; // nothing scatters: copying the scene is the whole frame
   }
   vtkRenderer* renderer = s->GetRenderer();
@@ -213,7 +213,6 @@ bool vtkScatteringPass::MakeFrameInput(
     : pss::ExtinctionFromOpticalDepth(this->OpticalDepth,
         frame.HasSceneBounds ? pss::DistanceToFarthestCorner(frame.Camera.Eye, frame.SceneBounds) : 0.0,
         frame.Camera.Far - frame.Camera.Near);
-  this->EffectiveExtinction = frame.SigmaT;
   if (!(frame.SigmaT > 0.0))
   {
     return false; // a scene without extent and a degenerate camera: vacuum
@@ -243,6 +242,7 @@ bool vtkScatteringPass::MakeFrameInput(
   {
     frame.Key.insert(frame.Key.end(), { v.x, v.y, v.z });
   }
+  this->EffectiveExtinction = frame.SigmaT;
   this->DiagnoseMedium(frame);
   return true;
 }
@@ -268,12 +268,12 @@ void vtkScatteringPass::DiagnoseMedium(const FrameInput& frame)
       " units away); lower " + remedy);
     return;
   }
-  double longest = frame.Camera.Far * glm::length(frame.Camera.CornerDirections()[0]);
-  if (frame.HasSceneBounds)
+  // No view ray is longer than the one to the far plane's farthest corner (the frame's far
+  // plane is already at MaxDistance where that is nearer).
+  double longest = 0.0;
+  for (const glm::dvec3& d : frame.Camera.CornerDirections())
   {
-    longest = std::min(longest, pss::DistanceToFarthestCorner(frame.Camera.Eye, frame.SceneBounds));
-    // Background pixels reach the far plane: at least the distance along the view axis.
-    longest = std::max(longest, this->MaxDistance > 0.0 ? std::min(this->MaxDistance, frame.Camera.Far) : frame.Camera.Far);
+    longest = std::max(longest, frame.Camera.Far * glm::length(d));
   }
   const glm::dvec3 scale = InScatteringScale(this, frame.Irradiance);
   const double brightest = pss::MaxInScatteredRadiance(

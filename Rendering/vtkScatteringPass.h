@@ -108,7 +108,8 @@ public:
   vtkGetMacro(Extinction, double);
   ///@}
 
-  /// sigma_t per world unit that the last frame used (from either mode); 0 before any frame.
+  /// sigma_t per world unit that the last frame used (from either mode); 0 when it had no
+  /// scattering.
   vtkGetMacro(EffectiveExtinction, double);
 
   ///@{

@@ -50,8 +50,9 @@ const char* Usage = R"(usage: pss-render [flags]
   --camera-position X,Y,Z  --camera-focal-point X,Y,Z  --camera-view-up X,Y,Z
   --camera-view-angle DEG    vertical, as vtkCamera   --clipping-range NEAR,FAR
   --light-direction X,Y,Z    direction the light travels   --light-intensity I  --light-color R,G,B
-  --optical-depth T          the medium relative to the scene: optical depth T across the
-                             visible bounds' diagonal (the pass's default mode, T = 0.3)
+  --optical-depth T          the medium relative to the scene: optical depth T from the eye to
+                             the farthest corner of the visible bounds (the pass's default
+                             mode, T = 1)
   --extinction S             the medium in world units: sigma_t S per unit (absolute mode)
   --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
   --method prefiltered|raymarch   --coefficients M  --shadow-map WxH  --precision 8|16|32

@@ -82,7 +82,7 @@ add_test(NAME Rendering.RenderCLI
 # Scenes a user brings, at the pass's defaults (issue 10): scales, volumes, translucency,
 # points, lines and labels, viewports and tiled screenshots.
 add_executable(TestUserScenes TestUserScenes.cxx)
-target_link_libraries(TestUserScenes PRIVATE PSS::RenderingScattering PSS::FiltersScattering
+target_link_libraries(TestUserScenes PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
   VTK::CommonComputationalGeometry VTK::FiltersSources VTK::ImagingCore VTK::IOImage
   VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::RenderingCore
   VTK::RenderingFreeType VTK::CommonCore VTK::opengl)

@@ -11,6 +11,7 @@
 // tiles       a screenshot at twice the window's size in 2 x 2 tiles (vtkWindowToImageFilter,
 //             as ParaView's SaveScreenshot) equals the scene rendered at that size.
 #include "pssTestBaseline.h"
+#include "pssTestRendering.h"
 #include "pssTestCheck.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
@@ -45,7 +46,6 @@
 #include "vtkTranslucentPass.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtkWindowToImageFilter.h"
 #include "vtk_glew.h"
 
 #include <cmath>
@@ -55,17 +55,8 @@
 namespace
 {
 using pss::test::Check;
-
-int GLErrors(vtkRenderWindow* window)
-{
-  window->MakeCurrent();
-  int n = 0;
-  while (glGetError() != GL_NO_ERROR && n < 100)
-  {
-    ++n;
-  }
-  return n;
-}
+using pss::test::GLErrors;
+using pss::test::GrabRGB;
 
 vtkSmartPointer<vtkActor> Actor(vtkAlgorithm* source, double r, double g, double b)
 {
@@ -110,6 +101,8 @@ void TorusScene(vtkRenderer* renderer, double k)
   renderer->ResetCamera();
 }
 
+/// An offscreen window with one renderer whose pass (prefiltered unless given) draws VTK's
+/// usual render steps.
 struct Window
 {
   vtkNew<vtkRenderWindow> RenderWindow;
@@ -117,32 +110,22 @@ struct Window
   vtkNew<vtkRenderStepsPass> Steps;
   vtkSmartPointer<vtkScatteringPass> Pass;
   Window(int w, int h, vtkScatteringPass* pass = nullptr)
+    : Pass(pass)
   {
+    if (!this->Pass)
+    {
+      this->Pass = vtkSmartPointer<vtkPrefilteredScatteringPass>::New();
+    }
     this->RenderWindow->SetOffScreenRendering(1);
     this->RenderWindow->SetMultiSamples(0);
     this->RenderWindow->SetSize(w, h);
     this->RenderWindow->AddRenderer(this->Renderer);
     this->Renderer->AutomaticLightCreationOff();
     this->Renderer->SetBackground(0.1, 0.12, 0.15);
-    this->Pass = pass ? pass : vtkPrefilteredScatteringPass::New();
-    if (!pass)
-    {
-      this->Pass->UnRegister(nullptr);
-    }
     this->Pass->SetDelegatePass(this->Steps);
     this->Renderer->SetPass(this->Pass);
   }
-  vtkSmartPointer<vtkImageData> Image()
-  {
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(this->RenderWindow);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    auto image = vtkSmartPointer<vtkImageData>::New();
-    image->DeepCopy(grab->GetOutput());
-    return image;
-  }
+  vtkSmartPointer<vtkImageData> Image() { return GrabRGB(this->RenderWindow); }
 };
 
 std::string TempDir = ".";
@@ -185,7 +168,7 @@ double Contrast(vtkImageData* image)
   return std::sqrt(std::max(sum2 / n - m * m, 0.0));
 }
 
-int Scale()
+void Scale()
 {
   vtkSmartPointer<vtkImageData> unit;
   for (double k : { 1.0, 1e-6, 1e6 })
@@ -214,10 +197,9 @@ int Scale()
       Check(kept > 0.25, "the geometry is not fogged out (contrast kept > 0.25)");
       // Shafts visible: the torus's shadow in the medium changes the image, where the
       // reference pass without shadows would not.
-      auto* unshadowed = vtkRayMarchedScatteringPass::New();
+      vtkNew<vtkRayMarchedScatteringPass> unshadowed;
       unshadowed->SetShadows(false);
       Window open(320, 180, unshadowed);
-      unshadowed->Delete();
       TorusScene(open.Renderer, k);
       open.RenderWindow->Render();
       Save(open.Image(), "scale-unshadowed");
@@ -238,7 +220,6 @@ int Scale()
     }
     Check(GLErrors(view.RenderWindow) == 0, "no GL error");
   }
-  return 0;
 }
 
 vtkSmartPointer<vtkVolume> WaveletVolume()
@@ -291,7 +272,7 @@ void FloorAndSun(vtkRenderer* renderer, double size)
   renderer->ResetCamera();
 }
 
-int Volume(const std::string& baselines, const std::string& temp)
+void Volume(const std::string& baselines, const std::string& temp)
 {
   Window view(400, 225);
   FloorAndSun(view.Renderer, 30.0);
@@ -311,10 +292,9 @@ int Volume(const std::string& baselines, const std::string& temp)
   Check(pss::test::MatchesBaseline(view.RenderWindow, baselines + "/TestUserScenes-volume.png",
           temp, "TestUserScenes-volume"),
     "volume image matches its baseline");
-  return 0;
 }
 
-int Translucent(const std::string& baselines, const std::string& temp)
+void Translucent(const std::string& baselines, const std::string& temp)
 {
   for (int mode = 0; mode < 2; ++mode)
   {
@@ -359,10 +339,8 @@ int Translucent(const std::string& baselines, const std::string& temp)
       view.Steps->SetTranslucentPass(oit);
     }
     view.Renderer->ResetCamera();
+    // Two frames: the first builds every resource, the second reuses them.
     view.RenderWindow->Render();
-    view.RenderWindow->Render();
-    const char* name = mode == 0 ? "depth peeling" : "order-independent translucency";
-    std::printf("%s: %d GL errors\n", name, GLErrors(view.RenderWindow));
     view.RenderWindow->Render();
     Check(GLErrors(view.RenderWindow) == 0, "no GL error with translucency inside the pass");
     Check(view.Pass->GetLastFrameScattered(), "the frame scatters");
@@ -371,10 +349,9 @@ int Translucent(const std::string& baselines, const std::string& temp)
             std::string("TestUserScenes-translucent-") + (mode == 0 ? "peeling" : "oit")),
       "translucent image matches its baseline (both methods)");
   }
-  return 0;
 }
 
-int Viewports()
+void Viewports()
 {
   const int w = 200, h = 180;
   Window alone(w, h);
@@ -393,21 +370,15 @@ int Viewports()
   pair.RenderWindow->AddRenderer(left);
   pair.RenderWindow->Render();
   Check(GLErrors(pair.RenderWindow) == 0, "no GL error with two viewports");
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(pair.RenderWindow);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->SetViewport(0.5, 0.0, 1.0, 1.0);
-  grab->Update();
+  const double right[4] = { 0.5, 0.0, 1.0, 1.0 };
   double mean = 0.0, fail = 0.0;
-  Difference(grab->GetOutput(), expected, mean, fail);
+  Difference(GrabRGB(pair.RenderWindow, right), expected, mean, fail);
   std::printf("right viewport against the scene alone: %.3f levels mean, %.3f%% over 16\n", mean,
     100.0 * fail);
   Check(mean < 0.5 && fail < 0.002, "a viewport not at the origin renders as alone");
-  return 0;
 }
 
-int Tiles()
+void Tiles()
 {
   const int w = 240, h = 135;
   Window large(2 * w, 2 * h);
@@ -419,22 +390,16 @@ int Tiles()
   Window small(w, h);
   TorusScene(small.Renderer, 1.0);
   small.RenderWindow->Render();
-  vtkNew<vtkWindowToImageFilter> tiles;
-  tiles->SetInput(small.RenderWindow);
-  tiles->SetInputBufferTypeToRGB();
-  tiles->ReadFrontBufferOff();
-  tiles->SetScale(2, 2);
-  tiles->Update();
+  vtkSmartPointer<vtkImageData> tiles = GrabRGB(small.RenderWindow, nullptr, 2);
   Check(GLErrors(small.RenderWindow) == 0, "no GL error while tiling");
-  Save(tiles->GetOutput(), "tiles");
+  Save(tiles, "tiles");
   double mean = 0.0, fail = 0.0;
-  Difference(tiles->GetOutput(), expected, mean, fail);
+  Difference(tiles, expected, mean, fail);
   std::printf("2 x 2 tiles against one large render: %.3f levels mean, %.3f%% over 16\n", mean,
     100.0 * fail);
   // Each tile derives its rectified map from its own size, so the shafts are sampled a little
   // differently; bands from a wrong frustum cost tens of levels.
   Check(mean < 1.5 && fail < 0.01, "a tiled screenshot equals the large render");
-  return 0;
 }
 }
 

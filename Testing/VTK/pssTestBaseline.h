@@ -18,6 +18,7 @@
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
+#include "vtkSmartPointer.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtksys/SystemTools.hxx"
 
@@ -36,21 +37,37 @@ struct BaselineTolerance
   double FailFraction = 0.002;
 };
 
+/// The window's back buffer as an RGB image: the part in @p viewport (normalised, as
+/// vtkWindowToImageFilter::SetViewport), at @p scale times its size (rendered in tiles).
+inline vtkSmartPointer<vtkImageData> GrabRGB(vtkRenderWindow* window,
+  const double viewport[4] = nullptr, int scale = 1)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  if (viewport)
+  {
+    grab->SetViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  }
+  grab->SetScale(scale, scale);
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
 /// Compares the window's image (RGB) with the PNG @p baseline. Writes the image to
 /// @p tempDir/@p name.png whatever the verdict (a failed or missing baseline can be looked at
 /// and, once understood, copied over). Returns true if it matches.
 inline bool MatchesBaseline(vtkRenderWindow* window, const std::string& baseline,
   const std::string& tempDir, const std::string& name, BaselineTolerance tolerance = {})
 {
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
+  vtkSmartPointer<vtkImageData> image = GrabRGB(window);
   const std::string output = tempDir + "/" + name + ".png";
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(output.c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetInputData(image);
   writer->Write();
   if (!vtksys::SystemTools::FileExists(baseline))
   {
@@ -63,7 +80,7 @@ inline bool MatchesBaseline(vtkRenderWindow* window, const std::string& baseline
   reader->Update();
   vtkNew<vtkScatteringImageMetrics> metrics;
   metrics->SetFailThreshold(tolerance.FailLevels);
-  if (!metrics->Compare(grab->GetOutput(), reader->GetOutput()))
+  if (!metrics->Compare(image, reader->GetOutput()))
   {
     std::fprintf(stderr, "FAILED: %s cannot be compared with %s\n", output.c_str(), baseline.c_str());
     return false;
