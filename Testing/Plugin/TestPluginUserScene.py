@@ -1,0 +1,104 @@
+"""A new user's pipeline in Render View (Light Scattering), every property at its default
+(issue 10): Wavelet, Contour at 150, a Plane behind it, ResetCamera; then the Wavelet with the
+Volume representation.
+
+    TestPluginUserScene.py --plugin LightScattering.so --baseline-dir DIR --output-dir DIR
+
+Checks, each against a measured failure before the fix:
+- the contour and the volume are drawn (ParaView's plain Render View as the comparison: the
+  view with the medium keeps the geometry's structure, it used to be one flat grey);
+- a screenshot at 4x the view's size (rendered in tiles) equals the view's own image after
+  downsampling (it showed dark diagonal bands: 22.5 levels);
+- both images match their baselines (mean absolute difference in 8-bit levels).
+"""
+import argparse
+import os
+
+from paraview.simple import *  # noqa: F401,F403
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--plugin", required=True)
+parser.add_argument("--baseline-dir", required=True)
+parser.add_argument("--output-dir", required=True)
+args = parser.parse_args()
+LoadPlugin(args.plugin, remote=False, ns=globals())
+W, H = 320, 180
+
+
+def read(path):
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    d = r.GetOutput().GetDimensions()
+    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(d[1], d[0], -1)[:, :, :3].astype(float)
+
+
+def shot(view, name, size=(W, H)):
+    path = os.path.join(args.output_dir, "TestPluginUserScene-%s.png" % name)
+    SaveScreenshot(path, view, ImageResolution=list(size))
+    return path, read(path)
+
+
+def against_baseline(path, image):
+    baseline = os.path.join(args.baseline_dir, os.path.basename(path))
+    if not os.path.exists(baseline):
+        raise RuntimeError("baseline %s is missing; the image is %s" % (baseline, path))
+    mean = float(abs(image - read(baseline)).mean())
+    print("%s against its baseline: %.3f levels mean" % (os.path.basename(path), mean))
+    assert mean <= 0.5, (path, mean)
+
+
+def contrast(image):
+    return float(image[:, :, 0].std())
+
+
+wavelet = Wavelet()
+contour = Contour(Input=wavelet, ContourBy=["POINTS", "RTData"], Isosurfaces=[150.0])
+plane = Plane(Origin=[-30, -30, -12], Point1=[30, -30, -12], Point2=[-30, 30, -12])
+
+views = {}
+for kind in ("RenderView", "LightScatteringRenderView"):
+    view = CreateView(kind)
+    view.ViewSize = [W, H]
+    view.OrientationAxesVisibility = 0
+    Show(contour, view)
+    Show(plane, view)
+    view.ResetCamera()
+    Render(view)
+    views[kind] = view
+
+plain = shot(views["RenderView"], "plain-contour")[1]
+path, image = shot(views["LightScatteringRenderView"], "contour")
+kept = contrast(image) / contrast(plain)
+print("contour: contrast kept against the plain Render View %.2f" % kept)
+assert kept > 0.5, kept  # one flat grey (the old defaults) keeps about 0
+
+# A screenshot larger than the view, rendered in 4 x 4 tiles, downsampled.
+big = shot(views["LightScatteringRenderView"], "contour-4x", (4 * W, 4 * H))[1]
+small = big.reshape(H, 4, W, 4, 3).mean(axis=(1, 3))
+tiled = float(abs(small - image).mean())
+print("4x tiled screenshot downsampled against the view: %.2f levels mean" % tiled)
+assert tiled < 1.0, tiled
+against_baseline(path, image)
+
+# The Volume representation (ParaView's GPU ray cast, inside the pass's framebuffer).
+for kind, view in views.items():
+    Hide(contour, view)
+    Hide(plane, view)
+    display = Show(wavelet, view)
+    display.SetRepresentationType("Volume")
+    ColorBy(display, ("POINTS", "RTData"))
+    view.ResetCamera()
+    Render(view)
+plain = shot(views["RenderView"], "plain-volume")[1]
+path, image = shot(views["LightScatteringRenderView"], "volume")
+Hide(wavelet, views["LightScatteringRenderView"])
+Render(views["LightScatteringRenderView"])
+background = shot(views["LightScatteringRenderView"], "no-volume")[1]
+changed = float((abs(image - background).max(axis=2) > 16).mean())
+print("volume: %.1f%% of the pixels differ by more than 16 levels from the view without it" % (100 * changed))
+assert changed > 0.1, changed  # the volume used to be missing: 0
+against_baseline(path, image)
+print("TestPluginUserScene passed")
