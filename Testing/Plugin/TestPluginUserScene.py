@@ -1,6 +1,6 @@
 """A new user's pipeline in Render View (Light Scattering), every property at its default
-(issue 10): Wavelet, Contour at 150, a Plane behind it, ResetCamera; then the Wavelet with the
-Volume representation.
+(issue 10), the orientation axes on as ParaView has them: Wavelet, Contour at 150, a Plane
+behind it, ResetCamera; then the Wavelet with the Volume representation.
 
     TestPluginUserScene.py --plugin LightScattering.so --baseline-dir DIR --output-dir DIR
 
@@ -62,7 +62,6 @@ views = {}
 for kind in ("RenderView", "LightScatteringRenderView"):
     view = CreateView(kind)
     view.ViewSize = [W, H]
-    view.OrientationAxesVisibility = 0
     Show(contour, view)
     Show(plane, view)
     view.ResetCamera()
