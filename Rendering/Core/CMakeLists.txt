@@ -6,6 +6,7 @@ set(pss_core_sources
   LightShadowProjection.cxx
   LinearRectification.cxx
   MediumScale.cxx
+  ParallelRectification.cxx
   Rectification.cxx
   RectificationSelection.cxx
   ReprojectionRectification.cxx
@@ -18,6 +19,7 @@ set(pss_core_headers
   LightShadowProjection.h
   LinearRectification.h
   MediumScale.h
+  ParallelRectification.h
   Rectification.h
   RectificationSelection.h
   ReprojectionRectification.h

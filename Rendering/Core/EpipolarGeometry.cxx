@@ -52,11 +52,68 @@ std::array<glm::dvec3, 4> CameraFrustum::CornerDirections() const
 
 glm::dvec3 CameraFrustum::PixelDirection(double x, double y, int w, int h) const
 {
+  if (this->Parallel)
+  {
+    return this->Forward;
+  }
   const double ty = std::tan(0.5 * this->ViewAngle * Pi / 180.0);
   const double tx = ty * this->Aspect;
   const double ndcX = 2.0 * x / w - 1.0 + this->WindowCenter.x;
   const double ndcY = 2.0 * y / h - 1.0 + this->WindowCenter.y;
   return glm::normalize(this->Forward + ndcX * tx * this->Right() + ndcY * ty * this->Up);
+}
+
+glm::dvec3 CameraFrustum::PixelOrigin(double x, double y, int w, int h) const
+{
+  if (!this->Parallel)
+  {
+    return this->Eye;
+  }
+  const double sy = this->ParallelScale, sx = sy * this->Aspect;
+  const double ndcX = 2.0 * x / w - 1.0 + this->WindowCenter.x;
+  const double ndcY = 2.0 * y / h - 1.0 + this->WindowCenter.y;
+  return this->Eye + ndcX * sx * this->Right() + ndcY * sy * this->Up;
+}
+
+std::array<glm::dvec3, 8> CameraFrustum::CornerPoints(double nearDistance, double farDistance) const
+{
+  std::array<glm::dvec3, 8> points;
+  if (this->Parallel)
+  {
+    const double sy = this->ParallelScale, sx = sy * this->Aspect;
+    const glm::dvec3 r = this->Right();
+    const double x[2] = { (this->WindowCenter.x - 1.0) * sx, (this->WindowCenter.x + 1.0) * sx };
+    const double y[2] = { (this->WindowCenter.y - 1.0) * sy, (this->WindowCenter.y + 1.0) * sy };
+    const int order[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+    for (int i = 0; i < 4; ++i)
+    {
+      const glm::dvec3 c = this->Eye + x[order[i][0]] * r + y[order[i][1]] * this->Up;
+      points[i] = c + nearDistance * this->Forward;
+      points[4 + i] = c + farDistance * this->Forward;
+    }
+    return points;
+  }
+  const auto dirs = this->CornerDirections();
+  for (int i = 0; i < 4; ++i)
+  {
+    points[i] = this->Eye + nearDistance * dirs[i];
+    points[4 + i] = this->Eye + farDistance * dirs[i];
+  }
+  return points;
+}
+
+double CameraFrustum::LongestRay() const
+{
+  if (this->Parallel)
+  {
+    return this->Far;
+  }
+  double longest = 0.0;
+  for (const glm::dvec3& d : this->CornerDirections())
+  {
+    longest = std::max(longest, this->Far * glm::length(d));
+  }
+  return longest;
 }
 
 bool CameraFrustum::ConeContains(const glm::dvec3& d) const

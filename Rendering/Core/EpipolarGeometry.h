@@ -39,6 +39,13 @@ struct CameraFrustum
    * x in [(c.x - 1), (c.x + 1)] tan(angle / 2) aspect, likewise y.
    */
   glm::dvec2 WindowCenter{ 0.0 };
+  /**
+   * vtkCamera's ParallelProjection: every view ray runs along Forward from its own point on
+   * the camera plane (through Eye, perpendicular to Forward), the image window ParallelScale
+   * high (half its height, world units) around Eye. ViewAngle is then unused.
+   */
+  bool Parallel = false;
+  double ParallelScale = 1.0;
 
   /// Builds an orthonormal frame from vtkCamera-style inputs (view-up need not be orthogonal).
   static CameraFrustum LookAt(const glm::dvec3& eye, const glm::dvec3& focalPoint,
@@ -51,7 +58,19 @@ struct CameraFrustum
   std::array<glm::dvec3, 4> CornerDirections() const;
   /// Unit direction from the eye through image point (x, y) in pixels of a w x h image, origin
   /// at the bottom-left image corner (pixel centres at half-integers), as OpenGL's window space.
+  /// A parallel camera's rays all run along Forward.
   glm::dvec3 PixelDirection(double x, double y, int w, int h) const;
+  /// Where the view ray of image point (x, y) starts: the eye, or (parallel) its point on the
+  /// camera plane. Scattering is integrated from here (DESIGN.md section 2).
+  glm::dvec3 PixelOrigin(double x, double y, int w, int h) const;
+  /**
+   * The image window's four corners at distance @p nearDistance and four at @p farDistance
+   * along Forward (counter-clockwise from bottom-left, near first): with 0 and Far, the
+   * corners of the convex hull of every view ray, for either projection.
+   */
+  std::array<glm::dvec3, 8> CornerPoints(double nearDistance, double farDistance) const;
+  /// The length of the longest view ray, from its origin to the far plane.
+  double LongestRay() const;
   /// True if direction d (any length) lies inside the view cone from the eye.
   bool ConeContains(const glm::dvec3& d) const;
 };

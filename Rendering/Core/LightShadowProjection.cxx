@@ -34,11 +34,10 @@ DirectionalShadowProjection MakeDirectionalShadowProjection(const CameraFrustum&
   s.Frame = EpipolarFrame::Make(camera.Eye, glm::normalize(lightDirection));
 
   Extent3 frustum;
-  frustum.Add(InFrame(s.Frame, camera.Eye));
-  for (const glm::dvec3& d : camera.CornerDirections())
+  // Every view ray from its origin (the eye, or a parallel camera's plane) to the far plane.
+  for (const glm::dvec3& p : camera.CornerPoints(0.0, camera.Far))
   {
-    frustum.Add(InFrame(s.Frame, camera.Eye + camera.Near * d));
-    frustum.Add(InFrame(s.Frame, camera.Eye + camera.Far * d));
+    frustum.Add(InFrame(s.Frame, p));
   }
   Extent3 box = frustum;
   double vUpstream = frustum.Min.z;

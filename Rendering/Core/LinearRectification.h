@@ -58,6 +58,7 @@ public:
    * map, with GL_DEPTH_CLAMP on so that blockers outside the depth range still land (Sec. 6.1).
    */
   const glm::dmat4& Matrix() const { return this->WorldToClip; }
+  const glm::dmat4* RenderMatrix() const override { return &this->WorldToClip; }
 
   /// The bisectrix b (unit, perpendicular to the light).
   const glm::dvec3& Bisectrix() const { return this->B; }

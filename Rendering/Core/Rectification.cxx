@@ -29,7 +29,9 @@ int Rectification::SliceCount(int width, int height, int maxSlices) const
     return 1;
   }
   auto rowAt = [&](double x, double y) {
-    return this->ToRectified(this->View.Eye + this->View.PixelDirection(x, y, width, height)).Row;
+    return this->ToRectified(this->View.PixelOrigin(x, y, width, height) +
+                             this->View.PixelDirection(x, y, width, height))
+      .Row;
   };
   double minGradient = 1e300;
   auto sample = [&](double x, double y) {

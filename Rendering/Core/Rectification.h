@@ -81,6 +81,13 @@ public:
    */
   int SliceCount(int width, int height, int maxSlices = 8192) const;
 
+  /**
+   * World to clip space (x = column, y = row, z = depth) where the shadow map is rendered
+   * rectified directly (the linear rectification, Sec. 6.1, and the parallel camera's affine
+   * one); nullptr where a standard shadow map is resampled (the reprojection).
+   */
+  virtual const glm::dmat4* RenderMatrix() const { return nullptr; }
+
   /// Clamp of a blocker's depth into the map (Sec. 3.2; GL_DEPTH_CLAMP on the GPU).
   static double ClampBlockerDepth(double z);
 

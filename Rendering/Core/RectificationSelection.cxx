@@ -1,6 +1,7 @@
 #include "RectificationSelection.h"
 
 #include "LinearRectification.h"
+#include "ParallelRectification.h"
 #include "ReprojectionRectification.h"
 
 namespace pss
@@ -19,6 +20,12 @@ RectificationChoice SelectRectification(const CameraFrustum& camera,
   double margin)
 {
   RectificationChoice choice;
+  if (camera.Parallel)
+  {
+    // Parallel rays: one affine rectification, whatever the mode (ParallelRectification.h).
+    choice.Chosen = std::make_unique<ParallelRectification>(camera, lightDirection, margin);
+    return choice;
+  }
   if (mode != RectificationMode::Reprojection)
   {
     auto linear =

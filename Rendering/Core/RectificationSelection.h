@@ -63,7 +63,8 @@ constexpr double LinearNearRatio = 0.0;
 bool LinearRectificationSuitable(const CameraFrustum& camera, const glm::dvec3& lightDirection);
 
 /**
- * The rectification of @p mode (Auto by the criterion above); @p sceneBounds (or nullptr)
+ * The rectification of @p mode (Auto by the criterion above); a parallel camera always gets
+ * the ParallelRectification (check IsValid: not within 1 degree of the light axis); @p sceneBounds (or nullptr)
  * fits the linear light frustum's near plane to the scene (LinearRectification);
  * @p margin: the depth margin.
  */

@@ -89,24 +89,44 @@ double EvaluateRay(
   std::vector<double> a;
   FourierRayCoefficients(ray.Depth, basis.Coefficients, a);
   std::vector<double> p;
-  const double hit = std::clamp(ray.HitColumn, 0.0, double(basis.Columns));
+  const double start = std::clamp(ray.StartColumn, 0.0, double(basis.Columns));
+  const double hit = std::clamp(ray.HitColumn, start, double(basis.Columns));
+  // Prefix value up to column position u sits at texel centre u - 0.5 (texel i holds the sum
+  // up to its far boundary i + 1).
+  const auto visibility = [&](double u, int begin, int end) {
+    basis.Fetch(u - 0.5, ray.Row, begin + 0.5, end - 0.5, p);
+    return ClampVisibility(ReconstructVisibility(a, p.data()), ringingSuppression);
+  };
   double fraction = 0.0;
   for (size_t j = 0; j + 1 < basis.Regions.size(); ++j)
   {
     const int begin = basis.Regions[j];
     const int end = basis.Regions[j + 1];
-    if (begin >= hit && j > 0)
+    if (end <= start && j + 2 < basis.Regions.size())
+    {
+      continue; // the region lies behind the ray's start
+    }
+    if (begin >= hit && begin > start)
     {
       break;
     }
     const bool whole = hit >= end;
-    // Prefix value up to column position u sits at texel centre u - 0.5 (texel i holds the sum
-    // up to its far boundary i + 1).
-    const double at = whole ? end - 0.5 : hit - 0.5;
-    basis.Fetch(at, ray.Row, begin + 0.5, end - 0.5, p);
-    const double v = ClampVisibility(ReconstructVisibility(a, p.data()), ringingSuppression);
+    const double tBegin = ray.Boundaries[begin];
     const double tEnd = whole ? ray.Boundaries[end] : ray.HitDistance;
-    fraction += SegmentScatteringWeight(sigmaT, ray.Boundaries[begin], tEnd) * v;
+    double v = visibility(whole ? end : hit, begin, end);
+    double tStart = tBegin;
+    if (start > begin)
+    {
+      // The ray starts inside the region: the average over [start, b] from the region's
+      // prefixes at both ends, with the weights the region's sums were made with.
+      const double iStart = TransmittanceIntegral(sigmaT, -tBegin);
+      const double iEnd = TransmittanceIntegral(sigmaT, tEnd - tBegin);
+      const double span = Transmittance(sigmaT, -tBegin) * TransmittanceIntegral(sigmaT, tEnd);
+      const double vStart = visibility(start, begin, end);
+      v = span > 0.0 ? std::clamp((v * iEnd - vStart * iStart) / span, 0.0, 1.0) : vStart;
+      tStart = 0.0;
+    }
+    fraction += SegmentScatteringWeight(sigmaT, tStart, tEnd) * v;
   }
   return fraction;
 }
@@ -114,17 +134,19 @@ double EvaluateRay(
 double MarchRay(const RectifiedShadowMap& map, const OracleRay& ray, double sigmaT)
 {
   const int row = std::clamp(int(std::floor(ray.Row)), 0, map.Rows - 1);
-  const double hit = std::clamp(ray.HitColumn, 0.0, double(map.Columns));
+  const double start = std::clamp(ray.StartColumn, 0.0, double(map.Columns));
+  const double hit = std::clamp(ray.HitColumn, start, double(map.Columns));
   double fraction = 0.0;
-  for (int i = 0; i < map.Columns && i < hit; ++i)
+  for (int i = int(std::floor(start)); i < map.Columns && i < hit; ++i)
   {
     const bool lit = ray.Depth < map.At(i, row);
     if (!lit)
     {
       continue;
     }
+    const double tStart = std::max(ray.Boundaries[i], 0.0);
     const double tEnd = (i + 1 <= hit) ? ray.Boundaries[i + 1] : ray.HitDistance;
-    fraction += SegmentScatteringWeight(sigmaT, ray.Boundaries[i], tEnd);
+    fraction += SegmentScatteringWeight(sigmaT, tStart, tEnd);
   }
   return fraction;
 }

@@ -14,6 +14,10 @@
  * with weight = Integral over the region's part of the ray of sigma_t exp(-sigma_t t) dt from
  * the ray's own distances (for one region: 1 - exp(-sigma_t s), Sec. 5). The result is the
  * scattered fraction: multiply by E * albedo * phase for the radiance of DESIGN.md section 2.
+ * A ray that starts inside a region (a parallel camera's, ParallelRectification.h) takes the
+ * transmittance-weighted difference of the prefix at its hit and at its start there:
+ *   V(a, b) = (V_b I_b - V_a I_a) / (I_b - I_a),  I_x = Integral_(t_begin)^(t_x) e^(-sigma_t
+ *   (t - t_begin)) dt, the weights the region's normalised sums were made with.
  */
 
 #include <cstddef>
@@ -77,8 +81,13 @@ struct OracleRay
   double Row = 0.5;        ///< row coordinate in texels (centre of row j at j + 0.5)
   double HitColumn = 0.0;  ///< column coordinate of the first hit in texels, in [0, Columns]
   double Depth = 0.5;      ///< the ray's rectified depth z
-  double HitDistance = 0.0; ///< distance from the eye to the hit
-  std::vector<double> Boundaries; ///< the ray's own distances at the Columns + 1 boundaries
+  double HitDistance = 0.0; ///< distance from the ray's start to the hit
+  /// Column coordinate in texels where the ray starts: 0 for rays from the eye; a parallel
+  /// camera's ray starts on the camera plane, at its own column.
+  double StartColumn = 0.0;
+  /// The ray's own distances at the Columns + 1 boundaries, measured from its start (negative
+  /// before it).
+  std::vector<double> Boundaries;
 };
 
 /// Stage 3: the scattered fraction of a ray from the filtered-basis textures.

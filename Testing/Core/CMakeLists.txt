@@ -10,6 +10,7 @@ add_executable(pssCoreTests
   TestLightShadowProjection.cxx
   TestLinearRectification.cxx
   TestMediumScale.cxx
+  TestParallelRectification.cxx
   TestRectificationChoice.cxx
   TestReprojectionRectification.cxx
   TestScatteringOracle.cxx

@@ -248,3 +248,92 @@ TEST(ScatteringOracle, WholeMethodConvergesToTheExactIntegral)
     EXPECT_LT(previous, 0.01) << name; // M = 64, 1024^2
   }
 }
+
+namespace
+{
+// A ray of a parallel camera: it starts at column @p startColumn, not at 0 (ParallelRectification).
+OracleRay StartedRay(int columns, double delta, double startColumn, double hitColumn, double depth)
+{
+  OracleRay ray = UniformRay(columns, delta, hitColumn, depth);
+  ray.StartColumn = startColumn;
+  for (double& t : ray.Boundaries)
+  {
+    t -= startColumn * delta;
+  }
+  ray.HitDistance = (hitColumn - startColumn) * delta;
+  return ray;
+}
+}
+
+TEST(ScatteringOracle, RaysStartingInsideARowGiveTheClosedFormWithoutOccluders)
+{
+  // The difference of the prefixes at the hit and at the start, in one region or several,
+  // with the start in any of them.
+  const int columns = 600;
+  const double delta = 0.01;
+  const RectifiedShadowMap map(columns, 1, 1.0f);
+  for (int regions : { 1, 3 })
+  {
+    for (double sigma : { 0.0, 0.5, 5.0 })
+    {
+      const FilteredBasis basis =
+        Prefilter(map, [&](int) { return UniformTexelBoundaries(columns, delta); }, 16, regions, sigma);
+      for (double start : { 0.0, 37.3, 250.0, 420.6 })
+      {
+        for (double hit : { start, start + 0.4, start + 60.0, 599.5, 600.0 })
+        {
+          if (hit < start)
+          {
+            continue;
+          }
+          const OracleRay ray = StartedRay(columns, delta, start, hit, 0.5);
+          const double closed = OneMinusExp(sigma * ray.HitDistance);
+          EXPECT_NEAR(EvaluateRay(basis, ray, sigma, true), closed, 1e-5)
+            << "regions " << regions << " sigma " << sigma << " start " << start << " hit " << hit;
+          EXPECT_NEAR(MarchRay(map, ray, sigma), closed, 1e-12);
+        }
+      }
+    }
+  }
+}
+
+TEST(ScatteringOracle, RaysStartingInsideARowConvergeToTheMarchAsMGrows)
+{
+  const int columns = 1024;
+  const RectifiedShadowMap map = CombRow(columns);
+  const double delta = 2.0 / columns;
+  double previous = 1e9;
+  for (int m : { 8, 16, 32, 64 })
+  {
+    for (int regions : { 1, 3 })
+    {
+      const double sigma = 2.0;
+      const FilteredBasis basis = Prefilter(
+        map, [&](int) { return UniformTexelBoundaries(columns, delta); }, m, regions, sigma);
+      double error = 0.0, norm = 0.0;
+      for (double z : { 0.15, 0.2, 0.6, 0.7, 0.85 })
+      {
+        for (double start : { 0.0, 100.5, 333.0, 700.25 })
+        {
+          for (double hit = start + 16.0; hit <= columns; hit += 16.0)
+          {
+            const OracleRay ray = StartedRay(columns, delta, start, hit, z);
+            const double march = MarchRay(map, ray, sigma);
+            const double oracle = EvaluateRay(basis, ray, sigma, false);
+            error += (oracle - march) * (oracle - march);
+            norm += march * march;
+          }
+        }
+      }
+      const double rel = std::sqrt(error / norm);
+      std::printf("M = %2d, %d region(s), rays starting inside the row: relative RMS error against "
+                  "the march %.4f\n", m, regions, rel);
+      if (regions == 1)
+      {
+        EXPECT_LT(rel, 0.8 * previous) << "M = " << m;
+        previous = rel;
+      }
+    }
+  }
+  EXPECT_LT(previous, 0.02); // M = 64
+}
