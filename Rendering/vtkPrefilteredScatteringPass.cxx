@@ -15,6 +15,7 @@
 
 #include "FourierBasis.h"
 #include "LinearRectification.h"
+#include "ParallelRectification.h"
 #include "RectificationSelection.h"
 #include "ReprojectionRectification.h"
 #include "ScatteringOracle.h"
@@ -185,14 +186,15 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
     }
   }
   this->LastFrameLinear = choice.Linear;
+  this->LastFrameParallel = frame.Camera.Parallel;
   this->LastRectification = std::move(choice.Chosen);
 
-  if (this->LastFrameLinear)
+  if (const glm::dmat4* matrix = this->LastRectification->RenderMatrix())
   {
-    // Stage 1 (Sec. 6.1): the shadow map is born rectified; no resampling stage.
-    const auto& linear = static_cast<const pss::LinearRectification&>(*this->LastRectification);
+    // Stage 1 (Sec. 6.1): the shadow map is born rectified (the linear matrix, or the parallel
+    // camera's affine one); no resampling stage.
     this->BeginStage("shadow map");
-    this->GetLightDepthMap()->Render(frame.Renderer, linear.Matrix(), columns, rows);
+    this->GetLightDepthMap()->Render(frame.Renderer, *matrix, columns, rows);
     this->EndStage();
   }
   else
@@ -226,7 +228,7 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
 
 vtkTextureObject* vtkPrefilteredScatteringPass::GetRectifiedShadowMap()
 {
-  return this->LastFrameLinear ? this->GetLightDepthMap()->GetDepthTexture()
+  return this->RenderedDirectly() ? this->GetLightDepthMap()->GetDepthTexture()
                                : this->GL->RectifiedShadowMap.GetPointer();
 }
 
@@ -348,12 +350,22 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   program->SetUniformi("pssRegions", RegionStartUniform(columns, this->NumberOfRegions, regionStart));
   program->SetUniform1iv("pssRegionStart", 4, regionStart);
   program->SetUniformi("pssRingingSuppression", this->RingingSuppression ? 1 : 0);
-  program->SetUniformi("pssLinearRectification", this->LastFrameLinear ? 1 : 0);
+  const int kind = this->LastFrameParallel ? 2 : this->LastFrameLinear ? 1 : 0;
+  program->SetUniformi("pssRectificationKind", kind);
+  if (const glm::dmat4* matrix = this->LastRectification->RenderMatrix())
+  {
+    glm::mat4 eyeToClip(*matrix * glm::translate(glm::dmat4(1.0), this->LastRectification->Camera().Eye));
+    program->SetUniformMatrix4x4("pssRectification", glm::value_ptr(eyeToClip));
+  }
+  if (this->LastFrameParallel)
+  {
+    const auto& parallel = static_cast<const pss::ParallelRectification&>(*this->LastRectification);
+    program->SetUniformf("pssTexelLength", float(parallel.ColumnLength() / columns));
+    return;
+  }
   if (this->LastFrameLinear)
   {
     const auto& linear = static_cast<const pss::LinearRectification&>(*this->LastRectification);
-    glm::mat4 eyeToClip(linear.Matrix() * glm::translate(glm::dmat4(1.0), linear.Camera().Eye));
-    program->SetUniformMatrix4x4("pssRectification", glm::value_ptr(eyeToClip));
     program->SetUniformf("pssNear", float(linear.NearDistance()));
     program->SetUniformf("pssFar", float(linear.FarDistance()));
     return;
@@ -392,7 +404,7 @@ bool vtkPrefilteredScatteringPass::ReadRectifiedShadowMap(pss::RectifiedShadowMa
   out = pss::RectifiedShadowMap(this->LastShadowMapSize[0], this->LastShadowMapSize[1]);
   glBindTexture(GL_TEXTURE_2D, this->GetRectifiedShadowMap()->GetHandle());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glGetTexImage(GL_TEXTURE_2D, 0, this->LastFrameLinear ? GL_DEPTH_COMPONENT : GL_RED, GL_FLOAT,
+  glGetTexImage(GL_TEXTURE_2D, 0, this->RenderedDirectly() ? GL_DEPTH_COMPONENT : GL_RED, GL_FLOAT,
     out.Depth.data());
   glBindTexture(GL_TEXTURE_2D, 0);
   return true;
@@ -472,7 +484,10 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
      << (this->Rectification == RECTIFICATION_AUTO ? "Auto"
                                                      : this->Rectification == RECTIFICATION_LINEAR ? "Linear"
                                                                                                   : "Reprojection")
-     << (this->LastFrameLinear ? " (last frame: linear)" : " (last frame: reprojection)") << "\n";
+     << (this->LastFrameParallel ? " (last frame: parallel camera)"
+          : this->LastFrameLinear ? " (last frame: linear)"
+                                  : " (last frame: reprojection)")
+     << "\n";
   os << indent << "LastShadowMapSize: " << this->LastShadowMapSize[0] << " x "
      << this->LastShadowMapSize[1] << "\n";
 }

@@ -144,6 +144,12 @@ public:
 
   /// True if the last frame used the linear rectification.
   vtkGetMacro(LastFrameLinear, bool);
+  /**
+   * True if the last frame's camera had parallel projection: its rays are parallel, the
+   * epipolar slices parallel planes, and the shadow map is rendered rectified through one
+   * affine matrix whatever Rectification says (pss::ParallelRectification).
+   */
+  vtkGetMacro(LastFrameParallel, bool);
 
   /// Size of the rectified shadow map the last frame used (columns, rows).
   vtkGetVector2Macro(LastShadowMapSize, int);
@@ -198,6 +204,9 @@ private:
   std::unique_ptr<pss::Rectification> LastRectification;
   std::vector<double> RowForms;
   bool LastFrameLinear = false;
+  bool LastFrameParallel = false;
+  /// Stage 1 rendered the rectified map itself (linear, parallel): no resampling stage.
+  bool RenderedDirectly() const { return this->LastFrameLinear || this->LastFrameParallel; }
   std::vector<double> PrefilterKey;
   int LastShadowMapSize[2] = { 0, 0 };
   int PrefilterCount = 0;

@@ -76,10 +76,8 @@ pss::CameraFrustum vtkScatteringGeometry::GetCameraFrustum(vtkCamera* camera, do
     viewAngle, aspect, range[0], range[1]);
   const double* center = camera->GetWindowCenter();
   frustum.WindowCenter = glm::dvec2(center[0], center[1]);
+  frustum.Parallel = camera->GetParallelProjection() != 0;
+  frustum.ParallelScale = camera->GetParallelScale();
   return frustum;
 }
 
-bool vtkScatteringGeometry::IsSupportedCamera(vtkCamera* camera)
-{
-  return camera && !camera->GetParallelProjection();
-}

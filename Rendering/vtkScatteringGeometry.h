@@ -44,12 +44,10 @@ public:
 
   /**
    * The camera's view frustum in world coordinates for an image of the given aspect
-   * (width / height), as the core needs it. Perspective cameras only; see IsSupported.
+   * (width / height), as the core needs it: perspective or parallel projection, with the
+   * window centre of an off-axis tile.
    */
   static pss::CameraFrustum GetCameraFrustum(vtkCamera* camera, double aspect);
-
-  /// True for cameras the passes support (perspective projection).
-  static bool IsSupportedCamera(vtkCamera* camera);
 
 protected:
   vtkScatteringGeometry() = default;

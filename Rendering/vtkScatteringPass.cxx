@@ -178,11 +178,6 @@ bool vtkScatteringPass::MakeFrameInput(
     return false;
   }
   vtkCamera* camera = renderer->GetActiveCamera();
-  if (!vtkScatteringGeometry::IsSupportedCamera(camera))
-  {
-    this->WarnOnce("parallel projection is not supported: rendering without scattering");
-    return false;
-  }
   double direction[3];
   if (!vtkScatteringGeometry::GetLightTravelDirection(light, direction))
   {
@@ -237,7 +232,8 @@ bool vtkScatteringPass::MakeFrameInput(
   }
   const pss::CameraFrustum& c = frame.Camera;
   frame.Key = { double(geometryTime), double(this->GetMTime()), double(width), double(height),
-    c.ViewAngle, c.Aspect, c.Near, c.Far, c.WindowCenter.x, c.WindowCenter.y, frame.SigmaT };
+    c.ViewAngle, c.Aspect, c.Near, c.Far, c.WindowCenter.x, c.WindowCenter.y, double(c.Parallel),
+    c.ParallelScale, frame.SigmaT };
   for (const glm::dvec3& v : { c.Eye, c.Forward, c.Up, frame.LightDirection })
   {
     frame.Key.insert(frame.Key.end(), { v.x, v.y, v.z });
@@ -259,22 +255,18 @@ void vtkScatteringPass::DiagnoseMedium(const FrameInput& frame)
   const char* remedy = this->ExtinctionMode == EXTINCTION_ABSOLUTE
     ? "Extinction (per world unit; or use the relative mode, OpticalDepth)"
     : "OpticalDepth";
-  if (frame.HasSceneBounds && pss::IsMediumOpaque(frame.SigmaT, frame.Camera.Eye, frame.SceneBounds))
+  const double nearest =
+    frame.HasSceneBounds ? pss::NearestRayDistance(frame.Camera, frame.SceneBounds) : 0.0;
+  if (pss::IsMediumOpaque(frame.SigmaT, nearest))
   {
     this->WarnOnce(std::string("the medium is effectively opaque: the transmittance to every "
                                "visible prop is under 1e-3 (sigma_t ") +
       std::to_string(frame.SigmaT) + " per world unit, the nearest prop " +
-      std::to_string(pss::DistanceToBox(frame.Camera.Eye, frame.SceneBounds)) +
-      " units away); lower " + remedy);
+      std::to_string(nearest) + " units away); lower " + remedy);
     return;
   }
-  // No view ray is longer than the one to the far plane's farthest corner (the frame's far
-  // plane is already at MaxDistance where that is nearer).
-  double longest = 0.0;
-  for (const glm::dvec3& d : frame.Camera.CornerDirections())
-  {
-    longest = std::max(longest, frame.Camera.Far * glm::length(d));
-  }
+  // The frame's far plane is already at MaxDistance where that is nearer.
+  const double longest = frame.Camera.LongestRay();
   const glm::dvec3 scale = InScatteringScale(this, frame.Irradiance);
   const double brightest = pss::MaxInScatteredRadiance(
     std::max({ scale.x, scale.y, scale.z }), frame.SigmaT, this->Anisotropy, longest);
@@ -327,6 +319,10 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   const float light[3] = { float(frame.LightDirection.x), float(frame.LightDirection.y),
     float(frame.LightDirection.z) };
   program->SetUniform3f("pssLight", light);
+  program->SetUniformi("pssParallel", frame.Camera.Parallel ? 1 : 0);
+  const float forward[3] = { float(frame.Camera.Forward.x), float(frame.Camera.Forward.y),
+    float(frame.Camera.Forward.z) };
+  program->SetUniform3f("pssViewDirection", forward);
   const glm::dvec3 scale = InScatteringScale(this, frame.Irradiance);
   const float radiance[3] = { float(scale.x), float(scale.y), float(scale.z) };
   program->SetUniform3f("pssRadianceScale", radiance);

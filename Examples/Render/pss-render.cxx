@@ -11,6 +11,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkMath.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -49,6 +50,8 @@ const char* Usage = R"(usage: pss-render [flags]
   --size WxH                 default 1280x720
   --camera-position X,Y,Z  --camera-focal-point X,Y,Z  --camera-view-up X,Y,Z
   --camera-view-angle DEG    vertical, as vtkCamera   --clipping-range NEAR,FAR
+  --parallel-projection      a parallel camera, its window as high as the perspective view's
+                             at the focal point
   --light-direction X,Y,Z    direction the light travels   --light-intensity I  --light-color R,G,B
   --optical-depth T          the medium relative to the scene: optical depth T from the eye to
                              the farthest corner of the visible bounds (the pass's default
@@ -195,7 +198,7 @@ int main(int argc, char* argv[])
     "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames",
     "--rectification", "--rectified-map", "--preset" };
   const std::vector<std::string> switches = { "--no-ringing-suppression", "--scattering-only",
-    "--timing", "--help", "--no-shadows" };
+    "--timing", "--help", "--no-shadows", "--parallel-projection" };
   try
   {
     for (int i = 1; i < argc; ++i)
@@ -277,6 +280,13 @@ int main(int argc, char* argv[])
       throw BadFlag("--light-direction: must not be the zero vector");
     }
     pss::scenes::ApplyCamera(view, renderer);
+    if (has("--parallel-projection"))
+    {
+      vtkCamera* camera = renderer->GetActiveCamera();
+      camera->SetParallelScale(camera->GetDistance() *
+        std::tan(vtkMath::RadiansFromDegrees(0.5 * camera->GetViewAngle())));
+      camera->ParallelProjectionOn();
+    }
     if (has("--clipping-range"))
     {
       const std::vector<double> r = Numbers("--clipping-range", flags["--clipping-range"], 2);
@@ -516,6 +526,7 @@ int main(int argc, char* argv[])
       return 1;
     }
     const std::string methodName = !isPrefiltered ? method
+      : prefiltered->GetLastFrameParallel()         ? "prefiltered, parallel camera"
       : prefiltered->GetLastFrameLinear()           ? "prefiltered, linear rectification"
                                                     : "prefiltered, reprojection";
     std::printf("wrote %s (%dx%d, %s, %s, sigma_t %g per world unit)\n", output.c_str(),

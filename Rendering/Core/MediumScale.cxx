@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pss
 {
@@ -50,10 +51,24 @@ double MaxHenyeyGreensteinPhase(double g)
   return HenyeyGreensteinPhase(a, 1.0);
 }
 
-bool IsMediumOpaque(double sigmaT, const glm::dvec3& eye, const double bounds[6])
+double NearestRayDistance(const CameraFrustum& camera, const double bounds[6])
 {
-  const double d = DistanceToBox(eye, bounds);
-  return d > 0.0 && Transmittance(sigmaT, d) < OpaqueTransmittance;
+  if (!camera.Parallel)
+  {
+    return DistanceToBox(camera.Eye, bounds);
+  }
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 8; ++i)
+  {
+    const glm::dvec3 corner(bounds[(i & 1) ? 1 : 0], bounds[(i & 2) ? 3 : 2], bounds[(i & 4) ? 5 : 4]);
+    nearest = std::min(nearest, glm::dot(corner - camera.Eye, camera.Forward));
+  }
+  return std::isfinite(nearest) ? std::max(nearest, 0.0) : 0.0;
+}
+
+bool IsMediumOpaque(double sigmaT, double nearestRayDistance)
+{
+  return nearestRayDistance > 0.0 && Transmittance(sigmaT, nearestRayDistance) < OpaqueTransmittance;
 }
 
 double MaxInScatteredRadiance(

@@ -19,6 +19,8 @@
  * and stay silent where they cannot tell.
  */
 
+#include "EpipolarGeometry.h"
+
 #include <glm/glm.hpp>
 
 namespace pss
@@ -50,11 +52,18 @@ constexpr double OpaqueTransmittance = 1e-3;
 constexpr double InvisibleRadiance = 1.0 / 255.0;
 
 /**
- * True if the medium hides every surface in the box: the transmittance from @p eye to the
- * box's nearest point is under OpaqueTransmittance. False whenever the eye is inside the box
- * (a surface may then be arbitrarily near): the test never warns wrongly.
+ * A lower bound of every view ray's distance to the box: from the eye to the box's nearest
+ * point, or (parallel camera) from the camera plane to the box's nearest corner along the view.
+ * 0 where a ray may start inside it.
  */
-bool IsMediumOpaque(double sigmaT, const glm::dvec3& eye, const double bounds[6]);
+double NearestRayDistance(const CameraFrustum& camera, const double bounds[6]);
+
+/**
+ * True if the medium hides every surface in the box, given NearestRayDistance: the
+ * transmittance over it is under OpaqueTransmittance. False at distance 0 (a surface may then
+ * be arbitrarily near): the test never warns wrongly.
+ */
+bool IsMediumOpaque(double sigmaT, double nearestRayDistance);
 
 /**
  * An upper bound of the in-scattered radiance of any pixel: @p radianceScale (the largest

@@ -93,9 +93,10 @@ double EvaluateRay(
   const double hit = std::clamp(ray.HitColumn, start, double(basis.Columns));
   // Prefix value up to column position u sits at texel centre u - 0.5 (texel i holds the sum
   // up to its far boundary i + 1).
+  // The reconstructed (normalised) visibility, before suppression and clamp (Sec. 4.2, 5).
   const auto visibility = [&](double u, int begin, int end) {
     basis.Fetch(u - 0.5, ray.Row, begin + 0.5, end - 0.5, p);
-    return ClampVisibility(ReconstructVisibility(a, p.data()), ringingSuppression);
+    return ReconstructVisibility(a, p.data());
   };
   double fraction = 0.0;
   for (size_t j = 0; j + 1 < basis.Regions.size(); ++j)
@@ -118,15 +119,16 @@ double EvaluateRay(
     if (start > begin)
     {
       // The ray starts inside the region: the average over [start, b] from the region's
-      // prefixes at both ends, with the weights the region's sums were made with.
+      // prefixes at both ends, with the weights the region's sums were made with. Linear in
+      // the basis, so suppression and clamp follow it, as they follow the dot product.
       const double iStart = TransmittanceIntegral(sigmaT, -tBegin);
       const double iEnd = TransmittanceIntegral(sigmaT, tEnd - tBegin);
       const double span = Transmittance(sigmaT, -tBegin) * TransmittanceIntegral(sigmaT, tEnd);
       const double vStart = visibility(start, begin, end);
-      v = span > 0.0 ? std::clamp((v * iEnd - vStart * iStart) / span, 0.0, 1.0) : vStart;
+      v = span > 0.0 ? (v * iEnd - vStart * iStart) / span : vStart;
       tStart = 0.0;
     }
-    fraction += SegmentScatteringWeight(sigmaT, tStart, tEnd) * v;
+    fraction += SegmentScatteringWeight(sigmaT, tStart, tEnd) * ClampVisibility(v, ringingSuppression);
   }
   return fraction;
 }

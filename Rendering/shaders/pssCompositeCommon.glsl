@@ -1,7 +1,9 @@
 // Stage 3, shared by both passes: each pixel's view ray, and the composite of DESIGN.md
 // section 2, L = L_surface exp(-sigma_t s) + E sigma_s f Integral_0^s exp(-sigma_t t) V dt.
-// The pass provides float pssScatteredFraction(vec3 omega, float s): the integral times
-// sigma_t, i.e. the scattered fraction of the oracle (ScatteringOracle EvaluateRay).
+// The pass provides float pssScatteredFraction(vec3 origin, vec3 omega, float s): the integral
+// times sigma_t along the ray from origin (eye-relative: 0 for a perspective camera, the
+// pixel's point on the camera plane for a parallel one), i.e. the scattered fraction of the
+// oracle (ScatteringOracle EvaluateRay).
 uniform sampler2D pssSceneColor;
 uniform sampler2D pssSceneDepth;
 uniform mat4 pssClipToEye;    // camera clip space to world, relative to the eye (no far offset)
@@ -11,6 +13,8 @@ uniform float pssSigmaT;
 uniform float pssAnisotropy;
 uniform float pssMaxDistance; // 0: the far plane
 uniform int pssScatteringOnly;
+uniform int pssParallel;         // 1: parallel projection, every ray along pssViewDirection
+uniform vec3 pssViewDirection;
 
 // ScatteringPhysics HenyeyGreensteinPhase (isotropic for g = 0).
 float pssPhase(float g, float cosTheta)
@@ -19,32 +23,44 @@ float pssPhase(float g, float cosTheta)
   return (1.0 - g * g) / (4.0 * pssPi * denom * sqrt(denom));
 }
 
-// The pixel's unit view direction and the distance s from the eye to its first surface, or
-// to the far plane, or MaxDistance where that is shorter.
-void pssPixelRay(vec2 tc, out vec3 omega, out float s, out float depth)
+// The pixel's view ray (CameraFrustum PixelOrigin, PixelDirection): its origin relative to the
+// eye, its unit direction and the distance s from the origin to its first surface, or to the
+// far plane, or MaxDistance where that is shorter.
+void pssPixelRay(vec2 tc, out vec3 origin, out vec3 omega, out float s, out float depth)
 {
   depth = texelFetch(pssSceneDepth, ivec2(gl_FragCoord.xy), 0).r;
   vec4 p = pssClipToEye * vec4(2.0 * tc - 1.0, 2.0 * depth - 1.0, 1.0);
   vec3 ray = p.xyz / p.w;
-  s = length(ray);
-  omega = ray / s;
+  if (pssParallel != 0)
+  {
+    omega = pssViewDirection;
+    s = dot(ray, omega);
+    origin = ray - s * omega; // on the camera plane through the eye
+  }
+  else
+  {
+    origin = vec3(0.0);
+    s = length(ray);
+    omega = ray / s;
+  }
   if (pssMaxDistance > 0.0)
   {
     s = min(s, pssMaxDistance);
   }
 }
 
-float pssScatteredFraction(vec3 omega, float s);
+float pssScatteredFraction(vec3 origin, vec3 omega, float s);
 
 void pssComposite(vec2 tc)
 {
+  vec3 origin;
   vec3 omega;
   float s;
   float depth;
-  pssPixelRay(tc, omega, s, depth);
+  pssPixelRay(tc, origin, omega, s, depth);
   // cos of the angle between the light's travel and the direction towards the camera.
   vec3 inscatter = pssRadianceScale * pssPhase(pssAnisotropy, dot(pssLight, -omega)) *
-    pssScatteredFraction(omega, s);
+    pssScatteredFraction(origin, omega, s);
   // The scene's textures cover the window: the pixel addresses them (the viewport need not
   // start at 0); tc spans the viewport and gives the clip coordinates.
   vec4 surface = texelFetch(pssSceneColor, ivec2(gl_FragCoord.xy), 0);

@@ -1,7 +1,8 @@
 // Stage 3 of the prefiltered method (Sec. 4.1, 5): per view ray its rectified row and depth,
 // the ray coefficients a_k (Appendix A), one filtered-basis fetch per region at the first hit
 // (or the region's end), the dot product, ringing suppression and clamp (Sec. 4.2), times the
-// analytic weight of the region (ScatteringOracle EvaluateRay). PSS_LAYERS = M/2.
+// analytic weight of the region (ScatteringOracle EvaluateRay). A parallel camera's ray starts
+// inside its row: a second fetch at its start (ParallelRectification.h). PSS_LAYERS = M/2.
 uniform sampler2DArray pssFilteredBasis;
 uniform vec3 pssFrameE1;
 uniform vec3 pssFrameE2;
@@ -15,12 +16,14 @@ uniform int pssColumns;
 uniform int pssRegions;
 uniform int pssRegionStart[4];
 uniform int pssRingingSuppression;
-// The linear rectification (Sec. 6.1) instead of the reprojection: its matrix from
-// eye-relative world to the rectified map's clip space, and its near and far planes.
-uniform int pssLinearRectification;
+// 0: the reprojection; 1: the linear rectification (Sec. 6.1); 2: the parallel camera's.
+// The last two: the matrix from eye-relative world to the rectified map's clip space; the
+// linear one's near and far planes; the parallel one's texel length along every ray.
+uniform int pssRectificationKind;
 uniform mat4 pssRectification;
 uniform float pssNear;
 uniform float pssFar;
+uniform float pssTexelLength;
 
 // EpipolarGeometry WrapAngle, to [-pi, pi).
 float pssWrapAngle(float a)
@@ -35,11 +38,25 @@ float pssTexelDistance(vec4 form, float u)
 }
 
 // A view ray in the rectified map (Rectification ToRectified): its row (normalised), depth z,
-// the column of its hit at distance s (in texels), and its texel distances.
-void pssRayInMap(vec3 omega, float s, out float row, out float z, out float hit, out vec4 form)
+// the columns of its start and of its hit at distance s (in texels), and its texel distances
+// (from column 0; from the eye, where the ray starts at column 0).
+void pssRayInMap(vec3 origin, vec3 omega, float s, out float row, out float z, out float start,
+  out float hit, out vec4 form)
 {
   float columns = float(pssColumns);
-  if (pssLinearRectification != 0)
+  start = 0.0;
+  if (pssRectificationKind == 2)
+  {
+    // Affine (ParallelRectification): row and depth at the origin, uniform columns.
+    vec4 c = pssRectification * vec4(origin, 1.0);
+    row = 0.5 * (c.y + 1.0);
+    z = 0.5 * (c.z + 1.0);
+    start = clamp(0.5 * (c.x + 1.0), 0.0, 1.0) * columns;
+    hit = min(start + s / pssTexelLength, columns);
+    form = vec4(0.0, pssTexelLength, 1.0, 0.0);
+    return;
+  }
+  if (pssRectificationKind == 1)
   {
     // Row and depth are constant along the ray: read them at distance 1 (LinearRectification).
     vec4 c = pssRectification * vec4(omega, 1.0);
@@ -63,11 +80,37 @@ void pssRayInMap(vec3 omega, float s, out float row, out float z, out float hit,
   form = vec4(0.0, texelLength, 1.0, 0.0);
 }
 
-float pssScatteredFraction(vec3 omega, float s)
+// Reconstructed (normalised) visibility from the filtered basis at column position u (the
+// prefix up to u sits at texel coordinate u - 0.5, kept inside the region), before
+// suppression and clamp.
+float pssVisibility(vec4 a[PSS_LAYERS], float u, float row, float begin, float end)
 {
-  float row, z, hit;
+  float at = clamp(u - 0.5, begin + 0.5, end - 0.5);
+  vec2 uv = vec2(at / float(pssColumns), row);
+  float v = 0.5;
+  for (int l = 0; l < PSS_LAYERS; ++l)
+  {
+    v += dot(a[l], texture(pssFilteredBasis, vec3(uv, float(l))));
+  }
+  return v;
+}
+
+// FourierBasis ClampVisibility: ringing suppression (Sec. 4.2) and the clamp to [0, 1].
+float pssClampVisibility(float v)
+{
+  if (pssRingingSuppression != 0)
+  {
+    v = 1.04 * (v - 0.5) + 0.52; // FourierBasis SuppressRinging
+  }
+  return clamp(v, 0.0, 1.0);
+}
+
+float pssScatteredFraction(vec3 origin, vec3 omega, float s)
+{
+  float row, z, start, hit;
   vec4 form;
-  pssRayInMap(omega, s, row, z, hit, form);
+  pssRayInMap(origin, omega, s, row, z, start, hit, form);
+  float tOrigin = pssTexelDistance(form, start); // the ray's distances count from its start
 
   vec4 a[PSS_LAYERS]; // FourierRayCoefficients, layer by layer like the basis
   for (int l = 0; l < PSS_LAYERS; ++l)
@@ -83,26 +126,32 @@ float pssScatteredFraction(vec3 omega, float s)
   {
     float begin = float(pssRegionStart[j]);
     float end = float(pssRegionStart[j + 1]);
-    if (begin >= hit && j > 0)
+    if (end <= start && j + 1 < pssRegions)
+    {
+      continue; // the region lies behind the ray's start
+    }
+    if (begin >= hit && begin > start)
     {
       break;
     }
     bool whole = hit >= end;
-    // Texel i holds the prefix up to its far boundary: the prefix up to u sits at u - 0.5.
-    float at = clamp(whole ? end - 0.5 : hit - 0.5, begin + 0.5, end - 0.5);
-    vec2 uv = vec2(at / float(pssColumns), row);
-    float v = 0.5;
-    for (int l = 0; l < PSS_LAYERS; ++l)
+    float tBegin = pssTexelDistance(form, begin) - tOrigin;
+    float tEnd = whole ? pssTexelDistance(form, end) - tOrigin : s;
+    float v = pssVisibility(a, whole ? end : hit, row, begin, end);
+    float tStart = tBegin;
+    if (start > begin)
     {
-      v += dot(a[l], texture(pssFilteredBasis, vec3(uv, float(l))));
+      // The ray starts inside the region: the average over [start, b] from the prefixes at
+      // both ends, with the weights the region's sums were made with; suppression and clamp
+      // follow it (EvaluateRay).
+      float iStart = pssTransmittanceIntegral(pssSigmaT, -tBegin);
+      float iEnd = pssTransmittanceIntegral(pssSigmaT, tEnd - tBegin);
+      float span = exp(pssSigmaT * tBegin) * pssTransmittanceIntegral(pssSigmaT, tEnd);
+      float vStart = pssVisibility(a, start, row, begin, end);
+      v = span > 0.0 ? (v * iEnd - vStart * iStart) / span : vStart;
+      tStart = 0.0;
     }
-    if (pssRingingSuppression != 0)
-    {
-      v = 1.04 * (v - 0.5) + 0.52; // FourierBasis SuppressRinging (Sec. 4.2)
-    }
-    v = clamp(v, 0.0, 1.0);
-    float tEnd = whole ? pssTexelDistance(form, end) : s;
-    fraction += pssSegmentWeight(pssSigmaT, pssTexelDistance(form, begin), tEnd) * v;
+    fraction += pssSegmentWeight(pssSigmaT, tStart, tEnd) * pssClampVisibility(v);
   }
   return fraction;
 }

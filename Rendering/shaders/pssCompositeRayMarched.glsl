@@ -1,4 +1,4 @@
-// The reference: march the view ray in pssSteps uniform segments from the eye to s; a segment
+// The reference: march the view ray in pssSteps uniform segments from its origin to s; a segment
 // counts when its midpoint is lit in the light's standard shadow map, with its exact weight
 // exp(-sigma_t a) - exp(-sigma_t b) (closed form over the segment), so that with enough steps
 // and a fine enough map the sum converges to the exact integral of DESIGN.md section 2.
@@ -7,10 +7,10 @@ uniform mat4 pssLightEyeToClip; // eye-relative world position to the light map'
 uniform int pssSteps;
 uniform int pssShadows; // 0: everything lit (the unshadowed closed form)
 
-float pssScatteredFraction(vec3 omega, float s)
+float pssScatteredFraction(vec3 rayOrigin, vec3 omega, float s)
 {
   ivec2 size = textureSize(pssLightDepth, 0);
-  vec4 origin = pssLightEyeToClip * vec4(0.0, 0.0, 0.0, 1.0);
+  vec4 origin = pssLightEyeToClip * vec4(rayOrigin, 1.0);
   vec4 direction = pssLightEyeToClip * vec4(omega, 0.0);
   float dt = s / float(pssSteps);
   float fraction = 0.0;

@@ -14,6 +14,14 @@ float pssSegmentWeight(float sigmaT, float a, float b)
   return exp(-sigmaT * a) * pssOneMinusExp(sigmaT * (b - a));
 }
 
+// ScatteringPhysics TransmittanceIntegral: Integral_0^x exp(-sigma_t t) dt, with the limit x
+// as sigma_t x -> 0.
+float pssTransmittanceIntegral(float sigmaT, float x)
+{
+  float y = sigmaT * x;
+  return y < 1e-3 ? x * (1.0 - y * (0.5 - y / 6.0)) : (1.0 - exp(-y)) / sigmaT;
+}
+
 // TransmittanceWeights NormalisedTexelShare: the update factor of the running normalised
 // prefix sum (Sec. 5), with the plain-average limit for a vanishing optical depth.
 float pssTexelShare(float tStart, float tPrev, float tCur, float sigmaT)

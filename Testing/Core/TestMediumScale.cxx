@@ -69,15 +69,27 @@ TEST(MediumScale, OpaqueOnlyWhenEverySurfaceIsFoggedOut)
 {
   // Issue 10's ParaView case: the Wavelet contour 200 units away, sigma_t 0.05 per unit.
   const double box[6] = { -10, 10, -10, 10, -10, 10 };
-  const glm::dvec3 far(0.0, 0.0, 210.0);
-  EXPECT_TRUE(pss::IsMediumOpaque(0.05, far, box));     // e^-10
-  EXPECT_FALSE(pss::IsMediumOpaque(0.005, far, box));   // e^-1
+  pss::CameraFrustum camera = pss::CameraFrustum::LookAt(
+    glm::dvec3(0.0, 0.0, 210.0), glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0), 30.0, 1.0, 1.0, 500.0);
+  const double d = pss::NearestRayDistance(camera, box);
+  EXPECT_DOUBLE_EQ(d, 200.0);
+  EXPECT_TRUE(pss::IsMediumOpaque(0.05, d));   // e^-10
+  EXPECT_FALSE(pss::IsMediumOpaque(0.005, d)); // e^-1
   // Inside the box a surface may be at any distance: never claimed opaque.
-  EXPECT_FALSE(pss::IsMediumOpaque(1e6, glm::dvec3(0.0), box));
+  camera.Eye = glm::dvec3(0.0);
+  EXPECT_EQ(pss::NearestRayDistance(camera, box), 0.0);
+  EXPECT_FALSE(pss::IsMediumOpaque(1e6, 0.0));
   // The threshold itself: transmittance just above and below 1e-3 at distance 200.
   const double critical = -std::log(pss::OpaqueTransmittance) / 200.0;
-  EXPECT_FALSE(pss::IsMediumOpaque(0.999 * critical, far, box));
-  EXPECT_TRUE(pss::IsMediumOpaque(1.001 * critical, far, box));
+  EXPECT_FALSE(pss::IsMediumOpaque(0.999 * critical, 200.0));
+  EXPECT_TRUE(pss::IsMediumOpaque(1.001 * critical, 200.0));
+  // A parallel camera's rays start on its plane: the box 200 ahead of it, off to the side of
+  // the eye, is still 200 along every ray (the eye's distance, 250, would overstate it).
+  pss::CameraFrustum parallel = pss::CameraFrustum::LookAt(
+    glm::dvec3(150.0, 0.0, 210.0), glm::dvec3(150.0, 0.0, 0.0), glm::dvec3(0.0, 1.0, 0.0), 30.0, 1.0, 1.0, 500.0);
+  parallel.Parallel = true;
+  parallel.ParallelScale = 200.0;
+  EXPECT_DOUBLE_EQ(pss::NearestRayDistance(parallel, box), 200.0);
 }
 
 TEST(MediumScale, PhaseMaximumBoundsEveryAngle)

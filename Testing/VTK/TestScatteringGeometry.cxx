@@ -51,38 +51,36 @@ int main()
   cam->SetViewUp(0.1, 1, 0);
   cam->SetViewAngle(35);
   cam->SetClippingRange(0.7, 40);
-  for (bool horizontal : { false, true })
+  // Perspective (vertical and horizontal view angle), an off-axis tile, and parallel.
+  for (int kind = 0; kind < 4; ++kind)
   {
-    cam->SetUseHorizontalViewAngle(horizontal);
+    cam->SetUseHorizontalViewAngle(kind == 1);
+    cam->SetWindowCenter(kind == 2 ? 0.6 : 0.0, kind == 2 ? -0.4 : 0.0);
+    cam->SetParallelProjection(kind == 3);
+    cam->SetParallelScale(4.5);
     const double aspect = 1.6;
     const pss::CameraFrustum f = vtkScatteringGeometry::GetCameraFrustum(cam, aspect);
+    Check(f.Parallel == (kind == 3), "the projection is the camera's");
     double planes[24];
     cam->GetFrustumPlanes(aspect, planes);
     double worst = 0.0;
-    for (const auto& dir : f.CornerDirections())
+    for (const glm::dvec3& p : f.CornerPoints(f.Near, f.Far))
     {
-      for (double dist : { f.Near, f.Far })
+      const double dist = glm::length(p - f.Eye);
+      // Each corner lies on three of the six planes (left/right, bottom/top, near/far).
+      int onPlanes = 0;
+      for (int i = 0; i < 6; ++i)
       {
-        const glm::dvec3 p = f.Eye + dist * dir;
-        // Each corner lies on three of the six planes (left/right, bottom/top, near/far).
-        int onPlanes = 0;
-        for (int i = 0; i < 6; ++i)
-        {
-          const double* q = planes + 4 * i;
-          const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
-          const double distance = (q[0] * p.x + q[1] * p.y + q[2] * p.z + q[3]) / n;
-          worst = std::max(worst, -distance); // never outside
-          onPlanes += std::abs(distance) < 1e-6 * dist;
-        }
-        Check(onPlanes == 3, "corner on three frustum planes");
+        const double* q = planes + 4 * i;
+        const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+        const double distance = (q[0] * p.x + q[1] * p.y + q[2] * p.z + q[3]) / n;
+        worst = std::max(worst, -distance); // never outside
+        onPlanes += std::abs(distance) < 1e-6 * dist;
       }
+      Check(onPlanes == 3, "corner on three frustum planes");
     }
     Check(worst < 1e-6 * f.Far, "corners inside all frustum planes");
   }
-  Check(vtkScatteringGeometry::IsSupportedCamera(cam), "perspective supported");
-  cam->ParallelProjectionOn();
-  Check(!vtkScatteringGeometry::IsSupportedCamera(cam), "parallel projection not supported");
-  Check(!vtkScatteringGeometry::IsSupportedCamera(nullptr), "null camera not supported");
 
   std::printf("%s\n", pss::test::Failures() ? "TestScatteringGeometry failed" : "TestScatteringGeometry passed");
   return pss::test::Failures() ? 1 : 0;
