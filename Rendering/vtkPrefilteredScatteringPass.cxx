@@ -149,6 +149,13 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
     this->WarnOnce("the linear rectification cannot be built for this view (the light axis is "
                    "in the view cone): using the reprojection");
   }
+  if (!choice.Chosen->IsValid() && frame.Camera.Parallel)
+  {
+    this->WarnOnce("the parallel camera looks within 1 degree of the light's axis, where the "
+                   "epipolar slices are undefined: rendering without scattering (the ray-marched "
+                   "pass renders this view)");
+    return false;
+  }
   if (!choice.Chosen->IsValid())
   {
     this->WarnOnce("the rectification is degenerate for this camera and light: rendering "

@@ -21,8 +21,9 @@
  *
  * The scattering light is the renderer's first light that is switched on and is not a
  * headlight (vtkScatteringGeometry::FindScatteringLight). Directional lights only for now: a
- * positional light, a parallel-projection camera or a degenerate configuration gets one
- * warning and the frame is rendered without scattering. With Extinction, Albedo or
+ * positional light or a degenerate configuration gets one warning and the frame is rendered
+ * without scattering. Perspective and parallel cameras both work (a parallel camera's rays
+ * start on its plane: s is measured from there). With Extinction, Albedo or
  * ScatteringScale 0 the pass only copies the scene: no work the frame does not need.
  *
  * With Timing on, each stage is bracketed by glFinish and timed by the wall clock and by a

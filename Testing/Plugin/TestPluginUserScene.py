@@ -9,6 +9,7 @@ Checks, each against a measured failure before the fix:
   view with the medium keeps the geometry's structure, it used to be one flat grey);
 - a screenshot at 4x the view's size (rendered in tiles) equals the view's own image after
   downsampling (it showed dark diagonal bands: 22.5 levels);
+- parallel projection keeps the medium (it rendered without scattering);
 - both images match their baselines (mean absolute difference in 8-bit levels).
 """
 import argparse
@@ -81,6 +82,20 @@ tiled = float(abs(small - image).mean())
 print("4x tiled screenshot downsampled against the view: %.2f levels mean" % tiled)
 assert tiled < 1.0, tiled
 against_baseline(path, image)
+
+# Parallel projection keeps the medium (it used to drop it: 0.0 levels from scattering off).
+view = views["LightScatteringRenderView"]
+view.CameraParallelProjection = 1
+Render(view)
+parallel = shot(view, "contour-parallel")[1]
+view.ScatteringScale = 0
+Render(view)
+plain_parallel = shot(view, "contour-parallel-off")[1]
+view.ScatteringScale = 2
+view.CameraParallelProjection = 0
+effect = float(abs(parallel - plain_parallel).mean())
+print("parallel projection: the medium changes the image by %.1f levels mean" % effect)
+assert effect > 5.0, effect
 
 # The Volume representation (ParaView's GPU ray cast, inside the pass's framebuffer).
 for kind, view in views.items():
