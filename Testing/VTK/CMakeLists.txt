@@ -20,13 +20,13 @@ add_test(NAME Rendering.DemoWritesPNG
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/demo-test.png -P ${CMAKE_CURRENT_SOURCE_DIR}/RunDemo.cmake)
 
 # The passes, rendered (under Xvfb): GPU against the core's oracle and against closed forms.
-foreach (name TestClosedForm TestPassRobustness TestParallelProjection TestPrefilterOracle
-    TestRectificationModes TestRectifiedShadowMap TestScatteringAccuracy)
+foreach (name TestClosedForm TestPassRobustness TestPrefilterOracle TestRectificationModes
+    TestRectifiedShadowMap TestScatteringAccuracy)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
     VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::opengl)
   vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2)
-  if (NOT name MATCHES "TestScatteringAccuracy|TestRectifiedShadowMap|TestParallelProjection")
+  if (NOT name MATCHES "TestScatteringAccuracy|TestRectifiedShadowMap")
     add_test(NAME Rendering.${name} COMMAND ${name})
   endif ()
 endforeach ()
@@ -84,7 +84,7 @@ add_test(NAME Rendering.RenderCLI
 foreach (case "spheres;0.0105" "scaffold;0.018" "colonnade;0.045" "forest;0.05")
   list(GET case 0 scene)
   list(GET case 1 bound)
-  add_test(NAME Rendering.ParallelProjection.${scene} COMMAND TestParallelProjection ${scene} ${bound})
+  add_test(NAME Rendering.Accuracy.${scene}.parallel COMMAND TestScatteringAccuracy ${scene} ${bound} parallel)
 endforeach ()
 
 # Scenes a user brings, at the pass's defaults (issue 10): scales, volumes, translucency,

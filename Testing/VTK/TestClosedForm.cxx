@@ -63,6 +63,8 @@ int main()
   {
     double Anisotropy, MaxDistance;
   };
+  // Perspective, then parallel projection (every ray from the camera plane, Far long).
+  for (bool parallel : { false, true })
   for (const Medium medium : { Medium{ 0.0, 0.0 }, Medium{ 0.6, 12.0 } })
   {
     vtkNew<vtkPrefilteredScatteringPass> prefiltered;
@@ -75,6 +77,10 @@ int main()
       {
         return 1;
       }
+      if (parallel)
+      {
+        MakeCameraParallel(v.Renderer);
+      }
       vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
       light->SetColor(color[0], color[1], color[2]);
       light->SetIntensity(intensity);
@@ -85,8 +91,8 @@ int main()
       pass->SetMaxDistance(medium.MaxDistance);
       pass->ScatteringOnlyOn();
       const double error = MaxRelativeError(v, pass, color, intensity);
-      std::printf("%s, g %.1f, max distance %g: max relative error %.2e\n", pass->GetClassName(),
-        medium.Anisotropy, medium.MaxDistance, error);
+      std::printf("%s, %s, g %.1f, max distance %g: max relative error %.2e\n", pass->GetClassName(),
+        parallel ? "parallel" : "perspective", medium.Anisotropy, medium.MaxDistance, error);
       Check(pass->GetLastFrameScattered(), "the frame has scattering");
       Check(error < 1e-3, "closed form to 1e-3");
       if (pass == prefiltered.GetPointer())

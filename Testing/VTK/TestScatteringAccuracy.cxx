@@ -3,6 +3,8 @@
 // must stay under a bound and fall as M and the rectified map grow. Ringing suppression is
 // off for the convergence sequence (with it the error plateaus: DESIGN.md section 3); its
 // effect is measured at M = 16 and must be visible.
+//   TestScatteringAccuracy SCENE BOUND [parallel]
+// "parallel": the scene's camera in parallel projection (pss::ParallelRectification).
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
@@ -18,6 +20,7 @@ namespace
 {
 const int Width = 320, Height = 180;
 const double Extinction = 0.08;
+bool Parallel = false;
 
 vtkSmartPointer<vtkImageData> Render(const std::string& scene, vtkScatteringPass* pass)
 {
@@ -26,12 +29,20 @@ vtkSmartPointer<vtkImageData> Render(const std::string& scene, vtkScatteringPass
   {
     return nullptr;
   }
+  if (Parallel)
+  {
+    MakeCameraParallel(v.Renderer);
+  }
   pass->SetExtinctionModeToAbsolute();
   pass->SetExtinction(Extinction);
   pass->ScatteringOnlyOn();
   vtkSmartPointer<vtkImageData> image = v.Render();
   Check(pass->GetLastFrameScattered(), "the frame has scattering");
   Check(GLErrors(v.Window) == 0, "no GL error");
+  if (auto* prefiltered = vtkPrefilteredScatteringPass::SafeDownCast(pass))
+  {
+    Check(prefiltered->GetLastFrameParallel() == Parallel, "the camera's rectification");
+  }
   return image;
 }
 
@@ -43,6 +54,7 @@ int main(int argc, char* argv[])
   // Bound on the relative RMSE at M = 16 with the screen-derived map (the defaults): stated
   // per scene in docs/decisions.md from the measurements this test prints.
   const double bound = argc > 2 ? std::atof(argv[2]) : 0.05;
+  Parallel = argc > 3 && std::string(argv[3]) == "parallel";
 
   vtkNew<vtkRayMarchedScatteringPass> reference;
   reference->SetStepCount(1024);
@@ -58,8 +70,9 @@ int main(int argc, char* argv[])
     int M, Columns, Rows;
   };
   double previous = 1e30;
-  std::printf("scene %s, %dx%d, sigma_t %g, against ray marching (1024 steps, 4096^2 map):\n",
-    scene.c_str(), Width, Height, Extinction);
+  std::printf("scene %s, %s camera, %dx%d, sigma_t %g, against ray marching (1024 steps, "
+              "4096^2 map):\n",
+    scene.c_str(), Parallel ? "parallel" : "perspective", Width, Height, Extinction);
   for (const Config c : { Config{ 8, 128, 128 }, Config{ 16, 256, 256 }, Config{ 32, 512, 512 },
          Config{ 64, 1024, 1024 } })
   {

@@ -68,6 +68,16 @@ inline int GLErrors(vtkRenderWindow* window)
   return n;
 }
 
+/// The renderer's camera turned to parallel projection, its window as high as the
+/// perspective view is at the focal point.
+inline void MakeCameraParallel(vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetParallelScale(
+    camera->GetDistance() * std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979323846 / 180.0));
+  camera->ParallelProjectionOn();
+}
+
 /// A renderer and offscreen window: capture -> pass -> the scene's render steps.
 struct ScatteringView
 {
