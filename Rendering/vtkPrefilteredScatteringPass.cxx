@@ -4,7 +4,11 @@
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+#include "vtkRayMarchedScatteringPass.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
@@ -101,6 +105,23 @@ void vtkPrefilteredScatteringPass::SetStoragePrecision(int bits)
   }
 }
 
+void vtkPrefilteredScatteringPass::SetShadowMapSize(int columns, int rows)
+{
+  this->SetParameter("ShadowMapSize[0]", columns, 0, 8192, this->ShadowMapSize[0]);
+  this->SetParameter("ShadowMapSize[1]", rows, 0, 8192, this->ShadowMapSize[1]);
+}
+
+void vtkPrefilteredScatteringPass::SetNumberOfRegions(int regions)
+{
+  this->SetParameter("NumberOfRegions", regions, 1, 3, this->NumberOfRegions);
+}
+
+void vtkPrefilteredScatteringPass::SetRectification(int mode)
+{
+  this->SetParameter("Rectification", mode, int(RECTIFICATION_AUTO),
+    int(RECTIFICATION_REPROJECTION), this->Rectification);
+}
+
 void vtkPrefilteredScatteringPass::ApplyPreset(int preset)
 {
   switch (preset)
@@ -128,6 +149,57 @@ void vtkPrefilteredScatteringPass::ApplyPreset(int preset)
       return;
   }
   this->SetNumberOfRegions(1);
+}
+
+void vtkPrefilteredScatteringPass::Render(const vtkRenderState* s)
+{
+  const pss::gl::Capabilities gl = pss::gl::QueryCapabilities();
+  this->LastFrameRayMarched = !gl.HasComputeShaders();
+  if (!this->LastFrameRayMarched)
+  {
+    this->Superclass::Render(s);
+    return;
+  }
+  this->WarnOnce("OpenGL " + gl.VersionString() +
+      " has no compute shaders (4.3 and later have them), which the prefilter needs: "
+      "ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
+    "no compute");
+  if (!this->Fallback)
+  {
+    this->Fallback = vtkSmartPointer<vtkRayMarchedScatteringPass>::New();
+    // Its messages are this pass's: observers of this pass see them (else the output window).
+    vtkNew<vtkCallbackCommand> forward;
+    forward->SetClientData(this);
+    forward->SetCallback([](vtkObject*, unsigned long event, void* self, void* message) {
+      auto* pass = static_cast<vtkPrefilteredScatteringPass*>(self);
+      if (pass->HasObserver(event))
+      {
+        pass->InvokeEvent(event, message);
+      }
+      else if (event == vtkCommand::ErrorEvent)
+      {
+        vtkOutputWindowDisplayErrorText(static_cast<const char*>(message));
+      }
+      else
+      {
+        vtkOutputWindowDisplayWarningText(static_cast<const char*>(message));
+      }
+    });
+    this->Fallback->AddObserver(vtkCommand::ErrorEvent, forward);
+    this->Fallback->AddObserver(vtkCommand::WarningEvent, forward);
+  }
+  this->CopyMediumTo(this->Fallback);
+  this->Fallback->Render(s);
+  this->AdoptFrameResults(this->Fallback);
+}
+
+void vtkPrefilteredScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  if (this->Fallback)
+  {
+    this->Fallback->ReleaseGraphicsResources(w);
+  }
+  this->Superclass::ReleaseGraphicsResources(w);
 }
 
 bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
@@ -173,8 +245,8 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   {
     rows = std::min(rect.SliceCount(frame.Width, frame.Height), 1024);
   }
-  columns = std::clamp(columns, 4, 8192);
-  rows = std::clamp(rows, 2, 8192);
+  columns = this->ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
+  rows = this->ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);
   this->LastShadowMapSize[0] = columns;
   this->LastShadowMapSize[1] = rows;
 
@@ -207,7 +279,8 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   else
   {
     // Stage 1: the light's standard shadow map, as fine as the rectified map needs it.
-    const int lightMapSize = std::clamp(2 * std::max(columns, rows), 512, 4096);
+    const int lightMapSize = std::min(
+      std::clamp(2 * std::max(columns, rows), 512, 4096), frame.MaxTextureSize);
     this->BeginStage("shadow map");
     this->GetLightDepthMap()->Render(frame.Renderer, frame.Shadow.WorldToClip, lightMapSize,
       lightMapSize, frame.Shadow.HasBlockers);
@@ -494,6 +567,8 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
      << (this->LastFrameParallel ? " (last frame: parallel camera)"
           : this->LastFrameLinear ? " (last frame: linear)"
                                   : " (last frame: reprojection)")
+     << "\n";
+  os << indent << "LastFrameRayMarched: " << (this->LastFrameRayMarched ? "yes (no compute shaders)" : "no")
      << "\n";
   os << indent << "LastShadowMapSize: " << this->LastShadowMapSize[0] << " x "
      << this->LastShadowMapSize[1] << "\n";

@@ -26,6 +26,7 @@
 
 #include "pssRenderingScatteringModule.h" // for export macro
 #include "vtkScatteringPass.h"
+#include "vtkSmartPointer.h" // for Fallback
 
 #include <memory> // for std::unique_ptr
 
@@ -43,6 +44,8 @@ class StorageBuffer;
 }
 }
 #endif
+
+class vtkRayMarchedScatteringPass;
 
 class PSSRENDERINGSCATTERING_EXPORT vtkPrefilteredScatteringPass : public vtkScatteringPass
 {
@@ -66,9 +69,11 @@ public:
    * Size of the rectified shadow map: columns along the view rays, rows (epipolar slices).
    * 0 derives the size from the screen (Sec. 5): columns = min(largest screen side, 1024),
    * rows = min(slices for half a pixel of error, 1024); bilinear filtering between slices
-   * lets the map be smaller than the slice count. Default (0, 0), range [0, 8192] each.
+   * lets the map be smaller than the slice count. Default (0, 0), range [0, 8192] each; a frame uses at most the largest texture
+   * the OpenGL makes (with a warning).
    */
-  vtkSetVector2Macro(ShadowMapSize, int);
+  void SetShadowMapSize(int columns, int rows);
+  void SetShadowMapSize(const int size[2]) { this->SetShadowMapSize(size[0], size[1]); }
   vtkGetVector2Macro(ShadowMapSize, int);
   ///@}
 
@@ -87,7 +92,7 @@ public:
    * Independent regions per row (Sec. 5): each restarts the prefix sum, which keeps distant
    * blockers from blurring near ones, at one more lookup per region. Default 1, range [1, 3].
    */
-  vtkSetClampMacro(NumberOfRegions, int, 1, 3);
+  virtual void SetNumberOfRegions(int regions);
   vtkGetMacro(NumberOfRegions, int);
   ///@}
 
@@ -119,7 +124,7 @@ public:
    * has the measurements). Linear forces it wherever it can be built (a warning where not);
    * Reprojection always resamples.
    */
-  vtkSetClampMacro(Rectification, int, RECTIFICATION_AUTO, RECTIFICATION_REPROJECTION);
+  virtual void SetRectification(int mode);
   vtkGetMacro(Rectification, int);
   void SetRectificationToAuto() { this->SetRectification(RECTIFICATION_AUTO); }
   void SetRectificationToLinear() { this->SetRectification(RECTIFICATION_LINEAR); }
@@ -157,6 +162,16 @@ public:
   vtkGetMacro(PrefilterCount, int);
 
   long long GetTextureMemoryBytes() override;
+
+  /**
+   * True if the last frame was ray marched because this OpenGL has no compute shaders
+   * (below 4.3, or PSS_SIMULATE_GL_VERSION lowers it): the pass then says so once and renders
+   * through a vtkRayMarchedScatteringPass with the same medium, at its default steps.
+   */
+  vtkGetMacro(LastFrameRayMarched, bool);
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
 
 #ifndef __VTK_WRAP__
   ///@{
@@ -201,6 +216,9 @@ private:
   vtkTextureObject* GetRectifiedShadowMap();
 
   std::unique_ptr<Resources> GL;
+  /// Renders the frames of a GL without compute shaders (LastFrameRayMarched).
+  vtkSmartPointer<vtkRayMarchedScatteringPass> Fallback;
+  bool LastFrameRayMarched = false;
   std::unique_ptr<pss::Rectification> LastRectification;
   std::vector<double> RowForms;
   bool LastFrameLinear = false;

@@ -15,6 +15,17 @@
 
 vtkStandardNewMacro(vtkRayMarchedScatteringPass);
 
+void vtkRayMarchedScatteringPass::SetStepCount(int steps)
+{
+  this->SetParameter("StepCount", steps, 1, 65536, this->StepCount);
+}
+
+void vtkRayMarchedScatteringPass::SetShadowMapSize(int width, int height)
+{
+  this->SetParameter("ShadowMapSize[0]", width, 0, 16384, this->ShadowMapSize[0]);
+  this->SetParameter("ShadowMapSize[1]", height, 0, 16384, this->ShadowMapSize[1]);
+}
+
 bool vtkRayMarchedScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
 {
   if (!this->Shadows)
@@ -26,8 +37,10 @@ bool vtkRayMarchedScatteringPass::PrepareScattering(const vtkRenderState*, const
   {
     return true;
   }
-  const int width = this->ShadowMapSize[0] > 0 ? std::min(this->ShadowMapSize[0], 16384) : 2048;
-  const int height = this->ShadowMapSize[1] > 0 ? std::min(this->ShadowMapSize[1], 16384) : 2048;
+  const int width = this->ClampTextureSize(
+    "the shadow map's width", this->ShadowMapSize[0] > 0 ? this->ShadowMapSize[0] : 2048, frame);
+  const int height = this->ClampTextureSize(
+    "the shadow map's height", this->ShadowMapSize[1] > 0 ? this->ShadowMapSize[1] : 2048, frame);
   this->BeginStage("shadow map");
   this->GetLightDepthMap()->Render(
     frame.Renderer, frame.Shadow.WorldToClip, width, height, frame.Shadow.HasBlockers);

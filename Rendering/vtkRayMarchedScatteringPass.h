@@ -27,7 +27,7 @@ public:
 
   ///@{
   /// Segments per view ray. Default 256, range [1, 65536].
-  vtkSetClampMacro(StepCount, int, 1, 65536);
+  virtual void SetStepCount(int steps);
   vtkGetMacro(StepCount, int);
   ///@}
 
@@ -45,9 +45,11 @@ public:
   ///@{
   /**
    * Size of the light's shadow map in texels. 0 means 2048 in that direction. Default (0, 0),
-   * range [0, 16384] each.
+   * range [0, 16384] each; a frame uses at most the largest texture the OpenGL makes (with a
+   * warning).
    */
-  vtkSetVector2Macro(ShadowMapSize, int);
+  void SetShadowMapSize(int width, int height);
+  void SetShadowMapSize(const int size[2]) { this->SetShadowMapSize(size[0], size[1]); }
   vtkGetVector2Macro(ShadowMapSize, int);
   ///@}
 

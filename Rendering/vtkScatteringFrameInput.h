@@ -19,6 +19,9 @@ struct vtkScatteringPass::FrameInput
   vtkRenderer* Renderer = nullptr;
   int Width = 0;
   int Height = 0;
+  /// The largest texture side this context makes (pss::gl::Capabilities); the passes clamp
+  /// their maps to it (ClampTextureSize).
+  int MaxTextureSize = 16384;
   /// The camera frustum, its far plane at MaxDistance where that is nearer.
   pss::CameraFrustum Camera;
   glm::dvec3 LightDirection{ 0.0, 0.0, -1.0 }; ///< unit, the way the light travels

@@ -6,12 +6,54 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 namespace pss
 {
 namespace gl
 {
+
+Capabilities QueryCapabilities()
+{
+  Capabilities c;
+  glGetIntegerv(GL_MAJOR_VERSION, &c.Major);
+  glGetIntegerv(GL_MINOR_VERSION, &c.Minor);
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &c.MaxTextureSize);
+  int major = 0, minor = 0;
+  if (const char* v = std::getenv("PSS_SIMULATE_GL_VERSION"))
+  {
+    if (std::sscanf(v, "%d.%d", &major, &minor) == 2 &&
+      (major < c.Major || (major == c.Major && minor < c.Minor)))
+    {
+      c.Major = major;
+      c.Minor = minor;
+      c.SimulatedVersion = true;
+    }
+  }
+  if (const char* v = std::getenv("PSS_SIMULATE_MAX_TEXTURE_SIZE"))
+  {
+    const int size = std::atoi(v);
+    if (size > 0 && size < c.MaxTextureSize)
+    {
+      c.MaxTextureSize = size;
+      c.SimulatedTextureSize = true;
+    }
+  }
+  return c;
+}
+
+std::string Capabilities::VersionString() const
+{
+  std::ostringstream s;
+  s << this->Major << "." << this->Minor;
+  if (this->SimulatedVersion)
+  {
+    s << " (PSS_SIMULATE_GL_VERSION)";
+  }
+  return s.str();
+}
 
 bool ComputeProgram::Build(const std::string& source, std::string& log)
 {

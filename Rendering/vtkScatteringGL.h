@@ -19,6 +19,27 @@ namespace pss
 namespace gl
 {
 
+/**
+ * What this context can do, as the passes see it (current context). Two environment
+ * variables lower it, so that tests and users can see a smaller GL's behaviour on any
+ * machine: PSS_SIMULATE_GL_VERSION=MAJOR.MINOR (for example 4.1: no compute shaders) and
+ * PSS_SIMULATE_MAX_TEXTURE_SIZE=N. Values that would raise the real limits are ignored.
+ */
+struct Capabilities
+{
+  int Major = 0;          ///< OpenGL version
+  int Minor = 0;
+  int MaxTextureSize = 0; ///< GL_MAX_TEXTURE_SIZE
+  bool SimulatedVersion = false;     ///< PSS_SIMULATE_GL_VERSION lowered the version
+  bool SimulatedTextureSize = false; ///< PSS_SIMULATE_MAX_TEXTURE_SIZE lowered the size
+
+  /// Compute shaders, image load/store and storage buffers: core since OpenGL 4.3.
+  bool HasComputeShaders() const { return this->Major > 4 || (this->Major == 4 && this->Minor >= 3); }
+  /// "4.5", or "4.1 (PSS_SIMULATE_GL_VERSION)".
+  std::string VersionString() const;
+};
+Capabilities QueryCapabilities();
+
 /// A linked compute program (glCreateShader(GL_COMPUTE_SHADER)).
 class ComputeProgram
 {

@@ -36,6 +36,32 @@ vtkLight* vtkScatteringGeometry::FindScatteringLight(vtkRenderer* renderer)
   return nullptr;
 }
 
+std::string vtkScatteringGeometry::DescribeMissingLight(vtkRenderer* renderer)
+{
+  int on = 0, off = 0;
+  vtkLightCollection* lights = renderer ? renderer->GetLights() : nullptr;
+  vtkCollectionSimpleIterator it;
+  if (lights)
+  {
+    lights->InitTraversal(it);
+    while (vtkLight* light = lights->GetNextLight(it))
+    {
+      ++(light->GetSwitch() ? on : off);
+    }
+  }
+  if (on == 0 && off == 0)
+  {
+    return "the renderer has no light: add a vtkLight (a scene light) to see shafts";
+  }
+  if (on == 0)
+  {
+    return "every light of the renderer is switched off: switch one on to see shafts";
+  }
+  return "the renderer's lights that are on are headlights or camera lights, which move with "
+         "the camera and cast no visible shafts: add a scene light (vtkLight::"
+         "SetLightTypeToSceneLight) to see shafts";
+}
+
 bool vtkScatteringGeometry::GetLightTravelDirection(vtkLight* light, double direction[3])
 {
   if (!light)

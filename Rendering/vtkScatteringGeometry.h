@@ -15,6 +15,8 @@
 #include "pssRenderingScatteringModule.h" // for export macro
 #include "vtkObject.h"
 
+#include <string> // for DescribeMissingLight
+
 #include "EpipolarGeometry.h" // for pss::CameraFrustum
 
 class vtkCamera;
@@ -34,6 +36,10 @@ public:
    * the viewer can see). nullptr if there is none.
    */
   static vtkLight* FindScatteringLight(vtkRenderer* renderer);
+
+  /// Why FindScatteringLight found none, for a warning: no light, every light off, or only
+  /// headlights and camera lights.
+  static std::string DescribeMissingLight(vtkRenderer* renderer);
 
   /**
    * Unit direction a light travels, from its Position towards its FocalPoint, in world

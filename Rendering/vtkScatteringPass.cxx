@@ -3,6 +3,7 @@
 #include "vtkScatteringFrameInput.h"
 #include "vtkLightDepthMap.h"
 #include "vtkScatteringDelegateTarget.h"
+#include "vtkScatteringGL.h"
 #include "vtkScatteringGeometry.h"
 
 #include "MediumScale.h"
@@ -86,6 +87,64 @@ void SetMatrix(vtkShaderProgram* program, const char* name, const glm::dmat4& m)
 }
 }
 
+template <typename T>
+void vtkScatteringPass::SetParameter(const char* name, T value, T min, T max, T& member)
+{
+  // vtkSetClampMacro lets a NaN through (every comparison with it is false) and clamps
+  // silently; issue 11: a bad value gets one clear message, and never reaches a frame.
+  if (value != value)
+  {
+    vtkErrorMacro(<< name << " cannot be NaN: kept " << member);
+    return;
+  }
+  if (value < min || value > max)
+  {
+    const T clamped = value < min ? min : max;
+    vtkWarningMacro(<< name << " " << value << " is outside [" << min << ", " << max
+                    << "]: clamped to " << clamped);
+    value = clamped;
+  }
+  if (member != value)
+  {
+    member = value;
+    this->Modified();
+  }
+}
+template void vtkScatteringPass::SetParameter<int>(
+  const char*, int, int, int, int&);
+template void vtkScatteringPass::SetParameter<double>(
+  const char*, double, double, double, double&);
+
+void vtkScatteringPass::SetExtinctionMode(int mode)
+{
+  this->SetParameter("ExtinctionMode", mode, int(EXTINCTION_RELATIVE), int(EXTINCTION_ABSOLUTE),
+    this->ExtinctionMode);
+}
+void vtkScatteringPass::SetOpticalDepth(double depth)
+{
+  this->SetParameter("OpticalDepth", depth, 0.0, 1e4, this->OpticalDepth);
+}
+void vtkScatteringPass::SetExtinction(double sigmaT)
+{
+  this->SetParameter("Extinction", sigmaT, 0.0, 1e6, this->Extinction);
+}
+void vtkScatteringPass::SetAlbedo(double albedo)
+{
+  this->SetParameter("Albedo", albedo, 0.0, 1.0, this->Albedo);
+}
+void vtkScatteringPass::SetAnisotropy(double g)
+{
+  this->SetParameter("Anisotropy", g, -0.99, 0.99, this->Anisotropy);
+}
+void vtkScatteringPass::SetMaxDistance(double distance)
+{
+  this->SetParameter("MaxDistance", distance, 0.0, 1e30, this->MaxDistance);
+}
+void vtkScatteringPass::SetScatteringScale(double scale)
+{
+  this->SetParameter("ScatteringScale", scale, 0.0, 1e6, this->ScatteringScale);
+}
+
 vtkScatteringPass::vtkScatteringPass()
   // Half float colour: a tone-mapping pass after this one gets the scene's full range.
   : Scene(new pss::gl::DelegateTarget(GL_RGBA16F))
@@ -116,6 +175,29 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
     this->ReleaseGraphicsResources(this->Context);
   }
   this->Context = window;
+  if (this->GetMTime() != this->WarnedAtMTime)
+  {
+    // A parameter changed: the user is acting, and a condition that holds again deserves
+    // its warning again.
+    this->Warned.clear();
+    this->WarnedAtMTime = this->GetMTime();
+  }
+  const pss::gl::Capabilities gl = pss::gl::QueryCapabilities();
+  const int* actual = window->GetActualSize();
+  if (actual[0] > gl.MaxTextureSize || actual[1] > gl.MaxTextureSize)
+  {
+    // The scene's colour and depth cannot be textures this large: the frame is the
+    // delegate's own, without scattering.
+    this->WarnOnce("the window (" + std::to_string(actual[0]) + "x" + std::to_string(actual[1]) +
+        ") is larger than the largest texture this OpenGL makes (" +
+        std::to_string(gl.MaxTextureSize) + "): rendering the scene without scattering",
+      "window size");
+    this->DelegatePass->Render(s);
+    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    this->LastFrameScattered = false;
+    this->EffectiveExtinction = 0.0;
+    return;
+  }
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
@@ -127,6 +209,7 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   const int x = viewport[0], y = viewport[1], width = viewport[2], height = viewport[3];
 
   FrameInput frame;
+  frame.MaxTextureSize = gl.MaxTextureSize;
   const bool scatter =
     this->MakeFrameInput(s, width, height, frame) && this->PrepareScattering(s, frame);
   state->vtkglViewport(x, y, width, height);
@@ -167,8 +250,8 @@ bool vtkScatteringPass::MakeFrameInput(
   vtkLight* light = vtkScatteringGeometry::FindScatteringLight(renderer);
   if (!light)
   {
-    this->WarnOnce("the renderer has no light that is switched on and is not a headlight: "
-                   "rendering without scattering");
+    this->WarnOnce(vtkScatteringGeometry::DescribeMissingLight(renderer) +
+        "; rendering without scattering", "no light");
     return false;
   }
   if (light->GetPositional())
@@ -261,8 +344,9 @@ void vtkScatteringPass::DiagnoseMedium(const FrameInput& frame)
   {
     this->WarnOnce(std::string("the medium is effectively opaque: the transmittance to every "
                                "visible prop is under 1e-3 (sigma_t ") +
-      std::to_string(frame.SigmaT) + " per world unit, the nearest prop " +
-      std::to_string(nearest) + " units away); lower " + remedy);
+        std::to_string(frame.SigmaT) + " per world unit, the nearest prop " +
+        std::to_string(nearest) + " units away); lower " + remedy,
+      "opaque");
     return;
   }
   // The frame's far plane is already at MaxDistance where that is nearer.
@@ -273,7 +357,8 @@ void vtkScatteringPass::DiagnoseMedium(const FrameInput& frame)
   if (brightest < pss::InvisibleRadiance)
   {
     this->WarnOnce(std::string("the in-scattered light is under 1/255 everywhere (at most ") +
-      std::to_string(brightest) + "): raise " + remedy + " or ScatteringScale");
+        std::to_string(brightest) + "): raise " + remedy + " or ScatteringScale",
+      "invisible");
   }
 }
 
@@ -343,18 +428,52 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   color->Deactivate();
 }
 
+void vtkScatteringPass::CopyMediumTo(vtkScatteringPass* other) const
+{
+  other->SetExtinctionMode(this->ExtinctionMode);
+  other->SetOpticalDepth(this->OpticalDepth);
+  other->SetExtinction(this->Extinction);
+  other->SetAlbedo(this->Albedo);
+  other->SetAnisotropy(this->Anisotropy);
+  other->SetMaxDistance(this->MaxDistance);
+  other->SetScatteringScale(this->ScatteringScale);
+  other->SetScatteringOnly(this->ScatteringOnly);
+  other->SetTiming(this->Timing);
+  other->SetDelegatePass(this->DelegatePass);
+}
+
+void vtkScatteringPass::AdoptFrameResults(const vtkScatteringPass* other)
+{
+  this->LastFrameScattered = other->LastFrameScattered;
+  this->EffectiveExtinction = other->EffectiveExtinction;
+  this->Stages = other->Stages;
+  this->NumberOfRenderedProps = other->NumberOfRenderedProps;
+}
+
 vtkLightDepthMap* vtkScatteringPass::GetLightDepthMap()
 {
   return this->LightDepthMap;
 }
 
-void vtkScatteringPass::WarnOnce(const std::string& message)
+void vtkScatteringPass::WarnOnce(const std::string& message, const char* key)
 {
-  if (message != this->LastWarning)
+  if (this->Warned.insert(key ? key : message).second)
   {
     vtkWarningMacro(<< message);
-    this->LastWarning = message;
   }
+}
+
+int vtkScatteringPass::ClampTextureSize(const char* what, int size, const FrameInput& frame)
+{
+  if (size <= frame.MaxTextureSize)
+  {
+    return size;
+  }
+  this->WarnOnce(std::string(what) + " of " + std::to_string(size) +
+      " texels is larger than the largest texture this OpenGL makes: clamped to " +
+      std::to_string(frame.MaxTextureSize),
+    what);
+  return frame.MaxTextureSize;
 }
 
 void vtkScatteringPass::BeginStage(const char* name)

@@ -26,6 +26,10 @@
  * start on its plane: s is measured from there). With Extinction, Albedo or
  * ScatteringScale 0 the pass only copies the scene: no work the frame does not need.
  *
+ * Every parameter has a range (stated with it): a value outside it is clamped to the range
+ * with one warning naming the parameter, a NaN is refused with an error and the value kept
+ * (SetParameter); no parameter a setter takes can make a frame non-finite.
+ *
  * With Timing on, each stage is bracketed by glFinish and timed by the wall clock and by a
  * GL timer query (GetStageMilliseconds, GetStageTimerKind); off, nothing is measured.
  *
@@ -39,6 +43,7 @@
 #include "vtkSmartPointer.h" // for members
 
 #include <memory> // for std::unique_ptr
+#include <set>    // for WarnOnce
 #include <string> // for stage names
 #include <vector> // for stage times
 
@@ -80,7 +85,7 @@ public:
    * camera moves). EXTINCTION_ABSOLUTE: by Extinction, sigma_t per world unit.
    * GetEffectiveExtinction tells the sigma_t either gave in the last frame.
    */
-  vtkSetClampMacro(ExtinctionMode, int, EXTINCTION_RELATIVE, EXTINCTION_ABSOLUTE);
+  virtual void SetExtinctionMode(int mode);
   vtkGetMacro(ExtinctionMode, int);
   void SetExtinctionModeToRelative() { this->SetExtinctionMode(EXTINCTION_RELATIVE); }
   void SetExtinctionModeToAbsolute() { this->SetExtinctionMode(EXTINCTION_ABSOLUTE); }
@@ -95,7 +100,7 @@ public:
    * light, nearer ones more, and shafts read (chosen by looking at the built-in scenes and
    * users' scenes at 0.15 to 2; README, "Choosing the medium"). Range [0, 1e4]; 0 is vacuum.
    */
-  vtkSetClampMacro(OpticalDepth, double, 0.0, 1e4);
+  virtual void SetOpticalDepth(double depth);
   vtkGetMacro(OpticalDepth, double);
   ///@}
 
@@ -105,7 +110,7 @@ public:
    * EXTINCTION_ABSOLUTE. Default 0.05, range [0, 1e6]. 0 is vacuum: no scattering, no
    * attenuation.
    */
-  vtkSetClampMacro(Extinction, double, 0.0, 1e6);
+  virtual void SetExtinction(double sigmaT);
   vtkGetMacro(Extinction, double);
   ///@}
 
@@ -115,7 +120,7 @@ public:
 
   ///@{
   /// Single-scattering albedo rho = sigma_s / sigma_t. Default 1 (no absorption), range [0, 1].
-  vtkSetClampMacro(Albedo, double, 0.0, 1.0);
+  virtual void SetAlbedo(double albedo);
   vtkGetMacro(Albedo, double);
   ///@}
 
@@ -124,7 +129,7 @@ public:
    * Henyey-Greenstein anisotropy g: 0 scatters isotropically, g > 0 forward (brightest when
    * looking into the light). Default 0, range [-0.99, 0.99].
    */
-  vtkSetClampMacro(Anisotropy, double, -0.99, 0.99);
+  virtual void SetAnisotropy(double g);
   vtkGetMacro(Anisotropy, double);
   ///@}
 
@@ -133,7 +138,7 @@ public:
    * Longest distance from the eye over which light scatters, in world units; 0 means up to
    * the far clipping plane. Default 0, range [0, 1e30].
    */
-  vtkSetClampMacro(MaxDistance, double, 0.0, 1e30);
+  virtual void SetMaxDistance(double distance);
   vtkGetMacro(MaxDistance, double);
   ///@}
 
@@ -148,7 +153,7 @@ public:
    * is pi times the physical radiance of a white Lambertian surface (E / pi), so the composite
    * adds SurfaceShadingFactor (pi) times the scattering-only value. Range [0, 1e6].
    */
-  vtkSetClampMacro(ScatteringScale, double, 0.0, 1e6);
+  virtual void SetScatteringScale(double scale);
   vtkGetMacro(ScatteringScale, double);
   ///@}
 
@@ -231,9 +236,28 @@ protected:
   void BeginStage(const char* name);
   void EndStage();
 
+  /**
+   * Sets @p member to @p value and calls Modified when it changes: a NaN is refused with an
+   * error naming @p name (the value is kept); a value outside [@p min, @p max] is clamped, with
+   * a warning. The setters of every pass's parameters go through it.
+   */
+  template <typename T>
+  void SetParameter(const char* name, T value, T min, T max, T& member);
+
+  /// Gives @p other this pass's medium and output parameters (a pass standing in for it).
+  void CopyMediumTo(vtkScatteringPass* other) const;
+  /// Takes the last frame's results (scattered, sigma_t, stages, props) from @p other.
+  void AdoptFrameResults(const vtkScatteringPass* other);
+
   vtkLightDepthMap* GetLightDepthMap();
-  /// A warning, once until a different one is raised (not once per frame).
-  void WarnOnce(const std::string& message);
+  /**
+   * A warning, once: a message (or, given, a @p key for messages whose numbers vary) is not
+   * repeated until a parameter of the pass changes.
+   */
+  void WarnOnce(const std::string& message, const char* key = nullptr);
+  /// @p size, or the largest texture this OpenGL makes if that is smaller (with a warning
+  /// naming @p what).
+  int ClampTextureSize(const char* what, int size, const FrameInput& frame);
   vtkOpenGLRenderWindow* GetContext() { return this->Context; }
 
   int ExtinctionMode = EXTINCTION_RELATIVE;
@@ -261,7 +285,8 @@ private:
   vtkSmartPointer<vtkLightDepthMap> LightDepthMap;
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;
   std::string CompositeSource; ///< GetScatteredFractionSource() of the composite built
-  std::string LastWarning;
+  std::set<std::string> Warned; ///< WarnOnce's keys since WarnedAtMTime
+  vtkMTimeType WarnedAtMTime = 0;
   double EffectiveExtinction = 0.0;
   bool LastFrameScattered = false;
 
