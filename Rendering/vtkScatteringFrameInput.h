@@ -26,6 +26,9 @@ struct vtkScatteringPass::FrameInput
   pss::CameraFrustum Camera;
   glm::dvec3 LightDirection{ 0.0, 0.0, -1.0 }; ///< unit, the way the light travels
   glm::dvec3 Irradiance{ 1.0 };              ///< E = Intensity * DiffuseColor
+  /// False for a medium that only absorbs (albedo or ScatteringScale 0): the composite
+  /// attenuates, and the subclass's stages do not run.
+  bool InScattering = true;
   /// sigma_t per world unit: Extinction, or OpticalDepth along the longest view ray through
   /// the visible props (MediumScale.h).
   double SigmaT = 0.0;

@@ -210,8 +210,8 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
 
   FrameInput frame;
   frame.MaxTextureSize = gl.MaxTextureSize;
-  const bool scatter =
-    this->MakeFrameInput(s, width, height, frame) && this->PrepareScattering(s, frame);
+  const bool scatter = this->MakeFrameInput(s, width, height, frame) &&
+    (!frame.InScattering || this->PrepareScattering(s, frame));
   state->vtkglViewport(x, y, width, height);
   state->vtkglScissor(x, y, width, height);
   this->BeginStage("composite");
@@ -242,27 +242,30 @@ bool vtkScatteringPass::MakeFrameInput(
   const bool vacuum = this->ExtinctionMode == EXTINCTION_ABSOLUTE ? this->Extinction <= 0.0
                                                                    : this->OpticalDepth <= 0.0;
   this->EffectiveExtinction = 0.0;
-  if (vacuum || this->Albedo <= 0.0 || this->ScatteringScale <= 0.0)
+  if (vacuum)
   {
-    return false; // nothing scatters: copying the scene is the whole frame
+    return false; // no medium: copying the scene is the whole frame
   }
+  // A medium that scatters nothing (albedo 0, a pure absorber, or ScatteringScale 0) still
+  // attenuates: the composite runs without the subclass's stages.
+  frame.InScattering = this->Albedo > 0.0 && this->ScatteringScale > 0.0;
   vtkRenderer* renderer = s->GetRenderer();
-  vtkLight* light = vtkScatteringGeometry::FindScatteringLight(renderer);
-  if (!light)
+  vtkLight* light = frame.InScattering ? vtkScatteringGeometry::FindScatteringLight(renderer) : nullptr;
+  if (!light && frame.InScattering)
   {
     this->WarnOnce(vtkScatteringGeometry::DescribeMissingLight(renderer) +
         "; rendering without scattering", "no light");
     return false;
   }
-  if (light->GetPositional())
+  if (light && light->GetPositional())
   {
     this->WarnOnce("positional (point and spot) lights are not supported yet: rendering "
                    "without scattering");
     return false;
   }
   vtkCamera* camera = renderer->GetActiveCamera();
-  double direction[3];
-  if (!vtkScatteringGeometry::GetLightTravelDirection(light, direction))
+  double direction[3] = { 0.0, 0.0, -1.0 }; // for an absorbing medium, any
+  if (light && !vtkScatteringGeometry::GetLightTravelDirection(light, direction))
   {
     this->WarnOnce("the light's position and focal point coincide: it has no direction");
     return false;
@@ -278,8 +281,11 @@ bool vtkScatteringPass::MakeFrameInput(
       std::max(std::min(frame.Camera.Far, this->MaxDistance), 1.001 * frame.Camera.Near);
   }
   frame.LightDirection = glm::dvec3(direction[0], direction[1], direction[2]);
-  const double* color = light->GetDiffuseColor();
-  frame.Irradiance = light->GetIntensity() * glm::dvec3(color[0], color[1], color[2]);
+  if (light)
+  {
+    const double* color = light->GetDiffuseColor();
+    frame.Irradiance = light->GetIntensity() * glm::dvec3(color[0], color[1], color[2]);
+  }
 
   const glm::dmat4 worldToClip = ToGlm(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
   frame.ClipToEye = glm::translate(glm::dmat4(1.0), -frame.Camera.Eye) * glm::inverse(worldToClip);
@@ -349,6 +355,10 @@ void vtkScatteringPass::DiagnoseMedium(const FrameInput& frame)
       "opaque");
     return;
   }
+  if (!frame.InScattering)
+  {
+    return; // an absorbing medium: invisible in-scattering is what was asked for
+  }
   // The frame's far plane is already at MaxDistance where that is nearer.
   const double longest = frame.Camera.LongestRay();
   const glm::dvec3 scale = InScatteringScale(this, frame.Irradiance);
@@ -366,7 +376,10 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
 {
   vtkOpenGLState* state = this->Context->GetState();
   // Rebuilt only when the subclass's part changes (M, the method); the common parts are fixed.
-  const std::string fractionSource = this->GetScatteredFractionSource();
+  // A medium that only absorbs needs no fraction: none of the subclass's textures (whose
+  // samplers would otherwise share unit 0 with the scene's, an error at draw time).
+  const std::string fractionSource = frame.InScattering ? this->GetScatteredFractionSource()
+    : "float pssScatteredFraction(vec3 origin, vec3 omega, float s) { return 0.0; }\n";
   if (this->CompositeQuad && fractionSource != this->CompositeSource)
   {
     delete this->CompositeQuad;
@@ -414,7 +427,10 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   program->SetUniformf("pssSigmaT", float(frame.SigmaT));
   program->SetUniformf("pssAnisotropy", float(this->Anisotropy));
   program->SetUniformf("pssMaxDistance", float(this->MaxDistance));
-  this->SetScatteredFractionUniforms(program, frame);
+  if (frame.InScattering)
+  {
+    this->SetScatteredFractionUniforms(program, frame);
+  }
 
   vtkOpenGLState::ScopedglDepthMask depthMask(state);
   state->vtkglEnable(GL_DEPTH_TEST);
@@ -423,7 +439,10 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   state->vtkglClear(GL_DEPTH_BUFFER_BIT);
   this->CompositeQuad->Render();
 
-  this->FinishComposite();
+  if (frame.InScattering)
+  {
+    this->FinishComposite();
+  }
   depth->Deactivate();
   color->Deactivate();
 }

@@ -23,8 +23,10 @@
  * headlight (vtkScatteringGeometry::FindScatteringLight). Directional lights only for now: a
  * positional light or a degenerate configuration gets one warning and the frame is rendered
  * without scattering. Perspective and parallel cameras both work (a parallel camera's rays
- * start on its plane: s is measured from there). With Extinction, Albedo or
- * ScatteringScale 0 the pass only copies the scene: no work the frame does not need.
+ * start on its plane: s is measured from there). No work the frame does not need: with no
+ * medium (Extinction or OpticalDepth 0) the pass only copies the scene; a medium that only
+ * absorbs (Albedo or ScatteringScale 0) attenuates the scene, with no shadow map and no
+ * scattering light needed.
  *
  * Every parameter has a range (stated with it): a value outside it is clamped to the range
  * with one warning naming the parameter, a NaN is refused with an error and the value kept

@@ -57,6 +57,8 @@ const char* Usage = R"(usage: pss-render [flags]
                              the farthest corner of the visible bounds (the pass's default
                              mode, T = 1)
   --extinction S             the medium in world units: sigma_t S per unit (absolute mode)
+  --scene-scale K            the scene in another unit: props, camera and clipping range
+                             scaled by K about the origin, in [1e-12, 1e12]
   --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
   --method prefiltered|raymarch   --coefficients M  --shadow-map WxH  --precision 8|16|32
   --regions N  --steps N (raymarch)  --no-ringing-suppression  --no-shadows (raymarch:
@@ -196,7 +198,7 @@ int main(int argc, char* argv[])
     "--light-direction", "--light-intensity", "--light-color", "--extinction", "--optical-depth", "--albedo",
     "--anisotropy", "--max-distance", "--scattering-scale", "--method", "--coefficients",
     "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames",
-    "--rectification", "--rectified-map", "--preset" };
+    "--rectification", "--rectified-map", "--preset", "--scene-scale" };
   const std::vector<std::string> switches = { "--no-ringing-suppression", "--scattering-only",
     "--timing", "--help", "--no-shadows", "--parallel-projection" };
   try
@@ -296,6 +298,17 @@ int main(int argc, char* argv[])
       }
       renderer->GetActiveCamera()->SetClippingRange(r[0], r[1]);
     }
+    if (has("--scene-scale"))
+    {
+      // The whole scene in another unit: props, camera and clipping range scaled about the
+      // origin; the light's direction is a direction and stays.
+      const double k = Numbers("--scene-scale", flags["--scene-scale"], 1)[0];
+      if (!(k >= 1e-12 && k <= 1e12))
+      {
+        throw BadFlag("--scene-scale " + flags["--scene-scale"] + ": must be in [1e-12, 1e12]");
+      }
+      pss::scenes::ScaleScene(renderer, k);
+    }
     vtkLight* light = vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(0));
     light->SetPosition(-ld[0], -ld[1], -ld[2]);
     light->SetFocalPoint(0, 0, 0);
@@ -322,7 +335,7 @@ int main(int argc, char* argv[])
     // Sets a pass parameter and checks the pass kept it (it clamps or refuses bad values).
     const auto setChecked = [&](const char* f, double value, auto set, auto getBack) {
       set(value);
-      if (std::abs(getBack() - value) > 1e-12 * std::max(1.0, std::abs(value)))
+      if (!(std::abs(getBack() - value) <= 1e-12 * std::max(1.0, std::abs(value)))) // NaN too
       {
         throw BadFlag(std::string(f) + " " + flags[f] + ": out of range (the pass kept " +
           std::to_string(getBack()) + ")");
@@ -524,6 +537,19 @@ int main(int argc, char* argv[])
     {
       std::fprintf(stderr, "pss-render: could not write %s\n", output.c_str());
       return 1;
+    }
+    // The pass promises finite pixels at every extreme (issue 11): hold it to that.
+    vtkDataArray* pixels = image->GetPointData()->GetScalars();
+    vtkIdType nonFinite = 0;
+    for (vtkIdType i = 0; i < pixels->GetNumberOfValues(); ++i)
+    {
+      nonFinite += std::isfinite(pixels->GetVariantValue(i).ToDouble()) ? 0 : 1;
+    }
+    if (nonFinite > 0)
+    {
+      std::fprintf(stderr, "pss-render: error: %lld values of %s are not finite\n",
+        static_cast<long long>(nonFinite), output.c_str());
+      return 3;
     }
     const std::string methodName = !isPrefiltered ? method
       : prefiltered->GetLastFrameParallel()         ? "prefiltered, parallel camera"

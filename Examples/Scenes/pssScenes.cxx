@@ -15,6 +15,8 @@
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkProp3D.h"
+#include "vtkPropCollection.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
@@ -274,6 +276,30 @@ void ApplyCamera(const SceneDefaults& d, vtkRenderer* renderer)
   camera->SetViewUp(d.CameraViewUp);
   camera->SetViewAngle(d.CameraViewAngle);
   renderer->ResetCameraClippingRange();
+}
+
+void ScaleScene(vtkRenderer* renderer, double k)
+{
+  vtkCollectionSimpleIterator it;
+  renderer->GetViewProps()->InitTraversal(it);
+  while (vtkProp* p = renderer->GetViewProps()->GetNextProp(it))
+  {
+    if (auto* p3 = vtkProp3D::SafeDownCast(p))
+    {
+      const double* at = p3->GetPosition();
+      p3->SetPosition(k * at[0], k * at[1], k * at[2]);
+      const double* scale = p3->GetScale();
+      p3->SetScale(k * scale[0], k * scale[1], k * scale[2]);
+    }
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double* position = camera->GetPosition();
+  camera->SetPosition(k * position[0], k * position[1], k * position[2]);
+  const double* focal = camera->GetFocalPoint();
+  camera->SetFocalPoint(k * focal[0], k * focal[1], k * focal[2]);
+  camera->SetParallelScale(k * camera->GetParallelScale());
+  const double* range = camera->GetClippingRange();
+  camera->SetClippingRange(k * range[0], k * range[1]);
 }
 
 bool BuildScene(const std::string& name, vtkRenderer* renderer, SceneDefaults& defaults,

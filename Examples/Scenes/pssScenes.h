@@ -51,6 +51,13 @@ bool BuildScene(const std::string& name, vtkRenderer* renderer, SceneDefaults& d
 /// Sets the renderer's active camera from @p defaults and resets its clipping range.
 void ApplyCamera(const SceneDefaults& defaults, vtkRenderer* renderer);
 
+/**
+ * The renderer's scene in another unit: every vtkProp3D's position and scale, the active
+ * camera's position, focal point, parallel scale and clipping range multiplied by @p k (about
+ * the origin). Directional lights are directions and stay.
+ */
+void ScaleScene(vtkRenderer* renderer, double k);
+
 } // namespace scenes
 } // namespace pss
 

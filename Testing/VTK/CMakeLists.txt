@@ -87,6 +87,29 @@ foreach (case "spheres;0.0105" "scaffold;0.018" "colonnade;0.045" "forest;0.05")
   add_test(NAME Rendering.Accuracy.${scene}.parallel COMMAND TestScatteringAccuracy ${scene} ${bound} parallel)
 endforeach ()
 
+# The extremes and bad input (issue 11): every case finite, no GL error, the expected
+# messages once, and within its bound of the ray-marched reference (TestExtremeFrames.cxx).
+add_executable(TestExtremeFrames TestExtremeFrames.cxx)
+target_link_libraries(TestExtremeFrames PRIVATE pssScenes PSS::RenderingScattering
+  PSS::FiltersScattering VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
+  VTK::CommonDataModel VTK::opengl)
+vtk_module_autoinit(TARGETS TestExtremeFrames MODULES VTK::RenderingOpenGL2)
+foreach (case default extinction-0 extinction-1e-9 extinction-opaque albedo-0 albedo-1
+    anisotropy-backward anisotropy-forward scale-1e-06 scale-0.001 scale-1000 scale-1e+06
+    near-far-1e-7 light-0-deg-from-view light-0.01-deg-from-view light-179.99-deg-from-view
+    light-180-deg-from-view light-30-deg-from-view camera-inside-occluder camera-under-ground
+    m64-8bit window-1x1 window-3x2 window-161x97 window-over-max-texture map-over-max-texture
+    no-compute-shaders nan-parameters negative-parameters no-light headlight-only light-off
+    no-shadow-casters empty-renderer)
+  add_test(NAME Rendering.Extremes.${case} COMMAND TestExtremeFrames ${case})
+endforeach ()
+set_tests_properties(Rendering.Extremes.window-over-max-texture PROPERTIES
+  ENVIRONMENT PSS_SIMULATE_MAX_TEXTURE_SIZE=128)
+set_tests_properties(Rendering.Extremes.map-over-max-texture PROPERTIES
+  ENVIRONMENT PSS_SIMULATE_MAX_TEXTURE_SIZE=256)
+set_tests_properties(Rendering.Extremes.no-compute-shaders PROPERTIES
+  ENVIRONMENT PSS_SIMULATE_GL_VERSION=4.1)
+
 # Scenes a user brings, at the pass's defaults (issue 10): scales, volumes, translucency,
 # points, lines and labels, viewports and tiled screenshots.
 add_executable(TestUserScenes TestUserScenes.cxx)
