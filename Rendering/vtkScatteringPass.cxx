@@ -33,6 +33,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 
 namespace
@@ -292,12 +293,22 @@ bool vtkScatteringPass::MakeFrameInput(
 
   renderer->ComputeVisiblePropBounds(frame.SceneBounds);
   frame.HasSceneBounds = vtkMath::AreBoundsInitialized(frame.SceneBounds);
+  if (frame.HasSceneBounds &&
+    !std::all_of(frame.SceneBounds, frame.SceneBounds + 6, [](double b) { return std::isfinite(b); }))
+  {
+    // A prop with NaN or infinite points: its bounds would make the medium and the light's
+    // frustum NaN. The camera's clipping range stands in for them.
+    this->WarnOnce("the visible props' bounds are not finite (a prop has NaN or infinite "
+                   "coordinates): the medium and the light's frustum follow the clipping range",
+      "bounds");
+    frame.HasSceneBounds = false;
+  }
   frame.SigmaT = this->ExtinctionMode == EXTINCTION_ABSOLUTE
     ? this->Extinction
     : pss::ExtinctionFromOpticalDepth(this->OpticalDepth,
         frame.HasSceneBounds ? pss::DistanceToFarthestCorner(frame.Camera.Eye, frame.SceneBounds) : 0.0,
         frame.Camera.Far - frame.Camera.Near);
-  if (!(frame.SigmaT > 0.0))
+  if (!(frame.SigmaT > 0.0 && std::isfinite(frame.SigmaT)))
   {
     return false; // a scene without extent and a degenerate camera: vacuum
   }

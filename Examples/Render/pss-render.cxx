@@ -11,6 +11,9 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkMath.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkFloatArray.h"
@@ -21,6 +24,7 @@
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOutputWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPLYReader.h"
 #include "vtkPolyDataMapper.h"
@@ -117,6 +121,106 @@ bool EndsWith(const std::string& s, const std::string& suffix)
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+/**
+ * False, with a message, when a PLY file holds less data than its header declares. VTK 9.1's
+ * vtkPLYReader reads past the end of such a file and crashes (a truncated ASCII file with a
+ * large vertex count does it), and OpenImageIO and GLM have no mesh readers: this
+ * check of the header against the file's size is ours. ASCII: one line per element; binary: at
+ * least the fixed-size properties and each list's count.
+ */
+bool PlyIsComplete(const std::string& file, std::string& error)
+{
+  std::ifstream in(file, std::ios::binary);
+  std::string line, format;
+  long long needLines = 0, needBytes = 0, count = 0;
+  const std::map<std::string, int> sizes = { { "char", 1 }, { "uchar", 1 }, { "int8", 1 },
+    { "uint8", 1 }, { "short", 2 }, { "ushort", 2 }, { "int16", 2 }, { "uint16", 2 },
+    { "int", 4 }, { "uint", 4 }, { "int32", 4 }, { "uint32", 4 }, { "float", 4 },
+    { "float32", 4 }, { "double", 8 }, { "float64", 8 } };
+  const auto size = [&](const std::string& type) {
+    auto it = sizes.find(type);
+    return it == sizes.end() ? 0 : it->second;
+  };
+  while (std::getline(in, line))
+  {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "format")
+    {
+      words >> format;
+    }
+    else if (key == "element")
+    {
+      std::string name;
+      words >> name >> count;
+      if (count < 0 || count > (1LL << 40))
+      {
+        error = "its header declares " + std::to_string(count) + " " + name + " elements";
+        return false;
+      }
+      needLines += count;
+    }
+    else if (key == "property")
+    {
+      std::string type, countType;
+      words >> type;
+      needBytes += count * (type == "list" ? (words >> countType, size(countType)) : size(type));
+    }
+    else if (key == "end_header")
+    {
+      break;
+    }
+  }
+  if (format.empty())
+  {
+    error = "no PLY header with a format line";
+    return false;
+  }
+  if (format == "ascii")
+  {
+    long long lines = 0;
+    while (std::getline(in, line))
+    {
+      lines += line.find_first_not_of(" \t\r") != std::string::npos ? 1 : 0;
+    }
+    if (lines < needLines)
+    {
+      error = "truncated: its header declares " + std::to_string(needLines) +
+        " elements and it holds " + std::to_string(lines) + " lines of data";
+      return false;
+    }
+    return true;
+  }
+  const std::streamoff dataStart = in.tellg();
+  in.seekg(0, std::ios::end);
+  const long long bytes = static_cast<long long>(in.tellg() - dataStart);
+  if (dataStart < 0 || bytes < needBytes)
+  {
+    error = "truncated: its header declares at least " + std::to_string(needBytes) +
+      " bytes of data and it holds " + std::to_string(std::max(0LL, bytes));
+    return false;
+  }
+  return true;
+}
+
+/// Collects the error and warning messages of the objects it observes (a reader's).
+class MessageLog : public vtkCommand
+{
+public:
+  static MessageLog* New() { return new MessageLog; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    if (this->First.empty() && data)
+    {
+      this->First = static_cast<const char*>(data);
+    }
+    ++this->Count;
+  }
+  int Count = 0;
+  std::string First;
+};
+
 /// A mesh file as the scene: its surface, a light from above, the camera framing it.
 bool BuildMeshScene(const std::string& file, vtkRenderer* renderer, pss::scenes::SceneDefaults& d,
   std::string& error)
@@ -138,7 +242,15 @@ bool BuildMeshScene(const std::string& file, vtkRenderer* renderer, pss::scenes:
   else if (EndsWith(lower, ".vtk"))
     reader = open(vtkSmartPointer<vtkDataSetReader>::New());
   else if (EndsWith(lower, ".ply"))
+  {
+    std::string why;
+    if (!PlyIsComplete(file, why))
+    {
+      error = "--scene " + file + ": not a valid PLY file (" + why + ")";
+      return false;
+    }
     reader = open(vtkSmartPointer<vtkPLYReader>::New());
+  }
   else if (EndsWith(lower, ".obj"))
     reader = open(vtkSmartPointer<vtkOBJReader>::New());
   else if (EndsWith(lower, ".stl"))
@@ -148,13 +260,51 @@ bool BuildMeshScene(const std::string& file, vtkRenderer* renderer, pss::scenes:
     error = "--scene " + file + ": unknown mesh format (use .vtp .vtk .ply .obj .stl)";
     return false;
   }
+  // A corrupt or truncated file makes VTK's readers report errors or warnings and return
+  // what they could read: the scene would be part of the file, silently.
+  // vtkDataSetReader reads through an inner reader, whose messages reach only the output
+  // window: both are observed.
+  vtkNew<MessageLog> messages;
+  reader->AddObserver(vtkCommand::ErrorEvent, messages);
+  reader->AddObserver(vtkCommand::WarningEvent, messages);
+  vtkOutputWindow* output = vtkOutputWindow::GetInstance();
+  const unsigned long errorTag = output->AddObserver(vtkCommand::ErrorEvent, messages);
+  const unsigned long warningTag = output->AddObserver(vtkCommand::WarningEvent, messages);
   vtkNew<vtkDataSetSurfaceFilter> surface;
   surface->SetInputConnection(reader->GetOutputPort());
   surface->Update();
+  output->RemoveObserver(errorTag);
+  output->RemoveObserver(warningTag);
+  if (messages->Count > 0)
+  {
+    // "ERROR: In FILE, line N\nvtkReader (0x...): the message\n": the message.
+    std::string first = messages->First;
+    // ("Generic Warning: In FILE, line N\nthe message" where no object is named.)
+    const size_t at = first.find("): ");
+    const size_t newline = first.find('\n');
+    first = at != std::string::npos ? first.substr(at + 3)
+      : newline != std::string::npos ? first.substr(newline + 1)
+                                      : first;
+    first.erase(first.find_last_not_of(" \n") + 1);
+    error = "--scene " + file + ": the file is corrupt or truncated (the reader reported " +
+      std::to_string(messages->Count) + " problem(s); the first: " + first + ")";
+    return false;
+  }
   if (surface->GetOutput()->GetNumberOfCells() == 0)
   {
     error = "--scene " + file + ": no surface cells could be read";
     return false;
+  }
+  vtkPoints* points = surface->GetOutput()->GetPoints();
+  for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
+  {
+    const double* p = points->GetPoint(i);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      error = "--scene " + file + ": point " + std::to_string(i) +
+        " has non-finite coordinates (the file is corrupt)";
+      return false;
+    }
   }
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(surface->GetOutputPort());

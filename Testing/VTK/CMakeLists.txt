@@ -76,8 +76,12 @@ target_link_libraries(TestScatteringImageIO PRIVATE PSS::FiltersScattering VTK::
 add_test(NAME VTK.TestScatteringImageIO COMMAND TestScatteringImageIO ${pss_test_temp})
 add_test(NAME Rendering.RenderCLI
   COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:pss-render> -DWORKDIR=${pss_test_temp}
-    -DDATA=${PROJECT_SOURCE_DIR}/Data
+    -DDATA=${PROJECT_SOURCE_DIR}/Data -DPYTHON=${Python3_EXECUTABLE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderCLI.cmake)
+
+add_test(NAME Rendering.RenderCLI.Extremes
+  COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:pss-render> -DWORKDIR=${pss_test_temp}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderExtremes.cmake)
 
 # Parallel projection (issue 10): bounds on the defaults' relative RMSE against ray marching,
 # about 1.3 times what was measured (0.0080, 0.0135, 0.0339, 0.0371).

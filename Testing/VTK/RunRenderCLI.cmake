@@ -39,6 +39,29 @@ if (NOT rc EQUAL 0 OR NOT EXISTS "${WORKDIR}/cli-mesh.png" OR err MATCHES "no sc
 endif ()
 expect_failure(--scene --scene "${DATA}/generate_scaffold.py")
 
+# Missing and corrupt mesh files: exit non-zero, the message names the file. VTK 9.1's PLY
+# reader crashes on a truncated ASCII file: pss-render checks the header against the data.
+set(bad "${WORKDIR}/corrupt")
+file(MAKE_DIRECTORY "${bad}")
+expect_failure("${bad}/missing.ply" --scene "${bad}/missing.ply")
+execute_process(COMMAND head -c 4096 "${DATA}/porous_scaffold.vtk" OUTPUT_FILE "${bad}/truncated.vtk")
+file(WRITE "${bad}/truncated.ply" "ply\nformat ascii 1.0\nelement vertex 1000000\nproperty float x\n"
+  "property float y\nproperty float z\nend_header\n0 0 0\n1 1\n")
+file(WRITE "${bad}/truncated-binary.ply" "ply\nformat binary_little_endian 1.0\nelement vertex 500\n"
+  "property float x\nproperty float y\nproperty float z\nend_header\nabc")
+file(WRITE "${bad}/broken.stl" "solid s\n facet normal 0 0 1\n  outer loop\n   vertex 0 0\n")
+file(WRITE "${bad}/broken.obj" "v 0 0 0\nv 1 0 0\nf 1 2 999\nf -7 x 3\n")
+file(WRITE "${bad}/truncated.vtp" "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n"
+  "<PolyData><Piece NumberOfPoints=\"100\" NumberOfPolys=\"5\">\n<Points><DataArray")
+# A binary STL of 20 triangles whose coordinates are NaN (bytes 0xff).
+execute_process(COMMAND "${PYTHON}" -c
+  "import sys; sys.stdout.buffer.write(bytes(80) + (20).to_bytes(4, 'little') + bytes([255]) * 50 * 20)"
+  OUTPUT_FILE "${bad}/nan.stl")
+foreach (file truncated.vtk truncated.ply truncated-binary.ply broken.stl broken.obj truncated.vtp nan.stl)
+  expect_failure("${file}" --scene "${bad}/${file}")
+endforeach ()
+expect_failure(--albedo --albedo nan)
+
 foreach (format png exr)
   set(out "${WORKDIR}/cli-test.${format}")
   file(REMOVE "${out}")
