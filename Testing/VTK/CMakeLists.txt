@@ -114,6 +114,13 @@ set_tests_properties(Rendering.Extremes.map-over-max-texture PROPERTIES
 set_tests_properties(Rendering.Extremes.no-compute-shaders PROPERTIES
   ENVIRONMENT PSS_SIMULATE_GL_VERSION=4.1)
 
+# 1,000 frames in one process: no GL error, no leak of GL objects or memory (TestSoak.cxx).
+add_executable(TestSoak TestSoak.cxx)
+target_link_libraries(TestSoak PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
+  VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::opengl)
+vtk_module_autoinit(TARGETS TestSoak MODULES VTK::RenderingOpenGL2)
+add_test(NAME Rendering.Soak COMMAND TestSoak 1000)
+
 # Scenes a user brings, at the pass's defaults (issue 10): scales, volumes, translucency,
 # points, lines and labels, viewports and tiled screenshots.
 add_executable(TestUserScenes TestUserScenes.cxx)
