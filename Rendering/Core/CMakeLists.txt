@@ -12,6 +12,7 @@ set(pss_core_sources
   ReprojectionRectification.cxx
   ScatteringOracle.cxx
   ScatteringPhysics.cxx
+  SceneLight.cxx
   TransmittanceWeights.cxx)
 set(pss_core_headers
   EpipolarGeometry.h
@@ -25,6 +26,7 @@ set(pss_core_headers
   ReprojectionRectification.h
   ScatteringOracle.h
   ScatteringPhysics.h
+  SceneLight.h
   TransmittanceWeights.h)
 
 add_library(pssScatteringCore ${pss_core_sources} ${pss_core_headers})

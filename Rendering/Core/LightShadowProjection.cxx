@@ -4,6 +4,9 @@
 #include <array>
 #include <limits>
 
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
 namespace pss
 {
 namespace
@@ -78,6 +81,68 @@ DirectionalShadowProjection MakeDirectionalShadowProjection(const CameraFrustum&
   // glm is column-major: element [column][row].
   s.WorldToClip = glm::transpose(glm::dmat4(rx, ry, rz, glm::dvec4(0, 0, 0, 1)));
   return s;
+}
+
+int CubeFaceOf(const glm::dvec3& q)
+{
+  const glm::dvec3 a = glm::abs(q);
+  if (a.x >= a.y && a.x >= a.z)
+  {
+    return q.x >= 0.0 ? 0 : 1;
+  }
+  if (a.y >= a.z)
+  {
+    return q.y >= 0.0 ? 2 : 3;
+  }
+  return q.z >= 0.0 ? 4 : 5;
+}
+
+std::vector<PositionalShadowFace> MakePositionalShadowFaces(
+  const SceneLight& light, const CameraFrustum& camera, const double* sceneBounds)
+{
+  // The points whose distance from the light bounds the depth range.
+  std::vector<glm::dvec3> points;
+  for (const glm::dvec3& c : camera.CornerPoints(camera.Near, camera.Far))
+  {
+    points.push_back(c);
+  }
+  if (sceneBounds)
+  {
+    for (int i = 0; i < 8; ++i)
+    {
+      points.push_back({ sceneBounds[i & 1], sceneBounds[2 + ((i >> 1) & 1)], sceneBounds[4 + ((i >> 2) & 1)] });
+    }
+  }
+  double farthest = 0.0;
+  for (const glm::dvec3& p : points)
+  {
+    farthest = std::max(farthest, glm::length(p - light.Position));
+  }
+  const double far = 1.01 * std::max(farthest, 1e-12);
+  const double near = 1e-4 * far;
+
+  const std::array<glm::dvec3, 6> axes = { glm::dvec3(1, 0, 0), glm::dvec3(-1, 0, 0),
+    glm::dvec3(0, 1, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1), glm::dvec3(0, 0, -1) };
+  const std::array<glm::dvec3, 6> ups = { glm::dvec3(0, -1, 0), glm::dvec3(0, -1, 0),
+    glm::dvec3(0, 0, 1), glm::dvec3(0, 0, -1), glm::dvec3(0, -1, 0), glm::dvec3(0, -1, 0) };
+  // A cube face spans up to acos(1 / sqrt(3)) = 54.7 degrees from its axis.
+  const double faceHalfAngle = std::acos(1.0 / std::sqrt(3.0));
+  const double cone = light.Type == LightType::Spot ? light.ConeAngle * 3.14159265358979323846 / 180.0 : 10.0;
+  std::vector<PositionalShadowFace> faces;
+  for (int f = 0; f < 6; ++f)
+  {
+    const double angle = std::acos(std::clamp(glm::dot(axes[f], light.Direction), -1.0, 1.0));
+    if (light.Type == LightType::Spot && angle > cone + faceHalfAngle)
+    {
+      continue; // the cone does not reach this face
+    }
+    PositionalShadowFace face;
+    face.Face = f;
+    face.WorldToClip = glm::perspective(glm::half_pi<double>(), 1.0, near, far) *
+      glm::lookAt(light.Position, light.Position + axes[f], ups[f]);
+    faces.push_back(face);
+  }
+  return faces;
 }
 
 } // namespace pss

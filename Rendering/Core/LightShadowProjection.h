@@ -15,8 +15,11 @@
  */
 
 #include "EpipolarGeometry.h"
+#include "SceneLight.h"
 
 #include <glm/glm.hpp>
+
+#include <vector>
 
 namespace pss
 {
@@ -43,6 +46,32 @@ struct DirectionalShadowProjection
  */
 DirectionalShadowProjection MakeDirectionalShadowProjection(const CameraFrustum& camera,
   const glm::dvec3& lightDirection, const double* sceneBounds, double pad = 0.01);
+
+/**
+ * One face of a positional light's shadow maps: a 90-degree perspective frustum from the light
+ * along one of the world axes +x, -x, +y, -y, +z, -z (Face 0 to 5), the faces of a cube map
+ * around it. A point light needs all six; a spot those its cone reaches (Sec. 6.2: an
+ * omnidirectional source as several spotlights). Window depth is the perspective depth of the
+ * face: monotonic along each light ray, so a point is lit when its depth is at most the stored
+ * one.
+ */
+struct PositionalShadowFace
+{
+  int Face = 0;
+  glm::dmat4 WorldToClip{ 1.0 };
+};
+
+/// The major axis of @p q as a face index (0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z).
+int CubeFaceOf(const glm::dvec3& q);
+
+/**
+ * The shadow faces of a positional @p light that can shadow what @p camera sees: near and far
+ * planes from the light to the nearest and farthest of the scene box's and the camera
+ * frustum's corners (the far plane beyond them, the near one at least 1e-4 of the far
+ * distance). @p sceneBounds as in MakeDirectionalShadowProjection, or nullptr.
+ */
+std::vector<PositionalShadowFace> MakePositionalShadowFaces(
+  const SceneLight& light, const CameraFrustum& camera, const double* sceneBounds);
 
 } // namespace pss
 

@@ -14,6 +14,7 @@ add_executable(pssCoreTests
   TestRectificationChoice.cxx
   TestReprojectionRectification.cxx
   TestScatteringOracle.cxx
+  TestSceneLight.cxx
   TestSliceCount.cxx
   TestTransmittanceWeights.cxx)
 target_link_libraries(pssCoreTests PRIVATE PSS::ScatteringCore GTest::gtest_main)

@@ -67,3 +67,37 @@ TEST(LightShadowProjection, TightAroundTheSceneAndReachesUpstreamBlockers)
   const double away[6] = { 500, 501, 0, 1, 500, 501 };
   EXPECT_FALSE(MakeDirectionalShadowProjection(camera, light, away).HasBlockers);
 }
+
+TEST(PositionalShadowFaces, EveryPointIsInsideItsCubeFace)
+{
+  pss::SceneLight point;
+  point.Type = pss::LightType::Point;
+  point.Position = { 1.0, 2.0, -0.5 };
+  const pss::CameraFrustum camera = pss::CameraFrustum::LookAt(
+    { 0, 4, 11 }, { 0, 1, 0 }, { 0, 1, 0 }, 40.0, 16.0 / 9.0, 0.5, 30.0);
+  const double bounds[6] = { -15, 15, 0, 3, -15, 15 };
+  const std::vector<pss::PositionalShadowFace> faces =
+    pss::MakePositionalShadowFaces(point, camera, bounds);
+  ASSERT_EQ(faces.size(), 6u);
+  for (int i = 0; i < 1000; ++i)
+  {
+    // Points spread over the scene box (a fixed pseudo-random sequence).
+    const glm::dvec3 x(-15.0 + 30.0 * std::fmod(i * 0.618034, 1.0), 3.0 * std::fmod(i * 0.414214, 1.0),
+      -15.0 + 30.0 * std::fmod(i * 0.732051, 1.0));
+    const int f = pss::CubeFaceOf(x - point.Position);
+    const glm::dvec4 clip = faces[f].WorldToClip * glm::dvec4(x, 1.0);
+    ASSERT_GT(clip.w, 0.0);
+    const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+    EXPECT_LE(std::abs(ndc.x), 1.0 + 1e-9);
+    EXPECT_LE(std::abs(ndc.y), 1.0 + 1e-9);
+    EXPECT_LE(std::abs(ndc.z), 1.0) << "within the depth range";
+  }
+  // A narrow spot pointing down reaches only the -y face and the four side faces' edges.
+  pss::SceneLight spot = point;
+  spot.Type = pss::LightType::Spot;
+  spot.Direction = { 0, -1, 0 };
+  spot.ConeAngle = 20.0;
+  const auto spotFaces = pss::MakePositionalShadowFaces(spot, camera, bounds);
+  ASSERT_EQ(spotFaces.size(), 1u);
+  EXPECT_EQ(spotFaces[0].Face, 3);
+}

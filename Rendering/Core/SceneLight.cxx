@@ -1,0 +1,167 @@
+#include "SceneLight.h"
+
+#include "ScatteringPhysics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace pss
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+/// Adaptive Simpson on [a, b] (the classic recursion with Richardson's correction).
+double Simpson(const std::function<double(double)>& f, double a, double b, double fa, double fm,
+  double fb, double whole, double tolerance, int depth)
+{
+  const double m = 0.5 * (a + b);
+  const double lm = 0.5 * (a + m), rm = 0.5 * (m + b);
+  const double flm = f(lm), frm = f(rm);
+  const double left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
+  const double right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
+  const double delta = left + right - whole;
+  if (depth <= 0 || std::abs(delta) <= 15.0 * tolerance)
+  {
+    return left + right + delta / 15.0;
+  }
+  return Simpson(f, a, m, fa, flm, fm, left, 0.5 * tolerance, depth - 1) +
+    Simpson(f, m, b, fm, frm, fb, right, 0.5 * tolerance, depth - 1);
+}
+
+double Integrate(const std::function<double(double)>& f, double a, double b, double tolerance)
+{
+  // Eight panels first, so that a narrow peak (a point light close to the ray) is not missed
+  // by the first estimate.
+  double sum = 0.0;
+  const int panels = 8;
+  for (int i = 0; i < panels; ++i)
+  {
+    const double x0 = a + (b - a) * i / panels, x1 = a + (b - a) * (i + 1) / panels;
+    const double f0 = f(x0), fm = f(0.5 * (x0 + x1)), f1 = f(x1);
+    const double whole = (x1 - x0) / 6.0 * (f0 + 4.0 * fm + f1);
+    sum += Simpson(f, x0, x1, f0, fm, f1, whole, tolerance / panels, 40);
+  }
+  return sum;
+}
+}
+
+glm::dvec3 SceneLight::TravelDirectionAt(const glm::dvec3& x) const
+{
+  if (!this->IsPositional())
+  {
+    return this->Direction;
+  }
+  const glm::dvec3 d = x - this->Position;
+  const double length = glm::length(d);
+  return length > 0.0 ? d / length : this->Direction;
+}
+
+double SceneLight::DistanceTo(const glm::dvec3& x) const
+{
+  return this->IsPositional() ? glm::length(x - this->Position) : 0.0;
+}
+
+double SceneLight::FalloffAt(const glm::dvec3& x) const
+{
+  if (!this->IsPositional())
+  {
+    return 1.0;
+  }
+  const double d = glm::length(x - this->Position);
+  double a = 1.0;
+  if (this->Type == LightType::Spot)
+  {
+    const double cosAlpha = d > 0.0 ? glm::dot(x - this->Position, this->Direction) / d : 1.0;
+    if (cosAlpha < std::cos(this->ConeAngle * Pi / 180.0))
+    {
+      return 0.0;
+    }
+    a = std::pow(std::max(cosAlpha, 0.0), this->Exponent);
+  }
+  const double denominator = this->Attenuation.x + this->Attenuation.y * d + this->Attenuation.z * d * d;
+  return denominator > 0.0 ? a / denominator : 0.0;
+}
+
+std::vector<glm::dvec2> SceneLight::InsideIntervals(
+  const glm::dvec3& origin, const glm::dvec3& omega, double s) const
+{
+  if (this->Type != LightType::Spot)
+  {
+    return { { 0.0, s } };
+  }
+  // Points inside the cone: f(t) = (q.a)^2 - c^2 |q|^2 >= 0 with q.a >= 0, q = origin - P +
+  // t omega; f is a quadratic in t, and its roots (with t = 0 and s) split [0, s] into
+  // pieces each wholly inside or outside. Test each piece's midpoint.
+  const double c = std::cos(this->ConeAngle * Pi / 180.0);
+  const glm::dvec3 q0 = origin - this->Position;
+  const double qa = glm::dot(q0, this->Direction), wa = glm::dot(omega, this->Direction);
+  const double A = wa * wa - c * c;
+  const double B = 2.0 * (qa * wa - c * c * glm::dot(q0, omega));
+  const double C = qa * qa - c * c * glm::dot(q0, q0);
+  std::vector<double> cuts = { 0.0, s };
+  if (std::abs(A) > 1e-14)
+  {
+    const double disc = B * B - 4.0 * A * C;
+    if (disc >= 0.0)
+    {
+      const double root = std::sqrt(disc);
+      for (const double t : { (-B - root) / (2.0 * A), (-B + root) / (2.0 * A) })
+      {
+        if (t > 0.0 && t < s)
+        {
+          cuts.push_back(t);
+        }
+      }
+    }
+  }
+  else if (std::abs(B) > 1e-300)
+  {
+    const double t = -C / B;
+    if (t > 0.0 && t < s)
+    {
+      cuts.push_back(t);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  std::vector<glm::dvec2> inside;
+  for (size_t i = 0; i + 1 < cuts.size(); ++i)
+  {
+    const double mid = 0.5 * (cuts[i] + cuts[i + 1]);
+    if (cuts[i + 1] > cuts[i] && this->FalloffAt(origin + mid * omega) > 0.0)
+    {
+      inside.push_back({ cuts[i], cuts[i + 1] });
+    }
+  }
+  return inside;
+}
+
+glm::dvec3 UnshadowedInScattering(const SceneLight& light, const glm::dvec3& origin,
+  const glm::dvec3& omega, double s, double sigmaT, double g, double tolerance)
+{
+  if (!(s > 0.0) || !(sigmaT > 0.0))
+  {
+    return glm::dvec3(0.0);
+  }
+  if (!light.IsPositional())
+  {
+    return light.Irradiance * HenyeyGreensteinPhase(g, glm::dot(light.Direction, -omega)) *
+      OneMinusExp(sigmaT * s);
+  }
+  const auto integrand = [&](double t) {
+    const glm::dvec3 x = origin + t * omega;
+    const double phase = HenyeyGreensteinPhase(g, glm::dot(light.TravelDirectionAt(x), -omega));
+    return sigmaT * phase * light.FalloffAt(x) * std::exp(-sigmaT * (light.DistanceTo(x) + t));
+  };
+  double sum = 0.0;
+  for (const glm::dvec2& interval : light.InsideIntervals(origin, omega, s))
+  {
+    // The tolerance relative to a first estimate of the interval's integral.
+    const double scale = std::abs(Integrate(integrand, interval.x, interval.y, 1e-3)) + 1e-300;
+    sum += Integrate(integrand, interval.x, interval.y, tolerance * scale);
+  }
+  return light.Irradiance * sum;
+}
+
+} // namespace pss

@@ -1,0 +1,116 @@
+// The core's light model (SceneLight.h): VTK's falloff, the cone, and the exact unshadowed
+// in-scattering against closed forms.
+#include "SceneLight.h"
+
+#include "ScatteringPhysics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+pss::SceneLight PointLight(const glm::dvec3& position, const glm::dvec3& attenuation)
+{
+  pss::SceneLight light;
+  light.Type = pss::LightType::Point;
+  light.Position = position;
+  light.Attenuation = attenuation;
+  return light;
+}
+}
+
+TEST(SceneLight, FalloffIsVtksSurfaceShading)
+{
+  pss::SceneLight spot = PointLight({ 0, 0, 0 }, { 0.5, 0.25, 0.125 });
+  spot.Type = pss::LightType::Spot;
+  spot.Direction = { 0, 0, 1 };
+  spot.ConeAngle = 30.0;
+  spot.Exponent = 2.0;
+  const glm::dvec3 x(0.0, std::sin(0.3), std::cos(0.3)); // 0.3 rad = 17.2 deg off the axis
+  const double d = 2.0;
+  EXPECT_NEAR(spot.FalloffAt(d * x), std::pow(std::cos(0.3), 2.0) / (0.5 + 0.25 * d + 0.125 * d * d), 1e-14);
+  EXPECT_EQ(spot.FalloffAt({ 0.0, 1.0, 1.0 }), 0.0) << "45 degrees is outside a 30-degree cone";
+  EXPECT_EQ(spot.FalloffAt({ 0.0, 0.0, -1.0 }), 0.0) << "behind the spot";
+  const pss::SceneLight point = PointLight({ 1, 2, 3 }, { 0, 0, 1 });
+  EXPECT_NEAR(point.FalloffAt({ 1, 2, 5 }), 0.25, 1e-15) << "inverse square";
+  EXPECT_NEAR(glm::length(point.TravelDirectionAt({ 4, 6, 3 }) - glm::dvec3(0.6, 0.8, 0.0)), 0.0, 1e-15);
+  pss::SceneLight sun;
+  EXPECT_EQ(sun.FalloffAt({ 7, 8, 9 }), 1.0);
+  EXPECT_EQ(sun.DistanceTo({ 7, 8, 9 }), 0.0);
+}
+
+TEST(SceneLight, DirectionalMatchesTheClosedForm)
+{
+  pss::SceneLight sun;
+  sun.Direction = glm::normalize(glm::dvec3(0.3, -0.8, -0.5));
+  sun.Irradiance = { 1.0, 0.5, 0.25 };
+  const glm::dvec3 omega = glm::normalize(glm::dvec3(0.1, 0.2, -1.0));
+  const glm::dvec3 got = pss::UnshadowedInScattering(sun, { 0, 0, 0 }, omega, 7.0, 0.3, 0.4);
+  const double expected = pss::HenyeyGreensteinPhase(0.4, glm::dot(sun.Direction, -omega)) *
+    pss::OneMinusExp(0.3 * 7.0);
+  EXPECT_NEAR(got.x, expected, 1e-15);
+  EXPECT_NEAR(got.z, 0.25 * expected, 1e-15);
+}
+
+TEST(SceneLight, InverseSquarePointLightMatchesTheClosedForm)
+{
+  // A ray passing a point light at distance h, closest at t0, in a thin medium: the
+  // integrand is sigma_t / (4 pi (h^2 + (t - t0)^2)) (isotropic, exp -> 1), whose integral
+  // is sigma_t (atan((s - t0) / h) + atan(t0 / h)) / (4 pi h).
+  const double h = 0.5, t0 = 3.0, s = 10.0, sigma = 1e-9;
+  const pss::SceneLight light = PointLight({ t0, h, 0.0 }, { 0, 0, 1 });
+  const double got = pss::UnshadowedInScattering(light, { 0, 0, 0 }, { 1, 0, 0 }, s, sigma, 0.0).x;
+  const double expected = sigma * (std::atan((s - t0) / h) + std::atan(t0 / h)) / (4.0 * Pi * h);
+  EXPECT_NEAR(got / expected, 1.0, 1e-7);
+}
+
+TEST(SceneLight, AttenuationOnTheWayFromTheLightMatchesTheClosedForm)
+{
+  // A ray starting at the light, no distance falloff: d = t, and the integral of
+  // sigma_t f exp(-2 sigma_t t) is f (1 - exp(-2 sigma_t s)) / 2.
+  const pss::SceneLight light = PointLight({ 0, 0, 0 }, { 1, 0, 0 });
+  const double sigma = 0.7, s = 3.0, g = 0.5;
+  const glm::dvec3 omega(0, 0, 1);
+  const double got = pss::UnshadowedInScattering(light, { 0, 0, 0 }, omega, s, sigma, g).x;
+  // The light travels along omega, towards the camera is -omega: cos = -1.
+  const double expected = pss::HenyeyGreensteinPhase(g, -1.0) * 0.5 * pss::OneMinusExp(2.0 * sigma * s);
+  EXPECT_NEAR(got / expected, 1.0, 1e-9);
+}
+
+TEST(SceneLight, SpotConeIntervals)
+{
+  pss::SceneLight spot = PointLight({ 0, 0, 0 }, { 1, 0, 0 });
+  spot.Type = pss::LightType::Spot;
+  spot.Direction = { 0, 0, 1 };
+  spot.ConeAngle = 45.0;
+  spot.Exponent = 0.0;
+  // A ray along x at z = 2 crosses the 45-degree cone at x = -2 and x = 2.
+  const auto inside = spot.InsideIntervals({ -5, 0, 2 }, { 1, 0, 0 }, 10.0);
+  ASSERT_EQ(inside.size(), 1u);
+  EXPECT_NEAR(inside[0].x, 3.0, 1e-12);
+  EXPECT_NEAR(inside[0].y, 7.0, 1e-12);
+  // A ray that never enters the cone (behind the spot) scatters nothing.
+  EXPECT_TRUE(spot.InsideIntervals({ -5, 0, -2 }, { 1, 0, 0 }, 10.0).empty());
+  EXPECT_EQ(pss::UnshadowedInScattering(spot, { -5, 0, -2 }, { 1, 0, 0 }, 10.0, 0.3, 0.0).x, 0.0);
+  // Inside the cone, exponent 0: the point light's integrand on [3, 7] only.
+  const pss::SceneLight point = PointLight({ 0, 0, 0 }, { 1, 0, 0 });
+  const double inSpot = pss::UnshadowedInScattering(spot, { -5, 0, 2 }, { 1, 0, 0 }, 10.0, 0.3, 0.2).x;
+  const double pointPart = pss::UnshadowedInScattering(point, { -2, 0, 2 }, { 1, 0, 0 }, 4.0, 0.3, 0.2).x *
+    std::exp(-0.3 * 3.0); // the first 3 units' transmittance
+  EXPECT_NEAR(inSpot / pointPart, 1.0, 1e-8);
+}
+
+TEST(SceneLight, FiniteAtTheExtremes)
+{
+  const pss::SceneLight light = PointLight({ 0, 0, 0 }, { 0, 0, 1 });
+  // The ray through the light itself (1/d^2 unbounded at one point), and huge optical depths.
+  for (const double sigma : { 1e-9, 1.0, 1e4 })
+  {
+    const double v = pss::UnshadowedInScattering(light, { -1, 0, 0 }, { 1, 0, 0 }, 2.0, sigma, 0.9).x;
+    EXPECT_TRUE(std::isfinite(v)) << sigma;
+    EXPECT_GE(v, 0.0);
+  }
+}
