@@ -9,6 +9,10 @@
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkRayMarchedScatteringPass.h"
+#include "vtkLight.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkScatteringGeometry.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
@@ -154,16 +158,29 @@ void vtkPrefilteredScatteringPass::ApplyPreset(int preset)
 void vtkPrefilteredScatteringPass::Render(const vtkRenderState* s)
 {
   const pss::gl::Capabilities gl = pss::gl::QueryCapabilities();
-  this->LastFrameRayMarched = !gl.HasComputeShaders();
+  vtkLight* light = vtkScatteringGeometry::FindScatteringLight(s->GetRenderer());
+  const bool positional = light && light->GetPositional();
+  this->LastFrameRayMarched = !gl.HasComputeShaders() || positional;
   if (!this->LastFrameRayMarched)
   {
     this->Superclass::Render(s);
     return;
   }
-  this->WarnOnce("OpenGL " + gl.VersionString() +
-      " has no compute shaders (4.3 and later have them), which the prefilter needs: "
-      "ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
-    "no compute");
+  if (!gl.HasComputeShaders())
+  {
+    this->WarnOnce("OpenGL " + gl.VersionString() +
+        " has no compute shaders (4.3 and later have them), which the prefilter needs: "
+        "ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
+      "no compute");
+  }
+  else
+  {
+    // Sec. 6.2's rectification around a light's position is not built yet (issue 12): the
+    // reference renders these lights, correctly and at its cost.
+    this->WarnOnce("the prefiltered method does not handle positional (spot and point) lights "
+                   "yet: ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
+      "positional");
+  }
   if (!this->Fallback)
   {
     this->Fallback = vtkSmartPointer<vtkRayMarchedScatteringPass>::New();

@@ -164,9 +164,11 @@ public:
   long long GetTextureMemoryBytes() override;
 
   /**
-   * True if the last frame was ray marched because this OpenGL has no compute shaders
-   * (below 4.3, or PSS_SIMULATE_GL_VERSION lowers it): the pass then says so once and renders
-   * through a vtkRayMarchedScatteringPass with the same medium, at its default steps.
+   * True if the last frame was ray marched: because this OpenGL has no compute shaders (below
+   * 4.3, or PSS_SIMULATE_GL_VERSION lowers it), or because the scattering light is positional
+   * (spot or point: the prefiltered method does not handle them yet). The pass then says so
+   * once and renders through a vtkRayMarchedScatteringPass with the same medium, at its
+   * default steps.
    */
   vtkGetMacro(LastFrameRayMarched, bool);
 

@@ -9,9 +9,12 @@
 
 #include "pssCompositeRayMarched.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 vtkStandardNewMacro(vtkRayMarchedScatteringPass);
 
@@ -33,8 +36,29 @@ bool vtkRayMarchedScatteringPass::PrepareScattering(const vtkRenderState*, const
     return true; // no shadow map needed
   }
   // The shadow map depends on what the frame key holds only.
-  if (frame.Key == this->ShadowMapKey && this->GetLightDepthMap()->GetDepthTexture())
+  const bool mapsExist = frame.Light.IsPositional()
+    ? this->FaceMaps.size() == frame.Faces.size() && !this->FaceMaps.empty()
+    : this->GetLightDepthMap()->GetDepthTexture() != nullptr;
+  if (frame.Key == this->ShadowMapKey && mapsExist)
   {
+    return true;
+  }
+  if (frame.Light.IsPositional())
+  {
+    const int size = this->ClampTextureSize("a shadow face's size",
+      this->ShadowMapSize[0] > 0 ? this->ShadowMapSize[0] : 1024, frame);
+    this->FaceMaps.resize(frame.Faces.size());
+    this->BeginStage("shadow map");
+    for (size_t f = 0; f < frame.Faces.size(); ++f)
+    {
+      if (!this->FaceMaps[f])
+      {
+        this->FaceMaps[f] = vtkSmartPointer<vtkLightDepthMap>::New();
+      }
+      this->FaceMaps[f]->Render(frame.Renderer, frame.Faces[f].WorldToClip, size, size);
+    }
+    this->EndStage();
+    this->ShadowMapKey = frame.Key;
     return true;
   }
   const int width = this->ClampTextureSize(
@@ -57,6 +81,39 @@ std::string vtkRayMarchedScatteringPass::GetScatteredFractionSource()
 void vtkRayMarchedScatteringPass::SetScatteredFractionUniforms(
   vtkShaderProgram* program, const FrameInput& frame)
 {
+  const pss::SceneLight& light = frame.Light;
+  program->SetUniformi("pssPositional", light.IsPositional() ? 1 : 0);
+  if (light.IsPositional())
+  {
+    const glm::vec3 position(light.Position - frame.Camera.Eye);
+    const glm::vec3 axis(light.Direction);
+    const glm::vec3 attenuation(light.Attenuation);
+    program->SetUniform3f("pssLightPosition", glm::value_ptr(position));
+    program->SetUniform3f("pssSpotAxis", glm::value_ptr(axis));
+    program->SetUniformf("pssSpotCos",
+      light.Type == pss::LightType::Spot ? float(std::cos(glm::radians(light.ConeAngle))) : -2.0f);
+    program->SetUniformf("pssSpotExponent", float(light.Exponent));
+    program->SetUniform3f("pssAttenuation", glm::value_ptr(attenuation));
+    int slots[6] = { -1, -1, -1, -1, -1, -1 };
+    std::vector<float> matrices(16 * 6, 0.0f);
+    this->BoundFaces = 0;
+    for (size_t i = 0; i < frame.Faces.size() && this->Shadows; ++i)
+    {
+      const int face = frame.Faces[i].Face;
+      slots[face] = int(i);
+      const glm::mat4 eyeToClip(frame.Faces[i].WorldToClip * glm::translate(glm::dmat4(1.0), frame.Camera.Eye));
+      std::copy(glm::value_ptr(eyeToClip), glm::value_ptr(eyeToClip) + 16, matrices.begin() + 16 * face);
+      vtkTextureObject* depth = this->FaceMaps[i]->GetDepthTexture();
+      depth->Activate();
+      program->SetUniformi(("pssFaceDepth" + std::to_string(i)).c_str(), depth->GetTextureUnit());
+      ++this->BoundFaces;
+    }
+    program->SetUniform1iv("pssFaceSlot", 6, slots);
+    program->SetUniformMatrix4x4v("pssFaceEyeToClip", 6, matrices.data());
+    program->SetUniformi("pssSteps", this->StepCount);
+    program->SetUniformi("pssShadows", this->Shadows ? 1 : 0);
+    return;
+  }
   if (vtkTextureObject* lightDepth = this->Shadows ? this->GetLightDepthMap()->GetDepthTexture() : nullptr)
   {
     lightDepth->Activate();
@@ -70,10 +127,29 @@ void vtkRayMarchedScatteringPass::SetScatteredFractionUniforms(
 
 void vtkRayMarchedScatteringPass::FinishComposite()
 {
+  for (int i = 0; i < this->BoundFaces; ++i)
+  {
+    this->FaceMaps[i]->GetDepthTexture()->Deactivate();
+  }
+  if (this->BoundFaces > 0)
+  {
+    this->BoundFaces = 0;
+    return;
+  }
   if (this->Shadows)
   {
     this->GetLightDepthMap()->GetDepthTexture()->Deactivate();
   }
+}
+
+void vtkRayMarchedScatteringPass::ReleaseScatteringResources(vtkWindow* w, bool)
+{
+  for (vtkLightDepthMap* map : this->FaceMaps)
+  {
+    map->ReleaseGraphicsResources(w);
+  }
+  this->FaceMaps.clear();
+  this->ShadowMapKey.clear();
 }
 
 void vtkRayMarchedScatteringPass::PrintSelf(ostream& os, vtkIndent indent)

@@ -10,6 +10,12 @@
  * the speed baseline. Its cost grows with StepCount per pixel. The shadow map is rendered
  * again only when light, geometry, camera, size or parameters changed.
  *
+ * It scatters every light type of the core's model (pss::SceneLight): directional lights, and
+ * VTK's positional lights, spot (cone angle 90 or less) and point, with their cone, exponent
+ * and attenuation and the medium between the light and each point (DESIGN.md section 2). A
+ * positional light's shadows come from the cube faces around it that its light reaches
+ * (90-degree perspective depth maps, ShadowMapSize each, default 1024).
+ *
  * @sa vtkPrefilteredScatteringPass
  */
 #ifndef vtkRayMarchedScatteringPass_h
@@ -17,6 +23,9 @@
 
 #include "pssRenderingScatteringModule.h" // for export macro
 #include "vtkScatteringPass.h"
+#include "vtkSmartPointer.h" // for FaceMaps
+
+#include <vector> // for FaceMaps
 
 class PSSRENDERINGSCATTERING_EXPORT vtkRayMarchedScatteringPass : public vtkScatteringPass
 {
@@ -44,7 +53,8 @@ public:
 
   ///@{
   /**
-   * Size of the light's shadow map in texels. 0 means 2048 in that direction. Default (0, 0),
+   * Size of the light's shadow map in texels (of each face's, for a positional light). 0
+   * means 2048 in that direction (1024 for a face). Default (0, 0),
    * range [0, 16384] each; a frame uses at most the largest texture the OpenGL makes (with a
    * warning).
    */
@@ -61,7 +71,8 @@ protected:
   std::string GetScatteredFractionSource() override;
   void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishComposite() override;
-  void ReleaseScatteringResources(vtkWindow*, bool) override { this->ShadowMapKey.clear(); }
+  void ReleaseScatteringResources(vtkWindow* w, bool) override;
+  bool SupportsPositionalLights() const override { return true; }
 
   int StepCount = 256;
   bool Shadows = true;
@@ -70,6 +81,9 @@ protected:
 private:
   vtkRayMarchedScatteringPass(const vtkRayMarchedScatteringPass&) = delete;
   std::vector<double> ShadowMapKey; ///< frame key of the shadow map in the light depth map
+  /// A positional light's depth maps, one per cube face its light reaches (Faces' order).
+  std::vector<vtkSmartPointer<vtkLightDepthMap>> FaceMaps;
+  int BoundFaces = 0; ///< face maps whose textures the composite activated
   void operator=(const vtkRayMarchedScatteringPass&) = delete;
 };
 

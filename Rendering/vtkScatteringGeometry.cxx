@@ -84,6 +84,28 @@ bool vtkScatteringGeometry::GetLightTravelDirection(vtkLight* light, double dire
   return true;
 }
 
+pss::SceneLight vtkScatteringGeometry::GetSceneLight(vtkLight* light)
+{
+  pss::SceneLight l;
+  double position[3], direction[3];
+  light->GetTransformedPosition(position);
+  l.Position = glm::dvec3(position[0], position[1], position[2]);
+  if (GetLightTravelDirection(light, direction))
+  {
+    l.Direction = glm::dvec3(direction[0], direction[1], direction[2]);
+  }
+  l.Type = !light->GetPositional() ? pss::LightType::Directional
+    : light->GetConeAngle() <= 90.0 ? pss::LightType::Spot
+                                    : pss::LightType::Point;
+  l.ConeAngle = light->GetConeAngle();
+  l.Exponent = light->GetExponent();
+  const double* a = light->GetAttenuationValues();
+  l.Attenuation = glm::dvec3(a[0], a[1], a[2]);
+  const double* color = light->GetDiffuseColor();
+  l.Irradiance = light->GetIntensity() * glm::dvec3(color[0], color[1], color[2]);
+  return l;
+}
+
 pss::CameraFrustum vtkScatteringGeometry::GetCameraFrustum(vtkCamera* camera, double aspect)
 {
   double eye[3], focal[3], up[3], range[2];

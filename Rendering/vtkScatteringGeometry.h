@@ -18,6 +18,7 @@
 #include <string> // for DescribeMissingLight
 
 #include "EpipolarGeometry.h" // for pss::CameraFrustum
+#include "SceneLight.h"       // for pss::SceneLight
 
 class vtkCamera;
 class vtkLight;
@@ -47,6 +48,15 @@ public:
    * @p direction untouched, when Position and FocalPoint coincide.
    */
   static bool GetLightTravelDirection(vtkLight* light, double direction[3]);
+
+#ifndef __VTK_WRAP__
+  /**
+   * @p light as the core's light model (pss::SceneLight): directional unless Positional; a
+   * spot for a cone angle of 90 or less, a point light above (as VTK's shaders test it); its
+   * exponent, attenuation values and E0 = Intensity x DiffuseColor; transformed positions.
+   */
+  static pss::SceneLight GetSceneLight(vtkLight* light);
+#endif
 
   /**
    * The camera's view frustum in world coordinates for an image of the given aspect

@@ -258,10 +258,10 @@ bool vtkScatteringPass::MakeFrameInput(
         "; rendering without scattering", "no light");
     return false;
   }
-  if (light && light->GetPositional())
+  if (light && light->GetPositional() && !this->SupportsPositionalLights())
   {
-    this->WarnOnce("positional (point and spot) lights are not supported yet: rendering "
-                   "without scattering");
+    this->WarnOnce(std::string(this->GetClassName()) +
+      " does not scatter positional (point and spot) lights: rendering without scattering");
     return false;
   }
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -284,8 +284,8 @@ bool vtkScatteringPass::MakeFrameInput(
   frame.LightDirection = glm::dvec3(direction[0], direction[1], direction[2]);
   if (light)
   {
-    const double* color = light->GetDiffuseColor();
-    frame.Irradiance = light->GetIntensity() * glm::dvec3(color[0], color[1], color[2]);
+    frame.Light = vtkScatteringGeometry::GetSceneLight(light);
+    frame.Irradiance = frame.Light.Irradiance;
   }
 
   const glm::dmat4 worldToClip = ToGlm(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
@@ -312,11 +312,20 @@ bool vtkScatteringPass::MakeFrameInput(
   {
     return false; // a scene without extent and a degenerate camera: vacuum
   }
-  frame.Shadow = pss::MakeDirectionalShadowProjection(
-    frame.Camera, frame.LightDirection, frame.HasSceneBounds ? frame.SceneBounds : nullptr);
-  frame.LightEyeToClip =
-    frame.Shadow.WorldToClip * glm::translate(glm::dmat4(1.0), frame.Camera.Eye);
-  if (!IsFinite(frame.ClipToEye) || !IsFinite(frame.LightEyeToClip))
+  const double* bounds = frame.HasSceneBounds ? frame.SceneBounds : nullptr;
+  if (frame.Light.IsPositional())
+  {
+    frame.Faces = pss::MakePositionalShadowFaces(frame.Light, frame.Camera, bounds);
+  }
+  else
+  {
+    frame.Shadow = pss::MakeDirectionalShadowProjection(frame.Camera, frame.LightDirection, bounds);
+    frame.LightEyeToClip =
+      frame.Shadow.WorldToClip * glm::translate(glm::dmat4(1.0), frame.Camera.Eye);
+  }
+  const bool facesFinite = std::all_of(frame.Faces.begin(), frame.Faces.end(),
+    [](const pss::PositionalShadowFace& f) { return IsFinite(f.WorldToClip); });
+  if (!IsFinite(frame.ClipToEye) || !IsFinite(frame.LightEyeToClip) || !facesFinite)
   {
     this->WarnOnce("the camera or light matrices are not finite (degenerate camera or scene "
                    "bounds): rendering without scattering");
@@ -334,10 +343,12 @@ bool vtkScatteringPass::MakeFrameInput(
   frame.Key = { double(geometryTime), double(this->GetMTime()), double(width), double(height),
     c.ViewAngle, c.Aspect, c.Near, c.Far, c.WindowCenter.x, c.WindowCenter.y, double(c.Parallel),
     c.ParallelScale, frame.SigmaT };
-  for (const glm::dvec3& v : { c.Eye, c.Forward, c.Up, frame.LightDirection })
+  const pss::SceneLight& l = frame.Light;
+  for (const glm::dvec3& v : { c.Eye, c.Forward, c.Up, frame.LightDirection, l.Position, l.Attenuation })
   {
     frame.Key.insert(frame.Key.end(), { v.x, v.y, v.z });
   }
+  frame.Key.insert(frame.Key.end(), { double(l.Type), l.ConeAngle, l.Exponent });
   this->EffectiveExtinction = frame.SigmaT;
   this->DiagnoseMedium(frame);
   return true;
@@ -366,9 +377,11 @@ void vtkScatteringPass::DiagnoseMedium(const FrameInput& frame)
       "opaque");
     return;
   }
-  if (!frame.InScattering)
+  if (!frame.InScattering || frame.Light.IsPositional())
   {
-    return; // an absorbing medium: invisible in-scattering is what was asked for
+    // An absorbing medium: invisible in-scattering is what was asked for. A positional light:
+    // its falloff can make it brighter or dimmer than the bound says, which is then not sure.
+    return;
   }
   // The frame's far plane is already at MaxDistance where that is nearer.
   const double longest = frame.Camera.LongestRay();
@@ -390,7 +403,7 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   // A medium that only absorbs needs no fraction: none of the subclass's textures (whose
   // samplers would otherwise share unit 0 with the scene's, an error at draw time).
   const std::string fractionSource = frame.InScattering ? this->GetScatteredFractionSource()
-    : "float pssScatteredFraction(vec3 origin, vec3 omega, float s) { return 0.0; }\n";
+    : "vec3 pssInScattered(vec3 origin, vec3 omega, float s) { return vec3(0.0); }\n";
   if (this->CompositeQuad && fractionSource != this->CompositeSource)
   {
     delete this->CompositeQuad;

@@ -222,10 +222,16 @@ protected:
    * Returns false (after an error or warning macro) to render the frame without scattering.
    */
   virtual bool PrepareScattering(const vtkRenderState* s, const FrameInput& frame) = 0;
-  /// GLSL declaring the uniforms and defining float pssScatteredFraction(vec3 omega, float s).
+  /**
+   * GLSL declaring the uniforms and defining vec3 pssInScattered(vec3 origin, vec3 omega,
+   * float s), the in-scattered radiance along the pixel's ray (pssCompositeCommon.glsl).
+   */
   virtual std::string GetScatteredFractionSource() = 0;
   /// Sets the uniforms of GetScatteredFractionSource() and binds its textures.
   virtual void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) = 0;
+  /// True if the subclass scatters positional (spot and point) lights; else a frame with one
+  /// is rendered without scattering, with a warning.
+  virtual bool SupportsPositionalLights() const { return false; }
   /// Releases the textures bound by SetScatteredFractionUniforms.
   virtual void FinishComposite() {}
   /**

@@ -1,9 +1,10 @@
 // Stage 3, shared by both passes: each pixel's view ray, and the composite of DESIGN.md
 // section 2, L = L_surface exp(-sigma_t s) + E sigma_s f Integral_0^s exp(-sigma_t t) V dt.
-// The pass provides float pssScatteredFraction(vec3 origin, vec3 omega, float s): the integral
-// times sigma_t along the ray from origin (eye-relative: 0 for a perspective camera, the
-// pixel's point on the camera plane for a parallel one), i.e. the scattered fraction of the
-// oracle (ScatteringOracle EvaluateRay).
+// The pass provides vec3 pssInScattered(vec3 origin, vec3 omega, float s), the in-scattered
+// radiance along the ray from origin (eye-relative: 0 for a perspective camera, the pixel's
+// point on the camera plane for a parallel one); for a directional light, through
+// pssDirectionalInScattered from the scattered fraction of the oracle (ScatteringOracle
+// EvaluateRay).
 uniform sampler2D pssSceneColor;
 uniform sampler2D pssSceneDepth;
 uniform mat4 pssClipToEye;    // camera clip space to world, relative to the eye (no far offset)
@@ -49,7 +50,16 @@ void pssPixelRay(vec2 tc, out vec3 origin, out vec3 omega, out float s, out floa
   }
 }
 
-float pssScatteredFraction(vec3 origin, vec3 omega, float s);
+// The pass's in-scattered radiance along the ray (the composite's second term).
+vec3 pssInScattered(vec3 origin, vec3 omega, float s);
+
+// A directional light's in-scattering from the pass's scattered fraction: E, albedo and the
+// scale times the phase, which is the same all along the ray.
+vec3 pssDirectionalInScattered(vec3 omega, float fraction)
+{
+  // cos of the angle between the light's travel and the direction towards the camera.
+  return pssRadianceScale * pssPhase(pssAnisotropy, dot(pssLight, -omega)) * fraction;
+}
 
 void pssComposite(vec2 tc)
 {
@@ -58,9 +68,7 @@ void pssComposite(vec2 tc)
   float s;
   float depth;
   pssPixelRay(tc, origin, omega, s, depth);
-  // cos of the angle between the light's travel and the direction towards the camera.
-  vec3 inscatter = pssRadianceScale * pssPhase(pssAnisotropy, dot(pssLight, -omega)) *
-    pssScatteredFraction(origin, omega, s);
+  vec3 inscatter = pssInScattered(origin, omega, s);
   // The scene's textures cover the window: the pixel addresses them (the viewport need not
   // start at 0); tc spans the viewport and gives the clip coordinates.
   vec4 surface = texelFetch(pssSceneColor, ivec2(gl_FragCoord.xy), 0);

@@ -155,3 +155,8 @@ float pssScatteredFraction(vec3 origin, vec3 omega, float s)
   }
   return fraction;
 }
+
+vec3 pssInScattered(vec3 origin, vec3 omega, float s)
+{
+  return pssDirectionalInScattered(omega, pssScatteredFraction(origin, omega, s));
+}

@@ -121,6 +121,22 @@ target_link_libraries(TestSoak PRIVATE pssScenes PSS::RenderingScattering PSS::F
 vtk_module_autoinit(TARGETS TestSoak MODULES VTK::RenderingOpenGL2)
 add_test(NAME Rendering.Soak COMMAND TestSoak 1000)
 
+# VTK's positional lights in the ray-marched pass (issue 12): against the core's exact
+# quadrature where unshadowed, shadows from the cube faces, the prefiltered pass's fallback.
+# Bounds about 1.5 times what was measured (TestPositionalLights.cxx).
+add_executable(TestPositionalLights TestPositionalLights.cxx)
+target_link_libraries(TestPositionalLights PRIVATE pssScenes PSS::RenderingScattering
+  PSS::FiltersScattering VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
+  VTK::CommonDataModel VTK::opengl)
+vtk_module_autoinit(TARGETS TestPositionalLights MODULES VTK::RenderingOpenGL2)
+# Measured 0.0069 (spot: its hard cone edge is first order for the midpoint rule), 0.00019, 0.00004.
+foreach (case spot:0.0105 wide-spot:0.0003 point:0.0001)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 light)
+  list(GET parts 1 bound)
+  add_test(NAME Rendering.PositionalLight.${light} COMMAND TestPositionalLights ${light} ${bound})
+endforeach ()
+
 # Scenes a user brings, at the pass's defaults (issue 10): scales, volumes, translucency,
 # points, lines and labels, viewports and tiled screenshots.
 add_executable(TestUserScenes TestUserScenes.cxx)

@@ -1,6 +1,6 @@
 // The pass's life in a VTK application: resizing between frames, two render windows at once,
 // ReleaseGraphicsResources then a new frame, FXAA after it, caching of the prefilter, bad
-// parameters, an unsupported light; never a GL error, a NaN, or a crash.
+// parameters, a positional light; never a GL error, a NaN, or a crash.
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
@@ -195,7 +195,8 @@ int main()
       "clamped to their ranges");
   }
 
-  // A positional light: one warning, frames without scattering, the scene as it is.
+  // A positional light: one warning, and the frames ray-marched (TestPositionalLights has
+  // the images).
   {
     vtkNew<vtkPrefilteredScatteringPass> pass;
     vtkNew<EventCounter> warnings;
@@ -208,7 +209,8 @@ int main()
       Check(Finite(v.Render()), "finite image with a positional light");
     }
     Check(warnings->Warnings == 1, "one warning for a positional light");
-    Check(!pass->GetLastFrameScattered(), "no scattering with a positional light");
+    Check(pass->GetLastFrameScattered() && pass->GetLastFrameRayMarched(),
+      "a positional light ray-marched");
     Check(GLErrors(v.Window) == 0, "no GL error with a positional light");
   }
   return Failures() != 0;

@@ -1,0 +1,183 @@
+// VTK's positional lights in the ray-marched pass, the reference for every light type
+// (issue 12): spot and point lights against the core's exact quadrature where unshadowed
+// (pss::UnshadowedInScattering), their shadows from the cube faces, and the prefiltered
+// pass's fallback to ray marching for them.
+// Usage: TestPositionalLights spot|point|wide-spot BOUND
+//   BOUND: on rms(GPU - core) / rms(core) of the unshadowed image (1024 steps).
+#include "pssTestRendering.h"
+#include "vtkPrefilteredScatteringPass.h"
+#include "vtkRayMarchedScatteringPass.h"
+
+#include "SceneLight.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+using namespace pss::test;
+
+namespace
+{
+/// Makes the view's scene light positional: a spot (cone <= 90) or a point light (above).
+void MakePositional(ScatteringView& v, const glm::dvec3& position, const glm::dvec3& focal, double cone)
+{
+  vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
+  light->PositionalOn();
+  light->SetPosition(position.x, position.y, position.z);
+  light->SetFocalPoint(focal.x, focal.y, focal.z);
+  light->SetConeAngle(cone);
+  light->SetExponent(2.0);
+  light->SetAttenuationValues(0.2, 0.0, 0.1);
+  light->SetIntensity(3.0);
+}
+
+/// The core's exact unshadowed in-scattering for every pixel of the last captured frame.
+vtkSmartPointer<vtkImageData> CoreImage(ScatteringView& v, vtkScatteringPass* pass)
+{
+  int size[2];
+  v.Capture->GetSize(size);
+  vtkCamera* camera = v.Renderer->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> clipToWorld;
+  clipToWorld->DeepCopy(camera->GetCompositeProjectionTransformMatrix(double(size[0]) / size[1], -1, 1));
+  clipToWorld->Invert();
+  const pss::SceneLight light =
+    vtkScatteringGeometry::GetSceneLight(vtkScatteringGeometry::FindScatteringLight(v.Renderer));
+  const glm::dvec3 eye(camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2]);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfComponents(3);
+  values->SetNumberOfTuples(vtkIdType(size[0]) * size[1]);
+  for (int y = 0; y < size[1]; ++y)
+  {
+    for (int x = 0; x < size[0]; ++x)
+    {
+      const vtkIdType i = vtkIdType(y) * size[0] + x;
+      const double depth = v.Capture->GetDepth()->GetValue(i);
+      double ndc[4] = { 2.0 * (x + 0.5) / size[0] - 1.0, 2.0 * (y + 0.5) / size[1] - 1.0,
+        2.0 * depth - 1.0, 1.0 };
+      double world[4];
+      clipToWorld->MultiplyPoint(ndc, world);
+      const glm::dvec3 ray = glm::dvec3(world[0], world[1], world[2]) / world[3] - eye;
+      const double s = glm::length(ray);
+      const glm::dvec3 l = pss::UnshadowedInScattering(light, eye, ray / s, s,
+        pass->GetEffectiveExtinction(), pass->GetAnisotropy(), 1e-8);
+      values->SetTuple3(i, l.x, l.y, l.z);
+    }
+  }
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(size[0], size[1], 1);
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+double Mean(vtkImageData* a)
+{
+  vtkDataArray* x = a->GetPointData()->GetScalars();
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
+  {
+    sum += x->GetVariantValue(i).ToDouble();
+  }
+  return sum / std::max<vtkIdType>(1, x->GetNumberOfValues());
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const std::string which = argc > 1 ? argv[1] : "";
+  const double bound = argc > 2 ? std::atof(argv[2]) : 0.0;
+  if ((which != "spot" && which != "point" && which != "wide-spot") || !(bound > 0.0))
+  {
+    std::fprintf(stderr, "usage: TestPositionalLights spot|point|wide-spot BOUND\n");
+    return 2;
+  }
+  const glm::dvec3 position = which == "point" ? glm::dvec3(0.5, 3.5, 2.0) : glm::dvec3(0.5, 4.5, 0.5);
+  const double cone = which == "point" ? 180.0 : which == "spot" ? 30.0 : 80.0;
+  vtkNew<EventCounter> events;
+
+  // 1. Unshadowed, in an empty scene (rays to the far plane): the GPU's march against the
+  //    core's quadrature, pixel by pixel.
+  {
+    vtkNew<vtkRayMarchedScatteringPass> pass;
+    events->Observe(pass);
+    ScatteringView v;
+    v.Setup("", pass, 160, 90);
+    MakePositional(v, position, { 0.0, 0.0, 0.0 }, cone);
+    pass->ScatteringOnlyOn();
+    pass->ShadowsOff();
+    pass->SetStepCount(1024);
+    pass->SetAnisotropy(0.3);
+    vtkSmartPointer<vtkImageData> gpu = v.Render();
+    Check(Finite(gpu), "finite");
+    Check(GLErrors(v.Window) == 0, "no GL error");
+    Check(pass->GetLastFrameScattered(), "a positional light scatters");
+    vtkSmartPointer<vtkImageData> core = CoreImage(v, pass);
+    const double error = RelativeError(gpu, core);
+    std::printf("%s, unshadowed: relative RMSE %.5f against the core's quadrature (bound %.5f); "
+                "mean %.5g against %.5g\n",
+      which.c_str(), error, bound, Mean(gpu), Mean(core));
+    Check(error <= bound, "the march converges to the exact integral");
+    Check(Mean(core) > 1e-4, "the light reaches the view");
+  }
+
+  // 2. Shadowed, over the spheres: the cube faces' shadows darken the medium, the march
+  //    converges with its steps, and the prefiltered pass ray-marches this light.
+  {
+    vtkNew<vtkRayMarchedScatteringPass> pass;
+    events->Observe(pass);
+    ScatteringView v;
+    v.Setup("spheres", pass, 160, 90);
+    MakePositional(v, position, { 0.0, 0.0, 0.0 }, cone);
+    pass->ScatteringOnlyOn();
+    pass->SetStepCount(256);
+    vtkSmartPointer<vtkImageData> coarse = v.Render();
+    pass->SetStepCount(1024);
+    vtkSmartPointer<vtkImageData> fine = v.Render();
+    pass->SetStepCount(4096);
+    vtkSmartPointer<vtkImageData> finest = v.Render();
+    pass->ShadowsOff();
+    vtkSmartPointer<vtkImageData> lit = v.Render();
+    Check(Finite(coarse) && Finite(fine), "finite with shadows");
+    Check(GLErrors(v.Window) == 0, "no GL error with shadows");
+    const double e256 = RelativeError(coarse, finest), e1024 = RelativeError(fine, finest);
+    std::printf("%s, shadowed: mean %.5g (unshadowed %.5g); against 4096 steps: 256 steps %.5f, "
+                "1024 steps %.5f\n",
+      which.c_str(), Mean(fine), Mean(lit), e256, e1024);
+    Check(Mean(fine) < Mean(lit), "the spheres shadow the medium");
+    Check(e1024 < 0.6 * e256, "the march converges with its steps");
+
+    // The light inside the sphere at (0, 1, 0), radius 1: every point the camera sees is in
+    // its shadow, through every face (the medium inside is behind the sphere's surface).
+    MakePositional(v, { 0.0, 1.0, 0.0 }, { 0.0, 0.0, 0.0 }, cone);
+    pass->ShadowsOn();
+    pass->SetStepCount(256);
+    const double enclosed = Mean(v.Render());
+    pass->ShadowsOff();
+    const double open = Mean(v.Render());
+    std::printf("%s, inside a sphere: mean %.5g, unshadowed %.5g\n", which.c_str(), enclosed, open);
+    Check(enclosed < 0.01 * open, "a light inside a closed occluder lights nothing outside it");
+
+    vtkNew<vtkPrefilteredScatteringPass> prefiltered;
+    vtkNew<EventCounter> fallback;
+    fallback->Observe(prefiltered);
+    ScatteringView p;
+    p.Setup("spheres", prefiltered, 160, 90);
+    MakePositional(p, position, { 0.0, 0.0, 0.0 }, cone);
+    prefiltered->ScatteringOnlyOn();
+    vtkSmartPointer<vtkImageData> image;
+    for (int i = 0; i < 2; ++i)
+    {
+      image = p.Render();
+    }
+    MakePositional(v, position, { 0.0, 0.0, 0.0 }, cone);
+    pass->ShadowsOn();
+    pass->SetStepCount(256);
+    Check(prefiltered->GetLastFrameRayMarched() && fallback->Warnings == 1,
+      "the prefiltered pass ray-marches a positional light, saying so once");
+    Check(RelativeError(image, v.Render()) < 1e-6, "the ray-marched pass's image");
+  }
+  Check(events->Errors == 0 && events->Warnings == 0, "no VTK error or warning");
+  if (events->Errors || events->Warnings)
+  {
+    std::fprintf(stderr, "last message: %s\n", events->Last.c_str());
+  }
+  return Failures() != 0;
+}
