@@ -37,7 +37,7 @@ bool vtkRayMarchedScatteringPass::PrepareScattering(const vtkRenderState*, const
   }
   // The shadow map depends on what the frame key holds only.
   const bool mapsExist = frame.Light.IsPositional()
-    ? this->FaceMaps.size() == frame.Faces.size() && !this->FaceMaps.empty()
+    ? this->GetNumberOfShadowFaces() == int(frame.Faces.size()) && !frame.Faces.empty()
     : this->GetLightDepthMap()->GetDepthTexture() != nullptr;
   if (frame.Key == this->ShadowMapKey && mapsExist)
   {
@@ -45,18 +45,8 @@ bool vtkRayMarchedScatteringPass::PrepareScattering(const vtkRenderState*, const
   }
   if (frame.Light.IsPositional())
   {
-    const int size = this->ClampTextureSize("a shadow face's size",
-      this->ShadowMapSize[0] > 0 ? this->ShadowMapSize[0] : 1024, frame);
-    this->FaceMaps.resize(frame.Faces.size());
     this->BeginStage("shadow map");
-    for (size_t f = 0; f < frame.Faces.size(); ++f)
-    {
-      if (!this->FaceMaps[f])
-      {
-        this->FaceMaps[f] = vtkSmartPointer<vtkLightDepthMap>::New();
-      }
-      this->FaceMaps[f]->Render(frame.Renderer, frame.Faces[f].WorldToClip, size, size);
-    }
+    this->RenderShadowFaces(frame, this->ShadowMapSize[0] > 0 ? this->ShadowMapSize[0] : 1024);
     this->EndStage();
     this->ShadowMapKey = frame.Key;
     return true;
@@ -103,7 +93,7 @@ void vtkRayMarchedScatteringPass::SetScatteredFractionUniforms(
       slots[face] = int(i);
       const glm::mat4 eyeToClip(frame.Faces[i].WorldToClip * glm::translate(glm::dmat4(1.0), frame.Camera.Eye));
       std::copy(glm::value_ptr(eyeToClip), glm::value_ptr(eyeToClip) + 16, matrices.begin() + 16 * face);
-      vtkTextureObject* depth = this->FaceMaps[i]->GetDepthTexture();
+      vtkTextureObject* depth = this->GetShadowFace(int(i))->GetDepthTexture();
       depth->Activate();
       program->SetUniformi(("pssFaceDepth" + std::to_string(i)).c_str(), depth->GetTextureUnit());
       ++this->BoundFaces;
@@ -129,7 +119,7 @@ void vtkRayMarchedScatteringPass::FinishComposite()
 {
   for (int i = 0; i < this->BoundFaces; ++i)
   {
-    this->FaceMaps[i]->GetDepthTexture()->Deactivate();
+    this->GetShadowFace(i)->GetDepthTexture()->Deactivate();
   }
   if (this->BoundFaces > 0)
   {
@@ -142,13 +132,8 @@ void vtkRayMarchedScatteringPass::FinishComposite()
   }
 }
 
-void vtkRayMarchedScatteringPass::ReleaseScatteringResources(vtkWindow* w, bool)
+void vtkRayMarchedScatteringPass::ReleaseScatteringResources(vtkWindow*, bool)
 {
-  for (vtkLightDepthMap* map : this->FaceMaps)
-  {
-    map->ReleaseGraphicsResources(w);
-  }
-  this->FaceMaps.clear();
   this->ShadowMapKey.clear();
 }
 

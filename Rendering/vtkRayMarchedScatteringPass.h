@@ -23,9 +23,6 @@
 
 #include "pssRenderingScatteringModule.h" // for export macro
 #include "vtkScatteringPass.h"
-#include "vtkSmartPointer.h" // for FaceMaps
-
-#include <vector> // for FaceMaps
 
 class PSSRENDERINGSCATTERING_EXPORT vtkRayMarchedScatteringPass : public vtkScatteringPass
 {
@@ -71,7 +68,7 @@ protected:
   std::string GetScatteredFractionSource() override;
   void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishComposite() override;
-  void ReleaseScatteringResources(vtkWindow* w, bool) override;
+  void ReleaseScatteringResources(vtkWindow*, bool) override;
   bool SupportsPositionalLights() const override { return true; }
 
   int StepCount = 256;
@@ -81,8 +78,6 @@ protected:
 private:
   vtkRayMarchedScatteringPass(const vtkRayMarchedScatteringPass&) = delete;
   std::vector<double> ShadowMapKey; ///< frame key of the shadow map in the light depth map
-  /// A positional light's depth maps, one per cube face its light reaches (Faces' order).
-  std::vector<vtkSmartPointer<vtkLightDepthMap>> FaceMaps;
   int BoundFaces = 0; ///< face maps whose textures the composite activated
   void operator=(const vtkRayMarchedScatteringPass&) = delete;
 };

@@ -498,6 +498,26 @@ vtkLightDepthMap* vtkScatteringPass::GetLightDepthMap()
   return this->LightDepthMap;
 }
 
+bool vtkScatteringPass::RenderShadowFaces(const FrameInput& frame, int size)
+{
+  size = this->ClampTextureSize("a shadow face's size", size, frame);
+  this->ShadowFaces.resize(frame.Faces.size());
+  for (size_t f = 0; f < frame.Faces.size(); ++f)
+  {
+    if (!this->ShadowFaces[f])
+    {
+      this->ShadowFaces[f] = vtkSmartPointer<vtkLightDepthMap>::New();
+    }
+    this->ShadowFaces[f]->Render(frame.Renderer, frame.Faces[f].WorldToClip, size, size);
+  }
+  return !this->ShadowFaces.empty();
+}
+
+vtkLightDepthMap* vtkScatteringPass::GetShadowFace(int i)
+{
+  return i >= 0 && i < this->GetNumberOfShadowFaces() ? this->ShadowFaces[i].GetPointer() : nullptr;
+}
+
 void vtkScatteringPass::WarnOnce(const std::string& message, const char* key)
 {
   if (this->Warned.insert(key ? key : message).second)
@@ -607,6 +627,11 @@ void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
   const bool contextCurrent = window && window->IsCurrent();
   this->ReleaseScatteringResources(w, contextCurrent);
   this->LightDepthMap->ReleaseGraphicsResources(w);
+  for (vtkLightDepthMap* face : this->ShadowFaces)
+  {
+    face->ReleaseGraphicsResources(w);
+  }
+  this->ShadowFaces.clear();
   delete this->CompositeQuad;
   this->CompositeQuad = nullptr;
   this->CompositeSource.clear();

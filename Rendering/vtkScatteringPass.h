@@ -259,6 +259,14 @@ protected:
 
   vtkLightDepthMap* GetLightDepthMap();
   /**
+   * A positional light's shadow maps (the one shadow path of every pass): renders the depth
+   * map of each of the frame's cube faces (FrameInput::Faces), @p size texels square, and
+   * returns false if there are none. GetShadowFace(i) is the map of frame.Faces[i].
+   */
+  bool RenderShadowFaces(const FrameInput& frame, int size);
+  vtkLightDepthMap* GetShadowFace(int i);
+  int GetNumberOfShadowFaces() const { return static_cast<int>(this->ShadowFaces.size()); }
+  /**
    * A warning, once: a message (or, given, a @p key for messages whose numbers vary) is not
    * repeated until a parameter of the pass changes.
    */
@@ -291,6 +299,7 @@ private:
   vtkOpenGLRenderWindow* Context = nullptr;
   std::unique_ptr<pss::gl::DelegateTarget> Scene; ///< the delegate's colour and depth
   vtkSmartPointer<vtkLightDepthMap> LightDepthMap;
+  std::vector<vtkSmartPointer<vtkLightDepthMap>> ShadowFaces;
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;
   std::string CompositeSource; ///< GetScatteredFractionSource() of the composite built
   std::set<std::string> Warned; ///< WarnOnce's keys since WarnedAtMTime
