@@ -7,6 +7,7 @@ set(pss_core_sources
   LinearRectification.cxx
   MediumScale.cxx
   ParallelRectification.cxx
+  PositionalRectification.cxx
   Rectification.cxx
   RectificationSelection.cxx
   ReprojectionRectification.cxx
@@ -21,6 +22,7 @@ set(pss_core_headers
   LinearRectification.h
   MediumScale.h
   ParallelRectification.h
+  PositionalRectification.h
   Rectification.h
   RectificationSelection.h
   ReprojectionRectification.h

@@ -62,6 +62,9 @@ public:
 
   /// t(u) of a TexelDistanceForm (0 for u <= 0).
   static double TexelDistance(const glm::dvec4& form, double u);
+  /// t(u) of this rectification's TexelDistanceForm: TexelDistance, or the angular form of
+  /// PositionalRectification.
+  virtual double TexelDistanceOf(const glm::dvec4& form, double u) const { return TexelDistance(form, u); }
 
   /**
    * Unit direction of the reference ray of the slice at normalised row @p row: the bisectrix

@@ -1,5 +1,7 @@
 #include "AnalyticScene.h"
 
+#include "PositionalRectification.h"
+
 #include "ScatteringPhysics.h"
 
 #include <cmath>
@@ -99,11 +101,56 @@ glm::dvec3 SpheresLight()
   return glm::normalize(glm::dvec3(-0.3, -0.85, -0.43));
 }
 
+bool AnalyticScene::LitFrom(const glm::dvec3& x, const glm::dvec3& lightPosition) const
+{
+  if (this->HasGround && (x.y < this->GroundHeight) != (lightPosition.y < this->GroundHeight))
+  {
+    return false;
+  }
+  const glm::dvec3 d = lightPosition - x;
+  const double distance = glm::length(d);
+  const glm::dvec3 toLight = d / distance;
+  for (const auto& s : this->Spheres)
+  {
+    const glm::dvec3 oc = x - s.Center;
+    const double b = glm::dot(oc, toLight);
+    const double c = glm::dot(oc, oc) - s.Radius * s.Radius;
+    if (c < 0.0)
+    {
+      return false; // inside a sphere
+    }
+    const double disc = b * b - c;
+    const double entry = disc >= 0.0 ? -b - std::sqrt(disc) : -1.0;
+    if (entry > 0.0 && entry < distance)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+double ExactPositionalScatteredFraction(const AnalyticScene& scene, const glm::dvec3& eye,
+  const glm::dvec3& direction, double hitDistance, const glm::dvec3& lightPosition, double sigmaT,
+  int steps)
+{
+  double sum = 0.0;
+  const double dt = hitDistance / steps;
+  for (int i = 0; i < steps; ++i)
+  {
+    if (scene.LitFrom(eye + (i + 0.5) * dt * direction, lightPosition))
+    {
+      sum += SegmentScatteringWeight(sigmaT, i * dt, (i + 1) * dt);
+    }
+  }
+  return sum;
+}
+
 RectifiedShadowMap RenderRectifiedShadowMap(
   const AnalyticScene& scene, const Rectification& rect, int columns, int rows)
 {
   RectifiedShadowMap map(columns, rows, 1.0f);
   const glm::dvec3 L = rect.LightDirection();
+  const auto* positional = dynamic_cast<const PositionalRectification*>(&rect);
   const glm::dvec3 eye = rect.Camera().Eye;
   for (int j = 0; j < rows; ++j)
   {
@@ -118,14 +165,23 @@ RectifiedShadowMap RenderRectifiedShadowMap(
       // texel centre and trace that light ray from far up the light.
       const double tc = half[2 * i + 1];
       const glm::dvec3 x = eye + tc * ref;
-      const double back = 1e3 * glm::length(x - eye) + 1e3 * rect.Camera().Far;
-      const glm::dvec3 start = x - back * L;
-      const double hit = scene.Intersect(start, L);
+      glm::dvec3 start, along = L;
+      if (positional)
+      {
+        start = positional->LightPosition();
+        along = glm::normalize(x - start);
+      }
+      else
+      {
+        const double back = 1e3 * glm::length(x - eye) + 1e3 * rect.Camera().Far;
+        start = x - back * L;
+      }
+      const double hit = tc < 1e29 ? scene.Intersect(start, along) : HUGE_VAL;
       if (!std::isfinite(hit))
       {
         continue;
       }
-      const double z = rect.ToRectified(start + hit * L).Depth;
+      const double z = rect.ToRectified(start + hit * along).Depth;
       map.At(i, j) = float(Rectification::ClampBlockerDepth(z));
     }
   }

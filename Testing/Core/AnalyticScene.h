@@ -37,6 +37,8 @@ struct AnalyticScene
   double Intersect(const glm::dvec3& o, const glm::dvec3& d) const;
   /// True if point x sees the light (nothing between it and the light along -lightDirection).
   bool Lit(const glm::dvec3& x, const glm::dvec3& lightDirection) const;
+  /// True if point x sees a positional light at @p lightPosition (nothing on the segment).
+  bool LitFrom(const glm::dvec3& x, const glm::dvec3& lightPosition) const;
 };
 
 /// Camera of the spheres scene at @p scale.
@@ -48,7 +50,8 @@ glm::dvec3 SpheresLight();
 /**
  * Rectified shadow map of @p scene under @p rect, columns x rows: per texel the depth of the
  * first blocker on the light ray through the texel centre, clamped to [0, 1] (1 = none).
- * Works for both rectifications by searching each texel's light ray in world space.
+ * Works for every rectification by searching each texel's light ray in world space (from the
+ * light's position for PositionalRectification).
  */
 RectifiedShadowMap RenderRectifiedShadowMap(
   const AnalyticScene& scene, const Rectification& rect, int columns, int rows);
@@ -56,6 +59,12 @@ RectifiedShadowMap RenderRectifiedShadowMap(
 /// A pixel's view ray for the oracle: row, hit column, depth, boundaries (its own distances).
 bool MakeOracleRay(const AnalyticScene& scene, const Rectification& rect, int columns, int rows,
   const glm::dvec3& direction, OracleRay& ray);
+
+/// Exact scattered fraction along a view ray by a fine midpoint march with shadow rays to a
+/// positional light at @p lightPosition (visibility only: no falloff, no phase).
+double ExactPositionalScatteredFraction(const AnalyticScene& scene, const glm::dvec3& eye,
+  const glm::dvec3& direction, double hitDistance, const glm::dvec3& lightPosition, double sigmaT,
+  int steps);
 
 /// Exact scattered fraction along a view ray by a fine midpoint march with shadow rays.
 double ExactScatteredFraction(const AnalyticScene& scene, const glm::dvec3& eye,

@@ -11,6 +11,7 @@ add_executable(pssCoreTests
   TestLinearRectification.cxx
   TestMediumScale.cxx
   TestParallelRectification.cxx
+  TestPositionalRectification.cxx
   TestRectificationChoice.cxx
   TestReprojectionRectification.cxx
   TestScatteringOracle.cxx
