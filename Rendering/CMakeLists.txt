@@ -28,7 +28,10 @@ set(shaders
   shaders/pssCompositeRayMarched.glsl
   shaders/pssPrefilter.comp.glsl
   shaders/pssRectifyReprojection.comp.glsl
-  shaders/pssScatteringCommon.glsl)
+  shaders/pssRectifyPositional.comp.glsl
+  shaders/pssScatteringCommon.glsl
+  shaders/pssSceneLight.glsl
+  shaders/pssShadowFaces.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS shaders)

@@ -75,31 +75,16 @@ void vtkRayMarchedScatteringPass::SetScatteredFractionUniforms(
   program->SetUniformi("pssPositional", light.IsPositional() ? 1 : 0);
   if (light.IsPositional())
   {
-    const glm::vec3 position(light.Position - frame.Camera.Eye);
-    const glm::vec3 axis(light.Direction);
-    const glm::vec3 attenuation(light.Attenuation);
-    program->SetUniform3f("pssLightPosition", glm::value_ptr(position));
-    program->SetUniform3f("pssSpotAxis", glm::value_ptr(axis));
-    program->SetUniformf("pssSpotCos",
-      light.Type == pss::LightType::Spot ? float(std::cos(glm::radians(light.ConeAngle))) : -2.0f);
-    program->SetUniformf("pssSpotExponent", float(light.Exponent));
-    program->SetUniform3f("pssAttenuation", glm::value_ptr(attenuation));
-    int slots[6] = { -1, -1, -1, -1, -1, -1 };
-    std::vector<float> matrices(16 * 6, 0.0f);
+    const PositionalLightUniforms u = MakePositionalLightUniforms(frame);
+    SetPositionalLightUniforms(program, u);
     this->BoundFaces = 0;
     for (size_t i = 0; i < frame.Faces.size() && this->Shadows; ++i)
     {
-      const int face = frame.Faces[i].Face;
-      slots[face] = int(i);
-      const glm::mat4 eyeToClip(frame.Faces[i].WorldToClip * glm::translate(glm::dmat4(1.0), frame.Camera.Eye));
-      std::copy(glm::value_ptr(eyeToClip), glm::value_ptr(eyeToClip) + 16, matrices.begin() + 16 * face);
       vtkTextureObject* depth = this->GetShadowFace(int(i))->GetDepthTexture();
       depth->Activate();
       program->SetUniformi(("pssFaceDepth" + std::to_string(i)).c_str(), depth->GetTextureUnit());
       ++this->BoundFaces;
     }
-    program->SetUniform1iv("pssFaceSlot", 6, slots);
-    program->SetUniformMatrix4x4v("pssFaceEyeToClip", 6, matrices.data());
     program->SetUniformi("pssSteps", this->StepCount);
     program->SetUniformi("pssShadows", this->Shadows ? 1 : 0);
     return;

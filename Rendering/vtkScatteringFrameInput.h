@@ -15,6 +15,22 @@
 
 class vtkRenderer;
 
+/**
+ * The uniforms of pssSceneLight.glsl and pssShadowFaces.glsl for a positional light, in the
+ * shaders' eye-relative coordinates: the one place they are made, for every program that
+ * reads the light model or its cube faces.
+ */
+struct vtkScatteringPass::PositionalLightUniforms
+{
+  float Position[3] = { 0, 0, 0 };
+  float SpotAxis[3] = { 0, 0, -1 };
+  float SpotCos = -2.0f; ///< -2: a point light (no cone)
+  float SpotExponent = 1.0f;
+  float Attenuation[3] = { 1, 0, 0 };
+  float FaceEyeToClip[6 * 16] = {};
+  int FaceSlot[6] = { -1, -1, -1, -1, -1, -1 }; ///< frame.Faces index of each cube face, or -1
+};
+
 struct vtkScatteringPass::FrameInput
 {
   vtkRenderer* Renderer = nullptr;

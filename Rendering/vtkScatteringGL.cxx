@@ -127,6 +127,12 @@ void ComputeProgram::SetMat4(const char* name, const float columnMajor[16])
     this->Handle, glGetUniformLocation(this->Handle, name), 1, GL_FALSE, columnMajor);
 }
 
+void ComputeProgram::SetMat4s(const char* name, int count, const float* columnMajor)
+{
+  glProgramUniformMatrix4fv(
+    this->Handle, glGetUniformLocation(this->Handle, name), count, GL_FALSE, columnMajor);
+}
+
 void ComputeProgram::Dispatch1D(int invocations, int localSize)
 {
   glDispatchCompute(static_cast<GLuint>((invocations + localSize - 1) / localSize), 1, 1);

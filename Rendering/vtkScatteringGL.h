@@ -61,6 +61,7 @@ public:
   void SetFloat(const char* name, float value);
   void SetVec3(const char* name, const float value[3]);
   void SetMat4(const char* name, const float columnMajor[16]);
+  void SetMat4s(const char* name, int count, const float* columnMajor);
   /// glDispatchCompute over @p invocations threads in x (rounded up to the local size).
   void Dispatch1D(int invocations, int localSize);
   void Dispatch2D(int width, int height, int localSize);

@@ -28,6 +28,8 @@
 
 #include "pssCompositeCommon.h"
 #include "pssScatteringCommon.h"
+#include "pssSceneLight.h"
+#include "pssShadowFaces.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -413,7 +415,8 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
-      std::string(pssScatteringCommon) + pssCompositeCommon + fractionSource);
+      std::string(pssScatteringCommon) + pssCompositeCommon + pssSceneLight + pssShadowFaces +
+        fractionSource);
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", "  pssComposite(texCoord);\n");
     this->CompositeSource = fractionSource;
     this->CompositeQuad = new vtkOpenGLQuadHelper(this->Context,
@@ -491,6 +494,42 @@ void vtkScatteringPass::AdoptFrameResults(const vtkScatteringPass* other)
   this->EffectiveExtinction = other->EffectiveExtinction;
   this->Stages = other->Stages;
   this->NumberOfRenderedProps = other->NumberOfRenderedProps;
+}
+
+vtkScatteringPass::PositionalLightUniforms vtkScatteringPass::MakePositionalLightUniforms(
+  const FrameInput& frame)
+{
+  PositionalLightUniforms u;
+  const pss::SceneLight& light = frame.Light;
+  const glm::vec3 position(light.Position - frame.Camera.Eye);
+  std::copy(glm::value_ptr(position), glm::value_ptr(position) + 3, u.Position);
+  const glm::vec3 axis(light.Direction);
+  std::copy(glm::value_ptr(axis), glm::value_ptr(axis) + 3, u.SpotAxis);
+  u.SpotCos = light.Type == pss::LightType::Spot ? float(std::cos(glm::radians(light.ConeAngle))) : -2.0f;
+  u.SpotExponent = float(light.Exponent);
+  const glm::vec3 attenuation(light.Attenuation);
+  std::copy(glm::value_ptr(attenuation), glm::value_ptr(attenuation) + 3, u.Attenuation);
+  const glm::dmat4 fromEye = glm::translate(glm::dmat4(1.0), frame.Camera.Eye);
+  for (size_t i = 0; i < frame.Faces.size(); ++i)
+  {
+    const int face = frame.Faces[i].Face;
+    u.FaceSlot[face] = int(i);
+    const glm::mat4 eyeToClip(frame.Faces[i].WorldToClip * fromEye);
+    std::copy(glm::value_ptr(eyeToClip), glm::value_ptr(eyeToClip) + 16, u.FaceEyeToClip + 16 * face);
+  }
+  return u;
+}
+
+void vtkScatteringPass::SetPositionalLightUniforms(
+  vtkShaderProgram* program, const PositionalLightUniforms& u)
+{
+  program->SetUniform3f("pssLightPosition", u.Position);
+  program->SetUniform3f("pssSpotAxis", u.SpotAxis);
+  program->SetUniformf("pssSpotCos", u.SpotCos);
+  program->SetUniformf("pssSpotExponent", u.SpotExponent);
+  program->SetUniform3f("pssAttenuation", u.Attenuation);
+  program->SetUniform1iv("pssFaceSlot", 6, u.FaceSlot);
+  program->SetUniformMatrix4x4v("pssFaceEyeToClip", 6, const_cast<float*>(u.FaceEyeToClip));
 }
 
 vtkLightDepthMap* vtkScatteringPass::GetLightDepthMap()

@@ -216,6 +216,12 @@ protected:
 
   /// What a frame's scattering stages need, in world units, computed once by Render.
   struct FrameInput;
+  struct PositionalLightUniforms;
+  /// The uniforms of a positional light and its cube faces for @p frame.
+  static PositionalLightUniforms MakePositionalLightUniforms(const FrameInput& frame);
+  /// Sets them on a composite program (pssSceneLight.glsl, pssShadowFaces.glsl's matrices and
+  /// slots; the face samplers are the caller's).
+  static void SetPositionalLightUniforms(vtkShaderProgram* program, const PositionalLightUniforms& u);
 
   /**
    * The subclass's stages before the composite (shadow map, rectification, prefilter).

@@ -16,7 +16,9 @@ uniform int pssColumns;
 uniform int pssRegions;
 uniform int pssRegionStart[4];
 uniform int pssRingingSuppression;
-// 0: the reprojection; 1: the linear rectification (Sec. 6.1); 2: the parallel camera's.
+// 0: the reprojection; 1: the linear rectification (Sec. 6.1); 2: the parallel camera's; 3:
+// around a positional light (Sec. 6.2), its slices along pssSliceAxis = (E - P) / D, its
+// columns the angle of a light ray at the light in steps of pssBetaStep.
 // The last two: the matrix from eye-relative world to the rectified map's clip space; the
 // linear one's near and far planes; the parallel one's texel length along every ray.
 uniform int pssRectificationKind;
@@ -24,6 +26,9 @@ uniform mat4 pssRectification;
 uniform float pssNear;
 uniform float pssFar;
 uniform float pssTexelLength;
+uniform vec3 pssSliceAxis;
+uniform float pssBetaStep;
+uniform float pssLightDistance;
 
 // EpipolarGeometry WrapAngle, to [-pi, pi).
 float pssWrapAngle(float a)
@@ -31,11 +36,6 @@ float pssWrapAngle(float a)
   return a - 2.0 * pssPi * floor((a + pssPi) / (2.0 * pssPi));
 }
 
-// Rectification TexelDistanceForm: t(u) = (x + y u) / (z + w u), boundary 0 at the eye.
-float pssTexelDistance(vec4 form, float u)
-{
-  return u <= 0.0 ? 0.0 : (form.x + form.y * u) / (form.z + form.w * u);
-}
 
 // A view ray in the rectified map (Rectification ToRectified): its row (normalised), depth z,
 // the columns of its start and of its hit at distance s (in texels), and its texel distances
@@ -68,12 +68,22 @@ void pssRayInMap(vec3 origin, vec3 omega, float s, out float row, out float z, o
     form = vec4(pssFar * pssNear / wb, 0.0, pssFar, -(pssFar - pssNear) / columns);
     return;
   }
-  float cosTheta = clamp(dot(omega, pssLight), -1.0, 1.0);
+  vec3 axis = pssRectificationKind == 3 ? pssSliceAxis : pssLight;
+  float cosTheta = clamp(dot(omega, axis), -1.0, 1.0);
   float theta = acos(cosTheta);
   float sinTheta = sqrt(max(1.0 - cosTheta * cosTheta, 0.0));
   float phi = atan(dot(omega, pssFrameE2), dot(omega, pssFrameE1));
   row = (pssWrapAngle(phi - pssPhiMid) + 0.5 * pssPhiRange) / pssPhiRange;
   z = pssMargin + (1.0 - 2.0 * pssMargin) * (pssThetaMax - theta) / pssThetaSpan;
+  if (pssRectificationKind == 3)
+  {
+    // PositionalRectification: the hit's light ray, by its angle beta to the axis at the light.
+    vec3 q = origin + s * omega - pssLightPosition;
+    float beta = acos(clamp(dot(q, axis) / max(length(q), 1e-30), -1.0, 1.0));
+    hit = min(beta / pssBetaStep, columns);
+    form = vec4(pssLightDistance, pssBetaStep, theta, 0.0);
+    return;
+  }
   // ReprojectionRectification: r = t sin(theta), uniform in r.
   float texelLength = sinTheta > 0.0 ? min(pssRMax / (columns * sinTheta), 1e30) : 1e30;
   hit = min(s / texelLength, columns);
@@ -110,7 +120,7 @@ float pssScatteredFraction(vec3 origin, vec3 omega, float s)
   float row, z, start, hit;
   vec4 form;
   pssRayInMap(origin, omega, s, row, z, start, hit, form);
-  float tOrigin = pssTexelDistance(form, start); // the ray's distances count from its start
+  float tOrigin = pssFormDistance(form, start); // the ray's distances count from its start
 
   vec4 a[PSS_LAYERS]; // FourierRayCoefficients, layer by layer like the basis
   for (int l = 0; l < PSS_LAYERS; ++l)
@@ -135,8 +145,8 @@ float pssScatteredFraction(vec3 origin, vec3 omega, float s)
       break;
     }
     bool whole = hit >= end;
-    float tBegin = pssTexelDistance(form, begin) - tOrigin;
-    float tEnd = whole ? pssTexelDistance(form, end) - tOrigin : s;
+    float tBegin = pssFormDistance(form, begin) - tOrigin;
+    float tEnd = whole ? pssFormDistance(form, end) - tOrigin : s;
     float v = pssVisibility(a, whole ? end : hit, row, begin, end);
     float tStart = tBegin;
     if (start > begin)
@@ -158,5 +168,14 @@ float pssScatteredFraction(vec3 origin, vec3 omega, float s)
 
 vec3 pssInScattered(vec3 origin, vec3 omega, float s)
 {
+  if (pssRectificationKind == 3)
+  {
+    // Sec. 6.2: visibility factored out of the unoccluded in-scattering (Pegoraro and Parker
+    // 2009, as in Wyman 2011): the transmittance-weighted average visibility of the prefilter
+    // times the exact unshadowed integral with the falloff and the varying phase.
+    float whole = pssOneMinusExp(pssSigmaT * s);
+    float visibility = whole > 0.0 ? clamp(pssScatteredFraction(origin, omega, s) / whole, 0.0, 1.0) : 1.0;
+    return pssRadianceScale * visibility * pssUnshadowedPositional(origin, omega, s);
+  }
   return pssDirectionalInScattered(omega, pssScatteredFraction(origin, omega, s));
 }

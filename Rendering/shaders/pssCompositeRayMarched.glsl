@@ -34,66 +34,10 @@ float pssScatteredFraction(vec3 rayOrigin, vec3 omega, float s)
 
 // A positional light (DESIGN.md section 2, pss::SceneLight): the phase, the falloff and the
 // medium between the light and each point vary along the ray, so each segment's exact view
-// weight is multiplied by them at its midpoint; the shadow test reads the cube face of the
-// light's shadow maps that holds the point (pss::CubeFaceOf, MakePositionalShadowFaces).
+// weight is multiplied by them at its midpoint (pssSceneLight.glsl); the shadow test reads the
+// cube face of the light's shadow maps that holds the point (pss::CubeFaceOf,
+// MakePositionalShadowFaces).
 uniform int pssPositional;
-uniform vec3 pssLightPosition; // eye-relative
-uniform vec3 pssSpotAxis;
-uniform float pssSpotCos;      // cos of a spot's half-angle; -2 for a point light
-uniform float pssSpotExponent;
-uniform vec3 pssAttenuation;   // c0, c1, c2
-uniform mat4 pssFaceEyeToClip[6];
-uniform int pssFaceSlot[6];    // a face's depth map, -1 where the cone does not reach it
-uniform sampler2D pssFaceDepth0;
-uniform sampler2D pssFaceDepth1;
-uniform sampler2D pssFaceDepth2;
-uniform sampler2D pssFaceDepth3;
-uniform sampler2D pssFaceDepth4;
-uniform sampler2D pssFaceDepth5;
-
-// SceneLight FalloffAt: the cone with its exponent, and 1 / (c0 + c1 d + c2 d^2).
-float pssFalloff(vec3 direction, float d)
-{
-  float a = 1.0;
-  if (pssSpotCos > -1.5)
-  {
-    float c = dot(direction, pssSpotAxis);
-    if (c < pssSpotCos)
-    {
-      return 0.0;
-    }
-    a = pow(max(c, 0.0), pssSpotExponent);
-  }
-  float denominator = pssAttenuation.x + pssAttenuation.y * d + pssAttenuation.z * d * d;
-  return denominator > 0.0 ? a / denominator : 0.0;
-}
-
-// LightShadowProjection CubeFaceOf.
-int pssCubeFace(vec3 q)
-{
-  vec3 a = abs(q);
-  if (a.x >= a.y && a.x >= a.z)
-  {
-    return q.x >= 0.0 ? 0 : 1;
-  }
-  if (a.y >= a.z)
-  {
-    return q.y >= 0.0 ? 2 : 3;
-  }
-  return q.z >= 0.0 ? 4 : 5;
-}
-
-float pssFaceDepthAt(int slot, vec2 p)
-{
-  // Samplers cannot be indexed by a value that varies per pixel in GLSL 1.50: one branch each.
-  if (slot == 0) return texelFetch(pssFaceDepth0, ivec2(p * vec2(textureSize(pssFaceDepth0, 0))), 0).r;
-  if (slot == 1) return texelFetch(pssFaceDepth1, ivec2(p * vec2(textureSize(pssFaceDepth1, 0))), 0).r;
-  if (slot == 2) return texelFetch(pssFaceDepth2, ivec2(p * vec2(textureSize(pssFaceDepth2, 0))), 0).r;
-  if (slot == 3) return texelFetch(pssFaceDepth3, ivec2(p * vec2(textureSize(pssFaceDepth3, 0))), 0).r;
-  if (slot == 4) return texelFetch(pssFaceDepth4, ivec2(p * vec2(textureSize(pssFaceDepth4, 0))), 0).r;
-  return texelFetch(pssFaceDepth5, ivec2(p * vec2(textureSize(pssFaceDepth5, 0))), 0).r;
-}
-
 bool pssLitFromPosition(vec3 x, vec3 q)
 {
   int face = pssCubeFace(q);

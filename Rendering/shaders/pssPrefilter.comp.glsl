@@ -8,9 +8,10 @@ layout(local_size_x = 64) in;
 // linear rectification rendered directly (both read texel by texel).
 uniform sampler2D pssRectifiedShadowMap;
 layout(PSS_IMAGE_FORMAT, binding = 1) uniform writeonly image2DArray pssFilteredBasis;
-// Per row, the reference ray's distance at texel boundary u as (x + y u) / (z + w u): uniform
-// steps Delta_opt for the reprojection rectification (Sec. 4.1), a projective (harmonic)
-// sequence for the linear one (Sec. 6.1). Boundary 0 is the eye.
+// Per row, the reference ray's distances at the texel boundaries as a form (pssFormDistance):
+// uniform steps Delta_opt for the reprojection rectification (Sec. 4.1), a projective
+// (harmonic) sequence for the linear one (Sec. 6.1), the law of sines around a positional
+// light (Sec. 6.2). Boundary 0 is the eye.
 layout(std430, binding = 2) readonly buffer pssRowRays
 {
   vec4 pssRowRay[];
@@ -21,10 +22,6 @@ uniform int pssRegions;
 uniform int pssRegionStart[4];
 uniform float pssSigmaT;
 
-float pssRowDistance(vec4 m, int u)
-{
-  return u == 0 ? 0.0 : (m.x + m.y * float(u)) / (m.z + m.w * float(u));
-}
 
 void main()
 {
@@ -38,7 +35,7 @@ void main()
   int begin = pssRegionStart[region];
   int end = pssRegionStart[region + 1];
   vec4 ray = pssRowRay[row];
-  float tStart = pssRowDistance(ray, begin);
+  float tStart = pssFormDistance(ray, float(begin));
   float tPrev = tStart;
   vec4 average[PSS_LAYERS];
   for (int l = 0; l < PSS_LAYERS; ++l)
@@ -48,7 +45,7 @@ void main()
   for (int i = begin; i < end; ++i)
   {
     float z = texelFetch(pssRectifiedShadowMap, ivec2(i, row), 0).r;
-    float tCur = pssRowDistance(ray, i + 1);
+    float tCur = pssFormDistance(ray, float(i + 1));
     float share = pssTexelShare(tStart, tPrev, tCur, pssSigmaT);
     for (int l = 0; l < PSS_LAYERS; ++l)
     {

@@ -46,3 +46,24 @@ vec2 pssLayerFrequencies(int l)
 {
   return pssPi * vec2(float(4 * l + 1), float(4 * l + 3));
 }
+
+// Rectification TexelDistanceForm, the distance from the ray's start at texel boundary u:
+// projective, t(u) = (x + y u) / (z + w u) (the reprojection's uniform steps, the linear
+// rectification's harmonic ones), or, with pssAngularForms, PositionalRectification's angular
+// t(u) = x sin(u y) / sin(z - u y) (1e30 where the ray never reaches boundary u).
+uniform int pssAngularForms;
+
+float pssFormDistance(vec4 form, float u)
+{
+  if (u <= 0.0)
+  {
+    return 0.0;
+  }
+  if (pssAngularForms == 0)
+  {
+    return (form.x + form.y * u) / (form.z + form.w * u);
+  }
+  float beta = u * form.y;
+  float gap = sin(form.z - beta);
+  return beta < form.z && gap > 0.0 ? min(form.x * sin(beta) / gap, 1e30) : 1e30;
+}

@@ -1,0 +1,104 @@
+// The core's light model (SceneLight.h) for the composites: a positional light's falloff, and
+// its exact unshadowed in-scattering along a ray by a fixed quadrature (SceneLight
+// UnshadowedInScatteringQuadrature, the same nodes): for each piece of the ray inside the
+// cone, 4 panels of 8-point Gauss-Legendre in u, t = t0 + h tan(u), t0 the ray's closest
+// approach to the light and h its distance there, which turns the 1/d^2 peak into a smooth
+// integrand. Needs pssPhase, pssSigmaT and pssAnisotropy (pssCompositeCommon.glsl).
+uniform vec3 pssLightPosition; // eye-relative
+uniform vec3 pssSpotAxis;
+uniform float pssSpotCos;      // cos of a spot's half-angle; -2 for a point light
+uniform float pssSpotExponent;
+uniform vec3 pssAttenuation;   // c0, c1, c2
+
+// SceneLight FalloffAt: the cone with its exponent, and 1 / (c0 + c1 d + c2 d^2), for the
+// unit direction from the light and the distance d.
+float pssFalloff(vec3 direction, float d)
+{
+  float a = 1.0;
+  if (pssSpotCos > -1.5)
+  {
+    float c = dot(direction, pssSpotAxis);
+    if (c < pssSpotCos)
+    {
+      return 0.0;
+    }
+    a = pow(max(c, 0.0), pssSpotExponent);
+  }
+  float denominator = pssAttenuation.x + pssAttenuation.y * d + pssAttenuation.z * d * d;
+  return denominator > 0.0 ? a / denominator : 0.0;
+}
+
+// sigma_t f(cos) falloff exp(-sigma_t (d + t)) at distance t along the ray.
+float pssPositionalIntegrand(vec3 origin, vec3 omega, float t)
+{
+  vec3 q = origin + t * omega - pssLightPosition;
+  float d = length(q);
+  vec3 direction = d > 0.0 ? q / d : pssSpotAxis;
+  return pssSigmaT * pssPhase(pssAnisotropy, dot(direction, -omega)) * pssFalloff(direction, d) *
+    exp(-pssSigmaT * (d + t));
+}
+
+const float pssGaussNodes[4] = float[4](0.1834346425, 0.5255324099, 0.7966664774, 0.9602898565);
+const float pssGaussWeights[4] = float[4](0.3626837834, 0.3137066459, 0.2223810345, 0.1012285363);
+
+float pssIntegratePiece(vec3 origin, vec3 omega, float a, float b)
+{
+  float t0 = dot(pssLightPosition - origin, omega);
+  float h = max(length(origin + t0 * omega - pssLightPosition), 1e-6 * max(b - a, 1e-30));
+  float ua = atan((a - t0) / h), ub = atan((b - t0) / h);
+  float sum = 0.0;
+  for (int p = 0; p < 4; ++p)
+  {
+    float lo = ua + (ub - ua) * float(p) / 4.0, hi = ua + (ub - ua) * float(p + 1) / 4.0;
+    float mid = 0.5 * (lo + hi), half_ = 0.5 * (hi - lo);
+    for (int k = 0; k < 8; ++k)
+    {
+      float u = mid + half_ * (k < 4 ? -pssGaussNodes[k] : pssGaussNodes[k - 4]);
+      float w = pssGaussWeights[k < 4 ? k : k - 4];
+      float c = cos(u);
+      sum += w * half_ * pssPositionalIntegrand(origin, omega, t0 + h * tan(u)) * h / (c * c);
+    }
+  }
+  return sum;
+}
+
+// SceneLight InsideIntervals and UnshadowedInScatteringQuadrature, without E0: the pieces of
+// [0, s] inside the cone (the roots of (q.a)^2 - c^2 |q|^2 split it), each integrated.
+float pssUnshadowedPositional(vec3 origin, vec3 omega, float s)
+{
+  float cuts[4] = float[4](0.0, s, s, s);
+  int n = 2;
+  if (pssSpotCos > -1.5)
+  {
+    float c2 = pssSpotCos * pssSpotCos;
+    vec3 q0 = origin - pssLightPosition;
+    float qa = dot(q0, pssSpotAxis), wa = dot(omega, pssSpotAxis);
+    float A = wa * wa - c2, B = 2.0 * (qa * wa - c2 * dot(q0, omega)), C = qa * qa - c2 * dot(q0, q0);
+    float disc = B * B - 4.0 * A * C;
+    if (abs(A) > 1e-12 && disc >= 0.0)
+    {
+      float root = sqrt(disc);
+      float r1 = (-B - root) / (2.0 * A), r2 = (-B + root) / (2.0 * A);
+      float lo = min(r1, r2), hi = max(r1, r2);
+      cuts[1] = clamp(lo, 0.0, s);
+      cuts[2] = clamp(hi, 0.0, s);
+      cuts[3] = s;
+      n = 4;
+    }
+  }
+  float sum = 0.0;
+  for (int i = 0; i + 1 < n; ++i)
+  {
+    float a = cuts[i], b = cuts[i + 1];
+    if (b > a)
+    {
+      vec3 m = origin + 0.5 * (a + b) * omega - pssLightPosition;
+      float d = length(m);
+      if (pssFalloff(d > 0.0 ? m / d : pssSpotAxis, d) > 0.0)
+      {
+        sum += pssIntegratePiece(origin, omega, a, b);
+      }
+    }
+  }
+  return sum;
+}
