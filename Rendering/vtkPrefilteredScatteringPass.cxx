@@ -9,6 +9,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkRayMarchedScatteringPass.h"
+#include "vtkCamera.h"
 #include "vtkLight.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
@@ -24,13 +25,16 @@
 #include "FourierBasis.h"
 #include "LinearRectification.h"
 #include "ParallelRectification.h"
+#include "PositionalRectification.h"
 #include "RectificationSelection.h"
 #include "ReprojectionRectification.h"
 #include "ScatteringOracle.h"
 
 #include "pssCompositePrefiltered.h"
 #include "pssPrefilter.h"
+#include "pssRectifyPositional.h"
 #include "pssRectifyReprojection.h"
+#include "pssShadowFaces.h"
 #include "pssScatteringCommon.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -48,6 +52,7 @@ struct vtkPrefilteredScatteringPass::Resources
   pss::gl::ArrayTexture FilteredBasis;                  // RGBA x M/2 layers
   pss::gl::StorageBuffer RowRays;
   pss::gl::ComputeProgram RectifyProgram;
+  pss::gl::ComputeProgram RectifyPositionalProgram;
   pss::gl::ComputeProgram PrefilterProgram;
 };
 
@@ -159,7 +164,8 @@ void vtkPrefilteredScatteringPass::Render(const vtkRenderState* s)
 {
   const pss::gl::Capabilities gl = pss::gl::QueryCapabilities();
   vtkLight* light = vtkScatteringGeometry::FindScatteringLight(s->GetRenderer());
-  const bool positional = light && light->GetPositional();
+  vtkCamera* camera = s->GetRenderer()->GetActiveCamera();
+  const bool positional = light && light->GetPositional() && camera->GetParallelProjection();
   this->LastFrameRayMarched = !gl.HasComputeShaders() || positional;
   if (!this->LastFrameRayMarched)
   {
@@ -175,10 +181,11 @@ void vtkPrefilteredScatteringPass::Render(const vtkRenderState* s)
   }
   else
   {
-    // Sec. 6.2's rectification around a light's position is not built yet (issue 12): the
-    // reference renders these lights, correctly and at its cost.
-    this->WarnOnce("the prefiltered method does not handle positional (spot and point) lights "
-                   "yet: ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
+    // The rectification around a light's position assumes rays from one eye (Sec. 6.2): the
+    // reference renders a parallel camera's view of these lights, at its cost.
+    this->WarnOnce("the prefiltered method handles positional (spot and point) lights for "
+                   "perspective cameras only: ray marching this parallel view instead "
+                   "(vtkRayMarchedScatteringPass, 256 steps)",
       "positional");
   }
   if (!this->Fallback)
@@ -227,6 +234,11 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   {
     return true;
   }
+  if (frame.Light.IsPositional())
+  {
+    return this->PreparePositional(frame);
+  }
+  this->LastFramePositional = false;
   const pss::RectificationMode mode = this->Rectification == RECTIFICATION_LINEAR
     ? pss::RectificationMode::Linear
     : this->Rectification == RECTIFICATION_REPROJECTION ? pss::RectificationMode::Reprojection
@@ -267,20 +279,7 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   this->LastShadowMapSize[0] = columns;
   this->LastShadowMapSize[1] = rows;
 
-  // Sec. 4.1: one reference ray per slice, the bisectrix of its limit rays; its texel
-  // distances (uniform steps Delta_opt, or the linear map's harmonic ones) weight the row.
-  this->RowForms.resize(size_t(4) * rows);
-  std::vector<float> rowRays(size_t(4) * rows);
-  for (int row = 0; row < rows; ++row)
-  {
-    const glm::dvec4 form = rect.TexelDistanceForm(rect.ReferenceRay((row + 0.5) / rows), columns);
-    for (int k = 0; k < 4; ++k)
-    {
-      const double value = std::isfinite(form[k]) ? std::clamp(form[k], -1e30, 1e30) : 1e30;
-      this->RowForms[4 * row + k] = value;
-      rowRays[4 * row + k] = float(value);
-    }
-  }
+  std::vector<float> rowRays = this->MakeRowForms(rect, columns, rows);
   this->LastFrameLinear = choice.Linear;
   this->LastFrameParallel = frame.Camera.Parallel;
   this->LastRectification = std::move(choice.Chosen);
@@ -310,6 +309,69 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
       return false;
     }
   }
+  return this->FinishPrefilter(frame, rowRays);
+}
+
+bool vtkPrefilteredScatteringPass::PreparePositional(const FrameInput& frame)
+{
+  // Sec. 6.2: the rectification around the light's position (PositionalRectification), the
+  // light's cube-face shadow maps resampled into it, then the prefilter as for any light.
+  auto rect = std::make_unique<pss::PositionalRectification>(frame.Camera, frame.Light.Position);
+  if (!rect->IsValid())
+  {
+    this->WarnOnce("the rectification around the light is degenerate (the light at the eye?): "
+                   "rendering without scattering");
+    return false;
+  }
+  int columns = this->ShadowMapSize[0], rows = this->ShadowMapSize[1];
+  columns = columns > 0 ? columns : std::min(std::max(frame.Width, frame.Height), 1024);
+  rows = rows > 0 ? rows : std::min(rect->SliceCount(frame.Width, frame.Height), 1024);
+  columns = this->ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
+  rows = this->ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);
+  this->LastShadowMapSize[0] = columns;
+  this->LastShadowMapSize[1] = rows;
+  std::vector<float> rowRays = this->MakeRowForms(*rect, columns, rows);
+  this->LastFrameLinear = false;
+  this->LastFrameParallel = false;
+  this->LastFramePositional = true;
+  this->LastRectification = std::move(rect);
+
+  this->BeginStage("shadow map");
+  this->RenderShadowFaces(frame, std::clamp(2 * std::max(columns, rows), 512, 2048));
+  this->EndStage();
+  this->BeginStage("rectification");
+  const bool rectified = this->RectifyPositional(frame);
+  this->EndStage();
+  if (!rectified)
+  {
+    return false;
+  }
+  return this->FinishPrefilter(frame, rowRays);
+}
+
+std::vector<float> vtkPrefilteredScatteringPass::MakeRowForms(
+  const pss::Rectification& rect, int columns, int rows)
+{
+  // Sec. 4.1: one reference ray per slice, the bisectrix of its limit rays; its texel
+  // distances (uniform steps Delta_opt, the linear map's harmonic ones, the law of sines
+  // around a positional light) weight the row.
+  this->RowForms.resize(size_t(4) * rows);
+  std::vector<float> rowRays(size_t(4) * rows);
+  for (int row = 0; row < rows; ++row)
+  {
+    const glm::dvec4 form = rect.TexelDistanceForm(rect.ReferenceRay((row + 0.5) / rows), columns);
+    for (int k = 0; k < 4; ++k)
+    {
+      const double value = std::isfinite(form[k]) ? std::clamp(form[k], -1e30, 1e30) : 1e30;
+      this->RowForms[4 * row + k] = value;
+      rowRays[4 * row + k] = float(value);
+    }
+  }
+  return rowRays;
+}
+
+bool vtkPrefilteredScatteringPass::FinishPrefilter(const FrameInput& frame, const std::vector<float>& rowRays)
+{
   this->GL->RowRays.Upload(rowRays);
   this->BeginStage("prefilter");
   const bool prefiltered = this->Prefilter(frame);
@@ -323,6 +385,71 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   return true;
 }
 
+bool vtkPrefilteredScatteringPass::RectifyPositional(const FrameInput& frame)
+{
+  vtkOpenGLRenderWindow* window = this->GetContext();
+  const int columns = this->LastShadowMapSize[0], rows = this->LastShadowMapSize[1];
+  Resources& gl = *this->GL;
+  this->AllocateRectifiedShadowMap(columns, rows);
+  std::string log;
+  const std::string source = std::string("#version 430\n") + pssScatteringCommon + pssShadowFaces +
+    pssRectifyPositional;
+  if (!Ready(gl.RectifyPositionalProgram, source, log))
+  {
+    vtkErrorMacro("could not build the positional rectification compute shader:\n" << log);
+    return false;
+  }
+  const auto& rect = static_cast<const pss::PositionalRectification&>(*this->LastRectification);
+  const pss::ReprojectionBounds& b = rect.Bounds();
+  const PositionalLightUniforms u = MakePositionalLightUniforms(frame);
+  pss::gl::ComputeProgram& p = gl.RectifyPositionalProgram;
+  p.Use(window);
+  p.SetVec3("pssLightPosition", u.Position);
+  p.SetVec3("pssSliceAxis", glm::value_ptr(ToFloat(rect.LightDirection())));
+  p.SetVec3("pssFrameE1", glm::value_ptr(ToFloat(rect.Frame().E1)));
+  p.SetVec3("pssFrameE2", glm::value_ptr(ToFloat(rect.Frame().E2)));
+  p.SetFloat("pssPhiMin", float(b.PhiMin));
+  p.SetFloat("pssPhiRange", float(b.PhiMax - b.PhiMin));
+  p.SetFloat("pssBetaMax", float(rect.BetaMax()));
+  p.SetFloat("pssThetaMax", float(b.ThetaMax));
+  p.SetFloat("pssThetaSpan", float(b.ThetaMax - b.ThetaMin));
+  p.SetFloat("pssMargin", float(rect.DepthMargin()));
+  p.SetInt("pssColumns", columns);
+  p.SetInt("pssRows", rows);
+  p.SetInts("pssFaceSlot", 6, u.FaceSlot);
+  p.SetMat4s("pssFaceEyeToClip", 6, u.FaceEyeToClip);
+  for (int i = 0; i < this->GetNumberOfShadowFaces(); ++i)
+  {
+    vtkTextureObject* depth = this->GetShadowFace(i)->GetDepthTexture();
+    depth->Activate();
+    p.SetInt(("pssFaceDepth" + std::to_string(i)).c_str(), depth->GetTextureUnit());
+  }
+  glBindImageTexture(0, gl.RectifiedShadowMap->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  p.Dispatch2D(columns, rows, 8);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  for (int i = 0; i < this->GetNumberOfShadowFaces(); ++i)
+  {
+    this->GetShadowFace(i)->GetDepthTexture()->Deactivate();
+  }
+  vtkOpenGLCheckErrorMacro("failed after the positional rectification");
+  return true;
+}
+
+void vtkPrefilteredScatteringPass::AllocateRectifiedShadowMap(int columns, int rows)
+{
+  Resources& gl = *this->GL;
+  if (!gl.RectifiedShadowMap)
+  {
+    gl.RectifiedShadowMap = vtkSmartPointer<vtkTextureObject>::New();
+    gl.RectifiedShadowMap->SetContext(this->GetContext());
+    gl.RectifiedShadowMap->SetFormat(GL_RED);
+    gl.RectifiedShadowMap->SetInternalFormat(GL_R32F);
+    gl.RectifiedShadowMap->SetDataType(GL_FLOAT);
+    gl.RectifiedShadowMap->Allocate2D(columns, rows, 1, VTK_FLOAT);
+  }
+  gl.RectifiedShadowMap->Resize(columns, rows);
+}
+
 vtkTextureObject* vtkPrefilteredScatteringPass::GetRectifiedShadowMap()
 {
   return this->RenderedDirectly() ? this->GetLightDepthMap()->GetDepthTexture()
@@ -334,16 +461,7 @@ bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame)
   vtkOpenGLRenderWindow* window = this->GetContext();
   const int columns = this->LastShadowMapSize[0], rows = this->LastShadowMapSize[1];
   Resources& gl = *this->GL;
-  if (!gl.RectifiedShadowMap)
-  {
-    gl.RectifiedShadowMap = vtkSmartPointer<vtkTextureObject>::New();
-    gl.RectifiedShadowMap->SetContext(window);
-    gl.RectifiedShadowMap->SetFormat(GL_RED);
-    gl.RectifiedShadowMap->SetInternalFormat(GL_R32F);
-    gl.RectifiedShadowMap->SetDataType(GL_FLOAT);
-    gl.RectifiedShadowMap->Allocate2D(columns, rows, 1, VTK_FLOAT);
-  }
-  gl.RectifiedShadowMap->Resize(columns, rows);
+  this->AllocateRectifiedShadowMap(columns, rows);
 
   std::string log;
   const std::string source =
@@ -416,6 +534,7 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   p.SetInt("pssRegions", regions);
   p.SetInts("pssRegionStart", 4, regionStart);
   p.SetFloat("pssSigmaT", float(frame.SigmaT));
+  p.SetInt("pssAngularForms", this->LastFramePositional ? 1 : 0);
   vtkTextureObject* map = this->GetRectifiedShadowMap();
   map->Activate();
   p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
@@ -436,7 +555,7 @@ std::string vtkPrefilteredScatteringPass::GetScatteredFractionSource()
 }
 
 void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
-  vtkShaderProgram* program, const FrameInput&)
+  vtkShaderProgram* program, const FrameInput& frame)
 {
   const int columns = this->LastShadowMapSize[0];
   this->BasisTextureUnit = this->GetContext()->GetTextureUnitManager()->Allocate();
@@ -447,8 +566,19 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   program->SetUniformi("pssRegions", RegionStartUniform(columns, this->NumberOfRegions, regionStart));
   program->SetUniform1iv("pssRegionStart", 4, regionStart);
   program->SetUniformi("pssRingingSuppression", this->RingingSuppression ? 1 : 0);
-  const int kind = this->LastFrameParallel ? 2 : this->LastFrameLinear ? 1 : 0;
+  const int kind = this->LastFramePositional ? 3 : this->LastFrameParallel ? 2 : this->LastFrameLinear ? 1 : 0;
   program->SetUniformi("pssRectificationKind", kind);
+  program->SetUniformi("pssAngularForms", this->LastFramePositional ? 1 : 0);
+  if (this->LastFramePositional)
+  {
+    const auto& rect = static_cast<const pss::PositionalRectification&>(*this->LastRectification);
+    SetPositionalLightUniforms(program, MakePositionalLightUniforms(frame));
+    program->SetUniform3f("pssSliceAxis", glm::value_ptr(ToFloat(rect.LightDirection())));
+    program->SetUniformf("pssBetaStep", float(rect.BetaMax() / columns));
+    program->SetUniformf("pssLightDistance", float(rect.LightDistance()));
+    this->SetSliceUniforms(program, rect.Frame(), rect.Bounds(), rect.DepthMargin());
+    return;
+  }
   if (const glm::dmat4* matrix = this->LastRectification->RenderMatrix())
   {
     glm::mat4 eyeToClip(*matrix * glm::translate(glm::dmat4(1.0), this->LastRectification->Camera().Eye));
@@ -468,15 +598,20 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
     return;
   }
   const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->LastRectification);
-  const pss::ReprojectionBounds& b = rect.Bounds();
-  program->SetUniform3f("pssFrameE1", glm::value_ptr(ToFloat(rect.Frame().E1)));
-  program->SetUniform3f("pssFrameE2", glm::value_ptr(ToFloat(rect.Frame().E2)));
+  this->SetSliceUniforms(program, rect.Frame(), rect.Bounds(), rect.DepthMargin());
+}
+
+void vtkPrefilteredScatteringPass::SetSliceUniforms(vtkShaderProgram* program,
+  const pss::EpipolarFrame& frame, const pss::ReprojectionBounds& b, double margin)
+{
+  program->SetUniform3f("pssFrameE1", glm::value_ptr(ToFloat(frame.E1)));
+  program->SetUniform3f("pssFrameE2", glm::value_ptr(ToFloat(frame.E2)));
   program->SetUniformf("pssPhiMid", float(0.5 * (b.PhiMin + b.PhiMax)));
   program->SetUniformf("pssPhiRange", float(b.PhiMax - b.PhiMin));
   program->SetUniformf("pssRMax", float(b.RMax));
   program->SetUniformf("pssThetaMax", float(b.ThetaMax));
   program->SetUniformf("pssThetaSpan", float(b.ThetaMax - b.ThetaMin));
-  program->SetUniformf("pssMargin", float(rect.DepthMargin()));
+  program->SetUniformf("pssMargin", float(margin));
 }
 
 void vtkPrefilteredScatteringPass::FinishComposite()
@@ -555,6 +690,7 @@ void vtkPrefilteredScatteringPass::ReleaseScatteringResources(vtkWindow*, bool c
     gl.FilteredBasis.Release();
     gl.RowRays.Release();
     gl.RectifyProgram.Release();
+    gl.RectifyPositionalProgram.Release();
     gl.PrefilterProgram.Release();
   }
   else
@@ -562,6 +698,7 @@ void vtkPrefilteredScatteringPass::ReleaseScatteringResources(vtkWindow*, bool c
     gl.FilteredBasis.Abandon();
     gl.RowRays.Abandon();
     gl.RectifyProgram.Abandon();
+    gl.RectifyPositionalProgram.Abandon();
     gl.PrefilterProgram.Abandon();
   }
   this->PrefilterKey.clear();

@@ -34,7 +34,9 @@
 namespace pss
 {
 class Rectification;
+struct EpipolarFrame;
 struct FilteredBasis;
+struct ReprojectionBounds;
 struct RectifiedShadowMap;
 namespace gl
 {
@@ -155,6 +157,9 @@ public:
    * affine matrix whatever Rectification says (pss::ParallelRectification).
    */
   vtkGetMacro(LastFrameParallel, bool);
+  /// True if the last frame's light was positional (spot or point): the rectification around
+  /// its position (pss::PositionalRectification, Sec. 6.2), resampled from its cube faces.
+  vtkGetMacro(LastFramePositional, bool);
 
   /// Size of the rectified shadow map the last frame used (columns, rows).
   vtkGetVector2Macro(LastShadowMapSize, int);
@@ -199,6 +204,7 @@ protected:
   void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishComposite() override;
   void ReleaseScatteringResources(vtkWindow* w, bool contextCurrent) override;
+  bool SupportsPositionalLights() const override { return true; }
 
   int NumberOfCoefficients = 16;
   int ShadowMapSize[2] = { 0, 0 };
@@ -213,6 +219,16 @@ private:
 
   struct Resources;
   bool Rectify(const FrameInput& frame);
+  /// Stages 1 and 2 around a positional light (Sec. 6.2).
+  bool PreparePositional(const FrameInput& frame);
+  bool RectifyPositional(const FrameInput& frame);
+  void AllocateRectifiedShadowMap(int columns, int rows);
+  /// Each row's reference-ray texel distances (RowForms), as the prefilter's buffer.
+  std::vector<float> MakeRowForms(const pss::Rectification& rect, int columns, int rows);
+  /// Uploads the row forms and runs stage 2.
+  bool FinishPrefilter(const FrameInput& frame, const std::vector<float>& rowRays);
+  static void SetSliceUniforms(vtkShaderProgram* program, const pss::EpipolarFrame& frame,
+    const pss::ReprojectionBounds& bounds, double margin);
   bool Prefilter(const FrameInput& frame);
   /// The rectified shadow map the prefilter reads (R32F or the linear depth texture).
   vtkTextureObject* GetRectifiedShadowMap();
@@ -225,8 +241,12 @@ private:
   std::vector<double> RowForms;
   bool LastFrameLinear = false;
   bool LastFrameParallel = false;
+  bool LastFramePositional = false;
   /// Stage 1 rendered the rectified map itself (linear, parallel): no resampling stage.
-  bool RenderedDirectly() const { return this->LastFrameLinear || this->LastFrameParallel; }
+  bool RenderedDirectly() const
+  {
+    return !this->LastFramePositional && (this->LastFrameLinear || this->LastFrameParallel);
+  }
   std::vector<double> PrefilterKey;
   int LastShadowMapSize[2] = { 0, 0 };
   int PrefilterCount = 0;

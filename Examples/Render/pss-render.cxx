@@ -57,6 +57,14 @@ const char* Usage = R"(usage: pss-render [flags]
   --parallel-projection      a parallel camera, its window as high as the perspective view's
                              at the focal point
   --light-direction X,Y,Z    direction the light travels   --light-intensity I  --light-color R,G,B
+  --light-type directional|spot|point   default directional; spot and point are VTK's
+                             positional lights (vtkLight::PositionalOn), with:
+  --light-position X,Y,Z  --light-focal-point X,Y,Z (the spot's axis; default the origin)
+  --light-cone-angle DEG     half-angle: a spot's in (0, 90], default 30; a point light's in
+                             (90, 180], default 180 (VTK: above 90 there is no cone)
+  --light-exponent E         the spot's angular falloff cos^E, VTK's default 1
+  --light-attenuation C0,C1,C2   1 / (C0 + C1 d + C2 d^2), VTK's default 1,0,0 (none);
+                             0,0,1 is inverse-square
   --optical-depth T          the medium relative to the scene: optical depth T from the eye to
                              the farthest corner of the visible bounds (the pass's default
                              mode, T = 1)
@@ -348,7 +356,9 @@ int main(int argc, char* argv[])
     "--light-direction", "--light-intensity", "--light-color", "--extinction", "--optical-depth", "--albedo",
     "--anisotropy", "--max-distance", "--scattering-scale", "--method", "--coefficients",
     "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames",
-    "--rectification", "--rectified-map", "--preset", "--scene-scale" };
+    "--rectification", "--rectified-map", "--preset", "--scene-scale", "--light-type",
+    "--light-position", "--light-focal-point", "--light-cone-angle", "--light-exponent",
+    "--light-attenuation" };
   const std::vector<std::string> switches = { "--no-ringing-suppression", "--scattering-only",
     "--timing", "--help", "--no-shadows", "--parallel-projection" };
   try
@@ -464,6 +474,59 @@ int main(int argc, char* argv[])
     light->SetFocalPoint(0, 0, 0);
     light->SetIntensity(view.LightIntensity);
     light->SetColor(view.LightColor);
+    const std::string lightType = get("--light-type", "directional");
+    if (lightType != "directional" && lightType != "spot" && lightType != "point")
+    {
+      throw BadFlag("--light-type " + lightType + ": expected directional, spot or point");
+    }
+    for (const char* f : { "--light-position", "--light-focal-point", "--light-cone-angle",
+           "--light-exponent", "--light-attenuation" })
+    {
+      if (has(f) && lightType == "directional")
+      {
+        throw BadFlag(std::string(f) + ": only for --light-type spot or point");
+      }
+    }
+    if (lightType != "directional")
+    {
+      // VTK's positional light: a spot for a cone angle of 90 or less, a point light above.
+      double position[3] = { 0.0, 0.0, 0.0 }, focal[3] = { 0.0, 0.0, 0.0 };
+      if (!has("--light-position"))
+      {
+        throw BadFlag("--light-type " + lightType + ": needs --light-position X,Y,Z");
+      }
+      vec3("--light-position", position);
+      vec3("--light-focal-point", focal);
+      light->PositionalOn();
+      light->SetPosition(position);
+      light->SetFocalPoint(focal);
+      const double cone = has("--light-cone-angle")
+        ? Numbers("--light-cone-angle", flags["--light-cone-angle"], 1)[0]
+        : (lightType == "spot" ? 30.0 : 180.0);
+      if (lightType == "spot" ? !(cone > 0.0 && cone <= 90.0) : !(cone > 90.0 && cone <= 180.0))
+      {
+        throw BadFlag("--light-cone-angle: a spot's is in (0, 90], a point light's in (90, 180]");
+      }
+      light->SetConeAngle(cone);
+      if (has("--light-exponent"))
+      {
+        const double e = Numbers("--light-exponent", flags["--light-exponent"], 1)[0];
+        if (!(e >= 0.0 && e <= 128.0))
+        {
+          throw BadFlag("--light-exponent: must be in [0, 128]");
+        }
+        light->SetExponent(e);
+      }
+      if (has("--light-attenuation"))
+      {
+        const std::vector<double> c = Numbers("--light-attenuation", flags["--light-attenuation"], 3);
+        if (!(c[0] >= 0.0 && c[1] >= 0.0 && c[2] >= 0.0 && c[0] + c[1] + c[2] > 0.0))
+        {
+          throw BadFlag("--light-attenuation: C0,C1,C2 must be non-negative, not all 0");
+        }
+        light->SetAttenuationValues(c[0], c[1], c[2]);
+      }
+    }
 
     // The passes: capture (float) -> scattering -> the scene.
     const std::string method = get("--method", "prefiltered");

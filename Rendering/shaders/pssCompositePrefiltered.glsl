@@ -171,11 +171,40 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
   if (pssRectificationKind == 3)
   {
     // Sec. 6.2: visibility factored out of the unoccluded in-scattering (Pegoraro and Parker
-    // 2009, as in Wyman 2011): the transmittance-weighted average visibility of the prefilter
-    // times the exact unshadowed integral with the falloff and the varying phase.
-    float whole = pssOneMinusExp(pssSigmaT * s);
-    float visibility = whole > 0.0 ? clamp(pssScatteredFraction(origin, omega, s) / whole, 0.0, 1.0) : 1.0;
-    return pssRadianceScale * visibility * pssUnshadowedPositional(origin, omega, s);
+    // 2009, as in Wyman 2011), piece by piece: the ray's part inside the cone in 8 pieces
+    // (uniform in u, t = t0 + h tan u, so they are short where the light is near), each the
+    // exact unshadowed integral with the falloff and the varying phase times the
+    // transmittance-weighted average visibility over that piece, from the prefix sums at its
+    // ends. Relative RMSE against ray marching (Rendering.PositionalLight.*) over the whole ray
+    // at once: 0.14, 0.071, 0.0097 (30- and 80-degree spots, a point light); in 4 pieces 0.054,
+    // 0.035, 0.0092; in 8, 0.053, 0.025, 0.0088.
+    float cuts[4];
+    int n;
+    pssConeCuts(origin, omega, s, cuts, n);
+    float sum = 0.0;
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      if (!pssInCone(origin, omega, cuts[i], cuts[i + 1]))
+      {
+        continue;
+      }
+      float t0, h;
+      pssClosestApproach(origin, omega, cuts[i + 1] - cuts[i], t0, h);
+      float ua = atan((cuts[i] - t0) / h), ub = atan((cuts[i + 1] - t0) / h);
+      float ta = cuts[i];
+      float fa = pssScatteredFraction(origin, omega, ta);
+      for (int p = 1; p <= 8; ++p)
+      {
+        float tb = p == 8 ? cuts[i + 1] : t0 + h * tan(ua + (ub - ua) * float(p) / 8.0);
+        float fb = pssScatteredFraction(origin, omega, tb);
+        float weight = pssSegmentWeight(pssSigmaT, ta, tb);
+        float visibility = weight > 0.0 ? clamp((fb - fa) / weight, 0.0, 1.0) : 1.0;
+        sum += visibility * pssIntegratePiece(origin, omega, ta, tb, 1);
+        ta = tb;
+        fa = fb;
+      }
+    }
+    return pssRadianceScale * sum;
   }
   return pssDirectionalInScattered(omega, pssScatteredFraction(origin, omega, s));
 }

@@ -41,15 +41,23 @@ float pssPositionalIntegrand(vec3 origin, vec3 omega, float t)
 const float pssGaussNodes[4] = float[4](0.1834346425, 0.5255324099, 0.7966664774, 0.9602898565);
 const float pssGaussWeights[4] = float[4](0.3626837834, 0.3137066459, 0.2223810345, 0.1012285363);
 
-float pssIntegratePiece(vec3 origin, vec3 omega, float a, float b)
+// The ray's closest approach t0 to the light and its distance h there (h > 0).
+void pssClosestApproach(vec3 origin, vec3 omega, float length_, out float t0, out float h)
 {
-  float t0 = dot(pssLightPosition - origin, omega);
-  float h = max(length(origin + t0 * omega - pssLightPosition), 1e-6 * max(b - a, 1e-30));
+  t0 = dot(pssLightPosition - origin, omega);
+  h = max(length(origin + t0 * omega - pssLightPosition), 1e-6 * max(length_, 1e-30));
+}
+
+// Integral over [a, b] in `panels` panels uniform in u (t = t0 + h tan u).
+float pssIntegratePiece(vec3 origin, vec3 omega, float a, float b, int panels)
+{
+  float t0, h;
+  pssClosestApproach(origin, omega, b - a, t0, h);
   float ua = atan((a - t0) / h), ub = atan((b - t0) / h);
   float sum = 0.0;
-  for (int p = 0; p < 4; ++p)
+  for (int p = 0; p < panels; ++p)
   {
-    float lo = ua + (ub - ua) * float(p) / 4.0, hi = ua + (ub - ua) * float(p + 1) / 4.0;
+    float lo = ua + (ub - ua) * float(p) / float(panels), hi = ua + (ub - ua) * float(p + 1) / float(panels);
     float mid = 0.5 * (lo + hi), half_ = 0.5 * (hi - lo);
     for (int k = 0; k < 8; ++k)
     {
@@ -62,12 +70,12 @@ float pssIntegratePiece(vec3 origin, vec3 omega, float a, float b)
   return sum;
 }
 
-// SceneLight InsideIntervals and UnshadowedInScatteringQuadrature, without E0: the pieces of
-// [0, s] inside the cone (the roots of (q.a)^2 - c^2 |q|^2 split it), each integrated.
-float pssUnshadowedPositional(vec3 origin, vec3 omega, float s)
+// SceneLight InsideIntervals: [0, s] cut where the ray crosses the cone (the roots of
+// (q.a)^2 - c^2 |q|^2), n cuts; a piece [cuts[i], cuts[i + 1]] is lit where pssInCone says.
+void pssConeCuts(vec3 origin, vec3 omega, float s, out float cuts[4], out int n)
 {
-  float cuts[4] = float[4](0.0, s, s, s);
-  int n = 2;
+  cuts = float[4](0.0, s, s, s);
+  n = 2;
   if (pssSpotCos > -1.5)
   {
     float c2 = pssSpotCos * pssSpotCos;
@@ -86,18 +94,28 @@ float pssUnshadowedPositional(vec3 origin, vec3 omega, float s)
       n = 4;
     }
   }
+}
+
+bool pssInCone(vec3 origin, vec3 omega, float a, float b)
+{
+  vec3 m = origin + 0.5 * (a + b) * omega - pssLightPosition;
+  float d = length(m);
+  return b > a && pssFalloff(d > 0.0 ? m / d : pssSpotAxis, d) > 0.0;
+}
+
+// SceneLight UnshadowedInScatteringQuadrature, without E0: the pieces inside the cone, each
+// integrated in 4 panels.
+float pssUnshadowedPositional(vec3 origin, vec3 omega, float s)
+{
+  float cuts[4];
+  int n;
+  pssConeCuts(origin, omega, s, cuts, n);
   float sum = 0.0;
   for (int i = 0; i + 1 < n; ++i)
   {
-    float a = cuts[i], b = cuts[i + 1];
-    if (b > a)
+    if (pssInCone(origin, omega, cuts[i], cuts[i + 1]))
     {
-      vec3 m = origin + 0.5 * (a + b) * omega - pssLightPosition;
-      float d = length(m);
-      if (pssFalloff(d > 0.0 ? m / d : pssSpotAxis, d) > 0.0)
-      {
-        sum += pssIntegratePiece(origin, omega, a, b);
-      }
+      sum += pssIntegratePiece(origin, omega, cuts[i], cuts[i + 1], 4);
     }
   }
   return sum;

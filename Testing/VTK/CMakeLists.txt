@@ -129,12 +129,16 @@ target_link_libraries(TestPositionalLights PRIVATE pssScenes PSS::RenderingScatt
   PSS::FiltersScattering VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
   VTK::CommonDataModel VTK::opengl)
 vtk_module_autoinit(TARGETS TestPositionalLights MODULES VTK::RenderingOpenGL2)
-# Measured 0.0069 (spot: its hard cone edge is first order for the midpoint rule), 0.00019, 0.00004.
-foreach (case spot:0.0105 wide-spot:0.0003 point:0.0001)
+# Ray marching against the core, measured 0.0069 (a 30-degree spot: its hard cone edge is
+# first order for the midpoint rule), 0.00019 (an 80-degree spot), 0.00004 (a point light);
+# the prefiltered pass at its defaults against 4096 steps, 0.053, 0.025, 0.0088.
+foreach (case spot:0.0105:0.08 wide-spot:0.0003:0.038 point:0.0001:0.013)
   string(REPLACE ":" ";" parts ${case})
   list(GET parts 0 light)
   list(GET parts 1 bound)
-  add_test(NAME Rendering.PositionalLight.${light} COMMAND TestPositionalLights ${light} ${bound})
+  list(GET parts 2 prefiltered)
+  add_test(NAME Rendering.PositionalLight.${light}
+    COMMAND TestPositionalLights ${light} ${bound} ${prefiltered})
 endforeach ()
 
 # Scenes a user brings, at the pass's defaults (issue 10): scales, volumes, translucency,

@@ -62,6 +62,27 @@ foreach (file truncated.vtk truncated.ply truncated-binary.ply broken.stl broken
 endforeach ()
 expect_failure(--albedo --albedo nan)
 
+# Positional lights: bad flags named; a spot and a point light render with both methods.
+expect_failure(--light-type --light-type laser)
+expect_failure(--light-position --light-type spot)
+expect_failure(--light-cone-angle --light-type spot --light-position 0,4,0 --light-cone-angle 120)
+expect_failure(--light-cone-angle --light-type point --light-position 0,4,0 --light-cone-angle 45)
+expect_failure(--light-cone-angle --light-cone-angle 30)
+expect_failure(--light-attenuation --light-type point --light-position 0,4,0 --light-attenuation 0,0,0)
+foreach (light "spot;--light-cone-angle;25" "point;--light-attenuation;0,0,1")
+  list(GET light 0 type)
+  list(SUBLIST light 1 2 extra)
+  foreach (method prefiltered raymarch)
+    set(out "${WORKDIR}/cli-${type}-${method}.png")
+    execute_process(COMMAND "${RENDER}" --scene spheres --size 160x90 --light-type ${type}
+        --light-position 0.5,4.5,0.5 ${extra} --method ${method} --output "${out}"
+      RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE err)
+    if (NOT rc EQUAL 0 OR NOT EXISTS "${out}" OR err MATCHES "no scattering")
+      message(FATAL_ERROR "pss-render --light-type ${type} --method ${method} failed (${rc}):\n${log}\n${err}")
+    endif ()
+  endforeach ()
+endforeach ()
+
 foreach (format png exr)
   set(out "${WORKDIR}/cli-test.${format}")
   file(REMOVE "${out}")

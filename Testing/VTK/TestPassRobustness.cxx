@@ -195,8 +195,8 @@ int main()
       "clamped to their ranges");
   }
 
-  // A positional light: one warning, and the frames ray-marched (TestPositionalLights has
-  // the images).
+  // A positional light: rectified around its position, without a message; with a parallel
+  // camera ray-marched with one warning (TestPositionalLights has the images).
   {
     vtkNew<vtkPrefilteredScatteringPass> pass;
     vtkNew<EventCounter> warnings;
@@ -208,9 +208,16 @@ int main()
     {
       Check(Finite(v.Render()), "finite image with a positional light");
     }
-    Check(warnings->Warnings == 1, "one warning for a positional light");
-    Check(pass->GetLastFrameScattered() && pass->GetLastFrameRayMarched(),
-      "a positional light ray-marched");
+    Check(warnings->Warnings == 0, "no warning for a positional light");
+    Check(pass->GetLastFrameScattered() && pass->GetLastFramePositional() && !pass->GetLastFrameRayMarched(),
+      "a positional light rectified around its position");
+    MakeCameraParallel(v.Renderer);
+    for (int i = 0; i < 3; ++i)
+    {
+      Check(Finite(v.Render()), "finite image with a positional light and a parallel camera");
+    }
+    Check(warnings->Warnings == 1 && pass->GetLastFrameRayMarched(),
+      "a parallel camera's view of a positional light ray-marched, with one warning");
     Check(GLErrors(v.Window) == 0, "no GL error with a positional light");
   }
   return Failures() != 0;

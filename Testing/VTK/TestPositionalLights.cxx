@@ -1,9 +1,10 @@
-// VTK's positional lights in the ray-marched pass, the reference for every light type
-// (issue 12): spot and point lights against the core's exact quadrature where unshadowed
-// (pss::UnshadowedInScattering), their shadows from the cube faces, and the prefiltered
-// pass's fallback to ray marching for them.
-// Usage: TestPositionalLights spot|point|wide-spot BOUND
-//   BOUND: on rms(GPU - core) / rms(core) of the unshadowed image (1024 steps).
+// VTK's positional lights (issue 12): the ray-marched pass, the reference for every light
+// type, against the core's exact quadrature where unshadowed (pss::UnshadowedInScattering),
+// its shadows from the cube faces; the prefiltered pass (the rectification around the light,
+// Sec. 6.2) against the ray-marched one.
+// Usage: TestPositionalLights spot|point|wide-spot BOUND PREFILTERED_BOUND
+//   BOUND: on rms(GPU - core) / rms(core) of the unshadowed image (1024 steps);
+//   PREFILTERED_BOUND: on the prefiltered pass's relative RMSE against 4096 steps.
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
@@ -84,9 +85,10 @@ int main(int argc, char* argv[])
 {
   const std::string which = argc > 1 ? argv[1] : "";
   const double bound = argc > 2 ? std::atof(argv[2]) : 0.0;
+  const double prefilteredBound = argc > 3 ? std::atof(argv[3]) : 1.0;
   if ((which != "spot" && which != "point" && which != "wide-spot") || !(bound > 0.0))
   {
-    std::fprintf(stderr, "usage: TestPositionalLights spot|point|wide-spot BOUND\n");
+    std::fprintf(stderr, "usage: TestPositionalLights spot|point|wide-spot BOUND PREFILTERED_BOUND\n");
     return 2;
   }
   const glm::dvec3 position = which == "point" ? glm::dvec3(0.5, 3.5, 2.0) : glm::dvec3(0.5, 4.5, 0.5);
@@ -116,10 +118,26 @@ int main(int argc, char* argv[])
       which.c_str(), error, bound, Mean(gpu), Mean(core));
     Check(error <= bound, "the march converges to the exact integral");
     Check(Mean(core) > 1e-4, "the light reaches the view");
+
+    // The prefiltered pass where nothing casts a shadow: its per-pixel quadrature of the
+    // unshadowed in-scattering (pssSceneLight.glsl) against the core's adaptive one.
+    vtkNew<vtkPrefilteredScatteringPass> prefiltered;
+    events->Observe(prefiltered);
+    ScatteringView p;
+    p.Setup("", prefiltered, 160, 90);
+    MakePositional(p, position, { 0.0, 0.0, 0.0 }, cone);
+    prefiltered->ScatteringOnlyOn();
+    prefiltered->SetAnisotropy(0.3);
+    const double quadrature = RelativeError(p.Render(), core);
+    std::printf("%s, unshadowed, prefiltered: relative RMSE %.6f against the core's quadrature\n",
+      which.c_str(), quadrature);
+    // Measured 3.7e-5, 1e-6 and 0.0015 (the point light: the truncated series' ripple where
+    // nothing is shadowed, which the suppression and clamp hide nearly everywhere).
+    Check(quadrature <= 3e-3, "the composite's quadrature is the exact integral");
   }
 
   // 2. Shadowed, over the spheres: the cube faces' shadows darken the medium, the march
-  //    converges with its steps, and the prefiltered pass ray-marches this light.
+  //    converges with its steps, and the prefiltered pass renders the same light.
   {
     vtkNew<vtkRayMarchedScatteringPass> pass;
     events->Observe(pass);
@@ -169,10 +187,30 @@ int main(int argc, char* argv[])
     }
     MakePositional(v, position, { 0.0, 0.0, 0.0 }, cone);
     pass->ShadowsOn();
-    pass->SetStepCount(256);
-    Check(prefiltered->GetLastFrameRayMarched() && fallback->Warnings == 1,
-      "the prefiltered pass ray-marches a positional light, saying so once");
-    Check(RelativeError(image, v.Render()) < 1e-6, "the ray-marched pass's image");
+    pass->SetStepCount(4096);
+    vtkSmartPointer<vtkImageData> reference = v.Render();
+    const double error = RelativeError(image, reference);
+    std::printf("%s, prefiltered (Sec. 6.2, M 16): relative RMSE %.5f against ray marching "
+                "(4096 steps), bound %.5f; mean %.5g against %.5g\n",
+      which.c_str(), error, prefilteredBound, Mean(image), Mean(reference));
+    Check(Finite(image) && GLErrors(p.Window) == 0, "finite, no GL error");
+    Check(prefiltered->GetLastFramePositional() && !prefiltered->GetLastFrameRayMarched(),
+      "the prefiltered pass rectifies around the light");
+    Check(fallback->Warnings == 0 && fallback->Errors == 0, "without a message");
+    if (fallback->Warnings || fallback->Errors)
+    {
+      std::printf("message: %s\n", fallback->Last.c_str());
+    }
+    Check(error <= prefilteredBound, "within the bound of the reference");
+    // For the 30-degree spot the error is the method's band limit and the ringing
+    // suppression's bias: 0.053 at M 16, 0.013 at M 64 without suppression. The wider lights
+    // keep a floor that M does not lower (0.025 -> 0.018, 0.0088 -> 0.0082): the factorisation
+    // and the resampling of the cube faces (docs/status.md).
+    prefiltered->SetNumberOfCoefficients(64);
+    prefiltered->RingingSuppressionOff();
+    const double error64 = RelativeError(p.Render(), reference);
+    std::printf("%s, prefiltered at M 64 without ringing suppression: %.5f\n", which.c_str(), error64);
+    Check(error64 < (which == "spot" ? 0.5 : 1.0) * error, "the error falls with M");
   }
   Check(events->Errors == 0 && events->Warnings == 0, "no VTK error or warning");
   if (events->Errors || events->Warnings)
