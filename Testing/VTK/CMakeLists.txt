@@ -61,7 +61,7 @@ vtk_module_autoinit(TARGETS TestScatteringRegression MODULES VTK::RenderingOpenG
 set(pss_baselines ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline)
 set(pss_test_temp ${CMAKE_BINARY_DIR}/Testing/Temporary)
 file(MAKE_DIRECTORY ${pss_test_temp})
-foreach (case scaffold spheres colonnade forest spheres-raymarch chain)
+foreach (case scaffold spheres colonnade forest spheres-raymarch chain spheres-spot spheres-point)
   add_test(NAME Rendering.Regression.${case}
     COMMAND TestScatteringRegression ${case} ${pss_baselines}/TestScatteringRegression-${case}.png
       ${pss_test_temp})

@@ -1,7 +1,8 @@
 // Regression images of the passes as users chain them, at the pass's defaults:
 //   TestScatteringRegression CASE BASELINE.png TEMPDIR
-// CASE is a built-in scene (prefiltered pass), "spheres-raymarch" (the reference pass), or
-// "chain" (the spheres scene with vtkSSAOPass as the pass's delegate). FXAA after the pass is
+// CASE is a built-in scene (prefiltered pass), "spheres-raymarch" (the reference pass),
+// "spheres-spot" and "spheres-point" (VTK's positional lights), or "chain" (the spheres scene
+// with vtkSSAOPass as the pass's delegate). FXAA after the pass is
 // tested in TestPassRobustness without an image: vtkOpenGLFXAAPass renders black on Mesa
 // llvmpipe with both VTKs, with or without our pass (docs/decisions.md). The verdict is
 // pssTestBaseline.h's (a missing baseline fails).
@@ -9,11 +10,13 @@
 #include "pssTestBaseline.h"
 #include "pssTestCheck.h"
 #include "vtkPrefilteredScatteringPass.h"
+#include "vtkScatteringGeometry.h"
 #include "vtkRayMarchedScatteringPass.h"
 
 #include "vtkNew.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkRenderStepsPass.h"
+#include "vtkLight.h"
 #include "vtkRenderWindow.h"
 #include "vtkSSAOPass.h"
 #include "vtkSmartPointer.h"
@@ -30,7 +33,8 @@ int main(int argc0, char* argv0[])
   }
   const std::string name = argv0[1], baseline = argv0[2], tempDir = argv0[3];
   const bool chain = name == "chain";
-  const std::string scene = chain || name == "spheres-raymarch" ? "spheres" : name;
+  const bool spot = name == "spheres-spot", point = name == "spheres-point";
+  const std::string scene = chain || spot || point || name == "spheres-raymarch" ? "spheres" : name;
 
   vtkNew<vtkOpenGLRenderer> renderer;
   renderer->SetBackground(0.02, 0.02, 0.03);
@@ -42,6 +46,19 @@ int main(int argc0, char* argv0[])
     return 1;
   }
   pss::scenes::ApplyCamera(view, renderer);
+  if (spot || point)
+  {
+    // VTK's positional lights (issue 12), which light the surfaces too: a spot above the
+    // spheres, or a point light among them, with inverse-square falloff.
+    vtkLight* light = vtkScatteringGeometry::FindScatteringLight(renderer);
+    light->PositionalOn();
+    light->SetPosition(spot ? 0.5 : 1.0, spot ? 4.5 : 3.2, spot ? 0.5 : 1.2);
+    light->SetFocalPoint(0.0, 0.0, 0.0);
+    light->SetConeAngle(spot ? 30.0 : 180.0);
+    light->SetExponent(2.0);
+    light->SetAttenuationValues(0.2, 0.0, 0.1);
+    light->SetIntensity(spot ? 3.0 : 1.0);
+  }
 
   vtkNew<vtkRenderStepsPass> steps;
   vtkSmartPointer<vtkScatteringPass> scattering;
