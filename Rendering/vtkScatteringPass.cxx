@@ -653,6 +653,13 @@ long long vtkScatteringPass::GetTextureMemoryBytes()
   {
     bytes += 4LL * map->GetWidth() * map->GetHeight();
   }
+  for (vtkLightDepthMap* face : this->ShadowFaces)
+  {
+    if (vtkTextureObject* map = face->GetDepthTexture())
+    {
+      bytes += 4LL * map->GetWidth() * map->GetHeight();
+    }
+  }
   return bytes;
 }
 

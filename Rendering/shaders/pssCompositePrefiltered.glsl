@@ -37,6 +37,15 @@ float pssWrapAngle(float a)
 }
 
 
+// The column of the point at distance t along a ray from the eye, around a positional light
+// (PositionalRectification ToRectified).
+float pssPositionalColumn(vec3 origin, vec3 omega, float t)
+{
+  vec3 q = origin + t * omega - pssLightPosition;
+  float beta = acos(clamp(dot(q, pssSliceAxis) / max(length(q), 1e-30), -1.0, 1.0));
+  return min(beta / pssBetaStep, float(pssColumns));
+}
+
 // A view ray in the rectified map (Rectification ToRectified): its row (normalised), depth z,
 // the columns of its start and of its hit at distance s (in texels), and its texel distances
 // (from column 0; from the eye, where the ray starts at column 0).
@@ -78,9 +87,7 @@ void pssRayInMap(vec3 origin, vec3 omega, float s, out float row, out float z, o
   if (pssRectificationKind == 3)
   {
     // PositionalRectification: the hit's light ray, by its angle beta to the axis at the light.
-    vec3 q = origin + s * omega - pssLightPosition;
-    float beta = acos(clamp(dot(q, axis) / max(length(q), 1e-30), -1.0, 1.0));
-    hit = min(beta / pssBetaStep, columns);
+    hit = pssPositionalColumn(origin, omega, s);
     form = vec4(pssLightDistance, pssBetaStep, theta, 0.0);
     return;
   }
@@ -115,14 +122,9 @@ float pssClampVisibility(float v)
   return clamp(v, 0.0, 1.0);
 }
 
-float pssScatteredFraction(vec3 origin, vec3 omega, float s)
+// FourierRayCoefficients of depth z, layer by layer like the basis: constant along a ray.
+void pssRayCoefficients(float z, out vec4 a[PSS_LAYERS])
 {
-  float row, z, start, hit;
-  vec4 form;
-  pssRayInMap(origin, omega, s, row, z, start, hit, form);
-  float tOrigin = pssFormDistance(form, start); // the ray's distances count from its start
-
-  vec4 a[PSS_LAYERS]; // FourierRayCoefficients, layer by layer like the basis
   for (int l = 0; l < PSS_LAYERS; ++l)
   {
     vec2 c = pssLayerFrequencies(l);
@@ -130,7 +132,13 @@ float pssScatteredFraction(vec3 origin, vec3 omega, float s)
     a[l] = vec4(2.0 * cos(cz.x) / c.x, -2.0 * sin(cz.x) / c.x, 2.0 * cos(cz.y) / c.y,
       -2.0 * sin(cz.y) / c.y);
   }
+}
 
+// ScatteringOracle EvaluateRay: the scattered fraction of a ray of length s in its row, from
+// its coefficients, its start and hit columns and its texel distances.
+float pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit, vec4 form, float s)
+{
+  float tOrigin = pssFormDistance(form, start); // the ray's distances count from its start
   float fraction = 0.0;
   for (int j = 0; j < pssRegions; ++j)
   {
@@ -166,6 +174,16 @@ float pssScatteredFraction(vec3 origin, vec3 omega, float s)
   return fraction;
 }
 
+float pssScatteredFraction(vec3 origin, vec3 omega, float s)
+{
+  float row, z, start, hit;
+  vec4 form;
+  pssRayInMap(origin, omega, s, row, z, start, hit, form);
+  vec4 a[PSS_LAYERS];
+  pssRayCoefficients(z, a);
+  return pssFractionInRow(a, row, start, hit, form, s);
+}
+
 vec3 pssInScattered(vec3 origin, vec3 omega, float s)
 {
   if (pssRectificationKind == 3)
@@ -178,6 +196,12 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
     // ends. Relative RMSE against ray marching (Rendering.PositionalLight.*) over the whole ray
     // at once: 0.14, 0.071, 0.0097 (30- and 80-degree spots, a point light); in 4 pieces 0.054,
     // 0.035, 0.0092; in 8, 0.053, 0.025, 0.0088.
+    // Row, depth, coefficients and distances are the ray's own, whatever its length: made once.
+    float row, z, start, hit;
+    vec4 form;
+    pssRayInMap(origin, omega, s, row, z, start, hit, form);
+    vec4 a[PSS_LAYERS];
+    pssRayCoefficients(z, a);
     float cuts[4];
     int n;
     pssConeCuts(origin, omega, s, cuts, n);
@@ -192,11 +216,11 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
       pssClosestApproach(origin, omega, cuts[i + 1] - cuts[i], t0, h);
       float ua = atan((cuts[i] - t0) / h), ub = atan((cuts[i + 1] - t0) / h);
       float ta = cuts[i];
-      float fa = pssScatteredFraction(origin, omega, ta);
+      float fa = pssFractionInRow(a, row, 0.0, pssPositionalColumn(origin, omega, ta), form, ta);
       for (int p = 1; p <= 8; ++p)
       {
         float tb = p == 8 ? cuts[i + 1] : t0 + h * tan(ua + (ub - ua) * float(p) / 8.0);
-        float fb = pssScatteredFraction(origin, omega, tb);
+        float fb = pssFractionInRow(a, row, 0.0, pssPositionalColumn(origin, omega, tb), form, tb);
         float weight = pssSegmentWeight(pssSigmaT, ta, tb);
         float visibility = weight > 0.0 ? clamp((fb - fa) / weight, 0.0, 1.0) : 1.0;
         sum += visibility * pssIntegratePiece(origin, omega, ta, tb, 1);
