@@ -1,7 +1,7 @@
 /**
  * @class   vtkPrefilteredScatteringPass
  * @brief   God rays in constant time per pixel: prefiltered single scattering (Klehm, Seidel,
- *          Eisemann, I3D 2014) for a directional light.
+ *          Eisemann, I3D 2014) for a directional, spot or point light.
  *
  * Each frame, after its delegate rendered the scene (vtkScatteringPass):
  *  1. the *rectified shadow map* (Sec. 3.2): rows are epipolar slices, columns run along the
@@ -15,6 +15,12 @@
  *  3. the composite evaluates, per pixel, the *ray coefficients* a_k, fetches the filtered
  *     basis at the first hit, and takes one dot product per region (Sec. 4.2, 5).
  * Stages 1 and 2 are skipped when light, geometry, camera and parameters are unchanged.
+ *
+ * A spot or point light (Sec. 6.2) is rectified around its position
+ * (pss::PositionalRectification): its cube-face shadow maps are resampled into the rectified
+ * map, and the composite factors the visibility out of the exact unshadowed in-scattering
+ * (the falloff and phase vary along the ray) in 8 pieces of the lit part of each ray. A
+ * parallel camera's view of a positional light is ray-marched.
  *
  * The formulas are those of the GPU-free core (Rendering/Core), which the tests compare with
  * the GPU's textures texel by texel.

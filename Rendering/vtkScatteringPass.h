@@ -1,7 +1,7 @@
 /**
  * @class   vtkScatteringPass
  * @brief   Base of the single-scattering passes: renders the scene, then adds the light
- *          in-scattered by a homogeneous medium from the renderer's directional light.
+ *          in-scattered by a homogeneous medium from the renderer's light.
  *
  * A vtkImageProcessingPass: its delegate renders the scene (colour and depth) into textures;
  * the subclass computes the scattered fraction per pixel; the composite writes, per pixel,
@@ -11,7 +11,9 @@
  * with F = Integral_0^s sigma_t exp(-sigma_t t) V(t) dt the scattered fraction, s the distance
  * from the eye to the first surface (or the far plane, or MaxDistance when that is set and
  * shorter), E = Intensity * DiffuseColor of the light, f the Henyey-Greenstein phase function
- * (DESIGN.md section 2); the scattering-only output drops the pi (see ScatteringScale).
+ * (DESIGN.md section 2; for a positional light E and f vary along the ray and its light is
+ * attenuated on its way from the light); the scattering-only output drops the pi (see
+ * ScatteringScale).
  * Colour and depth are written, so passes after it keep working.
  *
  * The medium is stated relative to the scene by default (ExtinctionMode, OpticalDepth), so
@@ -20,9 +22,11 @@
  * read-back).
  *
  * The scattering light is the renderer's first light that is switched on and is not a
- * headlight (vtkScatteringGeometry::FindScatteringLight). Directional lights only for now: a
- * positional light or a degenerate configuration gets one warning and the frame is rendered
- * without scattering. Perspective and parallel cameras both work (a parallel camera's rays
+ * headlight (vtkScatteringGeometry::FindScatteringLight): directional, or VTK's positional
+ * light as a spot (cone angle 90 or less) or a point light, with its cone, exponent and
+ * attenuation (pss::SceneLight; a subclass says whether it scatters positional lights,
+ * SupportsPositionalLights). A degenerate configuration gets one warning and the frame is
+ * rendered without scattering. Perspective and parallel cameras both work (a parallel camera's rays
  * start on its plane: s is measured from there). No work the frame does not need: with no
  * medium (Extinction or OpticalDepth 0) the pass only copies the scene; a medium that only
  * absorbs (Albedo or ScatteringScale 0) attenuates the scene, with no shadow map and no

@@ -22,6 +22,10 @@ add_test(NAME Plugin.UserScene
   COMMAND ${PSS_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginUserScene.py --plugin ${plugin}
     --baseline-dir ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline --output-dir ${temp})
 set_tests_properties(Plugin.UserScene PROPERTIES PASS_REGULAR_EXPRESSION "TestPluginUserScene passed")
+add_test(NAME Plugin.Lights
+  COMMAND ${PSS_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLights.py --plugin ${plugin}
+    --baseline-dir ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline --output-dir ${temp})
+set_tests_properties(Plugin.Lights PROPERTIES PASS_REGULAR_EXPRESSION "TestPluginLights passed")
 add_test(NAME Plugin.GUI
   COMMAND ${PSS_PARAVIEW} --dr --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_create_view.py --exit)
 set_tests_properties(Plugin.GUI PROPERTIES
@@ -30,7 +34,7 @@ set_tests_properties(Plugin.GUI PROPERTIES
 # These load the plugin themselves: with PV_PLUGIN_PATH set (./pss env sets it) ParaView would
 # load it at startup already, and a second LoadPlugin of the same plugin fails on the server.
 set_tests_properties(Plugin.pvpython Plugin.pvbatch Plugin.ClientServer Plugin.UserScene
-  PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=")
+  Plugin.Lights PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=")
 # ParaView's session and ports: one at a time.
 set_tests_properties(Plugin.pvpython Plugin.pvbatch Plugin.ClientServer Plugin.UserScene Plugin.GUI
-  PROPERTIES RUN_SERIAL ON)
+  Plugin.Lights PROPERTIES RUN_SERIAL ON)

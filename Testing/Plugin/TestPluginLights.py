@@ -1,0 +1,81 @@
+"""A spotlight from ParaView's Light Inspector scatters in Render View (Light Scattering)
+(issue 12): Wavelet, Contour at 150 over a Plane, the view's Sun switched off, a light added
+with AddLight (what the Light Inspector's "Add Light" does) made a positional scene light with
+a 25-degree cone, shining across the view.
+
+    TestPluginLights.py --plugin LightScattering.so --baseline-dir DIR --output-dir DIR
+
+Checks:
+- the medium lights the spot's cone: against the same view in vacuum (OpticalDepth 0), the
+  background inside the shaft keeps more light than the background outside the cone (the
+  medium dims ParaView's background everywhere and adds the spot's light in its cone only);
+- the shaft and the contour's shadow match the baseline (mean absolute difference in 8-bit
+  levels, as the other plugin tests).
+"""
+import argparse
+import os
+
+from paraview.simple import *  # noqa: F401,F403
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--plugin", required=True)
+parser.add_argument("--baseline-dir", required=True)
+parser.add_argument("--output-dir", required=True)
+args = parser.parse_args()
+LoadPlugin(args.plugin, remote=False, ns=globals())
+W, H = 320, 180
+
+
+def read(path):
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    d = r.GetOutput().GetDimensions()
+    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(d[1], d[0], -1)[:, :, :3].astype(float)
+
+
+def shot(name):
+    path = os.path.join(args.output_dir, "TestPluginLights-%s.png" % name)
+    SaveScreenshot(path, view, ImageResolution=[W, H])
+    return path, read(path)
+
+
+wavelet = Wavelet()
+contour = Contour(Input=wavelet, ContourBy=["POINTS", "RTData"], Isosurfaces=[150.0])
+plane = Plane(Origin=[-30, -30, -12], Point1=[30, -30, -12], Point2=[-30, 30, -12])
+view = CreateView("LightScatteringRenderView")
+view.ViewSize = [W, H]
+view.OrientationAxesVisibility = 0
+Show(contour, view)
+Show(plane, view)
+view.ResetCamera()
+view.SunEnabled = 0
+spot = AddLight(view=view)
+spot.Coords = "Scene"
+spot.Type = "Positional"
+spot.Position = [40, 30, 10]
+spot.FocalPoint = [0, 0, 0]
+spot.ConeAngle = 25
+spot.Intensity = 2
+Render(view)
+path, lit = shot("spot")
+view.OpticalDepth = 0
+Render(view)
+_, vacuum = shot("spot-vacuum")
+
+# The shaft crosses the upper left of the view, beside the plane, over ParaView's background;
+# the lower left lies outside the cone. Rows and columns from the image, top row first.
+shaft = (lit[20:70, 0:90] - vacuum[20:70, 0:90]).mean()
+elsewhere = (lit[140:180, 0:60] - vacuum[140:180, 0:60]).mean()
+print("the medium changes the background by %.1f levels in the shaft, %.1f outside the cone" % (shaft, elsewhere))
+assert shaft > elsewhere + 10.0, (shaft, elsewhere)
+
+baseline = os.path.join(args.baseline_dir, os.path.basename(path))
+if not os.path.exists(baseline):
+    raise RuntimeError("baseline %s is missing; the image is %s" % (baseline, path))
+mean = float(abs(lit - read(baseline)).mean())
+print("%s against its baseline: %.3f levels mean" % (os.path.basename(path), mean))
+assert mean <= 0.5, (path, mean)
+print("TestPluginLights passed")
