@@ -64,14 +64,8 @@ double AnalyticScene::Intersect(const glm::dvec3& o, const glm::dvec3& d) const
   return best;
 }
 
-bool AnalyticScene::Lit(const glm::dvec3& x, const glm::dvec3& lightDirection) const
+bool AnalyticScene::SphereBetween(const glm::dvec3& x, const glm::dvec3& toLight, double distance) const
 {
-  // Below the ground the plane blocks the light.
-  if (this->HasGround && x.y < this->GroundHeight)
-  {
-    return false;
-  }
-  glm::dvec3 toLight = -lightDirection;
   for (const auto& s : this->Spheres)
   {
     const glm::dvec3 oc = x - s.Center;
@@ -79,15 +73,26 @@ bool AnalyticScene::Lit(const glm::dvec3& x, const glm::dvec3& lightDirection) c
     const double c = glm::dot(oc, oc) - s.Radius * s.Radius;
     if (c < 0.0)
     {
-      return false; // inside a sphere
+      return true; // inside a sphere
     }
     const double disc = b * b - c;
-    if (disc >= 0.0 && -b - std::sqrt(disc) > 0.0)
+    const double entry = disc >= 0.0 ? -b - std::sqrt(disc) : -1.0;
+    if (entry > 0.0 && entry < distance)
     {
-      return false;
+      return true;
     }
   }
-  return true;
+  return false;
+}
+
+bool AnalyticScene::Lit(const glm::dvec3& x, const glm::dvec3& lightDirection) const
+{
+  // Below the ground the plane blocks the light.
+  if (this->HasGround && x.y < this->GroundHeight)
+  {
+    return false;
+  }
+  return !this->SphereBetween(x, -lightDirection, HUGE_VAL);
 }
 
 CameraFrustum SpheresCamera(double scale, double aspect)
@@ -109,24 +114,7 @@ bool AnalyticScene::LitFrom(const glm::dvec3& x, const glm::dvec3& lightPosition
   }
   const glm::dvec3 d = lightPosition - x;
   const double distance = glm::length(d);
-  const glm::dvec3 toLight = d / distance;
-  for (const auto& s : this->Spheres)
-  {
-    const glm::dvec3 oc = x - s.Center;
-    const double b = glm::dot(oc, toLight);
-    const double c = glm::dot(oc, oc) - s.Radius * s.Radius;
-    if (c < 0.0)
-    {
-      return false; // inside a sphere
-    }
-    const double disc = b * b - c;
-    const double entry = disc >= 0.0 ? -b - std::sqrt(disc) : -1.0;
-    if (entry > 0.0 && entry < distance)
-    {
-      return false;
-    }
-  }
-  return true;
+  return !this->SphereBetween(x, d / distance, distance);
 }
 
 double ExactPositionalScatteredFraction(const AnalyticScene& scene, const glm::dvec3& eye,

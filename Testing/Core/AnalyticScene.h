@@ -39,6 +39,8 @@ struct AnalyticScene
   bool Lit(const glm::dvec3& x, const glm::dvec3& lightDirection) const;
   /// True if point x sees a positional light at @p lightPosition (nothing on the segment).
   bool LitFrom(const glm::dvec3& x, const glm::dvec3& lightPosition) const;
+  /// True if a sphere lies within @p distance of x along unit @p toLight (or x is inside one).
+  bool SphereBetween(const glm::dvec3& x, const glm::dvec3& toLight, double distance) const;
 };
 
 /// Camera of the spheres scene at @p scale.

@@ -61,16 +61,6 @@ double Rms(vtkImageData* a, vtkImageData* b = nullptr)
   return std::sqrt(sum / std::max<vtkIdType>(1, x->GetNumberOfValues()));
 }
 
-double Mean(vtkImageData* a)
-{
-  vtkDataArray* x = a->GetPointData()->GetScalars();
-  double sum = 0.0;
-  for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
-  {
-    sum += x->GetVariantValue(i).ToDouble();
-  }
-  return sum / std::max<vtkIdType>(1, x->GetNumberOfValues());
-}
 
 /// A view of @p c's scene through @p pass, with the case's view and medium applied.
 bool Prepare(const Case& c, ScatteringView& v, vtkScatteringPass* pass)
@@ -239,10 +229,10 @@ std::map<std::string, Case> Cases()
   c.Medium = [](vtkScatteringPass* p) { p->SetAlbedo(0.0); };
   c.Extra = [](ScatteringView& v, vtkPrefilteredScatteringPass* p) {
     // A pure absorber: no in-scattering, but the surfaces are attenuated.
-    const double absorbed = Mean(v.Render());
+    const double absorbed = MeanValue(v.Render());
     p->SetExtinction(0.0);
     p->SetExtinctionModeToAbsolute();
-    const double clear = Mean(v.Render());
+    const double clear = MeanValue(v.Render());
     std::printf("albedo 0: composited mean %.4f, without the medium %.4f\n", absorbed, clear);
     Check(absorbed < 0.9 * clear, "an absorbing medium attenuates the scene");
   };

@@ -69,16 +69,6 @@ vtkSmartPointer<vtkImageData> CoreImage(ScatteringView& v, vtkScatteringPass* pa
   return image;
 }
 
-double Mean(vtkImageData* a)
-{
-  vtkDataArray* x = a->GetPointData()->GetScalars();
-  double sum = 0.0;
-  for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
-  {
-    sum += x->GetVariantValue(i).ToDouble();
-  }
-  return sum / std::max<vtkIdType>(1, x->GetNumberOfValues());
-}
 }
 
 int main(int argc, char* argv[])
@@ -115,9 +105,9 @@ int main(int argc, char* argv[])
     const double error = RelativeError(gpu, core);
     std::printf("%s, unshadowed: relative RMSE %.5f against the core's quadrature (bound %.5f); "
                 "mean %.5g against %.5g\n",
-      which.c_str(), error, bound, Mean(gpu), Mean(core));
+      which.c_str(), error, bound, MeanValue(gpu), MeanValue(core));
     Check(error <= bound, "the march converges to the exact integral");
-    Check(Mean(core) > 1e-4, "the light reaches the view");
+    Check(MeanValue(core) > 1e-4, "the light reaches the view");
 
     // The prefiltered pass where nothing casts a shadow: its per-pixel quadrature of the
     // unshadowed in-scattering (pssSceneLight.glsl) against the core's adaptive one.
@@ -158,8 +148,8 @@ int main(int argc, char* argv[])
     const double e256 = RelativeError(coarse, finest), e1024 = RelativeError(fine, finest);
     std::printf("%s, shadowed: mean %.5g (unshadowed %.5g); against 4096 steps: 256 steps %.5f, "
                 "1024 steps %.5f\n",
-      which.c_str(), Mean(fine), Mean(lit), e256, e1024);
-    Check(Mean(fine) < Mean(lit), "the spheres shadow the medium");
+      which.c_str(), MeanValue(fine), MeanValue(lit), e256, e1024);
+    Check(MeanValue(fine) < MeanValue(lit), "the spheres shadow the medium");
     Check(e1024 < 0.6 * e256, "the march converges with its steps");
 
     // The light inside the sphere at (0, 1, 0), radius 1: every point the camera sees is in
@@ -167,9 +157,9 @@ int main(int argc, char* argv[])
     MakePositional(v, { 0.0, 1.0, 0.0 }, { 0.0, 0.0, 0.0 }, cone);
     pass->ShadowsOn();
     pass->SetStepCount(256);
-    const double enclosed = Mean(v.Render());
+    const double enclosed = MeanValue(v.Render());
     pass->ShadowsOff();
-    const double open = Mean(v.Render());
+    const double open = MeanValue(v.Render());
     std::printf("%s, inside a sphere: mean %.5g, unshadowed %.5g\n", which.c_str(), enclosed, open);
     Check(enclosed < 0.01 * open, "a light inside a closed occluder lights nothing outside it");
 
@@ -192,7 +182,7 @@ int main(int argc, char* argv[])
     const double error = RelativeError(image, reference);
     std::printf("%s, prefiltered (Sec. 6.2, M 16): relative RMSE %.5f against ray marching "
                 "(4096 steps), bound %.5f; mean %.5g against %.5g\n",
-      which.c_str(), error, prefilteredBound, Mean(image), Mean(reference));
+      which.c_str(), error, prefilteredBound, MeanValue(image), MeanValue(reference));
     Check(Finite(image) && GLErrors(p.Window) == 0, "finite, no GL error");
     Check(prefiltered->GetLastFramePositional() && !prefiltered->GetLastFrameRayMarched(),
       "the prefiltered pass rectifies around the light");

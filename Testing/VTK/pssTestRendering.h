@@ -28,6 +28,7 @@
 #include "vtkSmartPointer.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -162,6 +163,18 @@ inline bool Finite(vtkImageData* image)
     }
   }
   return true;
+}
+
+/// Mean of every value of the image's scalars.
+inline double MeanValue(vtkImageData* image)
+{
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    sum += a->GetVariantValue(i).ToDouble();
+  }
+  return sum / std::max<vtkIdType>(1, a->GetNumberOfValues());
 }
 
 /// Relative RMSE of @p image against @p reference (vtkScatteringImageMetrics, OpenImageIO).
