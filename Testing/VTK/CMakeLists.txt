@@ -35,9 +35,11 @@ endforeach ()
 # most high-frequency visibility along the rays, which M = 16 frequencies smooth.
 # Stage 1 alone, both rectifications (TestRectifiedShadowMap): the oracle's exact march over
 # the GPU's 512^2 rectified map against ray marching; bounds 1.5 times what was measured.
+# Around a point light (issue 12, measured 0.0065, 0.0098, 0.0189):
 foreach (case spheres:reprojection:0.002 spheres:linear:0.004 scaffold:reprojection:0.006
     scaffold:linear:0.02 colonnade:reprojection:0.04 colonnade:linear:0.03
-    forest:reprojection:0.1 forest:linear:0.115)
+    forest:reprojection:0.1 forest:linear:0.115
+    spheres:positional:0.01 scaffold:positional:0.015 colonnade:positional:0.03)
   string(REPLACE ":" ";" parts ${case})
   list(GET parts 0 scene)
   list(GET parts 1 mode)

@@ -2,7 +2,12 @@
 // oracle's brute-force march over the read-back map (ScatteringOracle MarchRay: exact
 // visibility from the map, each pixel's own texel distances, no Fourier series) against the
 // ray-marched pass (its own standard shadow map, 1024 steps). What is left is the map's
-// resolution: TestRectifiedShadowMap SCENE [reprojection|linear] BOUND.
+// resolution: TestRectifiedShadowMap SCENE [reprojection|linear|positional] BOUND.
+// "positional": a point light at (0.5, 3.5, 2) without falloff, in a thin medium
+// (sigma_t 1e-4), where the ray-marched image divided by E albedo f is the same visibility
+// integral as the march over the map to 3e-3 (the medium between the light and each point,
+// exp(-sigma_t d) with d < 30, is what differs): the GPU's resampling of the cube faces into
+// the rectification around the light (pssRectifyPositional) on its own.
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
@@ -21,9 +26,19 @@ int main(int argc, char* argv[])
 {
   const std::string scene = argc > 1 ? argv[1] : "spheres";
   const bool linear = argc > 2 && std::string(argv[2]) == "linear";
+  const bool positional = argc > 2 && std::string(argv[2]) == "positional";
   const double bound = argc > 3 ? std::atof(argv[3]) : 0.05;
   const int width = 240, height = 135, columns = 512, rows = 512;
-  const double sigma = 0.08;
+  const double sigma = positional ? 1e-4 : 0.08;
+  const auto placeLight = [positional](ScatteringView& view) {
+    if (positional)
+    {
+      vtkLight* light = vtkScatteringGeometry::FindScatteringLight(view.Renderer);
+      light->PositionalOn();
+      light->SetPosition(0.5, 3.5, 2.0);
+      light->SetConeAngle(180.0);
+    }
+  };
 
   vtkNew<vtkRayMarchedScatteringPass> reference;
   reference->SetStepCount(1024);
@@ -36,6 +51,7 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
+  placeLight(r);
   vtkSmartPointer<vtkImageData> ref = r.Render();
 
   vtkNew<vtkPrefilteredScatteringPass> pass;
@@ -50,8 +66,10 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
+  placeLight(v);
   v.Render();
-  Check(pass->GetLastFrameLinear() == linear, "the rectification asked for");
+  Check(pass->GetLastFrameLinear() == linear && pass->GetLastFramePositional() == positional,
+    "the rectification asked for");
   v.Window->MakeCurrent();
   pss::RectifiedShadowMap map;
   if (!pass->ReadRectifiedShadowMap(map))
@@ -74,7 +92,7 @@ int main(int argc, char* argv[])
   }
   const double error = std::sqrt(se / sr);
   std::printf("%s, %s map %dx%d: march over the map against ray marching: relative RMSE %.4f (bound %.3f)\n",
-    scene.c_str(), linear ? "linear" : "reprojection", columns, rows, error, bound);
+    scene.c_str(), positional ? "positional" : linear ? "linear" : "reprojection", columns, rows, error, bound);
   Check(error < bound, "the rectified map holds the scene's shadows");
   return Failures() != 0;
 }
