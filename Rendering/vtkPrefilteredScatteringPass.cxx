@@ -165,8 +165,9 @@ void vtkPrefilteredScatteringPass::Render(const vtkRenderState* s)
   const pss::gl::Capabilities gl = pss::gl::QueryCapabilities();
   vtkLight* light = vtkScatteringGeometry::FindScatteringLight(s->GetRenderer());
   vtkCamera* camera = s->GetRenderer()->GetActiveCamera();
-  const bool positional = light && light->GetPositional() && camera->GetParallelProjection();
-  this->LastFrameRayMarched = !gl.HasComputeShaders() || positional;
+  const bool parallelViewOfPositional =
+    light && light->GetPositional() && camera->GetParallelProjection();
+  this->LastFrameRayMarched = !gl.HasComputeShaders() || parallelViewOfPositional;
   if (!this->LastFrameRayMarched)
   {
     this->Superclass::Render(s);
