@@ -131,6 +131,20 @@ void vtkPrefilteredScatteringPass::SetRectification(int mode)
     int(RECTIFICATION_REPROJECTION), this->Rectification);
 }
 
+void vtkPrefilteredScatteringPass::CopyParametersTo(vtkScatteringPass* other) const
+{
+  this->CopyMediumTo(other);
+  if (auto* to = vtkPrefilteredScatteringPass::SafeDownCast(other))
+  {
+    to->SetNumberOfCoefficients(this->NumberOfCoefficients);
+    to->SetShadowMapSize(this->ShadowMapSize[0], this->ShadowMapSize[1]);
+    to->SetStoragePrecision(this->StoragePrecision);
+    to->SetNumberOfRegions(this->NumberOfRegions);
+    to->SetRingingSuppression(this->RingingSuppression);
+    to->SetRectification(this->Rectification);
+  }
+}
+
 void vtkPrefilteredScatteringPass::ApplyPreset(int preset)
 {
   switch (preset)
@@ -192,26 +206,7 @@ void vtkPrefilteredScatteringPass::Render(const vtkRenderState* s)
   if (!this->Fallback)
   {
     this->Fallback = vtkSmartPointer<vtkRayMarchedScatteringPass>::New();
-    // Its messages are this pass's: observers of this pass see them (else the output window).
-    vtkNew<vtkCallbackCommand> forward;
-    forward->SetClientData(this);
-    forward->SetCallback([](vtkObject*, unsigned long event, void* self, void* message) {
-      auto* pass = static_cast<vtkPrefilteredScatteringPass*>(self);
-      if (pass->HasObserver(event))
-      {
-        pass->InvokeEvent(event, message);
-      }
-      else if (event == vtkCommand::ErrorEvent)
-      {
-        vtkOutputWindowDisplayErrorText(static_cast<const char*>(message));
-      }
-      else
-      {
-        vtkOutputWindowDisplayWarningText(static_cast<const char*>(message));
-      }
-    });
-    this->Fallback->AddObserver(vtkCommand::ErrorEvent, forward);
-    this->Fallback->AddObserver(vtkCommand::WarningEvent, forward);
+    this->ForwardMessagesOf(this->Fallback);
   }
   this->CopyMediumTo(this->Fallback);
   this->Fallback->Render(s);
@@ -317,6 +312,14 @@ bool vtkPrefilteredScatteringPass::PreparePositional(const FrameInput& frame)
 {
   // Sec. 6.2: the rectification around the light's position (PositionalRectification), the
   // light's cube-face shadow maps resampled into it, then the prefilter as for any light.
+  if (frame.Camera.Parallel)
+  {
+    // Render() ray-marches a parallel view of the first light; a further light gets here.
+    this->WarnOnce("the prefiltered method handles positional (spot and point) lights for "
+                   "perspective cameras only: this light does not scatter in a parallel view",
+      "parallel positional");
+    return false;
+  }
   auto rect = std::make_unique<pss::PositionalRectification>(frame.Camera, frame.Light.Position);
   if (!rect->IsValid())
   {

@@ -211,6 +211,7 @@ protected:
   void FinishComposite() override;
   void ReleaseScatteringResources(vtkWindow* w, bool contextCurrent) override;
   bool SupportsPositionalLights() const override { return true; }
+  void CopyParametersTo(vtkScatteringPass* other) const override;
 
   int NumberOfCoefficients = 16;
   int ShadowMapSize[2] = { 0, 0 };

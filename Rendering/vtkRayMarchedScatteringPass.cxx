@@ -18,6 +18,17 @@
 
 vtkStandardNewMacro(vtkRayMarchedScatteringPass);
 
+void vtkRayMarchedScatteringPass::CopyParametersTo(vtkScatteringPass* other) const
+{
+  this->CopyMediumTo(other);
+  if (auto* to = vtkRayMarchedScatteringPass::SafeDownCast(other))
+  {
+    to->SetStepCount(this->StepCount);
+    to->SetShadows(this->Shadows);
+    to->SetShadowMapSize(this->ShadowMapSize[0], this->ShadowMapSize[1]);
+  }
+}
+
 void vtkRayMarchedScatteringPass::SetStepCount(int steps)
 {
   this->SetParameter("StepCount", steps, 1, 65536, this->StepCount);

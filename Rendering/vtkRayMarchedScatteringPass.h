@@ -70,6 +70,7 @@ protected:
   void FinishComposite() override;
   void ReleaseScatteringResources(vtkWindow*, bool) override;
   bool SupportsPositionalLights() const override { return true; }
+  void CopyParametersTo(vtkScatteringPass* other) const override;
 
   int StepCount = 256;
   bool Shadows = true;

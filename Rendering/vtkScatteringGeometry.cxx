@@ -19,9 +19,16 @@ void vtkScatteringGeometry::PrintSelf(ostream& os, vtkIndent indent)
 
 vtkLight* vtkScatteringGeometry::FindScatteringLight(vtkRenderer* renderer)
 {
+  const std::vector<vtkLight*> lights = FindScatteringLights(renderer);
+  return lights.empty() ? nullptr : lights[0];
+}
+
+std::vector<vtkLight*> vtkScatteringGeometry::FindScatteringLights(vtkRenderer* renderer)
+{
+  std::vector<vtkLight*> found;
   if (!renderer)
   {
-    return nullptr;
+    return found;
   }
   vtkLightCollection* lights = renderer->GetLights();
   vtkCollectionSimpleIterator it;
@@ -30,10 +37,10 @@ vtkLight* vtkScatteringGeometry::FindScatteringLight(vtkRenderer* renderer)
   {
     if (light->GetSwitch() && !light->LightTypeIsHeadlight() && !light->LightTypeIsCameraLight())
     {
-      return light;
+      found.push_back(light);
     }
   }
-  return nullptr;
+  return found;
 }
 
 std::string vtkScatteringGeometry::DescribeMissingLight(vtkRenderer* renderer)

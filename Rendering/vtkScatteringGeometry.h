@@ -16,6 +16,7 @@
 #include "vtkObject.h"
 
 #include <string> // for DescribeMissingLight
+#include <vector> // for FindScatteringLights
 
 #include "EpipolarGeometry.h" // for pss::CameraFrustum
 #include "SceneLight.h"       // for pss::SceneLight
@@ -37,6 +38,11 @@ public:
    * the viewer can see). nullptr if there is none.
    */
   static vtkLight* FindScatteringLight(vtkRenderer* renderer);
+
+#ifndef __VTK_WRAP__
+  /// Every light FindScatteringLight could return, in the renderer's order.
+  static std::vector<vtkLight*> FindScatteringLights(vtkRenderer* renderer);
+#endif
 
   /// Why FindScatteringLight found none, for a warning: no light, every light off, or only
   /// headlights and camera lights.

@@ -8,6 +8,7 @@
 
 #include "MediumScale.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkLight.h"
 #include "vtkMath.h"
@@ -18,6 +19,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkOutputWindow.h"
 #include "vtkProp.h"
 #include "vtkPropCollection.h"
 #include "vtkRenderState.h"
@@ -229,6 +231,11 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   }
   this->EndStage();
   this->LastFrameScattered = scatter;
+  this->LastFrameLightCount = scatter && frame.InScattering ? 1 : 0;
+  if (scatter && frame.InScattering)
+  {
+    this->RenderFurtherLights(s, vtkScatteringGeometry::FindScatteringLights(renderer));
+  }
 
   for (Stage& stage : this->Stages)
   {
@@ -253,7 +260,9 @@ bool vtkScatteringPass::MakeFrameInput(
   // attenuates: the composite runs without the subclass's stages.
   frame.InScattering = this->Albedo > 0.0 && this->ScatteringScale > 0.0;
   vtkRenderer* renderer = s->GetRenderer();
-  vtkLight* light = frame.InScattering ? vtkScatteringGeometry::FindScatteringLight(renderer) : nullptr;
+  vtkLight* light = !frame.InScattering ? nullptr
+    : this->AdditionalLight               ? this->AdditionalLight
+                                          : vtkScatteringGeometry::FindScatteringLight(renderer);
   if (!light && frame.InScattering)
   {
     this->WarnOnce(vtkScatteringGeometry::DescribeMissingLight(renderer) +
@@ -433,8 +442,9 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
     return;
   }
 
-  vtkTextureObject* color = this->Scene->Color();
-  vtkTextureObject* depth = this->Scene->Depth();
+  const pss::gl::DelegateTarget& scene = this->AdditionalScene ? *this->AdditionalScene : *this->Scene;
+  vtkTextureObject* color = const_cast<pss::gl::DelegateTarget&>(scene).Color();
+  vtkTextureObject* depth = const_cast<pss::gl::DelegateTarget&>(scene).Depth();
   color->Activate();
   depth->Activate();
   program->SetUniformi("pssSceneColor", color->GetTextureUnit());
@@ -459,11 +469,24 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
     this->SetScatteredFractionUniforms(program, frame);
   }
 
+  program->SetUniformi("pssAdditive", this->AdditionalScene ? 1 : 0);
   vtkOpenGLState::ScopedglDepthMask depthMask(state);
-  state->vtkglEnable(GL_DEPTH_TEST);
-  state->vtkglDepthMask(GL_TRUE);
-  state->vtkglDisable(GL_BLEND);
-  state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  if (this->AdditionalScene)
+  {
+    // A further light: its in-scattering added onto the frame, colour only.
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDepthMask(GL_FALSE);
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglBlendFunc(GL_ONE, GL_ONE);
+  }
+  else
+  {
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+  }
   this->CompositeQuad->Render();
 
   if (frame.InScattering)
@@ -472,6 +495,91 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   }
   depth->Deactivate();
   color->Deactivate();
+}
+
+void vtkScatteringPass::RenderFurtherLights(const vtkRenderState* s, const std::vector<vtkLight*>& lights)
+{
+  const size_t count = std::min(lights.size(), size_t(MAXIMUM_NUMBER_OF_LIGHTS));
+  if (lights.size() > count)
+  {
+    this->WarnOnce(std::to_string(lights.size()) + " lights are on: the first " +
+        std::to_string(count) + " scatter (MAXIMUM_NUMBER_OF_LIGHTS), the others light the "
+        "surfaces only",
+      "lights");
+  }
+  for (size_t i = 1; i < count; ++i)
+  {
+    if (this->FurtherLights.size() < i)
+    {
+      auto pass = vtkSmartPointer<vtkScatteringPass>::Take(this->NewInstance());
+      this->ForwardMessagesOf(pass);
+      this->FurtherLights.push_back(pass);
+    }
+    vtkScatteringPass* pass = this->FurtherLights[i - 1];
+    this->CopyParametersTo(pass);
+    pass->RenderAdditional(s, lights[i], this->Scene.get());
+    this->LastFrameLightCount += pass->GetLastFrameScattered() ? 1 : 0;
+    for (Stage stage : pass->Stages)
+    {
+      // Its timer queries are its own, read with this pass's at the end of the frame.
+      stage.Name = "light " + std::to_string(i + 1) + " " + stage.Name;
+      this->Stages.push_back(stage);
+    }
+  }
+}
+
+void vtkScatteringPass::RenderAdditional(
+  const vtkRenderState* s, vtkLight* light, const pss::gl::DelegateTarget* scene)
+{
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+  if (this->Context && this->Context != window)
+  {
+    this->ReleaseGraphicsResources(this->Context);
+  }
+  this->Context = window;
+  this->Stages.clear();
+  this->AdditionalLight = light;
+  this->AdditionalScene = scene;
+  const int* viewport = scene->GetLastViewport();
+  FrameInput frame;
+  frame.MaxTextureSize = pss::gl::QueryCapabilities().MaxTextureSize;
+  const bool scatter = this->MakeFrameInput(s, viewport[2], viewport[3], frame) &&
+    frame.InScattering && this->PrepareScattering(s, frame);
+  vtkOpenGLState* state = window->GetState();
+  state->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  state->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
+  if (scatter)
+  {
+    this->BeginStage("composite");
+    this->Composite(frame);
+    this->EndStage();
+  }
+  this->LastFrameScattered = scatter;
+  this->AdditionalLight = nullptr;
+  this->AdditionalScene = nullptr;
+}
+
+void vtkScatteringPass::ForwardMessagesOf(vtkScatteringPass* other)
+{
+  vtkNew<vtkCallbackCommand> forward;
+  forward->SetClientData(this);
+  forward->SetCallback([](vtkObject*, unsigned long event, void* self, void* message) {
+    auto* pass = static_cast<vtkScatteringPass*>(self);
+    if (pass->HasObserver(event))
+    {
+      pass->InvokeEvent(event, message);
+    }
+    else if (event == vtkCommand::ErrorEvent)
+    {
+      vtkOutputWindowDisplayErrorText(static_cast<const char*>(message));
+    }
+    else
+    {
+      vtkOutputWindowDisplayWarningText(static_cast<const char*>(message));
+    }
+  });
+  other->AddObserver(vtkCommand::ErrorEvent, forward);
+  other->AddObserver(vtkCommand::WarningEvent, forward);
 }
 
 void vtkScatteringPass::CopyMediumTo(vtkScatteringPass* other) const
@@ -649,6 +757,10 @@ double vtkScatteringPass::GetStageQueryMilliseconds(int i) const
 long long vtkScatteringPass::GetTextureMemoryBytes()
 {
   long long bytes = this->Scene->Bytes();
+  for (vtkScatteringPass* pass : this->FurtherLights)
+  {
+    bytes += pass->GetTextureMemoryBytes(); // their maps; they hold no scene of their own
+  }
   if (vtkTextureObject* map = this->LightDepthMap->GetDepthTexture())
   {
     bytes += 4LL * map->GetWidth() * map->GetHeight();
@@ -672,6 +784,10 @@ void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(w);
   const bool contextCurrent = window && window->IsCurrent();
   this->ReleaseScatteringResources(w, contextCurrent);
+  for (vtkScatteringPass* pass : this->FurtherLights)
+  {
+    pass->ReleaseGraphicsResources(w);
+  }
   this->LightDepthMap->ReleaseGraphicsResources(w);
   for (vtkLightDepthMap* face : this->ShadowFaces)
   {
@@ -706,4 +822,5 @@ void vtkScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScatteringOnly: " << (this->ScatteringOnly ? "On" : "Off") << "\n";
   os << indent << "Timing: " << (this->Timing ? "On" : "Off") << "\n";
   os << indent << "LastFrameScattered: " << (this->LastFrameScattered ? "yes" : "no") << "\n";
+  os << indent << "LastFrameLightCount: " << this->LastFrameLightCount << "\n";
 }

@@ -62,6 +62,7 @@ class DelegateTarget;
 }
 }
 #endif
+class vtkLight;
 class vtkLightDepthMap;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
@@ -208,6 +209,15 @@ public:
   /// True if the last frame added scattering (false: it only copied the scene).
   vtkGetMacro(LastFrameScattered, bool);
 
+  /// The most lights that scatter at once: the renderer's first lights that are on and are not
+  /// headlights; beyond them, one warning and the rest are left out.
+  enum
+  {
+    MAXIMUM_NUMBER_OF_LIGHTS = 4
+  };
+  /// Lights the last frame scattered (0 to MAXIMUM_NUMBER_OF_LIGHTS).
+  vtkGetMacro(LastFrameLightCount, int);
+
   /// Texture memory held by the pass's own targets, in bytes.
   virtual long long GetTextureMemoryBytes();
 
@@ -264,6 +274,11 @@ protected:
 
   /// Gives @p other this pass's medium and output parameters (a pass standing in for it).
   void CopyMediumTo(vtkScatteringPass* other) const;
+  /// Gives @p other (of this pass's class) every parameter: the medium and the subclass's.
+  virtual void CopyParametersTo(vtkScatteringPass* other) const { this->CopyMediumTo(other); }
+  /// Makes @p other's error and warning events this pass's (its observers, else the output
+  /// window), for the passes it renders through.
+  void ForwardMessagesOf(vtkScatteringPass* other);
   /// Takes the last frame's results (scattered, sigma_t, stages, props) from @p other.
   void AdoptFrameResults(const vtkScatteringPass* other);
 
@@ -305,6 +320,10 @@ private:
   void DiagnoseMedium(const FrameInput& frame);
 
   void Composite(const FrameInput& frame);
+  /// The second and later lights (issue 12): each through a pass of this class of its own (its
+  /// stages and resources), its in-scattering added onto the frame by an additive composite.
+  void RenderFurtherLights(const vtkRenderState* s, const std::vector<vtkLight*>& lights);
+  void RenderAdditional(const vtkRenderState* s, vtkLight* light, const pss::gl::DelegateTarget* scene);
 
   vtkOpenGLRenderWindow* Context = nullptr;
   std::unique_ptr<pss::gl::DelegateTarget> Scene; ///< the delegate's colour and depth
@@ -316,6 +335,11 @@ private:
   vtkMTimeType WarnedAtMTime = 0;
   double EffectiveExtinction = 0.0;
   bool LastFrameScattered = false;
+  int LastFrameLightCount = 0;
+  std::vector<vtkSmartPointer<vtkScatteringPass>> FurtherLights;
+  /// Set while this pass renders a further light of another: the light, the scene's textures.
+  vtkLight* AdditionalLight = nullptr;
+  const pss::gl::DelegateTarget* AdditionalScene = nullptr;
 
   struct Stage
   {

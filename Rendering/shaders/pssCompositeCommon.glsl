@@ -14,6 +14,7 @@ uniform float pssSigmaT;
 uniform float pssAnisotropy;
 uniform float pssMaxDistance; // 0: the far plane
 uniform int pssScatteringOnly;
+uniform int pssAdditive;         // 1: a further light's in-scattering, added onto the frame
 uniform int pssParallel;         // 1: parallel projection, every ray along pssViewDirection
 uniform vec3 pssViewDirection;
 
@@ -72,6 +73,12 @@ void pssComposite(vec2 tc)
   // The scene's textures cover the window: the pixel addresses them (the viewport need not
   // start at 0); tc spans the viewport and gives the clip coordinates.
   vec4 surface = texelFetch(pssSceneColor, ivec2(gl_FragCoord.xy), 0);
+  if (pssAdditive != 0)
+  {
+    gl_FragData[0] = vec4(inscatter, 0.0); // blended with GL_ONE, GL_ONE
+    gl_FragDepth = depth;
+    return;
+  }
   gl_FragData[0] = pssScatteringOnly != 0 ? vec4(inscatter, 1.0)
                                           : vec4(surface.rgb * exp(-pssSigmaT * s) + inscatter, surface.a);
   gl_FragDepth = depth;

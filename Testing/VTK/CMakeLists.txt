@@ -143,6 +143,15 @@ foreach (case spot:0.0105:0.08 wide-spot:0.0003:0.038 point:0.0001:0.013)
     COMMAND TestPositionalLights ${light} ${bound} ${prefiltered})
 endforeach ()
 
+# Several lights at once (issue 12): contributions add, a light that is off costs nothing, a
+# warning beyond MAXIMUM_NUMBER_OF_LIGHTS (TestSeveralLights.cxx).
+add_executable(TestSeveralLights TestSeveralLights.cxx)
+target_link_libraries(TestSeveralLights PRIVATE pssScenes PSS::RenderingScattering
+  PSS::FiltersScattering VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
+  VTK::CommonDataModel VTK::opengl)
+vtk_module_autoinit(TARGETS TestSeveralLights MODULES VTK::RenderingOpenGL2)
+add_test(NAME Rendering.SeveralLights COMMAND TestSeveralLights)
+
 # Scenes a user brings, at the pass's defaults (issue 10): scales, volumes, translucency,
 # points, lines and labels, viewports and tiled screenshots.
 add_executable(TestUserScenes TestUserScenes.cxx)

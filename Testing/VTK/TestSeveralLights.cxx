@@ -1,0 +1,117 @@
+// Several lights at once (issue 12): every scene light that is on scatters, up to
+// MAXIMUM_NUMBER_OF_LIGHTS, and their contributions add. For both passes, on the spheres:
+//  - the scattering-only image of a directional light and a spot together equals the sum of
+//    their images alone (each light's own stages, its in-scattering added by an additive
+//    composite: the same arithmetic, so the sum holds to float rounding);
+//  - a light that is off costs nothing: the frame has the one light's stages only;
+//  - beyond the maximum, one warning, and the first lights scatter;
+//  - the composited frame is finite, without a GL error.
+#include "pssTestRendering.h"
+#include "vtkPrefilteredScatteringPass.h"
+#include "vtkRayMarchedScatteringPass.h"
+
+#include <cstdio>
+
+using namespace pss::test;
+
+namespace
+{
+double MaxDifference(vtkImageData* a, vtkImageData* b, vtkImageData* c)
+{
+  vtkDataArray* x = a->GetPointData()->GetScalars();
+  vtkDataArray* y = b->GetPointData()->GetScalars();
+  vtkDataArray* z = c->GetPointData()->GetScalars();
+  double d = 0.0;
+  for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
+  {
+    d = std::max(d,
+      std::abs(x->GetVariantValue(i).ToDouble() - y->GetVariantValue(i).ToDouble() - z->GetVariantValue(i).ToDouble()));
+  }
+  return d;
+}
+
+double MaxValue(vtkImageData* a)
+{
+  vtkDataArray* x = a->GetPointData()->GetScalars();
+  double m = 0.0;
+  for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
+  {
+    m = std::max(m, x->GetVariantValue(i).ToDouble());
+  }
+  return m;
+}
+
+void Run(vtkScatteringPass* pass, const char* name)
+{
+  vtkNew<EventCounter> events;
+  events->Observe(pass);
+  ScatteringView v;
+  v.Setup("spheres", pass, 160, 90);
+  pass->ScatteringOnlyOn();
+  vtkLight* sun = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
+  vtkNew<vtkLight> spot;
+  spot->SetLightTypeToSceneLight();
+  spot->PositionalOn();
+  spot->SetPosition(0.5, 4.5, 0.5);
+  spot->SetFocalPoint(0.0, 0.0, 0.0);
+  spot->SetConeAngle(30.0);
+  spot->SetAttenuationValues(0.2, 0.0, 0.1);
+  spot->SetIntensity(3.0);
+  v.Renderer->AddLight(spot);
+
+  vtkSmartPointer<vtkImageData> both = v.Render();
+  Check(pass->GetLastFrameLightCount() == 2, "two lights scatter");
+  spot->SwitchOff();
+  pass->TimingOn();
+  vtkSmartPointer<vtkImageData> sunAlone = v.Render();
+  const int oneLightStages = pass->GetNumberOfStages();
+  Check(pass->GetLastFrameLightCount() == 1, "a light that is off does not scatter");
+  spot->SwitchOn();
+  pass->Modified(); // every stage again, timed
+  v.Render();
+  const int twoLightStages = pass->GetNumberOfStages();
+  pass->TimingOff();
+  sun->SwitchOff();
+  vtkSmartPointer<vtkImageData> spotAlone = v.Render();
+  sun->SwitchOn();
+  const double difference = MaxDifference(both, sunAlone, spotAlone);
+  const double scale = std::max(MaxValue(sunAlone), MaxValue(spotAlone));
+  std::printf("%s: max |both - sun - spot| %.3g of the brightest %.3g; stages %d with one light on, %d with two\n",
+    name, difference, scale, oneLightStages, twoLightStages);
+  Check(difference <= 1e-5 * scale, "the lights' contributions add");
+  Check(twoLightStages > oneLightStages, "the second light's stages are timed");
+
+  // Beyond the maximum: one warning; the first four scatter.
+  std::vector<vtkSmartPointer<vtkLight>> more;
+  for (int i = 0; i < 3; ++i)
+  {
+    auto light = vtkSmartPointer<vtkLight>::New();
+    light->SetLightTypeToSceneLight();
+    light->SetPosition(0.2 * i - 0.2, 1.0, 0.4);
+    light->SetFocalPoint(0.0, 0.0, 0.0);
+    light->SetIntensity(0.2);
+    v.Renderer->AddLight(light);
+    more.push_back(light);
+  }
+  for (int i = 0; i < 2; ++i)
+  {
+    Check(Finite(v.Render()), "finite with five lights");
+  }
+  Check(pass->GetLastFrameLightCount() == vtkScatteringPass::MAXIMUM_NUMBER_OF_LIGHTS, "the first four scatter");
+  Check(events->Warnings == 1 && events->Last.find("lights are on") != std::string::npos,
+    "one warning beyond the maximum");
+  pass->ScatteringOnlyOff();
+  Check(Finite(v.Render()), "the composited frame is finite");
+  Check(GLErrors(v.Window) == 0, "no GL error");
+  Check(events->Errors == 0, "no VTK error");
+}
+}
+
+int main()
+{
+  vtkNew<vtkPrefilteredScatteringPass> prefiltered;
+  Run(prefiltered, "prefiltered");
+  vtkNew<vtkRayMarchedScatteringPass> raymarched;
+  Run(raymarched, "ray marched");
+  return Failures() != 0;
+}
