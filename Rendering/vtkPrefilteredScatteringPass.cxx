@@ -4,10 +4,7 @@
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
 
-#include "vtkCallbackCommand.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkOutputWindow.h"
 #include "vtkRayMarchedScatteringPass.h"
 #include "vtkCamera.h"
 #include "vtkLight.h"

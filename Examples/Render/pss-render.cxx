@@ -65,6 +65,11 @@ const char* Usage = R"(usage: pss-render [flags]
   --light-exponent E         the spot's angular falloff cos^E, VTK's default 1
   --light-attenuation C0,C1,C2   1 / (C0 + C1 d + C2 d^2), VTK's default 1,0,0 (none);
                              0,0,1 is inverse-square
+  --add-light "TYPE key=value ..."   one more light (repeatable; up to 4 scatter): TYPE is
+                             directional, spot or point; keys as the flags above without
+                             --light- (position focal-point cone-angle exponent attenuation),
+                             and direction, intensity, color, e.g.
+                             --add-light "spot position=2.5,3.5,6 focal-point=0,0,0 cone-angle=30 intensity=50"
   --optical-depth T          the medium relative to the scene: optical depth T from the eye to
                              the farthest corner of the visible bounds (the pass's default
                              mode, T = 1)
@@ -341,6 +346,105 @@ bool BuildMeshScene(const std::string& file, vtkRenderer* renderer, pss::scenes:
   return true;
 }
 
+/**
+ * Sets @p light from a type (directional, spot, point) and the settings of the --light-* flags
+ * or of an --add-light, by key: position, focal-point, cone-angle, exponent, attenuation, and
+ * for --add-light also direction (directional: the way it travels), intensity, color.
+ * @p prefix names them in errors ("--light-" or "--add-light ").
+ */
+void ConfigureLight(vtkLight* light, const std::string& type, const std::map<std::string, std::string>& keys,
+  const std::string& prefix)
+{
+  const std::string where = prefix == "--light-" ? "--light-type " : "--add-light ";
+  if (type != "directional" && type != "spot" && type != "point")
+  {
+    throw BadFlag(where + type + ": expected directional, spot or point");
+  }
+  const std::vector<std::string> known = { "position", "focal-point", "cone-angle", "exponent",
+    "attenuation", "direction", "intensity", "color" };
+  for (const auto& k : keys)
+  {
+    if (std::find(known.begin(), known.end(), k.first) == known.end() ||
+      (prefix == "--light-" && (k.first == "direction" || k.first == "intensity" || k.first == "color")))
+    {
+      throw BadFlag(prefix + k.first + ": unknown light setting (see --help)");
+    }
+  }
+  const auto value = [&](const char* key, size_t n) {
+    return Numbers(prefix + key, keys.at(key), n);
+  };
+  if (keys.count("intensity"))
+  {
+    light->SetIntensity(value("intensity", 1)[0]);
+  }
+  if (keys.count("color"))
+  {
+    const std::vector<double> c = value("color", 3);
+    light->SetColor(c[0], c[1], c[2]);
+  }
+  if (type == "directional")
+  {
+    for (const char* key : { "position", "focal-point", "cone-angle", "exponent", "attenuation" })
+    {
+      if (keys.count(key))
+      {
+        throw BadFlag(prefix + key + ": only for a spot or point light");
+      }
+    }
+    if (keys.count("direction"))
+    {
+      const std::vector<double> d = value("direction", 3);
+      if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= 0.0)
+      {
+        throw BadFlag(prefix + "direction: must not be the zero vector");
+      }
+      light->SetPositional(false);
+      light->SetPosition(-d[0], -d[1], -d[2]);
+      light->SetFocalPoint(0.0, 0.0, 0.0);
+    }
+    return;
+  }
+  // VTK's positional light: a spot for a cone angle of 90 or less, a point light above.
+  if (!keys.count("position"))
+  {
+    throw BadFlag(where + type + ": needs " + prefix + "position X,Y,Z");
+  }
+  if (keys.count("direction"))
+  {
+    throw BadFlag(prefix + "direction: only for a directional light (a spot points at its focal-point)");
+  }
+  const std::vector<double> position = value("position", 3);
+  const std::vector<double> focal =
+    keys.count("focal-point") ? value("focal-point", 3) : std::vector<double>{ 0.0, 0.0, 0.0 };
+  light->PositionalOn();
+  light->SetPosition(position[0], position[1], position[2]);
+  light->SetFocalPoint(focal[0], focal[1], focal[2]);
+  const double cone = keys.count("cone-angle") ? value("cone-angle", 1)[0] : (type == "spot" ? 30.0 : 180.0);
+  if (type == "spot" ? !(cone > 0.0 && cone <= 90.0) : !(cone > 90.0 && cone <= 180.0))
+  {
+    throw BadFlag(prefix + "cone-angle: a spot's is in (0, 90], a point light's in (90, 180]");
+  }
+  light->SetConeAngle(cone);
+  if (keys.count("exponent"))
+  {
+    const double e = value("exponent", 1)[0];
+    if (!(e >= 0.0 && e <= 128.0))
+    {
+      throw BadFlag(prefix + "exponent: must be in [0, 128]");
+    }
+    light->SetExponent(e);
+  }
+  if (keys.count("attenuation"))
+  {
+    const std::vector<double> c = value("attenuation", 3);
+    if (!(c[0] >= 0.0 && c[1] >= 0.0 && c[2] >= 0.0 && c[0] + c[1] + c[2] > 0.0))
+    {
+      throw BadFlag(prefix + "attenuation: C0,C1,C2 must be non-negative, not all 0");
+    }
+    light->SetAttenuationValues(c[0], c[1], c[2]);
+  }
+}
+
 double Median(std::vector<double> v)
 {
   std::sort(v.begin(), v.end());
@@ -351,6 +455,7 @@ double Median(std::vector<double> v)
 int main(int argc, char* argv[])
 {
   std::map<std::string, std::string> flags;
+  std::vector<std::string> addedLights; // --add-light, repeatable
   const std::vector<std::string> valued = { "--scene", "--size", "--camera-position",
     "--camera-focal-point", "--camera-view-up", "--camera-view-angle", "--clipping-range",
     "--light-direction", "--light-intensity", "--light-color", "--extinction", "--optical-depth", "--albedo",
@@ -369,6 +474,14 @@ int main(int argc, char* argv[])
       if (std::find(switches.begin(), switches.end(), a) != switches.end())
       {
         flags[a] = "1";
+      }
+      else if (a == "--add-light")
+      {
+        if (i + 1 >= argc)
+        {
+          throw BadFlag(a + ": missing value");
+        }
+        addedLights.push_back(argv[++i]);
       }
       else if (std::find(valued.begin(), valued.end(), a) != valued.end())
       {
@@ -474,58 +587,36 @@ int main(int argc, char* argv[])
     light->SetFocalPoint(0, 0, 0);
     light->SetIntensity(view.LightIntensity);
     light->SetColor(view.LightColor);
-    const std::string lightType = get("--light-type", "directional");
-    if (lightType != "directional" && lightType != "spot" && lightType != "point")
+    // The light's type and positional settings (--light-*), then any further lights
+    // (--add-light "TYPE key=value ...", the same keys), through one function.
+    std::map<std::string, std::string> mainKeys;
+    for (const char* key : { "position", "focal-point", "cone-angle", "exponent", "attenuation" })
     {
-      throw BadFlag("--light-type " + lightType + ": expected directional, spot or point");
-    }
-    for (const char* f : { "--light-position", "--light-focal-point", "--light-cone-angle",
-           "--light-exponent", "--light-attenuation" })
-    {
-      if (has(f) && lightType == "directional")
+      if (has(("--light-" + std::string(key)).c_str()))
       {
-        throw BadFlag(std::string(f) + ": only for --light-type spot or point");
+        mainKeys[key] = flags["--light-" + std::string(key)];
       }
     }
-    if (lightType != "directional")
+    ConfigureLight(light, get("--light-type", "directional"), mainKeys, "--light-");
+    for (const std::string& spec : addedLights)
     {
-      // VTK's positional light: a spot for a cone angle of 90 or less, a point light above.
-      double position[3] = { 0.0, 0.0, 0.0 }, focal[3] = { 0.0, 0.0, 0.0 };
-      if (!has("--light-position"))
+      std::istringstream words(spec);
+      std::string type, word;
+      words >> type;
+      std::map<std::string, std::string> keys;
+      while (words >> word)
       {
-        throw BadFlag("--light-type " + lightType + ": needs --light-position X,Y,Z");
-      }
-      vec3("--light-position", position);
-      vec3("--light-focal-point", focal);
-      light->PositionalOn();
-      light->SetPosition(position);
-      light->SetFocalPoint(focal);
-      const double cone = has("--light-cone-angle")
-        ? Numbers("--light-cone-angle", flags["--light-cone-angle"], 1)[0]
-        : (lightType == "spot" ? 30.0 : 180.0);
-      if (lightType == "spot" ? !(cone > 0.0 && cone <= 90.0) : !(cone > 90.0 && cone <= 180.0))
-      {
-        throw BadFlag("--light-cone-angle: a spot's is in (0, 90], a point light's in (90, 180]");
-      }
-      light->SetConeAngle(cone);
-      if (has("--light-exponent"))
-      {
-        const double e = Numbers("--light-exponent", flags["--light-exponent"], 1)[0];
-        if (!(e >= 0.0 && e <= 128.0))
+        const size_t eq = word.find('=');
+        if (eq == std::string::npos)
         {
-          throw BadFlag("--light-exponent: must be in [0, 128]");
+          throw BadFlag("--add-light \"" + spec + "\": expected TYPE key=value ...");
         }
-        light->SetExponent(e);
+        keys[word.substr(0, eq)] = word.substr(eq + 1);
       }
-      if (has("--light-attenuation"))
-      {
-        const std::vector<double> c = Numbers("--light-attenuation", flags["--light-attenuation"], 3);
-        if (!(c[0] >= 0.0 && c[1] >= 0.0 && c[2] >= 0.0 && c[0] + c[1] + c[2] > 0.0))
-        {
-          throw BadFlag("--light-attenuation: C0,C1,C2 must be non-negative, not all 0");
-        }
-        light->SetAttenuationValues(c[0], c[1], c[2]);
-      }
+      vtkNew<vtkLight> added;
+      added->SetLightTypeToSceneLight();
+      ConfigureLight(added, type, keys, "--add-light ");
+      renderer->AddLight(added);
     }
 
     // The passes: capture (float) -> scattering -> the scene.

@@ -69,6 +69,19 @@ expect_failure(--light-cone-angle --light-type spot --light-position 0,4,0 --lig
 expect_failure(--light-cone-angle --light-type point --light-position 0,4,0 --light-cone-angle 45)
 expect_failure(--light-cone-angle --light-cone-angle 30)
 expect_failure(--light-attenuation --light-type point --light-position 0,4,0 --light-attenuation 0,0,0)
+expect_failure(--add-light --add-light "laser position=1,2,3")
+expect_failure("--add-light cone-angle" --add-light "spot position=0,4,0 cone-angle=120")
+expect_failure("--add-light position" --add-light "point")
+expect_failure("--add-light brightness" --add-light "directional brightness=3")
+expect_failure("--add-light" --add-light "spot position")
+# Several lights: the scene's sun, a spot and a point light (issue 12).
+execute_process(COMMAND "${RENDER}" --scene spheres --size 160x90
+    --add-light "spot position=2.5,3.5,6 focal-point=0,0,0 cone-angle=30 intensity=5 attenuation=0,0,1"
+    --add-light "point position=-1,2.5,1 intensity=0.5 color=1,0.8,0.6" --output "${WORKDIR}/cli-lights.png"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE err)
+if (NOT rc EQUAL 0 OR NOT EXISTS "${WORKDIR}/cli-lights.png" OR err MATCHES "no scattering")
+  message(FATAL_ERROR "pss-render --add-light failed (${rc}):\n${log}\n${err}")
+endif ()
 foreach (light "spot;--light-cone-angle;25" "point;--light-attenuation;0,0,1")
   list(GET light 0 type)
   list(SUBLIST light 1 2 extra)
