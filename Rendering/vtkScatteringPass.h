@@ -21,8 +21,10 @@
  * hides every surface or scatters too little to see (a bound from the scene's box, no
  * read-back).
  *
- * The scattering light is the renderer's first light that is switched on and is not a
- * headlight (vtkScatteringGeometry::FindScatteringLight): directional, or VTK's positional
+ * Every light of the renderer that is switched on and is not a headlight scatters, up to
+ * MAXIMUM_NUMBER_OF_LIGHTS (vtkScatteringGeometry::FindScatteringLights), each through its own
+ * stages, their in-scattering added (the first by this pass, each further one by a pass of
+ * the same class it keeps). A light is directional, or VTK's positional
  * light as a spot (cone angle 90 or less) or a point light, with its cone, exponent and
  * attenuation (pss::SceneLight; a subclass says whether it scatters positional lights,
  * SupportsPositionalLights). A degenerate configuration gets one warning and the frame is
