@@ -9,6 +9,8 @@ Checks:
 - the medium lights the spot's cone: against the same view in vacuum (OpticalDepth 0), the
   background inside the shaft keeps more light than the background outside the cone (the
   medium dims ParaView's background everywhere and adds the spot's light in its cone only);
+- with the Sun on as well, both scatter: the spot adds its shaft to the Sun's image, and
+  nothing outside its cone;
 - the shaft and the contour's shadow match the baseline (mean absolute difference in 8-bit
   levels, as the other plugin tests).
 """
@@ -71,6 +73,20 @@ shaft = (lit[20:70, 0:90] - vacuum[20:70, 0:90]).mean()
 elsewhere = (lit[140:180, 0:60] - vacuum[140:180, 0:60]).mean()
 print("the medium changes the background by %.1f levels in the shaft, %.1f outside the cone" % (shaft, elsewhere))
 assert shaft > elsewhere + 10.0, (shaft, elsewhere)
+
+# With the Sun on as well, both lights scatter (every scene light that is on, up to 4): the
+# spot adds its shaft, and nothing outside its cone (measured 16.0 and 0.0 levels).
+view.OpticalDepth = 1
+view.SunEnabled = 1
+Render(view)
+_, withSun = shot("spot-and-sun")
+spot.Enable = 0
+Render(view)
+_, sunAlone = shot("sun")
+added = (withSun[20:70, 0:90] - sunAlone[20:70, 0:90]).mean()
+outside = abs(withSun[140:180, 0:60] - sunAlone[140:180, 0:60]).mean()
+print("with the Sun on, the spot adds %.1f levels in its shaft and %.1f outside its cone" % (added, outside))
+assert added > 10.0 and outside < 2.0, (added, outside)
 
 baseline = os.path.join(args.baseline_dir, os.path.basename(path))
 if not os.path.exists(baseline):
