@@ -234,7 +234,7 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   this->LastFrameLightCount = scatter && frame.InScattering ? 1 : 0;
   if (scatter && frame.InScattering)
   {
-    this->RenderFurtherLights(s, vtkScatteringGeometry::FindScatteringLights(renderer));
+    this->RenderFurtherLights(s, vtkScatteringGeometry::FindScatteringLights(renderer), gl.MaxTextureSize);
   }
 
   for (Stage& stage : this->Stages)
@@ -361,7 +361,11 @@ bool vtkScatteringPass::MakeFrameInput(
   }
   frame.Key.insert(frame.Key.end(), { double(l.Type), l.ConeAngle, l.Exponent });
   this->EffectiveExtinction = frame.SigmaT;
-  this->DiagnoseMedium(frame);
+  if (!this->AdditionalScene)
+  {
+    // The first light's pass speaks for the medium: a further light would repeat its warnings.
+    this->DiagnoseMedium(frame);
+  }
   return true;
 }
 
@@ -497,7 +501,8 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   color->Deactivate();
 }
 
-void vtkScatteringPass::RenderFurtherLights(const vtkRenderState* s, const std::vector<vtkLight*>& lights)
+void vtkScatteringPass::RenderFurtherLights(
+  const vtkRenderState* s, const std::vector<vtkLight*>& lights, int maxTextureSize)
 {
   const size_t count = std::min(lights.size(), size_t(MAXIMUM_NUMBER_OF_LIGHTS));
   if (lights.size() > count)
@@ -517,7 +522,7 @@ void vtkScatteringPass::RenderFurtherLights(const vtkRenderState* s, const std::
     }
     vtkScatteringPass* pass = this->FurtherLights[i - 1];
     this->CopyParametersTo(pass);
-    pass->RenderAdditional(s, lights[i], this->Scene.get());
+    pass->RenderAdditional(s, lights[i], this->Scene.get(), maxTextureSize);
     this->LastFrameLightCount += pass->GetLastFrameScattered() ? 1 : 0;
     for (Stage stage : pass->Stages)
     {
@@ -528,8 +533,8 @@ void vtkScatteringPass::RenderFurtherLights(const vtkRenderState* s, const std::
   }
 }
 
-void vtkScatteringPass::RenderAdditional(
-  const vtkRenderState* s, vtkLight* light, const pss::gl::DelegateTarget* scene)
+void vtkScatteringPass::RenderAdditional(const vtkRenderState* s, vtkLight* light,
+  const pss::gl::DelegateTarget* scene, int maxTextureSize)
 {
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
   if (this->Context && this->Context != window)
@@ -542,7 +547,7 @@ void vtkScatteringPass::RenderAdditional(
   this->AdditionalScene = scene;
   const int* viewport = scene->GetLastViewport();
   FrameInput frame;
-  frame.MaxTextureSize = pss::gl::QueryCapabilities().MaxTextureSize;
+  frame.MaxTextureSize = maxTextureSize;
   const bool scatter = this->MakeFrameInput(s, viewport[2], viewport[3], frame) &&
     frame.InScattering && this->PrepareScattering(s, frame);
   vtkOpenGLState* state = window->GetState();

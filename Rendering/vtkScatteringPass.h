@@ -324,8 +324,10 @@ private:
   void Composite(const FrameInput& frame);
   /// The second and later lights (issue 12): each through a pass of this class of its own (its
   /// stages and resources), its in-scattering added onto the frame by an additive composite.
-  void RenderFurtherLights(const vtkRenderState* s, const std::vector<vtkLight*>& lights);
-  void RenderAdditional(const vtkRenderState* s, vtkLight* light, const pss::gl::DelegateTarget* scene);
+  void RenderFurtherLights(
+    const vtkRenderState* s, const std::vector<vtkLight*>& lights, int maxTextureSize);
+  void RenderAdditional(const vtkRenderState* s, vtkLight* light,
+    const pss::gl::DelegateTarget* scene, int maxTextureSize);
 
   vtkOpenGLRenderWindow* Context = nullptr;
   std::unique_ptr<pss::gl::DelegateTarget> Scene; ///< the delegate's colour and depth

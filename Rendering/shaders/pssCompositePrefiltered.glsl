@@ -217,15 +217,18 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
       float ua = atan((cuts[i] - t0) / h), ub = atan((cuts[i + 1] - t0) / h);
       float ta = cuts[i];
       float fa = pssFractionInRow(a, row, 0.0, pssPositionalColumn(origin, omega, ta), form, ta);
+      float uPrev = ua;
       for (int p = 1; p <= 8; ++p)
       {
-        float tb = p == 8 ? cuts[i + 1] : t0 + h * tan(ua + (ub - ua) * float(p) / 8.0);
+        float u = ua + (ub - ua) * float(p) / 8.0;
+        float tb = p == 8 ? cuts[i + 1] : t0 + h * tan(u);
         float fb = pssFractionInRow(a, row, 0.0, pssPositionalColumn(origin, omega, tb), form, tb);
         float weight = pssSegmentWeight(pssSigmaT, ta, tb);
         float visibility = weight > 0.0 ? clamp((fb - fa) / weight, 0.0, 1.0) : 1.0;
-        sum += visibility * pssIntegratePiece(origin, omega, ta, tb, 1);
+        sum += visibility * pssIntegrateAngles(origin, omega, t0, h, uPrev, u, 1);
         ta = tb;
         fa = fb;
+        uPrev = u;
       }
     }
     return pssRadianceScale * sum;

@@ -48,12 +48,9 @@ void pssClosestApproach(vec3 origin, vec3 omega, float length_, out float t0, ou
   h = max(length(origin + t0 * omega - pssLightPosition), 1e-6 * max(length_, 1e-30));
 }
 
-// Integral over [a, b] in `panels` panels uniform in u (t = t0 + h tan u).
-float pssIntegratePiece(vec3 origin, vec3 omega, float a, float b, int panels)
+// Integral over u in [ua, ub], t = t0 + h tan u (pssClosestApproach), in `panels` panels.
+float pssIntegrateAngles(vec3 origin, vec3 omega, float t0, float h, float ua, float ub, int panels)
 {
-  float t0, h;
-  pssClosestApproach(origin, omega, b - a, t0, h);
-  float ua = atan((a - t0) / h), ub = atan((b - t0) / h);
   float sum = 0.0;
   for (int p = 0; p < panels; ++p)
   {
@@ -68,6 +65,14 @@ float pssIntegratePiece(vec3 origin, vec3 omega, float a, float b, int panels)
     }
   }
   return sum;
+}
+
+// Integral over [a, b] in `panels` panels uniform in u.
+float pssIntegratePiece(vec3 origin, vec3 omega, float a, float b, int panels)
+{
+  float t0, h;
+  pssClosestApproach(origin, omega, b - a, t0, h);
+  return pssIntegrateAngles(origin, omega, t0, h, atan((a - t0) / h), atan((b - t0) / h), panels);
 }
 
 // SceneLight InsideIntervals: [0, s] cut where the ray crosses the cone (the roots of

@@ -64,6 +64,27 @@ double AnalyticScene::Intersect(const glm::dvec3& o, const glm::dvec3& d) const
   return best;
 }
 
+namespace
+{
+/// The scattered fraction along a ray by a midpoint march of @p steps segments, each with its
+/// exact weight, counted where @p lit says the midpoint sees the light.
+template <typename Lit>
+double MarchShadowRays(const glm::dvec3& eye, const glm::dvec3& direction, double hitDistance,
+  double sigmaT, int steps, const Lit& lit)
+{
+  double sum = 0.0;
+  const double dt = hitDistance / steps;
+  for (int i = 0; i < steps; ++i)
+  {
+    if (lit(eye + (i + 0.5) * dt * direction))
+    {
+      sum += SegmentScatteringWeight(sigmaT, i * dt, (i + 1) * dt);
+    }
+  }
+  return sum;
+}
+}
+
 bool AnalyticScene::SphereBetween(const glm::dvec3& x, const glm::dvec3& toLight, double distance) const
 {
   for (const auto& s : this->Spheres)
@@ -121,16 +142,8 @@ double ExactPositionalScatteredFraction(const AnalyticScene& scene, const glm::d
   const glm::dvec3& direction, double hitDistance, const glm::dvec3& lightPosition, double sigmaT,
   int steps)
 {
-  double sum = 0.0;
-  const double dt = hitDistance / steps;
-  for (int i = 0; i < steps; ++i)
-  {
-    if (scene.LitFrom(eye + (i + 0.5) * dt * direction, lightPosition))
-    {
-      sum += SegmentScatteringWeight(sigmaT, i * dt, (i + 1) * dt);
-    }
-  }
-  return sum;
+  return MarchShadowRays(eye, direction, hitDistance, sigmaT, steps,
+    [&](const glm::dvec3& x) { return scene.LitFrom(x, lightPosition); });
 }
 
 RectifiedShadowMap RenderRectifiedShadowMap(
@@ -197,17 +210,8 @@ double ExactScatteredFraction(const AnalyticScene& scene, const glm::dvec3& eye,
   const glm::dvec3& direction, double hitDistance, const glm::dvec3& light, double sigmaT,
   int steps)
 {
-  double sum = 0.0;
-  const double dt = hitDistance / steps;
-  for (int i = 0; i < steps; ++i)
-  {
-    const double t = (i + 0.5) * dt;
-    if (scene.Lit(eye + t * direction, light))
-    {
-      sum += SegmentScatteringWeight(sigmaT, i * dt, (i + 1) * dt);
-    }
-  }
-  return sum;
+  return MarchShadowRays(eye, direction, hitDistance, sigmaT, steps,
+    [&](const glm::dvec3& x) { return scene.Lit(x, light); });
 }
 
 double RelativeRMSE(const std::vector<double>& values, const std::vector<double>& reference)
