@@ -236,7 +236,7 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
     ? pss::RectificationMode::Linear
     : this->Rectification == RECTIFICATION_REPROJECTION ? pss::RectificationMode::Reprojection
                                                          : pss::RectificationMode::Auto;
-  pss::RectificationChoice choice = pss::SelectRectification(frame.Camera, frame.LightDirection,
+  pss::RectificationChoice choice = pss::SelectRectification(frame.Camera, frame.Light.Direction,
     mode, frame.HasSceneBounds ? frame.SceneBounds : nullptr);
   if (choice.FellBack)
   {

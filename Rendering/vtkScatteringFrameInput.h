@@ -41,12 +41,11 @@ struct vtkScatteringPass::FrameInput
   int MaxTextureSize = 16384;
   /// The camera frustum, its far plane at MaxDistance where that is nearer.
   pss::CameraFrustum Camera;
-  /// The scattering light (the one light model of every pass).
+  /// The scattering light (the one light model of every pass): its Direction is the way a
+  /// directional light travels (a spot's axis), its Irradiance E = Intensity * DiffuseColor.
   pss::SceneLight Light;
   /// A positional light's shadow faces (MakePositionalShadowFaces); empty for a directional one.
   std::vector<pss::PositionalShadowFace> Faces;
-  glm::dvec3 LightDirection{ 0.0, 0.0, -1.0 }; ///< unit, the way the light travels (a spot's axis)
-  glm::dvec3 Irradiance{ 1.0 };              ///< E = Intensity * DiffuseColor
   /// False for a medium that only absorbs (albedo or ScatteringScale 0): the composite
   /// attenuates, and the subclass's stages do not run.
   bool InScattering = true;

@@ -292,11 +292,9 @@ bool vtkScatteringPass::MakeFrameInput(
     frame.Camera.Far =
       std::max(std::min(frame.Camera.Far, this->MaxDistance), 1.001 * frame.Camera.Near);
   }
-  frame.LightDirection = glm::dvec3(direction[0], direction[1], direction[2]);
   if (light)
   {
     frame.Light = vtkScatteringGeometry::GetSceneLight(light);
-    frame.Irradiance = frame.Light.Irradiance;
   }
 
   const glm::dmat4 worldToClip = ToGlm(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
@@ -330,7 +328,7 @@ bool vtkScatteringPass::MakeFrameInput(
   }
   else
   {
-    frame.Shadow = pss::MakeDirectionalShadowProjection(frame.Camera, frame.LightDirection, bounds);
+    frame.Shadow = pss::MakeDirectionalShadowProjection(frame.Camera, frame.Light.Direction, bounds);
     frame.LightEyeToClip =
       frame.Shadow.WorldToClip * glm::translate(glm::dmat4(1.0), frame.Camera.Eye);
   }
@@ -355,7 +353,7 @@ bool vtkScatteringPass::MakeFrameInput(
     c.ViewAngle, c.Aspect, c.Near, c.Far, c.WindowCenter.x, c.WindowCenter.y, double(c.Parallel),
     c.ParallelScale, frame.SigmaT };
   const pss::SceneLight& l = frame.Light;
-  for (const glm::dvec3& v : { c.Eye, c.Forward, c.Up, frame.LightDirection, l.Position, l.Attenuation })
+  for (const glm::dvec3& v : { c.Eye, c.Forward, c.Up, l.Direction, l.Position, l.Attenuation })
   {
     frame.Key.insert(frame.Key.end(), { v.x, v.y, v.z });
   }
@@ -400,7 +398,7 @@ void vtkScatteringPass::DiagnoseMedium(const FrameInput& frame)
   }
   // The frame's far plane is already at MaxDistance where that is nearer.
   const double longest = frame.Camera.LongestRay();
-  const glm::dvec3 scale = InScatteringScale(this, frame.Irradiance);
+  const glm::dvec3 scale = InScatteringScale(this, frame.Light.Irradiance);
   const double brightest = pss::MaxInScatteredRadiance(
     std::max({ scale.x, scale.y, scale.z }), frame.SigmaT, this->Anisotropy, longest);
   if (brightest < pss::InvisibleRadiance)
@@ -455,14 +453,14 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   program->SetUniformi("pssSceneDepth", depth->GetTextureUnit());
   program->SetUniformi("pssScatteringOnly", this->ScatteringOnly ? 1 : 0);
   SetMatrix(program, "pssClipToEye", frame.ClipToEye);
-  const float light[3] = { float(frame.LightDirection.x), float(frame.LightDirection.y),
-    float(frame.LightDirection.z) };
+  const float light[3] = { float(frame.Light.Direction.x), float(frame.Light.Direction.y),
+    float(frame.Light.Direction.z) };
   program->SetUniform3f("pssLight", light);
   program->SetUniformi("pssParallel", frame.Camera.Parallel ? 1 : 0);
   const float forward[3] = { float(frame.Camera.Forward.x), float(frame.Camera.Forward.y),
     float(frame.Camera.Forward.z) };
   program->SetUniform3f("pssViewDirection", forward);
-  const glm::dvec3 scale = InScatteringScale(this, frame.Irradiance);
+  const glm::dvec3 scale = InScatteringScale(this, frame.Light.Irradiance);
   const float radiance[3] = { float(scale.x), float(scale.y), float(scale.z) };
   program->SetUniform3f("pssRadianceScale", radiance);
   program->SetUniformf("pssSigmaT", float(frame.SigmaT));
