@@ -1,9 +1,10 @@
 // The core's light model (SceneLight.h) for the composites: a positional light's falloff, and
-// its exact unshadowed in-scattering along a ray by a fixed quadrature (SceneLight
-// UnshadowedInScatteringQuadrature, the same nodes): for each piece of the ray inside the
-// cone, 4 panels of 8-point Gauss-Legendre in u, t = t0 + h tan(u), t0 the ray's closest
-// approach to the light and h its distance there, which turns the 1/d^2 peak into a smooth
-// integrand. Needs pssPhase, pssSigmaT and pssAnisotropy (pssCompositeCommon.glsl).
+// its unshadowed in-scattering along a ray by a fixed quadrature (the core's adaptive
+// UnshadowedInScattering is its reference, TestPositionalLights): for each piece of the ray
+// inside the cone, panels of 8-point Gauss-Legendre in u, t = t0 + w tan(u), t0 the ray's
+// closest approach to the light and w the width of the falloff's peak there
+// (pssClosestApproach), which makes the peak flat in u. Needs pssPhase, pssSigmaT and
+// pssAnisotropy (pssCompositeCommon.glsl).
 uniform vec3 pssLightPosition; // eye-relative
 uniform vec3 pssSpotAxis;
 uniform float pssSpotCos;      // cos of a spot's half-angle; -2 for a point light
@@ -41,14 +42,24 @@ float pssPositionalIntegrand(vec3 origin, vec3 omega, float t)
 const float pssGaussNodes[4] = float[4](0.1834346425, 0.5255324099, 0.7966664774, 0.9602898565);
 const float pssGaussWeights[4] = float[4](0.3626837834, 0.3137066459, 0.2223810345, 0.1012285363);
 
-// The ray's closest approach t0 to the light and its distance h there (h > 0).
-void pssClosestApproach(vec3 origin, vec3 omega, float length_, out float t0, out float h)
+// The ray's closest approach t0 to the light, and w, the width of the falloff's peak there:
+// near it 1 / (c0 + c1 d + c2 d^2) ~ 1 / (c2 ((t - t0)^2 + w^2)), d^2 = h^2 + (t - t0)^2 and
+// w^2 = h^2 + (c0 + c1 h) / c2, which t = t0 + w tan u makes flat. Without an inverse-square
+// term the falloff has no peak: w far longer than the piece makes u uniform in t. (With w = h
+// alone, a ray passing a light of VTK's default attenuation (1, 0, 0) had its in-scattering
+// 30% low: the nodes crowd where the light is, and the integrand there is flat.)
+void pssClosestApproach(vec3 origin, vec3 omega, float length_, out float t0, out float w)
 {
   t0 = dot(pssLightPosition - origin, omega);
-  h = max(length(origin + t0 * omega - pssLightPosition), 1e-6 * max(length_, 1e-30));
+  float h = length(origin + t0 * omega - pssLightPosition);
+  float span = max(length_ + abs(t0), 1e-30);
+  float plateau = pssAttenuation.z > 0.0 ? (pssAttenuation.x + pssAttenuation.y * h) / pssAttenuation.z
+                                      : 1e6 * span * span;
+  w = clamp(sqrt(h * h + plateau), 1e-6 * span, 1e3 * span);
 }
 
-// Integral over u in [ua, ub], t = t0 + h tan u (pssClosestApproach), in `panels` panels.
+// Integral over u in [ua, ub], t = t0 + h tan u (pssClosestApproach: h is its w), in `panels`
+// panels.
 float pssIntegrateAngles(vec3 origin, vec3 omega, float t0, float h, float ua, float ub, int panels)
 {
   float sum = 0.0;
@@ -108,8 +119,8 @@ bool pssInCone(vec3 origin, vec3 omega, float a, float b)
   return b > a && pssFalloff(d > 0.0 ? m / d : pssSpotAxis, d) > 0.0;
 }
 
-// SceneLight UnshadowedInScatteringQuadrature, without E0: the pieces inside the cone, each
-// integrated in 4 panels.
+// The unshadowed in-scattering without E0 (SceneLight UnshadowedInScattering): the pieces
+// inside the cone, each integrated in 4 panels.
 float pssUnshadowedPositional(vec3 origin, vec3 omega, float s)
 {
   float cuts[4];

@@ -134,7 +134,9 @@ vtk_module_autoinit(TARGETS TestPositionalLights MODULES VTK::RenderingOpenGL2)
 # Ray marching against the core, measured 0.0069 (a 30-degree spot: its hard cone edge is
 # first order for the midpoint rule), 0.00019 (an 80-degree spot), 0.00004 (a point light);
 # the prefiltered pass at its defaults against 4096 steps, 0.053, 0.025, 0.0088.
-foreach (case spot:0.0105:0.08 wide-spot:0.0003:0.038 point:0.0001:0.013)
+# A point light with VTK's default attenuation (1, 0, 0), as ParaView's Light Inspector makes
+# it: 0.00004 and 0.045.
+foreach (case spot:0.0105:0.08 wide-spot:0.0003:0.038 point:0.0001:0.013 point-unattenuated:0.0001:0.068)
   string(REPLACE ":" ";" parts ${case})
   list(GET parts 0 light)
   list(GET parts 1 bound)

@@ -2,7 +2,7 @@
 // type, against the core's exact quadrature where unshadowed (pss::UnshadowedInScattering),
 // its shadows from the cube faces; the prefiltered pass (the rectification around the light,
 // Sec. 6.2) against the ray-marched one.
-// Usage: TestPositionalLights spot|point|wide-spot BOUND PREFILTERED_BOUND
+// Usage: TestPositionalLights spot|point|point-unattenuated|wide-spot BOUND PREFILTERED_BOUND
 //   BOUND: on rms(GPU - core) / rms(core) of the unshadowed image (1024 steps);
 //   PREFILTERED_BOUND: on the prefiltered pass's relative RMSE against 4096 steps.
 #include "pssTestRendering.h"
@@ -18,6 +18,10 @@ using namespace pss::test;
 
 namespace
 {
+/// The lights' attenuation values: (0.2, 0, 0.1), or VTK's default (1, 0, 0), no falloff, for
+/// "point-unattenuated" (what ParaView's Light Inspector makes).
+double Attenuation[3] = { 0.2, 0.0, 0.1 };
+
 /// Makes the view's scene light positional: a spot (cone <= 90) or a point light (above).
 void MakePositional(ScatteringView& v, const glm::dvec3& position, const glm::dvec3& focal, double cone)
 {
@@ -27,7 +31,7 @@ void MakePositional(ScatteringView& v, const glm::dvec3& position, const glm::dv
   light->SetFocalPoint(focal.x, focal.y, focal.z);
   light->SetConeAngle(cone);
   light->SetExponent(2.0);
-  light->SetAttenuationValues(0.2, 0.0, 0.1);
+  light->SetAttenuationValues(Attenuation);
   light->SetIntensity(3.0);
 }
 
@@ -76,13 +80,20 @@ int main(int argc, char* argv[])
   const std::string which = argc > 1 ? argv[1] : "";
   const double bound = argc > 2 ? std::atof(argv[2]) : 0.0;
   const double prefilteredBound = argc > 3 ? std::atof(argv[3]) : 1.0;
-  if ((which != "spot" && which != "point" && which != "wide-spot") || !(bound > 0.0))
+  const bool unattenuated = which == "point-unattenuated";
+  if (unattenuated)
   {
-    std::fprintf(stderr, "usage: TestPositionalLights spot|point|wide-spot BOUND PREFILTERED_BOUND\n");
+    Attenuation[0] = 1.0;
+    Attenuation[2] = 0.0;
+  }
+  if ((which != "spot" && which != "point" && which != "wide-spot" && !unattenuated) || !(bound > 0.0))
+  {
+    std::fprintf(stderr, "usage: TestPositionalLights spot|point|point-unattenuated|wide-spot BOUND PREFILTERED_BOUND\n");
     return 2;
   }
-  const glm::dvec3 position = which == "point" ? glm::dvec3(0.5, 3.5, 2.0) : glm::dvec3(0.5, 4.5, 0.5);
-  const double cone = which == "point" ? 180.0 : which == "spot" ? 30.0 : 80.0;
+  const bool point = which == "point" || unattenuated;
+  const glm::dvec3 position = point ? glm::dvec3(0.5, 3.5, 2.0) : glm::dvec3(0.5, 4.5, 0.5);
+  const double cone = point ? 180.0 : which == "spot" ? 30.0 : 80.0;
   vtkNew<EventCounter> events;
 
   // 1. Unshadowed, in an empty scene (rays to the far plane): the GPU's march against the
@@ -118,9 +129,22 @@ int main(int argc, char* argv[])
     MakePositional(p, position, { 0.0, 0.0, 0.0 }, cone);
     prefiltered->ScatteringOnlyOn();
     prefiltered->SetAnisotropy(0.3);
-    const double quadrature = RelativeError(p.Render(), core);
-    std::printf("%s, unshadowed, prefiltered: relative RMSE %.6f against the core's quadrature\n",
-      which.c_str(), quadrature);
+    vtkSmartPointer<vtkImageData> composite = p.Render();
+    const double quadrature = RelativeError(composite, core);
+    // The pixels whose rays pass next to the light, where the integrand peaks, show in the
+    // largest difference rather than in the RMSE.
+    vtkDataArray* x = composite->GetPointData()->GetScalars();
+    vtkDataArray* y = core->GetPointData()->GetScalars();
+    double worst = 0.0, brightest = 0.0;
+    for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
+    {
+      worst = std::max(worst, std::abs(x->GetVariantValue(i).ToDouble() - y->GetVariantValue(i).ToDouble()));
+      brightest = std::max(brightest, y->GetVariantValue(i).ToDouble());
+    }
+    std::printf("%s, unshadowed, prefiltered: relative RMSE %.6f, largest difference %.4f of the "
+                "brightest pixel, against the core's quadrature\n",
+      which.c_str(), quadrature, worst / brightest);
+    Check(worst <= 0.02 * brightest, "no pixel far from the exact integral");
     // Measured 3.7e-5, 1e-6 and 0.0015 (the point light: the truncated series' ripple where
     // nothing is shadowed, which the suppression and clamp hide nearly everywhere).
     Check(quadrature <= 3e-3, "the composite's quadrature is the exact integral");
