@@ -15,10 +15,12 @@ set(private_classes
 set(private_headers
   vtkScatteringDelegateTarget.h
   vtkScatteringFrameInput.h
-  vtkScatteringGL.h)
+  vtkScatteringGL.h
+  vtkScatteringLightPattern.h)
 set(private_sources
   vtkScatteringDelegateTarget.cxx
-  vtkScatteringGL.cxx)
+  vtkScatteringGL.cxx
+  vtkScatteringLightPattern.cxx)
 
 # Shaders live as files (shaders/*.glsl) and are embedded at build time as C strings named
 # after the file (pssPrefilter.comp.glsl -> const char* pssPrefilter).
@@ -26,6 +28,7 @@ set(shaders
   shaders/pssCompositeCommon.glsl
   shaders/pssCompositePrefiltered.glsl
   shaders/pssCompositeRayMarched.glsl
+  shaders/pssLightPattern.glsl
   shaders/pssPrefilter.comp.glsl
   shaders/pssRectifyReprojection.comp.glsl
   shaders/pssRectifyPositional.comp.glsl

@@ -3,6 +3,7 @@
 #include "vtkLightDepthMap.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
+#include "vtkScatteringLightPattern.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkRayMarchedScatteringPass.h"
@@ -28,6 +29,7 @@
 #include "ScatteringOracle.h"
 
 #include "pssCompositePrefiltered.h"
+#include "pssLightPattern.h"
 #include "pssPrefilter.h"
 #include "pssRectifyPositional.h"
 #include "pssRectifyReprojection.h"
@@ -46,8 +48,9 @@ vtkStandardNewMacro(vtkPrefilteredScatteringPass);
 struct vtkPrefilteredScatteringPass::Resources
 {
   vtkSmartPointer<vtkTextureObject> RectifiedShadowMap; // R32F, columns x rows
-  pss::gl::ArrayTexture FilteredBasis;                  // RGBA x M/2 layers
+  pss::gl::ArrayTexture FilteredBasis;                  // RGBA x M/2 layers (3 M/2 + 1 patterned)
   pss::gl::StorageBuffer RowRays;
+  pss::gl::StorageBuffer RowLines; // with a light pattern: each row's reference ray
   pss::gl::ComputeProgram RectifyProgram;
   pss::gl::ComputeProgram RectifyPositionalProgram;
   pss::gl::ComputeProgram PrefilterProgram;
@@ -374,6 +377,21 @@ std::vector<float> vtkPrefilteredScatteringPass::MakeRowForms(
 bool vtkPrefilteredScatteringPass::FinishPrefilter(const FrameInput& frame, const std::vector<float>& rowRays)
 {
   this->GL->RowRays.Upload(rowRays);
+  if (frame.Light.HasPattern())
+  {
+    // Each texel's light ray through its reference ray's point (pssPrefilter.comp.glsl).
+    const pss::Rectification& rect = *this->LastRectification;
+    const int rows = this->LastShadowMapSize[1];
+    std::vector<float> lines(size_t(8) * rows, 0.0f);
+    for (int row = 0; row < rows; ++row)
+    {
+      const glm::vec3 origin(rect.RowOrigin((row + 0.5) / rows) - frame.Camera.Eye);
+      const glm::vec3 direction(rect.ReferenceRay((row + 0.5) / rows));
+      std::copy(glm::value_ptr(origin), glm::value_ptr(origin) + 3, &lines[8 * row]);
+      std::copy(glm::value_ptr(direction), glm::value_ptr(direction) + 3, &lines[8 * row + 4]);
+    }
+    this->GL->RowLines.Upload(lines);
+  }
   this->BeginStage("prefilter");
   const bool prefiltered = this->Prefilter(frame);
   this->EndStage();
@@ -510,8 +528,11 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   Resources& gl = *this->GL;
   const int columns = this->LastShadowMapSize[0], rows = this->LastShadowMapSize[1];
   const int layers = this->NumberOfCoefficients / 2;
+  // A light pattern: a set of layers per colour channel and the pattern's own average.
+  const bool patterned = frame.Light.HasPattern();
+  this->LastFramePatterned = patterned;
   std::string error;
-  if (!gl.FilteredBasis.Allocate(columns, rows, layers,
+  if (!gl.FilteredBasis.Allocate(columns, rows, patterned ? 3 * layers + 1 : layers,
         pss::gl::FilteredBasisInternalFormat(this->StoragePrecision), error))
   {
     vtkErrorMacro("cannot allocate the filtered-basis textures: " << error
@@ -520,7 +541,8 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   }
   const std::string source = "#version 430\n#define PSS_LAYERS " + std::to_string(layers) +
     "\n#define PSS_IMAGE_FORMAT " + pss::gl::FilteredBasisImageFormat(this->StoragePrecision) +
-    "\n" + pssScatteringCommon + pssPrefilter;
+    "\n" + pss::gl::LightPatternTexture::Define(frame.Light) + pssScatteringCommon +
+    pssLightPattern + pssPrefilter;
   if (!Ready(gl.PrefilterProgram, source, error))
   {
     vtkErrorMacro("could not build the prefilter compute shader:\n" << error);
@@ -541,7 +563,18 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
   gl.FilteredBasis.BindImage(1, GL_WRITE_ONLY);
   gl.RowRays.Bind(2);
+  if (patterned)
+  {
+    gl.RowLines.Bind(3);
+    const int unit = this->GetLightPattern().Activate(window, frame.Light);
+    pss::gl::LightPatternTexture::Set(
+      p, pss::gl::LightPatternTexture::MakeUniforms(frame.Light, frame.Camera.Eye), unit);
+  }
   p.Dispatch1D(rows * regions, 64);
+  if (patterned)
+  {
+    this->GetLightPattern().Deactivate();
+  }
   map->Deactivate();
   // The composite samples the textures; tests read them back with glGetTexImage.
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
@@ -655,11 +688,13 @@ bool vtkPrefilteredScatteringPass::ReadFilteredBasis(pss::FilteredBasis& out)
   tex.Read(layers);
   out.Columns = tex.Width();
   out.Rows = tex.Height();
-  out.Coefficients = 2 * tex.Layers();
+  // With a light pattern, the first channel's layers.
+  const int basisLayers = this->LastFramePatterned ? (tex.Layers() - 1) / 3 : tex.Layers();
+  out.Coefficients = 2 * basisLayers;
   out.Regions = pss::RegionStarts(out.Columns, this->NumberOfRegions);
   const int n = 2 * out.Coefficients;
   out.Values.assign(size_t(out.Columns) * out.Rows * n, 0.0f);
-  for (int l = 0; l < tex.Layers(); ++l)
+  for (int l = 0; l < basisLayers; ++l)
   {
     for (size_t texel = 0; texel < size_t(out.Columns) * out.Rows; ++texel)
     {
@@ -690,6 +725,7 @@ void vtkPrefilteredScatteringPass::ReleaseScatteringResources(vtkWindow*, bool c
   {
     gl.FilteredBasis.Release();
     gl.RowRays.Release();
+    gl.RowLines.Release();
     gl.RectifyProgram.Release();
     gl.RectifyPositionalProgram.Release();
     gl.PrefilterProgram.Release();
@@ -698,6 +734,7 @@ void vtkPrefilteredScatteringPass::ReleaseScatteringResources(vtkWindow*, bool c
   {
     gl.FilteredBasis.Abandon();
     gl.RowRays.Abandon();
+    gl.RowLines.Abandon();
     gl.RectifyProgram.Abandon();
     gl.RectifyPositionalProgram.Abandon();
     gl.PrefilterProgram.Abandon();

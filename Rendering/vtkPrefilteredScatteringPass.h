@@ -249,6 +249,7 @@ private:
   bool LastFrameLinear = false;
   bool LastFrameParallel = false;
   bool LastFramePositional = false;
+  bool LastFramePatterned = false;
   /// Stage 1 rendered the rectified map itself (linear, parallel): no resampling stage.
   bool RenderedDirectly() const
   {

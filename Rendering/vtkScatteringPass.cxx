@@ -5,11 +5,15 @@
 #include "vtkScatteringDelegateTarget.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringGeometry.h"
+#include "vtkScatteringLightPattern.h"
 
 #include "MediumScale.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationObjectBaseKey.h"
 #include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
@@ -29,6 +33,7 @@
 #include "vtk_glew.h"
 
 #include "pssCompositeCommon.h"
+#include "pssLightPattern.h"
 #include "pssScatteringCommon.h"
 #include "pssSceneLight.h"
 #include "pssShadowFaces.h"
@@ -38,6 +43,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <chrono>
 
 namespace
@@ -150,16 +156,27 @@ void vtkScatteringPass::SetScatteringScale(double scale)
   this->SetParameter("ScatteringScale", scale, 0.0, 1e6, this->ScatteringScale);
 }
 
+vtkInformationKeyMacro(vtkScatteringPass, LIGHT_TEXTURE, ObjectBase);
+
+vtkCxxSetObjectMacro(vtkScatteringPass, LightTexture, vtkImageData);
+
+void vtkScatteringPass::SetLightTextureWidth(double width)
+{
+  this->SetParameter("LightTextureWidth", width, 0.0, 1e30, this->LightTextureWidth);
+}
+
 vtkScatteringPass::vtkScatteringPass()
   // Half float colour: a tone-mapping pass after this one gets the scene's full range.
   : Scene(new pss::gl::DelegateTarget(GL_RGBA16F))
   , LightDepthMap(vtkSmartPointer<vtkLightDepthMap>::New())
+  , Pattern(new pss::gl::LightPatternTexture)
 {
 }
 
 vtkScatteringPass::~vtkScatteringPass()
 {
   delete this->CompositeQuad;
+  this->SetLightTexture(nullptr);
 }
 
 void vtkScatteringPass::Render(const vtkRenderState* s)
@@ -348,6 +365,10 @@ bool vtkScatteringPass::MakeFrameInput(
   {
     geometryTime = std::max(geometryTime, p->GetRedrawMTime());
   }
+  if (light)
+  {
+    this->AttachLightPattern(light, frame);
+  }
   const pss::CameraFrustum& c = frame.Camera;
   frame.Key = { double(geometryTime), double(this->GetMTime()), double(width), double(height),
     c.ViewAngle, c.Aspect, c.Near, c.Far, c.WindowCenter.x, c.WindowCenter.y, double(c.Parallel),
@@ -358,6 +379,12 @@ bool vtkScatteringPass::MakeFrameInput(
     frame.Key.insert(frame.Key.end(), { v.x, v.y, v.z });
   }
   frame.Key.insert(frame.Key.end(), { double(l.Type), l.ConeAngle, l.Exponent });
+  if (l.HasPattern())
+  {
+    // The pattern's identity (its storage, remade when its image changes) and its placement.
+    frame.Key.insert(frame.Key.end(), { double(reinterpret_cast<std::uintptr_t>(l.Pattern.get())),
+      l.PatternWidth, l.PatternCenter.x, l.PatternCenter.y, l.PatternCenter.z });
+  }
   this->EffectiveExtinction = frame.SigmaT;
   if (!this->AdditionalScene)
   {
@@ -365,6 +392,60 @@ bool vtkScatteringPass::MakeFrameInput(
     this->DiagnoseMedium(frame);
   }
   return true;
+}
+
+void vtkScatteringPass::AttachLightPattern(vtkLight* light, FrameInput& frame)
+{
+  vtkInformation* info = light->GetInformation();
+  vtkImageData* image = info && info->Has(LIGHT_TEXTURE())
+    ? vtkImageData::SafeDownCast(info->Get(LIGHT_TEXTURE()))
+    : !this->AdditionalLight ? this->LightTexture
+                             : nullptr;
+  if (!image)
+  {
+    return;
+  }
+  if (frame.Light.Type == pss::LightType::Point)
+  {
+    this->WarnOnce("a point light (cone angle above 90) cannot project a light texture: it "
+                   "scatters without one (make it a spot, or use a directional light)",
+      "point pattern");
+    return;
+  }
+  std::string error, warning;
+  frame.Light.Pattern = this->Pattern->FromImage(image, error, warning);
+  if (!frame.Light.Pattern)
+  {
+    // Once per image: the cache keeps no pattern, so say it as a warning once, as an error.
+    if (this->Warned.insert("pattern error " + error).second)
+    {
+      vtkErrorMacro(<< error << ": the light scatters without it");
+    }
+    return;
+  }
+  if (!warning.empty())
+  {
+    this->WarnOnce(warning);
+  }
+  if (frame.Light.Type == pss::LightType::Directional)
+  {
+    const double* b = frame.SceneBounds;
+    if (frame.HasSceneBounds)
+    {
+      frame.Light.PatternCenter = glm::dvec3(b[0] + b[1], b[2] + b[3], b[4] + b[5]) * 0.5;
+    }
+    else
+    {
+      const pss::CameraFrustum& c = frame.Camera;
+      frame.Light.PatternCenter = c.Eye + 0.5 * (c.Near + c.Far) * c.Forward;
+    }
+    const double diagonal = frame.HasSceneBounds
+      ? glm::length(glm::dvec3(b[1] - b[0], b[3] - b[2], b[5] - b[4]))
+      : frame.Camera.Far - frame.Camera.Near;
+    frame.Light.PatternWidth = this->LightTextureWidth > 0.0 ? this->LightTextureWidth
+      : diagonal > 0.0                                         ? diagonal
+                                                               : 1.0;
+  }
 }
 
 double vtkScatteringPass::GetSurfaceShadingFactor()
@@ -415,8 +496,10 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   // Rebuilt only when the subclass's part changes (M, the method); the common parts are fixed.
   // A medium that only absorbs needs no fraction: none of the subclass's textures (whose
   // samplers would otherwise share unit 0 with the scene's, an error at draw time).
-  const std::string fractionSource = frame.InScattering ? this->GetScatteredFractionSource()
-    : "vec3 pssInScattered(vec3 origin, vec3 omega, float s) { return vec3(0.0); }\n";
+  const std::string patternDefine = pss::gl::LightPatternTexture::Define(frame.Light);
+  const std::string fractionSource = patternDefine +
+    (frame.InScattering ? this->GetScatteredFractionSource()
+                        : "vec3 pssInScattered(vec3 origin, vec3 omega, float s) { return vec3(0.0); }\n");
   if (this->CompositeQuad && fractionSource != this->CompositeSource)
   {
     delete this->CompositeQuad;
@@ -426,8 +509,8 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
-      std::string(pssScatteringCommon) + pssCompositeCommon + pssSceneLight + pssShadowFaces +
-        fractionSource);
+      patternDefine + pssScatteringCommon + pssLightPattern + pssCompositeCommon + pssSceneLight +
+        pssShadowFaces + fractionSource);
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", "  pssComposite(texCoord);\n");
     this->CompositeSource = fractionSource;
     this->CompositeQuad = new vtkOpenGLQuadHelper(this->Context,
@@ -466,6 +549,13 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   program->SetUniformf("pssSigmaT", float(frame.SigmaT));
   program->SetUniformf("pssAnisotropy", float(this->Anisotropy));
   program->SetUniformf("pssMaxDistance", float(this->MaxDistance));
+  const bool patterned = frame.InScattering && frame.Light.HasPattern();
+  if (patterned)
+  {
+    const int unit = this->Pattern->Activate(this->Context, frame.Light);
+    pss::gl::LightPatternTexture::Set(
+      program, pss::gl::LightPatternTexture::MakeUniforms(frame.Light, frame.Camera.Eye), unit);
+  }
   if (frame.InScattering)
   {
     this->SetScatteredFractionUniforms(program, frame);
@@ -494,6 +584,10 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   if (frame.InScattering)
   {
     this->FinishComposite();
+  }
+  if (patterned)
+  {
+    this->Pattern->Deactivate();
   }
   depth->Deactivate();
   color->Deactivate();
@@ -596,6 +690,9 @@ void vtkScatteringPass::CopyMediumTo(vtkScatteringPass* other) const
   other->SetScatteringScale(this->ScatteringScale);
   other->SetScatteringOnly(this->ScatteringOnly);
   other->SetTiming(this->Timing);
+  // A further light takes its pattern from its own LIGHT_TEXTURE only (AttachLightPattern).
+  other->SetLightTexture(this->LightTexture);
+  other->SetLightTextureWidth(this->LightTextureWidth);
   other->SetDelegatePass(this->DelegatePass);
 }
 
@@ -797,6 +894,7 @@ void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
     face->ReleaseGraphicsResources(w);
   }
   this->ShadowFaces.clear();
+  this->Pattern->Release();
   delete this->CompositeQuad;
   this->CompositeQuad = nullptr;
   this->CompositeSource.clear();
@@ -824,6 +922,9 @@ void vtkScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScatteringScale: " << this->ScatteringScale << "\n";
   os << indent << "ScatteringOnly: " << (this->ScatteringOnly ? "On" : "Off") << "\n";
   os << indent << "Timing: " << (this->Timing ? "On" : "Off") << "\n";
+  os << indent << "LightTexture: " << this->LightTexture << "\n";
+  os << indent << "LightTextureWidth: " << this->LightTextureWidth
+     << (this->LightTextureWidth > 0.0 ? "" : " (0: the props' bounds' diagonal)") << "\n";
   os << indent << "LastFrameScattered: " << (this->LastFrameScattered ? "yes" : "no") << "\n";
   os << indent << "LastFrameLightCount: " << this->LastFrameLightCount << "\n";
 }

@@ -61,9 +61,12 @@ namespace pss
 namespace gl
 {
 class DelegateTarget;
+class LightPatternTexture;
 }
 }
 #endif
+class vtkImageData;
+class vtkInformationObjectBaseKey;
 class vtkLight;
 class vtkLightDepthMap;
 class vtkOpenGLQuadHelper;
@@ -211,6 +214,37 @@ public:
   /// True if the last frame added scattering (false: it only copied the scene).
   vtkGetMacro(LastFrameScattered, bool);
 
+  ///@{
+  /**
+   * A pattern the scattering light projects (a gobo, Sec. 6.2): a 2D image (1 to 4
+   * components of any type: unsigned char is read as value / 255, unsigned short as value /
+   * 65535, others as they are; one component is grey, alpha is ignored) that weights the light
+   * along each light ray, one factor per colour channel, in the prefix sums of the prefiltered
+   * pass and in the march of the ray-marched one. A spot's image spans its cone's diameter
+   * (black outside the image); a directional light's is LightTextureWidth wide and tiles the
+   * plane; a point light cannot project one (a warning). Its frame: the light's axis with world
+   * +Y as up (+Z for an axis near Y; pss::SceneLight). It applies to the renderer's first
+   * scattering light; any light carries its own through the LIGHT_TEXTURE() key of its
+   * vtkLight::GetInformation(), which takes precedence, as the only way for the second and
+   * later lights. Only the medium shows the pattern: VTK's surface shading does not (its
+   * lights have no texture). Costs only where set: the prefiltered pass then keeps three
+   * filtered bases (one per channel) and fetches three times as much. Default none.
+   */
+  virtual void SetLightTexture(vtkImageData* image);
+  vtkGetObjectMacro(LightTexture, vtkImageData);
+  ///@}
+  ///@{
+  /**
+   * Width in world units of a directional light's pattern, across its light rays, centred on
+   * the visible props' bounds (the camera's focal region without props). Default 0: the
+   * diagonal of those bounds, so that the image spans the scene once. Range [0, 1e30].
+   */
+  virtual void SetLightTextureWidth(double width);
+  vtkGetMacro(LightTextureWidth, double);
+  ///@}
+  /// The key of a vtkLight's information that holds its pattern (a vtkImageData), which
+  /// overrides LightTexture for that light.
+  static vtkInformationObjectBaseKey* LIGHT_TEXTURE();
   /// The most lights that scatter at once: the renderer's first lights that are on and are not
   /// headlights; beyond them, one warning and the rest are left out.
   enum
@@ -238,6 +272,9 @@ protected:
   /// Sets them on a composite program (pssSceneLight.glsl, pssShadowFaces.glsl's matrices and
   /// slots; the face samplers are the caller's).
   static void SetPositionalLightUniforms(vtkShaderProgram* program, const PositionalLightUniforms& u);
+  /// The light pattern's texture (pssLightPattern.glsl), for the stages that read it; with
+  /// frame.Light.HasPattern() only.
+  pss::gl::LightPatternTexture& GetLightPattern() { return *this->Pattern; }
 
   /**
    * The subclass's stages before the composite (shadow map, rectification, prefilter).
@@ -312,12 +349,17 @@ protected:
   double ScatteringScale = 2.0;
   bool ScatteringOnly = false;
   bool Timing = false;
+  vtkImageData* LightTexture = nullptr;
+  double LightTextureWidth = 0.0;
 
 private:
   vtkScatteringPass(const vtkScatteringPass&) = delete;
   void operator=(const vtkScatteringPass&) = delete;
 
   bool MakeFrameInput(const vtkRenderState* s, int width, int height, FrameInput& frame);
+  /// Gives frame.Light the pattern of @p light (its LIGHT_TEXTURE, or LightTexture for the
+  /// first light), placed for the frame; reports an image it cannot use.
+  void AttachLightPattern(vtkLight* light, FrameInput& frame);
   /// The opaque and invisible warnings (issue 10), from bounds of the frame's look.
   void DiagnoseMedium(const FrameInput& frame);
 
@@ -333,6 +375,7 @@ private:
   std::unique_ptr<pss::gl::DelegateTarget> Scene; ///< the delegate's colour and depth
   vtkSmartPointer<vtkLightDepthMap> LightDepthMap;
   std::vector<vtkSmartPointer<vtkLightDepthMap>> ShadowFaces;
+  std::unique_ptr<pss::gl::LightPatternTexture> Pattern;
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;
   std::string CompositeSource; ///< GetScatteredFractionSource() of the composite built
   std::set<std::string> Warned; ///< WarnOnce's keys since WarnedAtMTime

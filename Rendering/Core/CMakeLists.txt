@@ -3,6 +3,7 @@
 set(pss_core_sources
   EpipolarGeometry.cxx
   FourierBasis.cxx
+  LightPattern.cxx
   LightShadowProjection.cxx
   LinearRectification.cxx
   MediumScale.cxx
@@ -18,6 +19,7 @@ set(pss_core_sources
 set(pss_core_headers
   EpipolarGeometry.h
   FourierBasis.h
+  LightPattern.h
   LightShadowProjection.h
   LinearRectification.h
   MediumScale.h

@@ -22,7 +22,8 @@ ParallelRectification::ParallelRectification(
   }
   const glm::dvec3 n = glm::normalize(cross);
   // Columns of the basis are n, w, L: its inverse gives the oblique coordinates (r, u, z).
-  this->ToOblique = glm::inverse(glm::dmat3(n, w, L));
+  this->FromOblique = glm::dmat3(n, w, L);
+  this->ToOblique = glm::inverse(this->FromOblique);
 
   const double inf = std::numeric_limits<double>::infinity();
   this->RMin = this->UMin = this->ZMin = inf;
@@ -83,6 +84,12 @@ std::vector<double> ParallelRectification::RayTexelBoundaries(const glm::dvec3& 
     t[i] = TexelDistance(form, i);
   }
   return t;
+}
+
+glm::dvec3 ParallelRectification::RowOrigin(double row) const
+{
+  const double r = this->RMin + row * (this->RMax - this->RMin);
+  return this->View.Eye + this->FromOblique * glm::dvec3(r, this->UMin, 0.0);
 }
 
 glm::dvec3 ParallelRectification::ReferenceRay(double) const

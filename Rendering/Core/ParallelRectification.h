@@ -44,6 +44,8 @@ public:
   glm::dvec4 TexelDistanceForm(const glm::dvec3& omega, int columns) const override;
   /// Forward: every ray of every slice.
   glm::dvec3 ReferenceRay(double row) const override;
+  /// The row's point at column 0: eye + r n + UMin w.
+  glm::dvec3 RowOrigin(double row) const override;
   const glm::dmat4* RenderMatrix() const override { return &this->WorldToClip; }
 
   /// World length of the whole column range along a ray (Delta = ColumnLength / columns).
@@ -51,6 +53,7 @@ public:
 
 private:
   glm::dmat3 ToOblique{ 1.0 }; ///< x - eye -> (r, u, z)
+  glm::dmat3 FromOblique{ 1.0 }; ///< its inverse: columns n, w, L
   double RMin = 0.0, RMax = 0.0, UMin = 0.0, UMax = 0.0, ZMin = 0.0, ZMax = 0.0;
   glm::dmat4 WorldToClip{ 1.0 };
 };

@@ -72,6 +72,13 @@ public:
    */
   virtual glm::dvec3 ReferenceRay(double row) const = 0;
 
+  /**
+   * Where the reference ray of the slice at normalised row @p row starts, at texel distance 0:
+   * the eye, or a parallel camera's point on its plane at column 0. With ReferenceRay and the
+   * texel distances it gives each texel's light ray a point (a light pattern's lookup).
+   */
+  virtual glm::dvec3 RowOrigin(double /*row*/) const { return this->View.Eye; }
+
   /// Delta_opt of a row (Sec. 4.1): the reference ray's length of the first texel.
   double DeltaOpt(double row, int columns) const;
 

@@ -84,6 +84,53 @@ double SceneLight::FalloffAt(const glm::dvec3& x) const
   return denominator > 0.0 ? a / denominator : 0.0;
 }
 
+void SceneLight::PatternFrame(glm::dvec3& right, glm::dvec3& up) const
+{
+  const glm::dvec3 axis = glm::normalize(this->Direction);
+  // World +Y as up, as vtkCamera's default view up; +Z for an axis near Y (|a.y| > 0.99).
+  const glm::dvec3 reference = std::abs(axis.y) > 0.99 ? glm::dvec3(0.0, 0.0, 1.0) : glm::dvec3(0.0, 1.0, 0.0);
+  up = glm::normalize(reference - glm::dot(reference, axis) * axis);
+  // Seen from the light looking along its axis, as a camera with that view up sees it.
+  right = glm::cross(axis, up);
+}
+
+bool SceneLight::PatternCoordinates(const glm::dvec3& x, glm::dvec2& uv) const
+{
+  glm::dvec3 right, up;
+  this->PatternFrame(right, up);
+  const double aspect = this->Pattern ? this->Pattern->Aspect() : 1.0;
+  if (this->Type == LightType::Directional)
+  {
+    const glm::dvec3 q = x - this->PatternCenter;
+    uv = glm::dvec2(0.5) + glm::dvec2(glm::dot(q, right), glm::dot(q, up) / aspect) / this->PatternWidth;
+    return true;
+  }
+  // A spot: the perspective projection through the light, tan(ConeAngle) at the image's side.
+  const glm::dvec3 q = x - this->Position;
+  const double depth = glm::dot(q, glm::normalize(this->Direction));
+  if (!(depth > 0.0))
+  {
+    return false;
+  }
+  const double halfWidth = depth * std::tan(this->ConeAngle * Pi / 180.0);
+  uv = glm::dvec2(0.5) + 0.5 * glm::dvec2(glm::dot(q, right), glm::dot(q, up) / aspect) / halfWidth;
+  return true;
+}
+
+glm::dvec3 SceneLight::PatternAt(const glm::dvec3& x) const
+{
+  if (!this->HasPattern())
+  {
+    return glm::dvec3(1.0);
+  }
+  glm::dvec2 uv;
+  if (!this->PatternCoordinates(x, uv))
+  {
+    return glm::dvec3(0.0);
+  }
+  return this->Pattern->Sample(uv, this->Type == LightType::Directional);
+}
+
 std::vector<glm::dvec2> SceneLight::InsideIntervals(
   const glm::dvec3& origin, const glm::dvec3& omega, double s) const
 {
@@ -144,22 +191,31 @@ glm::dvec3 UnshadowedInScattering(const SceneLight& light, const glm::dvec3& ori
   {
     return glm::dvec3(0.0);
   }
-  if (!light.IsPositional())
+  if (!light.IsPositional() && !light.HasPattern())
   {
     return light.Irradiance * HenyeyGreensteinPhase(g, glm::dot(light.Direction, -omega)) *
       OneMinusExp(sigmaT * s);
   }
-  const auto integrand = [&](double t) {
-    const glm::dvec3 x = origin + t * omega;
-    const double phase = HenyeyGreensteinPhase(g, glm::dot(light.TravelDirectionAt(x), -omega));
-    return sigmaT * phase * light.FalloffAt(x) * std::exp(-sigmaT * (light.DistanceTo(x) + t));
-  };
-  double sum = 0.0;
-  for (const glm::dvec2& interval : light.InsideIntervals(origin, omega, s))
+  glm::dvec3 sum(0.0);
+  for (int channel = 0; channel < (light.HasPattern() ? 3 : 1); ++channel)
   {
-    // The tolerance relative to a first estimate of the interval's integral.
-    const double scale = std::abs(Integrate(integrand, interval.x, interval.y, 1e-3)) + 1e-300;
-    sum += Integrate(integrand, interval.x, interval.y, tolerance * scale);
+    const auto integrand = [&](double t) {
+      const glm::dvec3 x = origin + t * omega;
+      const double phase = HenyeyGreensteinPhase(g, glm::dot(light.TravelDirectionAt(x), -omega));
+      const double pattern = light.HasPattern() ? light.PatternAt(x)[channel] : 1.0;
+      return sigmaT * phase * pattern * light.FalloffAt(x) *
+        std::exp(-sigmaT * (light.DistanceTo(x) + t));
+    };
+    for (const glm::dvec2& interval : light.InsideIntervals(origin, omega, s))
+    {
+      // The tolerance relative to a first estimate of the interval's integral.
+      const double scale = std::abs(Integrate(integrand, interval.x, interval.y, 1e-3)) + 1e-300;
+      sum[channel] += Integrate(integrand, interval.x, interval.y, tolerance * scale);
+    }
+  }
+  if (!light.HasPattern())
+  {
+    sum = glm::dvec3(sum.x);
   }
   return light.Irradiance * sum;
 }

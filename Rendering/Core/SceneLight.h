@@ -12,10 +12,20 @@
  * (vtkOpenGLPolyDataMapper): E(x) = E0 A(x) / (c0 + c1 d + c2 d^2), A = (cos alpha)^Exponent
  * inside the cone (alpha between x - P and the axis) and 0 outside, for a cone angle of 90
  * degrees or less (a spot); above 90 VTK has no cone (a point light), and neither does this.
+ *
+ * A spot or directional light may project a pattern (LightPattern, Sec. 6.2), which weights
+ * E along each light ray. Its image frame (PatternFrame) is the light's axis with an up
+ * vector: world +Y made orthogonal to the axis, or world +Z where the axis is within about
+ * 8 degrees of Y. A spot's image spans its cone's diameter across its width (a slide: black
+ * outside the image); a directional light's spans PatternWidth world units across, centred
+ * on the line through PatternCenter, and tiles the plane.
  */
+
+#include "LightPattern.h"
 
 #include <glm/glm.hpp>
 
+#include <memory>
 #include <vector>
 
 namespace pss
@@ -43,6 +53,11 @@ struct SceneLight
   glm::dvec3 Attenuation{ 1.0, 0.0, 0.0 };
   /// E0 = Intensity * DiffuseColor.
   glm::dvec3 Irradiance{ 1.0 };
+  /// The projected pattern, or none (a spot or directional light only).
+  std::shared_ptr<const LightPattern> Pattern;
+  /// A directional light's pattern: a point on its centre line, and its width in world units.
+  glm::dvec3 PatternCenter{ 0.0 };
+  double PatternWidth = 1.0;
 
   bool IsPositional() const { return this->Type != LightType::Directional; }
 
@@ -56,6 +71,23 @@ struct SceneLight
   /// E(x) before the medium: Irradiance * FalloffAt(x).
   glm::dvec3 IrradianceAt(const glm::dvec3& x) const { return this->Irradiance * this->FalloffAt(x); }
 
+  /// True if the light projects a pattern (a spot or directional light with a non-empty one).
+  bool HasPattern() const
+  {
+    return this->Pattern && !this->Pattern->IsEmpty() && this->Type != LightType::Point;
+  }
+  /// The pattern image's right and up axes (unit, orthogonal to Direction; see above).
+  void PatternFrame(glm::dvec3& right, glm::dvec3& up) const;
+  /// Normalised image coordinates of the light ray through @p x; false behind a spot.
+  bool PatternCoordinates(const glm::dvec3& x, glm::dvec2& uv) const;
+  /// The pattern's factor on E at @p x, per channel: 1 without a pattern.
+  glm::dvec3 PatternAt(const glm::dvec3& x) const;
+  /// IrradianceAt times PatternAt.
+  glm::dvec3 PatternedIrradianceAt(const glm::dvec3& x) const
+  {
+    return this->IrradianceAt(x) * this->PatternAt(x);
+  }
+
   /**
    * The distances t in [0, s] along origin + t omega where the ray enters and leaves a spot's
    * cone, sorted, as [t0, t1) intervals inside it; [0, s] for other lights.
@@ -67,9 +99,10 @@ struct SceneLight
  * The exact unshadowed in-scattering per unit albedo along origin + t omega, t in [0, s]:
  * Integral_0^s sigma_t f(cos(t)) E(x_t) exp(-sigma_t d(x_t)) exp(-sigma_t t) dt, f the
  * Henyey-Greenstein phase with cos between the light's travel at x_t and -omega. For a
- * directional light that is E f (1 - exp(-sigma_t s)); otherwise adaptive Simpson quadrature
- * on each interval inside the cone, to a relative tolerance of @p tolerance: the reference the
- * passes are checked against where the light is unshadowed.
+ * directional light without a pattern that is E f (1 - exp(-sigma_t s)); otherwise adaptive
+ * Simpson quadrature on each interval inside the cone (per colour channel, with the pattern),
+ * to a relative tolerance of @p tolerance: the reference the passes are checked against where
+ * the light is unshadowed.
  */
 glm::dvec3 UnshadowedInScattering(const SceneLight& light, const glm::dvec3& origin,
   const glm::dvec3& omega, double s, double sigmaT, double g, double tolerance = 1e-10);

@@ -55,8 +55,9 @@ void pssPixelRay(vec2 tc, out vec3 origin, out vec3 omega, out float s, out floa
 vec3 pssInScattered(vec3 origin, vec3 omega, float s);
 
 // A directional light's in-scattering from the pass's scattered fraction: E, albedo and the
-// scale times the phase, which is the same all along the ray.
-vec3 pssDirectionalInScattered(vec3 omega, float fraction)
+// scale times the phase, which is the same all along the ray (the fraction per channel with a
+// light pattern, pssLightPattern.glsl).
+vec3 pssDirectionalInScattered(vec3 omega, pssValue fraction)
 {
   // cos of the angle between the light's travel and the direction towards the camera.
   return pssRadianceScale * pssPhase(pssAnisotropy, dot(pssLight, -omega)) * fraction;

@@ -99,27 +99,42 @@ void pssRayInMap(vec3 origin, vec3 omega, float s, out float row, out float z, o
 
 // Reconstructed (normalised) visibility from the filtered basis at column position u (the
 // prefix up to u sits at texel coordinate u - 0.5, kept inside the region), before
-// suppression and clamp.
-float pssVisibility(vec4 a[PSS_LAYERS], float u, float row, float begin, float end)
+// suppression and clamp, and its bound: 1, or with a light pattern the pattern's own average
+// over the same texels (what full visibility would give), per channel.
+pssValue pssVisibility(vec4 a[PSS_LAYERS], float u, float row, float begin, float end, out pssValue bound)
 {
   float at = clamp(u - 0.5, begin + 0.5, end - 0.5);
   vec2 uv = vec2(at / float(pssColumns), row);
+#ifdef PSS_PATTERNED
+  bound = texture(pssFilteredBasis, vec3(uv, float(3 * PSS_LAYERS))).rgb;
+  vec3 v = 0.5 * bound;
+  for (int l = 0; l < PSS_LAYERS; ++l)
+  {
+    for (int channel = 0; channel < 3; ++channel)
+    {
+      v[channel] += dot(a[l], texture(pssFilteredBasis, vec3(uv, float(l + channel * PSS_LAYERS))));
+    }
+  }
+#else
+  bound = 1.0;
   float v = 0.5;
   for (int l = 0; l < PSS_LAYERS; ++l)
   {
     v += dot(a[l], texture(pssFilteredBasis, vec3(uv, float(l))));
   }
+#endif
   return v;
 }
 
-// FourierBasis ClampVisibility: ringing suppression (Sec. 4.2) and the clamp to [0, 1].
-float pssClampVisibility(float v)
+// FourierBasis ClampVisibility: ringing suppression (Sec. 4.2) and the clamp to [0, bound]
+// (bound 1; with a pattern, its average: the suppression scales about half of it).
+pssValue pssClampVisibility(pssValue v, pssValue bound)
 {
   if (pssRingingSuppression != 0)
   {
-    v = 1.04 * (v - 0.5) + 0.52; // FourierBasis SuppressRinging
+    v = 1.04 * (v - 0.5 * bound) + 0.52 * bound; // FourierBasis SuppressRinging
   }
-  return clamp(v, 0.0, 1.0);
+  return clamp(v, pssValue(0.0), bound);
 }
 
 // FourierRayCoefficients of depth z, layer by layer like the basis: constant along a ray.
@@ -135,11 +150,14 @@ void pssRayCoefficients(float z, out vec4 a[PSS_LAYERS])
 }
 
 // ScatteringOracle EvaluateRay: the scattered fraction of a ray of length s in its row, from
-// its coefficients, its start and hit columns and its texel distances.
-float pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit, vec4 form, float s)
+// its coefficients, its start and hit columns and its texel distances; and the fraction full
+// visibility would give (lit: with a pattern, its weighted average; without, the weights').
+pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit, vec4 form, float s,
+  out pssValue lit)
 {
   float tOrigin = pssFormDistance(form, start); // the ray's distances count from its start
-  float fraction = 0.0;
+  pssValue fraction = pssValue(0.0);
+  lit = pssValue(0.0);
   for (int j = 0; j < pssRegions; ++j)
   {
     float begin = float(pssRegionStart[j]);
@@ -155,7 +173,8 @@ float pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit, ve
     bool whole = hit >= end;
     float tBegin = pssFormDistance(form, begin) - tOrigin;
     float tEnd = whole ? pssFormDistance(form, end) - tOrigin : s;
-    float v = pssVisibility(a, whole ? end : hit, row, begin, end);
+    pssValue bound;
+    pssValue v = pssVisibility(a, whole ? end : hit, row, begin, end, bound);
     float tStart = tBegin;
     if (start > begin)
     {
@@ -165,23 +184,28 @@ float pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit, ve
       float iStart = pssTransmittanceIntegral(pssSigmaT, -tBegin);
       float iEnd = pssTransmittanceIntegral(pssSigmaT, tEnd - tBegin);
       float span = exp(pssSigmaT * tBegin) * pssTransmittanceIntegral(pssSigmaT, tEnd);
-      float vStart = pssVisibility(a, start, row, begin, end);
+      pssValue boundStart;
+      pssValue vStart = pssVisibility(a, start, row, begin, end, boundStart);
       v = span > 0.0 ? (v * iEnd - vStart * iStart) / span : vStart;
+      bound = span > 0.0 ? (bound * iEnd - boundStart * iStart) / span : boundStart;
       tStart = 0.0;
     }
-    fraction += pssSegmentWeight(pssSigmaT, tStart, tEnd) * pssClampVisibility(v);
+    float weight = pssSegmentWeight(pssSigmaT, tStart, tEnd);
+    fraction += weight * pssClampVisibility(v, bound);
+    lit += weight * bound;
   }
   return fraction;
 }
 
-float pssScatteredFraction(vec3 origin, vec3 omega, float s)
+pssValue pssScatteredFraction(vec3 origin, vec3 omega, float s)
 {
   float row, z, start, hit;
   vec4 form;
   pssRayInMap(origin, omega, s, row, z, start, hit, form);
   vec4 a[PSS_LAYERS];
   pssRayCoefficients(z, a);
-  return pssFractionInRow(a, row, start, hit, form, s);
+  pssValue lit;
+  return pssFractionInRow(a, row, start, hit, form, s, lit);
 }
 
 vec3 pssInScattered(vec3 origin, vec3 omega, float s)
@@ -205,7 +229,7 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
     float cuts[4];
     int n;
     pssConeCuts(origin, omega, s, cuts, n);
-    float sum = 0.0;
+    pssValue sum = pssValue(0.0);
     for (int i = 0; i + 1 < n; ++i)
     {
       if (!pssInCone(origin, omega, cuts[i], cuts[i + 1]))
@@ -216,18 +240,26 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
       pssClosestApproach(origin, omega, cuts[i + 1] - cuts[i], t0, h);
       float ua = atan((cuts[i] - t0) / h), ub = atan((cuts[i + 1] - t0) / h);
       float ta = cuts[i];
-      float fa = pssFractionInRow(a, row, 0.0, pssPositionalColumn(origin, omega, ta), form, ta);
+      pssValue la, lb;
+      pssValue fa = pssFractionInRow(a, row, 0.0, pssPositionalColumn(origin, omega, ta), form, ta, la);
       float uPrev = ua;
       for (int p = 1; p <= 8; ++p)
       {
         float u = ua + (ub - ua) * float(p) / 8.0;
         float tb = p == 8 ? cuts[i + 1] : t0 + h * tan(u);
-        float fb = pssFractionInRow(a, row, 0.0, pssPositionalColumn(origin, omega, tb), form, tb);
+        pssValue fb = pssFractionInRow(a, row, 0.0, pssPositionalColumn(origin, omega, tb), form, tb, lb);
         float weight = pssSegmentWeight(pssSigmaT, ta, tb);
+#ifdef PSS_PATTERNED
+        // The pattern's own average over the piece bounds its patterned visibility.
+        vec3 visibility = weight > 0.0 ? clamp(fb - fa, vec3(0.0), max(lb - la, vec3(0.0))) / weight
+                                       : pssPatternAt(origin + ta * omega);
+#else
         float visibility = weight > 0.0 ? clamp((fb - fa) / weight, 0.0, 1.0) : 1.0;
+#endif
         sum += visibility * pssIntegrateAngles(origin, omega, t0, h, uPrev, u, 1);
         ta = tb;
         fa = fb;
+        la = lb;
         uPrev = u;
       }
     }

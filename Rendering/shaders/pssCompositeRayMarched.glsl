@@ -1,19 +1,20 @@
 // The reference: march the view ray in pssSteps uniform segments from its origin to s; a segment
 // counts when its midpoint is lit in the light's standard shadow map, with its exact weight
 // exp(-sigma_t a) - exp(-sigma_t b) (closed form over the segment), so that with enough steps
-// and a fine enough map the sum converges to the exact integral of DESIGN.md section 2.
+// and a fine enough map the sum converges to the exact integral of DESIGN.md section 2. A
+// light pattern weights each lit segment by its value at the midpoint (pssLightPattern.glsl).
 uniform sampler2D pssLightDepth;
 uniform mat4 pssLightEyeToClip; // eye-relative world position to the light map's clip space
 uniform int pssSteps;
 uniform int pssShadows; // 0: everything lit (the unshadowed closed form)
 
-float pssScatteredFraction(vec3 rayOrigin, vec3 omega, float s)
+pssValue pssScatteredFraction(vec3 rayOrigin, vec3 omega, float s)
 {
   ivec2 size = textureSize(pssLightDepth, 0);
   vec4 origin = pssLightEyeToClip * vec4(rayOrigin, 1.0);
   vec4 direction = pssLightEyeToClip * vec4(omega, 0.0);
   float dt = s / float(pssSteps);
-  float fraction = 0.0;
+  pssValue fraction = pssValue(0.0);
   for (int j = 0; j < pssSteps; ++j)
   {
     float ta = float(j) * dt;
@@ -26,7 +27,11 @@ float pssScatteredFraction(vec3 rayOrigin, vec3 omega, float s)
     }
     if (lit)
     {
+#ifdef PSS_PATTERNED
+      fraction += pssSegmentWeight(pssSigmaT, ta, ta + dt) * pssPatternAt(rayOrigin + (ta + 0.5 * dt) * omega);
+#else
       fraction += pssSegmentWeight(pssSigmaT, ta, ta + dt);
+#endif
     }
   }
   return fraction;
@@ -58,7 +63,7 @@ bool pssLitFromPosition(vec3 x, vec3 q)
 vec3 pssPositionalInScattered(vec3 rayOrigin, vec3 omega, float s)
 {
   float dt = s / float(pssSteps);
-  float sum = 0.0;
+  pssValue sum = pssValue(0.0);
   for (int j = 0; j < pssSteps; ++j)
   {
     float ta = float(j) * dt;
@@ -70,7 +75,11 @@ vec3 pssPositionalInScattered(vec3 rayOrigin, vec3 omega, float s)
     if (falloff > 0.0 && pssLitFromPosition(x, q))
     {
       sum += pssSegmentWeight(pssSigmaT, ta, ta + dt) * falloff * exp(-pssSigmaT * d) *
-        pssPhase(pssAnisotropy, dot(direction, -omega));
+        pssPhase(pssAnisotropy, dot(direction, -omega))
+#ifdef PSS_PATTERNED
+        * pssPatternAt(x)
+#endif
+        ;
     }
   }
   return pssRadianceScale * sum;

@@ -2,7 +2,10 @@
 // Fourier basis of each texel's depth (Appendix A) enters a running transmittance-weighted
 // average: the normalised prefix sums, written into the filtered-basis textures
 // (ScatteringOracle PrefilterRow). Sums are kept in fp32 whatever the storage precision.
-// PSS_LAYERS (M/2) and PSS_IMAGE_FORMAT are defined by the pass.
+// PSS_LAYERS (M/2) and PSS_IMAGE_FORMAT are defined by the pass. With a light pattern
+// (PSS_PATTERNED, Sec. 6.2) each texel's basis is weighted by the pattern on its light ray, one
+// set of layers per colour channel (layer l + c PSS_LAYERS), and layer 3 PSS_LAYERS holds the
+// running average of the pattern itself (the constant term of the series).
 layout(local_size_x = 64) in;
 // The rectified shadow map: the R32F texture of the reprojection, or the depth texture the
 // linear rectification rendered directly (both read texel by texel).
@@ -16,6 +19,17 @@ layout(std430, binding = 2) readonly buffer pssRowRays
 {
   vec4 pssRowRay[];
 };
+#ifdef PSS_PATTERNED
+// Per row, the reference ray's origin (eye-relative) and direction: the texel's light ray
+// runs through the reference ray's point at the texel's centre.
+layout(std430, binding = 3) readonly buffer pssRowLines
+{
+  vec4 pssRowLine[];
+};
+const int pssChannels = 3;
+#else
+const int pssChannels = 1;
+#endif
 uniform int pssColumns;
 uniform int pssRows;
 uniform int pssRegions;
@@ -37,22 +51,40 @@ void main()
   vec4 ray = pssRowRay[row];
   float tStart = pssFormDistance(ray, float(begin));
   float tPrev = tStart;
-  vec4 average[PSS_LAYERS];
-  for (int l = 0; l < PSS_LAYERS; ++l)
+  vec4 average[PSS_LAYERS * pssChannels];
+  for (int l = 0; l < PSS_LAYERS * pssChannels; ++l)
   {
     average[l] = vec4(0.0);
   }
+#ifdef PSS_PATTERNED
+  vec3 lineOrigin = pssRowLine[2 * row].xyz, lineDirection = pssRowLine[2 * row + 1].xyz;
+  vec4 patternAverage = vec4(0.0);
+#endif
   for (int i = begin; i < end; ++i)
   {
     float z = texelFetch(pssRectifiedShadowMap, ivec2(i, row), 0).r;
     float tCur = pssFormDistance(ray, float(i + 1));
     float share = pssTexelShare(tStart, tPrev, tCur, pssSigmaT);
+#ifdef PSS_PATTERNED
+    vec3 pattern = pssPatternAt(lineOrigin + 0.5 * (tPrev + tCur) * lineDirection);
+    patternAverage += (vec4(pattern, 0.0) - patternAverage) * share;
+    imageStore(pssFilteredBasis, ivec3(i, row, 3 * PSS_LAYERS), patternAverage);
+#endif
     for (int l = 0; l < PSS_LAYERS; ++l)
     {
       vec2 c = pssLayerFrequencies(l) * z;
       vec4 basis = vec4(sin(c.x), cos(c.x), sin(c.y), cos(c.y));
+#ifdef PSS_PATTERNED
+      for (int channel = 0; channel < 3; ++channel)
+      {
+        int layer = l + channel * PSS_LAYERS;
+        average[layer] += (pattern[channel] * basis - average[layer]) * share;
+        imageStore(pssFilteredBasis, ivec3(i, row, layer), average[layer]);
+      }
+#else
       average[l] += (basis - average[l]) * share;
       imageStore(pssFilteredBasis, ivec3(i, row, l), average[l]);
+#endif
     }
     tPrev = tCur;
   }

@@ -114,3 +114,138 @@ TEST(SceneLight, FiniteAtTheExtremes)
     EXPECT_GE(v, 0.0);
   }
 }
+
+namespace
+{
+/// A Width x Height pattern whose texel (i, j) is (i, j, 1) / 8.
+pss::LightPattern Ramp(int width, int height)
+{
+  pss::LightPattern p;
+  p.Width = width;
+  p.Height = height;
+  for (int j = 0; j < height; ++j)
+  {
+    for (int i = 0; i < width; ++i)
+    {
+      p.Rgb.insert(p.Rgb.end(), { i / 8.0f, j / 8.0f, 1.0f / 8.0f });
+    }
+  }
+  return p;
+}
+}
+
+TEST(LightPattern, SamplesAsOpenGLsLinearFilter)
+{
+  const pss::LightPattern p = Ramp(4, 2);
+  // Texel centres at (i + 0.5) / 4: exact there, linear between.
+  EXPECT_NEAR(p.Sample({ 0.375, 0.25 }, false).x, 1.0 / 8.0, 1e-12);
+  EXPECT_NEAR(p.Sample({ 0.5, 0.25 }, false).x, 1.5 / 8.0, 1e-12);
+  EXPECT_NEAR(p.Sample({ 0.5, 0.5 }, false).y, 0.5 / 8.0, 1e-12);
+  // The edge: the border texel (clamped) inside, black outside; a repeat blends across.
+  EXPECT_NEAR(p.Sample({ 0.0, 0.25 }, false).x, 0.0, 1e-12);
+  EXPECT_EQ(p.Sample({ 1.01, 0.25 }, false), glm::dvec3(0.0));
+  EXPECT_NEAR(p.Sample({ 0.0, 0.25 }, true).x, 1.5 / 8.0, 1e-12) << "between texel 3 and texel 0";
+  EXPECT_NEAR(p.Sample({ 1.375, 0.25 }, true).x, 1.0 / 8.0, 1e-12);
+  EXPECT_NEAR(p.Mean().x, 1.5 / 8.0, 1e-7);
+  EXPECT_NEAR(p.Mean().y, 0.5 / 8.0, 1e-7);
+}
+
+TEST(LightPattern, SpotProjectsItsImageOverTheCone)
+{
+  pss::SceneLight spot = PointLight({ 1, 2, 3 }, { 1, 0, 0 });
+  spot.Type = pss::LightType::Spot;
+  spot.Direction = { 0, 0, -1 };
+  spot.ConeAngle = 30.0;
+  spot.Pattern = std::make_shared<pss::LightPattern>(Ramp(4, 2));
+  glm::dvec3 right, up;
+  spot.PatternFrame(right, up);
+  EXPECT_NEAR(glm::length(up - glm::dvec3(0, 1, 0)), 0.0, 1e-15) << "world +Y as up";
+  EXPECT_NEAR(glm::length(right - glm::dvec3(1, 0, 0)), 0.0, 1e-15) << "looking down -Z, +X is right";
+  glm::dvec2 uv;
+  ASSERT_TRUE(spot.PatternCoordinates(spot.Position + 5.0 * spot.Direction, uv));
+  EXPECT_NEAR(glm::length(uv - glm::dvec2(0.5)), 0.0, 1e-15) << "the axis is the image's centre";
+  // At the cone's edge to the right, the image's right side, at any distance.
+  const double t = std::tan(30.0 * Pi / 180.0);
+  for (const double d : { 0.5, 3.0, 40.0 })
+  {
+    ASSERT_TRUE(spot.PatternCoordinates(spot.Position + d * (spot.Direction + t * right), uv));
+    EXPECT_NEAR(uv.x, 1.0, 1e-12);
+    EXPECT_NEAR(uv.y, 0.5, 1e-12);
+    // Up by the half-width reaches v = 0.5 + 0.5 / aspect: this image is twice as wide as high,
+    // so its top is halfway there.
+    ASSERT_TRUE(spot.PatternCoordinates(spot.Position + d * (spot.Direction + 0.5 * t * up), uv));
+    EXPECT_NEAR(uv.y, 1.0, 1e-12);
+  }
+  EXPECT_FALSE(spot.PatternCoordinates(spot.Position - spot.Direction, uv)) << "behind the spot";
+  EXPECT_EQ(spot.PatternAt(spot.Position - spot.Direction), glm::dvec3(0.0));
+  // A spot along Y takes +Z as up.
+  spot.Direction = { 0, -1, 0 };
+  spot.PatternFrame(right, up);
+  EXPECT_NEAR(glm::length(up - glm::dvec3(0, 0, 1)), 0.0, 1e-15);
+  EXPECT_NEAR(glm::dot(right, spot.Direction), 0.0, 1e-15);
+  // A point light has no pattern.
+  spot.Type = pss::LightType::Point;
+  EXPECT_FALSE(spot.HasPattern());
+  EXPECT_EQ(spot.PatternAt({ 9, 9, 9 }), glm::dvec3(1.0));
+}
+
+TEST(LightPattern, DirectionalTilesAlongItsLightRays)
+{
+  pss::SceneLight sun;
+  sun.Direction = glm::normalize(glm::dvec3(0.3, -0.8, -0.5));
+  sun.Pattern = std::make_shared<pss::LightPattern>(Ramp(4, 2));
+  sun.PatternCenter = { 1, 1, 1 };
+  sun.PatternWidth = 2.0;
+  glm::dvec3 right, up;
+  sun.PatternFrame(right, up);
+  glm::dvec2 uv;
+  ASSERT_TRUE(sun.PatternCoordinates(sun.PatternCenter + 7.0 * sun.Direction, uv));
+  EXPECT_NEAR(glm::length(uv - glm::dvec2(0.5)), 0.0, 1e-14) << "constant along a light ray";
+  ASSERT_TRUE(sun.PatternCoordinates(sun.PatternCenter + 0.5 * right + 0.25 * up, uv));
+  EXPECT_NEAR(uv.x, 0.75, 1e-14);
+  EXPECT_NEAR(uv.y, 0.75, 1e-14) << "a height of half the width";
+  EXPECT_NEAR(glm::length(sun.PatternAt(sun.PatternCenter + 2.0 * right) -
+                sun.PatternAt(sun.PatternCenter)), 0.0, 1e-12) << "repeats every width";
+}
+
+TEST(LightPattern, WeightsTheExactInScatteringPerChannel)
+{
+  // A uniform pattern scales each channel; a ray in the dark half of a two-texel pattern gets
+  // no light, one in the lit half all of it.
+  pss::SceneLight spot = PointLight({ 0, 0, 0 }, { 0.2, 0.0, 0.1 });
+  spot.Type = pss::LightType::Spot;
+  spot.Direction = { 0, 0, -1 };
+  spot.ConeAngle = 40.0;
+  const glm::dvec3 origin(0.3, 0.2, 2.0);
+  const glm::dvec3 omega = glm::normalize(glm::dvec3(-0.1, -0.05, -1.0));
+  const glm::dvec3 plain = pss::UnshadowedInScattering(spot, origin, omega, 9.0, 0.2, 0.3, 1e-10);
+  pss::LightPattern uniform;
+  uniform.Width = uniform.Height = 1;
+  uniform.Rgb = { 1.0f, 0.5f, 0.25f };
+  spot.Pattern = std::make_shared<pss::LightPattern>(uniform);
+  const glm::dvec3 tinted = pss::UnshadowedInScattering(spot, origin, omega, 9.0, 0.2, 0.3, 1e-10);
+  EXPECT_GT(plain.x, 1e-3);
+  EXPECT_NEAR(tinted.x, plain.x, 1e-8 * plain.x);
+  EXPECT_NEAR(tinted.y, 0.5 * plain.x, 1e-8 * plain.x);
+  EXPECT_NEAR(tinted.z, 0.25 * plain.x, 1e-8 * plain.x);
+
+  pss::SceneLight sun;
+  sun.Direction = { 0, 0, -1 };
+  sun.PatternWidth = 2.0;
+  pss::LightPattern halves;
+  halves.Width = 64;
+  halves.Height = 64;
+  for (int j = 0; j < 64; ++j)
+  {
+    for (int i = 0; i < 64; ++i)
+    {
+      const float lit = i < 32 ? 0.0f : 1.0f;
+      halves.Rgb.insert(halves.Rgb.end(), { lit, lit, lit });
+    }
+  }
+  sun.Pattern = std::make_shared<pss::LightPattern>(halves);
+  const glm::dvec3 down = glm::normalize(glm::dvec3(0.0, 0.2, -1.0)); // keeps its x
+  EXPECT_NEAR(pss::UnshadowedInScattering(sun, { -0.5, 0, 0 }, down, 5.0, 0.2, 0.0).x, 0.0, 1e-12);
+  EXPECT_NEAR(pss::UnshadowedInScattering(sun, { 0.5, 0, 0 }, down, 5.0, 0.2, 0.0).x,
+    pss::OneMinusExp(1.0) * pss::HenyeyGreensteinPhase(0.0, glm::dot(sun.Direction, -down)), 1e-9);
+}
