@@ -51,6 +51,7 @@ struct vtkPrefilteredScatteringPass::Resources
   pss::gl::ArrayTexture FilteredBasis;                  // RGBA x M/2 layers (3 M/2 + 1 patterned)
   pss::gl::StorageBuffer RowRays;
   pss::gl::StorageBuffer RowLines; // with a light pattern: each row's reference ray
+  vtkSmartPointer<vtkTextureObject> RowAngles; // around a positional light: each row's theta
   pss::gl::ComputeProgram RectifyProgram;
   pss::gl::ComputeProgram RectifyPositionalProgram;
   pss::gl::ComputeProgram PrefilterProgram;
@@ -235,10 +236,15 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
     return this->PreparePositional(frame);
   }
   this->LastFramePositional = false;
+  // A light pattern: Auto takes the reprojection. The linear map's first column holds the
+  // whole stretch from the eye to its near plane (fitted to the scene), where the pattern
+  // varies; TestLightPatterns' directional light measured relative RMSE 0.081 against the core
+  // through the linear map, 0.011 through the reprojection.
   const pss::RectificationMode mode = this->Rectification == RECTIFICATION_LINEAR
     ? pss::RectificationMode::Linear
-    : this->Rectification == RECTIFICATION_REPROJECTION ? pss::RectificationMode::Reprojection
-                                                         : pss::RectificationMode::Auto;
+    : this->Rectification == RECTIFICATION_REPROJECTION || frame.Light.HasPattern()
+    ? pss::RectificationMode::Reprojection
+    : pss::RectificationMode::Auto;
   pss::RectificationChoice choice = pss::SelectRectification(frame.Camera, frame.Light.Direction,
     mode, frame.HasSceneBounds ? frame.SceneBounds : nullptr);
   if (choice.FellBack)
@@ -391,6 +397,23 @@ bool vtkPrefilteredScatteringPass::FinishPrefilter(const FrameInput& frame, cons
       std::copy(glm::value_ptr(direction), glm::value_ptr(direction) + 3, &lines[8 * row + 4]);
     }
     this->GL->RowLines.Upload(lines);
+  }
+  if (this->LastFramePositional)
+  {
+    // The composite's pieces read their row's reference distances (pssPrefixSums): theta,
+    // the third value of each angular form.
+    const int rows = this->LastShadowMapSize[1];
+    std::vector<float> angles(rows);
+    for (int row = 0; row < rows; ++row)
+    {
+      angles[row] = rowRays[4 * row + 2];
+    }
+    if (!this->GL->RowAngles)
+    {
+      this->GL->RowAngles = vtkSmartPointer<vtkTextureObject>::New();
+      this->GL->RowAngles->SetContext(this->GetContext());
+    }
+    this->GL->RowAngles->Create2DFromRaw(rows, 1, 1, VTK_FLOAT, angles.data());
   }
   this->BeginStage("prefilter");
   const bool prefiltered = this->Prefilter(frame);
@@ -606,6 +629,10 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   if (this->LastFramePositional)
   {
     const auto& rect = static_cast<const pss::PositionalRectification&>(*this->LastRectification);
+    // The rows' reference-ray distances (pssPrefixSums).
+    this->GL->RowAngles->Activate();
+    program->SetUniformi("pssRowAngles", this->GL->RowAngles->GetTextureUnit());
+    this->RowAnglesBound = true;
     SetPositionalLightUniforms(program, MakePositionalLightUniforms(frame));
     program->SetUniform3f("pssSliceAxis", glm::value_ptr(ToFloat(rect.LightDirection())));
     program->SetUniformf("pssBetaStep", float(rect.BetaMax() / columns));
@@ -650,6 +677,11 @@ void vtkPrefilteredScatteringPass::SetSliceUniforms(vtkShaderProgram* program,
 
 void vtkPrefilteredScatteringPass::FinishComposite()
 {
+  if (this->RowAnglesBound)
+  {
+    this->GL->RowAngles->Deactivate();
+    this->RowAnglesBound = false;
+  }
   if (this->BasisTextureUnit >= 0)
   {
     vtkOpenGLState* state = this->GetContext()->GetState();
@@ -720,7 +752,8 @@ long long vtkPrefilteredScatteringPass::GetTextureMemoryBytes()
 void vtkPrefilteredScatteringPass::ReleaseScatteringResources(vtkWindow*, bool contextCurrent)
 {
   Resources& gl = *this->GL;
-  gl.RectifiedShadowMap = nullptr; // frees itself through its resource callback
+  gl.RectifiedShadowMap = nullptr; // these two free themselves through their resource callbacks
+  gl.RowAngles = nullptr;
   if (contextCurrent)
   {
     gl.FilteredBasis.Release();

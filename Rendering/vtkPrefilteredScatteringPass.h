@@ -250,6 +250,7 @@ private:
   bool LastFrameParallel = false;
   bool LastFramePositional = false;
   bool LastFramePatterned = false;
+  bool RowAnglesBound = false;
   /// Stage 1 rendered the rectified map itself (linear, parallel): no resampling stage.
   bool RenderedDirectly() const
   {

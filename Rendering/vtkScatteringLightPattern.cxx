@@ -9,7 +9,9 @@
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace pss
 {
@@ -84,8 +86,13 @@ int LightPatternTexture::Activate(vtkOpenGLRenderWindow* context, const SceneLig
   if (this->Uploaded != light.Pattern || this->UploadedRepeat != repeat)
   {
     const LightPattern& p = *light.Pattern;
-    this->Texture->Create2DFromRaw(
-      p.Width, p.Height, 3, VTK_FLOAT, const_cast<float*>(p.Rgb.data()));
+    const float scale = float(TextureScale(p));
+    std::vector<float> rgb(p.Rgb);
+    for (float& v : rgb)
+    {
+      v /= scale;
+    }
+    this->Texture->Create2DFromRaw(p.Width, p.Height, 3, VTK_FLOAT, rgb.data());
     const int wrap = repeat ? vtkTextureObject::Repeat : vtkTextureObject::ClampToEdge;
     this->Texture->SetWrapS(wrap);
     this->Texture->SetWrapT(wrap);
@@ -119,10 +126,10 @@ LightPatternTexture::Uniforms LightPatternTexture::MakeUniforms(const SceneLight
   light.PatternFrame(right, up);
   const double aspect = light.Pattern ? light.Pattern->Aspect() : 1.0;
   // SceneLight PatternCoordinates: uv - 0.5 = (q.right, q.up / aspect) / width, or
-  // 0.5 (q.right, q.up / aspect) / (depth tan(cone)) for a spot (the shader divides by depth).
-  const double scale = light.Type == LightType::Directional
-    ? 1.0 / light.PatternWidth
-    : 0.5 / std::tan(light.ConeAngle * 3.14159265358979323846 / 180.0);
+  // (q.right, q.up / aspect) / (side depth) for a spot (the shader divides by depth).
+  const double scale = light.Type == LightType::Directional ? 1.0 / light.PatternWidth
+                                                            : 1.0 /
+      (2.0 * std::tan(light.ConeAngle * 3.14159265358979323846 / 180.0) * std::max(1.0, 1.0 / aspect));
   const glm::vec3 origin((light.Type == LightType::Directional ? light.PatternCenter : light.Position) - eye);
   const glm::vec3 axis(glm::normalize(light.Direction)), r(scale * right), v(scale / aspect * up);
   for (int k = 0; k < 3; ++k)
@@ -154,6 +161,11 @@ void LightPatternTexture::Set(ComputeProgram& program, const Uniforms& u, int un
   program.SetVec3("pssPatternRight", u.Right);
   program.SetVec3("pssPatternUp", u.Up);
   program.SetInt("pssPatternSpot", u.Spot);
+}
+
+double LightPatternTexture::TextureScale(const LightPattern& pattern)
+{
+  return std::max(1.0, pattern.Max());
 }
 
 std::string LightPatternTexture::Define(const SceneLight& light)

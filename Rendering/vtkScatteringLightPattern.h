@@ -60,6 +60,9 @@ public:
   static Uniforms MakeUniforms(const SceneLight& light, const glm::dvec3& eye);
   static void Set(vtkShaderProgram* program, const Uniforms& u, int unit);
   static void Set(ComputeProgram& program, const Uniforms& u, int unit);
+  /// What the texture's values are divided by (the largest value where that is above 1):
+  /// the filtered basis is stored in [-1, 1]; the composite multiplies it back.
+  static double TextureScale(const LightPattern& pattern);
   /// "#define PSS_PATTERNED\n" where @p light has a pattern, else "".
   static std::string Define(const SceneLight& light);
 

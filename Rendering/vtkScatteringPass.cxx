@@ -416,7 +416,7 @@ void vtkScatteringPass::AttachLightPattern(vtkLight* light, FrameInput& frame)
   frame.Light.Pattern = this->Pattern->FromImage(image, error, warning);
   if (!frame.Light.Pattern)
   {
-    // Once per image: the cache keeps no pattern, so say it as a warning once, as an error.
+    // An error, said once until a parameter changes (as WarnOnce says its warnings).
     if (this->Warned.insert("pattern error " + error).second)
     {
       vtkErrorMacro(<< error << ": the light scatters without it");
@@ -429,22 +429,8 @@ void vtkScatteringPass::AttachLightPattern(vtkLight* light, FrameInput& frame)
   }
   if (frame.Light.Type == pss::LightType::Directional)
   {
-    const double* b = frame.SceneBounds;
-    if (frame.HasSceneBounds)
-    {
-      frame.Light.PatternCenter = glm::dvec3(b[0] + b[1], b[2] + b[3], b[4] + b[5]) * 0.5;
-    }
-    else
-    {
-      const pss::CameraFrustum& c = frame.Camera;
-      frame.Light.PatternCenter = c.Eye + 0.5 * (c.Near + c.Far) * c.Forward;
-    }
-    const double diagonal = frame.HasSceneBounds
-      ? glm::length(glm::dvec3(b[1] - b[0], b[3] - b[2], b[5] - b[4]))
-      : frame.Camera.Far - frame.Camera.Near;
-    frame.Light.PatternWidth = this->LightTextureWidth > 0.0 ? this->LightTextureWidth
-      : diagonal > 0.0                                         ? diagonal
-                                                               : 1.0;
+    pss::PlaceDirectionalPattern(frame.Light, frame.Camera,
+      frame.HasSceneBounds ? frame.SceneBounds : nullptr, this->LightTextureWidth);
   }
 }
 
@@ -543,13 +529,17 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   const float forward[3] = { float(frame.Camera.Forward.x), float(frame.Camera.Forward.y),
     float(frame.Camera.Forward.z) };
   program->SetUniform3f("pssViewDirection", forward);
-  const glm::dvec3 scale = InScatteringScale(this, frame.Light.Irradiance);
+  glm::dvec3 scale = InScatteringScale(this, frame.Light.Irradiance);
+  const bool patterned = frame.InScattering && frame.Light.HasPattern();
+  if (patterned)
+  {
+    scale *= pss::gl::LightPatternTexture::TextureScale(*frame.Light.Pattern);
+  }
   const float radiance[3] = { float(scale.x), float(scale.y), float(scale.z) };
   program->SetUniform3f("pssRadianceScale", radiance);
   program->SetUniformf("pssSigmaT", float(frame.SigmaT));
   program->SetUniformf("pssAnisotropy", float(this->Anisotropy));
   program->SetUniformf("pssMaxDistance", float(this->MaxDistance));
-  const bool patterned = frame.InScattering && frame.Light.HasPattern();
   if (patterned)
   {
     const int unit = this->Pattern->Activate(this->Context, frame.Light);

@@ -12,13 +12,10 @@ glm::dvec3 LightPattern::Sample(const glm::dvec2& uv, bool repeat) const
   {
     return glm::dvec3(1.0);
   }
-  if (!repeat && (uv.x < 0.0 || uv.x > 1.0 || uv.y < 0.0 || uv.y > 1.0))
-  {
-    return glm::dvec3(0.0);
-  }
   // GL_LINEAR: the four texels around (u W - 0.5, v H - 0.5); GL_REPEAT wraps their indices,
-  // GL_CLAMP_TO_BORDER (inside the image) clamps them to the edge texels.
-  const double x = uv.x * this->Width - 0.5, y = uv.y * this->Height - 0.5;
+  // GL_CLAMP_TO_EDGE clamps them to the edge texels.
+  const double x = std::clamp(uv.x, -1e6, 1e6) * this->Width - 0.5;
+  const double y = std::clamp(uv.y, -1e6, 1e6) * this->Height - 0.5;
   const double x0 = std::floor(x), y0 = std::floor(y);
   const double fx = x - x0, fy = y - y0;
   const auto texel = [this, repeat](double i, double j) {
@@ -48,6 +45,11 @@ glm::dvec3 LightPattern::Mean() const
     sum += glm::dvec3(this->Rgb[i], this->Rgb[i + 1], this->Rgb[i + 2]);
   }
   return this->IsEmpty() ? glm::dvec3(1.0) : sum / double(size_t(this->Width) * this->Height);
+}
+
+double LightPattern::Max() const
+{
+  return this->Rgb.empty() ? 1.0 : double(*std::max_element(this->Rgb.begin(), this->Rgb.end()));
 }
 
 } // namespace pss

@@ -6,8 +6,10 @@
  * along each light ray, one factor per colour channel.
  *
  * The image is sampled as OpenGL samples it (GL_LINEAR, texel centres at (i + 0.5) / Width),
- * so that the core's reference and the shaders agree. Outside [0, 1]^2 it repeats (Repeat,
- * a directional light's tiling) or is black (a spot's slide: no light outside the image).
+ * so that the core's reference and the shaders agree. Outside [0, 1]^2 it repeats (a
+ * directional light's tiling) or takes its edge's value (GL_CLAMP_TO_EDGE: a spot's image
+ * covers its cone, and outside the cone the falloff is 0; an edge without a step keeps the
+ * prefix sums, which run through texels outside the cone too, free of one).
  * Values are linear factors, not sRGB: 8-bit images are read as value / 255, as vtkTexture
  * reads them by default.
  */
@@ -29,10 +31,12 @@ struct LightPattern
   bool IsEmpty() const { return this->Width <= 0 || this->Height <= 0; }
   /// Height / Width: the image's v extent for a u extent of 1.
   double Aspect() const { return this->IsEmpty() ? 1.0 : double(this->Height) / this->Width; }
-  /// Bilinear sample at normalised (u, v), repeating outside [0, 1]^2 or black there.
+  /// Bilinear sample at normalised (u, v), repeating outside [0, 1]^2 or clamped to its edge.
   glm::dvec3 Sample(const glm::dvec2& uv, bool repeat) const;
   /// The mean of each channel over the image.
   glm::dvec3 Mean() const;
+  /// The largest value of any channel (1 for an empty pattern).
+  double Max() const;
 };
 
 } // namespace pss

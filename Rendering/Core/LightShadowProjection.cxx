@@ -145,4 +145,17 @@ std::vector<PositionalShadowFace> MakePositionalShadowFaces(
   return faces;
 }
 
+void PlaceDirectionalPattern(SceneLight& light, const CameraFrustum& camera, const double* bounds, double width)
+{
+  double diagonal = camera.Far - camera.Near;
+  light.PatternCenter = camera.Eye + 0.5 * (camera.Near + camera.Far) * camera.Forward;
+  if (bounds)
+  {
+    const glm::dvec3 lo(bounds[0], bounds[2], bounds[4]), hi(bounds[1], bounds[3], bounds[5]);
+    light.PatternCenter = 0.5 * (lo + hi);
+    diagonal = glm::length(hi - lo);
+  }
+  light.PatternWidth = width > 0.0 ? width : diagonal > 0.0 ? diagonal : 1.0;
+}
+
 } // namespace pss

@@ -73,6 +73,14 @@ int CubeFaceOf(const glm::dvec3& q);
 std::vector<PositionalShadowFace> MakePositionalShadowFaces(
   const SceneLight& light, const CameraFrustum& camera, const double* sceneBounds);
 
+/**
+ * Places a directional light's pattern in the scene (SceneLight PatternCenter, PatternWidth):
+ * centred on the centre of @p bounds (xmin, xmax, ymin, ymax, zmin, zmax), or where there are
+ * none on the camera's axis halfway between its clipping planes; @p width wide, or for 0 the
+ * bounds' diagonal (the clipping range's length), so that the image spans the scene once.
+ */
+void PlaceDirectionalPattern(SceneLight& light, const CameraFrustum& camera, const double* bounds, double width);
+
 } // namespace pss
 
 #endif

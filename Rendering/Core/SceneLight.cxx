@@ -94,7 +94,7 @@ void SceneLight::PatternFrame(glm::dvec3& right, glm::dvec3& up) const
   right = glm::cross(axis, up);
 }
 
-bool SceneLight::PatternCoordinates(const glm::dvec3& x, glm::dvec2& uv) const
+glm::dvec2 SceneLight::PatternCoordinates(const glm::dvec3& x) const
 {
   glm::dvec3 right, up;
   this->PatternFrame(right, up);
@@ -102,19 +102,15 @@ bool SceneLight::PatternCoordinates(const glm::dvec3& x, glm::dvec2& uv) const
   if (this->Type == LightType::Directional)
   {
     const glm::dvec3 q = x - this->PatternCenter;
-    uv = glm::dvec2(0.5) + glm::dvec2(glm::dot(q, right), glm::dot(q, up) / aspect) / this->PatternWidth;
-    return true;
+    return glm::dvec2(0.5) + glm::dvec2(glm::dot(q, right), glm::dot(q, up) / aspect) / this->PatternWidth;
   }
-  // A spot: the perspective projection through the light, tan(ConeAngle) at the image's side.
+  // A spot: the perspective projection through the light, its cone's diameter across the
+  // image's shorter side.
   const glm::dvec3 q = x - this->Position;
   const double depth = glm::dot(q, glm::normalize(this->Direction));
-  if (!(depth > 0.0))
-  {
-    return false;
-  }
-  const double halfWidth = depth * std::tan(this->ConeAngle * Pi / 180.0);
-  uv = glm::dvec2(0.5) + 0.5 * glm::dvec2(glm::dot(q, right), glm::dot(q, up) / aspect) / halfWidth;
-  return true;
+  const double side = 2.0 * std::tan(this->ConeAngle * Pi / 180.0) * std::max(1.0, 1.0 / aspect);
+  const glm::dvec2 across(glm::dot(q, right), glm::dot(q, up) / aspect);
+  return glm::dvec2(0.5) + across / (side * (depth > 0.0 ? depth : 1e-6 * glm::length(q)));
 }
 
 glm::dvec3 SceneLight::PatternAt(const glm::dvec3& x) const
@@ -123,12 +119,7 @@ glm::dvec3 SceneLight::PatternAt(const glm::dvec3& x) const
   {
     return glm::dvec3(1.0);
   }
-  glm::dvec2 uv;
-  if (!this->PatternCoordinates(x, uv))
-  {
-    return glm::dvec3(0.0);
-  }
-  return this->Pattern->Sample(uv, this->Type == LightType::Directional);
+  return this->Pattern->Sample(this->PatternCoordinates(x), this->Type == LightType::Directional);
 }
 
 std::vector<glm::dvec2> SceneLight::InsideIntervals(

@@ -16,9 +16,10 @@
  * A spot or directional light may project a pattern (LightPattern, Sec. 6.2), which weights
  * E along each light ray. Its image frame (PatternFrame) is the light's axis with an up
  * vector: world +Y made orthogonal to the axis, or world +Z where the axis is within about
- * 8 degrees of Y. A spot's image spans its cone's diameter across its width (a slide: black
- * outside the image); a directional light's spans PatternWidth world units across, centred
- * on the line through PatternCenter, and tiles the plane.
+ * 8 degrees of Y. A spot's image spans its cone's diameter across its shorter side (the cone
+ * crops it to a disc; beyond the image its edge continues, where the falloff is 0); a
+ * directional light's spans PatternWidth world units across, centred on the line through
+ * PatternCenter, and tiles the plane.
  */
 
 #include "LightPattern.h"
@@ -78,8 +79,9 @@ struct SceneLight
   }
   /// The pattern image's right and up axes (unit, orthogonal to Direction; see above).
   void PatternFrame(glm::dvec3& right, glm::dvec3& up) const;
-  /// Normalised image coordinates of the light ray through @p x; false behind a spot.
-  bool PatternCoordinates(const glm::dvec3& x, glm::dvec2& uv) const;
+  /// Normalised image coordinates of the light ray through @p x (behind a spot, far outside
+  /// the image towards the side @p x lies on, so that its edge continues).
+  glm::dvec2 PatternCoordinates(const glm::dvec3& x) const;
   /// The pattern's factor on E at @p x, per channel: 1 without a pattern.
   glm::dvec3 PatternAt(const glm::dvec3& x) const;
   /// IrradianceAt times PatternAt.

@@ -150,14 +150,11 @@ void pssRayCoefficients(float z, out vec4 a[PSS_LAYERS])
 }
 
 // ScatteringOracle EvaluateRay: the scattered fraction of a ray of length s in its row, from
-// its coefficients, its start and hit columns and its texel distances; and the fraction full
-// visibility would give (lit: with a pattern, its weighted average; without, the weights').
-pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit, vec4 form, float s,
-  out pssValue lit)
+// its coefficients, its start and hit columns and its texel distances.
+pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit, vec4 form, float s)
 {
   float tOrigin = pssFormDistance(form, start); // the ray's distances count from its start
   pssValue fraction = pssValue(0.0);
-  lit = pssValue(0.0);
   for (int j = 0; j < pssRegions; ++j)
   {
     float begin = float(pssRegionStart[j]);
@@ -190,11 +187,50 @@ pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit,
       bound = span > 0.0 ? (bound * iEnd - boundStart * iStart) / span : boundStart;
       tStart = 0.0;
     }
-    float weight = pssSegmentWeight(pssSigmaT, tStart, tEnd);
-    fraction += weight * pssClampVisibility(v, bound);
-    lit += weight * bound;
+    fraction += pssSegmentWeight(pssSigmaT, tStart, tEnd) * pssClampVisibility(v, bound);
   }
   return fraction;
+}
+
+// Around a positional light (Sec. 6.2) the pieces take the reference ray's own prefix sums,
+// not normalised: its weight from the eye to column u, W(u) = 1 - exp(-sigma_t t_ref(u)),
+// times the normalised average, summed over the regions, of the visibility (times the pattern,
+// with one) and of its bound (1, or the pattern). A piece's average is then (v_b - v_a) /
+// (W_b - W_a). With the view ray's own weights instead (F(t) times the average, as
+// pssFractionInRow), which differ from the reference ray's along the row by the law of sines,
+// a pattern that changes along the row made the pieces wrong by more than the signal
+// (relative RMSE 1.15 against the core, TestLightPatterns' spot: 0.019 now), and the 30-degree
+// spot without one measured 0.053 against ray marching (now see TestPositionalLights).
+uniform sampler2D pssRowAngles; // R32F, rows x 1: each row's reference ray's theta
+
+void pssPrefixSums(vec4 a[PSS_LAYERS], float u, float row, vec4 reference, out pssValue v,
+  out pssValue p, out float w)
+{
+  v = pssValue(0.0);
+  p = pssValue(0.0);
+  w = 0.0;
+  for (int j = 0; j < pssRegions; ++j)
+  {
+    float begin = float(pssRegionStart[j]);
+    float end = float(pssRegionStart[j + 1]);
+    if (begin >= u)
+    {
+      break;
+    }
+    float at = min(u, end);
+    float wBegin = pssOneMinusExp(pssSigmaT * pssFormDistance(reference, begin));
+    w = pssOneMinusExp(pssSigmaT * pssFormDistance(reference, at));
+    pssValue bound;
+    pssValue visibility = pssVisibility(a, at, row, begin, end, bound);
+    // Suppressed and clamped to the bound first, so that where everything is lit the pieces
+    // are exactly lit; not to 0, whose bias at the shafts' edges the differences would keep.
+    if (pssRingingSuppression != 0)
+    {
+      visibility = 1.04 * (visibility - 0.5 * bound) + 0.52 * bound; // FourierBasis SuppressRinging
+    }
+    v += (w - wBegin) * min(visibility, bound);
+    p += (w - wBegin) * bound;
+  }
 }
 
 pssValue pssScatteredFraction(vec3 origin, vec3 omega, float s)
@@ -204,8 +240,7 @@ pssValue pssScatteredFraction(vec3 origin, vec3 omega, float s)
   pssRayInMap(origin, omega, s, row, z, start, hit, form);
   vec4 a[PSS_LAYERS];
   pssRayCoefficients(z, a);
-  pssValue lit;
-  return pssFractionInRow(a, row, start, hit, form, s, lit);
+  return pssFractionInRow(a, row, start, hit, form, s);
 }
 
 vec3 pssInScattered(vec3 origin, vec3 omega, float s)
@@ -240,26 +275,31 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
       pssClosestApproach(origin, omega, cuts[i + 1] - cuts[i], t0, h);
       float ua = atan((cuts[i] - t0) / h), ub = atan((cuts[i + 1] - t0) / h);
       float ta = cuts[i];
-      pssValue la, lb;
-      pssValue fa = pssFractionInRow(a, row, 0.0, pssPositionalColumn(origin, omega, ta), form, ta, la);
+      int rows = textureSize(pssRowAngles, 0).x;
+      float thetaRef = texelFetch(pssRowAngles, ivec2(clamp(int(row * float(rows)), 0, rows - 1), 0), 0).r;
+      vec4 reference = vec4(form.xy, thetaRef, 0.0);
+      pssValue va, pa;
+      float wa;
+      pssPrefixSums(a, pssPositionalColumn(origin, omega, ta), row, reference, va, pa, wa);
       float uPrev = ua;
       for (int p = 1; p <= 8; ++p)
       {
         float u = ua + (ub - ua) * float(p) / 8.0;
         float tb = p == 8 ? cuts[i + 1] : t0 + h * tan(u);
-        pssValue fb = pssFractionInRow(a, row, 0.0, pssPositionalColumn(origin, omega, tb), form, tb, lb);
-        float weight = pssSegmentWeight(pssSigmaT, ta, tb);
-#ifdef PSS_PATTERNED
-        // The pattern's own average over the piece bounds its patterned visibility.
-        vec3 visibility = weight > 0.0 ? clamp(fb - fa, vec3(0.0), max(lb - la, vec3(0.0))) / weight
-                                       : pssPatternAt(origin + ta * omega);
-#else
-        float visibility = weight > 0.0 ? clamp((fb - fa) / weight, 0.0, 1.0) : 1.0;
-#endif
+        pssValue vb, pb;
+        float wb;
+        pssPrefixSums(a, pssPositionalColumn(origin, omega, tb), row, reference, vb, pb, wb);
+        // Clamped to the bound's own average over the piece; a piece within no column (beyond
+        // the map) takes the average from the eye.
+        float dw = wb - wa;
+        pssValue visibility = dw > 1e-7 * wb
+          ? clamp(vb - va, pssValue(0.0), max(pb - pa, pssValue(0.0))) / dw
+          : clamp(vb, pssValue(0.0), pb) / max(wb, 1e-30);
+        va = vb;
+        pa = pb;
+        wa = wb;
         sum += visibility * pssIntegrateAngles(origin, omega, t0, h, uPrev, u, 1);
         ta = tb;
-        fa = fb;
-        la = lb;
         uPrev = u;
       }
     }

@@ -141,13 +141,15 @@ TEST(LightPattern, SamplesAsOpenGLsLinearFilter)
   EXPECT_NEAR(p.Sample({ 0.375, 0.25 }, false).x, 1.0 / 8.0, 1e-12);
   EXPECT_NEAR(p.Sample({ 0.5, 0.25 }, false).x, 1.5 / 8.0, 1e-12);
   EXPECT_NEAR(p.Sample({ 0.5, 0.5 }, false).y, 0.5 / 8.0, 1e-12);
-  // The edge: the border texel (clamped) inside, black outside; a repeat blends across.
+  // The edge: the border texel continues outside (GL_CLAMP_TO_EDGE); a repeat blends across.
   EXPECT_NEAR(p.Sample({ 0.0, 0.25 }, false).x, 0.0, 1e-12);
-  EXPECT_EQ(p.Sample({ 1.01, 0.25 }, false), glm::dvec3(0.0));
+  EXPECT_NEAR(p.Sample({ 7.0, 0.25 }, false).x, 3.0 / 8.0, 1e-12);
+  EXPECT_NEAR(p.Sample({ -1e30, 0.25 }, false).x, 0.0, 1e-12);
   EXPECT_NEAR(p.Sample({ 0.0, 0.25 }, true).x, 1.5 / 8.0, 1e-12) << "between texel 3 and texel 0";
   EXPECT_NEAR(p.Sample({ 1.375, 0.25 }, true).x, 1.0 / 8.0, 1e-12);
   EXPECT_NEAR(p.Mean().x, 1.5 / 8.0, 1e-7);
   EXPECT_NEAR(p.Mean().y, 0.5 / 8.0, 1e-7);
+  EXPECT_NEAR(p.Max(), 3.0 / 8.0, 1e-7);
 }
 
 TEST(LightPattern, SpotProjectsItsImageOverTheCone)
@@ -161,23 +163,24 @@ TEST(LightPattern, SpotProjectsItsImageOverTheCone)
   spot.PatternFrame(right, up);
   EXPECT_NEAR(glm::length(up - glm::dvec3(0, 1, 0)), 0.0, 1e-15) << "world +Y as up";
   EXPECT_NEAR(glm::length(right - glm::dvec3(1, 0, 0)), 0.0, 1e-15) << "looking down -Z, +X is right";
-  glm::dvec2 uv;
-  ASSERT_TRUE(spot.PatternCoordinates(spot.Position + 5.0 * spot.Direction, uv));
+  glm::dvec2 uv = spot.PatternCoordinates(spot.Position + 5.0 * spot.Direction);
   EXPECT_NEAR(glm::length(uv - glm::dvec2(0.5)), 0.0, 1e-15) << "the axis is the image's centre";
-  // At the cone's edge to the right, the image's right side, at any distance.
+  // This image is twice as wide as high: the cone's diameter spans its height, its edge up
+  // reaches the image's top, at any distance; to the right it reaches halfway to the side.
   const double t = std::tan(30.0 * Pi / 180.0);
   for (const double d : { 0.5, 3.0, 40.0 })
   {
-    ASSERT_TRUE(spot.PatternCoordinates(spot.Position + d * (spot.Direction + t * right), uv));
-    EXPECT_NEAR(uv.x, 1.0, 1e-12);
-    EXPECT_NEAR(uv.y, 0.5, 1e-12);
-    // Up by the half-width reaches v = 0.5 + 0.5 / aspect: this image is twice as wide as high,
-    // so its top is halfway there.
-    ASSERT_TRUE(spot.PatternCoordinates(spot.Position + d * (spot.Direction + 0.5 * t * up), uv));
+    uv = spot.PatternCoordinates(spot.Position + d * (spot.Direction + t * up));
+    EXPECT_NEAR(uv.x, 0.5, 1e-12);
     EXPECT_NEAR(uv.y, 1.0, 1e-12);
+    uv = spot.PatternCoordinates(spot.Position + d * (spot.Direction + t * right));
+    EXPECT_NEAR(uv.x, 0.75, 1e-12);
   }
-  EXPECT_FALSE(spot.PatternCoordinates(spot.Position - spot.Direction, uv)) << "behind the spot";
-  EXPECT_EQ(spot.PatternAt(spot.Position - spot.Direction), glm::dvec3(0.0));
+  // Behind the spot: far out on the side the point lies, so that the edge continues.
+  uv = spot.PatternCoordinates(spot.Position - spot.Direction + 0.1 * right);
+  EXPECT_GT(uv.x, 1e3);
+  EXPECT_NEAR(glm::length(spot.PatternAt(spot.Position - spot.Direction + 0.1 * right) -
+                spot.Pattern->Sample({ 1.0, 0.5 }, false)), 0.0, 1e-12);
   // A spot along Y takes +Z as up.
   spot.Direction = { 0, -1, 0 };
   spot.PatternFrame(right, up);
@@ -198,10 +201,9 @@ TEST(LightPattern, DirectionalTilesAlongItsLightRays)
   sun.PatternWidth = 2.0;
   glm::dvec3 right, up;
   sun.PatternFrame(right, up);
-  glm::dvec2 uv;
-  ASSERT_TRUE(sun.PatternCoordinates(sun.PatternCenter + 7.0 * sun.Direction, uv));
+  glm::dvec2 uv = sun.PatternCoordinates(sun.PatternCenter + 7.0 * sun.Direction);
   EXPECT_NEAR(glm::length(uv - glm::dvec2(0.5)), 0.0, 1e-14) << "constant along a light ray";
-  ASSERT_TRUE(sun.PatternCoordinates(sun.PatternCenter + 0.5 * right + 0.25 * up, uv));
+  uv = sun.PatternCoordinates(sun.PatternCenter + 0.5 * right + 0.25 * up);
   EXPECT_NEAR(uv.x, 0.75, 1e-14);
   EXPECT_NEAR(uv.y, 0.75, 1e-14) << "a height of half the width";
   EXPECT_NEAR(glm::length(sun.PatternAt(sun.PatternCenter + 2.0 * right) -

@@ -133,7 +133,8 @@ target_link_libraries(TestPositionalLights PRIVATE pssScenes PSS::RenderingScatt
 vtk_module_autoinit(TARGETS TestPositionalLights MODULES VTK::RenderingOpenGL2)
 # Ray marching against the core, measured 0.0069 (a 30-degree spot: its hard cone edge is
 # first order for the midpoint rule), 0.00019 (an 80-degree spot), 0.00004 (a point light);
-# the prefiltered pass at its defaults against 4096 steps, 0.053, 0.025, 0.0088.
+# the prefiltered pass at its defaults against 4096 steps, 0.050, 0.022, 0.0088 (0.053,
+# 0.025, 0.0088 before the pieces took the reference ray's weights, pssPrefixSums).
 # A point light with VTK's default attenuation (1, 0, 0), as ParaView's Light Inspector makes
 # it: 0.00004 and 0.045.
 foreach (case spot:0.0105:0.08 wide-spot:0.0003:0.038 point:0.0001:0.013 point-unattenuated:0.0001:0.068)
@@ -143,6 +144,25 @@ foreach (case spot:0.0105:0.08 wide-spot:0.0003:0.038 point:0.0001:0.013 point-u
   list(GET parts 2 prefiltered)
   add_test(NAME Rendering.PositionalLight.${light}
     COMMAND TestPositionalLights ${light} ${bound} ${prefiltered})
+endforeach ()
+
+# Light patterns (issue 12, gobos): both passes against the core where unshadowed, the
+# prefiltered pass against ray marching over the spheres (TestLightPatterns.cxx). Measured:
+# unshadowed, ray marching 0.00003 and 0.0095 (the spot's hard cone edge), the prefiltered
+# pass 0.011 and 0.0031; shadowed, the prefiltered pass 0.0124 and 0.042. Bounds about 1.5
+# times those.
+add_executable(TestLightPatterns TestLightPatterns.cxx)
+target_link_libraries(TestLightPatterns PRIVATE pssScenes PSS::RenderingScattering
+  PSS::FiltersScattering VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
+  VTK::CommonDataModel VTK::FiltersSources VTK::opengl)
+vtk_module_autoinit(TARGETS TestLightPatterns MODULES VTK::RenderingOpenGL2)
+foreach (case directional:0.017:0.019 spot:0.015:0.063)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 light)
+  list(GET parts 1 bound)
+  list(GET parts 2 prefiltered)
+  add_test(NAME Rendering.LightPattern.${light}
+    COMMAND TestLightPatterns ${light} ${bound} ${prefiltered})
 endforeach ()
 
 # Several lights at once (issue 12): contributions add, a light that is off costs nothing, a

@@ -217,9 +217,10 @@ int main(int argc, char* argv[])
     }
     Check(error <= prefilteredBound, "within the bound of the reference");
     // For the 30-degree spot the error is the method's band limit and the ringing
-    // suppression's bias: 0.053 at M 16, 0.013 at M 64 without suppression. The wider lights
-    // keep a floor that M does not lower (0.025 -> 0.018, 0.0088 -> 0.0082): the factorisation
-    // and the resampling of the cube faces (docs/status.md).
+    // suppression's bias: 0.050 at M 16, 0.0067 at M 64 without suppression (the 80-degree
+    // spot 0.022 and 0.0049). The point lights keep a floor that M does not lower (0.0088 ->
+    // 0.0081, 0.045 -> 0.045): the factorisation and the resampling of the cube faces
+    // (docs/status.md).
     prefiltered->SetNumberOfCoefficients(64);
     prefiltered->RingingSuppressionOff();
     const double error64 = RelativeError(p.Render(), reference);

@@ -1,0 +1,327 @@
+// Light patterns (gobos, Sec. 6.2; issue 12): a spot's slide or a directional light's tiling
+// weights the light along each light ray, per colour channel. The ray-marched pass against
+// the core's exact integral where nothing shadows (pss::UnshadowedInScattering with the
+// pattern), the prefiltered pass against both, the pattern's semantics (a uniform colour
+// scales the channels of the image without one; a light's own LIGHT_TEXTURE key overrides
+// the pass's LightTexture), and the messages for what cannot be used.
+// Usage: TestLightPatterns directional|spot BOUND PREFILTERED_BOUND
+//   BOUND: on the relative RMSE of both passes against the core where unshadowed;
+//   PREFILTERED_BOUND: on the prefiltered pass's relative RMSE against 4096 steps, shadowed.
+#include "pssTestRendering.h"
+#include "vtkPrefilteredScatteringPass.h"
+#include "vtkRayMarchedScatteringPass.h"
+
+#include "vtkActor.h"
+#include "vtkInformation.h"
+#include "vtkPlaneSource.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "LightShadowProjection.h"
+#include "SceneLight.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+using namespace pss::test;
+
+namespace
+{
+bool Spot = false;
+
+/// A 64 x 32 RGB image whose channels differ: red stripes, a green ramp up, a blue ramp
+/// across.
+vtkSmartPointer<vtkImageData> StripedPattern()
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(64, 32, 1);
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(64 * 32);
+  for (int j = 0; j < 32; ++j)
+  {
+    for (int i = 0; i < 64; ++i)
+    {
+      rgb->SetTuple3(j * 64 + i, (i / 8) % 2 ? 255 : 40, 255 * j / 31, 255 - 255 * i / 63);
+    }
+  }
+  image->GetPointData()->SetScalars(rgb);
+  return image;
+}
+
+/// A one-pixel image of the colour (r, g, b), in float.
+vtkSmartPointer<vtkImageData> UniformPattern(double r, double g, double b)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(1, 1, 1);
+  vtkNew<vtkFloatArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  rgb->InsertNextTuple3(r, g, b);
+  image->GetPointData()->SetScalars(rgb);
+  return image;
+}
+
+/// The view's light: a spot from above (30 degrees, with falloff), or the directional one.
+void MakeLight(ScatteringView& v)
+{
+  vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
+  light->SetIntensity(3.0);
+  if (!Spot)
+  {
+    return;
+  }
+  light->PositionalOn();
+  light->SetPosition(0.5, 4.5, 0.5);
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  light->SetConeAngle(30.0);
+  light->SetExponent(1.0);
+  light->SetAttenuationValues(0.2, 0.0, 0.1);
+}
+
+/// A ground plane under the empty view's camera: rays end on it, nothing shadows the medium.
+void AddGround(ScatteringView& v)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-6, 0, -6);
+  plane->SetPoint1(6, 0, -6);
+  plane->SetPoint2(-6, 0, 6);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  v.Renderer->AddActor(actor);
+}
+
+/// The core's exact unshadowed in-scattering of the patterned light for every pixel of the
+/// last captured frame, the pattern placed as the pass places it.
+vtkSmartPointer<vtkImageData> CoreImage(ScatteringView& v, vtkScatteringPass* pass, vtkImageData* pattern)
+{
+  int size[2];
+  v.Capture->GetSize(size);
+  vtkCamera* camera = v.Renderer->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> clipToWorld;
+  clipToWorld->DeepCopy(camera->GetCompositeProjectionTransformMatrix(double(size[0]) / size[1], -1, 1));
+  clipToWorld->Invert();
+  pss::SceneLight light =
+    vtkScatteringGeometry::GetSceneLight(vtkScatteringGeometry::FindScatteringLight(v.Renderer));
+  auto core = std::make_shared<pss::LightPattern>();
+  int dims[3];
+  pattern->GetDimensions(dims);
+  core->Width = dims[0];
+  core->Height = dims[1];
+  vtkDataArray* scalars = pattern->GetPointData()->GetScalars();
+  const double scale = scalars->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      core->Rgb.push_back(float(scale * scalars->GetComponent(i, c)));
+    }
+  }
+  light.Pattern = core;
+  double bounds[6];
+  v.Renderer->ComputeVisiblePropBounds(bounds);
+  pss::PlaceDirectionalPattern(light,
+    vtkScatteringGeometry::GetCameraFrustum(camera, double(size[0]) / size[1]), bounds,
+    pass->GetLightTextureWidth());
+  const glm::dvec3 eye(camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2]);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfComponents(3);
+  values->SetNumberOfTuples(vtkIdType(size[0]) * size[1]);
+  for (int y = 0; y < size[1]; ++y)
+  {
+    for (int x = 0; x < size[0]; ++x)
+    {
+      const vtkIdType i = vtkIdType(y) * size[0] + x;
+      const double depth = v.Capture->GetDepth()->GetValue(i);
+      double ndc[4] = { 2.0 * (x + 0.5) / size[0] - 1.0, 2.0 * (y + 0.5) / size[1] - 1.0,
+        2.0 * depth - 1.0, 1.0 };
+      double world[4];
+      clipToWorld->MultiplyPoint(ndc, world);
+      const glm::dvec3 ray = glm::dvec3(world[0], world[1], world[2]) / world[3] - eye;
+      const double s = glm::length(ray);
+      const glm::dvec3 l = pss::UnshadowedInScattering(light, eye, ray / s, s,
+        pass->GetEffectiveExtinction(), pass->GetAnisotropy(), 1e-7);
+      values->SetTuple3(i, l.x, l.y, l.z);
+    }
+  }
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(size[0], size[1], 1);
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+/// The mean of one channel.
+double ChannelMean(vtkImageData* image, int c)
+{
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    sum += a->GetComponent(i, c);
+  }
+  return sum / double(a->GetNumberOfTuples());
+}
+
+/// rms(image_c - factor_c reference_c) / rms(reference) over the three channels.
+double ScaledError(vtkImageData* image, vtkImageData* reference, const double factor[3])
+{
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  vtkDataArray* b = reference->GetPointData()->GetScalars();
+  double error = 0.0, norm = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = a->GetComponent(i, c) - factor[c] * b->GetComponent(i, c);
+      error += d * d;
+      norm += b->GetComponent(i, c) * b->GetComponent(i, c);
+    }
+  }
+  return norm > 0.0 ? std::sqrt(error / norm) : 1.0;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const std::string which = argc > 1 ? argv[1] : "";
+  const double bound = argc > 2 ? std::atof(argv[2]) : 0.0;
+  const double prefilteredBound = argc > 3 ? std::atof(argv[3]) : 0.0;
+  if ((which != "spot" && which != "directional") || !(bound > 0.0) || !(prefilteredBound > 0.0))
+  {
+    std::fprintf(stderr, "usage: TestLightPatterns directional|spot BOUND PREFILTERED_BOUND\n");
+    return 2;
+  }
+  Spot = which == "spot";
+  vtkSmartPointer<vtkImageData> stripes = StripedPattern();
+  vtkNew<EventCounter> events;
+
+  // 1. Unshadowed (a ground plane under the light): both passes against the core.
+  {
+    vtkNew<vtkRayMarchedScatteringPass> pass;
+    events->Observe(pass);
+    ScatteringView v;
+    v.Setup("", pass, 160, 90);
+    AddGround(v);
+    MakeLight(v);
+    pass->ScatteringOnlyOn();
+    pass->ShadowsOff();
+    pass->SetStepCount(1024);
+    pass->SetAnisotropy(0.3);
+    pass->SetLightTexture(stripes);
+    vtkSmartPointer<vtkImageData> gpu = v.Render();
+    Check(Finite(gpu) && GLErrors(v.Window) == 0, "finite, no GL error");
+    vtkSmartPointer<vtkImageData> core = CoreImage(v, pass, stripes);
+    pass->SetLightTexture(nullptr);
+    vtkSmartPointer<vtkImageData> plain = v.Render();
+    const double error = RelativeError(gpu, core);
+    const double change = RelativeError(plain, gpu);
+    std::printf("%s, unshadowed, ray marched: relative RMSE %.5f against the core (bound %.5f); "
+                "the pattern changes the image by %.3f; channel means %.4g %.4g %.4g (core %.4g "
+                "%.4g %.4g)\n",
+      which.c_str(), error, bound, change, ChannelMean(gpu, 0), ChannelMean(gpu, 1),
+      ChannelMean(gpu, 2), ChannelMean(core, 0), ChannelMean(core, 1), ChannelMean(core, 2));
+    Check(error <= bound, "the march converges to the exact patterned integral");
+    Check(change > 0.2, "the pattern shows");
+    Check(std::abs(ChannelMean(core, 0) - ChannelMean(core, 1)) > 0.05 * ChannelMean(core, 0),
+      "its channels differ");
+
+    vtkNew<vtkPrefilteredScatteringPass> prefiltered;
+    events->Observe(prefiltered);
+    ScatteringView p;
+    p.Setup("", prefiltered, 160, 90);
+    AddGround(p);
+    MakeLight(p);
+    prefiltered->ScatteringOnlyOn();
+    prefiltered->SetAnisotropy(0.3);
+    prefiltered->SetLightTexture(stripes);
+    vtkSmartPointer<vtkImageData> composite = p.Render();
+    const double prefilteredError = RelativeError(composite, core);
+    std::printf("%s, unshadowed, prefiltered: relative RMSE %.5f against the core (bound %.5f)\n",
+      which.c_str(), prefilteredError, bound);
+    Check(Finite(composite) && GLErrors(p.Window) == 0, "prefiltered: finite, no GL error");
+    Check(prefilteredError <= bound, "the prefix sums carry the pattern");
+  }
+
+  // 2. Shadowed, over the spheres: the prefiltered pass against ray marching, both patterned;
+  //    a uniform colour scales the channels; a light's own key overrides the pass's texture.
+  {
+    vtkNew<vtkRayMarchedScatteringPass> pass;
+    events->Observe(pass);
+    ScatteringView v;
+    v.Setup("spheres", pass, 160, 90);
+    MakeLight(v);
+    pass->ScatteringOnlyOn();
+    pass->SetStepCount(4096);
+    pass->SetLightTexture(stripes);
+    vtkSmartPointer<vtkImageData> reference = v.Render();
+
+    vtkNew<vtkPrefilteredScatteringPass> prefiltered;
+    events->Observe(prefiltered);
+    ScatteringView p;
+    p.Setup("spheres", prefiltered, 160, 90);
+    MakeLight(p);
+    prefiltered->ScatteringOnlyOn();
+    // A directional light's pattern takes the reprojection (Auto): so does the image without.
+    prefiltered->SetRectificationToReprojection();
+    vtkSmartPointer<vtkImageData> plain = p.Render();
+    pass->SetLightTexture(nullptr);
+    const double plainError = RelativeError(plain, v.Render());
+    prefiltered->SetLightTexture(stripes);
+    vtkSmartPointer<vtkImageData> image = p.Render();
+    const double error = RelativeError(image, reference);
+    std::printf("%s, shadowed, prefiltered (M 16): relative RMSE %.5f against 4096 steps (bound "
+                "%.5f); without the pattern %.5f\n",
+      which.c_str(), error, prefilteredBound, plainError);
+    Check(Finite(image) && GLErrors(p.Window) == 0, "shadowed: finite, no GL error");
+    Check(error <= prefilteredBound, "within the bound of the reference");
+
+    const double factor[3] = { 1.0, 0.5, 0.25 };
+    prefiltered->SetLightTexture(UniformPattern(factor[0], factor[1], factor[2]));
+    const double uniform = ScaledError(p.Render(), plain, factor);
+    std::printf("%s, a uniform (1, 0.5, 0.25) pattern against the image without one, scaled: "
+                "%.6f\n", which.c_str(), uniform);
+    Check(uniform <= 2e-3, "a uniform pattern scales each channel");
+
+    vtkLight* light = vtkScatteringGeometry::FindScatteringLight(p.Renderer);
+    vtkSmartPointer<vtkImageData> red = UniformPattern(1.0, 0.0, 0.0);
+    light->GetInformation()->Set(vtkScatteringPass::LIGHT_TEXTURE(), red);
+    light->Modified();
+    const double one[3] = { 1.0, 0.0, 0.0 };
+    const double keyed = ScaledError(p.Render(), plain, one);
+    std::printf("%s, the light's own red pattern over the pass's: %.6f\n", which.c_str(), keyed);
+    Check(keyed <= 2e-3, "a light's LIGHT_TEXTURE overrides the pass's");
+    light->GetInformation()->Remove(vtkScatteringPass::LIGHT_TEXTURE());
+    light->Modified();
+
+    // What cannot be used: a volume (one error, the light scatters without it).
+    vtkNew<EventCounter> bad;
+    bad->Observe(prefiltered);
+    auto volume = vtkSmartPointer<vtkImageData>::New();
+    volume->SetDimensions(4, 4, 4);
+    volume->AllocateScalars(VTK_FLOAT, 3);
+    prefiltered->SetLightTexture(volume);
+    vtkSmartPointer<vtkImageData> without = p.Render();
+    p.Render();
+    std::printf("%s, a 3D light texture: %d errors (%s)\n", which.c_str(), bad->Errors, bad->Last.c_str());
+    Check(bad->Errors == 1, "one error for a 3D image");
+    Check(Finite(without) && RelativeError(without, plain) < 1e-6, "rendered without the pattern");
+    if (Spot)
+    {
+      // A point light cannot project one: a warning.
+      prefiltered->SetLightTexture(stripes);
+      light->SetConeAngle(120.0);
+      p.Render();
+      std::printf("point light: %d warnings (%s)\n", bad->Warnings, bad->Last.c_str());
+      Check(bad->Warnings == 1, "one warning for a point light's pattern");
+    }
+    events->Errors -= bad->Errors;
+    events->Warnings -= bad->Warnings;
+  }
+  Check(events->Errors == 0 && events->Warnings == 0, "no other VTK error or warning");
+  if (events->Errors || events->Warnings)
+  {
+    std::fprintf(stderr, "last message: %s\n", events->Last.c_str());
+  }
+  return Failures() != 0;
+}
