@@ -18,6 +18,7 @@
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkPointData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
@@ -65,10 +66,16 @@ const char* Usage = R"(usage: pss-render [flags]
   --light-exponent E         the spot's angular falloff cos^E, VTK's default 1
   --light-attenuation C0,C1,C2   1 / (C0 + C1 d + C2 d^2), VTK's default 1,0,0 (none);
                              0,0,1 is inverse-square
+  --light-texture FILE       a pattern the light projects into the medium (a gobo: any image
+                             OpenImageIO reads, one factor per colour channel), for a spot (its
+                             cone across the image's shorter side) or a directional light
+                             (tiled, --light-texture-width wide); not for a point light
+  --light-texture-width W    a directional light's pattern width in world units (default: the
+                             diagonal of the scene's bounds)
   --add-light "TYPE key=value ..."   one more light (repeatable; up to 4 scatter): TYPE is
                              directional, spot or point; keys as the flags above without
-                             --light- (position focal-point cone-angle exponent attenuation),
-                             and direction, intensity, color, e.g.
+                             --light- (position focal-point cone-angle exponent attenuation
+                             texture), and direction, intensity, color, e.g.
                              --add-light "spot position=2.5,3.5,6 focal-point=0,0,0 cone-angle=30 intensity=50"
   --optical-depth T          the medium relative to the scene: optical depth T from the eye to
                              the farthest corner of the visible bounds (the pass's default
@@ -348,8 +355,9 @@ bool BuildMeshScene(const std::string& file, vtkRenderer* renderer, pss::scenes:
 
 /**
  * Sets @p light from a type (directional, spot, point) and the settings of the --light-* flags
- * or of an --add-light, by key: position, focal-point, cone-angle, exponent, attenuation, and
- * for --add-light also direction (directional: the way it travels), intensity, color.
+ * or of an --add-light, by key: position, focal-point, cone-angle, exponent, attenuation,
+ * texture (an image file, the light's vtkScatteringPass::LIGHT_TEXTURE), and for --add-light
+ * also direction (directional: the way it travels), intensity, color.
  * @p prefix names them in errors ("--light-" or "--add-light ").
  */
 void ConfigureLight(vtkLight* light, const std::string& type, const std::map<std::string, std::string>& keys,
@@ -361,7 +369,7 @@ void ConfigureLight(vtkLight* light, const std::string& type, const std::map<std
     throw BadFlag(where + type + ": expected directional, spot or point");
   }
   const std::vector<std::string> known = { "position", "focal-point", "cone-angle", "exponent",
-    "attenuation", "direction", "intensity", "color" };
+    "attenuation", "texture", "direction", "intensity", "color" };
   for (const auto& k : keys)
   {
     if (std::find(known.begin(), known.end(), k.first) == known.end() ||
@@ -381,6 +389,21 @@ void ConfigureLight(vtkLight* light, const std::string& type, const std::map<std
   {
     const std::vector<double> c = value("color", 3);
     light->SetColor(c[0], c[1], c[2]);
+  }
+  if (keys.count("texture"))
+  {
+    const double cone = keys.count("cone-angle") ? std::atof(keys.at("cone-angle").c_str()) : 0.0;
+    if (type == "point" || cone > 90.0)
+    {
+      throw BadFlag(prefix + "texture: a point light cannot project one (make it a spot)");
+    }
+    vtkNew<vtkImageData> image;
+    vtkNew<vtkScatteringImageIO> io;
+    if (!io->Read(keys.at("texture").c_str(), image))
+    {
+      throw BadFlag(prefix + "texture " + keys.at("texture") + ": cannot read the image");
+    }
+    light->GetInformation()->Set(vtkScatteringPass::LIGHT_TEXTURE(), image);
   }
   if (type == "directional")
   {
@@ -463,7 +486,7 @@ int main(int argc, char* argv[])
     "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames",
     "--rectification", "--rectified-map", "--preset", "--scene-scale", "--light-type",
     "--light-position", "--light-focal-point", "--light-cone-angle", "--light-exponent",
-    "--light-attenuation" };
+    "--light-attenuation", "--light-texture", "--light-texture-width" };
   const std::vector<std::string> switches = { "--no-ringing-suppression", "--scattering-only",
     "--timing", "--help", "--no-shadows", "--parallel-projection" };
   try
@@ -590,7 +613,7 @@ int main(int argc, char* argv[])
     // The light's type and positional settings (--light-*), then any further lights
     // (--add-light "TYPE key=value ...", the same keys), through one function.
     std::map<std::string, std::string> mainKeys;
-    for (const char* key : { "position", "focal-point", "cone-angle", "exponent", "attenuation" })
+    for (const char* key : { "position", "focal-point", "cone-angle", "exponent", "attenuation", "texture" })
     {
       if (has(("--light-" + std::string(key)).c_str()))
       {
@@ -669,6 +692,10 @@ int main(int argc, char* argv[])
     if (has("--scattering-scale"))
       setChecked("--scattering-scale", number("--scattering-scale"),
         [&](double v) { scattering->SetScatteringScale(v); }, [&] { return scattering->GetScatteringScale(); });
+    if (has("--light-texture-width"))
+      setChecked("--light-texture-width", number("--light-texture-width"),
+        [&](double v) { scattering->SetLightTextureWidth(v); },
+        [&] { return scattering->GetLightTextureWidth(); });
     scattering->SetScatteringOnly(has("--scattering-only"));
 
     const bool isPrefiltered = method == "prefiltered";

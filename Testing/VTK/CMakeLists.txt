@@ -60,10 +60,13 @@ add_executable(TestScatteringRegression TestScatteringRegression.cxx)
 target_link_libraries(TestScatteringRegression PRIVATE pssScenes PSS::RenderingScattering
   PSS::FiltersScattering VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore)
 vtk_module_autoinit(TARGETS TestScatteringRegression MODULES VTK::RenderingOpenGL2)
+target_compile_definitions(TestScatteringRegression PRIVATE
+  PSS_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
 set(pss_baselines ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline)
 set(pss_test_temp ${CMAKE_BINARY_DIR}/Testing/Temporary)
 file(MAKE_DIRECTORY ${pss_test_temp})
-foreach (case scaffold spheres colonnade forest spheres-raymarch chain spheres-spot spheres-point)
+foreach (case scaffold spheres colonnade forest spheres-raymarch chain spheres-spot spheres-point
+    spheres-gobo)
   add_test(NAME Rendering.Regression.${case}
     COMMAND TestScatteringRegression ${case} ${pss_baselines}/TestScatteringRegression-${case}.png
       ${pss_test_temp})

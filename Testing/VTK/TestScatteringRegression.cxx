@@ -1,7 +1,8 @@
 // Regression images of the passes as users chain them, at the pass's defaults:
 //   TestScatteringRegression CASE BASELINE.png TEMPDIR
 // CASE is a built-in scene (prefiltered pass), "spheres-raymarch" (the reference pass),
-// "spheres-spot" and "spheres-point" (VTK's positional lights), or "chain" (the spheres scene
+// "spheres-spot" and "spheres-point" (VTK's positional lights), "spheres-gobo" (the spot
+// projecting Testing/Data/gobo-window.png), or "chain" (the spheres scene
 // with vtkSSAOPass as the pass's delegate). FXAA after the pass is
 // tested in TestPassRobustness without an image: vtkOpenGLFXAAPass renders black on Mesa
 // llvmpipe with both VTKs, with or without our pass (docs/decisions.md). The verdict is
@@ -11,11 +12,13 @@
 #include "pssTestCheck.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkScatteringGeometry.h"
+#include "vtkScatteringImageIO.h"
 #include "vtkRayMarchedScatteringPass.h"
 
 #include "vtkNew.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkRenderStepsPass.h"
+#include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkRenderWindow.h"
 #include "vtkSSAOPass.h"
@@ -33,7 +36,8 @@ int main(int argc0, char* argv0[])
   }
   const std::string name = argv0[1], baseline = argv0[2], tempDir = argv0[3];
   const bool chain = name == "chain";
-  const bool spot = name == "spheres-spot", point = name == "spheres-point";
+  const bool gobo = name == "spheres-gobo";
+  const bool spot = name == "spheres-spot" || gobo, point = name == "spheres-point";
   const std::string scene = chain || spot || point || name == "spheres-raymarch" ? "spheres" : name;
 
   vtkNew<vtkOpenGLRenderer> renderer;
@@ -71,6 +75,17 @@ int main(int argc0, char* argv0[])
   else
   {
     scattering = vtkSmartPointer<vtkPrefilteredScatteringPass>::New();
+  }
+  if (gobo)
+  {
+    vtkNew<vtkImageData> pattern;
+    vtkNew<vtkScatteringImageIO> io;
+    if (!io->Read(PSS_TEST_DATA "/gobo-window.png", pattern))
+    {
+      std::fprintf(stderr, "FAILED: cannot read the light pattern\n");
+      return 1;
+    }
+    scattering->SetLightTexture(pattern);
   }
   // The pass's defaults (issue 10): the medium relative to the scene, the composite on VTK's
   // shading scale. These images are what a user sees first.
