@@ -551,11 +551,13 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   Resources& gl = *this->GL;
   const int columns = this->LastShadowMapSize[0], rows = this->LastShadowMapSize[1];
   const int layers = this->NumberOfCoefficients / 2;
-  // A light pattern: a set of layers per colour channel and the pattern's own average.
+  // A light pattern: a set of layers per colour channel (one for a grey pattern) and the
+  // pattern's own average.
   const bool patterned = frame.Light.HasPattern();
-  this->LastFramePatterned = patterned;
+  const int channels = patterned ? pss::gl::LightPatternTexture::Channels(*frame.Light.Pattern) : 1;
+  this->LastFramePatternChannels = patterned ? channels : 0;
   std::string error;
-  if (!gl.FilteredBasis.Allocate(columns, rows, patterned ? 3 * layers + 1 : layers,
+  if (!gl.FilteredBasis.Allocate(columns, rows, patterned ? channels * layers + 1 : layers,
         pss::gl::FilteredBasisInternalFormat(this->StoragePrecision), error))
   {
     vtkErrorMacro("cannot allocate the filtered-basis textures: " << error
@@ -721,7 +723,9 @@ bool vtkPrefilteredScatteringPass::ReadFilteredBasis(pss::FilteredBasis& out)
   out.Columns = tex.Width();
   out.Rows = tex.Height();
   // With a light pattern, the first channel's layers.
-  const int basisLayers = this->LastFramePatterned ? (tex.Layers() - 1) / 3 : tex.Layers();
+  const int basisLayers = this->LastFramePatternChannels > 0
+    ? (tex.Layers() - 1) / this->LastFramePatternChannels
+    : tex.Layers();
   out.Coefficients = 2 * basisLayers;
   out.Regions = pss::RegionStarts(out.Columns, this->NumberOfRegions);
   const int n = 2 * out.Coefficients;

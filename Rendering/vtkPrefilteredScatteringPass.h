@@ -249,7 +249,7 @@ private:
   bool LastFrameLinear = false;
   bool LastFrameParallel = false;
   bool LastFramePositional = false;
-  bool LastFramePatterned = false;
+  int LastFramePatternChannels = 0; ///< 0: no pattern; 1 (grey) or 3
   bool RowAnglesBound = false;
   /// Stage 1 rendered the rectified map itself (linear, parallel): no resampling stage.
   bool RenderedDirectly() const

@@ -68,6 +68,7 @@ std::shared_ptr<const LightPattern> LightPatternTexture::FromImage(
   {
     warning = "the light texture has negative values: clamped to 0";
   }
+  pattern->Grey = pattern->IsGrey();
   this->Source = image;
   this->SourceTime = image->GetMTime();
   this->Pattern = pattern;
@@ -170,7 +171,17 @@ double LightPatternTexture::TextureScale(const LightPattern& pattern)
 
 std::string LightPatternTexture::Define(const SceneLight& light)
 {
-  return light.HasPattern() ? "#define PSS_PATTERNED\n" : "";
+  if (!light.HasPattern())
+  {
+    return "";
+  }
+  return Channels(*light.Pattern) == 1 ? "#define PSS_PATTERNED\n#define PSS_PATTERN_GREY\n"
+                                       : "#define PSS_PATTERNED\n";
+}
+
+int LightPatternTexture::Channels(const LightPattern& pattern)
+{
+  return pattern.Grey ? 1 : 3;
 }
 
 } // namespace gl

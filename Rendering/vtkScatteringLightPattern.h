@@ -63,7 +63,9 @@ public:
   /// What the texture's values are divided by (the largest value where that is above 1):
   /// the filtered basis is stored in [-1, 1]; the composite multiplies it back.
   static double TextureScale(const LightPattern& pattern);
-  /// "#define PSS_PATTERNED\n" where @p light has a pattern, else "".
+  /// The channels the stages carry for @p pattern: 1 for a grey one, else 3.
+  static int Channels(const LightPattern& pattern);
+  /// "#define PSS_PATTERNED\n" (and PSS_PATTERN_GREY for a grey pattern) where @p light has a pattern, else "".
   static std::string Define(const SceneLight& light);
 
 private:

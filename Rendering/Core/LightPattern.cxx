@@ -52,4 +52,16 @@ double LightPattern::Max() const
   return this->Rgb.empty() ? 1.0 : double(*std::max_element(this->Rgb.begin(), this->Rgb.end()));
 }
 
+bool LightPattern::IsGrey() const
+{
+  for (size_t i = 0; i + 2 < this->Rgb.size(); i += 3)
+  {
+    if (this->Rgb[i] != this->Rgb[i + 1] || this->Rgb[i] != this->Rgb[i + 2])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 } // namespace pss

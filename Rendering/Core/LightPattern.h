@@ -27,6 +27,9 @@ struct LightPattern
   int Height = 0;
   /// Width * Height RGB triples, row by row from the bottom (VTK's image order).
   std::vector<float> Rgb;
+  /// Every texel has r = g = b, so that one channel carries it (IsGrey, kept here so that a
+  /// frame need not look at every texel).
+  bool Grey = false;
 
   bool IsEmpty() const { return this->Width <= 0 || this->Height <= 0; }
   /// Height / Width: the image's v extent for a u extent of 1.
@@ -37,6 +40,8 @@ struct LightPattern
   glm::dvec3 Mean() const;
   /// The largest value of any channel (1 for an empty pattern).
   double Max() const;
+  /// True if every texel has equal channels: one channel carries it.
+  bool IsGrey() const;
 };
 
 } // namespace pss

@@ -105,7 +105,7 @@ pssValue pssVisibility(vec4 a[PSS_LAYERS], float u, float row, float begin, floa
 {
   float at = clamp(u - 0.5, begin + 0.5, end - 0.5);
   vec2 uv = vec2(at / float(pssColumns), row);
-#ifdef PSS_PATTERNED
+#if defined(PSS_PATTERNED) && !defined(PSS_PATTERN_GREY)
   bound = texture(pssFilteredBasis, vec3(uv, float(3 * PSS_LAYERS))).rgb;
   vec3 v = 0.5 * bound;
   for (int l = 0; l < PSS_LAYERS; ++l)
@@ -116,8 +116,12 @@ pssValue pssVisibility(vec4 a[PSS_LAYERS], float u, float row, float begin, floa
     }
   }
 #else
+#ifdef PSS_PATTERNED
+  bound = texture(pssFilteredBasis, vec3(uv, float(PSS_LAYERS))).r; // a grey pattern's average
+#else
   bound = 1.0;
-  float v = 0.5;
+#endif
+  float v = 0.5 * bound;
   for (int l = 0; l < PSS_LAYERS; ++l)
   {
     v += dot(a[l], texture(pssFilteredBasis, vec3(uv, float(l))));

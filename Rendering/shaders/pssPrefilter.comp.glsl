@@ -4,8 +4,9 @@
 // (ScatteringOracle PrefilterRow). Sums are kept in fp32 whatever the storage precision.
 // PSS_LAYERS (M/2) and PSS_IMAGE_FORMAT are defined by the pass. With a light pattern
 // (PSS_PATTERNED, Sec. 6.2) each texel's basis is weighted by the pattern on its light ray, one
-// set of layers per colour channel (layer l + c PSS_LAYERS), and layer 3 PSS_LAYERS holds the
-// running average of the pattern itself (the constant term of the series).
+// set of layers per colour channel (layer l + c PSS_LAYERS; one set for a grey pattern), and the
+// layer after them holds the running average of the pattern itself (the constant term of the
+// series).
 layout(local_size_x = 64) in;
 // The rectified shadow map: the R32F texture of the reprojection, or the depth texture the
 // linear rectification rendered directly (both read texel by texel).
@@ -26,7 +27,7 @@ layout(std430, binding = 3) readonly buffer pssRowLines
 {
   vec4 pssRowLine[];
 };
-const int pssChannels = 3;
+const int pssChannels = pssPatternChannels;
 #else
 const int pssChannels = 1;
 #endif
@@ -66,19 +67,19 @@ void main()
     float tCur = pssFormDistance(ray, float(i + 1));
     float share = pssTexelShare(tStart, tPrev, tCur, pssSigmaT);
 #ifdef PSS_PATTERNED
-    vec3 pattern = pssPatternAt(lineOrigin + 0.5 * (tPrev + tCur) * lineDirection);
-    patternAverage += (vec4(pattern, 0.0) - patternAverage) * share;
-    imageStore(pssFilteredBasis, ivec3(i, row, 3 * PSS_LAYERS), patternAverage);
+    pssValue pattern = pssPatternAt(lineOrigin + 0.5 * (tPrev + tCur) * lineDirection);
+    patternAverage += (vec4(vec3(pattern), 0.0) - patternAverage) * share;
+    imageStore(pssFilteredBasis, ivec3(i, row, pssChannels * PSS_LAYERS), patternAverage);
 #endif
     for (int l = 0; l < PSS_LAYERS; ++l)
     {
       vec2 c = pssLayerFrequencies(l) * z;
       vec4 basis = vec4(sin(c.x), cos(c.x), sin(c.y), cos(c.y));
 #ifdef PSS_PATTERNED
-      for (int channel = 0; channel < 3; ++channel)
+      for (int channel = 0; channel < pssChannels; ++channel)
       {
         int layer = l + channel * PSS_LAYERS;
-        average[layer] += (pattern[channel] * basis - average[layer]) * share;
+        average[layer] += (pssPatternChannel(pattern, channel) * basis - average[layer]) * share;
         imageStore(pssFilteredBasis, ivec3(i, row, layer), average[layer]);
       }
 #else

@@ -150,6 +150,12 @@ TEST(LightPattern, SamplesAsOpenGLsLinearFilter)
   EXPECT_NEAR(p.Mean().x, 1.5 / 8.0, 1e-7);
   EXPECT_NEAR(p.Mean().y, 0.5 / 8.0, 1e-7);
   EXPECT_NEAR(p.Max(), 3.0 / 8.0, 1e-7);
+  EXPECT_FALSE(p.IsGrey());
+  pss::LightPattern grey;
+  grey.Width = 2;
+  grey.Height = 1;
+  grey.Rgb = { 0.25f, 0.25f, 0.25f, 1.0f, 1.0f, 1.0f };
+  EXPECT_TRUE(grey.IsGrey());
 }
 
 TEST(LightPattern, SpotProjectsItsImageOverTheCone)

@@ -24,7 +24,8 @@ add_test(NAME Plugin.UserScene
 set_tests_properties(Plugin.UserScene PROPERTIES PASS_REGULAR_EXPRESSION "TestPluginUserScene passed")
 add_test(NAME Plugin.Lights
   COMMAND ${PSS_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLights.py --plugin ${plugin}
-    --baseline-dir ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline --output-dir ${temp})
+    --baseline-dir ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline --output-dir ${temp}
+    --data-dir ${PROJECT_SOURCE_DIR}/Testing/Data)
 set_tests_properties(Plugin.Lights PROPERTIES PASS_REGULAR_EXPRESSION "TestPluginLights passed")
 add_test(NAME Plugin.GUI
   COMMAND ${PSS_PARAVIEW} --dr --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_create_view.py --exit)

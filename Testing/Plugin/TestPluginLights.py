@@ -11,6 +11,9 @@ Checks:
   medium dims ParaView's background everywhere and adds the spot's light in its cone only);
 - with the Sun on as well, both scatter: the spot adds its shaft to the Sun's image, and
   nothing outside its cone;
+- a light texture (LightTextureFileName, Testing/Data/gobo-window.png) colours the spot's
+  shaft and leaves the rest of the image alone; an unreadable file is refused and the view
+  renders without one;
 - the shaft and the contour's shadow match the baseline (mean absolute difference in 8-bit
   levels, as the other plugin tests).
 """
@@ -25,6 +28,7 @@ parser = argparse.ArgumentParser()
 parser.add_argument("--plugin", required=True)
 parser.add_argument("--baseline-dir", required=True)
 parser.add_argument("--output-dir", required=True)
+parser.add_argument("--data-dir", required=True)
 args = parser.parse_args()
 LoadPlugin(args.plugin, remote=False, ns=globals())
 W, H = 320, 180
@@ -87,6 +91,30 @@ added = (withSun[20:70, 0:90] - sunAlone[20:70, 0:90]).mean()
 outside = abs(withSun[140:180, 0:60] - sunAlone[140:180, 0:60]).mean()
 print("with the Sun on, the spot adds %.1f levels in its shaft and %.1f outside its cone" % (added, outside))
 assert added > 10.0 and outside < 2.0, (added, outside)
+
+# The light texture: the window's warm and cool panes and dark bars in the spot's shaft (the
+# Sun off, so that the spot is the first scattering light).
+view.SunEnabled = 0
+spot.Enable = 1
+Render(view)
+_, plain = shot("spot-again")
+view.LightTextureFileName = os.path.join(args.data_dir, "gobo-window.png")
+Render(view)
+_, patterned = shot("spot-gobo")
+inShaft = abs(patterned[20:70, 0:90] - plain[20:70, 0:90]).mean()
+outside = abs(patterned[140:180, 0:60] - plain[140:180, 0:60]).mean()
+# The panes' colours: the shaft's light is no longer the spot's white.
+light = (patterned[20:70, 0:90] - vacuum[20:70, 0:90]).reshape(-1, 3).mean(axis=0)
+white = (plain[20:70, 0:90] - vacuum[20:70, 0:90]).reshape(-1, 3).mean(axis=0)
+print("the light texture changes the shaft by %.1f levels, outside the cone by %.2f; the shaft's "
+      "light RGB %s, without it %s" % (inShaft, outside, light.round(1), white.round(1)))
+assert inShaft > 2.0 and outside < 0.5, (inShaft, outside)
+assert abs((light[2] - light[0]) - (white[2] - white[0])) > 1.0, (light, white)
+view.LightTextureFileName = os.path.join(args.output_dir, "no-such-image.png")
+Render(view)
+_, refused = shot("spot-refused")
+assert abs(refused - plain).mean() < 0.05, "an unreadable texture: the view renders without one"
+view.LightTextureFileName = ""
 
 baseline = os.path.join(args.baseline_dir, os.path.basename(path))
 if not os.path.exists(baseline):

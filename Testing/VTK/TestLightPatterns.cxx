@@ -49,6 +49,25 @@ vtkSmartPointer<vtkImageData> StripedPattern()
   return image;
 }
 
+/// The striped pattern's red channel as grey, in float; with @p tint, its blue channel a
+/// millionth larger, so that it is not grey (three channels carry it).
+vtkSmartPointer<vtkImageData> GreyPattern(bool tint)
+{
+  vtkSmartPointer<vtkImageData> stripes = StripedPattern();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(64, 32, 1);
+  vtkNew<vtkFloatArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(64 * 32);
+  for (vtkIdType i = 0; i < 64 * 32; ++i)
+  {
+    const double v = stripes->GetPointData()->GetScalars()->GetComponent(i, 0) / 255.0;
+    rgb->SetTuple3(i, v, v, tint ? v * (1.0 + 1e-6) + 1e-7 : v);
+  }
+  image->GetPointData()->SetScalars(rgb);
+  return image;
+}
+
 /// A one-pixel image of the colour (r, g, b), in float.
 vtkSmartPointer<vtkImageData> UniformPattern(double r, double g, double b)
 {
@@ -282,6 +301,15 @@ int main(int argc, char* argv[])
     std::printf("%s, a uniform (1, 0.5, 0.25) pattern against the image without one, scaled: "
                 "%.6f\n", which.c_str(), uniform);
     Check(uniform <= 2e-3, "a uniform pattern scales each channel");
+
+    // A grey pattern takes one channel instead of three: the same image either way.
+    prefiltered->SetLightTexture(GreyPattern(false));
+    vtkSmartPointer<vtkImageData> oneChannel = p.Render();
+    prefiltered->SetLightTexture(GreyPattern(true));
+    vtkSmartPointer<vtkImageData> threeChannels = p.Render();
+    const double channels = RelativeError(oneChannel, threeChannels);
+    std::printf("%s, a grey pattern through one channel against three: %.2e\n", which.c_str(), channels);
+    Check(channels <= 1e-4, "a grey pattern's one channel is the three channels' image");
 
     vtkLight* light = vtkScatteringGeometry::FindScatteringLight(p.Renderer);
     vtkSmartPointer<vtkImageData> red = UniformPattern(1.0, 0.0, 0.0);

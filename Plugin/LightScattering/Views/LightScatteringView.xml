@@ -167,6 +167,25 @@
         <Documentation>The sun's colour. Default white.</Documentation>
       </DoubleVectorProperty>
 
+      <StringVectorProperty name="LightTextureFileName" command="SetLightTextureFileName"
+          number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Hints>
+          <FileChooser extensions="png jpg jpeg tif tiff exr hdr" file_description="Images"/>
+        </Hints>
+        <Documentation>A pattern (a gobo) the first scattering light projects into the medium:
+          the Sun when it is on, else the first Light Inspector light (a spot, not a point
+          light). Any image OpenImageIO reads; one factor per colour channel; the surfaces'
+          shading does not show it. A spot's image covers its cone; the Sun's tiles the scene.
+          Default none.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="LightTextureWidth" command="SetLightTextureWidth"
+          number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The width of the Sun's pattern in world units. Default 0: the
+          diagonal of the scene's bounds (the image spans the scene once).</Documentation>
+      </DoubleVectorProperty>
+
       <PropertyGroup label="Light Scattering">
         <Property name="ScatteringMethod"/>
         <Property name="ExtinctionMode"/>
@@ -191,6 +210,10 @@
         <Property name="SunDirection"/>
         <Property name="SunIntensity"/>
         <Property name="SunColor"/>
+      </PropertyGroup>
+      <PropertyGroup label="Light Texture">
+        <Property name="LightTextureFileName"/>
+        <Property name="LightTextureWidth"/>
       </PropertyGroup>
     </RenderViewProxy>
   </ProxyGroup>

@@ -1,10 +1,14 @@
 #include "vtkPVLightScatteringView.h"
 
+#include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVSynchronizedRenderer.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
+#include "vtkScatteringImageIO.h"
+
+#include <string>
 
 vtkStandardNewMacro(vtkPVLightScatteringView);
 
@@ -127,6 +131,32 @@ void vtkPVLightScatteringView::SetSunIntensity(double intensity)
 void vtkPVLightScatteringView::SetSunColor(double r, double g, double b)
 {
   this->Sun->SetColor(r, g, b);
+}
+
+void vtkPVLightScatteringView::SetLightTextureFileName(const char* fileName)
+{
+  vtkImageData* pattern = nullptr;
+  if (fileName && *fileName)
+  {
+    vtkNew<vtkScatteringImageIO> io;
+    if (io->Read(fileName, this->LightTexture))
+    {
+      this->LightTexture->Modified();
+      pattern = this->LightTexture;
+    }
+    else
+    {
+      vtkErrorMacro("cannot read the light texture '" << fileName << "': the light projects none");
+    }
+  }
+  this->Prefiltered->SetLightTexture(pattern);
+  this->RayMarched->SetLightTexture(pattern);
+}
+
+void vtkPVLightScatteringView::SetLightTextureWidth(double width)
+{
+  this->Prefiltered->SetLightTextureWidth(width);
+  this->RayMarched->SetLightTextureWidth(width);
 }
 
 void vtkPVLightScatteringView::PrintSelf(ostream& os, vtkIndent indent)

@@ -16,6 +16,7 @@
 #include "vtkNew.h"                       // for members
 #include "vtkPVRenderView.h"
 
+class vtkImageData;
 class vtkLight;
 class vtkPrefilteredScatteringPass;
 class vtkRayMarchedScatteringPass;
@@ -70,6 +71,18 @@ public:
   void SetSunColor(double r, double g, double b);
   ///@}
 
+  ///@{
+  /**
+   * A pattern projected by the first scattering light (the Sun when it is on, else the first
+   * Light Inspector light; a spot or the Sun, not a point light): an image file that
+   * OpenImageIO reads, on the machine that renders (vtkScatteringPass::LightTexture). An empty
+   * name removes it; a file that cannot be read is an error and removes it.
+   */
+  void SetLightTextureFileName(const char* fileName);
+  /// The width of the Sun's pattern in world units; 0: the scene's bounds' diagonal.
+  void SetLightTextureWidth(double width);
+  ///@}
+
 protected:
   vtkPVLightScatteringView();
   ~vtkPVLightScatteringView() override;
@@ -81,6 +94,7 @@ private:
   vtkNew<vtkPrefilteredScatteringPass> Prefiltered;
   vtkNew<vtkRayMarchedScatteringPass> RayMarched;
   vtkNew<vtkLight> Sun;
+  vtkNew<vtkImageData> LightTexture;
   int ScatteringMethod = 0;
 };
 
