@@ -118,9 +118,6 @@ vtkSmartPointer<vtkImageData> CoreImage(ScatteringView& v, vtkScatteringPass* pa
   int size[2];
   v.Capture->GetSize(size);
   vtkCamera* camera = v.Renderer->GetActiveCamera();
-  vtkNew<vtkMatrix4x4> clipToWorld;
-  clipToWorld->DeepCopy(camera->GetCompositeProjectionTransformMatrix(double(size[0]) / size[1], -1, 1));
-  clipToWorld->Invert();
   pss::SceneLight light =
     vtkScatteringGeometry::GetSceneLight(vtkScatteringGeometry::FindScatteringLight(v.Renderer));
   auto core = std::make_shared<pss::LightPattern>();
@@ -143,31 +140,7 @@ vtkSmartPointer<vtkImageData> CoreImage(ScatteringView& v, vtkScatteringPass* pa
   pss::PlaceDirectionalPattern(light,
     vtkScatteringGeometry::GetCameraFrustum(camera, double(size[0]) / size[1]), bounds,
     pass->GetLightTextureWidth());
-  const glm::dvec3 eye(camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2]);
-  vtkNew<vtkFloatArray> values;
-  values->SetNumberOfComponents(3);
-  values->SetNumberOfTuples(vtkIdType(size[0]) * size[1]);
-  for (int y = 0; y < size[1]; ++y)
-  {
-    for (int x = 0; x < size[0]; ++x)
-    {
-      const vtkIdType i = vtkIdType(y) * size[0] + x;
-      const double depth = v.Capture->GetDepth()->GetValue(i);
-      double ndc[4] = { 2.0 * (x + 0.5) / size[0] - 1.0, 2.0 * (y + 0.5) / size[1] - 1.0,
-        2.0 * depth - 1.0, 1.0 };
-      double world[4];
-      clipToWorld->MultiplyPoint(ndc, world);
-      const glm::dvec3 ray = glm::dvec3(world[0], world[1], world[2]) / world[3] - eye;
-      const double s = glm::length(ray);
-      const glm::dvec3 l = pss::UnshadowedInScattering(light, eye, ray / s, s,
-        pass->GetEffectiveExtinction(), pass->GetAnisotropy(), 1e-7);
-      values->SetTuple3(i, l.x, l.y, l.z);
-    }
-  }
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(size[0], size[1], 1);
-  image->GetPointData()->SetScalars(values);
-  return image;
+  return pss::test::CoreImage(v, light, pass->GetEffectiveExtinction(), pass->GetAnisotropy(), 1e-7);
 }
 
 /// The mean of one channel.
