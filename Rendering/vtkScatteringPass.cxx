@@ -479,14 +479,14 @@ void vtkScatteringPass::DiagnoseMedium(const FrameInput& frame)
 void vtkScatteringPass::Composite(const FrameInput& frame)
 {
   vtkOpenGLState* state = this->Context->GetState();
-  // Rebuilt only when the subclass's part changes (M, the method); the common parts are fixed.
+  // Rebuilt only when the subclass's part (M, the method) or the light pattern's define
+  // changes; the common parts are fixed.
   // A medium that only absorbs needs no fraction: none of the subclass's textures (whose
   // samplers would otherwise share unit 0 with the scene's, an error at draw time).
   const std::string patternDefine = pss::gl::LightPatternTexture::Define(frame.Light);
-  const std::string fractionSource = patternDefine +
-    (frame.InScattering ? this->GetScatteredFractionSource()
-                        : "vec3 pssInScattered(vec3 origin, vec3 omega, float s) { return vec3(0.0); }\n");
-  if (this->CompositeQuad && fractionSource != this->CompositeSource)
+  const std::string fractionSource = frame.InScattering ? this->GetScatteredFractionSource()
+    : "vec3 pssInScattered(vec3 origin, vec3 omega, float s) { return vec3(0.0); }\n";
+  if (this->CompositeQuad && patternDefine + fractionSource != this->CompositeSource)
   {
     delete this->CompositeQuad;
     this->CompositeQuad = nullptr;
@@ -498,7 +498,7 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
       patternDefine + pssScatteringCommon + pssLightPattern + pssCompositeCommon + pssSceneLight +
         pssShadowFaces + fractionSource);
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", "  pssComposite(texCoord);\n");
-    this->CompositeSource = fractionSource;
+    this->CompositeSource = patternDefine + fractionSource;
     this->CompositeQuad = new vtkOpenGLQuadHelper(this->Context,
       vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), "");
   }

@@ -377,7 +377,7 @@ private:
   std::vector<vtkSmartPointer<vtkLightDepthMap>> ShadowFaces;
   std::unique_ptr<pss::gl::LightPatternTexture> Pattern;
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;
-  std::string CompositeSource; ///< GetScatteredFractionSource() of the composite built
+  std::string CompositeSource; ///< the pattern define and GetScatteredFractionSource() it was built with
   std::set<std::string> Warned; ///< WarnOnce's keys since WarnedAtMTime
   vtkMTimeType WarnedAtMTime = 0;
   double EffectiveExtinction = 0.0;
