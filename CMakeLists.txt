@@ -30,7 +30,7 @@ add_subdirectory(Rendering/Core)
 set(pss_vtk_components
   CommonCore CommonDataModel CommonMath
   FiltersCore FiltersGeometry FiltersSources
-  IOGeometry IOImage IOLegacy IOPLY IOXML
+  IOGeometry IOImage IOLegacy IOPLY IOXML ParallelCore
   CommonComputationalGeometry ImagingCore RenderingCore RenderingOpenGL2
   RenderingFreeType RenderingVolume RenderingVolumeOpenGL2 TestingRendering)
 

@@ -16,11 +16,13 @@ set(private_headers
   vtkScatteringDelegateTarget.h
   vtkScatteringFrameInput.h
   vtkScatteringGL.h
-  vtkScatteringLightPattern.h)
+  vtkScatteringLightPattern.h
+  vtkScatteringParallel.h)
 set(private_sources
   vtkScatteringDelegateTarget.cxx
   vtkScatteringGL.cxx
-  vtkScatteringLightPattern.cxx)
+  vtkScatteringLightPattern.cxx
+  vtkScatteringParallel.cxx)
 
 # Shaders live as files (shaders/*.glsl) and are embedded at build time as C strings named
 # after the file (pssPrefilter.comp.glsl -> const char* pssPrefilter).

@@ -13,6 +13,7 @@
 #include "vtkPropCollection.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
+#include "vtkScatteringParallel.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -128,6 +129,13 @@ int vtkLightDepthMap::Render(
   if (!depthClamp)
   {
     glDisable(GL_DEPTH_CLAMP);
+  }
+  if (drawProps)
+  {
+    // Under MPI each rank drew its own pieces: the map of all of them is the minimum
+    // (collective; every rank gets here alike, since drawProps and the decision to render
+    // come from global bounds and a global change count, vtkScatteringParallel.h).
+    this->ReducedBytes = pss::parallel::ReduceDepthMinimum(this->DepthTexture);
   }
   vtkOpenGLCheckErrorMacro("failed after rendering the light depth map");
   return rendered;

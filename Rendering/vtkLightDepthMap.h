@@ -7,7 +7,8 @@
  * Every visible prop is drawn, also those culled from the camera's view: they can shadow it.
  * Depth is clamped (GL_DEPTH_CLAMP, Sec. 6.1), so that blockers beyond the matrix's depth range
  * still land in the map at its near or far end. Translucent geometry and volumes cast no
- * shadows. Internal to the scattering passes.
+ * shadows. Under MPI the map is every rank's: each draws its pieces, and the maps are reduced
+ * by their minimum (vtkScatteringParallel.h). Internal to the scattering passes.
  */
 #ifndef vtkLightDepthMap_h
 #define vtkLightDepthMap_h
@@ -41,6 +42,8 @@ public:
   int Render(vtkRenderer* renderer, const glm::dmat4& worldToClip, int width, int height,
     bool drawProps = true);
 
+  /// Bytes each rank sent to reduce the last map over the ranks (0 in one process).
+  long long GetReducedBytes() const { return this->ReducedBytes; }
   /// The depth texture (nullptr before the first Render), 32-bit float depth, nearest filter.
   vtkTextureObject* GetDepthTexture() { return this->DepthTexture; }
 
@@ -58,6 +61,7 @@ private:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkNew<vtkCamera> LightCamera;
   vtkNew<vtkOpaquePass> Opaque;
+  long long ReducedBytes = 0;
 };
 
 #endif

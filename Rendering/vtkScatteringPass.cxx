@@ -6,6 +6,7 @@
 #include "vtkScatteringGL.h"
 #include "vtkScatteringGeometry.h"
 #include "vtkScatteringLightPattern.h"
+#include "vtkScatteringParallel.h"
 
 #include "MediumScale.h"
 
@@ -329,6 +330,8 @@ bool vtkScatteringPass::MakeFrameInput(
       "bounds");
     frame.HasSceneBounds = false;
   }
+  // Under MPI: every rank's pieces (collective, vtkScatteringParallel.h).
+  pss::parallel::ReduceBounds(frame.SceneBounds, frame.HasSceneBounds);
   frame.SigmaT = this->ExtinctionMode == EXTINCTION_ABSOLUTE
     ? this->Extinction
     : pss::ExtinctionFromOpticalDepth(this->OpticalDepth,
@@ -365,12 +368,15 @@ bool vtkScatteringPass::MakeFrameInput(
   {
     geometryTime = std::max(geometryTime, p->GetRedrawMTime());
   }
+  // Under MPI the ranks' time stamps differ: their sum changes when any rank's geometry does,
+  // and is the same on every rank, which must all decide alike whether to re-render the maps.
+  const double geometryChange = pss::parallel::Sum(double(geometryTime));
   if (light)
   {
     this->AttachLightPattern(light, frame);
   }
   const pss::CameraFrustum& c = frame.Camera;
-  frame.Key = { double(geometryTime), double(this->GetMTime()), double(width), double(height),
+  frame.Key = { geometryChange, double(this->GetMTime()), double(width), double(height),
     c.ViewAngle, c.Aspect, c.Near, c.Far, c.WindowCenter.x, c.WindowCenter.y, double(c.Parallel),
     c.ParallelScale, frame.SigmaT };
   const pss::SceneLight& l = frame.Light;

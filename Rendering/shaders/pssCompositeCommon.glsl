@@ -80,7 +80,14 @@ void pssComposite(vec2 tc)
     gl_FragDepth = depth;
     return;
   }
-  gl_FragData[0] = pssScatteringOnly != 0 ? vec4(inscatter, 1.0)
-                                          : vec4(surface.rgb * exp(-pssSigmaT * s) + inscatter, surface.a);
+  // The medium over the scene, as premultiplied "over": colour T rgb + L_in, and coverage
+  // 1 - T (1 - a), so that what is composited behind it later shows through by T. In one
+  // process VTK's background is in the colour already; under IceT (ParaView in parallel) the
+  // composited image has a transparent background that ParaView adds after this pass, and
+  // with alpha a alone it came through undimmed (issue 13).
+  float transmittance = exp(-pssSigmaT * s);
+  gl_FragData[0] = pssScatteringOnly != 0
+    ? vec4(inscatter, 1.0)
+    : vec4(surface.rgb * transmittance + inscatter, 1.0 - transmittance * (1.0 - surface.a));
   gl_FragDepth = depth;
 }

@@ -27,6 +27,21 @@ add_test(NAME Plugin.Lights
     --baseline-dir ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline --output-dir ${temp}
     --data-dir ${PROJECT_SOURCE_DIR}/Testing/Data)
 set_tests_properties(Plugin.Lights PROPERTIES PASS_REGULAR_EXPRESSION "TestPluginLights passed")
+# Parallel ParaView (issue 13): serial pvbatch renders the reference images (a fixture), then
+# mpiexec pvbatch --mpi on 2 and 3 ranks and a pvpython client of a 2-rank pvserver render the
+# same cases, compared by TestPluginParallel.py.
+set(pss_parallel ${CMAKE_CURRENT_SOURCE_DIR}/RunParallel.sh)
+set(pss_parallel_args ${PSS_PVBATCH} ${PSS_PVSERVER} ${PSS_PVPYTHON} 11173 ${plugin}
+  ${PROJECT_SOURCE_DIR}/Data ${temp}/parallel)
+add_test(NAME Plugin.Parallel.serial COMMAND ${pss_parallel} serial 1 ${pss_parallel_args})
+add_test(NAME Plugin.Parallel.mpi2 COMMAND ${pss_parallel} mpi 2 ${pss_parallel_args})
+add_test(NAME Plugin.Parallel.mpi3 COMMAND ${pss_parallel} mpi 3 ${pss_parallel_args})
+add_test(NAME Plugin.Parallel.ClientServer2 COMMAND ${pss_parallel} client-server 2 ${pss_parallel_args})
+set_tests_properties(Plugin.Parallel.serial PROPERTIES FIXTURES_SETUP pss_parallel_reference)
+set_tests_properties(Plugin.Parallel.mpi2 Plugin.Parallel.mpi3 Plugin.Parallel.ClientServer2
+  PROPERTIES FIXTURES_REQUIRED pss_parallel_reference PASS_REGULAR_EXPRESSION "TestPluginParallel passed")
+set_tests_properties(Plugin.Parallel.serial Plugin.Parallel.mpi2 Plugin.Parallel.mpi3
+  Plugin.Parallel.ClientServer2 PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=" RUN_SERIAL ON)
 add_test(NAME Plugin.GUI
   COMMAND ${PSS_PARAVIEW} --dr --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_create_view.py --exit)
 set_tests_properties(Plugin.GUI PROPERTIES

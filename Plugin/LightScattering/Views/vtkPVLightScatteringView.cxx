@@ -18,8 +18,11 @@ vtkPVLightScatteringView::vtkPVLightScatteringView()
   this->Sun->SetPositional(false);
   this->SetSunDirection(-0.3, -0.85, -0.43);
   this->AddLight(this->Sun);
-  // ParaView sets the pass's delegate (its camera pass and the geometry).
+  // ParaView sets the pass's delegate (its camera pass and the geometry). In parallel that
+  // delegate composites the ranks' images through IceT, and the pass needs the composited
+  // depth as well as the colour (issue 13).
   this->SynchronizedRenderers->SetImageProcessingPass(this->Prefiltered);
+  this->SynchronizedRenderers->SetUseDepthBuffer(true);
 }
 
 vtkPVLightScatteringView::~vtkPVLightScatteringView()

@@ -1,0 +1,87 @@
+#include "vtkScatteringParallel.h"
+
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <limits>
+#include <vector>
+
+namespace pss
+{
+namespace parallel
+{
+
+vtkMultiProcessController* Controller()
+{
+  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+  return c && c->GetNumberOfProcesses() > 1 ? c : nullptr;
+}
+
+int NumberOfProcesses()
+{
+  vtkMultiProcessController* c = Controller();
+  return c ? c->GetNumberOfProcesses() : 1;
+}
+
+void ReduceBounds(double bounds[6], bool& has)
+{
+  vtkMultiProcessController* c = Controller();
+  if (!c)
+  {
+    return;
+  }
+  // Minima of (xmin, ymin, zmin, -xmax, -ymax, -zmax): one reduction. A rank without props
+  // brings +inf, which every other rank's bounds replace.
+  const double inf = std::numeric_limits<double>::infinity();
+  double local[6], global[6];
+  for (int i = 0; i < 3; ++i)
+  {
+    local[i] = has ? bounds[2 * i] : inf;
+    local[3 + i] = has ? -bounds[2 * i + 1] : inf;
+  }
+  c->AllReduce(local, global, 6, vtkCommunicator::MIN_OP);
+  has = global[0] <= -global[3];
+  for (int i = 0; i < 3 && has; ++i)
+  {
+    bounds[2 * i] = global[i];
+    bounds[2 * i + 1] = -global[3 + i];
+  }
+}
+
+double Sum(double value)
+{
+  vtkMultiProcessController* c = Controller();
+  if (!c)
+  {
+    return value;
+  }
+  double sum = 0.0;
+  c->AllReduce(&value, &sum, 1, vtkCommunicator::SUM_OP);
+  return sum;
+}
+
+long long ReduceDepthMinimum(vtkTextureObject* depth)
+{
+  vtkMultiProcessController* c = Controller();
+  if (!c || !depth)
+  {
+    return 0;
+  }
+  const int width = depth->GetWidth(), height = depth->GetHeight();
+  const vtkIdType n = vtkIdType(width) * height;
+  std::vector<float> local(n), global(n);
+  // The map is a 32-bit float depth texture (vtkLightDepthMap): read and written as floats.
+  depth->Activate();
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, local.data());
+  c->AllReduce(local.data(), global.data(), n, vtkCommunicator::MIN_OP);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, global.data());
+  depth->Deactivate();
+  return 4LL * n;
+}
+
+} // namespace parallel
+} // namespace pss

@@ -1,0 +1,52 @@
+/**
+ * @file vtkScatteringParallel.h
+ * @brief The passes under MPI (ParaView's pvbatch and pvserver; issue 13): what every rank must
+ * agree on, reduced through VTK's global multi-process controller. Internal to the passes.
+ *
+ * In ParaView the pass wraps IceT's compositing (vtkIceTSynchronizedRenderers: the image
+ * processing pass's delegate is the camera pass, whose delegate is vtkIceTCompositePass), so
+ * the pass composites the in-scattering onto the composited colour and depth on the rank that
+ * displays. Each rank holds its own pieces only; what the pass derives from the scene must be
+ * global: the light depth maps (every rank's pieces cast shadows: a minimum over the ranks),
+ * the props' bounds (the medium's scale and the light's frustum), and whether the geometry
+ * changed (each rank's props have their own time stamps; the ranks must decide alike whether
+ * to re-render the maps, or the reductions would not pair up). Every function is collective:
+ * every rank calls it, in the same order. In one process (or without MPI) each is the
+ * identity, and costs nothing.
+ */
+#ifndef vtkScatteringParallel_h
+#define vtkScatteringParallel_h
+
+class vtkMultiProcessController;
+class vtkTextureObject;
+
+namespace pss
+{
+namespace parallel
+{
+
+/// The global controller where it has more than one process, else nullptr.
+vtkMultiProcessController* Controller();
+
+/// Number of processes taking part (1 without MPI).
+int NumberOfProcesses();
+
+/**
+ * @p bounds (xmin, xmax, ymin, ymax, zmin, zmax) of every rank's props, and whether any rank
+ * has any (@p has): the union over the ranks.
+ */
+void ReduceBounds(double bounds[6], bool& has);
+
+/// The sum of @p value over the ranks.
+double Sum(double value);
+
+/**
+ * Replaces the depth texture's texels by their minimum over the ranks (the nearest blocker of
+ * every rank's pieces): read back, reduced, uploaded. Returns the bytes each rank sent.
+ */
+long long ReduceDepthMinimum(vtkTextureObject* depth);
+
+} // namespace parallel
+} // namespace pss
+
+#endif

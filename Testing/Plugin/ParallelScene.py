@@ -1,0 +1,100 @@
+"""Renders the scenes of the parallel test (issue 13) in Render View (Light Scattering) and
+saves one image per case, the same script in serial pvbatch, under mpiexec pvbatch --mpi and as
+a client of an MPI pvserver; TestPluginParallel.py compares the images.
+
+    ParallelScene.py --plugin LightScattering.so --data-dir DIR --output-prefix PREFIX [--url cs://HOST:PORT]
+
+Cases (PREFIX-CASE.png, 320 x 180):
+- wavelet, wavelet-raymarch: Wavelet's contour at 150 over a plane (Wavelet is split over the
+  ranks by extent), the view's defaults (the medium relative to the scene), both methods;
+- wavelet-absolute: the same with the issue's medium, Extinction 0.004 and ScatteringScale 3;
+- wavelet-scattering-only: the in-scattered light alone (ScatteringOnly, ScatteringScale 12),
+  which IceT's 8-bit colour does not enter: the shafts, where a rank's pieces missing from the
+  light's map show;
+- reader: Data/porous_scaffold.vtk through RedistributeDataSet, its contour at 0, over a plane.
+Prints the number of server processes and the mean frame time of each case.
+"""
+import argparse
+import os
+import time
+
+from paraview.simple import *  # noqa: F401,F403
+from paraview import servermanager
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--plugin", required=True)
+parser.add_argument("--data-dir", required=True)
+parser.add_argument("--output-prefix", required=True)
+parser.add_argument("--url")
+parser.add_argument("--frames", type=int, default=3)
+args = parser.parse_args()
+if args.url:
+    Connect(args.url.split("://")[1].split(":")[0], int(args.url.rsplit(":", 1)[1]))
+    LoadPlugin(args.plugin, remote=True, ns=globals())
+    # Render on the server ranks (IceT), never the small geometry on the client.
+    GetSettingsProxy("RenderViewSettings").RemoteRenderThreshold = 0
+LoadPlugin(args.plugin, remote=False, ns=globals())
+W, H = 320, 180
+ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+print("server processes: %d" % ranks)
+
+
+def render(view, name):
+    """Saves the case's image; times frames after it (the camera turned a little each frame,
+    so that the light's maps are remade, then turned back)."""
+    Render(view)
+    SaveScreenshot("%s-%s.png" % (args.output_prefix, name), view, ImageResolution=[W, H])
+    camera = view.GetActiveCamera()
+    start = time.time()
+    for i in range(args.frames):
+        camera.Azimuth(0.5 if i % 2 == 0 else -0.5)
+        Render(view)
+    print("%s: %.1f ms per frame on %d rank(s)" % (name, 1000.0 * (time.time() - start) / args.frames, ranks))
+
+
+def scene(sources):
+    view = CreateView("LightScatteringRenderView")
+    view.ViewSize = [W, H]
+    view.OrientationAxesVisibility = 0
+    for s in sources:
+        # Grey 0.4: lit by ParaView's light kit and the Sun, a white surface shades to about 2,
+        # which the serial pass attenuates from its float image while IceT composites in 8
+        # bits and clamps it to 1 first (README, "In parallel"). Below 1 both agree.
+        Show(s, view).DiffuseColor = [0.4, 0.4, 0.4]
+    view.ResetCamera()
+    view.CameraPosition = [35, 45, 70]
+    view.CameraFocalPoint = [0, 0, -4]
+    view.CameraViewUp = [0, 1, 0]
+    view.ResetCamera()
+    return view
+
+
+wavelet = Wavelet()
+contour = Contour(Input=wavelet, ContourBy=["POINTS", "RTData"], Isosurfaces=[150.0])
+plane = Plane(Origin=[-30, -30, -12], Point1=[30, -30, -12], Point2=[-30, 30, -12])
+view = scene([contour, plane])
+render(view, "wavelet")
+view.ScatteringMethod = 1
+render(view, "wavelet-raymarch")
+view.ScatteringMethod = 0
+view.ExtinctionMode = 1
+view.Extinction = 0.004
+view.ScatteringScale = 3
+render(view, "wavelet-absolute")
+view.ScatteringOnly = 1
+view.ScatteringScale = 12
+render(view, "wavelet-scattering-only")
+view.ScatteringOnly = 0
+Delete(view)
+del view
+
+reader = LegacyVTKReader(FileNames=[os.path.join(args.data_dir, "porous_scaffold.vtk")])
+redistributed = RedistributeDataSet(Input=reader)
+surface = Contour(Input=redistributed, ContourBy=["POINTS", reader.PointData.keys()[0]], Isosurfaces=[0.0])
+floor = Plane(Origin=[-2, -1, -2], Point1=[6, -1, -2], Point2=[-2, -1, 6])
+view = scene([surface, floor])
+view.SunDirection = [-0.2, -0.9, -0.35]
+render(view, "reader")
+view.OpticalDepth = 0
+render(view, "reader-vacuum")
+print("ParallelScene done")
