@@ -1,10 +1,12 @@
 #include "vtkScatteringParallel.h"
 
 #include "vtkCommunicator.h"
+#include "vtkLogger.h"
 #include "vtkMultiProcessController.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <chrono>
 #include <limits>
 #include <vector>
 
@@ -69,6 +71,7 @@ long long ReduceDepthMinimum(vtkTextureObject* depth)
   {
     return 0;
   }
+  const auto start = std::chrono::steady_clock::now();
   const int width = depth->GetWidth(), height = depth->GetHeight();
   const vtkIdType n = vtkIdType(width) * height;
   std::vector<float> local(n), global(n);
@@ -80,6 +83,10 @@ long long ReduceDepthMinimum(vtkTextureObject* depth)
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, global.data());
   depth->Deactivate();
+  // Where the frame's time goes under MPI: `pvbatch -v TRACE` (or vtkLogger) shows it.
+  vtkLogF(TRACE, "light depth map %dx%d reduced over %d ranks: %lld bytes in %.2f ms", width,
+    height, c->GetNumberOfProcesses(), 4LL * n,
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   return 4LL * n;
 }
 

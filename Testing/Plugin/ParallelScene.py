@@ -12,7 +12,8 @@ Cases (PREFIX-CASE.png, 320 x 180):
   which IceT's 8-bit colour does not enter: the shafts, where a rank's pieces missing from the
   light's map show;
 - reader: Data/porous_scaffold.vtk through RedistributeDataSet, its contour at 0, over a plane.
-Prints the number of server processes and the mean frame time of each case.
+Prints the number of server processes and the mean frame time of each case (also appended to
+PREFIX-timing.txt).
 """
 import argparse
 import os
@@ -36,7 +37,7 @@ if args.url:
 LoadPlugin(args.plugin, remote=False, ns=globals())
 W, H = 320, 180
 ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-print("server processes: %d" % ranks)
+print("server processes: %d" % ranks, flush=True)
 
 
 def render(view, name):
@@ -49,7 +50,10 @@ def render(view, name):
     for i in range(args.frames):
         camera.Azimuth(0.5 if i % 2 == 0 else -0.5)
         Render(view)
-    print("%s: %.1f ms per frame on %d rank(s)" % (name, 1000.0 * (time.time() - start) / args.frames, ranks))
+    line = "%s: %.1f ms per frame on %d rank(s)" % (name, 1000.0 * (time.time() - start) / args.frames, ranks)
+    print(line, flush=True)
+    with open(args.output_prefix + "-timing.txt", "a") as f:
+        f.write(line + "\n")
 
 
 def scene(sources):
@@ -97,4 +101,4 @@ view.SunDirection = [-0.2, -0.9, -0.35]
 render(view, "reader")
 view.OpticalDepth = 0
 render(view, "reader-vacuum")
-print("ParallelScene done")
+print("ParallelScene done", flush=True)
