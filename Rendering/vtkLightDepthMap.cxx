@@ -135,7 +135,7 @@ int vtkLightDepthMap::Render(
     // Under MPI each rank drew its own pieces: the map of all of them is the minimum
     // (collective; every rank gets here alike, since drawProps and the decision to render
     // come from global bounds and a global change count, vtkScatteringParallel.h).
-    this->ReducedBytes = pss::parallel::ReduceDepthMinimum(this->DepthTexture);
+    this->ReducedBytes = pss::parallel::ReduceDepthMinimum(this->Controller, this->DepthTexture);
   }
   vtkOpenGLCheckErrorMacro("failed after rendering the light depth map");
   return rendered;

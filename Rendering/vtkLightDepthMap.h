@@ -20,6 +20,7 @@
 #include <glm/glm.hpp>
 
 class vtkCamera;
+class vtkMultiProcessController;
 class vtkOpaquePass;
 class vtkOpenGLFramebufferObject;
 class vtkRenderer;
@@ -42,6 +43,8 @@ public:
   int Render(vtkRenderer* renderer, const glm::dmat4& worldToClip, int width, int height,
     bool drawProps = true);
 
+  /// The processes whose maps are reduced into one (nullptr: none; set by the pass).
+  void SetController(vtkMultiProcessController* controller) { this->Controller = controller; }
   /// Bytes each rank sent to reduce the last map over the ranks (0 in one process).
   long long GetReducedBytes() const { return this->ReducedBytes; }
   /// The depth texture (nullptr before the first Render), 32-bit float depth, nearest filter.
@@ -62,6 +65,7 @@ private:
   vtkNew<vtkCamera> LightCamera;
   vtkNew<vtkOpaquePass> Opaque;
   long long ReducedBytes = 0;
+  vtkMultiProcessController* Controller = nullptr; ///< the pass's, which holds it
 };
 
 #endif

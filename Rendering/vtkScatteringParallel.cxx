@@ -15,21 +15,18 @@ namespace pss
 namespace parallel
 {
 
-vtkMultiProcessController* Controller()
+namespace
 {
-  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
-  return c && c->GetNumberOfProcesses() > 1 ? c : nullptr;
+/// @p controller where it has more than one process, else nullptr.
+vtkMultiProcessController* Several(vtkMultiProcessController* controller)
+{
+  return controller && controller->GetNumberOfProcesses() > 1 ? controller : nullptr;
+}
 }
 
-int NumberOfProcesses()
+void ReduceBounds(vtkMultiProcessController* controller, double bounds[6], bool& has)
 {
-  vtkMultiProcessController* c = Controller();
-  return c ? c->GetNumberOfProcesses() : 1;
-}
-
-void ReduceBounds(double bounds[6], bool& has)
-{
-  vtkMultiProcessController* c = Controller();
+  vtkMultiProcessController* c = Several(controller);
   if (!c)
   {
     return;
@@ -52,9 +49,9 @@ void ReduceBounds(double bounds[6], bool& has)
   }
 }
 
-double Sum(double value)
+double Sum(vtkMultiProcessController* controller, double value)
 {
-  vtkMultiProcessController* c = Controller();
+  vtkMultiProcessController* c = Several(controller);
   if (!c)
   {
     return value;
@@ -64,9 +61,9 @@ double Sum(double value)
   return sum;
 }
 
-long long ReduceDepthMinimum(vtkTextureObject* depth)
+long long ReduceDepthMinimum(vtkMultiProcessController* controller, vtkTextureObject* depth)
 {
-  vtkMultiProcessController* c = Controller();
+  vtkMultiProcessController* c = Several(controller);
   if (!c || !depth)
   {
     return 0;

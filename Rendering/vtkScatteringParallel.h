@@ -10,9 +10,10 @@
  * global: the light depth maps (every rank's pieces cast shadows: a minimum over the ranks),
  * the props' bounds (the medium's scale and the light's frustum), and whether the geometry
  * changed (each rank's props have their own time stamps; the ranks must decide alike whether
- * to re-render the maps, or the reductions would not pair up). Every function is collective:
- * every rank calls it, in the same order. In one process (or without MPI) each is the
- * identity, and costs nothing.
+ * to re-render the maps, or the reductions would not pair up). Every function is collective
+ * over @p controller's processes: every one calls it, in the same order. With no controller,
+ * or one of one process, each is the identity and costs nothing (vtkScatteringPass's
+ * Controller: the global one by default, as VTK's parallel classes take it).
  */
 #ifndef vtkScatteringParallel_h
 #define vtkScatteringParallel_h
@@ -25,26 +26,20 @@ namespace pss
 namespace parallel
 {
 
-/// The global controller where it has more than one process, else nullptr.
-vtkMultiProcessController* Controller();
-
-/// Number of processes taking part (1 without MPI).
-int NumberOfProcesses();
-
 /**
  * @p bounds (xmin, xmax, ymin, ymax, zmin, zmax) of every rank's props, and whether any rank
  * has any (@p has): the union over the ranks.
  */
-void ReduceBounds(double bounds[6], bool& has);
+void ReduceBounds(vtkMultiProcessController* controller, double bounds[6], bool& has);
 
 /// The sum of @p value over the ranks.
-double Sum(double value);
+double Sum(vtkMultiProcessController* controller, double value);
 
 /**
  * Replaces the depth texture's texels by their minimum over the ranks (the nearest blocker of
  * every rank's pieces): read back, reduced, uploaded. Returns the bytes each rank sent.
  */
-long long ReduceDepthMinimum(vtkTextureObject* depth);
+long long ReduceDepthMinimum(vtkMultiProcessController* controller, vtkTextureObject* depth);
 
 } // namespace parallel
 } // namespace pss

@@ -18,6 +18,7 @@
 #include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderUtilities.h"
@@ -160,6 +161,7 @@ void vtkScatteringPass::SetScatteringScale(double scale)
 vtkInformationKeyMacro(vtkScatteringPass, LIGHT_TEXTURE, ObjectBase);
 
 vtkCxxSetObjectMacro(vtkScatteringPass, LightTexture, vtkImageData);
+vtkCxxSetObjectMacro(vtkScatteringPass, Controller, vtkMultiProcessController);
 
 void vtkScatteringPass::SetLightTextureWidth(double width)
 {
@@ -172,12 +174,14 @@ vtkScatteringPass::vtkScatteringPass()
   , LightDepthMap(vtkSmartPointer<vtkLightDepthMap>::New())
   , Pattern(new pss::gl::LightPatternTexture)
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
 vtkScatteringPass::~vtkScatteringPass()
 {
   delete this->CompositeQuad;
   this->SetLightTexture(nullptr);
+  this->SetController(nullptr);
 }
 
 void vtkScatteringPass::Render(const vtkRenderState* s)
@@ -331,7 +335,7 @@ bool vtkScatteringPass::MakeFrameInput(
     frame.HasSceneBounds = false;
   }
   // Under MPI: every rank's pieces (collective, vtkScatteringParallel.h).
-  pss::parallel::ReduceBounds(frame.SceneBounds, frame.HasSceneBounds);
+  pss::parallel::ReduceBounds(this->Controller, frame.SceneBounds, frame.HasSceneBounds);
   frame.SigmaT = this->ExtinctionMode == EXTINCTION_ABSOLUTE
     ? this->Extinction
     : pss::ExtinctionFromOpticalDepth(this->OpticalDepth,
@@ -370,7 +374,7 @@ bool vtkScatteringPass::MakeFrameInput(
   }
   // Under MPI the ranks' time stamps differ: their sum changes when any rank's geometry does,
   // and is the same on every rank, which must all decide alike whether to re-render the maps.
-  const double geometryChange = pss::parallel::Sum(double(geometryTime));
+  const double geometryChange = pss::parallel::Sum(this->Controller, double(geometryTime));
   if (light)
   {
     this->AttachLightPattern(light, frame);
@@ -689,6 +693,7 @@ void vtkScatteringPass::CopyMediumTo(vtkScatteringPass* other) const
   // A further light takes its pattern from its own LIGHT_TEXTURE only (AttachLightPattern).
   other->SetLightTexture(this->LightTexture);
   other->SetLightTextureWidth(this->LightTextureWidth);
+  other->SetController(this->Controller);
   other->SetDelegatePass(this->DelegatePass);
 }
 
@@ -738,6 +743,7 @@ void vtkScatteringPass::SetPositionalLightUniforms(
 
 vtkLightDepthMap* vtkScatteringPass::GetLightDepthMap()
 {
+  this->LightDepthMap->SetController(this->Controller);
   return this->LightDepthMap;
 }
 
@@ -751,6 +757,7 @@ bool vtkScatteringPass::RenderShadowFaces(const FrameInput& frame, int size)
     {
       this->ShadowFaces[f] = vtkSmartPointer<vtkLightDepthMap>::New();
     }
+    this->ShadowFaces[f]->SetController(this->Controller);
     this->ShadowFaces[f]->Render(frame.Renderer, frame.Faces[f].WorldToClip, size, size);
   }
   return !this->ShadowFaces.empty();
@@ -919,6 +926,7 @@ void vtkScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScatteringOnly: " << (this->ScatteringOnly ? "On" : "Off") << "\n";
   os << indent << "Timing: " << (this->Timing ? "On" : "Off") << "\n";
   os << indent << "LightTexture: " << this->LightTexture << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "LightTextureWidth: " << this->LightTextureWidth
      << (this->LightTextureWidth > 0.0 ? "" : " (0: the props' bounds' diagonal)") << "\n";
   os << indent << "LastFrameScattered: " << (this->LastFrameScattered ? "yes" : "no") << "\n";

@@ -69,6 +69,7 @@ class vtkImageData;
 class vtkInformationObjectBaseKey;
 class vtkLight;
 class vtkLightDepthMap;
+class vtkMultiProcessController;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
@@ -242,6 +243,19 @@ public:
   virtual void SetLightTextureWidth(double width);
   vtkGetMacro(LightTextureWidth, double);
   ///@}
+  ///@{
+  /**
+   * The processes that render one image together (ParaView's pvbatch and pvserver under MPI):
+   * each draws its own pieces, and the pass reduces what it derives from the scene over them
+   * (the light depth maps by their minimum, the props' bounds, whether the geometry changed;
+   * docs/parallel.md), collectively, so that every one must render the same frames. Default:
+   * vtkMultiProcessController::GetGlobalController() at construction, as VTK's parallel classes
+   * take it; set nullptr for processes that render images of their own. With one process
+   * nothing is reduced.
+   */
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
   /// The key of a vtkLight's information that holds its pattern (a vtkImageData), which
   /// overrides LightTexture for that light.
   static vtkInformationObjectBaseKey* LIGHT_TEXTURE();
@@ -351,6 +365,7 @@ protected:
   bool Timing = false;
   vtkImageData* LightTexture = nullptr;
   double LightTextureWidth = 0.0;
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkScatteringPass(const vtkScatteringPass&) = delete;
