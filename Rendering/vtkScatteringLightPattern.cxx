@@ -68,7 +68,7 @@ std::shared_ptr<const LightPattern> LightPatternTexture::FromImage(
   {
     warning = "the light texture has negative values: clamped to 0";
   }
-  pattern->Grey = pattern->IsGrey();
+  pattern->Summarize();
   this->Source = image;
   this->SourceTime = image->GetMTime();
   this->Pattern = pattern;
@@ -166,7 +166,7 @@ void LightPatternTexture::Set(ComputeProgram& program, const Uniforms& u, int un
 
 double LightPatternTexture::TextureScale(const LightPattern& pattern)
 {
-  return std::max(1.0, pattern.Max());
+  return std::max(1.0, pattern.Peak);
 }
 
 std::string LightPatternTexture::Define(const SceneLight& light)

@@ -27,9 +27,9 @@ struct LightPattern
   int Height = 0;
   /// Width * Height RGB triples, row by row from the bottom (VTK's image order).
   std::vector<float> Rgb;
-  /// Every texel has r = g = b, so that one channel carries it (IsGrey, kept here so that a
-  /// frame need not look at every texel).
+  /// IsGrey() and Max(), kept here (Summarize) so that a frame need not look at every texel.
   bool Grey = false;
+  double Peak = 1.0;
 
   bool IsEmpty() const { return this->Width <= 0 || this->Height <= 0; }
   /// Height / Width: the image's v extent for a u extent of 1.
@@ -42,6 +42,12 @@ struct LightPattern
   double Max() const;
   /// True if every texel has equal channels: one channel carries it.
   bool IsGrey() const;
+  /// Sets Grey and Peak from the texels.
+  void Summarize()
+  {
+    this->Grey = this->IsGrey();
+    this->Peak = this->Max();
+  }
 };
 
 } // namespace pss

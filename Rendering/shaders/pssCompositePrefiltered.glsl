@@ -130,15 +130,17 @@ pssValue pssVisibility(vec4 a[PSS_LAYERS], float u, float row, float begin, floa
   return v;
 }
 
-// FourierBasis ClampVisibility: ringing suppression (Sec. 4.2) and the clamp to [0, bound]
-// (bound 1; with a pattern, its average: the suppression scales about half of it).
+// FourierBasis SuppressRinging (Sec. 4.2), where enabled, about half of the bound (1; with a
+// pattern, its average).
+pssValue pssSuppressRinging(pssValue v, pssValue bound)
+{
+  return pssRingingSuppression != 0 ? 1.04 * (v - 0.5 * bound) + 0.52 * bound : v;
+}
+
+// FourierBasis ClampVisibility: ringing suppression and the clamp to [0, bound].
 pssValue pssClampVisibility(pssValue v, pssValue bound)
 {
-  if (pssRingingSuppression != 0)
-  {
-    v = 1.04 * (v - 0.5 * bound) + 0.52 * bound; // FourierBasis SuppressRinging
-  }
-  return clamp(v, pssValue(0.0), bound);
+  return clamp(pssSuppressRinging(v, bound), pssValue(0.0), bound);
 }
 
 // FourierRayCoefficients of depth z, layer by layer like the basis: constant along a ray.
@@ -203,8 +205,9 @@ pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit,
 // (W_b - W_a). With the view ray's own weights instead (F(t) times the average, as
 // pssFractionInRow), which differ from the reference ray's along the row by the law of sines,
 // a pattern that changes along the row made the pieces wrong by more than the signal
-// (relative RMSE 1.15 against the core, TestLightPatterns' spot: 0.019 now), and the 30-degree
-// spot without one measured 0.053 against ray marching (now see TestPositionalLights).
+// (relative RMSE 1.15 against the core, TestLightPatterns' spot: 0.0031 now), and the 30- and
+// 80-degree spots without one measured 0.053 and 0.025 against ray marching (0.050 and 0.022
+// now, TestPositionalLights).
 uniform sampler2D pssRowAngles; // R32F, rows x 1: each row's reference ray's theta
 
 void pssPrefixSums(vec4 a[PSS_LAYERS], float u, float row, vec4 reference, out pssValue v,
@@ -228,11 +231,7 @@ void pssPrefixSums(vec4 a[PSS_LAYERS], float u, float row, vec4 reference, out p
     pssValue visibility = pssVisibility(a, at, row, begin, end, bound);
     // Suppressed and clamped to the bound first, so that where everything is lit the pieces
     // are exactly lit; not to 0, whose bias at the shafts' edges the differences would keep.
-    if (pssRingingSuppression != 0)
-    {
-      visibility = 1.04 * (visibility - 0.5 * bound) + 0.52 * bound; // FourierBasis SuppressRinging
-    }
-    v += (w - wBegin) * min(visibility, bound);
+    v += (w - wBegin) * min(pssSuppressRinging(visibility, bound), bound);
     p += (w - wBegin) * bound;
   }
 }
@@ -268,6 +267,10 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
     float cuts[4];
     int n;
     pssConeCuts(origin, omega, s, cuts, n);
+    // The row's reference ray (its theta; distance and step are the row's): pssPrefixSums.
+    int rows = textureSize(pssRowAngles, 0).x;
+    float thetaRef = texelFetch(pssRowAngles, ivec2(clamp(int(row * float(rows)), 0, rows - 1), 0), 0).r;
+    vec4 reference = vec4(form.xy, thetaRef, 0.0);
     pssValue sum = pssValue(0.0);
     for (int i = 0; i + 1 < n; ++i)
     {
@@ -279,9 +282,6 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
       pssClosestApproach(origin, omega, cuts[i + 1] - cuts[i], t0, h);
       float ua = atan((cuts[i] - t0) / h), ub = atan((cuts[i + 1] - t0) / h);
       float ta = cuts[i];
-      int rows = textureSize(pssRowAngles, 0).x;
-      float thetaRef = texelFetch(pssRowAngles, ivec2(clamp(int(row * float(rows)), 0, rows - 1), 0), 0).r;
-      vec4 reference = vec4(form.xy, thetaRef, 0.0);
       pssValue va, pa;
       float wa;
       pssPrefixSums(a, pssPositionalColumn(origin, omega, ta), row, reference, va, pa, wa);
