@@ -28,7 +28,7 @@ add_subdirectory(Rendering/Core)
 
 # The VTK modules the project uses (the modules' vtk.module files, the examples, the tests).
 set(pss_vtk_components
-  CommonCore CommonDataModel CommonMath
+  CommonCore CommonDataModel CommonExecutionModel CommonMath
   FiltersCore FiltersGeometry FiltersSources
   IOGeometry IOImage IOLegacy IOPLY IOXML ParallelCore
   CommonComputationalGeometry ImagingCore RenderingCore RenderingOpenGL2
@@ -49,11 +49,20 @@ endif ()
 message(STATUS "PrefilteredScattering: building against ${pss_vtk_flavour}")
 
 set(pss_cmake_destination ${CMAKE_INSTALL_LIBDIR}/cmake/PrefilteredScattering)
+# The OpenVDB reader (PSS::IOOpenVDB) is a module of ours too; in the ParaView configuration
+# the plugin builds it instead, so that ParaView wraps it for client-server and registers its
+# reader proxy (Plugin/LightScattering/CMakeLists.txt).
+set(pss_module_files
+  ${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module
+  ${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module)
+set(pss_requested_modules PSS::RenderingScattering PSS::FiltersScattering)
+if (NOT PSS_WITH_PARAVIEW)
+  list(APPEND pss_module_files ${CMAKE_CURRENT_SOURCE_DIR}/Filters/OpenVDB/vtk.module)
+  list(APPEND pss_requested_modules PSS::IOOpenVDB)
+endif ()
 vtk_module_scan(
-  MODULE_FILES
-    ${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module
-    ${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module
-  REQUEST_MODULES PSS::RenderingScattering PSS::FiltersScattering
+  MODULE_FILES ${pss_module_files}
+  REQUEST_MODULES ${pss_requested_modules}
   PROVIDES_MODULES pss_modules
   ENABLE_TESTS OFF)
 vtk_module_build(

@@ -190,3 +190,12 @@ foreach (case scale volume translucent viewports tiles)
   add_test(NAME Rendering.UserScene.${case}
     COMMAND TestUserScenes ${case} ${pss_baselines} ${pss_test_temp})
 endforeach ()
+
+# The OpenVDB reader (issue 14): the test writes its grids through OpenVDB's API.
+find_package(TBB REQUIRED)
+add_executable(TestOpenVDBReader TestOpenVDBReader.cxx)
+target_include_directories(TestOpenVDBReader PRIVATE ${PSS_OPENVDB_INCLUDE_DIR})
+target_link_libraries(TestOpenVDBReader PRIVATE PSS::IOOpenVDB VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonExecutionModel ${PSS_OPENVDB_LIBRARY} ${PSS_IMATH_LIBRARY} TBB::tbb)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/openvdb-scratch)
+add_test(NAME IO.OpenVDBReader COMMAND TestOpenVDBReader ${CMAKE_CURRENT_BINARY_DIR}/openvdb-scratch)

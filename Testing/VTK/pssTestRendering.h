@@ -5,6 +5,7 @@
 
 #include "pssScenes.h"
 #include "pssTestCheck.h"
+#include "pssTestEvents.h"
 #include "vtkScatteringCapturePass.h"
 #include "vtkScatteringGeometry.h"
 #include "vtkScatteringImageMetrics.h"
@@ -15,7 +16,6 @@
 #include "SceneLight.h"
 
 #include "vtkCamera.h"
-#include "vtkCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
@@ -37,26 +37,6 @@ namespace pss
 {
 namespace test
 {
-
-/// Counts the error and warning events of the objects it observes.
-class EventCounter : public vtkCommand
-{
-public:
-  static EventCounter* New() { return new EventCounter; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-    this->Last = data ? static_cast<const char*>(data) : "";
-  }
-  void Observe(vtkObject* o)
-  {
-    o->AddObserver(vtkCommand::ErrorEvent, this);
-    o->AddObserver(vtkCommand::WarningEvent, this);
-  }
-  int Errors = 0;
-  int Warnings = 0;
-  std::string Last;
-};
 
 /// Number of pending GL errors in the window's context (clears them).
 inline int GLErrors(vtkRenderWindow* window)

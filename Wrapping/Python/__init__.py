@@ -10,7 +10,8 @@
 
 Every class of the C++ modules is here: the passes (vtkPrefilteredScatteringPass,
 vtkRayMarchedScatteringPass, their base vtkScatteringPass, vtkScatteringCapturePass) and the
-image helpers (vtkScatteringImageIO, vtkScatteringImageMetrics).
+image helpers (vtkScatteringImageIO, vtkScatteringImageMetrics) and the OpenVDB reader
+(vtkOpenVDBReader).
 """
 
 # The passes need VTK's OpenGL implementation registered, as any VTK rendering script does.
@@ -18,3 +19,4 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
 from .pssRenderingScattering import *  # noqa: F401,F403
 from .pssFiltersScattering import *  # noqa: F401,F403
+from .pssIOOpenVDB import *  # noqa: F401,F403
