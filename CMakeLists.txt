@@ -48,6 +48,16 @@ else ()
 endif ()
 message(STATUS "PrefilteredScattering: building against ${pss_vtk_flavour}")
 
+# OpenVDB, for the reader (Filters/OpenVDB), the data generator and the reader's test.
+# Debian's OpenVDB 10 ships a FindOpenVDB.cmake that requires libboost-iostreams-dev for a
+# feature (delayed loading through memory-mapped files) the project does not use: link the
+# library directly. Its headers use Imath's half, whose symbols must be linked too, and TBB.
+find_path(PSS_OPENVDB_INCLUDE_DIR openvdb/openvdb.h REQUIRED)
+find_library(PSS_OPENVDB_LIBRARY openvdb REQUIRED)
+find_library(PSS_IMATH_LIBRARY NAMES Imath-3_1 Imath REQUIRED)
+find_package(TBB REQUIRED)
+set(PSS_OPENVDB_LIBRARIES ${PSS_OPENVDB_LIBRARY} ${PSS_IMATH_LIBRARY} TBB::tbb)
+
 set(pss_cmake_destination ${CMAKE_INSTALL_LIBDIR}/cmake/PrefilteredScattering)
 # The OpenVDB reader (PSS::IOOpenVDB) is a module of ours too; in the ParaView configuration
 # the plugin builds it instead, so that ParaView wraps it for client-server and registers its

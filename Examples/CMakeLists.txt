@@ -7,7 +7,8 @@ target_include_directories(pssScenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Scenes)
 target_compile_definitions(pssScenes PRIVATE PSS_DATA_DIR="${pss_data_dir}")
 target_link_libraries(pssScenes PUBLIC
   VTK::CommonCore VTK::RenderingCore
-  PRIVATE VTK::FiltersCore VTK::FiltersSources VTK::IOLegacy VTK::CommonDataModel)
+  PRIVATE VTK::FiltersCore VTK::FiltersSources VTK::IOLegacy VTK::CommonDataModel PSS::IOOpenVDB
+    VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 
 add_executable(pss-demo Demo/pss-demo.cxx)
 target_link_libraries(pss-demo PRIVATE pssScenes PSS::RenderingScattering
@@ -22,3 +23,8 @@ vtk_module_autoinit(TARGETS pss-render MODULES VTK::RenderingOpenGL2)
 
 add_executable(pss-compare Compare/pss-compare.cxx)
 target_link_libraries(pss-compare PRIVATE PSS::FiltersScattering VTK::CommonCore VTK::CommonDataModel)
+
+# The generator of Data/plume.vdb (through OpenVDB's API; Data.PlumeGenerator checks the file).
+add_executable(pss-generate-plume ${PROJECT_SOURCE_DIR}/Data/generate_plume.cxx)
+target_include_directories(pss-generate-plume PRIVATE ${PSS_OPENVDB_INCLUDE_DIR})
+target_link_libraries(pss-generate-plume PRIVATE ${PSS_OPENVDB_LIBRARIES})

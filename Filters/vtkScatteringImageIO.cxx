@@ -36,19 +36,22 @@ bool vtkScatteringImageIO::Write(vtkImageData* image, const char* fileName)
     return false;
   }
   const std::string ext = Extension(fileName);
-  if (ext != "png" && ext != "exr")
+  if (ext != "png" && ext != "exr" && ext != "hdr")
   {
-    vtkErrorMacro("cannot write '" << fileName << "': the name must end in .png or .exr");
+    vtkErrorMacro("cannot write '" << fileName << "': the name must end in .png, .exr or .hdr");
     return false;
   }
   int dims[3];
   image->GetDimensions(dims);
-  const int width = dims[0], height = dims[1], channels = scalars->GetNumberOfComponents();
-  if (channels < 1 || channels > 4 || dims[2] != 1)
+  const int width = dims[0], height = dims[1], components = scalars->GetNumberOfComponents();
+  if (components < 1 || components > 4 || dims[2] != 1)
   {
     vtkErrorMacro("Write needs a 2D image with 1 to 4 components");
     return false;
   }
+  // Radiance HDR holds RGB only (RGBE): grey is repeated, alpha left out.
+  const bool rgbe = ext == "hdr";
+  const int channels = rgbe ? 3 : components;
   // Top row first in the file.
   std::vector<float> pixels(size_t(width) * height * channels);
   for (int y = 0; y < height; ++y)
@@ -57,8 +60,9 @@ bool vtkScatteringImageIO::Write(vtkImageData* image, const char* fileName)
     {
       for (int c = 0; c < channels; ++c)
       {
+        const int source = rgbe && components < 3 ? 0 : c;
         pixels[(size_t(height - 1 - y) * width + x) * channels + c] =
-          float(scalars->GetComponent(vtkIdType(y) * width + x, c));
+          float(scalars->GetComponent(vtkIdType(y) * width + x, source));
       }
     }
   }

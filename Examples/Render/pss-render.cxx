@@ -50,8 +50,15 @@
 namespace
 {
 const char* Usage = R"(usage: pss-render [flags]
-  --scene NAME|FILE          built-in scene (scaffold spheres colonnade forest forest:N), or a
-                             mesh file (.vtp .vtk .ply .obj .stl); default scaffold
+  --scene NAME|FILE          built-in scene (scaffold spheres colonnade forest forest:N plume),
+                             a mesh file (.vtp .vtk .ply .obj .stl), or an OpenVDB file (.vdb:
+                             a scalar grid's isosurface over a floor); default scaffold
+  --grid NAME                with a .vdb: the grid to draw (default: the first float grid)
+  --iso VALUE                with a .vdb: the isosurface's value (default: a level set's 0,
+                             else a quarter of the way from the grid's smallest value to its
+                             largest, e.g. a quarter of a fog volume's densest voxel)
+  --volume                   with a .vdb or plume: the grid as a GPU ray-cast volume, opaque
+                             across the iso, instead of the isosurface (it casts shadows too)
   --size WxH                 default 1280x720
   --camera-position X,Y,Z  --camera-focal-point X,Y,Z  --camera-view-up X,Y,Z
   --camera-view-angle DEG    vertical, as vtkCamera   --clipping-range NEAR,FAR
@@ -91,8 +98,9 @@ const char* Usage = R"(usage: pss-render [flags]
   --preset fast|balanced|accurate (prefiltered; applied before the flags above)
   --rectified-map FILE.png|exr    also write the rectified shadow map (prefiltered; a row per
                                   epipolar slice, columns along the rays, depth as grey)
-  --output FILE.png|FILE.exr      default pss-render.png
-  --scattering-only               the in-scattered term alone (linear float; use .exr)
+  --output FILE.png|.exr|.hdr     default pss-render.png; PNG 8 bit (clamped to [0, 1]),
+                                  OpenEXR 32-bit float, Radiance HDR (RGBE), through OpenImageIO
+  --scattering-only               the in-scattered term alone (linear float; use .exr or .hdr)
   --timing                        milliseconds per stage of a full frame, after a warm-up
   --frames N                      with --timing: median over N frames (default 1)
 Unset camera and light flags take the scene's defaults.
@@ -486,9 +494,9 @@ int main(int argc, char* argv[])
     "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames",
     "--rectification", "--rectified-map", "--preset", "--scene-scale", "--light-type",
     "--light-position", "--light-focal-point", "--light-cone-angle", "--light-exponent",
-    "--light-attenuation", "--light-texture", "--light-texture-width" };
+    "--light-attenuation", "--light-texture", "--light-texture-width", "--grid", "--iso" };
   const std::vector<std::string> switches = { "--no-ringing-suppression", "--scattering-only",
-    "--timing", "--help", "--no-shadows", "--parallel-projection" };
+    "--timing", "--help", "--no-shadows", "--parallel-projection", "--volume" };
   try
   {
     for (int i = 1; i < argc; ++i)
@@ -538,8 +546,26 @@ int main(int argc, char* argv[])
     const std::vector<std::string> names = pss::scenes::SceneNames();
     const bool builtIn = std::find(names.begin(), names.end(), scene) != names.end() ||
       scene.rfind("forest:", 0) == 0;
-    if (!(builtIn ? pss::scenes::BuildScene(scene, renderer, view, error)
-                  : BuildMeshScene(scene, renderer, view, error)))
+    const bool vdb = EndsWith(scene, ".vdb") || scene == "plume";
+    if ((has("--grid") || has("--iso") || has("--volume")) && !vdb)
+    {
+      throw BadFlag("--grid, --iso and --volume need --scene FILE.vdb (or plume)");
+    }
+    if (vdb)
+    {
+      pss::scenes::VdbSceneOptions options;
+      options.File = scene == "plume" ? pss::scenes::DataDirectory() + "/plume.vdb" : scene;
+      options.Grid = get("--grid", "");
+      options.Iso = has("--iso") ? Numbers("--iso", flags["--iso"], 1)[0] : options.Iso;
+      options.Volume = has("--volume");
+      if (!pss::scenes::BuildVdbScene(options, renderer, view, error))
+      {
+        throw BadFlag("--scene " + error);
+      }
+      std::fprintf(stderr, "pss-render: %s\n", view.Description.c_str());
+    }
+    else if (!(builtIn ? pss::scenes::BuildScene(scene, renderer, view, error)
+                       : BuildMeshScene(scene, renderer, view, error)))
     {
       throw BadFlag(builtIn ? "--scene " + error : error);
     }
@@ -786,9 +812,9 @@ int main(int argc, char* argv[])
       throw BadFlag("--frames: must be in [1, 10000]");
     }
     const std::string output = get("--output", "pss-render.png");
-    if (!EndsWith(output, ".png") && !EndsWith(output, ".exr"))
+    if (!EndsWith(output, ".png") && !EndsWith(output, ".exr") && !EndsWith(output, ".hdr"))
     {
-      throw BadFlag("--output " + output + ": the name must end in .png or .exr");
+      throw BadFlag("--output " + output + ": the name must end in .png, .exr or .hdr");
     }
 
     vtkNew<vtkRenderStepsPass> sceneSteps;

@@ -21,7 +21,16 @@
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
 #include "vtkStructuredPointsReader.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArraySelection.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkOpenVDBReader.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -34,12 +43,12 @@ namespace scenes
 {
 namespace
 {
-void AddGround(vtkRenderer* renderer, double halfSize, double height)
+void AddGround(vtkRenderer* renderer, double halfSize, double height, double cx = 0, double cz = 0)
 {
   vtkNew<vtkPlaneSource> plane;
-  plane->SetOrigin(-halfSize, height, -halfSize);
-  plane->SetPoint1(halfSize, height, -halfSize);
-  plane->SetPoint2(-halfSize, height, halfSize);
+  plane->SetOrigin(cx - halfSize, height, cz - halfSize);
+  plane->SetPoint1(cx + halfSize, height, cz - halfSize);
+  plane->SetPoint2(cx - halfSize, height, cz + halfSize);
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(plane->GetOutputPort());
   vtkNew<vtkActor> actor;
@@ -257,9 +266,132 @@ bool BuildForest(vtkRenderer* renderer, SceneDefaults& d, int trees)
 }
 }
 
+bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneDefaults& d, std::string& error)
+{
+  d = SceneDefaults();
+  renderer->AutomaticLightCreationOff();
+  vtkNew<vtkOpenVDBReader> reader;
+  reader->SetFileName(options.File.c_str());
+  reader->UpdateInformation();
+  if (reader->GetNumberOfGrids() == 0)
+  {
+    error = "cannot read " + options.File + " as an OpenVDB file (the reader's error says why)";
+    return false;
+  }
+  std::string grids; // for messages: name (type, class) of each
+  int chosen = -1;
+  for (int i = 0; i < reader->GetNumberOfGrids(); ++i)
+  {
+    grids += std::string(grids.empty() ? "" : ", ") + reader->GetGridName(i) + " (" +
+      reader->GetGridType(i) + ", " + reader->GetGridClass(i) + ")";
+    if (options.Grid == reader->GetGridName(i))
+    {
+      chosen = i;
+    }
+  }
+  if (options.Grid.empty())
+  {
+    chosen = reader->GetFirstScalarGrid();
+    if (chosen < 0)
+    {
+      error = options.File + " has no float or double grid to draw; its grids: " + grids;
+      return false;
+    }
+  }
+  else if (chosen < 0 || !reader->IsGridReadable(chosen) || std::string(reader->GetGridType(chosen)).rfind("vec3", 0) == 0)
+  {
+    error = "--grid " + options.Grid + ": not a float or double grid of " + options.File + "; its grids: " + grids;
+    return false;
+  }
+  const std::string name = reader->GetGridName(chosen);
+  reader->GetGridSelection()->DisableAllArrays();
+  reader->GetGridSelection()->EnableArray(name.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  if (!scalars || image->GetNumberOfPoints() == 0)
+  {
+    error = "cannot read grid '" + name + "' of " + options.File + " (the reader's error says why)";
+    return false;
+  }
+  double range[2];
+  scalars->GetRange(range);
+  // The default iso: a level set's zero crossing, else a quarter of the way from the grid's
+  // smallest to its largest value (a fog volume's 0 to its densest voxel).
+  const bool levelSet = std::string(reader->GetGridClass(chosen)) == "level set";
+  const double iso = std::isnan(options.Iso) ? (levelSet ? 0.0 : range[0] + 0.25 * (range[1] - range[0])) : options.Iso;
+  if (!(iso > range[0] && iso < range[1]))
+  {
+    error = "--iso " + std::to_string(iso) + ": outside grid '" + name + "''s values [" +
+      std::to_string(range[0]) + ", " + std::to_string(range[1]) + "]: nothing to draw";
+    return false;
+  }
+  d.Description = "grid '" + name + "' of " + options.File + " at iso " + std::to_string(iso) +
+    (options.Volume ? " (volume)" : " (isosurface)");
+
+  // The grid drawn as its isosurface, or as a volume whose opacity rises across the iso
+  // (inside it as opaque as the isosurface: the regression image of issue 14 compares them).
+  const double lo = levelSet ? std::max(range[0], iso - 2 * image->GetSpacing()[0]) : iso;
+  const double hi = levelSet ? iso : std::min(range[1], iso + 0.25 * (range[1] - iso));
+  if (options.Volume)
+  {
+    vtkNew<vtkOpenGLGPUVolumeRayCastMapper> mapper;
+    mapper->SetInputData(image);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    vtkNew<vtkColorTransferFunction> colour;
+    const double inside = levelSet ? range[0] : range[1], outside = levelSet ? range[1] : range[0];
+    opacity->AddPoint(outside, 0.0);
+    opacity->AddPoint(levelSet ? hi : lo, 0.0);
+    opacity->AddPoint(levelSet ? lo : hi, 1.0);
+    opacity->AddPoint(inside, 1.0);
+    colour->AddRGBPoint(range[0], 0.92, 0.92, 0.95);
+    colour->AddRGBPoint(range[1], 0.92, 0.92, 0.95);
+    vtkNew<vtkVolumeProperty> property;
+    property->SetScalarOpacity(opacity);
+    property->SetColor(colour);
+    property->SetInterpolationTypeToLinear();
+    property->ShadeOn();
+    property->SetAmbient(0.35);
+    property->SetScalarOpacityUnitDistance(image->GetSpacing()[0]);
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    volume->SetProperty(property);
+    renderer->AddVolume(volume);
+  }
+  else
+  {
+    vtkNew<vtkFlyingEdges3D> surface;
+    surface->SetInputData(image);
+    surface->SetValue(0, iso);
+    surface->ComputeNormalsOn();
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(surface->GetOutputPort());
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.92, 0.92, 0.95);
+    actor->GetProperty()->SetAmbient(0.35);
+    renderer->AddActor(actor);
+  }
+
+  // A floor below the data and a view of the whole, in the data's own unit. The light comes
+  // from behind and above, so the shafts through the data's gaps fan out towards the camera;
+  // the floor ends before the horizon, so they stand against the dark background.
+  double b[6];
+  image->GetBounds(b);
+  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const double size = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+    (b[5] - b[4]) * (b[5] - b[4]));
+  AddGround(renderer, 1.0 * size, b[2] - 0.02 * size, c[0], c[2]);
+  SetView(d, { c[0] + 0.3 * size, c[1] + 0.08 * size, c[2] + 1.5 * size },
+    { c[0], c[1] - 0.02 * size, c[2] }, { -0.25, -0.35, 0.9 }, 40.0);
+  AddSceneLight(renderer, d);
+  return true;
+}
+
 std::vector<std::string> SceneNames()
 {
-  return { "scaffold", "spheres", "colonnade", "forest" };
+  return { "scaffold", "spheres", "colonnade", "forest", "plume" };
 }
 
 std::string DataDirectory()
@@ -329,6 +461,12 @@ bool BuildScene(const std::string& name, vtkRenderer* renderer, SceneDefaults& d
       return false;
     }
     return BuildForest(renderer, defaults, trees);
+  }
+  if (name == "plume")
+  {
+    VdbSceneOptions plume;
+    plume.File = DataDirectory() + "/plume.vdb";
+    return BuildVdbScene(plume, renderer, defaults, error);
   }
   error = "unknown scene '" + name + "' (built-in scenes:";
   for (const auto& n : SceneNames())

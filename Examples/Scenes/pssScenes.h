@@ -8,10 +8,13 @@
  * - `colonnade`: two rows of columns under a roof of beams: shafts through openings.
  * - `forest` (or `forest:N` for N trees, default 2000): thousands of thin trunks and branches,
  *   the high-depth-complexity case where min-max acceleration structures fail (Sec. 7).
+ * - `plume`: the isosurface of Data/plume.vdb, a procedural smoke plume (OpenVDB), over a
+ *   floor: its ragged top lets shafts through.
  */
 #ifndef pssScenes_h
 #define pssScenes_h
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -32,7 +35,30 @@ struct SceneDefaults
   double LightDirection[3] = { 0, -1, 0 }; ///< the direction the light travels
   double LightIntensity = 1.0;
   double LightColor[3] = { 1, 1, 1 };
+  std::string Description; ///< what was drawn, where a scene chose it (the grid and its iso)
 };
+
+/// What BuildVdbScene draws from a .vdb file.
+struct VdbSceneOptions
+{
+  std::string File;
+  std::string Grid;                                    ///< empty: the file's first scalar grid
+  double Iso = std::numeric_limits<double>::quiet_NaN(); ///< NaN: the default (BuildVdbScene)
+  bool Volume = false; ///< a GPU ray-cast volume instead of the isosurface
+};
+
+/**
+ * A scalar grid of an OpenVDB file over a floor, lit by a directional light, the camera
+ * framing it (in the data's own unit). Drawn as the isosurface at Iso or, with Volume, as a
+ * volume whose opacity rises from 0 to 1 across the iso (over a quarter of the rest of the
+ * range for a fog volume, two voxels for a level set): opaque where the isosurface's inside is.
+ * The default iso is a level set's zero crossing, else a quarter of the way from the grid's
+ * smallest value to its largest (for a fog volume, a quarter of its densest voxel's).
+ * Returns false with a message in @p error for an unreadable file, a grid that is missing or
+ * not scalar (the message lists the file's grids), or an iso outside the grid's values.
+ */
+bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneDefaults& defaults,
+  std::string& error);
 
 /// Names of the built-in scenes; the first is the default.
 std::vector<std::string> SceneNames();

@@ -1,27 +1,20 @@
 # PSS::IOOpenVDB: the OpenVDB reader. Built by the top level in the VTK configuration and by
 # the ParaView plugin in the ParaView one (which wraps it for client-server and registers its
 # proxy, vtkOpenVDBReader.xml).
-#
-# Debian's OpenVDB 10 ships a FindOpenVDB.cmake that requires libboost-iostreams-dev for a
-# feature (delayed loading through memory-mapped files) this reader does not use: link the
-# library directly. Its headers use Imath's half, whose symbols must be linked too, and TBB.
-find_path(PSS_OPENVDB_INCLUDE_DIR openvdb/openvdb.h REQUIRED)
-find_library(PSS_OPENVDB_LIBRARY openvdb REQUIRED)
-find_library(PSS_IMATH_LIBRARY NAMES Imath-3_1 Imath REQUIRED)
-find_package(TBB REQUIRED)
+# OpenVDB is found by the top level (PSS_OPENVDB_INCLUDE_DIR, PSS_OPENVDB_LIBRARIES).
 
 vtk_module_add_module(PSS::IOOpenVDB
   CLASSES vtkOpenVDBReader
   SOURCES pssOpenVDBStream.cxx
   PRIVATE_HEADERS pssOpenVDBStream.h)
 vtk_module_include(PSS::IOOpenVDB PRIVATE ${PSS_OPENVDB_INCLUDE_DIR})
-vtk_module_link(PSS::IOOpenVDB PRIVATE ${PSS_OPENVDB_LIBRARY} ${PSS_IMATH_LIBRARY} TBB::tbb)
+vtk_module_link(PSS::IOOpenVDB PRIVATE ${PSS_OPENVDB_LIBRARIES})
 
 # The process the reader reads a file in first (vtkOpenVDBReader::ReadInSeparateProcess). The
 # reader looks for it beside its own library: built there, installed there.
 add_executable(pss-openvdb-sanitize pss-openvdb-sanitize.cxx pssOpenVDBStream.cxx)
 target_include_directories(pss-openvdb-sanitize PRIVATE ${PSS_OPENVDB_INCLUDE_DIR})
-target_link_libraries(pss-openvdb-sanitize PRIVATE ${PSS_OPENVDB_LIBRARY} ${PSS_IMATH_LIBRARY} TBB::tbb)
+target_link_libraries(pss-openvdb-sanitize PRIVATE ${PSS_OPENVDB_LIBRARIES})
 set_target_properties(pss-openvdb-sanitize PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 # vtk_module_build's library destination (the top level's lib/, or the plugin's folder).
