@@ -11,7 +11,8 @@ set(nowrap_classes
   vtkScatteringGeometry)
 # Helpers of the passes: not wrapped, not installed.
 set(private_classes
-  vtkLightDepthMap)
+  vtkLightDepthMap
+  vtkScatteringVolumeShadow)
 set(private_headers
   vtkScatteringDelegateTarget.h
   vtkScatteringFrameInput.h

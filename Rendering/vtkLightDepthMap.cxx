@@ -14,6 +14,9 @@
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
 #include "vtkScatteringParallel.h"
+#include "vtkScatteringVolumeShadow.h"
+#include "vtkActor.h"
+#include "vtkVolume.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -63,17 +66,27 @@ int vtkLightDepthMap::Render(
   }
   this->LightCamera->SetExplicitProjectionTransformMatrix(projection);
 
-  // Every visible prop can cast a shadow into the view, culled or not.
+  // Every visible prop can cast a shadow into the view, culled or not; a volume through its
+  // caster, an opaque surface drawn in its place.
   std::vector<vtkProp*> props;
   vtkCollectionSimpleIterator it;
   vtkPropCollection* viewProps = renderer->GetViewProps();
   viewProps->InitTraversal(it);
   while (vtkProp* p = viewProps->GetNextProp(it))
   {
-    if (p->GetVisibility())
+    if (!p->GetVisibility())
     {
-      props.push_back(p);
+      continue;
     }
+    if (auto* volume = vtkVolume::SafeDownCast(p))
+    {
+      if (vtkActor* caster = this->VolumeShadow ? this->VolumeShadow->GetCaster(volume) : nullptr)
+      {
+        props.push_back(caster);
+      }
+      continue;
+    }
+    props.push_back(p);
   }
 
   vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);

@@ -6,8 +6,9 @@
  *
  * Every visible prop is drawn, also those culled from the camera's view: they can shadow it.
  * Depth is clamped (GL_DEPTH_CLAMP, Sec. 6.1), so that blockers beyond the matrix's depth range
- * still land in the map at its near or far end. Translucent geometry and volumes cast no
- * shadows. Under MPI the map is every rank's: each draws its pieces, and the maps are reduced
+ * still land in the map at its near or far end. A volume is drawn as its shadow caster, the
+ * surface where its opacity crosses a threshold (vtkScatteringVolumeShadow); translucent
+ * geometry casts no shadow. Under MPI the map is every rank's: each draws its pieces, and the maps are reduced
  * by their minimum (vtkScatteringParallel.h). Internal to the scattering passes.
  */
 #ifndef vtkLightDepthMap_h
@@ -24,6 +25,7 @@ class vtkMultiProcessController;
 class vtkOpaquePass;
 class vtkOpenGLFramebufferObject;
 class vtkRenderer;
+class vtkScatteringVolumeShadow;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -45,6 +47,9 @@ public:
 
   /// The processes whose maps are reduced into one (nullptr: none; set by the pass).
   void SetController(vtkMultiProcessController* controller) { this->Controller = controller; }
+  /// The casters drawn for volumes (nullptr: volumes cast no shadow; set by the pass).
+  void SetVolumeShadow(vtkScatteringVolumeShadow* casters) { this->VolumeShadow = casters; }
+
   /// Bytes each rank sent to reduce the last map over the ranks (0 in one process).
   long long GetReducedBytes() const { return this->ReducedBytes; }
   /// The depth texture (nullptr before the first Render), 32-bit float depth, nearest filter.
@@ -66,6 +71,7 @@ private:
   vtkNew<vtkOpaquePass> Opaque;
   long long ReducedBytes = 0;
   vtkMultiProcessController* Controller = nullptr; ///< the pass's, which holds it
+  vtkScatteringVolumeShadow* VolumeShadow = nullptr; ///< the pass's, which holds it
 };
 
 #endif

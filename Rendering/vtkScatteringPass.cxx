@@ -2,6 +2,7 @@
 
 #include "vtkScatteringFrameInput.h"
 #include "vtkLightDepthMap.h"
+#include "vtkScatteringVolumeShadow.h"
 #include "vtkScatteringDelegateTarget.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringGeometry.h"
@@ -168,10 +169,16 @@ void vtkScatteringPass::SetLightTextureWidth(double width)
   this->SetParameter("LightTextureWidth", width, 0.0, 1e30, this->LightTextureWidth);
 }
 
+void vtkScatteringPass::SetVolumeShadowThreshold(double threshold)
+{
+  this->SetParameter("VolumeShadowThreshold", threshold, 0.0, 1.0, this->VolumeShadowThreshold);
+}
+
 vtkScatteringPass::vtkScatteringPass()
   // Half float colour: a tone-mapping pass after this one gets the scene's full range.
   : Scene(new pss::gl::DelegateTarget(GL_RGBA16F))
   , LightDepthMap(vtkSmartPointer<vtkLightDepthMap>::New())
+  , VolumeShadow(vtkSmartPointer<vtkScatteringVolumeShadow>::New())
   , Pattern(new pss::gl::LightPatternTexture)
 {
   this->SetController(vtkMultiProcessController::GetGlobalController());
@@ -695,6 +702,8 @@ void vtkScatteringPass::CopyMediumTo(vtkScatteringPass* other) const
   other->SetLightTextureWidth(this->LightTextureWidth);
   other->SetController(this->Controller);
   other->SetDelegatePass(this->DelegatePass);
+  other->SetVolumeShadowThreshold(this->VolumeShadowThreshold);
+  other->VolumeShadow = this->VolumeShadow; // one caster per volume, whatever the light
 }
 
 void vtkScatteringPass::AdoptFrameResults(const vtkScatteringPass* other)
@@ -744,6 +753,8 @@ void vtkScatteringPass::SetPositionalLightUniforms(
 vtkLightDepthMap* vtkScatteringPass::GetLightDepthMap()
 {
   this->LightDepthMap->SetController(this->Controller);
+  this->VolumeShadow->SetThreshold(this->VolumeShadowThreshold);
+  this->LightDepthMap->SetVolumeShadow(this->VolumeShadow);
   return this->LightDepthMap;
 }
 
@@ -758,6 +769,8 @@ bool vtkScatteringPass::RenderShadowFaces(const FrameInput& frame, int size)
       this->ShadowFaces[f] = vtkSmartPointer<vtkLightDepthMap>::New();
     }
     this->ShadowFaces[f]->SetController(this->Controller);
+    this->VolumeShadow->SetThreshold(this->VolumeShadowThreshold);
+    this->ShadowFaces[f]->SetVolumeShadow(this->VolumeShadow);
     this->ShadowFaces[f]->Render(frame.Renderer, frame.Faces[f].WorldToClip, size, size);
   }
   return !this->ShadowFaces.empty();
@@ -892,6 +905,7 @@ void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
     pass->ReleaseGraphicsResources(w);
   }
   this->LightDepthMap->ReleaseGraphicsResources(w);
+  this->VolumeShadow->ReleaseGraphicsResources(w);
   for (vtkLightDepthMap* face : this->ShadowFaces)
   {
     face->ReleaseGraphicsResources(w);
@@ -929,6 +943,8 @@ void vtkScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "LightTextureWidth: " << this->LightTextureWidth
      << (this->LightTextureWidth > 0.0 ? "" : " (0: the props' bounds' diagonal)") << "\n";
+  os << indent << "VolumeShadowThreshold: " << this->VolumeShadowThreshold
+     << (this->VolumeShadowThreshold > 0.0 ? "" : " (volumes cast no shadow)") << "\n";
   os << indent << "LastFrameScattered: " << (this->LastFrameScattered ? "yes" : "no") << "\n";
   os << indent << "LastFrameLightCount: " << this->LastFrameLightCount << "\n";
 }

@@ -70,6 +70,7 @@ class vtkInformationObjectBaseKey;
 class vtkLight;
 class vtkLightDepthMap;
 class vtkMultiProcessController;
+class vtkScatteringVolumeShadow;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
@@ -243,6 +244,19 @@ public:
   virtual void SetLightTextureWidth(double width);
   vtkGetMacro(LightTextureWidth, double);
   ///@}
+
+  ///@{
+  /**
+   * Volumes (vtkVolume with vtkImageData point scalars) cast shadows into the medium where
+   * their scalar opacity reaches this fraction of their transfer function's largest opacity:
+   * the surfaces where it crosses that value are drawn into the light depth maps, rebuilt when
+   * the volume's data or transfer function changes (vtkScatteringVolumeShadow). A binary
+   * shadow: partial transmittance and gradient opacity are not modelled. Default 0.5, range
+   * [0, 1]; 0 turns volume shadows off (volumes let the light through).
+   */
+  virtual void SetVolumeShadowThreshold(double threshold);
+  vtkGetMacro(VolumeShadowThreshold, double);
+  ///@}
   ///@{
   /**
    * The processes that render one image together (ParaView's pvbatch and pvserver under MPI):
@@ -365,6 +379,7 @@ protected:
   bool Timing = false;
   vtkImageData* LightTexture = nullptr;
   double LightTextureWidth = 0.0;
+  double VolumeShadowThreshold = 0.5;
   vtkMultiProcessController* Controller = nullptr;
 
 private:
@@ -390,6 +405,8 @@ private:
   std::unique_ptr<pss::gl::DelegateTarget> Scene; ///< the delegate's colour and depth
   vtkSmartPointer<vtkLightDepthMap> LightDepthMap;
   std::vector<vtkSmartPointer<vtkLightDepthMap>> ShadowFaces;
+  /// Volumes' shadow casters, shared by every depth map and with the further lights' passes.
+  vtkSmartPointer<vtkScatteringVolumeShadow> VolumeShadow;
   std::unique_ptr<pss::gl::LightPatternTexture> Pattern;
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;
   std::string CompositeSource; ///< the pattern define and GetScatteredFractionSource() it was built with

@@ -59,6 +59,8 @@ const char* Usage = R"(usage: pss-render [flags]
                              largest, e.g. a quarter of a fog volume's densest voxel)
   --volume                   with a .vdb or plume: the grid as a GPU ray-cast volume, opaque
                              across the iso, instead of the isosurface (it casts shadows too)
+  --volume-shadow-threshold T   volumes block the light where their opacity reaches T times
+                             their transfer function's largest (default 0.5; 0: no shadows)
   --size WxH                 default 1280x720
   --camera-position X,Y,Z  --camera-focal-point X,Y,Z  --camera-view-up X,Y,Z
   --camera-view-angle DEG    vertical, as vtkCamera   --clipping-range NEAR,FAR
@@ -494,7 +496,7 @@ int main(int argc, char* argv[])
     "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames",
     "--rectification", "--rectified-map", "--preset", "--scene-scale", "--light-type",
     "--light-position", "--light-focal-point", "--light-cone-angle", "--light-exponent",
-    "--light-attenuation", "--light-texture", "--light-texture-width", "--grid", "--iso" };
+    "--light-attenuation", "--light-texture", "--light-texture-width", "--grid", "--iso", "--volume-shadow-threshold" };
   const std::vector<std::string> switches = { "--no-ringing-suppression", "--scattering-only",
     "--timing", "--help", "--no-shadows", "--parallel-projection", "--volume" };
   try
@@ -706,6 +708,10 @@ int main(int argc, char* argv[])
     if (has("--optical-depth"))
       setChecked("--optical-depth", number("--optical-depth"),
         [&](double v) { scattering->SetOpticalDepth(v); }, [&] { return scattering->GetOpticalDepth(); });
+    if (has("--volume-shadow-threshold"))
+      setChecked("--volume-shadow-threshold", number("--volume-shadow-threshold"),
+        [&](double v) { scattering->SetVolumeShadowThreshold(v); },
+        [&] { return scattering->GetVolumeShadowThreshold(); });
     if (has("--albedo"))
       setChecked("--albedo", number("--albedo"), [&](double v) { scattering->SetAlbedo(v); },
         [&] { return scattering->GetAlbedo(); });

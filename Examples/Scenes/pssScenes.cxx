@@ -329,21 +329,20 @@ bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneD
   d.Description = "grid '" + name + "' of " + options.File + " at iso " + std::to_string(iso) +
     (options.Volume ? " (volume)" : " (isosurface)");
 
-  // The grid drawn as its isosurface, or as a volume whose opacity rises across the iso
-  // (inside it as opaque as the isosurface: the regression image of issue 14 compares them).
-  const double lo = levelSet ? std::max(range[0], iso - 2 * image->GetSpacing()[0]) : iso;
-  const double hi = levelSet ? iso : std::min(range[1], iso + 0.25 * (range[1] - iso));
+  // The grid drawn as its isosurface, or as a volume whose opacity ramps from 0 to 1 across
+  // the iso, reaching 1/2 at it (over 10% of the range for a fog volume, two voxels for a level
+  // set): its shadow caster at the pass's default threshold is the isosurface itself.
+  const double halfWidth = levelSet ? image->GetSpacing()[0] : 0.05 * (range[1] - range[0]);
   if (options.Volume)
   {
     vtkNew<vtkOpenGLGPUVolumeRayCastMapper> mapper;
     mapper->SetInputData(image);
     vtkNew<vtkPiecewiseFunction> opacity;
+    // A level set is inside below its iso, a fog volume above.
+    const double inside = levelSet ? -1 : 1;
+    opacity->AddPoint(iso - inside * halfWidth, 0.0);
+    opacity->AddPoint(iso + inside * halfWidth, 1.0);
     vtkNew<vtkColorTransferFunction> colour;
-    const double inside = levelSet ? range[0] : range[1], outside = levelSet ? range[1] : range[0];
-    opacity->AddPoint(outside, 0.0);
-    opacity->AddPoint(levelSet ? hi : lo, 0.0);
-    opacity->AddPoint(levelSet ? lo : hi, 1.0);
-    opacity->AddPoint(inside, 1.0);
     colour->AddRGBPoint(range[0], 0.92, 0.92, 0.95);
     colour->AddRGBPoint(range[1], 0.92, 0.92, 0.95);
     vtkNew<vtkVolumeProperty> property;

@@ -50,8 +50,9 @@ struct VdbSceneOptions
 /**
  * A scalar grid of an OpenVDB file over a floor, lit by a directional light, the camera
  * framing it (in the data's own unit). Drawn as the isosurface at Iso or, with Volume, as a
- * volume whose opacity rises from 0 to 1 across the iso (over a quarter of the rest of the
- * range for a fog volume, two voxels for a level set): opaque where the isosurface's inside is.
+ * volume whose opacity ramps from 0 to 1 across the iso, 1/2 at it (over 10% of the range for a
+ * fog volume, two voxels for a level set): its shadow caster at the pass's default
+ * VolumeShadowThreshold (0.5) is that isosurface.
  * The default iso is a level set's zero crossing, else a quarter of the way from the grid's
  * smallest value to its largest (for a fog volume, a quarter of its densest voxel's).
  * Returns false with a message in @p error for an unreadable file, a grid that is missing or

@@ -66,7 +66,7 @@ set(pss_baselines ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline)
 set(pss_test_temp ${CMAKE_BINARY_DIR}/Testing/Temporary)
 file(MAKE_DIRECTORY ${pss_test_temp})
 foreach (case scaffold spheres colonnade forest spheres-raymarch chain spheres-spot spheres-point
-    spheres-gobo)
+    spheres-gobo plume plume-volume)
   add_test(NAME Rendering.Regression.${case}
     COMMAND TestScatteringRegression ${case} ${pss_baselines}/TestScatteringRegression-${case}.png
       ${pss_test_temp})
@@ -192,10 +192,24 @@ foreach (case scale volume translucent viewports tiles)
 endforeach ()
 
 # The OpenVDB reader (issue 14): the test writes its grids through OpenVDB's API.
-find_package(TBB REQUIRED)
 add_executable(TestOpenVDBReader TestOpenVDBReader.cxx)
 target_include_directories(TestOpenVDBReader PRIVATE ${PSS_OPENVDB_INCLUDE_DIR})
 target_link_libraries(TestOpenVDBReader PRIVATE PSS::IOOpenVDB VTK::CommonCore VTK::CommonDataModel
-  VTK::CommonExecutionModel ${PSS_OPENVDB_LIBRARY} ${PSS_IMATH_LIBRARY} TBB::tbb)
+  VTK::CommonExecutionModel ${PSS_OPENVDB_LIBRARIES})
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/openvdb-scratch)
 add_test(NAME IO.OpenVDBReader COMMAND TestOpenVDBReader ${CMAKE_CURRENT_BINARY_DIR}/openvdb-scratch)
+
+# Volumes cast shafts (issue 14): the plume as a volume against its isosurface.
+add_executable(TestVolumeShadows TestVolumeShadows.cxx)
+target_link_libraries(TestVolumeShadows PRIVATE pssScenes PSS::RenderingScattering
+  PSS::FiltersScattering PSS::IOOpenVDB VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
+  VTK::CommonDataModel VTK::opengl)
+vtk_module_autoinit(TARGETS TestVolumeShadows MODULES VTK::RenderingOpenGL2)
+# Measured 0.0009 and 0.0025 of the shadow signal: the caster is the isosurface's surface (the
+# transfer function crosses 1/2 at the iso); the small rest is not analysed further.
+foreach (case prefiltered:0.002 raymarch:0.005)
+  string(REPLACE ":" ";" pair ${case})
+  list(GET pair 0 method)
+  list(GET pair 1 bound)
+  add_test(NAME Rendering.VolumeShadows.${method} COMMAND TestVolumeShadows ${method} ${bound})
+endforeach ()

@@ -2,7 +2,8 @@
 //   TestScatteringRegression CASE BASELINE.png TEMPDIR
 // CASE is a built-in scene (prefiltered pass), "spheres-raymarch" (the reference pass),
 // "spheres-spot" and "spheres-point" (VTK's positional lights), "spheres-gobo" (the spot
-// projecting Testing/Data/gobo-window.png), or "chain" (the spheres scene
+// projecting Testing/Data/gobo-window.png), "plume-volume" (the plume drawn as a GPU volume,
+// casting its shadows through vtkScatteringVolumeShadow), or "chain" (the spheres scene
 // with vtkSSAOPass as the pass's delegate). FXAA after the pass is
 // tested in TestPassRobustness without an image: vtkOpenGLFXAAPass renders black on Mesa
 // llvmpipe with both VTKs, with or without our pass (docs/decisions.md). The verdict is
@@ -44,7 +45,11 @@ int main(int argc0, char* argv0[])
   renderer->SetBackground(0.02, 0.02, 0.03);
   pss::scenes::SceneDefaults view;
   std::string error;
-  if (!pss::scenes::BuildScene(scene, renderer, view, error))
+  pss::scenes::VdbSceneOptions volume;
+  volume.File = pss::scenes::DataDirectory() + "/plume.vdb";
+  volume.Volume = true;
+  if (!(name == "plume-volume" ? pss::scenes::BuildVdbScene(volume, renderer, view, error)
+                               : pss::scenes::BuildScene(scene, renderer, view, error)))
   {
     std::fprintf(stderr, "FAILED: %s\n", error.c_str());
     return 1;
