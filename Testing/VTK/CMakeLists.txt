@@ -82,7 +82,7 @@ add_test(NAME VTK.TestScatteringImageIO COMMAND TestScatteringImageIO ${pss_test
 add_test(NAME Rendering.RenderCLI
   COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:pss-render> -DWORKDIR=${pss_test_temp}
     -DDATA=${PROJECT_SOURCE_DIR}/Data -DPYTHON=${Python3_EXECUTABLE}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderCLI.cmake)
+    -DCOMPARE=$<TARGET_FILE:pss-compare> -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderCLI.cmake)
 
 add_test(NAME Rendering.RenderCLI.Extremes
   COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:pss-render> -DWORKDIR=${pss_test_temp}
@@ -198,6 +198,12 @@ target_link_libraries(TestOpenVDBReader PRIVATE PSS::IOOpenVDB VTK::CommonCore V
   VTK::CommonExecutionModel ${PSS_OPENVDB_LIBRARIES})
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/openvdb-scratch)
 add_test(NAME IO.OpenVDBReader COMMAND TestOpenVDBReader ${CMAKE_CURRENT_BINARY_DIR}/openvdb-scratch)
+# Data/plume.vdb is what its generator writes: the same grid, voxel for voxel.
+add_test(NAME Data.PlumeGenerator
+  COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:pss-generate-plume>
+    -DREADER_TEST=$<TARGET_FILE:TestOpenVDBReader> -DCOMMITTED=${PROJECT_SOURCE_DIR}/Data/plume.vdb
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/openvdb-scratch/plume-generated.vdb
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/RunPlumeGenerator.cmake)
 
 # Volumes cast shafts (issue 14): the plume as a volume against its isosurface.
 add_executable(TestVolumeShadows TestVolumeShadows.cxx)

@@ -96,7 +96,24 @@ foreach (light "spot;--light-cone-angle;25" "point;--light-attenuation;0,0,1")
   endforeach ()
 endforeach ()
 
-foreach (format png exr)
+# OpenVDB files as the scene (issue 14): the plume's first grid at the default iso, a grid and
+# an iso by name as a volume; a missing grid, an iso outside the values, --iso without a .vdb,
+# and a truncated file exit non-zero naming what is wrong.
+foreach (args "--scene;${DATA}/plume.vdb" "--scene;${DATA}/plume.vdb;--grid;density;--iso;0.3;--volume")
+  execute_process(COMMAND "${RENDER}" ${args} --size 160x90 --output "${WORKDIR}/cli-vdb.png"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE err)
+  if (NOT rc EQUAL 0 OR NOT EXISTS "${WORKDIR}/cli-vdb.png" OR NOT err MATCHES "grid 'density'")
+    message(FATAL_ERROR "pss-render ${args} failed (${rc}):\n${log}\n${err}")
+  endif ()
+  file(REMOVE "${WORKDIR}/cli-vdb.png")
+endforeach ()
+expect_failure(--grid --scene "${DATA}/plume.vdb" --grid temperature)
+expect_failure(--iso --scene "${DATA}/plume.vdb" --iso 5)
+expect_failure(--iso --scene spheres --iso 0.5)
+execute_process(COMMAND head -c 30000 "${DATA}/plume.vdb" OUTPUT_FILE "${bad}/truncated.vdb")
+expect_failure("${bad}/truncated.vdb" --scene "${bad}/truncated.vdb")
+
+foreach (format png exr hdr)
   set(out "${WORKDIR}/cli-test.${format}")
   file(REMOVE "${out}")
   execute_process(COMMAND "${RENDER}" --scene spheres --size 160x90 --scattering-only
@@ -115,5 +132,18 @@ foreach (format png exr)
   if (format STREQUAL "exr" AND NOT header STREQUAL "762f3101")
     message(FATAL_ERROR "${out} is not OpenEXR (header ${header})")
   endif ()
+  if (format STREQUAL "hdr" AND NOT header STREQUAL "233f5241") # "#?RA"DIANCE
+    message(FATAL_ERROR "${out} is not Radiance HDR (header ${header})")
+  endif ()
   message(STATUS "${log}")
+endforeach ()
+
+# pss-compare reads all three: the HDR and the PNG against the EXR of the same frame.
+foreach (format png hdr)
+  execute_process(COMMAND "${COMPARE}" "${WORKDIR}/cli-test.${format}" "${WORKDIR}/cli-test.exr"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE err)
+  if (NOT rc EQUAL 0 OR NOT log MATCHES "relative_rmse")
+    message(FATAL_ERROR "pss-compare cli-test.${format} cli-test.exr failed (${rc}):\n${log}\n${err}")
+  endif ()
+  message(STATUS "pss-compare ${format} against exr: ${log}")
 endforeach ()

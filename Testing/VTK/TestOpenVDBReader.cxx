@@ -4,6 +4,7 @@
 // valid image, never a crash or a hang).
 //
 // Usage: TestOpenVDBReader SCRATCH_DIR
+//        TestOpenVDBReader --same A.vdb B.vdb   (the same grids, voxel for voxel: exit 0)
 #include "pssTestCheck.h"
 #include "pssTestEvents.h"
 #include "vtkDataArray.h"
@@ -16,6 +17,7 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/LevelSetSphere.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -293,10 +295,47 @@ void TestCorruptFiles(const std::string& dir, const std::string& valid)
   vtkImageData* image = r.Update();
   Check(r.Events->Errors == 1 && image->GetNumberOfPoints() > 0, "the file repaired on disk reads again");
 }
+
+/// Whether two files read to the same image: extent, origin, spacing, arrays and values.
+int Same(const std::string& a, const std::string& b)
+{
+  Read ra(a), rb(b);
+  vtkImageData* ia = ra.Update();
+  vtkImageData* ib = rb.Update();
+  int ea[6], eb[6];
+  ia->GetExtent(ea);
+  ib->GetExtent(eb);
+  bool same = ra.Events->Errors == 0 && rb.Events->Errors == 0 && ia->GetNumberOfPoints() > 0 &&
+    std::equal(ea, ea + 6, eb) && ia->GetPointData()->GetNumberOfArrays() == ib->GetPointData()->GetNumberOfArrays();
+  for (int c = 0; same && c < 3; ++c)
+  {
+    same = ia->GetOrigin()[c] == ib->GetOrigin()[c] && ia->GetSpacing()[c] == ib->GetSpacing()[c];
+  }
+  vtkIdType differing = 0;
+  for (int n = 0; same && n < ia->GetPointData()->GetNumberOfArrays(); ++n)
+  {
+    vtkDataArray* x = ia->GetPointData()->GetArray(n);
+    vtkDataArray* y = ib->GetPointData()->GetArray(x->GetName());
+    same = y && y->GetNumberOfValues() == x->GetNumberOfValues();
+    for (vtkIdType v = 0; same && v < x->GetNumberOfValues(); ++v)
+    {
+      differing += x->GetVariantValue(v) != y->GetVariantValue(v);
+    }
+  }
+  std::printf("%s and %s: %s (%lld points, %lld values differ)\n", a.c_str(), b.c_str(),
+    same && differing == 0 ? "the same grids" : "different", static_cast<long long>(ia->GetNumberOfPoints()),
+    static_cast<long long>(differing));
+  return same && differing == 0 ? 0 : 1;
+}
 }
 
 int main(int argc, char* argv[])
 {
+  if (argc == 4 && std::string(argv[1]) == "--same")
+  {
+    openvdb::initialize();
+    return Same(argv[2], argv[3]);
+  }
   if (argc < 2)
   {
     std::fprintf(stderr, "usage: %s SCRATCH_DIR\n", argv[0]);
