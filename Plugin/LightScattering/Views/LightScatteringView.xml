@@ -185,6 +185,14 @@
         <Documentation>The width of the Sun's pattern in world units. Default 0: the
           diagonal of the scene's bounds (the image spans the scene once).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="VolumeShadowThreshold" command="SetVolumeShadowThreshold"
+          number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Volumes (Volume representation of image data) cast shadows into the
+          medium where their opacity reaches this fraction of their transfer function's
+          largest opacity: a binary shadow, as the isosurface at that opacity would cast.
+          Default 0.5; 0 lets the light through volumes.</Documentation>
+      </DoubleVectorProperty>
 
       <PropertyGroup label="Light Scattering">
         <Property name="ScatteringMethod"/>
@@ -204,6 +212,7 @@
         <Property name="RingingSuppression"/>
         <Property name="Rectification"/>
         <Property name="StepCount"/>
+        <Property name="VolumeShadowThreshold"/>
       </PropertyGroup>
       <PropertyGroup label="Sun">
         <Property name="SunEnabled"/>

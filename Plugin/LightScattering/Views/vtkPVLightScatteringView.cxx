@@ -162,6 +162,12 @@ void vtkPVLightScatteringView::SetLightTextureWidth(double width)
   this->RayMarched->SetLightTextureWidth(width);
 }
 
+void vtkPVLightScatteringView::SetVolumeShadowThreshold(double threshold)
+{
+  this->Prefiltered->SetVolumeShadowThreshold(threshold);
+  this->RayMarched->SetVolumeShadowThreshold(threshold);
+}
+
 void vtkPVLightScatteringView::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

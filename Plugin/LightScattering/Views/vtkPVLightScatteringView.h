@@ -83,6 +83,9 @@ public:
   void SetLightTextureWidth(double width);
   ///@}
 
+  /// Volumes' shadows into the medium (vtkScatteringPass::VolumeShadowThreshold, default 0.5).
+  void SetVolumeShadowThreshold(double threshold);
+
 protected:
   vtkPVLightScatteringView();
   ~vtkPVLightScatteringView() override;
