@@ -16,6 +16,17 @@ add_test(NAME Python.ExampleGodRays
     --output ${CMAKE_BINARY_DIR}/Testing/Temporary/god_rays.png --size 320 180)
 add_test(NAME Python.ExampleSlider
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/Examples/Python/slider.py --frames 3)
+foreach (mode surface volume)
+  set(flag)
+  if (mode STREQUAL "volume")
+    set(flag --volume)
+  endif ()
+  add_test(NAME Python.ExampleOpenVDB.${mode}
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/Examples/Python/openvdb_plume.py ${flag}
+      --output ${CMAKE_BINARY_DIR}/Testing/Temporary/openvdb_plume_${mode}.png --size 320 180)
+  set_tests_properties(Python.ExampleOpenVDB.${mode} PROPERTIES ENVIRONMENT "${pss_python_env}"
+    PASS_REGULAR_EXPRESSION "grids: \\[\\('density', 'float', 'fog volume'\\)\\].*wrote ")
+endforeach ()
 set_tests_properties(Python.TestPythonPass Python.ExampleGodRays Python.ExampleSlider
   PROPERTIES ENVIRONMENT "${pss_python_env}")
 set_tests_properties(Python.ExampleSlider PROPERTIES PASS_REGULAR_EXPRESSION "extinction 0.300: scattered True")
