@@ -9,5 +9,9 @@ find_package(PrefilteredScattering REQUIRED)
 add_executable(pss-consumer main.cxx)
 target_link_libraries(pss-consumer PRIVATE
   PSS::RenderingScattering PSS::FiltersScattering PSS::ScatteringCore)
+if (TARGET PSS::IOOpenVDB)
+  target_link_libraries(pss-consumer PRIVATE PSS::IOOpenVDB)
+  target_compile_definitions(pss-consumer PRIVATE PSS_CONSUMER_OPENVDB)
+endif ()
 # Run from the build tree without installing: the installed libraries are in the prefix.
 set_target_properties(pss-consumer PROPERTIES BUILD_RPATH "${CMAKE_PREFIX_PATH}/lib")
