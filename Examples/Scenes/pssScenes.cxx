@@ -20,6 +20,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
+#include "vtkStructuredPoints.h"
 #include "vtkStructuredPointsReader.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArraySelection.h"
@@ -67,6 +68,25 @@ void SetView(SceneDefaults& d, const std::array<double, 3>& eye, const std::arra
   d.CameraViewAngle = viewAngle;
 }
 
+/// The isosurface of @p image's scalars at @p iso, in one colour; faces turned from the light
+/// stay readable (ambient 0.35).
+vtkActor* AddIsosurface(vtkRenderer* renderer, vtkImageData* image, double iso, const std::array<double, 3>& color)
+{
+  vtkNew<vtkFlyingEdges3D> surface;
+  surface->SetInputData(image);
+  surface->SetValue(0, iso);
+  surface->ComputeNormalsOn();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(surface->GetOutputPort());
+  mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+  actor->GetProperty()->SetAmbient(0.35);
+  renderer->AddActor(actor);
+  return actor;
+}
+
 void AddSceneLight(vtkRenderer* renderer, const SceneDefaults& d)
 {
   vtkNew<vtkLight> light;
@@ -89,19 +109,9 @@ bool BuildScaffold(vtkRenderer* renderer, SceneDefaults& d, std::string& error)
   }
   vtkNew<vtkStructuredPointsReader> reader;
   reader->SetFileName(file.c_str());
-  vtkNew<vtkFlyingEdges3D> surface;
-  surface->SetInputConnection(reader->GetOutputPort());
-  surface->SetValue(0, 0.0);
-  surface->ComputeNormalsOn();
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(surface->GetOutputPort());
-  mapper->ScalarVisibilityOff();
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(0.93, 0.87, 0.74);
+  reader->Update();
+  vtkActor* actor = AddIsosurface(renderer, reader->GetOutput(), 0.0, { 0.93, 0.87, 0.74 });
   actor->GetProperty()->SetSpecular(0.2);
-  actor->GetProperty()->SetAmbient(0.35); // faces turned from the light stay readable
-  renderer->AddActor(actor);
   AddGround(renderer, 12.0, -2.5); // the sample floats above the floor: shafts below it
 
   // Looking towards the light, which falls through the channels: shafts below the sample.
@@ -359,18 +369,7 @@ bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneD
   }
   else
   {
-    vtkNew<vtkFlyingEdges3D> surface;
-    surface->SetInputData(image);
-    surface->SetValue(0, iso);
-    surface->ComputeNormalsOn();
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(surface->GetOutputPort());
-    mapper->ScalarVisibilityOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(0.92, 0.92, 0.95);
-    actor->GetProperty()->SetAmbient(0.35);
-    renderer->AddActor(actor);
+    AddIsosurface(renderer, image, iso, { 0.92, 0.92, 0.95 });
   }
 
   // A floor below the data and a view of the whole, in the data's own unit. The light comes

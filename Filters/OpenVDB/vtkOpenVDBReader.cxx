@@ -201,6 +201,14 @@ std::string HelperPath()
   return "";
 }
 
+/// A template for mkstemp in $TMPDIR (else /tmp).
+std::vector<char> TempName(const char* stem)
+{
+  const char* dir = std::getenv("TMPDIR");
+  const std::string name = std::string(dir && *dir ? dir : "/tmp") + "/" + stem + "-XXXXXX";
+  return std::vector<char>(name.c_str(), name.c_str() + name.size() + 1);
+}
+
 const char* SignalName(int signal)
 {
   switch (signal)
@@ -224,11 +232,11 @@ const char* SignalName(int signal)
  */
 std::string Sanitize(const std::string& helper, const std::string& in, const std::string& out, double timeout)
 {
-  char errName[] = "/tmp/pss-openvdb-err-XXXXXX";
-  const int errFd = mkstemp(errName);
+  std::vector<char> errName = TempName("pss-openvdb-err");
+  const int errFd = mkstemp(errName.data());
   if (errFd < 0)
   {
-    return "cannot create a temporary file in /tmp for the checking process";
+    return std::string("cannot create a temporary file ") + errName.data() + " for the checking process";
   }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -267,7 +275,7 @@ std::string Sanitize(const std::string& helper, const std::string& in, const std
     }
     else if (error.empty() && WIFEXITED(status) && WEXITSTATUS(status) != 0)
     {
-      std::ifstream messages(errName);
+      std::ifstream messages(errName.data());
       std::getline(messages, error);
       if (error.empty())
       {
@@ -276,7 +284,7 @@ std::string Sanitize(const std::string& helper, const std::string& in, const std
     }
   }
   close(errFd);
-  unlink(errName);
+  unlink(errName.data());
   return error;
 }
 
@@ -310,14 +318,14 @@ std::string ReadGrids(const std::string& fileName, double memoryLimitMiB, bool s
     }
     else
     {
-      char name[] = "/tmp/pss-openvdb-copy-XXXXXX";
-      const int fd = mkstemp(name);
+      std::vector<char> name = TempName("pss-openvdb-copy");
+      const int fd = mkstemp(name.data());
       if (fd < 0)
       {
-        return "cannot create a temporary file in /tmp for the checked copy";
+        return std::string("cannot create a temporary file ") + name.data() + " for the checked copy";
       }
       close(fd);
-      copy = name;
+      copy = name.data();
       // A minute, and ten seconds more per 100 MiB of file.
       const double timeout = 60.0 + 10.0 * double(st.st_size) / (100.0 * 1024 * 1024);
       const std::string error = Sanitize(helper, fileName, copy, timeout);

@@ -27,10 +27,16 @@ add_test(NAME Plugin.Lights
     --baseline-dir ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline --output-dir ${temp}
     --data-dir ${PROJECT_SOURCE_DIR}/Testing/Data)
 set_tests_properties(Plugin.Lights PROPERTIES PASS_REGULAR_EXPRESSION "TestPluginLights passed")
-add_test(NAME Plugin.OpenVDB
-  COMMAND ${PSS_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginOpenVDB.py --plugin ${plugin}
-    --data-dir ${PROJECT_SOURCE_DIR}/Data --output-dir ${temp})
-set_tests_properties(Plugin.OpenVDB PROPERTIES PASS_REGULAR_EXPRESSION "TestPluginOpenVDB passed")
+# The OpenVDB reader (issue 14), in pvpython and pvbatch.
+foreach (program pvpython pvbatch)
+  string(TOUPPER ${program} upper)
+  add_test(NAME Plugin.OpenVDB.${program}
+    COMMAND ${PSS_${upper}} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginOpenVDB.py --plugin ${plugin}
+      --data-dir ${PROJECT_SOURCE_DIR}/Data --output-dir ${temp}/openvdb-${program})
+  file(MAKE_DIRECTORY ${temp}/openvdb-${program})
+  set_tests_properties(Plugin.OpenVDB.${program} PROPERTIES
+    PASS_REGULAR_EXPRESSION "TestPluginOpenVDB passed")
+endforeach ()
 # Parallel ParaView (issue 13): serial pvbatch renders the reference images (a fixture), then
 # mpiexec pvbatch --mpi on 2 and 3 ranks and a pvpython client of a 2-rank pvserver render the
 # same cases, compared by TestPluginParallel.py.
