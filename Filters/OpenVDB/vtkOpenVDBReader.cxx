@@ -3,6 +3,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkDataArraySelection.h"
 #include "vtkDoubleArray.h"
+#include "vtkExtentTranslator.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -577,6 +578,18 @@ int vtkOpenVDBReader::RequestData(
   }
 
   output->SetExtent(extent);
+  // Under MPI (ParaView's ranks) a piece comes with ghost layers: mark them, so that cells two
+  // pieces share are drawn and counted once.
+  if (outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS()) > 0)
+  {
+    vtkNew<vtkExtentTranslator> split;
+    split->SetWholeExtent(outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
+    split->SetPiece(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()));
+    split->SetNumberOfPieces(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
+    split->SetGhostLevel(0);
+    split->PieceToExtent();
+    output->GenerateGhostArray(split->GetExtent());
+  }
   try
   {
     bool haveScalars = false, haveVectors = false;

@@ -9,6 +9,8 @@
 #include "pssTestEvents.h"
 #include "vtkDataArray.h"
 #include "vtkDataArraySelection.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkOpenVDBReader.h"
@@ -148,6 +150,26 @@ void TestSample(const std::string& file)
       equal = dd->GetComponent(t, 0) == d->GetComponent(t, 0);
     }
     Check(equal && direct.Events->Errors == 0, "read in this process: the same values");
+  }
+
+  // Pieces with a ghost layer (ParaView's MPI ranks): each is a sub-extent, and their cells
+  // that are not ghosts add up to the whole image's.
+  {
+    Read piece(file);
+    vtkIdType cells = 0;
+    bool ghosts = true;
+    for (int p = 0; p < 2; ++p)
+    {
+      piece.Reader->UpdatePiece(p, 2, 1);
+      vtkImageData* part = piece.Reader->GetOutput();
+      vtkUnsignedCharArray* ghost = part->GetCellGhostArray();
+      ghosts = ghosts && ghost && part->GetNumberOfPoints() < image->GetNumberOfPoints();
+      for (vtkIdType c = 0; ghost && c < part->GetNumberOfCells(); ++c)
+      {
+        cells += (ghost->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL) ? 0 : 1;
+      }
+    }
+    Check(ghosts && cells == image->GetNumberOfCells(), "two pieces with ghosts: the whole's cells once");
   }
 
   // Only the level set: its own placement; inside negative, outside positive.
