@@ -750,11 +750,16 @@ void vtkScatteringPass::SetPositionalLightUniforms(
   program->SetUniformMatrix4x4v("pssFaceEyeToClip", 6, const_cast<float*>(u.FaceEyeToClip));
 }
 
+void vtkScatteringPass::ConfigureDepthMap(vtkLightDepthMap* map)
+{
+  map->SetController(this->Controller);
+  this->VolumeShadow->SetThreshold(this->VolumeShadowThreshold);
+  map->SetVolumeShadow(this->VolumeShadow);
+}
+
 vtkLightDepthMap* vtkScatteringPass::GetLightDepthMap()
 {
-  this->LightDepthMap->SetController(this->Controller);
-  this->VolumeShadow->SetThreshold(this->VolumeShadowThreshold);
-  this->LightDepthMap->SetVolumeShadow(this->VolumeShadow);
+  this->ConfigureDepthMap(this->LightDepthMap);
   return this->LightDepthMap;
 }
 
@@ -768,9 +773,7 @@ bool vtkScatteringPass::RenderShadowFaces(const FrameInput& frame, int size)
     {
       this->ShadowFaces[f] = vtkSmartPointer<vtkLightDepthMap>::New();
     }
-    this->ShadowFaces[f]->SetController(this->Controller);
-    this->VolumeShadow->SetThreshold(this->VolumeShadowThreshold);
-    this->ShadowFaces[f]->SetVolumeShadow(this->VolumeShadow);
+    this->ConfigureDepthMap(this->ShadowFaces[f]);
     this->ShadowFaces[f]->Render(frame.Renderer, frame.Faces[f].WorldToClip, size, size);
   }
   return !this->ShadowFaces.empty();

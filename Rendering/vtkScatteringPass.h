@@ -350,6 +350,8 @@ protected:
   void AdoptFrameResults(const vtkScatteringPass* other);
 
   vtkLightDepthMap* GetLightDepthMap();
+  /// Gives a depth map this pass's controller and volume casters (every map is drawn alike).
+  void ConfigureDepthMap(vtkLightDepthMap* map);
   /**
    * A positional light's shadow maps (the one shadow path of every pass): renders the depth
    * map of each of the frame's cube faces (FrameInput::Faces), @p size texels square, and
