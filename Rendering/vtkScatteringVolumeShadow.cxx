@@ -139,15 +139,15 @@ vtkActor* vtkScatteringVolumeShadow::GetCaster(vtkVolume* volume)
   std::vector<double> table(TableSize);
   opacity->GetTable(range[0], range[1], TableSize, table.data());
   const double largest = *std::max_element(table.begin(), table.end());
+  if (largest <= 0)
+  {
+    return nullptr; // fully transparent: casts nothing
+  }
   const double threshold = this->Threshold * largest;
   const auto value = [&](int i) { return range[0] + (range[1] - range[0]) * i / (TableSize - 1); };
 
   vtkSmartPointer<vtkPolyData> surface;
   const auto transparent = std::find_if(table.begin(), table.end(), [&](double o) { return o < threshold; });
-  if (largest <= 0)
-  {
-    return nullptr; // fully transparent: casts nothing
-  }
   if (transparent == table.end())
   {
     // Opaque at every value: the whole box blocks the light.

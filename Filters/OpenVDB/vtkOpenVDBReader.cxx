@@ -53,6 +53,7 @@ struct GridInfo
   openvdb::CoordBBox ActiveBox; ///< index space, inclusive
   double Bounds[6] = { 1, -1, 1, -1, 1, -1 };
   int Components = 0; ///< 1 or 3; 0 for types the reader does not convert
+  bool Double = false; ///< double or Vec3d values (a vtkDoubleArray), else float
 };
 
 const char* ClassName(openvdb::GridClass c)
@@ -83,21 +84,16 @@ int ComponentsOf(const openvdb::GridBase& grid)
   return 0;
 }
 
-/// World bounds of the centres of an index box's corner voxels (any linear map).
+/// World bounds of the centres of an index box's corner voxels (any linear map); an empty box
+/// gives an inverted one.
 void WorldBounds(const openvdb::math::Transform& xform, const openvdb::CoordBBox& box, double b[6])
 {
   for (int a = 0; a < 3; ++a)
   {
-    b[2 * a] = 1e300;
-    b[2 * a + 1] = -1e300;
+    b[2 * a] = box.empty() ? 1 : 1e300;
+    b[2 * a + 1] = box.empty() ? -1 : -1e300;
   }
-  if (box.empty())
-  {
-    b[0] = b[2] = b[4] = 1;
-    b[1] = b[3] = b[5] = -1;
-    return;
-  }
-  for (int corner = 0; corner < 8; ++corner)
+  for (int corner = 0; !box.empty() && corner < 8; ++corner)
   {
     const openvdb::Vec3d ijk((corner & 1 ? box.max() : box.min()).x(),
       (corner & 2 ? box.max() : box.min()).y(), (corner & 4 ? box.max() : box.min()).z());
@@ -368,6 +364,7 @@ std::string ReadGrids(const std::string& fileName, double memoryLimitMiB, bool s
     info.Type = grid->valueType();
     info.Class = ClassName(grid->getGridClass());
     info.Components = ComponentsOf(*grid);
+    info.Double = grid->isType<openvdb::DoubleGrid>() || grid->isType<openvdb::Vec3DGrid>();
     info.ActiveBox = grid->evalActiveVoxelBoundingBox();
     WorldBounds(grid->transform(), info.ActiveBox, info.Bounds);
     grids.push_back(std::move(info));
@@ -421,9 +418,10 @@ int vtkOpenVDBReader::RequestInformation(
     vtkErrorMacro("no FileName set");
     return 1;
   }
-  const double limit = this->MemoryLimit > 0 ? this->MemoryLimit : PhysicalMemoryMiB() / 2;
+  const double limit = this->GetEffectiveMemoryLimit();
 
-  // Read the file when it is new or changed on disk; a failed read is reported once.
+  // Read the file when it is new or changed on disk (a failed read is not retried until then,
+  // but reported on every update).
   struct stat st;
   const bool exists = stat(this->FileName, &st) == 0;
   const bool same = exists && in.LoadedName == this->FileName && in.LoadedSize == st.st_size &&
@@ -491,9 +489,8 @@ int vtkOpenVDBReader::RequestInformation(
     if (!reference)
     {
       reference = &g.Grid->transform();
-      in.Box = g.ActiveBox;
     }
-    in.Box.expand(g.ActiveBox);
+    in.Box.expand(g.ActiveBox); // CoordBBox() is empty: the first expand is the first box
     in.Chosen.push_back(i);
   }
   if (in.Chosen.empty())
@@ -529,11 +526,7 @@ int vtkOpenVDBReader::RequestInformation(
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
   outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   const GridInfo& first = in.Grids[in.Chosen.front()];
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo,
-    first.Grid->isType<openvdb::DoubleGrid>() || first.Grid->isType<openvdb::Vec3DGrid>()
-      ? VTK_DOUBLE
-      : VTK_FLOAT,
-    first.Components);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, first.Double ? VTK_DOUBLE : VTK_FLOAT, first.Components);
   return 1;
 }
 
@@ -563,10 +556,9 @@ int vtkOpenVDBReader::RequestData(
   for (int i : in.Chosen)
   {
     const GridInfo& g = in.Grids[i];
-    const bool isDouble = g.Grid->isType<openvdb::DoubleGrid>() || g.Grid->isType<openvdb::Vec3DGrid>();
-    bytes += voxels * g.Components * (isDouble ? 8 : 4);
+    bytes += voxels * g.Components * (g.Double ? 8 : 4);
   }
-  const double limit = this->MemoryLimit > 0 ? this->MemoryLimit : PhysicalMemoryMiB() / 2;
+  const double limit = this->GetEffectiveMemoryLimit();
   if (bytes / (1024.0 * 1024.0) > limit)
   {
     vtkErrorMacro("'" << this->FileName << "': the selected grids need " << dim.x() << " x "
@@ -597,9 +589,8 @@ int vtkOpenVDBReader::RequestData(
     {
       const GridInfo& g = in.Grids[in.Chosen[n]];
       const openvdb::GridBase& grid = *g.Grid;
-      const bool isDouble = grid.isType<openvdb::DoubleGrid>() || grid.isType<openvdb::Vec3DGrid>();
       vtkSmartPointer<vtkDataArray> array;
-      if (isDouble)
+      if (g.Double)
       {
         array = vtkSmartPointer<vtkDoubleArray>::New();
       }
@@ -655,6 +646,11 @@ int vtkOpenVDBReader::RequestData(
     vtkErrorMacro("'" << this->FileName << "': OpenVDB reported: " << e.what());
   }
   return 1;
+}
+
+double vtkOpenVDBReader::GetEffectiveMemoryLimit()
+{
+  return this->MemoryLimit > 0 ? this->MemoryLimit : PhysicalMemoryMiB() / 2;
 }
 
 int vtkOpenVDBReader::GetNumberOfGrids()

@@ -73,6 +73,8 @@ public:
    */
   vtkSetClampMacro(MemoryLimit, double, 0.0, 1.0e12);
   vtkGetMacro(MemoryLimit, double);
+  /// The limit in force, in MiB: MemoryLimit, or half the physical memory where it is 0.
+  double GetEffectiveMemoryLimit();
   ///@}
 
   ///@{

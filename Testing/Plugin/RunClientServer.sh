@@ -5,13 +5,6 @@
 set -u
 pvserver=$1 pvpython=$2 port=$3
 shift 3
-log=$(mktemp)
-"$pvserver" --server-port="$port" --force-offscreen-rendering > "$log" 2>&1 &
-server=$!
-trap 'kill $server 2>/dev/null; wait $server 2>/dev/null; rm -f "$log"' EXIT
-for _ in $(seq 1 100); do
-  grep -q "Accepting connection" "$log" && break
-  sleep 0.2
-done
-grep -q "Accepting connection" "$log" || { echo "pvserver did not start:"; cat "$log"; exit 1; }
+. "$(dirname "$0")/StartServer.sh"
+start_pvserver "$(mktemp)" "$pvserver" --server-port="$port" --force-offscreen-rendering
 "$pvpython" "$@" --url "cs://localhost:$port"

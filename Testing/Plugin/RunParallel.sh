@@ -21,15 +21,8 @@ case $mode in
     "${mpi[@]}" "$pvbatch" --mpi "${scene[@]}" --output-prefix "$prefix" ;;
   client-server)
     prefix="$out/cs$ranks"
-    log=$(mktemp)
-    "${mpi[@]}" "$pvserver" --mpi --server-port="$port" --force-offscreen-rendering > "$log" 2>&1 &
-    server=$!
-    trap 'kill $server 2>/dev/null; wait $server 2>/dev/null; rm -f "$log"' EXIT
-    for _ in $(seq 1 150); do
-      grep -q "Accepting connection" "$log" && break
-      sleep 0.2
-    done
-    grep -q "Accepting connection" "$log" || { echo "pvserver did not start:"; cat "$log"; exit 1; }
+    . "$here/StartServer.sh"
+    start_pvserver "$(mktemp)" "${mpi[@]}" "$pvserver" --mpi --server-port="$port" --force-offscreen-rendering
     "$pvpython" "${scene[@]}" --output-prefix "$prefix" --url "cs://localhost:$port" ;;
   *)
     echo "usage: RunParallel.sh serial|mpi N|client-server N ..." >&2

@@ -60,14 +60,7 @@ Frame RenderPlume(const std::string& method, bool volume, double threshold)
     return f;
   }
   pss::scenes::ApplyCamera(view.View, view.Renderer);
-  view.Pass = pass;
-  pass->SetScatteringScale(1.0);
-  pass->SetDelegatePass(view.Steps);
-  view.Capture->SetDelegatePass(pass);
-  view.Renderer->SetPass(view.Capture);
-  view.Window->SetOffScreenRendering(1);
-  view.Window->SetSize(320, 180);
-  view.Window->AddRenderer(view.Renderer);
+  view.Attach(pass, 320, 180);
   f.Image = view.Render();
   f.Depth = vtkSmartPointer<vtkFloatArray>::New();
   f.Depth->DeepCopy(view.Capture->GetDepth());

@@ -100,6 +100,13 @@ struct ScatteringView
       }
       scenes::ApplyCamera(this->View, this->Renderer);
     }
+    this->Attach(pass, width, height);
+    return true;
+  }
+
+  /// The window and passes around a scene already in Renderer: capture -> @p pass -> steps.
+  void Attach(vtkScatteringPass* pass, int width, int height)
+  {
     this->Pass = pass;
     // The comparisons here are physical (closed forms, the oracle, ray marching): scale 1,
     // not the default's boost for the eye (vtkScatteringPass::ScatteringScale).
@@ -110,7 +117,6 @@ struct ScatteringView
     this->Window->SetOffScreenRendering(1);
     this->Window->SetSize(width, height);
     this->Window->AddRenderer(this->Renderer);
-    return true;
   }
 
   /// Renders a frame and returns its float RGB image.
