@@ -37,6 +37,7 @@ set(shaders
   shaders/pssRectifyPositional.comp.glsl
   shaders/pssScatteringCommon.glsl
   shaders/pssSceneLight.glsl
+  shaders/pssShadowMarch.glsl
   shaders/pssShadowFaces.glsl)
 set(shader_sources)
 set(shader_headers)

@@ -20,6 +20,7 @@
 #include "vtkTextureUnitManager.h"
 #include "vtk_glew.h"
 
+#include "EpipoleDisc.h"
 #include "FourierBasis.h"
 #include "LinearRectification.h"
 #include "ParallelRectification.h"
@@ -34,6 +35,7 @@
 #include "pssRectifyPositional.h"
 #include "pssRectifyReprojection.h"
 #include "pssShadowFaces.h"
+#include "pssShadowMarch.h"
 #include "pssScatteringCommon.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -126,6 +128,21 @@ void vtkPrefilteredScatteringPass::SetNumberOfRegions(int regions)
   this->SetParameter("NumberOfRegions", regions, 1, 3, this->NumberOfRegions);
 }
 
+void vtkPrefilteredScatteringPass::SetDepthOffset(double offset)
+{
+  this->SetParameter("DepthOffset", offset, 0.0, 2.0, this->DepthOffset);
+}
+
+void vtkPrefilteredScatteringPass::SetEpipoleDiscRadius(double degrees)
+{
+  this->SetParameter("EpipoleDiscRadius", degrees, 0.0, 20.0, this->EpipoleDiscRadius);
+}
+
+void vtkPrefilteredScatteringPass::SetEpipoleDiscSteps(int steps)
+{
+  this->SetParameter("EpipoleDiscSteps", steps, 8, 1024, this->EpipoleDiscSteps);
+}
+
 void vtkPrefilteredScatteringPass::SetRectification(int mode)
 {
   this->SetParameter("Rectification", mode, int(RECTIFICATION_AUTO),
@@ -143,6 +160,9 @@ void vtkPrefilteredScatteringPass::CopyParametersTo(vtkScatteringPass* other) co
     to->SetNumberOfRegions(this->NumberOfRegions);
     to->SetRingingSuppression(this->RingingSuppression);
     to->SetRectification(this->Rectification);
+    to->SetDepthOffset(this->DepthOffset);
+    to->SetEpipoleDiscRadius(this->EpipoleDiscRadius);
+    to->SetEpipoleDiscSteps(this->EpipoleDiscSteps);
   }
 }
 
@@ -609,7 +629,19 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
 
 std::string vtkPrefilteredScatteringPass::GetScatteredFractionSource()
 {
+  // The epipole disc (EpipoleDisc.h) where the reprojection's light axis comes within its
+  // radius of the view; compiled out otherwise, so that it costs nothing off screen.
+  this->LastFrameEpipoleDisc = false;
+  if (!this->LastFramePositional && !this->LastFrameParallel && !this->LastFrameLinear &&
+    this->LastRectification)
+  {
+    const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->LastRectification);
+    this->LastFrameEpipoleDisc = pss::EpipoleDiscOnScreen(
+      rect.Bounds().MinAngleToLightAxis(), glm::radians(this->EpipoleDiscRadius));
+  }
   return "#define PSS_LAYERS " + std::to_string(this->NumberOfCoefficients / 2) + "\n" +
+    (this->LastFrameEpipoleDisc ? std::string("#define PSS_EPIPOLE_DISC\n") + pssShadowMarch
+                                : std::string()) +
     pssCompositePrefiltered;
 }
 
@@ -625,6 +657,7 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   program->SetUniformi("pssRegions", RegionStartUniform(columns, this->NumberOfRegions, regionStart));
   program->SetUniform1iv("pssRegionStart", 4, regionStart);
   program->SetUniformi("pssRingingSuppression", this->RingingSuppression ? 1 : 0);
+  program->SetUniformf("pssDepthOffset", float(this->DepthOffset / this->NumberOfCoefficients));
   const int kind = this->LastFramePositional ? 3 : this->LastFrameParallel ? 2 : this->LastFrameLinear ? 1 : 0;
   program->SetUniformi("pssRectificationKind", kind);
   program->SetUniformi("pssAngularForms", this->LastFramePositional ? 1 : 0);
@@ -662,6 +695,18 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   }
   const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->LastRectification);
   this->SetSliceUniforms(program, rect.Frame(), rect.Bounds(), rect.DepthMargin());
+  if (this->LastFrameEpipoleDisc)
+  {
+    // The standard shadow map the reprojection resampled, marched inside the disc.
+    vtkTextureObject* lightDepth = this->GetLightDepthMap()->GetDepthTexture();
+    lightDepth->Activate();
+    this->LightDepthBound = true;
+    program->SetUniformi("pssLightDepth", lightDepth->GetTextureUnit());
+    const glm::mat4 lightEyeToClip(frame.LightEyeToClip);
+    program->SetUniformMatrix4x4("pssLightEyeToClip", const_cast<float*>(glm::value_ptr(lightEyeToClip)));
+    program->SetUniformf("pssEpipoleRadius", float(glm::radians(this->EpipoleDiscRadius)));
+    program->SetUniformi("pssEpipoleSteps", this->EpipoleDiscSteps);
+  }
 }
 
 void vtkPrefilteredScatteringPass::SetSliceUniforms(vtkShaderProgram* program,
@@ -679,6 +724,11 @@ void vtkPrefilteredScatteringPass::SetSliceUniforms(vtkShaderProgram* program,
 
 void vtkPrefilteredScatteringPass::FinishComposite()
 {
+  if (this->LightDepthBound)
+  {
+    this->GetLightDepthMap()->GetDepthTexture()->Deactivate();
+    this->LightDepthBound = false;
+  }
   if (this->RowAnglesBound)
   {
     this->GL->RowAngles->Deactivate();
@@ -797,6 +847,10 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
           : this->LastFrameLinear ? " (last frame: linear)"
                                   : " (last frame: reprojection)")
      << "\n";
+  os << indent << "DepthOffset: " << this->DepthOffset << " / M\n";
+  os << indent << "EpipoleDiscRadius: " << this->EpipoleDiscRadius << " deg ("
+     << this->EpipoleDiscSteps << " steps; last frame: "
+     << (this->LastFrameEpipoleDisc ? "on screen" : "not used") << ")\n";
   os << indent << "LastFrameRayMarched: " << (this->LastFrameRayMarched ? "yes (no compute shaders)" : "no")
      << "\n";
   os << indent << "LastShadowMapSize: " << this->LastShadowMapSize[0] << " x "

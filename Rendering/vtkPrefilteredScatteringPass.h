@@ -107,8 +107,11 @@ public:
   ///@{
   /**
    * Ringing suppression of Sec. 4.2: 1.04 (V - 0.5) + 0.52, then the clamp to [0, 1]. Hides
-   * the Fourier series' ripple at small M, but biases the result (DESIGN.md section 3).
-   * Default on.
+   * the Fourier series' ripple at small M, but biases the result by up to 4% (DESIGN.md
+   * section 3) and stops the error from falling with M. Measured against ray marching on
+   * every built-in scene (docs/accuracy.md) it helps only where the shafts are a small part
+   * of the light (the spheres); with the depth offset (SetDepthOffset) it loses elsewhere by
+   * up to a factor of 2.2. Default off (it was on before issue 15).
    */
   vtkSetMacro(RingingSuppression, bool);
   vtkGetMacro(RingingSuppression, bool);
@@ -139,6 +142,44 @@ public:
   void SetRectificationToReprojection() { this->SetRectification(RECTIFICATION_REPROJECTION); }
   ///@}
 
+  ///@{
+  /**
+   * Annen et al. 2007's depth offset (Sec. 4.2), in units of 1/M of the rectified depth
+   * range: the view ray's depth is moved towards the light by DepthOffset / M before its ray
+   * coefficients are taken (pss::OffsetRayDepth). M frequencies turn the shadow test into a
+   * ramp about 1/M wide, so without it the surface a ray ends on shadows the ray's last
+   * stretch, darkening every lit ray; the offset lets light leak as far behind a blocker's
+   * edge. Measured against ray marching (docs/accuracy.md): 0.25 is the best of 0 to 0.5 at
+   * M 16 on every built-in scene. Default 0.25, range [0, 2].
+   */
+  virtual void SetDepthOffset(double offset);
+  vtkGetMacro(DepthOffset, double);
+  ///@}
+
+  ///@{
+  /**
+   * Angular radius, in degrees, of the disc around the epipole and the anti-epipole (the
+   * screen points towards and away from the light) in which the composite ray-marches the
+   * light's standard shadow map instead of reading the filtered basis (pss::EpipoleMarchWeight,
+   * EpipoleDisc.h): there the reprojection rectification collapses and no M or map size
+   * recovers the shafts. Blended with the prefiltered estimate over the disc's outer quarter.
+   * Costs nothing where the light's axis is off screen (the composite is then built without
+   * it), and is not used by the linear rectification (which Auto chooses only far from the
+   * axis) nor around positional lights. 0 switches it off. Default 4, range [0, 20].
+   */
+  virtual void SetEpipoleDiscRadius(double degrees);
+  vtkGetMacro(EpipoleDiscRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * Ray-marching steps per view ray inside the epipole disc (SetEpipoleDiscRadius). Default
+   * 64, range [8, 1024].
+   */
+  virtual void SetEpipoleDiscSteps(int steps);
+  vtkGetMacro(EpipoleDiscSteps, int);
+  ///@}
+
   enum Presets
   {
     PRESET_FAST = 0,
@@ -163,6 +204,9 @@ public:
    * affine matrix whatever Rectification says (pss::ParallelRectification).
    */
   vtkGetMacro(LastFrameParallel, bool);
+  /// True if the last frame's composite ray-marched a disc around the epipole or the
+  /// anti-epipole (SetEpipoleDiscRadius): the light's axis was within its radius of the view.
+  vtkGetMacro(LastFrameEpipoleDisc, bool);
   /// True if the last frame's light was positional (spot or point): the rectification around
   /// its position (pss::PositionalRectification, Sec. 6.2), resampled from its cube faces.
   vtkGetMacro(LastFramePositional, bool);
@@ -217,8 +261,11 @@ protected:
   int ShadowMapSize[2] = { 0, 0 };
   int StoragePrecision = 16;
   int NumberOfRegions = 1;
-  bool RingingSuppression = true;
+  bool RingingSuppression = false;
   int Rectification = RECTIFICATION_AUTO;
+  double DepthOffset = 0.25;
+  double EpipoleDiscRadius = 4.0;
+  int EpipoleDiscSteps = 64;
 
 private:
   vtkPrefilteredScatteringPass(const vtkPrefilteredScatteringPass&) = delete;
@@ -249,6 +296,8 @@ private:
   bool LastFrameLinear = false;
   bool LastFrameParallel = false;
   bool LastFramePositional = false;
+  bool LastFrameEpipoleDisc = false;
+  bool LightDepthBound = false;
   int LastFramePatternChannels = 0; ///< 0: no pattern; 1 (grey) or 3
   bool RowAnglesBound = false;
   /// Stage 1 rendered the rectified map itself (linear, parallel): no resampling stage.

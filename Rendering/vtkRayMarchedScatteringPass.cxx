@@ -8,6 +8,7 @@
 #include "vtkTextureObject.h"
 
 #include "pssCompositeRayMarched.h"
+#include "pssShadowMarch.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -76,7 +77,7 @@ bool vtkRayMarchedScatteringPass::PrepareScattering(const vtkRenderState*, const
 
 std::string vtkRayMarchedScatteringPass::GetScatteredFractionSource()
 {
-  return pssCompositeRayMarched;
+  return std::string(pssShadowMarch) + pssCompositeRayMarched;
 }
 
 void vtkRayMarchedScatteringPass::SetScatteredFractionUniforms(

@@ -94,9 +94,14 @@ const char* Usage = R"(usage: pss-render [flags]
                              scaled by K about the origin, in [1e-12, 1e12]
   --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
   --method prefiltered|raymarch   --coefficients M  --shadow-map WxH  --precision 8|16|32
-  --regions N  --steps N (raymarch)  --no-ringing-suppression  --no-shadows (raymarch:
-                             every point lit, the unshadowed closed form)
+  --regions N  --steps N (raymarch)  --no-shadows (raymarch: every point lit, the
+                             unshadowed closed form)
+  --ringing-suppression  --no-ringing-suppression   (prefiltered) Sec. 4.2's, default off
+  --depth-offset X           (prefiltered) the ray's depth offset in 1/M, default 0.25
   --rectification auto|linear|reprojection   (prefiltered; default auto)
+  --epipole-disc DEG  --epipole-steps N   (prefiltered) ray-march within DEG of the light's
+                             axis, where the reprojection collapses, in N steps (default 4
+                             and 64; 0 degrees: never)
   --preset fast|balanced|accurate (prefiltered; applied before the flags above)
   --rectified-map FILE.png|exr    also write the rectified shadow map (prefiltered; a row per
                                   epipolar slice, columns along the rays, depth as grey)
@@ -496,8 +501,9 @@ int main(int argc, char* argv[])
     "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames",
     "--rectification", "--rectified-map", "--preset", "--scene-scale", "--light-type",
     "--light-position", "--light-focal-point", "--light-cone-angle", "--light-exponent",
-    "--light-attenuation", "--light-texture", "--light-texture-width", "--grid", "--iso", "--volume-shadow-threshold" };
-  const std::vector<std::string> switches = { "--no-ringing-suppression", "--scattering-only",
+    "--light-attenuation", "--light-texture", "--light-texture-width", "--grid", "--iso", "--volume-shadow-threshold",
+    "--epipole-disc", "--epipole-steps", "--depth-offset" };
+  const std::vector<std::string> switches = { "--no-ringing-suppression", "--ringing-suppression", "--scattering-only",
     "--timing", "--help", "--no-shadows", "--parallel-projection", "--volume" };
   try
   {
@@ -733,7 +739,8 @@ int main(int argc, char* argv[])
     const bool isPrefiltered = method == "prefiltered";
     for (const char* f :
       { "--coefficients", "--precision", "--regions", "--no-ringing-suppression", "--rectification",
-        "--rectified-map", "--preset" })
+        "--rectified-map", "--preset", "--epipole-disc", "--epipole-steps", "--depth-offset",
+        "--ringing-suppression" })
     {
       if (has(f) && !isPrefiltered)
       {
@@ -782,10 +789,26 @@ int main(int argc, char* argv[])
       setChecked("--regions", Integer("--regions", flags["--regions"]),
         [&](double v) { prefiltered->SetNumberOfRegions(int(v)); },
         [&] { return double(prefiltered->GetNumberOfRegions()); });
-    if (has("--no-ringing-suppression"))
+    if (has("--no-ringing-suppression") && has("--ringing-suppression"))
     {
-      prefiltered->RingingSuppressionOff();
+      throw BadFlag("--ringing-suppression and --no-ringing-suppression: give one");
     }
+    if (has("--no-ringing-suppression") || has("--ringing-suppression"))
+    {
+      prefiltered->SetRingingSuppression(has("--ringing-suppression"));
+    }
+    if (has("--depth-offset"))
+      setChecked("--depth-offset", number("--depth-offset"),
+        [&](double v) { prefiltered->SetDepthOffset(v); },
+        [&] { return prefiltered->GetDepthOffset(); });
+    if (has("--epipole-disc"))
+      setChecked("--epipole-disc", number("--epipole-disc"),
+        [&](double v) { prefiltered->SetEpipoleDiscRadius(v); },
+        [&] { return prefiltered->GetEpipoleDiscRadius(); });
+    if (has("--epipole-steps"))
+      setChecked("--epipole-steps", Integer("--epipole-steps", flags["--epipole-steps"]),
+        [&](double v) { prefiltered->SetEpipoleDiscSteps(int(v)); },
+        [&] { return double(prefiltered->GetEpipoleDiscSteps()); });
     if (has("--rectification"))
     {
       const std::string mode = flags["--rectification"];
@@ -917,6 +940,7 @@ int main(int argc, char* argv[])
     const std::string methodName = !isPrefiltered ? method
       : prefiltered->GetLastFrameParallel()         ? "prefiltered, parallel camera"
       : prefiltered->GetLastFrameLinear()           ? "prefiltered, linear rectification"
+      : prefiltered->GetLastFrameEpipoleDisc()      ? "prefiltered, reprojection, epipole disc"
                                                     : "prefiltered, reprojection";
     std::printf("wrote %s (%dx%d, %s, %s, sigma_t %g per world unit)\n", output.c_str(),
       int(size[0]), int(size[1]), methodName.c_str(),

@@ -44,6 +44,11 @@ void FourierRayCoefficients(double z, int m, std::vector<double>& out)
   }
 }
 
+double OffsetRayDepth(double z, int m, double offset)
+{
+  return z - offset / m;
+}
+
 double ReconstructVisibility(const std::vector<double>& rayCoefficients, const double* basis)
 {
   double v = 0.5;

@@ -40,6 +40,16 @@ void FourierBasis(double zi, int m, std::vector<double>& out);
 /// Ray coefficients a_1..a_2M for a ray at rectified depth z (Appendix A); @p out resized to 2M.
 void FourierRayCoefficients(double z, int m, std::vector<double>& out);
 
+/**
+ * The ray's depth with Annen et al. 2007's offset (Sec. 4.2): z - offset / M. M frequencies
+ * reconstruct the step "lit iff z < z_i" as a ramp about 1/M of the depth range wide, centred
+ * on z_i, so the surface a view ray ends on shadows the stretch of the ray in front of it:
+ * every ray that reaches a surface loses light near its end (the paper deems this harmless;
+ * measured, it is most of the error on lit scenes: TestFourierBasis, docs/accuracy.md). The
+ * offset moves the ramp behind the blockers by a fraction of its width.
+ */
+double OffsetRayDepth(double z, int m, double offset);
+
 /// Reconstructed visibility 0.5 + sum_k a_k B_k (Sec. 4.1, Appendix A), unclamped.
 double ReconstructVisibility(const std::vector<double>& rayCoefficients, const double* basis);
 

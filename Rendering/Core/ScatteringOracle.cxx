@@ -83,11 +83,11 @@ void PrefilterRow(const RectifiedShadowMap& map, int row, const std::vector<doub
   }
 }
 
-double EvaluateRay(
-  const FilteredBasis& basis, const OracleRay& ray, double sigmaT, bool ringingSuppression)
+double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
+  bool ringingSuppression, double depthOffset)
 {
   std::vector<double> a;
-  FourierRayCoefficients(ray.Depth, basis.Coefficients, a);
+  FourierRayCoefficients(OffsetRayDepth(ray.Depth, basis.Coefficients, depthOffset), basis.Coefficients, a);
   std::vector<double> p;
   const double start = std::clamp(ray.StartColumn, 0.0, double(basis.Columns));
   const double hit = std::clamp(ray.HitColumn, start, double(basis.Columns));

@@ -90,9 +90,10 @@ struct OracleRay
   std::vector<double> Boundaries;
 };
 
-/// Stage 3: the scattered fraction of a ray from the filtered-basis textures.
-double EvaluateRay(
-  const FilteredBasis& basis, const OracleRay& ray, double sigmaT, bool ringingSuppression);
+/// Stage 3: the scattered fraction of a ray from the filtered-basis textures, its depth
+/// offset by @p depthOffset / M (OffsetRayDepth).
+double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
+  bool ringingSuppression, double depthOffset = 0.0);
 
 /**
  * Brute force over the same map: the exact integral of sigma_t exp(-sigma_t t) V(t) along the

@@ -16,6 +16,7 @@ uniform int pssColumns;
 uniform int pssRegions;
 uniform int pssRegionStart[4];
 uniform int pssRingingSuppression;
+uniform float pssDepthOffset; // FourierBasis OffsetRayDepth: offset / M
 // 0: the reprojection; 1: the linear rectification (Sec. 6.1); 2: the parallel camera's; 3:
 // around a positional light (Sec. 6.2), its slices along pssSliceAxis = (E - P) / D, its
 // columns the angle of a light ray at the light in steps of pssBetaStep.
@@ -29,6 +30,10 @@ uniform float pssTexelLength;
 uniform vec3 pssSliceAxis;
 uniform float pssBetaStep;
 uniform float pssLightDistance;
+#ifdef PSS_EPIPOLE_DISC
+uniform float pssEpipoleRadius; // radians (vtkPrefilteredScatteringPass EpipoleDiscRadius)
+uniform int pssEpipoleSteps;
+#endif
 
 // EpipolarGeometry WrapAngle, to [-pi, pi).
 float pssWrapAngle(float a)
@@ -242,7 +247,7 @@ pssValue pssScatteredFraction(vec3 origin, vec3 omega, float s)
   vec4 form;
   pssRayInMap(origin, omega, s, row, z, start, hit, form);
   vec4 a[PSS_LAYERS];
-  pssRayCoefficients(z, a);
+  pssRayCoefficients(z - pssDepthOffset, a);
   return pssFractionInRow(a, row, start, hit, form, s);
 }
 
@@ -263,7 +268,7 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
     vec4 form;
     pssRayInMap(origin, omega, s, row, z, start, hit, form);
     vec4 a[PSS_LAYERS];
-    pssRayCoefficients(z, a);
+    pssRayCoefficients(z - pssDepthOffset, a);
     float cuts[4];
     int n;
     pssConeCuts(origin, omega, s, cuts, n);
@@ -309,5 +314,18 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
     }
     return pssRadianceScale * sum;
   }
+#ifdef PSS_EPIPOLE_DISC
+  // EpipoleDisc.h: near either end of the light's axis the rectification collapses; there
+  // the ray is marched over the light's standard shadow map (pssShadowMarch.glsl), blended
+  // with the prefiltered estimate over the disc's outer quarter (EpipoleMarchWeight).
+  float angle = atan(length(cross(omega, pssLight)), abs(dot(omega, pssLight)));
+  float w = clamp((pssEpipoleRadius - angle) / ((1.0 - 0.75) * pssEpipoleRadius), 0.0, 1.0);
+  if (w > 0.0)
+  {
+    pssValue marched = pssMarchedFraction(origin, omega, s, pssEpipoleSteps, true);
+    return pssDirectionalInScattered(omega,
+      w < 1.0 ? mix(pssScatteredFraction(origin, omega, s), marched, w) : marched);
+  }
+#endif
   return pssDirectionalInScattered(omega, pssScatteredFraction(origin, omega, s));
 }

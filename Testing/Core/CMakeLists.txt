@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(pssCoreTests
   AnalyticScene.cxx
   TestEpipolarGeometry.cxx
+  TestEpipoleDisc.cxx
   TestExtremes.cxx
   TestFourierBasis.cxx
   TestLightShadowProjection.cxx

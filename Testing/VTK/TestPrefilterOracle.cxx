@@ -100,7 +100,8 @@ int main()
         {
           const pss::OracleRay o = PixelOracleRay(v, rect, columns, rows, x, y);
           const double expected =
-            pss::EvaluateRay(gpu, o, pass->GetExtinction(), pass->GetRingingSuppression());
+            pss::EvaluateRay(gpu, o, pass->GetExtinction(), pass->GetRingingSuppression(),
+              pass->GetDepthOffset());
           errors.push_back(std::abs(rgb->GetComponent(vtkIdType(y) * width + x, 0) / radiance - expected));
         }
       }

@@ -1,0 +1,39 @@
+// The directional light's ray march, shared by the reference (vtkRayMarchedScatteringPass)
+// and the prefiltered composite's epipole disc (EpipoleDisc.h): the view ray in `steps`
+// uniform segments from its origin to s; a segment counts when its midpoint is lit in the
+// light's standard shadow map, with its exact weight exp(-sigma_t a) - exp(-sigma_t b) (closed
+// form over the segment), so that with enough steps and a fine enough map the sum converges
+// to the exact integral of DESIGN.md section 2. A light pattern weights each lit segment by
+// its value at the midpoint (pssLightPattern.glsl).
+uniform sampler2D pssLightDepth;
+uniform mat4 pssLightEyeToClip; // eye-relative world position to the light map's clip space
+
+pssValue pssMarchedFraction(vec3 rayOrigin, vec3 omega, float s, int steps, bool shadows)
+{
+  ivec2 size = textureSize(pssLightDepth, 0);
+  vec4 origin = pssLightEyeToClip * vec4(rayOrigin, 1.0);
+  vec4 direction = pssLightEyeToClip * vec4(omega, 0.0);
+  float dt = s / float(steps);
+  pssValue fraction = pssValue(0.0);
+  for (int j = 0; j < steps; ++j)
+  {
+    float ta = float(j) * dt;
+    vec4 clip = origin + (ta + 0.5 * dt) * direction;
+    vec3 p = 0.5 * clip.xyz + 0.5;
+    bool lit = true;
+    if (shadows && all(greaterThanEqual(p.xy, vec2(0.0))) && all(lessThan(p.xy, vec2(1.0))))
+    {
+      lit = p.z <= texelFetch(pssLightDepth, ivec2(p.xy * vec2(size)), 0).r;
+    }
+    if (lit)
+    {
+#ifdef PSS_PATTERNED
+      fraction += pssSegmentWeight(pssSigmaT, ta, ta + dt) * pssPatternAt(rayOrigin + (ta + 0.5 * dt) * omega);
+#else
+      fraction += pssSegmentWeight(pssSigmaT, ta, ta + dt);
+#endif
+    }
+  }
+  return fraction;
+}
+

@@ -1,0 +1,160 @@
+#!/usr/bin/env python3
+"""Accuracy where the method is weak (issue 15), measured: scattering-only images of cases that
+stress the prefiltered method (the light near the view direction, in front of the camera and
+behind it; a thick medium; the built-in scenes) against a converged ray-marched reference.
+
+    pss_accuracy.py --bin build/vtk9.1/bin --out accuracy [--cases a,b] [--configs x,y]
+
+For every case and configuration it prints and writes (results.csv, report.md):
+- "rel": the RMSE relative to the reference's RMS (pss-compare's relative_rmse);
+- "shadow": the RMSE divided by the RMS of the shadow signal (the unshadowed reference minus
+  the shadowed one), so 1.0 means the shafts are as wrong as they are strong.
+The reference is ray marching at 2048 steps over a 4096^2 shadow map (its own error against
+the analytic spheres is under 0.05% rel).
+"""
+import argparse
+import csv
+import math
+import os
+import subprocess
+import sys
+import time
+
+SIZE = "320x180"
+
+# Camera for the cases that look into the light: from low over the spheres' ground, slightly up.
+INTO_CAMERA = ["--camera-position", "0,1.5,11", "--camera-focal-point", "0,4,-10"]
+
+
+def rotate_y(v, degrees):
+    a = math.radians(degrees)
+    return (v[0] * math.cos(a) + v[2] * math.sin(a), v[1], -v[0] * math.sin(a) + v[2] * math.cos(a))
+
+
+def normalize(v):
+    n = math.sqrt(sum(c * c for c in v))
+    return tuple(c / n for c in v)
+
+
+def light_near_view(degrees, behind):
+    """The spheres, the light `degrees` off the view direction: travelling with the view
+    (behind the camera, the shafts recede to the anti-epipole) or against it (looking into the
+    light, the shafts come towards the camera)."""
+    if behind:
+        view = normalize((0.0, 1.0 - 4.0, 0.0 - 11.0))  # the spheres' own camera
+        travel = rotate_y(view, degrees)
+        camera = []
+    else:
+        view = normalize((0.0, 4.0 - 1.5, -10.0 - 11.0))
+        travel = rotate_y(tuple(-c for c in view), degrees)
+        camera = INTO_CAMERA
+    return ["--scene", "spheres"] + camera + ["--light-direction", "%.6f,%.6f,%.6f" % travel]
+
+
+CASES = {
+    "spheres": ["--scene", "spheres"],
+    "scaffold": ["--scene", "scaffold"],
+    "colonnade": ["--scene", "colonnade"],
+    "forest": ["--scene", "forest"],
+    "plume": ["--scene", "plume"],
+    "front-1": light_near_view(1, False),
+    "front-3": light_near_view(3, False),
+    "front-10": light_near_view(10, False),
+    "behind-1": light_near_view(1, True),
+    "behind-3": light_near_view(3, True),
+    "behind-10": light_near_view(10, True),
+    # sigma_t times the camera distance about 7 (the spheres' camera is 11.4 from the focus).
+    "thick": ["--scene", "spheres", "--extinction", "0.6"],
+    "thick-front": light_near_view(10, False) + ["--extinction", "0.6"],
+}
+
+CONFIGS = {
+    "default": [],
+    "fast": ["--preset", "fast"],
+    "balanced": ["--preset", "balanced"],
+    "accurate": ["--preset", "accurate"],
+    "M16-nosupp": ["--no-ringing-suppression"],
+    "M32-nosupp": ["--coefficients", "32", "--no-ringing-suppression"],
+    "M64-nosupp": ["--coefficients", "64", "--no-ringing-suppression"],
+    "raymarch64": ["--method", "raymarch", "--steps", "64"],
+    "raymarch512": ["--method", "raymarch", "--steps", "512"],
+}
+
+REFERENCE = ["--method", "raymarch", "--steps", "2048", "--shadow-map", "4096x4096"]
+
+
+class Study:
+    def __init__(self, args):
+        self.render_exe = os.path.join(args.bin, "pss-render")
+        self.compare_exe = os.path.join(args.bin, "pss-compare")
+        self.images = os.path.join(args.out, "images")
+        os.makedirs(self.images, exist_ok=True)
+        self.started = time.time()
+
+    def render(self, name, case, options):
+        out = os.path.join(self.images, name + ".exr")
+        cmd = [self.render_exe, "--size", SIZE, "--scattering-only", "--output", out] + case + \
+            options
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        if r.returncode != 0:
+            raise RuntimeError("%s failed:\n%s%s" % (" ".join(cmd), r.stdout, r.stderr))
+        return out
+
+    def compare(self, image, reference):
+        out = subprocess.run([self.compare_exe, image, reference], capture_output=True,
+                             text=True, check=True).stdout.split()
+        return dict(zip(out[0::2], (float(v) for v in out[1::2])))
+
+    def progress(self, text):
+        print("[accuracy %5.0fs] %s" % (time.time() - self.started, text), file=sys.stderr,
+              flush=True)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--bin", required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--cases", default=",".join(CASES))
+    p.add_argument("--configs", default=",".join(CONFIGS))
+    p.add_argument("--extra", default="", help="options added to every prefiltered run")
+    args = p.parse_args()
+    study = Study(args)
+    rows = []
+    for case in args.cases.split(","):
+        options = CASES[case]
+        ref = study.render(case + "-reference", options, REFERENCE)
+        unshadowed = study.render(case + "-unshadowed", options, REFERENCE + ["--no-shadows"])
+        signal = study.compare(unshadowed, ref)["rmse"]
+        for config in args.configs.split(","):
+            extra = CONFIGS[config]
+            if "raymarch" not in config and args.extra:
+                extra = extra + args.extra.split()
+            image = study.render(case + "-" + config, options, extra)
+            c = study.compare(image, ref)
+            row = {"case": case, "config": config, "relative_rmse": c["relative_rmse"],
+                   "shadow": c["rmse"] / signal if signal > 0 else float("nan"),
+                   "signal_rms": signal}
+            rows.append(row)
+            study.progress("%-12s %-12s rel %.4f shadow %.3f" % (case, config,
+                                                               row["relative_rmse"], row["shadow"]))
+    with open(os.path.join(args.out, "results.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    configs = args.configs.split(",")
+    lines = ["| case | " + " | ".join(configs) + " |", "|---" * (len(configs) + 1) + "|"]
+    for case in args.cases.split(","):
+        cells = []
+        for config in configs:
+            r = next(r for r in rows if r["case"] == case and r["config"] == config)
+            cells.append("%.2f%%, %.3f" % (100 * r["relative_rmse"], r["shadow"]))
+        lines.append("| %s | %s |" % (case, " | ".join(cells)))
+    report = "rel. RMSE, shadow (error / shadow signal), %s, against ray marching at 2048 steps " \
+             "(4096^2 map)\n\n" % SIZE + "\n".join(lines) + "\n"
+    with open(os.path.join(args.out, "report.md"), "w") as f:
+        f.write(report)
+    print(report)
+
+
+if __name__ == "__main__":
+    main()
