@@ -53,7 +53,7 @@ struct vtkPrefilteredScatteringPass::Resources
   pss::gl::ArrayTexture FilteredBasis;                  // RGBA x M/2 layers (3 M/2 + 1 patterned)
   pss::gl::StorageBuffer RowRays;
   pss::gl::StorageBuffer RowLines; // with a light pattern: each row's reference ray
-  vtkSmartPointer<vtkTextureObject> RowAngles; // around a positional light: each row's theta
+  vtkSmartPointer<vtkTextureObject> RowForms; // each row's reference form, rows x 1 RGBA32F
   pss::gl::ComputeProgram RectifyProgram;
   pss::gl::ComputeProgram RectifyPositionalProgram;
   pss::gl::ComputeProgram PrefilterProgram;
@@ -133,6 +133,21 @@ void vtkPrefilteredScatteringPass::SetDepthOffset(double offset)
   this->SetParameter("DepthOffset", offset, 0.0, 2.0, this->DepthOffset);
 }
 
+void vtkPrefilteredScatteringPass::SetMaximumPieces(int pieces)
+{
+  this->SetParameter("MaximumPieces", pieces, 1, 16, this->MaximumPieces);
+}
+
+pss::Reconstruction vtkPrefilteredScatteringPass::GetReconstruction() const
+{
+  pss::Reconstruction how;
+  how.RingingSuppression = this->RingingSuppression;
+  how.Lanczos = this->LanczosSigma;
+  how.DepthOffset = this->DepthOffset;
+  how.MaximumPieces = this->MaximumPieces;
+  return how;
+}
+
 void vtkPrefilteredScatteringPass::SetEpipoleDiscRadius(double degrees)
 {
   this->SetParameter("EpipoleDiscRadius", degrees, 0.0, 20.0, this->EpipoleDiscRadius);
@@ -161,6 +176,8 @@ void vtkPrefilteredScatteringPass::CopyParametersTo(vtkScatteringPass* other) co
     to->SetRingingSuppression(this->RingingSuppression);
     to->SetRectification(this->Rectification);
     to->SetDepthOffset(this->DepthOffset);
+    to->SetLanczosSigma(this->LanczosSigma);
+    to->SetMaximumPieces(this->MaximumPieces);
     to->SetEpipoleDiscRadius(this->EpipoleDiscRadius);
     to->SetEpipoleDiscSteps(this->EpipoleDiscSteps);
   }
@@ -418,23 +435,15 @@ bool vtkPrefilteredScatteringPass::FinishPrefilter(const FrameInput& frame, cons
     }
     this->GL->RowLines.Upload(lines);
   }
-  if (this->LastFramePositional)
+  // The composite reads each row's reference form: its pieces (pssFractionInPieces, and
+  // around a positional light pssPrefixSums).
+  if (!this->GL->RowForms)
   {
-    // The composite's pieces read their row's reference distances (pssPrefixSums): theta,
-    // the third value of each angular form.
-    const int rows = this->LastShadowMapSize[1];
-    std::vector<float> angles(rows);
-    for (int row = 0; row < rows; ++row)
-    {
-      angles[row] = rowRays[4 * row + 2];
-    }
-    if (!this->GL->RowAngles)
-    {
-      this->GL->RowAngles = vtkSmartPointer<vtkTextureObject>::New();
-      this->GL->RowAngles->SetContext(this->GetContext());
-    }
-    this->GL->RowAngles->Create2DFromRaw(rows, 1, 1, VTK_FLOAT, angles.data());
+    this->GL->RowForms = vtkSmartPointer<vtkTextureObject>::New();
+    this->GL->RowForms->SetContext(this->GetContext());
   }
+  this->GL->RowForms->Create2DFromRaw(this->LastShadowMapSize[1], 1, 4, VTK_FLOAT,
+    const_cast<float*>(rowRays.data()));
   this->BeginStage("prefilter");
   const bool prefiltered = this->Prefilter(frame);
   this->EndStage();
@@ -657,17 +666,21 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   program->SetUniformi("pssRegions", RegionStartUniform(columns, this->NumberOfRegions, regionStart));
   program->SetUniform1iv("pssRegionStart", 4, regionStart);
   program->SetUniformi("pssRingingSuppression", this->RingingSuppression ? 1 : 0);
+  program->SetUniformi("pssLanczos", this->LanczosSigma ? 1 : 0);
   program->SetUniformf("pssDepthOffset", float(this->DepthOffset / this->NumberOfCoefficients));
   const int kind = this->LastFramePositional ? 3 : this->LastFrameParallel ? 2 : this->LastFrameLinear ? 1 : 0;
   program->SetUniformi("pssRectificationKind", kind);
+  // The rows' reference-ray distances (pssRowForms) and the weights they were made with.
+  this->GL->RowForms->Activate();
+  program->SetUniformi("pssRowForms", this->GL->RowForms->GetTextureUnit());
+  this->RowFormsBound = true;
+  const pss::Reconstruction how = this->GetReconstruction();
+  program->SetUniformf("pssPieceDepth", float(how.PieceDepth));
+  program->SetUniformi("pssMaxPieces", how.MaximumPieces);
   program->SetUniformi("pssAngularForms", this->LastFramePositional ? 1 : 0);
   if (this->LastFramePositional)
   {
     const auto& rect = static_cast<const pss::PositionalRectification&>(*this->LastRectification);
-    // The rows' reference-ray distances (pssPrefixSums).
-    this->GL->RowAngles->Activate();
-    program->SetUniformi("pssRowAngles", this->GL->RowAngles->GetTextureUnit());
-    this->RowAnglesBound = true;
     SetPositionalLightUniforms(program, MakePositionalLightUniforms(frame));
     program->SetUniform3f("pssSliceAxis", glm::value_ptr(ToFloat(rect.LightDirection())));
     program->SetUniformf("pssBetaStep", float(rect.BetaMax() / columns));
@@ -729,10 +742,10 @@ void vtkPrefilteredScatteringPass::FinishComposite()
     this->GetLightDepthMap()->GetDepthTexture()->Deactivate();
     this->LightDepthBound = false;
   }
-  if (this->RowAnglesBound)
+  if (this->RowFormsBound)
   {
-    this->GL->RowAngles->Deactivate();
-    this->RowAnglesBound = false;
+    this->GL->RowForms->Deactivate();
+    this->RowFormsBound = false;
   }
   if (this->BasisTextureUnit >= 0)
   {
@@ -807,7 +820,7 @@ void vtkPrefilteredScatteringPass::ReleaseScatteringResources(vtkWindow*, bool c
 {
   Resources& gl = *this->GL;
   gl.RectifiedShadowMap = nullptr; // these two free themselves through their resource callbacks
-  gl.RowAngles = nullptr;
+  gl.RowForms = nullptr;
   if (contextCurrent)
   {
     gl.FilteredBasis.Release();
@@ -848,6 +861,8 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
                                   : " (last frame: reprojection)")
      << "\n";
   os << indent << "DepthOffset: " << this->DepthOffset << " / M\n";
+  os << indent << "LanczosSigma: " << (this->LanczosSigma ? "On" : "Off") << "\n";
+  os << indent << "MaximumPieces: " << this->MaximumPieces << "\n";
   os << indent << "EpipoleDiscRadius: " << this->EpipoleDiscRadius << " deg ("
      << this->EpipoleDiscSteps << " steps; last frame: "
      << (this->LastFrameEpipoleDisc ? "on screen" : "not used") << ")\n";

@@ -43,6 +43,7 @@ class Rectification;
 struct EpipolarFrame;
 struct FilteredBasis;
 struct ReprojectionBounds;
+struct Reconstruction;
 struct RectifiedShadowMap;
 namespace gl
 {
@@ -149,12 +150,45 @@ public:
    * coefficients are taken (pss::OffsetRayDepth). M frequencies turn the shadow test into a
    * ramp about 1/M wide, so without it the surface a ray ends on shadows the ray's last
    * stretch, darkening every lit ray; the offset lets light leak as far behind a blocker's
-   * edge. Measured against ray marching (docs/accuracy.md): 0.25 is the best of 0 to 0.5 at
-   * M 16 on every built-in scene. Default 0.25, range [0, 2].
+   * edge. Measured against ray marching (docs/accuracy.md), with LanczosSigma: 0.375 is the
+   * best of 0.25, 0.375 and 0.5 at M 16 over the built-in scenes. Default 0.375, range [0, 2].
    */
   virtual void SetDepthOffset(double offset);
   vtkGetMacro(DepthOffset, double);
   ///@}
+
+  ///@{
+  /**
+   * Lanczos' sigma factors on the ray coefficients (pss::LanczosSigma; not in the paper): the
+   * series' 9% Gibbs ripple, which every lit ray shows as rings around the epipole, falls
+   * under 1% for a shadow edge about twice as soft. Measured against ray marching
+   * (docs/accuracy.md): with the depth offset it halves the error of the plume and of the
+   * view into the light at M 16, and beats ringing suppression on every built-in scene.
+   * Default on.
+   */
+  vtkSetMacro(LanczosSigma, bool);
+  vtkGetMacro(LanczosSigma, bool);
+  vtkBooleanMacro(LanczosSigma, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The most pieces a view ray is evaluated in (pss::Reconstruction::MaximumPieces): the
+   * prefilter weights a row by its reference ray's transmittance, which differs from another
+   * ray's of the same row by an optical depth d at its hit (its angle to the light differs;
+   * a thick medium multiplies it); such a ray takes ceil(d / 0.5) pieces, each one more
+   * filtered-basis lookup. 1 is the paper's single lookup, under which the shafts of a thick
+   * medium vanish (docs/accuracy.md: error 0.74 of the shadow signal at sigma_t D = 7, 0.18
+   * in pieces). Not used with several regions or a parallel camera. Default 8, range [1, 16].
+   */
+  virtual void SetMaximumPieces(int pieces);
+  vtkGetMacro(MaximumPieces, int);
+  ///@}
+
+#ifndef __VTK_WRAP__
+  /// The reconstruction these parameters describe, as the core's oracle takes it.
+  pss::Reconstruction GetReconstruction() const;
+#endif
 
   ///@{
   /**
@@ -263,7 +297,9 @@ protected:
   int NumberOfRegions = 1;
   bool RingingSuppression = false;
   int Rectification = RECTIFICATION_AUTO;
-  double DepthOffset = 0.25;
+  double DepthOffset = 0.375;
+  bool LanczosSigma = true;
+  int MaximumPieces = 8;
   double EpipoleDiscRadius = 4.0;
   int EpipoleDiscSteps = 64;
 
@@ -299,7 +335,7 @@ private:
   bool LastFrameEpipoleDisc = false;
   bool LightDepthBound = false;
   int LastFramePatternChannels = 0; ///< 0: no pattern; 1 (grey) or 3
-  bool RowAnglesBound = false;
+  bool RowFormsBound = false;
   /// Stage 1 rendered the rectified map itself (linear, parallel): no resampling stage.
   bool RenderedDirectly() const
   {

@@ -97,7 +97,9 @@ const char* Usage = R"(usage: pss-render [flags]
   --regions N  --steps N (raymarch)  --no-shadows (raymarch: every point lit, the
                              unshadowed closed form)
   --ringing-suppression  --no-ringing-suppression   (prefiltered) Sec. 4.2's, default off
-  --depth-offset X           (prefiltered) the ray's depth offset in 1/M, default 0.25
+  --depth-offset X           (prefiltered) the ray's depth offset in 1/M, default 0.375
+  --no-lanczos               (prefiltered) without Lanczos' sigma factors (default with)
+  --max-pieces N             (prefiltered) pieces per view ray at most, default 8 (1: one lookup)
   --rectification auto|linear|reprojection   (prefiltered; default auto)
   --epipole-disc DEG  --epipole-steps N   (prefiltered) ray-march within DEG of the light's
                              axis, where the reprojection collapses, in N steps (default 4
@@ -502,8 +504,8 @@ int main(int argc, char* argv[])
     "--rectification", "--rectified-map", "--preset", "--scene-scale", "--light-type",
     "--light-position", "--light-focal-point", "--light-cone-angle", "--light-exponent",
     "--light-attenuation", "--light-texture", "--light-texture-width", "--grid", "--iso", "--volume-shadow-threshold",
-    "--epipole-disc", "--epipole-steps", "--depth-offset" };
-  const std::vector<std::string> switches = { "--no-ringing-suppression", "--ringing-suppression", "--scattering-only",
+    "--epipole-disc", "--epipole-steps", "--depth-offset", "--max-pieces" };
+  const std::vector<std::string> switches = { "--no-ringing-suppression", "--ringing-suppression", "--no-lanczos", "--scattering-only",
     "--timing", "--help", "--no-shadows", "--parallel-projection", "--volume" };
   try
   {
@@ -740,7 +742,7 @@ int main(int argc, char* argv[])
     for (const char* f :
       { "--coefficients", "--precision", "--regions", "--no-ringing-suppression", "--rectification",
         "--rectified-map", "--preset", "--epipole-disc", "--epipole-steps", "--depth-offset",
-        "--ringing-suppression" })
+        "--ringing-suppression", "--no-lanczos", "--max-pieces" })
     {
       if (has(f) && !isPrefiltered)
       {
@@ -797,6 +799,14 @@ int main(int argc, char* argv[])
     {
       prefiltered->SetRingingSuppression(has("--ringing-suppression"));
     }
+    if (has("--no-lanczos"))
+    {
+      prefiltered->LanczosSigmaOff();
+    }
+    if (has("--max-pieces"))
+      setChecked("--max-pieces", Integer("--max-pieces", flags["--max-pieces"]),
+        [&](double v) { prefiltered->SetMaximumPieces(int(v)); },
+        [&] { return double(prefiltered->GetMaximumPieces()); });
     if (has("--depth-offset"))
       setChecked("--depth-offset", number("--depth-offset"),
         [&](double v) { prefiltered->SetDepthOffset(v); },

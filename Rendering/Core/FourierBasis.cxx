@@ -33,15 +33,22 @@ void FourierBasis(double zi, int m, std::vector<double>& out)
   }
 }
 
-void FourierRayCoefficients(double z, int m, std::vector<double>& out)
+void FourierRayCoefficients(double z, int m, std::vector<double>& out, bool lanczos)
 {
   out.resize(static_cast<size_t>(BasisValueCount(m)));
   for (int k = 1; k <= m; ++k)
   {
     const double c = FourierFrequency(k);
-    out[2 * (k - 1)] = 2.0 * std::cos(c * z) / c;
-    out[2 * (k - 1) + 1] = -2.0 * std::sin(c * z) / c;
+    const double sigma = lanczos ? LanczosSigma(k, m) : 1.0;
+    out[2 * (k - 1)] = sigma * 2.0 * std::cos(c * z) / c;
+    out[2 * (k - 1) + 1] = -sigma * 2.0 * std::sin(c * z) / c;
   }
+}
+
+double LanczosSigma(int k, int m)
+{
+  const double x = 3.14159265358979323846 * (2 * k - 1) / (2 * m + 1);
+  return std::sin(x) / x;
 }
 
 double OffsetRayDepth(double z, int m, double offset)

@@ -38,7 +38,17 @@ double FourierFrequency(int k);
 void FourierBasis(double zi, int m, std::vector<double>& out);
 
 /// Ray coefficients a_1..a_2M for a ray at rectified depth z (Appendix A); @p out resized to 2M.
-void FourierRayCoefficients(double z, int m, std::vector<double>& out);
+/// With @p lanczos, each frequency's pair times LanczosSigma(k, m).
+void FourierRayCoefficients(double z, int m, std::vector<double>& out, bool lanczos = false);
+
+/**
+ * Lanczos' sigma factor of frequency k of M, sinc((2k - 1) / (2M + 1)) with sinc(x) =
+ * sin(pi x) / (pi x): the truncated series of a step overshoots by 9% whatever M (Gibbs),
+ * and these factors, the series averaged over its shortest period, bring the ripple under 1%
+ * for a ramp about twice as wide (not in the paper; TestFourierBasis measures both). A lit
+ * ray's visibility then stays within 1% of 1 without the bias of ringing suppression.
+ */
+double LanczosSigma(int k, int m);
 
 /**
  * The ray's depth with Annen et al. 2007's offset (Sec. 4.2): z - offset / M. M frequencies

@@ -1,6 +1,7 @@
 #include "ScatteringOracle.h"
 
 #include "FourierBasis.h"
+#include "Rectification.h"
 #include "ScatteringPhysics.h"
 #include "TransmittanceWeights.h"
 
@@ -83,11 +84,41 @@ void PrefilterRow(const RectifiedShadowMap& map, int row, const std::vector<doub
   }
 }
 
-double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
-  bool ringingSuppression, double depthOffset)
+int PieceCount(double rayDepth, double referenceDepth, const Reconstruction& how)
 {
+  const double mismatch = std::abs(rayDepth - referenceDepth);
+  if (how.MaximumPieces <= 1 || !(mismatch > 0.0) || !(how.PieceDepth > 0.0))
+  {
+    return 1;
+  }
+  return int(std::clamp(std::ceil(mismatch / how.PieceDepth), 1.0, double(how.MaximumPieces)));
+}
+
+namespace
+{
+/// The column of distance t along a ray of texel-distance form f (t = (x + y u) / (z + w u)):
+/// the inverse of Rectification::TexelDistance, as the composite's pssFormColumn.
+double FormColumn(const glm::dvec4& f, double t)
+{
+  return (t * f.z - f.x) / std::max(f.y - t * f.w, 1e-300);
+}
+}
+
+double EvaluateRay(
+  const FilteredBasis& basis, const OracleRay& ray, double sigmaT, bool ringingSuppression)
+{
+  Reconstruction how;
+  how.RingingSuppression = ringingSuppression;
+  return EvaluateRay(basis, ray, sigmaT, how);
+}
+
+double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
+  const Reconstruction& how)
+{
+  const bool ringingSuppression = how.RingingSuppression;
   std::vector<double> a;
-  FourierRayCoefficients(OffsetRayDepth(ray.Depth, basis.Coefficients, depthOffset), basis.Coefficients, a);
+  FourierRayCoefficients(
+    OffsetRayDepth(ray.Depth, basis.Coefficients, how.DepthOffset), basis.Coefficients, a, how.Lanczos);
   std::vector<double> p;
   const double start = std::clamp(ray.StartColumn, 0.0, double(basis.Columns));
   const double hit = std::clamp(ray.HitColumn, start, double(basis.Columns));
@@ -98,6 +129,34 @@ double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigm
     basis.Fetch(u - 0.5, ray.Row, begin + 0.5, end - 0.5, p);
     return ReconstructVisibility(a, p.data());
   };
+  if (basis.Regions.size() == 2 && start == 0.0 && ray.HasForms)
+  {
+    const double s = ray.HitDistance;
+    const int pieces =
+      PieceCount(sigmaT * s, sigmaT * Rectification::TexelDistance(ray.ReferenceForm, hit), how);
+    if (pieces > 1)
+    {
+      // Pieces of equal own weight; W(u), the reference's weight up to column u, undoes the
+      // normalisation: the prefix sum is V(u) W(u).
+      const double total = -std::expm1(-sigmaT * s);
+      double fraction = 0.0, vPrev = 0.0, wPrev = 0.0, tPrev = 0.0;
+      for (int j = 1; j <= pieces; ++j)
+      {
+        const double share = double(j) / pieces;
+        const double t = j == pieces ? s : -std::log1p(-share * total) / sigmaT;
+        const double u = j == pieces ? hit : std::clamp(FormColumn(ray.Form, t), 0.0, hit);
+        const double w = -std::expm1(-sigmaT * Rectification::TexelDistance(ray.ReferenceForm, u));
+        const double v = visibility(u, 0, basis.Columns);
+        const double dw = w - wPrev;
+        const double average = dw > 1e-6 * w ? (v * w - vPrev * wPrev) / dw : v;
+        fraction += SegmentScatteringWeight(sigmaT, tPrev, t) * ClampVisibility(average, ringingSuppression);
+        vPrev = v;
+        wPrev = w;
+        tPrev = t;
+      }
+      return fraction;
+    }
+  }
   double fraction = 0.0;
   for (size_t j = 0; j + 1 < basis.Regions.size(); ++j)
   {

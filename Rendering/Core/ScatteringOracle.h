@@ -20,6 +20,8 @@
  *   (t - t_begin)) dt, the weights the region's normalised sums were made with.
  */
 
+#include <glm/glm.hpp>
+
 #include <cstddef>
 #include <vector>
 
@@ -88,12 +90,47 @@ struct OracleRay
   /// The ray's own distances at the Columns + 1 boundaries, measured from its start (negative
   /// before it).
   std::vector<double> Boundaries;
+  /// For the pieces (Reconstruction::MaximumPieces), the ray's texel distances as a
+  /// Rectification::TexelDistanceForm and its row's reference ray's, whose weights the row's
+  /// prefix sums were made with; the GPU inverts the forms the same way.
+  bool HasForms = false;
+  glm::dvec4 Form{ 0.0 };
+  glm::dvec4 ReferenceForm{ 0.0 };
 };
 
-/// Stage 3: the scattered fraction of a ray from the filtered-basis textures, its depth
-/// offset by @p depthOffset / M (OffsetRayDepth).
+/**
+ * How stage 3 reconstructs the visibility (Sec. 4.2 and this project's additions,
+ * docs/accuracy.md): the paper's plain series is all false and 0 (and MaximumPieces 1).
+ */
+struct Reconstruction
+{
+  bool RingingSuppression = false; ///< Sec. 4.2's 1.04 (V - 0.5) + 0.52 before the clamp
+  bool Lanczos = false;            ///< LanczosSigma on the ray coefficients
+  double DepthOffset = 0.0;        ///< OffsetRayDepth, in 1/M
+  /**
+   * A ray whose own transmittance weights differ from its row's reference ray's (its angle
+   * to the light differs, and more so in a thick medium) by an optical depth d at its hit is
+   * evaluated in ceil(d / PieceDepth) pieces, at most MaximumPieces, of equal own weight:
+   * each piece's average visibility from the normalised prefix sums at its ends, undone from
+   * the reference weights, times the piece's exact weight (EvaluateRay). 1: the paper's single
+   * lookup, exact only where the weights agree.
+   */
+  int MaximumPieces = 1;
+  double PieceDepth = 0.5;
+};
+
+/// Stage 3: the scattered fraction of a ray from the filtered-basis textures, reconstructed
+/// as @p how says.
 double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
-  bool ringingSuppression, double depthOffset = 0.0);
+  const Reconstruction& how);
+
+/// The paper's reconstruction, with or without its ringing suppression.
+double EvaluateRay(
+  const FilteredBasis& basis, const OracleRay& ray, double sigmaT, bool ringingSuppression);
+
+/// How many pieces EvaluateRay takes for a ray of optical depth @p rayDepth (sigma_t times
+/// its length) whose reference ray's optical depth at the same column is @p referenceDepth.
+int PieceCount(double rayDepth, double referenceDepth, const Reconstruction& how);
 
 /**
  * Brute force over the same map: the exact integral of sigma_t exp(-sigma_t t) V(t) along the

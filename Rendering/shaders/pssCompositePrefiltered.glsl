@@ -16,6 +16,7 @@ uniform int pssColumns;
 uniform int pssRegions;
 uniform int pssRegionStart[4];
 uniform int pssRingingSuppression;
+uniform int pssLanczos;
 uniform float pssDepthOffset; // FourierBasis OffsetRayDepth: offset / M
 // 0: the reprojection; 1: the linear rectification (Sec. 6.1); 2: the parallel camera's; 3:
 // around a positional light (Sec. 6.2), its slices along pssSliceAxis = (E - P) / D, its
@@ -157,13 +158,90 @@ void pssRayCoefficients(float z, out vec4 a[PSS_LAYERS])
     vec2 cz = c * z;
     a[l] = vec4(2.0 * cos(cz.x) / c.x, -2.0 * sin(cz.x) / c.x, 2.0 * cos(cz.y) / c.y,
       -2.0 * sin(cz.y) / c.y);
+    if (pssLanczos != 0)
+    {
+      // FourierBasis LanczosSigma: sinc((2k - 1) / (2M + 1)), 2M + 1 = 4 PSS_LAYERS + 1.
+      vec2 x = c / float(4 * PSS_LAYERS + 1);
+      vec2 sigma = sin(x) / x;
+      a[l] *= vec4(sigma.xx, sigma.yy);
+    }
   }
+}
+
+// Each row's reference-ray texel distances, the form the prefilter weighted the row with
+// (RGBA32F, rows x 1; pssPrefilter.comp.glsl's pssRowRay). The nearest row's.
+uniform sampler2D pssRowForms;
+vec4 pssRowForm(float row)
+{
+  int rows = textureSize(pssRowForms, 0).x;
+  return texelFetch(pssRowForms, ivec2(clamp(int(row * float(rows)), 0, rows - 1), 0), 0);
+}
+
+// The prefilter's transmittance weights are the row's reference ray's. A ray of the row whose
+// own weights differ (another angle to the light, and more so in a thick medium) is evaluated
+// in pieces of equal own weight: each piece's average visibility from the prefix sums at its
+// ends, undone from the reference weights, times the piece's exact weight (ScatteringOracle
+// EvaluateRay, Reconstruction::MaximumPieces). pssPieceDepth: the optical-depth mismatch one
+// piece absorbs; pssMaxPieces bounds the cost (1: the paper's single lookup).
+uniform float pssPieceDepth;
+uniform int pssMaxPieces;
+
+// The column of distance t along a ray of form f: the inverse of pssFormDistance.
+float pssFormColumn(vec4 f, float t)
+{
+  return (t * f.z - f.x) / max(f.y - t * f.w, 1e-30);
+}
+
+int pssPieceCount(vec4 reference, float hit, float s)
+{
+  float mismatch = abs(pssSigmaT * (s - pssFormDistance(reference, hit)));
+  return clamp(int(ceil(mismatch / pssPieceDepth)), 1, pssMaxPieces);
+}
+
+pssValue pssFractionInPieces(vec4 a[PSS_LAYERS], float row, float hit, vec4 form, float s,
+  vec4 reference, int pieces)
+{
+  float columns = float(pssColumns);
+  float total = pssOneMinusExp(pssSigmaT * s);
+  pssValue fraction = pssValue(0.0);
+  pssValue vPrev = pssValue(0.0), bPrev = pssValue(0.0);
+  float wPrev = 0.0, tPrev = 0.0;
+  for (int j = 1; j <= pieces; ++j)
+  {
+    // Equal shares of the ray's own weight (uniform in t for a thin medium).
+    float share = float(j) / float(pieces);
+    float t = j == pieces ? s
+      : (pssSigmaT * s < 1e-3 ? share * s : -log(1.0 - share * total) / pssSigmaT);
+    float u = j == pieces ? hit : clamp(pssFormColumn(form, t), 0.0, hit);
+    float w = pssOneMinusExp(pssSigmaT * pssFormDistance(reference, u));
+    pssValue bound;
+    pssValue v = pssVisibility(a, u, row, 0.0, columns, bound);
+    float dw = w - wPrev;
+    pssValue average = dw > 1e-6 * w ? (v * w - vPrev * wPrev) / dw : v;
+    pssValue averageBound = dw > 1e-6 * w ? (bound * w - bPrev * wPrev) / dw : bound;
+    fraction += pssSegmentWeight(pssSigmaT, tPrev, t) *
+      clamp(pssSuppressRinging(average, averageBound), pssValue(0.0), max(averageBound, pssValue(0.0)));
+    vPrev = v;
+    bPrev = bound;
+    wPrev = w;
+    tPrev = t;
+  }
+  return fraction;
 }
 
 // ScatteringOracle EvaluateRay: the scattered fraction of a ray of length s in its row, from
 // its coefficients, its start and hit columns and its texel distances.
 pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit, vec4 form, float s)
 {
+  if (pssMaxPieces > 1 && pssRegions == 1 && start == 0.0 && pssRectificationKind <= 1)
+  {
+    vec4 reference = pssRowForm(row);
+    int pieces = pssPieceCount(reference, hit, s);
+    if (pieces > 1)
+    {
+      return pssFractionInPieces(a, row, hit, form, s, reference, pieces);
+    }
+  }
   float tOrigin = pssFormDistance(form, start); // the ray's distances count from its start
   pssValue fraction = pssValue(0.0);
   for (int j = 0; j < pssRegions; ++j)
@@ -213,7 +291,6 @@ pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit,
 // (relative RMSE 1.15 against the core, TestLightPatterns' spot: 0.0031 now), and the 30- and
 // 80-degree spots without one measured 0.053 and 0.025 against ray marching (0.050 and 0.022
 // now, TestPositionalLights).
-uniform sampler2D pssRowAngles; // R32F, rows x 1: each row's reference ray's theta
 
 void pssPrefixSums(vec4 a[PSS_LAYERS], float u, float row, vec4 reference, out pssValue v,
   out pssValue p, out float w)
@@ -273,8 +350,7 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
     int n;
     pssConeCuts(origin, omega, s, cuts, n);
     // The row's reference ray (its theta; distance and step are the row's): pssPrefixSums.
-    int rows = textureSize(pssRowAngles, 0).x;
-    float thetaRef = texelFetch(pssRowAngles, ivec2(clamp(int(row * float(rows)), 0, rows - 1), 0), 0).r;
+    float thetaRef = pssRowForm(row).z;
     vec4 reference = vec4(form.xy, thetaRef, 0.0);
     pssValue sum = pssValue(0.0);
     for (int i = 0; i + 1 < n; ++i)

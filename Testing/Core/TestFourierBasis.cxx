@@ -12,10 +12,10 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-double Reconstruct(double z, double zi, int m)
+double Reconstruct(double z, double zi, int m, bool lanczos = false)
 {
   std::vector<double> a, b;
-  FourierRayCoefficients(z, m, a);
+  FourierRayCoefficients(z, m, a, lanczos);
   FourierBasis(zi, m, b);
   return ReconstructVisibility(a, b.data());
 }
@@ -157,4 +157,53 @@ TEST(FourierBasis, RingingSuppressionRemovesOvershootOfLitRays)
   std::printf("lit side, M = 8: max error clamp only %.4f, with suppression %.4f\n", maxPlain,
     maxSuppressed);
   EXPECT_LT(maxSuppressed, maxPlain);
+}
+
+TEST(FourierBasis, LanczosFactorsRemoveTheGibbsRipple)
+{
+  // The plain series overshoots the step by about 9% at every M (Gibbs) and ripples by 2.5%
+  // beyond 2/M of it; Lanczos' factors bring the overshoot near 1% and the ripple beyond 2/M
+  // near 0.2%, for a ramp about twice as wide.
+  constexpr double Pi = 3.14159265358979323846;
+  for (int m : { 8, 16, 32, 64 })
+  {
+    EXPECT_DOUBLE_EQ(LanczosSigma(1, m), std::sin(Pi / (2 * m + 1)) / (Pi / (2 * m + 1)));
+    double plainPeak = 0.0, smoothedPeak = 0.0, plain = 0.0, smoothed = 0.0;
+    for (int i = 0; i <= 4000; ++i)
+    {
+      const double z = 0.05 + 0.9 * i / 4000.0;
+      const double exact = z < 0.5 ? 1.0 : 0.0;
+      const double vPlain = Reconstruct(z, 0.5, m), vSmoothed = Reconstruct(z, 0.5, m, true);
+      plainPeak = std::max(plainPeak, vPlain - 1.0);
+      smoothedPeak = std::max(smoothedPeak, vSmoothed - 1.0);
+      if (std::abs(z - 0.5) >= 2.0 / m)
+      {
+        plain = std::max(plain, std::abs(vPlain - exact));
+        smoothed = std::max(smoothed, std::abs(vSmoothed - exact));
+      }
+    }
+    std::printf("M = %d: overshoot plain %.4f, Lanczos %.4f; ripple beyond 2/M plain %.4f, "
+                "Lanczos %.4f\n", m, plainPeak, smoothedPeak, plain, smoothed);
+    EXPECT_GT(plainPeak, 0.08) << m;
+    EXPECT_LT(smoothedPeak, 0.015) << m;
+    EXPECT_GT(plain, 0.02) << m;
+    EXPECT_LT(smoothed, 0.0025) << m;
+  }
+}
+
+TEST(FourierBasis, DepthOffsetLightsTheStretchInFrontOfABlocker)
+{
+  // Without the offset a ray point at the blocker's own depth reconstructs to 0.5 (the ramp
+  // is centred on z_i): the surface a ray ends on darkens the ray's last stretch. The offset
+  // moves the ramp behind the blocker by offset / M.
+  for (int m : { 8, 16, 64 })
+  {
+    const double zi = 0.6;
+    EXPECT_NEAR(Reconstruct(zi, zi, m, true), 0.5, 1e-9);
+    EXPECT_DOUBLE_EQ(OffsetRayDepth(zi, m, 0.375), zi - 0.375 / m);
+    const double lit = Reconstruct(OffsetRayDepth(zi, m, 0.375), zi, m, true);
+    EXPECT_GT(lit, 0.75) << m;
+    // Far behind the blocker the ray stays dark: the offset shifts the ramp only.
+    EXPECT_LT(Reconstruct(OffsetRayDepth(zi + 4.0 / m, m, 0.375), zi, m, true), 0.02) << m;
+  }
 }

@@ -337,3 +337,43 @@ TEST(ScatteringOracle, RaysStartingInsideARowConvergeToTheMarchAsMGrows)
   }
   EXPECT_LT(previous, 0.02); // M = 64
 }
+
+TEST(ScatteringOracle, PiecesRecoverARayWhoseWeightsDifferFromItsRow)
+{
+  // The row was prefiltered with its reference ray's weights (texel length 4 Delta); a ray of
+  // the row at another angle to the light has texel length Delta. In a thick medium (sigma_t
+  // times the ray's length 6) its own weights fall much faster along the row than the
+  // reference's, so the single lookup averages in far texels that the ray hardly sees: a
+  // shadow over the first quarter of the ray is washed out. In pieces of equal own weight the
+  // error against the brute-force march over the same map falls several times.
+  const int columns = 512;
+  const double delta = 0.01, sigma = 6.0 / (columns * delta);
+  RectifiedShadowMap map(columns, 1, 1.0f);
+  for (int i = 20; i < 128; ++i)
+  {
+    map.At(i, 0) = 0.2f; // blockers in front of the ray's depth 0.5
+  }
+  const std::vector<double> reference = UniformTexelBoundaries(columns, 4.0 * delta);
+  const FilteredBasis basis =
+    Prefilter(map, [&](int) { return reference; }, 32, 1, sigma);
+  OracleRay ray = UniformRay(columns, delta, columns, 0.5);
+  ray.HasForms = true;
+  ray.Form = glm::dvec4(0.0, delta, 1.0, 0.0);
+  ray.ReferenceForm = glm::dvec4(0.0, 4.0 * delta, 1.0, 0.0);
+  const double exact = MarchRay(map, ray, sigma);
+  Reconstruction one, pieces;
+  one.Lanczos = pieces.Lanczos = true;
+  pieces.MaximumPieces = 16;
+  EXPECT_EQ(PieceCount(sigma * ray.HitDistance, sigma * 4.0 * ray.HitDistance, pieces), 16);
+  const double eOne = std::abs(EvaluateRay(basis, ray, sigma, one) - exact);
+  const double ePieces = std::abs(EvaluateRay(basis, ray, sigma, pieces) - exact);
+  std::printf("thick row, weights 4x apart: |error| one lookup %.4f, in pieces %.4f (exact %.4f)\n",
+    eOne, ePieces, exact);
+  EXPECT_LT(ePieces, 0.25 * eOne);
+  // Where the weights agree (the reference ray itself) the pieces change nothing.
+  OracleRay same = UniformRay(columns, 4.0 * delta, columns, 0.5);
+  same.HasForms = true;
+  same.Form = same.ReferenceForm = glm::dvec4(0.0, 4.0 * delta, 1.0, 0.0);
+  EXPECT_EQ(PieceCount(sigma * same.HitDistance, sigma * same.HitDistance, pieces), 1);
+  EXPECT_DOUBLE_EQ(EvaluateRay(basis, same, sigma, pieces), EvaluateRay(basis, same, sigma, one));
+}

@@ -93,15 +93,25 @@ int main()
       const pss::Rectification& rect = *pass->GetLastRectification();
       const double radiance = pass->GetAlbedo() * pss::IsotropicPhase(); // E = 1, white
       vtkFloatArray* rgb = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+      // The pass's reconstruction (the depth offset, Lanczos' factors, the pieces of rays
+      // whose weights differ from their row's reference ray's).
+      const pss::Reconstruction how = pass->GetReconstruction();
       std::vector<double> errors;
+      int inPieces = 0;
       for (int y = 0; y < height; y += 2)
       {
         for (int x = 0; x < width; x += 2)
         {
-          const pss::OracleRay o = PixelOracleRay(v, rect, columns, rows, x, y);
-          const double expected =
-            pss::EvaluateRay(gpu, o, pass->GetExtinction(), pass->GetRingingSuppression(),
-              pass->GetDepthOffset());
+          pss::OracleRay o = PixelOracleRay(v, rect, columns, rows, x, y);
+          const int row = std::clamp(int(o.Row), 0, rows - 1); // the composite's nearest row
+          o.HasForms = true;
+          o.ReferenceForm =
+            glm::dvec4(forms[4 * row], forms[4 * row + 1], forms[4 * row + 2], forms[4 * row + 3]);
+          const double sigma = pass->GetExtinction();
+          inPieces += regions == 1 &&
+            pss::PieceCount(sigma * o.HitDistance,
+              sigma * pss::Rectification::TexelDistance(o.ReferenceForm, o.HitColumn), how) > 1;
+          const double expected = pss::EvaluateRay(gpu, o, sigma, how);
           errors.push_back(std::abs(rgb->GetComponent(vtkIdType(y) * width + x, 0) / radiance - expected));
         }
       }
@@ -109,8 +119,11 @@ int main()
       Check(pass->GetLastFrameLinear() == (mode == vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR),
         "the rectification asked for");
       std::printf("%s, regions %d, %2d bit: %ld shadowed texels; filtered basis max |GPU - oracle| "
-                  "%.2e (tolerance %.2e); scattered fraction |GPU - oracle| 99%% %.2e, max %.2e\n",
-        pass->GetLastFrameLinear() ? "linear" : "reprojection", regions, bits, shadowed, basisError, BasisTolerance(bits), p99, worst);
+                  "%.2e (tolerance %.2e); scattered fraction |GPU - oracle| 99%% %.2e, max %.2e; "
+                  "%d of %zu rays in pieces\n",
+        pass->GetLastFrameLinear() ? "linear" : "reprojection", regions, bits, shadowed,
+        basisError, BasisTolerance(bits), p99, worst, inPieces, errors.size());
+      Check(regions > 1 || inPieces > int(errors.size()) / 20, "rays evaluated in pieces");
       Check(shadowed > columns * rows / 50, "the rectified map holds the spheres' shadows");
       Check(basisError <= BasisTolerance(bits), "filtered basis matches the oracle");
       // The composite's own arithmetic is fp32 (row, depth, weights): 99% of the pixels agree

@@ -201,6 +201,7 @@ inline pss::OracleRay PixelOracleRay(ScatteringView& v, const pss::Rectification
   o.HitColumn = at.Column * columns;
   o.HitDistance = s;
   o.Boundaries = rect.RayTexelBoundaries(omega, columns);
+  o.Form = rect.TexelDistanceForm(omega, columns); // for the pieces, with HasForms
   return o;
 }
 
