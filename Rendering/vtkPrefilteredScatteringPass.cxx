@@ -185,31 +185,40 @@ void vtkPrefilteredScatteringPass::CopyParametersTo(vtkScatteringPass* other) co
 
 void vtkPrefilteredScatteringPass::ApplyPreset(int preset)
 {
+  if (preset != PRESET_FAST && preset != PRESET_BALANCED && preset != PRESET_ACCURATE)
+  {
+    vtkErrorMacro("unknown preset " << preset << " (PRESET_FAST, PRESET_BALANCED, PRESET_ACCURATE)");
+    return;
+  }
+  // Every preset reconstructs the visibility the same way (the defaults: docs/accuracy.md).
+  this->SetRingingSuppression(false);
+  this->SetLanczosSigma(true);
+  this->SetDepthOffset(0.375);
+  this->SetMaximumPieces(8);
+  this->SetNumberOfRegions(1);
   switch (preset)
   {
     case PRESET_FAST:
       this->SetNumberOfCoefficients(8);
       this->SetStoragePrecision(8);
       this->SetShadowMapSize(256, 256);
-      this->SetRingingSuppression(true);
+      this->SetRectification(RECTIFICATION_AUTO);
       break;
     case PRESET_BALANCED:
       this->SetNumberOfCoefficients(16);
       this->SetStoragePrecision(16);
       this->SetShadowMapSize(0, 0);
-      this->SetRingingSuppression(true);
+      this->SetRectification(RECTIFICATION_AUTO);
       break;
-    case PRESET_ACCURATE:
+    default:
+      // The reprojection: at equal columns it measured below the linear map on every scene
+      // (docs/accuracy.md), for its resampling stage.
       this->SetNumberOfCoefficients(32);
       this->SetStoragePrecision(16);
       this->SetShadowMapSize(0, 0);
-      this->SetRingingSuppression(false);
+      this->SetRectification(RECTIFICATION_REPROJECTION);
       break;
-    default:
-      vtkErrorMacro("unknown preset " << preset << " (PRESET_FAST, PRESET_BALANCED, PRESET_ACCURATE)");
-      return;
   }
-  this->SetNumberOfRegions(1);
 }
 
 void vtkPrefilteredScatteringPass::Render(const vtkRenderState* s)
@@ -307,7 +316,7 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   int columns = this->ShadowMapSize[0], rows = this->ShadowMapSize[1];
   if (columns <= 0)
   {
-    columns = std::min(std::max(frame.Width, frame.Height), 1024);
+    columns = pss::DefaultRectifiedColumns(frame.Width, frame.Height, this->NumberOfCoefficients);
   }
   if (rows <= 0)
   {
@@ -371,7 +380,8 @@ bool vtkPrefilteredScatteringPass::PreparePositional(const FrameInput& frame)
     return false;
   }
   int columns = this->ShadowMapSize[0], rows = this->ShadowMapSize[1];
-  columns = columns > 0 ? columns : std::min(std::max(frame.Width, frame.Height), 1024);
+  columns = columns > 0 ? columns
+                      : pss::DefaultRectifiedColumns(frame.Width, frame.Height, this->NumberOfCoefficients);
   rows = rows > 0 ? rows : std::min(rect->SliceCount(frame.Width, frame.Height), 1024);
   columns = this->ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
   rows = this->ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);

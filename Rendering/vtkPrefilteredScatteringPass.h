@@ -77,7 +77,8 @@ public:
   /**
    * Size of the rectified shadow map: columns along the view rays, rows (epipolar slices).
    * 0 derives the size from the screen (Sec. 5): columns = min(largest screen side, 1024),
-   * rows = min(slices for half a pixel of error, 1024); bilinear filtering between slices
+   * twice that from M 32 on (pss::DefaultRectifiedColumns), rows = min(slices for half a
+   * pixel of error, 1024); bilinear filtering between slices
    * lets the map be smaller than the slice count. Default (0, 0), range [0, 8192] each; a frame uses at most the largest texture
    * the OpenGL makes (with a warning).
    */

@@ -837,10 +837,11 @@ int main(int argc, char* argv[])
     if (has("--shadow-map"))
     {
       const std::vector<double> m = Numbers("--shadow-map", flags["--shadow-map"], 2, 'x');
-      if (m[0] < 1 || m[1] < 1 || m[0] > 8192 || m[1] > 8192 || m[0] != std::floor(m[0]) ||
+      if (m[0] < 0 || m[1] < 0 || m[0] > 8192 || m[1] > 8192 || m[0] != std::floor(m[0]) ||
         m[1] != std::floor(m[1]))
       {
-        throw BadFlag("--shadow-map " + flags["--shadow-map"] + ": expected WxH, integers in [1, 8192]");
+        throw BadFlag("--shadow-map " + flags["--shadow-map"] +
+          ": expected WxH, integers in [0, 8192] (0: the pass's default)");
       }
       prefiltered->SetShadowMapSize(int(m[0]), int(m[1]));
       raymarched->SetShadowMapSize(int(m[0]), int(m[1]));

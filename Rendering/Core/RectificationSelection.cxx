@@ -1,5 +1,7 @@
 #include "RectificationSelection.h"
 
+#include <algorithm>
+
 #include "LinearRectification.h"
 #include "ParallelRectification.h"
 #include "ReprojectionRectification.h"
@@ -13,6 +15,11 @@ bool LinearRectificationSuitable(const CameraFrustum& camera, const glm::dvec3& 
   const ReprojectionBounds b = ComputeReprojectionBounds(camera, frame);
   return !b.FullCircle() && b.ThetaMin >= LinearMinAngleAlongLight &&
     3.14159265358979323846 - b.ThetaMax >= LinearMinAngleAgainstLight;
+}
+
+int DefaultRectifiedColumns(int width, int height, int coefficients)
+{
+  return std::min(std::max(width, height), 1024) * (coefficients >= 32 ? 2 : 1);
 }
 
 RectificationChoice SelectRectification(const CameraFrustum& camera,

@@ -59,6 +59,15 @@ constexpr double LinearMinAngleAgainstLight = 10.0 * 3.14159265358979323846 / 18
  */
 constexpr double LinearNearRatio = 0.0;
 
+/**
+ * The rectified map's columns when the pass derives them from the screen (Sec. 5): the larger
+ * screen side, at most 1024, times 2 from M 32 on. Measured (docs/accuracy.md, 320x180,
+ * M 32, shadow error over the shadow signal): 2x the columns takes the forest from 0.18 to
+ * 0.11 and the colonnade from 0.053 to 0.030, 4x to 0.074 and 0.023; at M 16 the same 2x
+ * buys less (forest 0.18 to 0.13), and the series' own limit takes over.
+ */
+int DefaultRectifiedColumns(int width, int height, int coefficients);
+
 /// True if Auto uses the linear rectification for this camera and light.
 bool LinearRectificationSuitable(const CameraFrustum& camera, const glm::dvec3& lightDirection);
 

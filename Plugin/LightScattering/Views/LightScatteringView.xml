@@ -123,9 +123,43 @@
         <Documentation>Independent prefix sums per slice: one more lookup each. Default 1.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RingingSuppression" command="SetRingingSuppression"
+          number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>The paper's ringing suppression, 1.04 V then a clamp: a bias of up to 4%
+          that measured worse than Lanczos' factors on every built-in scene (README,
+          "Accuracy"). Default off.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LanczosSigma" command="SetLanczosSigma"
           number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>The paper's ringing suppression (a bias). Default on.</Documentation>
+        <Documentation>Lanczos' sigma factors on the Fourier series: its 9% ripple (rings
+          around the light) under 1.5%, for softer shadow edges. Default on.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DepthOffset" command="SetDepthOffset"
+          number_of_elements="1" default_values="0.375" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="2"/>
+        <Documentation>The view ray's depth moved towards the light by this many 1/M of the
+          depth range, so that the surface a ray ends on does not shadow the ray's last
+          stretch. Default 0.375.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumPieces" command="SetMaximumPieces"
+          number_of_elements="1" default_values="8" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="16"/>
+        <Documentation>At most this many lookups per view ray, for rays whose transmittance
+          differs from their slice's reference ray's (thick media above all); 1 is the paper's
+          single lookup. Default 8.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EpipoleDiscRadius" command="SetEpipoleDiscRadius"
+          number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="20"/>
+        <Documentation>Degrees around the light's axis (towards the light and away from it)
+          that are ray-marched, where the rectification collapses; 0 never. Costs nothing when
+          the axis is off screen. Default 4.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="EpipoleDiscSteps" command="SetEpipoleDiscSteps"
+          number_of_elements="1" default_values="64" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="8" max="1024"/>
+        <Documentation>Ray-marching steps inside the epipole disc. Default 64.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Rectification" command="SetRectification"
           number_of_elements="1" default_values="0" panel_visibility="advanced">
@@ -210,6 +244,11 @@
         <Property name="StoragePrecision"/>
         <Property name="NumberOfRegions"/>
         <Property name="RingingSuppression"/>
+        <Property name="LanczosSigma"/>
+        <Property name="DepthOffset"/>
+        <Property name="MaximumPieces"/>
+        <Property name="EpipoleDiscRadius"/>
+        <Property name="EpipoleDiscSteps"/>
         <Property name="Rectification"/>
         <Property name="StepCount"/>
         <Property name="VolumeShadowThreshold"/>

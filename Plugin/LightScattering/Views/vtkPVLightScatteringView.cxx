@@ -95,6 +95,31 @@ void vtkPVLightScatteringView::SetRingingSuppression(int value)
   this->Prefiltered->SetRingingSuppression(value != 0);
 }
 
+void vtkPVLightScatteringView::SetLanczosSigma(int value)
+{
+  this->Prefiltered->SetLanczosSigma(value != 0);
+}
+
+void vtkPVLightScatteringView::SetDepthOffset(double value)
+{
+  this->Prefiltered->SetDepthOffset(value);
+}
+
+void vtkPVLightScatteringView::SetMaximumPieces(int value)
+{
+  this->Prefiltered->SetMaximumPieces(value);
+}
+
+void vtkPVLightScatteringView::SetEpipoleDiscRadius(double degrees)
+{
+  this->Prefiltered->SetEpipoleDiscRadius(degrees);
+}
+
+void vtkPVLightScatteringView::SetEpipoleDiscSteps(int steps)
+{
+  this->Prefiltered->SetEpipoleDiscSteps(steps);
+}
+
 void vtkPVLightScatteringView::SetRectification(int value)
 {
   this->Prefiltered->SetRectification(value);

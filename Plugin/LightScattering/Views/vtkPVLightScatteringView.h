@@ -53,6 +53,11 @@ public:
   void SetStoragePrecision(int value);
   void SetNumberOfRegions(int value);
   void SetRingingSuppression(int value);
+  void SetLanczosSigma(int value);
+  void SetDepthOffset(double value);
+  void SetMaximumPieces(int value);
+  void SetEpipoleDiscRadius(double degrees);
+  void SetEpipoleDiscSteps(int steps);
   void SetRectification(int value);
   void SetStepCount(int value);
   /**
