@@ -142,6 +142,14 @@ pss::Reconstruction vtkPrefilteredScatteringPass::GetReconstruction() const
 {
   pss::Reconstruction how;
   how.RingingSuppression = this->RingingSuppression;
+  if (this->LastFrameParallel)
+  {
+    // The parallel camera keeps the paper's series: its affine rectification spreads the
+    // depth range over the whole camera plane, and the offset and Lanczos' wider ramp then
+    // leak light a long way behind blockers (docs/accuracy.md: the colonnade at 0.148
+    // against 0.035 without them); its rays share their row's weights (no pieces).
+    return how;
+  }
   how.Lanczos = this->LanczosSigma;
   how.DepthOffset = this->DepthOffset;
   how.MaximumPieces = this->MaximumPieces;
@@ -621,6 +629,8 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   p.SetInt("pssRegions", regions);
   p.SetInts("pssRegionStart", 4, regionStart);
   p.SetFloat("pssSigmaT", float(frame.SigmaT));
+  p.SetFloat("pssEmptyDepth",
+    float(pss::EmptyTexelDepth(this->NumberOfCoefficients, this->GetReconstruction().DepthOffset)));
   p.SetInt("pssAngularForms", this->LastFramePositional ? 1 : 0);
   vtkTextureObject* map = this->GetRectifiedShadowMap();
   map->Activate();
@@ -675,16 +685,16 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   int regionStart[4];
   program->SetUniformi("pssRegions", RegionStartUniform(columns, this->NumberOfRegions, regionStart));
   program->SetUniform1iv("pssRegionStart", 4, regionStart);
-  program->SetUniformi("pssRingingSuppression", this->RingingSuppression ? 1 : 0);
-  program->SetUniformi("pssLanczos", this->LanczosSigma ? 1 : 0);
-  program->SetUniformf("pssDepthOffset", float(this->DepthOffset / this->NumberOfCoefficients));
+  const pss::Reconstruction how = this->GetReconstruction();
+  program->SetUniformi("pssRingingSuppression", how.RingingSuppression ? 1 : 0);
+  program->SetUniformi("pssLanczos", how.Lanczos ? 1 : 0);
+  program->SetUniformf("pssDepthOffset", float(how.DepthOffset / this->NumberOfCoefficients));
   const int kind = this->LastFramePositional ? 3 : this->LastFrameParallel ? 2 : this->LastFrameLinear ? 1 : 0;
   program->SetUniformi("pssRectificationKind", kind);
   // The rows' reference-ray distances (pssRowForms) and the weights they were made with.
   this->GL->RowForms->Activate();
   program->SetUniformi("pssRowForms", this->GL->RowForms->GetTextureUnit());
   this->RowFormsBound = true;
-  const pss::Reconstruction how = this->GetReconstruction();
   program->SetUniformf("pssPieceDepth", float(how.PieceDepth));
   program->SetUniformi("pssMaxPieces", how.MaximumPieces);
   program->SetUniformi("pssAngularForms", this->LastFramePositional ? 1 : 0);

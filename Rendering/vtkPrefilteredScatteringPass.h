@@ -152,7 +152,8 @@ public:
    * ramp about 1/M wide, so without it the surface a ray ends on shadows the ray's last
    * stretch, darkening every lit ray; the offset lets light leak as far behind a blocker's
    * edge. Measured against ray marching (docs/accuracy.md), with LanczosSigma: 0.375 is the
-   * best of 0.25, 0.375 and 0.5 at M 16 over the built-in scenes. Default 0.375, range [0, 2].
+   * best of 0.25, 0.375 and 0.5 at M 16 over the built-in scenes. Perspective cameras only
+   * (GetReconstruction). Default 0.375, range [0, 2].
    */
   virtual void SetDepthOffset(double offset);
   vtkGetMacro(DepthOffset, double);
@@ -165,7 +166,7 @@ public:
    * under 1% for a shadow edge about twice as soft. Measured against ray marching
    * (docs/accuracy.md): with the depth offset it halves the error of the plume and of the
    * view into the light at M 16, and beats ringing suppression on every built-in scene.
-   * Default on.
+   * Perspective cameras only (GetReconstruction). Default on.
    */
   vtkSetMacro(LanczosSigma, bool);
   vtkGetMacro(LanczosSigma, bool);
@@ -187,7 +188,12 @@ public:
   ///@}
 
 #ifndef __VTK_WRAP__
-  /// The reconstruction these parameters describe, as the core's oracle takes it.
+  /**
+   * The reconstruction of the last frame, as the core's oracle takes it: these parameters
+   * for a perspective camera; a parallel camera's frames take RingingSuppression only
+   * (neither Lanczos' factors nor the depth offset, which measured worse there, and one
+   * lookup, its rays sharing their row's weights).
+   */
   pss::Reconstruction GetReconstruction() const;
 #endif
 

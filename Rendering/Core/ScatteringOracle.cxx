@@ -57,9 +57,15 @@ void FilteredBasis::Fetch(double column, double row, double columnLow, double co
   }
 }
 
-void PrefilterRow(const RectifiedShadowMap& map, int row, const std::vector<double>& boundaries,
-  double sigmaT, FilteredBasis& out)
+double EmptyTexelDepth(int m, double depthOffset)
 {
+  return 1.0 - depthOffset / m;
+}
+
+void PrefilterRow(const RectifiedShadowMap& map, int row, const std::vector<double>& boundaries,
+  double sigmaT, FilteredBasis& out, double depthOffset)
+{
+  const double empty = EmptyTexelDepth(out.Coefficients, depthOffset);
   const int n = 2 * out.Coefficients;
   std::vector<double> basis;
   std::vector<double> average(static_cast<std::size_t>(n));
@@ -70,7 +76,8 @@ void PrefilterRow(const RectifiedShadowMap& map, int row, const std::vector<doub
     std::fill(average.begin(), average.end(), 0.0);
     for (int i = begin; i < end; ++i)
     {
-      FourierBasis(map.At(i, row), out.Coefficients, basis);
+      const float depth = map.At(i, row);
+      FourierBasis(depth >= 1.0f ? empty : double(depth), out.Coefficients, basis);
       // Sec. 5: running weighted average; the share of texel i in the weight of [begin, i].
       const double share =
         NormalisedTexelShare(boundaries[begin], boundaries[i], boundaries[i + 1], sigmaT);

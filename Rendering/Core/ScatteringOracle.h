@@ -71,11 +71,22 @@ struct FilteredBasis
  */
 template <typename RowBoundaries>
 FilteredBasis Prefilter(const RectifiedShadowMap& map, const RowBoundaries& rowBoundaries,
-  int coefficients, int regions, double sigmaT);
+  int coefficients, int regions, double sigmaT, double depthOffset = 0.0);
 
-/// Prefilter of one row: @p boundaries has map.Columns + 1 entries.
+/**
+ * Prefilter of one row: @p boundaries has map.Columns + 1 entries. A texel with nothing on
+ * its light ray (depth 1, the cleared value) takes its basis at EmptyTexelDepth(M,
+ * depthOffset), so that the rays' depth offset (Reconstruction::DepthOffset) does not move
+ * them towards the series' wrap-around at depth 0.
+ */
 void PrefilterRow(const RectifiedShadowMap& map, int row, const std::vector<double>& boundaries,
-  double sigmaT, FilteredBasis& out);
+  double sigmaT, FilteredBasis& out, double depthOffset = 0.0);
+
+/// 1 - offset / M: where an empty texel's basis is taken, as far from the rays' offset
+/// depths (z - offset / M in [margin - offset / M, 1 - margin - offset / M]) as depth 1 is
+/// from the plain ones; the error of an unshadowed ray then does not grow with the offset
+/// (TestScatteringOracle).
+double EmptyTexelDepth(int m, double depthOffset);
 
 /// A view ray as the composite stage sees it.
 struct OracleRay
@@ -141,7 +152,7 @@ double MarchRay(const RectifiedShadowMap& map, const OracleRay& ray, double sigm
 
 template <typename RowBoundaries>
 FilteredBasis Prefilter(const RectifiedShadowMap& map, const RowBoundaries& rowBoundaries,
-  int coefficients, int regions, double sigmaT)
+  int coefficients, int regions, double sigmaT, double depthOffset)
 {
   FilteredBasis out;
   out.Columns = map.Columns;
@@ -151,7 +162,7 @@ FilteredBasis Prefilter(const RectifiedShadowMap& map, const RowBoundaries& rowB
   out.Values.assign(std::size_t(map.Columns) * map.Rows * 2 * coefficients, 0.0f);
   for (int row = 0; row < map.Rows; ++row)
   {
-    PrefilterRow(map, row, rowBoundaries(row), sigmaT, out);
+    PrefilterRow(map, row, rowBoundaries(row), sigmaT, out, depthOffset);
   }
   return out;
 }

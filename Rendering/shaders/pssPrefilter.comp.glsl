@@ -36,6 +36,7 @@ uniform int pssRows;
 uniform int pssRegions;
 uniform int pssRegionStart[4];
 uniform float pssSigmaT;
+uniform float pssEmptyDepth; // ScatteringOracle EmptyTexelDepth: 1 - offset / M
 
 
 void main()
@@ -64,6 +65,7 @@ void main()
   for (int i = begin; i < end; ++i)
   {
     float z = texelFetch(pssRectifiedShadowMap, ivec2(i, row), 0).r;
+    z = z >= 1.0 ? pssEmptyDepth : z;
     float tCur = pssFormDistance(ray, float(i + 1));
     float share = pssTexelShare(tStart, tPrev, tCur, pssSigmaT);
 #ifdef PSS_PATTERNED

@@ -377,3 +377,34 @@ TEST(ScatteringOracle, PiecesRecoverARayWhoseWeightsDifferFromItsRow)
   EXPECT_EQ(PieceCount(sigma * same.HitDistance, sigma * same.HitDistance, pieces), 1);
   EXPECT_DOUBLE_EQ(EvaluateRay(basis, same, sigma, pieces), EvaluateRay(basis, same, sigma, one));
 }
+
+TEST(ScatteringOracle, UnshadowedRaysDoNotFeelTheDepthOffset)
+{
+  // Empty texels take their basis at 1 - offset / M (EmptyTexelDepth): a lit ray's error
+  // against the closed form is the same with the offset as without it, over the depths a
+  // rectification gives rays (margin 0.1). Without the move the offset brings the low depths
+  // towards the series' wrap-around at 0 (measured at M 16 with Lanczos: 0.48% against 0.26%).
+  const int columns = 64;
+  const double delta = 0.05, sigma = 0.3;
+  const RectifiedShadowMap map(columns, 1, 1.0f);
+  for (int m : { 8, 16, 32 })
+  {
+    Reconstruction plain, offset;
+    plain.Lanczos = offset.Lanczos = true;
+    offset.DepthOffset = 0.375;
+    const auto rows = [&](int) { return UniformTexelBoundaries(columns, delta); };
+    const FilteredBasis basisPlain = Prefilter(map, rows, m, 1, sigma);
+    const FilteredBasis basisOffset = Prefilter(map, rows, m, 1, sigma, 0.375);
+    double worstPlain = 0.0, worstOffset = 0.0;
+    for (int i = 0; i <= 80; ++i)
+    {
+      const OracleRay ray = UniformRay(columns, delta, columns, 0.1 + 0.01 * i);
+      const double closed = SegmentScatteringWeight(sigma, 0.0, ray.HitDistance);
+      worstPlain = std::max(worstPlain, std::abs(EvaluateRay(basisPlain, ray, sigma, plain) / closed - 1.0));
+      worstOffset = std::max(worstOffset, std::abs(EvaluateRay(basisOffset, ray, sigma, offset) / closed - 1.0));
+    }
+    std::printf("M %d, unshadowed, Lanczos: max relative error %.4f, with the offset %.4f\n", m,
+      worstPlain, worstOffset);
+    EXPECT_LE(worstOffset, worstPlain * 1.01 + 1e-9) << m;
+  }
+}

@@ -27,14 +27,19 @@ class TestPythonPass(Testing.vtkTest):
         self.assertEqual((p.GetMaxDistance(), p.GetScatteringScale()), (0.0, 2.0))
         self.assertEqual((p.GetExtinctionMode(), p.GetOpticalDepth()), (p.EXTINCTION_RELATIVE, 1.0))
         self.assertEqual((p.GetNumberOfCoefficients(), p.GetStoragePrecision()), (16, 16))
-        self.assertEqual((p.GetNumberOfRegions(), p.GetRingingSuppression()), (1, True))
+        self.assertEqual((p.GetNumberOfRegions(), p.GetRingingSuppression()), (1, False))
+        self.assertEqual((p.GetLanczosSigma(), p.GetDepthOffset(), p.GetMaximumPieces()),
+                         (True, 0.375, 8))
+        self.assertEqual((p.GetEpipoleDiscRadius(), p.GetEpipoleDiscSteps()), (4.0, 64))
         self.assertEqual(p.GetShadowMapSize(), (0, 0))
         self.assertEqual(p.GetRectification(), p.RECTIFICATION_AUTO)
         # Round trips.
         for name, value in (("Extinction", 0.2), ("Albedo", 0.5), ("Anisotropy", -0.4),
                             ("MaxDistance", 12.5), ("ScatteringScale", 3.0),
                             ("NumberOfCoefficients", 64), ("StoragePrecision", 8),
-                            ("NumberOfRegions", 2), ("RingingSuppression", False),
+                            ("NumberOfRegions", 2), ("RingingSuppression", True),
+                            ("LanczosSigma", False), ("DepthOffset", 0.5), ("MaximumPieces", 3),
+                            ("EpipoleDiscRadius", 6.0), ("EpipoleDiscSteps", 32),
                             ("ScatteringOnly", True), ("Timing", True),
                             ("Rectification", p.RECTIFICATION_REPROJECTION)):
             getattr(p, "Set" + name)(value)
@@ -46,6 +51,7 @@ class TestPythonPass(Testing.vtkTest):
         # Clamping to the documented ranges.
         for name, value, clamped in (("Extinction", -1.0, 0.0), ("Albedo", 2.0, 1.0),
                                      ("Anisotropy", 1.0, 0.99), ("NumberOfRegions", 9, 3),
+                                     ("MaximumPieces", 40, 16), ("EpipoleDiscRadius", 45.0, 20.0),
                                      ("Rectification", 7, p.RECTIFICATION_REPROJECTION)):
             getattr(p, "Set" + name)(value)
             self.assertEqual(getattr(p, "Get" + name)(), clamped, name)
@@ -54,10 +60,12 @@ class TestPythonPass(Testing.vtkTest):
         self.assertEqual((p.GetNumberOfCoefficients(), p.GetStoragePrecision(),
                           p.GetShadowMapSize()), (8, 8, (256, 256)))
         p.ApplyPreset(p.PRESET_ACCURATE)
-        self.assertEqual((p.GetNumberOfCoefficients(), p.GetRingingSuppression()), (32, False))
+        self.assertEqual((p.GetNumberOfCoefficients(), p.GetRingingSuppression(),
+                          p.GetRectification()), (32, False, p.RECTIFICATION_REPROJECTION))
         p.ApplyPreset(p.PRESET_BALANCED)
         self.assertEqual((p.GetNumberOfCoefficients(), p.GetStoragePrecision(),
-                          p.GetShadowMapSize(), p.GetRingingSuppression()), (16, 16, (0, 0), True))
+                          p.GetShadowMapSize(), p.GetRingingSuppression(), p.GetLanczosSigma(),
+                          p.GetRectification()), (16, 16, (0, 0), False, True, p.RECTIFICATION_AUTO))
         r = vtkRayMarchedScatteringPass()
         self.assertEqual(r.GetStepCount(), 256)
         r.SetStepCount(0)

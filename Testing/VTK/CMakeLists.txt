@@ -47,7 +47,10 @@ foreach (case spheres:reprojection:0.002 spheres:linear:0.004 scaffold:reproject
   add_test(NAME Rendering.RectifiedMap.${scene}.${mode}
     COMMAND TestRectifiedShadowMap ${scene} ${mode} ${bound})
 endforeach ()
-foreach (scene_bound spheres:0.006 scaffold:0.027 colonnade:0.08 forest:0.12)
+# The defaults against ray marching (TestScatteringAccuracy): measured 0.0019, 0.0160, 0.0288,
+# 0.0766 since issue 15's reconstruction (the paper's: 0.0031, 0.0247, 0.0548, 0.0928);
+# bounds about 1.3 times that.
+foreach (scene_bound spheres:0.0025 scaffold:0.021 colonnade:0.038 forest:0.10)
   string(REPLACE ":" ";" pair ${scene_bound})
   list(GET pair 0 scene)
   list(GET pair 1 bound)
@@ -89,8 +92,10 @@ add_test(NAME Rendering.RenderCLI.Extremes
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderExtremes.cmake)
 
 # Parallel projection (issue 10): bounds on the defaults' relative RMSE against ray marching,
-# about 1.3 times what was measured (0.0080, 0.0135, 0.0339, 0.0371).
-foreach (case "spheres;0.0105" "scaffold;0.018" "colonnade;0.045" "forest;0.05")
+# about 1.3 times what was measured: 0.0121, 0.0067, 0.0347, 0.0342 since issue 15 (the plain
+# series: ringing suppression off by default, and neither Lanczos nor the offset for a
+# parallel camera); 0.0080, 0.0135, 0.0339, 0.0371 with the paper's suppression.
+foreach (case "spheres;0.016" "scaffold;0.009" "colonnade;0.045" "forest;0.045")
   list(GET case 0 scene)
   list(GET case 1 bound)
   add_test(NAME Rendering.Accuracy.${scene}.parallel COMMAND TestScatteringAccuracy ${scene} ${bound} parallel)
@@ -136,11 +141,11 @@ target_link_libraries(TestPositionalLights PRIVATE pssScenes PSS::RenderingScatt
 vtk_module_autoinit(TARGETS TestPositionalLights MODULES VTK::RenderingOpenGL2)
 # Ray marching against the core, measured 0.0069 (a 30-degree spot: its hard cone edge is
 # first order for the midpoint rule), 0.00019 (an 80-degree spot), 0.00004 (a point light);
-# the prefiltered pass at its defaults against 4096 steps, 0.050, 0.022, 0.0088 (0.053,
-# 0.025, 0.0088 before the pieces took the reference ray's weights, pssPrefixSums).
-# A point light with VTK's default attenuation (1, 0, 0), as ParaView's Light Inspector makes
-# it: 0.00004 and 0.045.
-foreach (case spot:0.0105:0.08 wide-spot:0.0003:0.038 point:0.0001:0.013 point-unattenuated:0.0001:0.068)
+# the prefiltered pass at its defaults against 4096 steps, 0.0057, 0.0042, 0.0078 since issue
+# 15's reconstruction (Lanczos' factors and the depth offset instead of ringing suppression;
+# 0.050, 0.022, 0.0088 before). A point light with VTK's default attenuation (1, 0, 0), as
+# ParaView's Light Inspector makes it: 0.00004 and 0.045.
+foreach (case spot:0.0105:0.0086 wide-spot:0.0003:0.0063 point:0.0001:0.012 point-unattenuated:0.0001:0.068)
   string(REPLACE ":" ";" parts ${case})
   list(GET parts 0 light)
   list(GET parts 1 bound)

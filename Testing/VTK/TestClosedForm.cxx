@@ -1,9 +1,12 @@
 // With no occluders, both passes must give the closed form of DESIGN.md section 2,
 //   L = E * albedo * f(cos) * (1 - exp(-sigma_t s)),
 // per pixel and colour channel, s the distance to the far plane (or MaxDistance), to 1e-3
-// relative. The prefiltered pass reaches it with ringing suppression on: the clamp then
-// removes the Fourier series' ripple around V = 1 (docs/decisions.md); without it the ripple
-// is measured and bounded instead.
+// relative (ray marching). The prefiltered pass reaches 1e-3 with the paper's ringing
+// suppression: the clamp then removes the Fourier series' ripple around V = 1. Its default
+// (Lanczos' factors, no suppression) keeps the factors' own ripple, 0.16% at M 16 over the
+// depths a rectification gives rays (in the core: TestScatteringOracle
+// UnshadowedRaysDoNotFeelTheDepthOffset), bounded at 2e-3; the plain series' ripple is
+// bounded by 1/(pi^2 M d).
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
@@ -94,15 +97,25 @@ int main()
       std::printf("%s, %s, g %.1f, max distance %g: max relative error %.2e\n", pass->GetClassName(),
         parallel ? "parallel" : "perspective", medium.Anisotropy, medium.MaxDistance, error);
       Check(pass->GetLastFrameScattered(), "the frame has scattering");
-      Check(error < 1e-3, "closed form to 1e-3");
-      if (pass == prefiltered.GetPointer())
+      if (pass != prefiltered.GetPointer())
       {
-        // Without suppression the series ripples around 1 by up to 1/(pi^2 M d) at distance d
-        // of the ray's depth from the ends of [0, 1] (d >= margin 0.1): 0.063 for M = 16.
+        Check(error < 1e-3, "closed form to 1e-3");
+      }
+      else
+      {
+        Check(error < 2e-3, "closed form to 2e-3 (Lanczos' ripple)");
+        prefiltered->RingingSuppressionOn();
+        prefiltered->LanczosSigmaOff();
+        const double suppressed = MaxRelativeError(v, pass, color, intensity);
+        std::printf("  with the paper's ringing suppression: max relative error %.2e\n", suppressed);
+        Check(suppressed < 1e-3, "closed form to 1e-3 with ringing suppression");
+        // The plain series ripples around 1 by up to 1/(pi^2 M d) at distance d of the ray's
+        // depth from the ends of [0, 1] (d >= margin 0.1 less the offset): 0.068 for M = 16.
         prefiltered->RingingSuppressionOff();
         const double ripple = MaxRelativeError(v, pass, color, intensity);
-        std::printf("  without ringing suppression: max relative error %.2e\n", ripple);
-        Check(ripple < 1.0 / (M_PI * M_PI * 16 * 0.1), "ripple within its bound");
+        std::printf("  plain series: max relative error %.2e\n", ripple);
+        Check(ripple < 1.0 / (M_PI * M_PI * 16 * (0.1 - 0.375 / 16)), "ripple within its bound");
+        prefiltered->LanczosSigmaOn();
       }
       Check(GLErrors(v.Window) == 0, "no GL error");
     }

@@ -261,8 +261,9 @@ std::map<std::string, Case> Cases()
   // Measured 0.0219: the 24-bit depth buffer quantises the distance to a surface 10 units
   // away in steps of about 15% at this near plane, and both passes integrate to those wrong
   // distances (inside spheres, under the ground), where the band-limited visibility and the
-  // exact one part. The clipping range is the user's to choose; the README says so.
-  c.Bound = 0.033;
+  // exact one part. The clipping range is the user's to choose; the README says so. Since
+  // issue 15 (Lanczos' factors: a shadow ramp twice as wide) 0.0335: bound 0.05.
+  c.Bound = 0.05;
   cases["near-far-1e-7"] = c;
 
   // The light against the view: along it, into the eye, within 0.01 degrees of both, and

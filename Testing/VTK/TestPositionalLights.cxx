@@ -186,16 +186,16 @@ int main(int argc, char* argv[])
       std::printf("message: %s\n", fallback->Last.c_str());
     }
     Check(error <= prefilteredBound, "within the bound of the reference");
-    // For the 30-degree spot the error is the method's band limit and the ringing
-    // suppression's bias: 0.050 at M 16, 0.0067 at M 64 without suppression (the 80-degree
-    // spot 0.022 and 0.0049). The point lights keep a floor that M does not lower (0.0088 ->
-    // 0.0081, 0.045 -> 0.045): the factorisation and the resampling of the cube faces
+    // At M 16 the 30-degree spot's error is the method's band limit: 0.0057, 0.0036 at M 64
+    // (the 80-degree spot 0.0042 and 0.0036; with the paper's ringing suppression, before
+    // issue 15, 0.050 at M 16). The point lights keep a floor that M does not lower (0.0078 ->
+    // 0.0080, 0.045 -> 0.045): the factorisation and the resampling of the cube faces
     // (docs/status.md).
     prefiltered->SetNumberOfCoefficients(64);
-    prefiltered->RingingSuppressionOff();
     const double error64 = RelativeError(p.Render(), reference);
-    std::printf("%s, prefiltered at M 64 without ringing suppression: %.5f\n", which.c_str(), error64);
-    Check(error64 < (which == "spot" ? 0.5 : 1.0) * error, "the error falls with M");
+    std::printf("%s, prefiltered at M 64: %.5f\n", which.c_str(), error64);
+    Check(error64 < (which.find("spot") != std::string::npos ? 0.9 : 1.05) * error,
+      "the error falls with M (spots), stays at its floor (point lights)");
   }
   Check(events->Errors == 0 && events->Warnings == 0, "no VTK error or warning");
   if (events->Errors || events->Warnings)

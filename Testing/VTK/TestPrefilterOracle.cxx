@@ -82,7 +82,7 @@ int main()
         return t;
       };
       const pss::FilteredBasis cpu = pss::Prefilter(map, rowBoundaries,
-        pass->GetNumberOfCoefficients(), regions, pass->GetExtinction());
+        pass->GetNumberOfCoefficients(), regions, pass->GetExtinction(), pass->GetDepthOffset());
       double basisError = 0.0;
       for (size_t i = 0; i < cpu.Values.size(); ++i)
       {

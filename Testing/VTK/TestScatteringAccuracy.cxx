@@ -1,8 +1,9 @@
 // On a built-in scene: the prefiltered scattering-only image against the ray-marched one at a
 // high step count and a fine shadow map. The error (RMSE relative to the reference's RMS)
-// must stay under a bound and fall as M and the rectified map grow. Ringing suppression is
-// off for the convergence sequence (with it the error plateaus: DESIGN.md section 3); its
-// effect is measured at M = 16 and must be visible.
+// must stay under a bound and fall as M and the rectified map grow (with the default
+// reconstruction: no ringing suppression, whose bias makes the error plateau, DESIGN.md
+// section 3). The paper's reconstruction (suppression, no Lanczos factors, no offset) is
+// measured beside the defaults at M = 16.
 //   TestScatteringAccuracy SCENE BOUND [parallel]
 // "parallel": the scene's camera in parallel projection (pss::ParallelRectification).
 #include "pssTestRendering.h"
@@ -80,7 +81,6 @@ int main(int argc, char* argv[])
     pass->SetNumberOfCoefficients(c.M);
     pass->SetShadowMapSize(c.Columns, c.Rows);
     pass->SetStoragePrecision(32);
-    pass->RingingSuppressionOff();
     const double error = RelativeError(Render(scene, pass), ref);
     std::printf("  M %2d, map %4dx%-4d: relative RMSE %.4f\n", c.M, c.Columns, c.Rows, error);
     Check(error < previous, "the error falls as M and the map grow");
@@ -89,13 +89,19 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkPrefilteredScatteringPass> defaults;
   const double defaultError = RelativeError(Render(scene, defaults), ref);
-  vtkNew<vtkPrefilteredScatteringPass> noSuppression;
-  noSuppression->RingingSuppressionOff();
-  const double plainError = RelativeError(Render(scene, noSuppression), ref);
-  std::printf("  defaults (M 16, map from the screen, 16 bit, suppression on): %.4f (bound %.3f); "
-              "suppression off: %.4f\n",
-    defaultError, bound, plainError);
+  vtkNew<vtkPrefilteredScatteringPass> paper;
+  paper->RingingSuppressionOn();
+  paper->LanczosSigmaOff();
+  paper->SetDepthOffset(0.0);
+  paper->SetMaximumPieces(1);
+  const double paperError = RelativeError(Render(scene, paper), ref);
+  std::printf("  defaults (M 16, map from the screen, 16 bit): %.4f (bound %.3f); the paper's "
+              "reconstruction (ringing suppression, one lookup): %.4f\n",
+    defaultError, bound, paperError);
   Check(defaultError < bound, "default configuration within its bound");
-  Check(std::abs(defaultError - plainError) > 1e-4, "ringing suppression changes the image");
+  if (!Parallel) // a parallel camera uses the paper's reconstruction (GetReconstruction)
+  {
+    Check(std::abs(defaultError - paperError) > 1e-4, "the reconstruction changes the image");
+  }
   return Failures() != 0;
 }
