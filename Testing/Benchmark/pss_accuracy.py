@@ -4,6 +4,13 @@ stress the prefiltered method (the light near the view direction, in front of th
 behind it; a thick medium; the built-in scenes) against a converged ray-marched reference.
 
     pss_accuracy.py --bin build/vtk9.1/bin --out accuracy [--cases a,b] [--configs x,y]
+        [--bound CASE:CONFIG:MAX ...] [--ordered CONFIG,CONFIG,...]
+        [--worse CASE:CONFIG:THAN:FACTOR ...]
+
+As a test (ctest Rendering.Accuracy.epipole, .thick, .presets), it exits 1 when a shadow error
+exceeds its --bound, when a config of --ordered is more accurate than one before it on a case
+(Fast, Balanced, Accurate must not be), or when CONFIG is not worse than THAN by FACTOR
+(--worse: the remedy measurably matters).
 
 For every case and configuration it prints and writes (results.csv, report.md):
 - "rel": the RMSE relative to the reference's RMS (pss-compare's relative_rmse);
@@ -66,6 +73,7 @@ CASES = {
     # sigma_t times the camera distance about 7 (the spheres' camera is 11.4 from the focus).
     "thick": ["--scene", "spheres", "--extinction", "0.6"],
     "thick-front": light_near_view(10, False) + ["--extinction", "0.6"],
+    "thick-behind": light_near_view(10, True) + ["--extinction", "0.6"],
 }
 
 CONFIGS = {
@@ -76,6 +84,9 @@ CONFIGS = {
     "M16-nosupp": ["--no-ringing-suppression"],
     "M32-nosupp": ["--coefficients", "32", "--no-ringing-suppression"],
     "M64-nosupp": ["--coefficients", "64", "--no-ringing-suppression"],
+    "no-disc": ["--epipole-disc", "0"],
+    "no-pieces": ["--max-pieces", "1"],
+    "paper": ["--ringing-suppression", "--no-lanczos", "--depth-offset", "0", "--max-pieces", "1"],
     "raymarch64": ["--method", "raymarch", "--steps", "64"],
     "raymarch512": ["--method", "raymarch", "--steps", "512"],
 }
@@ -117,6 +128,9 @@ def main():
     p.add_argument("--cases", default=",".join(CASES))
     p.add_argument("--configs", default=",".join(CONFIGS))
     p.add_argument("--extra", default="", help="options added to every prefiltered run")
+    p.add_argument("--bound", action="append", default=[])
+    p.add_argument("--ordered", default="")
+    p.add_argument("--worse", action="append", default=[])
     args = p.parse_args()
     study = Study(args)
     rows = []
@@ -154,6 +168,34 @@ def main():
     with open(os.path.join(args.out, "report.md"), "w") as f:
         f.write(report)
     print(report)
+    sys.exit(1 if check(args, rows) else 0)
+
+
+def check(args, rows):
+    """The test verdicts; returns the number of failures."""
+    shadow = {(r["case"], r["config"]): r["shadow"] for r in rows}
+    failures = 0
+
+    def verdict(ok, text):
+        nonlocal failures
+        print("%s: %s" % ("ok" if ok else "FAILED", text))
+        failures += 0 if ok else 1
+
+    for spec in args.bound:
+        case, config, bound = spec.split(":")
+        value = shadow[(case, config)]
+        verdict(value <= float(bound), "%s %s shadow %.3f <= %s" % (case, config, value, bound))
+    if args.ordered:
+        order = args.ordered.split(",")
+        for case in args.cases.split(","):
+            values = [shadow[(case, c)] for c in order]
+            verdict(all(a >= b for a, b in zip(values, values[1:])),
+                    "%s: %s" % (case, " >= ".join("%s %.3f" % (c, v) for c, v in zip(order, values))))
+    for spec in args.worse:
+        case, config, than, factor = spec.split(":")
+        a, b = shadow[(case, config)], shadow[(case, than)]
+        verdict(a >= float(factor) * b, "%s: %s %.3f >= %s x %s %.3f" % (case, config, a, factor, than, b))
+    return failures
 
 
 if __name__ == "__main__":

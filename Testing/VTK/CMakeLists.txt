@@ -224,3 +224,30 @@ foreach (case prefiltered:0.002 raymarch:0.005)
   list(GET pair 1 bound)
   add_test(NAME Rendering.VolumeShadows.${method} COMMAND TestVolumeShadows ${method} ${bound})
 endforeach ()
+
+# Accuracy where the paper is weak (issue 15), through pss-render and pss-compare against ray
+# marching at 2048 steps (Testing/Benchmark/pss_accuracy.py; "shadow" is the error over the
+# shadow signal). Measured at 320x180 (the issue's table, docs/accuracy.md):
+#  - the light 1 and 10 degrees off the view, in front and behind: default at most 0.189,
+#    Accurate at most 0.121 (the issue asks 0.3 and 0.15); without the epipole disc 10 degrees
+#    behind 0.260 against 0.189;
+#  - a thick medium (sigma_t D = 7): every preset at most 0.181, in one lookup 0.720;
+#  - the presets ordered Fast >= Balanced >= Accurate on the built-in scenes and both epipole
+#    views.
+set(pss_accuracy ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/Testing/Benchmark/pss_accuracy.py
+  --bin $<TARGET_FILE_DIR:pss-render>)
+add_test(NAME Rendering.Accuracy.epipole COMMAND ${pss_accuracy} --out ${pss_test_temp}/accuracy-epipole
+  --cases front-1,front-10,behind-1,behind-10 --configs default,accurate,no-disc
+  --bound front-1:default:0.3 --bound front-10:default:0.3 --bound behind-1:default:0.3
+  --bound behind-10:default:0.3 --bound front-1:accurate:0.15 --bound front-10:accurate:0.15
+  --bound behind-1:accurate:0.15 --bound behind-10:accurate:0.15
+  --worse behind-10:no-disc:default:1.2)
+add_test(NAME Rendering.Accuracy.thick COMMAND ${pss_accuracy} --out ${pss_test_temp}/accuracy-thick
+  --cases thick-front --configs default,fast,accurate,no-pieces
+  --bound thick-front:default:0.25 --bound thick-front:fast:0.25 --bound thick-front:accurate:0.25
+  --worse thick-front:no-pieces:default:3)
+add_test(NAME Rendering.Accuracy.presets COMMAND ${pss_accuracy} --out ${pss_test_temp}/accuracy-presets
+  --cases spheres,scaffold,colonnade,forest,plume,front-3,behind-3 --configs fast,balanced,accurate
+  --ordered fast,balanced,accurate)
+set_tests_properties(Rendering.Accuracy.epipole Rendering.Accuracy.thick Rendering.Accuracy.presets
+  PROPERTIES TIMEOUT 600)
