@@ -144,10 +144,13 @@ pss::Reconstruction vtkPrefilteredScatteringPass::GetReconstruction() const
   how.RingingSuppression = this->RingingSuppression;
   if (this->LastFrameParallel)
   {
-    // The parallel camera keeps the paper's series: its affine rectification spreads the
-    // depth range over the whole camera plane, and the offset and Lanczos' wider ramp then
-    // leak light a long way behind blockers (docs/accuracy.md: the colonnade at 0.148
-    // against 0.035 without them); its rays share their row's weights (no pieces).
+    // The parallel camera keeps the paper's reconstruction: its affine rectification spreads
+    // the depth range over the whole camera plane, and the offset and Lanczos' wider ramp
+    // then leak light a long way behind blockers (docs/accuracy.md: the colonnade at 0.148
+    // against 0.034 with ringing suppression). LanczosSigma there selects the paper's
+    // remedy for the ripple, ringing suppression, so that the default is the paper's (and an
+    // unshadowed view is exact); its rays share their row's weights (no pieces).
+    how.RingingSuppression = this->RingingSuppression || this->LanczosSigma;
     return how;
   }
   how.Lanczos = this->LanczosSigma;

@@ -166,7 +166,8 @@ public:
    * under 1% for a shadow edge about twice as soft. Measured against ray marching
    * (docs/accuracy.md): with the depth offset it halves the error of the plume and of the
    * view into the light at M 16, and beats ringing suppression on every built-in scene.
-   * Perspective cameras only (GetReconstruction). Default on.
+   * Perspective cameras; for a parallel one it selects ringing suppression instead
+   * (GetReconstruction). Default on.
    */
   vtkSetMacro(LanczosSigma, bool);
   vtkGetMacro(LanczosSigma, bool);
@@ -190,9 +191,10 @@ public:
 #ifndef __VTK_WRAP__
   /**
    * The reconstruction of the last frame, as the core's oracle takes it: these parameters
-   * for a perspective camera; a parallel camera's frames take RingingSuppression only
-   * (neither Lanczos' factors nor the depth offset, which measured worse there, and one
-   * lookup, its rays sharing their row's weights).
+   * for a perspective camera; a parallel camera's frames take the paper's: ringing
+   * suppression where RingingSuppression or LanczosSigma is on (the default), neither
+   * Lanczos' factors nor the depth offset (which measured worse there), and one lookup (its
+   * rays share their row's weights).
    */
   pss::Reconstruction GetReconstruction() const;
 #endif

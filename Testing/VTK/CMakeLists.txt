@@ -92,10 +92,9 @@ add_test(NAME Rendering.RenderCLI.Extremes
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderExtremes.cmake)
 
 # Parallel projection (issue 10): bounds on the defaults' relative RMSE against ray marching,
-# about 1.3 times what was measured: 0.0121, 0.0067, 0.0347, 0.0342 since issue 15 (the plain
-# series: ringing suppression off by default, and neither Lanczos nor the offset for a
-# parallel camera); 0.0080, 0.0135, 0.0339, 0.0371 with the paper's suppression.
-foreach (case "spheres;0.016" "scaffold;0.009" "colonnade;0.045" "forest;0.045")
+# about 1.3 times what was measured (0.0080, 0.0135, 0.0339, 0.0371): a parallel camera keeps
+# the paper's reconstruction (vtkPrefilteredScatteringPass::GetReconstruction).
+foreach (case "spheres;0.0105" "scaffold;0.018" "colonnade;0.045" "forest;0.05")
   list(GET case 0 scene)
   list(GET case 1 bound)
   add_test(NAME Rendering.Accuracy.${scene}.parallel COMMAND TestScatteringAccuracy ${scene} ${bound} parallel)

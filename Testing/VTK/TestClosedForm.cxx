@@ -6,7 +6,7 @@
 // (Lanczos' factors, no suppression) keeps the factors' own ripple, 0.16% at M 16 over the
 // depths a rectification gives rays (in the core: TestScatteringOracle
 // UnshadowedRaysDoNotFeelTheDepthOffset), bounded at 2e-3; the plain series' ripple is
-// bounded by 1/(pi^2 M d).
+// bounded by 1/(pi^2 M d). A parallel camera keeps the paper's suppression (exact).
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"

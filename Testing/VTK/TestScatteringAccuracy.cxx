@@ -81,6 +81,10 @@ int main(int argc, char* argv[])
     pass->SetNumberOfCoefficients(c.M);
     pass->SetShadowMapSize(c.Columns, c.Rows);
     pass->SetStoragePrecision(32);
+    if (Parallel)
+    {
+      pass->LanczosSigmaOff(); // the plain series: suppression's bias would stop the fall
+    }
     const double error = RelativeError(Render(scene, pass), ref);
     std::printf("  M %2d, map %4dx%-4d: relative RMSE %.4f\n", c.M, c.Columns, c.Rows, error);
     Check(error < previous, "the error falls as M and the map grow");
@@ -99,9 +103,13 @@ int main(int argc, char* argv[])
               "reconstruction (ringing suppression, one lookup): %.4f\n",
     defaultError, bound, paperError);
   Check(defaultError < bound, "default configuration within its bound");
-  if (!Parallel) // a parallel camera uses the paper's reconstruction (GetReconstruction)
+  if (!Parallel) // a parallel camera's default is the paper's reconstruction
   {
     Check(std::abs(defaultError - paperError) > 1e-4, "the reconstruction changes the image");
+  }
+  else
+  {
+    Check(defaultError == paperError, "a parallel camera's default is the paper's reconstruction");
   }
   return Failures() != 0;
 }
