@@ -115,15 +115,15 @@ def prefiltered_sweep(quick):
         configs.append(("%dbit" % bits, ["--precision", str(bits)]))
     for regions in ((3,) if quick else (2, 3)):
         configs.append(("regions%d" % regions, ["--regions", str(regions)]))
-    configs.append(("no-suppression", ["--no-ringing-suppression"]))
+    configs.append(("ringing-suppression", ["--ringing-suppression"]))
+    configs.append(("paper", ["--ringing-suppression", "--no-lanczos", "--depth-offset", "0",
+                              "--max-pieces", "1", "--epipole-disc", "0"]))
     for mode in ("linear", "reprojection"):
         configs.append(("rect-" + mode, ["--rectification", mode]))
     if not quick:
-        configs += [("M32-map512-nosupp", ["--coefficients", "32", "--shadow-map", "512x512",
-                                           "--no-ringing-suppression"]),
-                    ("M64-map1024-32bit-nosupp", ["--coefficients", "64", "--shadow-map",
-                                                  "1024x1024", "--precision", "32",
-                                                  "--no-ringing-suppression"]),
+        configs += [("M32-map512", ["--coefficients", "32", "--shadow-map", "512x512"]),
+                    ("M64-map1024-32bit", ["--coefficients", "64", "--shadow-map",
+                                           "1024x1024", "--precision", "32"]),
                     ("M8-map256-8bit", ["--coefficients", "8", "--shadow-map", "256x256",
                                         "--precision", "8"])]
     return configs

@@ -29,6 +29,23 @@ expect_failure(--scene --scene no-such-scene)
 expect_failure(--output --output frame.jpg)
 expect_failure(--light-direction --light-direction 0,0,0)
 expect_failure(--extinction --extinction)
+expect_failure(--epipole-disc --epipole-disc 45)
+expect_failure(--max-pieces --max-pieces 0)
+expect_failure(--depth-offset --depth-offset nan)
+expect_failure(--ringing-suppression --ringing-suppression --no-ringing-suppression)
+expect_failure(--no-lanczos --method raymarch --no-lanczos)
+
+# The light 3 degrees off the spheres' view direction, behind the camera: the anti-epipole is
+# on screen and the composite ray-marches its disc (issue 15); with --epipole-disc 0 it does not.
+foreach (disc 4 0)
+  execute_process(COMMAND "${RENDER}" --scene spheres --size 160x90 --epipole-disc ${disc}
+      --light-direction 0.05,-0.263,-0.965 --output "${WORKDIR}/cli-epipole.png"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE err)
+  string(FIND "${log}" "epipole disc" at)
+  if (NOT rc EQUAL 0 OR (disc EQUAL 4 AND at EQUAL -1) OR (disc EQUAL 0 AND NOT at EQUAL -1))
+    message(FATAL_ERROR "pss-render --epipole-disc ${disc} (${rc}):\n${log}\n${err}")
+  endif ()
+endforeach ()
 
 # A mesh file as the scene (the scaffold's volume, read by vtkDataSetReader, its surface).
 execute_process(COMMAND "${RENDER}" --scene "${DATA}/porous_scaffold.vtk" --size 160x90
