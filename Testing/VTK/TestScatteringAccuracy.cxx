@@ -109,7 +109,10 @@ int main(int argc, char* argv[])
   }
   else
   {
-    Check(defaultError == paperError, "a parallel camera's default is the paper's reconstruction");
+    // The same shader and inputs; llvmpipe's rasterisation of two passes' frames may differ in
+    // the last bits under load (seen once in 3 runs of -j2): equal to 1e-5.
+    Check(std::abs(defaultError - paperError) < 1e-5,
+      "a parallel camera's default is the paper's reconstruction");
   }
   return Failures() != 0;
 }
