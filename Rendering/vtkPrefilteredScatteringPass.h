@@ -110,10 +110,11 @@ public:
   /**
    * Ringing suppression of Sec. 4.2: 1.04 (V - 0.5) + 0.52, then the clamp to [0, 1]. Hides
    * the Fourier series' ripple at small M, but biases the result by up to 4% (DESIGN.md
-   * section 3) and stops the error from falling with M. Measured against ray marching on
-   * every built-in scene (docs/accuracy.md) it helps only where the shafts are a small part
-   * of the light (the spheres); with the depth offset (SetDepthOffset) it loses elsewhere by
-   * up to a factor of 2.2. Default off (it was on before issue 15).
+   * section 3) and stops the error from falling with M. Measured against ray marching
+   * (docs/accuracy.md): without the depth offset it helped only the spheres, whose shafts are
+   * a small part of the light; with the offset (SetDepthOffset) it helps none of the built-in
+   * scenes and costs up to a factor of 2.3 (the plume). A parallel camera uses it where
+   * LanczosSigma is on (GetReconstruction). Default off (it was on before issue 15).
    */
   vtkSetMacro(RingingSuppression, bool);
   vtkGetMacro(RingingSuppression, bool);
@@ -162,10 +163,11 @@ public:
   ///@{
   /**
    * Lanczos' sigma factors on the ray coefficients (pss::LanczosSigma; not in the paper): the
-   * series' 9% Gibbs ripple, which every lit ray shows as rings around the epipole, falls
-   * under 1% for a shadow edge about twice as soft. Measured against ray marching
-   * (docs/accuracy.md): with the depth offset it halves the error of the plume and of the
-   * view into the light at M 16, and beats ringing suppression on every built-in scene.
+   * series' 9% Gibbs overshoot, which every lit ray shows as rings around the epipole, falls
+   * to 1.2% for a shadow edge about twice as soft. Measured against ray marching
+   * (docs/accuracy.md, M 16, one lookup, the depth offset moved from 0.25 to 0.375 with
+   * it): the plume's error over its shadow signal 0.124 -> 0.076, the light 3 degrees behind
+   * the camera 0.224 -> 0.167.
    * Perspective cameras; for a parallel one it selects ringing suppression instead
    * (GetReconstruction). Default on.
    */
