@@ -390,18 +390,21 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
     }
     return pssRadianceScale * sum;
   }
+  pssValue fraction = pssScatteredFraction(origin, omega, s);
 #ifdef PSS_EPIPOLE_DISC
   // EpipoleDisc.h: near either end of the light's axis the rectification collapses; there
   // the ray is marched over the light's standard shadow map (pssShadowMarch.glsl), blended
-  // with the prefiltered estimate over the disc's outer quarter (EpipoleMarchWeight).
+  // with the prefiltered estimate over the disc's outer quarter (EpipoleMarchWeight). The
+  // prefiltered estimate has one call site: a SIMD rasteriser (llvmpipe) runs a branch's
+  // straight-line code for every lane, and a second, inlined copy inside the branch cost
+  // 35% of the composite everywhere (960x540, the spheres with the light behind: 175 against
+  // 130 ms); the march's loop is skipped where no lane of a group needs it.
   float angle = atan(length(cross(omega, pssLight)), abs(dot(omega, pssLight)));
   float w = clamp((pssEpipoleRadius - angle) / ((1.0 - 0.75) * pssEpipoleRadius), 0.0, 1.0);
   if (w > 0.0)
   {
-    pssValue marched = pssMarchedFraction(origin, omega, s, pssEpipoleSteps, true);
-    return pssDirectionalInScattered(omega,
-      w < 1.0 ? mix(pssScatteredFraction(origin, omega, s), marched, w) : marched);
+    fraction = mix(fraction, pssMarchedFraction(origin, omega, s, pssEpipoleSteps, true), w);
   }
 #endif
-  return pssDirectionalInScattered(omega, pssScatteredFraction(origin, omega, s));
+  return pssDirectionalInScattered(omega, fraction);
 }
