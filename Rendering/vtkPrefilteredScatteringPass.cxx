@@ -740,7 +740,9 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
     program->SetUniformi("pssLightDepth", lightDepth->GetTextureUnit());
     const glm::mat4 lightEyeToClip(frame.LightEyeToClip);
     program->SetUniformMatrix4x4("pssLightEyeToClip", const_cast<float*>(glm::value_ptr(lightEyeToClip)));
-    program->SetUniformf("pssEpipoleRadius", float(glm::radians(this->EpipoleDiscRadius)));
+    const double radius = glm::radians(this->EpipoleDiscRadius);
+    program->SetUniformf("pssEpipoleRadius", float(radius));
+    program->SetUniformf("pssEpipoleInner", float(pss::EpipoleDiscInnerFraction * radius));
     program->SetUniformi("pssEpipoleSteps", this->EpipoleDiscSteps);
   }
 }

@@ -33,6 +33,7 @@ uniform float pssBetaStep;
 uniform float pssLightDistance;
 #ifdef PSS_EPIPOLE_DISC
 uniform float pssEpipoleRadius; // radians (vtkPrefilteredScatteringPass EpipoleDiscRadius)
+uniform float pssEpipoleInner;  // where the blend starts: EpipoleDiscInnerFraction of it
 uniform int pssEpipoleSteps;
 #endif
 
@@ -400,7 +401,7 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
   // 35% of the composite everywhere (960x540, the spheres with the light behind: 175 against
   // 130 ms); the march's loop is skipped where no lane of a group needs it.
   float angle = atan(length(cross(omega, pssLight)), abs(dot(omega, pssLight)));
-  float w = clamp((pssEpipoleRadius - angle) / ((1.0 - 0.75) * pssEpipoleRadius), 0.0, 1.0);
+  float w = clamp((pssEpipoleRadius - angle) / (pssEpipoleRadius - pssEpipoleInner), 0.0, 1.0);
   if (w > 0.0)
   {
     fraction = mix(fraction, pssMarchedFraction(origin, omega, s, pssEpipoleSteps, true), w);
