@@ -32,6 +32,7 @@ set(shaders
   shaders/pssCompositePrefiltered.glsl
   shaders/pssCompositeRayMarched.glsl
   shaders/pssLightPattern.glsl
+  shaders/pssMeasureEdges.comp.glsl
   shaders/pssPrefilter.comp.glsl
   shaders/pssRectifyReprojection.comp.glsl
   shaders/pssRectifyPositional.comp.glsl

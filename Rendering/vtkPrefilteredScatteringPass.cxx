@@ -20,8 +20,10 @@
 #include "vtkTextureUnitManager.h"
 #include "vtk_glew.h"
 
+#include "AdaptiveQuality.h"
 #include "EpipoleDisc.h"
 #include "FourierBasis.h"
+#include "MediumScale.h"
 #include "LinearRectification.h"
 #include "ParallelRectification.h"
 #include "PositionalRectification.h"
@@ -31,6 +33,7 @@
 
 #include "pssCompositePrefiltered.h"
 #include "pssLightPattern.h"
+#include "pssMeasureEdges.h"
 #include "pssPrefilter.h"
 #include "pssRectifyPositional.h"
 #include "pssRectifyReprojection.h"
@@ -46,6 +49,12 @@
 
 vtkStandardNewMacro(vtkPrefilteredScatteringPass);
 
+// The adaptive mode's levels are the presets.
+static_assert(int(pss::QualityLevel::Fast) == vtkPrefilteredScatteringPass::PRESET_FAST &&
+    int(pss::QualityLevel::Balanced) == vtkPrefilteredScatteringPass::PRESET_BALANCED &&
+    int(pss::QualityLevel::Accurate) == vtkPrefilteredScatteringPass::PRESET_ACCURATE,
+  "QualityLevel and Presets must agree");
+
 /// The pass's own GL objects (stages 1b and 2).
 struct vtkPrefilteredScatteringPass::Resources
 {
@@ -57,6 +66,8 @@ struct vtkPrefilteredScatteringPass::Resources
   pss::gl::ComputeProgram RectifyProgram;
   pss::gl::ComputeProgram RectifyPositionalProgram;
   pss::gl::ComputeProgram PrefilterProgram;
+  pss::gl::ComputeProgram MeasureEdgesProgram; // the adaptive quality's signal
+  pss::gl::StorageBuffer RowEdges;
 };
 
 namespace
@@ -191,6 +202,7 @@ void vtkPrefilteredScatteringPass::CopyParametersTo(vtkScatteringPass* other) co
     to->SetMaximumPieces(this->MaximumPieces);
     to->SetEpipoleDiscRadius(this->EpipoleDiscRadius);
     to->SetEpipoleDiscSteps(this->EpipoleDiscSteps);
+    to->SetQualityMode(this->QualityMode);
   }
 }
 
@@ -207,29 +219,18 @@ void vtkPrefilteredScatteringPass::ApplyPreset(int preset)
   this->SetDepthOffset(0.375);
   this->SetMaximumPieces(8);
   this->SetNumberOfRegions(1);
-  switch (preset)
-  {
-    case PRESET_FAST:
-      this->SetNumberOfCoefficients(8);
-      this->SetStoragePrecision(8);
-      this->SetShadowMapSize(256, 256);
-      this->SetRectification(RECTIFICATION_AUTO);
-      break;
-    case PRESET_BALANCED:
-      this->SetNumberOfCoefficients(16);
-      this->SetStoragePrecision(16);
-      this->SetShadowMapSize(0, 0);
-      this->SetRectification(RECTIFICATION_AUTO);
-      break;
-    default:
-      // The reprojection: at equal columns it measured below the linear map on every scene
-      // (docs/accuracy.md), for its resampling stage.
-      this->SetNumberOfCoefficients(32);
-      this->SetStoragePrecision(16);
-      this->SetShadowMapSize(0, 0);
-      this->SetRectification(RECTIFICATION_REPROJECTION);
-      break;
-  }
+  // The adaptive mode's levels are the presets (AdaptiveQuality.h).
+  const FrameQuality q = LevelQuality(preset);
+  this->SetNumberOfCoefficients(q.Coefficients);
+  this->SetStoragePrecision(q.StoragePrecision);
+  this->SetShadowMapSize(q.Columns, q.Rows);
+  this->SetRectification(q.Rectification);
+  this->SetQualityModeToFixed();
+}
+
+void vtkPrefilteredScatteringPass::SetQualityMode(int mode)
+{
+  this->SetParameter("QualityMode", mode, int(QUALITY_FIXED), int(QUALITY_ADAPTIVE), this->QualityMode);
 }
 
 void vtkPrefilteredScatteringPass::Render(const vtkRenderState* s)
@@ -288,18 +289,129 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   {
     return true;
   }
+  const bool adaptive = this->QualityMode == QUALITY_ADAPTIVE;
+  FrameQuality quality = adaptive ? this->LevelQuality(this->AdaptiveLevel) : this->FixedQuality();
+  std::vector<float> rowRays;
+  if (!this->RenderRectifiedMap(frame, quality, rowRays))
+  {
+    return false;
+  }
+  if (adaptive)
+  {
+    // The adaptive mode (AdaptiveQuality.h): the level for what this map contains. Another
+    // level renders the map again at its settings (its size, or the rectification, differ);
+    // the level is kept between frames, so that happens when the scene changes, not each frame.
+    this->BeginStage("adaptive");
+    const pss::SceneComplexity scene = this->MeasureScene(frame, rowRays);
+    this->EndStage();
+    this->LastFrameShadowEdges = scene.ShadowEdges;
+    this->LastFrameOpticalDepth = scene.OpticalDepth;
+    const pss::QualityLevel level =
+      pss::ChooseQualityLevel(scene, pss::QualityLevel(this->AdaptiveLevel));
+    if (int(level) != this->AdaptiveLevel)
+    {
+      this->AdaptiveLevel = int(level);
+      quality = this->LevelQuality(this->AdaptiveLevel);
+      if (!this->RenderRectifiedMap(frame, quality, rowRays))
+      {
+        return false;
+      }
+    }
+  }
+  this->LastFrameCoefficients = quality.Coefficients;
+  this->LastFrameStoragePrecision = quality.StoragePrecision;
+  return this->FinishPrefilter(frame, rowRays);
+}
+
+vtkPrefilteredScatteringPass::FrameQuality vtkPrefilteredScatteringPass::FixedQuality() const
+{
+  return { this->NumberOfCoefficients, this->StoragePrecision, this->ShadowMapSize[0],
+    this->ShadowMapSize[1], this->Rectification };
+}
+
+vtkPrefilteredScatteringPass::FrameQuality vtkPrefilteredScatteringPass::LevelQuality(int level)
+{
+  const pss::QualitySettings s = pss::QualityLevelSettings(pss::QualityLevel(level));
+  return { s.Coefficients, s.StoragePrecision, s.Columns, s.Rows,
+    s.Reprojection ? RECTIFICATION_REPROJECTION : RECTIFICATION_AUTO };
+}
+
+pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(
+  const FrameInput& frame, const std::vector<float>& rowRays)
+{
+  pss::SceneComplexity scene;
+  const double reach = frame.HasSceneBounds
+    ? std::min(pss::DistanceToFarthestCorner(frame.Camera.Eye, frame.SceneBounds),
+        frame.Camera.LongestRay())
+    : frame.Camera.LongestRay();
+  scene.OpticalDepth = frame.SigmaT * reach;
+  if (this->LastFrameLinear && !this->LastFrameParallel)
+  {
+    scene.AngleToLightAxis =
+      static_cast<const pss::LinearRectification&>(*this->LastRectification).MinAngleToLightAxis();
+  }
+  else if (!this->LastFrameParallel && !this->LastFramePositional)
+  {
+    scene.AngleToLightAxis = static_cast<const pss::ReprojectionRectification&>(*this->LastRectification)
+                               .Bounds()
+                               .MinAngleToLightAxis();
+  }
+
+  // The shadow edges per row, counted on the GPU (pssMeasureEdges.comp.glsl).
+  Resources& gl = *this->GL;
+  const int columns = this->LastShadowMapSize[0], rows = this->LastShadowMapSize[1];
+  std::string error;
+  const std::string source =
+    std::string("#version 430\n") + pssScatteringCommon + pssMeasureEdges;
+  if (!Ready(gl.MeasureEdgesProgram, source, error))
+  {
+    vtkErrorMacro("could not build the adaptive quality's measuring shader:\n" << error);
+    return scene;
+  }
+  std::vector<float> edges(size_t(rows), 0.0f);
+  gl.RowRays.Upload(rowRays);
+  gl.RowEdges.Upload(edges);
+  pss::gl::ComputeProgram& p = gl.MeasureEdgesProgram;
+  p.Use(this->GetContext());
+  p.SetInt("pssColumns", columns);
+  p.SetInt("pssRows", rows);
+  p.SetFloat("pssSigmaT", float(frame.SigmaT));
+  p.SetFloat("pssEdgeDepthStep", float(pss::ShadowEdgeDepthStep));
+  p.SetInt("pssAngularForms", this->LastFramePositional ? 1 : 0);
+  vtkTextureObject* map = this->GetRectifiedShadowMap();
+  map->Activate();
+  p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
+  gl.RowRays.Bind(2);
+  gl.RowEdges.Bind(4);
+  p.Dispatch1D(rows, 64);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  map->Deactivate();
+  gl.RowEdges.Read(edges);
+  vtkOpenGLCheckErrorMacro("failed after measuring the shadow edges");
+  double sum = 0.0;
+  for (float e : edges)
+  {
+    sum += std::isfinite(e) ? e : 0.0;
+  }
+  scene.ShadowEdges = rows > 0 ? sum / rows : 0.0;
+  return scene;
+}
+
+bool vtkPrefilteredScatteringPass::RenderRectifiedMap(
+  const FrameInput& frame, const FrameQuality& quality, std::vector<float>& rowRays)
+{
   if (frame.Light.IsPositional())
   {
-    return this->PreparePositional(frame);
+    return this->RenderPositionalMap(frame, quality, rowRays);
   }
   this->LastFramePositional = false;
   // A light pattern: Auto takes the reprojection. The linear map's first column holds the
   // whole stretch from the eye to its near plane (fitted to the scene), where the pattern
   // varies; TestLightPatterns' directional light measured relative RMSE 0.081 against the core
   // through the linear map, 0.011 through the reprojection.
-  const pss::RectificationMode mode = this->Rectification == RECTIFICATION_LINEAR
+  const pss::RectificationMode mode = quality.Rectification == RECTIFICATION_LINEAR
     ? pss::RectificationMode::Linear
-    : this->Rectification == RECTIFICATION_REPROJECTION || frame.Light.HasPattern()
+    : quality.Rectification == RECTIFICATION_REPROJECTION || frame.Light.HasPattern()
     ? pss::RectificationMode::Reprojection
     : pss::RectificationMode::Auto;
   pss::RectificationChoice choice = pss::SelectRectification(frame.Camera, frame.Light.Direction,
@@ -324,10 +436,10 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   }
   const pss::Rectification& rect = *choice.Chosen;
 
-  int columns = this->ShadowMapSize[0], rows = this->ShadowMapSize[1];
+  int columns = quality.Columns, rows = quality.Rows;
   if (columns <= 0)
   {
-    columns = pss::DefaultRectifiedColumns(frame.Width, frame.Height, this->NumberOfCoefficients);
+    columns = pss::DefaultRectifiedColumns(frame.Width, frame.Height, quality.Coefficients);
   }
   if (rows <= 0)
   {
@@ -338,7 +450,7 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
   this->LastShadowMapSize[0] = columns;
   this->LastShadowMapSize[1] = rows;
 
-  std::vector<float> rowRays = this->MakeRowForms(rect, columns, rows);
+  rowRays = this->MakeRowForms(rect, columns, rows);
   this->LastFrameLinear = choice.Linear;
   this->LastFrameParallel = frame.Camera.Parallel;
   this->LastRectification = std::move(choice.Chosen);
@@ -368,10 +480,11 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
       return false;
     }
   }
-  return this->FinishPrefilter(frame, rowRays);
+  return true;
 }
 
-bool vtkPrefilteredScatteringPass::PreparePositional(const FrameInput& frame)
+bool vtkPrefilteredScatteringPass::RenderPositionalMap(
+  const FrameInput& frame, const FrameQuality& quality, std::vector<float>& rowRays)
 {
   // Sec. 6.2: the rectification around the light's position (PositionalRectification), the
   // light's cube-face shadow maps resampled into it, then the prefilter as for any light.
@@ -390,15 +503,15 @@ bool vtkPrefilteredScatteringPass::PreparePositional(const FrameInput& frame)
                    "rendering without scattering");
     return false;
   }
-  int columns = this->ShadowMapSize[0], rows = this->ShadowMapSize[1];
+  int columns = quality.Columns, rows = quality.Rows;
   columns = columns > 0 ? columns
-                      : pss::DefaultRectifiedColumns(frame.Width, frame.Height, this->NumberOfCoefficients);
+                      : pss::DefaultRectifiedColumns(frame.Width, frame.Height, quality.Coefficients);
   rows = rows > 0 ? rows : std::min(rect->SliceCount(frame.Width, frame.Height), 1024);
   columns = this->ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
   rows = this->ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);
   this->LastShadowMapSize[0] = columns;
   this->LastShadowMapSize[1] = rows;
-  std::vector<float> rowRays = this->MakeRowForms(*rect, columns, rows);
+  rowRays = this->MakeRowForms(*rect, columns, rows);
   this->LastFrameLinear = false;
   this->LastFrameParallel = false;
   this->LastFramePositional = true;
@@ -414,7 +527,7 @@ bool vtkPrefilteredScatteringPass::PreparePositional(const FrameInput& frame)
   {
     return false;
   }
-  return this->FinishPrefilter(frame, rowRays);
+  return true;
 }
 
 std::vector<float> vtkPrefilteredScatteringPass::MakeRowForms(
@@ -600,7 +713,7 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   vtkOpenGLRenderWindow* window = this->GetContext();
   Resources& gl = *this->GL;
   const int columns = this->LastShadowMapSize[0], rows = this->LastShadowMapSize[1];
-  const int layers = this->NumberOfCoefficients / 2;
+  const int layers = this->LastFrameCoefficients / 2;
   // A light pattern: a set of layers per colour channel (one for a grey pattern) and the
   // pattern's own average.
   const bool patterned = frame.Light.HasPattern();
@@ -608,14 +721,14 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   this->LastFramePatternChannels = patterned ? channels : 0;
   std::string error;
   if (!gl.FilteredBasis.Allocate(columns, rows, patterned ? channels * layers + 1 : layers,
-        pss::gl::FilteredBasisInternalFormat(this->StoragePrecision), error))
+        pss::gl::FilteredBasisInternalFormat(this->LastFrameStoragePrecision), error))
   {
     vtkErrorMacro("cannot allocate the filtered-basis textures: " << error
                                                                   << "; use a smaller ShadowMapSize or NumberOfCoefficients");
     return false;
   }
   const std::string source = "#version 430\n#define PSS_LAYERS " + std::to_string(layers) +
-    "\n#define PSS_IMAGE_FORMAT " + pss::gl::FilteredBasisImageFormat(this->StoragePrecision) +
+    "\n#define PSS_IMAGE_FORMAT " + pss::gl::FilteredBasisImageFormat(this->LastFrameStoragePrecision) +
     "\n" + pss::gl::LightPatternTexture::Define(frame.Light) + pssScatteringCommon +
     pssLightPattern + pssPrefilter;
   if (!Ready(gl.PrefilterProgram, source, error))
@@ -633,7 +746,7 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   p.SetInts("pssRegionStart", 4, regionStart);
   p.SetFloat("pssSigmaT", float(frame.SigmaT));
   p.SetFloat("pssEmptyDepth",
-    float(pss::EmptyTexelDepth(this->NumberOfCoefficients, this->GetReconstruction().DepthOffset)));
+    float(pss::EmptyTexelDepth(this->LastFrameCoefficients, this->GetReconstruction().DepthOffset)));
   p.SetInt("pssAngularForms", this->LastFramePositional ? 1 : 0);
   vtkTextureObject* map = this->GetRectifiedShadowMap();
   map->Activate();
@@ -671,7 +784,7 @@ std::string vtkPrefilteredScatteringPass::GetScatteredFractionSource()
     this->LastFrameEpipoleDisc = pss::EpipoleDiscOnScreen(
       rect.Bounds().MinAngleToLightAxis(), glm::radians(this->EpipoleDiscRadius));
   }
-  return "#define PSS_LAYERS " + std::to_string(this->NumberOfCoefficients / 2) + "\n" +
+  return "#define PSS_LAYERS " + std::to_string(this->LastFrameCoefficients / 2) + "\n" +
     (this->LastFrameEpipoleDisc ? std::string("#define PSS_EPIPOLE_DISC\n") + pssShadowMarch
                                 : std::string()) +
     pssCompositePrefiltered;
@@ -691,7 +804,7 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   const pss::Reconstruction how = this->GetReconstruction();
   program->SetUniformi("pssRingingSuppression", how.RingingSuppression ? 1 : 0);
   program->SetUniformi("pssLanczos", how.Lanczos ? 1 : 0);
-  program->SetUniformf("pssDepthOffset", float(how.DepthOffset / this->NumberOfCoefficients));
+  program->SetUniformf("pssDepthOffset", float(how.DepthOffset / this->LastFrameCoefficients));
   const int kind = this->LastFramePositional ? 3 : this->LastFrameParallel ? 2 : this->LastFrameLinear ? 1 : 0;
   program->SetUniformi("pssRectificationKind", kind);
   // The rows' reference-ray distances (pssRowForms) and the weights they were made with.
@@ -854,6 +967,8 @@ void vtkPrefilteredScatteringPass::ReleaseScatteringResources(vtkWindow*, bool c
     gl.RectifyProgram.Release();
     gl.RectifyPositionalProgram.Release();
     gl.PrefilterProgram.Release();
+    gl.MeasureEdgesProgram.Release();
+    gl.RowEdges.Release();
   }
   else
   {
@@ -863,6 +978,8 @@ void vtkPrefilteredScatteringPass::ReleaseScatteringResources(vtkWindow*, bool c
     gl.RectifyProgram.Abandon();
     gl.RectifyPositionalProgram.Abandon();
     gl.PrefilterProgram.Abandon();
+    gl.MeasureEdgesProgram.Abandon();
+    gl.RowEdges.Abandon();
   }
   this->PrefilterKey.clear();
 }
@@ -870,6 +987,15 @@ void vtkPrefilteredScatteringPass::ReleaseScatteringResources(vtkWindow*, bool c
 void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "QualityMode: " << (this->QualityMode == QUALITY_ADAPTIVE ? "Adaptive" : "Fixed");
+  if (this->QualityMode == QUALITY_ADAPTIVE)
+  {
+    os << " (last frame: " << pss::QualityLevelName(pss::QualityLevel(this->AdaptiveLevel))
+       << ", M " << this->LastFrameCoefficients << ", shadow edges per row "
+       << this->LastFrameShadowEdges << ", optical depth " << this->LastFrameOpticalDepth
+       << "; the parameters below apply in Fixed mode)";
+  }
+  os << "\n";
   os << indent << "NumberOfCoefficients: " << this->NumberOfCoefficients << "\n";
   os << indent << "ShadowMapSize: " << this->ShadowMapSize[0] << " x " << this->ShadowMapSize[1]
      << (this->ShadowMapSize[0] <= 0 || this->ShadowMapSize[1] <= 0 ? " (0: from the screen)" : "")

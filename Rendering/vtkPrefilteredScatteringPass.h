@@ -45,6 +45,7 @@ struct FilteredBasis;
 struct ReprojectionBounds;
 struct Reconstruction;
 struct RectifiedShadowMap;
+struct SceneComplexity;
 namespace gl
 {
 class ArrayTexture;
@@ -62,6 +63,45 @@ public:
   static vtkPrefilteredScatteringPass* New();
   vtkTypeMacro(vtkPrefilteredScatteringPass, vtkScatteringPass);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum QualityModes
+  {
+    QUALITY_FIXED = 0,
+    QUALITY_ADAPTIVE = 1
+  };
+
+  ///@{
+  /**
+   * How the quality parameters are chosen. Adaptive (the default) chooses, each time stages 1
+   * and 2 run, one of the presets' settings (M, StoragePrecision, ShadowMapSize and
+   * Rectification; ApplyPreset) from what the frame contains (pss::ChooseQualityLevel,
+   * AdaptiveQuality.h): the depth discontinuities of the rectified shadow map per row,
+   * counted on the GPU, the optical depth of the medium across the view and the light's
+   * angle to it. A few smooth shadows get Fast, a forest Accurate (docs/accuracy.md has where
+   * each scene lands on the benchmark's Pareto fronts). Fixed uses those four parameters as
+   * set; ApplyPreset selects it. The reconstruction parameters (LanczosSigma, DepthOffset,
+   * MaximumPieces, RingingSuppression, NumberOfRegions) and the epipole disc apply in both.
+   * Default Adaptive.
+   */
+  virtual void SetQualityMode(int mode);
+  vtkGetMacro(QualityMode, int);
+  void SetQualityModeToFixed() { this->SetQualityMode(QUALITY_FIXED); }
+  void SetQualityModeToAdaptive() { this->SetQualityMode(QUALITY_ADAPTIVE); }
+  ///@}
+
+  /// The preset the adaptive mode chose for the last frame (PRESET_FAST, PRESET_BALANCED or
+  /// PRESET_ACCURATE), or -1 in Fixed mode.
+  int GetLastFrameQualityLevel() const
+  {
+    return this->QualityMode == QUALITY_ADAPTIVE ? this->AdaptiveLevel : -1;
+  }
+  /// M the last frame used (NumberOfCoefficients, or the adaptive mode's choice).
+  vtkGetMacro(LastFrameCoefficients, int);
+  /// The adaptive mode's signals of the last frame: shadow edges per rectified row
+  /// (pss::RowShadowEdges, transmittance-weighted) and the medium's optical depth across the
+  /// view.
+  vtkGetMacro(LastFrameShadowEdges, double);
+  vtkGetMacro(LastFrameOpticalDepth, double);
 
   ///@{
   /**
@@ -234,10 +274,10 @@ public:
 
   /**
    * Sets the quality parameters to a preset chosen from the benchmark's Pareto front
-   * (README, "Presets"): Fast: M 8, 8 bit, a 256x256 map; Balanced: the defaults (M 16,
-   * 16 bit, map from the screen, ringing suppression); Accurate: M 32, 16 bit, map from the
-   * screen, no ringing suppression (its bias stops the error from falling with M). Medium
-   * parameters and the rectification mode are left as they are.
+   * (README, "Presets"; pss::QualityLevelSettings) and QualityMode to Fixed: Fast: M 8,
+   * 8 bit, a 256x256 map, Auto; Balanced: M 16, 16 bit, map from the screen, Auto;
+   * Accurate: M 32, 16 bit, map from the screen (twice its columns), the reprojection. All
+   * three reset the reconstruction to the defaults. Medium parameters are left as they are.
    */
   void ApplyPreset(int preset);
 
@@ -313,15 +353,31 @@ protected:
   int MaximumPieces = 8;
   double EpipoleDiscRadius = 4.0;
   int EpipoleDiscSteps = 64;
+  int QualityMode = QUALITY_ADAPTIVE;
 
 private:
   vtkPrefilteredScatteringPass(const vtkPrefilteredScatteringPass&) = delete;
   void operator=(const vtkPrefilteredScatteringPass&) = delete;
 
   struct Resources;
+  /// The parameters one frame's stages use: the pass's (Fixed) or a preset's (Adaptive).
+  struct FrameQuality
+  {
+    int Coefficients;
+    int StoragePrecision;
+    int Columns; ///< 0: from the screen
+    int Rows;
+    int Rectification;
+  };
+  FrameQuality FixedQuality() const;
+  static FrameQuality LevelQuality(int preset);
+  /// Stage 1 at these settings: the rectification, its row forms (@p rowRays) and the map.
+  bool RenderRectifiedMap(const FrameInput& frame, const FrameQuality& quality, std::vector<float>& rowRays);
+  /// Stage 1 around a positional light (Sec. 6.2).
+  bool RenderPositionalMap(const FrameInput& frame, const FrameQuality& quality, std::vector<float>& rowRays);
+  /// The adaptive mode's signals of the map stage 1 rendered.
+  pss::SceneComplexity MeasureScene(const FrameInput& frame, const std::vector<float>& rowRays);
   bool Rectify(const FrameInput& frame);
-  /// Stages 1 and 2 around a positional light (Sec. 6.2).
-  bool PreparePositional(const FrameInput& frame);
   bool RectifyPositional(const FrameInput& frame);
   void AllocateRectifiedShadowMap(int columns, int rows);
   /// Each row's reference-ray texel distances (RowForms), as the prefilter's buffer.
@@ -356,6 +412,11 @@ private:
   int LastShadowMapSize[2] = { 0, 0 };
   int PrefilterCount = 0;
   int BasisTextureUnit = -1;
+  int AdaptiveLevel = PRESET_BALANCED; ///< the adaptive mode's level, kept between frames
+  int LastFrameCoefficients = 16;
+  int LastFrameStoragePrecision = 16;
+  double LastFrameShadowEdges = 0.0;
+  double LastFrameOpticalDepth = 0.0;
 };
 
 #endif

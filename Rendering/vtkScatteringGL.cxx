@@ -266,6 +266,14 @@ void StorageBuffer::Upload(const std::vector<float>& values)
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
 }
 
+void StorageBuffer::Read(std::vector<float>& values) const
+{
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Handle);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0,
+    static_cast<GLsizeiptr>(std::min(values.size() * sizeof(float), this->Capacity)), values.data());
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+}
+
 void StorageBuffer::Bind(unsigned int binding) const
 {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, this->Handle);

@@ -124,6 +124,8 @@ public:
   StorageBuffer(const StorageBuffer&) = delete;
   StorageBuffer& operator=(const StorageBuffer&) = delete;
   void Upload(const std::vector<float>& values);
+  /// Reads the first values.size() floats back (after a GL_BUFFER_UPDATE_BARRIER_BIT).
+  void Read(std::vector<float>& values) const;
   void Bind(unsigned int binding) const;
   void Release();
   /// Forgets the buffer without GL calls (its context is gone).

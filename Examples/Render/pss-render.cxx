@@ -105,6 +105,10 @@ const char* Usage = R"(usage: pss-render [flags]
                              axis, where the reprojection collapses, in N steps (default 4
                              and 64; 0 degrees: never)
   --preset fast|balanced|accurate (prefiltered; applied before the flags above)
+  --quality adaptive|fixed   (prefiltered) adaptive (the default) chooses M, the precision,
+                             the map and the rectification per frame from the scene (one of
+                             the presets' settings); --coefficients, --precision,
+                             --shadow-map, --rectification and --preset imply fixed
   --rectified-map FILE.png|exr    also write the rectified shadow map (prefiltered; a row per
                                   epipolar slice, columns along the rays, depth as grey)
   --output FILE.png|.exr|.hdr     default pss-render.png; PNG 8 bit (clamped to [0, 1]),
@@ -504,7 +508,7 @@ int main(int argc, char* argv[])
     "--rectification", "--rectified-map", "--preset", "--scene-scale", "--light-type",
     "--light-position", "--light-focal-point", "--light-cone-angle", "--light-exponent",
     "--light-attenuation", "--light-texture", "--light-texture-width", "--grid", "--iso", "--volume-shadow-threshold",
-    "--epipole-disc", "--epipole-steps", "--depth-offset", "--max-pieces" };
+    "--epipole-disc", "--epipole-steps", "--depth-offset", "--max-pieces", "--quality" };
   const std::vector<std::string> switches = { "--no-ringing-suppression", "--ringing-suppression", "--no-lanczos", "--scattering-only",
     "--timing", "--help", "--no-shadows", "--parallel-projection", "--volume" };
   try
@@ -742,7 +746,7 @@ int main(int argc, char* argv[])
     for (const char* f :
       { "--coefficients", "--precision", "--regions", "--no-ringing-suppression", "--rectification",
         "--rectified-map", "--preset", "--epipole-disc", "--epipole-steps", "--depth-offset",
-        "--ringing-suppression", "--no-lanczos", "--max-pieces" })
+        "--ringing-suppression", "--no-lanczos", "--max-pieces", "--quality" })
     {
       if (has(f) && !isPrefiltered)
       {
@@ -831,6 +835,26 @@ int main(int argc, char* argv[])
       else
         throw BadFlag("--rectification " + mode + ": expected auto, linear or reprojection");
     }
+    // The quality flags choose the quality: they imply the fixed mode (the adaptive one would
+    // ignore them), and contradict an explicit --quality adaptive.
+    const char* fixedBy = nullptr;
+    for (const char* f : { "--coefficients", "--precision", "--shadow-map", "--rectification", "--preset" })
+    {
+      fixedBy = fixedBy ? fixedBy : has(f) ? f : nullptr;
+    }
+    const std::string quality = get("--quality", fixedBy ? "fixed" : "adaptive");
+    if (quality != "adaptive" && quality != "fixed")
+    {
+      throw BadFlag("--quality " + quality + ": expected adaptive or fixed");
+    }
+    if (quality == "adaptive" && fixedBy)
+    {
+      throw BadFlag(std::string("--quality adaptive and ") + fixedBy +
+        ": the adaptive mode chooses M, the precision, the map and the rectification itself");
+    }
+    prefiltered->SetQualityMode(quality == "adaptive"
+        ? vtkPrefilteredScatteringPass::QUALITY_ADAPTIVE
+        : vtkPrefilteredScatteringPass::QUALITY_FIXED);
     if (has("--steps"))
       setChecked("--steps", Integer("--steps", flags["--steps"]),
         [&](double v) { raymarched->SetStepCount(int(v)); }, [&] { return double(raymarched->GetStepCount()); });
@@ -953,8 +977,18 @@ int main(int argc, char* argv[])
       : prefiltered->GetLastFrameLinear()           ? "prefiltered, linear rectification"
       : prefiltered->GetLastFrameEpipoleDisc()      ? "prefiltered, reprojection, epipole disc"
                                                     : "prefiltered, reprojection";
-    std::printf("wrote %s (%dx%d, %s, %s, sigma_t %g per world unit)\n", output.c_str(),
-      int(size[0]), int(size[1]), methodName.c_str(),
+    std::string qualityName;
+    if (isPrefiltered && prefiltered->GetLastFrameQualityLevel() >= 0)
+    {
+      const char* levels[] = { "fast", "balanced", "accurate" };
+      char text[160];
+      std::snprintf(text, sizeof(text), ", adaptive: %s (M %d; %.2f shadow edges per row, optical depth %.2f)",
+        levels[prefiltered->GetLastFrameQualityLevel()], prefiltered->GetLastFrameCoefficients(),
+        prefiltered->GetLastFrameShadowEdges(), prefiltered->GetLastFrameOpticalDepth());
+      qualityName = text;
+    }
+    std::printf("wrote %s (%dx%d, %s%s, %s, sigma_t %g per world unit)\n", output.c_str(),
+      int(size[0]), int(size[1]), methodName.c_str(), qualityName.c_str(),
       has("--scattering-only") ? "scattering only" : "composited", scattering->GetEffectiveExtinction());
     return 0;
   }

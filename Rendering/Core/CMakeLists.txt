@@ -2,6 +2,7 @@
 # it builds and is unit-tested anywhere and serves as the oracle of the GPU stages.
 set(pss_core_sources
   EpipolarGeometry.cxx
+  AdaptiveQuality.cxx
   EpipoleDisc.cxx
   FourierBasis.cxx
   LightPattern.cxx
@@ -19,6 +20,7 @@ set(pss_core_sources
   TransmittanceWeights.cxx)
 set(pss_core_headers
   EpipolarGeometry.h
+  AdaptiveQuality.h
   EpipoleDisc.h
   FourierBasis.h
   LightPattern.h

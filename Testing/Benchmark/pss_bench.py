@@ -68,8 +68,10 @@ class Bench:
             m = re.match(r"timer: (.+?), median.*texture memory (\d+) bytes", line)
             if m:
                 kind, memory = m.group(1), int(m.group(2))
+        level = re.search(r"adaptive: (\w+)", result.stdout)
         return {"exr": out, "stages": stages, "timer": kind, "memory": memory,
-                "linear": "linear rectification" in result.stdout}
+                "linear": "linear rectification" in result.stdout,
+                "level": level.group(1) if level else ""}
 
     def compare(self, image, reference):
         out = subprocess.run([self.compare_exe, image, reference], capture_output=True, text=True,
@@ -93,8 +95,8 @@ class Bench:
                "relative_rmse": c["relative_rmse"], "relative_max": c["relative_max"],
                "shadow_relative_rmse": c["rmse"] / signal if signal > 0 else float("nan"),
                "scattering_ms": scattering_ms, "total_ms": stages.get("total", 0.0),
-               "timer": r["timer"], "texture_bytes": r["memory"]}
-        for stage in ("scene", "shadow map", "rectification", "prefilter", "composite"):
+               "timer": r["timer"], "texture_bytes": r["memory"], "adaptive_level": r["level"]}
+        for stage in ("scene", "shadow map", "rectification", "adaptive", "prefilter", "composite"):
             row[stage.replace(" ", "_") + "_ms"] = stages.get(stage, 0.0)
         self.rows.append(row)
         self.progress("%s %s %s %-28s %8.1f ms  error %.4f" % (scene, size, method, label,
@@ -104,8 +106,9 @@ class Bench:
 
 def prefiltered_sweep(quick):
     """(label, pss-render options) of the prefiltered configurations."""
+    # The default is the adaptive quality mode, which picks one of the presets per scene.
     configs = [("default", [])]
-    for preset in ("fast", "accurate"):  # balanced is the default
+    for preset in ("fast", "balanced", "accurate"):
         configs.append(("preset-" + preset, ["--preset", preset]))
     for m in ((8, 64) if quick else (8, 32, 64)):
         configs.append(("M%d" % m, ["--coefficients", str(m)]))
@@ -159,6 +162,25 @@ def headline(rows, scene, size):
             "raymarch": best_ray["config"] if best_ray else None,
             "raymarch_ms": best_ray["scattering_ms"] if best_ray else None,
             "ratio": best_ray["scattering_ms"] / best_pre["scattering_ms"] if best_ray else None}
+
+
+def landing(rows, scene, size):
+    """Where the default (the adaptive mode) lands against every other configuration, both
+    methods: on the Pareto front when none is both faster and more accurate; otherwise how
+    far from it (the front's error at the default's time, by its nearest faster point)."""
+    mine = [r for r in rows if r["scene"] == scene and r["size"] == size and
+            not r["config"].startswith("scaling")]
+    default = next(r for r in mine if r["method"] == "prefiltered" and r["config"] == "default")
+    beaters = [r for r in mine if r is not default and
+               r["scattering_ms"] < default["scattering_ms"] and
+               r["relative_rmse"] < default["relative_rmse"]]
+    best = min(beaters, key=lambda r: r["relative_rmse"]) if beaters else None
+    return {"scene": scene, "size": size, "level": default["adaptive_level"],
+            "error": default["relative_rmse"], "ms": default["scattering_ms"],
+            "on_front": not beaters,
+            "beaten_by": "%s %s (%.4f at %.1f ms)" % (best["method"], best["config"],
+                                                     best["relative_rmse"], best["scattering_ms"])
+            if best else ""}
 
 
 def environment():
@@ -251,6 +273,7 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick):
         writer.writeheader()
         writer.writerows(rows)
     heads = [headline(rows, s, z) for s in scenes for z in sizes]
+    lands = [landing(rows, s, z) for s in scenes for z in sizes]
     env = environment()
     plots = make_plots(out, rows, scenes, sizes, scaling)
 
@@ -281,6 +304,17 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick):
             h["scene"], h["size"], h["target_error"], h["prefiltered"], h["prefiltered_ms"],
             h["raymarch"] or "not reached", "%.1f" % h["raymarch_ms"] if h["raymarch_ms"] else "-",
             "%.2fx" % h["ratio"] if h["ratio"] else "-"))
+    lines += ["", "## Where the adaptive default lands", "",
+              "The default (the adaptive quality mode) picks a preset per scene from the shadow "
+              "edges per rectified row, the optical depth and the light's angle (README, "
+              "\"Quality\"). On the front: no configuration of either method is both faster "
+              "and more accurate.", "",
+              "| scene | size | level chosen | rel. RMSE | scattering ms | on the Pareto front |",
+              "|---|---|---|---|---|---|"]
+    for l in lands:
+        lines.append("| %s | %s | %s | %.4f | %.1f | %s |" % (
+            l["scene"], l["size"], l["level"], l["error"], l["ms"],
+            "yes" if l["on_front"] else "no: " + l["beaten_by"]))
     lines += ["", "The paper reports about 20x against min-max ray marching on a complex scene, "
               "1.8x on a simple one, and 2.24 ms at 1920x1080 with a 1024² map and M 16 on a 2013 "
               "GPU (Fig. 7); our baseline is brute-force ray marching, not min-max.", "",
@@ -306,7 +340,7 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick):
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(lines))
     print("\n".join(lines[lines.index("## Headline"):lines.index("## All configurations")]))
-    summary = {"rows": len(rows), "headline": heads, "device": env.get("device"),
+    summary = {"rows": len(rows), "headline": heads, "adaptive": lands, "device": env.get("device"),
                "renderer": env.get("OpenGL renderer string")}
     print("PSS_BENCH_SUMMARY " + json.dumps(summary))
 
@@ -332,6 +366,11 @@ def make_plots(out, rows, scenes, sizes, scaling):
                 ax.plot([r["scattering_ms"] for r in front], [r["relative_rmse"] for r in front])
                 for r in mine:
                     ax.annotate(r["config"], (r["scattering_ms"], r["relative_rmse"]), fontsize=6)
+                default = [r for r in mine if r["config"] == "default"]
+                if default:
+                    ax.scatter([default[0]["scattering_ms"]], [default[0]["relative_rmse"]],
+                               marker="*", s=160, color="red", zorder=5,
+                               label="default: adaptive (%s)" % default[0]["adaptive_level"])
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.set_xlabel("scattering time per frame (ms)")

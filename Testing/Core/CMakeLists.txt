@@ -4,6 +4,7 @@ include(GoogleTest)
 
 add_executable(pssCoreTests
   AnalyticScene.cxx
+  TestAdaptiveQuality.cxx
   TestEpipolarGeometry.cxx
   TestEpipoleDisc.cxx
   TestExtremes.cxx

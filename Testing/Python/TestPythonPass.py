@@ -33,6 +33,7 @@ class TestPythonPass(Testing.vtkTest):
         self.assertEqual((p.GetEpipoleDiscRadius(), p.GetEpipoleDiscSteps()), (4.0, 64))
         self.assertEqual(p.GetShadowMapSize(), (0, 0))
         self.assertEqual(p.GetRectification(), p.RECTIFICATION_AUTO)
+        self.assertEqual(p.GetQualityMode(), p.QUALITY_ADAPTIVE)
         # Round trips.
         for name, value in (("Extinction", 0.2), ("Albedo", 0.5), ("Anisotropy", -0.4),
                             ("MaxDistance", 12.5), ("ScatteringScale", 3.0),
@@ -41,7 +42,8 @@ class TestPythonPass(Testing.vtkTest):
                             ("LanczosSigma", False), ("DepthOffset", 0.5), ("MaximumPieces", 3),
                             ("EpipoleDiscRadius", 6.0), ("EpipoleDiscSteps", 32),
                             ("ScatteringOnly", True), ("Timing", True),
-                            ("Rectification", p.RECTIFICATION_REPROJECTION)):
+                            ("Rectification", p.RECTIFICATION_REPROJECTION),
+                            ("QualityMode", p.QUALITY_FIXED)):
             getattr(p, "Set" + name)(value)
             self.assertEqual(getattr(p, "Get" + name)(), value, name)
         p.SetShadowMapSize(512, 256)
@@ -52,11 +54,13 @@ class TestPythonPass(Testing.vtkTest):
         for name, value, clamped in (("Extinction", -1.0, 0.0), ("Albedo", 2.0, 1.0),
                                      ("Anisotropy", 1.0, 0.99), ("NumberOfRegions", 9, 3),
                                      ("MaximumPieces", 40, 16), ("EpipoleDiscRadius", 45.0, 20.0),
-                                     ("Rectification", 7, p.RECTIFICATION_REPROJECTION)):
+                                     ("Rectification", 7, p.RECTIFICATION_REPROJECTION),
+                                     ("QualityMode", 5, p.QUALITY_ADAPTIVE)):
             getattr(p, "Set" + name)(value)
             self.assertEqual(getattr(p, "Get" + name)(), clamped, name)
-        # Presets set the quality parameters together (README, "Presets").
+        # Presets set the quality parameters together (README, "Presets"), in Fixed mode.
         p.ApplyPreset(p.PRESET_FAST)
+        self.assertEqual(p.GetQualityMode(), p.QUALITY_FIXED)
         self.assertEqual((p.GetNumberOfCoefficients(), p.GetStoragePrecision(),
                           p.GetShadowMapSize()), (8, 8, (256, 256)))
         p.ApplyPreset(p.PRESET_ACCURATE)

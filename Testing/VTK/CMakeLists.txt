@@ -20,8 +20,8 @@ add_test(NAME Rendering.DemoWritesPNG
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/demo-test.png -P ${CMAKE_CURRENT_SOURCE_DIR}/RunDemo.cmake)
 
 # The passes, rendered (under Xvfb): GPU against the core's oracle and against closed forms.
-foreach (name TestClosedForm TestPassRobustness TestPrefilterOracle TestRectificationModes
-    TestRectifiedShadowMap TestScatteringAccuracy)
+foreach (name TestAdaptiveQuality TestClosedForm TestPassRobustness TestPrefilterOracle
+    TestRectificationModes TestRectifiedShadowMap TestScatteringAccuracy)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
     VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::opengl)

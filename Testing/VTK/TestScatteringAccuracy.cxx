@@ -4,8 +4,10 @@
 // reconstruction: no ringing suppression, whose bias makes the error plateau, DESIGN.md
 // section 3). The paper's reconstruction (suppression, no Lanczos factors, no offset) is
 // measured beside the defaults at M = 16.
-//   TestScatteringAccuracy SCENE BOUND [parallel]
+//   TestScatteringAccuracy SCENE BOUND [parallel] [--adaptive BOUND]
 // "parallel": the scene's camera in parallel projection (pss::ParallelRectification).
+// "Defaults" here are the Balanced preset's parameters (Fixed mode); --adaptive also bounds
+// the pass's true default, the adaptive quality mode, and prints the level it chose.
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
@@ -23,9 +25,10 @@ const int Width = 320, Height = 180;
 const double Extinction = 0.08;
 bool Parallel = false;
 
-vtkSmartPointer<vtkImageData> Render(const std::string& scene, vtkScatteringPass* pass)
+vtkSmartPointer<vtkImageData> Render(const std::string& scene, vtkScatteringPass* pass, bool adaptive = false)
 {
   ScatteringView v;
+  v.Adaptive = adaptive;
   if (!v.Setup(scene, pass, Width, Height))
   {
     return nullptr;
@@ -55,7 +58,16 @@ int main(int argc, char* argv[])
   // Bound on the relative RMSE at M = 16 with the screen-derived map (the defaults): stated
   // per scene in docs/decisions.md from the measurements this test prints.
   const double bound = argc > 2 ? std::atof(argv[2]) : 0.05;
-  Parallel = argc > 3 && std::string(argv[3]) == "parallel";
+  double adaptiveBound = -1.0;
+  for (int i = 3; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    Parallel = Parallel || a == "parallel";
+    if (a == "--adaptive" && i + 1 < argc)
+    {
+      adaptiveBound = std::atof(argv[++i]);
+    }
+  }
 
   vtkNew<vtkRayMarchedScatteringPass> reference;
   reference->SetStepCount(1024);
@@ -113,6 +125,16 @@ int main(int argc, char* argv[])
     // the last bits under load (seen once in 3 runs of -j2): equal to 1e-5.
     Check(std::abs(defaultError - paperError) < 1e-5,
       "a parallel camera's default is the paper's reconstruction");
+  }
+  if (adaptiveBound > 0.0)
+  {
+    vtkNew<vtkPrefilteredScatteringPass> adaptive;
+    const double adaptiveError = RelativeError(Render(scene, adaptive, true), ref);
+    const char* levels[] = { "Fast", "Balanced", "Accurate" };
+    const int level = adaptive->GetLastFrameQualityLevel();
+    std::printf("  adaptive (the default): %s, %.4f (bound %.3f)\n",
+      level >= 0 ? levels[level] : "none", adaptiveError, adaptiveBound);
+    Check(adaptiveError < adaptiveBound, "the adaptive default within its bound");
   }
   return Failures() != 0;
 }

@@ -10,6 +10,7 @@
 #include "vtkScatteringGeometry.h"
 #include "vtkScatteringImageMetrics.h"
 #include "vtkScatteringPass.h"
+#include "vtkPrefilteredScatteringPass.h"
 
 #include "Rectification.h"
 #include "ScatteringOracle.h"
@@ -69,6 +70,13 @@ struct ScatteringView
   vtkNew<vtkScatteringCapturePass> Capture;
   vtkSmartPointer<vtkScatteringPass> Pass;
   scenes::SceneDefaults View;
+  /**
+   * These tests check the method at the parameters they set, so a prefiltered pass is put in
+   * the Fixed quality mode (its parameters as set, Balanced where untouched) unless this is
+   * true before Setup: the adaptive mode, the default, is tested by TestAdaptiveQuality,
+   * Rendering.Accuracy.*.adaptive and the regression images of pss-render at its defaults.
+   */
+  bool Adaptive = false;
 
   /// @p scene: a built-in scene name, or "" for an empty scene with one directional light.
   bool Setup(const std::string& scene, vtkScatteringPass* pass, int width, int height)
@@ -108,6 +116,13 @@ struct ScatteringView
   void Attach(vtkScatteringPass* pass, int width, int height)
   {
     this->Pass = pass;
+    if (auto* prefiltered = vtkPrefilteredScatteringPass::SafeDownCast(pass))
+    {
+      if (!this->Adaptive)
+      {
+        prefiltered->SetQualityModeToFixed();
+      }
+    }
     // The comparisons here are physical (closed forms, the oracle, ray marching): scale 1,
     // not the default's boost for the eye (vtkScatteringPass::ScatteringScale).
     pass->SetScatteringScale(1.0);

@@ -78,17 +78,22 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="Preset" command="SetPreset"
-          number_of_elements="1" default_values="-1">
+          number_of_elements="1" default_values="3">
         <EnumerationDomain name="enum">
-          <Entry text="Custom" value="-1"/>
+          <Entry text="Adaptive" value="3"/>
           <Entry text="Fast" value="0"/>
           <Entry text="Balanced" value="1"/>
           <Entry text="Accurate" value="2"/>
+          <Entry text="Custom" value="-1"/>
         </EnumerationDomain>
-        <Documentation>A speed/accuracy preset from the benchmark (README, "Presets"): Fast
-          (M 8, 8 bit, 256x256 map), Balanced (the defaults), Accurate (M 32, no ringing
-          suppression). A preset overrides NumberOfCoefficients, StoragePrecision, ShadowMapSize
-          and RingingSuppression when chosen; Custom (the default) leaves them to you.</Documentation>
+        <Documentation>The quality of the prefiltered method. Adaptive (the default) chooses
+          Fast, Balanced or Accurate each time the light, the camera or the data change, from
+          what the view contains: the shadow edges of the rectified shadow map, the medium's
+          optical depth and the light's angle to the view (README, "Quality"). Fast (M 8,
+          8 bit, 256x256 map), Balanced (M 16) and Accurate (M 32, the reprojection, twice the
+          columns) are the benchmark's presets; choosing one overrides NumberOfCoefficients,
+          StoragePrecision, ShadowMapSize and Rectification. Custom uses those properties as
+          set.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfCoefficients" command="SetNumberOfCoefficients"
           number_of_elements="1" default_values="16">

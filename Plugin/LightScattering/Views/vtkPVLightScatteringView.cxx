@@ -137,6 +137,11 @@ void vtkPVLightScatteringView::SetPreset(int preset)
   {
     this->Prefiltered->ApplyPreset(preset);
   }
+  else
+  {
+    this->Prefiltered->SetQualityMode(preset == -1 ? vtkPrefilteredScatteringPass::QUALITY_FIXED
+                                                   : vtkPrefilteredScatteringPass::QUALITY_ADAPTIVE);
+  }
 }
 
 void vtkPVLightScatteringView::SetSunEnabled(int enabled)

@@ -61,9 +61,10 @@ public:
   void SetRectification(int value);
   void SetStepCount(int value);
   /**
-   * -1: custom (the properties above); 0, 1, 2: vtkPrefilteredScatteringPass::ApplyPreset
-   * (Fast, Balanced, Accurate), which then overrides M, precision, map size and ringing
-   * suppression.
+   * 3 (the default): the adaptive quality mode (vtkPrefilteredScatteringPass::QualityMode);
+   * -1: custom (the properties above, fixed); 0, 1, 2: vtkPrefilteredScatteringPass::ApplyPreset
+   * (Fast, Balanced, Accurate), which then overrides M, precision, map size and the
+   * rectification.
    */
   void SetPreset(int preset);
   ///@}

@@ -1,0 +1,60 @@
+#include "AdaptiveQuality.h"
+
+namespace pss
+{
+
+QualitySettings QualityLevelSettings(QualityLevel level)
+{
+  QualitySettings s;
+  switch (level)
+  {
+    case QualityLevel::Fast:
+      s.Coefficients = 8;
+      s.StoragePrecision = 8;
+      s.Columns = 256;
+      s.Rows = 256;
+      break;
+    case QualityLevel::Balanced:
+      break;
+    case QualityLevel::Accurate:
+      // The reprojection: at equal columns it measured below the linear map on every scene
+      // (docs/accuracy.md); the columns follow M (DefaultRectifiedColumns).
+      s.Coefficients = 32;
+      s.Reprojection = true;
+      break;
+  }
+  return s;
+}
+
+QualityLevel ChooseQualityLevel(
+  const SceneComplexity& scene, QualityLevel previous, const AdaptiveThresholds& t)
+{
+  // Leaving a level for a cheaper one takes the edges a margin below its threshold.
+  const double accurate =
+    t.AccurateEdges * (previous == QualityLevel::Accurate ? t.Hysteresis : 1.0);
+  const double balanced =
+    t.BalancedEdges * (previous != QualityLevel::Fast ? t.Hysteresis : 1.0);
+  QualityLevel level = scene.ShadowEdges > accurate ? QualityLevel::Accurate
+    : scene.ShadowEdges > balanced                  ? QualityLevel::Balanced
+                                                    : QualityLevel::Fast;
+  if (scene.OpticalDepth > t.ThickOpticalDepth)
+  {
+    // The pieces' floor: M 8 / 16 / 32 measured 0.182 / 0.181 / 0.159 of the shadow signal.
+    return QualityLevel::Fast;
+  }
+  if (level == QualityLevel::Fast && scene.AngleToLightAxis < t.NearAxisAngle)
+  {
+    // The shafts converging on the epipole: Fast 0.38 of the shadow signal, Balanced 0.17.
+    level = QualityLevel::Balanced;
+  }
+  return level;
+}
+
+const char* QualityLevelName(QualityLevel level)
+{
+  return level == QualityLevel::Fast ? "Fast"
+    : level == QualityLevel::Balanced ? "Balanced"
+                                      : "Accurate";
+}
+
+} // namespace pss

@@ -1,0 +1,120 @@
+#ifndef pss_AdaptiveQuality_h
+#define pss_AdaptiveQuality_h
+/**
+ * @file AdaptiveQuality.h
+ * @brief The adaptive quality mode: M, the storage, the map and the rectification chosen each
+ *        time the prefilter runs, from what the frame contains (issue 15, item 4).
+ *
+ * The mode chooses one of the presets' settings (Fast, Balanced, Accurate; the benchmark
+ * measured each on or near its scenes' Pareto fronts) from three signals of the frame:
+ *  - the shadow edges its rays see (RowShadowEdges): the rectified shadow map's depth
+ *    discontinuities per row, counted on the GPU by pssMeasureEdges.comp.glsl, each weighted
+ *    by the medium's transmittance from the eye to it. The Fourier series' error sits at the
+ *    edges (about 1/M of the depth range around each), so it grows with their number;
+ *  - the optical depth of the medium across the view (sigma_t times the longest view ray): in a
+ *    thick medium the rays' pieces bound the error and M above 8 measured no gain;
+ *  - the light's axis near the view: where the shafts converge on the epipole, the presets'
+ *    errors are 2 to 4 times those across the view (docs/accuracy.md).
+ * The rule (ChooseQualityLevel) and its thresholds were measured on the built-in scenes
+ * (docs/accuracy.md, "Quality that follows the scene").
+ */
+
+#include <cmath>
+
+namespace pss
+{
+
+/// The settings the adaptive mode chooses between: the presets'.
+enum class QualityLevel
+{
+  Fast = 0,
+  Balanced = 1,
+  Accurate = 2
+};
+
+/// What a quality level sets (vtkPrefilteredScatteringPass::ApplyPreset sets the same).
+struct QualitySettings
+{
+  int Coefficients = 16;    ///< M
+  int StoragePrecision = 16; ///< bits per filtered-basis value
+  int Columns = 0;          ///< rectified map columns; 0: from the screen
+  int Rows = 0;             ///< rectified map rows; 0: from the screen
+  bool Reprojection = false; ///< force the reprojection (else Auto's choice)
+};
+
+QualitySettings QualityLevelSettings(QualityLevel level);
+
+/// A depth step between neighbouring texels of a rectified row larger than this (in the map's
+/// normalised depth) is a shadow edge: half the ramp of M 16's series (1/M wide), so steps the
+/// reconstruction blurs anyway do not count. Empty texels (depth 1) count as the far end.
+constexpr double ShadowEdgeDepthStep = 1.0 / 32.0;
+
+/**
+ * One rectified row's shadow edges, as pssMeasureEdges.comp.glsl counts them: the texels i
+ * (1 <= i < columns) whose depth differs from texel i-1's by more than ShadowEdgeDepthStep,
+ * each weighted by exp(-sigmaT t_i), t_i the reference ray's distance to the texels' boundary
+ * (@p distance(i), the row's texel distance form). @p depth holds @p columns values.
+ */
+template <typename Distance>
+double RowShadowEdges(const float* depth, int columns, double sigmaT, Distance distance);
+
+/// The frame's signals (vtkPrefilteredScatteringPass measures them after stage 1).
+struct SceneComplexity
+{
+  /// RowShadowEdges averaged over the rectified map's rows.
+  double ShadowEdges = 0.0;
+  /// sigma_t times the longest view ray through the scene (1 for the relative medium's
+  /// default).
+  double OpticalDepth = 0.0;
+  /// The smallest angle (radians) between a view ray and the light's axis, either way.
+  double AngleToLightAxis = 1.0;
+};
+
+/// Thresholds of ChooseQualityLevel (docs/accuracy.md has the measurements behind them).
+struct AdaptiveThresholds
+{
+  /// ShadowEdges above which Balanced is chosen over Fast.
+  double BalancedEdges = 1.5;
+  /// ShadowEdges above which Accurate is chosen.
+  double AccurateEdges = 4.0;
+  /// Optical depth above which M 8 suffices (the pieces' floor).
+  double ThickOpticalDepth = 3.0;
+  /// Within this angle (radians, 15 deg: Auto's limit for the linear map) of the light's
+  /// axis, at least Balanced.
+  double NearAxisAngle = 0.2617993877991494;
+  /// A level is left for a cheaper one only when the edges fall this factor below its
+  /// threshold, so that a scene near a threshold does not switch every frame.
+  double Hysteresis = 0.8;
+};
+
+/**
+ * The level for a frame with these signals, given the level of the last prefilter run
+ * (@p previous; Balanced for the first).
+ */
+QualityLevel ChooseQualityLevel(const SceneComplexity& scene, QualityLevel previous,
+  const AdaptiveThresholds& thresholds = AdaptiveThresholds());
+
+/// "Fast", "Balanced" or "Accurate".
+const char* QualityLevelName(QualityLevel level);
+
+// ---------------------------------------------------------------------------------------------
+
+template <typename Distance>
+double RowShadowEdges(const float* depth, int columns, double sigmaT, Distance distance)
+{
+  double edges = 0.0;
+  for (int i = 1; i < columns; ++i)
+  {
+    const double a = depth[i - 1] >= 1.0f ? 1.0 : depth[i - 1];
+    const double b = depth[i] >= 1.0f ? 1.0 : depth[i];
+    if (a - b > ShadowEdgeDepthStep || b - a > ShadowEdgeDepthStep)
+    {
+      edges += std::exp(-sigmaT * distance(i));
+    }
+  }
+  return edges;
+}
+
+} // namespace pss
+
+#endif

@@ -1,0 +1,91 @@
+// The adaptive quality mode's rule and its signal (AdaptiveQuality.h, issue 15 item 4).
+#include "AdaptiveQuality.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace
+{
+pss::SceneComplexity Scene(double edges, double opticalDepth = 1.0, double angleDegrees = 40.0)
+{
+  pss::SceneComplexity s;
+  s.ShadowEdges = edges;
+  s.OpticalDepth = opticalDepth;
+  s.AngleToLightAxis = angleDegrees * 3.14159265358979323846 / 180.0;
+  return s;
+}
+
+pss::QualityLevel Choose(const pss::SceneComplexity& s, pss::QualityLevel previous = pss::QualityLevel::Fast)
+{
+  return pss::ChooseQualityLevel(s, previous);
+}
+}
+
+TEST(AdaptiveQuality, MoreShadowEdgesGetMoreQuality)
+{
+  // From the measured signals (docs/accuracy.md, 960x540): the spheres 0.76 edges per row,
+  // the scaffold 1.82, the colonnade 8.2, the forest 52.
+  EXPECT_EQ(Choose(Scene(0.76)), pss::QualityLevel::Fast);
+  EXPECT_EQ(Choose(Scene(1.82)), pss::QualityLevel::Balanced);
+  EXPECT_EQ(Choose(Scene(8.2)), pss::QualityLevel::Accurate);
+  EXPECT_EQ(Choose(Scene(52.0)), pss::QualityLevel::Accurate);
+  EXPECT_EQ(Choose(Scene(0.0)), pss::QualityLevel::Fast);
+}
+
+TEST(AdaptiveQuality, AThickMediumTakesFast)
+{
+  // M above 8 measured no gain at the pieces' floor (thick-front: 0.182 / 0.181 / 0.159).
+  EXPECT_EQ(Choose(Scene(52.0, 18.0)), pss::QualityLevel::Fast);
+  EXPECT_EQ(Choose(Scene(52.0, 2.9)), pss::QualityLevel::Accurate);
+}
+
+TEST(AdaptiveQuality, TheLightNearTheViewAxisTakesAtLeastBalanced)
+{
+  EXPECT_EQ(Choose(Scene(0.5, 1.0, 3.0)), pss::QualityLevel::Balanced);
+  EXPECT_EQ(Choose(Scene(0.5, 1.0, 16.0)), pss::QualityLevel::Fast);
+  EXPECT_EQ(Choose(Scene(8.0, 1.0, 3.0)), pss::QualityLevel::Accurate);
+}
+
+TEST(AdaptiveQuality, HysteresisKeepsALevelNearItsThreshold)
+{
+  const pss::AdaptiveThresholds t;
+  const double justBelow = 0.95 * t.AccurateEdges;
+  EXPECT_EQ(Choose(Scene(justBelow), pss::QualityLevel::Accurate), pss::QualityLevel::Accurate);
+  EXPECT_EQ(Choose(Scene(justBelow), pss::QualityLevel::Balanced), pss::QualityLevel::Balanced);
+  EXPECT_EQ(Choose(Scene(0.7 * t.AccurateEdges), pss::QualityLevel::Accurate), pss::QualityLevel::Balanced);
+  EXPECT_EQ(Choose(Scene(0.95 * t.BalancedEdges), pss::QualityLevel::Balanced), pss::QualityLevel::Balanced);
+  EXPECT_EQ(Choose(Scene(0.95 * t.BalancedEdges), pss::QualityLevel::Fast), pss::QualityLevel::Fast);
+  // Going up takes no margin.
+  EXPECT_EQ(Choose(Scene(1.01 * t.AccurateEdges), pss::QualityLevel::Fast), pss::QualityLevel::Accurate);
+}
+
+TEST(AdaptiveQuality, LevelsAreThePresets)
+{
+  const pss::QualitySettings fast = pss::QualityLevelSettings(pss::QualityLevel::Fast);
+  const pss::QualitySettings balanced = pss::QualityLevelSettings(pss::QualityLevel::Balanced);
+  const pss::QualitySettings accurate = pss::QualityLevelSettings(pss::QualityLevel::Accurate);
+  EXPECT_EQ(fast.Coefficients, 8);
+  EXPECT_EQ(fast.StoragePrecision, 8);
+  EXPECT_EQ(fast.Columns, 256);
+  EXPECT_EQ(balanced.Coefficients, 16);
+  EXPECT_EQ(balanced.Columns, 0);
+  EXPECT_FALSE(balanced.Reprojection);
+  EXPECT_EQ(accurate.Coefficients, 32);
+  EXPECT_TRUE(accurate.Reprojection);
+  EXPECT_STREQ(pss::QualityLevelName(pss::QualityLevel::Accurate), "Accurate");
+}
+
+TEST(AdaptiveQuality, RowShadowEdgesCountsStepsWeightedByTransmittance)
+{
+  // A row: ground (0.8), a blocker (0.3) over texels 3-5, empty texels (1, and above 1 as the
+  // depth buffer may hold) from 8; a step of 0.02 (under the threshold) at 6.
+  const std::vector<float> row = { 0.8f, 0.8f, 0.8f, 0.3f, 0.3f, 0.3f, 0.82f, 0.82f, 1.0f, 1.5f };
+  const auto distance = [](int i) { return 2.0 * i; };
+  // Edges at 3, 6 and 8; none at 9 (1.5 reads as 1).
+  EXPECT_DOUBLE_EQ(pss::RowShadowEdges(row.data(), int(row.size()), 0.0, distance), 3.0);
+  const double sigma = 0.1;
+  EXPECT_NEAR(pss::RowShadowEdges(row.data(), int(row.size()), sigma, distance),
+    std::exp(-sigma * 6.0) + std::exp(-sigma * 12.0) + std::exp(-sigma * 16.0), 1e-12);
+  EXPECT_DOUBLE_EQ(pss::RowShadowEdges(row.data(), 1, 0.0, distance), 0.0);
+}

@@ -1,0 +1,122 @@
+// The adaptive quality mode (issue 15 item 4; AdaptiveQuality.h): its GPU signal against the
+// core's, texel by texel on the read-back rectified map, and the level it chooses for a scene
+// of a few smooth shadows (the spheres: Fast), a forest (Accurate) and a thick medium (Fast),
+// with the settings of that level actually used. Fixed mode uses the parameters and measures
+// nothing.
+#include "pssTestRendering.h"
+#include "vtkPrefilteredScatteringPass.h"
+
+#include "AdaptiveQuality.h"
+#include "Rectification.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using namespace pss::test;
+
+namespace
+{
+const int Width = 320, Height = 180;
+
+/// The core's mean of RowShadowEdges over the GPU's rectified map of the last frame.
+double CoreShadowEdges(vtkPrefilteredScatteringPass* pass, double sigmaT)
+{
+  pss::RectifiedShadowMap map;
+  if (!pass->ReadRectifiedShadowMap(map))
+  {
+    return -1.0;
+  }
+  const pss::Rectification& rect = *pass->GetLastRectification();
+  const std::vector<double>& forms = pass->GetRowTexelDistanceForms();
+  double sum = 0.0;
+  for (int row = 0; row < map.Rows; ++row)
+  {
+    const glm::dvec4 form(forms[4 * row], forms[4 * row + 1], forms[4 * row + 2], forms[4 * row + 3]);
+    sum += pss::RowShadowEdges(&map.Depth[size_t(row) * map.Columns], map.Columns, sigmaT,
+      [&](int i) { return rect.TexelDistanceOf(form, i); });
+  }
+  return sum / map.Rows;
+}
+
+void CheckLevel(const std::string& scene, double extinction, int expected)
+{
+  vtkNew<vtkPrefilteredScatteringPass> pass;
+  if (extinction > 0.0)
+  {
+    pass->SetExtinctionModeToAbsolute();
+    pass->SetExtinction(extinction);
+  }
+  pass->ScatteringOnlyOn();
+  ScatteringView v;
+  v.Adaptive = true;
+  if (!v.Setup(scene, pass, Width, Height))
+  {
+    Check(false, ("set up " + scene).c_str());
+    return;
+  }
+  v.Render();
+  const int level = pass->GetLastFrameQualityLevel();
+  std::printf("%s: level %d (M %d, map %d x %d), %.3f shadow edges per row, optical depth %.2f\n",
+    scene.c_str(), level, pass->GetLastFrameCoefficients(), pass->GetLastShadowMapSize()[0],
+    pass->GetLastShadowMapSize()[1], pass->GetLastFrameShadowEdges(), pass->GetLastFrameOpticalDepth());
+  Check(level == expected, ("the level chosen for " + scene).c_str());
+  // The level's settings are the ones the frame used.
+  const int m[] = { 8, 16, 32 };
+  Check(pass->GetLastFrameCoefficients() == m[expected], "M of the chosen level");
+  if (expected == vtkPrefilteredScatteringPass::PRESET_FAST)
+  {
+    Check(pass->GetLastShadowMapSize()[0] == 256 && pass->GetLastShadowMapSize()[1] == 256,
+      "Fast's 256 x 256 map");
+  }
+  if (expected == vtkPrefilteredScatteringPass::PRESET_ACCURATE)
+  {
+    Check(!pass->GetLastFrameLinear(), "Accurate's reprojection");
+  }
+  // The level is kept: a second full frame chooses the same and prefilters once.
+  const int before = pass->GetPrefilterCount();
+  pass->Modified();
+  v.Render();
+  Check(pass->GetLastFrameQualityLevel() == expected, "the level is kept on the next frame");
+  Check(pass->GetPrefilterCount() == before + 1, "one prefilter per frame");
+  // The GPU's count against the core's over the same map (this frame's: the first frame
+  // measured the map of the level it started from, then rendered the chosen level's) (fp32 against double: a depth step
+  // within rounding of the threshold may count on one side only).
+  v.Window->MakeCurrent();
+  const double core = CoreShadowEdges(pass, pass->GetEffectiveExtinction());
+  const double gpu = pass->GetLastFrameShadowEdges();
+  std::printf("  GPU %.6f, core %.6f\n", gpu, core);
+  Check(std::abs(gpu - core) <= 1e-3 * std::max(1.0, core), "the GPU's shadow edges equal the core's");
+}
+}
+
+int main()
+{
+  CheckLevel("spheres", 0.0, vtkPrefilteredScatteringPass::PRESET_FAST);
+  CheckLevel("forest", 0.0, vtkPrefilteredScatteringPass::PRESET_ACCURATE);
+  CheckLevel("colonnade", 0.0, vtkPrefilteredScatteringPass::PRESET_ACCURATE);
+  // sigma_t times the longest view ray about 18: the pieces' floor, where M 8 is enough.
+  CheckLevel("spheres", 0.6, vtkPrefilteredScatteringPass::PRESET_FAST);
+
+  // Fixed mode: the parameters as set, nothing measured; a preset selects it.
+  {
+    vtkNew<vtkPrefilteredScatteringPass> pass;
+    Check(pass->GetQualityMode() == vtkPrefilteredScatteringPass::QUALITY_ADAPTIVE, "Adaptive by default");
+    pass->SetQualityModeToFixed();
+    pass->SetNumberOfCoefficients(64);
+    pass->ScatteringOnlyOn();
+    ScatteringView v;
+    v.Adaptive = true; // fixed by the test itself
+    if (v.Setup("forest", pass, Width, Height))
+    {
+      v.Render();
+      Check(pass->GetLastFrameQualityLevel() == -1, "no level in Fixed mode");
+      Check(pass->GetLastFrameCoefficients() == 64, "Fixed mode's M");
+      Check(pass->GetLastFrameShadowEdges() == 0.0, "Fixed mode measures nothing");
+    }
+    pass->SetQualityModeToAdaptive();
+    pass->ApplyPreset(vtkPrefilteredScatteringPass::PRESET_FAST);
+    Check(pass->GetQualityMode() == vtkPrefilteredScatteringPass::QUALITY_FIXED, "a preset fixes the quality");
+  }
+  return Failures() != 0;
+}
