@@ -23,7 +23,6 @@
 #include "AdaptiveQuality.h"
 #include "EpipoleDisc.h"
 #include "FourierBasis.h"
-#include "MediumScale.h"
 #include "LinearRectification.h"
 #include "ParallelRectification.h"
 #include "PositionalRectification.h"
@@ -305,7 +304,6 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
     const pss::SceneComplexity scene = this->MeasureScene(frame, rowRays);
     this->EndStage();
     this->LastFrameShadowEdges = scene.ShadowEdges;
-    this->LastFrameOpticalDepth = scene.OpticalDepth;
     const pss::QualityLevel level =
       pss::ChooseQualityLevel(scene, pss::QualityLevel(this->AdaptiveLevel));
     if (int(level) != this->AdaptiveLevel)
@@ -340,11 +338,6 @@ pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(
   const FrameInput& frame, const std::vector<float>& rowRays)
 {
   pss::SceneComplexity scene;
-  const double reach = frame.HasSceneBounds
-    ? std::min(pss::DistanceToFarthestCorner(frame.Camera.Eye, frame.SceneBounds),
-        frame.Camera.LongestRay())
-    : frame.Camera.LongestRay();
-  scene.OpticalDepth = frame.SigmaT * reach;
   if (this->LastFrameLinear && !this->LastFrameParallel)
   {
     scene.AngleToLightAxis =
@@ -992,8 +985,7 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
   {
     os << " (last frame: " << pss::QualityLevelName(pss::QualityLevel(this->AdaptiveLevel))
        << ", M " << this->LastFrameCoefficients << ", shadow edges per row "
-       << this->LastFrameShadowEdges << ", optical depth " << this->LastFrameOpticalDepth
-       << "; the parameters below apply in Fixed mode)";
+       << this->LastFrameShadowEdges << "; the parameters below apply in Fixed mode)";
   }
   os << "\n";
   os << indent << "NumberOfCoefficients: " << this->NumberOfCoefficients << "\n";

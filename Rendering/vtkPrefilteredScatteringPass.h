@@ -76,8 +76,8 @@ public:
    * and 2 run, one of the presets' settings (M, StoragePrecision, ShadowMapSize and
    * Rectification; ApplyPreset) from what the frame contains (pss::ChooseQualityLevel,
    * AdaptiveQuality.h): the depth discontinuities of the rectified shadow map per row,
-   * counted on the GPU, the optical depth of the medium across the view and the light's
-   * angle to it. A few smooth shadows get Fast, a forest Accurate (docs/accuracy.md has where
+   * counted on the GPU and weighted by the medium's transmittance, and the light's angle to
+   * the view. A few smooth shadows get Fast, a forest Accurate (docs/accuracy.md has where
    * each scene lands on the benchmark's Pareto fronts). Fixed uses those four parameters as
    * set; ApplyPreset selects it. The reconstruction parameters (LanczosSigma, DepthOffset,
    * MaximumPieces, RingingSuppression, NumberOfRegions) and the epipole disc apply in both.
@@ -97,11 +97,9 @@ public:
   }
   /// M the last frame used (NumberOfCoefficients, or the adaptive mode's choice).
   vtkGetMacro(LastFrameCoefficients, int);
-  /// The adaptive mode's signals of the last frame: shadow edges per rectified row
-  /// (pss::RowShadowEdges, transmittance-weighted) and the medium's optical depth across the
-  /// view.
+  /// The adaptive mode's signal of the last frame: shadow edges per rectified row
+  /// (pss::RowShadowEdges, transmittance-weighted), measured on the map it rendered first.
   vtkGetMacro(LastFrameShadowEdges, double);
-  vtkGetMacro(LastFrameOpticalDepth, double);
 
   ///@{
   /**
@@ -416,7 +414,6 @@ private:
   int LastFrameCoefficients = 16;
   int LastFrameStoragePrecision = 16;
   double LastFrameShadowEdges = 0.0;
-  double LastFrameOpticalDepth = 0.0;
 };
 
 #endif

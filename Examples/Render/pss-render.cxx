@@ -982,9 +982,9 @@ int main(int argc, char* argv[])
     {
       const char* levels[] = { "fast", "balanced", "accurate" };
       char text[160];
-      std::snprintf(text, sizeof(text), ", adaptive: %s (M %d; %.2f shadow edges per row, optical depth %.2f)",
+      std::snprintf(text, sizeof(text), ", adaptive: %s (M %d; %.2f shadow edges per row)",
         levels[prefiltered->GetLastFrameQualityLevel()], prefiltered->GetLastFrameCoefficients(),
-        prefiltered->GetLastFrameShadowEdges(), prefiltered->GetLastFrameOpticalDepth());
+        prefiltered->GetLastFrameShadowEdges());
       qualityName = text;
     }
     std::printf("wrote %s (%dx%d, %s%s, %s, sigma_t %g per world unit)\n", output.c_str(),

@@ -37,11 +37,6 @@ QualityLevel ChooseQualityLevel(
   QualityLevel level = scene.ShadowEdges > accurate ? QualityLevel::Accurate
     : scene.ShadowEdges > balanced                  ? QualityLevel::Balanced
                                                     : QualityLevel::Fast;
-  if (scene.OpticalDepth > t.ThickOpticalDepth)
-  {
-    // The pieces' floor: M 8 / 16 / 32 measured 0.182 / 0.181 / 0.159 of the shadow signal.
-    return QualityLevel::Fast;
-  }
   if (level == QualityLevel::Fast && scene.AngleToLightAxis < t.NearAxisAngle)
   {
     // The shafts converging on the epipole: Fast 0.38 of the shadow signal, Balanced 0.17.

@@ -6,13 +6,14 @@
  *        time the prefilter runs, from what the frame contains (issue 15, item 4).
  *
  * The mode chooses one of the presets' settings (Fast, Balanced, Accurate; the benchmark
- * measured each on or near its scenes' Pareto fronts) from three signals of the frame:
+ * measured each on or near its scenes' Pareto fronts) from two signals of the frame:
  *  - the shadow edges its rays see (RowShadowEdges): the rectified shadow map's depth
  *    discontinuities per row, counted on the GPU by pssMeasureEdges.comp.glsl, each weighted
  *    by the medium's transmittance from the eye to it. The Fourier series' error sits at the
- *    edges (about 1/M of the depth range around each), so it grows with their number;
- *  - the optical depth of the medium across the view (sigma_t times the longest view ray): in a
- *    thick medium the rays' pieces bound the error and M above 8 measured no gain;
+ *    edges (about 1/M of the depth range around each), so it grows with their number; the
+ *    weight carries the optical depth of the medium (a thick one hides far edges). A rule on
+ *    the optical depth alone (M 8 beyond 3) measured wrong: the forest at sigma_t 0.08
+ *    (optical depth 6.4 across the view) has relative RMSE 0.101 at Fast, 0.077 at Balanced;
  *  - the light's axis near the view: where the shafts converge on the epipole, the presets'
  *    errors are 2 to 4 times those across the view (docs/accuracy.md).
  * The rule (ChooseQualityLevel) and its thresholds were measured on the built-in scenes
@@ -63,9 +64,6 @@ struct SceneComplexity
 {
   /// RowShadowEdges averaged over the rectified map's rows.
   double ShadowEdges = 0.0;
-  /// sigma_t times the longest view ray through the scene (1 for the relative medium's
-  /// default).
-  double OpticalDepth = 0.0;
   /// The smallest angle (radians) between a view ray and the light's axis, either way.
   double AngleToLightAxis = 1.0;
 };
@@ -77,8 +75,6 @@ struct AdaptiveThresholds
   double BalancedEdges = 1.5;
   /// ShadowEdges above which Accurate is chosen.
   double AccurateEdges = 4.0;
-  /// Optical depth above which M 8 suffices (the pieces' floor).
-  double ThickOpticalDepth = 3.0;
   /// Within this angle (radians, 15 deg: Auto's limit for the linear map) of the light's
   /// axis, at least Balanced.
   double NearAxisAngle = 0.2617993877991494;

@@ -7,11 +7,10 @@
 
 namespace
 {
-pss::SceneComplexity Scene(double edges, double opticalDepth = 1.0, double angleDegrees = 40.0)
+pss::SceneComplexity Scene(double edges, double angleDegrees = 40.0)
 {
   pss::SceneComplexity s;
   s.ShadowEdges = edges;
-  s.OpticalDepth = opticalDepth;
   s.AngleToLightAxis = angleDegrees * 3.14159265358979323846 / 180.0;
   return s;
 }
@@ -33,18 +32,11 @@ TEST(AdaptiveQuality, MoreShadowEdgesGetMoreQuality)
   EXPECT_EQ(Choose(Scene(0.0)), pss::QualityLevel::Fast);
 }
 
-TEST(AdaptiveQuality, AThickMediumTakesFast)
-{
-  // M above 8 measured no gain at the pieces' floor (thick-front: 0.182 / 0.181 / 0.159).
-  EXPECT_EQ(Choose(Scene(52.0, 18.0)), pss::QualityLevel::Fast);
-  EXPECT_EQ(Choose(Scene(52.0, 2.9)), pss::QualityLevel::Accurate);
-}
-
 TEST(AdaptiveQuality, TheLightNearTheViewAxisTakesAtLeastBalanced)
 {
-  EXPECT_EQ(Choose(Scene(0.5, 1.0, 3.0)), pss::QualityLevel::Balanced);
-  EXPECT_EQ(Choose(Scene(0.5, 1.0, 16.0)), pss::QualityLevel::Fast);
-  EXPECT_EQ(Choose(Scene(8.0, 1.0, 3.0)), pss::QualityLevel::Accurate);
+  EXPECT_EQ(Choose(Scene(0.5, 3.0)), pss::QualityLevel::Balanced);
+  EXPECT_EQ(Choose(Scene(0.5, 16.0)), pss::QualityLevel::Fast);
+  EXPECT_EQ(Choose(Scene(8.0, 3.0)), pss::QualityLevel::Accurate);
 }
 
 TEST(AdaptiveQuality, HysteresisKeepsALevelNearItsThreshold)

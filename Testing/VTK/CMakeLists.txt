@@ -47,14 +47,19 @@ foreach (case spheres:reprojection:0.002 spheres:linear:0.004 scaffold:reproject
   add_test(NAME Rendering.RectifiedMap.${scene}.${mode}
     COMMAND TestRectifiedShadowMap ${scene} ${mode} ${bound})
 endforeach ()
-# The defaults against ray marching (TestScatteringAccuracy): measured 0.0019, 0.0160, 0.0288,
-# 0.0766 since issue 15's reconstruction (the paper's: 0.0031, 0.0247, 0.0548, 0.0928);
-# bounds about 1.3 times that.
-foreach (scene_bound spheres:0.0025 scaffold:0.021 colonnade:0.038 forest:0.10)
-  string(REPLACE ":" ";" pair ${scene_bound})
-  list(GET pair 0 scene)
-  list(GET pair 1 bound)
-  add_test(NAME Rendering.Accuracy.${scene} COMMAND TestScatteringAccuracy ${scene} ${bound})
+# The Balanced preset (the defaults before the adaptive mode) against ray marching
+# (TestScatteringAccuracy): measured 0.0019, 0.0160, 0.0288, 0.0766 since issue 15's
+# reconstruction (the paper's: 0.0031, 0.0247, 0.0548, 0.0928); and the adaptive default
+# (Fast, Balanced, Accurate, Accurate here): 0.0032, 0.0160, 0.0179, 0.0552. Bounds about 1.3
+# times that.
+foreach (scene_bound spheres:0.0025:0.0042 scaffold:0.021:0.021 colonnade:0.038:0.024
+    forest:0.10:0.072)
+  string(REPLACE ":" ";" parts ${scene_bound})
+  list(GET parts 0 scene)
+  list(GET parts 1 bound)
+  list(GET parts 2 adaptive)
+  add_test(NAME Rendering.Accuracy.${scene}
+    COMMAND TestScatteringAccuracy ${scene} ${bound} --adaptive ${adaptive})
 endforeach ()
 
 # Regression images: baselines under Testing/Data/Baseline, looked at before they were

@@ -1,6 +1,7 @@
 // The adaptive quality mode (issue 15 item 4; AdaptiveQuality.h): its GPU signal against the
 // core's, texel by texel on the read-back rectified map, and the level it chooses for a scene
 // of a few smooth shadows (the spheres: Fast), a forest (Accurate) and a thick medium (Fast),
+// in which a dense forest still gets Accurate,
 // with the settings of that level actually used. Fixed mode uses the parameters and measures
 // nothing.
 #include "pssTestRendering.h"
@@ -57,9 +58,9 @@ void CheckLevel(const std::string& scene, double extinction, int expected)
   }
   v.Render();
   const int level = pass->GetLastFrameQualityLevel();
-  std::printf("%s: level %d (M %d, map %d x %d), %.3f shadow edges per row, optical depth %.2f\n",
-    scene.c_str(), level, pass->GetLastFrameCoefficients(), pass->GetLastShadowMapSize()[0],
-    pass->GetLastShadowMapSize()[1], pass->GetLastFrameShadowEdges(), pass->GetLastFrameOpticalDepth());
+  std::printf("%s, sigma_t %g: level %d (M %d, map %d x %d), %.3f shadow edges per row\n",
+    scene.c_str(), pass->GetEffectiveExtinction(), level, pass->GetLastFrameCoefficients(),
+    pass->GetLastShadowMapSize()[0], pass->GetLastShadowMapSize()[1], pass->GetLastFrameShadowEdges());
   Check(level == expected, ("the level chosen for " + scene).c_str());
   // The level's settings are the ones the frame used.
   const int m[] = { 8, 16, 32 };
@@ -95,8 +96,10 @@ int main()
   CheckLevel("spheres", 0.0, vtkPrefilteredScatteringPass::PRESET_FAST);
   CheckLevel("forest", 0.0, vtkPrefilteredScatteringPass::PRESET_ACCURATE);
   CheckLevel("colonnade", 0.0, vtkPrefilteredScatteringPass::PRESET_ACCURATE);
-  // sigma_t times the longest view ray about 18: the pieces' floor, where M 8 is enough.
+  // A thick medium (sigma_t times the longest view ray about 18) hides the far edges.
   CheckLevel("spheres", 0.6, vtkPrefilteredScatteringPass::PRESET_FAST);
+  // A medium 8 times thicker than the relative default: the forest's edges still count.
+  CheckLevel("forest", 0.08, vtkPrefilteredScatteringPass::PRESET_ACCURATE);
 
   // Fixed mode: the parameters as set, nothing measured; a preset selects it.
   {
