@@ -1,6 +1,7 @@
 # PSS::RenderingScattering: the passes and their GPU code. The GPU-free core (Core/) is a
 # plain library that this module links; it holds every formula.
 set(classes
+  vtkMinMaxScatteringPass
   vtkPrefilteredScatteringPass
   vtkRayMarchedScatteringPass
   vtkScatteringCapturePass
@@ -28,11 +29,14 @@ set(private_sources
 # Shaders live as files (shaders/*.glsl) and are embedded at build time as C strings named
 # after the file (pssPrefilter.comp.glsl -> const char* pssPrefilter).
 set(shaders
+  shaders/pssBuildMinMax.comp.glsl
   shaders/pssCompositeCommon.glsl
+  shaders/pssCompositeMinMax.glsl
   shaders/pssCompositePrefiltered.glsl
   shaders/pssCompositeRayMarched.glsl
   shaders/pssLightPattern.glsl
   shaders/pssMeasureEdges.comp.glsl
+  shaders/pssRectifiedRay.glsl
   shaders/pssPrefilter.comp.glsl
   shaders/pssRectifyReprojection.comp.glsl
   shaders/pssRectifyPositional.comp.glsl

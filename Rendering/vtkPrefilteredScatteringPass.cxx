@@ -34,6 +34,7 @@
 #include "pssLightPattern.h"
 #include "pssMeasureEdges.h"
 #include "pssPrefilter.h"
+#include "pssRectifiedRay.h"
 #include "pssRectifyPositional.h"
 #include "pssRectifyReprojection.h"
 #include "pssShadowFaces.h"
@@ -237,9 +238,8 @@ void vtkPrefilteredScatteringPass::Render(const vtkRenderState* s)
   const pss::gl::Capabilities gl = pss::gl::QueryCapabilities();
   vtkLight* light = vtkScatteringGeometry::FindScatteringLight(s->GetRenderer());
   vtkCamera* camera = s->GetRenderer()->GetActiveCamera();
-  const bool parallelViewOfPositional =
-    light && light->GetPositional() && camera->GetParallelProjection();
-  this->LastFrameRayMarched = !gl.HasComputeShaders() || parallelViewOfPositional;
+  const std::string rayMarchedBecause = light ? this->RayMarchedLight(light, camera) : std::string();
+  this->LastFrameRayMarched = !gl.HasComputeShaders() || !rayMarchedBecause.empty();
   if (!this->LastFrameRayMarched)
   {
     this->Superclass::Render(s);
@@ -254,12 +254,8 @@ void vtkPrefilteredScatteringPass::Render(const vtkRenderState* s)
   }
   else
   {
-    // The rectification around a light's position assumes rays from one eye (Sec. 6.2): the
-    // reference renders a parallel camera's view of these lights, at its cost.
-    this->WarnOnce("the prefiltered method handles positional (spot and point) lights for "
-                   "perspective cameras only: ray marching this parallel view instead "
-                   "(vtkRayMarchedScatteringPass, 256 steps)",
-      "positional");
+    this->WarnOnce(rayMarchedBecause + ": ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
+      "ray marched light");
   }
   if (!this->Fallback)
   {
@@ -269,6 +265,16 @@ void vtkPrefilteredScatteringPass::Render(const vtkRenderState* s)
   this->CopyMediumTo(this->Fallback);
   this->Fallback->Render(s);
   this->AdoptFrameResults(this->Fallback);
+}
+
+std::string vtkPrefilteredScatteringPass::RayMarchedLight(vtkLight* light, vtkCamera* camera) const
+{
+  // The rectification around a light's position assumes rays from one eye (Sec. 6.2): the
+  // reference renders a parallel camera's view of these lights, at its cost.
+  return light->GetPositional() && camera->GetParallelProjection()
+    ? "the prefiltered method handles positional (spot and point) lights for perspective "
+      "cameras only"
+    : "";
 }
 
 void vtkPrefilteredScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
@@ -284,7 +290,7 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
 {
   // Stages 1 and 2 depend on what the frame key holds only: when it did not change, the
   // filtered-basis textures (and the rectification they were made with) are still right.
-  if (frame.Key == this->PrefilterKey && this->GL->FilteredBasis.Width() > 0)
+  if (!this->PrefilterKey.empty() && frame.Key == this->PrefilterKey)
   {
     return true;
   }
@@ -571,8 +577,8 @@ bool vtkPrefilteredScatteringPass::FinishPrefilter(const FrameInput& frame, cons
   }
   this->GL->RowForms->Create2DFromRaw(this->LastShadowMapSize[1], 1, 4, VTK_FLOAT,
     const_cast<float*>(rowRays.data()));
-  this->BeginStage("prefilter");
-  const bool prefiltered = this->Prefilter(frame);
+  this->BeginStage(this->RowStageName());
+  const bool prefiltered = this->ProcessRows(frame);
   this->EndStage();
   if (!prefiltered)
   {
@@ -767,6 +773,12 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
 
 std::string vtkPrefilteredScatteringPass::GetScatteredFractionSource()
 {
+  return "#define PSS_LAYERS " + std::to_string(this->LastFrameCoefficients / 2) + "\n" +
+    this->GetRectifiedRaySource() + pssCompositePrefiltered;
+}
+
+std::string vtkPrefilteredScatteringPass::GetRectifiedRaySource()
+{
   // The epipole disc (EpipoleDisc.h) where the reprojection's light axis comes within its
   // radius of the view; compiled out otherwise, so that it costs nothing off screen.
   this->LastFrameEpipoleDisc = false;
@@ -777,10 +789,9 @@ std::string vtkPrefilteredScatteringPass::GetScatteredFractionSource()
     this->LastFrameEpipoleDisc = pss::EpipoleDiscOnScreen(
       rect.Bounds().MinAngleToLightAxis(), glm::radians(this->EpipoleDiscRadius));
   }
-  return "#define PSS_LAYERS " + std::to_string(this->LastFrameCoefficients / 2) + "\n" +
-    (this->LastFrameEpipoleDisc ? std::string("#define PSS_EPIPOLE_DISC\n") + pssShadowMarch
-                                : std::string()) +
-    pssCompositePrefiltered;
+  return (this->LastFrameEpipoleDisc ? std::string("#define PSS_EPIPOLE_DISC\n") + pssShadowMarch
+                                     : std::string()) +
+    pssRectifiedRay;
 }
 
 void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
@@ -790,7 +801,6 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   this->BasisTextureUnit = this->GetContext()->GetTextureUnitManager()->Allocate();
   this->GL->FilteredBasis.BindSampler(this->GetContext()->GetState(), this->BasisTextureUnit);
   program->SetUniformi("pssFilteredBasis", this->BasisTextureUnit);
-  program->SetUniformi("pssColumns", columns);
   int regionStart[4];
   program->SetUniformi("pssRegions", RegionStartUniform(columns, this->NumberOfRegions, regionStart));
   program->SetUniform1iv("pssRegionStart", 4, regionStart);
@@ -798,14 +808,21 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   program->SetUniformi("pssRingingSuppression", how.RingingSuppression ? 1 : 0);
   program->SetUniformi("pssLanczos", how.Lanczos ? 1 : 0);
   program->SetUniformf("pssDepthOffset", float(how.DepthOffset / this->LastFrameCoefficients));
+  program->SetUniformf("pssPieceDepth", float(how.PieceDepth));
+  program->SetUniformi("pssMaxPieces", how.MaximumPieces);
+  this->SetRectifiedRayUniforms(program, frame);
+}
+
+void vtkPrefilteredScatteringPass::SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame)
+{
+  const int columns = this->LastShadowMapSize[0];
+  program->SetUniformi("pssColumns", columns);
   const int kind = this->LastFramePositional ? 3 : this->LastFrameParallel ? 2 : this->LastFrameLinear ? 1 : 0;
   program->SetUniformi("pssRectificationKind", kind);
   // The rows' reference-ray distances (pssRowForms) and the weights they were made with.
   this->GL->RowForms->Activate();
   program->SetUniformi("pssRowForms", this->GL->RowForms->GetTextureUnit());
   this->RowFormsBound = true;
-  program->SetUniformf("pssPieceDepth", float(how.PieceDepth));
-  program->SetUniformi("pssMaxPieces", how.MaximumPieces);
   program->SetUniformi("pssAngularForms", this->LastFramePositional ? 1 : 0);
   if (this->LastFramePositional)
   {

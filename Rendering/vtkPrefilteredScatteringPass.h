@@ -56,6 +56,8 @@ class StorageBuffer;
 #endif
 
 class vtkRayMarchedScatteringPass;
+class vtkCamera;
+class vtkLight;
 
 class PSSRENDERINGSCATTERING_EXPORT vtkPrefilteredScatteringPass : public vtkScatteringPass
 {
@@ -333,6 +335,22 @@ protected:
   ~vtkPrefilteredScatteringPass() override;
 
   bool PrepareScattering(const vtkRenderState* s, const FrameInput& frame) override;
+  ///@{
+  /**
+   * For a method over the same rectified shadow map (vtkMinMaxScatteringPass): stage 2 on the
+   * map (the prefilter here) and its stage's name; the composite's shared part
+   * (pssRectifiedRay.glsl, with the epipole disc where the frame needs it) and its uniforms
+   * (the rectification, the row forms, the disc); why a light is ray-marched instead (empty:
+   * it is not).
+   */
+  virtual bool ProcessRows(const FrameInput& frame) { return this->Prefilter(frame); }
+  virtual const char* RowStageName() const { return "prefilter"; }
+  std::string GetRectifiedRaySource();
+  void SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame);
+  virtual std::string RayMarchedLight(vtkLight* light, vtkCamera* camera) const;
+  /// The rectified shadow map stage 2 reads (R32F or the linear depth texture).
+  vtkTextureObject* GetRectifiedShadowMap();
+  ///@}
   std::string GetScatteredFractionSource() override;
   void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishComposite() override;
@@ -385,8 +403,6 @@ private:
   static void SetSliceUniforms(vtkShaderProgram* program, const pss::EpipolarFrame& frame,
     const pss::ReprojectionBounds& bounds, double margin);
   bool Prefilter(const FrameInput& frame);
-  /// The rectified shadow map the prefilter reads (R32F or the linear depth texture).
-  vtkTextureObject* GetRectifiedShadowMap();
 
   std::unique_ptr<Resources> GL;
   /// Renders the frames of a GL without compute shaders (LastFrameRayMarched).

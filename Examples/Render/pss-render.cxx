@@ -2,6 +2,7 @@
 // users, the benchmark and external checks drive the passes; `pss-render --help` lists the
 // flags. Every medium and quality flag sets the pass's own parameter (one place for each).
 #include "pssScenes.h"
+#include "vtkMinMaxScatteringPass.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
 #include "vtkScatteringCapturePass.h"
@@ -93,7 +94,11 @@ const char* Usage = R"(usage: pss-render [flags]
   --scene-scale K            the scene in another unit: props, camera and clipping range
                              scaled by K about the origin, in [1e-12, 1e12]
   --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
-  --method prefiltered|raymarch   --coefficients M  --shadow-map WxH  --precision 8|16|32
+  --method prefiltered|minmax|raymarch   minmax: Chen et al. 2011's min-max mipmap march over
+                             the prefiltered method's rectified map (directional lights)
+  --hierarchy-steps          (minmax, with --scattering-only) the image holds each pixel's
+                             hierarchy steps; prints their mean and maximum
+  --coefficients M  --shadow-map WxH  --precision 8|16|32
   --regions N  --steps N (raymarch)  --no-shadows (raymarch: every point lit, the
                              unshadowed closed form)
   --ringing-suppression  --no-ringing-suppression   (prefiltered) Sec. 4.2's, default off
@@ -510,7 +515,7 @@ int main(int argc, char* argv[])
     "--light-attenuation", "--light-texture", "--light-texture-width", "--grid", "--iso", "--volume-shadow-threshold",
     "--epipole-disc", "--epipole-steps", "--depth-offset", "--max-pieces", "--quality" };
   const std::vector<std::string> switches = { "--no-ringing-suppression", "--ringing-suppression", "--no-lanczos", "--scattering-only",
-    "--timing", "--help", "--no-shadows", "--parallel-projection", "--volume" };
+    "--timing", "--help", "--no-shadows", "--parallel-projection", "--volume", "--hierarchy-steps" };
   try
   {
     for (int i = 1; i < argc; ++i)
@@ -685,9 +690,14 @@ int main(int argc, char* argv[])
     // The passes: capture (float) -> scattering -> the scene.
     const std::string method = get("--method", "prefiltered");
     vtkSmartPointer<vtkScatteringPass> scattering;
-    vtkNew<vtkPrefilteredScatteringPass> prefiltered;
+    // The min-max march runs over the prefiltered method's rectified map: the map's flags
+    // apply to both.
+    const bool isMinMax = method == "minmax";
+    vtkSmartPointer<vtkPrefilteredScatteringPass> prefiltered = isMinMax
+      ? vtkSmartPointer<vtkPrefilteredScatteringPass>(vtkSmartPointer<vtkMinMaxScatteringPass>::New())
+      : vtkSmartPointer<vtkPrefilteredScatteringPass>::New();
     vtkNew<vtkRayMarchedScatteringPass> raymarched;
-    if (method == "prefiltered")
+    if (method == "prefiltered" || isMinMax)
     {
       scattering = prefiltered.GetPointer();
     }
@@ -697,7 +707,7 @@ int main(int argc, char* argv[])
     }
     else
     {
-      throw BadFlag("--method " + method + ": expected prefiltered or raymarch");
+      throw BadFlag("--method " + method + ": expected prefiltered, minmax or raymarch");
     }
     // Sets a pass parameter and checks the pass kept it (it clamps or refuses bad values).
     const auto setChecked = [&](const char* f, double value, auto set, auto getBack) {
@@ -744,18 +754,36 @@ int main(int argc, char* argv[])
 
     const bool isPrefiltered = method == "prefiltered";
     for (const char* f :
-      { "--coefficients", "--precision", "--regions", "--no-ringing-suppression", "--rectification",
-        "--rectified-map", "--preset", "--epipole-disc", "--epipole-steps", "--depth-offset",
-        "--ringing-suppression", "--no-lanczos", "--max-pieces", "--quality" })
+      { "--coefficients", "--precision", "--regions", "--no-ringing-suppression", "--preset",
+        "--depth-offset", "--ringing-suppression", "--no-lanczos", "--max-pieces", "--quality" })
     {
       if (has(f) && !isPrefiltered)
       {
         throw BadFlag(std::string(f) + ": only for --method prefiltered");
       }
     }
+    for (const char* f : { "--rectification", "--rectified-map", "--epipole-disc", "--epipole-steps" })
+    {
+      if (has(f) && !isPrefiltered && !isMinMax)
+      {
+        throw BadFlag(std::string(f) + ": only for --method prefiltered or minmax");
+      }
+    }
+    if (has("--hierarchy-steps") && !isMinMax)
+    {
+      throw BadFlag("--hierarchy-steps: only for --method minmax");
+    }
+    if (has("--hierarchy-steps") && !has("--scattering-only"))
+    {
+      throw BadFlag("--hierarchy-steps: needs --scattering-only (the image holds the steps)");
+    }
+    if (isMinMax)
+    {
+      vtkMinMaxScatteringPass::SafeDownCast(prefiltered)->SetHierarchyStepsImage(has("--hierarchy-steps"));
+    }
     for (const char* f : { "--steps", "--no-shadows" })
     {
-      if (has(f) && isPrefiltered)
+      if (has(f) && method != "raymarch")
       {
         throw BadFlag(std::string(f) + ": only for --method raymarch");
       }
@@ -852,9 +880,12 @@ int main(int argc, char* argv[])
       throw BadFlag(std::string("--quality adaptive and ") + fixedBy +
         ": the adaptive mode chooses M, the precision, the map and the rectification itself");
     }
-    prefiltered->SetQualityMode(quality == "adaptive"
-        ? vtkPrefilteredScatteringPass::QUALITY_ADAPTIVE
-        : vtkPrefilteredScatteringPass::QUALITY_FIXED);
+    if (isPrefiltered)
+    {
+      prefiltered->SetQualityMode(quality == "adaptive"
+          ? vtkPrefilteredScatteringPass::QUALITY_ADAPTIVE
+          : vtkPrefilteredScatteringPass::QUALITY_FIXED);
+    }
     if (has("--steps"))
       setChecked("--steps", Integer("--steps", flags["--steps"]),
         [&](double v) { raymarched->SetStepCount(int(v)); }, [&] { return double(raymarched->GetStepCount()); });
@@ -972,11 +1003,25 @@ int main(int argc, char* argv[])
         static_cast<long long>(nonFinite), output.c_str());
       return 3;
     }
-    const std::string methodName = !isPrefiltered ? method
-      : prefiltered->GetLastFrameParallel()         ? "prefiltered, parallel camera"
-      : prefiltered->GetLastFrameLinear()           ? "prefiltered, linear rectification"
-      : prefiltered->GetLastFrameEpipoleDisc()      ? "prefiltered, reprojection, epipole disc"
-                                                    : "prefiltered, reprojection";
+    if (has("--hierarchy-steps"))
+    {
+      double sum = 0.0, most = 0.0;
+      for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
+      {
+        const double steps = pixels->GetComponent(i, 0);
+        sum += steps;
+        most = std::max(most, steps);
+      }
+      std::printf("hierarchy steps per pixel: mean %.2f, max %.0f\n",
+        sum / std::max<vtkIdType>(pixels->GetNumberOfTuples(), 1), most);
+    }
+    const std::string name = isMinMax ? "minmax" : "prefiltered";
+    const std::string methodName = method == "raymarch" ? method
+      : prefiltered->GetLastFrameRayMarched()       ? name + ", ray marched (see the warnings)"
+      : prefiltered->GetLastFrameParallel()         ? name + ", parallel camera"
+      : prefiltered->GetLastFrameLinear()           ? name + ", linear rectification"
+      : prefiltered->GetLastFrameEpipoleDisc()      ? name + ", reprojection, epipole disc"
+                                                    : name + ", reprojection";
     std::string qualityName;
     if (isPrefiltered && prefiltered->GetLastFrameQualityLevel() >= 0)
     {

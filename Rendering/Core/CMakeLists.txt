@@ -7,6 +7,7 @@ set(pss_core_sources
   FourierBasis.cxx
   LightPattern.cxx
   LightShadowProjection.cxx
+  MinMaxHierarchy.cxx
   LinearRectification.cxx
   MediumScale.cxx
   ParallelRectification.cxx
@@ -25,6 +26,7 @@ set(pss_core_headers
   FourierBasis.h
   LightPattern.h
   LightShadowProjection.h
+  MinMaxHierarchy.h
   LinearRectification.h
   MediumScale.h
   ParallelRectification.h

@@ -1,108 +1,14 @@
-// Stage 3 of the prefiltered method (Sec. 4.1, 5): per view ray its rectified row and depth,
-// the ray coefficients a_k (Appendix A), one filtered-basis fetch per region at the first hit
-// (or the region's end), the dot product, ringing suppression and clamp (Sec. 4.2), times the
-// analytic weight of the region (ScatteringOracle EvaluateRay). A parallel camera's ray starts
+// Stage 3 of the prefiltered method (Sec. 4.1, 5), after pssRectifiedRay.glsl: per view ray
+// its rectified row and depth, the ray coefficients a_k (Appendix A), one filtered-basis fetch
+// per region at the first hit (or the region's end), the dot product, ringing suppression and
+// clamp (Sec. 4.2), times the analytic weight of the region (ScatteringOracle EvaluateRay). A parallel camera's ray starts
 // inside its row: a second fetch at its start (ParallelRectification.h). PSS_LAYERS = M/2.
 uniform sampler2DArray pssFilteredBasis;
-uniform vec3 pssFrameE1;
-uniform vec3 pssFrameE2;
-uniform float pssPhiMid;
-uniform float pssPhiRange;
-uniform float pssRMax;
-uniform float pssThetaMax;
-uniform float pssThetaSpan;
-uniform float pssMargin;
-uniform int pssColumns;
 uniform int pssRegions;
 uniform int pssRegionStart[4];
 uniform int pssRingingSuppression;
 uniform int pssLanczos;
 uniform float pssDepthOffset; // FourierBasis OffsetRayDepth: offset / M
-// 0: the reprojection; 1: the linear rectification (Sec. 6.1); 2: the parallel camera's; 3:
-// around a positional light (Sec. 6.2), its slices along pssSliceAxis = (E - P) / D, its
-// columns the angle of a light ray at the light in steps of pssBetaStep.
-// The last two: the matrix from eye-relative world to the rectified map's clip space; the
-// linear one's near and far planes; the parallel one's texel length along every ray.
-uniform int pssRectificationKind;
-uniform mat4 pssRectification;
-uniform float pssNear;
-uniform float pssFar;
-uniform float pssTexelLength;
-uniform vec3 pssSliceAxis;
-uniform float pssBetaStep;
-uniform float pssLightDistance;
-#ifdef PSS_EPIPOLE_DISC
-uniform float pssEpipoleRadius; // radians (vtkPrefilteredScatteringPass EpipoleDiscRadius)
-uniform float pssEpipoleInner;  // where the blend starts: EpipoleDiscInnerFraction of it
-uniform int pssEpipoleSteps;
-#endif
-
-// EpipolarGeometry WrapAngle, to [-pi, pi).
-float pssWrapAngle(float a)
-{
-  return a - 2.0 * pssPi * floor((a + pssPi) / (2.0 * pssPi));
-}
-
-
-// The column of the point at distance t along a ray from the eye, around a positional light
-// (PositionalRectification ToRectified).
-float pssPositionalColumn(vec3 origin, vec3 omega, float t)
-{
-  vec3 q = origin + t * omega - pssLightPosition;
-  float beta = acos(clamp(dot(q, pssSliceAxis) / max(length(q), 1e-30), -1.0, 1.0));
-  return min(beta / pssBetaStep, float(pssColumns));
-}
-
-// A view ray in the rectified map (Rectification ToRectified): its row (normalised), depth z,
-// the columns of its start and of its hit at distance s (in texels), and its texel distances
-// (from column 0; from the eye, where the ray starts at column 0).
-void pssRayInMap(vec3 origin, vec3 omega, float s, out float row, out float z, out float start,
-  out float hit, out vec4 form)
-{
-  float columns = float(pssColumns);
-  start = 0.0;
-  if (pssRectificationKind == 2)
-  {
-    // Affine (ParallelRectification): row and depth at the origin, uniform columns.
-    vec4 c = pssRectification * vec4(origin, 1.0);
-    row = 0.5 * (c.y + 1.0);
-    z = 0.5 * (c.z + 1.0);
-    start = clamp(0.5 * (c.x + 1.0), 0.0, 1.0) * columns;
-    hit = min(start + s / pssTexelLength, columns);
-    form = vec4(0.0, pssTexelLength, 1.0, 0.0);
-    return;
-  }
-  if (pssRectificationKind == 1)
-  {
-    // Row and depth are constant along the ray: read them at distance 1 (LinearRectification).
-    vec4 c = pssRectification * vec4(omega, 1.0);
-    row = 0.5 * (c.y / c.w + 1.0);
-    z = 0.5 * (c.z / c.w + 1.0);
-    float wb = max(c.w, 1e-30); // omega . b, > 0 on the whole frustum
-    // Inverse of LinearRectification DepthAtColumn at w = s wb; the eye's stretch is column 0.
-    hit = clamp((pssFar - pssFar * pssNear / (s * wb)) / (pssFar - pssNear), 0.0, 1.0) * columns;
-    form = vec4(pssFar * pssNear / wb, 0.0, pssFar, -(pssFar - pssNear) / columns);
-    return;
-  }
-  vec3 axis = pssRectificationKind == 3 ? pssSliceAxis : pssLight;
-  float cosTheta = clamp(dot(omega, axis), -1.0, 1.0);
-  float theta = acos(cosTheta);
-  float sinTheta = sqrt(max(1.0 - cosTheta * cosTheta, 0.0));
-  float phi = atan(dot(omega, pssFrameE2), dot(omega, pssFrameE1));
-  row = (pssWrapAngle(phi - pssPhiMid) + 0.5 * pssPhiRange) / pssPhiRange;
-  z = pssMargin + (1.0 - 2.0 * pssMargin) * (pssThetaMax - theta) / pssThetaSpan;
-  if (pssRectificationKind == 3)
-  {
-    // PositionalRectification: the hit's light ray, by its angle beta to the axis at the light.
-    hit = pssPositionalColumn(origin, omega, s);
-    form = vec4(pssLightDistance, pssBetaStep, theta, 0.0);
-    return;
-  }
-  // ReprojectionRectification: r = t sin(theta), uniform in r.
-  float texelLength = sinTheta > 0.0 ? min(pssRMax / (columns * sinTheta), 1e30) : 1e30;
-  hit = min(s / texelLength, columns);
-  form = vec4(0.0, texelLength, 1.0, 0.0);
-}
 
 // Reconstructed (normalised) visibility from the filtered basis at column position u (the
 // prefix up to u sits at texel coordinate u - 0.5, kept inside the region), before
@@ -167,15 +73,6 @@ void pssRayCoefficients(float z, out vec4 a[PSS_LAYERS])
       a[l] *= vec4(sigma.xx, sigma.yy);
     }
   }
-}
-
-// Each row's reference-ray texel distances, the form the prefilter weighted the row with
-// (RGBA32F, rows x 1; pssPrefilter.comp.glsl's pssRowRay). The nearest row's.
-uniform sampler2D pssRowForms;
-vec4 pssRowForm(float row)
-{
-  int rows = textureSize(pssRowForms, 0).x;
-  return texelFetch(pssRowForms, ivec2(clamp(int(row * float(rows)), 0, rows - 1), 0), 0);
 }
 
 // The prefilter's transmittance weights are the row's reference ray's. A ray of the row whose
@@ -393,19 +290,7 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
   }
   pssValue fraction = pssScatteredFraction(origin, omega, s);
 #ifdef PSS_EPIPOLE_DISC
-  // EpipoleDisc.h: near either end of the light's axis the rectification collapses; there
-  // the ray is marched over the light's standard shadow map (pssShadowMarch.glsl), blended
-  // with the prefiltered estimate over the disc's outer quarter (EpipoleMarchWeight). The
-  // prefiltered estimate has one call site: a SIMD rasteriser (llvmpipe) runs a branch's
-  // straight-line code for every lane, and a second, inlined copy inside the branch cost
-  // 35% of the composite everywhere (960x540, the spheres with the light behind: 175 against
-  // 130 ms); the march's loop is skipped where no lane of a group needs it.
-  float angle = atan(length(cross(omega, pssLight)), abs(dot(omega, pssLight)));
-  float w = clamp((pssEpipoleRadius - angle) / (pssEpipoleRadius - pssEpipoleInner), 0.0, 1.0);
-  if (w > 0.0)
-  {
-    fraction = mix(fraction, pssMarchedFraction(origin, omega, s, pssEpipoleSteps, true), w);
-  }
+  fraction = pssEpipoleDisc(origin, omega, s, fraction); // one call site (pssRectifiedRay.glsl)
 #endif
   return pssDirectionalInScattered(omega, fraction);
 }

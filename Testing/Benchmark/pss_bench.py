@@ -69,9 +69,11 @@ class Bench:
             if m:
                 kind, memory = m.group(1), int(m.group(2))
         level = re.search(r"adaptive: (\w+)", result.stdout)
+        steps = re.search(r"hierarchy steps per pixel: mean ([0-9.]+)", result.stdout)
         return {"exr": out, "stages": stages, "timer": kind, "memory": memory,
                 "linear": "linear rectification" in result.stdout,
-                "level": level.group(1) if level else ""}
+                "level": level.group(1) if level else "",
+                "steps": float(steps.group(1)) if steps else float("nan")}
 
     def compare(self, image, reference):
         out = subprocess.run([self.compare_exe, image, reference], capture_output=True, text=True,
@@ -91,12 +93,13 @@ class Bench:
         scattering_ms = stages.get("total", 0.0) - stages.get("scene", 0.0)
         row = {"scene": scene, "size": size, "method": method, "config": label,
                "options": " ".join(options), "rectification": "linear" if r["linear"] else
-               ("reprojection" if method == "prefiltered" else ""),
+               ("reprojection" if method in ("prefiltered", "minmax") else ""),
                "relative_rmse": c["relative_rmse"], "relative_max": c["relative_max"],
                "shadow_relative_rmse": c["rmse"] / signal if signal > 0 else float("nan"),
                "scattering_ms": scattering_ms, "total_ms": stages.get("total", 0.0),
                "timer": r["timer"], "texture_bytes": r["memory"], "adaptive_level": r["level"]}
-        for stage in ("scene", "shadow map", "rectification", "adaptive", "prefilter", "composite"):
+        for stage in ("scene", "shadow map", "rectification", "adaptive", "prefilter",
+                      "min-max mipmap", "composite"):
             row[stage.replace(" ", "_") + "_ms"] = stages.get(stage, 0.0)
         self.rows.append(row)
         self.progress("%s %s %s %-28s %8.1f ms  error %.4f" % (scene, size, method, label,
@@ -116,11 +119,13 @@ def prefiltered_sweep(quick):
         configs.append(("map%d" % n, ["--shadow-map", "%dx%d" % (n, n)]))
     for bits in (8, 32):
         configs.append(("%dbit" % bits, ["--precision", str(bits)]))
+    # The flags below change the reconstruction, not the quality: measured at Balanced's
+    # settings (--quality fixed), like the quality flags above, which imply it.
     for regions in ((3,) if quick else (2, 3)):
-        configs.append(("regions%d" % regions, ["--regions", str(regions)]))
-    configs.append(("ringing-suppression", ["--ringing-suppression"]))
-    configs.append(("paper", ["--ringing-suppression", "--no-lanczos", "--depth-offset", "0",
-                              "--max-pieces", "1", "--epipole-disc", "0"]))
+        configs.append(("regions%d" % regions, ["--quality", "fixed", "--regions", str(regions)]))
+    configs.append(("ringing-suppression", ["--quality", "fixed", "--ringing-suppression"]))
+    configs.append(("paper", ["--quality", "fixed", "--ringing-suppression", "--no-lanczos",
+                              "--depth-offset", "0", "--max-pieces", "1", "--epipole-disc", "0"]))
     for mode in ("linear", "reprojection"):
         configs.append(("rect-" + mode, ["--rectification", mode]))
     if not quick:
@@ -133,8 +138,19 @@ def prefiltered_sweep(quick):
 
 
 def raymarch_sweep(quick):
-    steps = (16, 64, 256, 1024) if quick else (16, 32, 64, 128, 256, 512, 1024, 2048)
+    # Fine enough that "the fastest configuration reaching the error" is not a coarse step.
+    steps = (16, 24, 32, 48, 64, 96, 128, 192, 256, 512) if quick else \
+        (16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 1024, 2048)
     return [("steps%d" % s, ["--steps", str(s)]) for s in steps]
+
+
+def minmax_sweep(quick):
+    """The min-max march (Chen et al. 2011) over the rectified map: its map is its quality."""
+    configs = [("default", [])]
+    for n in ((256, 512, 2048) if quick else (256, 512, 2048, 4096)):
+        configs.append(("map%d" % n, ["--shadow-map", "%dx%d" % (n, n)]))
+    configs.append(("rect-reprojection", ["--rectification", "reprojection"]))
+    return configs
 
 
 def pareto(rows):
@@ -147,21 +163,26 @@ def pareto(rows):
 
 
 def headline(rows, scene, size):
-    """Fastest prefiltered and fastest ray-marched run at least as accurate as the
-    prefiltered default configuration."""
+    """Fastest prefiltered run at least as accurate as the prefiltered default, and the
+    fastest run of each baseline (ray marching; the min-max march) that reaches it too."""
     mine = [r for r in rows if r["scene"] == scene and r["size"] == size and
             not r["config"].startswith("scaling")]
     default = next(r for r in mine if r["method"] == "prefiltered" and r["config"] == "default")
     target = default["relative_rmse"]
-    pre = [r for r in mine if r["method"] == "prefiltered" and r["relative_rmse"] <= target]
-    ray = [r for r in mine if r["method"] == "raymarch" and r["relative_rmse"] <= target]
-    best_pre = min(pre, key=lambda r: r["scattering_ms"])
-    best_ray = min(ray, key=lambda r: r["scattering_ms"]) if ray else None
-    return {"scene": scene, "size": size, "target_error": target,
-            "prefiltered": best_pre["config"], "prefiltered_ms": best_pre["scattering_ms"],
-            "raymarch": best_ray["config"] if best_ray else None,
-            "raymarch_ms": best_ray["scattering_ms"] if best_ray else None,
-            "ratio": best_ray["scattering_ms"] / best_pre["scattering_ms"] if best_ray else None}
+
+    def fastest(method):
+        hits = [r for r in mine if r["method"] == method and r["relative_rmse"] <= target]
+        return min(hits, key=lambda r: r["scattering_ms"]) if hits else None
+
+    best_pre = fastest("prefiltered")
+    out = {"scene": scene, "size": size, "target_error": target,
+           "prefiltered": best_pre["config"], "prefiltered_ms": best_pre["scattering_ms"]}
+    for method in ("raymarch", "minmax"):
+        best = fastest(method)
+        out[method] = best["config"] if best else None
+        out[method + "_ms"] = best["scattering_ms"] if best else None
+        out[method + "_ratio"] = best["scattering_ms"] / best_pre["scattering_ms"] if best else None
+    return out
 
 
 def landing(rows, scene, size):
@@ -211,12 +232,13 @@ def main():
     bench = Bench(args)
     scenes = ("spheres", "forest") if quick else ("spheres", "scaffold", "colonnade", "forest")
     sizes = ("960x540",) if quick else ("960x540", "1920x1080") + (("3840x2160",) if args.full else ())
-    pre, ray = prefiltered_sweep(quick), raymarch_sweep(quick)
+    pre, ray, mm = prefiltered_sweep(quick), raymarch_sweep(quick), minmax_sweep(quick)
     forest_sizes = (250, 1000, 4000) if quick else (250, 1000, 4000, 16000)
     map_sizes = (256, 512, 1024, 2048) if quick else (256, 512, 1024, 2048, 4096)
     screens = ("480x270", "960x540") if quick else ("480x270", "960x540", "1920x1080")
-    bench.total = len(scenes) * len(sizes) * (len(pre) + len(ray)) + \
-        2 * len(forest_sizes) + len(map_sizes) + 2 * len(screens)
+    bench.total = len(scenes) * len(sizes) * (len(pre) + len(ray) + len(mm)) + \
+        3 * len(forest_sizes) + len(map_sizes) + 2 * len(screens)
+    complexity = {}
     convergence, signals = {}, {}
 
     def reference(scene, size):
@@ -247,6 +269,13 @@ def main():
                 bench.measure(scene, size, "prefiltered", options, label, ref, signal)
             for label, options in ray:
                 bench.measure(scene, size, "raymarch", options, label, ref, signal)
+            for label, options in mm:
+                bench.measure(scene, size, "minmax", options, label, ref, signal)
+            # The scene's complexity as the min-max march sees it: hierarchy steps per pixel.
+            r = bench.render(scene, size, "minmax", ["--hierarchy-steps"], "%s-%s-minmax-steps" %
+                             (scene.replace(":", ""), size), frames=0)
+            complexity[(scene, size)] = r["steps"]
+            bench.progress("%s %s: %.1f min-max hierarchy steps per pixel" % (scene, size, r["steps"]))
 
     # Scaling: screen pixels, shadow-map size, depth complexity.
     scaling = {"screen": [], "map": [], "forest": []}
@@ -259,14 +288,18 @@ def main():
                           "scaling-map%d" % n)
         scaling["map"].append((n, r["prefilter_ms"], r["scattering_ms"]))
     for trees in forest_sizes:
-        for method, options in (("prefiltered", []), ("raymarch", ["--steps", "256"])):
+        for method, options in (("prefiltered", []), ("raymarch", ["--steps", "256"]),
+                                ("minmax", [])):
             r = bench.measure("forest:%d" % trees, "960x540", method, options, "scaling")
             scaling["forest"].append((trees, method, r["scattering_ms"], r["composite_ms"]))
+        r = bench.render("forest:%d" % trees, "960x540", "minmax", ["--hierarchy-steps"],
+                         "forest%d-960x540-minmax-steps" % trees, frames=0)
+        complexity[("forest:%d" % trees, "960x540")] = r["steps"]
 
-    write_outputs(args.out, bench, scenes, sizes, convergence, scaling, quick)
+    write_outputs(args.out, bench, scenes, sizes, convergence, scaling, quick, complexity)
 
 
-def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick):
+def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick, complexity):
     rows = bench.rows
     with open(os.path.join(out, "results.csv"), "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
@@ -297,13 +330,18 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick):
               "Per scene: the fastest prefiltered and the fastest ray-marched configuration that "
               "reach the error of the prefiltered default (M 16, map from the screen), scattering "
               "time (frame minus scene rendering).", "",
-              "| scene | size | error | prefiltered | ms | ray marched | ms | ratio |",
-              "|---|---|---|---|---|---|---|---|"]
+              "| scene | size | error | min-max steps/pixel | prefiltered | ms | ray marched | ms | ratio "
+              "| min-max | ms | ratio |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for h in heads:
-        lines.append("| %s | %s | %.4f | %s | %.1f | %s | %s | %s |" % (
-            h["scene"], h["size"], h["target_error"], h["prefiltered"], h["prefiltered_ms"],
-            h["raymarch"] or "not reached", "%.1f" % h["raymarch_ms"] if h["raymarch_ms"] else "-",
-            "%.2fx" % h["ratio"] if h["ratio"] else "-"))
+        cells = []
+        for method in ("raymarch", "minmax"):
+            cells += [h[method] or "not reached",
+                      "%.1f" % h[method + "_ms"] if h[method + "_ms"] else "-",
+                      "%.2fx" % h[method + "_ratio"] if h[method + "_ratio"] else "-"]
+        lines.append("| %s | %s | %.4f | %.1f | %s | %.1f | %s |" % (
+            h["scene"], h["size"], h["target_error"], complexity.get((h["scene"], h["size"]), float("nan")),
+            h["prefiltered"], h["prefiltered_ms"], " | ".join(cells)))
     lines += ["", "## Where the adaptive default lands", "",
               "The default (the adaptive quality mode) picks a preset per scene from the shadow "
               "edges per rectified row, the optical depth and the light's angle (README, "
@@ -315,19 +353,20 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick):
         lines.append("| %s | %s | %s | %.4f | %.1f | %s |" % (
             l["scene"], l["size"], l["level"], l["error"], l["ms"],
             "yes" if l["on_front"] else "no: " + l["beaten_by"]))
-    lines += ["", "The paper reports about 20x against min-max ray marching on a complex scene, "
-              "1.8x on a simple one, and 2.24 ms at 1920x1080 with a 1024² map and M 16 on a 2013 "
-              "GPU (Fig. 7); our baseline is brute-force ray marching, not min-max.", "",
+    lines += ["", "The ratios are the baseline's time over the prefiltered method's. The paper "
+              "reports about 20x against min-max ray marching on a complex scene, 1.8x on a simple "
+              "one, and 2.24 ms at 1920x1080 with a 1024² map and M 16 on a 2013 GPU (Fig. 7).", "",
               "## All configurations", "",
               "| scene | size | method | config | rectification | rel. RMSE | rel. max | / shadow signal "
-              "| scattering ms | shadow map | rectification | prefilter | composite | texture MB |",
+              "| scattering ms | shadow map | rectification | prefilter or min-max mipmap | composite | texture MB |",
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append("| %s | %s | %s | %s | %s | %.4f | %.3f | %.3f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |"
                      % (r["scene"], r["size"], r["method"], r["config"], r["rectification"],
                         r["relative_rmse"], r["relative_max"], r["shadow_relative_rmse"],
                         r["scattering_ms"], r["shadow_map_ms"], r["rectification_ms"],
-                        r["prefilter_ms"], r["composite_ms"], r["texture_bytes"] / 1e6))
+                        r["prefilter_ms"] + r["min-max_mipmap_ms"], r["composite_ms"],
+                        r["texture_bytes"] / 1e6))
     lines += ["", "## Scaling", ""]
     for plot in plots:
         lines.append("![%s](%s)" % (plot, plot))
@@ -336,11 +375,15 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick):
         "", "Map size (spheres 960x540, prefilter ms): " + ", ".join(
         "%d² %.1f" % (n, p) for n, p, _ in scaling["map"]),
         "", "Depth complexity (forest:N, 960x540, scattering ms / composite or march ms): " +
-        ", ".join("%d trees %s %.1f / %.1f" % f for f in scaling["forest"]), ""]
+        ", ".join("%d trees %s %.1f / %.1f" % f for f in scaling["forest"]),
+        "", "Min-max hierarchy steps per pixel: " + ", ".join(
+            "%s %s %.1f" % (k[0], k[1], v) for k, v in sorted(complexity.items())), ""]
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(lines))
     print("\n".join(lines[lines.index("## Headline"):lines.index("## All configurations")]))
-    summary = {"rows": len(rows), "headline": heads, "adaptive": lands, "device": env.get("device"),
+    summary = {"rows": len(rows), "headline": heads, "adaptive": lands,
+               "hierarchy_steps": {"%s %s" % k: v for k, v in complexity.items()},
+               "device": env.get("device"),
                "renderer": env.get("OpenGL renderer string")}
     print("PSS_BENCH_SUMMARY " + json.dumps(summary))
 
@@ -357,7 +400,7 @@ def make_plots(out, rows, scenes, sizes, scaling):
     for scene in scenes:
         for size in sizes:
             fig, ax = plt.subplots(figsize=(6, 4))
-            for method, marker in (("prefiltered", "o"), ("raymarch", "s")):
+            for method, marker in (("prefiltered", "o"), ("raymarch", "s"), ("minmax", "^")):
                 mine = [r for r in rows if r["scene"] == scene and r["size"] == size and
                         r["method"] == method and not r["config"].startswith("scaling")]
                 ax.scatter([r["scattering_ms"] for r in mine], [r["relative_rmse"] for r in mine],
@@ -383,7 +426,7 @@ def make_plots(out, rows, scenes, sizes, scaling):
             plt.close(fig)
             names.append(name)
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
-    for method in ("prefiltered", "raymarch"):
+    for method in ("prefiltered", "raymarch", "minmax"):
         pts = [(int(s.split("x")[0]) * int(s.split("x")[1]), ms) for s, m, ms in scaling["screen"]
                if m == method]
         axes[0].plot([p for p, _ in pts], [ms / p * 1e6 for p, ms in pts], "o-", label=method)

@@ -12,6 +12,7 @@ add_executable(pssCoreTests
   TestLightShadowProjection.cxx
   TestLinearRectification.cxx
   TestMediumScale.cxx
+  TestMinMaxHierarchy.cxx
   TestParallelRectification.cxx
   TestPositionalRectification.cxx
   TestRectificationChoice.cxx

@@ -20,13 +20,13 @@ add_test(NAME Rendering.DemoWritesPNG
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/demo-test.png -P ${CMAKE_CURRENT_SOURCE_DIR}/RunDemo.cmake)
 
 # The passes, rendered (under Xvfb): GPU against the core's oracle and against closed forms.
-foreach (name TestAdaptiveQuality TestClosedForm TestPassRobustness TestPrefilterOracle
-    TestRectificationModes TestRectifiedShadowMap TestScatteringAccuracy)
+foreach (name TestAdaptiveQuality TestClosedForm TestMinMaxScattering TestPassRobustness
+    TestPrefilterOracle TestRectificationModes TestRectifiedShadowMap TestScatteringAccuracy)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
     VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::opengl)
   vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2)
-  if (NOT name MATCHES "TestScatteringAccuracy|TestRectifiedShadowMap")
+  if (NOT name MATCHES "TestScatteringAccuracy|TestRectifiedShadowMap|TestMinMaxScattering")
     add_test(NAME Rendering.${name} COMMAND ${name})
   endif ()
 endforeach ()
@@ -46,6 +46,23 @@ foreach (case spheres:reprojection:0.002 spheres:linear:0.004 scaffold:reproject
   list(GET parts 2 bound)
   add_test(NAME Rendering.RectifiedMap.${scene}.${mode}
     COMMAND TestRectifiedShadowMap ${scene} ${mode} ${bound})
+endforeach ()
+# The min-max march (issue 16) on every built-in scene: its tree and image against the core's
+# and the oracle's over the same map, and ray marching within the map's resolution: measured
+# 0.0013, 0.0035, 0.0269, 0.0659, 0.0019 and 0.0027 (linear), bounds about 1.3 times that.
+foreach (case spheres:0.0017 scaffold:0.0046 colonnade:0.035 forest:0.086 plume:0.0025
+    spheres:0.0035:linear)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 scene)
+  list(GET parts 1 bound)
+  list(LENGTH parts n)
+  set(mode "")
+  set(suffix "")
+  if (n GREATER 2)
+    list(GET parts 2 mode)
+    set(suffix ".${mode}")
+  endif ()
+  add_test(NAME Rendering.MinMax.${scene}${suffix} COMMAND TestMinMaxScattering ${scene} ${bound} ${mode})
 endforeach ()
 # The Balanced preset (the defaults before the adaptive mode) against ray marching
 # (TestScatteringAccuracy): measured 0.0019, 0.0160, 0.0288, 0.0766 since issue 15's

@@ -1,0 +1,92 @@
+/**
+ * @class   vtkMinMaxScatteringPass
+ * @brief   The paper's peer: 1D min-max mipmap ray marching (Chen, Baran, Durand, Jarosz,
+ *          "Real-time volumetric shadows using 1D min-max mipmaps", I3D 2011) over the
+ *          prefiltered method's rectified shadow map.
+ *
+ * Each frame, after its delegate rendered the scene:
+ *  1. the rectified shadow map of vtkPrefilteredScatteringPass (the same stage: Rectification,
+ *     ShadowMapSize, Auto's choice; in a row a view ray keeps one depth);
+ *  2. a compute pass builds, per rectified row (epipolar slice), a binary tree of the minimum
+ *     and maximum blocker depth (pss::BuildMinMaxHierarchy, MinMaxHierarchy.h);
+ *  3. the composite marches each view ray through its row's tree: an interval whose minimum
+ *     lies above the ray's depth is lit and adds its exact weight at once, one whose maximum
+ *     lies at or below it is in shadow, a mixed one is descended (pss::MarchRayMinMax).
+ * The result equals the brute-force march over the same map (the oracle's MarchRay), which
+ * converges to ray marching as the map grows; its cost per pixel grows with the shadow edges
+ * the ray crosses (HierarchyStepsImage shows them), the prefiltered method's stays constant.
+ *
+ * Same medium, lights and physics as the other passes (vtkScatteringPass), and the epipole
+ * disc of the prefiltered pass (EpipoleDiscRadius). The Fourier parameters
+ * (NumberOfCoefficients, StoragePrecision, the reconstruction, QualityMode, presets) do not
+ * apply: the quality is Fixed and the map size is the only quality parameter. Spot and point
+ * lights, and lights with a light texture, are ray-marched (vtkRayMarchedScatteringPass, with
+ * a warning): Chen et al.'s march sums the transmittance weights of whole intervals, which
+ * a light's falloff or pattern along the ray would break.
+ *
+ * @sa vtkPrefilteredScatteringPass vtkRayMarchedScatteringPass
+ */
+#ifndef vtkMinMaxScatteringPass_h
+#define vtkMinMaxScatteringPass_h
+
+#include "pssRenderingScatteringModule.h" // for export macro
+#include "vtkPrefilteredScatteringPass.h"
+
+#include <memory> // for std::unique_ptr
+
+#ifndef __VTK_WRAP__
+namespace pss
+{
+struct MinMaxHierarchy;
+}
+#endif
+
+class PSSRENDERINGSCATTERING_EXPORT vtkMinMaxScatteringPass : public vtkPrefilteredScatteringPass
+{
+public:
+  static vtkMinMaxScatteringPass* New();
+  vtkTypeMacro(vtkMinMaxScatteringPass, vtkPrefilteredScatteringPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Diagnostic: with ScatteringOnly, the image holds each pixel's hierarchy steps (loop
+   * iterations of the march, the same in every channel) instead of its light; the
+   * benchmark's figure of a scene's complexity. Default off.
+   */
+  vtkSetMacro(HierarchyStepsImage, bool);
+  vtkGetMacro(HierarchyStepsImage, bool);
+  vtkBooleanMacro(HierarchyStepsImage, bool);
+  ///@}
+
+  long long GetTextureMemoryBytes() override;
+
+#ifndef __VTK_WRAP__
+  /// For tests, with the context current after a frame: the GPU's tree, read back.
+  bool ReadMinMaxHierarchy(pss::MinMaxHierarchy& out);
+#endif
+
+protected:
+  vtkMinMaxScatteringPass();
+  ~vtkMinMaxScatteringPass() override;
+
+  bool ProcessRows(const FrameInput& frame) override;
+  const char* RowStageName() const override { return "min-max mipmap"; }
+  std::string RayMarchedLight(vtkLight* light, vtkCamera* camera) const override;
+  std::string GetScatteredFractionSource() override;
+  void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
+  void FinishComposite() override;
+  void ReleaseScatteringResources(vtkWindow* w, bool contextCurrent) override;
+  void CopyParametersTo(vtkScatteringPass* other) const override;
+
+  bool HierarchyStepsImage = false;
+
+private:
+  vtkMinMaxScatteringPass(const vtkMinMaxScatteringPass&) = delete;
+  void operator=(const vtkMinMaxScatteringPass&) = delete;
+
+  struct Resources;
+  std::unique_ptr<Resources> MinMax;
+};
+
+#endif
