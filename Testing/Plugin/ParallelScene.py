@@ -80,6 +80,8 @@ view = scene([contour, plane])
 render(view, "wavelet")
 view.ScatteringMethod = 1
 render(view, "wavelet-raymarch")
+view.ScatteringMethod = 2
+render(view, "wavelet-minmax")
 view.ScatteringMethod = 0
 view.ExtinctionMode = 1
 view.Extinction = 0.004

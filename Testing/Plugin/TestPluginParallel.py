@@ -25,6 +25,7 @@ parser.add_argument("--candidate", required=True)
 args = parser.parse_args()
 # case: bounds on the mean, over the brightest tenth and on any pixel, in 8-bit levels.
 CASES = {"wavelet": (1.0, 2.0, 255), "wavelet-raymarch": (1.0, 2.0, 255),
+         "wavelet-minmax": (1.0, 2.0, 255),
          "wavelet-absolute": (1.0, 2.0, 255), "wavelet-scattering-only": (0.1, 0.1, 2),
          "reader": (1.0, 2.0, 255), "reader-vacuum": (1.0, 2.0, 255)}
 

@@ -15,10 +15,15 @@
         <EnumerationDomain name="enum">
           <Entry text="Prefiltered" value="0"/>
           <Entry text="Ray marched (reference)" value="1"/>
+          <Entry text="Min-max mipmap (Chen et al. 2011)" value="2"/>
         </EnumerationDomain>
         <Documentation>
           Prefiltered: the paper's method, constant cost per pixel. Ray marched: a per-pixel
           march with StepCount steps through a standard shadow map, the accuracy reference.
+          Min-max mipmap: the paper's peer, an exact march over the prefiltered method's
+          rectified shadow map that skips lit and shadowed stretches through a min-max tree
+          per epipolar slice; its cost grows with the shadow edges (ShadowMapSize and
+          Rectification apply; spot and point lights and light textures are ray-marched).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ExtinctionMode" command="SetExtinctionMode"

@@ -3,6 +3,7 @@
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkObjectFactory.h"
+#include "vtkMinMaxScatteringPass.h"
 #include "vtkPVSynchronizedRenderer.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
@@ -32,7 +33,7 @@ vtkPVLightScatteringView::~vtkPVLightScatteringView()
 
 void vtkPVLightScatteringView::SetScatteringMethod(int method)
 {
-  method = method == 1 ? 1 : 0;
+  method = method == 1 || method == 2 ? method : 0;
   if (method != this->ScatteringMethod)
   {
     this->ScatteringMethod = method;
@@ -44,15 +45,17 @@ void vtkPVLightScatteringView::SetScatteringMethod(int method)
 vtkScatteringPass* vtkPVLightScatteringView::GetScatteringPass()
 {
   return this->ScatteringMethod == 1 ? static_cast<vtkScatteringPass*>(this->RayMarched)
-                                     : static_cast<vtkScatteringPass*>(this->Prefiltered);
+    : this->ScatteringMethod == 2     ? static_cast<vtkScatteringPass*>(this->MinMax)
+                                      : static_cast<vtkScatteringPass*>(this->Prefiltered);
 }
 
-// The medium: the same on both passes, so that switching the method compares like with like.
+// The medium: the same on every pass, so that switching the method compares like with like.
 #define pssForwardToBoth(Name, Type)                                                            \
   void vtkPVLightScatteringView::Set##Name(Type value)                                          \
   {                                                                                              \
     this->Prefiltered->Set##Name(value);                                                         \
     this->RayMarched->Set##Name(value);                                                          \
+    this->MinMax->Set##Name(value);                                                              \
   }
 pssForwardToBoth(ExtinctionMode, int);
 pssForwardToBoth(OpticalDepth, double);
@@ -67,6 +70,7 @@ void vtkPVLightScatteringView::SetScatteringOnly(int value)
 {
   this->Prefiltered->SetScatteringOnly(value != 0);
   this->RayMarched->SetScatteringOnly(value != 0);
+  this->MinMax->SetScatteringOnly(value != 0);
 }
 
 void vtkPVLightScatteringView::SetNumberOfCoefficients(int value)
@@ -78,6 +82,7 @@ void vtkPVLightScatteringView::SetShadowMapSize(int columns, int rows)
 {
   this->Prefiltered->SetShadowMapSize(columns, rows);
   this->RayMarched->SetShadowMapSize(columns, rows);
+  this->MinMax->SetShadowMapSize(columns, rows);
 }
 
 void vtkPVLightScatteringView::SetStoragePrecision(int value)
@@ -113,16 +118,19 @@ void vtkPVLightScatteringView::SetMaximumPieces(int value)
 void vtkPVLightScatteringView::SetEpipoleDiscRadius(double degrees)
 {
   this->Prefiltered->SetEpipoleDiscRadius(degrees);
+  this->MinMax->SetEpipoleDiscRadius(degrees);
 }
 
 void vtkPVLightScatteringView::SetEpipoleDiscSteps(int steps)
 {
   this->Prefiltered->SetEpipoleDiscSteps(steps);
+  this->MinMax->SetEpipoleDiscSteps(steps);
 }
 
 void vtkPVLightScatteringView::SetRectification(int value)
 {
   this->Prefiltered->SetRectification(value);
+  this->MinMax->SetRectification(value);
 }
 
 void vtkPVLightScatteringView::SetStepCount(int value)
@@ -184,24 +192,28 @@ void vtkPVLightScatteringView::SetLightTextureFileName(const char* fileName)
   }
   this->Prefiltered->SetLightTexture(pattern);
   this->RayMarched->SetLightTexture(pattern);
+  this->MinMax->SetLightTexture(pattern);
 }
 
 void vtkPVLightScatteringView::SetLightTextureWidth(double width)
 {
   this->Prefiltered->SetLightTextureWidth(width);
   this->RayMarched->SetLightTextureWidth(width);
+  this->MinMax->SetLightTextureWidth(width);
 }
 
 void vtkPVLightScatteringView::SetVolumeShadowThreshold(double threshold)
 {
   this->Prefiltered->SetVolumeShadowThreshold(threshold);
   this->RayMarched->SetVolumeShadowThreshold(threshold);
+  this->MinMax->SetVolumeShadowThreshold(threshold);
 }
 
 void vtkPVLightScatteringView::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ScatteringMethod: " << (this->ScatteringMethod ? "ray-marched" : "prefiltered")
+  os << indent << "ScatteringMethod: "
+     << (this->ScatteringMethod == 1 ? "ray-marched" : this->ScatteringMethod == 2 ? "min-max" : "prefiltered")
      << "\n";
   this->GetScatteringPass()->PrintSelf(os, indent.GetNextIndent());
 }

@@ -18,6 +18,7 @@
 
 class vtkImageData;
 class vtkLight;
+class vtkMinMaxScatteringPass;
 class vtkPrefilteredScatteringPass;
 class vtkRayMarchedScatteringPass;
 class vtkScatteringPass;
@@ -102,6 +103,7 @@ private:
 
   vtkNew<vtkPrefilteredScatteringPass> Prefiltered;
   vtkNew<vtkRayMarchedScatteringPass> RayMarched;
+  vtkNew<vtkMinMaxScatteringPass> MinMax;
   vtkNew<vtkLight> Sun;
   vtkNew<vtkImageData> LightTexture;
   int ScatteringMethod = 0;
