@@ -806,7 +806,14 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   program->SetUniform1iv("pssRegionStart", 4, regionStart);
   const pss::Reconstruction how = this->GetReconstruction();
   program->SetUniformi("pssRingingSuppression", how.RingingSuppression ? 1 : 0);
-  program->SetUniformi("pssLanczos", how.Lanczos ? 1 : 0);
+  // The ray coefficients' factors f_k = 2 / c_k, times Lanczos' sigma (pssRayCoefficients).
+  std::vector<float> scale(size_t(this->LastFrameCoefficients));
+  for (int k = 1; k <= this->LastFrameCoefficients; ++k)
+  {
+    const double c = 3.14159265358979323846 * (2 * k - 1);
+    scale[k - 1] = float(2.0 / c * (how.Lanczos ? pss::LanczosSigma(k, this->LastFrameCoefficients) : 1.0));
+  }
+  program->SetUniform1fv("pssCoefficientScale", this->LastFrameCoefficients, scale.data());
   program->SetUniformf("pssDepthOffset", float(how.DepthOffset / this->LastFrameCoefficients));
   program->SetUniformf("pssPieceDepth", float(how.PieceDepth));
   program->SetUniformi("pssMaxPieces", how.MaximumPieces);

@@ -7,7 +7,6 @@ uniform sampler2DArray pssFilteredBasis;
 uniform int pssRegions;
 uniform int pssRegionStart[4];
 uniform int pssRingingSuppression;
-uniform int pssLanczos;
 uniform float pssDepthOffset; // FourierBasis OffsetRayDepth: offset / M
 
 // Reconstructed (normalised) visibility from the filtered basis at column position u (the
@@ -57,21 +56,23 @@ pssValue pssClampVisibility(pssValue v, pssValue bound)
 }
 
 // FourierRayCoefficients of depth z, layer by layer like the basis: constant along a ray.
+// a_k = f_k (cos c_k z, -sin c_k z), f_k = 2 / c_k, times Lanczos' sigma factor where it is on:
+// the pass sets f_k (pssCoefficientScale, FourierBasis LanczosSigma). The angles c_k z =
+// (2k - 1) pi z by the angle-addition recurrence: two sin/cos pairs instead of 2M, each step
+// one complex product (issue 16; its rounding, about k 1e-7, is below fp32 sin's own at
+// arguments up to 127 pi).
+uniform float pssCoefficientScale[2 * PSS_LAYERS];
 void pssRayCoefficients(float z, out vec4 a[PSS_LAYERS])
 {
+  vec2 e = vec2(cos(pssPi * z), sin(pssPi * z));
+  vec2 step = vec2(cos(2.0 * pssPi * z), sin(2.0 * pssPi * z));
   for (int l = 0; l < PSS_LAYERS; ++l)
   {
-    vec2 c = pssLayerFrequencies(l);
-    vec2 cz = c * z;
-    a[l] = vec4(2.0 * cos(cz.x) / c.x, -2.0 * sin(cz.x) / c.x, 2.0 * cos(cz.y) / c.y,
-      -2.0 * sin(cz.y) / c.y);
-    if (pssLanczos != 0)
-    {
-      // FourierBasis LanczosSigma: sinc((2k - 1) / (2M + 1)), 2M + 1 = 4 PSS_LAYERS + 1.
-      vec2 x = c / float(4 * PSS_LAYERS + 1);
-      vec2 sigma = sin(x) / x;
-      a[l] *= vec4(sigma.xx, sigma.yy);
-    }
+    vec2 next = vec2(e.x * step.x - e.y * step.y, e.x * step.y + e.y * step.x);
+    a[l] = vec4(e.x, -e.y, next.x, -next.y) *
+      vec4(pssCoefficientScale[2 * l], pssCoefficientScale[2 * l], pssCoefficientScale[2 * l + 1],
+        pssCoefficientScale[2 * l + 1]);
+    e = vec2(next.x * step.x - next.y * step.y, next.x * step.y + next.y * step.x);
   }
 }
 

@@ -73,10 +73,15 @@ void main()
     patternAverage += (vec4(vec3(pattern), 0.0) - patternAverage) * share;
     imageStore(pssFilteredBasis, ivec3(i, row, pssChannels * PSS_LAYERS), patternAverage);
 #endif
+    // The basis' angles c_k z = (2k - 1) pi z by the angle-addition recurrence, as the
+    // composite's ray coefficients: two sin/cos pairs per texel instead of 2M.
+    vec2 e = vec2(cos(pssPi * z), sin(pssPi * z));
+    vec2 step = vec2(cos(2.0 * pssPi * z), sin(2.0 * pssPi * z));
     for (int l = 0; l < PSS_LAYERS; ++l)
     {
-      vec2 c = pssLayerFrequencies(l) * z;
-      vec4 basis = vec4(sin(c.x), cos(c.x), sin(c.y), cos(c.y));
+      vec2 next = vec2(e.x * step.x - e.y * step.y, e.x * step.y + e.y * step.x);
+      vec4 basis = vec4(e.y, e.x, next.y, next.x);
+      e = vec2(next.x * step.x - next.y * step.y, next.x * step.y + next.y * step.x);
 #ifdef PSS_PATTERNED
       for (int channel = 0; channel < pssChannels; ++channel)
       {

@@ -40,12 +40,9 @@ float pssTexelShare(float tStart, float tPrev, float tCur, float sigmaT)
   return pssSegmentWeight(sigmaT, tPrev - tStart, tCur - tStart) / wholeWeight;
 }
 
-// FourierBasis: the frequencies of filtered-basis layer l, c_k for k = 2l+1 and 2l+2
-// (Appendix A, c_k = pi (2k - 1)). Layer l stores (sin c1 z, cos c1 z, sin c2 z, cos c2 z).
-vec2 pssLayerFrequencies(int l)
-{
-  return pssPi * vec2(float(4 * l + 1), float(4 * l + 3));
-}
+// FourierBasis: filtered-basis layer l holds the frequencies c_k = pi (2k - 1) for k = 2l + 1
+// and 2l + 2 (Appendix A) as (sin c1 z, cos c1 z, sin c2 z, cos c2 z); the prefilter and the
+// composite step through the c_k z by the angle-addition recurrence from pi z and 2 pi z.
 
 // Rectification TexelDistanceForm, the distance from the ray's start at texel boundary u:
 // projective, t(u) = (x + y u) / (z + w u) (the reprojection's uniform steps, the linear
