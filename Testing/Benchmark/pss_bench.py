@@ -237,7 +237,7 @@ def main():
     map_sizes = (256, 512, 1024, 2048) if quick else (256, 512, 1024, 2048, 4096)
     screens = ("480x270", "960x540") if quick else ("480x270", "960x540", "1920x1080")
     bench.total = len(scenes) * len(sizes) * (len(pre) + len(ray) + len(mm)) + \
-        3 * len(forest_sizes) + len(map_sizes) + 2 * len(screens)
+        3 * len(forest_sizes) + len(map_sizes) + 3 * len(screens)
     complexity = {}
     convergence, signals = {}, {}
 
@@ -280,7 +280,8 @@ def main():
     # Scaling: screen pixels, shadow-map size, depth complexity.
     scaling = {"screen": [], "map": [], "forest": []}
     for screen in screens:
-        for method, options in (("prefiltered", []), ("raymarch", ["--steps", "256"])):
+        for method, options in (("prefiltered", []), ("raymarch", ["--steps", "256"]),
+                                ("minmax", [])):
             r = bench.measure("spheres", screen, method, options, "scaling")
             scaling["screen"].append((screen, method, r["scattering_ms"]))
     for n in map_sizes:
@@ -327,9 +328,10 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick, comple
         lines.append("| %s | %s | %d | %d² | %.4f%% |" % (scene, size, c["steps"], c["map"],
                                                         100 * c["doubled_change"]))
     lines += ["", "## Headline", "",
-              "Per scene: the fastest prefiltered and the fastest ray-marched configuration that "
-              "reach the error of the prefiltered default (M 16, map from the screen), scattering "
-              "time (frame minus scene rendering).", "",
+              "Per scene: the fastest prefiltered configuration, the fastest ray-marched one and "
+              "the fastest min-max march that reach the error of the prefiltered default (the "
+              "adaptive quality mode), scattering time (frame minus scene rendering); min-max "
+              "steps per pixel: the scene's complexity as the min-max march sees it.", "",
               "| scene | size | error | min-max steps/pixel | prefiltered | ms | ray marched | ms | ratio "
               "| min-max | ms | ratio |",
               "|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -344,7 +346,7 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick, comple
             h["prefiltered"], h["prefiltered_ms"], " | ".join(cells)))
     lines += ["", "## Where the adaptive default lands", "",
               "The default (the adaptive quality mode) picks a preset per scene from the shadow "
-              "edges per rectified row, the optical depth and the light's angle (README, "
+              "edges per rectified row and the light's angle (README, "
               "\"Quality\"). On the front: no configuration of either method is both faster "
               "and more accurate.", "",
               "| scene | size | level chosen | rel. RMSE | scattering ms | on the Pareto front |",
@@ -410,7 +412,7 @@ def make_plots(out, rows, scenes, sizes, scaling):
                 for r in mine:
                     ax.annotate(r["config"], (r["scattering_ms"], r["relative_rmse"]), fontsize=6)
                 default = [r for r in mine if r["config"] == "default"]
-                if default:
+                if default and method == "prefiltered":
                     ax.scatter([default[0]["scattering_ms"]], [default[0]["relative_rmse"]],
                                marker="*", s=160, color="red", zorder=5,
                                label="default: adaptive (%s)" % default[0]["adaptive_level"])
