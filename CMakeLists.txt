@@ -19,6 +19,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
 
 option(PSS_WITH_PARAVIEW "Build against ParaView 5.11's VTK (and the ParaView plugin)" OFF)
 option(BUILD_TESTING "Build the tests" ON)
+# The Python package needs a VTK wrapped for Python (Debian's is; the OSMesa VTK of the
+# vtk9.1-osmesa configuration is not, issue 17).
+option(PSS_WITH_PYTHON "Wrap the modules for Python (VTK 9.1 only)" ON)
 include(CTest)
 
 find_package(glm REQUIRED)
@@ -28,7 +31,7 @@ add_subdirectory(Rendering/Core)
 
 # The VTK modules the project uses (the modules' vtk.module files, the examples, the tests).
 set(pss_vtk_components
-  CommonCore CommonDataModel CommonExecutionModel CommonMath
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeometry FiltersSources
   IOGeometry IOImage IOLegacy IOPLY IOXML ParallelCore
   CommonComputationalGeometry ImagingCore RenderingCore RenderingOpenGL2
@@ -86,7 +89,10 @@ vtk_module_build(
 
 # Python: a package "prefilteredscattering" of our wrapped modules, against Debian's VTK 9.1
 # and python3-vtk9 (in ParaView the plugin's classes are reached through proxies instead).
-if (NOT PSS_WITH_PARAVIEW)
+if (NOT PSS_WITH_PARAVIEW AND NOT PSS_WITH_PYTHON)
+  # The tests' scripts (the accuracy study, the CLI's checks) need the interpreter alone.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+elseif (NOT PSS_WITH_PARAVIEW)
   find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
   vtk_module_python_default_destination(pss_python_destination)
   vtk_module_wrap_python(

@@ -24,12 +24,15 @@ foreach (name TestAdaptiveQuality TestClosedForm TestMinMaxScattering TestPassRo
     TestPrefilterOracle TestRectificationModes TestRectifiedShadowMap TestScatteringAccuracy)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
-    VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::opengl)
+    VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::CommonMath
+    VTK::opengl)
   vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2)
   if (NOT name MATCHES "TestScatteringAccuracy|TestRectifiedShadowMap|TestMinMaxScattering")
     add_test(NAME Rendering.${name} COMMAND ${name})
   endif ()
 endforeach ()
+# vtkCubeSource (issue 17: an install tree's one include folder hid the missing module).
+target_link_libraries(TestRectificationModes PRIVATE VTK::FiltersSources)
 # Bounds on the relative RMSE of the default configuration (M 16) against ray marching, per
 # scene: about 1.3 times what was measured (docs/decisions.md). Thin, many occluders carry the
 # most high-frequency visibility along the rays, which M = 16 frequencies smooth.
@@ -83,7 +86,8 @@ endforeach ()
 # committed; the image of a failed (or baseline-less) run goes to the build's Testing/Temporary.
 add_executable(TestScatteringRegression TestScatteringRegression.cxx)
 target_link_libraries(TestScatteringRegression PRIVATE pssScenes PSS::RenderingScattering
-  PSS::FiltersScattering VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore)
+  PSS::FiltersScattering VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
+  VTK::CommonDataModel)
 vtk_module_autoinit(TARGETS TestScatteringRegression MODULES VTK::RenderingOpenGL2)
 target_compile_definitions(TestScatteringRegression PRIVATE
   PSS_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
@@ -127,7 +131,7 @@ endforeach ()
 add_executable(TestExtremeFrames TestExtremeFrames.cxx)
 target_link_libraries(TestExtremeFrames PRIVATE pssScenes PSS::RenderingScattering
   PSS::FiltersScattering VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
-  VTK::CommonDataModel VTK::opengl)
+  VTK::CommonDataModel VTK::CommonMath VTK::opengl)
 vtk_module_autoinit(TARGETS TestExtremeFrames MODULES VTK::RenderingOpenGL2)
 foreach (case default extinction-0 extinction-1e-9 extinction-opaque albedo-0 albedo-1
     anisotropy-backward anisotropy-forward scale-1e-06 scale-0.001 scale-1000 scale-1e+06
@@ -148,7 +152,8 @@ set_tests_properties(Rendering.Extremes.no-compute-shaders PROPERTIES
 # 1,000 frames in one process: no GL error, no leak of GL objects or memory (TestSoak.cxx).
 add_executable(TestSoak TestSoak.cxx)
 target_link_libraries(TestSoak PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
-  VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::opengl)
+  VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::CommonMath
+  VTK::opengl)
 vtk_module_autoinit(TARGETS TestSoak MODULES VTK::RenderingOpenGL2)
 add_test(NAME Rendering.Soak COMMAND TestSoak 1000)
 
@@ -158,7 +163,7 @@ add_test(NAME Rendering.Soak COMMAND TestSoak 1000)
 add_executable(TestPositionalLights TestPositionalLights.cxx)
 target_link_libraries(TestPositionalLights PRIVATE pssScenes PSS::RenderingScattering
   PSS::FiltersScattering VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
-  VTK::CommonDataModel VTK::opengl)
+  VTK::CommonDataModel VTK::CommonMath VTK::opengl)
 vtk_module_autoinit(TARGETS TestPositionalLights MODULES VTK::RenderingOpenGL2)
 # Ray marching against the core, measured 0.0069 (a 30-degree spot: its hard cone edge is
 # first order for the midpoint rule), 0.00019 (an 80-degree spot), 0.00004 (a point light);
@@ -183,7 +188,7 @@ endforeach ()
 add_executable(TestLightPatterns TestLightPatterns.cxx)
 target_link_libraries(TestLightPatterns PRIVATE pssScenes PSS::RenderingScattering
   PSS::FiltersScattering VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
-  VTK::CommonDataModel VTK::FiltersSources VTK::opengl)
+  VTK::CommonDataModel VTK::CommonMath VTK::FiltersSources VTK::opengl)
 vtk_module_autoinit(TARGETS TestLightPatterns MODULES VTK::RenderingOpenGL2)
 foreach (case directional:0.017:0.019 spot:0.015:0.063)
   string(REPLACE ":" ";" parts ${case})
@@ -199,7 +204,7 @@ endforeach ()
 add_executable(TestSeveralLights TestSeveralLights.cxx)
 target_link_libraries(TestSeveralLights PRIVATE pssScenes PSS::RenderingScattering
   PSS::FiltersScattering VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
-  VTK::CommonDataModel VTK::opengl)
+  VTK::CommonDataModel VTK::CommonMath VTK::opengl)
 vtk_module_autoinit(TARGETS TestSeveralLights MODULES VTK::RenderingOpenGL2)
 add_test(NAME Rendering.SeveralLights COMMAND TestSeveralLights)
 
@@ -209,7 +214,8 @@ add_executable(TestUserScenes TestUserScenes.cxx)
 target_link_libraries(TestUserScenes PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
   VTK::CommonComputationalGeometry VTK::FiltersSources VTK::ImagingCore VTK::IOImage
   VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::RenderingCore
-  VTK::RenderingFreeType VTK::CommonCore VTK::opengl)
+  VTK::RenderingFreeType VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::CommonTransforms
+  VTK::opengl)
 vtk_module_autoinit(TARGETS TestUserScenes
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingFreeType)
 foreach (case scale volume translucent viewports tiles)
@@ -235,7 +241,7 @@ add_test(NAME Data.PlumeGenerator
 add_executable(TestVolumeShadows TestVolumeShadows.cxx)
 target_link_libraries(TestVolumeShadows PRIVATE pssScenes PSS::RenderingScattering
   PSS::FiltersScattering PSS::IOOpenVDB VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
-  VTK::CommonDataModel VTK::opengl)
+  VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath VTK::opengl)
 vtk_module_autoinit(TARGETS TestVolumeShadows MODULES VTK::RenderingOpenGL2)
 # Measured 0.0009 and 0.0025 of the shadow signal: the caster is the isosurface's surface (the
 # transfer function crosses 1/2 at the iso); the small rest is not analysed further.

@@ -2,7 +2,7 @@
 // and the light moving every frame (so that every stage runs every frame), the window
 // resized every 50 frames, ReleaseGraphicsResources every 250, and a second window with the
 // ray-marched pass rendered every 5th frame. Asserts: no GL error, no VTK error or warning,
-// finite images, and, after a warm-up of 400 frames, GL objects and resident memory flat:
+// finite images, and, after a warm-up of 425 frames, GL objects and resident memory flat:
 // no more live GL objects in either context at the end than after the warm-up, and resident
 // memory within 16 MB of it. The warm-up is that long because VTK's vtkOpenGLPolyDataMapper
 // creates a pair of timer queries per mapper after some 50 renders of it (measured: 68 for
@@ -60,7 +60,11 @@ int LiveGLObjects(vtkRenderWindow* window)
 int main(int argc, char* argv[])
 {
   const int frames = argc > 1 ? std::atoi(argv[1]) : 1000;
-  const int warmUp = std::min(400, frames / 2);
+  // Sampled mid-way between two resizes (every 50 frames), as the last frame is: under OSMesa
+  // (vtkOSOpenGLRenderWindow) 10 objects of the window are gone for 1 to 8 frames after each
+  // resize and then back (measured frame by frame: 64 live objects there, 74 otherwise; flat
+  // over 1,000 frames), which a sample on the resize frame itself took for a leak.
+  const int warmUp = std::min(425, frames / 2);
   vtkNew<EventCounter> events;
 
   vtkNew<vtkPrefilteredScatteringPass> pass;
