@@ -93,8 +93,9 @@
         </EnumerationDomain>
         <Documentation>The quality of the prefiltered method. Adaptive (the default) chooses
           Fast, Balanced or Accurate each time the light, the camera or the data change, from
-          what the view contains: the shadow edges of the rectified shadow map, the medium's
-          optical depth and the light's angle to the view (README, "Quality"). Fast (M 8,
+          what the view contains: the shadow edges of the rectified shadow map, weighted by
+          the medium's transmittance, and the light's angle to the view (README, "Quality that
+          follows the scene"). Fast (M 8,
           8 bit, 256x256 map), Balanced (M 16) and Accurate (M 32, the reprojection, twice the
           columns) are the benchmark's presets; choosing one overrides NumberOfCoefficients,
           StoragePrecision, ShadowMapSize and Rectification. Custom uses those properties as
