@@ -3,7 +3,6 @@
 #include "vtkScatteringGL.h"
 
 #include "vtkCamera.h"
-#include "vtkInformation.h"
 #include "vtkLight.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -47,8 +46,7 @@ std::string vtkMinMaxScatteringPass::RayMarchedLight(vtkLight* light, vtkCamera*
     return "the min-max pass handles directional lights only (a spot's or point light's "
            "falloff varies along each interval it sums)";
   }
-  vtkInformation* info = light->GetInformation();
-  if ((info && info->Has(LIGHT_TEXTURE())) || this->LightTexture)
+  if (this->LightTextureOf(light))
   {
     return "the min-max pass does not project light textures (the pattern varies along each "
            "interval it sums)";
@@ -75,8 +73,7 @@ bool vtkMinMaxScatteringPass::ProcessRows(const FrameInput&)
   gl.Rows = rows;
   std::string log;
   const std::string source = std::string("#version 430\n") + pssBuildMinMax;
-  if (!(gl.BuildProgram.IsBuilt() && gl.BuildProgram.Source() == source) &&
-    !gl.BuildProgram.Build(source, log))
+  if (!gl.BuildProgram.Ready(source, log))
   {
     vtkErrorMacro("could not build the min-max mipmap compute shader:\n" << log);
     return false;

@@ -85,12 +85,6 @@ int RegionStartUniform(int columns, int regions, int out[4])
   std::copy(starts.begin(), starts.end(), out);
   return int(starts.size()) - 1;
 }
-
-/// Builds (or keeps) a compute program from its source; errors go to @p log.
-bool Ready(pss::gl::ComputeProgram& program, const std::string& source, std::string& log)
-{
-  return (program.IsBuilt() && program.Source() == source) || program.Build(source, log);
-}
 }
 
 vtkPrefilteredScatteringPass::vtkPrefilteredScatteringPass()
@@ -362,13 +356,12 @@ pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(
   std::string error;
   const std::string source =
     std::string("#version 430\n") + pssScatteringCommon + pssMeasureEdges;
-  if (!Ready(gl.MeasureEdgesProgram, source, error))
+  if (!gl.MeasureEdgesProgram.Ready(source, error))
   {
     vtkErrorMacro("could not build the adaptive quality's measuring shader:\n" << error);
     return scene;
   }
   std::vector<float> edges(size_t(rows), 0.0f);
-  gl.RowRays.Upload(rowRays);
   gl.RowEdges.Upload(edges);
   pss::gl::ComputeProgram& p = gl.MeasureEdgesProgram;
   p.Use(this->GetContext());
@@ -547,12 +540,12 @@ std::vector<float> vtkPrefilteredScatteringPass::MakeRowForms(
       rowRays[4 * row + k] = float(value);
     }
   }
+  this->GL->RowRays.Upload(rowRays); // read by the measurement and the prefilter
   return rowRays;
 }
 
 bool vtkPrefilteredScatteringPass::FinishPrefilter(const FrameInput& frame, const std::vector<float>& rowRays)
 {
-  this->GL->RowRays.Upload(rowRays);
   if (frame.Light.HasPattern())
   {
     // Each texel's light ray through its reference ray's point (pssPrefilter.comp.glsl).
@@ -598,7 +591,7 @@ bool vtkPrefilteredScatteringPass::RectifyPositional(const FrameInput& frame)
   std::string log;
   const std::string source = std::string("#version 430\n") + pssScatteringCommon + pssShadowFaces +
     pssRectifyPositional;
-  if (!Ready(gl.RectifyPositionalProgram, source, log))
+  if (!gl.RectifyPositionalProgram.Ready(source, log))
   {
     vtkErrorMacro("could not build the positional rectification compute shader:\n" << log);
     return false;
@@ -670,7 +663,7 @@ bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame)
   std::string log;
   const std::string source =
     std::string("#version 430\n") + pssScatteringCommon + pssRectifyReprojection;
-  if (!Ready(gl.RectifyProgram, source, log))
+  if (!gl.RectifyProgram.Ready(source, log))
   {
     vtkErrorMacro("could not build the rectification compute shader:\n" << log);
     return false;
@@ -730,7 +723,7 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
     "\n#define PSS_IMAGE_FORMAT " + pss::gl::FilteredBasisImageFormat(this->LastFrameStoragePrecision) +
     "\n" + pss::gl::LightPatternTexture::Define(frame.Light) + pssScatteringCommon +
     pssLightPattern + pssPrefilter;
-  if (!Ready(gl.PrefilterProgram, source, error))
+  if (!gl.PrefilterProgram.Ready(source, error))
   {
     vtkErrorMacro("could not build the prefilter compute shader:\n" << error);
     return false;

@@ -396,9 +396,10 @@ private:
   bool Rectify(const FrameInput& frame);
   bool RectifyPositional(const FrameInput& frame);
   void AllocateRectifiedShadowMap(int columns, int rows);
-  /// Each row's reference-ray texel distances (RowForms), as the prefilter's buffer.
+  /// Each row's reference-ray texel distances (RowForms), as the prefilter's buffer, uploaded
+  /// to it (RowRays).
   std::vector<float> MakeRowForms(const pss::Rectification& rect, int columns, int rows);
-  /// Uploads the row forms and runs stage 2.
+  /// Makes the row forms' texture and runs stage 2.
   bool FinishPrefilter(const FrameInput& frame, const std::vector<float>& rowRays);
   static void SetSliceUniforms(vtkShaderProgram* program, const pss::EpipolarFrame& frame,
     const pss::ReprojectionBounds& bounds, double margin);

@@ -51,6 +51,11 @@ public:
 
   /// Compiles and links @p source; on failure returns false with the driver's log in @p log.
   bool Build(const std::string& source, std::string& log);
+  /// Built from @p source: kept if it already is, built (again) otherwise.
+  bool Ready(const std::string& source, std::string& log)
+  {
+    return (this->IsBuilt() && this->BuiltSource == source) || this->Build(source, log);
+  }
   bool IsBuilt() const { return this->Handle != 0; }
   /// The source it was built from (to rebuild only when it changes).
   const std::string& Source() const { return this->BuiltSource; }

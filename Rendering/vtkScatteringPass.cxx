@@ -411,13 +411,17 @@ bool vtkScatteringPass::MakeFrameInput(
   return true;
 }
 
-void vtkScatteringPass::AttachLightPattern(vtkLight* light, FrameInput& frame)
+vtkImageData* vtkScatteringPass::LightTextureOf(vtkLight* light) const
 {
   vtkInformation* info = light->GetInformation();
-  vtkImageData* image = info && info->Has(LIGHT_TEXTURE())
-    ? vtkImageData::SafeDownCast(info->Get(LIGHT_TEXTURE()))
-    : !this->AdditionalLight ? this->LightTexture
-                             : nullptr;
+  return info && info->Has(LIGHT_TEXTURE()) ? vtkImageData::SafeDownCast(info->Get(LIGHT_TEXTURE()))
+    : !this->AdditionalLight                ? this->LightTexture
+                                            : nullptr;
+}
+
+void vtkScatteringPass::AttachLightPattern(vtkLight* light, FrameInput& frame)
+{
+  vtkImageData* image = this->LightTextureOf(light);
   if (!image)
   {
     return;

@@ -365,6 +365,9 @@ protected:
    * repeated until a parameter of the pass changes.
    */
   void WarnOnce(const std::string& message, const char* key = nullptr);
+  /// The light texture @p light projects: its LIGHT_TEXTURE, else the pass's LightTexture
+  /// for the first light (not for a further light's pass), else none.
+  vtkImageData* LightTextureOf(vtkLight* light) const;
   /// @p size, or the largest texture this OpenGL makes if that is smaller (with a warning
   /// naming @p what).
   int ClampTextureSize(const char* what, int size, const FrameInput& frame);

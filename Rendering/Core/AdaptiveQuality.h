@@ -103,7 +103,7 @@ double RowShadowEdges(const float* depth, int columns, double sigmaT, Distance d
   {
     const double a = depth[i - 1] >= 1.0f ? 1.0 : depth[i - 1];
     const double b = depth[i] >= 1.0f ? 1.0 : depth[i];
-    if (a - b > ShadowEdgeDepthStep || b - a > ShadowEdgeDepthStep)
+    if (std::abs(a - b) > ShadowEdgeDepthStep)
     {
       edges += std::exp(-sigmaT * distance(i));
     }

@@ -186,9 +186,9 @@ def headline(rows, scene, size):
 
 
 def landing(rows, scene, size):
-    """Where the default (the adaptive mode) lands against every other configuration, both
-    methods: on the Pareto front when none is both faster and more accurate; otherwise how
-    far from it (the front's error at the default's time, by its nearest faster point)."""
+    """Where the default (the adaptive mode) lands against every other configuration of
+    every method: on the Pareto front when none is both faster and more accurate; otherwise
+    the most accurate of those that beat it."""
     mine = [r for r in rows if r["scene"] == scene and r["size"] == size and
             not r["config"].startswith("scaling")]
     default = next(r for r in mine if r["method"] == "prefiltered" and r["config"] == "default")
