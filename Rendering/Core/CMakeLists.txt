@@ -3,6 +3,7 @@
 set(pss_core_sources
   EpipolarGeometry.cxx
   AdaptiveQuality.cxx
+  DepthAwareUpsampling.cxx
   EpipoleDisc.cxx
   FourierBasis.cxx
   LightPattern.cxx
@@ -22,6 +23,7 @@ set(pss_core_sources
 set(pss_core_headers
   EpipolarGeometry.h
   AdaptiveQuality.h
+  DepthAwareUpsampling.h
   EpipoleDisc.h
   FourierBasis.h
   LightPattern.h

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(pssCoreTests
   AnalyticScene.cxx
   TestAdaptiveQuality.cxx
+  TestDepthAwareUpsampling.cxx
   TestEpipolarGeometry.cxx
   TestEpipoleDisc.cxx
   TestExtremes.cxx

@@ -1,0 +1,47 @@
+#include "DepthAwareUpsampling.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pss
+{
+
+namespace
+{
+// One axis: the texel at or before the pixel and the next, and the weight of the next.
+void AxisTaps(int p, int factor, int lowSize, int taps[2], double& f)
+{
+  // Texel q's sample sits at pixel q f + f/2: the pixel is at texel coordinate (p - f/2) / f.
+  const double u = double(p - factor / 2) / factor;
+  const int q = int(std::floor(u));
+  f = u - q;
+  taps[0] = std::clamp(q, 0, lowSize - 1);
+  taps[1] = std::clamp(q + 1, 0, lowSize - 1);
+}
+}
+
+UpsamplingTaps UpsamplingTapsOf(int x, int y, int factor, int lowWidth, int lowHeight)
+{
+  UpsamplingTaps t;
+  AxisTaps(x, factor, lowWidth, t.X, t.Fx);
+  AxisTaps(y, factor, lowHeight, t.Y, t.Fy);
+  return t;
+}
+
+bool NeedsFullEvaluation(double sigmaT, double s, const UpsamplingTaps& taps, const double tapS[4])
+{
+  for (int j = 0; j < 2; ++j)
+  {
+    for (int i = 0; i < 2; ++i)
+    {
+      if (taps.Weight(i, j) > 0.0 &&
+        sigmaT * std::abs(tapS[i + 2 * j] - s) > UpsamplingOpticalDepthTolerance)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+} // namespace pss
