@@ -19,11 +19,13 @@ set(private_headers
   vtkScatteringFrameInput.h
   vtkScatteringGL.h
   vtkScatteringLightPattern.h
+  vtkScatteringUpsampling.h
   vtkScatteringParallel.h)
 set(private_sources
   vtkScatteringDelegateTarget.cxx
   vtkScatteringGL.cxx
   vtkScatteringLightPattern.cxx
+  vtkScatteringUpsampling.cxx
   vtkScatteringParallel.cxx)
 
 # Shaders live as files (shaders/*.glsl) and are embedded at build time as C strings named
@@ -34,6 +36,7 @@ set(shaders
   shaders/pssCompositeMinMax.glsl
   shaders/pssCompositePrefiltered.glsl
   shaders/pssCompositeRayMarched.glsl
+  shaders/pssFindSilhouettes.comp.glsl
   shaders/pssLightPattern.glsl
   shaders/pssMeasureEdges.comp.glsl
   shaders/pssRectifiedRay.glsl
@@ -43,7 +46,8 @@ set(shaders
   shaders/pssScatteringCommon.glsl
   shaders/pssSceneLight.glsl
   shaders/pssShadowMarch.glsl
-  shaders/pssShadowFaces.glsl)
+  shaders/pssShadowFaces.glsl
+  shaders/pssViewRay.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS shaders)

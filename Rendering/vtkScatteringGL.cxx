@@ -111,6 +111,11 @@ void ComputeProgram::SetInts(const char* name, int count, const int* values)
   glProgramUniform1iv(this->Handle, glGetUniformLocation(this->Handle, name), count, values);
 }
 
+void ComputeProgram::SetIVec2(const char* name, const int value[2])
+{
+  glProgramUniform2iv(this->Handle, glGetUniformLocation(this->Handle, name), 1, value);
+}
+
 void ComputeProgram::SetFloat(const char* name, float value)
 {
   glProgramUniform1f(this->Handle, glGetUniformLocation(this->Handle, name), value);

@@ -63,6 +63,7 @@ public:
   void Use(vtkOpenGLRenderWindow* window);
   void SetInt(const char* name, int value);
   void SetInts(const char* name, int count, const int* values);
+  void SetIVec2(const char* name, const int value[2]);
   void SetFloat(const char* name, float value);
   void SetVec3(const char* name, const float value[3]);
   void SetMat4(const char* name, const float columnMajor[16]);

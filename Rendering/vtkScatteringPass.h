@@ -50,7 +50,8 @@
 #include "vtkImageProcessingPass.h"
 #include "vtkSmartPointer.h" // for members
 
-#include <memory> // for std::unique_ptr
+#include <functional> // for DrawWithScatteredFraction
+#include <memory>     // for std::unique_ptr
 #include <set>    // for WarnOnce
 #include <string> // for stage names
 #include <vector> // for stage times
@@ -62,6 +63,7 @@ namespace gl
 {
 class DelegateTarget;
 class LightPatternTexture;
+class Upsampling;
 }
 }
 #endif
@@ -181,6 +183,28 @@ public:
   vtkGetMacro(ScatteringOnly, bool);
   vtkBooleanMacro(ScatteringOnly, bool);
   ///@}
+
+  ///@{
+  /**
+   * Pixels between the rays that evaluate the in-scattering, along each axis, as
+   * vtkGPUVolumeRayCastMapper's ImageSampleDistance (an integer here). Default 1: every pixel
+   * evaluates its own ray. N > 1: one ray per N x N block (the block's centre) evaluates it,
+   * into a texture of 1/N the viewport's size, and every pixel takes the bilinear blend of the
+   * four around it, or evaluates its own ray where one of them ends farther along the optical
+   * depth than pss::UpsamplingOpticalDepthTolerance from its own (a silhouette;
+   * DepthAwareUpsampling.h). The scene, its attenuation and the silhouettes stay sharp; the
+   * shafts' edges blur over the block. The composite then costs about 1/N^2 of its per-pixel
+   * evaluation plus the silhouettes' pixels (docs/accuracy.md, "Fewer rays"). Range [1, 8].
+   */
+  virtual void SetImageSampleDistance(int distance);
+  vtkGetMacro(ImageSampleDistance, int);
+  ///@}
+  /**
+   * The pixels of the last frame that evaluated their own ray at ImageSampleDistance N > 1,
+   * read back from the GPU (the window's context current): for tests and reports. -1 where
+   * the last frame evaluated every pixel.
+   */
+  int ReadSilhouettePixelCount();
 
   ///@{
   /// Measure the time of each stage (see the class documentation). Default off.
@@ -381,6 +405,7 @@ protected:
   double MaxDistance = 0.0;
   double ScatteringScale = 2.0;
   bool ScatteringOnly = false;
+  int ImageSampleDistance = 1;
   bool Timing = false;
   vtkImageData* LightTexture = nullptr;
   double LightTextureWidth = 0.0;
@@ -399,6 +424,29 @@ private:
   void DiagnoseMedium(const FrameInput& frame);
 
   void Composite(const FrameInput& frame);
+  /// The composite's programs: every pixel its own ray (ImageSampleDistance 1, and, drawn as
+  /// points, the pixels that evaluate their own ray at N > 1); at N > 1 the low-resolution
+  /// evaluation and the blend (vtkScatteringUpsampling.h).
+  enum CompositeKind
+  {
+    COMPOSITE_FULL = 0,
+    COMPOSITE_LOW_RESOLUTION,
+    COMPOSITE_UPSAMPLED,
+    COMPOSITE_KINDS
+  };
+  /// The program of @p kind for @p frame, built when its source changed; null after an error.
+  vtkOpenGLQuadHelper* ReadyComposite(CompositeKind kind, const FrameInput& frame);
+  /// Sets the uniforms of the composite's fragment programs on @p program.
+  void SetCompositeUniforms(vtkShaderProgram* program, const FrameInput& frame,
+    const int viewport[4], const int lowSize[2]);
+  /// Draws with @p program, current, the subclass's fraction (its uniforms, textures and the
+  /// light's pattern bound for the draw only); @p draw issues the draw call.
+  void DrawWithScatteredFraction(
+    vtkShaderProgram* program, const FrameInput& frame, const std::function<void()>& draw);
+  /// ImageSampleDistance N > 1: the low-resolution evaluation and the list of the pixels that
+  /// evaluate their own ray; false (after an error) to composite every pixel.
+  bool PrepareUpsampling(const FrameInput& frame, const int viewport[4], const int lowSize[2],
+    vtkOpenGLQuadHelper* lowResolution);
   /// The second and later lights (issue 12): each through a pass of this class of its own (its
   /// stages and resources), its in-scattering added onto the frame by an additive composite.
   void RenderFurtherLights(
@@ -413,8 +461,15 @@ private:
   /// Volumes' shadow casters, shared by every depth map and with the further lights' passes.
   vtkSmartPointer<vtkScatteringVolumeShadow> VolumeShadow;
   std::unique_ptr<pss::gl::LightPatternTexture> Pattern;
-  vtkOpenGLQuadHelper* CompositeQuad = nullptr;
-  std::string CompositeSource; ///< the pattern define and GetScatteredFractionSource() it was built with
+  struct CompositeProgram
+  {
+    vtkOpenGLQuadHelper* Quad = nullptr;
+    std::string Source;       ///< the declarations it was built with (the pattern define, the fraction)
+    std::string FragmentCode; ///< its fragment shader (the points' program shares the full one's)
+  };
+  CompositeProgram CompositePrograms[COMPOSITE_KINDS];
+  std::unique_ptr<pss::gl::Upsampling> Upsampling; ///< ImageSampleDistance > 1
+  bool LastFrameUpsampled = false;
   std::set<std::string> Warned; ///< WarnOnce's keys since WarnedAtMTime
   vtkMTimeType WarnedAtMTime = 0;
   double EffectiveExtinction = 0.0;

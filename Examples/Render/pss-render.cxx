@@ -94,6 +94,9 @@ const char* Usage = R"(usage: pss-render [flags]
   --scene-scale K            the scene in another unit: props, camera and clipping range
                              scaled by K about the origin, in [1e-12, 1e12]
   --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
+  --image-sample-distance N  one ray per N x N pixels evaluates the in-scattering, upsampled
+                             with the depth buffer (silhouettes evaluate their own; default 1:
+                             every pixel; 1 to 8)
   --method prefiltered|minmax|raymarch   minmax: Chen et al. 2011's min-max mipmap march over
                              the prefiltered method's rectified map (directional lights)
   --hierarchy-steps          (minmax, with --scattering-only) the image holds each pixel's
@@ -513,7 +516,8 @@ int main(int argc, char* argv[])
     "--rectification", "--rectified-map", "--preset", "--scene-scale", "--light-type",
     "--light-position", "--light-focal-point", "--light-cone-angle", "--light-exponent",
     "--light-attenuation", "--light-texture", "--light-texture-width", "--grid", "--iso", "--volume-shadow-threshold",
-    "--epipole-disc", "--epipole-steps", "--depth-offset", "--max-pieces", "--quality" };
+    "--epipole-disc", "--epipole-steps", "--depth-offset", "--max-pieces", "--quality",
+    "--image-sample-distance" };
   const std::vector<std::string> switches = { "--no-ringing-suppression", "--ringing-suppression", "--no-lanczos", "--scattering-only",
     "--timing", "--help", "--no-shadows", "--parallel-projection", "--volume", "--hierarchy-steps" };
   try
@@ -750,6 +754,10 @@ int main(int argc, char* argv[])
       setChecked("--light-texture-width", number("--light-texture-width"),
         [&](double v) { scattering->SetLightTextureWidth(v); },
         [&] { return scattering->GetLightTextureWidth(); });
+    if (has("--image-sample-distance"))
+      setChecked("--image-sample-distance", Integer("--image-sample-distance", flags["--image-sample-distance"]),
+        [&](double v) { scattering->SetImageSampleDistance(int(v)); },
+        [&] { return scattering->GetImageSampleDistance(); });
     scattering->SetScatteringOnly(has("--scattering-only"));
 
     const bool isPrefiltered = method == "prefiltered";
@@ -957,6 +965,13 @@ int main(int argc, char* argv[])
       std::printf("stage %-14s %10.3f ms\n", "total", total);
       std::printf("timer: %s, median of %d frame(s); texture memory %lld bytes\n",
         scattering->GetStageTimerKind(), frames, scattering->GetTextureMemoryBytes());
+      window->MakeCurrent();
+      const int own = scattering->ReadSilhouettePixelCount();
+      if (own >= 0)
+      {
+        std::printf("image sample distance %d: %d pixels (%.2f%%) evaluated their own ray\n",
+          scattering->GetImageSampleDistance(), own, 100.0 * own / (size[0] * size[1]));
+      }
     }
     if (!scattering->GetLastFrameScattered())
     {

@@ -28,20 +28,24 @@ UpsamplingTaps UpsamplingTapsOf(int x, int y, int factor, int lowWidth, int lowH
   return t;
 }
 
-bool NeedsFullEvaluation(double sigmaT, double s, const UpsamplingTaps& taps, const double tapS[4])
+bool DepthAwareWeights(
+  const UpsamplingTaps& taps, double sigmaT, double s, const double tapS[4], double w[4])
 {
+  double sum = 0.0;
   for (int j = 0; j < 2; ++j)
   {
     for (int i = 0; i < 2; ++i)
     {
-      if (taps.Weight(i, j) > 0.0 &&
-        sigmaT * std::abs(tapS[i + 2 * j] - s) > UpsamplingOpticalDepthTolerance)
-      {
-        return true;
-      }
+      const bool near = sigmaT * std::abs(tapS[i + 2 * j] - s) <= UpsamplingOpticalDepthTolerance;
+      w[i + 2 * j] = near ? taps.Weight(i, j) : 0.0;
+      sum += w[i + 2 * j];
     }
   }
-  return false;
+  for (int k = 0; k < 4; ++k)
+  {
+    w[k] = sum > 0.0 ? w[k] / sum : 0.0;
+  }
+  return sum > 0.0;
 }
 
 } // namespace pss

@@ -8,13 +8,15 @@
  * The in-scattered light varies slowly across the screen except where the rays' lengths jump
  * (silhouettes) and at the shafts' edges. A low-resolution texel q holds the in-scattering of
  * the ray of one full-resolution pixel, SamplePixel(q) (the block's centre, clamped into the
- * viewport), and its length s. A full-resolution pixel takes the bilinear blend of the four
- * texels around it (UpsamplingTapsOf) where every tap's ray ends near its own, and evaluates
- * its own ray where one does not (NeedsFullEvaluation): the in-scattering between two lengths
- * differs by at most 1 - exp(-sigma_t |s_i - s|) <= sigma_t |s_i - s| of the radiance scale
- * (its integrand is sigma_t exp(-sigma_t t) V(t) <= sigma_t), so the test on the optical depth
- * between them bounds what a blend across a silhouette could get wrong. What is left is the
- * blur of the shafts' edges over the block, measured in docs/accuracy.md.
+ * viewport), and its length s. A full-resolution pixel blends the texels around it
+ * (UpsamplingTapsOf) with their bilinear weights, keeping only the taps whose rays end near
+ * its own (DepthAwareWeights): the in-scattering along two rays of lengths s_i and s differs
+ * by at most 1 - exp(-sigma_t |s_i - s|) <= sigma_t |s_i - s| of the radiance scale where
+ * they see the same shadows (its integrand is sigma_t exp(-sigma_t t) V(t) <= sigma_t), so a
+ * tolerance on the optical depth between them bounds what a tap across a silhouette could
+ * get wrong. A pixel none of whose taps is near (a feature thinner than the block) evaluates
+ * its own ray. What is left is the blur of the shafts' edges over the block, measured in
+ * docs/accuracy.md.
  * pssCompositeCommon.glsl implements the same taps and test.
  */
 
@@ -54,20 +56,20 @@ struct UpsamplingTaps
 UpsamplingTaps UpsamplingTapsOf(int x, int y, int factor, int lowWidth, int lowHeight);
 
 /**
- * True if the pixel, whose ray ends at @p s, must evaluate its own ray: the ray of some tap of
- * non-zero weight in @p taps (@p tapS[i + 2 j] the length of tap (i, j)) ends more than
- * UpsamplingOpticalDepthTolerance of optical depth from it under extinction @p sigmaT. A pixel
- * on a texel's sample takes that texel whatever its neighbours.
+ * The weights a pixel whose ray ends at @p s gives its taps (@p w[i + 2 j] for tap (i, j),
+ * @p tapS[i + 2 j] the length of that tap's ray): the bilinear weights of the taps whose rays
+ * end within UpsamplingOpticalDepthTolerance of optical depth from it under extinction
+ * @p sigmaT, the others 0, normalised to sum to 1. Returns false, the weights all 0, if no tap
+ * of non-zero bilinear weight is near: the pixel evaluates its own ray.
  */
-bool NeedsFullEvaluation(double sigmaT, double s, const UpsamplingTaps& taps, const double tapS[4]);
+bool DepthAwareWeights(
+  const UpsamplingTaps& taps, double sigmaT, double s, const double tapS[4], double w[4]);
 
-/// The bilinear blend of the taps' values (@p tapValue[i + 2 j] of tap (i, j)), for a pixel
-/// that does not need its own evaluation.
+/// The blend of the taps' values (@p tapValue[i + 2 j] of tap (i, j)) with weights @p w.
 template <typename T>
-T UpsampledValue(const UpsamplingTaps& taps, const T tapValue[4])
+T UpsampledValue(const double w[4], const T tapValue[4])
 {
-  return tapValue[0] * taps.Weight(0, 0) + tapValue[1] * taps.Weight(1, 0) +
-    tapValue[2] * taps.Weight(0, 1) + tapValue[3] * taps.Weight(1, 1);
+  return tapValue[0] * w[0] + tapValue[1] * w[1] + tapValue[2] * w[2] + tapValue[3] * w[3];
 }
 
 } // namespace pss

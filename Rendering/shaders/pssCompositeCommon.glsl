@@ -1,54 +1,23 @@
-// Stage 3, shared by both passes: each pixel's view ray, and the composite of DESIGN.md
-// section 2, L = L_surface exp(-sigma_t s) + E sigma_s f Integral_0^s exp(-sigma_t t) V dt.
+// Stage 3, shared by every pass: the composite of DESIGN.md section 2,
+// L = L_surface exp(-sigma_t s) + E sigma_s f Integral_0^s exp(-sigma_t t) V dt, over each
+// pixel's view ray (pssViewRay.glsl).
 // The pass provides vec3 pssInScattered(vec3 origin, vec3 omega, float s), the in-scattered
 // radiance along the ray from origin (eye-relative: 0 for a perspective camera, the pixel's
 // point on the camera plane for a parallel one); for a directional light, through
 // pssDirectionalInScattered from the scattered fraction of the oracle (ScatteringOracle
 // EvaluateRay).
 uniform sampler2D pssSceneColor;
-uniform sampler2D pssSceneDepth;
-uniform mat4 pssClipToEye;    // camera clip space to world, relative to the eye (no far offset)
 uniform vec3 pssLight;        // unit direction the light travels
 uniform vec3 pssRadianceScale; // E * albedo * scattering scale
-uniform float pssSigmaT;
 uniform float pssAnisotropy;
-uniform float pssMaxDistance; // 0: the far plane
 uniform int pssScatteringOnly;
 uniform int pssAdditive;         // 1: a further light's in-scattering, added onto the frame
-uniform int pssParallel;         // 1: parallel projection, every ray along pssViewDirection
-uniform vec3 pssViewDirection;
 
 // ScatteringPhysics HenyeyGreensteinPhase (isotropic for g = 0).
 float pssPhase(float g, float cosTheta)
 {
   float denom = 1.0 + g * g - 2.0 * g * clamp(cosTheta, -1.0, 1.0);
   return (1.0 - g * g) / (4.0 * pssPi * denom * sqrt(denom));
-}
-
-// The pixel's view ray (CameraFrustum PixelOrigin, PixelDirection): its origin relative to the
-// eye, its unit direction and the distance s from the origin to its first surface, or to the
-// far plane, or MaxDistance where that is shorter.
-void pssPixelRay(vec2 tc, out vec3 origin, out vec3 omega, out float s, out float depth)
-{
-  depth = texelFetch(pssSceneDepth, ivec2(gl_FragCoord.xy), 0).r;
-  vec4 p = pssClipToEye * vec4(2.0 * tc - 1.0, 2.0 * depth - 1.0, 1.0);
-  vec3 ray = p.xyz / p.w;
-  if (pssParallel != 0)
-  {
-    omega = pssViewDirection;
-    s = dot(ray, omega);
-    origin = ray - s * omega; // on the camera plane through the eye
-  }
-  else
-  {
-    origin = vec3(0.0);
-    s = length(ray);
-    omega = ray / s;
-  }
-  if (pssMaxDistance > 0.0)
-  {
-    s = min(s, pssMaxDistance);
-  }
 }
 
 // The pass's in-scattered radiance along the ray (the composite's second term).
@@ -63,17 +32,10 @@ vec3 pssDirectionalInScattered(vec3 omega, pssValue fraction)
   return pssRadianceScale * pssPhase(pssAnisotropy, dot(pssLight, -omega)) * fraction;
 }
 
-void pssComposite(vec2 tc)
+// The composite's output for the pixel, from its in-scattered radiance.
+void pssWriteComposite(ivec2 pixel, vec3 inscatter, float s, float depth)
 {
-  vec3 origin;
-  vec3 omega;
-  float s;
-  float depth;
-  pssPixelRay(tc, origin, omega, s, depth);
-  vec3 inscatter = pssInScattered(origin, omega, s);
-  // The scene's textures cover the window: the pixel addresses them (the viewport need not
-  // start at 0); tc spans the viewport and gives the clip coordinates.
-  vec4 surface = texelFetch(pssSceneColor, ivec2(gl_FragCoord.xy), 0);
+  vec4 surface = texelFetch(pssSceneColor, pssViewportOrigin + pixel, 0);
   if (pssAdditive != 0)
   {
     gl_FragData[0] = vec4(inscatter, 0.0); // blended with GL_ONE, GL_ONE
@@ -90,4 +52,52 @@ void pssComposite(vec2 tc)
     ? vec4(inscatter, 1.0)
     : vec4(surface.rgb * transmittance + inscatter, 1.0 - transmittance * (1.0 - surface.a));
   gl_FragDepth = depth;
+}
+
+// The composite of a pixel that evaluates its own ray (ImageSampleDistance 1).
+void pssComposite(vec2 tc)
+{
+  ivec2 pixel = pssQuadPixel(tc, pssViewportSize);
+  vec3 origin;
+  vec3 omega;
+  float s;
+  float depth;
+  pssPixelRay(pixel, origin, omega, s, depth);
+  pssWriteComposite(pixel, pssInScattered(origin, omega, s), s, depth);
+}
+
+// ImageSampleDistance f > 1. The low-resolution pass: texel q evaluates the ray of its sample
+// pixel (DepthAwareUpsampling.h SamplePixel), and keeps the ray's length.
+void pssEvaluateLowResolution(vec2 tc)
+{
+  ivec2 q = pssQuadPixel(tc, pssLowResolutionSize);
+  ivec2 pixel = min(q * pssSampleDistance + pssSampleDistance / 2, pssViewportSize - 1);
+  vec3 origin;
+  vec3 omega;
+  float s;
+  float depth;
+  pssPixelRay(pixel, origin, omega, s, depth);
+  gl_FragData[0] = vec4(pssInScattered(origin, omega, s), s);
+}
+
+// ImageSampleDistance f > 1, the full-resolution pass: each pixel the blend of the
+// low-resolution texture, but for those pssFindSilhouettes.comp.glsl listed (their flag set),
+// which the composite's full program draws as points, each evaluating its own ray. The list
+// decides alone, so that a further light's additive composite adds every pixel once.
+uniform sampler2D pssSilhouetteFlags;
+void pssCompositeUpsampled(vec2 tc)
+{
+  ivec2 pixel = pssQuadPixel(tc, pssViewportSize);
+  if (texelFetch(pssSilhouetteFlags, pixel, 0).r > 0.5)
+  {
+    discard;
+  }
+  vec3 origin;
+  vec3 omega;
+  float s;
+  float depth;
+  pssPixelRay(pixel, origin, omega, s, depth);
+  vec3 inscatter;
+  pssUpsampledInScattering(pixel, s, inscatter);
+  pssWriteComposite(pixel, inscatter, s, depth);
 }

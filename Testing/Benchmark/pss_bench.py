@@ -128,6 +128,9 @@ def prefiltered_sweep(quick):
                               "--depth-offset", "0", "--max-pieces", "1", "--epipole-disc", "0"]))
     for mode in ("linear", "reprojection"):
         configs.append(("rect-" + mode, ["--rectification", mode]))
+    # Fewer rays: the default evaluated once per N x N block, upsampled with the depth buffer.
+    for n in ((2, 3) if quick else (2, 3, 4)):
+        configs.append(("default-isd%d" % n, ["--image-sample-distance", str(n)]))
     if not quick:
         configs += [("M32-map512", ["--coefficients", "32", "--shadow-map", "512x512"]),
                     ("M64-map1024-32bit", ["--coefficients", "64", "--shadow-map",
@@ -141,7 +144,9 @@ def raymarch_sweep(quick):
     # Fine enough that "the fastest configuration reaching the error" is not a coarse step.
     steps = (16, 24, 32, 48, 64, 96, 128, 192, 256, 512) if quick else \
         (16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 1024, 2048)
-    return [("steps%d" % s, ["--steps", str(s)]) for s in steps]
+    # And two of them with one ray per 2 x 2 pixels (ImageSampleDistance), as every method can.
+    return [("steps%d" % s, ["--steps", str(s)]) for s in steps] + \
+        [("steps%d-isd2" % s, ["--steps", str(s), "--image-sample-distance", "2"]) for s in (64, 256)]
 
 
 def minmax_sweep(quick):
@@ -150,6 +155,7 @@ def minmax_sweep(quick):
     for n in ((256, 512, 2048) if quick else (256, 512, 2048, 4096)):
         configs.append(("map%d" % n, ["--shadow-map", "%dx%d" % (n, n)]))
     configs.append(("rect-reprojection", ["--rectification", "reprojection"]))
+    configs.append(("default-isd2", ["--image-sample-distance", "2"]))
     return configs
 
 

@@ -1,6 +1,6 @@
 // The in-scattering evaluated at one pixel per f x f block and upsampled with the depth
-// buffer (DepthAwareUpsampling.h, issue 16): the taps, their weights, the test that sends a
-// pixel to its own evaluation.
+// buffer (DepthAwareUpsampling.h, issue 16): the taps, their weights, the taps a silhouette
+// drops, and the pixels that evaluate their own ray.
 #include "DepthAwareUpsampling.h"
 
 #include <gtest/gtest.h>
@@ -96,36 +96,68 @@ TEST(DepthAwareUpsampling, ALinearFunctionIsReproduced)
       const pss::UpsamplingTaps t = pss::UpsamplingTapsOf(x, y, factor, lw, lh);
       const double taps[4] = { low[size_t(t.Y[0]) * lw + t.X[0]], low[size_t(t.Y[0]) * lw + t.X[1]],
         low[size_t(t.Y[1]) * lw + t.X[0]], low[size_t(t.Y[1]) * lw + t.X[1]] };
-      EXPECT_NEAR(pss::UpsampledValue(t, taps), f(x, y), 1e-12) << x << " " << y;
+      const double flat[4] = { 5.0, 5.0, 5.0, 5.0 };
+      double w[4];
+      ASSERT_TRUE(pss::DepthAwareWeights(t, 0.1, 5.0, flat, w));
+      EXPECT_NEAR(pss::UpsampledValue(w, taps), f(x, y), 1e-12) << x << " " << y;
     }
   }
 }
 
-TEST(DepthAwareUpsampling, ASilhouetteSendsThePixelToItsOwnRay)
+TEST(DepthAwareUpsampling, ASilhouetteKeepsTheTapsOnThePixelsSide)
 {
   const int factor = 2, low = 8;
   const pss::UpsamplingTaps t = pss::UpsamplingTapsOf(4, 4, factor, low, low); // between samples
-  ASSERT_GT(t.Fx, 0.0);
-  ASSERT_GT(t.Fy, 0.0);
+  ASSERT_DOUBLE_EQ(t.Fx, 0.5);
+  ASSERT_DOUBLE_EQ(t.Fy, 0.5);
   const double sigma = 0.1;
+  double w[4];
   const double flat[4] = { 10.0, 10.0, 10.0, 10.0 };
-  EXPECT_FALSE(pss::NeedsFullEvaluation(sigma, 10.0, t, flat));
+  ASSERT_TRUE(pss::DepthAwareWeights(t, sigma, 10.0, flat, w));
+  for (double v : w)
+  {
+    EXPECT_DOUBLE_EQ(v, 0.25);
+  }
   // A slope of 0.01 per tap: within the tolerance (optical depth 0.001 to the pixel).
   const double slope[4] = { 9.99, 10.0, 10.0, 10.01 };
-  EXPECT_FALSE(pss::NeedsFullEvaluation(sigma, 10.0, t, slope));
-  // A tree in front of the ground: optical depth 3 between them.
+  ASSERT_TRUE(pss::DepthAwareWeights(t, sigma, 10.0, slope, w));
+  EXPECT_DOUBLE_EQ(w[3], 0.25);
+  // A tree (s 10) before the ground (s 40), optical depth 3 between them: each side's pixel
+  // blends its own side's taps only.
   const double edge[4] = { 10.0, 40.0, 10.0, 40.0 };
-  EXPECT_TRUE(pss::NeedsFullEvaluation(sigma, 10.0, t, edge));
-  EXPECT_TRUE(pss::NeedsFullEvaluation(sigma, 40.0, t, edge));
+  const double values[4] = { 1.0, 7.0, 3.0, 9.0 };
+  ASSERT_TRUE(pss::DepthAwareWeights(t, sigma, 10.0, edge, w));
+  EXPECT_DOUBLE_EQ(w[0], 0.5);
+  EXPECT_DOUBLE_EQ(w[1], 0.0);
+  EXPECT_DOUBLE_EQ(pss::UpsampledValue(w, values), 2.0);
+  ASSERT_TRUE(pss::DepthAwareWeights(t, sigma, 40.0, edge, w));
+  EXPECT_DOUBLE_EQ(pss::UpsampledValue(w, values), 8.0);
   // The same jump in a medium 1000 times thinner changes the in-scattering by at most
-  // 1 - exp(-0.003): the blend is kept.
-  EXPECT_FALSE(pss::NeedsFullEvaluation(sigma * 1e-3, 10.0, t, edge));
+  // 1 - exp(-0.003): every tap is kept.
+  ASSERT_TRUE(pss::DepthAwareWeights(t, sigma * 1e-3, 10.0, edge, w));
+  EXPECT_DOUBLE_EQ(w[1], 0.25);
   // Exactly at the tolerance, and just beyond it.
   const double at = pss::UpsamplingOpticalDepthTolerance / sigma;
-  const double near[4] = { 10.0, 10.0 + 0.999 * at, 10.0, 10.0 };
-  const double far[4] = { 10.0, 10.0 + 1.001 * at, 10.0, 10.0 };
-  EXPECT_FALSE(pss::NeedsFullEvaluation(sigma, 10.0, t, near));
-  EXPECT_TRUE(pss::NeedsFullEvaluation(sigma, 10.0, t, far));
+  const double near[4] = { 10.0 + 0.999 * at, 50.0, 50.0, 50.0 };
+  const double far[4] = { 10.0 + 1.001 * at, 50.0, 50.0, 50.0 };
+  EXPECT_TRUE(pss::DepthAwareWeights(t, sigma, 10.0, near, w));
+  EXPECT_FALSE(pss::DepthAwareWeights(t, sigma, 10.0, far, w));
+}
+
+TEST(DepthAwareUpsampling, AFeatureThinnerThanTheBlockEvaluatesItsOwnRay)
+{
+  const int factor = 2, low = 8;
+  const pss::UpsamplingTaps t = pss::UpsamplingTapsOf(4, 5, factor, low, low); // between two
+  ASSERT_DOUBLE_EQ(t.Fx, 0.5);
+  ASSERT_DOUBLE_EQ(t.Fy, 0.0);
+  // A trunk one pixel wide at s 10, the taps on either side on the ground at s 40.
+  const double ground[4] = { 40.0, 40.0, 10.0, 10.0 }; // the row above has zero weight
+  double w[4] = { 1.0, 1.0, 1.0, 1.0 };
+  EXPECT_FALSE(pss::DepthAwareWeights(t, 0.1, 10.0, ground, w));
+  for (double v : w)
+  {
+    EXPECT_EQ(v, 0.0);
+  }
 }
 
 TEST(DepthAwareUpsampling, TapsOfZeroWeightDoNotCount)
@@ -134,6 +166,7 @@ TEST(DepthAwareUpsampling, TapsOfZeroWeightDoNotCount)
   const pss::UpsamplingTaps t = pss::UpsamplingTapsOf(5, 5, factor, low, low); // texel 2's sample
   ASSERT_DOUBLE_EQ(t.Weight(0, 0), 1.0);
   const double edge[4] = { 10.0, 40.0, 40.0, 40.0 };
-  EXPECT_FALSE(pss::NeedsFullEvaluation(0.1, 10.0, t, edge));
-  EXPECT_DOUBLE_EQ(pss::UpsampledValue(t, edge), 10.0);
+  double w[4];
+  ASSERT_TRUE(pss::DepthAwareWeights(t, 0.1, 10.0, edge, w));
+  EXPECT_DOUBLE_EQ(pss::UpsampledValue(w, edge), 10.0);
 }

@@ -20,14 +20,15 @@ add_test(NAME Rendering.DemoWritesPNG
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/demo-test.png -P ${CMAKE_CURRENT_SOURCE_DIR}/RunDemo.cmake)
 
 # The passes, rendered (under Xvfb): GPU against the core's oracle and against closed forms.
-foreach (name TestAdaptiveQuality TestClosedForm TestMinMaxScattering TestPassRobustness
-    TestPrefilterOracle TestRectificationModes TestRectifiedShadowMap TestScatteringAccuracy)
+foreach (name TestAdaptiveQuality TestClosedForm TestImageSampleDistance TestMinMaxScattering
+    TestPassRobustness TestPrefilterOracle TestRectificationModes TestRectifiedShadowMap
+    TestScatteringAccuracy)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
     VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::CommonMath
     VTK::opengl)
   vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2)
-  if (NOT name MATCHES "TestScatteringAccuracy|TestRectifiedShadowMap|TestMinMaxScattering")
+  if (NOT name MATCHES "TestScatteringAccuracy|TestRectifiedShadowMap|TestMinMaxScattering|TestImageSampleDistance")
     add_test(NAME Rendering.${name} COMMAND ${name})
   endif ()
 endforeach ()
@@ -66,6 +67,16 @@ foreach (case spheres:0.0017 scaffold:0.0046 colonnade:0.035 forest:0.086 plume:
     set(suffix ".${mode}")
   endif ()
   add_test(NAME Rendering.MinMax.${scene}${suffix} COMMAND TestMinMaxScattering ${scene} ${bound} ${mode})
+endforeach ()
+# ImageSampleDistance 2 (issue 16): the GPU's upsampling against the core's, pixel by pixel
+# (measured equal to 6e-9), and its relative RMSE against every pixel's own ray (240x136,
+# sigma_t 0.08: the largest of the prefiltered pass's, two lights' and ray marching's measured
+# 0.00052, 0.0361, 0.00932), bounds 1.3 times that.
+foreach (case spheres:0.0007 forest:0.047 colonnade:0.0121)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 scene)
+  list(GET parts 1 bound)
+  add_test(NAME Rendering.ImageSampleDistance.${scene} COMMAND TestImageSampleDistance ${scene} ${bound})
 endforeach ()
 # The Balanced preset (the defaults before the adaptive mode) against ray marching
 # (TestScatteringAccuracy): measured 0.0019, 0.0160, 0.0288, 0.0766 since issue 15's

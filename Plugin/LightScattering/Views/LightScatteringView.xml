@@ -76,6 +76,16 @@
           shown); the default 2 lets shafts read beside lit surfaces. The scattering-only output
           is the physical radiance times this factor.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ImageSampleDistance" command="SetImageSampleDistance"
+          number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="8"/>
+        <Documentation>Pixels between the rays that evaluate the in-scattered light, along each
+          axis, as vtkGPUVolumeRayCastMapper's ImageSampleDistance. 1 (the default): every
+          pixel. N: one ray per N x N block, blended for the pixels between with the depth
+          buffer's help; a pixel at a silhouette evaluates its own ray. Surfaces, their
+          attenuation and silhouettes stay sharp, the shafts' edges soften over the block, and
+          the scattering costs about 1/N^2 as much (needs OpenGL 4.3).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ScatteringOnly" command="SetScatteringOnly"
           number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
@@ -248,6 +258,7 @@
         <Property name="Anisotropy"/>
         <Property name="MaxDistance"/>
         <Property name="ScatteringScale"/>
+        <Property name="ImageSampleDistance"/>
         <Property name="ScatteringOnly"/>
         <Property name="Preset"/>
         <Property name="NumberOfCoefficients"/>

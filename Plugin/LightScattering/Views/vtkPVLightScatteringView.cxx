@@ -64,6 +64,7 @@ pssForwardToBoth(Albedo, double);
 pssForwardToBoth(Anisotropy, double);
 pssForwardToBoth(MaxDistance, double);
 pssForwardToBoth(ScatteringScale, double);
+pssForwardToBoth(ImageSampleDistance, int);
 #undef pssForwardToBoth
 
 void vtkPVLightScatteringView::SetScatteringOnly(int value)

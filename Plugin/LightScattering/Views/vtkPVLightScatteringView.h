@@ -45,6 +45,7 @@ public:
   void SetMaxDistance(double value);
   void SetScatteringScale(double value);
   void SetScatteringOnly(int value);
+  void SetImageSampleDistance(int value);
   ///@}
 
   ///@{
