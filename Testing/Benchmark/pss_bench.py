@@ -3,11 +3,12 @@
 pss-render, compares each scattering-only image with a converged ray-marched reference through
 pss-compare (OpenImageIO), and writes results.csv, report.md and plots into the output folder.
 
-    pss_bench.py --bin build/vtk9.1/bin --out bench [--quick | --full]
+    pss_bench.py --bin build/vtk9.1/bin --out bench [--quick | --full] [--size WxH] [--frames N]
 
 --quick: two scenes at 960x540, a reduced sweep (under ten minutes on a 2-core machine).
 default: every scene at 960x540 and 1920x1080, the full sweep.  --full: also 3840x2160.
-Times are medians over 20 frames after a warm-up frame, per stage, from pss-render --timing
+--size WxH: that screen size instead (e.g. --quick --size 1920x1080: the quick sweep there).
+Times are medians over 20 frames (--frames) after a warm-up frame, per stage, from pss-render --timing
 (GL timer queries where they measure, else glFinish and the wall clock: the report says which).
 """
 import argparse
@@ -30,12 +31,15 @@ def parse_args():
     mode = p.add_mutually_exclusive_group()
     mode.add_argument("--quick", action="store_true")
     mode.add_argument("--full", action="store_true")
+    p.add_argument("--size", help="one screen size WxH instead of the mode's")
+    p.add_argument("--frames", type=int, default=FRAMES, help="frames per timing (median)")
     return p.parse_args()
 
 
 class Bench:
     def __init__(self, args):
         self.args = args
+        self.frames = args.frames
         self.render_exe = os.path.join(args.bin, "pss-render")
         self.compare_exe = os.path.join(args.bin, "pss-compare")
         self.images = os.path.join(args.out, "images")
@@ -50,8 +54,9 @@ class Bench:
         print("[bench %3d/%d %5.0fs] %s" % (self.done, self.total, elapsed, text), file=sys.stderr,
               flush=True)
 
-    def render(self, scene, size, method, options, name, frames=FRAMES):
+    def render(self, scene, size, method, options, name, frames=None):
         """One pss-render run: stage medians (ms), memory, and the EXR it wrote."""
+        frames = self.frames if frames is None else frames
         out = os.path.join(self.images, name + ".exr")
         cmd = [self.render_exe, "--scene", scene, "--size", size, "--method", method,
                "--scattering-only", "--output", out] + options
@@ -238,6 +243,10 @@ def main():
     bench = Bench(args)
     scenes = ("spheres", "forest") if quick else ("spheres", "scaffold", "colonnade", "forest")
     sizes = ("960x540",) if quick else ("960x540", "1920x1080") + (("3840x2160",) if args.full else ())
+    if args.size:
+        if not re.fullmatch(r"[1-9][0-9]*x[1-9][0-9]*", args.size):
+            sys.exit("pss_bench.py: --size %s: expected WxH, e.g. 1920x1080" % args.size)
+        sizes = (args.size,)
     pre, ray, mm = prefiltered_sweep(quick), raymarch_sweep(quick), minmax_sweep(quick)
     forest_sizes = (250, 1000, 4000) if quick else (250, 1000, 4000, 16000)
     map_sizes = (256, 512, 1024, 2048) if quick else (256, 512, 1024, 2048, 4096)
@@ -326,7 +335,7 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick, comple
     kinds = sorted({r["timer"] for r in rows})
     lines += ["- stage timing: %s (medians of %d frames after a warm-up frame; on Mesa llvmpipe "
               "the GL timer queries read about 0 for compute, so each stage is bracketed by "
-              "glFinish and timed by the wall clock there)" % (", ".join(kinds), FRAMES), "",
+              "glFinish and timed by the wall clock there)" % (", ".join(kinds), bench.frames), "",
               "Absolute times on a software rasterizer mean little; ratios measured side by side "
               "mean a lot.", "", "## References", "",
               "| scene | size | steps | map | change when both are doubled |", "|---|---|---|---|---|"]

@@ -97,6 +97,16 @@ if args.state:
     print("state file: properties restored; image difference after reload %g" % error)
     assert error <= args.threshold, error
 
+# ImageSampleDistance (issue 16) reaches the pass: one ray per 2 x 2 pixels changes the shafts'
+# edges a little and nothing else.
+view.ImageSampleDistance = 2
+sampled = args.output.replace(".png", "-isd2.png")
+screenshot(view, sampled)
+view.ImageSampleDistance = 1
+error = difference(sampled, args.output)
+print("ImageSampleDistance 2: image difference %g" % error)
+assert 0.0 < error <= 0.5, error
+
 # Failures raise: pvpython exits non-zero on them. (No sys.exit: ParaView 5.11's pvpython
 # crashes in its teardown after sys.exit, even with only its own render view.)
 if not os.path.exists(args.baseline):

@@ -36,38 +36,9 @@ const double Sigma = 0.08;
 // The length s of each pixel's ray, from the captured depth (double), as pssPixelRay.
 std::vector<double> RayLengths(ScatteringView& v)
 {
-  int size[2];
-  v.Capture->GetSize(size);
-  vtkCamera* camera = v.Renderer->GetActiveCamera();
-  vtkNew<vtkMatrix4x4> clipToWorld;
-  clipToWorld->DeepCopy(camera->GetCompositeProjectionTransformMatrix(double(size[0]) / size[1], -1, 1));
-  clipToWorld->Invert();
-  const glm::dvec3 eye(camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2]);
-  std::vector<double> s(size_t(size[0]) * size[1]);
-  for (int y = 0; y < size[1]; ++y)
-  {
-    for (int x = 0; x < size[0]; ++x)
-    {
-      const vtkIdType i = vtkIdType(y) * size[0] + x;
-      double ndc[4] = { 2.0 * (x + 0.5) / size[0] - 1.0, 2.0 * (y + 0.5) / size[1] - 1.0,
-        2.0 * v.Capture->GetDepth()->GetValue(i) - 1.0, 1.0 };
-      double world[4];
-      clipToWorld->MultiplyPoint(ndc, world);
-      s[size_t(i)] = glm::length(glm::dvec3(world[0], world[1], world[2]) / world[3] - eye);
-    }
-  }
-  return s;
-}
-
-double MaxValue(vtkImageData* image)
-{
-  vtkDataArray* a = image->GetPointData()->GetScalars();
-  double m = 0.0;
-  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
-  {
-    m = std::max(m, a->GetVariantValue(i).ToDouble());
-  }
-  return m;
+  std::vector<double> lengths(size_t(Width) * Height);
+  ForEachPixelRay(v, [&](vtkIdType i, const glm::dvec3&, const glm::dvec3&, double s) { lengths[size_t(i)] = s; });
+  return lengths;
 }
 
 void Configure(vtkScatteringPass* pass)

@@ -30,17 +30,6 @@ double MaxDifference(vtkImageData* a, vtkImageData* b, vtkImageData* c)
   return d;
 }
 
-double MaxValue(vtkImageData* a)
-{
-  vtkDataArray* x = a->GetPointData()->GetScalars();
-  double m = 0.0;
-  for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
-  {
-    m = std::max(m, x->GetVariantValue(i).ToDouble());
-  }
-  return m;
-}
-
 void Run(vtkScatteringPass* pass, const char* name)
 {
   vtkNew<EventCounter> events;

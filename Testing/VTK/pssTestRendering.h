@@ -179,6 +179,18 @@ inline double MeanValue(vtkImageData* image)
   return sum / std::max<vtkIdType>(1, a->GetNumberOfValues());
 }
 
+/// Largest value of the image's scalars (0 for an empty or negative image).
+inline double MaxValue(vtkImageData* image)
+{
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  double m = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    m = std::max(m, a->GetVariantValue(i).ToDouble());
+  }
+  return m;
+}
+
 /// Relative RMSE of @p image against @p reference (vtkScatteringImageMetrics, OpenImageIO).
 inline double RelativeError(vtkImageData* image, vtkImageData* reference)
 {
@@ -221,6 +233,36 @@ inline pss::OracleRay PixelOracleRay(ScatteringView& v, const pss::Rectification
 }
 
 /**
+ * Calls @p visit(i, eye, omega, s) for every pixel i (row-major) of the last captured frame:
+ * its view ray from the perspective camera's eye, ending at the captured depth (in double).
+ */
+template <typename Visit>
+void ForEachPixelRay(ScatteringView& v, Visit visit)
+{
+  int size[2];
+  v.Capture->GetSize(size);
+  vtkCamera* camera = v.Renderer->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> clipToWorld;
+  clipToWorld->DeepCopy(camera->GetCompositeProjectionTransformMatrix(double(size[0]) / size[1], -1, 1));
+  clipToWorld->Invert();
+  const glm::dvec3 eye(camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2]);
+  for (int y = 0; y < size[1]; ++y)
+  {
+    for (int x = 0; x < size[0]; ++x)
+    {
+      const vtkIdType i = vtkIdType(y) * size[0] + x;
+      double ndc[4] = { 2.0 * (x + 0.5) / size[0] - 1.0, 2.0 * (y + 0.5) / size[1] - 1.0,
+        2.0 * v.Capture->GetDepth()->GetValue(i) - 1.0, 1.0 };
+      double world[4];
+      clipToWorld->MultiplyPoint(ndc, world);
+      const glm::dvec3 ray = glm::dvec3(world[0], world[1], world[2]) / world[3] - eye;
+      const double s = glm::length(ray);
+      visit(i, eye, ray / s, s);
+    }
+  }
+}
+
+/**
  * The core's exact unshadowed in-scattering of @p light (pss::UnshadowedInScattering) for every
  * pixel of the last captured frame, its rays ending at the captured depth: the reference of
  * the light tests where nothing shadows.
@@ -230,30 +272,13 @@ inline vtkSmartPointer<vtkImageData> CoreImage(ScatteringView& v, const pss::Sce
 {
   int size[2];
   v.Capture->GetSize(size);
-  vtkCamera* camera = v.Renderer->GetActiveCamera();
-  vtkNew<vtkMatrix4x4> clipToWorld;
-  clipToWorld->DeepCopy(camera->GetCompositeProjectionTransformMatrix(double(size[0]) / size[1], -1, 1));
-  clipToWorld->Invert();
-  const glm::dvec3 eye(camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2]);
   vtkNew<vtkFloatArray> values;
   values->SetNumberOfComponents(3);
   values->SetNumberOfTuples(vtkIdType(size[0]) * size[1]);
-  for (int y = 0; y < size[1]; ++y)
-  {
-    for (int x = 0; x < size[0]; ++x)
-    {
-      const vtkIdType i = vtkIdType(y) * size[0] + x;
-      const double depth = v.Capture->GetDepth()->GetValue(i);
-      double ndc[4] = { 2.0 * (x + 0.5) / size[0] - 1.0, 2.0 * (y + 0.5) / size[1] - 1.0,
-        2.0 * depth - 1.0, 1.0 };
-      double world[4];
-      clipToWorld->MultiplyPoint(ndc, world);
-      const glm::dvec3 ray = glm::dvec3(world[0], world[1], world[2]) / world[3] - eye;
-      const double s = glm::length(ray);
-      const glm::dvec3 l = pss::UnshadowedInScattering(light, eye, ray / s, s, sigmaT, g, tolerance);
-      values->SetTuple3(i, l.x, l.y, l.z);
-    }
-  }
+  ForEachPixelRay(v, [&](vtkIdType i, const glm::dvec3& eye, const glm::dvec3& omega, double s) {
+    const glm::dvec3 l = pss::UnshadowedInScattering(light, eye, omega, s, sigmaT, g, tolerance);
+    values->SetTuple3(i, l.x, l.y, l.z);
+  });
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(size[0], size[1], 1);
   image->GetPointData()->SetScalars(values);
