@@ -147,11 +147,13 @@ def prefiltered_sweep(quick):
 
 def raymarch_sweep(quick):
     # Fine enough that "the fastest configuration reaching the error" is not a coarse step.
-    steps = (16, 24, 32, 48, 64, 96, 128, 192, 256, 512) if quick else \
+    steps = (16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512) if quick else \
         (16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 1024, 2048)
-    # And two of them with one ray per 2 x 2 pixels (ImageSampleDistance), as every method can.
+    # And some with one ray per N x N pixels (ImageSampleDistance), as every method can: each
+    # method is compared at its best, fewer rays included.
     return [("steps%d" % s, ["--steps", str(s)]) for s in steps] + \
-        [("steps%d-isd2" % s, ["--steps", str(s), "--image-sample-distance", "2"]) for s in (64, 256)]
+        [("steps%d-isd%d" % (s, n), ["--steps", str(s), "--image-sample-distance", str(n)])
+         for s in (64, 256, 384) for n in (2, 3)]
 
 
 def minmax_sweep(quick):
@@ -161,6 +163,9 @@ def minmax_sweep(quick):
         configs.append(("map%d" % n, ["--shadow-map", "%dx%d" % (n, n)]))
     configs.append(("rect-reprojection", ["--rectification", "reprojection"]))
     configs.append(("default-isd2", ["--image-sample-distance", "2"]))
+    for n in (2, 3):
+        configs.append(("map2048-isd%d" % n, ["--shadow-map", "2048x2048",
+                                              "--image-sample-distance", str(n)]))
     return configs
 
 
