@@ -189,12 +189,16 @@ public:
    * Pixels between the rays that evaluate the in-scattering, along each axis, as
    * vtkGPUVolumeRayCastMapper's ImageSampleDistance (an integer here). Default 1: every pixel
    * evaluates its own ray. N > 1: one ray per N x N block (the block's centre) evaluates it,
-   * into a texture of 1/N the viewport's size, and every pixel takes the bilinear blend of the
-   * four around it, or evaluates its own ray where one of them ends farther along the optical
-   * depth than pss::UpsamplingOpticalDepthTolerance from its own (a silhouette;
-   * DepthAwareUpsampling.h). The scene, its attenuation and the silhouettes stay sharp; the
+   * into a texture of 1/N the viewport's size, and every pixel blends the four around it with
+   * their bilinear weights, keeping those whose rays end within
+   * pss::UpsamplingOpticalDepthTolerance of optical depth from its own; a pixel with none of
+   * them near (a feature thinner than the block) evaluates its own ray
+   * (DepthAwareUpsampling.h). The scene, its attenuation and the silhouettes stay sharp; the
    * shafts' edges blur over the block. The composite then costs about 1/N^2 of its per-pixel
-   * evaluation plus the silhouettes' pixels (docs/accuracy.md, "Fewer rays"). Range [1, 8].
+   * evaluation, plus the silhouettes' pixels and two cheap full-resolution passes (the blend,
+   * and the compute pass that lists the silhouettes; docs/accuracy.md, "Fewer rays"). Needs
+   * OpenGL 4.3 (compute shaders): below it, one warning and every pixel evaluates its ray.
+   * Range [1, 8].
    */
   virtual void SetImageSampleDistance(int distance);
   vtkGetMacro(ImageSampleDistance, int);
