@@ -5,6 +5,7 @@ set(classes
   vtkPrefilteredScatteringPass
   vtkRayMarchedScatteringPass
   vtkScatteringCapturePass
+  vtkScatteringColorRangePass
   vtkScatteringPass)
 
 # The adapter from VTK's camera and lights to the core speaks in core (GLM) types: C++ only.
@@ -37,6 +38,7 @@ set(shaders
   shaders/pssCompositePrefiltered.glsl
   shaders/pssCompositeRayMarched.glsl
   shaders/pssFindSilhouettes.comp.glsl
+  shaders/pssLargestColor.comp.glsl
   shaders/pssLightPattern.glsl
   shaders/pssMeasureEdges.comp.glsl
   shaders/pssRectifiedRay.glsl

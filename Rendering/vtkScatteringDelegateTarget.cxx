@@ -30,6 +30,7 @@ DelegateTarget::DelegateTarget(unsigned int colorFormat)
 DelegateTarget::~DelegateTarget()
 {
   delete this->CopyQuad;
+  delete this->MultiplyQuad;
 }
 
 void DelegateTarget::GetViewport(const vtkRenderState* s, int viewport[4])
@@ -46,8 +47,8 @@ void DelegateTarget::GetViewport(const vtkRenderState* s, int viewport[4])
   s->GetRenderer()->GetTiledSizeAndOrigin(viewport + 2, viewport + 3, viewport, viewport + 1);
 }
 
-int DelegateTarget::Render(
-  const vtkRenderState* s, vtkRenderPass* delegate, const std::function<void()>& whileBound)
+int DelegateTarget::Render(const vtkRenderState* s, vtkRenderPass* delegate,
+  const std::function<void()>& whileBound, bool clear)
 {
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
   GetViewport(s, this->Viewport);
@@ -102,7 +103,22 @@ int DelegateTarget::Render(
       GL_DRAW_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_TEXTURE_2D, this->DepthTexture->GetHandle(), 0);
   }
   this->Framebuffer->StartNonOrtho(width, height);
-  // The delegate's camera pass sets the viewport and scissor to this->Viewport and clears it.
+  if (clear)
+  {
+    vtkOpenGLState* state = window->GetState();
+    vtkOpenGLState::ScopedglClearColor clearColor(state);
+    vtkOpenGLState::ScopedglDepthMask depthMask(state);
+    vtkOpenGLState::ScopedglViewport viewport(state);
+    vtkOpenGLState::ScopedglScissor scissor(state);
+    state->vtkglViewport(this->Viewport[0], this->Viewport[1], this->Viewport[2], this->Viewport[3]);
+    state->vtkglScissor(this->Viewport[0], this->Viewport[1], this->Viewport[2], this->Viewport[3]);
+    state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglClearDepth(1.0);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+  // Otherwise the delegate's camera pass sets the viewport and scissor to this->Viewport and
+  // clears it.
   delegate->Render(s);
   if (whileBound)
   {
@@ -114,18 +130,20 @@ int DelegateTarget::Render(
   return delegate->GetNumberOfRenderedProps();
 }
 
-bool DelegateTarget::CopyToFramebuffer(bool black)
+bool DelegateTarget::CopyToFramebuffer(bool black, float colorScale)
 {
   if (!this->CopyQuad)
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
       "uniform sampler2D pssColor;\nuniform sampler2D pssDepth;\nuniform int pssBlack;\n"
-      "uniform ivec2 pssOrigin;\nuniform ivec2 pssSize;\n");
+      "uniform ivec2 pssOrigin;\nuniform ivec2 pssSize;\nuniform float pssColorScale;\n");
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl",
       // The viewport's pixel (gl_FragCoord.xy, through texCoord, which VTK's quad binds).
       "  ivec2 texel = pssOrigin + ivec2(texCoord * vec2(pssSize));\n"
-      "  gl_FragData[0] = pssBlack != 0 ? vec4(0.0, 0.0, 0.0, 1.0) : texelFetch(pssColor, texel, 0);\n"
+      "  vec4 color = texelFetch(pssColor, texel, 0);\n"
+      "  gl_FragData[0] = pssBlack != 0 ? vec4(0.0, 0.0, 0.0, 1.0)\n"
+      "    : vec4(pssColorScale * color.rgb, color.a);\n"
       "  gl_FragDepth = texelFetch(pssDepth, texel, 0).r;\n");
     this->CopyQuad = new vtkOpenGLQuadHelper(this->Context,
       vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), "");
@@ -153,6 +171,7 @@ bool DelegateTarget::CopyToFramebuffer(bool black)
   program->SetUniformi("pssColor", this->ColorTexture->GetTextureUnit());
   program->SetUniformi("pssDepth", this->DepthTexture->GetTextureUnit());
   program->SetUniformi("pssBlack", black ? 1 : 0);
+  program->SetUniformf("pssColorScale", colorScale);
   int viewport[4];
   state->vtkglGetIntegerv(GL_VIEWPORT, viewport); // vtkOpenGLState's cache: no GL round trip
   program->SetUniform2i("pssOrigin", viewport);
@@ -161,6 +180,50 @@ bool DelegateTarget::CopyToFramebuffer(bool black)
   this->DepthTexture->Deactivate();
   this->ColorTexture->Deactivate();
   return true;
+}
+
+void DelegateTarget::MultiplyColor(float factor)
+{
+  if (!this->MultiplyQuad)
+  {
+    std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
+    // texCoord read so that the quad's attribute stays in the program (VTK binds it).
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::FSQ::Impl", "  gl_FragData[0] = vec4(0.0 * texCoord, 0.0, 0.0);\n");
+    this->MultiplyQuad = new vtkOpenGLQuadHelper(this->Context,
+      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), "");
+  }
+  else
+  {
+    this->Context->GetShaderCache()->ReadyShaderProgram(this->MultiplyQuad->Program);
+  }
+  if (!this->MultiplyQuad->Program || !this->MultiplyQuad->Program->GetCompiled())
+  {
+    vtkGenericWarningMacro("could not build the shader that scales the scene's colour");
+    return;
+  }
+  // The blend does the product, destination times a constant: no read of the target.
+  vtkOpenGLState* state = this->Context->GetState();
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglColorMask colorMask(state);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  vtkOpenGLState::ScopedglViewport viewport(state);
+  this->Framebuffer->SaveCurrentBindingsAndBuffers();
+  this->Framebuffer->Bind();
+  this->Framebuffer->ActivateDrawBuffers(1);
+  state->vtkglViewport(this->Viewport[0], this->Viewport[1], this->Viewport[2], this->Viewport[3]);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ZERO, GL_CONSTANT_COLOR, GL_ZERO, GL_ONE);
+  glBlendColor(factor, factor, factor, 1.0f);
+  this->MultiplyQuad->Render();
+  glBlendColor(0.0f, 0.0f, 0.0f, 0.0f);
+  this->Framebuffer->UnBind();
+  this->Framebuffer->RestorePreviousBindingsAndBuffers();
 }
 
 vtkTextureObject* DelegateTarget::Color()
@@ -187,6 +250,8 @@ void DelegateTarget::Release()
 {
   delete this->CopyQuad;
   this->CopyQuad = nullptr;
+  delete this->MultiplyQuad;
+  this->MultiplyQuad = nullptr;
   this->Framebuffer = nullptr;
   this->ColorTexture = nullptr;
   this->DepthTexture = nullptr;

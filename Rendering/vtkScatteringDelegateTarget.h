@@ -38,10 +38,15 @@ public:
    * order-independent translucency blit the depth of exactly that rectangle, and their blits
    * need the depth format of the window's framebuffer, which these textures have (24-bit depth
    * with 8-bit stencil where the window is stencil-capable, else 32-bit fixed point). Runs
-   * @p whileBound with them still bound (for read-backs). Returns the props rendered.
+   * @p whileBound with them still bound (for read-backs). With @p clear, clears the viewport
+   * to transparent black and the far plane first (for a delegate without a camera pass).
+   * Returns the props rendered.
    */
   int Render(const vtkRenderState* s, vtkRenderPass* delegate,
-    const std::function<void()>& whileBound = {});
+    const std::function<void()>& whileBound = {}, bool clear = false);
+
+  /// Multiplies the colour's RGB over the last viewport by @p factor (alpha and depth kept).
+  void MultiplyColor(float factor);
 
   /**
    * The viewport of the last Render (x, y, width, height), as vtkCameraPass sets it for the
@@ -53,10 +58,10 @@ public:
 
   /**
    * Draws the colour (black if @p black) and the depth into the framebuffer that is bound,
-   * over the viewport that is set, pixel for pixel (gl_FragCoord addresses the textures).
-   * Returns false, after reporting, if its shader failed.
+   * over the viewport that is set, pixel for pixel (gl_FragCoord addresses the textures),
+   * the RGB times @p colorScale. Returns false, after reporting, if its shader failed.
    */
-  bool CopyToFramebuffer(bool black);
+  bool CopyToFramebuffer(bool black, float colorScale = 1.0f);
 
   vtkTextureObject* Color();
   vtkTextureObject* Depth();
@@ -77,6 +82,7 @@ private:
   vtkSmartPointer<vtkTextureObject> ColorTexture;
   vtkSmartPointer<vtkTextureObject> DepthTexture;
   vtkOpenGLQuadHelper* CopyQuad = nullptr;
+  vtkOpenGLQuadHelper* MultiplyQuad = nullptr;
 };
 
 } // namespace gl

@@ -61,6 +61,23 @@ double Sum(vtkMultiProcessController* controller, double value)
   return sum;
 }
 
+double Maximum(vtkMultiProcessController* controller, double value)
+{
+  vtkMultiProcessController* c = Several(controller);
+  if (!c)
+  {
+    return value;
+  }
+  double maximum = value;
+  c->AllReduce(&value, &maximum, 1, vtkCommunicator::MAX_OP);
+  return maximum;
+}
+
+bool IsParallel(vtkMultiProcessController* controller)
+{
+  return Several(controller) != nullptr;
+}
+
 long long ReduceDepthMinimum(vtkMultiProcessController* controller, vtkTextureObject* depth)
 {
   vtkMultiProcessController* c = Several(controller);

@@ -35,6 +35,12 @@ void ReduceBounds(vtkMultiProcessController* controller, double bounds[6], bool&
 /// The sum of @p value over the ranks.
 double Sum(vtkMultiProcessController* controller, double value);
 
+/// The largest @p value over the ranks.
+double Maximum(vtkMultiProcessController* controller, double value);
+
+/// True where @p controller has more than one process.
+bool IsParallel(vtkMultiProcessController* controller);
+
 /**
  * Replaces the depth texture's texels by their minimum over the ranks (the nearest blocker of
  * every rank's pieces): read back, reduced, uploaded. Returns the bytes each rank sent.

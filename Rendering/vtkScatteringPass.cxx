@@ -3,6 +3,7 @@
 #include "vtkScatteringFrameInput.h"
 #include "vtkLightDepthMap.h"
 #include "vtkScatteringVolumeShadow.h"
+#include "vtkScatteringColorRangePass.h"
 #include "vtkScatteringDelegateTarget.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringGeometry.h"
@@ -244,6 +245,13 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
 
   this->BeginStage("scene");
   this->NumberOfRenderedProps += this->Scene->Render(s, this->DelegatePass);
+  vtkInformation* info = renderer->GetInformation();
+  if (info->Has(vtkScatteringColorRangePass::COLOR_SCALE()))
+  {
+    // Under IceT the ranks' colours were divided by this to pass its 8 bits: restore them.
+    this->Scene->MultiplyColor(float(info->Get(vtkScatteringColorRangePass::COLOR_SCALE())));
+    info->Remove(vtkScatteringColorRangePass::COLOR_SCALE());
+  }
   this->EndStage();
   const int* viewport = this->Scene->GetLastViewport();
   const int x = viewport[0], y = viewport[1], width = viewport[2], height = viewport[3];

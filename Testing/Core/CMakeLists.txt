@@ -10,6 +10,7 @@ add_executable(pssCoreTests
   TestEpipoleDisc.cxx
   TestExtremes.cxx
   TestFourierBasis.cxx
+  TestLightBalance.cxx
   TestLightShadowProjection.cxx
   TestLinearRectification.cxx
   TestMediumScale.cxx

@@ -18,25 +18,37 @@ add_test(NAME Plugin.pvbatch
 add_test(NAME Plugin.ClientServer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/RunClientServer.sh ${PSS_PVSERVER} ${PSS_PVPYTHON} 11171
     ${script} --plugin ${plugin} --baseline ${baseline} --output ${temp}/plugin-cs.png)
+# Tests that print a verdict run through RunChecked.sh, which also fails on a non-zero exit
+# code (ctest's PASS_REGULAR_EXPRESSION alone ignores it).
+set(checked ${CMAKE_CURRENT_SOURCE_DIR}/RunChecked.sh)
 add_test(NAME Plugin.UserScene
-  COMMAND ${PSS_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginUserScene.py --plugin ${plugin}
+  COMMAND ${checked} "TestPluginUserScene passed"
+    ${PSS_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginUserScene.py --plugin ${plugin}
     --baseline-dir ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline --output-dir ${temp})
-set_tests_properties(Plugin.UserScene PROPERTIES PASS_REGULAR_EXPRESSION "TestPluginUserScene passed")
 add_test(NAME Plugin.Lights
-  COMMAND ${PSS_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLights.py --plugin ${plugin}
+  COMMAND ${checked} "TestPluginLights passed"
+    ${PSS_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLights.py --plugin ${plugin}
     --baseline-dir ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline --output-dir ${temp}
     --data-dir ${PROJECT_SOURCE_DIR}/Testing/Data)
-set_tests_properties(Plugin.Lights PROPERTIES PASS_REGULAR_EXPRESSION "TestPluginLights passed")
 # The OpenVDB reader (issue 14), in pvpython and pvbatch.
 foreach (program pvpython pvbatch)
   string(TOUPPER ${program} upper)
   add_test(NAME Plugin.OpenVDB.${program}
-    COMMAND ${PSS_${upper}} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginOpenVDB.py --plugin ${plugin}
+    COMMAND ${checked} "TestPluginOpenVDB passed"
+      ${PSS_${upper}} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginOpenVDB.py --plugin ${plugin}
       --data-dir ${PROJECT_SOURCE_DIR}/Data --output-dir ${temp}/openvdb-${program})
   file(MAKE_DIRECTORY ${temp}/openvdb-${program})
-  set_tests_properties(Plugin.OpenVDB.${program} PROPERTIES
-    PASS_REGULAR_EXPRESSION "TestPluginOpenVDB passed")
 endforeach ()
+# A clean exit after screenshots, projections, methods, presets and resizes: the view deleted
+# by the script's end or by Delete, in pvbatch, pvpython and under MPI.
+set(pss_exit ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginExit.py --plugin ${plugin})
+add_test(NAME Plugin.Exit.pvbatch COMMAND ${checked} "TestPluginExit passed"
+  ${PSS_PVBATCH} ${pss_exit} --output-dir ${temp}/exit-pvbatch)
+add_test(NAME Plugin.Exit.pvpython COMMAND ${checked} "TestPluginExit passed"
+  ${PSS_PVPYTHON} ${pss_exit} --output-dir ${temp}/exit-pvpython --delete)
+add_test(NAME Plugin.Exit.mpi2 COMMAND ${checked} "TestPluginExit passed"
+  mpiexec --allow-run-as-root --oversubscribe -np 2 -x DISPLAY -x LD_LIBRARY_PATH -x PYTHONPATH
+  ${PSS_PVBATCH} --mpi ${pss_exit} --output-dir ${temp}/exit-mpi2 --delete)
 # Parallel ParaView (issue 13): serial pvbatch renders the reference images (a fixture), then
 # mpiexec pvbatch --mpi on 2 and 3 ranks and a pvpython client of a 2-rank pvserver render the
 # same cases, compared by TestPluginParallel.py.
@@ -49,18 +61,18 @@ add_test(NAME Plugin.Parallel.mpi3 COMMAND ${pss_parallel} mpi 3 ${pss_parallel_
 add_test(NAME Plugin.Parallel.ClientServer2 COMMAND ${pss_parallel} client-server 2 ${pss_parallel_args})
 set_tests_properties(Plugin.Parallel.serial PROPERTIES FIXTURES_SETUP pss_parallel_reference)
 set_tests_properties(Plugin.Parallel.mpi2 Plugin.Parallel.mpi3 Plugin.Parallel.ClientServer2
-  PROPERTIES FIXTURES_REQUIRED pss_parallel_reference PASS_REGULAR_EXPRESSION "TestPluginParallel passed")
+  PROPERTIES FIXTURES_REQUIRED pss_parallel_reference)
 set_tests_properties(Plugin.Parallel.serial Plugin.Parallel.mpi2 Plugin.Parallel.mpi3
   Plugin.Parallel.ClientServer2 PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=" RUN_SERIAL ON)
 add_test(NAME Plugin.GUI
-  COMMAND ${PSS_PARAVIEW} --dr --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_create_view.py --exit)
-set_tests_properties(Plugin.GUI PROPERTIES
-  ENVIRONMENT "PV_PLUGIN_PATH=${PSS_PLUGIN_DIR}"
-  PASS_REGULAR_EXPRESSION "LightScatteringRenderView created in the GUI: Render View \\(Light Scattering\\)")
+  COMMAND ${checked} "LightScatteringRenderView created in the GUI: Render View (Light Scattering)"
+    ${PSS_PARAVIEW} --dr --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_create_view.py --exit)
+set_tests_properties(Plugin.GUI PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=${PSS_PLUGIN_DIR}")
 # These load the plugin themselves: with PV_PLUGIN_PATH set (./pss env sets it) ParaView would
 # load it at startup already, and a second LoadPlugin of the same plugin fails on the server.
 set_tests_properties(Plugin.pvpython Plugin.pvbatch Plugin.ClientServer Plugin.UserScene
-  Plugin.Lights PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=")
+  Plugin.Lights Plugin.Exit.pvbatch Plugin.Exit.pvpython Plugin.Exit.mpi2
+  PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=")
 # ParaView's session and ports: one at a time.
 set_tests_properties(Plugin.pvpython Plugin.pvbatch Plugin.ClientServer Plugin.UserScene Plugin.GUI
-  Plugin.Lights PROPERTIES RUN_SERIAL ON)
+  Plugin.Lights Plugin.Exit.pvbatch Plugin.Exit.pvpython Plugin.Exit.mpi2 PROPERTIES RUN_SERIAL ON)

@@ -11,7 +11,11 @@ Cases (PREFIX-CASE.png, 320 x 180):
 - wavelet-scattering-only: the in-scattered light alone (ScatteringOnly, ScatteringScale 12),
   which IceT's 8-bit colour does not enter: the shafts, where a rank's pieces missing from the
   light's map show;
-- reader: Data/porous_scaffold.vtk through RedistributeDataSet, its contour at 0, over a plane.
+- reader: Data/porous_scaffold.vtk through RedistributeDataSet, its contour at 0, over a plane;
+- white, light-coloured, hdr: the contour and the plane white at the defaults, the contour
+  0.9/0.5/0.3 in Extinction 0.004 and ScatteringScale 3, and a sun of intensity 2.5 at the
+  view's medium;
+- volume: Wavelet as a volume over a white plane.
 Prints the number of server processes and the mean frame time of each case (also appended to
 PREFIX-timing.txt).
 """
@@ -56,15 +60,15 @@ def render(view, name):
         f.write(line + "\n")
 
 
-def scene(sources):
+def scene(sources, color=(0.4, 0.4, 0.4)):
+    """A view of @p sources in @p color (None: ParaView's default, white)."""
     view = CreateView("LightScatteringRenderView")
     view.ViewSize = [W, H]
     view.OrientationAxesVisibility = 0
     for s in sources:
-        # Grey 0.4: lit by ParaView's light kit and the Sun, a white surface shades to about 2,
-        # which the serial pass attenuates from its float image while IceT composites in 8
-        # bits and clamps it to 1 first (README, "In parallel"). Below 1 both agree.
-        Show(s, view).DiffuseColor = [0.4, 0.4, 0.4]
+        display = Show(s, view)
+        if color is not None:
+            display.DiffuseColor = list(color)
     view.ResetCamera()
     view.CameraPosition = [35, 45, 70]
     view.CameraFocalPoint = [0, 0, -4]
@@ -103,4 +107,33 @@ view.SunDirection = [-0.2, -0.9, -0.35]
 render(view, "reader")
 view.OpticalDepth = 0
 render(view, "reader-vacuum")
+Delete(view)
+del view
+
+# Bright surfaces: white at the defaults, light-coloured data in the issue's medium, and a sun
+# 2.5 times as bright (surfaces shaded to about 2.5). IceT reads colour in 8 bits: without the
+# colour range pass (vtkScatteringColorRangePass) these clamp to 1 before the medium
+# attenuates them, where serial attenuates their full value.
+view = scene([contour, plane], color=None)
+render(view, "white")
+view.ExtinctionMode = 1
+view.Extinction = 0.004
+view.ScatteringScale = 3
+GetDisplayProperties(contour, view).DiffuseColor = [0.9, 0.5, 0.3]
+render(view, "light-coloured")
+view.ExtinctionMode = 0
+view.ScatteringScale = 1
+view.SunIntensity = 2.5
+render(view, "hdr")
+Delete(view)
+del view
+
+# A volume over a white plane (ordered compositing: IceT blends the ranks' images and
+# composites no depth, so the pass sees no surface behind the volume; docs/parallel.md).
+view = scene([plane], color=None)
+volume = Show(wavelet, view)
+volume.SetRepresentationType("Volume")
+ColorBy(volume, ("POINTS", "RTData"))
+view.ResetCamera()
+render(view, "volume")
 print("ParallelScene done", flush=True)

@@ -7,4 +7,7 @@ pvserver=$1 pvpython=$2 port=$3
 shift 3
 . "$(dirname "$0")/StartServer.sh"
 start_pvserver "$(mktemp)" "$pvserver" --server-port="$port" --force-offscreen-rendering
-"$pvpython" "$@" --url "cs://localhost:$port"
+rc=0
+"$pvpython" "$@" --url "cs://localhost:$port" || rc=$?
+finish_pvserver || rc=1
+exit $rc

@@ -23,7 +23,8 @@ case $mode in
     prefix="$out/cs$ranks"
     . "$here/StartServer.sh"
     start_pvserver "$(mktemp)" "${mpi[@]}" "$pvserver" --mpi --server-port="$port" --force-offscreen-rendering
-    "$pvpython" "${scene[@]}" --output-prefix "$prefix" --url "cs://localhost:$port" ;;
+    "$pvpython" "${scene[@]}" --output-prefix "$prefix" --url "cs://localhost:$port"
+    finish_pvserver ;;
   *)
     echo "usage: RunParallel.sh serial|mpi N|client-server N ..." >&2
     exit 2 ;;

@@ -16,6 +16,8 @@ the haze brightened (93 levels mean, the issue's measurement).
 """
 import argparse
 
+import numpy
+
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 
@@ -23,11 +25,19 @@ parser = argparse.ArgumentParser()
 parser.add_argument("--reference", required=True)
 parser.add_argument("--candidate", required=True)
 args = parser.parse_args()
-# case: bounds on the mean, over the brightest tenth and on any pixel, in 8-bit levels.
-CASES = {"wavelet": (1.0, 2.0, 255), "wavelet-raymarch": (1.0, 2.0, 255),
-         "wavelet-minmax": (1.0, 2.0, 255),
-         "wavelet-absolute": (1.0, 2.0, 255), "wavelet-scattering-only": (0.1, 0.1, 2),
-         "reader": (1.0, 2.0, 255), "reader-vacuum": (1.0, 2.0, 255)}
+# case: bounds on the mean, over the brightest tenth, at the 99th percentile and on any pixel,
+# in 8-bit levels. The bright cases: 1.5 mean and 8 at the 99th percentile (measured without
+# the colour range pass: 3.9 mean, 34 at the 99th percentile on light-coloured).
+BRIGHT = (1.5, 3.0, 8, 255)
+CASES = {"wavelet": (1.0, 2.0, 255, 255), "wavelet-raymarch": (1.0, 2.0, 255, 255),
+         "wavelet-minmax": (1.0, 2.0, 255, 255),
+         "wavelet-absolute": (1.0, 2.0, 255, 255), "wavelet-scattering-only": (0.1, 0.1, 2, 2),
+         "reader": (1.0, 2.0, 255, 255), "reader-vacuum": (1.0, 2.0, 255, 255),
+         "white": BRIGHT, "light-coloured": BRIGHT, "hdr": BRIGHT,
+         # Not yet at BRIGHT: IceT's ordered compositing composites no depth, so the pass sees
+         # no surface behind a volume (measured 1.76 mean, 21 at the 99th percentile; 0.03 in
+         # vacuum; docs/parallel.md). The bound guards the gap from growing.
+         "volume": (2.0, 10.0, 25, 255)}
 
 
 def read(path):
@@ -41,15 +51,16 @@ def read(path):
 
 
 failed = []
-for case, (bound, brightBound, maxBound) in CASES.items():
+for case, (bound, brightBound, p99Bound, maxBound) in CASES.items():
     a = read("%s-%s.png" % (args.reference, case))
     b = read("%s-%s.png" % (args.candidate, case))
     diff = abs(a - b)
     brightness = a.sum(axis=2)
     bright = brightness >= sorted(brightness.ravel())[int(0.9 * brightness.size)]
-    mean, brightMean = diff.mean(), diff[bright].mean()
-    print("%s: %.3f levels mean, %.3f over the brightest tenth, %.0f at most" % (case, mean, brightMean, diff.max()))
-    if not (mean <= bound and brightMean <= brightBound and diff.max() <= maxBound):
+    mean, brightMean, p99 = diff.mean(), diff[bright].mean(), numpy.percentile(diff, 99)
+    print("%s: %.3f levels mean, %.3f over the brightest tenth, %.0f at the 99th percentile, %.0f at most"
+          % (case, mean, brightMean, p99, diff.max()))
+    if not (mean <= bound and brightMean <= brightBound and p99 <= p99Bound and diff.max() <= maxBound):
         failed.append(case)
 if failed:
     raise SystemExit("FAILED: %s differ from the serial image" % ", ".join(failed))
