@@ -189,7 +189,7 @@ void DelegateTarget::MultiplyColor(float factor)
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
     // texCoord read so that the quad's attribute stays in the program (VTK binds it).
     vtkShaderProgram::Substitute(
-      fs, "//VTK::FSQ::Impl", "  gl_FragData[0] = vec4(0.0 * texCoord, 0.0, 0.0);\n");
+      fs, "//VTK::FSQ::Impl", "  gl_FragData[0] = vec4(texCoord.x < -1.0 ? 1.0 : 0.0);\n");
     this->MultiplyQuad = new vtkOpenGLQuadHelper(this->Context,
       vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), "");
   }

@@ -8,7 +8,7 @@ start_pvserver() {
   shift
   "$@" > "$server_log" 2>&1 &
   server=$!
-  trap 'kill $server 2>/dev/null; wait $server 2>/dev/null; rm -f "$server_log"' EXIT
+  trap 'kill $server 2>/dev/null || true; wait $server 2>/dev/null || true; rm -f "$server_log"' EXIT
   for _ in $(seq 1 150); do
     grep -q "Accepting connection" "$server_log" && return 0
     sleep 0.2

@@ -209,11 +209,9 @@
           Default -0.3 -0.85 -0.43.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SunIntensity" command="SetSunIntensity"
-          number_of_elements="1" default_values="0.75">
+          number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" max="10"/>
-        <Documentation>The sun's intensity; times its colour, the irradiance E. The sun is the
-          key light: while it is on, the light kit is dimmed so that the two together light no
-          white surface past 1. Default 0.75, ParaView's key-light intensity.</Documentation>
+        <Documentation>The sun's intensity; times its colour, the irradiance E. Default 1.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SunColor" command="SetSunColor"
           number_of_elements="3" default_values="1 1 1">

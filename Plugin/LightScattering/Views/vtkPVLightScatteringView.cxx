@@ -1,12 +1,8 @@
 #include "vtkPVLightScatteringView.h"
 
-#include "LightBalance.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
-#include "vtkLightCollection.h"
-#include "vtkLightKit.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
 #include "vtkObjectFactory.h"
 #include "vtkMinMaxScatteringPass.h"
 #include "vtkMultiProcessController.h"
@@ -17,9 +13,7 @@
 #include "vtkScatteringColorRangePass.h"
 #include "vtkScatteringImageIO.h"
 
-#include <algorithm>
 #include <string>
-#include <vector>
 
 vtkStandardNewMacro(vtkPVLightScatteringView);
 
@@ -28,7 +22,6 @@ vtkPVLightScatteringView::vtkPVLightScatteringView()
   this->Sun->SetLightTypeToSceneLight();
   this->Sun->SetPositional(false);
   this->SetSunDirection(-0.3, -0.85, -0.43);
-  this->Sun->SetIntensity(0.75);
   this->AddLight(this->Sun);
   // ParaView sets the pass's delegate (its camera pass and the geometry). In parallel that
   // delegate composites the ranks' images through IceT, and the pass needs the composited
@@ -186,52 +179,8 @@ void vtkPVLightScatteringView::SetPreset(int preset)
   }
 }
 
-void vtkPVLightScatteringView::SetKeyLightIntensity(double intensity)
-{
-  this->KeyLightIntensity = intensity;
-  this->BalanceLights();
-}
-
-void vtkPVLightScatteringView::BalanceLights()
-{
-  double scale = 1.0;
-  if (this->Sun->GetSwitch() && this->GetUseLightKit())
-  {
-    // The kit's lights as the user set them, read from a copy placed in a scratch renderer:
-    // vtkLightKit computes their intensities and colours, and exposes no lights of its own.
-    vtkNew<vtkLightKit> kit;
-    kit->DeepCopy(this->LightKit);
-    kit->SetKeyLightIntensity(this->KeyLightIntensity);
-    vtkNew<vtkRenderer> scratch;
-    kit->AddLightsToRenderer(scratch);
-    std::vector<pss::DirectionalLight> fill;
-    vtkLightCollection* lights = scratch->GetLights();
-    lights->InitTraversal();
-    while (vtkLight* light = lights->GetNextItem())
-    {
-      const double* p = light->GetPosition();
-      const double* f = light->GetFocalPoint();
-      const double* c = light->GetDiffuseColor();
-      fill.push_back({ glm::dvec3(p[0] - f[0], p[1] - f[1], p[2] - f[2]),
-        light->GetIntensity() * glm::dvec3(c[0], c[1], c[2]) });
-    }
-    const glm::dvec3 kitPeak = pss::PeakIrradiance(fill);
-    const double* sunColor = this->Sun->GetDiffuseColor();
-    const double sunPeak =
-      this->Sun->GetIntensity() * std::max(sunColor[0], std::max(sunColor[1], sunColor[2]));
-    scale = pss::FillLightScale(sunPeak, std::max(kitPeak.x, std::max(kitPeak.y, kitPeak.z)));
-  }
-  this->FillLightScale = scale;
-  if (this->LightKit->GetKeyLightIntensity() != scale * this->KeyLightIntensity)
-  {
-    this->LightKit->SetKeyLightIntensity(scale * this->KeyLightIntensity);
-  }
-}
-
 void vtkPVLightScatteringView::Render(bool interactive, bool skip_rendering)
 {
-  // Here rather than in the setters: the kit's ratios, angles and warmth are the base view's.
-  this->BalanceLights();
   // The colour range pass reduces over the ranks each frame: IceT must draw on every rank,
   // those with nothing in view too. The base view resets the flag on each update.
   this->RenderEmptyImages = this->RenderEmptyImages || this->ParallelColorRange;
@@ -301,7 +250,5 @@ void vtkPVLightScatteringView::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScatteringMethod: "
      << (this->ScatteringMethod == 1 ? "ray-marched" : this->ScatteringMethod == 2 ? "min-max" : "prefiltered")
      << "\n";
-  os << indent << "KeyLightIntensity: " << this->KeyLightIntensity << " (the kit runs at "
-     << this->FillLightScale << " of it while the sun is on)\n";
   this->GetScatteringPass()->PrintSelf(os, indent.GetNextIndent());
 }

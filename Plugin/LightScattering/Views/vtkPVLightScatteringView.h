@@ -73,12 +73,7 @@ public:
   ///@}
 
   ///@{
-  /**
-   * The sun: a directional scene light, travelling along SunDirection, the key light of the
-   * scene. While it is on, ParaView's light kit becomes its fill: the kit's intensity is scaled
-   * so that the sun and the kit together light no white surface past 1 (pss::FillLightScale;
-   * docs/physics.md, "Lighting"). SunIntensity default 0.75, ParaView's key-light intensity.
-   */
+  /// The sun: a directional scene light, travelling along SunDirection.
   void SetSunEnabled(int enabled);
   void SetSunDirection(double x, double y, double z);
   void SetSunIntensity(double intensity);
@@ -97,14 +92,6 @@ public:
   void SetLightTextureWidth(double width);
   ///@}
 
-  /**
-   * The light kit's key-light intensity as the user sets it (ParaView's KeyLightIntensity,
-   * default 0.75); the kit runs at this times GetFillLightScale().
-   */
-  void SetKeyLightIntensity(double intensity);
-  /// The factor on the light kit's intensity in the last frame: 1 with the sun off.
-  double GetFillLightScale() const { return this->FillLightScale; }
-
   /// Volumes' shadows into the medium (vtkScatteringPass::VolumeShadowThreshold, default 0.5).
   void SetVolumeShadowThreshold(double threshold);
 
@@ -112,7 +99,7 @@ protected:
   vtkPVLightScatteringView();
   ~vtkPVLightScatteringView() override;
 
-  /// Balances the light kit against the sun, then renders.
+  /// Makes IceT render empty images where the colour range pass is installed, then renders.
   void Render(bool interactive, bool skip_rendering) override;
 
 private:
@@ -127,10 +114,6 @@ private:
   vtkNew<vtkLight> Sun;
   vtkNew<vtkImageData> LightTexture;
   int ScatteringMethod = 0;
-  double KeyLightIntensity = 0.75;
-  double FillLightScale = 1.0;
-
-  void BalanceLights();
 };
 
 #endif
