@@ -58,11 +58,11 @@ void vtkScatteringColorRangePass::Render(const vtkRenderState* s)
     vtkWarningMacro("no delegate pass: nothing to render");
     return;
   }
-  const bool compute = pss::gl::QueryCapabilities().HasComputeShaders();
+  const pss::gl::Capabilities caps = pss::gl::QueryCapabilities();
+  const bool compute = caps.HasComputeShaders();
   if (!compute && !this->Warned)
   {
-    vtkWarningMacro("OpenGL " << pss::gl::QueryCapabilities().Major << "."
-                              << pss::gl::QueryCapabilities().Minor
+    vtkWarningMacro("OpenGL " << caps.Major << "." << caps.Minor
                               << " has no compute shaders (4.3): colours above 1 are clamped by "
                                  "the parallel compositing");
     this->Warned = true;
@@ -74,18 +74,18 @@ void vtkScatteringColorRangePass::Render(const vtkRenderState* s)
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
     return;
   }
-  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
-  vtkOpenGLState* state = window->GetState();
-  Resources& gl = *this->GL;
+  vtkOpenGLState* state =
+    vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow())->GetState();
+  pss::gl::DelegateTarget& scene = this->GL->Scene;
   // IceT cleared the framebuffer it reads; the target is this pass's own.
-  this->NumberOfRenderedProps = gl.Scene.Render(s, this->DelegatePass, {}, true);
+  this->NumberOfRenderedProps = scene.Render(s, this->DelegatePass, {}, true);
   const double local = this->LargestColor();
   const double largest = pss::parallel::Maximum(this->Controller, std::max(local, 0.0));
   this->LastScale = std::max(1.0, largest);
-  const int* viewport = gl.Scene.GetLastViewport();
+  const int* viewport = scene.GetLastViewport();
   vtkOpenGLState::ScopedglViewport viewportSaver(state);
   state->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  gl.Scene.CopyToFramebuffer(false, float(1.0 / this->LastScale));
+  scene.CopyToFramebuffer(false, float(1.0 / this->LastScale));
   renderer->GetInformation()->Set(COLOR_SCALE(), this->LastScale);
   vtkOpenGLCheckErrorMacro("failed after Render");
 }

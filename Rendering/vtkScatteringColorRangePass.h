@@ -42,9 +42,6 @@ public:
   virtual void SetController(vtkMultiProcessController* controller);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
 
-  /// The factor the last frame's colours were divided by (>= 1); 1 when it did not scale.
-  vtkGetMacro(LastScale, double);
-
   /// The renderer's key for the frame's factor, read (and removed) by vtkScatteringPass.
   static vtkInformationDoubleKey* COLOR_SCALE();
 
@@ -64,7 +61,7 @@ private:
 
   vtkRenderPass* DelegatePass = nullptr;
   vtkMultiProcessController* Controller = nullptr;
-  double LastScale = 1.0;
+  double LastScale = 1.0; // the last frame's divisor (>= 1), for PrintSelf
   bool Warned = false;
   struct Resources;
   std::unique_ptr<Resources> GL;

@@ -6,7 +6,6 @@ set(pss_core_sources
   DepthAwareUpsampling.cxx
   EpipoleDisc.cxx
   FourierBasis.cxx
-  LightBalance.cxx
   LightPattern.cxx
   LightShadowProjection.cxx
   MinMaxHierarchy.cxx
@@ -27,7 +26,6 @@ set(pss_core_headers
   DepthAwareUpsampling.h
   EpipoleDisc.h
   FourierBasis.h
-  LightBalance.h
   LightPattern.h
   LightShadowProjection.h
   MinMaxHierarchy.h

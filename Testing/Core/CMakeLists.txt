@@ -10,7 +10,6 @@ add_executable(pssCoreTests
   TestEpipoleDisc.cxx
   TestExtremes.cxx
   TestFourierBasis.cxx
-  TestLightBalance.cxx
   TestLightShadowProjection.cxx
   TestLinearRectification.cxx
   TestMediumScale.cxx
