@@ -2,6 +2,7 @@
 
 #include "vtkInformation.h"
 #include "vtkInformationDoubleKey.h"
+#include "vtkInformationObjectBaseKey.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -25,6 +26,7 @@ vtkStandardNewMacro(vtkScatteringColorRangePass);
 vtkCxxSetObjectMacro(vtkScatteringColorRangePass, DelegatePass, vtkRenderPass);
 vtkCxxSetObjectMacro(vtkScatteringColorRangePass, Controller, vtkMultiProcessController);
 vtkInformationKeyMacro(vtkScatteringColorRangePass, COLOR_SCALE, Double);
+vtkInformationKeyMacro(vtkScatteringColorRangePass, SCENE_DEPTH, ObjectBase);
 
 struct vtkScatteringColorRangePass::Resources
 {
@@ -53,6 +55,7 @@ void vtkScatteringColorRangePass::Render(const vtkRenderState* s)
   this->LastScale = 1.0;
   vtkRenderer* renderer = s->GetRenderer();
   renderer->GetInformation()->Remove(COLOR_SCALE());
+  renderer->GetInformation()->Remove(SCENE_DEPTH());
   if (!this->DelegatePass)
   {
     vtkWarningMacro("no delegate pass: nothing to render");
@@ -82,6 +85,13 @@ void vtkScatteringColorRangePass::Render(const vtkRenderState* s)
   const double local = this->LargestColor();
   const double largest = pss::parallel::Maximum(this->Controller, std::max(local, 0.0));
   this->LastScale = std::max(1.0, largest);
+  if (this->ReduceDepth)
+  {
+    // ParaView clears the depth when it displays a blended composite: the scattering pass
+    // takes this texture instead.
+    pss::parallel::ReduceWindowDepthMinimum(this->Controller, scene.Depth(), scene.IsDepthStencil());
+    renderer->GetInformation()->Set(SCENE_DEPTH(), scene.Depth());
+  }
   const int* viewport = scene.GetLastViewport();
   vtkOpenGLState::ScopedglViewport viewportSaver(state);
   state->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
@@ -146,6 +156,7 @@ void vtkScatteringColorRangePass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "LastScale: " << this->LastScale << "\n";
+  os << indent << "ReduceDepth: " << this->ReduceDepth << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
 }

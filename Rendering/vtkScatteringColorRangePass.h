@@ -14,7 +14,8 @@
  * quantisation of the scaled colour (docs/parallel.md). In one process, while selecting, or
  * without compute shaders (OpenGL below 4.3) it renders its delegate directly and records no
  * scale. Every rank must run it each frame (the reduction is collective): the view makes IceT
- * render empty images.
+ * render empty images. Where IceT composites no depth (ordered compositing), ReduceDepth
+ * hands the scattering pass the nearest depth of all ranks (SCENE_DEPTH()).
  */
 #ifndef vtkScatteringColorRangePass_h
 #define vtkScatteringColorRangePass_h
@@ -25,6 +26,7 @@
 #include <memory> // for std::unique_ptr
 
 class vtkInformationDoubleKey;
+class vtkInformationObjectBaseKey;
 class vtkMultiProcessController;
 
 class PSSRENDERINGSCATTERING_EXPORT vtkScatteringColorRangePass : public vtkRenderPass
@@ -42,8 +44,19 @@ public:
   virtual void SetController(vtkMultiProcessController* controller);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
 
+  /**
+   * Whether the ranks' depth is reduced too (its minimum: the nearest surface of all ranks),
+   * for frames whose compositing carries no depth (IceT's ordered compositing, with volumes or
+   * translucency), so that the scattering pass still sees the surfaces. Default off.
+   */
+  vtkSetMacro(ReduceDepth, bool);
+  vtkGetMacro(ReduceDepth, bool);
+
   /// The renderer's key for the frame's factor, read (and removed) by vtkScatteringPass.
   static vtkInformationDoubleKey* COLOR_SCALE();
+  /// The renderer's key for the reduced depth texture (with ReduceDepth), read (and removed)
+  /// by vtkScatteringPass.
+  static vtkInformationObjectBaseKey* SCENE_DEPTH();
 
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
@@ -62,6 +75,7 @@ private:
   vtkRenderPass* DelegatePass = nullptr;
   vtkMultiProcessController* Controller = nullptr;
   double LastScale = 1.0; // the last frame's divisor (>= 1), for PrintSelf
+  bool ReduceDepth = false;
   bool Warned = false;
   struct Resources;
   std::unique_ptr<Resources> GL;

@@ -226,6 +226,18 @@ void DelegateTarget::MultiplyColor(float factor)
   this->Framebuffer->RestorePreviousBindingsAndBuffers();
 }
 
+void DelegateTarget::CopyDepthFrom(vtkTextureObject* depth)
+{
+  const int* v = this->Viewport;
+  if (!this->DepthTexture || depth->GetWidth() < unsigned(v[0] + v[2]) ||
+    depth->GetHeight() < unsigned(v[1] + v[3]))
+  {
+    return;
+  }
+  glCopyImageSubData(depth->GetHandle(), GL_TEXTURE_2D, 0, v[0], v[1], 0,
+    this->DepthTexture->GetHandle(), GL_TEXTURE_2D, 0, v[0], v[1], 0, v[2], v[3], 1);
+}
+
 vtkTextureObject* DelegateTarget::Color()
 {
   return this->ColorTexture;

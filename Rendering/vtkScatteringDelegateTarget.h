@@ -47,6 +47,8 @@ public:
 
   /// Multiplies the colour's RGB over the last viewport by @p factor (alpha and depth kept).
   void MultiplyColor(float factor);
+  /// Replaces the depth over the last viewport by @p depth's (the same format; OpenGL 4.3).
+  void CopyDepthFrom(vtkTextureObject* depth);
 
   /**
    * The viewport of the last Render (x, y, width, height), as vtkCameraPass sets it for the
@@ -65,6 +67,8 @@ public:
 
   vtkTextureObject* Color();
   vtkTextureObject* Depth();
+  /// Whether Depth() is 24-bit depth with 8-bit stencil (else 32-bit fixed point).
+  bool IsDepthStencil() const { return this->DepthStencil; }
   /// Bytes of the two textures.
   long long Bytes() const;
   /// Drops the GL objects; they free themselves through their resource callbacks, also when

@@ -47,6 +47,14 @@ bool IsParallel(vtkMultiProcessController* controller);
  */
 long long ReduceDepthMinimum(vtkMultiProcessController* controller, vtkTextureObject* depth);
 
+/**
+ * The same for a depth texture in a window's formats (24-bit depth with 8-bit stencil where
+ * @p depthStencil, else 32-bit fixed point; vtkScatteringDelegateTarget's): the nearest surface
+ * of all ranks per pixel, for a frame whose compositing carries no depth.
+ */
+long long ReduceWindowDepthMinimum(
+  vtkMultiProcessController* controller, vtkTextureObject* depth, bool depthStencil);
+
 } // namespace parallel
 } // namespace pss
 

@@ -252,6 +252,12 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
     this->Scene->MultiplyColor(float(info->Get(vtkScatteringColorRangePass::COLOR_SCALE())));
     info->Remove(vtkScatteringColorRangePass::COLOR_SCALE());
   }
+  if (auto* depth = vtkTextureObject::SafeDownCast(info->Get(vtkScatteringColorRangePass::SCENE_DEPTH())))
+  {
+    // A blended composite carries no depth: the ranks' nearest surfaces, reduced.
+    this->Scene->CopyDepthFrom(depth);
+    info->Remove(vtkScatteringColorRangePass::SCENE_DEPTH());
+  }
   this->EndStage();
   const int* viewport = this->Scene->GetLastViewport();
   const int x = viewport[0], y = viewport[1], width = viewport[2], height = viewport[3];

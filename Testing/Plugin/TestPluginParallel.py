@@ -33,11 +33,10 @@ CASES = {"wavelet": (1.0, 2.0, 255, 255), "wavelet-raymarch": (1.0, 2.0, 255, 25
          "wavelet-minmax": (1.0, 2.0, 255, 255),
          "wavelet-absolute": (1.0, 2.0, 255, 255), "wavelet-scattering-only": (0.1, 0.1, 2, 2),
          "reader": (1.0, 2.0, 255, 255), "reader-vacuum": (1.0, 2.0, 255, 255),
-         "white": BRIGHT, "light-coloured": BRIGHT, "hdr": BRIGHT}
-# Reported, not asserted: a known gap. IceT's ordered compositing composites no depth, so the
-# pass sees no surface behind a volume (measured 3.65 mean, 23 at the 99th percentile; 0.03 in
-# vacuum; docs/parallel.md).
-REPORTED = ["volume"]
+         "white": BRIGHT, "light-coloured": BRIGHT, "hdr": BRIGHT,
+         # IceT's ordered compositing carries no depth: the colour range pass reduces it
+         # (without: 3.65 mean, 23 at the 99th percentile; docs/parallel.md).
+         "volume": BRIGHT}
 
 
 def read(path):
@@ -62,10 +61,6 @@ for case, (bound, brightBound, p99Bound, maxBound) in CASES.items():
           % (case, mean, brightMean, p99, diff.max()))
     if not (mean <= bound and brightMean <= brightBound and p99 <= p99Bound and diff.max() <= maxBound):
         failed.append(case)
-for case in REPORTED:
-    diff = abs(read("%s-%s.png" % (args.reference, case)) - read("%s-%s.png" % (args.candidate, case)))
-    print("%s (known gap, not asserted): %.3f levels mean, %.0f at the 99th percentile"
-          % (case, diff.mean(), numpy.percentile(diff, 99)))
 if failed:
     raise SystemExit("FAILED: %s differ from the serial image" % ", ".join(failed))
 print("TestPluginParallel passed")

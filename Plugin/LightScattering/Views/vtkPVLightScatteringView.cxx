@@ -184,6 +184,11 @@ void vtkPVLightScatteringView::Render(bool interactive, bool skip_rendering)
   // The colour range pass reduces over the ranks each frame: IceT must draw on every rank,
   // those with nothing in view too. The base view resets the flag on each update.
   this->RenderEmptyImages = this->RenderEmptyImages || this->ParallelColorRange;
+  // Ordered compositing (volumes, translucency) blends the ranks' colour and carries no depth:
+  // the colour range pass reduces it instead, and IceT is not asked for a depth it lacks.
+  const bool blended = this->ParallelColorRange && this->GetUseOrderedCompositing();
+  this->ColorRange->SetReduceDepth(blended);
+  this->SynchronizedRenderers->SetUseDepthBuffer(!blended);
   this->Superclass::Render(interactive, skip_rendering);
 }
 
