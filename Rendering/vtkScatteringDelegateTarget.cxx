@@ -210,10 +210,13 @@ void DelegateTarget::MultiplyColor(float factor)
   vtkOpenGLState::ScopedglColorMask colorMask(state);
   vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
   vtkOpenGLState::ScopedglViewport viewport(state);
+  // The whole viewport: the delegate (IceT) may leave a scissor box of its own.
+  vtkOpenGLState::ScopedglEnableDisable scissorTest(state, GL_SCISSOR_TEST);
   this->Framebuffer->SaveCurrentBindingsAndBuffers();
   this->Framebuffer->Bind();
   this->Framebuffer->ActivateDrawBuffers(1);
   state->vtkglViewport(this->Viewport[0], this->Viewport[1], this->Viewport[2], this->Viewport[3]);
+  state->vtkglDisable(GL_SCISSOR_TEST);
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);

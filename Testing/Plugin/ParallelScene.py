@@ -15,6 +15,8 @@ Cases (PREFIX-CASE.png, 320 x 180):
 - white, light-coloured, hdr: the contour and the plane white at the defaults, the contour
   0.9/0.5/0.3 in Extinction 0.004 and ScatteringScale 3, and a sun of intensity 2.5 at the
   view's medium;
+- floor: the contour 0.9/0.5/0.3 over a horizontal white plane lit from above, in Extinction
+  0.004 and ScatteringScale 3;
 - volume: Wavelet as a volume over a white plane.
 Prints the number of server processes and the mean frame time of each case (also appended to
 PREFIX-timing.txt).
@@ -44,11 +46,11 @@ ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 print("server processes: %d" % ranks, flush=True)
 
 
-def render(view, name):
+def render(view, name, size=(W, H)):
     """Saves the case's image; times frames after it (the camera turned a little each frame,
     so that the light's maps are remade, then turned back)."""
     Render(view)
-    SaveScreenshot("%s-%s.png" % (args.output_prefix, name), view, ImageResolution=[W, H])
+    SaveScreenshot("%s-%s.png" % (args.output_prefix, name), view, ImageResolution=list(size))
     camera = view.GetActiveCamera()
     start = time.time()
     for i in range(args.frames):
@@ -80,6 +82,24 @@ def scene(sources, color=(0.4, 0.4, 0.4)):
 wavelet = Wavelet()
 contour = Contour(Input=wavelet, ContourBy=["POINTS", "RTData"], Isosurfaces=[150.0])
 plane = Plane(Origin=[-30, -30, -12], Point1=[30, -30, -12], Point2=[-30, 30, -12])
+# The same medium over a floor lit from above (a user's first scene): the floor shades past 1
+# where the sun and the light kit meet.
+floor = Plane(Origin=[-30, -12, -30], Point1=[30, -12, -30], Point2=[-30, -12, 30])
+view = scene([contour, floor], color=None)
+GetDisplayProperties(contour, view).DiffuseColor = [0.9, 0.5, 0.3]
+view.ExtinctionMode = 1
+view.Extinction = 0.004
+view.ScatteringScale = 3
+view.SunDirection = [0.2, -1, -0.3]
+# At 480x270, as the first view, IceT leaves a scissor box over part of the floor that the
+# restored colour must ignore (later or at 320x180 it did not; measured without the fix: 0.89
+# levels mean, 34 at the 99th percentile).
+view.ViewSize = [480, 270]
+view.ResetCamera()
+render(view, "floor", (480, 270))
+Delete(view)
+del view
+
 view = scene([contour, plane])
 render(view, "wavelet")
 view.ScatteringMethod = 1
@@ -127,6 +147,7 @@ view.SunIntensity = 2.5
 render(view, "hdr")
 Delete(view)
 del view
+
 
 # A volume over a white plane (ordered compositing: IceT blends the ranks' images and
 # composites no depth, so the pass sees no surface behind the volume; docs/parallel.md).

@@ -33,7 +33,7 @@ CASES = {"wavelet": (1.0, 2.0, 255, 255), "wavelet-raymarch": (1.0, 2.0, 255, 25
          "wavelet-minmax": (1.0, 2.0, 255, 255),
          "wavelet-absolute": (1.0, 2.0, 255, 255), "wavelet-scattering-only": (0.1, 0.1, 2, 2),
          "reader": (1.0, 2.0, 255, 255), "reader-vacuum": (1.0, 2.0, 255, 255),
-         "white": BRIGHT, "light-coloured": BRIGHT, "hdr": BRIGHT,
+         "white": BRIGHT, "light-coloured": BRIGHT, "hdr": BRIGHT, "floor": BRIGHT,
          # IceT's ordered compositing carries no depth: the colour range pass reduces it
          # (without: 3.65 mean, 23 at the 99th percentile; docs/parallel.md).
          "volume": BRIGHT}
