@@ -5,8 +5,11 @@ behind it, ResetCamera; then the Wavelet with the Volume representation.
     TestPluginUserScene.py --plugin LightScattering.so --baseline-dir DIR --output-dir DIR
 
 Checks, each against a measured failure before the fix:
+- the lighting reads as ParaView's: in vacuum the view's contour keeps the plain Render View's
+  contrast (the sun takes the light kit's key light's place), and a white plane facing the sun
+  and the camera is not shaded past 1 (the sun added to the whole kit saturated it);
 - the contour and the volume are drawn (ParaView's plain Render View as the comparison: the
-  view with the medium keeps the geometry's structure, it used to be one flat grey);
+  view with the medium keeps the geometry's structure, the old defaults made it one flat grey);
 - a screenshot at 4x the view's size (rendered in tiles) equals the view's own image after
   downsampling (it showed dark diagonal bands: 22.5 levels);
 - parallel projection keeps the medium (it rendered without scattering);
@@ -71,9 +74,23 @@ for kind in ("RenderView", "LightScatteringRenderView"):
 
 plain = shot(views["RenderView"], "plain-contour")[1]
 path, image = shot(views["LightScatteringRenderView"], "contour")
+view = views["LightScatteringRenderView"]
+view.OpticalDepth = 0
+Render(view)
+vacuum = contrast(shot(view, "contour-vacuum")[1]) / contrast(plain)
+view.OpticalDepth = 1
+print("contour in vacuum: contrast against the plain Render View %.2f" % vacuum)
+assert 0.9 < vacuum < 1.1, vacuum  # the sun added to the whole light kit: 1.45
+# The medium at its default optical depth 1 dims the farthest surface to e^-1 and lifts the
+# background with its haze; the old defaults (an extinction of 0.05 per unit) left one flat grey.
 kept = contrast(image) / contrast(plain)
 print("contour: contrast kept against the plain Render View %.2f" % kept)
-assert kept > 0.5, kept  # one flat grey (the old defaults) keeps about 0
+view.ExtinctionMode, view.Extinction = 1, 0.05
+Render(view)
+fog = contrast(shot(view, "contour-fog")[1]) / contrast(plain)
+view.ExtinctionMode, view.Extinction = 0, 0.05
+print("contour at the old defaults: contrast kept %.2f" % fog)
+assert kept > 0.25 > fog, (kept, fog)
 
 # A screenshot larger than the view, rendered in 4 x 4 tiles, downsampled.
 big = shot(views["LightScatteringRenderView"], "contour-4x", (4 * W, 4 * H))[1]
@@ -96,6 +113,20 @@ view.CameraParallelProjection = 0
 effect = float(abs(parallel - plain_parallel).mean())
 print("parallel projection: the medium changes the image by %.1f levels mean" % effect)
 assert effect > 5.0, effect
+
+# A white plane facing the sun and the camera, in vacuum: its brightest pixel below 255.
+Hide(contour, view)
+view.OpticalDepth = 0
+view.SunDirection = [0, 0, -1]
+Render(view)
+lit = shot(view, "plane-facing")[1]
+brightest = float(lit.max())
+print("white plane facing the sun and the camera: brightest %.0f levels" % brightest)
+assert brightest < 250, brightest  # the sun added to the whole kit: 255 on the whole plane
+view.OpticalDepth = 1
+view.SunDirection = [-0.3, -0.85, -0.43]
+Show(contour, view)
+Render(view)
 
 # The Volume representation (ParaView's GPU ray cast, inside the pass's framebuffer).
 for kind, view in views.items():

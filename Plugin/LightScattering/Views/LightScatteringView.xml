@@ -209,9 +209,11 @@
           Default -0.3 -0.85 -0.43.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SunIntensity" command="SetSunIntensity"
-          number_of_elements="1" default_values="1">
+          number_of_elements="1" default_values="0.6">
         <DoubleRangeDomain name="range" min="0" max="10"/>
-        <Documentation>The sun's intensity; times its colour, the irradiance E. Default 1.</Documentation>
+        <Documentation>The sun's intensity; times its colour, the irradiance E. While the sun
+          is on it takes the place of the light kit's key light; at 0.6 it and the kit's other
+          lights shade a white surface to at most 1. Default 0.6.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SunColor" command="SetSunColor"
           number_of_elements="3" default_values="1 1 1">

@@ -2,6 +2,9 @@
 
 #include "vtkImageData.h"
 #include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkLightKit.h"
+#include "vtkRenderer.h"
 #include "vtkRenderWindow.h"
 #include "vtkObjectFactory.h"
 #include "vtkMinMaxScatteringPass.h"
@@ -22,6 +25,8 @@ vtkPVLightScatteringView::vtkPVLightScatteringView()
   this->Sun->SetLightTypeToSceneLight();
   this->Sun->SetPositional(false);
   this->SetSunDirection(-0.3, -0.85, -0.43);
+  // The light kit less its key light shades a white surface up to 0.40 (docs/physics.md).
+  this->Sun->SetIntensity(0.6);
   this->AddLight(this->Sun);
   // ParaView sets the pass's delegate (its camera pass and the geometry). In parallel that
   // delegate composites the ranks' images through IceT, and the pass needs the composited
@@ -179,8 +184,25 @@ void vtkPVLightScatteringView::SetPreset(int preset)
   }
 }
 
+void vtkPVLightScatteringView::UpdateKeyLight()
+{
+  // vtkLightKit exposes no lights of its own: they are read from a scratch renderer, in the
+  // order vtkLightKit::AddLightsToRenderer adds them (head, key, fill, back, back).
+  vtkNew<vtkRenderer> scratch;
+  this->LightKit->AddLightsToRenderer(scratch);
+  vtkLightCollection* lights = scratch->GetLights();
+  if (lights->GetNumberOfItems() != 5)
+  {
+    vtkWarningMacro("unexpected light kit: the sun is added to all of it");
+    return;
+  }
+  vtkLight* key = vtkLight::SafeDownCast(lights->GetItemAsObject(1));
+  key->SetSwitch(!this->Sun->GetSwitch());
+}
+
 void vtkPVLightScatteringView::Render(bool interactive, bool skip_rendering)
 {
+  this->UpdateKeyLight();
   // The colour range pass reduces over the ranks each frame: IceT must draw on every rank,
   // those with nothing in view too. The base view resets the flag on each update.
   this->RenderEmptyImages = this->RenderEmptyImages || this->ParallelColorRange;
@@ -252,6 +274,8 @@ void vtkPVLightScatteringView::SetVolumeShadowThreshold(double threshold)
 void vtkPVLightScatteringView::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Sun: " << (this->Sun->GetSwitch() ? "on, the light kit's key light off" : "off")
+     << ", intensity " << this->Sun->GetIntensity() << "\n";
   os << indent << "ScatteringMethod: "
      << (this->ScatteringMethod == 1 ? "ray-marched" : this->ScatteringMethod == 2 ? "min-max" : "prefiltered")
      << "\n";

@@ -73,7 +73,11 @@ public:
   ///@}
 
   ///@{
-  /// The sun: a directional scene light, travelling along SunDirection.
+  /**
+   * The sun: a directional scene light, travelling along SunDirection, intensity 0.6 by
+   * default. While it is on it takes the place of the light kit's key light, so that with the
+   * kit's other lights it shades a white surface to at most 1 at the defaults.
+   */
   void SetSunEnabled(int enabled);
   void SetSunDirection(double x, double y, double z);
   void SetSunIntensity(double intensity);
@@ -99,7 +103,8 @@ protected:
   vtkPVLightScatteringView();
   ~vtkPVLightScatteringView() override;
 
-  /// Makes IceT render empty images where the colour range pass is installed, then renders.
+  /// Sets the key light, makes IceT render empty images where the colour range pass is
+  /// installed, then renders.
   void Render(bool interactive, bool skip_rendering) override;
 
 private:
@@ -111,6 +116,9 @@ private:
   vtkNew<vtkMinMaxScatteringPass> MinMax;
   vtkNew<vtkScatteringColorRangePass> ColorRange; // IceT's geometry pass, in parallel only
   bool ParallelColorRange = false;
+  /// The light kit's key light off while the Sun is on, on while it is off.
+  void UpdateKeyLight();
+
   vtkNew<vtkLight> Sun;
   vtkNew<vtkImageData> LightTexture;
   int ScatteringMethod = 0;
