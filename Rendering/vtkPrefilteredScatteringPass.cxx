@@ -764,10 +764,28 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   return true;
 }
 
+std::string vtkPrefilteredScatteringPass::GetCompositeDefines()
+{
+  // What is fixed for the frame is compiled in, so that a frame runs none of the branches of
+  // the others: the rectification kind, M, regions, pieces, ringing suppression.
+  int regionStart[4];
+  const int regions = RegionStartUniform(this->LastShadowMapSize[0], this->NumberOfRegions, regionStart);
+  const pss::Reconstruction how = this->GetReconstruction();
+  return "#define PSS_RECTIFICATION_KIND " + std::to_string(this->GetRectificationKind()) + "\n" +
+    "#define PSS_LAYERS " + std::to_string(this->LastFrameCoefficients / 2) + "\n" +
+    "#define PSS_REGIONS " + std::to_string(regions) + "\n" +
+    "#define PSS_MAX_PIECES " + std::to_string(how.MaximumPieces) + "\n" +
+    "#define PSS_RINGING_SUPPRESSION " + (how.RingingSuppression ? "1" : "0") + "\n";
+}
+
 std::string vtkPrefilteredScatteringPass::GetScatteredFractionSource()
 {
-  return "#define PSS_LAYERS " + std::to_string(this->LastFrameCoefficients / 2) + "\n" +
-    this->GetRectifiedRaySource() + pssCompositePrefiltered;
+  return this->GetRectifiedRaySource() + pssCompositePrefiltered;
+}
+
+int vtkPrefilteredScatteringPass::GetRectificationKind() const
+{
+  return this->LastFramePositional ? 3 : this->LastFrameParallel ? 2 : this->LastFrameLinear ? 1 : 0;
 }
 
 std::string vtkPrefilteredScatteringPass::GetRectifiedRaySource()
@@ -795,10 +813,9 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   this->GL->FilteredBasis.BindSampler(this->GetContext()->GetState(), this->BasisTextureUnit);
   program->SetUniformi("pssFilteredBasis", this->BasisTextureUnit);
   int regionStart[4];
-  program->SetUniformi("pssRegions", RegionStartUniform(columns, this->NumberOfRegions, regionStart));
+  RegionStartUniform(columns, this->NumberOfRegions, regionStart);
   program->SetUniform1iv("pssRegionStart", 4, regionStart);
   const pss::Reconstruction how = this->GetReconstruction();
-  program->SetUniformi("pssRingingSuppression", how.RingingSuppression ? 1 : 0);
   // The ray coefficients' factors f_k = 2 / c_k, times Lanczos' sigma (pssRayCoefficients).
   std::vector<float> scale(size_t(this->LastFrameCoefficients));
   for (int k = 1; k <= this->LastFrameCoefficients; ++k)
@@ -809,7 +826,6 @@ void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   program->SetUniform1fv("pssCoefficientScale", this->LastFrameCoefficients, scale.data());
   program->SetUniformf("pssDepthOffset", float(how.DepthOffset / this->LastFrameCoefficients));
   program->SetUniformf("pssPieceDepth", float(how.PieceDepth));
-  program->SetUniformi("pssMaxPieces", how.MaximumPieces);
   this->SetRectifiedRayUniforms(program, frame);
 }
 
@@ -817,13 +833,10 @@ void vtkPrefilteredScatteringPass::SetRectifiedRayUniforms(vtkShaderProgram* pro
 {
   const int columns = this->LastShadowMapSize[0];
   program->SetUniformi("pssColumns", columns);
-  const int kind = this->LastFramePositional ? 3 : this->LastFrameParallel ? 2 : this->LastFrameLinear ? 1 : 0;
-  program->SetUniformi("pssRectificationKind", kind);
   // The rows' reference-ray distances (pssRowForms) and the weights they were made with.
   this->GL->RowForms->Activate();
   program->SetUniformi("pssRowForms", this->GL->RowForms->GetTextureUnit());
   this->RowFormsBound = true;
-  program->SetUniformi("pssAngularForms", this->LastFramePositional ? 1 : 0);
   if (this->LastFramePositional)
   {
     const auto& rect = static_cast<const pss::PositionalRectification&>(*this->LastRectification);

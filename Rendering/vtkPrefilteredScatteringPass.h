@@ -346,11 +346,14 @@ protected:
   virtual bool ProcessRows(const FrameInput& frame) { return this->Prefilter(frame); }
   virtual const char* RowStageName() const { return "prefilter"; }
   std::string GetRectifiedRaySource();
+  /// 0: the reprojection, 1: linear (Sec. 6.1), 2: the parallel camera's, 3: positional (6.2).
+  int GetRectificationKind() const;
   void SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame);
   virtual std::string RayMarchedLight(vtkLight* light, vtkCamera* camera) const;
   /// The rectified shadow map stage 2 reads (R32F or the linear depth texture).
   vtkTextureObject* GetRectifiedShadowMap();
   ///@}
+  std::string GetCompositeDefines() override;
   std::string GetScatteredFractionSource() override;
   void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishComposite() override;

@@ -592,7 +592,8 @@ vtkOpenGLQuadHelper* vtkScatteringPass::ReadyComposite(CompositeKind kind, const
   // texture none either: none of the subclass's textures (whose samplers would otherwise
   // share unit 0 with the scene's, an error at draw time).
   const bool fraction = frame.InScattering && kind != COMPOSITE_UPSAMPLED;
-  const std::string defines = pss::gl::LightPatternTexture::Define(frame.Light);
+  const std::string defines = pss::gl::LightPatternTexture::Define(frame.Light) +
+    (fraction ? this->GetCompositeDefines() : std::string());
   const std::string fractionSource = fraction ? this->GetScatteredFractionSource()
     : "vec3 pssInScattered(vec3 origin, vec3 omega, float s) { return vec3(0.0); }\n";
   // Rebuilt only when the subclass's part (M, the method) or the light pattern's define

@@ -342,6 +342,9 @@ protected:
    * float s), the in-scattered radiance along the pixel's ray (pssCompositeCommon.glsl).
    */
   virtual std::string GetScatteredFractionSource() = 0;
+  /// Preprocessor definitions of what the frame holds, ahead of every part of the composite
+  /// program that scatters (none by default).
+  virtual std::string GetCompositeDefines() { return std::string(); }
   /// Sets the uniforms of GetScatteredFractionSource() and binds its textures.
   virtual void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) = 0;
   /// True if the subclass scatters positional (spot and point) lights; else a frame with one

@@ -1,12 +1,14 @@
 // Stage 3 of the prefiltered method (Sec. 4.1, 5), after pssRectifiedRay.glsl: per view ray
 // its rectified row and depth, the ray coefficients a_k (Appendix A), one filtered-basis fetch
 // per region at the first hit (or the region's end), the dot product, ringing suppression and
-// clamp (Sec. 4.2), times the analytic weight of the region (ScatteringOracle EvaluateRay). A parallel camera's ray starts
-// inside its row: a second fetch at its start (ParallelRectification.h). PSS_LAYERS = M/2.
+// clamp (Sec. 4.2), times the analytic weight of the region (ScatteringOracle EvaluateRay). A
+// parallel camera's ray starts inside its row: a second fetch at its start
+// (ParallelRectification.h). Compiled in for the frame: PSS_LAYERS = M/2, PSS_REGIONS,
+// PSS_MAX_PIECES, PSS_RINGING_SUPPRESSION.
 uniform sampler2DArray pssFilteredBasis;
-uniform int pssRegions;
+const int pssRegions = PSS_REGIONS;
 uniform int pssRegionStart[4];
-uniform int pssRingingSuppression;
+const int pssRingingSuppression = PSS_RINGING_SUPPRESSION;
 uniform float pssDepthOffset; // FourierBasis OffsetRayDepth: offset / M
 
 // Reconstructed (normalised) visibility from the filtered basis at column position u (the
@@ -83,7 +85,7 @@ void pssRayCoefficients(float z, out vec4 a[PSS_LAYERS])
 // EvaluateRay, Reconstruction::MaximumPieces). pssPieceDepth: the optical-depth mismatch one
 // piece absorbs; pssMaxPieces bounds the cost (1: the paper's single lookup).
 uniform float pssPieceDepth;
-uniform int pssMaxPieces;
+const int pssMaxPieces = PSS_MAX_PIECES;
 
 // The column of distance t along a ray of form f: the inverse of pssFormDistance.
 float pssFormColumn(vec4 f, float t)

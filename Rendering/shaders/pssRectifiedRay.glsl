@@ -14,9 +14,10 @@ uniform int pssColumns;
 // 0: the reprojection; 1: the linear rectification (Sec. 6.1); 2: the parallel camera's; 3:
 // around a positional light (Sec. 6.2), its slices along pssSliceAxis = (E - P) / D, its
 // columns the angle of a light ray at the light in steps of pssBetaStep.
-// The last two: the matrix from eye-relative world to the rectified map's clip space; the
-// linear one's near and far planes; the parallel one's texel length along every ray.
-uniform int pssRectificationKind;
+// The kind is compiled in (PSS_RECTIFICATION_KIND), so that a frame runs only its own.
+// The rest: the matrix from eye-relative world to the rectified map's clip space; the linear
+// one's near and far planes; the parallel one's texel length along every ray.
+const int pssRectificationKind = PSS_RECTIFICATION_KIND;
 uniform mat4 pssRectification;
 uniform float pssNear;
 uniform float pssFar;

@@ -47,8 +47,13 @@ float pssTexelShare(float tStart, float tPrev, float tCur, float sigmaT)
 // Rectification TexelDistanceForm, the distance from the ray's start at texel boundary u:
 // projective, t(u) = (x + y u) / (z + w u) (the reprojection's uniform steps, the linear
 // rectification's harmonic ones), or, with pssAngularForms, PositionalRectification's angular
-// t(u) = x sin(u y) / sin(z - u y) (1e30 where the ray never reaches boundary u).
+// t(u) = x sin(u y) / sin(z - u y) (1e30 where the ray never reaches boundary u). Compiled in
+// where the program is built for one rectification kind.
+#ifdef PSS_RECTIFICATION_KIND
+const int pssAngularForms = PSS_RECTIFICATION_KIND == 3 ? 1 : 0;
+#else
 uniform int pssAngularForms;
+#endif
 
 float pssFormDistance(vec4 form, float u)
 {
