@@ -131,28 +131,35 @@ pssValue pssFractionInPieces(vec4 a[PSS_LAYERS], float row, float hit, vec4 form
 }
 
 // ScatteringOracle EvaluateRay: the scattered fraction of a ray of length s in its row, from
-// its coefficients, its start and hit columns and its texel distances.
+// its coefficients, its start and hit columns and its texel distances. Only the parallel
+// camera's rays start inside their row (start > 0); the code for that is compiled in for it
+// alone, since a SIMD rasteriser (llvmpipe) runs a branch's body for every lane.
 pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit, vec4 form, float s)
 {
-  if (pssMaxPieces > 1 && pssRegions == 1 && start == 0.0 && pssRectificationKind <= 1)
+#if PSS_MAX_PIECES > 1 && PSS_REGIONS == 1 && PSS_RECTIFICATION_KIND <= 1
+  vec4 reference = pssRowForm(row);
+  int pieces = pssPieceCount(reference, hit, s);
+  if (pieces > 1)
   {
-    vec4 reference = pssRowForm(row);
-    int pieces = pssPieceCount(reference, hit, s);
-    if (pieces > 1)
-    {
-      return pssFractionInPieces(a, row, hit, form, s, reference, pieces);
-    }
+    return pssFractionInPieces(a, row, hit, form, s, reference, pieces);
   }
+#endif
+#if PSS_RECTIFICATION_KIND == 2
   float tOrigin = pssFormDistance(form, start); // the ray's distances count from its start
+#else
+  const float tOrigin = 0.0;
+#endif
   pssValue fraction = pssValue(0.0);
   for (int j = 0; j < pssRegions; ++j)
   {
     float begin = float(pssRegionStart[j]);
     float end = float(pssRegionStart[j + 1]);
+#if PSS_RECTIFICATION_KIND == 2
     if (end <= start && j + 1 < pssRegions)
     {
       continue; // the region lies behind the ray's start
     }
+#endif
     if (begin >= hit && begin > start)
     {
       break;
@@ -163,6 +170,7 @@ pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit,
     pssValue bound;
     pssValue v = pssVisibility(a, whole ? end : hit, row, begin, end, bound);
     float tStart = tBegin;
+#if PSS_RECTIFICATION_KIND == 2
     if (start > begin)
     {
       // The ray starts inside the region: the average over [start, b] from the prefixes at
@@ -177,6 +185,7 @@ pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit,
       bound = span > 0.0 ? (bound * iEnd - boundStart * iStart) / span : boundStart;
       tStart = 0.0;
     }
+#endif
     fraction += pssSegmentWeight(pssSigmaT, tStart, tEnd) * pssClampVisibility(v, bound);
   }
   return fraction;
