@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-# C as well as CXX: VTK's CMake package with Debian's MPI build needs it (DESIGN.md section 5).
+# C as well as CXX: VTK's CMake package with Debian's MPI build needs it (docs/environment.md).
 project(PrefilteredScattering VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -8,7 +8,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(BUILD_SHARED_LIBS ON)
 if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   # Rendering tests must not be Debug: VTK's test driver then enables floating-point traps and
-  # Mesa llvmpipe dies with SIGFPE creating the context (DESIGN.md section 5).
+  # Mesa llvmpipe dies with SIGFPE creating the context (docs/environment.md).
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
 
@@ -39,7 +39,7 @@ set(pss_vtk_components
 
 if (PSS_WITH_PARAVIEW)
   # Order matters: ParaView's package wants Python found first, and RemotingViews keeps it
-  # from requiring Qt (DESIGN.md section 5).
+  # from requiring Qt (docs/environment.md).
   find_package(Python3 COMPONENTS Interpreter Development)
   find_package(ParaView REQUIRED COMPONENTS RemotingViews)
   find_package(VTK REQUIRED COMPONENTS ${pss_vtk_components})

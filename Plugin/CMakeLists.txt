@@ -1,5 +1,5 @@
 # The ParaView 5.11 plugin "LightScattering": a render view with the scattering passes
-# (DESIGN.md section 5). Built in the paraview5.11 configuration only.
+# (docs/environment.md). Built in the paraview5.11 configuration only.
 paraview_plugin_scan(
   PLUGIN_FILES ${CMAKE_CURRENT_SOURCE_DIR}/LightScattering/paraview.plugin
   PROVIDES_PLUGINS pss_plugins

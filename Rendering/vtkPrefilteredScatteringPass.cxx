@@ -693,7 +693,7 @@ bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame)
   glBindImageTexture(0, gl.RectifiedShadowMap->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   p.Dispatch2D(columns, rows, 8);
   // The prefilter reads the map with texelFetch. (llvmpipe dispatches synchronously, so no
-  // test here can catch a missing barrier: DESIGN.md section 5.)
+  // test here can catch a missing barrier: docs/environment.md.)
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   lightDepth->Deactivate();
   vtkOpenGLCheckErrorMacro("failed after the rectification");

@@ -105,9 +105,9 @@ public:
 
   ///@{
   /**
-   * M, the number of Fourier frequencies: 8, 16, 32 or 64 (2M values per texel; DESIGN.md
-   * section 3). More is sharper shadows at more memory and prefilter time. Default 16, the
-   * paper's. Other values are refused with an error and leave it unchanged.
+   * M, the number of Fourier frequencies: 8, 16, 32 or 64 (2M values per texel;
+   * docs/accuracy.md, Numerics). More is sharper shadows at more memory and prefilter
+   * time. Default 16, the paper's. Other values are refused with an error and leave it unchanged.
    */
   void SetNumberOfCoefficients(int m);
   vtkGetMacro(NumberOfCoefficients, int);
@@ -148,13 +148,9 @@ public:
 
   ///@{
   /**
-   * Ringing suppression of Sec. 4.2: 1.04 (V - 0.5) + 0.52, then the clamp to [0, 1]. Hides
-   * the Fourier series' ripple at small M, but biases the result by up to 4% (DESIGN.md
-   * section 3) and stops the error from falling with M. Measured against ray marching
-   * (docs/accuracy.md): without the depth offset it helped only the spheres, whose shafts are
-   * a small part of the light; with the offset (SetDepthOffset) it helps none of the built-in
-   * scenes and costs up to a factor of 2.3 (the plume). A parallel camera uses it where
-   * LanczosSigma is on (GetReconstruction). Default off (it was on before issue 15).
+   * Ringing suppression (Sec. 4.2): 1.04 (V - 0.5) + 0.52 before the clamp to [0, 1]. Hides
+   * the ripple at small M but biases the result and stops the error falling with M
+   * (docs/accuracy.md). A parallel camera uses it where LanczosSigma is on. Default off.
    */
   vtkSetMacro(RingingSuppression, bool);
   vtkGetMacro(RingingSuppression, bool);

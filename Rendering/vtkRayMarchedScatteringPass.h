@@ -6,13 +6,13 @@
  * Each pixel's view ray is cut into StepCount uniform segments from the eye to its first hit;
  * a segment counts when its midpoint is lit in the light's shadow map, with the exact weight
  * exp(-sigma_t a) - exp(-sigma_t b) of the segment. With enough steps and a fine enough map it
- * converges to the exact integral of DESIGN.md section 2: it is the accuracy reference and
+ * converges to the exact integral of docs/physics.md: it is the accuracy reference and
  * the speed baseline. Its cost grows with StepCount per pixel. The shadow map is rendered
  * again only when light, geometry, camera, size or parameters changed.
  *
  * It scatters every light type of the core's model (pss::SceneLight): directional lights, and
  * VTK's positional lights, spot (cone angle 90 or less) and point, with their cone, exponent
- * and attenuation and the medium between the light and each point (DESIGN.md section 2). A
+ * and attenuation and the medium between the light and each point (docs/physics.md). A
  * positional light's shadows come from the cube faces around it that its light reaches
  * (90-degree perspective depth maps, ShadowMapSize each, default 1024).
  *

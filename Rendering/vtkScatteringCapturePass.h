@@ -4,7 +4,7 @@
  *          32-bit depth target, reads both back, and copies them to the framebuffer.
  *
  * Render windows store 8 bits per channel; the scattering-only image of a scattering pass
- * (DESIGN.md section 2, in the light's units) needs its float values for EXR output, the
+ * (docs/physics.md, in the light's units) needs its float values for EXR output, the
  * tests and the benchmark. Chain it outermost: capture -> scattering pass -> scene.
  * Pixel rows run bottom to top, as OpenGL's.
  */

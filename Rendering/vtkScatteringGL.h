@@ -2,7 +2,7 @@
  * @file vtkScatteringGL.h
  * @brief The raw OpenGL objects the scattering passes need and VTK 9.1 does not wrap: compute
  * programs, 2D array textures and shader storage buffers (compute helpers came with VTK 9.4,
- * DESIGN.md section 5). Internal to the passes; each object lives in one context and must be
+ * docs/environment.md). Internal to the passes; each object lives in one context and must be
  * released with that context current (the passes do it in ReleaseGraphicsResources).
  */
 #ifndef vtkScatteringGL_h
@@ -81,7 +81,7 @@ private:
 };
 
 /// GL internal format of the filtered-basis storage for 8, 16 or 32 bit per value, and the
-/// matching image format qualifier of imageStore (DESIGN.md section 5: they must agree).
+/// matching image format qualifier of imageStore (docs/environment.md: they must agree).
 /// Normalised sums lie in [-1, 1]: 8 and 16 bit are signed normalised, 32 bit is float.
 unsigned int FilteredBasisInternalFormat(int bits);
 const char* FilteredBasisImageFormat(int bits);

@@ -3,7 +3,7 @@
  * @brief   Translates VTK's camera and lights into the GPU-free core's terms.
  *
  * The scattering passes take their camera and light from the renderer they draw. This class
- * holds that translation in one place: which light scatters (DESIGN.md section 2: the first
+ * holds that translation in one place: which light scatters (docs/physics.md: the first
  * light that is switched on and is not a headlight), the direction it travels, and the camera
  * frustum as pss::CameraFrustum in world coordinates.
  *

@@ -11,7 +11,7 @@
  * with F = Integral_0^s sigma_t exp(-sigma_t t) V(t) dt the scattered fraction, s the distance
  * from the eye to the first surface (or the far plane, or MaxDistance when that is set and
  * shorter), E = Intensity * DiffuseColor of the light, f the Henyey-Greenstein phase function
- * (DESIGN.md section 2; for a positional light E and f vary along the ray and its light is
+ * (docs/physics.md; for a positional light E and f vary along the ray and its light is
  * attenuated on its way from the light); the scattering-only output drops the pi (see
  * ScatteringScale).
  * Colour and depth are written, so passes after it keep working.
@@ -163,7 +163,7 @@ public:
    * Factor on the in-scattered light. Default 2 (1 is the physical medium on VTK's shading
    * scale; 2 lets shafts read beside lit surfaces, chosen with OpticalDepth by looking at the
    * images). The scattering-only output is
-   * ScatteringScale times the physical in-scattered radiance of DESIGN.md section 2, in the
+   * ScatteringScale times the physical in-scattered radiance of docs/physics.md, in the
    * light's units (E = Intensity x DiffuseColor). The composite shows it on the scale of VTK's
    * surface shading, which lights a white surface facing a light of intensity I with I: that
    * is pi times the physical radiance of a white Lambertian surface (E / pi), so the composite

@@ -61,7 +61,7 @@ struct CameraFrustum
   /// A parallel camera's rays all run along Forward.
   glm::dvec3 PixelDirection(double x, double y, int w, int h) const;
   /// Where the view ray of image point (x, y) starts: the eye, or (parallel) its point on the
-  /// camera plane. Scattering is integrated from here (DESIGN.md section 2).
+  /// camera plane. Scattering is integrated from here (docs/physics.md).
   glm::dvec3 PixelOrigin(double x, double y, int w, int h) const;
   /**
    * The image window's four corners at distance @p nearDistance and four at @p farDistance

@@ -13,7 +13,7 @@
  * On the meaning of M: Appendix A's indices give M/2 frequencies, but the paper's memory figures
  * (Sec. 5: 8 x RGBA8 = 32 values for M = 16; Fig. 7: 32 MB at 1024^2 for M = 16) mean M
  * frequencies, each a sine and a cosine. We follow the memory figures: k = 1..M, 2M values
- * (DESIGN.md section 3). Values are stored interleaved: index 2(k-1) holds the sine term,
+ * (docs/accuracy.md, Numerics). Values are stored interleaved: index 2(k-1) holds the sine term,
  * 2(k-1)+1 the cosine term.
  */
 

@@ -19,7 +19,7 @@
  * to one row at constant depth; x_ndc grows with t, so it runs left to right.
  *
  * Columns are uniform in 1/w, i.e. in 1/t: positions along a ray form a harmonic sequence, not
- * the geometric one of the paper's constant growth factor d (DESIGN.md section 3). Texel
+ * the geometric one of the paper's constant growth factor d (docs/accuracy.md, Numerics). Texel
  * distances are therefore computed exactly from the inverse mapping (RayTexelBoundaries).
  * The stretch of each ray from the eye to the plane w = n is assigned to the first column.
  */

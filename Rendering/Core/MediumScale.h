@@ -3,7 +3,7 @@
 /**
  * @file MediumScale.h
  * @brief The medium stated relative to the scene, and what a frame can tell about its look
- * before it is drawn (DESIGN.md section 2, "Units and scale").
+ * before it is drawn (docs/physics.md, "Units and scale").
  *
  * Scientific data come in any unit, so a default extinction in world units fogs out a scene
  * in millimetres and vanishes in one in kilometres. The relative statement is an optical depth

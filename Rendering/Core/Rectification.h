@@ -9,8 +9,8 @@
  * that it is constant along every view ray (Fig. 2). Coordinates here are normalised:
  * Column and Row in [0, 1] across the map, Depth in [0, 1] with 0 towards the light.
  * A view ray's depth lies in [Margin, 1 - Margin]: the truncated Fourier series of the step
- * jumps at |z_i - z| = 1 (DESIGN.md section 3), and the margin keeps every (ray, blocker) pair
- * away from that jump. Blockers outside the range are clamped to [0, 1].
+ * jumps at |z_i - z| = 1 (docs/accuracy.md, Numerics), and the margin keeps every
+ * (ray, blocker) pair away from that jump. Blockers outside the range are clamped to [0, 1].
  */
 
 #include "EpipolarGeometry.h"
@@ -48,7 +48,7 @@ public:
   /**
    * Distances from the eye along unit view direction @p omega at the boundaries of the
    * @p columns texels of its row: columns + 1 values, the first 0 (every ray is integrated from
-   * the eye, DESIGN.md section 2).
+   * the eye, docs/physics.md).
    */
   virtual std::vector<double> RayTexelBoundaries(const glm::dvec3& omega, int columns) const = 0;
 
@@ -56,7 +56,7 @@ public:
    * The same distances in closed form, as the shaders evaluate them: boundary u >= 1 of the
    * ray along @p omega lies at t(u) = (x + y u) / (z + w u), boundary 0 at the eye. Uniform
    * steps (reprojection) are (0, Delta, 1, 0); the linear rectification's harmonic ones are
-   * projective in u (Sec. 6.1, DESIGN.md section 3).
+   * projective in u (Sec. 6.1, docs/accuracy.md, Numerics).
    */
   virtual glm::dvec4 TexelDistanceForm(const glm::dvec3& omega, int columns) const = 0;
 

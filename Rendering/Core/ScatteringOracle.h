@@ -13,7 +13,7 @@
  *   weight(region) * clamp(0.5 + a(z) . P(bilinear fetch at the hit or the region's end)),
  * with weight = Integral over the region's part of the ray of sigma_t exp(-sigma_t t) dt from
  * the ray's own distances (for one region: 1 - exp(-sigma_t s), Sec. 5). The result is the
- * scattered fraction: multiply by E * albedo * phase for the radiance of DESIGN.md section 2.
+ * scattered fraction: multiply by E * albedo * phase for the radiance of docs/physics.md.
  * A ray that starts inside a region (a parallel camera's, ParallelRectification.h) takes the
  * transmittance-weighted difference of the prefix at its hit and at its start there:
  *   V(a, b) = (V_b I_b - V_a I_a) / (I_b - I_a),  I_x = Integral_(t_begin)^(t_x) e^(-sigma_t

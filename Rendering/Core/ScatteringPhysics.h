@@ -2,7 +2,7 @@
 #define pss_ScatteringPhysics_h
 /**
  * @file ScatteringPhysics.h
- * @brief The physics contract of DESIGN.md section 2: homogeneous medium, single scattering,
+ * @brief The physics contract of docs/physics.md: homogeneous medium, single scattering,
  * light undimmed on its way to the scattering point, distances from the eye.
  *
  * All functions are finite for every finite non-negative input, including sigma_t = 0 and very
@@ -12,7 +12,7 @@
 namespace pss
 {
 
-/// 1 - exp(-x), accurate for small x (DESIGN.md section 3: never `1 - exp(-x)` directly).
+/// 1 - exp(-x), accurate for small x (docs/accuracy.md, Numerics: never `1 - exp(-x)` directly).
 double OneMinusExp(double x);
 
 /// Transmittance exp(-sigma_t * s) of a path of length s.
@@ -39,7 +39,7 @@ double HenyeyGreensteinPhase(double g, double cosTheta);
 
 /**
  * The scattering-only term without shadows (V = 1), per unit irradiance and phase:
- * albedo * (1 - exp(-sigma_t s)). Multiply by E * f for the radiance of DESIGN.md section 2.
+ * albedo * (1 - exp(-sigma_t s)). Multiply by E * f for the radiance of docs/physics.md.
  */
 double UnshadowedScatteredFraction(double albedo, double sigmaT, double s);
 

@@ -2,7 +2,7 @@
 #define pss_SceneLight_h
 /**
  * @file SceneLight.h
- * @brief The one light model of every pass (DESIGN.md section 2, "Positional lights"): a
+ * @brief The one light model of every pass (docs/physics.md, "Positional lights"): a
  * directional, spot or point light with VTK's own cone, exponent and attenuation, and the
  * light it brings to a point of the medium.
  *

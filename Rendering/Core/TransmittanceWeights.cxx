@@ -28,7 +28,7 @@ double NormalisedTexelShare(double tStart, double tPrev, double tCur, double sig
   const double wholeWeight = OneMinusExp(sigmaT * whole);
   const double texelWeight = SegmentScatteringWeight(sigmaT, tPrev - tStart, tCur - tStart);
   // Below an optical depth of 1e-12 the length ratio equals the weight ratio to 1e-12 relative;
-  // using it avoids 0/0 at sigma_t = 0 (the plain-average limit, DESIGN.md section 3).
+  // using it avoids 0/0 at sigma_t = 0 (the plain-average limit, docs/accuracy.md, Numerics).
   if (wholeWeight < 1e-12)
   {
     return (tCur - tPrev) / whole;

@@ -1,4 +1,4 @@
-// Stage 3, shared by every pass: the composite of DESIGN.md section 2,
+// Stage 3, shared by every pass: the composite of docs/physics.md,
 // L = L_surface exp(-sigma_t s) + E sigma_s f Integral_0^s exp(-sigma_t t) V dt, over each
 // pixel's view ray (pssViewRay.glsl).
 // The pass provides vec3 pssInScattered(vec3 origin, vec3 omega, float s), the in-scattered

@@ -7,7 +7,7 @@ pssValue pssScatteredFraction(vec3 rayOrigin, vec3 omega, float s)
   return pssMarchedFraction(rayOrigin, omega, s, pssSteps, pssShadows != 0);
 }
 
-// A positional light (DESIGN.md section 2, pss::SceneLight): the phase, the falloff and the
+// A positional light (docs/physics.md, pss::SceneLight): the phase, the falloff and the
 // medium between the light and each point vary along the ray, so each segment's exact view
 // weight is multiplied by them at its midpoint (pssSceneLight.glsl); the shadow test reads the
 // cube face of the light's shadow maps that holds the point (pss::CubeFaceOf,

@@ -2,7 +2,7 @@
 // names its counterpart in Rendering/Core; the tests compare the two.
 const float pssPi = 3.14159265358979;
 
-// ScatteringPhysics OneMinusExp: 1 - exp(-x), accurate for small x (DESIGN.md section 3).
+// ScatteringPhysics OneMinusExp: 1 - exp(-x), accurate for small x (docs/accuracy.md, Numerics).
 float pssOneMinusExp(float x)
 {
   return x < 1e-3 ? x * (1.0 - x * (0.5 - x / 6.0)) : 1.0 - exp(-x);

@@ -3,7 +3,7 @@
 // uniform segments from its origin to s; a segment counts when its midpoint is lit in the
 // light's standard shadow map, with its exact weight exp(-sigma_t a) - exp(-sigma_t b) (closed
 // form over the segment), so that with enough steps and a fine enough map the sum converges
-// to the exact integral of DESIGN.md section 2. A light pattern weights each lit segment by
+// to the exact integral of docs/physics.md. A light pattern weights each lit segment by
 // its value at the midpoint (pssLightPattern.glsl).
 uniform sampler2D pssLightDepth;
 uniform mat4 pssLightEyeToClip; // eye-relative world position to the light map's clip space

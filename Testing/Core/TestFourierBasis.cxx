@@ -138,7 +138,7 @@ TEST(FourierBasis, RingingSuppressionScalesAndClamps)
   EXPECT_DOUBLE_EQ(ClampVisibility(0.97, false), 0.97);
   EXPECT_DOUBLE_EQ(ClampVisibility(1.09, false), 1.0);
   EXPECT_DOUBLE_EQ(ClampVisibility(-0.08, false), 0.0);
-  EXPECT_DOUBLE_EQ(ClampVisibility(0.5, true), 0.52); // the bias DESIGN.md section 3 warns of
+  EXPECT_DOUBLE_EQ(ClampVisibility(0.5, true), 0.52); // the bias of docs/accuracy.md
 }
 
 TEST(FourierBasis, RingingSuppressionRemovesOvershootOfLitRays)

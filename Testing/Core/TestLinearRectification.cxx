@@ -121,7 +121,7 @@ TEST(LinearRectification, InverseMappingGivesExactTexelDistances)
 TEST(LinearRectification, RowPositionsAreHarmonicNotGeometric)
 {
   // Perspective columns are uniform in 1/t: four uniformly spaced texels always have cross
-  // ratio 4/3, which a geometric sequence matches only with d = 1 (DESIGN.md section 3).
+  // ratio 4/3, which a geometric sequence matches only with d = 1 (docs/accuracy.md, Numerics).
   const CameraFrustum cam = SpheresCamera();
   const LinearRectification rect(cam, SpheresLight());
   const int columns = 512;
@@ -138,7 +138,7 @@ TEST(LinearRectification, RowPositionsAreHarmonicNotGeometric)
 
 TEST(LinearRectification, ConstantGrowthFactorMispredictsFarTexels)
 {
-  // DESIGN.md's worked example: 1024 columns, light-frustum near 0.5 and far 30, a ray along
+  // docs/accuracy.md's worked example: 1024 columns, light-frustum near 0.5 and far 30, a ray along
   // the bisectrix (t = w). Steps between texel centres grow from 5e-4 to 1.55; d fitted to the
   // first three texel centres predicts the distance to the last texel as ~1.5 instead of ~28.7.
   const int n = 1024;

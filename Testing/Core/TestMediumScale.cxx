@@ -109,7 +109,7 @@ TEST(MediumScale, PhaseMaximumBoundsEveryAngle)
 
 TEST(MediumScale, InScatteredBoundCoversTheClosedForm)
 {
-  // The unshadowed closed form (DESIGN.md section 2) at any ray length and angle stays under
+  // The unshadowed closed form (docs/physics.md) at any ray length and angle stays under
   // the bound, and the bound is reached by the brightest, longest ray.
   const double sigmaT = 0.02, scale = 3.0, g = 0.4, longest = 150.0;
   const double bound = pss::MaxInScatteredRadiance(scale, sigmaT, g, longest);

@@ -212,7 +212,7 @@ TEST(ScatteringOracle, ExtremeExtinction)
 
 TEST(ScatteringOracle, WholeMethodConvergesToTheExactIntegral)
 {
-  // Thin medium as in DESIGN.md section 3's independent simulation: the error left is the
+  // Thin medium as in the independent simulation in docs/accuracy.md: the error left is the
   // series truncation and the map resolution, both of which must fall.
   const double sigma = 0.02;
   const CameraFrustum cam = SpheresCamera(1.0, 16.0 / 9.0);

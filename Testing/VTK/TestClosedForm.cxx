@@ -1,4 +1,4 @@
-// With no occluders, both passes must give the closed form of DESIGN.md section 2,
+// With no occluders, both passes must give the closed form of docs/physics.md,
 //   L = E * albedo * f(cos) * (1 - exp(-sigma_t s)),
 // per pixel and colour channel, s the distance to the far plane (or MaxDistance), to 1e-3
 // relative (ray marching). The prefiltered pass reaches 1e-3 with the paper's ringing

@@ -1,9 +1,9 @@
 // On a built-in scene: the prefiltered scattering-only image against the ray-marched one at a
 // high step count and a fine shadow map. The error (RMSE relative to the reference's RMS)
 // must stay under a bound and fall as M and the rectified map grow (with the default
-// reconstruction: no ringing suppression, whose bias makes the error plateau, DESIGN.md
-// section 3). The paper's reconstruction (suppression, no Lanczos factors, no offset) is
-// measured beside the defaults at M = 16.
+// reconstruction: no ringing suppression, whose bias makes the error plateau,
+// docs/accuracy.md, Numerics). The paper's reconstruction (suppression, no Lanczos factors,
+// no offset) is measured beside the defaults at M = 16.
 //   TestScatteringAccuracy SCENE BOUND [parallel] [--adaptive BOUND]
 // "parallel": the scene's camera in parallel projection (pss::ParallelRectification).
 // "Defaults" here are the Balanced preset's parameters (Fixed mode); --adaptive also bounds

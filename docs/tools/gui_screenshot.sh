@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's ParaView screenshot: the GUI under Xvfb, captured with xwd (x11-apps) and
-# converted by ImageMagick (DESIGN.md section 5), the Properties panel scrolled to the view's
+# converted by ImageMagick (docs/environment.md), the Properties panel scrolled to the view's
 # Light Scattering group with xdotool. Not part of the tests; needs
 #   apt-get install x11-apps imagemagick xdotool
 # Usage: eval "$(./pss env paraview5.11)"; docs/tools/gui_screenshot.sh OUT.png

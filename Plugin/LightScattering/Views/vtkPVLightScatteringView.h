@@ -2,7 +2,7 @@
  * @class   vtkPVLightScatteringView
  * @brief   ParaView's render view with god rays: "Render View (Light Scattering)".
  *
- * A vtkPVRenderView whose image processing pass is a scattering pass (DESIGN.md section 5):
+ * A vtkPVRenderView whose image processing pass is a scattering pass (docs/environment.md):
  * vtkPrefilteredScatteringPass, or the ray-marched reference. Every parameter is forwarded to
  * both passes, which hold the values and their ranges (one parameter, one place); the
  * server-manager XML (LightScatteringView.xml) exposes them as properties with the passes'
