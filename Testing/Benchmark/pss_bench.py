@@ -366,9 +366,9 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick, comple
             h["prefiltered"], h["prefiltered_ms"], " | ".join(cells)))
     lines += ["", "## Where the adaptive default lands", "",
               "The default (the adaptive quality mode) picks a preset per scene from the shadow "
-              "edges per rectified row and the light's angle (README, "
-              "\"Quality\"). On the front: no configuration of either method is both faster "
-              "and more accurate.", "",
+              "edges per rectified row and the light's angle (docs/performance.md, \"Quality "
+              "that follows the scene\"). On the front: no configuration of either method is "
+              "both faster and more accurate.", "",
               "| scene | size | level chosen | rel. RMSE | scattering ms | on the Pareto front |",
               "|---|---|---|---|---|---|"]
     for l in lands:

@@ -209,7 +209,7 @@ std::map<std::string, Case> Cases()
   std::map<std::string, Case> cases;
   Case c;
 
-  // The medium. Bounds are about 1.5 times what was measured (README, "Limits").
+  // The medium. Bounds are about 1.5 times what was measured (docs/usage.md, the limits).
   cases["default"] = c;
   c = Case();
   c.Medium = Absolute(0.0);
@@ -261,7 +261,7 @@ std::map<std::string, Case> Cases()
   // Measured 0.0219: the 24-bit depth buffer quantises the distance to a surface 10 units
   // away in steps of about 15% at this near plane, and both passes integrate to those wrong
   // distances (inside spheres, under the ground), where the band-limited visibility and the
-  // exact one part. The clipping range is the user's to choose; the README says so. Since
+  // exact one part. The clipping range is the user's to choose; docs/usage.md says so. Since
   // issue 15 (Lanczos' factors: a shadow ramp twice as wide) 0.0335: bound 0.05.
   c.Bound = 0.05;
   cases["near-far-1e-7"] = c;
