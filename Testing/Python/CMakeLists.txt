@@ -27,6 +27,10 @@ foreach (mode surface volume)
   set_tests_properties(Python.ExampleOpenVDB.${mode} PROPERTIES ENVIRONMENT "${pss_python_env}"
     PASS_REGULAR_EXPRESSION "grids: \\[\\('density', 'float', 'fog volume'\\)\\].*wrote ")
 endforeach ()
+# The ParaView view's XML defaults and ranges against the passes (no ParaView needed).
+add_test(NAME Python.TestViewProperties
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/TestViewProperties.py
+    ${PROJECT_SOURCE_DIR}/Plugin/LightScattering/Views/LightScatteringView.xml)
 set_tests_properties(Python.TestPythonPass Python.ExampleGodRays Python.ExampleSlider
-  PROPERTIES ENVIRONMENT "${pss_python_env}")
+  Python.TestViewProperties PROPERTIES ENVIRONMENT "${pss_python_env}")
 set_tests_properties(Python.ExampleSlider PROPERTIES PASS_REGULAR_EXPRESSION "extinction 0.300: scattered True")

@@ -43,13 +43,14 @@
         <DoubleRangeDomain name="range" min="0" max="5"/>
         <Documentation>Optical depth of the medium from the camera to the farthest corner of the
           visible data's bounds (Extinction Mode: relative). Default 1: the farthest surface keeps
-          at least 37% of its light. 0 is vacuum; the pass accepts up to 1e4.</Documentation>
+          at least 37% of its light. 0 is vacuum. The slider spans 0 to 5; typed values up to 1e4.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Extinction" command="SetExtinction"
           number_of_elements="1" default_values="0.05">
         <DoubleRangeDomain name="range" min="0" max="2"/>
         <Documentation>Extinction coefficient sigma_t of the medium, per world unit (Extinction
-          Mode: per world unit). 0 is vacuum. Default 0.05; the pass accepts up to 1e6.</Documentation>
+          Mode: per world unit). 0 is vacuum. Default 0.05. The slider spans 0 to 2; typed values
+          up to 1e6.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Albedo" command="SetAlbedo"
           number_of_elements="1" default_values="1">
@@ -74,7 +75,8 @@
         <Documentation>Factor on the in-scattered light. 1 shows the physical medium on the
           scale of ParaView's surface shading (pi times the physical radiance, as surfaces are
           shown); the default 2 lets shafts read beside lit surfaces. The scattering-only output
-          is the physical radiance times this factor.</Documentation>
+          is the physical radiance times this factor. The slider spans 0 to 100; typed values
+          up to 1e6.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ImageSampleDistance" command="SetImageSampleDistance"
           number_of_elements="1" default_values="1" panel_visibility="advanced">
@@ -195,7 +197,8 @@
       <IntVectorProperty name="StepCount" command="SetStepCount"
           number_of_elements="1" default_values="256" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="4096"/>
-        <Documentation>Ray marched: segments per view ray. Default 256.</Documentation>
+        <Documentation>Ray marched: segments per view ray. Default 256. The slider spans 1 to
+          4096; typed values up to 65536.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="SunEnabled" command="SetSunEnabled"
