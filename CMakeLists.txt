@@ -20,7 +20,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
 option(PSS_WITH_PARAVIEW "Build against ParaView 5.11's VTK (and the ParaView plugin)" OFF)
 option(BUILD_TESTING "Build the tests" ON)
 # The Python package needs a VTK wrapped for Python (Debian's is; the OSMesa VTK of the
-# vtk9.1-osmesa configuration is not, issue 17).
+# vtk9.1-osmesa configuration is not).
 option(PSS_WITH_PYTHON "Wrap the modules for Python (VTK 9.1 only)" ON)
 include(CTest)
 

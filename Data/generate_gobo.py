@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes Testing/Data/gobo-window.png: a 128 x 128 light pattern (a gobo) for the tests and
 the README, a window of 4 x 4 panes, warm and cool in a checker, between dark bars, so that a
-light projecting it shows both colours and the bars' shadows in the medium (issue 12).
+light projecting it shows both colours and the bars' shadows in the medium.
 Usage: python3 Data/generate_gobo.py [OUTPUT]  (needs VTK's Python module)."""
 import sys
 

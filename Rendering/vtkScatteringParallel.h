@@ -1,6 +1,6 @@
 /**
  * @file vtkScatteringParallel.h
- * @brief The passes under MPI (ParaView's pvbatch and pvserver; issue 13): what every rank must
+ * @brief The passes under MPI (ParaView's pvbatch and pvserver): what every rank must
  * agree on, reduced through VTK's global multi-process controller. Internal to the passes.
  *
  * In ParaView the pass wraps IceT's compositing (vtkIceTSynchronizedRenderers: the image

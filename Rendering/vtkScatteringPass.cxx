@@ -104,7 +104,7 @@ template <typename T>
 void vtkScatteringPass::SetParameter(const char* name, T value, T min, T max, T& member)
 {
   // vtkSetClampMacro lets a NaN through (every comparison with it is false) and clamps
-  // silently; issue 11: a bad value gets one clear message, and never reaches a frame.
+  // silently: here a bad value gets one clear message, and never reaches a frame.
   if (value != value)
   {
     vtkErrorMacro(<< name << " cannot be NaN: kept " << member);
@@ -482,7 +482,7 @@ double vtkScatteringPass::GetSurfaceShadingFactor()
 
 void vtkScatteringPass::DiagnoseMedium(const FrameInput& frame)
 {
-  // Issue 10: say once why an image looks as it does. Bounds from the box and the camera only
+  // Say once why an image looks as it does. Bounds from the box and the camera only
   // (MediumScale.h): they are sure when they speak, and cost no read-back.
   const char* remedy = this->ExtinctionMode == EXTINCTION_ABSOLUTE
     ? "Extinction (per world unit; or use the relative mode, OpticalDepth)"

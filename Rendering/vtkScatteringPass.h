@@ -427,7 +427,7 @@ private:
   /// Gives frame.Light the pattern of @p light (its LIGHT_TEXTURE, or LightTexture for the
   /// first light), placed for the frame; reports an image it cannot use.
   void AttachLightPattern(vtkLight* light, FrameInput& frame);
-  /// The opaque and invisible warnings (issue 10), from bounds of the frame's look.
+  /// The opaque and invisible warnings, from bounds of the frame's look.
   void DiagnoseMedium(const FrameInput& frame);
 
   void Composite(const FrameInput& frame);
@@ -454,7 +454,7 @@ private:
   /// evaluate their own ray; false (after an error) to composite every pixel.
   bool PrepareUpsampling(const FrameInput& frame, const int viewport[4], const int lowSize[2],
     vtkOpenGLQuadHelper* lowResolution);
-  /// The second and later lights (issue 12): each through a pass of this class of its own (its
+  /// The second and later lights: each through a pass of this class of its own (its
   /// stages and resources), its in-scattering added onto the frame by an additive composite.
   void RenderFurtherLights(
     const vtkRenderState* s, const std::vector<vtkLight*>& lights, int maxTextureSize);

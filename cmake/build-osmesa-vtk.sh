@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the VTK 9.1 of the vtk9.1-osmesa configuration (issue 17): Debian's own VTK source
+# Builds the VTK 9.1 of the vtk9.1-osmesa configuration: Debian's own VTK source
 # package, configured for OSMesa with no X at all and only the modules the project uses, into a
 # machine-wide cache keyed by the source version and the flags, so that a second clone or CI on
 # the same machine reuses it. Prints the install prefix (VTK_DIR is PREFIX/lib/cmake/vtk-9.1).
@@ -8,7 +8,7 @@
 #
 # Environment: PSS_CACHE_DIR (default /var/cache/pss as root, else ~/.cache/pss), PSS_JOBS.
 #
-# Why each step (measured and verified in issue 17):
+# Why each step (measured and verified on these machines):
 # - Debian's VTK is built for X11 only; its source package builds for OSMesa with
 #   VTK_OPENGL_HAS_OSMESA, VTK_USE_X off and offscreen windows by default.
 # - The dfsg tarball leaves some ThirdParty sources out, so the system libraries Debian uses are

@@ -1005,7 +1005,7 @@ int main(int argc, char* argv[])
       std::fprintf(stderr, "pss-render: could not write %s\n", output.c_str());
       return 1;
     }
-    // The pass promises finite pixels at every extreme (issue 11): hold it to that.
+    // The pass promises finite pixels at every extreme: hold it to that.
     vtkDataArray* pixels = image->GetPointData()->GetScalars();
     vtkIdType nonFinite = 0;
     for (vtkIdType i = 0; i < pixels->GetNumberOfValues(); ++i)

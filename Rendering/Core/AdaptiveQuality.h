@@ -3,7 +3,7 @@
 /**
  * @file AdaptiveQuality.h
  * @brief The adaptive quality mode: M, the storage, the map and the rectification chosen each
- *        time the prefilter runs, from what the frame contains (issue 15, item 4).
+ *        time the prefilter runs, from what the frame contains.
  *
  * The mode chooses one of the presets' settings (Fast, Balanced, Accurate; the benchmark
  * measured each on or near its scenes' Pareto fronts) from two signals of the frame:

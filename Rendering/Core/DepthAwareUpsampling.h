@@ -3,7 +3,7 @@
 /**
  * @file DepthAwareUpsampling.h
  * @brief The in-scattering evaluated at one pixel of each f x f block and upsampled with the
- *        depth buffer's help (vtkScatteringPass::ImageSampleDistance; issue 16, item 3).
+ *        depth buffer's help (vtkScatteringPass::ImageSampleDistance).
  *
  * The in-scattered light varies slowly across the screen except where the rays' lengths jump
  * (silhouettes) and at the shafts' edges. A low-resolution texel q holds the in-scattering of

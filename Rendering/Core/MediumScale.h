@@ -45,7 +45,7 @@ double ExtinctionFromOpticalDepth(double opticalDepth, double sceneLength, doubl
 /// (1 + |g|) / (4 pi (1 - |g|)^2), at the angle the lobe points to.
 double MaxHenyeyGreensteinPhase(double g);
 
-/// Transmittances below this are "opaque" to the diagnostics (issue 10: 1e-3).
+/// Transmittances below this are "opaque" to the diagnostics.
 constexpr double OpaqueTransmittance = 1e-3;
 
 /// In-scattered values below one 8-bit step are "invisible" to the diagnostics.

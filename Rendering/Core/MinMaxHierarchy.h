@@ -3,7 +3,7 @@
 /**
  * @file MinMaxHierarchy.h
  * @brief The paper's peer: 1D min-max mipmap ray marching (Chen, Baran, Durand, Jarosz 2011)
- *        over the rectified shadow map, the baseline of vtkMinMaxScatteringPass (issue 16).
+ *        over the rectified shadow map, the baseline of vtkMinMaxScatteringPass.
  *
  * In the rectified map a view ray keeps one depth z along its row and is lit at column i iff
  * z < z_i (ScatteringOracle MarchRay). Chen et al. build, per epipolar row, a binary tree of

@@ -46,7 +46,7 @@ void pssWriteComposite(ivec2 pixel, vec3 inscatter, float s, float depth)
   // 1 - T (1 - a), so that what is composited behind it later shows through by T. In one
   // process VTK's background is in the colour already; under IceT (ParaView in parallel) the
   // composited image has a transparent background that ParaView adds after this pass, and
-  // with alpha a alone it came through undimmed (issue 13).
+  // with alpha a alone it came through undimmed.
   float transmittance = exp(-pssSigmaT * s);
   gl_FragData[0] = pssScatteringOnly != 0
     ? vec4(inscatter, 1.0)

@@ -61,7 +61,7 @@ pssValue pssClampVisibility(pssValue v, pssValue bound)
 // a_k = f_k (cos c_k z, -sin c_k z), f_k = 2 / c_k, times Lanczos' sigma factor where it is on:
 // the pass sets f_k (pssCoefficientScale, FourierBasis LanczosSigma). The angles c_k z =
 // (2k - 1) pi z by the angle-addition recurrence: two sin/cos pairs instead of 2M, each step
-// one complex product (issue 16; its rounding, about k 1e-7, is below fp32 sin's own at
+// one complex product (its rounding, about k 1e-7, is below fp32 sin's own at
 // arguments up to 127 pi).
 uniform float pssCoefficientScale[2 * PSS_LAYERS];
 void pssRayCoefficients(float z, out vec4 a[PSS_LAYERS])

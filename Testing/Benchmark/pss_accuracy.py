@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Accuracy where the method is weak (issue 15), measured: scattering-only images of cases that
+"""Accuracy where the method is weak, measured: scattering-only images of cases that
 stress the prefiltered method (the light near the view direction, in front of the camera and
 behind it; a thick medium; the built-in scenes) against a converged ray-marched reference.
 

@@ -25,7 +25,7 @@ add_executable(pssCoreTests
 target_link_libraries(pssCoreTests PRIVATE PSS::ScatteringCore GTest::gtest_main)
 gtest_discover_tests(pssCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
 
-# The same tests under AddressSanitizer and UndefinedBehaviorSanitizer (issue 11): the core's
+# The same tests under AddressSanitizer and UndefinedBehaviorSanitizer: the core's
 # sources compiled again with both, into one more executable, in the VTK 9.1 configuration
 # only (the core does not depend on VTK; building it twice more would only cost time).
 option(PSS_SANITIZE_CORE_TESTS "Also run the core tests under ASan and UBSan" ON)

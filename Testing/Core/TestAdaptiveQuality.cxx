@@ -1,4 +1,4 @@
-// The adaptive quality mode's rule and its signal (AdaptiveQuality.h, issue 15 item 4).
+// The adaptive quality mode's rule and its signal (AdaptiveQuality.h).
 #include "AdaptiveQuality.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The in-scattering evaluated at one pixel per f x f block and upsampled with the depth
-// buffer (DepthAwareUpsampling.h, issue 16): the taps, their weights, the taps a silhouette
+// buffer (DepthAwareUpsampling.h): the taps, their weights, the taps a silhouette
 // drops, and the pixels that evaluate their own ray.
 #include "DepthAwareUpsampling.h"
 

@@ -1,4 +1,4 @@
-// The ray-marched disc around the epipole and the anti-epipole (EpipoleDisc.h, issue 15).
+// The ray-marched disc around the epipole and the anti-epipole (EpipoleDisc.h).
 #include "EpipoleDisc.h"
 #include "EpipolarGeometry.h"
 

@@ -1,4 +1,4 @@
-// The medium stated relative to the scene and the look diagnostics (MediumScale.h, issue 10).
+// The medium stated relative to the scene and the look diagnostics (MediumScale.h).
 #include "MediumScale.h"
 #include "ScatteringPhysics.h"
 
@@ -67,7 +67,7 @@ TEST(MediumScale, BoxDistances)
 
 TEST(MediumScale, OpaqueOnlyWhenEverySurfaceIsFoggedOut)
 {
-  // Issue 10's ParaView case: the Wavelet contour 200 units away, sigma_t 0.05 per unit.
+  // A ParaView user's case: the Wavelet contour 200 units away, sigma_t 0.05 per unit.
   const double box[6] = { -10, 10, -10, 10, -10, 10 };
   pss::CameraFrustum camera = pss::CameraFrustum::LookAt(
     glm::dvec3(0.0, 0.0, 210.0), glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0), 30.0, 1.0, 1.0, 500.0);

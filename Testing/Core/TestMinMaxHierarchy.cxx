@@ -1,5 +1,5 @@
-// Min-max mipmap ray marching (Chen et al. 2011) over the rectified map (MinMaxHierarchy.h,
-// issue 16): the hierarchy as the GPU builds it, and its march equal to the brute force.
+// Min-max mipmap ray marching (Chen et al. 2011) over the rectified map (MinMaxHierarchy.h):
+// the hierarchy as the GPU builds it, and its march equal to the brute force.
 #include "MinMaxHierarchy.h"
 #include "ScatteringOracle.h"
 #include "TransmittanceWeights.h"

@@ -30,7 +30,7 @@ add_test(NAME Plugin.Lights
     ${PSS_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLights.py --plugin ${plugin}
     --baseline-dir ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline --output-dir ${temp}
     --data-dir ${PROJECT_SOURCE_DIR}/Testing/Data)
-# The OpenVDB reader (issue 14), in pvpython and pvbatch.
+# The OpenVDB reader, in pvpython and pvbatch.
 foreach (program pvpython pvbatch)
   string(TOUPPER ${program} upper)
   add_test(NAME Plugin.OpenVDB.${program}
@@ -49,7 +49,7 @@ add_test(NAME Plugin.Exit.pvpython COMMAND ${checked} "TestPluginExit passed"
 add_test(NAME Plugin.Exit.mpi2 COMMAND ${checked} "TestPluginExit passed"
   mpiexec --allow-run-as-root --oversubscribe -np 2 -x DISPLAY -x LD_LIBRARY_PATH -x PYTHONPATH
   ${PSS_PVBATCH} --mpi ${pss_exit} --output-dir ${temp}/exit-mpi2 --delete)
-# Parallel ParaView (issue 13): serial pvbatch renders the reference images (a fixture), then
+# Parallel ParaView: serial pvbatch renders the reference images (a fixture), then
 # mpiexec pvbatch --mpi on 2 and 3 ranks and a pvpython client of a 2-rank pvserver render the
 # same cases, compared by TestPluginParallel.py.
 set(pss_parallel ${CMAKE_CURRENT_SOURCE_DIR}/RunParallel.sh)

@@ -1,4 +1,4 @@
-"""Renders the scenes of the parallel test (issue 13) in Render View (Light Scattering) and
+"""Renders the scenes of the parallel test in Render View (Light Scattering) and
 saves one image per case, the same script in serial pvbatch, under mpiexec pvbatch --mpi and as
 a client of an MPI pvserver; TestPluginParallel.py compares the images.
 

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Renders ParallelScene.py's cases in one of the parallel set-ups of issue 13 and compares
+# Renders ParallelScene.py's cases in one of the parallel set-ups and compares
 # them with the serial images (TestPluginParallel.py):
 #   RunParallel.sh serial|mpi N|client-server N  PVBATCH PVSERVER PVPYTHON PORT PLUGIN DATA OUT
 # serial writes OUT/serial-*.png, the reference of the others. Debian's mpiexec (Open MPI) runs

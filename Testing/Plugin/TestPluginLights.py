@@ -1,5 +1,5 @@
-"""A spotlight from ParaView's Light Inspector scatters in Render View (Light Scattering)
-(issue 12): Wavelet, Contour at 150 over a Plane, the view's Sun switched off, a light added
+"""A spotlight from ParaView's Light Inspector scatters in Render View (Light Scattering):
+Wavelet, Contour at 150 over a Plane, the view's Sun switched off, a light added
 with AddLight (what the Light Inspector's "Add Light" does) made a positional scene light with
 a 25-degree cone, shining across the view.
 

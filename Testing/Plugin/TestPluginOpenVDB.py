@@ -1,4 +1,4 @@
-"""The OpenVDB reader in ParaView (issue 14): File > Open of a .vdb, Contour, Render View
+"""The OpenVDB reader in ParaView: File > Open of a .vdb, Contour, Render View
 (Light Scattering).
 
     TestPluginOpenVDB.py --plugin LightScattering.so --data-dir DIR --output-dir DIR

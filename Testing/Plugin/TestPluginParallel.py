@@ -1,4 +1,4 @@
-"""Parallel ParaView renders the serial image (issue 13): the cases of ParallelScene.py from
+"""Parallel ParaView renders the serial image: the cases of ParallelScene.py from
 serial pvbatch, from `mpiexec -np N pvbatch --mpi` and from a pvpython client of an
 `mpiexec -np 2 pvserver`, compared image by image.
 

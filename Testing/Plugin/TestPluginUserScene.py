@@ -1,5 +1,5 @@
-"""A new user's pipeline in Render View (Light Scattering), every property at its default
-(issue 10), the orientation axes on as ParaView has them: Wavelet, Contour at 150, a Plane
+"""A new user's pipeline in Render View (Light Scattering), every property at its default,
+the orientation axes on as ParaView has them: Wavelet, Contour at 150, a Plane
 behind it, ResetCamera; then the Wavelet with the Volume representation.
 
     TestPluginUserScene.py --plugin LightScattering.so --baseline-dir DIR --output-dir DIR

@@ -97,7 +97,7 @@ if args.state:
     print("state file: properties restored; image difference after reload %g" % error)
     assert error <= args.threshold, error
 
-# ImageSampleDistance (issue 16) reaches the pass: one ray per 2 x 2 pixels changes the shafts'
+# ImageSampleDistance reaches the pass: one ray per 2 x 2 pixels changes the shafts'
 # edges a little and nothing else.
 view.ImageSampleDistance = 2
 sampled = args.output.replace(".png", "-isd2.png")

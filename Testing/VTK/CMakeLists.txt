@@ -32,14 +32,14 @@ foreach (name TestAdaptiveQuality TestClosedForm TestImageSampleDistance TestMin
     add_test(NAME Rendering.${name} COMMAND ${name})
   endif ()
 endforeach ()
-# vtkCubeSource (issue 17: an install tree's one include folder hid the missing module).
+# vtkCubeSource (an install tree's one include folder once hid the missing module).
 target_link_libraries(TestRectificationModes PRIVATE VTK::FiltersSources)
 # Bounds on the relative RMSE of the default configuration (M 16) against ray marching, per
 # scene: about 1.3 times what was measured (docs/decisions.md). Thin, many occluders carry the
 # most high-frequency visibility along the rays, which M = 16 frequencies smooth.
 # Stage 1 alone, both rectifications (TestRectifiedShadowMap): the oracle's exact march over
 # the GPU's 512^2 rectified map against ray marching; bounds 1.5 times what was measured.
-# Around a point light (issue 12, measured 0.0065, 0.0098, 0.0189):
+# Around a point light (measured 0.0065, 0.0098, 0.0189):
 foreach (case spheres:reprojection:0.002 spheres:linear:0.004 scaffold:reprojection:0.006
     scaffold:linear:0.02 colonnade:reprojection:0.04 colonnade:linear:0.03
     forest:reprojection:0.1 forest:linear:0.115
@@ -51,7 +51,7 @@ foreach (case spheres:reprojection:0.002 spheres:linear:0.004 scaffold:reproject
   add_test(NAME Rendering.RectifiedMap.${scene}.${mode}
     COMMAND TestRectifiedShadowMap ${scene} ${mode} ${bound})
 endforeach ()
-# The min-max march (issue 16) on every built-in scene: its tree and image against the core's
+# The min-max march on every built-in scene: its tree and image against the core's
 # and the oracle's over the same map, and ray marching within the map's resolution: measured
 # 0.0013, 0.0035, 0.0269, 0.0659, 0.0019 and 0.0027 (linear), bounds about 1.3 times that.
 foreach (case spheres:0.0017 scaffold:0.0046 colonnade:0.035 forest:0.086 plume:0.0025
@@ -68,7 +68,7 @@ foreach (case spheres:0.0017 scaffold:0.0046 colonnade:0.035 forest:0.086 plume:
   endif ()
   add_test(NAME Rendering.MinMax.${scene}${suffix} COMMAND TestMinMaxScattering ${scene} ${bound} ${mode})
 endforeach ()
-# ImageSampleDistance 2 (issue 16): the GPU's upsampling against the core's, pixel by pixel
+# ImageSampleDistance 2: the GPU's upsampling against the core's, pixel by pixel
 # (measured equal to 6e-9), and its relative RMSE against every pixel's own ray (240x136,
 # sigma_t 0.08: the largest of the prefiltered pass's, two lights' and ray marching's measured
 # 0.00052, 0.0361, 0.00932), bounds 1.3 times that.
@@ -79,7 +79,7 @@ foreach (case spheres:0.0007 forest:0.047 colonnade:0.0121)
   add_test(NAME Rendering.ImageSampleDistance.${scene} COMMAND TestImageSampleDistance ${scene} ${bound})
 endforeach ()
 # The Balanced preset (the defaults before the adaptive mode) against ray marching
-# (TestScatteringAccuracy): measured 0.0019, 0.0160, 0.0288, 0.0766 since issue 15's
+# (TestScatteringAccuracy): measured 0.0019, 0.0160, 0.0288, 0.0766 with the current
 # reconstruction (the paper's: 0.0031, 0.0247, 0.0548, 0.0928); and the adaptive default
 # (Fast, Balanced, Accurate, Accurate here): 0.0032, 0.0160, 0.0179, 0.0552. Bounds about 1.3
 # times that.
@@ -128,7 +128,7 @@ add_test(NAME Rendering.RenderCLI.Extremes
   COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:pss-render> -DWORKDIR=${pss_test_temp}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderExtremes.cmake)
 
-# Parallel projection (issue 10): bounds on the defaults' relative RMSE against ray marching,
+# Parallel projection: bounds on the defaults' relative RMSE against ray marching,
 # about 1.3 times what was measured (0.0080, 0.0135, 0.0339, 0.0371): a parallel camera keeps
 # the paper's reconstruction (vtkPrefilteredScatteringPass::GetReconstruction).
 foreach (case "spheres;0.0105" "scaffold;0.018" "colonnade;0.045" "forest;0.05")
@@ -137,7 +137,7 @@ foreach (case "spheres;0.0105" "scaffold;0.018" "colonnade;0.045" "forest;0.05")
   add_test(NAME Rendering.Accuracy.${scene}.parallel COMMAND TestScatteringAccuracy ${scene} ${bound} parallel)
 endforeach ()
 
-# The extremes and bad input (issue 11): every case finite, no GL error, the expected
+# The extremes and bad input: every case finite, no GL error, the expected
 # messages once, and within its bound of the ray-marched reference (TestExtremeFrames.cxx).
 add_executable(TestExtremeFrames TestExtremeFrames.cxx)
 target_link_libraries(TestExtremeFrames PRIVATE pssScenes PSS::RenderingScattering
@@ -168,7 +168,7 @@ target_link_libraries(TestSoak PRIVATE pssScenes PSS::RenderingScattering PSS::F
 vtk_module_autoinit(TARGETS TestSoak MODULES VTK::RenderingOpenGL2)
 add_test(NAME Rendering.Soak COMMAND TestSoak 1000)
 
-# VTK's positional lights in the ray-marched pass (issue 12): against the core's exact
+# VTK's positional lights in the ray-marched pass: against the core's exact
 # quadrature where unshadowed, shadows from the cube faces, the prefiltered pass's fallback.
 # Bounds about 1.5 times what was measured (TestPositionalLights.cxx).
 add_executable(TestPositionalLights TestPositionalLights.cxx)
@@ -191,7 +191,7 @@ foreach (case spot:0.0105:0.0086 wide-spot:0.0003:0.0063 point:0.0001:0.012 poin
     COMMAND TestPositionalLights ${light} ${bound} ${prefiltered})
 endforeach ()
 
-# Light patterns (issue 12, gobos): both passes against the core where unshadowed, the
+# Light patterns (gobos): both passes against the core where unshadowed, the
 # prefiltered pass against ray marching over the spheres (TestLightPatterns.cxx). Measured:
 # unshadowed, ray marching 0.00003 and 0.0095 (the spot's hard cone edge), the prefiltered
 # pass 0.011 and 0.0031; shadowed, the prefiltered pass 0.0124 and 0.042. Bounds about 1.5
@@ -210,7 +210,7 @@ foreach (case directional:0.017:0.019 spot:0.015:0.063)
     COMMAND TestLightPatterns ${light} ${bound} ${prefiltered})
 endforeach ()
 
-# Several lights at once (issue 12): contributions add, a light that is off costs nothing, a
+# Several lights at once: contributions add, a light that is off costs nothing, a
 # warning beyond MAXIMUM_NUMBER_OF_LIGHTS (TestSeveralLights.cxx).
 add_executable(TestSeveralLights TestSeveralLights.cxx)
 target_link_libraries(TestSeveralLights PRIVATE pssScenes PSS::RenderingScattering
@@ -219,7 +219,7 @@ target_link_libraries(TestSeveralLights PRIVATE pssScenes PSS::RenderingScatteri
 vtk_module_autoinit(TARGETS TestSeveralLights MODULES VTK::RenderingOpenGL2)
 add_test(NAME Rendering.SeveralLights COMMAND TestSeveralLights)
 
-# Scenes a user brings, at the pass's defaults (issue 10): scales, volumes, translucency,
+# Scenes a user brings, at the pass's defaults: scales, volumes, translucency,
 # points, lines and labels, viewports and tiled screenshots.
 add_executable(TestUserScenes TestUserScenes.cxx)
 target_link_libraries(TestUserScenes PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
@@ -234,7 +234,7 @@ foreach (case scale volume translucent viewports tiles)
     COMMAND TestUserScenes ${case} ${pss_baselines} ${pss_test_temp})
 endforeach ()
 
-# The OpenVDB reader (issue 14): the test writes its grids through OpenVDB's API.
+# The OpenVDB reader: the test writes its grids through OpenVDB's API.
 add_executable(TestOpenVDBReader TestOpenVDBReader.cxx)
 target_include_directories(TestOpenVDBReader PRIVATE ${PSS_OPENVDB_INCLUDE_DIR})
 target_link_libraries(TestOpenVDBReader PRIVATE PSS::IOOpenVDB VTK::CommonCore VTK::CommonDataModel
@@ -248,7 +248,7 @@ add_test(NAME Data.PlumeGenerator
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/openvdb-scratch/plume-generated.vdb
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunPlumeGenerator.cmake)
 
-# Volumes cast shafts (issue 14): the plume as a volume against its isosurface.
+# Volumes cast shafts: the plume as a volume against its isosurface.
 add_executable(TestVolumeShadows TestVolumeShadows.cxx)
 target_link_libraries(TestVolumeShadows PRIVATE pssScenes PSS::RenderingScattering
   PSS::FiltersScattering PSS::IOOpenVDB VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
@@ -263,7 +263,7 @@ foreach (case prefiltered:0.002 raymarch:0.005)
   add_test(NAME Rendering.VolumeShadows.${method} COMMAND TestVolumeShadows ${method} ${bound})
 endforeach ()
 
-# Accuracy where the paper is weak (issue 15), through pss-render and pss-compare against ray
+# Accuracy where the paper is weak, through pss-render and pss-compare against ray
 # marching at 2048 steps (Testing/Benchmark/pss_accuracy.py; "shadow" is the error over the
 # shadow signal). Measured at 320x180 (the issue's table, docs/accuracy.md):
 #  - the light 1 and 10 degrees off the view, in front and behind: default at most 0.189,

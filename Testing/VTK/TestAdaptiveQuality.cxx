@@ -1,4 +1,4 @@
-// The adaptive quality mode (issue 15 item 4; AdaptiveQuality.h): its GPU signal against the
+// The adaptive quality mode (AdaptiveQuality.h): its GPU signal against the
 // core's, texel by texel on the read-back rectified map, and the level it chooses for a scene
 // of a few smooth shadows (the spheres: Fast), a forest (Accurate) and a thick medium (Fast),
 // in which a dense forest still gets Accurate,

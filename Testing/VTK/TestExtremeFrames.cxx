@@ -1,4 +1,4 @@
-// The passes at the extremes and with bad input (issue 11). Each case renders three frames
+// The passes at the extremes and with bad input. Each case renders three frames
 // with the prefiltered pass and one with the ray-marched reference (512 steps) in the same
 // set-up, scattering only, and checks:
 //  - every pixel of both, and of the composited frame, is finite;
@@ -261,15 +261,15 @@ std::map<std::string, Case> Cases()
   // Measured 0.0219: the 24-bit depth buffer quantises the distance to a surface 10 units
   // away in steps of about 15% at this near plane, and both passes integrate to those wrong
   // distances (inside spheres, under the ground), where the band-limited visibility and the
-  // exact one part. The clipping range is the user's to choose; docs/usage.md says so. Since
-  // issue 15 (Lanczos' factors: a shadow ramp twice as wide) 0.0335: bound 0.05.
+  // exact one part. The clipping range is the user's to choose; docs/usage.md says so. With
+  // Lanczos' factors (a shadow ramp twice as wide) 0.0335: bound 0.05.
   c.Bound = 0.05;
   cases["near-far-1e-7"] = c;
 
   // The light against the view: along it, into the eye, within 0.01 degrees of both, and
   // behind the camera.
   // Measured 0.0084 along the view, 0.073 into the eye and 0.035 at 30 degrees behind the
-  // camera: the epipole, the method's weak spot (issue 15 works on it).
+  // camera: the epipole, the method's weak spot (docs/accuracy.md).
   const std::map<double, double> epipoleBounds = { { 0.0, 0.013 }, { 0.01, 0.013 },
     { 179.99, 0.11 }, { 180.0, 0.11 }, { 30.0, 0.053 } };
   for (const auto& [degrees, bound] : epipoleBounds)

@@ -1,4 +1,4 @@
-// ImageSampleDistance (issue 16, item 3): the in-scattering evaluated once per N x N block and
+// ImageSampleDistance: the in-scattering evaluated once per N x N block and
 // upsampled with the depth buffer (DepthAwareUpsampling.h, vtkScatteringUpsampling.h):
 //   TestImageSampleDistance SCENE BOUND
 // Rendered at sample distance 1 (A) and 2 (B) by the same pass, scattering only:

@@ -1,4 +1,4 @@
-// Light patterns (gobos, Sec. 6.2; issue 12): a spot's slide or a directional light's tiling
+// Light patterns (gobos, Sec. 6.2): a spot's slide or a directional light's tiling
 // weights the light along each light ray, per colour channel. The ray-marched pass against
 // the core's exact integral where nothing shadows (pss::UnshadowedInScattering with the
 // pattern), the prefiltered pass against both, the pattern's semantics (a uniform colour

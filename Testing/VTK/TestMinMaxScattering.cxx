@@ -1,4 +1,4 @@
-// The min-max march (vtkMinMaxScatteringPass, Chen et al. 2011; issue 16) on a built-in scene:
+// The min-max march (vtkMinMaxScatteringPass, Chen et al. 2011) on a built-in scene:
 //   TestMinMaxScattering SCENE BOUND [linear]
 // - its min-max mipmap equals the core's build (pss::BuildMinMaxHierarchy) of the read-back
 //   rectified map, node by node;

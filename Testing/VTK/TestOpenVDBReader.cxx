@@ -1,4 +1,4 @@
-// vtkOpenVDBReader (issue 14): grids listed with their types, classes and bounds; values,
+// vtkOpenVDBReader: grids listed with their types, classes and bounds; values,
 // placement and selection; the transforms it cannot represent; the memory limit; missing,
 // foreign, truncated and bit-flipped files (200 variants: an error and an empty image, or a
 // valid image, never a crash or a hang).

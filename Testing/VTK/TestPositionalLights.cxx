@@ -1,4 +1,4 @@
-// VTK's positional lights (issue 12): the ray-marched pass, the reference for every light
+// VTK's positional lights: the ray-marched pass, the reference for every light
 // type, against the core's exact quadrature where unshadowed (pss::UnshadowedInScattering),
 // its shadows from the cube faces; the prefiltered pass (the rectification around the light,
 // Sec. 6.2) against the ray-marched one.
@@ -187,8 +187,8 @@ int main(int argc, char* argv[])
     }
     Check(error <= prefilteredBound, "within the bound of the reference");
     // At M 16 the 30-degree spot's error is the method's band limit: 0.0057, 0.0036 at M 64
-    // (the 80-degree spot 0.0042 and 0.0036; with the paper's ringing suppression, before
-    // issue 15, 0.050 at M 16). The point lights keep a floor that M does not lower (0.0078 ->
+    // (the 80-degree spot 0.0042 and 0.0036; with the paper's ringing suppression
+    // 0.050 at M 16). The point lights keep a floor that M does not lower (0.0078 ->
     // 0.0080, 0.045 -> 0.045): the factorisation and the resampling of the cube faces
     // (docs/status.md).
     prefiltered->SetNumberOfCoefficients(64);

@@ -57,7 +57,7 @@ int main(int argc0, char* argv0[])
   pss::scenes::ApplyCamera(view, renderer);
   if (spot || point)
   {
-    // VTK's positional lights (issue 12), which light the surfaces too: a spot above the
+    // VTK's positional lights, which light the surfaces too: a spot above the
     // spheres, or a point light among them, with inverse-square falloff.
     vtkLight* light = vtkScatteringGeometry::FindScatteringLight(renderer);
     light->PositionalOn();
@@ -92,7 +92,7 @@ int main(int argc0, char* argv0[])
     }
     scattering->SetLightTexture(pattern);
   }
-  // The pass's defaults (issue 10): the medium relative to the scene, the composite on VTK's
+  // The pass's defaults: the medium relative to the scene, the composite on VTK's
   // shading scale. These images are what a user sees first.
   vtkNew<vtkSSAOPass> ssao;
   if (chain)

@@ -1,4 +1,4 @@
-// Several lights at once (issue 12): every scene light that is on scatters, up to
+// Several lights at once: every scene light that is on scatters, up to
 // MAXIMUM_NUMBER_OF_LIGHTS, and their contributions add. For both passes, on the spheres:
 //  - the scattering-only image of a directional light and a spot together equals the sum of
 //    their images alone (each light's own stages, its in-scattering added by an additive

@@ -1,4 +1,4 @@
-// A long life in one process (issue 11): 1,000 frames of the prefiltered pass with the camera
+// A long life in one process: 1,000 frames of the prefiltered pass with the camera
 // and the light moving every frame (so that every stage runs every frame), the window
 // resized every 50 frames, ReleaseGraphicsResources every 250, and a second window with the
 // ray-marched pass rendered every 5th frame. Asserts: no GL error, no VTK error or warning,

@@ -1,4 +1,4 @@
-// Scenes nobody here wrote, at the pass's defaults (issue 10):
+// Scenes nobody here wrote, at the pass's defaults:
 //   TestUserScenes CASE BASELINE_DIR TEMPDIR
 // scale       a torus over a floor in millimetres, metres and megametres: the same image at
 //             every scale, the geometry not fogged out, shafts visible;

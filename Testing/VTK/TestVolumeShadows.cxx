@@ -1,4 +1,4 @@
-// Volumes cast shafts (issue 14): the plume drawn as a GPU volume whose opacity crosses 1/2 at
+// Volumes cast shafts: the plume drawn as a GPU volume whose opacity crosses 1/2 at
 // the iso casts, through vtkScatteringVolumeShadow, the shadows its isosurface casts.
 //
 // The three images, scattering only, at the scene's defaults:

@@ -30,7 +30,7 @@ vtkPVLightScatteringView::vtkPVLightScatteringView()
   this->AddLight(this->Sun);
   // ParaView sets the pass's delegate (its camera pass and the geometry). In parallel that
   // delegate composites the ranks' images through IceT, and the pass needs the composited
-  // depth as well as the colour (issue 13).
+  // depth as well as the colour.
   this->SynchronizedRenderers->SetImageProcessingPass(this->Prefiltered);
   this->SynchronizedRenderers->SetUseDepthBuffer(true);
   // IceT reads each rank's colour in 8 bits: under MPI the colour range pass renders the
