@@ -98,7 +98,7 @@ endforeach ()
 add_executable(TestScatteringRegression TestScatteringRegression.cxx)
 target_link_libraries(TestScatteringRegression PRIVATE pssScenes PSS::RenderingScattering
   PSS::FiltersScattering VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
-  VTK::CommonDataModel)
+  VTK::CommonDataModel VTK::TestingRendering)
 vtk_module_autoinit(TARGETS TestScatteringRegression MODULES VTK::RenderingOpenGL2)
 target_compile_definitions(TestScatteringRegression PRIVATE
   PSS_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
@@ -108,8 +108,8 @@ file(MAKE_DIRECTORY ${pss_test_temp})
 foreach (case scaffold spheres colonnade forest spheres-raymarch chain spheres-spot spheres-point
     spheres-gobo plume plume-volume)
   add_test(NAME Rendering.Regression.${case}
-    COMMAND TestScatteringRegression ${case} ${pss_baselines}/TestScatteringRegression-${case}.png
-      ${pss_test_temp})
+    COMMAND TestScatteringRegression ${case} -V ${pss_baselines}/TestScatteringRegression-${case}.png
+      -T ${pss_test_temp})
 endforeach ()
 
 # Image files through OpenImageIO, and the render CLI end to end.

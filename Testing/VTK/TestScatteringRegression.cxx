@@ -1,13 +1,15 @@
 // Regression images of the passes as users chain them, at the pass's defaults:
-//   TestScatteringRegression CASE BASELINE.png TEMPDIR
+//   TestScatteringRegression CASE -V BASELINE.png -T TEMPDIR
 // CASE is a built-in scene (prefiltered pass), "spheres-raymarch" (the reference pass),
 // "spheres-spot" and "spheres-point" (VTK's positional lights), "spheres-gobo" (the spot
 // projecting Testing/Data/gobo-window.png), "plume-volume" (the plume drawn as a GPU volume,
 // casting its shadows through vtkScatteringVolumeShadow), or "chain" (the spheres scene
 // with vtkSSAOPass as the pass's delegate). FXAA after the pass is
 // tested in TestPassRobustness without an image: vtkOpenGLFXAAPass renders black on Mesa
-// llvmpipe with both VTKs, with or without our pass (docs/decisions.md). The verdict is
-// pssTestBaseline.h's (a missing baseline fails).
+// llvmpipe with both VTKs, with or without our pass (docs/decisions.md). Two verdicts, both
+// required: VTK's own (vtkRegressionTestImage, with the -V baseline and -T output folder that
+// vtk_add_test_cxx passes), and pssTestBaseline.h's per-pixel one on top; a missing baseline
+// fails.
 #include "pssScenes.h"
 #include "pssTestBaseline.h"
 #include "pssTestCheck.h"
@@ -18,6 +20,7 @@
 
 #include "vtkNew.h"
 #include "vtkOpenGLRenderer.h"
+#include "vtkRegressionTestImage.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
@@ -28,14 +31,17 @@
 #include <cstdio>
 #include <string>
 
-int main(int argc0, char* argv0[])
+int main(int argc, char* argv[])
 {
-  if (argc0 != 4)
+  vtkNew<vtkTesting> arguments; // reads -V and -T as VTK's test drivers do
+  arguments->AddArguments(argc, argv);
+  if (argc < 6 || !arguments->IsValidImageSpecified() || !arguments->GetTempDirectory())
   {
-    std::fprintf(stderr, "usage: %s CASE BASELINE.png TEMPDIR\n", argv0[0]);
+    std::fprintf(stderr, "usage: %s CASE -V BASELINE.png -T TEMPDIR\n", argv[0]);
     return 1;
   }
-  const std::string name = argv0[1], baseline = argv0[2], tempDir = argv0[3];
+  const std::string name = argv[1], baseline = arguments->GetValidImageFileName(),
+                    tempDir = arguments->GetTempDirectory();
   const bool chain = name == "chain";
   const bool gobo = name == "spheres-gobo";
   const bool spot = name == "spheres-spot" || gobo, point = name == "spheres-point";
@@ -124,8 +130,10 @@ int main(int argc0, char* argv0[])
     // mean, max 17, 0.001% of pixels over 16, with the same pass on top.
     tolerance.MeanLevels = 2.0;
   }
+  pss::test::Check(vtkRegressionTestImage(window) == vtkTesting::PASSED,
+    "VTK's regression test passes");
   pss::test::Check(pss::test::MatchesBaseline(
                      window, baseline, tempDir, "TestScatteringRegression-" + name, tolerance),
-    "image matches its baseline");
+    "image matches its baseline per pixel");
   return pss::test::Failures() != 0;
 }
