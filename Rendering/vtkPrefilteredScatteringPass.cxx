@@ -769,7 +769,8 @@ std::string vtkPrefilteredScatteringPass::GetCompositeDefines()
   // What is fixed for the frame is compiled in, so that a frame runs none of the branches of
   // the others: the rectification kind, M, regions, pieces, ringing suppression.
   int regionStart[4];
-  const int regions = RegionStartUniform(this->LastShadowMapSize[0], this->NumberOfRegions, regionStart);
+  const int regions =
+    RegionStartUniform(this->LastShadowMapSize[0], this->NumberOfRegions, regionStart);
   const pss::Reconstruction how = this->GetReconstruction();
   return "#define PSS_RECTIFICATION_KIND " + std::to_string(this->GetRectificationKind()) + "\n" +
     "#define PSS_LAYERS " + std::to_string(this->LastFrameCoefficients / 2) + "\n" +
@@ -785,7 +786,10 @@ std::string vtkPrefilteredScatteringPass::GetScatteredFractionSource()
 
 int vtkPrefilteredScatteringPass::GetRectificationKind() const
 {
-  return this->LastFramePositional ? 3 : this->LastFrameParallel ? 2 : this->LastFrameLinear ? 1 : 0;
+  return this->LastFramePositional ? 3
+    : this->LastFrameParallel       ? 2
+    : this->LastFrameLinear         ? 1
+                                    : 0;
 }
 
 std::string vtkPrefilteredScatteringPass::GetRectifiedRaySource()

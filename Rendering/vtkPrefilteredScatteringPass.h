@@ -106,8 +106,8 @@ public:
   ///@{
   /**
    * M, the number of Fourier frequencies: 8, 16, 32 or 64 (2M values per texel;
-   * docs/accuracy.md, Numerics). More is sharper shadows at more memory and prefilter
-   * time. Default 16, the paper's. Other values are refused with an error and leave it unchanged.
+   * docs/accuracy.md, Numerics). More is sharper shadows at more memory and prefilter time.
+   * Default 16, the paper's. Other values are refused with an error and leave it unchanged.
    */
   void SetNumberOfCoefficients(int m);
   vtkGetMacro(NumberOfCoefficients, int);
@@ -269,11 +269,10 @@ public:
   };
 
   /**
-   * Sets the quality parameters to a preset chosen from the benchmark's Pareto front
-   * (README, "Presets"; pss::QualityLevelSettings) and QualityMode to Fixed: Fast: M 8,
-   * 8 bit, a 256x256 map, Auto; Balanced: M 16, 16 bit, map from the screen, Auto;
-   * Accurate: M 32, 16 bit, map from the screen (twice its columns), the reprojection. All
-   * three reset the reconstruction to the defaults. Medium parameters are left as they are.
+   * Sets the quality parameters to a preset (docs/performance.md, "Presets";
+   * pss::QualityLevelSettings) and QualityMode to Fixed. Fast: M 8, 8 bit, a 256x256 map;
+   * Balanced: M 16, 16 bit, the map from the screen; Accurate: M 32, 16 bit, the reprojection.
+   * Each resets the reconstruction to its defaults and leaves the medium as it is.
    */
   void ApplyPreset(int preset);
 

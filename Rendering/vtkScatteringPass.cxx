@@ -596,8 +596,8 @@ vtkOpenGLQuadHelper* vtkScatteringPass::ReadyComposite(CompositeKind kind, const
     (fraction ? this->GetCompositeDefines() : std::string());
   const std::string fractionSource = fraction ? this->GetScatteredFractionSource()
     : "vec3 pssInScattered(vec3 origin, vec3 omega, float s) { return vec3(0.0); }\n";
-  // Rebuilt only when the subclass's part (M, the method) or the light pattern's define
-  // changes; the common parts are fixed.
+  // Rebuilt only when the subclass's part (its defines, M, the method) or the light pattern's
+  // define changes; the common parts are fixed.
   CompositeProgram& composite = this->CompositePrograms[kind];
   if (composite.Quad && defines + fractionSource != composite.Source)
   {

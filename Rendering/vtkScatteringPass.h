@@ -114,7 +114,7 @@ public:
    * clipping range where there are no visible props), used when ExtinctionMode is
    * EXTINCTION_RELATIVE. Default 1: the farthest surface keeps at least e^-1 = 37% of its
    * light, nearer ones more, and shafts read (chosen by looking at the built-in scenes and
-   * users' scenes at 0.15 to 2; README, "Choosing the medium"). Range [0, 1e4]; 0 is vacuum.
+   * users' scenes at 0.15 to 2; docs/usage.md). Range [0, 1e4]; 0 is vacuum.
    */
   virtual void SetOpticalDepth(double depth);
   vtkGetMacro(OpticalDepth, double);

@@ -1,6 +1,6 @@
 /**
  * @file pssScenes.h
- * @brief The built-in scenes, each chosen to stress something (README, "Scenes").
+ * @brief The built-in scenes, each chosen to stress something (docs/usage.md, "The render CLI").
  *
  * - `scaffold` (default): the isosurface of Data/porous_scaffold.vtk, a porous gyroid volume of
  *   the kind micro-CT gives, over a ground plane: light shafts through its channels.

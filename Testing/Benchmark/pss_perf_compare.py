@@ -20,7 +20,7 @@ import tempfile
 
 DEFAULT_FRAME = ["--scene", "forest", "--size", "1920x1080", "--preset", "balanced",
                  "--extinction", "0.0124159", "--frames", "3"]
-STAGE = re.compile(r"^stage (\S+)\s+([0-9.]+) ms")
+STAGE = re.compile(r"^stage (.+?)\s+([0-9.]+) ms")
 
 
 def run(binary, args, output):
@@ -29,7 +29,8 @@ def run(binary, args, output):
     # outranks the binaries' RUNPATH.
     env = dict(os.environ)
     own = os.path.join(os.path.dirname(os.path.abspath(binary)), "lib")
-    env["LD_LIBRARY_PATH"] = own + (":" + env["LD_LIBRARY_PATH"] if env.get("LD_LIBRARY_PATH") else "")
+    inherited = env.get("LD_LIBRARY_PATH")
+    env["LD_LIBRARY_PATH"] = own + (":" + inherited if inherited else "")
     result = subprocess.run(command, capture_output=True, text=True, env=env)
     if result.returncode != 0:
         sys.exit("pss_perf_compare: %s failed (%d):\n%s" % (" ".join(command), result.returncode,
@@ -73,9 +74,12 @@ def main():
                 print("round %d/%d %-3s total %9.1f ms" % (r + 1, args.rounds, build,
                                                            stages["total"]), file=sys.stderr)
 
-    names = [n for n in times["new"][0] if n != "total"] + ["total"]
-    print("frame: pss-render %s%s" % (" ".join(render_args),
-                                        "; this tree also " + args.this_tree_only if args.this_tree_only else ""))
+    names = []  # every stage either build reported, in the order first seen
+    for t in times["new"] + times["old"]:
+        names += [n for n in t if n != "total" and n not in names]
+    names.append("total")
+    also = "; this tree also " + args.this_tree_only if args.this_tree_only else ""
+    print("frame: pss-render %s%s" % (" ".join(render_args), also))
     print("%d rounds, the builds in turns; medians over the rounds, ms" % args.rounds)
     print("%-16s %12s %12s %8s" % ("stage", args.label_old, "this tree", "ratio"))
     for name in names:

@@ -7,7 +7,7 @@ a client of an MPI pvserver; TestPluginParallel.py compares the images.
 Cases (PREFIX-CASE.png, 320 x 180):
 - wavelet, wavelet-raymarch: Wavelet's contour at 150 over a plane (Wavelet is split over the
   ranks by extent), the view's defaults (the medium relative to the scene), both methods;
-- wavelet-absolute: the same with the issue's medium, Extinction 0.004 and ScatteringScale 3;
+- wavelet-absolute: the same with a user's medium, Extinction 0.004 and ScatteringScale 3;
 - wavelet-scattering-only: the in-scattered light alone (ScatteringOnly, ScatteringScale 12),
   which IceT's 8-bit colour does not enter: the shafts, where a rank's pieces missing from the
   light's map show;
@@ -130,7 +130,7 @@ render(view, "reader-vacuum")
 Delete(view)
 del view
 
-# Bright surfaces: white at the defaults, light-coloured data in the medium, and a sun
+# Bright surfaces: white at the defaults, light-coloured data in that user's medium, and a sun
 # 2.5 times as bright (surfaces shaded to about 2.5). IceT reads colour in 8 bits: without the
 # colour range pass (vtkScatteringColorRangePass) these clamp to 1 before the medium
 # attenuates them, where serial attenuates their full value.

@@ -58,7 +58,8 @@ class TestPythonPass(Testing.vtkTest):
                                      ("QualityMode", 5, p.QUALITY_ADAPTIVE)):
             getattr(p, "Set" + name)(value)
             self.assertEqual(getattr(p, "Get" + name)(), clamped, name)
-        # Presets set the quality parameters together (docs/performance.md, "Presets"), in Fixed mode.
+        # Presets set the quality parameters together (docs/performance.md, "Presets"),
+        # in Fixed mode.
         p.ApplyPreset(p.PRESET_FAST)
         self.assertEqual(p.GetQualityMode(), p.QUALITY_FIXED)
         self.assertEqual((p.GetNumberOfCoefficients(), p.GetStoragePrecision(),

@@ -1,6 +1,8 @@
-"""The ParaView view's XML against the passes it forwards to: every default equal to the pass's
-own, and every range inside the pass's (the slider's span may be the useful part of it, never
-more). The passes' ranges are read by setting a value far outside and reading back the clamp.
+"""The ParaView view's XML against the passes it forwards to: every default equal to each
+pass's own, every range's minimum the pass's and its maximum within the pass's (the slider's
+span may be the useful part of the range, never more), and every enumeration value accepted.
+The passes' ranges are read by setting a value far outside and reading back the clamp. The
+view's own properties (its sun, method, preset and light file) are checked by the plugin tests.
 
     TestViewProperties.py LightScatteringView.xml
 """
@@ -11,18 +13,14 @@ from vtkmodules.vtkCommonCore import vtkObject
 from prefilteredscattering import (vtkMinMaxScatteringPass, vtkPrefilteredScatteringPass,
                                    vtkRayMarchedScatteringPass)
 
-# The view's own properties (its sun, method, preset, light file) have no pass counterpart.
-VIEW_ONLY = {"ScatteringMethod", "Preset", "SunEnabled", "SunDirection", "SunIntensity",
-             "SunColor", "LightTextureFileName"}
-# Set as a list of values, one per component: only ones that take several.
+VIEW_ONLY = {"SetScatteringMethod", "SetPreset", "SetSunEnabled", "SetSunDirection",
+             "SetSunIntensity", "SetSunColor", "SetLightTextureFileName"}
 PASSES = [vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass, vtkMinMaxScatteringPass]
 
 
-def owner(name):
-    for kind in PASSES:
-        if hasattr(kind, "Get" + name):
-            return kind
-    return None
+def owners(name):
+    """The passes the view forwards @p name to: each that has it."""
+    return [kind for kind in PASSES if hasattr(kind, "Get" + name)]
 
 
 def values(text, kind):
@@ -48,38 +46,47 @@ checked, failures = 0, []
 for prop in root.iter():
     if not prop.tag.endswith("VectorProperty") or prop.tag.startswith("String"):
         continue
-    name = prop.get("name")
-    if name in VIEW_ONLY:
+    command = prop.get("command")
+    if command in VIEW_ONLY:
         continue
-    kind = owner(name)
-    if kind is None:
-        failures.append("%s: no pass has Get%s" % (name, name))
+    name = command[len("Set"):]
+    kinds = owners(name)
+    if not kinds:
+        failures.append("%s: no pass has Get%s" % (command, name))
         continue
     number = int if prop.tag.startswith("Int") else float
     default = values(prop.get("default_values", ""), number)
-    actual = read(kind(), name)
-    if [float(v) for v in default] != actual:
-        failures.append("%s: XML default %s, %s's %s" % (name, default, kind.__name__, actual))
-    checked += 1
     domain = prop.find("DoubleRangeDomain") if number is float else prop.find("IntRangeDomain")
-    if domain is None:
-        continue
-    n = len(default)
-    huge = 2**30 if number is int else 1e300
-    low, high = clamp_of(kind, name, -huge, n), clamp_of(kind, name, huge, n)
-    xml_min = values(domain.get("min", ""), number)
-    xml_max = values(domain.get("max", ""), number)
-    if xml_min and [float(v) for v in xml_min] != low:
-        failures.append("%s: XML min %s, the pass's %s" % (name, xml_min, low))
-    if xml_max and any(float(x) > h for x, h in zip(xml_max, high)):
-        failures.append("%s: XML max %s beyond the pass's %s" % (name, xml_max, high))
-    print("%-22s default %-16s pass range [%s, %s], XML [%s, %s]" % (
-        name, default, low[0], high[0], xml_min[0] if xml_min else "-",
-        xml_max[0] if xml_max else "-"))
+    enumeration = prop.find("EnumerationDomain")
+    for kind in kinds:
+        actual = read(kind(), name)
+        if [float(v) for v in default] != actual:
+            failures.append("%s: XML default %s, %s's %s" % (name, default, kind.__name__, actual))
+        checked += 1
+        if enumeration is not None:
+            for entry in enumeration.findall("Entry"):
+                value = int(entry.get("value"))
+                if clamp_of(kind, name, value, 1) != [float(value)]:
+                    failures.append("%s: %s refuses the XML's entry %s"
+                                    % (name, kind.__name__, value))
+        if domain is None:
+            continue
+        n = len(default)
+        huge = 2**30 if number is int else 1e300
+        low, high = clamp_of(kind, name, -huge, n), clamp_of(kind, name, huge, n)
+        xml_min = values(domain.get("min", ""), number)
+        xml_max = values(domain.get("max", ""), number)
+        if xml_min and [float(v) for v in xml_min] != low:
+            failures.append("%s: XML min %s, %s's %s" % (name, xml_min, kind.__name__, low))
+        if xml_max and any(float(x) > h for x, h in zip(xml_max, high)):
+            failures.append("%s: XML max %s beyond %s's %s" % (name, xml_max, kind.__name__, high))
+        print("%-22s %-30s default %-12s range [%s, %s], XML [%s, %s]" % (
+            name, kind.__name__, default, low[0], high[0], xml_min[0] if xml_min else "-",
+            xml_max[0] if xml_max else "-"))
 
-print("%d properties checked against the passes" % checked)
+print("%d property and pass pairs checked" % checked)
 if failures:
     print("\n".join(failures))
     sys.exit(1)
-assert checked >= 20, checked  # the XML was read
+assert checked >= 30, checked  # the XML was read
 print("TestViewProperties passed")

@@ -178,8 +178,8 @@ target_link_libraries(TestPositionalLights PRIVATE pssScenes PSS::RenderingScatt
 vtk_module_autoinit(TARGETS TestPositionalLights MODULES VTK::RenderingOpenGL2)
 # Ray marching against the core, measured 0.0069 (a 30-degree spot: its hard cone edge is
 # first order for the midpoint rule), 0.00019 (an 80-degree spot), 0.00004 (a point light);
-# the prefiltered pass at its defaults against 4096 steps, 0.0057, 0.0042, 0.0078 since issue
-# 15's reconstruction (Lanczos' factors and the depth offset instead of ringing suppression;
+# the prefiltered pass at its defaults against 4096 steps, 0.0057, 0.0042, 0.0078 with the
+# current reconstruction (Lanczos' factors and the depth offset instead of ringing suppression;
 # 0.050, 0.022, 0.0088 before). A point light with VTK's default attenuation (1, 0, 0), as
 # ParaView's Light Inspector makes it: 0.00004 and 0.045.
 foreach (case spot:0.0105:0.0086 wide-spot:0.0003:0.0063 point:0.0001:0.012 point-unattenuated:0.0001:0.068)
@@ -265,9 +265,9 @@ endforeach ()
 
 # Accuracy where the paper is weak, through pss-render and pss-compare against ray
 # marching at 2048 steps (Testing/Benchmark/pss_accuracy.py; "shadow" is the error over the
-# shadow signal). Measured at 320x180 (the issue's table, docs/accuracy.md):
+# shadow signal). Measured at 320x180 (docs/accuracy.md):
 #  - the light 1 and 10 degrees off the view, in front and behind: default at most 0.189,
-#    Accurate at most 0.121 (the issue asks 0.3 and 0.15); without the epipole disc 10 degrees
+#    Accurate at most 0.121 (the bounds asked for: 0.3 and 0.15); without the epipole disc 10 degrees
 #    behind 0.260 against 0.189;
 #  - a thick medium (sigma_t D = 7): every preset at most 0.181, in one lookup 0.720;
 #  - the presets ordered Fast >= Balanced >= Accurate on the built-in scenes and both epipole

@@ -38,7 +38,7 @@ expect_failure(--ringing-suppression --ringing-suppression --no-ringing-suppress
 expect_failure(--no-lanczos --method raymarch --no-lanczos)
 
 # The light 3 degrees off the spheres' view direction, behind the camera: the anti-epipole is
-# on screen and the composite ray-marches its disc (issue 15); with --epipole-disc 0 it does not.
+# on screen and the composite ray-marches its disc; with --epipole-disc 0 it does not.
 foreach (disc 4 0)
   execute_process(COMMAND "${RENDER}" --scene spheres --size 160x90 --epipole-disc ${disc}
       --light-direction 0.05,-0.263,-0.965 --output "${WORKDIR}/cli-epipole.png"
@@ -93,7 +93,7 @@ expect_failure("--add-light cone-angle" --add-light "spot position=0,4,0 cone-an
 expect_failure("--add-light position" --add-light "point")
 expect_failure("--add-light brightness" --add-light "directional brightness=3")
 expect_failure("--add-light" --add-light "spot position")
-# Several lights: the scene's sun, a spot and a point light (issue 12).
+# Several lights: the scene's sun, a spot and a point light.
 execute_process(COMMAND "${RENDER}" --scene spheres --size 160x90
     --add-light "spot position=2.5,3.5,6 focal-point=0,0,0 cone-angle=30 intensity=5 attenuation=0,0,1"
     --add-light "point position=-1,2.5,1 intensity=0.5 color=1,0.8,0.6" --output "${WORKDIR}/cli-lights.png"
@@ -115,7 +115,7 @@ foreach (light "spot;--light-cone-angle;25" "point;--light-attenuation;0,0,1")
   endforeach ()
 endforeach ()
 
-# OpenVDB files as the scene (issue 14): the plume's first grid at the default iso, a grid and
+# OpenVDB files as the scene: the plume's first grid at the default iso, a grid and
 # an iso by name as a volume; a missing grid, an iso outside the values, --iso without a .vdb,
 # and a truncated file exit non-zero naming what is wrong.
 foreach (args "--scene;${DATA}/plume.vdb" "--scene;${DATA}/plume.vdb;--grid;density;--iso;0.3;--volume")

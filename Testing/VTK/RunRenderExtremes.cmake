@@ -1,4 +1,4 @@
-# pss-render survives every extreme of issue 11: exit 0, the image written, no pixel
+# pss-render survives every extreme: exit 0, the image written, no pixel
 # non-finite (pss-render itself fails with exit 3 on one). The spheres scene at 96x54, its
 # camera at (0, 4, 11) looking at (0, 1, 0): the view direction is (0, -3, -11).
 function (expect_render name)

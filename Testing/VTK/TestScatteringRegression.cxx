@@ -28,6 +28,7 @@
 #include "vtkSSAOPass.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -35,7 +36,10 @@ int main(int argc, char* argv[])
 {
   vtkNew<vtkTesting> arguments; // reads -V and -T as VTK's test drivers do
   arguments->AddArguments(argc, argv);
-  if (argc < 6 || !arguments->IsValidImageSpecified() || !arguments->GetTempDirectory())
+  // vtkTesting falls back to a temporary folder of its own without -T: ask for it.
+  const bool hasTemp = std::find_if(argv, argv + argc,
+                         [](const char* a) { return std::string(a) == "-T"; }) != argv + argc;
+  if (argc < 6 || !arguments->IsValidImageSpecified() || !hasTemp)
   {
     std::fprintf(stderr, "usage: %s CASE -V BASELINE.png -T TEMPDIR\n", argv[0]);
     return 1;

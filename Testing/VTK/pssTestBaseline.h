@@ -1,12 +1,14 @@
 // Regression images against baselines, with a verdict that fails a wrong image.
 //
 // Kept on top of VTK's own verdict (vtkRegressionTestImage), whose error is an average over
-// shifted, smoothed neighbourhoods: at threshold 2 it scored the colonnade against the
-// *forest's* baseline 0.026, a pass (at vtkRegressionTestImage's 0.15 that pair measures 11.9
-// and fails). The verdict here is per pixel, in 8-bit levels, through OpenImageIO's compare (vtkScatteringImageMetrics):
-// the mean absolute difference at most MeanLevels, and at most FailFraction of the pixels off
-// by more than FailLevels in some channel. The same stack renders these images identically
-// (0 levels, VTK 9.1 against ParaView 5.11's VTK); a changed default or view exceeds both.
+// shifted, smoothed neighbourhoods and hard to bound: an earlier check scored the colonnade
+// against the *forest's* baseline 0.026 with vtkRegressionTestImageThreshold, a pass at its
+// threshold 2 (through vtkRegressionTestImage's 0.15 the pair now scores 11.9 and fails). The
+// verdict here is per pixel, in 8-bit levels, through OpenImageIO's compare
+// (vtkScatteringImageMetrics): the mean absolute difference at most MeanLevels, and at most
+// FailFraction of the pixels off by more than FailLevels in some channel. The same stack
+// renders these images identically (0 levels, VTK 9.1 against ParaView 5.11's VTK); a changed
+// default or view exceeds both.
 #ifndef pssTestBaseline_h
 #define pssTestBaseline_h
 

@@ -106,8 +106,8 @@
         <Documentation>The quality of the prefiltered method. Adaptive (the default) chooses
           Fast, Balanced or Accurate each time the light, the camera or the data change, from
           what the view contains: the shadow edges of the rectified shadow map, weighted by
-          the medium's transmittance, and the light's angle to the view (README, "Quality that
-          follows the scene"). Fast (M 8,
+          the medium's transmittance, and the light's angle to the view (docs/performance.md,
+          "Quality that follows the scene"). Fast (M 8,
           8 bit, 256x256 map), Balanced (M 16) and Accurate (M 32, the reprojection, twice the
           columns) are the benchmark's presets; choosing one overrides NumberOfCoefficients,
           StoragePrecision, ShadowMapSize and Rectification. Custom uses those properties as
@@ -149,8 +149,7 @@
           number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>The paper's ringing suppression, 1.04 V then a clamp: a bias of up to 4%
-          that measured worse than Lanczos' factors on every built-in scene (README,
-          "Accuracy"). Default off.</Documentation>
+          that measured worse than Lanczos' factors on every built-in scene (docs/accuracy.md). Default off.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="LanczosSigma" command="SetLanczosSigma"
           number_of_elements="1" default_values="1" panel_visibility="advanced">

@@ -28,6 +28,13 @@ vtkPVLightScatteringView::vtkPVLightScatteringView()
   // The light kit less its key light shades a white surface up to 0.40 (docs/physics.md).
   this->Sun->SetIntensity(0.6);
   this->AddLight(this->Sun);
+  // While the sun is on it takes the place of the light kit's key light (SetSunIntensity).
+  this->KeyLight = FindKeyLight(this->LightKit);
+  if (!this->KeyLight)
+  {
+    vtkWarningMacro("unexpected light kit: the sun is added to all of it");
+  }
+  this->SetSunEnabled(1);
   // ParaView sets the pass's delegate (its camera pass and the geometry). In parallel that
   // delegate composites the ranks' images through IceT, and the pass needs the composited
   // depth as well as the colour.
@@ -184,25 +191,19 @@ void vtkPVLightScatteringView::SetPreset(int preset)
   }
 }
 
-void vtkPVLightScatteringView::UpdateKeyLight()
+vtkLight* vtkPVLightScatteringView::FindKeyLight(vtkLightKit* kit)
 {
   // vtkLightKit exposes no lights of its own: they are read from a scratch renderer, in the
   // order vtkLightKit::AddLightsToRenderer adds them (head, key, fill, back, back).
   vtkNew<vtkRenderer> scratch;
-  this->LightKit->AddLightsToRenderer(scratch);
+  kit->AddLightsToRenderer(scratch);
   vtkLightCollection* lights = scratch->GetLights();
-  if (lights->GetNumberOfItems() != 5)
-  {
-    vtkWarningMacro("unexpected light kit: the sun is added to all of it");
-    return;
-  }
-  vtkLight* key = vtkLight::SafeDownCast(lights->GetItemAsObject(1));
-  key->SetSwitch(!this->Sun->GetSwitch());
+  return lights->GetNumberOfItems() == 5 ? vtkLight::SafeDownCast(lights->GetItemAsObject(1))
+                                         : nullptr;
 }
 
 void vtkPVLightScatteringView::Render(bool interactive, bool skip_rendering)
 {
-  this->UpdateKeyLight();
   // The colour range pass reduces over the ranks each frame: IceT must draw on every rank,
   // those with nothing in view too. The base view resets the flag on each update.
   this->RenderEmptyImages = this->RenderEmptyImages || this->ParallelColorRange;
@@ -217,6 +218,10 @@ void vtkPVLightScatteringView::Render(bool interactive, bool skip_rendering)
 void vtkPVLightScatteringView::SetSunEnabled(int enabled)
 {
   this->Sun->SetSwitch(enabled != 0);
+  if (this->KeyLight)
+  {
+    this->KeyLight->SetSwitch(enabled == 0);
+  }
 }
 
 void vtkPVLightScatteringView::SetSunDirection(double x, double y, double z)
@@ -274,7 +279,8 @@ void vtkPVLightScatteringView::SetVolumeShadowThreshold(double threshold)
 void vtkPVLightScatteringView::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Sun: " << (this->Sun->GetSwitch() ? "on, the light kit's key light off" : "off")
+  os << indent << "Sun: "
+     << (this->Sun->GetSwitch() ? "on, the light kit's key light off" : "off")
      << ", intensity " << this->Sun->GetIntensity() << "\n";
   os << indent << "ScatteringMethod: "
      << (this->ScatteringMethod == 1 ? "ray-marched" : this->ScatteringMethod == 2 ? "min-max" : "prefiltered")

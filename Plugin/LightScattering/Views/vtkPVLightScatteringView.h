@@ -14,10 +14,12 @@
 
 #include "pssLightScatteringViewModule.h" // for export macro
 #include "vtkNew.h"                       // for members
+#include "vtkSmartPointer.h"               // for members
 #include "vtkPVRenderView.h"
 
 class vtkImageData;
 class vtkLight;
+class vtkLightKit;
 class vtkMinMaxScatteringPass;
 class vtkPrefilteredScatteringPass;
 class vtkRayMarchedScatteringPass;
@@ -103,8 +105,7 @@ protected:
   vtkPVLightScatteringView();
   ~vtkPVLightScatteringView() override;
 
-  /// Sets the key light, makes IceT render empty images where the colour range pass is
-  /// installed, then renders.
+  /// Makes IceT render empty images where the colour range pass is installed, then renders.
   void Render(bool interactive, bool skip_rendering) override;
 
 private:
@@ -116,10 +117,11 @@ private:
   vtkNew<vtkMinMaxScatteringPass> MinMax;
   vtkNew<vtkScatteringColorRangePass> ColorRange; // IceT's geometry pass, in parallel only
   bool ParallelColorRange = false;
-  /// The light kit's key light off while the Sun is on, on while it is off.
-  void UpdateKeyLight();
+  /// The light kit's key light; nullptr for a kit of another make.
+  static vtkLight* FindKeyLight(vtkLightKit* kit);
 
   vtkNew<vtkLight> Sun;
+  vtkSmartPointer<vtkLight> KeyLight; // off while the Sun is on
   vtkNew<vtkImageData> LightTexture;
   int ScatteringMethod = 0;
 };
