@@ -146,4 +146,14 @@ changed = float((abs(image - background).max(axis=2) > 16).mean())
 print("volume: %.1f%% of the pixels differ by more than 16 levels from the view without it" % (100 * changed))
 assert changed > 0.1, changed  # the volume used to be missing: 0
 against_baseline(path, image)
+# What runs after a preset, read back through the information-only properties.
+view = views["LightScatteringRenderView"]
+for preset, m in ((0, 8), (2, 32), (1, 16)):
+    view.Preset = preset
+    Render(view)
+    view.UpdatePropertyInformation()
+    used = view.GetPropertyValue("CoefficientsInUse")
+    size = list(view.GetPropertyValue("ShadowMapSizeInUse"))
+    print("preset %d: M %d in use, rectified map %s" % (preset, used, size))
+    assert used == m and len(size) == 2 and min(size) > 0, (preset, used, size)
 print("TestPluginUserScene passed")

@@ -44,7 +44,8 @@ vtkObject.GlobalWarningDisplayOff()  # the clamps below warn, as they should
 root = ET.parse(sys.argv[1]).getroot()
 checked, failures = 0, []
 for prop in root.iter():
-    if not prop.tag.endswith("VectorProperty") or prop.tag.startswith("String"):
+    if not prop.tag.endswith("VectorProperty") or prop.tag.startswith("String") or \
+            prop.get("information_only") == "1":
         continue
     command = prop.get("command")
     if command in VIEW_ONLY:

@@ -202,6 +202,16 @@ vtkLight* vtkPVLightScatteringView::FindKeyLight(vtkLightKit* kit)
                                          : nullptr;
 }
 
+int vtkPVLightScatteringView::GetCoefficientsInUse()
+{
+  return this->Prefiltered->GetLastFrameCoefficients();
+}
+
+int* vtkPVLightScatteringView::GetShadowMapSizeInUse()
+{
+  return this->Prefiltered->GetLastShadowMapSize();
+}
+
 void vtkPVLightScatteringView::Render(bool interactive, bool skip_rendering)
 {
   // The colour range pass reduces over the ranks each frame: IceT must draw on every rank,

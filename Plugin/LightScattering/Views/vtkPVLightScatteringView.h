@@ -72,6 +72,10 @@ public:
    * rectification.
    */
   void SetPreset(int preset);
+  /// What the last frame of the prefiltered method ran: M and the rectified map's columns and
+  /// rows, after a preset or the adaptive mode's choice (information-only properties).
+  int GetCoefficientsInUse();
+  int* GetShadowMapSizeInUse() VTK_SIZEHINT(2);
   ///@}
 
   ///@{
