@@ -95,6 +95,12 @@ bool vtkMinMaxScatteringPass::ProcessRows(const FrameInput&)
   return true;
 }
 
+std::string vtkMinMaxScatteringPass::GetCompositeDefines()
+{
+  // The march reads the rectified map directly: no Fourier settings enter its program.
+  return "#define PSS_RECTIFICATION_KIND " + std::to_string(this->GetRectificationKind()) + "\n";
+}
+
 std::string vtkMinMaxScatteringPass::GetScatteredFractionSource()
 {
   return std::string(this->HierarchyStepsImage ? "#define PSS_HIERARCHY_STEPS\n" : "") +

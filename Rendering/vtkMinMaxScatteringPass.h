@@ -73,6 +73,7 @@ protected:
   bool ProcessRows(const FrameInput& frame) override;
   const char* RowStageName() const override { return "min-max mipmap"; }
   std::string RayMarchedLight(vtkLight* light, vtkCamera* camera) const override;
+  std::string GetCompositeDefines() override;
   std::string GetScatteredFractionSource() override;
   void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishComposite() override;
