@@ -17,15 +17,18 @@ set(private_classes
   vtkScatteringVolumeShadow)
 set(private_headers
   vtkScatteringDelegateTarget.h
+  vtkPrefilteredLightStages.h
   vtkScatteringFrameInput.h
   vtkScatteringGL.h
   vtkScatteringLightPattern.h
+  vtkScatteringLightState.h
   vtkScatteringUpsampling.h
   vtkScatteringParallel.h)
 set(private_sources
   vtkScatteringDelegateTarget.cxx
   vtkScatteringGL.cxx
   vtkScatteringLightPattern.cxx
+  vtkScatteringRayMarch.cxx
   vtkScatteringUpsampling.cxx
   vtkScatteringParallel.cxx)
 

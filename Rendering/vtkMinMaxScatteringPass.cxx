@@ -1,9 +1,9 @@
 #include "vtkMinMaxScatteringPass.h"
 
+#include "vtkPrefilteredLightStages.h"
+#include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
 
-#include "vtkCamera.h"
-#include "vtkLight.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -21,17 +21,39 @@
 
 vtkStandardNewMacro(vtkMinMaxScatteringPass);
 
-/// The pass's own GL objects: the rows' min-max trees and the program that builds them.
-struct vtkMinMaxScatteringPass::Resources
+/// One light's stages: the prefiltered method's rectified map, and the rows' min-max trees
+/// with the program that builds them.
+struct vtkMinMaxScatteringPass::MinMaxStages : vtkPrefilteredScatteringPass::LightStages
 {
   vtkSmartPointer<vtkTextureObject> Tree; // RG32F, MinMaxRowWidth(columns) x rows
   pss::gl::ComputeProgram BuildProgram;
   int Columns = 0;
   int Rows = 0;
+
+  long long Bytes() const override
+  {
+    return LightStages::Bytes() + (this->Tree ? 8LL * pss::MinMaxRowWidth(this->Columns) * this->Rows : 0LL);
+  }
+  void Release(bool contextCurrent) override
+  {
+    this->Tree = nullptr; // frees itself through its resource callback
+    this->Columns = this->Rows = 0;
+    contextCurrent ? this->BuildProgram.Release() : this->BuildProgram.Abandon();
+    LightStages::Release(contextCurrent);
+  }
 };
 
+std::unique_ptr<vtkScatteringPass::MethodState> vtkMinMaxScatteringPass::NewMethodState() const
+{
+  return std::make_unique<MinMaxStages>();
+}
+
+vtkMinMaxScatteringPass::MinMaxStages& vtkMinMaxScatteringPass::Tree()
+{
+  return static_cast<MinMaxStages&>(this->L());
+}
+
 vtkMinMaxScatteringPass::vtkMinMaxScatteringPass()
-  : MinMax(new Resources)
 {
   // The Fourier series' quality does not apply: nothing to choose, nothing to measure.
   this->QualityMode = QUALITY_FIXED;
@@ -39,14 +61,14 @@ vtkMinMaxScatteringPass::vtkMinMaxScatteringPass()
 
 vtkMinMaxScatteringPass::~vtkMinMaxScatteringPass() = default;
 
-std::string vtkMinMaxScatteringPass::RayMarchedLight(vtkLight* light, vtkCamera*) const
+std::string vtkMinMaxScatteringPass::RayMarchedBecause(const FrameInput& frame) const
 {
-  if (light->GetPositional())
+  if (frame.Light.IsPositional())
   {
     return "the min-max pass handles directional lights only (a spot's or point light's "
            "falloff varies along each interval it sums)";
   }
-  if (this->LightTextureOf(light))
+  if (frame.Light.HasPattern())
   {
     return "the min-max pass does not project light textures (the pattern varies along each "
            "interval it sums)";
@@ -56,8 +78,8 @@ std::string vtkMinMaxScatteringPass::RayMarchedLight(vtkLight* light, vtkCamera*
 
 bool vtkMinMaxScatteringPass::ProcessRows(const FrameInput&)
 {
-  Resources& gl = *this->MinMax;
-  const int columns = this->GetLastShadowMapSize()[0], rows = this->GetLastShadowMapSize()[1];
+  MinMaxStages& gl = this->Tree();
+  const int columns = gl.ShadowMapSize[0], rows = gl.ShadowMapSize[1];
   const int width = pss::MinMaxRowWidth(columns);
   if (!gl.Tree)
   {
@@ -97,12 +119,20 @@ bool vtkMinMaxScatteringPass::ProcessRows(const FrameInput&)
 
 std::string vtkMinMaxScatteringPass::GetCompositeDefines()
 {
+  if (this->L().RayMarched)
+  {
+    return this->Superclass::GetCompositeDefines();
+  }
   // The march reads the rectified map directly: no Fourier settings enter its program.
-  return "#define PSS_RECTIFICATION_KIND " + std::to_string(this->GetRectificationKind()) + "\n";
+  return "#define PSS_RECTIFICATION_KIND " + std::to_string(this->L().RectificationKind()) + "\n";
 }
 
 std::string vtkMinMaxScatteringPass::GetScatteredFractionSource()
 {
+  if (this->L().RayMarched)
+  {
+    return this->Superclass::GetScatteredFractionSource();
+  }
   return std::string(this->HierarchyStepsImage ? "#define PSS_HIERARCHY_STEPS\n" : "") +
     this->GetRectifiedRaySource() + pssCompositeMinMax;
 }
@@ -110,8 +140,13 @@ std::string vtkMinMaxScatteringPass::GetScatteredFractionSource()
 void vtkMinMaxScatteringPass::SetScatteredFractionUniforms(
   vtkShaderProgram* program, const FrameInput& frame)
 {
+  if (this->L().RayMarched)
+  {
+    this->Superclass::SetScatteredFractionUniforms(program, frame);
+    return;
+  }
   this->SetRectifiedRayUniforms(program, frame);
-  Resources& gl = *this->MinMax;
+  MinMaxStages& gl = this->Tree();
   gl.Tree->Activate();
   program->SetUniformi("pssMinMax", gl.Tree->GetTextureUnit());
   const int levels = pss::MinMaxLevelCount(gl.Columns);
@@ -127,21 +162,22 @@ void vtkMinMaxScatteringPass::SetScatteredFractionUniforms(
 
 void vtkMinMaxScatteringPass::FinishComposite()
 {
-  if (this->MinMax->Tree)
+  if (!this->L().RayMarched && this->Tree().Tree)
   {
-    this->MinMax->Tree->Deactivate();
+    this->Tree().Tree->Deactivate();
   }
   this->Superclass::FinishComposite();
 }
 
 bool vtkMinMaxScatteringPass::ReadMinMaxHierarchy(pss::MinMaxHierarchy& out)
 {
-  const Resources& gl = *this->MinMax;
-  if (!gl.Tree || gl.Columns <= 0)
+  const auto* first = static_cast<const MinMaxStages*>(this->FirstLight());
+  if (!first || !first->Tree || first->Columns <= 0)
   {
     vtkErrorMacro("no min-max mipmap: render a frame with scattering first");
     return false;
   }
+  const MinMaxStages& gl = *first;
   out.Columns = gl.Columns;
   out.Rows = gl.Rows;
   out.Width = pss::MinMaxRowWidth(gl.Columns);
@@ -151,38 +187,6 @@ bool vtkMinMaxScatteringPass::ReadMinMaxHierarchy(pss::MinMaxHierarchy& out)
   glGetTexImage(GL_TEXTURE_2D, 0, GL_RG, GL_FLOAT, out.Nodes.data());
   glBindTexture(GL_TEXTURE_2D, 0);
   return true;
-}
-
-long long vtkMinMaxScatteringPass::GetTextureMemoryBytes()
-{
-  const Resources& gl = *this->MinMax;
-  return this->Superclass::GetTextureMemoryBytes() +
-    (gl.Tree ? 8LL * pss::MinMaxRowWidth(gl.Columns) * gl.Rows : 0LL);
-}
-
-void vtkMinMaxScatteringPass::ReleaseScatteringResources(vtkWindow* w, bool contextCurrent)
-{
-  Resources& gl = *this->MinMax;
-  gl.Tree = nullptr; // frees itself through its resource callback
-  gl.Columns = gl.Rows = 0;
-  if (contextCurrent)
-  {
-    gl.BuildProgram.Release();
-  }
-  else
-  {
-    gl.BuildProgram.Abandon();
-  }
-  this->Superclass::ReleaseScatteringResources(w, contextCurrent);
-}
-
-void vtkMinMaxScatteringPass::CopyParametersTo(vtkScatteringPass* other) const
-{
-  this->Superclass::CopyParametersTo(other);
-  if (auto* to = vtkMinMaxScatteringPass::SafeDownCast(other))
-  {
-    to->SetHierarchyStepsImage(this->HierarchyStepsImage);
-  }
 }
 
 void vtkMinMaxScatteringPass::PrintSelf(ostream& os, vtkIndent indent)

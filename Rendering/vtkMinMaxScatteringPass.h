@@ -59,8 +59,6 @@ public:
   vtkBooleanMacro(HierarchyStepsImage, bool);
   ///@}
 
-  long long GetTextureMemoryBytes() override;
-
 #ifndef __VTK_WRAP__
   /// For tests, with the context current after a frame: the GPU's tree, read back.
   bool ReadMinMaxHierarchy(pss::MinMaxHierarchy& out);
@@ -72,13 +70,12 @@ protected:
 
   bool ProcessRows(const FrameInput& frame) override;
   const char* RowStageName() const override { return "min-max mipmap"; }
-  std::string RayMarchedLight(vtkLight* light, vtkCamera* camera) const override;
+  std::string RayMarchedBecause(const FrameInput& frame) const override;
   std::string GetCompositeDefines() override;
   std::string GetScatteredFractionSource() override;
   void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishComposite() override;
-  void ReleaseScatteringResources(vtkWindow* w, bool contextCurrent) override;
-  void CopyParametersTo(vtkScatteringPass* other) const override;
+  std::unique_ptr<MethodState> NewMethodState() const override;
 
   bool HierarchyStepsImage = false;
 
@@ -86,8 +83,8 @@ private:
   vtkMinMaxScatteringPass(const vtkMinMaxScatteringPass&) = delete;
   void operator=(const vtkMinMaxScatteringPass&) = delete;
 
-  struct Resources;
-  std::unique_ptr<Resources> MinMax;
+  struct MinMaxStages;
+  MinMaxStages& Tree();
 };
 
 #endif

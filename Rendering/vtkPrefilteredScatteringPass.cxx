@@ -1,12 +1,12 @@
 #include "vtkPrefilteredScatteringPass.h"
 
 #include "vtkLightDepthMap.h"
+#include "vtkPrefilteredLightStages.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringLightPattern.h"
 
 #include "vtkObjectFactory.h"
-#include "vtkRayMarchedScatteringPass.h"
 #include "vtkCamera.h"
 #include "vtkLight.h"
 #include "vtkRenderState.h"
@@ -55,21 +55,6 @@ static_assert(int(pss::QualityLevel::Fast) == vtkPrefilteredScatteringPass::PRES
     int(pss::QualityLevel::Accurate) == vtkPrefilteredScatteringPass::PRESET_ACCURATE,
   "QualityLevel and Presets must agree");
 
-/// The pass's own GL objects (stages 1b and 2).
-struct vtkPrefilteredScatteringPass::Resources
-{
-  vtkSmartPointer<vtkTextureObject> RectifiedShadowMap; // R32F, columns x rows
-  pss::gl::ArrayTexture FilteredBasis;                  // RGBA x M/2 layers (3 M/2 + 1 patterned)
-  pss::gl::StorageBuffer RowRays;
-  pss::gl::StorageBuffer RowLines; // with a light pattern: each row's reference ray
-  vtkSmartPointer<vtkTextureObject> RowForms; // each row's reference form, rows x 1 RGBA32F
-  pss::gl::ComputeProgram RectifyProgram;
-  pss::gl::ComputeProgram RectifyPositionalProgram;
-  pss::gl::ComputeProgram PrefilterProgram;
-  pss::gl::ComputeProgram MeasureEdgesProgram; // the adaptive quality's signal
-  pss::gl::StorageBuffer RowEdges;
-};
-
 namespace
 {
 glm::vec3 ToFloat(const glm::dvec3& v)
@@ -87,10 +72,7 @@ int RegionStartUniform(int columns, int regions, int out[4])
 }
 }
 
-vtkPrefilteredScatteringPass::vtkPrefilteredScatteringPass()
-  : GL(new Resources)
-{
-}
+vtkPrefilteredScatteringPass::vtkPrefilteredScatteringPass() = default;
 
 vtkPrefilteredScatteringPass::~vtkPrefilteredScatteringPass() = default;
 
@@ -145,9 +127,15 @@ void vtkPrefilteredScatteringPass::SetMaximumPieces(int pieces)
 
 pss::Reconstruction vtkPrefilteredScatteringPass::GetReconstruction() const
 {
+  const LightStages* light = this->FirstLight();
+  return this->ReconstructionFor(light && light->Parallel);
+}
+
+pss::Reconstruction vtkPrefilteredScatteringPass::ReconstructionFor(bool parallelCamera) const
+{
   pss::Reconstruction how;
   how.RingingSuppression = this->RingingSuppression;
-  if (this->LastFrameParallel)
+  if (parallelCamera)
   {
     // The parallel camera keeps the paper's reconstruction: its affine rectification spreads
     // the depth range over the whole camera plane, and the offset and Lanczos' wider ramp
@@ -180,26 +168,6 @@ void vtkPrefilteredScatteringPass::SetRectification(int mode)
     int(RECTIFICATION_REPROJECTION), this->Rectification);
 }
 
-void vtkPrefilteredScatteringPass::CopyParametersTo(vtkScatteringPass* other) const
-{
-  this->CopyMediumTo(other);
-  if (auto* to = vtkPrefilteredScatteringPass::SafeDownCast(other))
-  {
-    to->SetNumberOfCoefficients(this->NumberOfCoefficients);
-    to->SetShadowMapSize(this->ShadowMapSize[0], this->ShadowMapSize[1]);
-    to->SetStoragePrecision(this->StoragePrecision);
-    to->SetNumberOfRegions(this->NumberOfRegions);
-    to->SetRingingSuppression(this->RingingSuppression);
-    to->SetRectification(this->Rectification);
-    to->SetDepthOffset(this->DepthOffset);
-    to->SetLanczosSigma(this->LanczosSigma);
-    to->SetMaximumPieces(this->MaximumPieces);
-    to->SetEpipoleDiscRadius(this->EpipoleDiscRadius);
-    to->SetEpipoleDiscSteps(this->EpipoleDiscSteps);
-    to->SetQualityMode(this->QualityMode);
-  }
-}
-
 void vtkPrefilteredScatteringPass::ApplyPreset(int preset)
 {
   if (preset != PRESET_FAST && preset != PRESET_BALANCED && preset != PRESET_ACCURATE)
@@ -227,69 +195,62 @@ void vtkPrefilteredScatteringPass::SetQualityMode(int mode)
   this->SetParameter("QualityMode", mode, int(QUALITY_FIXED), int(QUALITY_ADAPTIVE), this->QualityMode);
 }
 
-void vtkPrefilteredScatteringPass::Render(const vtkRenderState* s)
+std::unique_ptr<vtkScatteringPass::MethodState> vtkPrefilteredScatteringPass::NewMethodState() const
 {
-  const pss::gl::Capabilities gl = pss::gl::QueryCapabilities();
-  vtkLight* light = vtkScatteringGeometry::FindScatteringLight(s->GetRenderer());
-  vtkCamera* camera = s->GetRenderer()->GetActiveCamera();
-  const std::string rayMarchedBecause = light ? this->RayMarchedLight(light, camera) : std::string();
-  this->LastFrameRayMarched = !gl.HasComputeShaders() || !rayMarchedBecause.empty();
-  if (!this->LastFrameRayMarched)
-  {
-    this->Superclass::Render(s);
-    return;
-  }
-  if (!gl.HasComputeShaders())
-  {
-    this->WarnOnce("OpenGL " + gl.VersionString() +
-        " has no compute shaders (4.3 and later have them), which the prefilter needs: "
-        "ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
-      "no compute");
-  }
-  else
-  {
-    this->WarnOnce(rayMarchedBecause + ": ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
-      "ray marched light");
-  }
-  if (!this->Fallback)
-  {
-    this->Fallback = vtkSmartPointer<vtkRayMarchedScatteringPass>::New();
-    this->ForwardMessagesOf(this->Fallback);
-  }
-  this->CopyMediumTo(this->Fallback);
-  this->Fallback->Render(s);
-  this->AdoptFrameResults(this->Fallback);
+  return std::make_unique<LightStages>();
 }
 
-std::string vtkPrefilteredScatteringPass::RayMarchedLight(vtkLight* light, vtkCamera* camera) const
+vtkPrefilteredScatteringPass::LightStages& vtkPrefilteredScatteringPass::L()
+{
+  return static_cast<LightStages&>(*this->GetMethodState());
+}
+
+const vtkPrefilteredScatteringPass::LightStages* vtkPrefilteredScatteringPass::FirstLight() const
+{
+  return static_cast<const LightStages*>(this->GetMethodStateOf(0));
+}
+
+std::string vtkPrefilteredScatteringPass::RayMarchedBecause(const FrameInput& frame) const
 {
   // The rectification around a light's position assumes rays from one eye (Sec. 6.2): the
   // reference renders a parallel camera's view of these lights, at its cost.
-  return light->GetPositional() && camera->GetParallelProjection()
+  return frame.Light.IsPositional() && frame.Camera.Parallel
     ? "the prefiltered method handles positional (spot and point) lights for perspective "
       "cameras only"
     : "";
 }
 
-void vtkPrefilteredScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
-{
-  if (this->Fallback)
-  {
-    this->Fallback->ReleaseGraphicsResources(w);
-  }
-  this->Superclass::ReleaseGraphicsResources(w);
-}
-
 bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
 {
+  // A light the method cannot scatter is ray-marched, as vtkRayMarchedScatteringPass does at
+  // its defaults: a method switch of this light's stages.
+  const pss::gl::Capabilities gl = pss::gl::QueryCapabilities();
+  const std::string because = gl.HasComputeShaders() ? this->RayMarchedBecause(frame) : "";
+  this->L().RayMarched = !gl.HasComputeShaders() || !because.empty();
+  if (this->L().RayMarched)
+  {
+    if (!gl.HasComputeShaders())
+    {
+      this->WarnOnce("OpenGL " + gl.VersionString() +
+          " has no compute shaders (4.3 and later have them), which the prefilter needs: "
+          "ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
+        "no compute");
+    }
+    else
+    {
+      this->WarnOnce(because + ": ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
+        "ray marched light");
+    }
+    return this->PrepareRayMarch(frame, StandInRayMarch());
+  }
   // Stages 1 and 2 depend on what the frame key holds only: when it did not change, the
   // filtered-basis textures (and the rectification they were made with) are still right.
-  if (!this->PrefilterKey.empty() && frame.Key == this->PrefilterKey)
+  if (!this->L().PrefilterKey.empty() && frame.Key == this->L().PrefilterKey)
   {
     return true;
   }
   const bool adaptive = this->QualityMode == QUALITY_ADAPTIVE;
-  FrameQuality quality = adaptive ? this->LevelQuality(this->AdaptiveLevel) : this->FixedQuality();
+  FrameQuality quality = adaptive ? this->LevelQuality(this->L().AdaptiveLevel) : this->FixedQuality();
   std::vector<float> rowRays;
   if (!this->RenderRectifiedMap(frame, quality, rowRays))
   {
@@ -303,21 +264,21 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
     this->BeginStage("adaptive");
     const pss::SceneComplexity scene = this->MeasureScene(frame, rowRays);
     this->EndStage();
-    this->LastFrameShadowEdges = scene.ShadowEdges;
+    this->L().ShadowEdges = scene.ShadowEdges;
     const pss::QualityLevel level =
-      pss::ChooseQualityLevel(scene, pss::QualityLevel(this->AdaptiveLevel));
-    if (int(level) != this->AdaptiveLevel)
+      pss::ChooseQualityLevel(scene, pss::QualityLevel(this->L().AdaptiveLevel));
+    if (int(level) != this->L().AdaptiveLevel)
     {
-      this->AdaptiveLevel = int(level);
-      quality = this->LevelQuality(this->AdaptiveLevel);
+      this->L().AdaptiveLevel = int(level);
+      quality = this->LevelQuality(this->L().AdaptiveLevel);
       if (!this->RenderRectifiedMap(frame, quality, rowRays))
       {
         return false;
       }
     }
   }
-  this->LastFrameCoefficients = quality.Coefficients;
-  this->LastFrameStoragePrecision = quality.StoragePrecision;
+  this->L().Coefficients = quality.Coefficients;
+  this->L().StoragePrecision = quality.StoragePrecision;
   return this->FinishPrefilter(frame, rowRays);
 }
 
@@ -338,21 +299,21 @@ pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(
   const FrameInput& frame, const std::vector<float>& rowRays)
 {
   pss::SceneComplexity scene;
-  if (this->LastFrameLinear && !this->LastFrameParallel)
+  if (this->L().Linear && !this->L().Parallel)
   {
     scene.AngleToLightAxis =
-      static_cast<const pss::LinearRectification&>(*this->LastRectification).MinAngleToLightAxis();
+      static_cast<const pss::LinearRectification&>(*this->L().Rectification).MinAngleToLightAxis();
   }
-  else if (!this->LastFrameParallel && !this->LastFramePositional)
+  else if (!this->L().Parallel && !this->L().Positional)
   {
-    scene.AngleToLightAxis = static_cast<const pss::ReprojectionRectification&>(*this->LastRectification)
+    scene.AngleToLightAxis = static_cast<const pss::ReprojectionRectification&>(*this->L().Rectification)
                                .Bounds()
                                .MinAngleToLightAxis();
   }
 
   // The shadow edges per row, counted on the GPU (pssMeasureEdges.comp.glsl).
-  Resources& gl = *this->GL;
-  const int columns = this->LastShadowMapSize[0], rows = this->LastShadowMapSize[1];
+  LightStages& gl = this->L();
+  const int columns = this->L().ShadowMapSize[0], rows = this->L().ShadowMapSize[1];
   std::string error;
   const std::string source =
     std::string("#version 430\n") + pssScatteringCommon + pssMeasureEdges;
@@ -369,7 +330,7 @@ pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(
   p.SetInt("pssRows", rows);
   p.SetFloat("pssSigmaT", float(frame.SigmaT));
   p.SetFloat("pssEdgeDepthStep", float(pss::ShadowEdgeDepthStep));
-  p.SetInt("pssAngularForms", this->LastFramePositional ? 1 : 0);
+  p.SetInt("pssAngularForms", this->L().Positional ? 1 : 0);
   vtkTextureObject* map = this->GetRectifiedShadowMap();
   map->Activate();
   p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
@@ -396,7 +357,7 @@ bool vtkPrefilteredScatteringPass::RenderRectifiedMap(
   {
     return this->RenderPositionalMap(frame, quality, rowRays);
   }
-  this->LastFramePositional = false;
+  this->L().Positional = false;
   // A light pattern: Auto takes the reprojection. The linear map's first column holds the
   // whole stretch from the eye to its near plane (fitted to the scene), where the pattern
   // varies; TestLightPatterns' directional light measured relative RMSE 0.081 against the core
@@ -439,15 +400,15 @@ bool vtkPrefilteredScatteringPass::RenderRectifiedMap(
   }
   columns = this->ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
   rows = this->ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);
-  this->LastShadowMapSize[0] = columns;
-  this->LastShadowMapSize[1] = rows;
+  this->L().ShadowMapSize[0] = columns;
+  this->L().ShadowMapSize[1] = rows;
 
   rowRays = this->MakeRowForms(rect, columns, rows);
-  this->LastFrameLinear = choice.Linear;
-  this->LastFrameParallel = frame.Camera.Parallel;
-  this->LastRectification = std::move(choice.Chosen);
+  this->L().Linear = choice.Linear;
+  this->L().Parallel = frame.Camera.Parallel;
+  this->L().Rectification = std::move(choice.Chosen);
 
-  if (const glm::dmat4* matrix = this->LastRectification->RenderMatrix())
+  if (const glm::dmat4* matrix = this->L().Rectification->RenderMatrix())
   {
     // Stage 1 (Sec. 6.1): the shadow map is born rectified (the linear matrix, or the parallel
     // camera's affine one); no resampling stage.
@@ -480,14 +441,6 @@ bool vtkPrefilteredScatteringPass::RenderPositionalMap(
 {
   // Sec. 6.2: the rectification around the light's position (PositionalRectification), the
   // light's cube-face shadow maps resampled into it, then the prefilter as for any light.
-  if (frame.Camera.Parallel)
-  {
-    // Render() ray-marches a parallel view of the first light; a further light gets here.
-    this->WarnOnce("the prefiltered method handles positional (spot and point) lights for "
-                   "perspective cameras only: this light does not scatter in a parallel view",
-      "parallel positional");
-    return false;
-  }
   auto rect = std::make_unique<pss::PositionalRectification>(frame.Camera, frame.Light.Position);
   if (!rect->IsValid())
   {
@@ -501,13 +454,13 @@ bool vtkPrefilteredScatteringPass::RenderPositionalMap(
   rows = rows > 0 ? rows : std::min(rect->SliceCount(frame.Width, frame.Height), 1024);
   columns = this->ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
   rows = this->ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);
-  this->LastShadowMapSize[0] = columns;
-  this->LastShadowMapSize[1] = rows;
+  this->L().ShadowMapSize[0] = columns;
+  this->L().ShadowMapSize[1] = rows;
   rowRays = this->MakeRowForms(*rect, columns, rows);
-  this->LastFrameLinear = false;
-  this->LastFrameParallel = false;
-  this->LastFramePositional = true;
-  this->LastRectification = std::move(rect);
+  this->L().Linear = false;
+  this->L().Parallel = false;
+  this->L().Positional = true;
+  this->L().Rectification = std::move(rect);
 
   this->BeginStage("shadow map");
   this->RenderShadowFaces(frame, std::clamp(2 * std::max(columns, rows), 512, 2048));
@@ -528,7 +481,7 @@ std::vector<float> vtkPrefilteredScatteringPass::MakeRowForms(
   // Sec. 4.1: one reference ray per slice, the bisectrix of its limit rays; its texel
   // distances (uniform steps Delta_opt, the linear map's harmonic ones, the law of sines
   // around a positional light) weight the row.
-  this->RowForms.resize(size_t(4) * rows);
+  this->L().RowForms.resize(size_t(4) * rows);
   std::vector<float> rowRays(size_t(4) * rows);
   for (int row = 0; row < rows; ++row)
   {
@@ -536,11 +489,11 @@ std::vector<float> vtkPrefilteredScatteringPass::MakeRowForms(
     for (int k = 0; k < 4; ++k)
     {
       const double value = std::isfinite(form[k]) ? std::clamp(form[k], -1e30, 1e30) : 1e30;
-      this->RowForms[4 * row + k] = value;
+      this->L().RowForms[4 * row + k] = value;
       rowRays[4 * row + k] = float(value);
     }
   }
-  this->GL->RowRays.Upload(rowRays); // read by the measurement and the prefilter
+  this->L().RowRays.Upload(rowRays); // read by the measurement and the prefilter
   return rowRays;
 }
 
@@ -549,8 +502,8 @@ bool vtkPrefilteredScatteringPass::FinishPrefilter(const FrameInput& frame, cons
   if (frame.Light.HasPattern())
   {
     // Each texel's light ray through its reference ray's point (pssPrefilter.comp.glsl).
-    const pss::Rectification& rect = *this->LastRectification;
-    const int rows = this->LastShadowMapSize[1];
+    const pss::Rectification& rect = *this->L().Rectification;
+    const int rows = this->L().ShadowMapSize[1];
     std::vector<float> lines(size_t(8) * rows, 0.0f);
     for (int row = 0; row < rows; ++row)
     {
@@ -559,16 +512,16 @@ bool vtkPrefilteredScatteringPass::FinishPrefilter(const FrameInput& frame, cons
       std::copy(glm::value_ptr(origin), glm::value_ptr(origin) + 3, &lines[8 * row]);
       std::copy(glm::value_ptr(direction), glm::value_ptr(direction) + 3, &lines[8 * row + 4]);
     }
-    this->GL->RowLines.Upload(lines);
+    this->L().RowLines.Upload(lines);
   }
   // The composite reads each row's reference form: its pieces (pssFractionInPieces, and
   // around a positional light pssPrefixSums).
-  if (!this->GL->RowForms)
+  if (!this->L().RowFormsTexture)
   {
-    this->GL->RowForms = vtkSmartPointer<vtkTextureObject>::New();
-    this->GL->RowForms->SetContext(this->GetContext());
+    this->L().RowFormsTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->L().RowFormsTexture->SetContext(this->GetContext());
   }
-  this->GL->RowForms->Create2DFromRaw(this->LastShadowMapSize[1], 1, 4, VTK_FLOAT,
+  this->L().RowFormsTexture->Create2DFromRaw(this->L().ShadowMapSize[1], 1, 4, VTK_FLOAT,
     const_cast<float*>(rowRays.data()));
   this->BeginStage(this->RowStageName());
   const bool prefiltered = this->ProcessRows(frame);
@@ -577,16 +530,16 @@ bool vtkPrefilteredScatteringPass::FinishPrefilter(const FrameInput& frame, cons
   {
     return false;
   }
-  this->PrefilterKey = frame.Key;
-  ++this->PrefilterCount;
+  this->L().PrefilterKey = frame.Key;
+  ++this->L().PrefilterCount;
   return true;
 }
 
 bool vtkPrefilteredScatteringPass::RectifyPositional(const FrameInput& frame)
 {
   vtkOpenGLRenderWindow* window = this->GetContext();
-  const int columns = this->LastShadowMapSize[0], rows = this->LastShadowMapSize[1];
-  Resources& gl = *this->GL;
+  const int columns = this->L().ShadowMapSize[0], rows = this->L().ShadowMapSize[1];
+  LightStages& gl = this->L();
   this->AllocateRectifiedShadowMap(columns, rows);
   std::string log;
   const std::string source = std::string("#version 430\n") + pssScatteringCommon + pssShadowFaces +
@@ -596,7 +549,7 @@ bool vtkPrefilteredScatteringPass::RectifyPositional(const FrameInput& frame)
     vtkErrorMacro("could not build the positional rectification compute shader:\n" << log);
     return false;
   }
-  const auto& rect = static_cast<const pss::PositionalRectification&>(*this->LastRectification);
+  const auto& rect = static_cast<const pss::PositionalRectification&>(*this->L().Rectification);
   const pss::ReprojectionBounds& b = rect.Bounds();
   const PositionalLightUniforms u = MakePositionalLightUniforms(frame);
   pss::gl::ComputeProgram& p = gl.RectifyPositionalProgram;
@@ -634,7 +587,7 @@ bool vtkPrefilteredScatteringPass::RectifyPositional(const FrameInput& frame)
 
 void vtkPrefilteredScatteringPass::AllocateRectifiedShadowMap(int columns, int rows)
 {
-  Resources& gl = *this->GL;
+  LightStages& gl = this->L();
   if (!gl.RectifiedShadowMap)
   {
     gl.RectifiedShadowMap = vtkSmartPointer<vtkTextureObject>::New();
@@ -649,15 +602,15 @@ void vtkPrefilteredScatteringPass::AllocateRectifiedShadowMap(int columns, int r
 
 vtkTextureObject* vtkPrefilteredScatteringPass::GetRectifiedShadowMap()
 {
-  return this->RenderedDirectly() ? this->GetLightDepthMap()->GetDepthTexture()
-                               : this->GL->RectifiedShadowMap.GetPointer();
+  return this->L().RenderedDirectly() ? this->GetLightDepthMap()->GetDepthTexture()
+                               : this->L().RectifiedShadowMap.GetPointer();
 }
 
 bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame)
 {
   vtkOpenGLRenderWindow* window = this->GetContext();
-  const int columns = this->LastShadowMapSize[0], rows = this->LastShadowMapSize[1];
-  Resources& gl = *this->GL;
+  const int columns = this->L().ShadowMapSize[0], rows = this->L().ShadowMapSize[1];
+  LightStages& gl = this->L();
   this->AllocateRectifiedShadowMap(columns, rows);
 
   std::string log;
@@ -668,7 +621,7 @@ bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame)
     vtkErrorMacro("could not build the rectification compute shader:\n" << log);
     return false;
   }
-  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->LastRectification);
+  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->L().Rectification);
   const pss::ReprojectionBounds& b = rect.Bounds();
   pss::gl::ComputeProgram& p = gl.RectifyProgram;
   p.Use(window);
@@ -703,24 +656,24 @@ bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame)
 bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
 {
   vtkOpenGLRenderWindow* window = this->GetContext();
-  Resources& gl = *this->GL;
-  const int columns = this->LastShadowMapSize[0], rows = this->LastShadowMapSize[1];
-  const int layers = this->LastFrameCoefficients / 2;
+  LightStages& gl = this->L();
+  const int columns = this->L().ShadowMapSize[0], rows = this->L().ShadowMapSize[1];
+  const int layers = this->L().Coefficients / 2;
   // A light pattern: a set of layers per colour channel (one for a grey pattern) and the
   // pattern's own average.
   const bool patterned = frame.Light.HasPattern();
   const int channels = patterned ? pss::gl::LightPatternTexture::Channels(*frame.Light.Pattern) : 1;
-  this->LastFramePatternChannels = patterned ? channels : 0;
+  this->L().PatternChannels = patterned ? channels : 0;
   std::string error;
   if (!gl.FilteredBasis.Allocate(columns, rows, patterned ? channels * layers + 1 : layers,
-        pss::gl::FilteredBasisInternalFormat(this->LastFrameStoragePrecision), error))
+        pss::gl::FilteredBasisInternalFormat(this->L().StoragePrecision), error))
   {
     vtkErrorMacro("cannot allocate the filtered-basis textures: " << error
                                                                   << "; use a smaller ShadowMapSize or NumberOfCoefficients");
     return false;
   }
   const std::string source = "#version 430\n#define PSS_LAYERS " + std::to_string(layers) +
-    "\n#define PSS_IMAGE_FORMAT " + pss::gl::FilteredBasisImageFormat(this->LastFrameStoragePrecision) +
+    "\n#define PSS_IMAGE_FORMAT " + pss::gl::FilteredBasisImageFormat(this->L().StoragePrecision) +
     "\n" + pss::gl::LightPatternTexture::Define(frame.Light) + pssScatteringCommon +
     pssLightPattern + pssPrefilter;
   if (!gl.PrefilterProgram.Ready(source, error))
@@ -738,8 +691,8 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   p.SetInts("pssRegionStart", 4, regionStart);
   p.SetFloat("pssSigmaT", float(frame.SigmaT));
   p.SetFloat("pssEmptyDepth",
-    float(pss::EmptyTexelDepth(this->LastFrameCoefficients, this->GetReconstruction().DepthOffset)));
-  p.SetInt("pssAngularForms", this->LastFramePositional ? 1 : 0);
+    float(pss::EmptyTexelDepth(this->L().Coefficients, this->ReconstructionFor(this->L().Parallel).DepthOffset)));
+  p.SetInt("pssAngularForms", this->L().Positional ? 1 : 0);
   vtkTextureObject* map = this->GetRectifiedShadowMap();
   map->Activate();
   p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
@@ -766,14 +719,18 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
 
 std::string vtkPrefilteredScatteringPass::GetCompositeDefines()
 {
+  if (this->L().RayMarched)
+  {
+    return std::string();
+  }
   // What is fixed for the frame is compiled in, so that a frame runs none of the branches of
   // the others: the rectification kind, M, regions, pieces, ringing suppression.
   int regionStart[4];
   const int regions =
-    RegionStartUniform(this->LastShadowMapSize[0], this->NumberOfRegions, regionStart);
-  const pss::Reconstruction how = this->GetReconstruction();
-  return "#define PSS_RECTIFICATION_KIND " + std::to_string(this->GetRectificationKind()) + "\n" +
-    "#define PSS_LAYERS " + std::to_string(this->LastFrameCoefficients / 2) + "\n" +
+    RegionStartUniform(this->L().ShadowMapSize[0], this->NumberOfRegions, regionStart);
+  const pss::Reconstruction how = this->ReconstructionFor(this->L().Parallel);
+  return "#define PSS_RECTIFICATION_KIND " + std::to_string(this->L().RectificationKind()) + "\n" +
+    "#define PSS_LAYERS " + std::to_string(this->L().Coefficients / 2) + "\n" +
     "#define PSS_REGIONS " + std::to_string(regions) + "\n" +
     "#define PSS_MAX_PIECES " + std::to_string(how.MaximumPieces) + "\n" +
     "#define PSS_RINGING_SUPPRESSION " + (how.RingingSuppression ? "1" : "0") + "\n";
@@ -781,30 +738,26 @@ std::string vtkPrefilteredScatteringPass::GetCompositeDefines()
 
 std::string vtkPrefilteredScatteringPass::GetScatteredFractionSource()
 {
+  if (this->L().RayMarched)
+  {
+    return GetRayMarchSource();
+  }
   return this->GetRectifiedRaySource() + pssCompositePrefiltered;
-}
-
-int vtkPrefilteredScatteringPass::GetRectificationKind() const
-{
-  return this->LastFramePositional ? 3
-    : this->LastFrameParallel       ? 2
-    : this->LastFrameLinear         ? 1
-                                    : 0;
 }
 
 std::string vtkPrefilteredScatteringPass::GetRectifiedRaySource()
 {
   // The epipole disc (EpipoleDisc.h) where the reprojection's light axis comes within its
   // radius of the view; compiled out otherwise, so that it costs nothing off screen.
-  this->LastFrameEpipoleDisc = false;
-  if (!this->LastFramePositional && !this->LastFrameParallel && !this->LastFrameLinear &&
-    this->LastRectification)
+  this->L().EpipoleDisc = false;
+  if (!this->L().Positional && !this->L().Parallel && !this->L().Linear &&
+    this->L().Rectification)
   {
-    const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->LastRectification);
-    this->LastFrameEpipoleDisc = pss::EpipoleDiscOnScreen(
+    const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->L().Rectification);
+    this->L().EpipoleDisc = pss::EpipoleDiscOnScreen(
       rect.Bounds().MinAngleToLightAxis(), glm::radians(this->EpipoleDiscRadius));
   }
-  return (this->LastFrameEpipoleDisc ? std::string("#define PSS_EPIPOLE_DISC\n") + pssShadowMarch
+  return (this->L().EpipoleDisc ? std::string("#define PSS_EPIPOLE_DISC\n") + pssShadowMarch
                                      : std::string()) +
     pssRectifiedRay;
 }
@@ -812,38 +765,43 @@ std::string vtkPrefilteredScatteringPass::GetRectifiedRaySource()
 void vtkPrefilteredScatteringPass::SetScatteredFractionUniforms(
   vtkShaderProgram* program, const FrameInput& frame)
 {
-  const int columns = this->LastShadowMapSize[0];
-  this->BasisTextureUnit = this->GetContext()->GetTextureUnitManager()->Allocate();
-  this->GL->FilteredBasis.BindSampler(this->GetContext()->GetState(), this->BasisTextureUnit);
-  program->SetUniformi("pssFilteredBasis", this->BasisTextureUnit);
+  if (this->L().RayMarched)
+  {
+    this->SetRayMarchUniforms(program, frame, StandInRayMarch());
+    return;
+  }
+  const int columns = this->L().ShadowMapSize[0];
+  this->L().BasisTextureUnit = this->GetContext()->GetTextureUnitManager()->Allocate();
+  this->L().FilteredBasis.BindSampler(this->GetContext()->GetState(), this->L().BasisTextureUnit);
+  program->SetUniformi("pssFilteredBasis", this->L().BasisTextureUnit);
   int regionStart[4];
   RegionStartUniform(columns, this->NumberOfRegions, regionStart);
   program->SetUniform1iv("pssRegionStart", 4, regionStart);
-  const pss::Reconstruction how = this->GetReconstruction();
+  const pss::Reconstruction how = this->ReconstructionFor(this->L().Parallel);
   // The ray coefficients' factors f_k = 2 / c_k, times Lanczos' sigma (pssRayCoefficients).
-  std::vector<float> scale(size_t(this->LastFrameCoefficients));
-  for (int k = 1; k <= this->LastFrameCoefficients; ++k)
+  std::vector<float> scale(size_t(this->L().Coefficients));
+  for (int k = 1; k <= this->L().Coefficients; ++k)
   {
     const double c = 3.14159265358979323846 * (2 * k - 1);
-    scale[k - 1] = float(2.0 / c * (how.Lanczos ? pss::LanczosSigma(k, this->LastFrameCoefficients) : 1.0));
+    scale[k - 1] = float(2.0 / c * (how.Lanczos ? pss::LanczosSigma(k, this->L().Coefficients) : 1.0));
   }
-  program->SetUniform1fv("pssCoefficientScale", this->LastFrameCoefficients, scale.data());
-  program->SetUniformf("pssDepthOffset", float(how.DepthOffset / this->LastFrameCoefficients));
+  program->SetUniform1fv("pssCoefficientScale", this->L().Coefficients, scale.data());
+  program->SetUniformf("pssDepthOffset", float(how.DepthOffset / this->L().Coefficients));
   program->SetUniformf("pssPieceDepth", float(how.PieceDepth));
   this->SetRectifiedRayUniforms(program, frame);
 }
 
 void vtkPrefilteredScatteringPass::SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame)
 {
-  const int columns = this->LastShadowMapSize[0];
+  const int columns = this->L().ShadowMapSize[0];
   program->SetUniformi("pssColumns", columns);
   // The rows' reference-ray distances (pssRowForms) and the weights they were made with.
-  this->GL->RowForms->Activate();
-  program->SetUniformi("pssRowForms", this->GL->RowForms->GetTextureUnit());
-  this->RowFormsBound = true;
-  if (this->LastFramePositional)
+  this->L().RowFormsTexture->Activate();
+  program->SetUniformi("pssRowForms", this->L().RowFormsTexture->GetTextureUnit());
+  this->L().RowFormsBound = true;
+  if (this->L().Positional)
   {
-    const auto& rect = static_cast<const pss::PositionalRectification&>(*this->LastRectification);
+    const auto& rect = static_cast<const pss::PositionalRectification&>(*this->L().Rectification);
     SetPositionalLightUniforms(program, MakePositionalLightUniforms(frame));
     program->SetUniform3f("pssSliceAxis", glm::value_ptr(ToFloat(rect.LightDirection())));
     program->SetUniformf("pssBetaStep", float(rect.BetaMax() / columns));
@@ -851,32 +809,32 @@ void vtkPrefilteredScatteringPass::SetRectifiedRayUniforms(vtkShaderProgram* pro
     this->SetSliceUniforms(program, rect.Frame(), rect.Bounds(), rect.DepthMargin());
     return;
   }
-  if (const glm::dmat4* matrix = this->LastRectification->RenderMatrix())
+  if (const glm::dmat4* matrix = this->L().Rectification->RenderMatrix())
   {
-    glm::mat4 eyeToClip(*matrix * glm::translate(glm::dmat4(1.0), this->LastRectification->Camera().Eye));
+    glm::mat4 eyeToClip(*matrix * glm::translate(glm::dmat4(1.0), this->L().Rectification->Camera().Eye));
     program->SetUniformMatrix4x4("pssRectification", glm::value_ptr(eyeToClip));
   }
-  if (this->LastFrameParallel)
+  if (this->L().Parallel)
   {
-    const auto& parallel = static_cast<const pss::ParallelRectification&>(*this->LastRectification);
+    const auto& parallel = static_cast<const pss::ParallelRectification&>(*this->L().Rectification);
     program->SetUniformf("pssTexelLength", float(parallel.ColumnLength() / columns));
     return;
   }
-  if (this->LastFrameLinear)
+  if (this->L().Linear)
   {
-    const auto& linear = static_cast<const pss::LinearRectification&>(*this->LastRectification);
+    const auto& linear = static_cast<const pss::LinearRectification&>(*this->L().Rectification);
     program->SetUniformf("pssNear", float(linear.NearDistance()));
     program->SetUniformf("pssFar", float(linear.FarDistance()));
     return;
   }
-  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->LastRectification);
+  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->L().Rectification);
   this->SetSliceUniforms(program, rect.Frame(), rect.Bounds(), rect.DepthMargin());
-  if (this->LastFrameEpipoleDisc)
+  if (this->L().EpipoleDisc)
   {
     // The standard shadow map the reprojection resampled, marched inside the disc.
     vtkTextureObject* lightDepth = this->GetLightDepthMap()->GetDepthTexture();
     lightDepth->Activate();
-    this->LightDepthBound = true;
+    this->L().LightDepthBound = true;
     program->SetUniformi("pssLightDepth", lightDepth->GetTextureUnit());
     const glm::mat4 lightEyeToClip(frame.LightEyeToClip);
     program->SetUniformMatrix4x4("pssLightEyeToClip", const_cast<float*>(glm::value_ptr(lightEyeToClip)));
@@ -902,37 +860,42 @@ void vtkPrefilteredScatteringPass::SetSliceUniforms(vtkShaderProgram* program,
 
 void vtkPrefilteredScatteringPass::FinishComposite()
 {
-  if (this->LightDepthBound)
+  if (this->L().RayMarched)
+  {
+    this->FinishRayMarch();
+    return;
+  }
+  if (this->L().LightDepthBound)
   {
     this->GetLightDepthMap()->GetDepthTexture()->Deactivate();
-    this->LightDepthBound = false;
+    this->L().LightDepthBound = false;
   }
-  if (this->RowFormsBound)
+  if (this->L().RowFormsBound)
   {
-    this->GL->RowForms->Deactivate();
-    this->RowFormsBound = false;
+    this->L().RowFormsTexture->Deactivate();
+    this->L().RowFormsBound = false;
   }
-  if (this->BasisTextureUnit >= 0)
+  if (this->L().BasisTextureUnit >= 0)
   {
     vtkOpenGLState* state = this->GetContext()->GetState();
-    state->vtkglActiveTexture(GL_TEXTURE0 + this->BasisTextureUnit);
+    state->vtkglActiveTexture(GL_TEXTURE0 + this->L().BasisTextureUnit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
-    this->GetContext()->GetTextureUnitManager()->Free(this->BasisTextureUnit);
-    this->BasisTextureUnit = -1;
+    this->GetContext()->GetTextureUnitManager()->Free(this->L().BasisTextureUnit);
+    this->L().BasisTextureUnit = -1;
   }
 }
 
 bool vtkPrefilteredScatteringPass::ReadRectifiedShadowMap(pss::RectifiedShadowMap& out)
 {
-  if (!this->GetRectifiedShadowMap() || this->LastShadowMapSize[0] <= 0)
+  if (!this->GetRectifiedShadowMap() || this->L().ShadowMapSize[0] <= 0)
   {
     vtkErrorMacro("no rectified shadow map: render a frame with scattering first");
     return false;
   }
-  out = pss::RectifiedShadowMap(this->LastShadowMapSize[0], this->LastShadowMapSize[1]);
+  out = pss::RectifiedShadowMap(this->L().ShadowMapSize[0], this->L().ShadowMapSize[1]);
   glBindTexture(GL_TEXTURE_2D, this->GetRectifiedShadowMap()->GetHandle());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glGetTexImage(GL_TEXTURE_2D, 0, this->RenderedDirectly() ? GL_DEPTH_COMPONENT : GL_RED, GL_FLOAT,
+  glGetTexImage(GL_TEXTURE_2D, 0, this->L().RenderedDirectly() ? GL_DEPTH_COMPONENT : GL_RED, GL_FLOAT,
     out.Depth.data());
   glBindTexture(GL_TEXTURE_2D, 0);
   return true;
@@ -940,7 +903,7 @@ bool vtkPrefilteredScatteringPass::ReadRectifiedShadowMap(pss::RectifiedShadowMa
 
 bool vtkPrefilteredScatteringPass::ReadFilteredBasis(pss::FilteredBasis& out)
 {
-  const pss::gl::ArrayTexture& tex = this->GL->FilteredBasis;
+  const pss::gl::ArrayTexture& tex = this->L().FilteredBasis;
   if (tex.Width() <= 0)
   {
     vtkErrorMacro("no filtered-basis textures: render a frame with scattering first");
@@ -951,8 +914,8 @@ bool vtkPrefilteredScatteringPass::ReadFilteredBasis(pss::FilteredBasis& out)
   out.Columns = tex.Width();
   out.Rows = tex.Height();
   // With a light pattern, the first channel's layers.
-  const int basisLayers = this->LastFramePatternChannels > 0
-    ? (tex.Layers() - 1) / this->LastFramePatternChannels
+  const int basisLayers = this->L().PatternChannels > 0
+    ? (tex.Layers() - 1) / this->L().PatternChannels
     : tex.Layers();
   out.Coefficients = 2 * basisLayers;
   out.Regions = pss::RegionStarts(out.Columns, this->NumberOfRegions);
@@ -971,44 +934,101 @@ bool vtkPrefilteredScatteringPass::ReadFilteredBasis(pss::FilteredBasis& out)
   return true;
 }
 
-long long vtkPrefilteredScatteringPass::GetTextureMemoryBytes()
+long long vtkPrefilteredScatteringPass::LightStages::Bytes() const
 {
-  long long bytes = this->Superclass::GetTextureMemoryBytes() + this->GL->FilteredBasis.Bytes();
-  if (this->GL->RectifiedShadowMap)
-  {
-    bytes += 4LL * this->LastShadowMapSize[0] * this->LastShadowMapSize[1];
-  }
-  return bytes;
+  return this->FilteredBasis.Bytes() +
+    (this->RectifiedShadowMap ? 4LL * this->ShadowMapSize[0] * this->ShadowMapSize[1] : 0LL);
 }
 
-void vtkPrefilteredScatteringPass::ReleaseScatteringResources(vtkWindow*, bool contextCurrent)
+void vtkPrefilteredScatteringPass::LightStages::Release(bool contextCurrent)
 {
-  Resources& gl = *this->GL;
-  gl.RectifiedShadowMap = nullptr; // these two free themselves through their resource callbacks
-  gl.RowForms = nullptr;
-  if (contextCurrent)
+  this->RectifiedShadowMap = nullptr; // these two free themselves through their resource callbacks
+  this->RowFormsTexture = nullptr;
+  for (pss::gl::ComputeProgram* program : { &this->RectifyProgram, &this->RectifyPositionalProgram,
+         &this->PrefilterProgram, &this->MeasureEdgesProgram })
   {
-    gl.FilteredBasis.Release();
-    gl.RowRays.Release();
-    gl.RowLines.Release();
-    gl.RectifyProgram.Release();
-    gl.RectifyPositionalProgram.Release();
-    gl.PrefilterProgram.Release();
-    gl.MeasureEdgesProgram.Release();
-    gl.RowEdges.Release();
+    contextCurrent ? program->Release() : program->Abandon();
   }
-  else
+  for (pss::gl::StorageBuffer* buffer : { &this->RowRays, &this->RowLines, &this->RowEdges })
   {
-    gl.FilteredBasis.Abandon();
-    gl.RowRays.Abandon();
-    gl.RowLines.Abandon();
-    gl.RectifyProgram.Abandon();
-    gl.RectifyPositionalProgram.Abandon();
-    gl.PrefilterProgram.Abandon();
-    gl.MeasureEdgesProgram.Abandon();
-    gl.RowEdges.Abandon();
+    contextCurrent ? buffer->Release() : buffer->Abandon();
   }
+  contextCurrent ? this->FilteredBasis.Release() : this->FilteredBasis.Abandon();
   this->PrefilterKey.clear();
+}
+
+int vtkPrefilteredScatteringPass::GetLastFrameQualityLevel() const
+{
+  const LightStages* light = this->FirstLight();
+  return this->QualityMode == QUALITY_ADAPTIVE ? (light ? light->AdaptiveLevel : PRESET_BALANCED) : -1;
+}
+
+int vtkPrefilteredScatteringPass::GetLastFrameCoefficients() const
+{
+  const LightStages* light = this->FirstLight();
+  return light ? light->Coefficients : this->NumberOfCoefficients;
+}
+
+double vtkPrefilteredScatteringPass::GetLastFrameShadowEdges() const
+{
+  const LightStages* light = this->FirstLight();
+  return light ? light->ShadowEdges : 0.0;
+}
+
+bool vtkPrefilteredScatteringPass::GetLastFrameLinear() const
+{
+  const LightStages* light = this->FirstLight();
+  return light && light->Linear;
+}
+
+bool vtkPrefilteredScatteringPass::GetLastFrameParallel() const
+{
+  const LightStages* light = this->FirstLight();
+  return light && light->Parallel;
+}
+
+bool vtkPrefilteredScatteringPass::GetLastFrameEpipoleDisc() const
+{
+  const LightStages* light = this->FirstLight();
+  return light && light->EpipoleDisc;
+}
+
+bool vtkPrefilteredScatteringPass::GetLastFramePositional() const
+{
+  const LightStages* light = this->FirstLight();
+  return light && light->Positional;
+}
+
+bool vtkPrefilteredScatteringPass::GetLastFrameRayMarched() const
+{
+  const LightStages* light = this->FirstLight();
+  return light && light->RayMarched;
+}
+
+int* vtkPrefilteredScatteringPass::GetLastShadowMapSize()
+{
+  static int none[2] = { 0, 0 };
+  const LightStages* light = this->FirstLight();
+  return light ? const_cast<int*>(light->ShadowMapSize) : none;
+}
+
+int vtkPrefilteredScatteringPass::GetPrefilterCount() const
+{
+  const LightStages* light = this->FirstLight();
+  return light ? light->PrefilterCount : 0;
+}
+
+const pss::Rectification* vtkPrefilteredScatteringPass::GetLastRectification() const
+{
+  const LightStages* light = this->FirstLight();
+  return light ? light->Rectification.get() : nullptr;
+}
+
+const std::vector<double>& vtkPrefilteredScatteringPass::GetRowTexelDistanceForms() const
+{
+  static const std::vector<double> none;
+  const LightStages* light = this->FirstLight();
+  return light ? light->RowForms : none;
 }
 
 void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
@@ -1017,9 +1037,9 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "QualityMode: " << (this->QualityMode == QUALITY_ADAPTIVE ? "Adaptive" : "Fixed");
   if (this->QualityMode == QUALITY_ADAPTIVE)
   {
-    os << " (last frame: " << pss::QualityLevelName(pss::QualityLevel(this->AdaptiveLevel))
-       << ", M " << this->LastFrameCoefficients << ", shadow edges per row "
-       << this->LastFrameShadowEdges << "; the parameters below apply in Fixed mode)";
+    os << " (last frame: " << pss::QualityLevelName(pss::QualityLevel(this->GetLastFrameQualityLevel()))
+       << ", M " << this->GetLastFrameCoefficients() << ", shadow edges per row "
+       << this->GetLastFrameShadowEdges() << "; the parameters below apply in Fixed mode)";
   }
   os << "\n";
   os << indent << "NumberOfCoefficients: " << this->NumberOfCoefficients << "\n";
@@ -1033,8 +1053,8 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
      << (this->Rectification == RECTIFICATION_AUTO ? "Auto"
                                                      : this->Rectification == RECTIFICATION_LINEAR ? "Linear"
                                                                                                   : "Reprojection")
-     << (this->LastFrameParallel ? " (last frame: parallel camera)"
-          : this->LastFrameLinear ? " (last frame: linear)"
+     << (this->GetLastFrameParallel() ? " (last frame: parallel camera)"
+          : this->GetLastFrameLinear() ? " (last frame: linear)"
                                   : " (last frame: reprojection)")
      << "\n";
   os << indent << "DepthOffset: " << this->DepthOffset << " / M\n";
@@ -1042,9 +1062,9 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumPieces: " << this->MaximumPieces << "\n";
   os << indent << "EpipoleDiscRadius: " << this->EpipoleDiscRadius << " deg ("
      << this->EpipoleDiscSteps << " steps; last frame: "
-     << (this->LastFrameEpipoleDisc ? "on screen" : "not used") << ")\n";
-  os << indent << "LastFrameRayMarched: " << (this->LastFrameRayMarched ? "yes (no compute shaders)" : "no")
+     << (this->GetLastFrameEpipoleDisc() ? "on screen" : "not used") << ")\n";
+  os << indent << "LastFrameRayMarched: " << (this->GetLastFrameRayMarched() ? "yes" : "no")
      << "\n";
-  os << indent << "LastShadowMapSize: " << this->LastShadowMapSize[0] << " x "
-     << this->LastShadowMapSize[1] << "\n";
+  os << indent << "LastShadowMapSize: " << this->GetLastShadowMapSize()[0] << " x "
+     << this->GetLastShadowMapSize()[1] << "\n";
 }

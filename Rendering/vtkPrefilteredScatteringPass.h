@@ -32,7 +32,6 @@
 
 #include "pssRenderingScatteringModule.h" // for export macro
 #include "vtkScatteringPass.h"
-#include "vtkSmartPointer.h" // for Fallback
 
 #include <memory> // for std::unique_ptr
 
@@ -55,9 +54,6 @@ class StorageBuffer;
 }
 #endif
 
-class vtkRayMarchedScatteringPass;
-class vtkCamera;
-class vtkLight;
 
 class PSSRENDERINGSCATTERING_EXPORT vtkPrefilteredScatteringPass : public vtkScatteringPass
 {
@@ -93,15 +89,12 @@ public:
 
   /// The preset the adaptive mode chose for the last frame (PRESET_FAST, PRESET_BALANCED or
   /// PRESET_ACCURATE), or -1 in Fixed mode.
-  int GetLastFrameQualityLevel() const
-  {
-    return this->QualityMode == QUALITY_ADAPTIVE ? this->AdaptiveLevel : -1;
-  }
+  int GetLastFrameQualityLevel() const;
   /// M the last frame used (NumberOfCoefficients, or the adaptive mode's choice).
-  vtkGetMacro(LastFrameCoefficients, int);
+  int GetLastFrameCoefficients() const;
   /// The adaptive mode's signal of the last frame: shadow edges per rectified row
   /// (pss::RowShadowEdges, transmittance-weighted), measured on the map it rendered first.
-  vtkGetMacro(LastFrameShadowEdges, double);
+  double GetLastFrameShadowEdges() const;
 
   ///@{
   /**
@@ -276,39 +269,35 @@ public:
    */
   void ApplyPreset(int preset);
 
+  // The last frame's results below are its first light's.
   /// True if the last frame used the linear rectification.
-  vtkGetMacro(LastFrameLinear, bool);
+  bool GetLastFrameLinear() const;
   /**
    * True if the last frame's camera had parallel projection: its rays are parallel, the
    * epipolar slices parallel planes, and the shadow map is rendered rectified through one
    * affine matrix whatever Rectification says (pss::ParallelRectification).
    */
-  vtkGetMacro(LastFrameParallel, bool);
+  bool GetLastFrameParallel() const;
   /// True if the last frame's composite ray-marched a disc around the epipole or the
   /// anti-epipole (SetEpipoleDiscRadius): the light's axis was within its radius of the view.
-  vtkGetMacro(LastFrameEpipoleDisc, bool);
+  bool GetLastFrameEpipoleDisc() const;
   /// True if the last frame's light was positional (spot or point): the rectification around
   /// its position (pss::PositionalRectification, Sec. 6.2), resampled from its cube faces.
-  vtkGetMacro(LastFramePositional, bool);
+  bool GetLastFramePositional() const;
 
   /// Size of the rectified shadow map the last frame used (columns, rows).
-  vtkGetVector2Macro(LastShadowMapSize, int);
+  int* GetLastShadowMapSize() VTK_SIZEHINT(2);
   /// Times stages 1 and 2 ran (they are skipped when nothing changed).
-  vtkGetMacro(PrefilterCount, int);
-
-  long long GetTextureMemoryBytes() override;
+  int GetPrefilterCount() const;
 
   /**
-   * True if the last frame was ray marched: because this OpenGL has no compute shaders (below
-   * 4.3, or PSS_SIMULATE_GL_VERSION lowers it), or because the scattering light is positional
-   * (spot or point: the prefiltered method does not handle them yet). The pass then says so
-   * once and renders through a vtkRayMarchedScatteringPass with the same medium, at its
-   * default steps.
+   * True if the last frame's light was ray marched: because this OpenGL has no compute
+   * shaders (below 4.3, or PSS_SIMULATE_GL_VERSION lowers it), or because the method cannot
+   * scatter that light (a positional light seen by a parallel camera; for the min-max method,
+   * positional and patterned lights). The pass says so once and ray-marches that light as
+   * vtkRayMarchedScatteringPass does at its defaults.
    */
-  vtkGetMacro(LastFrameRayMarched, bool);
-
-  void Render(const vtkRenderState* s) override;
-  void ReleaseGraphicsResources(vtkWindow* w) override;
+  bool GetLastFrameRayMarched() const;
 
 #ifndef __VTK_WRAP__
   ///@{
@@ -318,8 +307,8 @@ public:
    * of pss::Rectification::TexelDistanceForm per row, and the GPU's rectified shadow map and
    * filtered-basis textures read back into the core's types.
    */
-  const pss::Rectification* GetLastRectification() const { return this->LastRectification.get(); }
-  const std::vector<double>& GetRowTexelDistanceForms() const { return this->RowForms; }
+  const pss::Rectification* GetLastRectification() const;
+  const std::vector<double>& GetRowTexelDistanceForms() const;
   bool ReadRectifiedShadowMap(pss::RectifiedShadowMap& out);
   bool ReadFilteredBasis(pss::FilteredBasis& out);
   ///@}
@@ -341,10 +330,8 @@ protected:
   virtual bool ProcessRows(const FrameInput& frame) { return this->Prefilter(frame); }
   virtual const char* RowStageName() const { return "prefilter"; }
   std::string GetRectifiedRaySource();
-  /// 0: the reprojection, 1: linear (Sec. 6.1), 2: the parallel camera's, 3: positional (6.2).
-  int GetRectificationKind() const;
   void SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame);
-  virtual std::string RayMarchedLight(vtkLight* light, vtkCamera* camera) const;
+  virtual std::string RayMarchedBecause(const FrameInput& frame) const;
   /// The rectified shadow map stage 2 reads (R32F or the linear depth texture).
   vtkTextureObject* GetRectifiedShadowMap();
   ///@}
@@ -352,9 +339,15 @@ protected:
   std::string GetScatteredFractionSource() override;
   void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishComposite() override;
-  void ReleaseScatteringResources(vtkWindow* w, bool contextCurrent) override;
   bool SupportsPositionalLights() const override { return true; }
-  void CopyParametersTo(vtkScatteringPass* other) const override;
+
+  /// Each light's stages 1 and 2 (vtkPrefilteredLightStages.h).
+  struct LightStages;
+  std::unique_ptr<MethodState> NewMethodState() const override;
+  /// The current light's.
+  LightStages& L();
+  /// The first light's, null before a frame.
+  const LightStages* FirstLight() const;
 
   int NumberOfCoefficients = 16;
   int ShadowMapSize[2] = { 0, 0 };
@@ -373,7 +366,6 @@ private:
   vtkPrefilteredScatteringPass(const vtkPrefilteredScatteringPass&) = delete;
   void operator=(const vtkPrefilteredScatteringPass&) = delete;
 
-  struct Resources;
   /// The parameters one frame's stages use: the pass's (Fixed) or a preset's (Adaptive).
   struct FrameQuality
   {
@@ -402,33 +394,10 @@ private:
   static void SetSliceUniforms(vtkShaderProgram* program, const pss::EpipolarFrame& frame,
     const pss::ReprojectionBounds& bounds, double margin);
   bool Prefilter(const FrameInput& frame);
-
-  std::unique_ptr<Resources> GL;
-  /// Renders the frames of a GL without compute shaders (LastFrameRayMarched).
-  vtkSmartPointer<vtkRayMarchedScatteringPass> Fallback;
-  bool LastFrameRayMarched = false;
-  std::unique_ptr<pss::Rectification> LastRectification;
-  std::vector<double> RowForms;
-  bool LastFrameLinear = false;
-  bool LastFrameParallel = false;
-  bool LastFramePositional = false;
-  bool LastFrameEpipoleDisc = false;
-  bool LightDepthBound = false;
-  int LastFramePatternChannels = 0; ///< 0: no pattern; 1 (grey) or 3
-  bool RowFormsBound = false;
-  /// Stage 1 rendered the rectified map itself (linear, parallel): no resampling stage.
-  bool RenderedDirectly() const
-  {
-    return !this->LastFramePositional && (this->LastFrameLinear || this->LastFrameParallel);
-  }
-  std::vector<double> PrefilterKey;
-  int LastShadowMapSize[2] = { 0, 0 };
-  int PrefilterCount = 0;
-  int BasisTextureUnit = -1;
-  int AdaptiveLevel = PRESET_BALANCED; ///< the adaptive mode's level, kept between frames
-  int LastFrameCoefficients = 16;
-  int LastFrameStoragePrecision = 16;
-  double LastFrameShadowEdges = 0.0;
+  /// The reconstruction for a perspective or a parallel camera (GetReconstruction).
+  pss::Reconstruction ReconstructionFor(bool parallelCamera) const;
+  /// The light is ray-marched (LightStages::RayMarched): the ray march at its defaults.
+  static RayMarchSettings StandInRayMarch() { return RayMarchSettings(); }
 };
 
 #endif

@@ -68,9 +68,7 @@ protected:
   std::string GetScatteredFractionSource() override;
   void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishComposite() override;
-  void ReleaseScatteringResources(vtkWindow*, bool) override;
   bool SupportsPositionalLights() const override { return true; }
-  void CopyParametersTo(vtkScatteringPass* other) const override;
 
   int StepCount = 256;
   bool Shadows = true;
@@ -78,9 +76,8 @@ protected:
 
 private:
   vtkRayMarchedScatteringPass(const vtkRayMarchedScatteringPass&) = delete;
-  std::vector<double> ShadowMapKey; ///< frame key of the shadow map in the light depth map
-  int BoundFaces = 0; ///< face maps whose textures the composite activated
   void operator=(const vtkRayMarchedScatteringPass&) = delete;
+  RayMarchSettings GetSettings() const;
 };
 
 #endif

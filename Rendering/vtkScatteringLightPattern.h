@@ -2,7 +2,7 @@
  * @file vtkScatteringLightPattern.h
  * @brief A light's projected pattern on the GPU (Sec. 6.2; pss::LightPattern in the core):
  * from the user's vtkImageData to the core's pattern, its texture, and the uniforms of
- * pssLightPattern.glsl. One per pass: every stage of a light reads the same texture. Internal
+ * pssLightPattern.glsl. One per light: every stage of a light reads the same texture. Internal
  * to the passes.
  */
 #ifndef vtkScatteringLightPattern_h

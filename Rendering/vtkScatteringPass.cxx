@@ -2,6 +2,7 @@
 
 #include "vtkScatteringFrameInput.h"
 #include "vtkLightDepthMap.h"
+#include "vtkScatteringLightState.h"
 #include "vtkScatteringVolumeShadow.h"
 #include "vtkScatteringColorRangePass.h"
 #include "vtkScatteringDelegateTarget.h"
@@ -180,9 +181,7 @@ void vtkScatteringPass::SetVolumeShadowThreshold(double threshold)
 vtkScatteringPass::vtkScatteringPass()
   // Half float colour: a tone-mapping pass after this one gets the scene's full range.
   : Scene(new pss::gl::DelegateTarget(GL_RGBA16F))
-  , LightDepthMap(vtkSmartPointer<vtkLightDepthMap>::New())
   , VolumeShadow(vtkSmartPointer<vtkScatteringVolumeShadow>::New())
-  , Pattern(new pss::gl::LightPatternTexture)
   , Upsampling(new pss::gl::Upsampling)
 {
   this->SetController(vtkMultiProcessController::GetGlobalController());
@@ -190,10 +189,6 @@ vtkScatteringPass::vtkScatteringPass()
 
 vtkScatteringPass::~vtkScatteringPass()
 {
-  for (CompositeProgram& composite : this->CompositePrograms)
-  {
-    delete composite.Quad;
-  }
   this->SetLightTexture(nullptr);
   this->SetController(nullptr);
 }
@@ -262,9 +257,13 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   const int* viewport = this->Scene->GetLastViewport();
   const int x = viewport[0], y = viewport[1], width = viewport[2], height = viewport[3];
 
+  // The first light's frame decides whether the frame scatters; the others add theirs.
+  const std::vector<vtkLight*> lights = vtkScatteringGeometry::FindScatteringLights(renderer);
+  this->CurrentLight = 0;
   FrameInput frame;
   frame.MaxTextureSize = gl.MaxTextureSize;
-  const bool scatter = this->MakeFrameInput(s, width, height, frame) &&
+  const bool scatter =
+    this->MakeFrameInput(s, lights.empty() ? nullptr : lights[0], width, height, frame) &&
     (!frame.InScattering || this->PrepareScattering(s, frame));
   state->vtkglViewport(x, y, width, height);
   state->vtkglScissor(x, y, width, height);
@@ -283,7 +282,7 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   this->LastFrameLightCount = scatter && frame.InScattering ? 1 : 0;
   if (scatter && frame.InScattering)
   {
-    this->RenderFurtherLights(s, vtkScatteringGeometry::FindScatteringLights(renderer), gl.MaxTextureSize);
+    this->ScatterFurtherLights(s, lights, gl.MaxTextureSize);
   }
 
   for (Stage& stage : this->Stages)
@@ -296,11 +295,15 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
 }
 
 bool vtkScatteringPass::MakeFrameInput(
-  const vtkRenderState* s, int width, int height, FrameInput& frame)
+  const vtkRenderState* s, vtkLight* light, int width, int height, FrameInput& frame)
 {
   const bool vacuum = this->ExtinctionMode == EXTINCTION_ABSOLUTE ? this->Extinction <= 0.0
                                                                    : this->OpticalDepth <= 0.0;
-  this->EffectiveExtinction = 0.0;
+  const bool first = this->CurrentLight == 0;
+  if (first)
+  {
+    this->EffectiveExtinction = 0.0;
+  }
   if (vacuum)
   {
     return false; // no medium: copying the scene is the whole frame
@@ -309,9 +312,10 @@ bool vtkScatteringPass::MakeFrameInput(
   // attenuates: the composite runs without the subclass's stages.
   frame.InScattering = this->Albedo > 0.0 && this->ScatteringScale > 0.0;
   vtkRenderer* renderer = s->GetRenderer();
-  vtkLight* light = !frame.InScattering ? nullptr
-    : this->AdditionalLight               ? this->AdditionalLight
-                                          : vtkScatteringGeometry::FindScatteringLight(renderer);
+  if (!frame.InScattering)
+  {
+    light = nullptr;
+  }
   if (!light && frame.InScattering)
   {
     this->WarnOnce(vtkScatteringGeometry::DescribeMissingLight(renderer) +
@@ -422,10 +426,10 @@ bool vtkScatteringPass::MakeFrameInput(
     frame.Key.insert(frame.Key.end(), { double(reinterpret_cast<std::uintptr_t>(l.Pattern.get())),
       l.PatternWidth, l.PatternCenter.x, l.PatternCenter.y, l.PatternCenter.z });
   }
-  this->EffectiveExtinction = frame.SigmaT;
-  if (!this->AdditionalScene)
+  if (first)
   {
-    // The first light's pass speaks for the medium: a further light would repeat its warnings.
+    // The first light speaks for the medium: a further light would repeat its warnings.
+    this->EffectiveExtinction = frame.SigmaT;
     this->DiagnoseMedium(frame);
   }
   return true;
@@ -435,7 +439,7 @@ vtkImageData* vtkScatteringPass::LightTextureOf(vtkLight* light) const
 {
   vtkInformation* info = light->GetInformation();
   return info && info->Has(LIGHT_TEXTURE()) ? vtkImageData::SafeDownCast(info->Get(LIGHT_TEXTURE()))
-    : !this->AdditionalLight                ? this->LightTexture
+    : this->CurrentLight == 0               ? this->LightTexture
                                             : nullptr;
 }
 
@@ -454,7 +458,7 @@ void vtkScatteringPass::AttachLightPattern(vtkLight* light, FrameInput& frame)
     return;
   }
   std::string error, warning;
-  frame.Light.Pattern = this->Pattern->FromImage(image, error, warning);
+  frame.Light.Pattern = this->Current().Pattern.FromImage(image, error, warning);
   if (!frame.Light.Pattern)
   {
     // An error, said once until a parameter changes (as WarnOnce says its warnings).
@@ -598,7 +602,7 @@ vtkOpenGLQuadHelper* vtkScatteringPass::ReadyComposite(CompositeKind kind, const
     : "vec3 pssInScattered(vec3 origin, vec3 omega, float s) { return vec3(0.0); }\n";
   // Rebuilt only when the subclass's part (its defines, M, the method) or the light pattern's
   // define changes; the common parts are fixed.
-  CompositeProgram& composite = this->CompositePrograms[kind];
+  LightState::CompositeProgram& composite = this->Current().Programs[kind];
   if (composite.Quad && defines + fractionSource != composite.Source)
   {
     delete composite.Quad;
@@ -631,17 +635,16 @@ vtkOpenGLQuadHelper* vtkScatteringPass::ReadyComposite(CompositeKind kind, const
 void vtkScatteringPass::SetCompositeUniforms(vtkShaderProgram* program, const FrameInput& frame,
   const int viewport[4], const int lowSize[2])
 {
-  const pss::gl::DelegateTarget& scene = this->AdditionalScene ? *this->AdditionalScene : *this->Scene;
-  const int depthUnit = const_cast<pss::gl::DelegateTarget&>(scene).Depth()->GetTextureUnit();
+  const int depthUnit = this->Scene->Depth()->GetTextureUnit();
   vtkTextureObject* low = this->Upsampling->LowResolution();
   ViewRayUniforms(frame.ClipToEye, frame.SigmaT, this->MaxDistance, frame.Camera.Parallel,
     frame.Camera.Forward, viewport, this->ImageSampleDistance, lowSize, depthUnit,
     low && low->GetTextureUnit() >= 0 ? low->GetTextureUnit() : depthUnit)
     .Set(program);
 
-  program->SetUniformi("pssSceneColor", const_cast<pss::gl::DelegateTarget&>(scene).Color()->GetTextureUnit());
+  program->SetUniformi("pssSceneColor", this->Scene->Color()->GetTextureUnit());
   program->SetUniformi("pssScatteringOnly", this->ScatteringOnly ? 1 : 0);
-  program->SetUniformi("pssAdditive", this->AdditionalScene ? 1 : 0);
+  program->SetUniformi("pssAdditive", this->CurrentLight > 0 ? 1 : 0);
   const float light[3] = { float(frame.Light.Direction.x), float(frame.Light.Direction.y),
     float(frame.Light.Direction.z) };
   program->SetUniform3f("pssLight", light);
@@ -661,7 +664,7 @@ void vtkScatteringPass::DrawWithScatteredFraction(
   const bool patterned = frame.InScattering && frame.Light.HasPattern();
   if (patterned)
   {
-    const int unit = this->Pattern->Activate(this->Context, frame.Light);
+    const int unit = this->Current().Pattern.Activate(this->Context, frame.Light);
     pss::gl::LightPatternTexture::Set(
       program, pss::gl::LightPatternTexture::MakeUniforms(frame.Light, frame.Camera.Eye), unit);
   }
@@ -676,7 +679,7 @@ void vtkScatteringPass::DrawWithScatteredFraction(
   }
   if (patterned)
   {
-    this->Pattern->Deactivate();
+    this->Current().Pattern.Deactivate();
   }
 }
 
@@ -697,10 +700,9 @@ bool vtkScatteringPass::PrepareUpsampling(const FrameInput& frame, const int vie
   const bool listed = this->Upsampling->FindSilhouettes(this->Context,
     std::string("#version 430\n") + pssViewRay + pssFindSilhouettes, viewport[2], viewport[3],
     [&](pss::gl::ComputeProgram& program) {
-      const pss::gl::DelegateTarget& scene = this->AdditionalScene ? *this->AdditionalScene : *this->Scene;
       ViewRayUniforms(frame.ClipToEye, frame.SigmaT, this->MaxDistance, frame.Camera.Parallel,
         frame.Camera.Forward, viewport, this->ImageSampleDistance, lowSize,
-        const_cast<pss::gl::DelegateTarget&>(scene).Depth()->GetTextureUnit(), low->GetTextureUnit())
+        this->Scene->Depth()->GetTextureUnit(), low->GetTextureUnit())
         .Set(program);
     },
     error);
@@ -715,9 +717,8 @@ bool vtkScatteringPass::PrepareUpsampling(const FrameInput& frame, const int vie
 void vtkScatteringPass::Composite(const FrameInput& frame)
 {
   vtkOpenGLState* state = this->Context->GetState();
-  const pss::gl::DelegateTarget& scene = this->AdditionalScene ? *this->AdditionalScene : *this->Scene;
-  vtkTextureObject* color = const_cast<pss::gl::DelegateTarget&>(scene).Color();
-  vtkTextureObject* depth = const_cast<pss::gl::DelegateTarget&>(scene).Depth();
+  vtkTextureObject* color = this->Scene->Color();
+  vtkTextureObject* depth = this->Scene->Depth();
   int viewport[4];
   state->vtkglGetIntegerv(GL_VIEWPORT, viewport); // vtkOpenGLState's cache: no GL round trip
   // Fewer rays (ImageSampleDistance) only where there is in-scattering to evaluate; the list
@@ -735,7 +736,7 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   vtkOpenGLQuadHelper* upsampled = f > 1 ? this->ReadyComposite(COMPOSITE_UPSAMPLED, frame) : nullptr;
   vtkShaderProgram* points = f > 1 && full
     ? this->Context->GetShaderCache()->ReadyShaderProgram(pss::gl::Upsampling::PointsVertexShader(),
-        this->CompositePrograms[COMPOSITE_FULL].FragmentCode.c_str(), "")
+        this->Current().Programs[COMPOSITE_FULL].FragmentCode.c_str(), "")
     : nullptr;
   if (!full)
   {
@@ -753,7 +754,7 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
 
   vtkOpenGLState::ScopedglDepthMask depthMask(state);
   vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
-  if (this->AdditionalScene)
+  if (this->CurrentLight > 0)
   {
     // A further light: its in-scattering added onto the frame, colour only.
     state->vtkglDisable(GL_DEPTH_TEST);
@@ -803,7 +804,7 @@ int vtkScatteringPass::ReadSilhouettePixelCount()
   return this->LastFrameUpsampled ? this->Upsampling->ReadSilhouetteCount() : -1;
 }
 
-void vtkScatteringPass::RenderFurtherLights(
+void vtkScatteringPass::ScatterFurtherLights(
   const vtkRenderState* s, const std::vector<vtkLight*>& lights, int maxTextureSize)
 {
   const size_t count = std::min(lights.size(), size_t(MAXIMUM_NUMBER_OF_LIGHTS));
@@ -814,108 +815,104 @@ void vtkScatteringPass::RenderFurtherLights(
         "surfaces only",
       "lights");
   }
+  const int* viewport = this->Scene->GetLastViewport();
+  vtkOpenGLState* state = this->Context->GetState();
   for (size_t i = 1; i < count; ++i)
   {
-    if (this->FurtherLights.size() < i)
+    this->CurrentLight = int(i);
+    FrameInput frame;
+    frame.MaxTextureSize = maxTextureSize;
+    const bool scatter = this->MakeFrameInput(s, lights[i], viewport[2], viewport[3], frame) &&
+      frame.InScattering && this->PrepareScattering(s, frame);
+    state->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    state->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
+    if (scatter)
     {
-      auto pass = vtkSmartPointer<vtkScatteringPass>::Take(this->NewInstance());
-      this->ForwardMessagesOf(pass);
-      this->FurtherLights.push_back(pass);
-    }
-    vtkScatteringPass* pass = this->FurtherLights[i - 1];
-    this->CopyParametersTo(pass);
-    pass->RenderAdditional(s, lights[i], this->Scene.get(), maxTextureSize);
-    this->LastFrameLightCount += pass->GetLastFrameScattered() ? 1 : 0;
-    for (Stage stage : pass->Stages)
-    {
-      // Its timer queries are its own, read with this pass's at the end of the frame.
-      stage.Name = "light " + std::to_string(i + 1) + " " + stage.Name;
-      this->Stages.push_back(stage);
+      this->BeginStage("composite");
+      this->Composite(frame);
+      this->EndStage();
+      ++this->LastFrameLightCount;
     }
   }
+  this->CurrentLight = 0;
 }
 
-void vtkScatteringPass::RenderAdditional(const vtkRenderState* s, vtkLight* light,
-  const pss::gl::DelegateTarget* scene, int maxTextureSize)
+vtkScatteringPass::LightState& vtkScatteringPass::Current()
 {
-  auto* window = vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
-  if (this->Context && this->Context != window)
+  while (this->Lights.size() <= size_t(this->CurrentLight))
   {
-    this->ReleaseGraphicsResources(this->Context);
+    this->Lights.push_back(std::make_unique<LightState>());
   }
-  this->Context = window;
-  this->Stages.clear();
-  this->AdditionalLight = light;
-  this->AdditionalScene = scene;
-  const int* viewport = scene->GetLastViewport();
-  FrameInput frame;
-  frame.MaxTextureSize = maxTextureSize;
-  const bool scatter = this->MakeFrameInput(s, viewport[2], viewport[3], frame) &&
-    frame.InScattering && this->PrepareScattering(s, frame);
-  vtkOpenGLState* state = window->GetState();
-  state->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  state->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
-  if (scatter)
+  return *this->Lights[this->CurrentLight];
+}
+
+vtkScatteringPass::MethodState* vtkScatteringPass::GetMethodState()
+{
+  LightState& light = this->Current();
+  if (!light.Method)
   {
-    this->BeginStage("composite");
-    this->Composite(frame);
-    this->EndStage();
+    light.Method = this->NewMethodState();
   }
-  this->LastFrameScattered = scatter;
-  this->AdditionalLight = nullptr;
-  this->AdditionalScene = nullptr;
+  return light.Method.get();
 }
 
-void vtkScatteringPass::ForwardMessagesOf(vtkScatteringPass* other)
+vtkScatteringPass::MethodState* vtkScatteringPass::GetMethodStateOf(int index) const
 {
-  vtkNew<vtkCallbackCommand> forward;
-  forward->SetClientData(this);
-  forward->SetCallback([](vtkObject*, unsigned long event, void* self, void* message) {
-    auto* pass = static_cast<vtkScatteringPass*>(self);
-    if (pass->HasObserver(event))
-    {
-      pass->InvokeEvent(event, message);
-    }
-    else if (event == vtkCommand::ErrorEvent)
-    {
-      vtkOutputWindowDisplayErrorText(static_cast<const char*>(message));
-    }
-    else
-    {
-      vtkOutputWindowDisplayWarningText(static_cast<const char*>(message));
-    }
-  });
-  other->AddObserver(vtkCommand::ErrorEvent, forward);
-  other->AddObserver(vtkCommand::WarningEvent, forward);
+  return index >= 0 && size_t(index) < this->Lights.size() ? this->Lights[index]->Method.get()
+                                                           : nullptr;
 }
 
-void vtkScatteringPass::CopyMediumTo(vtkScatteringPass* other) const
+pss::gl::LightPatternTexture& vtkScatteringPass::GetLightPattern()
 {
-  other->SetExtinctionMode(this->ExtinctionMode);
-  other->SetOpticalDepth(this->OpticalDepth);
-  other->SetExtinction(this->Extinction);
-  other->SetAlbedo(this->Albedo);
-  other->SetAnisotropy(this->Anisotropy);
-  other->SetMaxDistance(this->MaxDistance);
-  other->SetScatteringScale(this->ScatteringScale);
-  other->SetScatteringOnly(this->ScatteringOnly);
-  other->SetImageSampleDistance(this->ImageSampleDistance);
-  other->SetTiming(this->Timing);
-  // A further light takes its pattern from its own LIGHT_TEXTURE only (AttachLightPattern).
-  other->SetLightTexture(this->LightTexture);
-  other->SetLightTextureWidth(this->LightTextureWidth);
-  other->SetController(this->Controller);
-  other->SetDelegatePass(this->DelegatePass);
-  other->SetVolumeShadowThreshold(this->VolumeShadowThreshold);
-  other->VolumeShadow = this->VolumeShadow; // one caster per volume, whatever the light
+  return this->Current().Pattern;
 }
 
-void vtkScatteringPass::AdoptFrameResults(const vtkScatteringPass* other)
+vtkScatteringPass::LightState::~LightState()
 {
-  this->LastFrameScattered = other->LastFrameScattered;
-  this->EffectiveExtinction = other->EffectiveExtinction;
-  this->Stages = other->Stages;
-  this->NumberOfRenderedProps = other->NumberOfRenderedProps;
+  for (CompositeProgram& composite : this->Programs)
+  {
+    delete composite.Quad;
+  }
+}
+
+void vtkScatteringPass::LightState::Release(vtkWindow* w, bool contextCurrent)
+{
+  if (this->Method)
+  {
+    this->Method->Release(contextCurrent);
+  }
+  this->DepthMap->ReleaseGraphicsResources(w);
+  for (vtkLightDepthMap* face : this->ShadowFaces)
+  {
+    face->ReleaseGraphicsResources(w);
+  }
+  this->ShadowFaces.clear();
+  this->Pattern.Release();
+  for (CompositeProgram& composite : this->Programs)
+  {
+    delete composite.Quad;
+    composite = CompositeProgram();
+  }
+  this->RayMarchKey.clear();
+  this->RayMarchBoundFaces = 0;
+  this->RayMarchBoundDepth = false;
+}
+
+long long vtkScatteringPass::LightState::Bytes() const
+{
+  long long bytes = this->Method ? this->Method->Bytes() : 0;
+  if (vtkTextureObject* map = this->DepthMap->GetDepthTexture())
+  {
+    bytes += 4LL * map->GetWidth() * map->GetHeight();
+  }
+  for (vtkLightDepthMap* face : this->ShadowFaces)
+  {
+    if (vtkTextureObject* map = face->GetDepthTexture())
+    {
+      bytes += 4LL * map->GetWidth() * map->GetHeight();
+    }
+  }
+  return bytes;
 }
 
 vtkScatteringPass::PositionalLightUniforms vtkScatteringPass::MakePositionalLightUniforms(
@@ -954,38 +951,51 @@ void vtkScatteringPass::SetPositionalLightUniforms(
   program->SetUniformMatrix4x4v("pssFaceEyeToClip", 6, const_cast<float*>(u.FaceEyeToClip));
 }
 
-void vtkScatteringPass::ConfigureDepthMap(vtkLightDepthMap* map)
+namespace
 {
-  map->SetController(this->Controller);
-  this->VolumeShadow->SetThreshold(this->VolumeShadowThreshold);
-  map->SetVolumeShadow(this->VolumeShadow);
+/// Every light's maps are drawn alike: the pass's controller and volume casters.
+void ConfigureDepthMap(vtkLightDepthMap* map, vtkMultiProcessController* controller,
+  vtkScatteringVolumeShadow* volumes, double threshold)
+{
+  map->SetController(controller);
+  volumes->SetThreshold(threshold);
+  map->SetVolumeShadow(volumes);
+}
 }
 
 vtkLightDepthMap* vtkScatteringPass::GetLightDepthMap()
 {
-  this->ConfigureDepthMap(this->LightDepthMap);
-  return this->LightDepthMap;
+  vtkLightDepthMap* map = this->Current().DepthMap;
+  ConfigureDepthMap(map, this->Controller, this->VolumeShadow, this->VolumeShadowThreshold);
+  return map;
 }
 
 bool vtkScatteringPass::RenderShadowFaces(const FrameInput& frame, int size)
 {
   size = this->ClampTextureSize("a shadow face's size", size, frame);
-  this->ShadowFaces.resize(frame.Faces.size());
+  std::vector<vtkSmartPointer<vtkLightDepthMap>>& faces = this->Current().ShadowFaces;
+  faces.resize(frame.Faces.size());
   for (size_t f = 0; f < frame.Faces.size(); ++f)
   {
-    if (!this->ShadowFaces[f])
+    if (!faces[f])
     {
-      this->ShadowFaces[f] = vtkSmartPointer<vtkLightDepthMap>::New();
+      faces[f] = vtkSmartPointer<vtkLightDepthMap>::New();
     }
-    this->ConfigureDepthMap(this->ShadowFaces[f]);
-    this->ShadowFaces[f]->Render(frame.Renderer, frame.Faces[f].WorldToClip, size, size);
+    ConfigureDepthMap(faces[f], this->Controller, this->VolumeShadow, this->VolumeShadowThreshold);
+    faces[f]->Render(frame.Renderer, frame.Faces[f].WorldToClip, size, size);
   }
-  return !this->ShadowFaces.empty();
+  return !faces.empty();
 }
 
 vtkLightDepthMap* vtkScatteringPass::GetShadowFace(int i)
 {
-  return i >= 0 && i < this->GetNumberOfShadowFaces() ? this->ShadowFaces[i].GetPointer() : nullptr;
+  std::vector<vtkSmartPointer<vtkLightDepthMap>>& faces = this->Current().ShadowFaces;
+  return i >= 0 && size_t(i) < faces.size() ? faces[i].GetPointer() : nullptr;
+}
+
+int vtkScatteringPass::GetNumberOfShadowFaces()
+{
+  return static_cast<int>(this->Current().ShadowFaces.size());
 }
 
 void vtkScatteringPass::WarnOnce(const std::string& message, const char* key)
@@ -1016,7 +1026,8 @@ void vtkScatteringPass::BeginStage(const char* name)
     return;
   }
   Stage stage;
-  stage.Name = name;
+  // A further light's stages carry its number: "light 2 shadow map".
+  stage.Name = this->CurrentLight > 0 ? "light " + std::to_string(this->CurrentLight + 1) + " " + name : name;
   if (this->QueryPool.size() <= this->Stages.size())
   {
     GLuint q = 0;
@@ -1080,20 +1091,9 @@ double vtkScatteringPass::GetStageQueryMilliseconds(int i) const
 long long vtkScatteringPass::GetTextureMemoryBytes()
 {
   long long bytes = this->Scene->Bytes() + this->Upsampling->Bytes();
-  for (vtkScatteringPass* pass : this->FurtherLights)
+  for (const auto& light : this->Lights)
   {
-    bytes += pass->GetTextureMemoryBytes(); // their maps; they hold no scene of their own
-  }
-  if (vtkTextureObject* map = this->LightDepthMap->GetDepthTexture())
-  {
-    bytes += 4LL * map->GetWidth() * map->GetHeight();
-  }
-  for (vtkLightDepthMap* face : this->ShadowFaces)
-  {
-    if (vtkTextureObject* map = face->GetDepthTexture())
-    {
-      bytes += 4LL * map->GetWidth() * map->GetHeight();
-    }
+    bytes += light->Bytes();
   }
   return bytes;
 }
@@ -1106,24 +1106,11 @@ void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
   // callbacks when they are deleted; raw GL objects are deleted only with a live context.
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(w);
   const bool contextCurrent = window && window->IsCurrent();
-  this->ReleaseScatteringResources(w, contextCurrent);
-  for (vtkScatteringPass* pass : this->FurtherLights)
+  for (const auto& light : this->Lights)
   {
-    pass->ReleaseGraphicsResources(w);
+    light->Release(w, contextCurrent);
   }
-  this->LightDepthMap->ReleaseGraphicsResources(w);
   this->VolumeShadow->ReleaseGraphicsResources(w);
-  for (vtkLightDepthMap* face : this->ShadowFaces)
-  {
-    face->ReleaseGraphicsResources(w);
-  }
-  this->ShadowFaces.clear();
-  this->Pattern->Release();
-  for (CompositeProgram& composite : this->CompositePrograms)
-  {
-    delete composite.Quad;
-    composite = CompositeProgram();
-  }
   this->Upsampling->Release(contextCurrent);
   this->LastFrameUpsampled = false;
   this->Scene->Release();

@@ -311,7 +311,7 @@ public:
   vtkGetMacro(LastFrameLightCount, int);
 
   /// Texture memory held by the pass's own targets, in bytes.
-  virtual long long GetTextureMemoryBytes();
+  long long GetTextureMemoryBytes();
 
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
@@ -330,7 +330,7 @@ protected:
   static void SetPositionalLightUniforms(vtkShaderProgram* program, const PositionalLightUniforms& u);
   /// The light pattern's texture (pssLightPattern.glsl), for the stages that read it; with
   /// frame.Light.HasPattern() only.
-  pss::gl::LightPatternTexture& GetLightPattern() { return *this->Pattern; }
+  pss::gl::LightPatternTexture& GetLightPattern();
 
   /**
    * The subclass's stages before the composite (shadow map, rectification, prefilter).
@@ -352,11 +352,6 @@ protected:
   virtual bool SupportsPositionalLights() const { return false; }
   /// Releases the textures bound by SetScatteredFractionUniforms.
   virtual void FinishComposite() {}
-  /**
-   * Releases the subclass's own GL resources; raw GL objects are deleted only when
-   * @p contextCurrent (else their context is gone, and they with it).
-   */
-  virtual void ReleaseScatteringResources(vtkWindow* w, bool contextCurrent) = 0;
 
   /// Stage timing: call BeginStage before and EndStage after each stage.
   void BeginStage(const char* name);
@@ -370,19 +365,48 @@ protected:
   template <typename T>
   void SetParameter(const char* name, T value, T min, T max, T& member);
 
-  /// Gives @p other this pass's medium and output parameters (a pass standing in for it).
-  void CopyMediumTo(vtkScatteringPass* other) const;
-  /// Gives @p other (of this pass's class) every parameter: the medium and the subclass's.
-  virtual void CopyParametersTo(vtkScatteringPass* other) const { this->CopyMediumTo(other); }
-  /// Makes @p other's error and warning events this pass's (its observers, else the output
-  /// window), for the passes it renders through.
-  void ForwardMessagesOf(vtkScatteringPass* other);
-  /// Takes the last frame's results (scattered, sigma_t, stages, props) from @p other.
-  void AdoptFrameResults(const vtkScatteringPass* other);
+  /**
+   * What a method keeps for one light between frames (its maps, textures, caches, the last
+   * frame's results): every light that scatters has its own, made by NewMethodState, and the
+   * stages of a frame work on the current light's (GetMethodState).
+   */
+  struct MethodState
+  {
+    virtual ~MethodState() = default;
+    /// Releases its GL objects; raw ones are deleted only when @p contextCurrent (else their
+    /// context is gone, and they with it).
+    virtual void Release(bool contextCurrent) { (void)contextCurrent; }
+    /// Texture memory it holds, in bytes.
+    virtual long long Bytes() const { return 0; }
+  };
+  virtual std::unique_ptr<MethodState> NewMethodState() const { return nullptr; }
+  /// The current light's state (made on first use), null for a method without one.
+  MethodState* GetMethodState();
+  /// The state of light @p index (0: the first), null where it has none yet.
+  MethodState* GetMethodStateOf(int index) const;
+  /// Which of the frame's scattering lights the stages are working on (0: the first).
+  int GetCurrentLight() const { return this->CurrentLight; }
 
+  ///@{
+  /**
+   * The ray march (the reference method, and the stand-in of a method for a light it cannot
+   * scatter): its stage 1 renders the current light's standard shadow map or cube faces, and
+   * its composite marches them (pssShadowMarch.glsl, pssCompositeRayMarched.glsl).
+   */
+  struct RayMarchSettings
+  {
+    int Steps = 256;
+    bool Shadows = true;
+    int ShadowMapSize[2] = { 0, 0 }; ///< 0: 2048 for a directional map, 1024 for a cube face
+  };
+  bool PrepareRayMarch(const FrameInput& frame, const RayMarchSettings& settings);
+  static std::string GetRayMarchSource();
+  void SetRayMarchUniforms(vtkShaderProgram* program, const FrameInput& frame, const RayMarchSettings& settings);
+  void FinishRayMarch();
+  ///@}
+
+  /// The current light's standard (or rectified) depth map.
   vtkLightDepthMap* GetLightDepthMap();
-  /// Gives a depth map this pass's controller and volume casters (every map is drawn alike).
-  void ConfigureDepthMap(vtkLightDepthMap* map);
   /**
    * A positional light's shadow maps (the one shadow path of every pass): renders the depth
    * map of each of the frame's cube faces (FrameInput::Faces), @p size texels square, and
@@ -390,14 +414,14 @@ protected:
    */
   bool RenderShadowFaces(const FrameInput& frame, int size);
   vtkLightDepthMap* GetShadowFace(int i);
-  int GetNumberOfShadowFaces() const { return static_cast<int>(this->ShadowFaces.size()); }
+  int GetNumberOfShadowFaces();
   /**
    * A warning, once: a message (or, given, a @p key for messages whose numbers vary) is not
    * repeated until a parameter of the pass changes.
    */
   void WarnOnce(const std::string& message, const char* key = nullptr);
   /// The light texture @p light projects: its LIGHT_TEXTURE, else the pass's LightTexture
-  /// for the first light (not for a further light's pass), else none.
+  /// for the first light, else none.
   vtkImageData* LightTextureOf(vtkLight* light) const;
   /// @p size, or the largest texture this OpenGL makes if that is smaller (with a warning
   /// naming @p what).
@@ -423,7 +447,9 @@ private:
   vtkScatteringPass(const vtkScatteringPass&) = delete;
   void operator=(const vtkScatteringPass&) = delete;
 
-  bool MakeFrameInput(const vtkRenderState* s, int width, int height, FrameInput& frame);
+  /// The frame's input for @p light (null: none, for a medium that only absorbs); false to
+  /// render the light (the first: the frame) without scattering.
+  bool MakeFrameInput(const vtkRenderState* s, vtkLight* light, int width, int height, FrameInput& frame);
   /// Gives frame.Light the pattern of @p light (its LIGHT_TEXTURE, or LightTexture for the
   /// first light), placed for the frame; reports an image it cannot use.
   void AttachLightPattern(vtkLight* light, FrameInput& frame);
@@ -454,27 +480,22 @@ private:
   /// evaluate their own ray; false (after an error) to composite every pixel.
   bool PrepareUpsampling(const FrameInput& frame, const int viewport[4], const int lowSize[2],
     vtkOpenGLQuadHelper* lowResolution);
-  /// The second and later lights: each through a pass of this class of its own (its
-  /// stages and resources), its in-scattering added onto the frame by an additive composite.
-  void RenderFurtherLights(
+  /// The second and later lights, each through its own stages, their in-scattering added
+  /// onto the frame by an additive composite.
+  void ScatterFurtherLights(
     const vtkRenderState* s, const std::vector<vtkLight*>& lights, int maxTextureSize);
-  void RenderAdditional(const vtkRenderState* s, vtkLight* light,
-    const pss::gl::DelegateTarget* scene, int maxTextureSize);
 
   vtkOpenGLRenderWindow* Context = nullptr;
   std::unique_ptr<pss::gl::DelegateTarget> Scene; ///< the delegate's colour and depth
-  vtkSmartPointer<vtkLightDepthMap> LightDepthMap;
-  std::vector<vtkSmartPointer<vtkLightDepthMap>> ShadowFaces;
-  /// Volumes' shadow casters, shared by every depth map and with the further lights' passes.
+  /// Volumes' shadow casters, shared by every light's depth maps.
   vtkSmartPointer<vtkScatteringVolumeShadow> VolumeShadow;
-  std::unique_ptr<pss::gl::LightPatternTexture> Pattern;
-  struct CompositeProgram
-  {
-    vtkOpenGLQuadHelper* Quad = nullptr;
-    std::string Source;       ///< the declarations it was built with (the pattern define, the fraction)
-    std::string FragmentCode; ///< its fragment shader (the points' program shares the full one's)
-  };
-  CompositeProgram CompositePrograms[COMPOSITE_KINDS];
+  /// Each scattering light's maps, pattern, composite programs and method state
+  /// (vtkScatteringLightState.h), and the one the stages work on.
+  struct LightState;
+  std::vector<std::unique_ptr<LightState>> Lights;
+  int CurrentLight = 0;
+  LightState& Current();
+  /// The lights share one: they composite one after the other.
   std::unique_ptr<pss::gl::Upsampling> Upsampling; ///< ImageSampleDistance > 1
   bool LastFrameUpsampled = false;
   std::set<std::string> Warned; ///< WarnOnce's keys since WarnedAtMTime
@@ -482,10 +503,6 @@ private:
   double EffectiveExtinction = 0.0;
   bool LastFrameScattered = false;
   int LastFrameLightCount = 0;
-  std::vector<vtkSmartPointer<vtkScatteringPass>> FurtherLights;
-  /// Set while this pass renders a further light of another: the light, the scene's textures.
-  vtkLight* AdditionalLight = nullptr;
-  const pss::gl::DelegateTarget* AdditionalScene = nullptr;
 
   struct Stage
   {
