@@ -22,13 +22,21 @@ set(private_headers
   vtkScatteringGL.h
   vtkScatteringLightPattern.h
   vtkScatteringLightState.h
+  vtkScatteringStageTimer.h
   vtkScatteringUpsampling.h
   vtkScatteringParallel.h)
 set(private_sources
+  vtkPrefilteredComposite.cxx
+  vtkPrefilteredPrefilter.cxx
+  vtkPrefilteredRectifiedMap.cxx
+  vtkScatteringComposite.cxx
   vtkScatteringDelegateTarget.cxx
+  vtkScatteringFrameInput.cxx
   vtkScatteringGL.cxx
   vtkScatteringLightPattern.cxx
+  vtkScatteringLightState.cxx
   vtkScatteringRayMarch.cxx
+  vtkScatteringStageTimer.cxx
   vtkScatteringUpsampling.cxx
   vtkScatteringParallel.cxx)
 
@@ -42,6 +50,7 @@ set(shaders
   shaders/pssCompositeRayMarched.glsl
   shaders/pssFindSilhouettes.comp.glsl
   shaders/pssLargestColor.comp.glsl
+  shaders/pssLightDepth.glsl
   shaders/pssLightPattern.glsl
   shaders/pssMeasureEdges.comp.glsl
   shaders/pssRectifiedRay.glsl

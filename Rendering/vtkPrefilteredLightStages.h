@@ -10,7 +10,9 @@
 #include "vtkTextureObject.h"
 
 #include "Rectification.h"
+#include "ScatteringOracle.h"
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -60,5 +62,14 @@ struct vtkPrefilteredScatteringPass::LightStages : vtkScatteringPass::MethodStat
   void Release(bool contextCurrent) override;
   long long Bytes() const override;
 };
+
+/// The uniform int[4] of region starts (Sec. 5), padded with @p columns; returns the count.
+inline int RegionStartUniform(int columns, int regions, int out[4])
+{
+  const std::vector<int> starts = pss::RegionStarts(columns, regions);
+  std::fill(out, out + 4, columns);
+  std::copy(starts.begin(), starts.end(), out);
+  return int(starts.size()) - 1;
+}
 
 #endif

@@ -70,16 +70,9 @@ public:
 
   ///@{
   /**
-   * How the quality parameters are chosen. Adaptive (the default) chooses, each time stages 1
-   * and 2 run, one of the presets' settings (M, StoragePrecision, ShadowMapSize and
-   * Rectification; ApplyPreset) from what the frame contains (pss::ChooseQualityLevel,
-   * AdaptiveQuality.h): the depth discontinuities of the rectified shadow map per row,
-   * counted on the GPU and weighted by the medium's transmittance, and the light's angle to
-   * the view. A few smooth shadows get Fast, a forest Accurate (docs/accuracy.md has where
-   * each scene lands on the benchmark's Pareto fronts). Fixed uses those four parameters as
-   * set; ApplyPreset selects it. The reconstruction parameters (LanczosSigma, DepthOffset,
-   * MaximumPieces, RingingSuppression, NumberOfRegions) and the epipole disc apply in both.
-   * Default Adaptive.
+   * Adaptive (the default): each time stages 1 and 2 run, one of the presets' settings is
+   * chosen from the shadow edges of the rectified map and the light's angle to the view
+   * (pss::ChooseQualityLevel; docs/accuracy.md). Fixed: the parameters as set.
    */
   virtual void SetQualityMode(int mode);
   vtkGetMacro(QualityMode, int);
@@ -98,9 +91,9 @@ public:
 
   ///@{
   /**
-   * M, the number of Fourier frequencies: 8, 16, 32 or 64 (2M values per texel;
-   * docs/accuracy.md, Numerics). More is sharper shadows at more memory and prefilter time.
-   * Default 16, the paper's. Other values are refused with an error and leave it unchanged.
+   * M, the Fourier frequencies: 8, 16, 32 or 64 (2M values per texel). More is sharper
+   * shadows at more memory and prefilter time. Default 16, the paper's; other values are
+   * refused with an error.
    */
   void SetNumberOfCoefficients(int m);
   vtkGetMacro(NumberOfCoefficients, int);
@@ -108,12 +101,9 @@ public:
 
   ///@{
   /**
-   * Size of the rectified shadow map: columns along the view rays, rows (epipolar slices).
-   * 0 derives the size from the screen (Sec. 5): columns = min(largest screen side, 1024),
-   * twice that from M 32 on (pss::DefaultRectifiedColumns), rows = min(slices for half a
-   * pixel of error, 1024); bilinear filtering between slices
-   * lets the map be smaller than the slice count. Default (0, 0), range [0, 8192] each; a frame uses at most the largest texture
-   * the OpenGL makes (with a warning).
+   * Rectified shadow map size: columns along the view rays, rows (epipolar slices). 0 derives
+   * it from the screen (Sec. 5; pss::DefaultRectifiedColumns). Default (0, 0), range
+   * [0, 8192] each, at most the largest texture the OpenGL makes (with a warning).
    */
   void SetShadowMapSize(int columns, int rows);
   void SetShadowMapSize(const int size[2]) { this->SetShadowMapSize(size[0], size[1]); }
@@ -122,29 +112,23 @@ public:
 
   ///@{
   /**
-   * Bits per stored filtered-basis value: 8 or 16 (signed normalised) or 32 (float). The
-   * prefix sums are accumulated in fp32 whatever this is. Default 16. Other values are
-   * refused with an error and leave it unchanged.
+   * Bits per stored filtered-basis value: 8 or 16 (signed normalised) or 32 (float); the sums
+   * are accumulated in fp32. Default 16; other values are refused with an error.
    */
   void SetStoragePrecision(int bits);
   vtkGetMacro(StoragePrecision, int);
   ///@}
 
   ///@{
-  /**
-   * Independent regions per row (Sec. 5): each restarts the prefix sum, which keeps distant
-   * blockers from blurring near ones, at one more lookup per region. Default 1, range [1, 3].
-   */
+  /// Independent regions per row (Sec. 5), each restarting the prefix sum: one more lookup
+  /// per region. Default 1, range [1, 3].
   virtual void SetNumberOfRegions(int regions);
   vtkGetMacro(NumberOfRegions, int);
   ///@}
 
   ///@{
-  /**
-   * Ringing suppression (Sec. 4.2): 1.04 (V - 0.5) + 0.52 before the clamp to [0, 1]. Hides
-   * the ripple at small M but biases the result and stops the error falling with M
-   * (docs/accuracy.md). A parallel camera uses it where LanczosSigma is on. Default off.
-   */
+  /// Ringing suppression (Sec. 4.2): 1.04 (V - 0.5) + 0.52 before the clamp; hides the ripple
+  /// at small M but biases the result (docs/accuracy.md). Default off.
   vtkSetMacro(RingingSuppression, bool);
   vtkGetMacro(RingingSuppression, bool);
   vtkBooleanMacro(RingingSuppression, bool);
@@ -159,13 +143,9 @@ public:
 
   ///@{
   /**
-   * How the shadow map is rectified. Auto (the default) renders it rectified with the linear
-   * matrix of Sec. 6.1 (no resampling pass) while every view ray stays at least 15 deg from
-   * the light's direction of travel and 10 deg from the direction towards the light, and
-   * resamples a standard shadow map (reprojection, Sec. 3.2) otherwise: the linear
-   * construction degenerates as view rays approach the light axis (pss::SelectRectification
-   * has the measurements). Linear forces it wherever it can be built (a warning where not);
-   * Reprojection always resamples.
+   * Auto (the default) renders the map rectified through the linear matrix (Sec. 6.1) while
+   * every view ray stays clear of the light's axis, and resamples a standard map
+   * (reprojection, Sec. 3.2) otherwise (pss::SelectRectification); Linear, Reprojection force one.
    */
   virtual void SetRectification(int mode);
   vtkGetMacro(Rectification, int);
@@ -176,14 +156,9 @@ public:
 
   ///@{
   /**
-   * Annen et al. 2007's depth offset (Sec. 4.2), in units of 1/M of the rectified depth
-   * range: the view ray's depth is moved towards the light by DepthOffset / M before its ray
-   * coefficients are taken (pss::OffsetRayDepth). M frequencies turn the shadow test into a
-   * ramp about 1/M wide, so without it the surface a ray ends on shadows the ray's last
-   * stretch, darkening every lit ray; the offset lets light leak as far behind a blocker's
-   * edge. Measured against ray marching (docs/accuracy.md), with LanczosSigma: 0.375 is the
-   * best of 0.25, 0.375 and 0.5 at M 16 over the built-in scenes. Perspective cameras only
-   * (GetReconstruction). Default 0.375, range [0, 2].
+   * Annen et al.'s depth offset (Sec. 4.2), in units of 1/M of the rectified depth range: the
+   * ray's depth moves towards the light before its coefficients are taken, so that a ray's own
+   * surface does not shadow it (docs/accuracy.md). Default 0.375, range [0, 2].
    */
   virtual void SetDepthOffset(double offset);
   vtkGetMacro(DepthOffset, double);
@@ -192,13 +167,8 @@ public:
   ///@{
   /**
    * Lanczos' sigma factors on the ray coefficients (pss::LanczosSigma; not in the paper): the
-   * series' 9% Gibbs overshoot, which every lit ray shows as rings around the epipole, falls
-   * to 1.2% for a shadow edge about twice as soft. Measured against ray marching
-   * (docs/accuracy.md, M 16, one lookup, the depth offset moved from 0.25 to 0.375 with
-   * it): the plume's error over its shadow signal 0.124 -> 0.076, the light 3 degrees behind
-   * the camera 0.224 -> 0.167.
-   * Perspective cameras; for a parallel one it selects ringing suppression instead
-   * (GetReconstruction). Default on.
+   * series' 9% overshoot falls to 1.2% for a shadow edge about twice as soft. A parallel
+   * camera takes ringing suppression instead (GetReconstruction). Default on.
    */
   vtkSetMacro(LanczosSigma, bool);
   vtkGetMacro(LanczosSigma, bool);
@@ -207,13 +177,9 @@ public:
 
   ///@{
   /**
-   * The most pieces a view ray is evaluated in (pss::Reconstruction::MaximumPieces): the
-   * prefilter weights a row by its reference ray's transmittance, which differs from another
-   * ray's of the same row by an optical depth d at its hit (its angle to the light differs;
-   * a thick medium multiplies it); such a ray takes ceil(d / 0.5) pieces, each one more
-   * filtered-basis lookup. 1 is the paper's single lookup, under which the shafts of a thick
-   * medium vanish (docs/accuracy.md: error 0.74 of the shadow signal at sigma_t D = 7, 0.18
-   * in pieces). Not used with several regions or a parallel camera. Default 8, range [1, 16].
+   * The most pieces a view ray is evaluated in where its transmittance differs from its row's
+   * reference ray's (pss::Reconstruction; a thick medium needs them, docs/accuracy.md); one
+   * lookup each. Not used with several regions or a parallel camera. Default 8, range [1, 16].
    */
   virtual void SetMaximumPieces(int pieces);
   vtkGetMacro(MaximumPieces, int);
@@ -232,14 +198,9 @@ public:
 
   ///@{
   /**
-   * Angular radius, in degrees, of the disc around the epipole and the anti-epipole (the
-   * screen points towards and away from the light) in which the composite ray-marches the
-   * light's standard shadow map instead of reading the filtered basis (pss::EpipoleMarchWeight,
-   * EpipoleDisc.h): there the reprojection rectification collapses and no M or map size
-   * recovers the shafts. Blended with the prefiltered estimate over the disc's outer quarter.
-   * Costs nothing where the light's axis is off screen (the composite is then built without
-   * it), and is not used by the linear rectification (which Auto chooses only far from the
-   * axis) nor around positional lights. 0 switches it off. Default 4, range [0, 20].
+   * Radius in degrees of the disc around the epipole and anti-epipole where the composite
+   * ray-marches the standard shadow map (the reprojection collapses there; EpipoleDisc.h).
+   * Compiled out where the light's axis is off screen. 0: off. Default 4, range [0, 20].
    */
   virtual void SetEpipoleDiscRadius(double degrees);
   vtkGetMacro(EpipoleDiscRadius, double);

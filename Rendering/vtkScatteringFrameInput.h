@@ -52,6 +52,9 @@ struct vtkScatteringPass::FrameInput
   /// sigma_t per world unit: Extinction, or OpticalDepth along the longest view ray through
   /// the visible props (MediumScale.h).
   double SigmaT = 0.0;
+  /// The factor on E sigma_s f F per channel that the composite applies (ScatteringScale,
+  /// albedo, the light's E, and pi unless ScatteringOnly).
+  glm::dvec3 RadianceScale{ 0.0 };
   /// Camera clip space to world coordinates relative to the eye (the shaders work relative
   /// to the eye, so that scenes far from the origin keep their precision).
   glm::dmat4 ClipToEye{ 1.0 };

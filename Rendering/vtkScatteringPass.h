@@ -1,47 +1,21 @@
 /**
  * @class   vtkScatteringPass
  * @brief   Base of the single-scattering passes: renders the scene, then adds the light
- *          in-scattered by a homogeneous medium from the renderer's light.
+ *          in-scattered by a homogeneous medium from the renderer's lights.
  *
- * A vtkImageProcessingPass: its delegate renders the scene (colour and depth) into textures;
- * the subclass computes the scattered fraction per pixel; the composite writes, per pixel,
+ * A vtkImageProcessingPass: its delegate renders the scene into textures, the method computes
+ * the in-scattered light per pixel, and the composite writes colour and depth:
  *
  *   L = L_surface exp(-sigma_t s) + pi * ScatteringScale * E * albedo * f * F
  *
- * with F = Integral_0^s sigma_t exp(-sigma_t t) V(t) dt the scattered fraction, s the distance
- * from the eye to the first surface (or the far plane, or MaxDistance when that is set and
- * shorter), E = Intensity * DiffuseColor of the light, f the Henyey-Greenstein phase function
- * (docs/physics.md; for a positional light E and f vary along the ray and its light is
- * attenuated on its way from the light); the scattering-only output drops the pi (see
- * ScatteringScale).
- * Colour and depth are written, so passes after it keep working.
+ * with F the scattered fraction along the pixel's ray up to its surface (docs/physics.md).
+ * Every light that is on and is not a headlight scatters, up to MAXIMUM_NUMBER_OF_LIGHTS,
+ * each through its own stages (directional, spot and point lights; perspective and parallel
+ * cameras). A frame does only the work it needs: in vacuum the pass copies the scene; a
+ * medium that only absorbs attenuates it. A parameter outside its range is clamped with one
+ * warning; a NaN is refused with an error. docs/usage.md has the parameters in detail.
  *
- * The medium is stated relative to the scene by default (ExtinctionMode, OpticalDepth), so
- * that a scene in any unit shows its geometry and its shafts; one warning says when the medium
- * hides every surface or scatters too little to see (a bound from the scene's box, no
- * read-back).
- *
- * Every light of the renderer that is switched on and is not a headlight scatters, up to
- * MAXIMUM_NUMBER_OF_LIGHTS (vtkScatteringGeometry::FindScatteringLights), each through its own
- * stages, their in-scattering added (the first by this pass, each further one by a pass of
- * the same class it keeps). A light is directional, or VTK's positional
- * light as a spot (cone angle 90 or less) or a point light, with its cone, exponent and
- * attenuation (pss::SceneLight; a subclass says whether it scatters positional lights,
- * SupportsPositionalLights). A degenerate configuration gets one warning and the frame is
- * rendered without scattering. Perspective and parallel cameras both work (a parallel camera's rays
- * start on its plane: s is measured from there). No work the frame does not need: with no
- * medium (Extinction or OpticalDepth 0) the pass only copies the scene; a medium that only
- * absorbs (Albedo or ScatteringScale 0) attenuates the scene, with no shadow map and no
- * scattering light needed.
- *
- * Every parameter has a range (stated with it): a value outside it is clamped to the range
- * with one warning naming the parameter, a NaN is refused with an error and the value kept
- * (SetParameter); no parameter a setter takes can make a frame non-finite.
- *
- * With Timing on, each stage is bracketed by glFinish and timed by the wall clock and by a
- * GL timer query (GetStageMilliseconds, GetStageTimerKind); off, nothing is measured.
- *
- * @sa vtkPrefilteredScatteringPass vtkRayMarchedScatteringPass
+ * @sa vtkPrefilteredScatteringPass vtkMinMaxScatteringPass vtkRayMarchedScatteringPass
  */
 #ifndef vtkScatteringPass_h
 #define vtkScatteringPass_h
@@ -54,7 +28,7 @@
 #include <memory>     // for std::unique_ptr
 #include <set>    // for WarnOnce
 #include <string> // for stage names
-#include <vector> // for stage times
+#include <vector> // for lights
 
 #ifndef __VTK_WRAP__
 namespace pss
@@ -63,6 +37,7 @@ namespace gl
 {
 class DelegateTarget;
 class LightPatternTexture;
+class StageTimer;
 class Upsampling;
 }
 }
@@ -93,13 +68,8 @@ public:
 
   ///@{
   /**
-   * How the medium is stated. EXTINCTION_RELATIVE (the default): by OpticalDepth, the optical
-   * depth along the longest view ray through the visible props (from the eye to the farthest
-   * corner of their bounds), from which the pass derives sigma_t every frame; the same settings
-   * then look the same for a scene in Angstrom or in parsec, and from any camera distance (the
-   * medium follows the view: use the absolute mode for a medium fixed in the scene while the
-   * camera moves). EXTINCTION_ABSOLUTE: by Extinction, sigma_t per world unit.
-   * GetEffectiveExtinction tells the sigma_t either gave in the last frame.
+   * Relative: the medium follows the scene and the view (OpticalDepth); absolute: sigma_t per
+   * world unit (Extinction), fixed in the scene. Default EXTINCTION_RELATIVE.
    */
   virtual void SetExtinctionMode(int mode);
   vtkGetMacro(ExtinctionMode, int);
@@ -109,76 +79,57 @@ public:
 
   ///@{
   /**
-   * Optical depth sigma_t * D of the medium along the longest view ray through the visible
-   * props, D the distance from the eye to the farthest corner of their bounds (the camera's
-   * clipping range where there are no visible props), used when ExtinctionMode is
-   * EXTINCTION_RELATIVE. Default 1: the farthest surface keeps at least e^-1 = 37% of its
-   * light, nearer ones more, and shafts read (chosen by looking at the built-in scenes and
-   * users' scenes at 0.15 to 2; docs/usage.md). Range [0, 1e4]; 0 is vacuum.
+   * Optical depth along the longest view ray through the visible props (eye to the farthest
+   * corner of their bounds), in the relative mode: the farthest surface keeps at least
+   * e^-OpticalDepth of its light. Default 1, range [0, 1e4]; 0 is vacuum.
    */
   virtual void SetOpticalDepth(double depth);
   vtkGetMacro(OpticalDepth, double);
   ///@}
 
   ///@{
-  /**
-   * Extinction coefficient sigma_t of the medium, per world unit, used when ExtinctionMode is
-   * EXTINCTION_ABSOLUTE. Default 0.05, range [0, 1e6]. 0 is vacuum: no scattering, no
-   * attenuation.
-   */
+  /// Extinction sigma_t per world unit, in the absolute mode. Default 0.05, range [0, 1e6];
+  /// 0 is vacuum.
   virtual void SetExtinction(double sigmaT);
   vtkGetMacro(Extinction, double);
   ///@}
 
-  /// sigma_t per world unit that the last frame used (from either mode); 0 when it had no
-  /// scattering.
+  /// sigma_t per world unit the last frame used (either mode); 0 when it had no scattering.
   vtkGetMacro(EffectiveExtinction, double);
 
   ///@{
-  /// Single-scattering albedo rho = sigma_s / sigma_t. Default 1 (no absorption), range [0, 1].
+  /// Single-scattering albedo sigma_s / sigma_t. Default 1 (no absorption), range [0, 1].
   virtual void SetAlbedo(double albedo);
   vtkGetMacro(Albedo, double);
   ///@}
 
   ///@{
-  /**
-   * Henyey-Greenstein anisotropy g: 0 scatters isotropically, g > 0 forward (brightest when
-   * looking into the light). Default 0, range [-0.99, 0.99].
-   */
+  /// Henyey-Greenstein anisotropy g: 0 isotropic, g > 0 forward (brightest looking into the
+  /// light). Default 0, range [-0.99, 0.99].
   virtual void SetAnisotropy(double g);
   vtkGetMacro(Anisotropy, double);
   ///@}
 
   ///@{
-  /**
-   * Longest distance from the eye over which light scatters, in world units; 0 means up to
-   * the far clipping plane. Default 0, range [0, 1e30].
-   */
+  /// Longest distance from the eye over which light scatters, in world units; 0: up to the
+  /// far clipping plane. Default 0, range [0, 1e30].
   virtual void SetMaxDistance(double distance);
   vtkGetMacro(MaxDistance, double);
   ///@}
 
   ///@{
   /**
-   * Factor on the in-scattered light. Default 2 (1 is the physical medium on VTK's shading
-   * scale; 2 lets shafts read beside lit surfaces, chosen with OpticalDepth by looking at the
-   * images). The scattering-only output is
-   * ScatteringScale times the physical in-scattered radiance of docs/physics.md, in the
-   * light's units (E = Intensity x DiffuseColor). The composite shows it on the scale of VTK's
-   * surface shading, which lights a white surface facing a light of intensity I with I: that
-   * is pi times the physical radiance of a white Lambertian surface (E / pi), so the composite
-   * adds SurfaceShadingFactor (pi) times the scattering-only value. Range [0, 1e6].
+   * Factor on the in-scattered light: 1 is the physical medium on VTK's shading scale (which
+   * shows a white surface facing a light of intensity I as I, pi times its radiance; see
+   * GetSurfaceShadingFactor). Default 2, range [0, 1e6].
    */
   virtual void SetScatteringScale(double scale);
   vtkGetMacro(ScatteringScale, double);
   ///@}
 
   ///@{
-  /**
-   * Write only the in-scattered term (no surface colour, no attenuation): the image the
-   * accuracy tests and the benchmark compare. Use a float framebuffer to keep its values
-   * (vtkScatteringCapturePass). Default off.
-   */
+  /// Write only the in-scattered radiance (times ScatteringScale, without the pi): the image
+  /// the accuracy tests compare; use a float target (vtkScatteringCapturePass). Default off.
   vtkSetMacro(ScatteringOnly, bool);
   vtkGetMacro(ScatteringOnly, bool);
   vtkBooleanMacro(ScatteringOnly, bool);
@@ -186,32 +137,19 @@ public:
 
   ///@{
   /**
-   * Pixels between the rays that evaluate the in-scattering, along each axis, as
-   * vtkGPUVolumeRayCastMapper's ImageSampleDistance (an integer here). Default 1: every pixel
-   * evaluates its own ray. N > 1: one ray per N x N block (the block's centre) evaluates it,
-   * into a texture of 1/N the viewport's size, and every pixel blends the four around it with
-   * their bilinear weights, keeping those whose rays end within
-   * pss::UpsamplingOpticalDepthTolerance of optical depth from its own; a pixel with none of
-   * them near (a feature thinner than the block) evaluates its own ray
-   * (DepthAwareUpsampling.h). The scene, its attenuation and the silhouettes stay sharp; the
-   * shafts' edges blur over the block. The composite then costs about 1/N^2 of its per-pixel
-   * evaluation, plus the silhouettes' pixels and two cheap full-resolution passes (the blend,
-   * and the compute pass that lists the silhouettes; docs/accuracy.md, "Fewer rays"). Needs
-   * OpenGL 4.3 (compute shaders): below it, one warning and every pixel evaluates its ray.
-   * Range [1, 8].
+   * Pixels between the rays that evaluate the in-scattering, as vtkGPUVolumeRayCastMapper's:
+   * N > 1 evaluates one ray per N x N block and blends it by depth, and pixels with no near
+   * ray evaluate their own (needs compute shaders). Default 1, range [1, 8].
    */
   virtual void SetImageSampleDistance(int distance);
   vtkGetMacro(ImageSampleDistance, int);
   ///@}
-  /**
-   * The pixels of the last frame that evaluated their own ray at ImageSampleDistance N > 1,
-   * read back from the GPU (the window's context current): for tests and reports. -1 where
-   * the last frame evaluated every pixel.
-   */
+  /// The pixels of the last frame that evaluated their own ray at ImageSampleDistance > 1
+  /// (read back; the context current), or -1 where every pixel evaluated its own.
   int ReadSilhouettePixelCount();
 
   ///@{
-  /// Measure the time of each stage (see the class documentation). Default off.
+  /// Time each stage of a frame (glFinish around it, a GL timer query inside). Default off.
   vtkSetMacro(Timing, bool);
   vtkGetMacro(Timing, bool);
   vtkBooleanMacro(Timing, bool);
@@ -219,14 +157,11 @@ public:
 
   ///@{
   /**
-   * The stages timed in the last frame (with Timing on): names ("scene", "shadow map",
-   * "rectification" (reprojection only), "prefilter", "composite"; for the ray-marched pass
-   * the march is its composite), milliseconds, and how they were measured: "timer query", or
-   * "wall clock" where the timer queries read about 0 (under 5% of the wall clock: Mesa
-   * llvmpipe runs compute synchronously and its queries measure nothing). The wall-clock and
-   * query times are both kept (GetStageWallMilliseconds, GetStageQueryMilliseconds).
+   * The stages timed in the last frame: names ("scene", "shadow map", "rectification",
+   * "prefilter", "composite"; a further light's prefixed "light 2 "), milliseconds, and
+   * whether the timer queries or the wall clock measured them (llvmpipe's queries read 0).
    */
-  int GetNumberOfStages() const { return static_cast<int>(this->Stages.size()); }
+  int GetNumberOfStages() const;
   const char* GetStageName(int i) const;
   double GetStageMilliseconds(int i) const;
   const char* GetStageTimerKind() const;
@@ -234,11 +169,8 @@ public:
   double GetStageQueryMilliseconds(int i) const;
   ///@}
 
-  /**
-   * The factor, pi, between the composite's in-scattered light and the physical one: VTK's
-   * shading shows a white Lambertian surface under irradiance E as E instead of E / pi, and the
-   * composite puts the medium on that same scale (see ScatteringScale).
-   */
+  /// pi: VTK shades a white Lambertian surface under irradiance E as E, not E / pi, and the
+  /// composite puts the medium on that scale.
   static double GetSurfaceShadingFactor();
 
   /// True if the last frame added scattering (false: it only copied the scene).
@@ -246,63 +178,41 @@ public:
 
   ///@{
   /**
-   * A pattern the scattering light projects (a gobo, Sec. 6.2): a 2D image (1 to 4
-   * components of any type: unsigned char is read as value / 255, unsigned short as value /
-   * 65535, others as they are; one component is grey, alpha is ignored) that weights the light
-   * along each light ray, one factor per colour channel, in the prefix sums of the prefiltered
-   * pass and in the march of the ray-marched one. A spot's image spans its cone's diameter
-   * (black outside the image); a directional light's is LightTextureWidth wide and tiles the
-   * plane; a point light cannot project one (a warning). Its frame: the light's axis with world
-   * +Y as up (+Z for an axis near Y; pss::SceneLight). It applies to the renderer's first
-   * scattering light; any light carries its own through the LIGHT_TEXTURE() key of its
-   * vtkLight::GetInformation(), which takes precedence, as the only way for the second and
-   * later lights. Only the medium shows the pattern: VTK's surface shading does not (its
-   * lights have no texture). Costs only where set: the prefiltered pass then keeps three
-   * filtered bases (one per channel) and fetches three times as much. Default none.
+   * A pattern (gobo) the first light projects into the medium: a 2D image of 1 to 4
+   * components (unsigned char read as /255). A spot's spans its cone, a directional light's
+   * tiles LightTextureWidth; a light's own LIGHT_TEXTURE() overrides it. Default none.
    */
   virtual void SetLightTexture(vtkImageData* image);
   vtkGetObjectMacro(LightTexture, vtkImageData);
   ///@}
   ///@{
-  /**
-   * Width in world units of a directional light's pattern, across its light rays, centred on
-   * the visible props' bounds (the camera's focal region without props). Default 0: the
-   * diagonal of those bounds, so that the image spans the scene once. Range [0, 1e30].
-   */
+  /// Width in world units of a directional light's pattern; 0: the diagonal of the visible
+  /// props' bounds. Default 0, range [0, 1e30].
   virtual void SetLightTextureWidth(double width);
   vtkGetMacro(LightTextureWidth, double);
   ///@}
 
   ///@{
   /**
-   * Volumes (vtkVolume with vtkImageData point scalars) cast shadows into the medium where
-   * their scalar opacity reaches this fraction of their transfer function's largest opacity:
-   * the surfaces where it crosses that value are drawn into the light depth maps, rebuilt when
-   * the volume's data or transfer function changes (vtkScatteringVolumeShadow). A binary
-   * shadow: partial transmittance and gradient opacity are not modelled. Default 0.5, range
-   * [0, 1]; 0 turns volume shadows off (volumes let the light through).
+   * Volumes cast shadows into the medium where their scalar opacity reaches this fraction of
+   * their transfer function's largest (a binary shadow). Default 0.5, range [0, 1]; 0: volumes
+   * cast none.
    */
   virtual void SetVolumeShadowThreshold(double threshold);
   vtkGetMacro(VolumeShadowThreshold, double);
   ///@}
   ///@{
   /**
-   * The processes that render one image together (ParaView's pvbatch and pvserver under MPI):
-   * each draws its own pieces, and the pass reduces what it derives from the scene over them
-   * (the light depth maps by their minimum, the props' bounds, whether the geometry changed;
-   * docs/parallel.md), collectively, so that every one must render the same frames. Default:
-   * vtkMultiProcessController::GetGlobalController() at construction, as VTK's parallel classes
-   * take it; set nullptr for processes that render images of their own. With one process
-   * nothing is reduced.
+   * The processes that render one image together (pvbatch, pvserver under MPI): what the pass
+   * derives from the scene is reduced over them, collectively (docs/parallel.md). Default the
+   * global controller at construction; nullptr for processes rendering images of their own.
    */
   virtual void SetController(vtkMultiProcessController* controller);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
-  /// The key of a vtkLight's information that holds its pattern (a vtkImageData), which
-  /// overrides LightTexture for that light.
+  /// The key of a vtkLight's information that holds its own pattern (a vtkImageData).
   static vtkInformationObjectBaseKey* LIGHT_TEXTURE();
-  /// The most lights that scatter at once: the renderer's first lights that are on and are not
-  /// headlights; beyond them, one warning and the rest are left out.
+  /// The most lights that scatter at once; beyond them, one warning.
   enum
   {
     MAXIMUM_NUMBER_OF_LIGHTS = 4
@@ -310,7 +220,7 @@ public:
   /// Lights the last frame scattered (0 to MAXIMUM_NUMBER_OF_LIGHTS).
   vtkGetMacro(LastFrameLightCount, int);
 
-  /// Texture memory held by the pass's own targets, in bytes.
+  /// Texture memory held by the pass, in bytes.
   long long GetTextureMemoryBytes();
 
   void Render(const vtkRenderState* s) override;
@@ -504,16 +414,7 @@ private:
   bool LastFrameScattered = false;
   int LastFrameLightCount = 0;
 
-  struct Stage
-  {
-    std::string Name;
-    double WallMilliseconds = 0.0;
-    double QueryMilliseconds = 0.0;
-    unsigned int Query = 0;
-    double WallStart = 0.0;
-  };
-  std::vector<Stage> Stages;
-  std::vector<unsigned int> QueryPool;
+  std::unique_ptr<pss::gl::StageTimer> Timer;
 };
 
 #endif

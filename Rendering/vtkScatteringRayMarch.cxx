@@ -11,6 +11,7 @@
 #include "vtkTextureObject.h"
 
 #include "pssCompositeRayMarched.h"
+#include "pssLightDepth.h"
 #include "pssShadowMarch.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -52,7 +53,7 @@ bool vtkScatteringPass::PrepareRayMarch(const FrameInput& frame, const RayMarchS
 
 std::string vtkScatteringPass::GetRayMarchSource()
 {
-  return std::string(pssShadowMarch) + pssCompositeRayMarched;
+  return std::string(pssLightDepth) + pssShadowMarch + pssCompositeRayMarched;
 }
 
 void vtkScatteringPass::SetRayMarchUniforms(

@@ -79,7 +79,7 @@ void pssRayInMap(vec3 origin, vec3 omega, float s, out float row, out float z, o
   float sinTheta = sqrt(max(1.0 - cosTheta * cosTheta, 0.0));
   float phi = atan(dot(omega, pssFrameE2), dot(omega, pssFrameE1));
   row = (pssWrapAngle(phi - pssPhiMid) + 0.5 * pssPhiRange) / pssPhiRange;
-  z = pssMargin + (1.0 - 2.0 * pssMargin) * (pssThetaMax - theta) / pssThetaSpan;
+  z = pssDepthOfTheta(theta, pssThetaMax, pssThetaSpan, pssMargin);
   if (pssRectificationKind == 3)
   {
     // PositionalRectification: the hit's light ray, by its angle beta to the axis at the light.

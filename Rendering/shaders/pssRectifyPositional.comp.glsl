@@ -50,8 +50,7 @@ void main()
         float u = (a.z - zn * a.w) / (zn * b.w - b.z);
         vec3 blocker = pssLightPosition + max(u, 0.0) * direction;
         float thetaBlocker = atan(length(cross(blocker, pssSliceAxis)), dot(blocker, pssSliceAxis));
-        depth = clamp(pssMargin + (1.0 - 2.0 * pssMargin) * (pssThetaMax - thetaBlocker) / pssThetaSpan,
-          0.0, 1.0);
+        depth = clamp(pssDepthOfTheta(thetaBlocker, pssThetaMax, pssThetaSpan, pssMargin), 0.0, 1.0);
       }
     }
   }

@@ -2,11 +2,9 @@
 // rectified shadow map. Texel (column, row) is the light ray (phi, r) of slice phi at distance
 // r from the light axis through the eye; it stores the rectified depth of the angle theta_b at
 // which the eye sees that light ray's first blocker (ReprojectionRectification::ToRectified).
-// No blocker: depth 1, lit for every view ray.
+// No blocker: depth 1, lit for every view ray. pssLightDepth.glsl comes before this.
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(r32f, binding = 0) uniform writeonly image2D pssRectifiedShadowMap;
-uniform sampler2D pssLightDepth;
-uniform mat4 pssLightEyeToClip; // eye-relative world position to the light map's clip space
 uniform vec3 pssFrameE1;
 uniform vec3 pssFrameE2;
 uniform float pssPhiMin;
@@ -35,18 +33,12 @@ void main()
     float r = (float(texel.x) + 0.5) / float(pssColumns) * pssRMax;
     vec3 p = r * (cos(phi) * pssFrameE1 + sin(phi) * pssFrameE2); // on the eye's plane, v = 0
     vec4 clip = pssLightEyeToClip * vec4(p, 1.0);
-    vec2 uv = 0.5 * clip.xy + 0.5;
-    if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(1.0))))
+    float d = pssLightDepthAt(0.5 * clip.xy + 0.5, textureSize(pssLightDepth, 0));
+    if (d < 1.0)
     {
-      ivec2 size = textureSize(pssLightDepth, 0);
-      float d = texelFetch(pssLightDepth, ivec2(uv * vec2(size)), 0).r;
-      if (d < 1.0)
-      {
-        float vBlocker = pssVNear + d * (pssVFar - pssVNear); // LightShadowProjection DepthToV
-        float thetaBlocker = atan(r, vBlocker);
-        depth = clamp(pssMargin + (1.0 - 2.0 * pssMargin) * (pssThetaMax - thetaBlocker) / pssThetaSpan,
-          0.0, 1.0);
-      }
+      float vBlocker = pssVNear + d * (pssVFar - pssVNear); // LightShadowProjection DepthToV
+      float thetaBlocker = atan(r, vBlocker);
+      depth = clamp(pssDepthOfTheta(thetaBlocker, pssThetaMax, pssThetaSpan, pssMargin), 0.0, 1.0);
     }
   }
   imageStore(pssRectifiedShadowMap, texel, vec4(depth));

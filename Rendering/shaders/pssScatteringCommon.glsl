@@ -8,6 +8,13 @@ float pssOneMinusExp(float x)
   return x < 1e-3 ? x * (1.0 - x * (0.5 - x / 6.0)) : 1.0 - exp(-x);
 }
 
+// ReprojectionRectification DepthOfTheta: the rectified depth of a view ray at angle theta to
+// the light's axis (the reprojection's and the positional light's), unclamped.
+float pssDepthOfTheta(float theta, float thetaMax, float thetaSpan, float margin)
+{
+  return margin + (1.0 - 2.0 * margin) * (thetaMax - theta) / thetaSpan;
+}
+
 // ScatteringPhysics SegmentScatteringWeight: Integral_a^b sigma_t exp(-sigma_t t) dt.
 float pssSegmentWeight(float sigmaT, float a, float b)
 {

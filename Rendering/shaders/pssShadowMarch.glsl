@@ -4,10 +4,7 @@
 // light's standard shadow map, with its exact weight exp(-sigma_t a) - exp(-sigma_t b) (closed
 // form over the segment), so that with enough steps and a fine enough map the sum converges
 // to the exact integral of docs/physics.md. A light pattern weights each lit segment by
-// its value at the midpoint (pssLightPattern.glsl).
-uniform sampler2D pssLightDepth;
-uniform mat4 pssLightEyeToClip; // eye-relative world position to the light map's clip space
-
+// its value at the midpoint (pssLightPattern.glsl). pssLightDepth.glsl comes before this.
 pssValue pssMarchedFraction(vec3 rayOrigin, vec3 omega, float s, int steps, bool shadows)
 {
   ivec2 size = textureSize(pssLightDepth, 0);
@@ -20,12 +17,7 @@ pssValue pssMarchedFraction(vec3 rayOrigin, vec3 omega, float s, int steps, bool
     float ta = float(j) * dt;
     vec4 clip = origin + (ta + 0.5 * dt) * direction;
     vec3 p = 0.5 * clip.xyz + 0.5;
-    bool lit = true;
-    if (shadows && all(greaterThanEqual(p.xy, vec2(0.0))) && all(lessThan(p.xy, vec2(1.0))))
-    {
-      lit = p.z <= texelFetch(pssLightDepth, ivec2(p.xy * vec2(size)), 0).r;
-    }
-    if (lit)
+    if (!shadows || p.z <= pssLightDepthAt(p.xy, size))
     {
 #ifdef PSS_PATTERNED
       fraction += pssSegmentWeight(pssSigmaT, ta, ta + dt) * pssPatternAt(rayOrigin + (ta + 0.5 * dt) * omega);

@@ -5,8 +5,11 @@
 //    composite: the same arithmetic, so the sum holds to float rounding);
 //  - a light that is off costs nothing: the frame has the one light's stages only;
 //  - beyond the maximum, one warning, and the first lights scatter;
-//  - the composited frame is finite, without a GL error.
+//  - the composited frame is finite, without a GL error;
+//  - a method that cannot scatter a further light ray-marches that light (min-max and a spot):
+//    its contribution is the ray-marched pass's, and one warning says so.
 #include "pssTestRendering.h"
+#include "vtkMinMaxScatteringPass.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
 
@@ -30,7 +33,27 @@ double MaxDifference(vtkImageData* a, vtkImageData* b, vtkImageData* c)
   return d;
 }
 
-void Run(vtkScatteringPass* pass, const char* name)
+bool Identical(vtkImageData* a, vtkImageData* b)
+{
+  vtkDataArray* x = a->GetPointData()->GetScalars();
+  vtkDataArray* y = b->GetPointData()->GetScalars();
+  if (x->GetNumberOfValues() != y->GetNumberOfValues())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
+  {
+    if (x->GetVariantValue(i).ToDouble() != y->GetVariantValue(i).ToDouble())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Returns the spot's image alone; @p standInWarnings: the warnings of a method that
+/// ray-marches the spot.
+vtkSmartPointer<vtkImageData> Run(vtkScatteringPass* pass, const char* name, int standInWarnings = 0)
 {
   vtkNew<EventCounter> events;
   events->Observe(pass);
@@ -87,12 +110,13 @@ void Run(vtkScatteringPass* pass, const char* name)
     Check(Finite(v.Render()), "finite with five lights");
   }
   Check(pass->GetLastFrameLightCount() == vtkScatteringPass::MAXIMUM_NUMBER_OF_LIGHTS, "the first four scatter");
-  Check(events->Warnings == 1 && events->Last.find("lights are on") != std::string::npos,
+  Check(events->Warnings == 1 + standInWarnings && events->Last.find("lights are on") != std::string::npos,
     "one warning beyond the maximum");
   pass->ScatteringOnlyOff();
   Check(Finite(v.Render()), "the composited frame is finite");
   Check(GLErrors(v.Window) == 0, "no GL error");
   Check(events->Errors == 0, "no VTK error");
+  return spotAlone;
 }
 }
 
@@ -101,6 +125,11 @@ int main()
   vtkNew<vtkPrefilteredScatteringPass> prefiltered;
   Run(prefiltered, "prefiltered");
   vtkNew<vtkRayMarchedScatteringPass> raymarched;
-  Run(raymarched, "ray marched");
+  vtkSmartPointer<vtkImageData> marchedSpot = Run(raymarched, "ray marched");
+  vtkNew<vtkMinMaxScatteringPass> minmax;
+  // The stand-in warning, said again after each change of a parameter in Run (WarnOnce):
+  // the first frame, after Modified, and after TimingOff.
+  vtkSmartPointer<vtkImageData> minmaxSpot = Run(minmax, "min-max", 3);
+  Check(Identical(minmaxSpot, marchedSpot), "min-max ray-marches a spot as the ray-marched pass does");
   return Failures() != 0;
 }

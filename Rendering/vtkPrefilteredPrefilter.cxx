@@ -1,0 +1,223 @@
+// Stage 2 of the prefiltered method (Sec. 4, 5): the filtered-basis textures, each row's
+// Fourier prefix sums over the rectified shadow map; and the adaptive quality's measurement of
+// that map (the shadow edges per row).
+#include "vtkPrefilteredScatteringPass.h"
+
+#include "vtkLightDepthMap.h"
+#include "vtkPrefilteredLightStages.h"
+#include "vtkScatteringFrameInput.h"
+#include "vtkScatteringGL.h"
+#include "vtkScatteringLightPattern.h"
+
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "AdaptiveQuality.h"
+#include "FourierBasis.h"
+#include "LinearRectification.h"
+#include "ReprojectionRectification.h"
+#include "ScatteringOracle.h"
+
+#include "pssLightPattern.h"
+#include "pssMeasureEdges.h"
+#include "pssPrefilter.h"
+#include "pssScatteringCommon.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cmath>
+
+pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(
+  const FrameInput& frame, const std::vector<float>& rowRays)
+{
+  pss::SceneComplexity scene;
+  if (this->L().Linear && !this->L().Parallel)
+  {
+    scene.AngleToLightAxis =
+      static_cast<const pss::LinearRectification&>(*this->L().Rectification).MinAngleToLightAxis();
+  }
+  else if (!this->L().Parallel && !this->L().Positional)
+  {
+    scene.AngleToLightAxis = static_cast<const pss::ReprojectionRectification&>(*this->L().Rectification)
+                               .Bounds()
+                               .MinAngleToLightAxis();
+  }
+
+  // The shadow edges per row, counted on the GPU (pssMeasureEdges.comp.glsl).
+  LightStages& gl = this->L();
+  const int columns = this->L().ShadowMapSize[0], rows = this->L().ShadowMapSize[1];
+  std::string error;
+  const std::string source =
+    std::string("#version 430\n") + pssScatteringCommon + pssMeasureEdges;
+  if (!gl.MeasureEdgesProgram.Ready(source, error))
+  {
+    vtkErrorMacro("could not build the adaptive quality's measuring shader:\n" << error);
+    return scene;
+  }
+  std::vector<float> edges(size_t(rows), 0.0f);
+  gl.RowEdges.Upload(edges);
+  pss::gl::ComputeProgram& p = gl.MeasureEdgesProgram;
+  p.Use(this->GetContext());
+  p.SetInt("pssColumns", columns);
+  p.SetInt("pssRows", rows);
+  p.SetFloat("pssSigmaT", float(frame.SigmaT));
+  p.SetFloat("pssEdgeDepthStep", float(pss::ShadowEdgeDepthStep));
+  p.SetInt("pssAngularForms", this->L().Positional ? 1 : 0);
+  vtkTextureObject* map = this->GetRectifiedShadowMap();
+  map->Activate();
+  p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
+  gl.RowRays.Bind(2);
+  gl.RowEdges.Bind(4);
+  p.Dispatch1D(rows, 64);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  map->Deactivate();
+  gl.RowEdges.Read(edges);
+  vtkOpenGLCheckErrorMacro("failed after measuring the shadow edges");
+  double sum = 0.0;
+  for (float e : edges)
+  {
+    sum += std::isfinite(e) ? e : 0.0;
+  }
+  scene.ShadowEdges = rows > 0 ? sum / rows : 0.0;
+  return scene;
+}
+
+bool vtkPrefilteredScatteringPass::FinishPrefilter(const FrameInput& frame, const std::vector<float>& rowRays)
+{
+  if (frame.Light.HasPattern())
+  {
+    // Each texel's light ray through its reference ray's point (pssPrefilter.comp.glsl).
+    const pss::Rectification& rect = *this->L().Rectification;
+    const int rows = this->L().ShadowMapSize[1];
+    std::vector<float> lines(size_t(8) * rows, 0.0f);
+    for (int row = 0; row < rows; ++row)
+    {
+      const glm::vec3 origin(rect.RowOrigin((row + 0.5) / rows) - frame.Camera.Eye);
+      const glm::vec3 direction(rect.ReferenceRay((row + 0.5) / rows));
+      std::copy(glm::value_ptr(origin), glm::value_ptr(origin) + 3, &lines[8 * row]);
+      std::copy(glm::value_ptr(direction), glm::value_ptr(direction) + 3, &lines[8 * row + 4]);
+    }
+    this->L().RowLines.Upload(lines);
+  }
+  // The composite reads each row's reference form: its pieces (pssFractionInPieces, and
+  // around a positional light pssPrefixSums).
+  if (!this->L().RowFormsTexture)
+  {
+    this->L().RowFormsTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->L().RowFormsTexture->SetContext(this->GetContext());
+  }
+  this->L().RowFormsTexture->Create2DFromRaw(this->L().ShadowMapSize[1], 1, 4, VTK_FLOAT,
+    const_cast<float*>(rowRays.data()));
+  this->BeginStage(this->RowStageName());
+  const bool prefiltered = this->ProcessRows(frame);
+  this->EndStage();
+  if (!prefiltered)
+  {
+    return false;
+  }
+  this->L().PrefilterKey = frame.Key;
+  ++this->L().PrefilterCount;
+  return true;
+}
+
+bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
+{
+  vtkOpenGLRenderWindow* window = this->GetContext();
+  LightStages& gl = this->L();
+  const int columns = this->L().ShadowMapSize[0], rows = this->L().ShadowMapSize[1];
+  const int layers = this->L().Coefficients / 2;
+  // A light pattern: a set of layers per colour channel (one for a grey pattern) and the
+  // pattern's own average.
+  const bool patterned = frame.Light.HasPattern();
+  const int channels = patterned ? pss::gl::LightPatternTexture::Channels(*frame.Light.Pattern) : 1;
+  this->L().PatternChannels = patterned ? channels : 0;
+  std::string error;
+  if (!gl.FilteredBasis.Allocate(columns, rows, patterned ? channels * layers + 1 : layers,
+        pss::gl::FilteredBasisInternalFormat(this->L().StoragePrecision), error))
+  {
+    vtkErrorMacro("cannot allocate the filtered-basis textures: " << error
+                                                                  << "; use a smaller ShadowMapSize or NumberOfCoefficients");
+    return false;
+  }
+  const std::string source = "#version 430\n#define PSS_LAYERS " + std::to_string(layers) +
+    "\n#define PSS_IMAGE_FORMAT " + pss::gl::FilteredBasisImageFormat(this->L().StoragePrecision) +
+    "\n" + pss::gl::LightPatternTexture::Define(frame.Light) + pssScatteringCommon +
+    pssLightPattern + pssPrefilter;
+  if (!gl.PrefilterProgram.Ready(source, error))
+  {
+    vtkErrorMacro("could not build the prefilter compute shader:\n" << error);
+    return false;
+  }
+  int regionStart[4];
+  const int regions = RegionStartUniform(columns, this->NumberOfRegions, regionStart);
+  pss::gl::ComputeProgram& p = gl.PrefilterProgram;
+  p.Use(window);
+  p.SetInt("pssColumns", columns);
+  p.SetInt("pssRows", rows);
+  p.SetInt("pssRegions", regions);
+  p.SetInts("pssRegionStart", 4, regionStart);
+  p.SetFloat("pssSigmaT", float(frame.SigmaT));
+  p.SetFloat("pssEmptyDepth",
+    float(pss::EmptyTexelDepth(this->L().Coefficients, this->ReconstructionFor(this->L().Parallel).DepthOffset)));
+  p.SetInt("pssAngularForms", this->L().Positional ? 1 : 0);
+  vtkTextureObject* map = this->GetRectifiedShadowMap();
+  map->Activate();
+  p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
+  gl.FilteredBasis.BindImage(1, GL_WRITE_ONLY);
+  gl.RowRays.Bind(2);
+  if (patterned)
+  {
+    gl.RowLines.Bind(3);
+    const int unit = this->GetLightPattern().Activate(window, frame.Light);
+    pss::gl::LightPatternTexture::Set(
+      p, pss::gl::LightPatternTexture::MakeUniforms(frame.Light, frame.Camera.Eye), unit);
+  }
+  p.Dispatch1D(rows * regions, 64);
+  if (patterned)
+  {
+    this->GetLightPattern().Deactivate();
+  }
+  map->Deactivate();
+  // The composite samples the textures; tests read them back with glGetTexImage.
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+  vtkOpenGLCheckErrorMacro("failed after the prefilter");
+  return true;
+}
+
+bool vtkPrefilteredScatteringPass::ReadFilteredBasis(pss::FilteredBasis& out)
+{
+  const pss::gl::ArrayTexture& tex = this->L().FilteredBasis;
+  if (tex.Width() <= 0)
+  {
+    vtkErrorMacro("no filtered-basis textures: render a frame with scattering first");
+    return false;
+  }
+  std::vector<float> layers;
+  tex.Read(layers);
+  out.Columns = tex.Width();
+  out.Rows = tex.Height();
+  // With a light pattern, the first channel's layers.
+  const int basisLayers = this->L().PatternChannels > 0
+    ? (tex.Layers() - 1) / this->L().PatternChannels
+    : tex.Layers();
+  out.Coefficients = 2 * basisLayers;
+  out.Regions = pss::RegionStarts(out.Columns, this->NumberOfRegions);
+  const int n = 2 * out.Coefficients;
+  out.Values.assign(size_t(out.Columns) * out.Rows * n, 0.0f);
+  for (int l = 0; l < basisLayers; ++l)
+  {
+    for (size_t texel = 0; texel < size_t(out.Columns) * out.Rows; ++texel)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        out.Values[texel * n + 4 * l + k] = layers[(size_t(l) * out.Columns * out.Rows + texel) * 4 + k];
+      }
+    }
+  }
+  return true;
+}
+

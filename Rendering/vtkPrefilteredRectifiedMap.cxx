@@ -1,0 +1,317 @@
+// Stage 1 of the prefiltered method (Sec. 3.2, 6.1, 6.2): the rectification chosen for the
+// frame, each row's reference ray, and the rectified shadow map, rendered through the linear
+// or parallel matrix or resampled from the light's standard map or cube faces.
+#include "vtkPrefilteredScatteringPass.h"
+
+#include "vtkLightDepthMap.h"
+#include "vtkPrefilteredLightStages.h"
+#include "vtkScatteringFrameInput.h"
+#include "vtkScatteringGL.h"
+#include "vtkScatteringLightPattern.h"
+
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "LinearRectification.h"
+#include "ParallelRectification.h"
+#include "PositionalRectification.h"
+#include "RectificationSelection.h"
+#include "ReprojectionRectification.h"
+#include "ScatteringOracle.h"
+
+#include "pssLightDepth.h"
+#include "pssRectifyPositional.h"
+#include "pssRectifyReprojection.h"
+#include "pssScatteringCommon.h"
+#include "pssShadowFaces.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+bool vtkPrefilteredScatteringPass::RenderRectifiedMap(
+  const FrameInput& frame, const FrameQuality& quality, std::vector<float>& rowRays)
+{
+  if (frame.Light.IsPositional())
+  {
+    return this->RenderPositionalMap(frame, quality, rowRays);
+  }
+  this->L().Positional = false;
+  // A light pattern: Auto takes the reprojection. The linear map's first column holds the
+  // whole stretch from the eye to its near plane (fitted to the scene), where the pattern
+  // varies; TestLightPatterns' directional light measured relative RMSE 0.081 against the core
+  // through the linear map, 0.011 through the reprojection.
+  const pss::RectificationMode mode = quality.Rectification == RECTIFICATION_LINEAR
+    ? pss::RectificationMode::Linear
+    : quality.Rectification == RECTIFICATION_REPROJECTION || frame.Light.HasPattern()
+    ? pss::RectificationMode::Reprojection
+    : pss::RectificationMode::Auto;
+  pss::RectificationChoice choice = pss::SelectRectification(frame.Camera, frame.Light.Direction,
+    mode, frame.HasSceneBounds ? frame.SceneBounds : nullptr);
+  if (choice.FellBack)
+  {
+    this->WarnOnce("the linear rectification cannot be built for this view (the light axis is "
+                   "in the view cone): using the reprojection");
+  }
+  if (!choice.Chosen->IsValid() && frame.Camera.Parallel)
+  {
+    this->WarnOnce("the parallel camera looks within 1 degree of the light's axis, where the "
+                   "epipolar slices are undefined: rendering without scattering (the ray-marched "
+                   "pass renders this view)");
+    return false;
+  }
+  if (!choice.Chosen->IsValid())
+  {
+    this->WarnOnce("the rectification is degenerate for this camera and light: rendering "
+                   "without scattering");
+    return false;
+  }
+  const pss::Rectification& rect = *choice.Chosen;
+
+  int columns = quality.Columns, rows = quality.Rows;
+  if (columns <= 0)
+  {
+    columns = pss::DefaultRectifiedColumns(frame.Width, frame.Height, quality.Coefficients);
+  }
+  if (rows <= 0)
+  {
+    rows = std::min(rect.SliceCount(frame.Width, frame.Height), 1024);
+  }
+  columns = this->ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
+  rows = this->ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);
+  this->L().ShadowMapSize[0] = columns;
+  this->L().ShadowMapSize[1] = rows;
+
+  rowRays = this->MakeRowForms(rect, columns, rows);
+  this->L().Linear = choice.Linear;
+  this->L().Parallel = frame.Camera.Parallel;
+  this->L().Rectification = std::move(choice.Chosen);
+
+  if (const glm::dmat4* matrix = this->L().Rectification->RenderMatrix())
+  {
+    // Stage 1 (Sec. 6.1): the shadow map is born rectified (the linear matrix, or the parallel
+    // camera's affine one); no resampling stage.
+    this->BeginStage("shadow map");
+    this->GetLightDepthMap()->Render(frame.Renderer, *matrix, columns, rows);
+    this->EndStage();
+  }
+  else
+  {
+    // Stage 1: the light's standard shadow map, as fine as the rectified map needs it.
+    const int lightMapSize = std::min(
+      std::clamp(2 * std::max(columns, rows), 512, 4096), frame.MaxTextureSize);
+    this->BeginStage("shadow map");
+    this->GetLightDepthMap()->Render(frame.Renderer, frame.Shadow.WorldToClip, lightMapSize,
+      lightMapSize, frame.Shadow.HasBlockers);
+    this->EndStage();
+    this->BeginStage("rectification");
+    const bool rectified = this->Rectify(frame);
+    this->EndStage();
+    if (!rectified)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool vtkPrefilteredScatteringPass::RenderPositionalMap(
+  const FrameInput& frame, const FrameQuality& quality, std::vector<float>& rowRays)
+{
+  // Sec. 6.2: the rectification around the light's position (PositionalRectification), the
+  // light's cube-face shadow maps resampled into it, then the prefilter as for any light.
+  auto rect = std::make_unique<pss::PositionalRectification>(frame.Camera, frame.Light.Position);
+  if (!rect->IsValid())
+  {
+    this->WarnOnce("the rectification around the light is degenerate (the light at the eye?): "
+                   "rendering without scattering");
+    return false;
+  }
+  int columns = quality.Columns, rows = quality.Rows;
+  columns = columns > 0 ? columns
+                      : pss::DefaultRectifiedColumns(frame.Width, frame.Height, quality.Coefficients);
+  rows = rows > 0 ? rows : std::min(rect->SliceCount(frame.Width, frame.Height), 1024);
+  columns = this->ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
+  rows = this->ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);
+  this->L().ShadowMapSize[0] = columns;
+  this->L().ShadowMapSize[1] = rows;
+  rowRays = this->MakeRowForms(*rect, columns, rows);
+  this->L().Linear = false;
+  this->L().Parallel = false;
+  this->L().Positional = true;
+  this->L().Rectification = std::move(rect);
+
+  this->BeginStage("shadow map");
+  this->RenderShadowFaces(frame, std::clamp(2 * std::max(columns, rows), 512, 2048));
+  this->EndStage();
+  this->BeginStage("rectification");
+  const bool rectified = this->RectifyPositional(frame);
+  this->EndStage();
+  if (!rectified)
+  {
+    return false;
+  }
+  return true;
+}
+
+std::vector<float> vtkPrefilteredScatteringPass::MakeRowForms(
+  const pss::Rectification& rect, int columns, int rows)
+{
+  // Sec. 4.1: one reference ray per slice, the bisectrix of its limit rays; its texel
+  // distances (uniform steps Delta_opt, the linear map's harmonic ones, the law of sines
+  // around a positional light) weight the row.
+  this->L().RowForms.resize(size_t(4) * rows);
+  std::vector<float> rowRays(size_t(4) * rows);
+  for (int row = 0; row < rows; ++row)
+  {
+    const glm::dvec4 form = rect.TexelDistanceForm(rect.ReferenceRay((row + 0.5) / rows), columns);
+    for (int k = 0; k < 4; ++k)
+    {
+      const double value = std::isfinite(form[k]) ? std::clamp(form[k], -1e30, 1e30) : 1e30;
+      this->L().RowForms[4 * row + k] = value;
+      rowRays[4 * row + k] = float(value);
+    }
+  }
+  this->L().RowRays.Upload(rowRays); // read by the measurement and the prefilter
+  return rowRays;
+}
+
+bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame)
+{
+  vtkOpenGLRenderWindow* window = this->GetContext();
+  const int columns = this->L().ShadowMapSize[0], rows = this->L().ShadowMapSize[1];
+  LightStages& gl = this->L();
+  this->AllocateRectifiedShadowMap(columns, rows);
+
+  std::string log;
+  const std::string source =
+    std::string("#version 430\n") + pssScatteringCommon + pssLightDepth + pssRectifyReprojection;
+  if (!gl.RectifyProgram.Ready(source, log))
+  {
+    vtkErrorMacro("could not build the rectification compute shader:\n" << log);
+    return false;
+  }
+  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->L().Rectification);
+  const pss::ReprojectionBounds& b = rect.Bounds();
+  pss::gl::ComputeProgram& p = gl.RectifyProgram;
+  p.Use(window);
+  vtkTextureObject* lightDepth = this->GetLightDepthMap()->GetDepthTexture();
+  lightDepth->Activate();
+  p.SetInt("pssLightDepth", lightDepth->GetTextureUnit());
+  const glm::mat4 lightEyeToClip(frame.LightEyeToClip);
+  p.SetMat4("pssLightEyeToClip", glm::value_ptr(lightEyeToClip));
+  p.SetVec3("pssFrameE1", glm::value_ptr(glm::vec3(rect.Frame().E1)));
+  p.SetVec3("pssFrameE2", glm::value_ptr(glm::vec3(rect.Frame().E2)));
+  p.SetFloat("pssPhiMin", float(b.PhiMin));
+  p.SetFloat("pssPhiRange", float(b.PhiMax - b.PhiMin));
+  p.SetFloat("pssRMax", float(b.RMax));
+  p.SetFloat("pssThetaMax", float(b.ThetaMax));
+  p.SetFloat("pssThetaSpan", float(b.ThetaMax - b.ThetaMin));
+  p.SetFloat("pssMargin", float(rect.DepthMargin()));
+  p.SetFloat("pssVNear", float(frame.Shadow.VNear));
+  p.SetFloat("pssVFar", float(frame.Shadow.VFar));
+  p.SetInt("pssColumns", columns);
+  p.SetInt("pssRows", rows);
+  p.SetInt("pssHasBlockers", frame.Shadow.HasBlockers ? 1 : 0);
+  glBindImageTexture(0, gl.RectifiedShadowMap->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  p.Dispatch2D(columns, rows, 8);
+  // The prefilter reads the map with texelFetch. (llvmpipe dispatches synchronously, so no
+  // test here can catch a missing barrier: docs/environment.md.)
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  lightDepth->Deactivate();
+  vtkOpenGLCheckErrorMacro("failed after the rectification");
+  return true;
+}
+
+bool vtkPrefilteredScatteringPass::RectifyPositional(const FrameInput& frame)
+{
+  vtkOpenGLRenderWindow* window = this->GetContext();
+  const int columns = this->L().ShadowMapSize[0], rows = this->L().ShadowMapSize[1];
+  LightStages& gl = this->L();
+  this->AllocateRectifiedShadowMap(columns, rows);
+  std::string log;
+  const std::string source = std::string("#version 430\n") + pssScatteringCommon + pssShadowFaces +
+    pssRectifyPositional;
+  if (!gl.RectifyPositionalProgram.Ready(source, log))
+  {
+    vtkErrorMacro("could not build the positional rectification compute shader:\n" << log);
+    return false;
+  }
+  const auto& rect = static_cast<const pss::PositionalRectification&>(*this->L().Rectification);
+  const pss::ReprojectionBounds& b = rect.Bounds();
+  const PositionalLightUniforms u = MakePositionalLightUniforms(frame);
+  pss::gl::ComputeProgram& p = gl.RectifyPositionalProgram;
+  p.Use(window);
+  p.SetVec3("pssLightPosition", u.Position);
+  p.SetVec3("pssSliceAxis", glm::value_ptr(glm::vec3(rect.LightDirection())));
+  p.SetVec3("pssFrameE1", glm::value_ptr(glm::vec3(rect.Frame().E1)));
+  p.SetVec3("pssFrameE2", glm::value_ptr(glm::vec3(rect.Frame().E2)));
+  p.SetFloat("pssPhiMin", float(b.PhiMin));
+  p.SetFloat("pssPhiRange", float(b.PhiMax - b.PhiMin));
+  p.SetFloat("pssBetaMax", float(rect.BetaMax()));
+  p.SetFloat("pssThetaMax", float(b.ThetaMax));
+  p.SetFloat("pssThetaSpan", float(b.ThetaMax - b.ThetaMin));
+  p.SetFloat("pssMargin", float(rect.DepthMargin()));
+  p.SetInt("pssColumns", columns);
+  p.SetInt("pssRows", rows);
+  p.SetInts("pssFaceSlot", 6, u.FaceSlot);
+  p.SetMat4s("pssFaceEyeToClip", 6, u.FaceEyeToClip);
+  for (int i = 0; i < this->GetNumberOfShadowFaces(); ++i)
+  {
+    vtkTextureObject* depth = this->GetShadowFace(i)->GetDepthTexture();
+    depth->Activate();
+    p.SetInt(("pssFaceDepth" + std::to_string(i)).c_str(), depth->GetTextureUnit());
+  }
+  glBindImageTexture(0, gl.RectifiedShadowMap->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  p.Dispatch2D(columns, rows, 8);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  for (int i = 0; i < this->GetNumberOfShadowFaces(); ++i)
+  {
+    this->GetShadowFace(i)->GetDepthTexture()->Deactivate();
+  }
+  vtkOpenGLCheckErrorMacro("failed after the positional rectification");
+  return true;
+}
+
+void vtkPrefilteredScatteringPass::AllocateRectifiedShadowMap(int columns, int rows)
+{
+  LightStages& gl = this->L();
+  if (!gl.RectifiedShadowMap)
+  {
+    gl.RectifiedShadowMap = vtkSmartPointer<vtkTextureObject>::New();
+    gl.RectifiedShadowMap->SetContext(this->GetContext());
+    gl.RectifiedShadowMap->SetFormat(GL_RED);
+    gl.RectifiedShadowMap->SetInternalFormat(GL_R32F);
+    gl.RectifiedShadowMap->SetDataType(GL_FLOAT);
+    gl.RectifiedShadowMap->Allocate2D(columns, rows, 1, VTK_FLOAT);
+  }
+  gl.RectifiedShadowMap->Resize(columns, rows);
+}
+
+vtkTextureObject* vtkPrefilteredScatteringPass::GetRectifiedShadowMap()
+{
+  return this->L().RenderedDirectly() ? this->GetLightDepthMap()->GetDepthTexture()
+                               : this->L().RectifiedShadowMap.GetPointer();
+}
+
+bool vtkPrefilteredScatteringPass::ReadRectifiedShadowMap(pss::RectifiedShadowMap& out)
+{
+  if (!this->GetRectifiedShadowMap() || this->L().ShadowMapSize[0] <= 0)
+  {
+    vtkErrorMacro("no rectified shadow map: render a frame with scattering first");
+    return false;
+  }
+  out = pss::RectifiedShadowMap(this->L().ShadowMapSize[0], this->L().ShadowMapSize[1]);
+  glBindTexture(GL_TEXTURE_2D, this->GetRectifiedShadowMap()->GetHandle());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glGetTexImage(GL_TEXTURE_2D, 0, this->L().RenderedDirectly() ? GL_DEPTH_COMPONENT : GL_RED, GL_FLOAT,
+    out.Depth.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return true;
+}
+

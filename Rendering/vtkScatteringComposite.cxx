@@ -1,0 +1,315 @@
+// The composite (vtkScatteringPass::Composite): the programs built for the frame, their
+// uniforms, and at ImageSampleDistance N > 1 the low-resolution evaluation, the silhouettes'
+// list and the blend.
+#include "vtkScatteringPass.h"
+
+#include "vtkScatteringDelegateTarget.h"
+#include "vtkScatteringFrameInput.h"
+#include "vtkScatteringGL.h"
+#include "vtkScatteringLightState.h"
+#include "vtkScatteringUpsampling.h"
+
+#include "DepthAwareUpsampling.h"
+
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "pssCompositeCommon.h"
+#include "pssFindSilhouettes.h"
+#include "pssLightPattern.h"
+#include "pssScatteringCommon.h"
+#include "pssSceneLight.h"
+#include "pssShadowFaces.h"
+#include "pssViewRay.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace
+{
+// The uniforms of pssViewRay.glsl, on a composite program (current) or on the compute pass
+// that lists the silhouettes: one function for both kinds of program.
+struct ViewRayUniforms
+{
+  ViewRayUniforms(const glm::dmat4& clipToEye, double sigmaT, double maxDistance, bool parallel,
+    const glm::dvec3& forward, const int* viewport, int sampleDistance, const int* lowSize,
+    int depthUnit, int lowUnit)
+    : ClipToEye(clipToEye)
+    , SigmaT(float(sigmaT))
+    , MaxDistance(float(maxDistance))
+    , Parallel(parallel ? 1 : 0)
+    , ViewDirection{ float(forward.x), float(forward.y), float(forward.z) }
+    , Viewport(viewport)
+    , SampleDistance(sampleDistance)
+    , LowSize(lowSize)
+    , DepthUnit(depthUnit)
+    , LowUnit(lowUnit)
+  {
+  }
+  glm::mat4 ClipToEye;
+  float SigmaT;
+  float MaxDistance; ///< 0: the far plane
+  int Parallel;
+  float ViewDirection[3];
+  const int* Viewport; ///< x, y, width, height
+  int SampleDistance;
+  const int* LowSize;
+  int DepthUnit; ///< the scene depth's texture unit
+  int LowUnit;   ///< the low-resolution texture's (any sampler2D unit where it is unused)
+
+  template <typename SetInt, typename SetIVec2, typename SetFloat, typename SetVec3, typename SetMat4>
+  void Set(SetInt setInt, SetIVec2 setIVec2, SetFloat setFloat, SetVec3 setVec3, SetMat4 setMat4) const
+  {
+    setInt("pssSceneDepth", this->DepthUnit);
+    setMat4("pssClipToEye", glm::value_ptr(this->ClipToEye));
+    setFloat("pssSigmaT", this->SigmaT);
+    setFloat("pssMaxDistance", this->MaxDistance);
+    setInt("pssParallel", this->Parallel);
+    setVec3("pssViewDirection", this->ViewDirection);
+    setIVec2("pssViewportOrigin", this->Viewport);
+    setIVec2("pssViewportSize", this->Viewport + 2);
+    setInt("pssSampleDistance", this->SampleDistance);
+    setInt("pssLowResolution", this->LowUnit);
+    setIVec2("pssLowResolutionSize", this->LowSize);
+    setFloat("pssUpsamplingTolerance", float(pss::UpsamplingOpticalDepthTolerance));
+  }
+  void Set(vtkShaderProgram* p) const
+  {
+    this->Set([p](const char* n, int v) { p->SetUniformi(n, v); },
+      [p](const char* n, const int* v) { p->SetUniform2i(n, v); },
+      [p](const char* n, float v) { p->SetUniformf(n, v); },
+      [p](const char* n, const float* v) { p->SetUniform3f(n, v); },
+      [p](const char* n, const float* v) { p->SetUniformMatrix4x4(n, const_cast<float*>(v)); });
+  }
+  void Set(pss::gl::ComputeProgram& p) const
+  {
+    this->Set([&p](const char* n, int v) { p.SetInt(n, v); },
+      [&p](const char* n, const int* v) { p.SetIVec2(n, v); },
+      [&p](const char* n, float v) { p.SetFloat(n, v); },
+      [&p](const char* n, const float* v) { p.SetVec3(n, v); },
+      [&p](const char* n, const float* v) { p.SetMat4(n, v); });
+  }
+};
+}
+
+vtkOpenGLQuadHelper* vtkScatteringPass::ReadyComposite(CompositeKind kind, const FrameInput& frame)
+{
+  static const char* const main[COMPOSITE_KINDS] = { "  pssComposite(texCoord);\n",
+    "  pssEvaluateLowResolution(texCoord);\n", "  pssCompositeUpsampled(texCoord);\n" };
+  // A medium that only absorbs needs no fraction, and the blend of the low-resolution
+  // texture none either: none of the subclass's textures (whose samplers would otherwise
+  // share unit 0 with the scene's, an error at draw time).
+  const bool fraction = frame.InScattering && kind != COMPOSITE_UPSAMPLED;
+  const std::string defines = pss::gl::LightPatternTexture::Define(frame.Light) +
+    (fraction ? this->GetCompositeDefines() : std::string());
+  const std::string fractionSource = fraction ? this->GetScatteredFractionSource()
+    : "vec3 pssInScattered(vec3 origin, vec3 omega, float s) { return vec3(0.0); }\n";
+  // Rebuilt only when the subclass's part (its defines, M, the method) or the light pattern's
+  // define changes; the common parts are fixed.
+  LightState::CompositeProgram& composite = this->Current().Programs[kind];
+  if (composite.Quad && defines + fractionSource != composite.Source)
+  {
+    delete composite.Quad;
+    composite.Quad = nullptr;
+  }
+  if (!composite.Quad)
+  {
+    std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
+    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
+      defines + pssScatteringCommon + pssLightPattern + pssViewRay + pssCompositeCommon +
+        pssSceneLight + pssShadowFaces + fractionSource);
+    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", main[kind]);
+    composite.Source = defines + fractionSource;
+    composite.FragmentCode = fs;
+    composite.Quad = new vtkOpenGLQuadHelper(this->Context,
+      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), "");
+  }
+  else
+  {
+    this->Context->GetShaderCache()->ReadyShaderProgram(composite.Quad->Program);
+  }
+  if (!composite.Quad->Program || !composite.Quad->Program->GetCompiled())
+  {
+    vtkErrorMacro("could not build the composite shader program");
+    return nullptr;
+  }
+  return composite.Quad;
+}
+
+void vtkScatteringPass::SetCompositeUniforms(vtkShaderProgram* program, const FrameInput& frame,
+  const int viewport[4], const int lowSize[2])
+{
+  const int depthUnit = this->Scene->Depth()->GetTextureUnit();
+  vtkTextureObject* low = this->Upsampling->LowResolution();
+  ViewRayUniforms(frame.ClipToEye, frame.SigmaT, this->MaxDistance, frame.Camera.Parallel,
+    frame.Camera.Forward, viewport, this->ImageSampleDistance, lowSize, depthUnit,
+    low && low->GetTextureUnit() >= 0 ? low->GetTextureUnit() : depthUnit)
+    .Set(program);
+
+  program->SetUniformi("pssSceneColor", this->Scene->Color()->GetTextureUnit());
+  program->SetUniformi("pssScatteringOnly", this->ScatteringOnly ? 1 : 0);
+  program->SetUniformi("pssAdditive", this->CurrentLight > 0 ? 1 : 0);
+  const float light[3] = { float(frame.Light.Direction.x), float(frame.Light.Direction.y),
+    float(frame.Light.Direction.z) };
+  program->SetUniform3f("pssLight", light);
+  glm::dvec3 scale = frame.RadianceScale;
+  if (frame.InScattering && frame.Light.HasPattern())
+  {
+    scale *= pss::gl::LightPatternTexture::TextureScale(*frame.Light.Pattern);
+  }
+  const float radiance[3] = { float(scale.x), float(scale.y), float(scale.z) };
+  program->SetUniform3f("pssRadianceScale", radiance);
+  program->SetUniformf("pssAnisotropy", float(this->Anisotropy));
+}
+
+void vtkScatteringPass::DrawWithScatteredFraction(
+  vtkShaderProgram* program, const FrameInput& frame, const std::function<void()>& draw)
+{
+  const bool patterned = frame.InScattering && frame.Light.HasPattern();
+  if (patterned)
+  {
+    const int unit = this->Current().Pattern.Activate(this->Context, frame.Light);
+    pss::gl::LightPatternTexture::Set(
+      program, pss::gl::LightPatternTexture::MakeUniforms(frame.Light, frame.Camera.Eye), unit);
+  }
+  if (frame.InScattering)
+  {
+    this->SetScatteredFractionUniforms(program, frame);
+  }
+  draw();
+  if (frame.InScattering)
+  {
+    this->FinishComposite();
+  }
+  if (patterned)
+  {
+    this->Current().Pattern.Deactivate();
+  }
+}
+
+bool vtkScatteringPass::PrepareUpsampling(const FrameInput& frame, const int viewport[4],
+  const int lowSize[2], vtkOpenGLQuadHelper* lowResolution)
+{
+  // 1. The in-scattering of one ray per block (DepthAwareUpsampling.h SamplePixel).
+  this->Upsampling->RenderLowResolution(this->Context, lowSize[0], lowSize[1], [&] {
+    vtkShaderProgram* program = lowResolution->Program;
+    this->Context->GetShaderCache()->ReadyShaderProgram(program);
+    this->SetCompositeUniforms(program, frame, viewport, lowSize);
+    this->DrawWithScatteredFraction(program, frame, [lowResolution] { lowResolution->Render(); });
+  });
+  // 2. The pixels none of whose taps is near their ray.
+  vtkTextureObject* low = this->Upsampling->LowResolution();
+  low->Activate();
+  std::string error;
+  const bool listed = this->Upsampling->FindSilhouettes(this->Context,
+    std::string("#version 430\n") + pssViewRay + pssFindSilhouettes, viewport[2], viewport[3],
+    [&](pss::gl::ComputeProgram& program) {
+      ViewRayUniforms(frame.ClipToEye, frame.SigmaT, this->MaxDistance, frame.Camera.Parallel,
+        frame.Camera.Forward, viewport, this->ImageSampleDistance, lowSize,
+        this->Scene->Depth()->GetTextureUnit(), low->GetTextureUnit())
+        .Set(program);
+    },
+    error);
+  low->Deactivate();
+  if (!listed)
+  {
+    vtkErrorMacro("could not build the silhouettes' compute program: " << error);
+  }
+  return listed;
+}
+
+void vtkScatteringPass::Composite(const FrameInput& frame)
+{
+  vtkOpenGLState* state = this->Context->GetState();
+  vtkTextureObject* color = this->Scene->Color();
+  vtkTextureObject* depth = this->Scene->Depth();
+  int viewport[4];
+  state->vtkglGetIntegerv(GL_VIEWPORT, viewport); // vtkOpenGLState's cache: no GL round trip
+  // Fewer rays (ImageSampleDistance) only where there is in-scattering to evaluate; the list
+  // of silhouettes needs compute shaders.
+  int f = frame.InScattering ? this->ImageSampleDistance : 1;
+  if (f > 1 && !pss::gl::QueryCapabilities().HasComputeShaders())
+  {
+    this->WarnOnce("ImageSampleDistance " + std::to_string(f) + " needs OpenGL 4.3 (compute "
+      "shaders): every pixel evaluates its own ray", "sample distance");
+    f = 1;
+  }
+  this->LastFrameUpsampled = false;
+  vtkOpenGLQuadHelper* full = this->ReadyComposite(COMPOSITE_FULL, frame);
+  vtkOpenGLQuadHelper* lowResolution = f > 1 ? this->ReadyComposite(COMPOSITE_LOW_RESOLUTION, frame) : nullptr;
+  vtkOpenGLQuadHelper* upsampled = f > 1 ? this->ReadyComposite(COMPOSITE_UPSAMPLED, frame) : nullptr;
+  vtkShaderProgram* points = f > 1 && full
+    ? this->Context->GetShaderCache()->ReadyShaderProgram(pss::gl::Upsampling::PointsVertexShader(),
+        this->Current().Programs[COMPOSITE_FULL].FragmentCode.c_str(), "")
+    : nullptr;
+  if (!full)
+  {
+    return;
+  }
+  if (f > 1 && (!lowResolution || !upsampled || !points || !points->GetCompiled()))
+  {
+    vtkErrorMacro("could not build the upsampling's shader programs: every pixel evaluates its own ray");
+    f = 1;
+  }
+  color->Activate();
+  depth->Activate();
+  const int lowSize[2] = { pss::LowResolutionSize(viewport[2], f), pss::LowResolutionSize(viewport[3], f) };
+  const bool upsampling = f > 1 && this->PrepareUpsampling(frame, viewport, lowSize, lowResolution);
+
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  if (this->CurrentLight > 0)
+  {
+    // A further light: its in-scattering added onto the frame, colour only.
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDepthMask(GL_FALSE);
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglBlendFunc(GL_ONE, GL_ONE);
+  }
+  else
+  {
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+  }
+  if (!upsampling)
+  {
+    this->Context->GetShaderCache()->ReadyShaderProgram(full->Program);
+    this->SetCompositeUniforms(full->Program, frame, viewport, lowSize);
+    this->DrawWithScatteredFraction(full->Program, frame, [full] { full->Render(); });
+  }
+  else
+  {
+    // 3. Each pixel the blend, but the listed ones, which the full program draws as points:
+    // every pixel written once.
+    vtkTextureObject* low = this->Upsampling->LowResolution();
+    vtkTextureObject* flags = this->Upsampling->SilhouetteFlags();
+    low->Activate();
+    flags->Activate();
+    this->Context->GetShaderCache()->ReadyShaderProgram(upsampled->Program);
+    this->SetCompositeUniforms(upsampled->Program, frame, viewport, lowSize);
+    upsampled->Program->SetUniformi("pssSilhouetteFlags", flags->GetTextureUnit());
+    upsampled->Render();
+    flags->Deactivate();
+    low->Deactivate();
+    this->Context->GetShaderCache()->ReadyShaderProgram(points);
+    this->SetCompositeUniforms(points, frame, viewport, lowSize);
+    this->DrawWithScatteredFraction(
+      points, frame, [this, points] { this->Upsampling->DrawSilhouettes(this->Context, points); });
+    this->LastFrameUpsampled = true;
+  }
+  depth->Deactivate();
+  color->Deactivate();
+}
+
+int vtkScatteringPass::ReadSilhouettePixelCount()
+{
+  return this->LastFrameUpsampled ? this->Upsampling->ReadSilhouetteCount() : -1;
+}
+

@@ -1,0 +1,289 @@
+// The frame's input (vtkScatteringPass::MakeFrameInput): the medium's sigma_t from the scene's
+// bounds (reduced over MPI ranks), the camera and light in the core's types, the cache key of
+// the light-space stages, the light's pattern, and the diagnostics of the medium.
+#include "vtkScatteringPass.h"
+
+#include "vtkScatteringFrameInput.h"
+#include "vtkScatteringGeometry.h"
+#include "vtkScatteringLightState.h"
+#include "vtkScatteringParallel.h"
+
+#include "MediumScale.h"
+
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationObjectBaseKey.h"
+#include "vtkLight.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkProp.h"
+#include "vtkPropCollection.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkTextureObject.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace
+{
+glm::dmat4 ToGlm(vtkMatrix4x4* m)
+{
+  glm::dmat4 g;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      g[c][r] = m->GetElement(r, c);
+    }
+  }
+  return g;
+}
+
+bool IsFinite(const glm::dmat4& m)
+{
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      if (!std::isfinite(m[c][r]))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}
+
+bool vtkScatteringPass::MakeFrameInput(
+  const vtkRenderState* s, vtkLight* light, int width, int height, FrameInput& frame)
+{
+  const bool vacuum = this->ExtinctionMode == EXTINCTION_ABSOLUTE ? this->Extinction <= 0.0
+                                                                   : this->OpticalDepth <= 0.0;
+  const bool first = this->CurrentLight == 0;
+  if (first)
+  {
+    this->EffectiveExtinction = 0.0;
+  }
+  if (vacuum)
+  {
+    return false; // no medium: copying the scene is the whole frame
+  }
+  // A medium that scatters nothing (albedo 0, a pure absorber, or ScatteringScale 0) still
+  // attenuates: the composite runs without the subclass's stages.
+  frame.InScattering = this->Albedo > 0.0 && this->ScatteringScale > 0.0;
+  vtkRenderer* renderer = s->GetRenderer();
+  if (!frame.InScattering)
+  {
+    light = nullptr;
+  }
+  if (!light && frame.InScattering)
+  {
+    this->WarnOnce(vtkScatteringGeometry::DescribeMissingLight(renderer) +
+        "; rendering without scattering", "no light");
+    return false;
+  }
+  if (light && light->GetPositional() && !this->SupportsPositionalLights())
+  {
+    this->WarnOnce(std::string(this->GetClassName()) +
+      " does not scatter positional (point and spot) lights: rendering without scattering");
+    return false;
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double direction[3] = { 0.0, 0.0, -1.0 }; // for an absorbing medium, any
+  if (light && !vtkScatteringGeometry::GetLightTravelDirection(light, direction))
+  {
+    this->WarnOnce("the light's position and focal point coincide: it has no direction");
+    return false;
+  }
+  frame.Renderer = renderer;
+  frame.Width = width;
+  frame.Height = height;
+  const double aspect = renderer->GetTiledAspectRatio();
+  frame.Camera = vtkScatteringGeometry::GetCameraFrustum(camera, aspect);
+  if (this->MaxDistance > 0.0)
+  {
+    frame.Camera.Far =
+      std::max(std::min(frame.Camera.Far, this->MaxDistance), 1.001 * frame.Camera.Near);
+  }
+  if (light)
+  {
+    frame.Light = vtkScatteringGeometry::GetSceneLight(light);
+  }
+
+  const glm::dmat4 worldToClip = ToGlm(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
+  frame.ClipToEye = glm::translate(glm::dmat4(1.0), -frame.Camera.Eye) * glm::inverse(worldToClip);
+
+  renderer->ComputeVisiblePropBounds(frame.SceneBounds);
+  frame.HasSceneBounds = vtkMath::AreBoundsInitialized(frame.SceneBounds);
+  if (frame.HasSceneBounds &&
+    !std::all_of(frame.SceneBounds, frame.SceneBounds + 6, [](double b) { return std::isfinite(b); }))
+  {
+    // A prop with NaN or infinite points: its bounds would make the medium and the light's
+    // frustum NaN. The camera's clipping range stands in for them.
+    this->WarnOnce("the visible props' bounds are not finite (a prop has NaN or infinite "
+                   "coordinates): the medium and the light's frustum follow the clipping range",
+      "bounds");
+    frame.HasSceneBounds = false;
+  }
+  // Under MPI: every rank's pieces (collective, vtkScatteringParallel.h).
+  pss::parallel::ReduceBounds(this->Controller, frame.SceneBounds, frame.HasSceneBounds);
+  frame.SigmaT = this->ExtinctionMode == EXTINCTION_ABSOLUTE
+    ? this->Extinction
+    : pss::ExtinctionFromOpticalDepth(this->OpticalDepth,
+        frame.HasSceneBounds ? pss::DistanceToFarthestCorner(frame.Camera.Eye, frame.SceneBounds) : 0.0,
+        frame.Camera.Far - frame.Camera.Near);
+  if (!(frame.SigmaT > 0.0 && std::isfinite(frame.SigmaT)))
+  {
+    return false; // a scene without extent and a degenerate camera: vacuum
+  }
+  const double* bounds = frame.HasSceneBounds ? frame.SceneBounds : nullptr;
+  if (frame.Light.IsPositional())
+  {
+    frame.Faces = pss::MakePositionalShadowFaces(frame.Light, frame.Camera, bounds);
+  }
+  else
+  {
+    frame.Shadow = pss::MakeDirectionalShadowProjection(frame.Camera, frame.Light.Direction, bounds);
+    frame.LightEyeToClip =
+      frame.Shadow.WorldToClip * glm::translate(glm::dmat4(1.0), frame.Camera.Eye);
+  }
+  const bool facesFinite = std::all_of(frame.Faces.begin(), frame.Faces.end(),
+    [](const pss::PositionalShadowFace& f) { return IsFinite(f.WorldToClip); });
+  if (!IsFinite(frame.ClipToEye) || !IsFinite(frame.LightEyeToClip) || !facesFinite)
+  {
+    this->WarnOnce("the camera or light matrices are not finite (degenerate camera or scene "
+                   "bounds): rendering without scattering");
+    return false;
+  }
+
+  vtkMTimeType geometryTime = renderer->GetViewProps()->GetMTime();
+  vtkCollectionSimpleIterator it;
+  renderer->GetViewProps()->InitTraversal(it);
+  while (vtkProp* p = renderer->GetViewProps()->GetNextProp(it))
+  {
+    geometryTime = std::max(geometryTime, p->GetRedrawMTime());
+  }
+  // Under MPI the ranks' time stamps differ: their sum changes when any rank's geometry does,
+  // and is the same on every rank, which must all decide alike whether to re-render the maps.
+  const double geometryChange = pss::parallel::Sum(this->Controller, double(geometryTime));
+  if (light)
+  {
+    this->AttachLightPattern(light, frame);
+  }
+  const pss::CameraFrustum& c = frame.Camera;
+  frame.Key = { geometryChange, double(this->GetMTime()), double(width), double(height),
+    c.ViewAngle, c.Aspect, c.Near, c.Far, c.WindowCenter.x, c.WindowCenter.y, double(c.Parallel),
+    c.ParallelScale, frame.SigmaT };
+  const pss::SceneLight& l = frame.Light;
+  for (const glm::dvec3& v : { c.Eye, c.Forward, c.Up, l.Direction, l.Position, l.Attenuation })
+  {
+    frame.Key.insert(frame.Key.end(), { v.x, v.y, v.z });
+  }
+  frame.Key.insert(frame.Key.end(), { double(l.Type), l.ConeAngle, l.Exponent });
+  if (l.HasPattern())
+  {
+    // The pattern's identity (its storage, remade when its image changes) and its placement.
+    frame.Key.insert(frame.Key.end(), { double(reinterpret_cast<std::uintptr_t>(l.Pattern.get())),
+      l.PatternWidth, l.PatternCenter.x, l.PatternCenter.y, l.PatternCenter.z });
+  }
+  // The factor on E sigma_s f F per channel: ScatteringScale, albedo, E, and pi unless
+  // ScatteringOnly (GetSurfaceShadingFactor).
+  frame.RadianceScale = (this->ScatteringOnly ? 1.0 : GetSurfaceShadingFactor()) *
+    this->ScatteringScale * this->Albedo * frame.Light.Irradiance;
+  if (first)
+  {
+    // The first light speaks for the medium: a further light would repeat its warnings.
+    this->EffectiveExtinction = frame.SigmaT;
+    this->DiagnoseMedium(frame);
+  }
+  return true;
+}
+
+vtkImageData* vtkScatteringPass::LightTextureOf(vtkLight* light) const
+{
+  vtkInformation* info = light->GetInformation();
+  return info && info->Has(LIGHT_TEXTURE()) ? vtkImageData::SafeDownCast(info->Get(LIGHT_TEXTURE()))
+    : this->CurrentLight == 0               ? this->LightTexture
+                                            : nullptr;
+}
+
+void vtkScatteringPass::AttachLightPattern(vtkLight* light, FrameInput& frame)
+{
+  vtkImageData* image = this->LightTextureOf(light);
+  if (!image)
+  {
+    return;
+  }
+  if (frame.Light.Type == pss::LightType::Point)
+  {
+    this->WarnOnce("a point light (cone angle above 90) cannot project a light texture: it "
+                   "scatters without one (make it a spot, or use a directional light)",
+      "point pattern");
+    return;
+  }
+  std::string error, warning;
+  frame.Light.Pattern = this->Current().Pattern.FromImage(image, error, warning);
+  if (!frame.Light.Pattern)
+  {
+    // An error, said once until a parameter changes (as WarnOnce says its warnings).
+    if (this->Warned.insert("pattern error " + error).second)
+    {
+      vtkErrorMacro(<< error << ": the light scatters without it");
+    }
+    return;
+  }
+  if (!warning.empty())
+  {
+    this->WarnOnce(warning);
+  }
+  if (frame.Light.Type == pss::LightType::Directional)
+  {
+    pss::PlaceDirectionalPattern(frame.Light, frame.Camera,
+      frame.HasSceneBounds ? frame.SceneBounds : nullptr, this->LightTextureWidth);
+  }
+}
+
+void vtkScatteringPass::DiagnoseMedium(const FrameInput& frame)
+{
+  // Say once why an image looks as it does. Bounds from the box and the camera only
+  // (MediumScale.h): they are sure when they speak, and cost no read-back.
+  const char* remedy = this->ExtinctionMode == EXTINCTION_ABSOLUTE
+    ? "Extinction (per world unit; or use the relative mode, OpticalDepth)"
+    : "OpticalDepth";
+  const double nearest =
+    frame.HasSceneBounds ? pss::NearestRayDistance(frame.Camera, frame.SceneBounds) : 0.0;
+  if (pss::IsMediumOpaque(frame.SigmaT, nearest))
+  {
+    this->WarnOnce(std::string("the medium is effectively opaque: the transmittance to every "
+                               "visible prop is under 1e-3 (sigma_t ") +
+        std::to_string(frame.SigmaT) + " per world unit, the nearest prop " +
+        std::to_string(nearest) + " units away); lower " + remedy,
+      "opaque");
+    return;
+  }
+  if (!frame.InScattering || frame.Light.IsPositional())
+  {
+    // An absorbing medium: invisible in-scattering is what was asked for. A positional light:
+    // its falloff can make it brighter or dimmer than the bound says, which is then not sure.
+    return;
+  }
+  // The frame's far plane is already at MaxDistance where that is nearer.
+  const double longest = frame.Camera.LongestRay();
+  const glm::dvec3& scale = frame.RadianceScale;
+  const double brightest = pss::MaxInScatteredRadiance(
+    std::max({ scale.x, scale.y, scale.z }), frame.SigmaT, this->Anisotropy, longest);
+  if (brightest < pss::InvisibleRadiance)
+  {
+    this->WarnOnce(std::string("the in-scattered light is under 1/255 everywhere (at most ") +
+        std::to_string(brightest) + "): raise " + remedy + " or ScatteringScale",
+      "invisible");
+  }
+}
+
