@@ -4,6 +4,7 @@ set(classes
   vtkMinMaxScatteringPass
   vtkPrefilteredScatteringPass
   vtkRayMarchedScatteringPass
+  vtkRectifiedScatteringPass
   vtkScatteringCapturePass
   vtkScatteringColorRangePass
   vtkScatteringPass)
@@ -18,6 +19,7 @@ set(private_classes
 set(private_headers
   vtkScatteringDelegateTarget.h
   vtkPrefilteredLightStages.h
+  vtkRectifiedStages.h
   vtkScatteringFrameInput.h
   vtkScatteringGL.h
   vtkScatteringLightPattern.h
@@ -28,7 +30,8 @@ set(private_headers
 set(private_sources
   vtkPrefilteredComposite.cxx
   vtkPrefilteredPrefilter.cxx
-  vtkPrefilteredRectifiedMap.cxx
+  vtkRectifiedRay.cxx
+  vtkRectifiedShadowMap.cxx
   vtkScatteringComposite.cxx
   vtkScatteringDelegateTarget.cxx
   vtkScatteringFrameInput.cxx

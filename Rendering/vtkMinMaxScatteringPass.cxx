@@ -1,6 +1,6 @@
 #include "vtkMinMaxScatteringPass.h"
 
-#include "vtkPrefilteredLightStages.h"
+#include "vtkRectifiedStages.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
 
@@ -23,7 +23,7 @@ vtkStandardNewMacro(vtkMinMaxScatteringPass);
 
 /// One light's stages: the prefiltered method's rectified map, and the rows' min-max trees
 /// with the program that builds them.
-struct vtkMinMaxScatteringPass::MinMaxStages : vtkPrefilteredScatteringPass::LightStages
+struct vtkMinMaxScatteringPass::MinMaxStages : vtkRectifiedScatteringPass::RectifiedStages
 {
   vtkSmartPointer<vtkTextureObject> Tree; // RG32F, MinMaxRowWidth(columns) x rows
   pss::gl::ComputeProgram BuildProgram;
@@ -32,14 +32,14 @@ struct vtkMinMaxScatteringPass::MinMaxStages : vtkPrefilteredScatteringPass::Lig
 
   long long Bytes() const override
   {
-    return LightStages::Bytes() + (this->Tree ? 8LL * pss::MinMaxRowWidth(this->Columns) * this->Rows : 0LL);
+    return RectifiedStages::Bytes() + (this->Tree ? 8LL * pss::MinMaxRowWidth(this->Columns) * this->Rows : 0LL);
   }
   void Release(bool contextCurrent) override
   {
     this->Tree = nullptr; // frees itself through its resource callback
     this->Columns = this->Rows = 0;
     contextCurrent ? this->BuildProgram.Release() : this->BuildProgram.Abandon();
-    LightStages::Release(contextCurrent);
+    RectifiedStages::Release(contextCurrent);
   }
 };
 
@@ -50,14 +50,10 @@ std::unique_ptr<vtkScatteringPass::MethodState> vtkMinMaxScatteringPass::NewMeth
 
 vtkMinMaxScatteringPass::MinMaxStages& vtkMinMaxScatteringPass::Tree()
 {
-  return static_cast<MinMaxStages&>(this->L());
+  return static_cast<MinMaxStages&>(this->MapState());
 }
 
-vtkMinMaxScatteringPass::vtkMinMaxScatteringPass()
-{
-  // The Fourier series' quality does not apply: nothing to choose, nothing to measure.
-  this->QualityMode = QUALITY_FIXED;
-}
+vtkMinMaxScatteringPass::vtkMinMaxScatteringPass() = default;
 
 vtkMinMaxScatteringPass::~vtkMinMaxScatteringPass() = default;
 
@@ -117,34 +113,21 @@ bool vtkMinMaxScatteringPass::ProcessRows(const FrameInput&)
   return true;
 }
 
-std::string vtkMinMaxScatteringPass::GetCompositeDefines()
+std::string vtkMinMaxScatteringPass::GetRowCompositeDefines()
 {
-  if (this->L().RayMarched)
-  {
-    return this->Superclass::GetCompositeDefines();
-  }
   // The march reads the rectified map directly: no Fourier settings enter its program.
-  return "#define PSS_RECTIFICATION_KIND " + std::to_string(this->L().RectificationKind()) + "\n";
+  return "#define PSS_RECTIFICATION_KIND " + std::to_string(this->MapState().RectificationKind()) + "\n";
 }
 
-std::string vtkMinMaxScatteringPass::GetScatteredFractionSource()
+std::string vtkMinMaxScatteringPass::GetRowCompositeSource()
 {
-  if (this->L().RayMarched)
-  {
-    return this->Superclass::GetScatteredFractionSource();
-  }
   return std::string(this->HierarchyStepsImage ? "#define PSS_HIERARCHY_STEPS\n" : "") +
     this->GetRectifiedRaySource() + pssCompositeMinMax;
 }
 
-void vtkMinMaxScatteringPass::SetScatteredFractionUniforms(
+void vtkMinMaxScatteringPass::SetRowCompositeUniforms(
   vtkShaderProgram* program, const FrameInput& frame)
 {
-  if (this->L().RayMarched)
-  {
-    this->Superclass::SetScatteredFractionUniforms(program, frame);
-    return;
-  }
   this->SetRectifiedRayUniforms(program, frame);
   MinMaxStages& gl = this->Tree();
   gl.Tree->Activate();
@@ -160,18 +143,18 @@ void vtkMinMaxScatteringPass::SetScatteredFractionUniforms(
   program->SetUniform1iv("pssLevelOffset", 16, offsets);
 }
 
-void vtkMinMaxScatteringPass::FinishComposite()
+void vtkMinMaxScatteringPass::FinishRowComposite()
 {
-  if (!this->L().RayMarched && this->Tree().Tree)
+  if (this->Tree().Tree)
   {
     this->Tree().Tree->Deactivate();
   }
-  this->Superclass::FinishComposite();
+  this->FinishRectifiedRay();
 }
 
 bool vtkMinMaxScatteringPass::ReadMinMaxHierarchy(pss::MinMaxHierarchy& out)
 {
-  const auto* first = static_cast<const MinMaxStages*>(this->FirstLight());
+  const auto* first = static_cast<const MinMaxStages*>(this->FirstMapState());
   if (!first || !first->Tree || first->Columns <= 0)
   {
     vtkErrorMacro("no min-max mipmap: render a frame with scattering first");

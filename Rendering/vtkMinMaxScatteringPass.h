@@ -5,8 +5,8 @@
  *          prefiltered method's rectified shadow map.
  *
  * Each frame, after its delegate rendered the scene:
- *  1. the rectified shadow map of vtkPrefilteredScatteringPass (the same stage: Rectification,
- *     ShadowMapSize, Auto's choice; in a row a view ray keeps one depth);
+ *  1. the rectified shadow map (vtkRectifiedScatteringPass, the stage the prefiltered method
+ *     also uses: Rectification, ShadowMapSize, Auto's choice; in a row a view ray keeps one depth);
  *  2. a compute pass builds, per rectified row (epipolar slice), a binary tree of the minimum
  *     and maximum blocker depth (pss::BuildMinMaxHierarchy, MinMaxHierarchy.h);
  *  3. the composite marches each view ray through its row's tree: an interval whose minimum
@@ -17,9 +17,7 @@
  * the ray crosses (HierarchyStepsImage shows them), the prefiltered method's stays constant.
  *
  * Same medium, lights and physics as the other passes (vtkScatteringPass), and the epipole
- * disc of the prefiltered pass (EpipoleDiscRadius). The Fourier parameters
- * (NumberOfCoefficients, StoragePrecision, the reconstruction, QualityMode, presets) do not
- * apply: the quality is Fixed and the map size is the only quality parameter. Spot and point
+ * disc (EpipoleDiscRadius); the map size is its quality parameter. Spot and point
  * lights, and lights with a light texture, are ray-marched (vtkRayMarchedScatteringPass, with
  * a warning): Chen et al.'s march sums the transmittance weights of whole intervals, which
  * a light's falloff or pattern along the ray would break.
@@ -30,7 +28,7 @@
 #define vtkMinMaxScatteringPass_h
 
 #include "pssRenderingScatteringModule.h" // for export macro
-#include "vtkPrefilteredScatteringPass.h"
+#include "vtkRectifiedScatteringPass.h"
 
 #include <memory> // for std::unique_ptr
 
@@ -41,11 +39,11 @@ struct MinMaxHierarchy;
 }
 #endif
 
-class PSSRENDERINGSCATTERING_EXPORT vtkMinMaxScatteringPass : public vtkPrefilteredScatteringPass
+class PSSRENDERINGSCATTERING_EXPORT vtkMinMaxScatteringPass : public vtkRectifiedScatteringPass
 {
 public:
   static vtkMinMaxScatteringPass* New();
-  vtkTypeMacro(vtkMinMaxScatteringPass, vtkPrefilteredScatteringPass);
+  vtkTypeMacro(vtkMinMaxScatteringPass, vtkRectifiedScatteringPass);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -71,10 +69,10 @@ protected:
   bool ProcessRows(const FrameInput& frame) override;
   const char* RowStageName() const override { return "min-max mipmap"; }
   std::string RayMarchedBecause(const FrameInput& frame) const override;
-  std::string GetCompositeDefines() override;
-  std::string GetScatteredFractionSource() override;
-  void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
-  void FinishComposite() override;
+  std::string GetRowCompositeDefines() override;
+  std::string GetRowCompositeSource() override;
+  void SetRowCompositeUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
+  void FinishRowComposite() override;
   std::unique_ptr<MethodState> NewMethodState() const override;
 
   bool HierarchyStepsImage = false;

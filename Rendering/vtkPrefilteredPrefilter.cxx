@@ -86,44 +86,6 @@ pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(
   return scene;
 }
 
-bool vtkPrefilteredScatteringPass::FinishPrefilter(const FrameInput& frame, const std::vector<float>& rowRays)
-{
-  if (frame.Light.HasPattern())
-  {
-    // Each texel's light ray through its reference ray's point (pssPrefilter.comp.glsl).
-    const pss::Rectification& rect = *this->L().Rectification;
-    const int rows = this->L().ShadowMapSize[1];
-    std::vector<float> lines(size_t(8) * rows, 0.0f);
-    for (int row = 0; row < rows; ++row)
-    {
-      const glm::vec3 origin(rect.RowOrigin((row + 0.5) / rows) - frame.Camera.Eye);
-      const glm::vec3 direction(rect.ReferenceRay((row + 0.5) / rows));
-      std::copy(glm::value_ptr(origin), glm::value_ptr(origin) + 3, &lines[8 * row]);
-      std::copy(glm::value_ptr(direction), glm::value_ptr(direction) + 3, &lines[8 * row + 4]);
-    }
-    this->L().RowLines.Upload(lines);
-  }
-  // The composite reads each row's reference form: its pieces (pssFractionInPieces, and
-  // around a positional light pssPrefixSums).
-  if (!this->L().RowFormsTexture)
-  {
-    this->L().RowFormsTexture = vtkSmartPointer<vtkTextureObject>::New();
-    this->L().RowFormsTexture->SetContext(this->GetContext());
-  }
-  this->L().RowFormsTexture->Create2DFromRaw(this->L().ShadowMapSize[1], 1, 4, VTK_FLOAT,
-    const_cast<float*>(rowRays.data()));
-  this->BeginStage(this->RowStageName());
-  const bool prefiltered = this->ProcessRows(frame);
-  this->EndStage();
-  if (!prefiltered)
-  {
-    return false;
-  }
-  this->L().PrefilterKey = frame.Key;
-  ++this->L().PrefilterCount;
-  return true;
-}
-
 bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
 {
   vtkOpenGLRenderWindow* window = this->GetContext();
@@ -133,6 +95,20 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   // A light pattern: a set of layers per colour channel (one for a grey pattern) and the
   // pattern's own average.
   const bool patterned = frame.Light.HasPattern();
+  if (patterned)
+  {
+    // Each texel's light ray through its reference ray's point (pssPrefilter.comp.glsl).
+    const pss::Rectification& rect = *this->L().Rectification;
+    std::vector<float> lines(size_t(8) * rows, 0.0f);
+    for (int row = 0; row < rows; ++row)
+    {
+      const glm::vec3 origin(rect.RowOrigin((row + 0.5) / rows) - frame.Camera.Eye);
+      const glm::vec3 direction(rect.ReferenceRay((row + 0.5) / rows));
+      std::copy(glm::value_ptr(origin), glm::value_ptr(origin) + 3, &lines[8 * row]);
+      std::copy(glm::value_ptr(direction), glm::value_ptr(direction) + 3, &lines[8 * row + 4]);
+    }
+    gl.RowLines.Upload(lines);
+  }
   const int channels = patterned ? pss::gl::LightPatternTexture::Channels(*frame.Light.Pattern) : 1;
   this->L().PatternChannels = patterned ? channels : 0;
   std::string error;

@@ -50,12 +50,6 @@ void vtkPrefilteredScatteringPass::SetStoragePrecision(int bits)
   }
 }
 
-void vtkPrefilteredScatteringPass::SetShadowMapSize(int columns, int rows)
-{
-  this->SetParameter("ShadowMapSize[0]", columns, 0, 8192, this->ShadowMapSize[0]);
-  this->SetParameter("ShadowMapSize[1]", rows, 0, 8192, this->ShadowMapSize[1]);
-}
-
 void vtkPrefilteredScatteringPass::SetNumberOfRegions(int regions)
 {
   this->SetParameter("NumberOfRegions", regions, 1, 3, this->NumberOfRegions);
@@ -98,22 +92,6 @@ pss::Reconstruction vtkPrefilteredScatteringPass::ReconstructionFor(bool paralle
   return how;
 }
 
-void vtkPrefilteredScatteringPass::SetEpipoleDiscRadius(double degrees)
-{
-  this->SetParameter("EpipoleDiscRadius", degrees, 0.0, 20.0, this->EpipoleDiscRadius);
-}
-
-void vtkPrefilteredScatteringPass::SetEpipoleDiscSteps(int steps)
-{
-  this->SetParameter("EpipoleDiscSteps", steps, 8, 1024, this->EpipoleDiscSteps);
-}
-
-void vtkPrefilteredScatteringPass::SetRectification(int mode)
-{
-  this->SetParameter("Rectification", mode, int(RECTIFICATION_AUTO),
-    int(RECTIFICATION_REPROJECTION), this->Rectification);
-}
-
 void vtkPrefilteredScatteringPass::ApplyPreset(int preset)
 {
   if (preset != PRESET_FAST && preset != PRESET_BALANCED && preset != PRESET_ACCURATE)
@@ -128,9 +106,9 @@ void vtkPrefilteredScatteringPass::ApplyPreset(int preset)
   this->SetMaximumPieces(8);
   this->SetNumberOfRegions(1);
   // The adaptive mode's levels are the presets (AdaptiveQuality.h).
-  const FrameQuality q = LevelQuality(preset);
+  const MapQuality q = LevelQuality(preset);
   this->SetNumberOfCoefficients(q.Coefficients);
-  this->SetStoragePrecision(q.StoragePrecision);
+  this->SetStoragePrecision(pss::QualityLevelSettings(pss::QualityLevel(preset)).StoragePrecision);
   this->SetShadowMapSize(q.Columns, q.Rows);
   this->SetRectification(q.Rectification);
   this->SetQualityModeToFixed();
@@ -156,52 +134,26 @@ const vtkPrefilteredScatteringPass::LightStages* vtkPrefilteredScatteringPass::F
   return static_cast<const LightStages*>(this->GetMethodStateOf(0));
 }
 
-std::string vtkPrefilteredScatteringPass::RayMarchedBecause(const FrameInput& frame) const
+vtkRectifiedScatteringPass::MapQuality vtkPrefilteredScatteringPass::LevelQuality(int level)
 {
-  // The rectification around a light's position assumes rays from one eye (Sec. 6.2): the
-  // reference renders a parallel camera's view of these lights, at its cost.
-  return frame.Light.IsPositional() && frame.Camera.Parallel
-    ? "the prefiltered method handles positional (spot and point) lights for perspective "
-      "cameras only"
-    : "";
+  const pss::QualitySettings s = pss::QualityLevelSettings(pss::QualityLevel(level));
+  return { s.Coefficients, s.Columns, s.Rows,
+    s.Reprojection ? RECTIFICATION_REPROJECTION : RECTIFICATION_AUTO };
 }
 
-bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
+vtkRectifiedScatteringPass::MapQuality vtkPrefilteredScatteringPass::GetMapQuality()
 {
-  // A light the method cannot scatter is ray-marched, as vtkRayMarchedScatteringPass does at
-  // its defaults: a method switch of this light's stages.
-  const pss::gl::Capabilities gl = pss::gl::QueryCapabilities();
-  const std::string because = gl.HasComputeShaders() ? this->RayMarchedBecause(frame) : "";
-  this->L().RayMarched = !gl.HasComputeShaders() || !because.empty();
-  if (this->L().RayMarched)
-  {
-    if (!gl.HasComputeShaders())
-    {
-      this->WarnOnce("OpenGL " + gl.VersionString() +
-          " has no compute shaders (4.3 and later have them), which the prefilter needs: "
-          "ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
-        "no compute");
-    }
-    else
-    {
-      this->WarnOnce(because + ": ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
-        "ray marched light");
-    }
-    return this->PrepareRayMarch(frame, StandInRayMarch());
-  }
-  // Stages 1 and 2 depend on what the frame key holds only: when it did not change, the
-  // filtered-basis textures (and the rectification they were made with) are still right.
-  if (!this->L().PrefilterKey.empty() && frame.Key == this->L().PrefilterKey)
-  {
-    return true;
-  }
+  return this->QualityMode == QUALITY_ADAPTIVE
+    ? LevelQuality(this->L().AdaptiveLevel)
+    : MapQuality{ this->NumberOfCoefficients, this->ShadowMapSize[0], this->ShadowMapSize[1],
+        this->Rectification };
+}
+
+bool vtkPrefilteredScatteringPass::RefineMapQuality(
+  const FrameInput& frame, MapQuality& quality, std::vector<float>& rowRays)
+{
+  LightStages& light = this->L();
   const bool adaptive = this->QualityMode == QUALITY_ADAPTIVE;
-  FrameQuality quality = adaptive ? this->LevelQuality(this->L().AdaptiveLevel) : this->FixedQuality();
-  std::vector<float> rowRays;
-  if (!this->RenderRectifiedMap(frame, quality, rowRays))
-  {
-    return false;
-  }
   if (adaptive)
   {
     // The adaptive mode (AdaptiveQuality.h): the level for what this map contains. Another
@@ -210,58 +162,42 @@ bool vtkPrefilteredScatteringPass::PrepareScattering(const vtkRenderState*, cons
     this->BeginStage("adaptive");
     const pss::SceneComplexity scene = this->MeasureScene(frame, rowRays);
     this->EndStage();
-    this->L().ShadowEdges = scene.ShadowEdges;
-    const pss::QualityLevel level =
-      pss::ChooseQualityLevel(scene, pss::QualityLevel(this->L().AdaptiveLevel));
-    if (int(level) != this->L().AdaptiveLevel)
+    light.ShadowEdges = scene.ShadowEdges;
+    const pss::QualityLevel level = pss::ChooseQualityLevel(scene, pss::QualityLevel(light.AdaptiveLevel));
+    if (int(level) != light.AdaptiveLevel)
     {
-      this->L().AdaptiveLevel = int(level);
-      quality = this->LevelQuality(this->L().AdaptiveLevel);
+      light.AdaptiveLevel = int(level);
+      quality = LevelQuality(light.AdaptiveLevel);
       if (!this->RenderRectifiedMap(frame, quality, rowRays))
       {
         return false;
       }
     }
   }
-  this->L().Coefficients = quality.Coefficients;
-  this->L().StoragePrecision = quality.StoragePrecision;
-  return this->FinishPrefilter(frame, rowRays);
-}
-
-vtkPrefilteredScatteringPass::FrameQuality vtkPrefilteredScatteringPass::FixedQuality() const
-{
-  return { this->NumberOfCoefficients, this->StoragePrecision, this->ShadowMapSize[0],
-    this->ShadowMapSize[1], this->Rectification };
-}
-
-vtkPrefilteredScatteringPass::FrameQuality vtkPrefilteredScatteringPass::LevelQuality(int level)
-{
-  const pss::QualitySettings s = pss::QualityLevelSettings(pss::QualityLevel(level));
-  return { s.Coefficients, s.StoragePrecision, s.Columns, s.Rows,
-    s.Reprojection ? RECTIFICATION_REPROJECTION : RECTIFICATION_AUTO };
+  light.Coefficients = quality.Coefficients;
+  light.StoragePrecision = adaptive
+    ? pss::QualityLevelSettings(pss::QualityLevel(light.AdaptiveLevel)).StoragePrecision
+    : this->StoragePrecision;
+  return true;
 }
 
 long long vtkPrefilteredScatteringPass::LightStages::Bytes() const
 {
-  return this->FilteredBasis.Bytes() +
-    (this->RectifiedShadowMap ? 4LL * this->ShadowMapSize[0] * this->ShadowMapSize[1] : 0LL);
+  return RectifiedStages::Bytes() + this->FilteredBasis.Bytes();
 }
 
 void vtkPrefilteredScatteringPass::LightStages::Release(bool contextCurrent)
 {
-  this->RectifiedShadowMap = nullptr; // these two free themselves through their resource callbacks
-  this->RowFormsTexture = nullptr;
-  for (pss::gl::ComputeProgram* program : { &this->RectifyProgram, &this->RectifyPositionalProgram,
-         &this->PrefilterProgram, &this->MeasureEdgesProgram })
+  for (pss::gl::ComputeProgram* program : { &this->PrefilterProgram, &this->MeasureEdgesProgram })
   {
     contextCurrent ? program->Release() : program->Abandon();
   }
-  for (pss::gl::StorageBuffer* buffer : { &this->RowRays, &this->RowLines, &this->RowEdges })
+  for (pss::gl::StorageBuffer* buffer : { &this->RowLines, &this->RowEdges })
   {
     contextCurrent ? buffer->Release() : buffer->Abandon();
   }
   contextCurrent ? this->FilteredBasis.Release() : this->FilteredBasis.Abandon();
-  this->PrefilterKey.clear();
+  RectifiedStages::Release(contextCurrent);
 }
 
 int vtkPrefilteredScatteringPass::GetLastFrameQualityLevel() const
@@ -282,62 +218,6 @@ double vtkPrefilteredScatteringPass::GetLastFrameShadowEdges() const
   return light ? light->ShadowEdges : 0.0;
 }
 
-bool vtkPrefilteredScatteringPass::GetLastFrameLinear() const
-{
-  const LightStages* light = this->FirstLight();
-  return light && light->Linear;
-}
-
-bool vtkPrefilteredScatteringPass::GetLastFrameParallel() const
-{
-  const LightStages* light = this->FirstLight();
-  return light && light->Parallel;
-}
-
-bool vtkPrefilteredScatteringPass::GetLastFrameEpipoleDisc() const
-{
-  const LightStages* light = this->FirstLight();
-  return light && light->EpipoleDisc;
-}
-
-bool vtkPrefilteredScatteringPass::GetLastFramePositional() const
-{
-  const LightStages* light = this->FirstLight();
-  return light && light->Positional;
-}
-
-bool vtkPrefilteredScatteringPass::GetLastFrameRayMarched() const
-{
-  const LightStages* light = this->FirstLight();
-  return light && light->RayMarched;
-}
-
-int* vtkPrefilteredScatteringPass::GetLastShadowMapSize()
-{
-  static int none[2] = { 0, 0 };
-  const LightStages* light = this->FirstLight();
-  return light ? const_cast<int*>(light->ShadowMapSize) : none;
-}
-
-int vtkPrefilteredScatteringPass::GetPrefilterCount() const
-{
-  const LightStages* light = this->FirstLight();
-  return light ? light->PrefilterCount : 0;
-}
-
-const pss::Rectification* vtkPrefilteredScatteringPass::GetLastRectification() const
-{
-  const LightStages* light = this->FirstLight();
-  return light ? light->Rectification.get() : nullptr;
-}
-
-const std::vector<double>& vtkPrefilteredScatteringPass::GetRowTexelDistanceForms() const
-{
-  static const std::vector<double> none;
-  const LightStages* light = this->FirstLight();
-  return light ? light->RowForms : none;
-}
-
 void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -350,28 +230,10 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << "\n";
   os << indent << "NumberOfCoefficients: " << this->NumberOfCoefficients << "\n";
-  os << indent << "ShadowMapSize: " << this->ShadowMapSize[0] << " x " << this->ShadowMapSize[1]
-     << (this->ShadowMapSize[0] <= 0 || this->ShadowMapSize[1] <= 0 ? " (0: from the screen)" : "")
-     << "\n";
   os << indent << "StoragePrecision: " << this->StoragePrecision << " bit\n";
   os << indent << "NumberOfRegions: " << this->NumberOfRegions << "\n";
   os << indent << "RingingSuppression: " << (this->RingingSuppression ? "On" : "Off") << "\n";
-  os << indent << "Rectification: "
-     << (this->Rectification == RECTIFICATION_AUTO ? "Auto"
-                                                     : this->Rectification == RECTIFICATION_LINEAR ? "Linear"
-                                                                                                  : "Reprojection")
-     << (this->GetLastFrameParallel() ? " (last frame: parallel camera)"
-          : this->GetLastFrameLinear() ? " (last frame: linear)"
-                                  : " (last frame: reprojection)")
-     << "\n";
   os << indent << "DepthOffset: " << this->DepthOffset << " / M\n";
   os << indent << "LanczosSigma: " << (this->LanczosSigma ? "On" : "Off") << "\n";
   os << indent << "MaximumPieces: " << this->MaximumPieces << "\n";
-  os << indent << "EpipoleDiscRadius: " << this->EpipoleDiscRadius << " deg ("
-     << this->EpipoleDiscSteps << " steps; last frame: "
-     << (this->GetLastFrameEpipoleDisc() ? "on screen" : "not used") << ")\n";
-  os << indent << "LastFrameRayMarched: " << (this->GetLastFrameRayMarched() ? "yes" : "no")
-     << "\n";
-  os << indent << "LastShadowMapSize: " << this->GetLastShadowMapSize()[0] << " x "
-     << this->GetLastShadowMapSize()[1] << "\n";
 }

@@ -694,16 +694,17 @@ int main(int argc, char* argv[])
     // The passes: capture (float) -> scattering -> the scene.
     const std::string method = get("--method", "prefiltered");
     vtkSmartPointer<vtkScatteringPass> scattering;
-    // The min-max march runs over the prefiltered method's rectified map: the map's flags
-    // apply to both.
+    // The min-max march runs over the same rectified map as the prefiltered method: the
+    // map's flags apply to both.
     const bool isMinMax = method == "minmax";
-    vtkSmartPointer<vtkPrefilteredScatteringPass> prefiltered = isMinMax
-      ? vtkSmartPointer<vtkPrefilteredScatteringPass>(vtkSmartPointer<vtkMinMaxScatteringPass>::New())
-      : vtkSmartPointer<vtkPrefilteredScatteringPass>::New();
+    vtkNew<vtkPrefilteredScatteringPass> prefiltered;
+    vtkNew<vtkMinMaxScatteringPass> minmax;
+    vtkRectifiedScatteringPass* rectified =
+      isMinMax ? static_cast<vtkRectifiedScatteringPass*>(minmax) : prefiltered.GetPointer();
     vtkNew<vtkRayMarchedScatteringPass> raymarched;
     if (method == "prefiltered" || isMinMax)
     {
-      scattering = prefiltered.GetPointer();
+      scattering = rectified;
     }
     else if (method == "raymarch")
     {
@@ -787,7 +788,7 @@ int main(int argc, char* argv[])
     }
     if (isMinMax)
     {
-      vtkMinMaxScatteringPass::SafeDownCast(prefiltered)->SetHierarchyStepsImage(has("--hierarchy-steps"));
+      minmax->SetHierarchyStepsImage(has("--hierarchy-steps"));
     }
     for (const char* f : { "--steps", "--no-shadows" })
     {
@@ -853,21 +854,21 @@ int main(int argc, char* argv[])
         [&] { return prefiltered->GetDepthOffset(); });
     if (has("--epipole-disc"))
       setChecked("--epipole-disc", number("--epipole-disc"),
-        [&](double v) { prefiltered->SetEpipoleDiscRadius(v); },
-        [&] { return prefiltered->GetEpipoleDiscRadius(); });
+        [&](double v) { rectified->SetEpipoleDiscRadius(v); },
+        [&] { return rectified->GetEpipoleDiscRadius(); });
     if (has("--epipole-steps"))
       setChecked("--epipole-steps", Integer("--epipole-steps", flags["--epipole-steps"]),
-        [&](double v) { prefiltered->SetEpipoleDiscSteps(int(v)); },
-        [&] { return double(prefiltered->GetEpipoleDiscSteps()); });
+        [&](double v) { rectified->SetEpipoleDiscSteps(int(v)); },
+        [&] { return double(rectified->GetEpipoleDiscSteps()); });
     if (has("--rectification"))
     {
       const std::string mode = flags["--rectification"];
       if (mode == "auto")
-        prefiltered->SetRectificationToAuto();
+        rectified->SetRectificationToAuto();
       else if (mode == "linear")
-        prefiltered->SetRectificationToLinear();
+        rectified->SetRectificationToLinear();
       else if (mode == "reprojection")
-        prefiltered->SetRectificationToReprojection();
+        rectified->SetRectificationToReprojection();
       else
         throw BadFlag("--rectification " + mode + ": expected auto, linear or reprojection");
     }
@@ -906,7 +907,7 @@ int main(int argc, char* argv[])
         throw BadFlag("--shadow-map " + flags["--shadow-map"] +
           ": expected WxH, integers in [0, 8192] (0: the pass's default)");
       }
-      prefiltered->SetShadowMapSize(int(m[0]), int(m[1]));
+      rectified->SetShadowMapSize(int(m[0]), int(m[1]));
       raymarched->SetShadowMapSize(int(m[0]), int(m[1]));
     }
     const int frames = has("--frames") ? Integer("--frames", flags["--frames"]) : 1;
@@ -984,7 +985,7 @@ int main(int argc, char* argv[])
     {
       window->MakeCurrent();
       pss::RectifiedShadowMap map;
-      if (!prefiltered->GetLastFrameScattered() || !prefiltered->ReadRectifiedShadowMap(map))
+      if (!rectified->GetLastFrameScattered() || !rectified->ReadRectifiedShadowMap(map))
       {
         std::fprintf(stderr, "pss-render: no rectified shadow map to write\n");
         return 1;
@@ -1032,10 +1033,10 @@ int main(int argc, char* argv[])
     }
     const std::string name = isMinMax ? "minmax" : "prefiltered";
     const std::string methodName = method == "raymarch" ? method
-      : prefiltered->GetLastFrameRayMarched()       ? name + ", ray marched (see the warnings)"
-      : prefiltered->GetLastFrameParallel()         ? name + ", parallel camera"
-      : prefiltered->GetLastFrameLinear()           ? name + ", linear rectification"
-      : prefiltered->GetLastFrameEpipoleDisc()      ? name + ", reprojection, epipole disc"
+      : rectified->GetLastFrameRayMarched()       ? name + ", ray marched (see the warnings)"
+      : rectified->GetLastFrameParallel()         ? name + ", parallel camera"
+      : rectified->GetLastFrameLinear()           ? name + ", linear rectification"
+      : rectified->GetLastFrameEpipoleDisc()      ? name + ", reprojection, epipole disc"
                                                     : name + ", reprojection";
     std::string qualityName;
     if (isPrefiltered && prefiltered->GetLastFrameQualityLevel() >= 0)

@@ -1,10 +1,10 @@
-// Stage 1 of the prefiltered method (Sec. 3.2, 6.1, 6.2): the rectification chosen for the
+// Stage 1 of the methods over the rectified shadow map (Sec. 3.2, 6.1, 6.2): the rectification chosen for the
 // frame, each row's reference ray, and the rectified shadow map, rendered through the linear
 // or parallel matrix or resampled from the light's standard map or cube faces.
-#include "vtkPrefilteredScatteringPass.h"
+#include "vtkRectifiedScatteringPass.h"
 
 #include "vtkLightDepthMap.h"
-#include "vtkPrefilteredLightStages.h"
+#include "vtkRectifiedStages.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringLightPattern.h"
@@ -34,14 +34,14 @@
 #include <algorithm>
 #include <cmath>
 
-bool vtkPrefilteredScatteringPass::RenderRectifiedMap(
-  const FrameInput& frame, const FrameQuality& quality, std::vector<float>& rowRays)
+bool vtkRectifiedScatteringPass::RenderRectifiedMap(
+  const FrameInput& frame, const MapQuality& quality, std::vector<float>& rowRays)
 {
   if (frame.Light.IsPositional())
   {
     return this->RenderPositionalMap(frame, quality, rowRays);
   }
-  this->L().Positional = false;
+  this->MapState().Positional = false;
   // A light pattern: Auto takes the reprojection. The linear map's first column holds the
   // whole stretch from the eye to its near plane (fitted to the scene), where the pattern
   // varies; TestLightPatterns' directional light measured relative RMSE 0.081 against the core
@@ -84,15 +84,15 @@ bool vtkPrefilteredScatteringPass::RenderRectifiedMap(
   }
   columns = this->ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
   rows = this->ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);
-  this->L().ShadowMapSize[0] = columns;
-  this->L().ShadowMapSize[1] = rows;
+  this->MapState().ShadowMapSize[0] = columns;
+  this->MapState().ShadowMapSize[1] = rows;
 
   rowRays = this->MakeRowForms(rect, columns, rows);
-  this->L().Linear = choice.Linear;
-  this->L().Parallel = frame.Camera.Parallel;
-  this->L().Rectification = std::move(choice.Chosen);
+  this->MapState().Linear = choice.Linear;
+  this->MapState().Parallel = frame.Camera.Parallel;
+  this->MapState().Rectification = std::move(choice.Chosen);
 
-  if (const glm::dmat4* matrix = this->L().Rectification->RenderMatrix())
+  if (const glm::dmat4* matrix = this->MapState().Rectification->RenderMatrix())
   {
     // Stage 1 (Sec. 6.1): the shadow map is born rectified (the linear matrix, or the parallel
     // camera's affine one); no resampling stage.
@@ -120,8 +120,8 @@ bool vtkPrefilteredScatteringPass::RenderRectifiedMap(
   return true;
 }
 
-bool vtkPrefilteredScatteringPass::RenderPositionalMap(
-  const FrameInput& frame, const FrameQuality& quality, std::vector<float>& rowRays)
+bool vtkRectifiedScatteringPass::RenderPositionalMap(
+  const FrameInput& frame, const MapQuality& quality, std::vector<float>& rowRays)
 {
   // Sec. 6.2: the rectification around the light's position (PositionalRectification), the
   // light's cube-face shadow maps resampled into it, then the prefilter as for any light.
@@ -138,13 +138,13 @@ bool vtkPrefilteredScatteringPass::RenderPositionalMap(
   rows = rows > 0 ? rows : std::min(rect->SliceCount(frame.Width, frame.Height), 1024);
   columns = this->ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
   rows = this->ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);
-  this->L().ShadowMapSize[0] = columns;
-  this->L().ShadowMapSize[1] = rows;
+  this->MapState().ShadowMapSize[0] = columns;
+  this->MapState().ShadowMapSize[1] = rows;
   rowRays = this->MakeRowForms(*rect, columns, rows);
-  this->L().Linear = false;
-  this->L().Parallel = false;
-  this->L().Positional = true;
-  this->L().Rectification = std::move(rect);
+  this->MapState().Linear = false;
+  this->MapState().Parallel = false;
+  this->MapState().Positional = true;
+  this->MapState().Rectification = std::move(rect);
 
   this->BeginStage("shadow map");
   this->RenderShadowFaces(frame, std::clamp(2 * std::max(columns, rows), 512, 2048));
@@ -159,13 +159,13 @@ bool vtkPrefilteredScatteringPass::RenderPositionalMap(
   return true;
 }
 
-std::vector<float> vtkPrefilteredScatteringPass::MakeRowForms(
+std::vector<float> vtkRectifiedScatteringPass::MakeRowForms(
   const pss::Rectification& rect, int columns, int rows)
 {
   // Sec. 4.1: one reference ray per slice, the bisectrix of its limit rays; its texel
   // distances (uniform steps Delta_opt, the linear map's harmonic ones, the law of sines
   // around a positional light) weight the row.
-  this->L().RowForms.resize(size_t(4) * rows);
+  this->MapState().RowForms.resize(size_t(4) * rows);
   std::vector<float> rowRays(size_t(4) * rows);
   for (int row = 0; row < rows; ++row)
   {
@@ -173,19 +173,19 @@ std::vector<float> vtkPrefilteredScatteringPass::MakeRowForms(
     for (int k = 0; k < 4; ++k)
     {
       const double value = std::isfinite(form[k]) ? std::clamp(form[k], -1e30, 1e30) : 1e30;
-      this->L().RowForms[4 * row + k] = value;
+      this->MapState().RowForms[4 * row + k] = value;
       rowRays[4 * row + k] = float(value);
     }
   }
-  this->L().RowRays.Upload(rowRays); // read by the measurement and the prefilter
+  this->MapState().RowRays.Upload(rowRays); // read by the measurement and the prefilter
   return rowRays;
 }
 
-bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame)
+bool vtkRectifiedScatteringPass::Rectify(const FrameInput& frame)
 {
   vtkOpenGLRenderWindow* window = this->GetContext();
-  const int columns = this->L().ShadowMapSize[0], rows = this->L().ShadowMapSize[1];
-  LightStages& gl = this->L();
+  const int columns = this->MapState().ShadowMapSize[0], rows = this->MapState().ShadowMapSize[1];
+  RectifiedStages& gl = this->MapState();
   this->AllocateRectifiedShadowMap(columns, rows);
 
   std::string log;
@@ -196,7 +196,7 @@ bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame)
     vtkErrorMacro("could not build the rectification compute shader:\n" << log);
     return false;
   }
-  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->L().Rectification);
+  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->MapState().Rectification);
   const pss::ReprojectionBounds& b = rect.Bounds();
   pss::gl::ComputeProgram& p = gl.RectifyProgram;
   p.Use(window);
@@ -228,11 +228,11 @@ bool vtkPrefilteredScatteringPass::Rectify(const FrameInput& frame)
   return true;
 }
 
-bool vtkPrefilteredScatteringPass::RectifyPositional(const FrameInput& frame)
+bool vtkRectifiedScatteringPass::RectifyPositional(const FrameInput& frame)
 {
   vtkOpenGLRenderWindow* window = this->GetContext();
-  const int columns = this->L().ShadowMapSize[0], rows = this->L().ShadowMapSize[1];
-  LightStages& gl = this->L();
+  const int columns = this->MapState().ShadowMapSize[0], rows = this->MapState().ShadowMapSize[1];
+  RectifiedStages& gl = this->MapState();
   this->AllocateRectifiedShadowMap(columns, rows);
   std::string log;
   const std::string source = std::string("#version 430\n") + pssScatteringCommon + pssShadowFaces +
@@ -242,7 +242,7 @@ bool vtkPrefilteredScatteringPass::RectifyPositional(const FrameInput& frame)
     vtkErrorMacro("could not build the positional rectification compute shader:\n" << log);
     return false;
   }
-  const auto& rect = static_cast<const pss::PositionalRectification&>(*this->L().Rectification);
+  const auto& rect = static_cast<const pss::PositionalRectification&>(*this->MapState().Rectification);
   const pss::ReprojectionBounds& b = rect.Bounds();
   const PositionalLightUniforms u = MakePositionalLightUniforms(frame);
   pss::gl::ComputeProgram& p = gl.RectifyPositionalProgram;
@@ -278,9 +278,9 @@ bool vtkPrefilteredScatteringPass::RectifyPositional(const FrameInput& frame)
   return true;
 }
 
-void vtkPrefilteredScatteringPass::AllocateRectifiedShadowMap(int columns, int rows)
+void vtkRectifiedScatteringPass::AllocateRectifiedShadowMap(int columns, int rows)
 {
-  LightStages& gl = this->L();
+  RectifiedStages& gl = this->MapState();
   if (!gl.RectifiedShadowMap)
   {
     gl.RectifiedShadowMap = vtkSmartPointer<vtkTextureObject>::New();
@@ -293,23 +293,23 @@ void vtkPrefilteredScatteringPass::AllocateRectifiedShadowMap(int columns, int r
   gl.RectifiedShadowMap->Resize(columns, rows);
 }
 
-vtkTextureObject* vtkPrefilteredScatteringPass::GetRectifiedShadowMap()
+vtkTextureObject* vtkRectifiedScatteringPass::GetRectifiedShadowMap()
 {
-  return this->L().RenderedDirectly() ? this->GetLightDepthMap()->GetDepthTexture()
-                               : this->L().RectifiedShadowMap.GetPointer();
+  return this->MapState().RenderedDirectly() ? this->GetLightDepthMap()->GetDepthTexture()
+                               : this->MapState().RectifiedShadowMap.GetPointer();
 }
 
-bool vtkPrefilteredScatteringPass::ReadRectifiedShadowMap(pss::RectifiedShadowMap& out)
+bool vtkRectifiedScatteringPass::ReadRectifiedShadowMap(pss::RectifiedShadowMap& out)
 {
-  if (!this->GetRectifiedShadowMap() || this->L().ShadowMapSize[0] <= 0)
+  if (!this->GetRectifiedShadowMap() || this->MapState().ShadowMapSize[0] <= 0)
   {
     vtkErrorMacro("no rectified shadow map: render a frame with scattering first");
     return false;
   }
-  out = pss::RectifiedShadowMap(this->L().ShadowMapSize[0], this->L().ShadowMapSize[1]);
+  out = pss::RectifiedShadowMap(this->MapState().ShadowMapSize[0], this->MapState().ShadowMapSize[1]);
   glBindTexture(GL_TEXTURE_2D, this->GetRectifiedShadowMap()->GetHandle());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glGetTexImage(GL_TEXTURE_2D, 0, this->L().RenderedDirectly() ? GL_DEPTH_COMPONENT : GL_RED, GL_FLOAT,
+  glGetTexImage(GL_TEXTURE_2D, 0, this->MapState().RenderedDirectly() ? GL_DEPTH_COMPONENT : GL_RED, GL_FLOAT,
     out.Depth.data());
   glBindTexture(GL_TEXTURE_2D, 0);
   return true;

@@ -1,0 +1,253 @@
+#include "vtkRectifiedScatteringPass.h"
+
+#include "vtkRectifiedStages.h"
+#include "vtkScatteringFrameInput.h"
+#include "vtkScatteringGL.h"
+
+#include "vtkObjectFactory.h"
+
+vtkRectifiedScatteringPass::vtkRectifiedScatteringPass() = default;
+
+vtkRectifiedScatteringPass::~vtkRectifiedScatteringPass() = default;
+
+void vtkRectifiedScatteringPass::SetShadowMapSize(int columns, int rows)
+{
+  this->SetParameter("ShadowMapSize[0]", columns, 0, 8192, this->ShadowMapSize[0]);
+  this->SetParameter("ShadowMapSize[1]", rows, 0, 8192, this->ShadowMapSize[1]);
+}
+
+void vtkRectifiedScatteringPass::SetEpipoleDiscRadius(double degrees)
+{
+  this->SetParameter("EpipoleDiscRadius", degrees, 0.0, 20.0, this->EpipoleDiscRadius);
+}
+
+void vtkRectifiedScatteringPass::SetEpipoleDiscSteps(int steps)
+{
+  this->SetParameter("EpipoleDiscSteps", steps, 8, 1024, this->EpipoleDiscSteps);
+}
+
+void vtkRectifiedScatteringPass::SetRectification(int mode)
+{
+  this->SetParameter("Rectification", mode, int(RECTIFICATION_AUTO),
+    int(RECTIFICATION_REPROJECTION), this->Rectification);
+}
+
+std::string vtkRectifiedScatteringPass::RayMarchedBecause(const FrameInput& frame) const
+{
+  // The rectification around a light's position assumes rays from one eye (Sec. 6.2): the
+  // reference renders a parallel camera's view of these lights, at its cost.
+  return frame.Light.IsPositional() && frame.Camera.Parallel
+    ? std::string(this->GetClassName()) + " handles positional (spot and point) lights for "
+      "perspective cameras only"
+    : "";
+}
+
+std::unique_ptr<vtkScatteringPass::MethodState> vtkRectifiedScatteringPass::NewMethodState() const
+{
+  return std::make_unique<RectifiedStages>();
+}
+
+vtkRectifiedScatteringPass::RectifiedStages& vtkRectifiedScatteringPass::MapState()
+{
+  return static_cast<RectifiedStages&>(*this->GetMethodState());
+}
+
+const vtkRectifiedScatteringPass::RectifiedStages* vtkRectifiedScatteringPass::FirstMapState() const
+{
+  return static_cast<const RectifiedStages*>(this->GetMethodStateOf(0));
+}
+
+vtkRectifiedScatteringPass::MapQuality vtkRectifiedScatteringPass::GetMapQuality()
+{
+  return { 16, this->ShadowMapSize[0], this->ShadowMapSize[1], this->Rectification };
+}
+
+bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
+{
+  // A light the method cannot scatter is ray-marched, as vtkRayMarchedScatteringPass does at
+  // its defaults: a method switch of this light's stages.
+  RectifiedStages& light = this->MapState();
+  const pss::gl::Capabilities gl = pss::gl::QueryCapabilities();
+  const std::string because = gl.HasComputeShaders() ? this->RayMarchedBecause(frame) : "";
+  light.RayMarched = !gl.HasComputeShaders() || !because.empty();
+  if (light.RayMarched)
+  {
+    if (!gl.HasComputeShaders())
+    {
+      this->WarnOnce("OpenGL " + gl.VersionString() +
+          " has no compute shaders (4.3 and later have them), which the prefilter needs: "
+          "ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
+        "no compute");
+    }
+    else
+    {
+      this->WarnOnce(because + ": ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
+        "ray marched light");
+    }
+    return this->PrepareRayMarch(frame, RayMarchSettings());
+  }
+  // Stages 1 and 2 depend on what the frame key holds only: when it did not change, their
+  // textures (and the rectification they were made with) are still right.
+  if (!light.PrefilterKey.empty() && frame.Key == light.PrefilterKey)
+  {
+    return true;
+  }
+  MapQuality quality = this->GetMapQuality();
+  std::vector<float> rowRays;
+  return this->RenderRectifiedMap(frame, quality, rowRays) &&
+    this->RefineMapQuality(frame, quality, rowRays) && this->FinishRows(frame, rowRays);
+}
+
+bool vtkRectifiedScatteringPass::FinishRows(const FrameInput& frame, const std::vector<float>& rowRays)
+{
+  // The composite reads each row's reference form: its pieces (pssFractionInPieces, and
+  // around a positional light pssPrefixSums).
+  RectifiedStages& light = this->MapState();
+  if (!light.RowFormsTexture)
+  {
+    light.RowFormsTexture = vtkSmartPointer<vtkTextureObject>::New();
+    light.RowFormsTexture->SetContext(this->GetContext());
+  }
+  light.RowFormsTexture->Create2DFromRaw(light.ShadowMapSize[1], 1, 4, VTK_FLOAT,
+    const_cast<float*>(rowRays.data()));
+  this->BeginStage(this->RowStageName());
+  const bool processed = this->ProcessRows(frame);
+  this->EndStage();
+  if (!processed)
+  {
+    return false;
+  }
+  light.PrefilterKey = frame.Key;
+  ++light.PrefilterCount;
+  return true;
+}
+
+std::string vtkRectifiedScatteringPass::GetCompositeDefines()
+{
+  return this->MapState().RayMarched ? std::string() : this->GetRowCompositeDefines();
+}
+
+std::string vtkRectifiedScatteringPass::GetScatteredFractionSource()
+{
+  return this->MapState().RayMarched ? GetRayMarchSource() : this->GetRowCompositeSource();
+}
+
+void vtkRectifiedScatteringPass::SetScatteredFractionUniforms(
+  vtkShaderProgram* program, const FrameInput& frame)
+{
+  if (this->MapState().RayMarched)
+  {
+    this->SetRayMarchUniforms(program, frame, RayMarchSettings());
+  }
+  else
+  {
+    this->SetRowCompositeUniforms(program, frame);
+  }
+}
+
+void vtkRectifiedScatteringPass::FinishComposite()
+{
+  if (this->MapState().RayMarched)
+  {
+    this->FinishRayMarch();
+  }
+  else
+  {
+    this->FinishRowComposite();
+  }
+}
+
+long long vtkRectifiedScatteringPass::RectifiedStages::Bytes() const
+{
+  return this->RectifiedShadowMap ? 4LL * this->ShadowMapSize[0] * this->ShadowMapSize[1] : 0LL;
+}
+
+void vtkRectifiedScatteringPass::RectifiedStages::Release(bool contextCurrent)
+{
+  this->RectifiedShadowMap = nullptr; // these two free themselves through their resource callbacks
+  this->RowFormsTexture = nullptr;
+  for (pss::gl::ComputeProgram* program : { &this->RectifyProgram, &this->RectifyPositionalProgram })
+  {
+    contextCurrent ? program->Release() : program->Abandon();
+  }
+  contextCurrent ? this->RowRays.Release() : this->RowRays.Abandon();
+  this->PrefilterKey.clear();
+}
+
+bool vtkRectifiedScatteringPass::GetLastFrameLinear() const
+{
+  const RectifiedStages* light = this->FirstMapState();
+  return light && light->Linear;
+}
+
+bool vtkRectifiedScatteringPass::GetLastFrameParallel() const
+{
+  const RectifiedStages* light = this->FirstMapState();
+  return light && light->Parallel;
+}
+
+bool vtkRectifiedScatteringPass::GetLastFrameEpipoleDisc() const
+{
+  const RectifiedStages* light = this->FirstMapState();
+  return light && light->EpipoleDisc;
+}
+
+bool vtkRectifiedScatteringPass::GetLastFramePositional() const
+{
+  const RectifiedStages* light = this->FirstMapState();
+  return light && light->Positional;
+}
+
+bool vtkRectifiedScatteringPass::GetLastFrameRayMarched() const
+{
+  const RectifiedStages* light = this->FirstMapState();
+  return light && light->RayMarched;
+}
+
+int* vtkRectifiedScatteringPass::GetLastShadowMapSize()
+{
+  static int none[2] = { 0, 0 };
+  const RectifiedStages* light = this->FirstMapState();
+  return light ? const_cast<int*>(light->ShadowMapSize) : none;
+}
+
+int vtkRectifiedScatteringPass::GetPrefilterCount() const
+{
+  const RectifiedStages* light = this->FirstMapState();
+  return light ? light->PrefilterCount : 0;
+}
+
+const pss::Rectification* vtkRectifiedScatteringPass::GetLastRectification() const
+{
+  const RectifiedStages* light = this->FirstMapState();
+  return light ? light->Rectification.get() : nullptr;
+}
+
+const std::vector<double>& vtkRectifiedScatteringPass::GetRowTexelDistanceForms() const
+{
+  static const std::vector<double> none;
+  const RectifiedStages* light = this->FirstMapState();
+  return light ? light->RowForms : none;
+}
+
+void vtkRectifiedScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ShadowMapSize: " << this->ShadowMapSize[0] << " x " << this->ShadowMapSize[1]
+     << (this->ShadowMapSize[0] <= 0 || this->ShadowMapSize[1] <= 0 ? " (0: from the screen)" : "")
+     << "\n";
+  os << indent << "Rectification: "
+     << (this->Rectification == RECTIFICATION_AUTO ? "Auto"
+          : this->Rectification == RECTIFICATION_LINEAR ? "Linear"
+                                                        : "Reprojection")
+     << (this->GetLastFrameParallel() ? " (last frame: parallel camera)"
+          : this->GetLastFrameLinear() ? " (last frame: linear)"
+                                       : " (last frame: reprojection)")
+     << "\n";
+  os << indent << "EpipoleDiscRadius: " << this->EpipoleDiscRadius << " deg ("
+     << this->EpipoleDiscSteps << " steps; last frame: "
+     << (this->GetLastFrameEpipoleDisc() ? "on screen" : "not used") << ")\n";
+  os << indent << "LastFrameRayMarched: " << (this->GetLastFrameRayMarched() ? "yes" : "no") << "\n";
+  os << indent << "LastShadowMapSize: " << this->GetLastShadowMapSize()[0] << " x "
+     << this->GetLastShadowMapSize()[1] << "\n";
+}

@@ -1,0 +1,195 @@
+/**
+ * @class   vtkRectifiedScatteringPass
+ * @brief   Base of the methods over a rectified shadow map: its stage 1 and the composite's ray
+ *          in the map, shared by the prefiltered and the min-max methods.
+ *
+ * Stage 1 (Sec. 3.2, 6): the *rectified shadow map*, whose rows are epipolar slices and whose
+ * columns run along the view rays from the eye outwards. With the linear rectification
+ * (Sec. 6.1) or a parallel camera the shadow map is rendered directly through its matrix; with
+ * the reprojection a standard shadow map is resampled by a compute pass; a spot or point light
+ * (Sec. 6.2) is rectified around its position from its cube-face shadow maps. A subclass
+ * processes the map's rows (stage 2) and reads them in the composite. Stages 1 and 2 are
+ * skipped when light, geometry, camera and parameters are unchanged. A light the method cannot
+ * scatter (no compute shaders, a positional light in a parallel view, or what the subclass
+ * refuses) is ray-marched as vtkRayMarchedScatteringPass does at its defaults, with one warning.
+ *
+ * @sa vtkPrefilteredScatteringPass vtkMinMaxScatteringPass
+ */
+#ifndef vtkRectifiedScatteringPass_h
+#define vtkRectifiedScatteringPass_h
+
+#include "pssRenderingScatteringModule.h" // for export macro
+#include "vtkScatteringPass.h"
+
+#include <memory> // for std::unique_ptr
+#include <vector> // for the row forms
+
+#ifndef __VTK_WRAP__
+namespace pss
+{
+class Rectification;
+struct EpipolarFrame;
+struct RectifiedShadowMap;
+struct ReprojectionBounds;
+}
+#endif
+
+class PSSRENDERINGSCATTERING_EXPORT vtkRectifiedScatteringPass : public vtkScatteringPass
+{
+public:
+  vtkTypeMacro(vtkRectifiedScatteringPass, vtkScatteringPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Rectified shadow map size: columns along the view rays, rows (epipolar slices). 0 derives
+   * it from the screen (Sec. 5; pss::DefaultRectifiedColumns). Default (0, 0), range
+   * [0, 8192] each, at most the largest texture the OpenGL makes (with a warning).
+   */
+  void SetShadowMapSize(int columns, int rows);
+  void SetShadowMapSize(const int size[2]) { this->SetShadowMapSize(size[0], size[1]); }
+  vtkGetVector2Macro(ShadowMapSize, int);
+  ///@}
+
+  enum RectificationModes
+  {
+    RECTIFICATION_AUTO = 0,
+    RECTIFICATION_LINEAR = 1,
+    RECTIFICATION_REPROJECTION = 2
+  };
+
+  ///@{
+  /**
+   * Auto (the default) renders the map rectified through the linear matrix (Sec. 6.1) while
+   * every view ray stays clear of the light's axis, and resamples a standard map
+   * (reprojection, Sec. 3.2) otherwise (pss::SelectRectification); Linear, Reprojection force one.
+   */
+  virtual void SetRectification(int mode);
+  vtkGetMacro(Rectification, int);
+  void SetRectificationToAuto() { this->SetRectification(RECTIFICATION_AUTO); }
+  void SetRectificationToLinear() { this->SetRectification(RECTIFICATION_LINEAR); }
+  void SetRectificationToReprojection() { this->SetRectification(RECTIFICATION_REPROJECTION); }
+  ///@}
+
+  ///@{
+  /**
+   * Radius in degrees of the disc around the epipole and anti-epipole where the composite
+   * ray-marches the standard shadow map (the reprojection collapses there; EpipoleDisc.h).
+   * Compiled out where the light's axis is off screen. 0: off. Default 4, range [0, 20].
+   */
+  virtual void SetEpipoleDiscRadius(double degrees);
+  vtkGetMacro(EpipoleDiscRadius, double);
+  ///@}
+
+  ///@{
+  /// Ray-marching steps per view ray inside the epipole disc. Default 64, range [8, 1024].
+  virtual void SetEpipoleDiscSteps(int steps);
+  vtkGetMacro(EpipoleDiscSteps, int);
+  ///@}
+
+  // The last frame's results below are its first light's.
+  /// True if the last frame used the linear rectification.
+  bool GetLastFrameLinear() const;
+  /// True if the last frame's camera had parallel projection (pss::ParallelRectification).
+  bool GetLastFrameParallel() const;
+  /// True if the last frame's composite ray-marched the epipole disc.
+  bool GetLastFrameEpipoleDisc() const;
+  /// True if the last frame's light was positional (pss::PositionalRectification, Sec. 6.2).
+  bool GetLastFramePositional() const;
+  /// True if the last frame's light was ray-marched instead (see the class documentation).
+  bool GetLastFrameRayMarched() const;
+  /// Size of the rectified shadow map the last frame used (columns, rows).
+  int* GetLastShadowMapSize() VTK_SIZEHINT(2);
+  /// Times stages 1 and 2 ran (they are skipped when nothing changed).
+  int GetPrefilterCount() const;
+
+#ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * For tests, with the context current after a frame: the last frame's rectification, each
+   * row's reference-ray texel distances (pss::Rectification::TexelDistanceForm, 4 numbers per
+   * row), and the GPU's rectified shadow map read back.
+   */
+  const pss::Rectification* GetLastRectification() const;
+  const std::vector<double>& GetRowTexelDistanceForms() const;
+  bool ReadRectifiedShadowMap(pss::RectifiedShadowMap& out);
+  ///@}
+#endif
+
+protected:
+  vtkRectifiedScatteringPass();
+  ~vtkRectifiedScatteringPass() override;
+
+  /// Each light's stage 1 (vtkRectifiedStages.h); a subclass's state derives from it.
+  struct RectifiedStages;
+  std::unique_ptr<MethodState> NewMethodState() const override;
+  RectifiedStages& MapState();
+  const RectifiedStages* FirstMapState() const;
+
+  /// What stage 1 is rendered at: M (the columns double from M 32 on), the map's size
+  /// (0: from the screen) and the rectification mode.
+  struct MapQuality
+  {
+    int Coefficients;
+    int Columns;
+    int Rows;
+    int Rectification;
+  };
+  /// The quality of this frame's stage 1 (by default the pass's parameters at M 16).
+  virtual MapQuality GetMapQuality();
+  /// After stage 1, before stage 2: may change @p quality and render the map again (the
+  /// prefiltered method's adaptive mode); false to render without scattering.
+  virtual bool RefineMapQuality(const FrameInput&, MapQuality&, std::vector<float>&) { return true; }
+  /// Stage 2 on the map, and its stage's name.
+  virtual bool ProcessRows(const FrameInput& frame) = 0;
+  virtual const char* RowStageName() const = 0;
+  /// Why the method ray-marches this light instead (empty: it does not).
+  virtual std::string RayMarchedBecause(const FrameInput& frame) const;
+  ///@{
+  /// The composite's part that reads the processed rows (the ray march's where the light is
+  /// ray-marched): defines, source, uniforms, release.
+  virtual std::string GetRowCompositeDefines() = 0;
+  virtual std::string GetRowCompositeSource() = 0;
+  virtual void SetRowCompositeUniforms(vtkShaderProgram* program, const FrameInput& frame) = 0;
+  virtual void FinishRowComposite() {}
+  ///@}
+
+  /// Stage 1 at @p quality: the rectification, its row forms (@p rowRays) and the map.
+  bool RenderRectifiedMap(const FrameInput& frame, const MapQuality& quality, std::vector<float>& rowRays);
+  /// The rectified shadow map stage 2 reads (R32F, or the depth map rendered rectified).
+  vtkTextureObject* GetRectifiedShadowMap();
+  /// The composite's ray in the map (pssRectifiedRay.glsl, with the epipole disc where the
+  /// frame needs it) and its uniforms; FinishRectifiedRay releases its textures.
+  std::string GetRectifiedRaySource();
+  void SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame);
+  void FinishRectifiedRay();
+
+  int ShadowMapSize[2] = { 0, 0 };
+  int Rectification = RECTIFICATION_AUTO;
+  double EpipoleDiscRadius = 4.0;
+  int EpipoleDiscSteps = 64;
+
+private:
+  vtkRectifiedScatteringPass(const vtkRectifiedScatteringPass&) = delete;
+  void operator=(const vtkRectifiedScatteringPass&) = delete;
+
+  bool PrepareScattering(const vtkRenderState* s, const FrameInput& frame) final;
+  std::string GetCompositeDefines() final;
+  std::string GetScatteredFractionSource() final;
+  void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) final;
+  void FinishComposite() final;
+  bool SupportsPositionalLights() const final { return true; }
+
+  bool RenderPositionalMap(const FrameInput& frame, const MapQuality& quality, std::vector<float>& rowRays);
+  bool Rectify(const FrameInput& frame);
+  bool RectifyPositional(const FrameInput& frame);
+  void AllocateRectifiedShadowMap(int columns, int rows);
+  /// Each row's reference-ray texel distances, as stage 2's buffer (RowRays).
+  std::vector<float> MakeRowForms(const pss::Rectification& rect, int columns, int rows);
+  /// The row forms' texture, then stage 2.
+  bool FinishRows(const FrameInput& frame, const std::vector<float>& rowRays);
+  static void SetSliceUniforms(vtkShaderProgram* program, const pss::EpipolarFrame& frame,
+    const pss::ReprojectionBounds& bounds, double margin);
+};
+
+#endif

@@ -1,0 +1,52 @@
+// What a method over the rectified shadow map keeps for one light between frames
+// (vtkRectifiedScatteringPass::RectifiedStages). Internal to the passes; C++ only.
+#ifndef vtkRectifiedStages_h
+#define vtkRectifiedStages_h
+
+#include "vtkRectifiedScatteringPass.h"
+
+#include "vtkScatteringGL.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+
+#include "Rectification.h"
+
+#include <memory>
+#include <vector>
+
+/// One light's stage 1: its GL objects, the rectification it used, the cache key of stages 1-2.
+struct vtkRectifiedScatteringPass::RectifiedStages : vtkScatteringPass::MethodState
+{
+  vtkSmartPointer<vtkTextureObject> RectifiedShadowMap; ///< R32F, columns x rows (resampled)
+  pss::gl::StorageBuffer RowRays; ///< each row's reference form, for stage 2
+  vtkSmartPointer<vtkTextureObject> RowFormsTexture; ///< the same, rows x 1 RGBA32F, for the composite
+  pss::gl::ComputeProgram RectifyProgram;
+  pss::gl::ComputeProgram RectifyPositionalProgram;
+
+  /// The light is ray-marched this frame (RayMarchedBecause, or no compute shaders).
+  bool RayMarched = false;
+  std::unique_ptr<pss::Rectification> Rectification;
+  std::vector<double> RowForms; ///< each row's 4 texel-distance numbers (TexelDistanceForm)
+  bool Linear = false;
+  bool Parallel = false;
+  bool Positional = false;
+  bool EpipoleDisc = false;
+  int ShadowMapSize[2] = { 0, 0 };
+  std::vector<double> PrefilterKey;
+  int PrefilterCount = 0;
+  // What the composite bound, released by FinishRectifiedRay.
+  bool LightDepthBound = false;
+  bool RowFormsBound = false;
+
+  /// Stage 1 rendered the rectified map itself (linear, parallel): no resampling stage.
+  bool RenderedDirectly() const { return !this->Positional && (this->Linear || this->Parallel); }
+  /// 0: the reprojection, 1: linear (Sec. 6.1), 2: the parallel camera's, 3: positional (6.2).
+  int RectificationKind() const
+  {
+    return this->Positional ? 3 : this->Parallel ? 2 : this->Linear ? 1 : 0;
+  }
+  void Release(bool contextCurrent) override;
+  long long Bytes() const override;
+};
+
+#endif
