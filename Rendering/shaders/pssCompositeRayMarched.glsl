@@ -9,7 +9,7 @@ pssValue pssScatteredFraction(vec3 rayOrigin, vec3 omega, float s)
 
 // A positional light (docs/physics.md, pss::SceneLight): the phase, the falloff and the
 // medium between the light and each point vary along the ray, so each segment's exact view
-// weight is multiplied by them at its midpoint (pssSceneLight.glsl); the shadow test reads the
+// weight is multiplied by them at its midpoint (pssPositionalLight); the shadow test reads the
 // cube face of the light's shadow maps that holds the point (pss::CubeFaceOf,
 // MakePositionalShadowFaces).
 uniform int pssPositional;
@@ -38,14 +38,10 @@ vec3 pssPositionalInScattered(vec3 rayOrigin, vec3 omega, float s)
   {
     float ta = float(j) * dt;
     vec3 x = rayOrigin + (ta + 0.5 * dt) * omega;
-    vec3 q = x - pssLightPosition;
-    float d = length(q);
-    vec3 direction = d > 0.0 ? q / d : pssSpotAxis;
-    float falloff = pssFalloff(direction, d);
-    if (falloff > 0.0 && pssLitFromPosition(x, q))
+    float light = pssPositionalLight(x, omega);
+    if (light > 0.0 && pssLitFromPosition(x, x - pssLightPosition))
     {
-      sum += pssSegmentWeight(pssSigmaT, ta, ta + dt) * falloff * exp(-pssSigmaT * d) *
-        pssPhase(pssAnisotropy, dot(direction, -omega))
+      sum += pssSegmentWeight(pssSigmaT, ta, ta + dt) * light
 #ifdef PSS_PATTERNED
         * pssPatternAt(x)
 #endif

@@ -29,14 +29,23 @@ float pssFalloff(vec3 direction, float d)
   return denominator > 0.0 ? a / denominator : 0.0;
 }
 
-// sigma_t f(cos) falloff exp(-sigma_t (d + t)) at distance t along the ray.
-float pssPositionalIntegrand(vec3 origin, vec3 omega, float t)
+// SceneLight: the light at x scattered along -omega towards the eye, per unit of sigma_s and
+// of E: the phase f(cos), the falloff, and the medium's transmittance from the light
+// exp(-sigma_t d). The one positional integrand: the quadrature weights it by
+// sigma_t exp(-sigma_t t) (pssPositionalIntegrand), the ray march by each segment's exact view
+// weight (pssCompositeRayMarched.glsl).
+float pssPositionalLight(vec3 x, vec3 omega)
 {
-  vec3 q = origin + t * omega - pssLightPosition;
+  vec3 q = x - pssLightPosition;
   float d = length(q);
   vec3 direction = d > 0.0 ? q / d : pssSpotAxis;
-  return pssSigmaT * pssPhase(pssAnisotropy, dot(direction, -omega)) * pssFalloff(direction, d) *
-    exp(-pssSigmaT * (d + t));
+  return pssPhase(pssAnisotropy, dot(direction, -omega)) * pssFalloff(direction, d) * exp(-pssSigmaT * d);
+}
+
+// sigma_t exp(-sigma_t t) times the light (pssPositionalLight) at distance t along the ray.
+float pssPositionalIntegrand(vec3 origin, vec3 omega, float t)
+{
+  return pssSigmaT * exp(-pssSigmaT * t) * pssPositionalLight(origin + t * omega, omega);
 }
 
 const float pssGaussNodes[4] = float[4](0.1834346425, 0.5255324099, 0.7966664774, 0.9602898565);
