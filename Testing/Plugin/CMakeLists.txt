@@ -10,25 +10,25 @@ set(script ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginView.py)
 set(baseline ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/TestPluginView.png)
 
 add_test(NAME Plugin.pvpython
-  COMMAND ${PSS_PVPYTHON} ${script} --plugin ${plugin} --baseline ${baseline}
+  COMMAND ${PSS_PVPYTHON} ${script} --plugin ${plugin} -V ${baseline} -T ${temp}
     --output ${temp}/plugin-pvpython.png --state ${temp}/plugin.pvsm)
 add_test(NAME Plugin.pvbatch
-  COMMAND ${PSS_PVBATCH} ${script} --plugin ${plugin} --baseline ${baseline}
+  COMMAND ${PSS_PVBATCH} ${script} --plugin ${plugin} -V ${baseline} -T ${temp}
     --output ${temp}/plugin-pvbatch.png)
 add_test(NAME Plugin.ClientServer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/RunClientServer.sh ${PSS_PVSERVER} ${PSS_PVPYTHON} 11171
-    ${script} --plugin ${plugin} --baseline ${baseline} --output ${temp}/plugin-cs.png)
+    ${script} --plugin ${plugin} -V ${baseline} -T ${temp} --output ${temp}/plugin-cs.png)
 # Tests that print a verdict run through RunChecked.sh, which also fails on a non-zero exit
 # code (ctest's PASS_REGULAR_EXPRESSION alone ignores it).
 set(checked ${CMAKE_CURRENT_SOURCE_DIR}/RunChecked.sh)
 add_test(NAME Plugin.UserScene
   COMMAND ${checked} "TestPluginUserScene passed"
     ${PSS_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginUserScene.py --plugin ${plugin}
-    --baseline-dir ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline --output-dir ${temp})
+    -B ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline -T ${temp})
 add_test(NAME Plugin.Lights
   COMMAND ${checked} "TestPluginLights passed"
     ${PSS_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLights.py --plugin ${plugin}
-    --baseline-dir ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline --output-dir ${temp}
+    -B ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline -T ${temp}
     --data-dir ${PROJECT_SOURCE_DIR}/Testing/Data)
 # The OpenVDB reader, in pvpython and pvbatch.
 foreach (program pvpython pvbatch)

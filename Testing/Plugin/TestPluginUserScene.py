@@ -17,15 +17,19 @@ Checks, each against a measured failure before the fix:
 """
 import argparse
 import os
+import sys
 
 from paraview.simple import *  # noqa: F401,F403
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pssBaseline import check_against_baseline  # noqa: E402
+
 parser = argparse.ArgumentParser()
 parser.add_argument("--plugin", required=True)
-parser.add_argument("--baseline-dir", required=True)
-parser.add_argument("--output-dir", required=True)
+parser.add_argument("-B", "--baseline-dir", dest="baseline_dir", required=True)
+parser.add_argument("-T", "--output-dir", dest="output_dir", required=True)
 args = parser.parse_args()
 LoadPlugin(args.plugin, remote=False, ns=globals())
 W, H = 320, 180
@@ -46,12 +50,7 @@ def shot(view, name, size=(W, H)):
 
 
 def against_baseline(path, image):
-    baseline = os.path.join(args.baseline_dir, os.path.basename(path))
-    if not os.path.exists(baseline):
-        raise RuntimeError("baseline %s is missing; the image is %s" % (baseline, path))
-    mean = float(abs(image - read(baseline)).mean())
-    print("%s against its baseline: %.3f levels mean" % (os.path.basename(path), mean))
-    assert mean <= 0.5, (path, mean)
+    check_against_baseline(path, os.path.join(args.baseline_dir, os.path.basename(path)), args.output_dir)
 
 
 def contrast(image):

@@ -1,12 +1,12 @@
 """The ParaView plugin end to end, run by pvpython or pvbatch:
 
-    TestPluginView.py --plugin LightScattering.so --baseline B.png --output OUT.png
+    TestPluginView.py --plugin LightScattering.so -V B.png -T TEMP --output OUT.png
         [--url cs://localhost:PORT]        client-server: the plugin on both sides
         [--state STATE.pvsm]               save non-default properties, reset, load, compare
 
 It loads the plugin, creates "Render View (Light Scattering)", sets properties, renders the
-spheres scene, and compares the screenshot with the baseline (mean absolute difference in levels
-of 8 bits)."""
+spheres scene, and compares the screenshot with the baseline: ParaView's regression test
+(smtesting, VTK's -V and -T) and the mean absolute difference in 8-bit levels on top."""
 import argparse
 import os
 
@@ -16,11 +16,12 @@ from vtkmodules.vtkIOImage import vtkPNGReader
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--plugin", required=True)
-parser.add_argument("--baseline", required=True)
+parser.add_argument("-V", "--baseline", dest="baseline", required=True)
+parser.add_argument("-T", dest="temp", required=True)
 parser.add_argument("--output", required=True)
 parser.add_argument("--url")
 parser.add_argument("--state")
-parser.add_argument("--threshold", type=float, default=0.5)  # mean levels
+parser.add_argument("--mean-threshold", dest="threshold", type=float, default=0.5)  # levels
 args = parser.parse_args()
 
 if args.url:
@@ -111,6 +112,10 @@ assert 0.0 < error <= 0.5, error
 # crashes in its teardown after sys.exit, even with only its own render view.)
 if not os.path.exists(args.baseline):
     raise RuntimeError("baseline %s is missing; the image is %s" % (args.baseline, args.output))
+# ParaView's own harness on the view (vtkSMTesting, reading -V and -T from the command line).
+from paraview import smtesting  # noqa: E402
+if not smtesting.DoRegressionTesting(view.SMProxy):
+    raise RuntimeError("the view fails ParaView's regression test against %s" % args.baseline)
 error = difference(args.output, args.baseline)
 print("image difference against %s: %g (threshold %g)" % (args.baseline, error, args.threshold))
 if error > args.threshold:

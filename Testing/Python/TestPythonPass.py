@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The Python face of the product: every parameter round-trips and clamps, wrong types and
 values give an error (never a crash), and a rendered image matches its baseline (VTK's Python
-testing helpers). Run: TestPythonPass.py -B <baseline dir> -T <temporary dir>."""
+testing harness, and the per-pixel verdict on top). Run: TestPythonPass.py -B <baseline dir> -T <temporary dir>."""
 import os
 import sys
 
@@ -128,8 +128,10 @@ class TestPythonPass(Testing.vtkTest):
         window.AddRenderer(renderer)
         window.Render()
         self.assertTrue(scattering.GetLastFrameScattered())
-        # The verdict of the C++ regression tests (Testing/VTK/pssTestBaseline.h): per pixel,
-        # in 8-bit levels; VTK's thresholded image error let very different images pass.
+        # VTK's own verdict (vtkmodules.test.Testing, vtkImageDifference at its default
+        # threshold), then the stricter one of the C++ regression tests
+        # (Testing/VTK/pssTestBaseline.h): per pixel, in 8-bit levels; VTK's thresholded image
+        # error alone let very different images pass.
         grab = vtkWindowToImageFilter()
         grab.SetInput(window)
         grab.SetInputBufferTypeToRGB()
@@ -139,6 +141,7 @@ class TestPythonPass(Testing.vtkTest):
         writer.SetFileName(os.path.join(Testing.VTK_TEMP_DIR, "TestPythonPass.png"))
         writer.SetInputConnection(grab.GetOutputPort())
         writer.Write()
+        Testing.compareImageWithSavedImage(grab, Testing.getAbsImagePath("TestPythonPass.png"))
         reader = vtkPNGReader()
         reader.SetFileName(Testing.getAbsImagePath("TestPythonPass.png"))
         reader.Update()
