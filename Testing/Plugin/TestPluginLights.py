@@ -22,11 +22,9 @@ import os
 import sys
 
 from paraview.simple import *  # noqa: F401,F403
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pssBaseline import check_against_baseline  # noqa: E402
+from pssBaseline import check_against_baseline, read_png as read  # noqa: E402
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--plugin", required=True)
@@ -38,12 +36,6 @@ LoadPlugin(args.plugin, remote=False, ns=globals())
 W, H = 320, 180
 
 
-def read(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    d = r.GetOutput().GetDimensions()
-    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(d[1], d[0], -1)[:, :, :3].astype(float)
 
 
 def shot(name):
