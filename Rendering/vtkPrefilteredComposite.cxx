@@ -22,7 +22,7 @@ std::string vtkPrefilteredScatteringPass::GetRowCompositeDefines()
   // the others: the rectification kind, M, regions, pieces, ringing suppression.
   int regionStart[4];
   const int regions =
-    RegionStartUniform(this->L().ShadowMapSize[0], this->NumberOfRegions, regionStart);
+    RegionStartUniform(this->L().ShadowMapSize[0], this->Settings.Regions, regionStart);
   const pss::Reconstruction how = this->ReconstructionFor(this->L().Parallel);
   return "#define PSS_RECTIFICATION_KIND " + std::to_string(this->L().RectificationKind()) + "\n" +
     "#define PSS_LAYERS " + std::to_string(this->L().Coefficients / 2) + "\n" +
@@ -44,7 +44,7 @@ void vtkPrefilteredScatteringPass::SetRowCompositeUniforms(
   this->L().FilteredBasis.BindSampler(this->GetContext()->GetState(), this->L().BasisTextureUnit);
   program->SetUniformi("pssFilteredBasis", this->L().BasisTextureUnit);
   int regionStart[4];
-  RegionStartUniform(columns, this->NumberOfRegions, regionStart);
+  RegionStartUniform(columns, this->Settings.Regions, regionStart);
   program->SetUniform1iv("pssRegionStart", 4, regionStart);
   const pss::Reconstruction how = this->ReconstructionFor(this->L().Parallel);
   // The ray coefficients' factors f_k = 2 / c_k, times Lanczos' sigma (pssRayCoefficients).

@@ -129,7 +129,7 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
     return false;
   }
   int regionStart[4];
-  const int regions = RegionStartUniform(columns, this->NumberOfRegions, regionStart);
+  const int regions = RegionStartUniform(columns, this->Settings.Regions, regionStart);
   pss::gl::ComputeProgram& p = gl.PrefilterProgram;
   p.Use(window);
   p.SetInt("pssColumns", columns);
@@ -181,7 +181,7 @@ bool vtkPrefilteredScatteringPass::ReadFilteredBasis(pss::FilteredBasis& out)
     ? (tex.Layers() - 1) / this->L().PatternChannels
     : tex.Layers();
   out.Coefficients = 2 * basisLayers;
-  out.Regions = pss::RegionStarts(out.Columns, this->NumberOfRegions);
+  out.Regions = pss::RegionStarts(out.Columns, this->Settings.Regions);
   const int n = 2 * out.Coefficients;
   out.Values.assign(size_t(out.Columns) * out.Rows * n, 0.0f);
   for (int l = 0; l < basisLayers; ++l)

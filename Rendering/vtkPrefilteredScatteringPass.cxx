@@ -8,6 +8,7 @@
 
 #include "AdaptiveQuality.h"
 #include "FourierBasis.h"
+#include "PrefilterSettings.h"
 
 vtkStandardNewMacro(vtkPrefilteredScatteringPass);
 
@@ -29,9 +30,9 @@ void vtkPrefilteredScatteringPass::SetNumberOfCoefficients(int m)
     vtkErrorMacro("NumberOfCoefficients must be 8, 16, 32 or 64, not " << m);
     return;
   }
-  if (m != this->NumberOfCoefficients)
+  if (m != this->Settings.Coefficients)
   {
-    this->NumberOfCoefficients = m;
+    this->Settings.Coefficients = m;
     this->Modified();
   }
 }
@@ -43,26 +44,57 @@ void vtkPrefilteredScatteringPass::SetStoragePrecision(int bits)
     vtkErrorMacro("StoragePrecision must be 8, 16 or 32 bits, not " << bits);
     return;
   }
-  if (bits != this->StoragePrecision)
+  if (bits != this->Settings.StoragePrecision)
   {
-    this->StoragePrecision = bits;
+    this->Settings.StoragePrecision = bits;
     this->Modified();
   }
 }
 
 void vtkPrefilteredScatteringPass::SetNumberOfRegions(int regions)
 {
-  this->SetParameter("NumberOfRegions", regions, 1, 3, this->NumberOfRegions);
+  this->SetParameter("NumberOfRegions", regions, 1, 3, this->Settings.Regions);
 }
 
 void vtkPrefilteredScatteringPass::SetDepthOffset(double offset)
 {
-  this->SetParameter("DepthOffset", offset, 0.0, 2.0, this->DepthOffset);
+  this->SetParameter("DepthOffset", offset, 0.0, 2.0, this->Settings.DepthOffset);
 }
 
 void vtkPrefilteredScatteringPass::SetMaximumPieces(int pieces)
 {
-  this->SetParameter("MaximumPieces", pieces, 1, 16, this->MaximumPieces);
+  this->SetParameter("MaximumPieces", pieces, 1, 16, this->Settings.MaximumPieces);
+}
+
+void vtkPrefilteredScatteringPass::SetRingingSuppression(bool on)
+{
+  if (on != this->Settings.RingingSuppression)
+  {
+    this->Settings.RingingSuppression = on;
+    this->Modified();
+  }
+}
+
+void vtkPrefilteredScatteringPass::SetLanczosSigma(bool on)
+{
+  if (on != this->Settings.LanczosSigma)
+  {
+    this->Settings.LanczosSigma = on;
+    this->Modified();
+  }
+}
+
+void vtkPrefilteredScatteringPass::SetSettings(const pss::PrefilterSettings& settings)
+{
+  this->Superclass::SetSettings(settings);
+  this->SetNumberOfCoefficients(settings.Coefficients);
+  this->SetStoragePrecision(settings.StoragePrecision);
+  this->SetNumberOfRegions(settings.Regions);
+  this->SetRingingSuppression(settings.RingingSuppression);
+  this->SetDepthOffset(settings.DepthOffset);
+  this->SetLanczosSigma(settings.LanczosSigma);
+  this->SetMaximumPieces(settings.MaximumPieces);
+  this->SetQualityModeToFixed();
 }
 
 pss::Reconstruction vtkPrefilteredScatteringPass::GetReconstruction() const
@@ -74,7 +106,8 @@ pss::Reconstruction vtkPrefilteredScatteringPass::GetReconstruction() const
 pss::Reconstruction vtkPrefilteredScatteringPass::ReconstructionFor(bool parallelCamera) const
 {
   pss::Reconstruction how;
-  how.RingingSuppression = this->RingingSuppression;
+  const pss::PrefilterSettings& s = this->Settings;
+  how.RingingSuppression = s.RingingSuppression;
   if (parallelCamera)
   {
     // The parallel camera keeps the paper's reconstruction: its affine rectification spreads
@@ -83,12 +116,12 @@ pss::Reconstruction vtkPrefilteredScatteringPass::ReconstructionFor(bool paralle
     // against 0.034 with ringing suppression). LanczosSigma there selects the paper's
     // remedy for the ripple, ringing suppression, so that the default is the paper's (and an
     // unshadowed view is exact); its rays share their row's weights (no pieces).
-    how.RingingSuppression = this->RingingSuppression || this->LanczosSigma;
+    how.RingingSuppression = s.RingingSuppression || s.LanczosSigma;
     return how;
   }
-  how.Lanczos = this->LanczosSigma;
-  how.DepthOffset = this->DepthOffset;
-  how.MaximumPieces = this->MaximumPieces;
+  how.Lanczos = s.LanczosSigma;
+  how.DepthOffset = s.DepthOffset;
+  how.MaximumPieces = s.MaximumPieces;
   return how;
 }
 
@@ -99,19 +132,9 @@ void vtkPrefilteredScatteringPass::ApplyPreset(int preset)
     vtkErrorMacro("unknown preset " << preset << " (PRESET_FAST, PRESET_BALANCED, PRESET_ACCURATE)");
     return;
   }
-  // Every preset reconstructs the visibility the same way (the defaults: docs/accuracy.md).
-  this->SetRingingSuppression(false);
-  this->SetLanczosSigma(true);
-  this->SetDepthOffset(0.375);
-  this->SetMaximumPieces(8);
-  this->SetNumberOfRegions(1);
-  // The adaptive mode's levels are the presets (AdaptiveQuality.h).
-  const MapQuality q = LevelQuality(preset);
-  this->SetNumberOfCoefficients(q.Coefficients);
-  this->SetStoragePrecision(pss::QualityLevelSettings(pss::QualityLevel(preset)).StoragePrecision);
-  this->SetShadowMapSize(q.Columns, q.Rows);
-  this->SetRectification(q.Rectification);
-  this->SetQualityModeToFixed();
+  // The adaptive mode's levels are the presets (AdaptiveQuality.h), each with the default
+  // reconstruction (docs/accuracy.md); the epipole disc stays as set.
+  this->SetSettings(pss::PresetSettings(pss::QualityLevel(preset), this->Settings));
 }
 
 void vtkPrefilteredScatteringPass::SetQualityMode(int mode)
@@ -145,8 +168,8 @@ vtkRectifiedScatteringPass::MapQuality vtkPrefilteredScatteringPass::GetMapQuali
 {
   return this->QualityMode == QUALITY_ADAPTIVE
     ? LevelQuality(this->L().AdaptiveLevel)
-    : MapQuality{ this->NumberOfCoefficients, this->ShadowMapSize[0], this->ShadowMapSize[1],
-        this->Rectification };
+    : MapQuality{ this->Settings.Coefficients, this->Settings.ShadowMapSize[0],
+        this->Settings.ShadowMapSize[1], this->GetRectification() };
 }
 
 bool vtkPrefilteredScatteringPass::RefineMapQuality(
@@ -177,7 +200,7 @@ bool vtkPrefilteredScatteringPass::RefineMapQuality(
   light.Coefficients = quality.Coefficients;
   light.StoragePrecision = adaptive
     ? pss::QualityLevelSettings(pss::QualityLevel(light.AdaptiveLevel)).StoragePrecision
-    : this->StoragePrecision;
+    : this->Settings.StoragePrecision;
   return true;
 }
 
@@ -209,7 +232,7 @@ int vtkPrefilteredScatteringPass::GetLastFrameQualityLevel() const
 int vtkPrefilteredScatteringPass::GetLastFrameCoefficients() const
 {
   const LightStages* light = this->FirstLight();
-  return light ? light->Coefficients : this->NumberOfCoefficients;
+  return light ? light->Coefficients : this->Settings.Coefficients;
 }
 
 double vtkPrefilteredScatteringPass::GetLastFrameShadowEdges() const
@@ -229,11 +252,12 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
        << this->GetLastFrameShadowEdges() << "; the parameters below apply in Fixed mode)";
   }
   os << "\n";
-  os << indent << "NumberOfCoefficients: " << this->NumberOfCoefficients << "\n";
-  os << indent << "StoragePrecision: " << this->StoragePrecision << " bit\n";
-  os << indent << "NumberOfRegions: " << this->NumberOfRegions << "\n";
-  os << indent << "RingingSuppression: " << (this->RingingSuppression ? "On" : "Off") << "\n";
-  os << indent << "DepthOffset: " << this->DepthOffset << " / M\n";
-  os << indent << "LanczosSigma: " << (this->LanczosSigma ? "On" : "Off") << "\n";
-  os << indent << "MaximumPieces: " << this->MaximumPieces << "\n";
+  const pss::PrefilterSettings& s = this->Settings;
+  os << indent << "NumberOfCoefficients: " << s.Coefficients << "\n";
+  os << indent << "StoragePrecision: " << s.StoragePrecision << " bit\n";
+  os << indent << "NumberOfRegions: " << s.Regions << "\n";
+  os << indent << "RingingSuppression: " << (s.RingingSuppression ? "On" : "Off") << "\n";
+  os << indent << "DepthOffset: " << s.DepthOffset << " / M\n";
+  os << indent << "LanczosSigma: " << (s.LanczosSigma ? "On" : "Off") << "\n";
+  os << indent << "MaximumPieces: " << s.MaximumPieces << "\n";
 }

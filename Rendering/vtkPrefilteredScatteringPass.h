@@ -85,7 +85,7 @@ public:
    * refused with an error.
    */
   void SetNumberOfCoefficients(int m);
-  vtkGetMacro(NumberOfCoefficients, int);
+  int GetNumberOfCoefficients() const { return this->Settings.Coefficients; }
   ///@}
 
   ///@{
@@ -94,22 +94,23 @@ public:
    * are accumulated in fp32. Default 16; other values are refused with an error.
    */
   void SetStoragePrecision(int bits);
-  vtkGetMacro(StoragePrecision, int);
+  int GetStoragePrecision() const { return this->Settings.StoragePrecision; }
   ///@}
 
   ///@{
   /// Independent regions per row (Sec. 5), each restarting the prefix sum: one more lookup
   /// per region. Default 1, range [1, 3].
   virtual void SetNumberOfRegions(int regions);
-  vtkGetMacro(NumberOfRegions, int);
+  int GetNumberOfRegions() const { return this->Settings.Regions; }
   ///@}
 
   ///@{
   /// Ringing suppression (Sec. 4.2): 1.04 (V - 0.5) + 0.52 before the clamp; hides the ripple
   /// at small M but biases the result (docs/accuracy.md). Default off.
-  vtkSetMacro(RingingSuppression, bool);
-  vtkGetMacro(RingingSuppression, bool);
-  vtkBooleanMacro(RingingSuppression, bool);
+  void SetRingingSuppression(bool on);
+  bool GetRingingSuppression() const { return this->Settings.RingingSuppression; }
+  void RingingSuppressionOn() { this->SetRingingSuppression(true); }
+  void RingingSuppressionOff() { this->SetRingingSuppression(false); }
   ///@}
 
   ///@{
@@ -119,7 +120,7 @@ public:
    * surface does not shadow it (docs/accuracy.md). Default 0.375, range [0, 2].
    */
   virtual void SetDepthOffset(double offset);
-  vtkGetMacro(DepthOffset, double);
+  double GetDepthOffset() const { return this->Settings.DepthOffset; }
   ///@}
 
   ///@{
@@ -128,9 +129,10 @@ public:
    * series' 9% overshoot falls to 1.2% for a shadow edge about twice as soft. A parallel
    * camera takes ringing suppression instead (GetReconstruction). Default on.
    */
-  vtkSetMacro(LanczosSigma, bool);
-  vtkGetMacro(LanczosSigma, bool);
-  vtkBooleanMacro(LanczosSigma, bool);
+  void SetLanczosSigma(bool on);
+  bool GetLanczosSigma() const { return this->Settings.LanczosSigma; }
+  void LanczosSigmaOn() { this->SetLanczosSigma(true); }
+  void LanczosSigmaOff() { this->SetLanczosSigma(false); }
   ///@}
 
   ///@{
@@ -140,7 +142,7 @@ public:
    * lookup each. Not used with several regions or a parallel camera. Default 8, range [1, 16].
    */
   virtual void SetMaximumPieces(int pieces);
-  vtkGetMacro(MaximumPieces, int);
+  int GetMaximumPieces() const { return this->Settings.MaximumPieces; }
   ///@}
 
 #ifndef __VTK_WRAP__
@@ -170,6 +172,8 @@ public:
   void ApplyPreset(int preset);
 
 #ifndef __VTK_WRAP__
+  /// Every knob of pss::PrefilterSettings, and QualityMode to Fixed (as ApplyPreset does).
+  void SetSettings(const pss::PrefilterSettings& settings) override;
   /// For tests, with the context current after a frame: the GPU's filtered-basis textures
   /// read back into the core's type.
   bool ReadFilteredBasis(pss::FilteredBasis& out);
@@ -196,13 +200,6 @@ protected:
   /// The first light's, null before a frame.
   const LightStages* FirstLight() const;
 
-  int NumberOfCoefficients = 16;
-  int StoragePrecision = 16;
-  int NumberOfRegions = 1;
-  bool RingingSuppression = false;
-  double DepthOffset = 0.375;
-  bool LanczosSigma = true;
-  int MaximumPieces = 8;
   int QualityMode = QUALITY_ADAPTIVE;
 
 private:

@@ -33,7 +33,7 @@ std::string vtkRectifiedScatteringPass::GetRectifiedRaySource()
   {
     const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->MapState().Rectification);
     this->MapState().EpipoleDisc = pss::EpipoleDiscOnScreen(
-      rect.Bounds().MinAngleToLightAxis(), glm::radians(this->EpipoleDiscRadius));
+      rect.Bounds().MinAngleToLightAxis(), glm::radians(this->Settings.EpipoleDiscRadius));
   }
   return (this->MapState().EpipoleDisc ? std::string("#define PSS_EPIPOLE_DISC\n") + pssLightDepth + pssShadowMarch
                                      : std::string()) +
@@ -87,10 +87,10 @@ void vtkRectifiedScatteringPass::SetRectifiedRayUniforms(vtkShaderProgram* progr
     program->SetUniformi("pssLightDepth", lightDepth->GetTextureUnit());
     const glm::mat4 lightEyeToClip(frame.LightEyeToClip);
     program->SetUniformMatrix4x4("pssLightEyeToClip", const_cast<float*>(glm::value_ptr(lightEyeToClip)));
-    const double radius = glm::radians(this->EpipoleDiscRadius);
+    const double radius = glm::radians(this->Settings.EpipoleDiscRadius);
     program->SetUniformf("pssEpipoleRadius", float(radius));
     program->SetUniformf("pssEpipoleInner", float(pss::EpipoleDiscInnerFraction * radius));
-    program->SetUniformi("pssEpipoleSteps", this->EpipoleDiscSteps);
+    program->SetUniformi("pssEpipoleSteps", this->Settings.EpipoleDiscSteps);
   }
 }
 

@@ -12,24 +12,43 @@ vtkRectifiedScatteringPass::~vtkRectifiedScatteringPass() = default;
 
 void vtkRectifiedScatteringPass::SetShadowMapSize(int columns, int rows)
 {
-  this->SetParameter("ShadowMapSize[0]", columns, 0, 8192, this->ShadowMapSize[0]);
-  this->SetParameter("ShadowMapSize[1]", rows, 0, 8192, this->ShadowMapSize[1]);
+  this->SetParameter("ShadowMapSize[0]", columns, 0, 8192, this->Settings.ShadowMapSize[0]);
+  this->SetParameter("ShadowMapSize[1]", rows, 0, 8192, this->Settings.ShadowMapSize[1]);
 }
 
 void vtkRectifiedScatteringPass::SetEpipoleDiscRadius(double degrees)
 {
-  this->SetParameter("EpipoleDiscRadius", degrees, 0.0, 20.0, this->EpipoleDiscRadius);
+  this->SetParameter("EpipoleDiscRadius", degrees, 0.0, 20.0, this->Settings.EpipoleDiscRadius);
 }
 
 void vtkRectifiedScatteringPass::SetEpipoleDiscSteps(int steps)
 {
-  this->SetParameter("EpipoleDiscSteps", steps, 8, 1024, this->EpipoleDiscSteps);
+  this->SetParameter("EpipoleDiscSteps", steps, 8, 1024, this->Settings.EpipoleDiscSteps);
 }
 
 void vtkRectifiedScatteringPass::SetRectification(int mode)
 {
-  this->SetParameter("Rectification", mode, int(RECTIFICATION_AUTO),
-    int(RECTIFICATION_REPROJECTION), this->Rectification);
+  static_assert(int(pss::RectificationMode::Auto) == RECTIFICATION_AUTO &&
+      int(pss::RectificationMode::Linear) == RECTIFICATION_LINEAR &&
+      int(pss::RectificationMode::Reprojection) == RECTIFICATION_REPROJECTION,
+    "RectificationModes and pss::RectificationMode must agree");
+  int value = int(this->Settings.Rectification);
+  this->SetParameter("Rectification", mode, int(RECTIFICATION_AUTO), int(RECTIFICATION_REPROJECTION), value);
+  this->Settings.Rectification = pss::RectificationMode(value);
+}
+
+void vtkRectifiedScatteringPass::GetShadowMapSize(int& columns, int& rows)
+{
+  columns = this->Settings.ShadowMapSize[0];
+  rows = this->Settings.ShadowMapSize[1];
+}
+
+void vtkRectifiedScatteringPass::SetSettings(const pss::PrefilterSettings& settings)
+{
+  this->SetShadowMapSize(settings.ShadowMapSize[0], settings.ShadowMapSize[1]);
+  this->SetRectification(int(settings.Rectification));
+  this->SetEpipoleDiscRadius(settings.EpipoleDiscRadius);
+  this->SetEpipoleDiscSteps(settings.EpipoleDiscSteps);
 }
 
 std::string vtkRectifiedScatteringPass::RayMarchedBecause(const FrameInput& frame) const
@@ -59,7 +78,7 @@ const vtkRectifiedScatteringPass::RectifiedStages* vtkRectifiedScatteringPass::F
 
 vtkRectifiedScatteringPass::MapQuality vtkRectifiedScatteringPass::GetMapQuality()
 {
-  return { 16, this->ShadowMapSize[0], this->ShadowMapSize[1], this->Rectification };
+  return { 16, this->Settings.ShadowMapSize[0], this->Settings.ShadowMapSize[1], this->GetRectification() };
 }
 
 bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
@@ -233,19 +252,20 @@ const std::vector<double>& vtkRectifiedScatteringPass::GetRowTexelDistanceForms(
 void vtkRectifiedScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ShadowMapSize: " << this->ShadowMapSize[0] << " x " << this->ShadowMapSize[1]
-     << (this->ShadowMapSize[0] <= 0 || this->ShadowMapSize[1] <= 0 ? " (0: from the screen)" : "")
+  const int* size = this->Settings.ShadowMapSize;
+  os << indent << "ShadowMapSize: " << size[0] << " x " << size[1]
+     << (size[0] <= 0 || size[1] <= 0 ? " (0: from the screen)" : "")
      << "\n";
   os << indent << "Rectification: "
-     << (this->Rectification == RECTIFICATION_AUTO ? "Auto"
-          : this->Rectification == RECTIFICATION_LINEAR ? "Linear"
+     << (this->GetRectification() == RECTIFICATION_AUTO ? "Auto"
+          : this->GetRectification() == RECTIFICATION_LINEAR ? "Linear"
                                                         : "Reprojection")
      << (this->GetLastFrameParallel() ? " (last frame: parallel camera)"
           : this->GetLastFrameLinear() ? " (last frame: linear)"
                                        : " (last frame: reprojection)")
      << "\n";
-  os << indent << "EpipoleDiscRadius: " << this->EpipoleDiscRadius << " deg ("
-     << this->EpipoleDiscSteps << " steps; last frame: "
+  os << indent << "EpipoleDiscRadius: " << this->Settings.EpipoleDiscRadius << " deg ("
+     << this->Settings.EpipoleDiscSteps << " steps; last frame: "
      << (this->GetLastFrameEpipoleDisc() ? "on screen" : "not used") << ")\n";
   os << indent << "LastFrameRayMarched: " << (this->GetLastFrameRayMarched() ? "yes" : "no") << "\n";
   os << indent << "LastShadowMapSize: " << this->GetLastShadowMapSize()[0] << " x "

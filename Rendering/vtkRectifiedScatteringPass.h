@@ -21,6 +21,10 @@
 #include "pssRenderingScatteringModule.h" // for export macro
 #include "vtkScatteringPass.h"
 
+#ifndef __VTK_WRAP__
+#include "PrefilterSettings.h" // for Settings (the wrappers need not parse the core)
+#endif
+
 #include <memory> // for std::unique_ptr
 #include <vector> // for the row forms
 
@@ -48,7 +52,9 @@ public:
    */
   void SetShadowMapSize(int columns, int rows);
   void SetShadowMapSize(const int size[2]) { this->SetShadowMapSize(size[0], size[1]); }
-  vtkGetVector2Macro(ShadowMapSize, int);
+  int* GetShadowMapSize() VTK_SIZEHINT(2) { return this->Settings.ShadowMapSize; }
+  void GetShadowMapSize(int& columns, int& rows);
+  void GetShadowMapSize(int size[2]) { this->GetShadowMapSize(size[0], size[1]); }
   ///@}
 
   enum RectificationModes
@@ -65,7 +71,7 @@ public:
    * (reprojection, Sec. 3.2) otherwise (pss::SelectRectification); Linear, Reprojection force one.
    */
   virtual void SetRectification(int mode);
-  vtkGetMacro(Rectification, int);
+  int GetRectification() const { return static_cast<int>(this->Settings.Rectification); }
   void SetRectificationToAuto() { this->SetRectification(RECTIFICATION_AUTO); }
   void SetRectificationToLinear() { this->SetRectification(RECTIFICATION_LINEAR); }
   void SetRectificationToReprojection() { this->SetRectification(RECTIFICATION_REPROJECTION); }
@@ -78,13 +84,13 @@ public:
    * Compiled out where the light's axis is off screen. 0: off. Default 4, range [0, 20].
    */
   virtual void SetEpipoleDiscRadius(double degrees);
-  vtkGetMacro(EpipoleDiscRadius, double);
+  double GetEpipoleDiscRadius() const { return this->Settings.EpipoleDiscRadius; }
   ///@}
 
   ///@{
   /// Ray-marching steps per view ray inside the epipole disc. Default 64, range [8, 1024].
   virtual void SetEpipoleDiscSteps(int steps);
-  vtkGetMacro(EpipoleDiscSteps, int);
+  int GetEpipoleDiscSteps() const { return this->Settings.EpipoleDiscSteps; }
   ///@}
 
   // The last frame's results below are its first light's.
@@ -104,6 +110,16 @@ public:
   int GetPrefilterCount() const;
 
 #ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * The tuning knobs as a whole (pss::PrefilterSettings): SetSettings sets each through its
+   * setter (out-of-range values clamped with a warning). This class reads the rectified map's
+   * part; vtkPrefilteredScatteringPass reads all of it.
+   */
+  virtual void SetSettings(const pss::PrefilterSettings& settings);
+  const pss::PrefilterSettings& GetSettings() const { return this->Settings; }
+  ///@}
+
   ///@{
   /**
    * For tests, with the context current after a frame: the last frame's rectification, each
@@ -164,10 +180,8 @@ protected:
   void SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame);
   void FinishRectifiedRay();
 
-  int ShadowMapSize[2] = { 0, 0 };
-  int Rectification = RECTIFICATION_AUTO;
-  double EpipoleDiscRadius = 4.0;
-  int EpipoleDiscSteps = 64;
+  /// The tuning knobs, their defaults written once (PrefilterSettings.h).
+  pss::PrefilterSettings Settings;
 
 private:
   vtkRectifiedScatteringPass(const vtkRectifiedScatteringPass&) = delete;

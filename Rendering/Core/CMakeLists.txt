@@ -9,6 +9,7 @@ set(pss_core_sources
   LightPattern.cxx
   LightShadowProjection.cxx
   MinMaxHierarchy.cxx
+  PrefilterSettings.cxx
   LinearRectification.cxx
   MediumScale.cxx
   ParallelRectification.cxx
@@ -29,6 +30,7 @@ set(pss_core_headers
   LightPattern.h
   LightShadowProjection.h
   MinMaxHierarchy.h
+  PrefilterSettings.h
   LinearRectification.h
   MediumScale.h
   ParallelRectification.h
