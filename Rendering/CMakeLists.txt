@@ -2,6 +2,7 @@
 # plain library that this module links; it holds every formula.
 set(classes
   vtkMinMaxScatteringPass
+  vtkPrefilterSettings
   vtkPrefilteredScatteringPass
   vtkRayMarchedScatteringPass
   vtkRectifiedScatteringPass

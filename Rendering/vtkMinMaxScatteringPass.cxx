@@ -138,7 +138,7 @@ void vtkMinMaxScatteringPass::SetRowCompositeUniforms(
   {
     offsets[l] = pss::MinMaxLevelOffset(gl.Columns, l);
   }
-  // 16 levels hold 32768 columns; the map's are at most 8192 (SetShadowMapSize).
+  // 16 levels hold 32768 columns; the map's are at most 8192 (pss::SettingsRanges).
   program->SetUniformi("pssLevels", std::min(levels, 16));
   program->SetUniform1iv("pssLevelOffset", 16, offsets);
 }

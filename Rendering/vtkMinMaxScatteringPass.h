@@ -6,7 +6,7 @@
  *
  * Each frame, after its delegate rendered the scene:
  *  1. the rectified shadow map (vtkRectifiedScatteringPass, the stage the prefiltered method
- *     also uses: Rectification, ShadowMapSize, Auto's choice; in a row a view ray keeps one depth);
+ *     also uses, at its settings' size and rectification; in a row a view ray keeps one depth);
  *  2. a compute pass builds, per rectified row (epipolar slice), a binary tree of the minimum
  *     and maximum blocker depth (pss::BuildMinMaxHierarchy, MinMaxHierarchy.h);
  *  3. the composite marches each view ray through its row's tree: an interval whose minimum

@@ -23,7 +23,7 @@ struct vtkPrefilteredScatteringPass::LightStages : vtkRectifiedScatteringPass::R
   int PatternChannels = 0; ///< 0: no pattern; 1 (grey) or 3
   int Coefficients = 16;
   int StoragePrecision = 16;
-  int AdaptiveLevel = PRESET_BALANCED; ///< the adaptive mode's level, kept between frames
+  int AdaptiveLevel = QUALITY_BALANCED; ///< the adaptive quality's level, kept between frames
   double ShadowEdges = 0.0;
   int BasisTextureUnit = -1; ///< bound by the composite, released by FinishRowComposite
 

@@ -12,89 +12,21 @@
 
 vtkStandardNewMacro(vtkPrefilteredScatteringPass);
 
-// The adaptive mode's levels are the presets.
-static_assert(int(pss::QualityLevel::Fast) == vtkPrefilteredScatteringPass::PRESET_FAST &&
-    int(pss::QualityLevel::Balanced) == vtkPrefilteredScatteringPass::PRESET_BALANCED &&
-    int(pss::QualityLevel::Accurate) == vtkPrefilteredScatteringPass::PRESET_ACCURATE,
-  "QualityLevel and Presets must agree");
+// The adaptive quality's levels are the presets.
+static_assert(int(pss::QualityLevel::Fast) == vtkPrefilteredScatteringPass::QUALITY_FAST &&
+    int(pss::QualityLevel::Balanced) == vtkPrefilteredScatteringPass::QUALITY_BALANCED &&
+    int(pss::QualityLevel::Accurate) == vtkPrefilteredScatteringPass::QUALITY_ACCURATE,
+  "QualityLevel and Qualities must agree");
 
 
 vtkPrefilteredScatteringPass::vtkPrefilteredScatteringPass() = default;
 
 vtkPrefilteredScatteringPass::~vtkPrefilteredScatteringPass() = default;
 
-void vtkPrefilteredScatteringPass::SetNumberOfCoefficients(int m)
-{
-  if (!pss::IsSupportedCoefficientCount(m))
-  {
-    vtkErrorMacro("NumberOfCoefficients must be 8, 16, 32 or 64, not " << m);
-    return;
-  }
-  if (m != this->Settings.Coefficients)
-  {
-    this->Settings.Coefficients = m;
-    this->Modified();
-  }
-}
-
-void vtkPrefilteredScatteringPass::SetStoragePrecision(int bits)
-{
-  if (bits != 8 && bits != 16 && bits != 32)
-  {
-    vtkErrorMacro("StoragePrecision must be 8, 16 or 32 bits, not " << bits);
-    return;
-  }
-  if (bits != this->Settings.StoragePrecision)
-  {
-    this->Settings.StoragePrecision = bits;
-    this->Modified();
-  }
-}
-
-void vtkPrefilteredScatteringPass::SetNumberOfRegions(int regions)
-{
-  this->SetParameter("NumberOfRegions", regions, 1, 3, this->Settings.Regions);
-}
-
-void vtkPrefilteredScatteringPass::SetDepthOffset(double offset)
-{
-  this->SetParameter("DepthOffset", offset, 0.0, 2.0, this->Settings.DepthOffset);
-}
-
-void vtkPrefilteredScatteringPass::SetMaximumPieces(int pieces)
-{
-  this->SetParameter("MaximumPieces", pieces, 1, 16, this->Settings.MaximumPieces);
-}
-
-void vtkPrefilteredScatteringPass::SetRingingSuppression(bool on)
-{
-  if (on != this->Settings.RingingSuppression)
-  {
-    this->Settings.RingingSuppression = on;
-    this->Modified();
-  }
-}
-
-void vtkPrefilteredScatteringPass::SetLanczosSigma(bool on)
-{
-  if (on != this->Settings.LanczosSigma)
-  {
-    this->Settings.LanczosSigma = on;
-    this->Modified();
-  }
-}
-
 void vtkPrefilteredScatteringPass::SetSettings(const pss::PrefilterSettings& settings)
 {
   this->Superclass::SetSettings(settings);
-  this->SetNumberOfCoefficients(settings.Coefficients);
-  this->SetStoragePrecision(settings.StoragePrecision);
-  this->SetNumberOfRegions(settings.Regions);
-  this->SetRingingSuppression(settings.RingingSuppression);
-  this->SetDepthOffset(settings.DepthOffset);
-  this->SetLanczosSigma(settings.LanczosSigma);
-  this->SetMaximumPieces(settings.MaximumPieces);
-  this->SetQualityModeToFixed();
+  this->SetQualityToCustom();
 }
 
 pss::Reconstruction vtkPrefilteredScatteringPass::GetReconstruction() const
@@ -125,21 +57,15 @@ pss::Reconstruction vtkPrefilteredScatteringPass::ReconstructionFor(bool paralle
   return how;
 }
 
-void vtkPrefilteredScatteringPass::ApplyPreset(int preset)
+void vtkPrefilteredScatteringPass::SetQuality(int quality)
 {
-  if (preset != PRESET_FAST && preset != PRESET_BALANCED && preset != PRESET_ACCURATE)
+  this->SetParameter("Quality", quality, int(QUALITY_FAST), int(QUALITY_CUSTOM), this->Quality);
+  if (this->Quality <= QUALITY_ACCURATE)
   {
-    vtkErrorMacro("unknown preset " << preset << " (PRESET_FAST, PRESET_BALANCED, PRESET_ACCURATE)");
-    return;
+    // A preset's settings are its adaptive level's (AdaptiveQuality.h), each with the default
+    // reconstruction (docs/accuracy.md); the epipole disc stays as set.
+    this->Superclass::SetSettings(pss::PresetSettings(pss::QualityLevel(this->Quality), this->Settings));
   }
-  // The adaptive mode's levels are the presets (AdaptiveQuality.h), each with the default
-  // reconstruction (docs/accuracy.md); the epipole disc stays as set.
-  this->SetSettings(pss::PresetSettings(pss::QualityLevel(preset), this->Settings));
-}
-
-void vtkPrefilteredScatteringPass::SetQualityMode(int mode)
-{
-  this->SetParameter("QualityMode", mode, int(QUALITY_FIXED), int(QUALITY_ADAPTIVE), this->QualityMode);
 }
 
 std::unique_ptr<vtkScatteringPass::MethodState> vtkPrefilteredScatteringPass::NewMethodState() const
@@ -161,22 +87,22 @@ vtkRectifiedScatteringPass::MapQuality vtkPrefilteredScatteringPass::LevelQualit
 {
   const pss::QualitySettings s = pss::QualityLevelSettings(pss::QualityLevel(level));
   return { s.Coefficients, s.Columns, s.Rows,
-    s.Reprojection ? RECTIFICATION_REPROJECTION : RECTIFICATION_AUTO };
+    int(s.Reprojection ? pss::RectificationMode::Reprojection : pss::RectificationMode::Auto) };
 }
 
 vtkRectifiedScatteringPass::MapQuality vtkPrefilteredScatteringPass::GetMapQuality()
 {
-  return this->QualityMode == QUALITY_ADAPTIVE
+  return this->Quality == QUALITY_ADAPTIVE
     ? LevelQuality(this->L().AdaptiveLevel)
     : MapQuality{ this->Settings.Coefficients, this->Settings.ShadowMapSize[0],
-        this->Settings.ShadowMapSize[1], this->GetRectification() };
+        this->Settings.ShadowMapSize[1], int(this->Settings.Rectification) };
 }
 
 bool vtkPrefilteredScatteringPass::RefineMapQuality(
   const FrameInput& frame, MapQuality& quality, std::vector<float>& rowRays)
 {
   LightStages& light = this->L();
-  const bool adaptive = this->QualityMode == QUALITY_ADAPTIVE;
+  const bool adaptive = this->Quality == QUALITY_ADAPTIVE;
   if (adaptive)
   {
     // The adaptive mode (AdaptiveQuality.h): the level for what this map contains. Another
@@ -226,7 +152,7 @@ void vtkPrefilteredScatteringPass::LightStages::Release(bool contextCurrent)
 int vtkPrefilteredScatteringPass::GetLastFrameQualityLevel() const
 {
   const LightStages* light = this->FirstLight();
-  return this->QualityMode == QUALITY_ADAPTIVE ? (light ? light->AdaptiveLevel : PRESET_BALANCED) : -1;
+  return this->Quality == QUALITY_ADAPTIVE ? (light ? light->AdaptiveLevel : QUALITY_BALANCED) : -1;
 }
 
 int vtkPrefilteredScatteringPass::GetLastFrameCoefficients() const
@@ -244,12 +170,13 @@ double vtkPrefilteredScatteringPass::GetLastFrameShadowEdges() const
 void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "QualityMode: " << (this->QualityMode == QUALITY_ADAPTIVE ? "Adaptive" : "Fixed");
-  if (this->QualityMode == QUALITY_ADAPTIVE)
+  static const char* const qualities[] = { "Fast", "Balanced", "Accurate", "Adaptive", "Custom" };
+  os << indent << "Quality: " << qualities[this->Quality];
+  if (this->Quality == QUALITY_ADAPTIVE)
   {
     os << " (last frame: " << pss::QualityLevelName(pss::QualityLevel(this->GetLastFrameQualityLevel()))
        << ", M " << this->GetLastFrameCoefficients() << ", shadow edges per row "
-       << this->GetLastFrameShadowEdges() << "; the parameters below apply in Fixed mode)";
+       << this->GetLastFrameShadowEdges() << "; it chooses M, the precision and the map)";
   }
   os << "\n";
   const pss::PrefilterSettings& s = this->Settings;

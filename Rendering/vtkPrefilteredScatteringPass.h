@@ -51,128 +51,54 @@ public:
   vtkTypeMacro(vtkPrefilteredScatteringPass, vtkRectifiedScatteringPass);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum QualityModes
+  enum Qualities
   {
-    QUALITY_FIXED = 0,
-    QUALITY_ADAPTIVE = 1
+    QUALITY_FAST = 0,
+    QUALITY_BALANCED = 1,
+    QUALITY_ACCURATE = 2,
+    QUALITY_ADAPTIVE = 3,
+    QUALITY_CUSTOM = 4
   };
 
   ///@{
   /**
-   * Adaptive (the default): each time stages 1 and 2 run, one of the presets' settings is
-   * chosen from the shadow edges of the rectified map and the light's angle to the view
-   * (pss::ChooseQualityLevel; docs/accuracy.md). Fixed: the parameters as set.
+   * Adaptive (the default): each time stages 1 and 2 run, Fast, Balanced or Accurate is chosen
+   * from the rectified map's shadow edges and the light's angle to the view (docs/accuracy.md).
+   * Fast: M 8, 8 bit, a 256x256 map; Balanced: M 16, 16 bit, the map from the screen;
+   * Accurate: M 32, the reprojection. Custom: the settings SetSettings gave (which selects it).
    */
-  virtual void SetQualityMode(int mode);
-  vtkGetMacro(QualityMode, int);
-  void SetQualityModeToFixed() { this->SetQualityMode(QUALITY_FIXED); }
-  void SetQualityModeToAdaptive() { this->SetQualityMode(QUALITY_ADAPTIVE); }
+  virtual void SetQuality(int quality);
+  vtkGetMacro(Quality, int);
+  void SetQualityToAdaptive() { this->SetQuality(QUALITY_ADAPTIVE); }
+  void SetQualityToFast() { this->SetQuality(QUALITY_FAST); }
+  void SetQualityToBalanced() { this->SetQuality(QUALITY_BALANCED); }
+  void SetQualityToAccurate() { this->SetQuality(QUALITY_ACCURATE); }
+  void SetQualityToCustom() { this->SetQuality(QUALITY_CUSTOM); }
   ///@}
 
-  /// The preset the adaptive mode chose for the last frame (PRESET_FAST, PRESET_BALANCED or
-  /// PRESET_ACCURATE), or -1 in Fixed mode.
+  /// The level the adaptive quality chose for the last frame (QUALITY_FAST, QUALITY_BALANCED
+  /// or QUALITY_ACCURATE), or -1 when the quality is not adaptive.
   int GetLastFrameQualityLevel() const;
-  /// M the last frame used (NumberOfCoefficients, or the adaptive mode's choice).
+  /// M the last frame used (the settings', or the adaptive quality's choice).
   int GetLastFrameCoefficients() const;
   /// The adaptive mode's signal of the last frame: shadow edges per rectified row
   /// (pss::RowShadowEdges, transmittance-weighted), measured on the map it rendered first.
   double GetLastFrameShadowEdges() const;
 
-  ///@{
-  /**
-   * M, the Fourier frequencies: 8, 16, 32 or 64 (2M values per texel). More is sharper
-   * shadows at more memory and prefilter time. Default 16, the paper's; other values are
-   * refused with an error.
-   */
-  void SetNumberOfCoefficients(int m);
-  int GetNumberOfCoefficients() const { return this->Settings.Coefficients; }
-  ///@}
-
-  ///@{
-  /**
-   * Bits per stored filtered-basis value: 8 or 16 (signed normalised) or 32 (float); the sums
-   * are accumulated in fp32. Default 16; other values are refused with an error.
-   */
-  void SetStoragePrecision(int bits);
-  int GetStoragePrecision() const { return this->Settings.StoragePrecision; }
-  ///@}
-
-  ///@{
-  /// Independent regions per row (Sec. 5), each restarting the prefix sum: one more lookup
-  /// per region. Default 1, range [1, 3].
-  virtual void SetNumberOfRegions(int regions);
-  int GetNumberOfRegions() const { return this->Settings.Regions; }
-  ///@}
-
-  ///@{
-  /// Ringing suppression (Sec. 4.2): 1.04 (V - 0.5) + 0.52 before the clamp; hides the ripple
-  /// at small M but biases the result (docs/accuracy.md). Default off.
-  void SetRingingSuppression(bool on);
-  bool GetRingingSuppression() const { return this->Settings.RingingSuppression; }
-  void RingingSuppressionOn() { this->SetRingingSuppression(true); }
-  void RingingSuppressionOff() { this->SetRingingSuppression(false); }
-  ///@}
-
-  ///@{
-  /**
-   * Annen et al.'s depth offset (Sec. 4.2), in units of 1/M of the rectified depth range: the
-   * ray's depth moves towards the light before its coefficients are taken, so that a ray's own
-   * surface does not shadow it (docs/accuracy.md). Default 0.375, range [0, 2].
-   */
-  virtual void SetDepthOffset(double offset);
-  double GetDepthOffset() const { return this->Settings.DepthOffset; }
-  ///@}
-
-  ///@{
-  /**
-   * Lanczos' sigma factors on the ray coefficients (pss::LanczosSigma; not in the paper): the
-   * series' 9% overshoot falls to 1.2% for a shadow edge about twice as soft. A parallel
-   * camera takes ringing suppression instead (GetReconstruction). Default on.
-   */
-  void SetLanczosSigma(bool on);
-  bool GetLanczosSigma() const { return this->Settings.LanczosSigma; }
-  void LanczosSigmaOn() { this->SetLanczosSigma(true); }
-  void LanczosSigmaOff() { this->SetLanczosSigma(false); }
-  ///@}
-
-  ///@{
-  /**
-   * The most pieces a view ray is evaluated in where its transmittance differs from its row's
-   * reference ray's (pss::Reconstruction; a thick medium needs them, docs/accuracy.md); one
-   * lookup each. Not used with several regions or a parallel camera. Default 8, range [1, 16].
-   */
-  virtual void SetMaximumPieces(int pieces);
-  int GetMaximumPieces() const { return this->Settings.MaximumPieces; }
-  ///@}
-
 #ifndef __VTK_WRAP__
   /**
-   * The reconstruction of the last frame, as the core's oracle takes it: these parameters
+   * The reconstruction of the last frame, as the core's oracle takes it: the settings'
    * for a perspective camera; a parallel camera's frames take the paper's: ringing
-   * suppression where RingingSuppression or LanczosSigma is on (the default), neither
+   * suppression where ringing suppression or Lanczos' factors are on (the default), neither
    * Lanczos' factors nor the depth offset (which measured worse there), and one lookup (its
    * rays share their row's weights).
    */
   pss::Reconstruction GetReconstruction() const;
 #endif
 
-  enum Presets
-  {
-    PRESET_FAST = 0,
-    PRESET_BALANCED = 1,
-    PRESET_ACCURATE = 2
-  };
-
-  /**
-   * Sets the quality parameters to a preset (docs/performance.md, "Presets";
-   * pss::QualityLevelSettings) and QualityMode to Fixed. Fast: M 8, 8 bit, a 256x256 map;
-   * Balanced: M 16, 16 bit, the map from the screen; Accurate: M 32, 16 bit, the reprojection.
-   * Each resets the reconstruction to its defaults and leaves the medium as it is.
-   */
-  void ApplyPreset(int preset);
-
 #ifndef __VTK_WRAP__
-  /// Every knob of pss::PrefilterSettings, and QualityMode to Fixed (as ApplyPreset does).
+  using vtkRectifiedScatteringPass::SetSettings;
+  /// Every knob of pss::PrefilterSettings, and the quality to Custom.
   void SetSettings(const pss::PrefilterSettings& settings) override;
   /// For tests, with the context current after a frame: the GPU's filtered-basis textures
   /// read back into the core's type.
@@ -200,7 +126,7 @@ protected:
   /// The first light's, null before a frame.
   const LightStages* FirstLight() const;
 
-  int QualityMode = QUALITY_ADAPTIVE;
+  int Quality = QUALITY_ADAPTIVE;
 
 private:
   vtkPrefilteredScatteringPass(const vtkPrefilteredScatteringPass&) = delete;

@@ -5,50 +5,40 @@
 #include "vtkScatteringGL.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkPrefilterSettings.h"
 
 vtkRectifiedScatteringPass::vtkRectifiedScatteringPass() = default;
 
 vtkRectifiedScatteringPass::~vtkRectifiedScatteringPass() = default;
 
-void vtkRectifiedScatteringPass::SetShadowMapSize(int columns, int rows)
-{
-  this->SetParameter("ShadowMapSize[0]", columns, 0, 8192, this->Settings.ShadowMapSize[0]);
-  this->SetParameter("ShadowMapSize[1]", rows, 0, 8192, this->Settings.ShadowMapSize[1]);
-}
-
-void vtkRectifiedScatteringPass::SetEpipoleDiscRadius(double degrees)
-{
-  this->SetParameter("EpipoleDiscRadius", degrees, 0.0, 20.0, this->Settings.EpipoleDiscRadius);
-}
-
-void vtkRectifiedScatteringPass::SetEpipoleDiscSteps(int steps)
-{
-  this->SetParameter("EpipoleDiscSteps", steps, 8, 1024, this->Settings.EpipoleDiscSteps);
-}
-
-void vtkRectifiedScatteringPass::SetRectification(int mode)
-{
-  static_assert(int(pss::RectificationMode::Auto) == RECTIFICATION_AUTO &&
-      int(pss::RectificationMode::Linear) == RECTIFICATION_LINEAR &&
-      int(pss::RectificationMode::Reprojection) == RECTIFICATION_REPROJECTION,
-    "RectificationModes and pss::RectificationMode must agree");
-  int value = int(this->Settings.Rectification);
-  this->SetParameter("Rectification", mode, int(RECTIFICATION_AUTO), int(RECTIFICATION_REPROJECTION), value);
-  this->Settings.Rectification = pss::RectificationMode(value);
-}
-
-void vtkRectifiedScatteringPass::GetShadowMapSize(int& columns, int& rows)
-{
-  columns = this->Settings.ShadowMapSize[0];
-  rows = this->Settings.ShadowMapSize[1];
-}
-
 void vtkRectifiedScatteringPass::SetSettings(const pss::PrefilterSettings& settings)
 {
-  this->SetShadowMapSize(settings.ShadowMapSize[0], settings.ShadowMapSize[1]);
-  this->SetRectification(int(settings.Rectification));
-  this->SetEpipoleDiscRadius(settings.EpipoleDiscRadius);
-  this->SetEpipoleDiscSteps(settings.EpipoleDiscSteps);
+  const pss::PrefilterSettings checked = vtkPrefilterSettings::Checked(this, settings, this->Settings);
+  if (checked != this->Settings)
+  {
+    this->Settings = checked;
+    this->Modified();
+  }
+}
+
+void vtkRectifiedScatteringPass::SetSettings(vtkPrefilterSettings* settings)
+{
+  if (!settings)
+  {
+    vtkErrorMacro("SetSettings: no settings given");
+    return;
+  }
+  this->SetSettings(settings->Get());
+}
+
+void vtkRectifiedScatteringPass::GetSettings(vtkPrefilterSettings* settings)
+{
+  if (!settings)
+  {
+    vtkErrorMacro("GetSettings: no settings given");
+    return;
+  }
+  settings->Set(this->Settings);
 }
 
 std::string vtkRectifiedScatteringPass::RayMarchedBecause(const FrameInput& frame) const
@@ -78,7 +68,7 @@ const vtkRectifiedScatteringPass::RectifiedStages* vtkRectifiedScatteringPass::F
 
 vtkRectifiedScatteringPass::MapQuality vtkRectifiedScatteringPass::GetMapQuality()
 {
-  return { 16, this->Settings.ShadowMapSize[0], this->Settings.ShadowMapSize[1], this->GetRectification() };
+  return { 16, this->Settings.ShadowMapSize[0], this->Settings.ShadowMapSize[1], int(this->Settings.Rectification) };
 }
 
 bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
@@ -256,10 +246,11 @@ void vtkRectifiedScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShadowMapSize: " << size[0] << " x " << size[1]
      << (size[0] <= 0 || size[1] <= 0 ? " (0: from the screen)" : "")
      << "\n";
+  const pss::RectificationMode mode = this->Settings.Rectification;
   os << indent << "Rectification: "
-     << (this->GetRectification() == RECTIFICATION_AUTO ? "Auto"
-          : this->GetRectification() == RECTIFICATION_LINEAR ? "Linear"
-                                                        : "Reprojection")
+     << (mode == pss::RectificationMode::Auto ? "Auto"
+          : mode == pss::RectificationMode::Linear ? "Linear"
+                                                   : "Reprojection")
      << (this->GetLastFrameParallel() ? " (last frame: parallel camera)"
           : this->GetLastFrameLinear() ? " (last frame: linear)"
                                        : " (last frame: reprojection)")

@@ -28,6 +28,8 @@
 #include <memory> // for std::unique_ptr
 #include <vector> // for the row forms
 
+class vtkPrefilterSettings;
+
 #ifndef __VTK_WRAP__
 namespace pss
 {
@@ -46,51 +48,12 @@ public:
 
   ///@{
   /**
-   * Rectified shadow map size: columns along the view rays, rows (epipolar slices). 0 derives
-   * it from the screen (Sec. 5; pss::DefaultRectifiedColumns). Default (0, 0), range
-   * [0, 8192] each, at most the largest texture the OpenGL makes (with a warning).
+   * The tuning knobs (vtkPrefilterSettings: the rectified map, the Fourier basis and the
+   * reconstruction), copied in and out, each value checked as the settings' setters check
+   * it. This class reads the rectified map's part; vtkPrefilteredScatteringPass all of them.
    */
-  void SetShadowMapSize(int columns, int rows);
-  void SetShadowMapSize(const int size[2]) { this->SetShadowMapSize(size[0], size[1]); }
-  int* GetShadowMapSize() VTK_SIZEHINT(2) { return this->Settings.ShadowMapSize; }
-  void GetShadowMapSize(int& columns, int& rows);
-  void GetShadowMapSize(int size[2]) { this->GetShadowMapSize(size[0], size[1]); }
-  ///@}
-
-  enum RectificationModes
-  {
-    RECTIFICATION_AUTO = 0,
-    RECTIFICATION_LINEAR = 1,
-    RECTIFICATION_REPROJECTION = 2
-  };
-
-  ///@{
-  /**
-   * Auto (the default) renders the map rectified through the linear matrix (Sec. 6.1) while
-   * every view ray stays clear of the light's axis, and resamples a standard map
-   * (reprojection, Sec. 3.2) otherwise (pss::SelectRectification); Linear, Reprojection force one.
-   */
-  virtual void SetRectification(int mode);
-  int GetRectification() const { return static_cast<int>(this->Settings.Rectification); }
-  void SetRectificationToAuto() { this->SetRectification(RECTIFICATION_AUTO); }
-  void SetRectificationToLinear() { this->SetRectification(RECTIFICATION_LINEAR); }
-  void SetRectificationToReprojection() { this->SetRectification(RECTIFICATION_REPROJECTION); }
-  ///@}
-
-  ///@{
-  /**
-   * Radius in degrees of the disc around the epipole and anti-epipole where the composite
-   * ray-marches the standard shadow map (the reprojection collapses there; EpipoleDisc.h).
-   * Compiled out where the light's axis is off screen. 0: off. Default 4, range [0, 20].
-   */
-  virtual void SetEpipoleDiscRadius(double degrees);
-  double GetEpipoleDiscRadius() const { return this->Settings.EpipoleDiscRadius; }
-  ///@}
-
-  ///@{
-  /// Ray-marching steps per view ray inside the epipole disc. Default 64, range [8, 1024].
-  virtual void SetEpipoleDiscSteps(int steps);
-  int GetEpipoleDiscSteps() const { return this->Settings.EpipoleDiscSteps; }
+  void SetSettings(vtkPrefilterSettings* settings);
+  void GetSettings(vtkPrefilterSettings* settings);
   ///@}
 
   // The last frame's results below are its first light's.
@@ -111,11 +74,7 @@ public:
 
 #ifndef __VTK_WRAP__
   ///@{
-  /**
-   * The tuning knobs as a whole (pss::PrefilterSettings): SetSettings sets each through its
-   * setter (out-of-range values clamped with a warning). This class reads the rectified map's
-   * part; vtkPrefilteredScatteringPass reads all of it.
-   */
+  /// The same as the core's struct (pss::PrefilterSettings).
   virtual void SetSettings(const pss::PrefilterSettings& settings);
   const pss::PrefilterSettings& GetSettings() const { return this->Settings; }
   ///@}
@@ -149,7 +108,7 @@ protected:
     int Coefficients;
     int Columns;
     int Rows;
-    int Rectification;
+    int Rectification; ///< a pss::RectificationMode
   };
   /// The quality of this frame's stage 1 (by default the pass's parameters at M 16).
   virtual MapQuality GetMapQuality();

@@ -46,11 +46,10 @@ bool vtkRectifiedScatteringPass::RenderRectifiedMap(
   // whole stretch from the eye to its near plane (fitted to the scene), where the pattern
   // varies; TestLightPatterns' directional light measured relative RMSE 0.081 against the core
   // through the linear map, 0.011 through the reprojection.
-  const pss::RectificationMode mode = quality.Rectification == RECTIFICATION_LINEAR
-    ? pss::RectificationMode::Linear
-    : quality.Rectification == RECTIFICATION_REPROJECTION || frame.Light.HasPattern()
+  const pss::RectificationMode asked = pss::RectificationMode(quality.Rectification);
+  const pss::RectificationMode mode = asked == pss::RectificationMode::Auto && frame.Light.HasPattern()
     ? pss::RectificationMode::Reprojection
-    : pss::RectificationMode::Auto;
+    : asked;
   pss::RectificationChoice choice = pss::SelectRectification(frame.Camera, frame.Light.Direction,
     mode, frame.HasSceneBounds ? frame.SceneBounds : nullptr);
   if (choice.FellBack)

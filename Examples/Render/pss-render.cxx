@@ -8,6 +8,7 @@
 #include "vtkScatteringCapturePass.h"
 #include "vtkScatteringImageIO.h"
 
+#include "PrefilterSettings.h"
 #include "ScatteringOracle.h"
 
 #include "vtkActor.h"
@@ -42,6 +43,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -798,82 +800,82 @@ int main(int argc, char* argv[])
       }
     }
     raymarched->SetShadows(!has("--no-shadows"));
+    // The tuning knobs (pss::PrefilterSettings): a preset's or the defaults, each flag checked
+    // as the passes check it (pss::CheckSettings), a value they would change refused.
+    pss::PrefilterSettings tune;
+    const auto choose = [&](const char* f, std::initializer_list<const char*> names) {
+      const std::string value = flags[f];
+      int i = 0;
+      for (const char* name : names)
+      {
+        if (value == name)
+          return i;
+        ++i;
+      }
+      std::string expected;
+      for (const char* name : names)
+        expected += std::string(expected.empty() ? "" : ", ") + name;
+      throw BadFlag(std::string(f) + " " + value + ": expected " + expected);
+    };
     if (has("--preset"))
     {
-      const std::string preset = flags["--preset"];
-      if (preset == "fast")
-        prefiltered->ApplyPreset(vtkPrefilteredScatteringPass::PRESET_FAST);
-      else if (preset == "balanced")
-        prefiltered->ApplyPreset(vtkPrefilteredScatteringPass::PRESET_BALANCED);
-      else if (preset == "accurate")
-        prefiltered->ApplyPreset(vtkPrefilteredScatteringPass::PRESET_ACCURATE);
-      else
-        throw BadFlag("--preset " + preset + ": expected fast, balanced or accurate");
+      tune = pss::PresetSettings(pss::QualityLevel(choose("--preset", { "fast", "balanced", "accurate" })));
     }
+    const auto setTuned = [&](const char* f, auto change) {
+      pss::PrefilterSettings asked = tune;
+      change(asked);
+      std::vector<pss::SettingsProblem> problems;
+      tune = pss::CheckSettings(asked, tune, problems);
+      if (!problems.empty())
+        throw BadFlag(std::string(f) + " " + flags[f] + ": " + problems.front().Message);
+    };
+    const auto integer = [&](const char* f) { return Integer(f, flags[f]); };
     if (has("--coefficients"))
-    {
-      const int m = Integer("--coefficients", flags["--coefficients"]);
-      if (m != 8 && m != 16 && m != 32 && m != 64)
-      {
-        throw BadFlag("--coefficients " + flags["--coefficients"] + ": expected 8, 16, 32 or 64");
-      }
-      prefiltered->SetNumberOfCoefficients(m);
-    }
+      setTuned("--coefficients", [&](pss::PrefilterSettings& s) { s.Coefficients = integer("--coefficients"); });
     if (has("--precision"))
-    {
-      const int bits = Integer("--precision", flags["--precision"]);
-      if (bits != 8 && bits != 16 && bits != 32)
-      {
-        throw BadFlag("--precision " + flags["--precision"] + ": expected 8, 16 or 32");
-      }
-      prefiltered->SetStoragePrecision(bits);
-    }
+      setTuned("--precision", [&](pss::PrefilterSettings& s) { s.StoragePrecision = integer("--precision"); });
     if (has("--regions"))
-      setChecked("--regions", Integer("--regions", flags["--regions"]),
-        [&](double v) { prefiltered->SetNumberOfRegions(int(v)); },
-        [&] { return double(prefiltered->GetNumberOfRegions()); });
+      setTuned("--regions", [&](pss::PrefilterSettings& s) { s.Regions = integer("--regions"); });
     if (has("--no-ringing-suppression") && has("--ringing-suppression"))
     {
       throw BadFlag("--ringing-suppression and --no-ringing-suppression: give one");
     }
     if (has("--no-ringing-suppression") || has("--ringing-suppression"))
     {
-      prefiltered->SetRingingSuppression(has("--ringing-suppression"));
+      tune.RingingSuppression = has("--ringing-suppression");
     }
     if (has("--no-lanczos"))
     {
-      prefiltered->LanczosSigmaOff();
+      tune.LanczosSigma = false;
     }
     if (has("--max-pieces"))
-      setChecked("--max-pieces", Integer("--max-pieces", flags["--max-pieces"]),
-        [&](double v) { prefiltered->SetMaximumPieces(int(v)); },
-        [&] { return double(prefiltered->GetMaximumPieces()); });
+      setTuned("--max-pieces", [&](pss::PrefilterSettings& s) { s.MaximumPieces = integer("--max-pieces"); });
     if (has("--depth-offset"))
-      setChecked("--depth-offset", number("--depth-offset"),
-        [&](double v) { prefiltered->SetDepthOffset(v); },
-        [&] { return prefiltered->GetDepthOffset(); });
+      setTuned("--depth-offset", [&](pss::PrefilterSettings& s) { s.DepthOffset = number("--depth-offset"); });
     if (has("--epipole-disc"))
-      setChecked("--epipole-disc", number("--epipole-disc"),
-        [&](double v) { rectified->SetEpipoleDiscRadius(v); },
-        [&] { return rectified->GetEpipoleDiscRadius(); });
+      setTuned("--epipole-disc", [&](pss::PrefilterSettings& s) { s.EpipoleDiscRadius = number("--epipole-disc"); });
     if (has("--epipole-steps"))
-      setChecked("--epipole-steps", Integer("--epipole-steps", flags["--epipole-steps"]),
-        [&](double v) { rectified->SetEpipoleDiscSteps(int(v)); },
-        [&] { return double(rectified->GetEpipoleDiscSteps()); });
+      setTuned("--epipole-steps", [&](pss::PrefilterSettings& s) { s.EpipoleDiscSteps = integer("--epipole-steps"); });
     if (has("--rectification"))
     {
-      const std::string mode = flags["--rectification"];
-      if (mode == "auto")
-        rectified->SetRectificationToAuto();
-      else if (mode == "linear")
-        rectified->SetRectificationToLinear();
-      else if (mode == "reprojection")
-        rectified->SetRectificationToReprojection();
-      else
-        throw BadFlag("--rectification " + mode + ": expected auto, linear or reprojection");
+      tune.Rectification =
+        pss::RectificationMode(choose("--rectification", { "auto", "linear", "reprojection" }));
     }
-    // The quality flags choose the quality: they imply the fixed mode (the adaptive one would
-    // ignore them), and contradict an explicit --quality adaptive.
+    if (has("--shadow-map"))
+    {
+      const std::vector<double> m = Numbers("--shadow-map", flags["--shadow-map"], 2, 'x');
+      if (m[0] < 0 || m[1] < 0 || m[0] > 8192 || m[1] > 8192 || m[0] != std::floor(m[0]) ||
+        m[1] != std::floor(m[1]))
+      {
+        throw BadFlag("--shadow-map " + flags["--shadow-map"] +
+          ": expected WxH, integers in [0, 8192] (0: the pass's default)");
+      }
+      tune.ShadowMapSize[0] = int(m[0]);
+      tune.ShadowMapSize[1] = int(m[1]);
+      raymarched->SetShadowMapSize(int(m[0]), int(m[1]));
+    }
+    // The flags of M, the precision and the map choose the quality: they imply the fixed
+    // quality (the adaptive one would ignore them), and contradict an explicit --quality adaptive.
     const char* fixedBy = nullptr;
     for (const char* f : { "--coefficients", "--precision", "--shadow-map", "--rectification", "--preset" })
     {
@@ -889,27 +891,16 @@ int main(int argc, char* argv[])
       throw BadFlag(std::string("--quality adaptive and ") + fixedBy +
         ": the adaptive mode chooses M, the precision, the map and the rectification itself");
     }
-    if (isPrefiltered)
+    // The settings select the Custom quality; the adaptive one keeps their disc and
+    // reconstruction.
+    rectified->SetSettings(tune);
+    if (isPrefiltered && quality == "adaptive")
     {
-      prefiltered->SetQualityMode(quality == "adaptive"
-          ? vtkPrefilteredScatteringPass::QUALITY_ADAPTIVE
-          : vtkPrefilteredScatteringPass::QUALITY_FIXED);
+      prefiltered->SetQualityToAdaptive();
     }
     if (has("--steps"))
       setChecked("--steps", Integer("--steps", flags["--steps"]),
         [&](double v) { raymarched->SetStepCount(int(v)); }, [&] { return double(raymarched->GetStepCount()); });
-    if (has("--shadow-map"))
-    {
-      const std::vector<double> m = Numbers("--shadow-map", flags["--shadow-map"], 2, 'x');
-      if (m[0] < 0 || m[1] < 0 || m[0] > 8192 || m[1] > 8192 || m[0] != std::floor(m[0]) ||
-        m[1] != std::floor(m[1]))
-      {
-        throw BadFlag("--shadow-map " + flags["--shadow-map"] +
-          ": expected WxH, integers in [0, 8192] (0: the pass's default)");
-      }
-      rectified->SetShadowMapSize(int(m[0]), int(m[1]));
-      raymarched->SetShadowMapSize(int(m[0]), int(m[1]));
-    }
     const int frames = has("--frames") ? Integer("--frames", flags["--frames"]) : 1;
     if (frames < 1 || frames > 10000)
     {

@@ -33,7 +33,7 @@ enum class QualityLevel
   Accurate = 2
 };
 
-/// What a quality level sets (vtkPrefilteredScatteringPass::ApplyPreset sets the same).
+/// What a quality level sets (a preset, vtkPrefilteredScatteringPass::SetQuality, sets the same).
 struct QualitySettings
 {
   int Coefficients = 16;    ///< M

@@ -11,6 +11,9 @@
 #include "AdaptiveQuality.h"
 #include "RectificationSelection.h"
 
+#include <string>
+#include <vector>
+
 namespace pss
 {
 
@@ -30,6 +33,40 @@ struct PrefilterSettings
   bool LanczosSigma = true;
   int MaximumPieces = 8;
 };
+
+bool operator==(const PrefilterSettings& a, const PrefilterSettings& b);
+inline bool operator!=(const PrefilterSettings& a, const PrefilterSettings& b)
+{
+  return !(a == b);
+}
+
+/// The ranges CheckSettings keeps the numbers in (M and the precision take the listed values).
+struct SettingsRanges
+{
+  static constexpr int MaximumShadowMapSize = 8192; ///< each of columns and rows
+  static constexpr double MaximumEpipoleDiscRadius = 20.0;
+  static constexpr int MinimumEpipoleDiscSteps = 8;
+  static constexpr int MaximumEpipoleDiscSteps = 1024;
+  static constexpr int MaximumRegions = 3;
+  static constexpr double MaximumDepthOffset = 2.0;
+  static constexpr int MaximumPieces = 16;
+};
+
+/// What CheckSettings did to one value: refused it (an error; the current value kept) or
+/// clamped it into its range (a warning).
+struct SettingsProblem
+{
+  bool Refused;
+  std::string Message;
+};
+
+/**
+ * @p requested as the pass can run it, starting from @p current: a NaN, an M other than 8, 16,
+ * 32 or 64 and a precision other than 8, 16 or 32 bits are refused (@p current's kept); a
+ * number outside SettingsRanges is clamped. Each appends one message to @p problems.
+ */
+PrefilterSettings CheckSettings(const PrefilterSettings& requested,
+  const PrefilterSettings& current, std::vector<SettingsProblem>& problems);
 
 /// A preset's settings (the adaptive mode's levels, QualityLevelSettings) with the default
 /// reconstruction; the epipole disc is @p disc's.

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 TEST(PrefilterSettings, DefaultsAreBalancedWithTheMeasuredReconstruction)
 {
   const pss::PrefilterSettings s;
@@ -48,4 +50,65 @@ TEST(PrefilterSettings, APresetKeepsTheEpipoleDisc)
   EXPECT_DOUBLE_EQ(s.EpipoleDiscRadius, 9.0);
   EXPECT_EQ(s.EpipoleDiscSteps, 128);
   EXPECT_EQ(s.Coefficients, 8);
+}
+
+TEST(PrefilterSettings, CheckKeepsValidSettingsAsTheyAre)
+{
+  pss::PrefilterSettings s = pss::PresetSettings(pss::QualityLevel::Accurate);
+  s.Regions = 3;
+  s.DepthOffset = 2.0;
+  s.MaximumPieces = 1;
+  s.ShadowMapSize[0] = 8192;
+  std::vector<pss::SettingsProblem> problems;
+  const pss::PrefilterSettings checked = pss::CheckSettings(s, pss::PrefilterSettings(), problems);
+  EXPECT_TRUE(problems.empty());
+  EXPECT_EQ(checked.Coefficients, 32);
+  EXPECT_EQ(checked.Regions, 3);
+  EXPECT_DOUBLE_EQ(checked.DepthOffset, 2.0);
+  EXPECT_EQ(checked.MaximumPieces, 1);
+  EXPECT_EQ(checked.ShadowMapSize[0], 8192);
+  EXPECT_EQ(checked.Rectification, pss::RectificationMode::Reprojection);
+}
+
+TEST(PrefilterSettings, CheckRefusesWhatNoPassRunsAndClampsTheRest)
+{
+  pss::PrefilterSettings current;
+  current.Coefficients = 32;
+  current.DepthOffset = 0.5;
+  pss::PrefilterSettings s;
+  s.Coefficients = 7;           // refused: current's 32 kept
+  s.StoragePrecision = 12;      // refused: current's 16 kept
+  s.DepthOffset = std::nan(""); // refused: current's 0.5 kept
+  s.Regions = 7;                // clamped to 3
+  s.MaximumPieces = 0;          // clamped to 1
+  s.ShadowMapSize[0] = -4;      // clamped to 0
+  s.ShadowMapSize[1] = 9000;    // clamped to 8192
+  s.EpipoleDiscRadius = 45.0;   // clamped to 20
+  s.EpipoleDiscSteps = 2;       // clamped to 8
+  s.Rectification = pss::RectificationMode(7); // clamped to Reprojection
+  std::vector<pss::SettingsProblem> problems;
+  const pss::PrefilterSettings c = pss::CheckSettings(s, current, problems);
+  EXPECT_EQ(c.Coefficients, 32);
+  EXPECT_EQ(c.StoragePrecision, 16);
+  EXPECT_DOUBLE_EQ(c.DepthOffset, 0.5);
+  EXPECT_EQ(c.Regions, 3);
+  EXPECT_EQ(c.MaximumPieces, 1);
+  EXPECT_EQ(c.ShadowMapSize[0], 0);
+  EXPECT_EQ(c.ShadowMapSize[1], 8192);
+  EXPECT_DOUBLE_EQ(c.EpipoleDiscRadius, 20.0);
+  EXPECT_EQ(c.EpipoleDiscSteps, 8);
+  EXPECT_EQ(c.Rectification, pss::RectificationMode::Reprojection);
+  ASSERT_EQ(problems.size(), 10u);
+  int refused = 0;
+  for (const pss::SettingsProblem& p : problems)
+  {
+    refused += p.Refused;
+  }
+  EXPECT_EQ(refused, 3);
+  EXPECT_EQ(problems[5].Message, "NumberOfCoefficients must be 8, 16, 32 or 64, not 7");
+  EXPECT_EQ(problems[7].Message, "NumberOfRegions 7 is outside [1, 3]: clamped to 3");
+  // A checked value is what a second check keeps, without a word.
+  problems.clear();
+  pss::CheckSettings(c, c, problems);
+  EXPECT_TRUE(problems.empty());
 }

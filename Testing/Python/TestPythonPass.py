@@ -11,7 +11,8 @@ from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkWindowToImageFilter
 from vtkmodules.vtkRenderingOpenGL2 import vtkOpenGLRenderer
 
-from prefilteredscattering import (vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass,
+from prefilteredscattering import (vtkPrefilterSettings, vtkPrefilteredScatteringPass,
+                                   vtkRayMarchedScatteringPass,
                                    vtkScatteringCapturePass, vtkScatteringImageIO,
                                    vtkScatteringImageMetrics)
 
@@ -26,51 +27,65 @@ class TestPythonPass(Testing.vtkTest):
         self.assertEqual((p.GetExtinction(), p.GetAlbedo(), p.GetAnisotropy()), (0.05, 1.0, 0.0))
         self.assertEqual((p.GetMaxDistance(), p.GetScatteringScale()), (0.0, 2.0))
         self.assertEqual((p.GetExtinctionMode(), p.GetOpticalDepth()), (p.EXTINCTION_RELATIVE, 1.0))
-        self.assertEqual((p.GetNumberOfCoefficients(), p.GetStoragePrecision()), (16, 16))
-        self.assertEqual((p.GetNumberOfRegions(), p.GetRingingSuppression()), (1, False))
-        self.assertEqual((p.GetLanczosSigma(), p.GetDepthOffset(), p.GetMaximumPieces()),
+        self.assertEqual(p.GetQuality(), p.QUALITY_ADAPTIVE)
+        s = vtkPrefilterSettings()
+        p.GetSettings(s)
+        self.assertEqual((s.GetNumberOfCoefficients(), s.GetStoragePrecision()), (16, 16))
+        self.assertEqual((s.GetNumberOfRegions(), s.GetRingingSuppression()), (1, False))
+        self.assertEqual((s.GetLanczosSigma(), s.GetDepthOffset(), s.GetMaximumPieces()),
                          (True, 0.375, 8))
-        self.assertEqual((p.GetEpipoleDiscRadius(), p.GetEpipoleDiscSteps()), (4.0, 64))
-        self.assertEqual(p.GetShadowMapSize(), (0, 0))
-        self.assertEqual(p.GetRectification(), p.RECTIFICATION_AUTO)
-        self.assertEqual(p.GetQualityMode(), p.QUALITY_ADAPTIVE)
+        self.assertEqual((s.GetEpipoleDiscRadius(), s.GetEpipoleDiscSteps()), (4.0, 64))
+        self.assertEqual(s.GetShadowMapSize(), (0, 0))
+        self.assertEqual(s.GetRectification(), s.RECTIFICATION_AUTO)
         # Round trips.
         for name, value in (("Extinction", 0.2), ("Albedo", 0.5), ("Anisotropy", -0.4),
                             ("MaxDistance", 12.5), ("ScatteringScale", 3.0),
-                            ("NumberOfCoefficients", 64), ("StoragePrecision", 8),
+                            ("ScatteringOnly", True), ("Timing", True),
+                            ("Quality", p.QUALITY_ACCURATE)):
+            getattr(p, "Set" + name)(value)
+            self.assertEqual(getattr(p, "Get" + name)(), value, name)
+        for name, value in (("NumberOfCoefficients", 64), ("StoragePrecision", 8),
                             ("NumberOfRegions", 2), ("RingingSuppression", True),
                             ("LanczosSigma", False), ("DepthOffset", 0.5), ("MaximumPieces", 3),
                             ("EpipoleDiscRadius", 6.0), ("EpipoleDiscSteps", 32),
-                            ("ScatteringOnly", True), ("Timing", True),
-                            ("Rectification", p.RECTIFICATION_REPROJECTION),
-                            ("QualityMode", p.QUALITY_FIXED)):
-            getattr(p, "Set" + name)(value)
-            self.assertEqual(getattr(p, "Get" + name)(), value, name)
-        p.SetShadowMapSize(512, 256)
-        self.assertEqual(p.GetShadowMapSize(), (512, 256))
-        p.SetRectificationToLinear()
-        self.assertEqual(p.GetRectification(), p.RECTIFICATION_LINEAR)
+                            ("Rectification", s.RECTIFICATION_REPROJECTION)):
+            getattr(s, "Set" + name)(value)
+            self.assertEqual(getattr(s, "Get" + name)(), value, name)
+        s.SetShadowMapSize(512, 256)
+        self.assertEqual(s.GetShadowMapSize(), (512, 256))
+        s.SetRectificationToLinear()
+        self.assertEqual(s.GetRectification(), s.RECTIFICATION_LINEAR)
+        # The pass takes them as a whole, as Custom quality.
+        p.SetSettings(s)
+        self.assertEqual(p.GetQuality(), p.QUALITY_CUSTOM)
+        t = vtkPrefilterSettings()
+        p.GetSettings(t)
+        self.assertEqual((t.GetNumberOfCoefficients(), t.GetShadowMapSize(), t.GetDepthOffset(),
+                          t.GetRectification()), (64, (512, 256), 0.5, s.RECTIFICATION_LINEAR))
         # Clamping to the documented ranges.
         for name, value, clamped in (("Extinction", -1.0, 0.0), ("Albedo", 2.0, 1.0),
-                                     ("Anisotropy", 1.0, 0.99), ("NumberOfRegions", 9, 3),
-                                     ("MaximumPieces", 40, 16), ("EpipoleDiscRadius", 45.0, 20.0),
-                                     ("Rectification", 7, p.RECTIFICATION_REPROJECTION),
-                                     ("QualityMode", 5, p.QUALITY_ADAPTIVE)):
+                                     ("Anisotropy", 1.0, 0.99), ("Quality", 9, p.QUALITY_CUSTOM)):
             getattr(p, "Set" + name)(value)
             self.assertEqual(getattr(p, "Get" + name)(), clamped, name)
-        # Presets set the quality parameters together (docs/performance.md, "Presets"),
-        # in Fixed mode.
-        p.ApplyPreset(p.PRESET_FAST)
-        self.assertEqual(p.GetQualityMode(), p.QUALITY_FIXED)
-        self.assertEqual((p.GetNumberOfCoefficients(), p.GetStoragePrecision(),
-                          p.GetShadowMapSize()), (8, 8, (256, 256)))
-        p.ApplyPreset(p.PRESET_ACCURATE)
-        self.assertEqual((p.GetNumberOfCoefficients(), p.GetRingingSuppression(),
-                          p.GetRectification()), (32, False, p.RECTIFICATION_REPROJECTION))
-        p.ApplyPreset(p.PRESET_BALANCED)
-        self.assertEqual((p.GetNumberOfCoefficients(), p.GetStoragePrecision(),
-                          p.GetShadowMapSize(), p.GetRingingSuppression(), p.GetLanczosSigma(),
-                          p.GetRectification()), (16, 16, (0, 0), False, True, p.RECTIFICATION_AUTO))
+        for name, value, clamped in (("NumberOfRegions", 9, 3), ("MaximumPieces", 40, 16),
+                                     ("EpipoleDiscRadius", 45.0, 20.0),
+                                     ("Rectification", 7, s.RECTIFICATION_REPROJECTION)):
+            getattr(s, "Set" + name)(value)
+            self.assertEqual(getattr(s, "Get" + name)(), clamped, name)
+        # Presets set the tuning knobs together (docs/performance.md, "Presets").
+        p.SetQualityToFast()
+        p.GetSettings(t)
+        self.assertEqual((t.GetNumberOfCoefficients(), t.GetStoragePrecision(),
+                          t.GetShadowMapSize()), (8, 8, (256, 256)))
+        p.SetQualityToAccurate()
+        p.GetSettings(t)
+        self.assertEqual((t.GetNumberOfCoefficients(), t.GetRingingSuppression(),
+                          t.GetRectification()), (32, False, t.RECTIFICATION_REPROJECTION))
+        p.SetQualityToBalanced()
+        p.GetSettings(t)
+        self.assertEqual((t.GetNumberOfCoefficients(), t.GetStoragePrecision(),
+                          t.GetShadowMapSize(), t.GetRingingSuppression(), t.GetLanczosSigma(),
+                          t.GetRectification()), (16, 16, (0, 0), False, True, t.RECTIFICATION_AUTO))
         r = vtkRayMarchedScatteringPass()
         self.assertEqual(r.GetStepCount(), 256)
         r.SetStepCount(0)
@@ -82,12 +97,13 @@ class TestPythonPass(Testing.vtkTest):
         xml = os.path.join(os.path.dirname(__file__), "..", "..", "Plugin", "LightScattering",
                            "Views", "LightScatteringView.xml")
         prefiltered, raymarched = vtkPrefilteredScatteringPass(), vtkRayMarchedScatteringPass()
+        settings = vtkPrefilterSettings()
         checked = 0
         for prop in ElementTree.parse(xml).getroot().iter():
             name, defaults = prop.get("name"), prop.get("default_values")
             if defaults is None or name is None:
                 continue
-            for p in (prefiltered, raymarched):
+            for p in (prefiltered, raymarched, settings):
                 getter = getattr(p, "Get" + name, None)
                 if getter is None:
                     continue
@@ -102,16 +118,22 @@ class TestPythonPass(Testing.vtkTest):
         p = vtkPrefilteredScatteringPass()
         with self.assertRaises(TypeError):
             p.SetExtinction("thick")
+        s = vtkPrefilterSettings()
         with self.assertRaises(TypeError):
-            p.SetNumberOfCoefficients(16.5)
+            s.SetNumberOfCoefficients(16.5)
+        with self.assertRaises(TypeError):
+            p.SetSettings(p)
         errors = vtkErrorObserver()
-        p.AddObserver("ErrorEvent", errors)
-        p.SetNumberOfCoefficients(7)
+        s.AddObserver("ErrorEvent", errors)
+        s.SetNumberOfCoefficients(7)
         errors.check_error("must be 8, 16, 32 or 64")
-        self.assertEqual(p.GetNumberOfCoefficients(), 16)
-        p.SetStoragePrecision(12)
+        self.assertEqual(s.GetNumberOfCoefficients(), 16)
+        s.SetStoragePrecision(12)
         errors.check_error("must be 8, 16 or 32")
-        self.assertEqual(p.GetStoragePrecision(), 16)
+        self.assertEqual(s.GetStoragePrecision(), 16)
+        p.AddObserver("ErrorEvent", errors)
+        p.SetSettings(None)
+        errors.check_error("no settings given")
         io = vtkScatteringImageIO()
         io.AddObserver("ErrorEvent", errors)
         self.assertFalse(io.Write(None, "x.png"))

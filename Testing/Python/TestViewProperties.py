@@ -1,4 +1,4 @@
-"""The ParaView view's XML against the passes it forwards to: every default equal to each
+"""The ParaView view's XML against the passes it forwards to (and the tuning knobs' settings): every default equal to each
 pass's own, every range's minimum the pass's and its maximum within the pass's (the slider's
 span may be the useful part of the range, never more), and every enumeration value accepted.
 The passes' ranges are read by setting a value far outside and reading back the clamp. The
@@ -10,12 +10,14 @@ import sys
 import xml.etree.ElementTree as ET
 
 from vtkmodules.vtkCommonCore import vtkObject
-from prefilteredscattering import (vtkMinMaxScatteringPass, vtkPrefilteredScatteringPass,
-                                   vtkRayMarchedScatteringPass)
+from prefilteredscattering import (vtkMinMaxScatteringPass, vtkPrefilterSettings,
+                                   vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass)
 
 VIEW_ONLY = {"SetScatteringMethod", "SetPreset", "SetSunEnabled", "SetSunDirection",
              "SetSunIntensity", "SetSunColor", "SetLightTextureFileName"}
-PASSES = [vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass, vtkMinMaxScatteringPass]
+# The tuning knobs reach the rectified methods as a vtkPrefilterSettings, which checks them.
+PASSES = [vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass, vtkMinMaxScatteringPass,
+          vtkPrefilterSettings]
 
 
 def owners(name):

@@ -2,7 +2,7 @@
 // core's, texel by texel on the read-back rectified map, and the level it chooses for a scene
 // of a few smooth shadows (the spheres: Fast), a forest (Accurate) and a thick medium (Fast),
 // in which a dense forest still gets Accurate,
-// with the settings of that level actually used. Fixed mode uses the parameters and measures
+// with the settings of that level actually used. Custom quality uses the settings and measures
 // nothing.
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
@@ -65,12 +65,12 @@ void CheckLevel(const std::string& scene, double extinction, int expected)
   // The level's settings are the ones the frame used.
   const int m[] = { 8, 16, 32 };
   Check(pass->GetLastFrameCoefficients() == m[expected], "M of the chosen level");
-  if (expected == vtkPrefilteredScatteringPass::PRESET_FAST)
+  if (expected == vtkPrefilteredScatteringPass::QUALITY_FAST)
   {
     Check(pass->GetLastShadowMapSize()[0] == 256 && pass->GetLastShadowMapSize()[1] == 256,
       "Fast's 256 x 256 map");
   }
-  if (expected == vtkPrefilteredScatteringPass::PRESET_ACCURATE)
+  if (expected == vtkPrefilteredScatteringPass::QUALITY_ACCURATE)
   {
     Check(!pass->GetLastFrameLinear(), "Accurate's reprojection");
   }
@@ -93,33 +93,37 @@ void CheckLevel(const std::string& scene, double extinction, int expected)
 
 int main()
 {
-  CheckLevel("spheres", 0.0, vtkPrefilteredScatteringPass::PRESET_FAST);
-  CheckLevel("forest", 0.0, vtkPrefilteredScatteringPass::PRESET_ACCURATE);
-  CheckLevel("colonnade", 0.0, vtkPrefilteredScatteringPass::PRESET_ACCURATE);
+  CheckLevel("spheres", 0.0, vtkPrefilteredScatteringPass::QUALITY_FAST);
+  CheckLevel("forest", 0.0, vtkPrefilteredScatteringPass::QUALITY_ACCURATE);
+  CheckLevel("colonnade", 0.0, vtkPrefilteredScatteringPass::QUALITY_ACCURATE);
   // A thick medium (sigma_t times the longest view ray about 18) hides the far edges.
-  CheckLevel("spheres", 0.6, vtkPrefilteredScatteringPass::PRESET_FAST);
+  CheckLevel("spheres", 0.6, vtkPrefilteredScatteringPass::QUALITY_FAST);
   // A medium 8 times thicker than the relative default: the forest's edges still count.
-  CheckLevel("forest", 0.08, vtkPrefilteredScatteringPass::PRESET_ACCURATE);
+  CheckLevel("forest", 0.08, vtkPrefilteredScatteringPass::QUALITY_ACCURATE);
 
-  // Fixed mode: the parameters as set, nothing measured; a preset selects it.
+  // Custom quality: the settings as given, nothing measured; settings select it.
   {
     vtkNew<vtkPrefilteredScatteringPass> pass;
-    Check(pass->GetQualityMode() == vtkPrefilteredScatteringPass::QUALITY_ADAPTIVE, "Adaptive by default");
-    pass->SetQualityModeToFixed();
-    pass->SetNumberOfCoefficients(64);
+    Check(pass->GetQuality() == vtkPrefilteredScatteringPass::QUALITY_ADAPTIVE, "Adaptive by default");
+    Tune(pass, [](pss::PrefilterSettings& s) { s.Coefficients = 64; });
+    Check(pass->GetQuality() == vtkPrefilteredScatteringPass::QUALITY_CUSTOM, "settings select Custom");
     pass->ScatteringOnlyOn();
     ScatteringView v;
     v.Adaptive = true; // fixed by the test itself
     if (v.Setup("forest", pass, Width, Height))
     {
       v.Render();
-      Check(pass->GetLastFrameQualityLevel() == -1, "no level in Fixed mode");
-      Check(pass->GetLastFrameCoefficients() == 64, "Fixed mode's M");
-      Check(pass->GetLastFrameShadowEdges() == 0.0, "Fixed mode measures nothing");
+      Check(pass->GetLastFrameQualityLevel() == -1, "no level in Custom quality");
+      Check(pass->GetLastFrameCoefficients() == 64, "Custom quality's M");
+      Check(pass->GetLastFrameShadowEdges() == 0.0, "Custom quality measures nothing");
     }
-    pass->SetQualityModeToAdaptive();
-    pass->ApplyPreset(vtkPrefilteredScatteringPass::PRESET_FAST);
-    Check(pass->GetQualityMode() == vtkPrefilteredScatteringPass::QUALITY_FIXED, "a preset fixes the quality");
+    pass->SetQualityToAdaptive();
+    pass->SetQualityToFast();
+    Check(pass->GetQuality() == vtkPrefilteredScatteringPass::QUALITY_FAST &&
+        pass->GetSettings().Coefficients == 8,
+      "a preset's settings");
+    pass->SetQualityToAdaptive();
+    Check(pass->GetSettings().Coefficients == 8, "the adaptive quality keeps the settings");
   }
   return Failures() != 0;
 }

@@ -104,18 +104,20 @@ int main()
       else
       {
         Check(error < 2e-3, "closed form to 2e-3 (Lanczos' ripple)");
-        prefiltered->RingingSuppressionOn();
-        prefiltered->LanczosSigmaOff();
+        Tune(prefiltered, [](pss::PrefilterSettings& s) {
+          s.RingingSuppression = true;
+          s.LanczosSigma = false;
+        });
         const double suppressed = MaxRelativeError(v, pass, color, intensity);
         std::printf("  with the paper's ringing suppression: max relative error %.2e\n", suppressed);
         Check(suppressed < 1e-3, "closed form to 1e-3 with ringing suppression");
         // The plain series ripples around 1 by up to 1/(pi^2 M d) at distance d of the ray's
         // depth from the ends of [0, 1] (d >= margin 0.1 less the offset): 0.068 for M = 16.
-        prefiltered->RingingSuppressionOff();
+        Tune(prefiltered, [](pss::PrefilterSettings& s) { s.RingingSuppression = false; });
         const double ripple = MaxRelativeError(v, pass, color, intensity);
         std::printf("  plain series: max relative error %.2e\n", ripple);
         Check(ripple < 1.0 / (M_PI * M_PI * 16 * (0.1 - 0.375 / 16)), "ripple within its bound");
-        prefiltered->LanczosSigmaOn();
+        Tune(prefiltered, [](pss::PrefilterSettings& s) { s.LanczosSigma = true; });
       }
       Check(GLErrors(v.Window) == 0, "no GL error");
     }

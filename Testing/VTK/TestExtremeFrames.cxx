@@ -297,8 +297,10 @@ std::map<std::string, Case> Cases()
   // Storage and window extremes.
   c = Case();
   c.Method = [](vtkPrefilteredScatteringPass* p) {
-    p->SetNumberOfCoefficients(64);
-    p->SetStoragePrecision(8);
+    Tune(p, [](pss::PrefilterSettings& s) {
+      s.Coefficients = 64;
+      s.StoragePrecision = 8;
+    });
   };
   cases["m64-8bit"] = c;
   for (const int* size : { (const int[]){ 1, 1 }, (const int[]){ 3, 2 }, (const int[]){ 161, 97 } })
@@ -318,7 +320,9 @@ std::map<std::string, Case> Cases()
   c.Scattered = false;
   cases["window-over-max-texture"] = c;
   c = Case();
-  c.Method = [](vtkPrefilteredScatteringPass* p) { p->SetShadowMapSize(512, 512); };
+  c.Method = [](vtkPrefilteredScatteringPass* p) {
+    Tune(p, [](pss::PrefilterSettings& s) { s.ShadowMapSize[0] = s.ShadowMapSize[1] = 512; });
+  };
   c.Warnings = 2; // columns and rows
   c.Says = "clamped to 256";
   c.Extra = [](ScatteringView&, vtkPrefilteredScatteringPass* p) {
@@ -365,8 +369,10 @@ std::map<std::string, Case> Cases()
     p->SetOpticalDepth(-1.0); // clamped to 0: no medium
   };
   c.Method = [](vtkPrefilteredScatteringPass* p) {
-    p->SetShadowMapSize(-4, -4);
-    p->SetNumberOfRegions(-1);
+    Tune(p, [](pss::PrefilterSettings& s) {
+      s.ShadowMapSize[0] = s.ShadowMapSize[1] = -4;
+      s.Regions = -1;
+    });
   };
   c.Warnings = 9;
   c.Says = "is outside";

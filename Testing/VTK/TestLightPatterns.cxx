@@ -255,7 +255,7 @@ int main(int argc, char* argv[])
     MakeLight(p);
     prefiltered->ScatteringOnlyOn();
     // A directional light's pattern takes the reprojection (Auto): so does the image without.
-    prefiltered->SetRectificationToReprojection();
+    Tune(prefiltered, [](pss::PrefilterSettings& s) { s.Rectification = pss::RectificationMode::Reprojection; });
     vtkSmartPointer<vtkImageData> plain = p.Render();
     pass->SetLightTexture(nullptr);
     const double plainError = RelativeError(plain, v.Render());

@@ -55,9 +55,11 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkImageData> ref = r.Render();
 
   vtkNew<vtkMinMaxScatteringPass> pass;
-  pass->SetRectification(linear ? vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR
-                                : vtkPrefilteredScatteringPass::RECTIFICATION_REPROJECTION);
-  pass->SetShadowMapSize(Columns, Rows);
+  Tune(pass, [&](pss::PrefilterSettings& s) {
+    s.Rectification = linear ? pss::RectificationMode::Linear : pss::RectificationMode::Reprojection;
+    s.ShadowMapSize[0] = Columns;
+    s.ShadowMapSize[1] = Rows;
+  });
   Configure(pass);
   ScatteringView v;
   if (!v.Setup(scene, pass, Width, Height))

@@ -86,8 +86,7 @@ int main()
     pass->TimingOn();
     for (const bool linear : { false, true })
     {
-      pass->SetRectification(linear ? vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR
-                                    : vtkPrefilteredScatteringPass::RECTIFICATION_REPROJECTION);
+      Tune(pass, [&](pss::PrefilterSettings& s) { s.Rectification = linear ? pss::RectificationMode::Linear : pss::RectificationMode::Reprojection; });
       v.Render();
       std::ostringstream stages;
       for (int i = 0; i < pass->GetNumberOfStages(); ++i)
@@ -184,14 +183,18 @@ int main()
     vtkNew<vtkPrefilteredScatteringPass> pass;
     vtkNew<EventCounter> errors;
     errors->Observe(pass);
-    pass->SetNumberOfCoefficients(7);
-    pass->SetStoragePrecision(12);
+    Tune(pass, [](pss::PrefilterSettings& s) {
+      s.Coefficients = 7;
+      s.StoragePrecision = 12;
+    });
     Check(errors->Errors == 2, "bad M and precision raise errors");
-    Check(pass->GetNumberOfCoefficients() == 16 && pass->GetStoragePrecision() == 16, "and are not taken");
+    Check(pass->GetSettings().Coefficients == 16 && pass->GetSettings().StoragePrecision == 16,
+      "and are not taken");
     pass->SetExtinction(-1.0);
-    pass->SetNumberOfRegions(7);
+    Tune(pass, [](pss::PrefilterSettings& s) { s.Regions = 7; });
     pass->SetAnisotropy(1.0);
-    Check(pass->GetExtinction() == 0.0 && pass->GetNumberOfRegions() == 3 && pass->GetAnisotropy() == 0.99,
+    Check(pass->GetExtinction() == 0.0 && pass->GetSettings().Regions == 3 &&
+        pass->GetAnisotropy() == 0.99,
       "clamped to their ranges");
   }
 

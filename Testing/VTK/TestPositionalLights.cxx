@@ -191,7 +191,7 @@ int main(int argc, char* argv[])
     // 0.050 at M 16). The point lights keep a floor that M does not lower (0.0078 ->
     // 0.0080, 0.045 -> 0.045): the factorisation and the resampling of the cube faces
     // (docs/status.md).
-    prefiltered->SetNumberOfCoefficients(64);
+    Tune(prefiltered, [](pss::PrefilterSettings& s) { s.Coefficients = 64; });
     const double error64 = RelativeError(p.Render(), reference);
     std::printf("%s, prefiltered at M 64: %.5f\n", which.c_str(), error64);
     Check(error64 < (which.find("spot") != std::string::npos ? 0.9 : 1.05) * error,

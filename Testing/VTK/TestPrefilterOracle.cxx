@@ -40,22 +40,24 @@ double Percentile(std::vector<double> v, double p)
 int main()
 {
   const int width = 320, height = 180, columns = 256, rows = 160;
-  for (int mode : { vtkPrefilteredScatteringPass::RECTIFICATION_REPROJECTION,
-         vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR })
+  for (pss::RectificationMode mode : { pss::RectificationMode::Reprojection, pss::RectificationMode::Linear })
   for (int regions : { 1, 3 })
   {
     for (int bits : { 8, 16, 32 })
     {
       vtkNew<vtkPrefilteredScatteringPass> pass;
-      pass->SetRectification(mode);
+      Tune(pass, [&](pss::PrefilterSettings& s) { s.Rectification = mode; });
       ScatteringView v;
       if (!v.Setup("spheres", pass, width, height))
       {
         return 1;
       }
-      pass->SetShadowMapSize(columns, rows);
-      pass->SetStoragePrecision(bits);
-      pass->SetNumberOfRegions(regions);
+      Tune(pass, [&](pss::PrefilterSettings& s) {
+        s.ShadowMapSize[0] = columns;
+        s.ShadowMapSize[1] = rows;
+        s.StoragePrecision = bits;
+        s.Regions = regions;
+      });
       pass->SetExtinctionModeToAbsolute();
       pass->SetExtinction(0.08);
       pass->ScatteringOnlyOn();
@@ -82,7 +84,7 @@ int main()
         return t;
       };
       const pss::FilteredBasis cpu = pss::Prefilter(map, rowBoundaries,
-        pass->GetNumberOfCoefficients(), regions, pass->GetExtinction(), pass->GetDepthOffset());
+        pass->GetSettings().Coefficients, regions, pass->GetExtinction(), pass->GetSettings().DepthOffset);
       double basisError = 0.0;
       for (size_t i = 0; i < cpu.Values.size(); ++i)
       {
@@ -116,7 +118,7 @@ int main()
         }
       }
       const double p99 = Percentile(errors, 0.99), worst = Percentile(errors, 1.0);
-      Check(pass->GetLastFrameLinear() == (mode == vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR),
+      Check(pass->GetLastFrameLinear() == (mode == pss::RectificationMode::Linear),
         "the rectification asked for");
       std::printf("%s, regions %d, %2d bit: %ld shadowed texels; filtered basis max |GPU - oracle| "
                   "%.2e (tolerance %.2e); scattered fraction |GPU - oracle| 99%% %.2e, max %.2e; "

@@ -68,11 +68,13 @@ std::vector<vtkSmartPointer<vtkImageData>> RenderViews(vtkScatteringPass* pass,
 
 
 
-vtkSmartPointer<vtkPrefilteredScatteringPass> Prefiltered(int mode)
+vtkSmartPointer<vtkPrefilteredScatteringPass> Prefiltered(pss::RectificationMode mode)
 {
   auto pass = vtkSmartPointer<vtkPrefilteredScatteringPass>::New();
-  pass->SetRectification(mode);
-  pass->SetShadowMapSize(512, 512);
+  Tune(pass, [&](pss::PrefilterSettings& s) {
+    s.Rectification = mode;
+    s.ShadowMapSize[0] = s.ShadowMapSize[1] = 512;
+  });
   return pass;
 }
 
@@ -113,9 +115,9 @@ int main()
     views.push_back({ eye, eye + forward, lowLight });
   }
   const auto reference = RenderViews(Reference(), views);
-  const auto linear = RenderViews(Prefiltered(vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR), views);
-  const auto reprojection = RenderViews(Prefiltered(vtkPrefilteredScatteringPass::RECTIFICATION_REPROJECTION), views);
-  auto autoPass = Prefiltered(vtkPrefilteredScatteringPass::RECTIFICATION_AUTO);
+  const auto linear = RenderViews(Prefiltered(pss::RectificationMode::Linear), views);
+  const auto reprojection = RenderViews(Prefiltered(pss::RectificationMode::Reprojection), views);
+  auto autoPass = Prefiltered(pss::RectificationMode::Auto);
   const auto automatic = RenderViews(autoPass, views);
   double worstLinear = 0.0, worstReprojection = 0.0, worstAuto = 0.0;
   for (size_t i = 0; i < views.size(); ++i)
@@ -167,7 +169,7 @@ int main()
         eye, eye + forward, { 0, 1, 0 }, 30.0, double(Width) / Height, 0.1, 100.0);
       usesLinear.push_back(pss::LinearRectificationSuitable(camera, lowLight));
     }
-    auto pass = Prefiltered(vtkPrefilteredScatteringPass::RECTIFICATION_AUTO);
+    auto pass = Prefiltered(pss::RectificationMode::Auto);
     const auto frames = RenderViews(pass, sweep);
     const auto refs = RenderViews(Reference(), sweep);
     double atSwitch = 0.0, elsewhere = 0.0, refStep = 0.0;
@@ -195,9 +197,9 @@ int main()
       ++first;
     }
     const std::vector<View> at = { sweep[std::min(first, sweep.size() - 1)] };
-    const auto asLinear = RenderViews(Prefiltered(vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR), at);
+    const auto asLinear = RenderViews(Prefiltered(pss::RectificationMode::Linear), at);
     const auto asReprojection =
-      RenderViews(Prefiltered(vtkPrefilteredScatteringPass::RECTIFICATION_REPROJECTION), at);
+      RenderViews(Prefiltered(pss::RectificationMode::Reprojection), at);
     const double jump = RelativeError(asLinear[0], asReprojection[0]);
     std::printf("sweep: %d switch(es); largest frame-to-frame change at the switch %.4f, "
                 "elsewhere %.4f, of the ray-marched reference %.4f; linear against reprojection "
@@ -224,8 +226,8 @@ int main()
       glm::normalize(glm::dvec3(0.1, -1.0, -0.25)) } };
     const auto ref = RenderViews(Reference(), look, roof);
     const auto open = RenderViews(Reference(), look);
-    for (int mode : { vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR,
-           vtkPrefilteredScatteringPass::RECTIFICATION_REPROJECTION })
+    for (pss::RectificationMode mode : { pss::RectificationMode::Linear,
+           pss::RectificationMode::Reprojection })
     {
       auto pass = Prefiltered(mode);
       const auto image = RenderViews(pass, look, roof);
@@ -233,9 +235,9 @@ int main()
       m->Compare(open[0], image[0]);
       const double shadowed = RelativeError(image[0], ref[0]);
       std::printf("%s with a roof out of view: error %.4f; the roof changes the image by %.4f\n",
-        mode == vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR ? "linear" : "reprojection",
+        mode == pss::RectificationMode::Linear ? "linear" : "reprojection",
         shadowed, m->GetRelativeRMSError());
-      Check(pass->GetLastFrameLinear() == (mode == vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR),
+      Check(pass->GetLastFrameLinear() == (mode == pss::RectificationMode::Linear),
         "the mode asked for");
       Check(m->GetRelativeRMSError() > 0.2, "the out-of-view roof shadows the view");
       Check(shadowed < 0.05, "and as much as in the reference");

@@ -55,9 +55,11 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkImageData> ref = r.Render();
 
   vtkNew<vtkPrefilteredScatteringPass> pass;
-  pass->SetRectification(linear ? vtkPrefilteredScatteringPass::RECTIFICATION_LINEAR
-                                : vtkPrefilteredScatteringPass::RECTIFICATION_REPROJECTION);
-  pass->SetShadowMapSize(columns, rows);
+  Tune(pass, [&](pss::PrefilterSettings& s) {
+    s.Rectification = linear ? pss::RectificationMode::Linear : pss::RectificationMode::Reprojection;
+    s.ShadowMapSize[0] = columns;
+    s.ShadowMapSize[1] = rows;
+  });
   pass->SetExtinctionModeToAbsolute();
   pass->SetExtinction(sigma);
   pass->ScatteringOnlyOn();

@@ -6,7 +6,7 @@
 // no offset) is measured beside the defaults at M = 16.
 //   TestScatteringAccuracy SCENE BOUND [parallel] [--adaptive BOUND]
 // "parallel": the scene's camera in parallel projection (pss::ParallelRectification).
-// "Defaults" here are the Balanced preset's parameters (Fixed mode); --adaptive also bounds
+// "Defaults" here are the Balanced preset's parameters (Custom quality); --adaptive also bounds
 // the pass's true default, the adaptive quality mode, and prints the level it chose.
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
@@ -90,12 +90,16 @@ int main(int argc, char* argv[])
          Config{ 64, 1024, 1024 } })
   {
     vtkNew<vtkPrefilteredScatteringPass> pass;
-    pass->SetNumberOfCoefficients(c.M);
-    pass->SetShadowMapSize(c.Columns, c.Rows);
-    pass->SetStoragePrecision(32);
+    Tune(pass, [&](pss::PrefilterSettings& s) {
+      s.Coefficients = c.M;
+      s.ShadowMapSize[0] = c.Columns;
+      s.ShadowMapSize[1] = c.Rows;
+      s.StoragePrecision = 32;
+    });
     if (Parallel)
     {
-      pass->LanczosSigmaOff(); // the plain series: suppression's bias would stop the fall
+      // The plain series: suppression's bias would stop the fall.
+      Tune(pass, [](pss::PrefilterSettings& s) { s.LanczosSigma = false; });
     }
     const double error = RelativeError(Render(scene, pass), ref);
     std::printf("  M %2d, map %4dx%-4d: relative RMSE %.4f\n", c.M, c.Columns, c.Rows, error);
@@ -106,10 +110,12 @@ int main(int argc, char* argv[])
   vtkNew<vtkPrefilteredScatteringPass> defaults;
   const double defaultError = RelativeError(Render(scene, defaults), ref);
   vtkNew<vtkPrefilteredScatteringPass> paper;
-  paper->RingingSuppressionOn();
-  paper->LanczosSigmaOff();
-  paper->SetDepthOffset(0.0);
-  paper->SetMaximumPieces(1);
+  Tune(paper, [](pss::PrefilterSettings& s) {
+    s.RingingSuppression = true;
+    s.LanczosSigma = false;
+    s.DepthOffset = 0.0;
+    s.MaximumPieces = 1;
+  });
   const double paperError = RelativeError(Render(scene, paper), ref);
   std::printf("  defaults (M 16, map from the screen, 16 bit): %.4f (bound %.3f); the paper's "
               "reconstruction (ringing suppression, one lookup): %.4f\n",

@@ -11,6 +11,7 @@
 #include "vtkScatteringImageMetrics.h"
 #include "vtkScatteringPass.h"
 #include "vtkPrefilteredScatteringPass.h"
+#include "PrefilterSettings.h"
 
 #include "Rectification.h"
 #include "ScatteringOracle.h"
@@ -53,6 +54,16 @@ inline int GLErrors(vtkRenderWindow* window)
 
 /// The renderer's camera turned to parallel projection, its window as high as the
 /// perspective view is at the focal point.
+/// Changes @p pass's tuning knobs through @p change, as a whole (SetSettings; a prefiltered
+/// pass's quality becomes Custom).
+template <typename Change>
+void Tune(vtkRectifiedScatteringPass* pass, Change change)
+{
+  pss::PrefilterSettings settings = pass->GetSettings();
+  change(settings);
+  pass->SetSettings(settings);
+}
+
 inline void MakeCameraParallel(vtkRenderer* renderer)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -72,7 +83,7 @@ struct ScatteringView
   scenes::SceneDefaults View;
   /**
    * These tests check the method at the parameters they set, so a prefiltered pass is put in
-   * the Fixed quality mode (its parameters as set, Balanced where untouched) unless this is
+   * the Custom quality (its settings as given, Balanced where untouched) unless this is
    * true before Setup: the adaptive mode, the default, is tested by TestAdaptiveQuality,
    * Rendering.Accuracy.*.adaptive and the regression images of pss-render at its defaults.
    */
@@ -120,7 +131,7 @@ struct ScatteringView
     {
       if (!this->Adaptive)
       {
-        prefiltered->SetQualityModeToFixed();
+        prefiltered->SetQualityToCustom();
       }
     }
     // The comparisons here are physical (closed forms, the oracle, ray marching): scale 1,

@@ -109,9 +109,10 @@
           the medium's transmittance, and the light's angle to the view (docs/performance.md,
           "Quality that follows the scene"). Fast (M 8,
           8 bit, 256x256 map), Balanced (M 16) and Accurate (M 32, the reprojection, twice the
-          columns) are the benchmark's presets; choosing one overrides NumberOfCoefficients,
-          StoragePrecision, ShadowMapSize and Rectification. Custom uses those properties as
-          set.</Documentation>
+          columns) are the benchmark's presets; one runs its own settings and of the properties
+          below only the epipole disc. Adaptive takes M, the precision, the map and the
+          rectification from the level it chose and the rest from the properties below.
+          Custom runs the properties below as set.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CoefficientsInUse" command="GetCoefficientsInUse"
           information_only="1" number_of_elements="1" default_values="16">

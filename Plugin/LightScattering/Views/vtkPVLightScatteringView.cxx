@@ -11,6 +11,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkPVDefaultPass.h"
 #include "vtkPVSynchronizedRenderer.h"
+#include "vtkPrefilterSettings.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
 #include "vtkScatteringColorRangePass.h"
@@ -112,64 +113,30 @@ void vtkPVLightScatteringView::SetScatteringOnly(int value)
   this->MinMax->SetScatteringOnly(value != 0);
 }
 
-void vtkPVLightScatteringView::SetNumberOfCoefficients(int value)
-{
-  this->Prefiltered->SetNumberOfCoefficients(value);
-}
+// The knobs: each property changes the view's settings, which go to the passes as a whole.
+#define pssSetting(Name, Type, Arg)                                                           \
+  void vtkPVLightScatteringView::Set##Name(Type value)                                      \
+  {                                                                                          \
+    this->Settings->Set##Name(Arg);                                                          \
+    this->ApplySettings();                                                                   \
+  }
+pssSetting(NumberOfCoefficients, int, value);
+pssSetting(StoragePrecision, int, value);
+pssSetting(NumberOfRegions, int, value);
+pssSetting(RingingSuppression, int, value != 0);
+pssSetting(LanczosSigma, int, value != 0);
+pssSetting(DepthOffset, double, value);
+pssSetting(MaximumPieces, int, value);
+pssSetting(EpipoleDiscRadius, double, value);
+pssSetting(EpipoleDiscSteps, int, value);
+pssSetting(Rectification, int, value);
+#undef pssSetting
 
 void vtkPVLightScatteringView::SetShadowMapSize(int columns, int rows)
 {
-  this->Prefiltered->SetShadowMapSize(columns, rows);
+  this->Settings->SetShadowMapSize(columns, rows);
+  this->ApplySettings();
   this->RayMarched->SetShadowMapSize(columns, rows);
-  this->MinMax->SetShadowMapSize(columns, rows);
-}
-
-void vtkPVLightScatteringView::SetStoragePrecision(int value)
-{
-  this->Prefiltered->SetStoragePrecision(value);
-}
-
-void vtkPVLightScatteringView::SetNumberOfRegions(int value)
-{
-  this->Prefiltered->SetNumberOfRegions(value);
-}
-
-void vtkPVLightScatteringView::SetRingingSuppression(int value)
-{
-  this->Prefiltered->SetRingingSuppression(value != 0);
-}
-
-void vtkPVLightScatteringView::SetLanczosSigma(int value)
-{
-  this->Prefiltered->SetLanczosSigma(value != 0);
-}
-
-void vtkPVLightScatteringView::SetDepthOffset(double value)
-{
-  this->Prefiltered->SetDepthOffset(value);
-}
-
-void vtkPVLightScatteringView::SetMaximumPieces(int value)
-{
-  this->Prefiltered->SetMaximumPieces(value);
-}
-
-void vtkPVLightScatteringView::SetEpipoleDiscRadius(double degrees)
-{
-  this->Prefiltered->SetEpipoleDiscRadius(degrees);
-  this->MinMax->SetEpipoleDiscRadius(degrees);
-}
-
-void vtkPVLightScatteringView::SetEpipoleDiscSteps(int steps)
-{
-  this->Prefiltered->SetEpipoleDiscSteps(steps);
-  this->MinMax->SetEpipoleDiscSteps(steps);
-}
-
-void vtkPVLightScatteringView::SetRectification(int value)
-{
-  this->Prefiltered->SetRectification(value);
-  this->MinMax->SetRectification(value);
 }
 
 void vtkPVLightScatteringView::SetStepCount(int value)
@@ -179,15 +146,27 @@ void vtkPVLightScatteringView::SetStepCount(int value)
 
 void vtkPVLightScatteringView::SetPreset(int preset)
 {
-  if (preset >= vtkPrefilteredScatteringPass::PRESET_FAST &&
-    preset <= vtkPrefilteredScatteringPass::PRESET_ACCURATE)
+  this->Preset = preset;
+  this->ApplySettings();
+}
+
+void vtkPVLightScatteringView::ApplySettings()
+{
+  this->MinMax->SetSettings(this->Settings);
+  // The settings first (they select Custom), then the quality: the adaptive one keeps their
+  // disc and reconstruction, a preset their disc.
+  this->Prefiltered->SetSettings(this->Settings);
+  switch (this->Preset)
   {
-    this->Prefiltered->ApplyPreset(preset);
-  }
-  else
-  {
-    this->Prefiltered->SetQualityMode(preset == -1 ? vtkPrefilteredScatteringPass::QUALITY_FIXED
-                                                   : vtkPrefilteredScatteringPass::QUALITY_ADAPTIVE);
+    case -1:
+      break;
+    case vtkPrefilteredScatteringPass::QUALITY_FAST:
+    case vtkPrefilteredScatteringPass::QUALITY_BALANCED:
+    case vtkPrefilteredScatteringPass::QUALITY_ACCURATE:
+      this->Prefiltered->SetQuality(this->Preset);
+      break;
+    default:
+      this->Prefiltered->SetQualityToAdaptive();
   }
 }
 

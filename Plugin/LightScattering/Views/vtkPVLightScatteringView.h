@@ -21,6 +21,7 @@ class vtkImageData;
 class vtkLight;
 class vtkLightKit;
 class vtkMinMaxScatteringPass;
+class vtkPrefilterSettings;
 class vtkPrefilteredScatteringPass;
 class vtkRayMarchedScatteringPass;
 class vtkScatteringColorRangePass;
@@ -52,7 +53,12 @@ public:
   ///@}
 
   ///@{
-  /// Quality (vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass).
+  /**
+   * The tuning knobs (vtkPrefilterSettings): the Custom quality of the prefiltered method,
+   * and the rectified map of the min-max method; under the adaptive quality the epipole disc
+   * and the reconstruction (regions, ringing suppression, Lanczos, depth offset, pieces)
+   * apply too, under a preset the epipole disc. The map size is also the ray march's.
+   */
   void SetNumberOfCoefficients(int value);
   void SetShadowMapSize(int columns, int rows);
   void SetStoragePrecision(int value);
@@ -66,10 +72,8 @@ public:
   void SetRectification(int value);
   void SetStepCount(int value);
   /**
-   * 3 (the default): the adaptive quality mode (vtkPrefilteredScatteringPass::QualityMode);
-   * -1: custom (the properties above, fixed); 0, 1, 2: vtkPrefilteredScatteringPass::ApplyPreset
-   * (Fast, Balanced, Accurate), which then overrides M, precision, map size and the
-   * rectification.
+   * The prefiltered method's quality (vtkPrefilteredScatteringPass::SetQuality): 3 (the
+   * default) adaptive, 0, 1, 2 Fast, Balanced, Accurate, -1 Custom (the knobs above).
    */
   void SetPreset(int preset);
   /// What the last frame of the prefiltered method ran: M and the rectified map's columns and
@@ -123,6 +127,12 @@ private:
   bool ParallelColorRange = false;
   /// The light kit's key light; nullptr for a kit of another make.
   static vtkLight* FindKeyLight(vtkLightKit* kit);
+
+  /// The tuning knobs as the properties set them, and the quality: given to the passes
+  /// together (ApplySettings), so that the order the properties arrive in does not matter.
+  vtkNew<vtkPrefilterSettings> Settings;
+  int Preset = 3;
+  void ApplySettings();
 
   vtkNew<vtkLight> Sun;
   vtkSmartPointer<vtkLight> KeyLight; // off while the Sun is on
