@@ -27,7 +27,8 @@ set(private_headers
   vtkScatteringLightState.h
   vtkScatteringStageTimer.h
   vtkScatteringUpsampling.h
-  vtkScatteringParallel.h)
+  vtkScatteringParallel.h
+  vtkScatteringShaderSource.h)
 set(private_sources
   vtkPrefilteredComposite.cxx
   vtkPrefilteredPrefilter.cxx
@@ -42,7 +43,8 @@ set(private_sources
   vtkScatteringRayMarch.cxx
   vtkScatteringStageTimer.cxx
   vtkScatteringUpsampling.cxx
-  vtkScatteringParallel.cxx)
+  vtkScatteringParallel.cxx
+  vtkScatteringShaderSource.cxx)
 
 # Shaders live as files (shaders/*.glsl) and are embedded at build time as C strings named
 # after the file (pssPrefilter.comp.glsl -> const char* pssPrefilter).

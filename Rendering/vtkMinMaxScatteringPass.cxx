@@ -3,6 +3,7 @@
 #include "vtkRectifiedStages.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
+#include "vtkScatteringShaderSource.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -12,10 +13,6 @@
 #include "vtk_glew.h"
 
 #include "MinMaxHierarchy.h"
-
-#include "pssBuildMinMax.h"
-#include "pssCompositeMinMax.h"
-#include "pssScatteringCommon.h"
 
 #include <algorithm>
 
@@ -90,7 +87,7 @@ bool vtkMinMaxScatteringPass::ProcessRows(const FrameInput&)
   gl.Columns = columns;
   gl.Rows = rows;
   std::string log;
-  const std::string source = std::string("#version 430\n") + pssBuildMinMax;
+  const std::string source = pss::gl::ComputeSource("pssBuildMinMax.comp.glsl");
   if (!gl.BuildProgram.Ready(source, log))
   {
     vtkErrorMacro("could not build the min-max mipmap compute shader:\n" << log);
@@ -122,7 +119,7 @@ std::string vtkMinMaxScatteringPass::GetRowCompositeDefines()
 std::string vtkMinMaxScatteringPass::GetRowCompositeSource()
 {
   return std::string(this->HierarchyStepsImage ? "#define PSS_HIERARCHY_STEPS\n" : "") +
-    this->GetRectifiedRaySource() + pssCompositeMinMax;
+    this->GetRectifiedRayDefines() + "#include \"pssCompositeMinMax.glsl\"\n";
 }
 
 void vtkMinMaxScatteringPass::SetRowCompositeUniforms(

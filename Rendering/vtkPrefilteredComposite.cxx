@@ -14,7 +14,6 @@
 
 #include "FourierBasis.h"
 
-#include "pssCompositePrefiltered.h"
 
 std::string vtkPrefilteredScatteringPass::GetRowCompositeDefines()
 {
@@ -33,7 +32,7 @@ std::string vtkPrefilteredScatteringPass::GetRowCompositeDefines()
 
 std::string vtkPrefilteredScatteringPass::GetRowCompositeSource()
 {
-  return this->GetRectifiedRaySource() + pssCompositePrefiltered;
+  return this->GetRectifiedRayDefines() + "#include \"pssCompositePrefiltered.glsl\"\n";
 }
 
 void vtkPrefilteredScatteringPass::SetRowCompositeUniforms(

@@ -7,6 +7,7 @@
 #include "vtkPrefilteredLightStages.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
+#include "vtkScatteringShaderSource.h"
 #include "vtkScatteringLightPattern.h"
 
 #include "vtkOpenGLError.h"
@@ -22,10 +23,6 @@
 #include "ReprojectionRectification.h"
 #include "ScatteringOracle.h"
 
-#include "pssLightPattern.h"
-#include "pssMeasureEdges.h"
-#include "pssPrefilter.h"
-#include "pssScatteringCommon.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -51,8 +48,7 @@ pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(
   LightStages& gl = this->L();
   const int columns = this->L().ShadowMapSize[0], rows = this->L().ShadowMapSize[1];
   std::string error;
-  const std::string source =
-    std::string("#version 430\n") + pssScatteringCommon + pssMeasureEdges;
+  const std::string source = pss::gl::ComputeSource("pssMeasureEdges.comp.glsl");
   if (!gl.MeasureEdgesProgram.Ready(source, error))
   {
     vtkErrorMacro("could not build the adaptive quality's measuring shader:\n" << error);
@@ -119,10 +115,10 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
                                                                   << "; use a smaller ShadowMapSize or NumberOfCoefficients");
     return false;
   }
-  const std::string source = "#version 430\n#define PSS_LAYERS " + std::to_string(layers) +
-    "\n#define PSS_IMAGE_FORMAT " + pss::gl::FilteredBasisImageFormat(this->L().StoragePrecision) +
-    "\n" + pss::gl::LightPatternTexture::Define(frame.Light) + pssScatteringCommon +
-    pssLightPattern + pssPrefilter;
+  const std::string source = pss::gl::ComputeSource("pssPrefilter.comp.glsl",
+    "#define PSS_LAYERS " + std::to_string(layers) + "\n#define PSS_IMAGE_FORMAT " +
+      pss::gl::FilteredBasisImageFormat(this->L().StoragePrecision) + "\n" +
+      pss::gl::LightPatternTexture::Define(frame.Light));
   if (!gl.PrefilterProgram.Ready(source, error))
   {
     vtkErrorMacro("could not build the prefilter compute shader:\n" << error);

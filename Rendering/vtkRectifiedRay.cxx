@@ -16,14 +16,11 @@
 #include "PositionalRectification.h"
 #include "ReprojectionRectification.h"
 
-#include "pssLightDepth.h"
-#include "pssRectifiedRay.h"
-#include "pssShadowMarch.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-std::string vtkRectifiedScatteringPass::GetRectifiedRaySource()
+std::string vtkRectifiedScatteringPass::GetRectifiedRayDefines()
 {
   // The epipole disc (EpipoleDisc.h) where the reprojection's light axis comes within its
   // radius of the view; compiled out otherwise, so that it costs nothing off screen.
@@ -35,9 +32,7 @@ std::string vtkRectifiedScatteringPass::GetRectifiedRaySource()
     this->MapState().EpipoleDisc = pss::EpipoleDiscOnScreen(
       rect.Bounds().MinAngleToLightAxis(), glm::radians(this->Settings.EpipoleDiscRadius));
   }
-  return (this->MapState().EpipoleDisc ? std::string("#define PSS_EPIPOLE_DISC\n") + pssLightDepth + pssShadowMarch
-                                     : std::string()) +
-    pssRectifiedRay;
+  return this->MapState().EpipoleDisc ? "#define PSS_EPIPOLE_DISC\n" : "";
 }
 
 void vtkRectifiedScatteringPass::SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame)

@@ -133,9 +133,10 @@ protected:
   bool RenderRectifiedMap(const FrameInput& frame, const MapQuality& quality, std::vector<float>& rowRays);
   /// The rectified shadow map stage 2 reads (R32F, or the depth map rendered rectified).
   vtkTextureObject* GetRectifiedShadowMap();
-  /// The composite's ray in the map (pssRectifiedRay.glsl, with the epipole disc where the
-  /// frame needs it) and its uniforms; FinishRectifiedRay releases its textures.
-  std::string GetRectifiedRaySource();
+  /// The composite's ray in the map (pssRectifiedRay.glsl, which the methods' composites
+  /// include): its defines (the epipole disc where the frame needs it), its uniforms;
+  /// FinishRectifiedRay releases its textures.
+  std::string GetRectifiedRayDefines();
   void SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame);
   void FinishRectifiedRay();
 

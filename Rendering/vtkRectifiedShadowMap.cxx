@@ -7,6 +7,7 @@
 #include "vtkRectifiedStages.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
+#include "vtkScatteringShaderSource.h"
 #include "vtkScatteringLightPattern.h"
 
 #include "vtkOpenGLError.h"
@@ -23,11 +24,6 @@
 #include "ReprojectionRectification.h"
 #include "ScatteringOracle.h"
 
-#include "pssLightDepth.h"
-#include "pssRectifyPositional.h"
-#include "pssRectifyReprojection.h"
-#include "pssScatteringCommon.h"
-#include "pssShadowFaces.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -188,8 +184,7 @@ bool vtkRectifiedScatteringPass::Rectify(const FrameInput& frame)
   this->AllocateRectifiedShadowMap(columns, rows);
 
   std::string log;
-  const std::string source =
-    std::string("#version 430\n") + pssScatteringCommon + pssLightDepth + pssRectifyReprojection;
+  const std::string source = pss::gl::ComputeSource("pssRectifyReprojection.comp.glsl");
   if (!gl.RectifyProgram.Ready(source, log))
   {
     vtkErrorMacro("could not build the rectification compute shader:\n" << log);
@@ -234,8 +229,7 @@ bool vtkRectifiedScatteringPass::RectifyPositional(const FrameInput& frame)
   RectifiedStages& gl = this->MapState();
   this->AllocateRectifiedShadowMap(columns, rows);
   std::string log;
-  const std::string source = std::string("#version 430\n") + pssScatteringCommon + pssShadowFaces +
-    pssRectifyPositional;
+  const std::string source = pss::gl::ComputeSource("pssRectifyPositional.comp.glsl");
   if (!gl.RectifyPositionalProgram.Ready(source, log))
   {
     vtkErrorMacro("could not build the positional rectification compute shader:\n" << log);

@@ -12,11 +12,11 @@
 #include "vtkRenderer.h"
 #include "vtkScatteringDelegateTarget.h"
 #include "vtkScatteringGL.h"
+#include "vtkScatteringShaderSource.h"
 #include "vtkScatteringParallel.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
-#include "pssLargestColor.h"
 
 #include <algorithm>
 #include <string>
@@ -104,7 +104,7 @@ double vtkScatteringColorRangePass::LargestColor()
 {
   Resources& gl = *this->GL;
   std::string error;
-  if (!gl.Largest.Ready(std::string("#version 430\n") + pssLargestColor, error))
+  if (!gl.Largest.Ready(pss::gl::ComputeSource("pssLargestColor.comp.glsl"), error))
   {
     if (!this->Warned)
     {

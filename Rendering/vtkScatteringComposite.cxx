@@ -6,6 +6,7 @@
 #include "vtkScatteringDelegateTarget.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
+#include "vtkScatteringShaderSource.h"
 #include "vtkScatteringLightState.h"
 #include "vtkScatteringUpsampling.h"
 
@@ -20,13 +21,6 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
-#include "pssCompositeCommon.h"
-#include "pssFindSilhouettes.h"
-#include "pssLightPattern.h"
-#include "pssScatteringCommon.h"
-#include "pssSceneLight.h"
-#include "pssShadowFaces.h"
-#include "pssViewRay.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -121,8 +115,7 @@ vtkOpenGLQuadHelper* vtkScatteringPass::ReadyComposite(CompositeKind kind, const
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
-      defines + pssScatteringCommon + pssLightPattern + pssViewRay + pssCompositeCommon +
-        pssSceneLight + pssShadowFaces + fractionSource);
+      pss::gl::ShaderSource(defines + "#include \"pssCompositeCommon.glsl\"\n" + fractionSource));
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", main[kind]);
     composite.Source = defines + fractionSource;
     composite.FragmentCode = fs;
@@ -207,7 +200,7 @@ bool vtkScatteringPass::PrepareUpsampling(const FrameInput& frame, const int vie
   low->Activate();
   std::string error;
   const bool listed = this->Upsampling->FindSilhouettes(this->Context,
-    std::string("#version 430\n") + pssViewRay + pssFindSilhouettes, viewport[2], viewport[3],
+    pss::gl::ComputeSource("pssFindSilhouettes.comp.glsl"), viewport[2], viewport[3],
     [&](pss::gl::ComputeProgram& program) {
       ViewRayUniforms(frame.ClipToEye, frame.SigmaT, this->MaxDistance, frame.Camera.Parallel,
         frame.Camera.Forward, viewport, this->ImageSampleDistance, lowSize,

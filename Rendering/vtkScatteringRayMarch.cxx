@@ -10,9 +10,6 @@
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 
-#include "pssCompositeRayMarched.h"
-#include "pssLightDepth.h"
-#include "pssShadowMarch.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -53,7 +50,7 @@ bool vtkScatteringPass::PrepareRayMarch(const FrameInput& frame, const RayMarchS
 
 std::string vtkScatteringPass::GetRayMarchSource()
 {
-  return std::string(pssLightDepth) + pssShadowMarch + pssCompositeRayMarched;
+  return "#include \"pssCompositeRayMarched.glsl\"\n";
 }
 
 void vtkScatteringPass::SetRayMarchUniforms(

@@ -1,4 +1,5 @@
-# The GPU-free core: every formula of the method, C++17 and GLM only (no GL, no VTK), so that
+# The GPU-free core: every formula of the method (and the shaders' include expansion), C++17
+# and GLM only (no GL, no VTK), so that
 # it builds and is unit-tested anywhere and serves as the oracle of the GPU stages.
 set(pss_core_sources
   EpipolarGeometry.cxx
@@ -20,6 +21,7 @@ set(pss_core_sources
   ScatteringOracle.cxx
   ScatteringPhysics.cxx
   SceneLight.cxx
+  ShaderIncludes.cxx
   TransmittanceWeights.cxx)
 set(pss_core_headers
   EpipolarGeometry.h
@@ -41,6 +43,7 @@ set(pss_core_headers
   ScatteringOracle.h
   ScatteringPhysics.h
   SceneLight.h
+  ShaderIncludes.h
   TransmittanceWeights.h)
 
 add_library(pssScatteringCore ${pss_core_sources} ${pss_core_headers})

@@ -6,6 +6,9 @@
 // point on the camera plane for a parallel one); for a directional light, through
 // pssDirectionalInScattered from the scattered fraction of the oracle (ScatteringOracle
 // EvaluateRay).
+#include "pssScatteringCommon.glsl"
+#include "pssLightPattern.glsl"
+#include "pssViewRay.glsl"
 uniform sampler2D pssSceneColor;
 uniform vec3 pssLight;        // unit direction the light travels
 uniform vec3 pssRadianceScale; // E * albedo * scattering scale

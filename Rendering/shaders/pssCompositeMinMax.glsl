@@ -1,8 +1,9 @@
-// Stage 3 of the min-max march (Chen et al. 2011), after pssRectifiedRay.glsl: each view ray
+// Stage 3 of the min-max march (Chen et al. 2011), over pssRectifiedRay.glsl: each view ray
 // through its row's min-max tree (MinMaxHierarchy.h MarchRayMinMax, the same loop): a node
 // whose minimum lies above the ray's depth is lit and adds the exact weight of its columns'
 // stretch of the ray, one whose maximum lies at or below it is in shadow, a mixed one is
 // descended; after a node the march climbs while the next column starts a larger node.
+#include "pssRectifiedRay.glsl"
 uniform sampler2D pssMinMax; // RG32F, MinMaxRowWidth(columns) x rows
 uniform int pssLevels;
 uniform int pssLevelOffset[16]; // MinMaxLevelOffset

@@ -1,10 +1,11 @@
-// Stage 3 of the prefiltered method (Sec. 4.1, 5), after pssRectifiedRay.glsl: per view ray
+// Stage 3 of the prefiltered method (Sec. 4.1, 5), over pssRectifiedRay.glsl: per view ray
 // its rectified row and depth, the ray coefficients a_k (Appendix A), one filtered-basis fetch
 // per region at the first hit (or the region's end), the dot product, ringing suppression and
 // clamp (Sec. 4.2), times the analytic weight of the region (ScatteringOracle EvaluateRay). A
 // parallel camera's ray starts inside its row: a second fetch at its start
 // (ParallelRectification.h). Compiled in for the frame: PSS_LAYERS = M/2, PSS_REGIONS,
 // PSS_MAX_PIECES, PSS_RINGING_SUPPRESSION.
+#include "pssRectifiedRay.glsl"
 uniform sampler2DArray pssFilteredBasis;
 const int pssRegions = PSS_REGIONS;
 uniform int pssRegionStart[4];

@@ -1,4 +1,7 @@
 // The reference: the directional light's march of pssShadowMarch.glsl at pssSteps steps.
+#include "pssSceneLight.glsl"
+#include "pssShadowFaces.glsl"
+#include "pssShadowMarch.glsl"
 uniform int pssSteps;
 uniform int pssShadows; // 0: everything lit (the unshadowed closed form)
 

@@ -5,6 +5,7 @@
 // ray, so that the cost of the march or the filtered-basis fetches is paid for them alone.
 // (A branch in the full-screen pass would not do: Mesa llvmpipe runs both sides of it for
 // every block of fragments, and a GPU a whole warp for one such pixel.)
+#include "pssViewRay.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(r8, binding = 0) writeonly uniform image2D pssSilhouetteFlagImage;
 layout(std430, binding = 5) buffer pssSilhouetteList

@@ -2,6 +2,7 @@
 // rectified row counts the depth steps between neighbouring texels larger than
 // pssEdgeDepthStep, each weighted by the medium's transmittance from the eye along the row's
 // reference ray. Runs after stage 1, before the prefilter, when the quality is adaptive.
+#include "pssScatteringCommon.glsl"
 layout(local_size_x = 64) in;
 uniform sampler2D pssRectifiedShadowMap;
 layout(std430, binding = 2) readonly buffer pssRowRays

@@ -7,6 +7,8 @@
 // set of layers per colour channel (layer l + c PSS_LAYERS; one set for a grey pattern), and the
 // layer after them holds the running average of the pattern itself (the constant term of the
 // series).
+#include "pssScatteringCommon.glsl"
+#include "pssLightPattern.glsl"
 layout(local_size_x = 64) in;
 // The rectified shadow map: the R32F texture of the reprojection, or the depth texture the
 // linear rectification rendered directly (both read texel by texel).

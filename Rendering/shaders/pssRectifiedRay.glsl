@@ -2,6 +2,12 @@
 // the prefiltered method's pssCompositePrefiltered.glsl, the min-max march's
 // pssCompositeMinMax.glsl): the rectification's uniforms, a ray's row, depth, hit column and
 // texel distances (Rectification ToRectified), each row's reference ray, and the epipole disc.
+#include "pssScatteringCommon.glsl"
+#include "pssCompositeCommon.glsl"
+#include "pssSceneLight.glsl"
+#ifdef PSS_EPIPOLE_DISC
+#include "pssShadowMarch.glsl"
+#endif
 uniform vec3 pssFrameE1;
 uniform vec3 pssFrameE2;
 uniform float pssPhiMid;

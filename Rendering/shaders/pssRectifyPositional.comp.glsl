@@ -3,7 +3,8 @@
 // leaving the light at angle beta to the slice axis L = (E - P) / D in slice phi; it stores the
 // rectified depth of the angle theta_b at which the eye sees that light ray's first blocker.
 // No blocker, or a face the light does not reach: depth 1, lit for every view ray.
-// pssShadowFaces.glsl comes before this.
+#include "pssScatteringCommon.glsl"
+#include "pssShadowFaces.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(r32f, binding = 0) uniform writeonly image2D pssRectifiedShadowMap;
 uniform vec3 pssLightPosition; // eye-relative

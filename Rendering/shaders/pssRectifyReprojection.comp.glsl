@@ -2,7 +2,9 @@
 // rectified shadow map. Texel (column, row) is the light ray (phi, r) of slice phi at distance
 // r from the light axis through the eye; it stores the rectified depth of the angle theta_b at
 // which the eye sees that light ray's first blocker (ReprojectionRectification::ToRectified).
-// No blocker: depth 1, lit for every view ray. pssLightDepth.glsl comes before this.
+// No blocker: depth 1, lit for every view ray.
+#include "pssScatteringCommon.glsl"
+#include "pssLightDepth.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(r32f, binding = 0) uniform writeonly image2D pssRectifiedShadowMap;
 uniform vec3 pssFrameE1;

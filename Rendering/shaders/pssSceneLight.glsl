@@ -3,8 +3,8 @@
 // UnshadowedInScattering is its reference, TestPositionalLights): for each piece of the ray
 // inside the cone, panels of 8-point Gauss-Legendre in u, t = t0 + w tan(u), t0 the ray's
 // closest approach to the light and w the width of the falloff's peak there
-// (pssClosestApproach), which makes the peak flat in u. Needs pssPhase, pssSigmaT and
-// pssAnisotropy (pssCompositeCommon.glsl).
+// (pssClosestApproach), which makes the peak flat in u.
+#include "pssCompositeCommon.glsl"
 uniform vec3 pssLightPosition; // eye-relative
 uniform vec3 pssSpotAxis;
 uniform float pssSpotCos;      // cos of a spot's half-angle; -2 for a point light

@@ -4,7 +4,11 @@
 // light's standard shadow map, with its exact weight exp(-sigma_t a) - exp(-sigma_t b) (closed
 // form over the segment), so that with enough steps and a fine enough map the sum converges
 // to the exact integral of docs/physics.md. A light pattern weights each lit segment by
-// its value at the midpoint (pssLightPattern.glsl). pssLightDepth.glsl comes before this.
+// its value at the midpoint (pssLightPattern.glsl).
+#include "pssScatteringCommon.glsl"
+#include "pssLightPattern.glsl"
+#include "pssViewRay.glsl"
+#include "pssLightDepth.glsl"
 pssValue pssMarchedFraction(vec3 rayOrigin, vec3 omega, float s, int steps, bool shadows)
 {
   ivec2 size = textureSize(pssLightDepth, 0);

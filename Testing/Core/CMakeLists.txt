@@ -21,6 +21,7 @@ add_executable(pssCoreTests
   TestReprojectionRectification.cxx
   TestScatteringOracle.cxx
   TestSceneLight.cxx
+  TestShaderIncludes.cxx
   TestSliceCount.cxx
   TestTransmittanceWeights.cxx)
 target_link_libraries(pssCoreTests PRIVATE PSS::ScatteringCore GTest::gtest_main)

@@ -1,0 +1,83 @@
+#include "vtkScatteringShaderSource.h"
+
+#include "ShaderIncludes.h"
+
+#include "pssBuildMinMax.h"
+#include "pssCompositeCommon.h"
+#include "pssCompositeMinMax.h"
+#include "pssCompositePrefiltered.h"
+#include "pssCompositeRayMarched.h"
+#include "pssFindSilhouettes.h"
+#include "pssLargestColor.h"
+#include "pssLightDepth.h"
+#include "pssLightPattern.h"
+#include "pssMeasureEdges.h"
+#include "pssRectifiedRay.h"
+#include "pssPrefilter.h"
+#include "pssRectifyReprojection.h"
+#include "pssRectifyPositional.h"
+#include "pssScatteringCommon.h"
+#include "pssSceneLight.h"
+#include "pssShadowMarch.h"
+#include "pssShadowFaces.h"
+#include "pssViewRay.h"
+
+namespace pss
+{
+namespace gl
+{
+
+namespace
+{
+/// The shader files by name. A file added to shaders/ is added here, or an include of it is a
+/// compile error naming it.
+const char* ShaderFile(const std::string& name)
+{
+  static const struct
+  {
+    const char* Name;
+    const char* Text;
+  } files[] = {
+    { "pssBuildMinMax.comp.glsl", pssBuildMinMax },
+    { "pssCompositeCommon.glsl", pssCompositeCommon },
+    { "pssCompositeMinMax.glsl", pssCompositeMinMax },
+    { "pssCompositePrefiltered.glsl", pssCompositePrefiltered },
+    { "pssCompositeRayMarched.glsl", pssCompositeRayMarched },
+    { "pssFindSilhouettes.comp.glsl", pssFindSilhouettes },
+    { "pssLargestColor.comp.glsl", pssLargestColor },
+    { "pssLightDepth.glsl", pssLightDepth },
+    { "pssLightPattern.glsl", pssLightPattern },
+    { "pssMeasureEdges.comp.glsl", pssMeasureEdges },
+    { "pssRectifiedRay.glsl", pssRectifiedRay },
+    { "pssPrefilter.comp.glsl", pssPrefilter },
+    { "pssRectifyReprojection.comp.glsl", pssRectifyReprojection },
+    { "pssRectifyPositional.comp.glsl", pssRectifyPositional },
+    { "pssScatteringCommon.glsl", pssScatteringCommon },
+    { "pssSceneLight.glsl", pssSceneLight },
+    { "pssShadowMarch.glsl", pssShadowMarch },
+    { "pssShadowFaces.glsl", pssShadowFaces },
+    { "pssViewRay.glsl", pssViewRay },
+  };
+  for (const auto& file : files)
+  {
+    if (name == file.Name)
+    {
+      return file.Text;
+    }
+  }
+  return nullptr;
+}
+} // namespace
+
+std::string ShaderSource(const std::string& text)
+{
+  return pss::ExpandIncludes(text, ShaderFile);
+}
+
+std::string ComputeSource(const char* file, const std::string& defines)
+{
+  return "#version 430\n" + ShaderSource(defines + "#include \"" + file + "\"\n");
+}
+
+} // namespace gl
+} // namespace pss
