@@ -21,6 +21,7 @@ set(private_headers
   vtkScatteringDelegateTarget.h
   vtkPrefilteredLightStages.h
   vtkRectifiedStages.h
+  vtkScatteringFrameBlock.h
   vtkScatteringFrameInput.h
   vtkScatteringGL.h
   vtkScatteringLightPattern.h

@@ -4,6 +4,7 @@
 #include "vtkScatteringPass.h"
 
 #include "vtkScatteringDelegateTarget.h"
+#include "vtkScatteringFrameBlock.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringShaderSource.h"
@@ -20,76 +21,6 @@
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
-
-
-#include <glm/gtc/type_ptr.hpp>
-
-namespace
-{
-// The uniforms of pssViewRay.glsl, on a composite program (current) or on the compute pass
-// that lists the silhouettes: one function for both kinds of program.
-struct ViewRayUniforms
-{
-  ViewRayUniforms(const glm::dmat4& clipToEye, double sigmaT, double maxDistance, bool parallel,
-    const glm::dvec3& forward, const int* viewport, int sampleDistance, const int* lowSize,
-    int depthUnit, int lowUnit)
-    : ClipToEye(clipToEye)
-    , SigmaT(float(sigmaT))
-    , MaxDistance(float(maxDistance))
-    , Parallel(parallel ? 1 : 0)
-    , ViewDirection{ float(forward.x), float(forward.y), float(forward.z) }
-    , Viewport(viewport)
-    , SampleDistance(sampleDistance)
-    , LowSize(lowSize)
-    , DepthUnit(depthUnit)
-    , LowUnit(lowUnit)
-  {
-  }
-  glm::mat4 ClipToEye;
-  float SigmaT;
-  float MaxDistance; ///< 0: the far plane
-  int Parallel;
-  float ViewDirection[3];
-  const int* Viewport; ///< x, y, width, height
-  int SampleDistance;
-  const int* LowSize;
-  int DepthUnit; ///< the scene depth's texture unit
-  int LowUnit;   ///< the low-resolution texture's (any sampler2D unit where it is unused)
-
-  template <typename SetInt, typename SetIVec2, typename SetFloat, typename SetVec3, typename SetMat4>
-  void Set(SetInt setInt, SetIVec2 setIVec2, SetFloat setFloat, SetVec3 setVec3, SetMat4 setMat4) const
-  {
-    setInt("pssSceneDepth", this->DepthUnit);
-    setMat4("pssClipToEye", glm::value_ptr(this->ClipToEye));
-    setFloat("pssSigmaT", this->SigmaT);
-    setFloat("pssMaxDistance", this->MaxDistance);
-    setInt("pssParallel", this->Parallel);
-    setVec3("pssViewDirection", this->ViewDirection);
-    setIVec2("pssViewportOrigin", this->Viewport);
-    setIVec2("pssViewportSize", this->Viewport + 2);
-    setInt("pssSampleDistance", this->SampleDistance);
-    setInt("pssLowResolution", this->LowUnit);
-    setIVec2("pssLowResolutionSize", this->LowSize);
-    setFloat("pssUpsamplingTolerance", float(pss::UpsamplingOpticalDepthTolerance));
-  }
-  void Set(vtkShaderProgram* p) const
-  {
-    this->Set([p](const char* n, int v) { p->SetUniformi(n, v); },
-      [p](const char* n, const int* v) { p->SetUniform2i(n, v); },
-      [p](const char* n, float v) { p->SetUniformf(n, v); },
-      [p](const char* n, const float* v) { p->SetUniform3f(n, v); },
-      [p](const char* n, const float* v) { p->SetUniformMatrix4x4(n, const_cast<float*>(v)); });
-  }
-  void Set(pss::gl::ComputeProgram& p) const
-  {
-    this->Set([&p](const char* n, int v) { p.SetInt(n, v); },
-      [&p](const char* n, const int* v) { p.SetIVec2(n, v); },
-      [&p](const char* n, float v) { p.SetFloat(n, v); },
-      [&p](const char* n, const float* v) { p.SetVec3(n, v); },
-      [&p](const char* n, const float* v) { p.SetMat4(n, v); });
-  }
-};
-}
 
 vtkOpenGLQuadHelper* vtkScatteringPass::ReadyComposite(CompositeKind kind, const FrameInput& frame)
 {
@@ -134,30 +65,42 @@ vtkOpenGLQuadHelper* vtkScatteringPass::ReadyComposite(CompositeKind kind, const
   return composite.Quad;
 }
 
-void vtkScatteringPass::SetCompositeUniforms(vtkShaderProgram* program, const FrameInput& frame,
-  const int viewport[4], const int lowSize[2])
+pss::gl::FrameBlock vtkScatteringPass::MakeFrameBlock(
+  const FrameInput& frame, const int viewport[4], const int lowSize[2]) const
 {
-  const int depthUnit = this->Scene->Depth()->GetTextureUnit();
-  vtkTextureObject* low = this->Upsampling->LowResolution();
-  ViewRayUniforms(frame.ClipToEye, frame.SigmaT, this->MaxDistance, frame.Camera.Parallel,
-    frame.Camera.Forward, viewport, this->ImageSampleDistance, lowSize, depthUnit,
-    low && low->GetTextureUnit() >= 0 ? low->GetTextureUnit() : depthUnit)
-    .Set(program);
-
-  program->SetUniformi("pssSceneColor", this->Scene->Color()->GetTextureUnit());
-  program->SetUniformi("pssScatteringOnly", this->ScatteringOnly ? 1 : 0);
-  program->SetUniformi("pssAdditive", this->CurrentLight > 0 ? 1 : 0);
-  const float light[3] = { float(frame.Light.Direction.x), float(frame.Light.Direction.y),
-    float(frame.Light.Direction.z) };
-  program->SetUniform3f("pssLight", light);
+  pss::gl::FrameBlock block;
+  block.ClipToEye = glm::mat4(frame.ClipToEye);
+  block.ViewDirection = glm::vec3(frame.Camera.Forward);
+  block.SigmaT = float(frame.SigmaT);
+  block.Light = glm::vec3(frame.Light.Direction);
+  block.MaxDistance = float(this->MaxDistance);
   glm::dvec3 scale = frame.RadianceScale;
   if (frame.InScattering && frame.Light.HasPattern())
   {
     scale *= pss::gl::LightPatternTexture::TextureScale(*frame.Light.Pattern);
   }
-  const float radiance[3] = { float(scale.x), float(scale.y), float(scale.z) };
-  program->SetUniform3f("pssRadianceScale", radiance);
-  program->SetUniformf("pssAnisotropy", float(this->Anisotropy));
+  block.RadianceScale = glm::vec3(scale);
+  block.Anisotropy = float(this->Anisotropy);
+  block.ViewportOrigin = glm::ivec2(viewport[0], viewport[1]);
+  block.ViewportSize = glm::ivec2(viewport[2], viewport[3]);
+  block.LowResolutionSize = glm::ivec2(lowSize[0], lowSize[1]);
+  block.SampleDistance = this->ImageSampleDistance;
+  block.Parallel = frame.Camera.Parallel ? 1 : 0;
+  block.ScatteringOnly = this->ScatteringOnly ? 1 : 0;
+  block.Additive = this->CurrentLight > 0 ? 1 : 0;
+  block.UpsamplingTolerance = float(pss::UpsamplingOpticalDepthTolerance);
+  return block;
+}
+
+void vtkScatteringPass::SetCompositeUniforms(vtkShaderProgram* program)
+{
+  pss::gl::BindUniformBlock(program->GetHandle(), "pssFrameBlock", pss::gl::FrameBlockBinding);
+  const int depthUnit = this->Scene->Depth()->GetTextureUnit();
+  vtkTextureObject* low = this->Upsampling->LowResolution();
+  program->SetUniformi("pssSceneDepth", depthUnit);
+  program->SetUniformi("pssLowResolution",
+    low && low->GetTextureUnit() >= 0 ? low->GetTextureUnit() : depthUnit);
+  program->SetUniformi("pssSceneColor", this->Scene->Color()->GetTextureUnit());
 }
 
 void vtkScatteringPass::DrawWithScatteredFraction(
@@ -192,7 +135,7 @@ bool vtkScatteringPass::PrepareUpsampling(const FrameInput& frame, const int vie
   this->Upsampling->RenderLowResolution(this->Context, lowSize[0], lowSize[1], [&] {
     vtkShaderProgram* program = lowResolution->Program;
     this->Context->GetShaderCache()->ReadyShaderProgram(program);
-    this->SetCompositeUniforms(program, frame, viewport, lowSize);
+    this->SetCompositeUniforms(program);
     this->DrawWithScatteredFraction(program, frame, [lowResolution] { lowResolution->Render(); });
   });
   // 2. The pixels none of whose taps is near their ray.
@@ -202,10 +145,9 @@ bool vtkScatteringPass::PrepareUpsampling(const FrameInput& frame, const int vie
   const bool listed = this->Upsampling->FindSilhouettes(this->Context,
     pss::gl::ComputeSource("pssFindSilhouettes.comp.glsl"), viewport[2], viewport[3],
     [&](pss::gl::ComputeProgram& program) {
-      ViewRayUniforms(frame.ClipToEye, frame.SigmaT, this->MaxDistance, frame.Camera.Parallel,
-        frame.Camera.Forward, viewport, this->ImageSampleDistance, lowSize,
-        this->Scene->Depth()->GetTextureUnit(), low->GetTextureUnit())
-        .Set(program);
+      program.BindUniformBlock("pssFrameBlock", pss::gl::FrameBlockBinding);
+      program.SetInt("pssSceneDepth", this->Scene->Depth()->GetTextureUnit());
+      program.SetInt("pssLowResolution", low->GetTextureUnit());
     },
     error);
   low->Deactivate();
@@ -252,6 +194,8 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   color->Activate();
   depth->Activate();
   const int lowSize[2] = { pss::LowResolutionSize(viewport[2], f), pss::LowResolutionSize(viewport[3], f) };
+  const pss::gl::FrameBlock block = this->MakeFrameBlock(frame, viewport, lowSize);
+  const pss::gl::ScopedUniformBuffer frameBlock(&block, sizeof(block), pss::gl::FrameBlockBinding);
   const bool upsampling = f > 1 && this->PrepareUpsampling(frame, viewport, lowSize, lowResolution);
 
   vtkOpenGLState::ScopedglDepthMask depthMask(state);
@@ -274,7 +218,7 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   if (!upsampling)
   {
     this->Context->GetShaderCache()->ReadyShaderProgram(full->Program);
-    this->SetCompositeUniforms(full->Program, frame, viewport, lowSize);
+    this->SetCompositeUniforms(full->Program);
     this->DrawWithScatteredFraction(full->Program, frame, [full] { full->Render(); });
   }
   else
@@ -286,13 +230,13 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
     low->Activate();
     flags->Activate();
     this->Context->GetShaderCache()->ReadyShaderProgram(upsampled->Program);
-    this->SetCompositeUniforms(upsampled->Program, frame, viewport, lowSize);
+    this->SetCompositeUniforms(upsampled->Program);
     upsampled->Program->SetUniformi("pssSilhouetteFlags", flags->GetTextureUnit());
     upsampled->Render();
     flags->Deactivate();
     low->Deactivate();
     this->Context->GetShaderCache()->ReadyShaderProgram(points);
-    this->SetCompositeUniforms(points, frame, viewport, lowSize);
+    this->SetCompositeUniforms(points);
     this->DrawWithScatteredFraction(
       points, frame, [this, points] { this->Upsampling->DrawSilhouettes(this->Context, points); });
     this->LastFrameUpsampled = true;

@@ -106,6 +106,11 @@ void ComputeProgram::SetInt(const char* name, int value)
   glProgramUniform1i(this->Handle, glGetUniformLocation(this->Handle, name), value);
 }
 
+void ComputeProgram::BindUniformBlock(const char* name, unsigned int binding)
+{
+  pss::gl::BindUniformBlock(this->Handle, name, binding);
+}
+
 void ComputeProgram::SetInts(const char* name, int count, const int* values)
 {
   glProgramUniform1iv(this->Handle, glGetUniformLocation(this->Handle, name), count, values);
@@ -292,6 +297,31 @@ void StorageBuffer::Release()
     this->Handle = 0;
   }
   this->Capacity = 0;
+}
+
+ScopedUniformBuffer::ScopedUniformBuffer(const void* data, size_t bytes, unsigned int binding)
+  : Binding(binding)
+{
+  glGenBuffers(1, &this->Handle);
+  glBindBuffer(GL_UNIFORM_BUFFER, this->Handle);
+  glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STREAM_DRAW);
+  glBindBuffer(GL_UNIFORM_BUFFER, 0);
+  glBindBufferBase(GL_UNIFORM_BUFFER, binding, this->Handle);
+}
+
+ScopedUniformBuffer::~ScopedUniformBuffer()
+{
+  glBindBufferBase(GL_UNIFORM_BUFFER, this->Binding, 0);
+  glDeleteBuffers(1, &this->Handle);
+}
+
+void BindUniformBlock(unsigned int program, const char* name, unsigned int binding)
+{
+  const GLuint index = glGetUniformBlockIndex(program, name);
+  if (index != GL_INVALID_INDEX)
+  {
+    glUniformBlockBinding(program, index, binding);
+  }
 }
 
 std::string ErrorName(unsigned int error)

@@ -68,6 +68,8 @@ public:
   void SetVec3(const char* name, const float value[3]);
   void SetMat4(const char* name, const float columnMajor[16]);
   void SetMat4s(const char* name, int count, const float* columnMajor);
+  /// Reads its uniform block @p name from the uniform buffer bound at @p binding.
+  void BindUniformBlock(const char* name, unsigned int binding);
   /// glDispatchCompute over @p invocations threads in x (rounded up to the local size).
   void Dispatch1D(int invocations, int localSize);
   void Dispatch2D(int width, int height, int localSize);
@@ -141,6 +143,27 @@ private:
   unsigned int Handle = 0;
   size_t Capacity = 0;
 };
+
+/**
+ * A uniform buffer (std140 data a program's uniform block reads) for the length of a scope:
+ * made with @p bytes of @p data and bound at @p binding; unbound and deleted at its end, so
+ * that it never outlives the draws that read it (nor needs releasing with its context).
+ */
+class ScopedUniformBuffer
+{
+public:
+  ScopedUniformBuffer(const void* data, size_t bytes, unsigned int binding);
+  ~ScopedUniformBuffer();
+  ScopedUniformBuffer(const ScopedUniformBuffer&) = delete;
+  ScopedUniformBuffer& operator=(const ScopedUniformBuffer&) = delete;
+
+private:
+  unsigned int Handle = 0;
+  unsigned int Binding;
+};
+
+/// Points @p program's uniform block @p name (if it has it) at the buffer bound at @p binding.
+void BindUniformBlock(unsigned int program, const char* name, unsigned int binding);
 
 /// Human-readable name of a GL error code ("GL_OUT_OF_MEMORY"), for error messages.
 std::string ErrorName(unsigned int error);

@@ -36,6 +36,11 @@ namespace pss
 namespace gl
 {
 class DelegateTarget;
+namespace std140
+{
+struct FrameBlock;
+}
+using std140::FrameBlock;
 class LightPatternTexture;
 class StageTimer;
 class Upsampling;
@@ -379,9 +384,12 @@ private:
   };
   /// The program of @p kind for @p frame, built when its source changed; null after an error.
   vtkOpenGLQuadHelper* ReadyComposite(CompositeKind kind, const FrameInput& frame);
-  /// Sets the uniforms of the composite's fragment programs on @p program.
-  void SetCompositeUniforms(vtkShaderProgram* program, const FrameInput& frame,
-    const int viewport[4], const int lowSize[2]);
+  /// The frame block (vtkScatteringFrameBlock.h) of the current light's composite, which every
+  /// one of its programs reads.
+  pss::gl::FrameBlock MakeFrameBlock(const FrameInput& frame, const int viewport[4], const int lowSize[2]) const;
+  /// Points @p program at the frame block and sets its samplers of the scene and the
+  /// low-resolution texture.
+  void SetCompositeUniforms(vtkShaderProgram* program);
   /// Draws with @p program, current, the subclass's fraction (its uniforms, textures and the
   /// light's pattern bound for the draw only); @p draw issues the draw call.
   void DrawWithScatteredFraction(

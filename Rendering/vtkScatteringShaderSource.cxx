@@ -1,6 +1,7 @@
 #include "vtkScatteringShaderSource.h"
 
 #include "ShaderIncludes.h"
+#include "vtkScatteringFrameBlock.h"
 
 #include "pssBuildMinMax.h"
 #include "pssCompositeCommon.h"
@@ -29,8 +30,8 @@ namespace gl
 
 namespace
 {
-/// The shader files by name. A file added to shaders/ is added here, or an include of it is a
-/// compile error naming it.
+/// The shader files by name, and the frame block's declaration. A file added to shaders/ is
+/// added here, or an include of it is a compile error naming it.
 const char* ShaderFile(const std::string& name)
 {
   static const struct
@@ -65,9 +66,16 @@ const char* ShaderFile(const std::string& name)
       return file.Text;
     }
   }
-  return nullptr;
+  return name == "pssFrameBlock.glsl" ? FrameBlockSource() : nullptr;
 }
 } // namespace
+
+const char* FrameBlockSource()
+{
+#define PSS_FRAME_BLOCK_GLSL(type, name) "  " #type " pss" #name ";\n"
+  return "layout(std140) uniform pssFrameBlock\n{\n" PSS_FRAME_BLOCK(PSS_FRAME_BLOCK_GLSL) "};\n";
+#undef PSS_FRAME_BLOCK_GLSL
+}
 
 std::string ShaderSource(const std::string& text)
 {

@@ -1,5 +1,7 @@
 #include "vtkScatteringUpsampling.h"
 
+#include "vtkScatteringShaderSource.h"
+
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
@@ -121,9 +123,9 @@ bool Upsampling::FindSilhouettes(vtkOpenGLRenderWindow* context, const std::stri
 
 const char* Upsampling::PointsVertexShader()
 {
-  return "//VTK::System::Dec\n"
+  static const std::string source = ShaderSource("//VTK::System::Dec\n"
+         "#include \"pssFrameBlock.glsl\"\n"
          "uniform usamplerBuffer pssSilhouettePixels;\n"
-         "uniform ivec2 pssViewportSize;\n"
          "out vec2 texCoord;\n"
          "void main()\n"
          "{\n"
@@ -132,7 +134,8 @@ const char* Upsampling::PointsVertexShader()
          "  texCoord = pixel / vec2(pssViewportSize);\n"
          "  gl_Position = vec4(2.0 * texCoord - 1.0, 0.0, 1.0);\n"
          "  gl_PointSize = 1.0;\n"
-         "}\n";
+         "}\n");
+  return source.c_str();
 }
 
 void Upsampling::DrawSilhouettes(vtkOpenGLRenderWindow* context, vtkShaderProgram* program)

@@ -10,11 +10,6 @@
 #include "pssLightPattern.glsl"
 #include "pssViewRay.glsl"
 uniform sampler2D pssSceneColor;
-uniform vec3 pssLight;        // unit direction the light travels
-uniform vec3 pssRadianceScale; // E * albedo * scattering scale
-uniform float pssAnisotropy;
-uniform int pssScatteringOnly;
-uniform int pssAdditive;         // 1: a further light's in-scattering, added onto the frame
 
 // ScatteringPhysics HenyeyGreensteinPhase (isotropic for g = 0).
 float pssPhase(float g, float cosTheta)

@@ -1,21 +1,13 @@
 // Each pixel's view ray, and ImageSampleDistance's blend of the in-scattering evaluated at one
 // pixel per block (DepthAwareUpsampling.h): shared by the composite's fragment programs
 // (pssCompositeCommon.glsl) and the compute pass that lists the pixels evaluating their own
-// ray (pssFindSilhouettes.comp.glsl).
+// ray (pssFindSilhouettes.comp.glsl). The frame's values are the frame block's
+// (vtkScatteringFrameBlock.h): the camera, the medium, the viewport, the sample distance.
+#include "pssFrameBlock.glsl"
 uniform sampler2D pssSceneDepth;
-uniform mat4 pssClipToEye;     // camera clip space to world, relative to the eye (no far offset)
-uniform float pssSigmaT;
-uniform float pssMaxDistance;  // 0: the far plane
-uniform int pssParallel;       // 1: parallel projection, every ray along pssViewDirection
-uniform vec3 pssViewDirection;
-uniform ivec2 pssViewportOrigin; // the viewport's first pixel in the window (the scene's textures)
-uniform ivec2 pssViewportSize;
 // ImageSampleDistance f > 1 (DepthAwareUpsampling.h): the in-scattering evaluated at one pixel
 // of each f x f block into pssLowResolution (rgb, its ray's length s in a).
-uniform int pssSampleDistance;
 uniform sampler2D pssLowResolution;
-uniform ivec2 pssLowResolutionSize;
-uniform float pssUpsamplingTolerance; // UpsamplingOpticalDepthTolerance
 
 // The view ray of the viewport's pixel (CameraFrustum PixelOrigin, PixelDirection): its origin
 // relative to the eye, its unit direction and the distance s from the origin to its first
