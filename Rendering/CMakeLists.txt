@@ -10,9 +10,11 @@ set(classes
   vtkScatteringColorRangePass
   vtkScatteringPass)
 
-# The adapter from VTK's camera and lights to the core speaks in core (GLM) types: C++ only.
+# The adapter from VTK's camera and lights to the core, and the tests' read-backs, speak in
+# core (GLM) types: C++ only.
 set(nowrap_classes
-  vtkScatteringGeometry)
+  vtkScatteringGeometry
+  vtkScatteringReadBack)
 # Helpers of the passes: not wrapped, not installed.
 set(private_classes
   vtkLightDepthMap

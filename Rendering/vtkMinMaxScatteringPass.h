@@ -57,11 +57,6 @@ public:
   vtkBooleanMacro(HierarchyStepsImage, bool);
   ///@}
 
-#ifndef __VTK_WRAP__
-  /// For tests, with the context current after a frame: the GPU's tree, read back.
-  bool ReadMinMaxHierarchy(pss::MinMaxHierarchy& out);
-#endif
-
 protected:
   vtkMinMaxScatteringPass();
   ~vtkMinMaxScatteringPass() override;
@@ -80,6 +75,8 @@ protected:
 private:
   vtkMinMaxScatteringPass(const vtkMinMaxScatteringPass&) = delete;
   void operator=(const vtkMinMaxScatteringPass&) = delete;
+  friend class vtkScatteringReadBack;
+  bool ReadMinMaxHierarchy(pss::MinMaxHierarchy& out);
 
   struct MinMaxStages;
   MinMaxStages& Tree();

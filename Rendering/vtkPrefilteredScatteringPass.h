@@ -86,23 +86,9 @@ public:
   double GetLastFrameShadowEdges() const;
 
 #ifndef __VTK_WRAP__
-  /**
-   * The reconstruction of the last frame, as the core's oracle takes it: the settings'
-   * for a perspective camera; a parallel camera's frames take the paper's: ringing
-   * suppression where ringing suppression or Lanczos' factors are on (the default), neither
-   * Lanczos' factors nor the depth offset (which measured worse there), and one lookup (its
-   * rays share their row's weights).
-   */
-  pss::Reconstruction GetReconstruction() const;
-#endif
-
-#ifndef __VTK_WRAP__
   using vtkRectifiedScatteringPass::SetSettings;
   /// Every knob of pss::PrefilterSettings, and the quality to Custom.
   void SetSettings(const pss::PrefilterSettings& settings) override;
-  /// For tests, with the context current after a frame: the GPU's filtered-basis textures
-  /// read back into the core's type.
-  bool ReadFilteredBasis(pss::FilteredBasis& out);
 #endif
 
 protected:
@@ -131,6 +117,10 @@ protected:
 private:
   vtkPrefilteredScatteringPass(const vtkPrefilteredScatteringPass&) = delete;
   void operator=(const vtkPrefilteredScatteringPass&) = delete;
+  friend class vtkScatteringReadBack;
+  /// The last frame's reconstruction (vtkScatteringReadBack::Reconstruction).
+  pss::Reconstruction GetReconstruction() const;
+  bool ReadFilteredBasis(pss::FilteredBasis& out);
 
   /// A preset's (the adaptive mode's level's) stage 1.
   static MapQuality LevelQuality(int preset);

@@ -78,17 +78,6 @@ public:
   virtual void SetSettings(const pss::PrefilterSettings& settings);
   const pss::PrefilterSettings& GetSettings() const { return this->Settings; }
   ///@}
-
-  ///@{
-  /**
-   * For tests, with the context current after a frame: the last frame's rectification, each
-   * row's reference-ray texel distances (pss::Rectification::TexelDistanceForm, 4 numbers per
-   * row), and the GPU's rectified shadow map read back.
-   */
-  const pss::Rectification* GetLastRectification() const;
-  const std::vector<double>& GetRowTexelDistanceForms() const;
-  bool ReadRectifiedShadowMap(pss::RectifiedShadowMap& out);
-  ///@}
 #endif
 
 protected:
@@ -146,6 +135,10 @@ protected:
 private:
   vtkRectifiedScatteringPass(const vtkRectifiedScatteringPass&) = delete;
   void operator=(const vtkRectifiedScatteringPass&) = delete;
+  friend class vtkScatteringReadBack;
+  const pss::Rectification* GetLastRectification() const;
+  const std::vector<double>& GetRowTexelDistanceForms() const;
+  bool ReadRectifiedShadowMap(pss::RectifiedShadowMap& out);
 
   bool PrepareScattering(const vtkRenderState* s, const FrameInput& frame) final;
   std::string GetCompositeDefines() final;

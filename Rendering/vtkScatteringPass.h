@@ -149,9 +149,6 @@ public:
   virtual void SetImageSampleDistance(int distance);
   vtkGetMacro(ImageSampleDistance, int);
   ///@}
-  /// The pixels of the last frame that evaluated their own ray at ImageSampleDistance > 1
-  /// (read back; the context current), or -1 where every pixel evaluated its own.
-  int ReadSilhouettePixelCount();
 
   ///@{
   /// Time each stage of a frame (glFinish around it, a GL timer query inside). Default off.
@@ -361,6 +358,8 @@ protected:
 private:
   vtkScatteringPass(const vtkScatteringPass&) = delete;
   void operator=(const vtkScatteringPass&) = delete;
+  friend class vtkScatteringReadBack;
+  int ReadSilhouettePixelCount();
 
   /// The frame's input for @p light (null: none, for a medium that only absorbs); false to
   /// render the light (the first: the frame) without scattering.

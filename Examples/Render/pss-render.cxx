@@ -3,6 +3,7 @@
 // flags. Every medium and quality flag sets the pass's own parameter (one place for each).
 #include "pssScenes.h"
 #include "vtkMinMaxScatteringPass.h"
+#include "vtkScatteringReadBack.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
 #include "vtkScatteringCapturePass.h"
@@ -958,7 +959,7 @@ int main(int argc, char* argv[])
       std::printf("timer: %s, median of %d frame(s); texture memory %lld bytes\n",
         scattering->GetStageTimerKind(), frames, scattering->GetTextureMemoryBytes());
       window->MakeCurrent();
-      const int own = scattering->ReadSilhouettePixelCount();
+      const int own = vtkScatteringReadBack::SilhouettePixelCount(scattering);
       if (own >= 0)
       {
         std::printf("image sample distance %d: %d pixels (%.2f%%) evaluated their own ray\n",
@@ -976,7 +977,7 @@ int main(int argc, char* argv[])
     {
       window->MakeCurrent();
       pss::RectifiedShadowMap map;
-      if (!rectified->GetLastFrameScattered() || !rectified->ReadRectifiedShadowMap(map))
+      if (!rectified->GetLastFrameScattered() || !vtkScatteringReadBack::RectifiedShadowMap(rectified, map))
       {
         std::fprintf(stderr, "pss-render: no rectified shadow map to write\n");
         return 1;

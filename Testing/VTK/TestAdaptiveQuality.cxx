@@ -6,6 +6,7 @@
 // nothing.
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
+#include "vtkScatteringReadBack.h"
 
 #include "AdaptiveQuality.h"
 #include "Rectification.h"
@@ -24,12 +25,12 @@ const int Width = 320, Height = 180;
 double CoreShadowEdges(vtkPrefilteredScatteringPass* pass, double sigmaT)
 {
   pss::RectifiedShadowMap map;
-  if (!pass->ReadRectifiedShadowMap(map))
+  if (!vtkScatteringReadBack::RectifiedShadowMap(pass, map))
   {
     return -1.0;
   }
-  const pss::Rectification& rect = *pass->GetLastRectification();
-  const std::vector<double>& forms = pass->GetRowTexelDistanceForms();
+  const pss::Rectification& rect = *vtkScatteringReadBack::LastRectification(pass);
+  const std::vector<double>& forms = vtkScatteringReadBack::RowTexelDistanceForms(pass);
   double sum = 0.0;
   for (int row = 0; row < map.Rows; ++row)
   {

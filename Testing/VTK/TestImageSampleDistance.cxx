@@ -7,7 +7,7 @@
 //   depth-aware blend of A at the taps' sample pixels (pss::DepthAwareWeights over the
 //   captured depth), any other pixel is A's own (drawn as a point by the full program); to
 //   1e-4 of the image's largest value;
-// - the GPU listed exactly the core's pixels without a near tap (ReadSilhouettePixelCount),
+// - the GPU listed exactly the core's pixels without a near tap (vtkScatteringReadBack::SilhouettePixelCount),
 //   but for those within 0.1% of the tolerance, where fp32 and double may differ;
 // - B's relative RMSE against A is under BOUND (the blur of the shafts' edges);
 // - with a second light (the additive composite of a further light's pass), the same bound
@@ -17,6 +17,7 @@
 #include "pssTestEvents.h"
 #include "pssTestRendering.h"
 #include "vtkRayMarchedScatteringPass.h"
+#include "vtkScatteringReadBack.h"
 
 #include "DepthAwareUpsampling.h"
 
@@ -133,13 +134,13 @@ int main(int argc, char* argv[])
   }
   vtkSmartPointer<vtkImageData> a = v.Render();
   v.Window->MakeCurrent();
-  Check(pass->ReadSilhouettePixelCount() == -1, "sample distance 1 lists nothing");
+  Check(vtkScatteringReadBack::SilhouettePixelCount(pass) == -1, "sample distance 1 lists nothing");
   pass->SetImageSampleDistance(Factor);
   vtkSmartPointer<vtkImageData> b = v.Render();
   Check(GLErrors(v.Window) == 0, "no GL error");
   Check(Finite(b), "finite");
   v.Window->MakeCurrent();
-  const int listed = pass->ReadSilhouettePixelCount();
+  const int listed = vtkScatteringReadBack::SilhouettePixelCount(pass);
   int uncertain = 0;
   const int silhouettes = CompareWithCore(v, a, b, uncertain);
   std::printf("  the GPU listed %d pixels (%.2f%%), the core %d\n", listed,

@@ -12,6 +12,7 @@
 // - a spot light is ray-marched (LastFrameRayMarched), with a warning.
 #include "pssTestRendering.h"
 #include "vtkMinMaxScatteringPass.h"
+#include "vtkScatteringReadBack.h"
 #include "vtkRayMarchedScatteringPass.h"
 
 #include "MinMaxHierarchy.h"
@@ -75,7 +76,7 @@ int main(int argc, char* argv[])
   v.Window->MakeCurrent();
   pss::RectifiedShadowMap map;
   pss::MinMaxHierarchy gpu;
-  if (!pass->ReadRectifiedShadowMap(map) || !pass->ReadMinMaxHierarchy(gpu))
+  if (!vtkScatteringReadBack::RectifiedShadowMap(pass, map) || !vtkScatteringReadBack::MinMaxHierarchy(pass, gpu))
   {
     return 1;
   }
@@ -97,7 +98,7 @@ int main(int argc, char* argv[])
   {
     for (int x = 0; x < Width; ++x)
     {
-      const pss::OracleRay o = PixelOracleRay(v, *pass->GetLastRectification(), Columns, Rows, x, y);
+      const pss::OracleRay o = PixelOracleRay(v, *vtkScatteringReadBack::LastRectification(pass), Columns, Rows, x, y);
       const double march = pss::MarchRay(map, o, Sigma);
       const double got = rgb->GetComponent(vtkIdType(y) * Width + x, 0) / radiance;
       se += (got - march) * (got - march);

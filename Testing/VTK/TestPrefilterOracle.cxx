@@ -9,6 +9,7 @@
 // weights), 1e-4 leaves room for the GPU's sin/cos.
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
+#include "vtkScatteringReadBack.h"
 
 #include "Rectification.h"
 #include "ScatteringOracle.h"
@@ -68,12 +69,12 @@ int main()
       // Stage 2, texel by texel.
       pss::RectifiedShadowMap map;
       pss::FilteredBasis gpu;
-      if (!pass->ReadRectifiedShadowMap(map) || !pass->ReadFilteredBasis(gpu))
+      if (!vtkScatteringReadBack::RectifiedShadowMap(pass, map) || !vtkScatteringReadBack::FilteredBasis(pass, gpu))
       {
         return 1;
       }
       const long shadowed = std::count_if(map.Depth.begin(), map.Depth.end(), [](float z) { return z < 1.0f; });
-      const std::vector<double>& forms = pass->GetRowTexelDistanceForms();
+      const std::vector<double>& forms = vtkScatteringReadBack::RowTexelDistanceForms(pass);
       const auto rowBoundaries = [&](int row) {
         const glm::dvec4 form(forms[4 * row], forms[4 * row + 1], forms[4 * row + 2], forms[4 * row + 3]);
         std::vector<double> t(size_t(columns) + 1);
@@ -92,12 +93,12 @@ int main()
       }
 
       // Stage 3, pixel by pixel: the oracle's EvaluateRay on the GPU's textures.
-      const pss::Rectification& rect = *pass->GetLastRectification();
+      const pss::Rectification& rect = *vtkScatteringReadBack::LastRectification(pass);
       const double radiance = pass->GetAlbedo() * pss::IsotropicPhase(); // E = 1, white
       vtkFloatArray* rgb = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
       // The pass's reconstruction (the depth offset, Lanczos' factors, the pieces of rays
       // whose weights differ from their row's reference ray's).
-      const pss::Reconstruction how = pass->GetReconstruction();
+      const pss::Reconstruction how = vtkScatteringReadBack::Reconstruction(pass);
       std::vector<double> errors;
       int inPieces = 0;
       for (int y = 0; y < height; y += 2)

@@ -10,6 +10,7 @@
 // the rectification around the light (pssRectifyPositional) on its own.
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
+#include "vtkScatteringReadBack.h"
 #include "vtkRayMarchedScatteringPass.h"
 
 #include "ScatteringPhysics.h"
@@ -74,7 +75,7 @@ int main(int argc, char* argv[])
     "the rectification asked for");
   v.Window->MakeCurrent();
   pss::RectifiedShadowMap map;
-  if (!pass->ReadRectifiedShadowMap(map))
+  if (!vtkScatteringReadBack::RectifiedShadowMap(pass, map))
   {
     return 1;
   }
@@ -85,7 +86,7 @@ int main(int argc, char* argv[])
   {
     for (int x = 0; x < width; ++x)
     {
-      const pss::OracleRay o = PixelOracleRay(v, *pass->GetLastRectification(), columns, rows, x, y);
+      const pss::OracleRay o = PixelOracleRay(v, *vtkScatteringReadBack::LastRectification(pass), columns, rows, x, y);
       const double march = pss::MarchRay(map, o, sigma);
       const double expected = rgb->GetComponent(vtkIdType(y) * width + x, 0) / radiance;
       se += (march - expected) * (march - expected);
