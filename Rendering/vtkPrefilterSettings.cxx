@@ -99,18 +99,27 @@ int vtkPrefilterSettings::GetRectification()
 void vtkPrefilterSettings::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const pss::PrefilterSettings& s = *this->Settings;
+  PrintMap(os, indent, *this->Settings);
+  PrintBasis(os, indent, *this->Settings);
+}
+
+void vtkPrefilterSettings::PrintMap(ostream& os, vtkIndent indent, const pss::PrefilterSettings& s)
+{
   static const char* const modes[] = { "Auto", "Linear", "Reprojection" };
   os << indent << "ShadowMapSize: " << s.ShadowMapSize[0] << " x " << s.ShadowMapSize[1]
      << (s.ShadowMapSize[0] == 0 || s.ShadowMapSize[1] == 0 ? " (0: from the screen)" : "") << "\n";
   os << indent << "Rectification: " << modes[int(s.Rectification)] << "\n";
   os << indent << "EpipoleDiscRadius: " << s.EpipoleDiscRadius << " deg, " << s.EpipoleDiscSteps
      << " steps\n";
+}
+
+void vtkPrefilterSettings::PrintBasis(ostream& os, vtkIndent indent, const pss::PrefilterSettings& s)
+{
   os << indent << "NumberOfCoefficients: " << s.Coefficients << "\n";
   os << indent << "StoragePrecision: " << s.StoragePrecision << " bits\n";
   os << indent << "NumberOfRegions: " << s.Regions << "\n";
   os << indent << "RingingSuppression: " << (s.RingingSuppression ? "on" : "off") << "\n";
-  os << indent << "DepthOffset: " << s.DepthOffset << "\n";
+  os << indent << "DepthOffset: " << s.DepthOffset << " / M\n";
   os << indent << "LanczosSigma: " << (s.LanczosSigma ? "on" : "off") << "\n";
   os << indent << "MaximumPieces: " << s.MaximumPieces << "\n";
 }

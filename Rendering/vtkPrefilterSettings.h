@@ -126,6 +126,12 @@ public:
   const pss::PrefilterSettings& Get() const { return *this->Settings; }
   void Set(const pss::PrefilterSettings& settings);
   ///@}
+  ///@{
+  /// Prints the rectified map's part of @p settings, and the Fourier basis's and the
+  /// reconstruction's, as PrintSelf does (the passes print the parts they read).
+  static void PrintMap(ostream& os, vtkIndent indent, const pss::PrefilterSettings& settings);
+  static void PrintBasis(ostream& os, vtkIndent indent, const pss::PrefilterSettings& settings);
+  ///@}
   /// pss::CheckSettings, its problems reported as @p reporter's errors and warnings.
   static pss::PrefilterSettings Checked(vtkObject* reporter,
     const pss::PrefilterSettings& requested, const pss::PrefilterSettings& current);

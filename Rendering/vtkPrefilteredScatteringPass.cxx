@@ -5,6 +5,7 @@
 #include "vtkScatteringGL.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkPrefilterSettings.h"
 
 #include "AdaptiveQuality.h"
 #include "FourierBasis.h"
@@ -179,12 +180,6 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
        << this->GetLastFrameShadowEdges() << "; it chooses M, the precision and the map)";
   }
   os << "\n";
-  const pss::PrefilterSettings& s = this->Settings;
-  os << indent << "NumberOfCoefficients: " << s.Coefficients << "\n";
-  os << indent << "StoragePrecision: " << s.StoragePrecision << " bit\n";
-  os << indent << "NumberOfRegions: " << s.Regions << "\n";
-  os << indent << "RingingSuppression: " << (s.RingingSuppression ? "On" : "Off") << "\n";
-  os << indent << "DepthOffset: " << s.DepthOffset << " / M\n";
-  os << indent << "LanczosSigma: " << (s.LanczosSigma ? "On" : "Off") << "\n";
-  os << indent << "MaximumPieces: " << s.MaximumPieces << "\n";
+  os << indent << "Settings (the Fourier basis and the reconstruction):\n";
+  vtkPrefilterSettings::PrintBasis(os, indent.GetNextIndent(), this->Settings);
 }

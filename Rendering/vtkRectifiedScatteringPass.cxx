@@ -242,22 +242,13 @@ const std::vector<double>& vtkRectifiedScatteringPass::GetRowTexelDistanceForms(
 void vtkRectifiedScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const int* size = this->Settings.ShadowMapSize;
-  os << indent << "ShadowMapSize: " << size[0] << " x " << size[1]
-     << (size[0] <= 0 || size[1] <= 0 ? " (0: from the screen)" : "")
-     << "\n";
-  const pss::RectificationMode mode = this->Settings.Rectification;
-  os << indent << "Rectification: "
-     << (mode == pss::RectificationMode::Auto ? "Auto"
-          : mode == pss::RectificationMode::Linear ? "Linear"
-                                                   : "Reprojection")
-     << (this->GetLastFrameParallel() ? " (last frame: parallel camera)"
-          : this->GetLastFrameLinear() ? " (last frame: linear)"
-                                       : " (last frame: reprojection)")
-     << "\n";
-  os << indent << "EpipoleDiscRadius: " << this->Settings.EpipoleDiscRadius << " deg ("
-     << this->Settings.EpipoleDiscSteps << " steps; last frame: "
-     << (this->GetLastFrameEpipoleDisc() ? "on screen" : "not used") << ")\n";
+  os << indent << "Settings (the rectified map):\n";
+  vtkPrefilterSettings::PrintMap(os, indent.GetNextIndent(), this->Settings);
+  os << indent << "LastFrameRectification: "
+     << (this->GetLastFrameParallel() ? "parallel camera"
+          : this->GetLastFrameLinear() ? "linear"
+                                       : "reprojection")
+     << (this->GetLastFrameEpipoleDisc() ? ", the epipole disc on screen" : "") << "\n";
   os << indent << "LastFrameRayMarched: " << (this->GetLastFrameRayMarched() ? "yes" : "no") << "\n";
   os << indent << "LastShadowMapSize: " << this->GetLastShadowMapSize()[0] << " x "
      << this->GetLastShadowMapSize()[1] << "\n";
