@@ -17,6 +17,7 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include "LightShadowProjection.h"
 #include "LinearRectification.h"
 #include "ParallelRectification.h"
 #include "PositionalRectification.h"
@@ -98,8 +99,8 @@ bool vtkRectifiedScatteringPass::RenderRectifiedMap(
   else
   {
     // Stage 1: the light's standard shadow map, as fine as the rectified map needs it.
-    const int lightMapSize = std::min(
-      std::clamp(2 * std::max(columns, rows), 512, 4096), frame.MaxTextureSize);
+    const int lightMapSize =
+      std::min(pss::StandardShadowMapSize(std::max(columns, rows), false), frame.MaxTextureSize);
     this->BeginStage("shadow map");
     this->GetLightDepthMap()->Render(frame.Renderer, frame.Shadow.WorldToClip, lightMapSize,
       lightMapSize, frame.Shadow.HasBlockers);
@@ -142,7 +143,7 @@ bool vtkRectifiedScatteringPass::RenderPositionalMap(
   this->MapState().Rectification = std::move(rect);
 
   this->BeginStage("shadow map");
-  this->RenderShadowFaces(frame, std::clamp(2 * std::max(columns, rows), 512, 2048));
+  this->RenderShadowFaces(frame, pss::StandardShadowMapSize(std::max(columns, rows), true));
   this->EndStage();
   this->BeginStage("rectification");
   const bool rectified = this->RectifyPositional(frame);

@@ -309,7 +309,7 @@ protected:
   {
     int Steps = 256;
     bool Shadows = true;
-    int ShadowMapSize[2] = { 0, 0 }; ///< 0: 2048 for a directional map, 1024 for a cube face
+    int ShadowMapSize[2] = { 0, 0 }; ///< 0: pss::StandardShadowMapSize (2048; 1024 a face)
   };
   bool PrepareRayMarch(const FrameInput& frame, const RayMarchSettings& settings);
   static std::string GetRayMarchSource();

@@ -10,6 +10,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 
+#include "LightShadowProjection.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -31,15 +32,17 @@ bool vtkScatteringPass::PrepareRayMarch(const FrameInput& frame, const RayMarchS
   if (frame.Light.IsPositional())
   {
     this->BeginStage("shadow map");
-    this->RenderShadowFaces(frame, settings.ShadowMapSize[0] > 0 ? settings.ShadowMapSize[0] : 1024);
+    this->RenderShadowFaces(frame,
+      settings.ShadowMapSize[0] > 0 ? settings.ShadowMapSize[0] : pss::StandardShadowMapSize(0, true));
     this->EndStage();
     light.RayMarchKey = frame.Key;
     return true;
   }
+  const int standard = pss::StandardShadowMapSize(0, false);
   const int width = this->ClampTextureSize("the shadow map's width",
-    settings.ShadowMapSize[0] > 0 ? settings.ShadowMapSize[0] : 2048, frame);
+    settings.ShadowMapSize[0] > 0 ? settings.ShadowMapSize[0] : standard, frame);
   const int height = this->ClampTextureSize("the shadow map's height",
-    settings.ShadowMapSize[1] > 0 ? settings.ShadowMapSize[1] : 2048, frame);
+    settings.ShadowMapSize[1] > 0 ? settings.ShadowMapSize[1] : standard, frame);
   this->BeginStage("shadow map");
   this->GetLightDepthMap()->Render(
     frame.Renderer, frame.Shadow.WorldToClip, width, height, frame.Shadow.HasBlockers);

@@ -158,4 +158,10 @@ void PlaceDirectionalPattern(SceneLight& light, const CameraFrustum& camera, con
   light.PatternWidth = width > 0.0 ? width : diagonal > 0.0 ? diagonal : 1.0;
 }
 
+int StandardShadowMapSize(int rectifiedSide, bool cubeFace)
+{
+  const int maximum = cubeFace ? MaximumShadowFaceSize : MaximumStandardShadowMapSize;
+  return rectifiedSide > 0 ? std::clamp(2 * rectifiedSide, 512, maximum) : maximum / 2;
+}
+
 } // namespace pss

@@ -73,6 +73,19 @@ int CubeFaceOf(const glm::dvec3& q);
 std::vector<PositionalShadowFace> MakePositionalShadowFaces(
   const SceneLight& light, const CameraFrustum& camera, const double* sceneBounds);
 
+/// The largest side of a light's standard shadow map chosen by StandardShadowMapSize: a
+/// directional light's, and each cube face of a positional light's.
+constexpr int MaximumStandardShadowMapSize = 4096;
+constexpr int MaximumShadowFaceSize = 2048;
+
+/**
+ * The side of a light's standard shadow map (@p cubeFace: of each of its cube faces), the one
+ * size rule of every method: twice the larger side of the rectified map it is resampled into,
+ * @p rectifiedSide, so that each rectified texel sees about two of its texels, within [512,
+ * the maximum]; without a rectified map (@p rectifiedSide 0: the ray march) half the maximum.
+ */
+int StandardShadowMapSize(int rectifiedSide, bool cubeFace);
+
 /**
  * Places a directional light's pattern in the scene (SceneLight PatternCenter, PatternWidth):
  * centred on the centre of @p bounds (xmin, xmax, ymin, ymax, zmin, zmax), or where there are

@@ -101,3 +101,16 @@ TEST(PositionalShadowFaces, EveryPointIsInsideItsCubeFace)
   ASSERT_EQ(spotFaces.size(), 1u);
   EXPECT_EQ(spotFaces[0].Face, 3);
 }
+
+TEST(LightShadowProjection, OneSizeRuleForEveryMethod)
+{
+  // Resampled into a rectified map: twice its larger side, within [512, the maximum].
+  EXPECT_EQ(pss::StandardShadowMapSize(960, false), 1920);
+  EXPECT_EQ(pss::StandardShadowMapSize(100, false), 512);
+  EXPECT_EQ(pss::StandardShadowMapSize(4000, false), pss::MaximumStandardShadowMapSize);
+  EXPECT_EQ(pss::StandardShadowMapSize(1100, true), pss::MaximumShadowFaceSize);
+  EXPECT_EQ(pss::StandardShadowMapSize(400, true), 800);
+  // The ray march, with no rectified map: half the maximum.
+  EXPECT_EQ(pss::StandardShadowMapSize(0, false), 2048);
+  EXPECT_EQ(pss::StandardShadowMapSize(0, true), 1024);
+}
