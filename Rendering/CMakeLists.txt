@@ -28,6 +28,9 @@ set(private_headers
   vtkScatteringGL.h
   vtkScatteringLightPattern.h
   vtkScatteringLightState.h
+  vtkScatteringRayMarch.h
+  vtkScatteringShadowMaps.h
+  vtkScatteringStageHost.h
   vtkScatteringStageTimer.h
   vtkScatteringUpsampling.h
   vtkScatteringParallel.h
@@ -44,6 +47,7 @@ set(private_sources
   vtkScatteringLightPattern.cxx
   vtkScatteringLightState.cxx
   vtkScatteringRayMarch.cxx
+  vtkScatteringShadowMaps.cxx
   vtkScatteringStageTimer.cxx
   vtkScatteringUpsampling.cxx
   vtkScatteringParallel.cxx

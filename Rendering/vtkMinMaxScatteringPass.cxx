@@ -113,7 +113,7 @@ bool vtkMinMaxScatteringPass::ProcessRows(const FrameInput&)
 std::string vtkMinMaxScatteringPass::GetRowCompositeDefines()
 {
   // The march reads the rectified map directly: no Fourier settings enter its program.
-  return "#define PSS_RECTIFICATION_KIND " + std::to_string(this->MapState().RectificationKind()) + "\n";
+  return "#define PSS_RECTIFICATION_KIND " + std::to_string(int(this->MapState().Kind())) + "\n";
 }
 
 std::string vtkMinMaxScatteringPass::GetRowCompositeSource()

@@ -22,8 +22,8 @@ std::string vtkPrefilteredScatteringPass::GetRowCompositeDefines()
   int regionStart[4];
   const int regions =
     RegionStartUniform(this->L().ShadowMapSize[0], this->Settings.Regions, regionStart);
-  const pss::Reconstruction how = this->ReconstructionFor(this->L().Parallel);
-  return "#define PSS_RECTIFICATION_KIND " + std::to_string(this->L().RectificationKind()) + "\n" +
+  const pss::Reconstruction how = this->ReconstructionFor(this->L().Is(pss::RectificationKind::Parallel));
+  return "#define PSS_RECTIFICATION_KIND " + std::to_string(int(this->L().Kind())) + "\n" +
     "#define PSS_LAYERS " + std::to_string(this->L().Coefficients / 2) + "\n" +
     "#define PSS_REGIONS " + std::to_string(regions) + "\n" +
     "#define PSS_MAX_PIECES " + std::to_string(how.MaximumPieces) + "\n" +
@@ -45,7 +45,7 @@ void vtkPrefilteredScatteringPass::SetRowCompositeUniforms(
   int regionStart[4];
   RegionStartUniform(columns, this->Settings.Regions, regionStart);
   program->SetUniform1iv("pssRegionStart", 4, regionStart);
-  const pss::Reconstruction how = this->ReconstructionFor(this->L().Parallel);
+  const pss::Reconstruction how = this->ReconstructionFor(this->L().Is(pss::RectificationKind::Parallel));
   // The ray coefficients' factors f_k = 2 / c_k, times Lanczos' sigma (pssRayCoefficients).
   std::vector<float> scale(size_t(this->L().Coefficients));
   for (int k = 1; k <= this->L().Coefficients; ++k)

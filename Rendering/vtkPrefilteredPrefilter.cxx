@@ -32,12 +32,12 @@ pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(
   const FrameInput& frame, const std::vector<float>& rowRays)
 {
   pss::SceneComplexity scene;
-  if (this->L().Linear && !this->L().Parallel)
+  if (this->L().Is(pss::RectificationKind::Linear))
   {
     scene.AngleToLightAxis =
       static_cast<const pss::LinearRectification&>(*this->L().Rectification).MinAngleToLightAxis();
   }
-  else if (!this->L().Parallel && !this->L().Positional)
+  else if (this->L().Is(pss::RectificationKind::Reprojection))
   {
     scene.AngleToLightAxis = static_cast<const pss::ReprojectionRectification&>(*this->L().Rectification)
                                .Bounds()
@@ -62,7 +62,7 @@ pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(
   p.SetInt("pssRows", rows);
   p.SetFloat("pssSigmaT", float(frame.SigmaT));
   p.SetFloat("pssEdgeDepthStep", float(pss::ShadowEdgeDepthStep));
-  p.SetInt("pssAngularForms", this->L().Positional ? 1 : 0);
+  p.SetInt("pssAngularForms", this->L().Is(pss::RectificationKind::Positional) ? 1 : 0);
   vtkTextureObject* map = this->GetRectifiedShadowMap();
   map->Activate();
   p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
@@ -134,8 +134,8 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   p.SetInts("pssRegionStart", 4, regionStart);
   p.SetFloat("pssSigmaT", float(frame.SigmaT));
   p.SetFloat("pssEmptyDepth",
-    float(pss::EmptyTexelDepth(this->L().Coefficients, this->ReconstructionFor(this->L().Parallel).DepthOffset)));
-  p.SetInt("pssAngularForms", this->L().Positional ? 1 : 0);
+    float(pss::EmptyTexelDepth(this->L().Coefficients, this->ReconstructionFor(this->L().Is(pss::RectificationKind::Parallel)).DepthOffset)));
+  p.SetInt("pssAngularForms", this->L().Is(pss::RectificationKind::Positional) ? 1 : 0);
   vtkTextureObject* map = this->GetRectifiedShadowMap();
   map->Activate();
   p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());

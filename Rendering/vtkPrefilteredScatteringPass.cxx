@@ -33,7 +33,7 @@ void vtkPrefilteredScatteringPass::SetSettings(const pss::PrefilterSettings& set
 pss::Reconstruction vtkPrefilteredScatteringPass::GetReconstruction() const
 {
   const LightStages* light = this->FirstLight();
-  return this->ReconstructionFor(light && light->Parallel);
+  return this->ReconstructionFor(light && light->Is(pss::RectificationKind::Parallel));
 }
 
 pss::Reconstruction vtkPrefilteredScatteringPass::ReconstructionFor(bool parallelCamera) const

@@ -1,5 +1,7 @@
 #include "vtkRayMarchedScatteringPass.h"
 
+#include "vtkScatteringRayMarch.h"
+
 #include "vtkObjectFactory.h"
 
 vtkStandardNewMacro(vtkRayMarchedScatteringPass);
@@ -15,35 +17,39 @@ void vtkRayMarchedScatteringPass::SetShadowMapSize(int width, int height)
   this->SetParameter("ShadowMapSize[1]", height, 0, 16384, this->ShadowMapSize[1]);
 }
 
-vtkScatteringPass::RayMarchSettings vtkRayMarchedScatteringPass::GetSettings() const
+namespace
 {
-  RayMarchSettings settings;
-  settings.Steps = this->StepCount;
-  settings.Shadows = this->Shadows;
-  settings.ShadowMapSize[0] = this->ShadowMapSize[0];
-  settings.ShadowMapSize[1] = this->ShadowMapSize[1];
+pss::gl::RayMarch::Settings SettingsOf(vtkRayMarchedScatteringPass* pass)
+{
+  pss::gl::RayMarch::Settings settings;
+  settings.Steps = pass->GetStepCount();
+  settings.Shadows = pass->GetShadows();
+  settings.ShadowMapSize[0] = pass->GetShadowMapSize()[0];
+  settings.ShadowMapSize[1] = pass->GetShadowMapSize()[1];
   return settings;
+}
 }
 
 bool vtkRayMarchedScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
 {
-  return this->PrepareRayMarch(frame, this->GetSettings());
+  this->GetRayMarch().Prepare(this->GetStageHost(), frame, SettingsOf(this));
+  return true;
 }
 
 std::string vtkRayMarchedScatteringPass::GetScatteredFractionSource()
 {
-  return GetRayMarchSource();
+  return pss::gl::RayMarch::Source();
 }
 
 void vtkRayMarchedScatteringPass::SetScatteredFractionUniforms(
   vtkShaderProgram* program, const FrameInput& frame)
 {
-  this->SetRayMarchUniforms(program, frame, this->GetSettings());
+  this->GetRayMarch().SetUniforms(program, frame, SettingsOf(this));
 }
 
 void vtkRayMarchedScatteringPass::FinishComposite()
 {
-  this->FinishRayMarch();
+  this->GetRayMarch().Finish();
 }
 
 void vtkRayMarchedScatteringPass::PrintSelf(ostream& os, vtkIndent indent)

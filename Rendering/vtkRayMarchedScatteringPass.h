@@ -77,7 +77,6 @@ protected:
 private:
   vtkRayMarchedScatteringPass(const vtkRayMarchedScatteringPass&) = delete;
   void operator=(const vtkRayMarchedScatteringPass&) = delete;
-  RayMarchSettings GetSettings() const;
 };
 
 #endif

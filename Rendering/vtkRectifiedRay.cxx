@@ -6,6 +6,7 @@
 #include "vtkLightDepthMap.h"
 #include "vtkRectifiedStages.h"
 #include "vtkScatteringFrameInput.h"
+#include "vtkScatteringShadowMaps.h"
 
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -25,7 +26,7 @@ std::string vtkRectifiedScatteringPass::GetRectifiedRayDefines()
   // The epipole disc (EpipoleDisc.h) where the reprojection's light axis comes within its
   // radius of the view; compiled out otherwise, so that it costs nothing off screen.
   this->MapState().EpipoleDisc = false;
-  if (!this->MapState().Positional && !this->MapState().Parallel && !this->MapState().Linear &&
+  if (this->MapState().Is(pss::RectificationKind::Reprojection) &&
     this->MapState().Rectification)
   {
     const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->MapState().Rectification);
@@ -43,10 +44,10 @@ void vtkRectifiedScatteringPass::SetRectifiedRayUniforms(vtkShaderProgram* progr
   this->MapState().RowFormsTexture->Activate();
   program->SetUniformi("pssRowForms", this->MapState().RowFormsTexture->GetTextureUnit());
   this->MapState().RowFormsBound = true;
-  if (this->MapState().Positional)
+  if (this->MapState().Is(pss::RectificationKind::Positional))
   {
     const auto& rect = static_cast<const pss::PositionalRectification&>(*this->MapState().Rectification);
-    SetPositionalLightUniforms(program, MakePositionalLightUniforms(frame));
+    pss::gl::SetPositionalLightUniforms(program, pss::gl::MakePositionalLightUniforms(frame));
     program->SetUniform3f("pssSliceAxis", glm::value_ptr(glm::vec3(rect.LightDirection())));
     program->SetUniformf("pssBetaStep", float(rect.BetaMax() / columns));
     program->SetUniformf("pssLightDistance", float(rect.LightDistance()));
@@ -58,13 +59,13 @@ void vtkRectifiedScatteringPass::SetRectifiedRayUniforms(vtkShaderProgram* progr
     glm::mat4 eyeToClip(*matrix * glm::translate(glm::dmat4(1.0), this->MapState().Rectification->Camera().Eye));
     program->SetUniformMatrix4x4("pssRectification", glm::value_ptr(eyeToClip));
   }
-  if (this->MapState().Parallel)
+  if (this->MapState().Is(pss::RectificationKind::Parallel))
   {
     const auto& parallel = static_cast<const pss::ParallelRectification&>(*this->MapState().Rectification);
     program->SetUniformf("pssTexelLength", float(parallel.ColumnLength() / columns));
     return;
   }
-  if (this->MapState().Linear)
+  if (this->MapState().Is(pss::RectificationKind::Linear))
   {
     const auto& linear = static_cast<const pss::LinearRectification&>(*this->MapState().Rectification);
     program->SetUniformf("pssNear", float(linear.NearDistance()));
@@ -76,10 +77,7 @@ void vtkRectifiedScatteringPass::SetRectifiedRayUniforms(vtkShaderProgram* progr
   if (this->MapState().EpipoleDisc)
   {
     // The standard shadow map the reprojection resampled, marched inside the disc.
-    vtkTextureObject* lightDepth = this->GetLightDepthMap()->GetDepthTexture();
-    lightDepth->Activate();
-    this->MapState().LightDepthBound = true;
-    program->SetUniformi("pssLightDepth", lightDepth->GetTextureUnit());
+    program->SetUniformi("pssLightDepth", this->GetShadowMaps().BindDirectional());
     const glm::mat4 lightEyeToClip(frame.LightEyeToClip);
     program->SetUniformMatrix4x4("pssLightEyeToClip", const_cast<float*>(glm::value_ptr(lightEyeToClip)));
     const double radius = glm::radians(this->Settings.EpipoleDiscRadius);
@@ -105,11 +103,7 @@ void vtkRectifiedScatteringPass::SetSliceUniforms(vtkShaderProgram* program,
 void vtkRectifiedScatteringPass::FinishRectifiedRay()
 {
   RectifiedStages& light = this->MapState();
-  if (light.LightDepthBound)
-  {
-    this->GetLightDepthMap()->GetDepthTexture()->Deactivate();
-    light.LightDepthBound = false;
-  }
+  this->GetShadowMaps().Unbind();
   if (light.RowFormsBound)
   {
     light.RowFormsTexture->Deactivate();

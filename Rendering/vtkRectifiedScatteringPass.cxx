@@ -2,6 +2,8 @@
 
 #include "vtkRectifiedStages.h"
 #include "vtkScatteringFrameInput.h"
+#include "vtkScatteringRayMarch.h"
+#include "vtkScatteringStageHost.h"
 #include "vtkScatteringGL.h"
 
 #include "vtkObjectFactory.h"
@@ -93,7 +95,8 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
       this->WarnOnce(because + ": ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
         "ray marched light");
     }
-    return this->PrepareRayMarch(frame, RayMarchSettings());
+    this->GetRayMarch().Prepare(this->GetStageHost(), frame, pss::gl::RayMarch::Settings());
+    return true;
   }
   // Stages 1 and 2 depend on what the frame key holds only: when it did not change, their
   // textures (and the rectification they were made with) are still right.
@@ -138,7 +141,7 @@ std::string vtkRectifiedScatteringPass::GetCompositeDefines()
 
 std::string vtkRectifiedScatteringPass::GetScatteredFractionSource()
 {
-  return this->MapState().RayMarched ? GetRayMarchSource() : this->GetRowCompositeSource();
+  return this->MapState().RayMarched ? pss::gl::RayMarch::Source() : this->GetRowCompositeSource();
 }
 
 void vtkRectifiedScatteringPass::SetScatteredFractionUniforms(
@@ -146,7 +149,7 @@ void vtkRectifiedScatteringPass::SetScatteredFractionUniforms(
 {
   if (this->MapState().RayMarched)
   {
-    this->SetRayMarchUniforms(program, frame, RayMarchSettings());
+    this->GetRayMarch().SetUniforms(program, frame, pss::gl::RayMarch::Settings());
   }
   else
   {
@@ -158,7 +161,7 @@ void vtkRectifiedScatteringPass::FinishComposite()
 {
   if (this->MapState().RayMarched)
   {
-    this->FinishRayMarch();
+    this->GetRayMarch().Finish();
   }
   else
   {
@@ -186,13 +189,13 @@ void vtkRectifiedScatteringPass::RectifiedStages::Release(bool contextCurrent)
 bool vtkRectifiedScatteringPass::GetLastFrameLinear() const
 {
   const RectifiedStages* light = this->FirstMapState();
-  return light && light->Linear;
+  return light && light->Is(pss::RectificationKind::Linear);
 }
 
 bool vtkRectifiedScatteringPass::GetLastFrameParallel() const
 {
   const RectifiedStages* light = this->FirstMapState();
-  return light && light->Parallel;
+  return light && light->Is(pss::RectificationKind::Parallel);
 }
 
 bool vtkRectifiedScatteringPass::GetLastFrameEpipoleDisc() const
@@ -204,7 +207,7 @@ bool vtkRectifiedScatteringPass::GetLastFrameEpipoleDisc() const
 bool vtkRectifiedScatteringPass::GetLastFramePositional() const
 {
   const RectifiedStages* light = this->FirstMapState();
-  return light && light->Positional;
+  return light && light->Is(pss::RectificationKind::Positional);
 }
 
 bool vtkRectifiedScatteringPass::GetLastFrameRayMarched() const

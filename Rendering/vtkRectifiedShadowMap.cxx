@@ -6,6 +6,7 @@
 #include "vtkLightDepthMap.h"
 #include "vtkRectifiedStages.h"
 #include "vtkScatteringFrameInput.h"
+#include "vtkScatteringShadowMaps.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringShaderSource.h"
 #include "vtkScatteringLightPattern.h"
@@ -38,7 +39,6 @@ bool vtkRectifiedScatteringPass::RenderRectifiedMap(
   {
     return this->RenderPositionalMap(frame, quality, rowRays);
   }
-  this->MapState().Positional = false;
   // A light pattern: Auto takes the reprojection. The linear map's first column holds the
   // whole stretch from the eye to its near plane (fitted to the scene), where the pattern
   // varies; TestLightPatterns' directional light measured relative RMSE 0.081 against the core
@@ -84,8 +84,6 @@ bool vtkRectifiedScatteringPass::RenderRectifiedMap(
   this->MapState().ShadowMapSize[1] = rows;
 
   rowRays = this->MakeRowForms(rect, columns, rows);
-  this->MapState().Linear = choice.Linear;
-  this->MapState().Parallel = frame.Camera.Parallel;
   this->MapState().Rectification = std::move(choice.Chosen);
 
   if (const glm::dmat4* matrix = this->MapState().Rectification->RenderMatrix())
@@ -93,7 +91,7 @@ bool vtkRectifiedScatteringPass::RenderRectifiedMap(
     // Stage 1 (Sec. 6.1): the shadow map is born rectified (the linear matrix, or the parallel
     // camera's affine one); no resampling stage.
     this->BeginStage("shadow map");
-    this->GetLightDepthMap()->Render(frame.Renderer, *matrix, columns, rows);
+    this->GetShadowMaps().Directional()->Render(frame.Renderer, *matrix, columns, rows);
     this->EndStage();
   }
   else
@@ -102,8 +100,8 @@ bool vtkRectifiedScatteringPass::RenderRectifiedMap(
     const int lightMapSize =
       std::min(pss::StandardShadowMapSize(std::max(columns, rows), false), frame.MaxTextureSize);
     this->BeginStage("shadow map");
-    this->GetLightDepthMap()->Render(frame.Renderer, frame.Shadow.WorldToClip, lightMapSize,
-      lightMapSize, frame.Shadow.HasBlockers);
+    this->GetShadowMaps().Directional()->Render(frame.Renderer, frame.Shadow.WorldToClip,
+      lightMapSize, lightMapSize, frame.Shadow.HasBlockers);
     this->EndStage();
     this->BeginStage("rectification");
     const bool rectified = this->Rectify(frame);
@@ -137,13 +135,11 @@ bool vtkRectifiedScatteringPass::RenderPositionalMap(
   this->MapState().ShadowMapSize[0] = columns;
   this->MapState().ShadowMapSize[1] = rows;
   rowRays = this->MakeRowForms(*rect, columns, rows);
-  this->MapState().Linear = false;
-  this->MapState().Parallel = false;
-  this->MapState().Positional = true;
   this->MapState().Rectification = std::move(rect);
 
   this->BeginStage("shadow map");
-  this->RenderShadowFaces(frame, pss::StandardShadowMapSize(std::max(columns, rows), true));
+  this->GetShadowMaps().RenderFaces(frame, this->ClampTextureSize("a shadow face's size",
+    pss::StandardShadowMapSize(std::max(columns, rows), true), frame));
   this->EndStage();
   this->BeginStage("rectification");
   const bool rectified = this->RectifyPositional(frame);
@@ -195,9 +191,8 @@ bool vtkRectifiedScatteringPass::Rectify(const FrameInput& frame)
   const pss::ReprojectionBounds& b = rect.Bounds();
   pss::gl::ComputeProgram& p = gl.RectifyProgram;
   p.Use(window);
-  vtkTextureObject* lightDepth = this->GetLightDepthMap()->GetDepthTexture();
-  lightDepth->Activate();
-  p.SetInt("pssLightDepth", lightDepth->GetTextureUnit());
+  pss::gl::ShadowMaps& maps = this->GetShadowMaps();
+  p.SetInt("pssLightDepth", maps.BindDirectional());
   const glm::mat4 lightEyeToClip(frame.LightEyeToClip);
   p.SetMat4("pssLightEyeToClip", glm::value_ptr(lightEyeToClip));
   p.SetVec3("pssFrameE1", glm::value_ptr(glm::vec3(rect.Frame().E1)));
@@ -218,7 +213,7 @@ bool vtkRectifiedScatteringPass::Rectify(const FrameInput& frame)
   // The prefilter reads the map with texelFetch. (llvmpipe dispatches synchronously, so no
   // test here can catch a missing barrier: docs/environment.md.)
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-  lightDepth->Deactivate();
+  maps.Unbind();
   vtkOpenGLCheckErrorMacro("failed after the rectification");
   return true;
 }
@@ -238,7 +233,7 @@ bool vtkRectifiedScatteringPass::RectifyPositional(const FrameInput& frame)
   }
   const auto& rect = static_cast<const pss::PositionalRectification&>(*this->MapState().Rectification);
   const pss::ReprojectionBounds& b = rect.Bounds();
-  const PositionalLightUniforms u = MakePositionalLightUniforms(frame);
+  const pss::gl::PositionalLightUniforms u = pss::gl::MakePositionalLightUniforms(frame);
   pss::gl::ComputeProgram& p = gl.RectifyPositionalProgram;
   p.Use(window);
   p.SetVec3("pssLightPosition", u.Position);
@@ -255,19 +250,16 @@ bool vtkRectifiedScatteringPass::RectifyPositional(const FrameInput& frame)
   p.SetInt("pssRows", rows);
   p.SetInts("pssFaceSlot", 6, u.FaceSlot);
   p.SetMat4s("pssFaceEyeToClip", 6, u.FaceEyeToClip);
-  for (int i = 0; i < this->GetNumberOfShadowFaces(); ++i)
+  pss::gl::ShadowMaps& maps = this->GetShadowMaps();
+  const std::vector<int> faceUnits = maps.BindFaces();
+  for (size_t i = 0; i < faceUnits.size(); ++i)
   {
-    vtkTextureObject* depth = this->GetShadowFace(i)->GetDepthTexture();
-    depth->Activate();
-    p.SetInt(("pssFaceDepth" + std::to_string(i)).c_str(), depth->GetTextureUnit());
+    p.SetInt(("pssFaceDepth" + std::to_string(i)).c_str(), faceUnits[i]);
   }
   glBindImageTexture(0, gl.RectifiedShadowMap->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   p.Dispatch2D(columns, rows, 8);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-  for (int i = 0; i < this->GetNumberOfShadowFaces(); ++i)
-  {
-    this->GetShadowFace(i)->GetDepthTexture()->Deactivate();
-  }
+  maps.Unbind();
   vtkOpenGLCheckErrorMacro("failed after the positional rectification");
   return true;
 }
@@ -289,7 +281,7 @@ void vtkRectifiedScatteringPass::AllocateRectifiedShadowMap(int columns, int row
 
 vtkTextureObject* vtkRectifiedScatteringPass::GetRectifiedShadowMap()
 {
-  return this->MapState().RenderedDirectly() ? this->GetLightDepthMap()->GetDepthTexture()
+  return this->MapState().RenderedDirectly() ? this->GetShadowMaps().Directional()->GetDepthTexture()
                                : this->MapState().RectifiedShadowMap.GetPointer();
 }
 

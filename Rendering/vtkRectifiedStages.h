@@ -27,23 +27,22 @@ struct vtkRectifiedScatteringPass::RectifiedStages : vtkScatteringPass::MethodSt
   bool RayMarched = false;
   std::unique_ptr<pss::Rectification> Rectification;
   std::vector<double> RowForms; ///< each row's 4 texel-distance numbers (TexelDistanceForm)
-  bool Linear = false;
-  bool Parallel = false;
-  bool Positional = false;
   bool EpipoleDisc = false;
   int ShadowMapSize[2] = { 0, 0 };
   std::vector<double> PrefilterKey;
   int PrefilterCount = 0;
-  // What the composite bound, released by FinishRectifiedRay.
-  bool LightDepthBound = false;
-  bool RowFormsBound = false;
+  bool RowFormsBound = false; ///< by the composite, released by FinishRectifiedRay
 
-  /// Stage 1 rendered the rectified map itself (linear, parallel): no resampling stage.
-  bool RenderedDirectly() const { return !this->Positional && (this->Linear || this->Parallel); }
-  /// 0: the reprojection, 1: linear (Sec. 6.1), 2: the parallel camera's, 3: positional (6.2).
-  int RectificationKind() const
+  /// The kind of the last rectification made (the reprojection before the first).
+  pss::RectificationKind Kind() const
   {
-    return this->Positional ? 3 : this->Parallel ? 2 : this->Linear ? 1 : 0;
+    return this->Rectification ? this->Rectification->Kind() : pss::RectificationKind::Reprojection;
+  }
+  bool Is(pss::RectificationKind kind) const { return this->Kind() == kind; }
+  /// Stage 1 rendered the rectified map itself (linear, parallel): no resampling stage.
+  bool RenderedDirectly() const
+  {
+    return this->Rectification && this->Rectification->RenderMatrix() != nullptr;
   }
   void Release(bool contextCurrent) override;
   long long Bytes() const override;

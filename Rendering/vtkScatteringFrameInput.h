@@ -1,9 +1,7 @@
-// What one frame's scattering stages need (vtkScatteringPass::FrameInput), computed once per
-// frame from the renderer, its camera and its light. Internal to the passes; C++ only.
+// What one frame's scattering stages need (pss::gl::FrameInput), computed once per frame from
+// the renderer, its camera and its light. Internal to the passes; C++ only.
 #ifndef vtkScatteringFrameInput_h
 #define vtkScatteringFrameInput_h
-
-#include "vtkScatteringPass.h"
 
 #include "EpipolarGeometry.h"
 #include "LightShadowProjection.h"
@@ -15,23 +13,12 @@
 
 class vtkRenderer;
 
-/**
- * The uniforms of pssSceneLight.glsl and pssShadowFaces.glsl for a positional light, in the
- * shaders' eye-relative coordinates: the one place they are made, for every program that
- * reads the light model or its cube faces.
- */
-struct vtkScatteringPass::PositionalLightUniforms
+namespace pss
 {
-  float Position[3] = { 0, 0, 0 };
-  float SpotAxis[3] = { 0, 0, -1 };
-  float SpotCos = -2.0f; ///< -2: a point light (no cone)
-  float SpotExponent = 1.0f;
-  float Attenuation[3] = { 1, 0, 0 };
-  float FaceEyeToClip[6 * 16] = {};
-  int FaceSlot[6] = { -1, -1, -1, -1, -1, -1 }; ///< frame.Faces index of each cube face, or -1
-};
+namespace gl
+{
 
-struct vtkScatteringPass::FrameInput
+struct FrameInput
 {
   vtkRenderer* Renderer = nullptr;
   int Width = 0;
@@ -70,5 +57,8 @@ struct vtkScatteringPass::FrameInput
    */
   std::vector<double> Key;
 };
+
+} // namespace gl
+} // namespace pss
 
 #endif

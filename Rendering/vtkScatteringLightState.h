@@ -5,8 +5,9 @@
 
 #include "vtkScatteringPass.h"
 
-#include "vtkLightDepthMap.h"
 #include "vtkScatteringLightPattern.h"
+#include "vtkScatteringRayMarch.h"
+#include "vtkScatteringShadowMaps.h"
 #include "vtkSmartPointer.h"
 
 #include <memory>
@@ -21,10 +22,8 @@ class vtkOpenGLQuadHelper;
  */
 struct vtkScatteringPass::LightState
 {
-  /// The directional light's depth map (standard, or rendered rectified).
-  vtkSmartPointer<vtkLightDepthMap> DepthMap = vtkSmartPointer<vtkLightDepthMap>::New();
-  /// A positional light's cube faces (FrameInput::Faces, in order).
-  std::vector<vtkSmartPointer<vtkLightDepthMap>> ShadowFaces;
+  pss::gl::ShadowMaps Maps;
+  pss::gl::RayMarch March{ this->Maps };
   pss::gl::LightPatternTexture Pattern;
   struct CompositeProgram
   {
@@ -35,10 +34,6 @@ struct vtkScatteringPass::LightState
   CompositeProgram Programs[COMPOSITE_KINDS];
   /// The method's own stages (NewMethodState).
   std::unique_ptr<MethodState> Method;
-  /// The ray march's: the frame key its maps were rendered for, the maps it bound.
-  std::vector<double> RayMarchKey;
-  int RayMarchBoundFaces = 0;
-  bool RayMarchBoundDepth = false;
 
   LightState() = default;
   LightState(const LightState&) = delete;

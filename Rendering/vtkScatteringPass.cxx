@@ -3,6 +3,7 @@
 #include "vtkScatteringColorRangePass.h"
 #include "vtkScatteringDelegateTarget.h"
 #include "vtkScatteringFrameInput.h"
+#include "vtkScatteringStageHost.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringGeometry.h"
 #include "vtkScatteringLightState.h"
@@ -103,9 +104,34 @@ void vtkScatteringPass::SetVolumeShadowThreshold(double threshold)
   this->SetParameter("VolumeShadowThreshold", threshold, 0.0, 1.0, this->VolumeShadowThreshold);
 }
 
+/// The pass as its stage objects see it.
+class vtkScatteringPass::Host : public pss::gl::StageHost
+{
+public:
+  explicit Host(vtkScatteringPass* pass)
+    : Pass(pass)
+  {
+  }
+  vtkOpenGLRenderWindow* Context() override { return this->Pass->GetContext(); }
+  void BeginStage(const char* name) override { this->Pass->BeginStage(name); }
+  void EndStage() override { this->Pass->EndStage(); }
+  int ClampTextureSize(const char* what, int size, const FrameInput& frame) override
+  {
+    return this->Pass->ClampTextureSize(what, size, frame);
+  }
+  void WarnOnce(const std::string& message, const char* key) override
+  {
+    this->Pass->WarnOnce(message, key);
+  }
+
+private:
+  vtkScatteringPass* Pass;
+};
+
 vtkScatteringPass::vtkScatteringPass()
+  : StageHostOfPass(new Host(this))
   // Half float colour: a tone-mapping pass after this one gets the scene's full range.
-  : Scene(new pss::gl::DelegateTarget(GL_RGBA16F))
+  , Scene(new pss::gl::DelegateTarget(GL_RGBA16F))
   , VolumeShadow(vtkSmartPointer<vtkScatteringVolumeShadow>::New())
   , Upsampling(new pss::gl::Upsampling)
   , Timer(new pss::gl::StageTimer)
@@ -272,6 +298,11 @@ int vtkScatteringPass::ClampTextureSize(const char* what, int size, const FrameI
       std::to_string(frame.MaxTextureSize),
     what);
   return frame.MaxTextureSize;
+}
+
+pss::gl::StageHost& vtkScatteringPass::GetStageHost()
+{
+  return *this->StageHostOfPass;
 }
 
 void vtkScatteringPass::BeginStage(const char* name)

@@ -36,6 +36,10 @@ namespace pss
 namespace gl
 {
 class DelegateTarget;
+struct FrameInput;
+class RayMarch;
+class ShadowMaps;
+class StageHost;
 namespace std140
 {
 struct FrameBlock;
@@ -232,14 +236,10 @@ protected:
   vtkScatteringPass();
   ~vtkScatteringPass() override;
 
+#ifndef __VTK_WRAP__
   /// What a frame's scattering stages need, in world units, computed once by Render.
-  struct FrameInput;
-  struct PositionalLightUniforms;
-  /// The uniforms of a positional light and its cube faces for @p frame.
-  static PositionalLightUniforms MakePositionalLightUniforms(const FrameInput& frame);
-  /// Sets them on a composite program (pssSceneLight.glsl, pssShadowFaces.glsl's matrices and
-  /// slots; the face samplers are the caller's).
-  static void SetPositionalLightUniforms(vtkShaderProgram* program, const PositionalLightUniforms& u);
+  using FrameInput = pss::gl::FrameInput;
+#endif
   /// The light pattern's texture (pssLightPattern.glsl), for the stages that read it; with
   /// frame.Light.HasPattern() only.
   pss::gl::LightPatternTexture& GetLightPattern();
@@ -301,32 +301,14 @@ protected:
 
   ///@{
   /**
-   * The ray march (the reference method, and the stand-in of a method for a light it cannot
-   * scatter): its stage 1 renders the current light's standard shadow map or cube faces, and
-   * its composite marches them (pssShadowMarch.glsl, pssCompositeRayMarched.glsl).
+   * The current light's stage objects: its shadow maps (the one shadow path of every
+   * method), its ray march (the reference method, and the stand-in of a method for a light
+   * it cannot scatter), and what they ask of the pass (its context, timer and warnings).
    */
-  struct RayMarchSettings
-  {
-    int Steps = 256;
-    bool Shadows = true;
-    int ShadowMapSize[2] = { 0, 0 }; ///< 0: pss::StandardShadowMapSize (2048; 1024 a face)
-  };
-  bool PrepareRayMarch(const FrameInput& frame, const RayMarchSettings& settings);
-  static std::string GetRayMarchSource();
-  void SetRayMarchUniforms(vtkShaderProgram* program, const FrameInput& frame, const RayMarchSettings& settings);
-  void FinishRayMarch();
+  pss::gl::ShadowMaps& GetShadowMaps();
+  pss::gl::RayMarch& GetRayMarch();
+  pss::gl::StageHost& GetStageHost();
   ///@}
-
-  /// The current light's standard (or rectified) depth map.
-  vtkLightDepthMap* GetLightDepthMap();
-  /**
-   * A positional light's shadow maps (the one shadow path of every pass): renders the depth
-   * map of each of the frame's cube faces (FrameInput::Faces), @p size texels square, and
-   * returns false if there are none. GetShadowFace(i) is the map of frame.Faces[i].
-   */
-  bool RenderShadowFaces(const FrameInput& frame, int size);
-  vtkLightDepthMap* GetShadowFace(int i);
-  int GetNumberOfShadowFaces();
   /**
    * A warning, once: a message (or, given, a @p key for messages whose numbers vary) is not
    * repeated until a parameter of the pass changes.
@@ -359,6 +341,8 @@ private:
   vtkScatteringPass(const vtkScatteringPass&) = delete;
   void operator=(const vtkScatteringPass&) = delete;
   friend class vtkScatteringReadBack;
+  class Host;
+  std::unique_ptr<Host> StageHostOfPass;
   int ReadSilhouettePixelCount();
 
   /// The frame's input for @p light (null: none, for a medium that only absorbs); false to

@@ -1,11 +1,10 @@
-// The ray march of vtkScatteringPass (RayMarchSettings): the reference method, and the stand-in
-// of the others for a light they cannot scatter. Its stage 1 is the current light's standard
-// shadow map (or cube faces); its composite marches them.
-#include "vtkScatteringPass.h"
+// The ray march (pss::gl::RayMarch): stage 1 the light's standard shadow map or cube faces,
+// the composite a march over them.
+#include "vtkScatteringRayMarch.h"
 
-#include "vtkLightDepthMap.h"
 #include "vtkScatteringFrameInput.h"
-#include "vtkScatteringLightState.h"
+#include "vtkScatteringShadowMaps.h"
+#include "vtkScatteringStageHost.h"
 
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -14,90 +13,76 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-bool vtkScatteringPass::PrepareRayMarch(const FrameInput& frame, const RayMarchSettings& settings)
+namespace pss
+{
+namespace gl
+{
+
+void RayMarch::Prepare(StageHost& host, const FrameInput& frame, const Settings& settings)
 {
   if (!settings.Shadows)
   {
-    return true; // no shadow map needed
+    return; // no shadow map needed
   }
   // The shadow map depends on what the frame key holds only.
-  LightState& light = this->Current();
   const bool mapsExist = frame.Light.IsPositional()
-    ? light.ShadowFaces.size() == frame.Faces.size() && !frame.Faces.empty()
-    : light.DepthMap->GetDepthTexture() != nullptr;
-  if (frame.Key == light.RayMarchKey && mapsExist)
+    ? this->Maps.FaceCount() == int(frame.Faces.size()) && !frame.Faces.empty()
+    : this->Maps.Directional()->GetDepthTexture() != nullptr;
+  if (frame.Key == this->Key && mapsExist)
   {
-    return true;
+    return;
   }
   if (frame.Light.IsPositional())
   {
-    this->BeginStage("shadow map");
-    this->RenderShadowFaces(frame,
-      settings.ShadowMapSize[0] > 0 ? settings.ShadowMapSize[0] : pss::StandardShadowMapSize(0, true));
-    this->EndStage();
-    light.RayMarchKey = frame.Key;
-    return true;
+    host.BeginStage("shadow map");
+    this->Maps.RenderFaces(frame, host.ClampTextureSize("a shadow face's size",
+      settings.ShadowMapSize[0] > 0 ? settings.ShadowMapSize[0] : pss::StandardShadowMapSize(0, true), frame));
+    host.EndStage();
+    this->Key = frame.Key;
+    return;
   }
   const int standard = pss::StandardShadowMapSize(0, false);
-  const int width = this->ClampTextureSize("the shadow map's width",
+  const int width = host.ClampTextureSize("the shadow map's width",
     settings.ShadowMapSize[0] > 0 ? settings.ShadowMapSize[0] : standard, frame);
-  const int height = this->ClampTextureSize("the shadow map's height",
+  const int height = host.ClampTextureSize("the shadow map's height",
     settings.ShadowMapSize[1] > 0 ? settings.ShadowMapSize[1] : standard, frame);
-  this->BeginStage("shadow map");
-  this->GetLightDepthMap()->Render(
+  host.BeginStage("shadow map");
+  this->Maps.Directional()->Render(
     frame.Renderer, frame.Shadow.WorldToClip, width, height, frame.Shadow.HasBlockers);
-  this->EndStage();
-  light.RayMarchKey = frame.Key;
-  return true;
+  host.EndStage();
+  this->Key = frame.Key;
 }
 
-std::string vtkScatteringPass::GetRayMarchSource()
+void RayMarch::SetUniforms(vtkShaderProgram* program, const FrameInput& frame, const Settings& settings)
 {
-  return "#include \"pssCompositeRayMarched.glsl\"\n";
-}
-
-void vtkScatteringPass::SetRayMarchUniforms(
-  vtkShaderProgram* program, const FrameInput& frame, const RayMarchSettings& settings)
-{
-  LightState& state = this->Current();
   program->SetUniformi("pssSteps", settings.Steps);
   program->SetUniformi("pssShadows", settings.Shadows ? 1 : 0);
   program->SetUniformi("pssPositional", frame.Light.IsPositional() ? 1 : 0);
-  state.RayMarchBoundFaces = 0;
-  state.RayMarchBoundDepth = false;
   if (frame.Light.IsPositional())
   {
     SetPositionalLightUniforms(program, MakePositionalLightUniforms(frame));
-    for (size_t i = 0; i < frame.Faces.size() && settings.Shadows; ++i)
+    if (settings.Shadows)
     {
-      vtkTextureObject* depth = state.ShadowFaces[i]->GetDepthTexture();
-      depth->Activate();
-      program->SetUniformi(("pssFaceDepth" + std::to_string(i)).c_str(), depth->GetTextureUnit());
-      ++state.RayMarchBoundFaces;
+      const std::vector<int> units = this->Maps.BindFaces();
+      for (size_t i = 0; i < units.size() && i < frame.Faces.size(); ++i)
+      {
+        program->SetUniformi(("pssFaceDepth" + std::to_string(i)).c_str(), units[i]);
+      }
     }
     return;
   }
-  if (vtkTextureObject* lightDepth = settings.Shadows ? state.DepthMap->GetDepthTexture() : nullptr)
+  if (settings.Shadows && this->Maps.Directional()->GetDepthTexture())
   {
-    lightDepth->Activate();
-    program->SetUniformi("pssLightDepth", lightDepth->GetTextureUnit());
-    state.RayMarchBoundDepth = true;
+    program->SetUniformi("pssLightDepth", this->Maps.BindDirectional());
   }
   glm::mat4 lightEyeToClip(frame.LightEyeToClip);
   program->SetUniformMatrix4x4("pssLightEyeToClip", glm::value_ptr(lightEyeToClip));
 }
 
-void vtkScatteringPass::FinishRayMarch()
+void RayMarch::Finish()
 {
-  LightState& state = this->Current();
-  for (int i = 0; i < state.RayMarchBoundFaces; ++i)
-  {
-    state.ShadowFaces[i]->GetDepthTexture()->Deactivate();
-  }
-  if (state.RayMarchBoundDepth)
-  {
-    state.DepthMap->GetDepthTexture()->Deactivate();
-  }
-  state.RayMarchBoundFaces = 0;
-  state.RayMarchBoundDepth = false;
+  this->Maps.Unbind();
 }
+
+} // namespace gl
+} // namespace pss

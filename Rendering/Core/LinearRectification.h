@@ -34,6 +34,7 @@ namespace pss
 class LinearRectification : public Rectification
 {
 public:
+  RectificationKind Kind() const override { return RectificationKind::Linear; }
   /**
    * @p nearRatio: the light frustum's near plane is at least this fraction of its far plane
    * (0: the camera's near plane decides). A larger near plane spends fewer columns next to the

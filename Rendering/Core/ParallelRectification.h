@@ -31,6 +31,7 @@ namespace pss
 class ParallelRectification : public Rectification
 {
 public:
+  RectificationKind Kind() const override { return RectificationKind::Parallel; }
   /// Smallest angle between the view direction and the light axis (either way) it accepts.
   static constexpr double MinAngle = 1.0 * 3.14159265358979323846 / 180.0;
 

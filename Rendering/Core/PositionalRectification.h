@@ -32,6 +32,7 @@ namespace pss
 class PositionalRectification : public Rectification
 {
 public:
+  RectificationKind Kind() const override { return RectificationKind::Positional; }
   /// @p lightPosition: where the light is (world). @p margin in [0, 0.45].
   PositionalRectification(const CameraFrustum& camera, const glm::dvec3& lightPosition, double margin = 0.1);
 

@@ -30,10 +30,21 @@ struct RectifiedCoordinates
   double Depth = 0.0;
 };
 
+/// The kinds of rectification, numbered as the composite's PSS_RECTIFICATION_KIND is.
+enum class RectificationKind
+{
+  Reprojection = 0, ///< Sec. 3.2: a standard shadow map resampled along epipolar slices
+  Linear = 1,       ///< Sec. 6.1: rendered rectified through one projective matrix
+  Parallel = 2,     ///< a parallel camera's affine map, rendered rectified
+  Positional = 3    ///< Sec. 6.2: around a spot or point light, resampled from cube faces
+};
+
 class Rectification
 {
 public:
   virtual ~Rectification() = default;
+
+  virtual RectificationKind Kind() const = 0;
 
   /// False when the construction failed (degenerate configuration); nothing else is usable then.
   bool IsValid() const { return this->Valid; }

@@ -20,6 +20,7 @@ namespace pss
 class ReprojectionRectification : public Rectification
 {
 public:
+  RectificationKind Kind() const override { return RectificationKind::Reprojection; }
   /// @p lightDirection: the direction the light travels. @p margin in [0, 0.45].
   ReprojectionRectification(
     const CameraFrustum& camera, const glm::dvec3& lightDirection, double margin = 0.1);

@@ -115,13 +115,13 @@
           Custom runs the properties below as set.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CoefficientsInUse" command="GetCoefficientsInUse"
-          information_only="1" number_of_elements="1" default_values="16">
+          information_only="1" panel_visibility="default" number_of_elements="1" default_values="16">
         <SimpleIntInformationHelper/>
         <Documentation>M of the last frame the prefiltered method rendered: what a preset or
           the adaptive mode chose.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ShadowMapSizeInUse" command="GetShadowMapSizeInUse"
-          information_only="1" number_of_elements="2" default_values="0 0">
+          information_only="1" panel_visibility="default" number_of_elements="2" default_values="0 0">
         <SimpleIntInformationHelper/>
         <Documentation>The rectified shadow map's columns and rows in the last frame of the
           prefiltered method.</Documentation>

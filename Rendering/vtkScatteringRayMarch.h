@@ -1,0 +1,55 @@
+// The ray march (pss::gl::RayMarch): the reference method, and the stand-in of the others for
+// a light they cannot scatter. Internal to the passes; C++ only.
+#ifndef vtkScatteringRayMarch_h
+#define vtkScatteringRayMarch_h
+
+#include <string>
+#include <vector>
+
+class vtkShaderProgram;
+
+namespace pss
+{
+namespace gl
+{
+struct FrameInput;
+class ShadowMaps;
+class StageHost;
+
+/**
+ * Its stage 1 renders the light's standard shadow map or cube faces (into the light's
+ * ShadowMaps); its composite marches them (pssShadowMarch.glsl, pssCompositeRayMarched.glsl).
+ */
+class RayMarch
+{
+public:
+  struct Settings
+  {
+    int Steps = 256;
+    bool Shadows = true;
+    int ShadowMapSize[2] = { 0, 0 }; ///< 0: pss::StandardShadowMapSize
+  };
+
+  explicit RayMarch(ShadowMaps& maps)
+    : Maps(maps)
+  {
+  }
+  /// Stage 1, unless the maps are those of the frame's key already.
+  void Prepare(StageHost& host, const FrameInput& frame, const Settings& settings);
+  /// The composite's part (pssInScattered).
+  static std::string Source() { return "#include \"pssCompositeRayMarched.glsl\"\n"; }
+  /// Sets its uniforms on @p program and binds the maps, until Finish.
+  void SetUniforms(vtkShaderProgram* program, const FrameInput& frame, const Settings& settings);
+  void Finish();
+  /// Forgets the maps' key (they are released with the light's ShadowMaps).
+  void Release() { this->Key.clear(); }
+
+private:
+  ShadowMaps& Maps;
+  std::vector<double> Key; ///< the frame key the maps were rendered for
+};
+
+} // namespace gl
+} // namespace pss
+
+#endif
