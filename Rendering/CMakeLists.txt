@@ -20,6 +20,7 @@ set(private_classes
   vtkLightDepthMap
   vtkScatteringVolumeShadow)
 set(private_headers
+  vtkScatteringComposite.h
   vtkScatteringDelegateTarget.h
   vtkPrefilteredLightStages.h
   vtkRectifiedStages.h

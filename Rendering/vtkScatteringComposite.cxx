@@ -1,14 +1,13 @@
-// The composite (vtkScatteringPass::Composite): the programs built for the frame, their
-// uniforms, and at ImageSampleDistance N > 1 the low-resolution evaluation, the silhouettes'
-// list and the blend.
-#include "vtkScatteringPass.h"
+// The composite (pss::gl::Composite): the programs built for the frame, their uniforms, and at
+// ImageSampleDistance N > 1 the low-resolution evaluation, the silhouettes' list and the blend.
+#include "vtkScatteringComposite.h"
 
 #include "vtkScatteringDelegateTarget.h"
-#include "vtkScatteringFrameBlock.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
+#include "vtkScatteringLightPattern.h"
 #include "vtkScatteringShaderSource.h"
-#include "vtkScatteringLightState.h"
+#include "vtkScatteringStageHost.h"
 #include "vtkScatteringUpsampling.h"
 
 #include "DepthAwareUpsampling.h"
@@ -22,185 +21,209 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
-vtkOpenGLQuadHelper* vtkScatteringPass::ReadyComposite(CompositeKind kind, const FrameInput& frame)
+namespace pss
 {
-  static const char* const main[COMPOSITE_KINDS] = { "  pssComposite(texCoord);\n",
+namespace gl
+{
+
+void Composite::Release()
+{
+  for (Program& program : this->Programs)
+  {
+    delete program.Quad;
+    program = Program();
+  }
+}
+
+vtkOpenGLQuadHelper* Composite::Ready(
+  StageHost& host, Kind kind, const FrameInput& frame, ScatteredFraction& fraction)
+{
+  static const char* const main[KINDS] = { "  pssComposite(texCoord);\n",
     "  pssEvaluateLowResolution(texCoord);\n", "  pssCompositeUpsampled(texCoord);\n" };
   // A medium that only absorbs needs no fraction, and the blend of the low-resolution
-  // texture none either: none of the subclass's textures (whose samplers would otherwise
+  // texture none either: none of the method's textures (whose samplers would otherwise
   // share unit 0 with the scene's, an error at draw time).
-  const bool fraction = frame.InScattering && kind != COMPOSITE_UPSAMPLED;
-  const std::string defines = pss::gl::LightPatternTexture::Define(frame.Light) +
-    (fraction ? this->GetCompositeDefines() : std::string());
-  const std::string fractionSource = fraction ? this->GetScatteredFractionSource()
+  const bool scatters = frame.InScattering && kind != UPSAMPLED;
+  const std::string defines =
+    LightPatternTexture::Define(frame.Light) + (scatters ? fraction.Defines() : std::string());
+  const std::string fractionSource = scatters ? fraction.Source()
     : "vec3 pssInScattered(vec3 origin, vec3 omega, float s) { return vec3(0.0); }\n";
-  // Rebuilt only when the subclass's part (its defines, M, the method) or the light pattern's
+  // Rebuilt only when the method's part (its defines, M, the method) or the light pattern's
   // define changes; the common parts are fixed.
-  LightState::CompositeProgram& composite = this->Current().Programs[kind];
+  Program& composite = this->Programs[kind];
   if (composite.Quad && defines + fractionSource != composite.Source)
   {
     delete composite.Quad;
     composite.Quad = nullptr;
   }
+  vtkOpenGLRenderWindow* context = host.Context();
   if (!composite.Quad)
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
-      pss::gl::ShaderSource(defines + "#include \"pssCompositeCommon.glsl\"\n" + fractionSource));
+      ShaderSource(defines + "#include \"pssCompositeCommon.glsl\"\n" + fractionSource));
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", main[kind]);
     composite.Source = defines + fractionSource;
     composite.FragmentCode = fs;
-    composite.Quad = new vtkOpenGLQuadHelper(this->Context,
-      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), "");
+    composite.Quad = new vtkOpenGLQuadHelper(
+      context, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), "");
   }
   else
   {
-    this->Context->GetShaderCache()->ReadyShaderProgram(composite.Quad->Program);
+    context->GetShaderCache()->ReadyShaderProgram(composite.Quad->Program);
   }
   if (!composite.Quad->Program || !composite.Quad->Program->GetCompiled())
   {
-    vtkErrorMacro("could not build the composite shader program");
+    host.Error("could not build the composite shader program");
     return nullptr;
   }
   return composite.Quad;
 }
 
-pss::gl::FrameBlock vtkScatteringPass::MakeFrameBlock(
-  const FrameInput& frame, const int viewport[4], const int lowSize[2]) const
+FrameBlock Composite::MakeFrameBlock(const FrameInput& frame, const Parameters& parameters,
+  const int viewport[4], const int lowSize[2])
 {
-  pss::gl::FrameBlock block;
+  FrameBlock block;
   block.ClipToEye = glm::mat4(frame.ClipToEye);
   block.ViewDirection = glm::vec3(frame.Camera.Forward);
   block.SigmaT = float(frame.SigmaT);
   block.Light = glm::vec3(frame.Light.Direction);
-  block.MaxDistance = float(this->MaxDistance);
+  block.MaxDistance = float(parameters.MaxDistance);
   glm::dvec3 scale = frame.RadianceScale;
   if (frame.InScattering && frame.Light.HasPattern())
   {
-    scale *= pss::gl::LightPatternTexture::TextureScale(*frame.Light.Pattern);
+    scale *= LightPatternTexture::TextureScale(*frame.Light.Pattern);
   }
   block.RadianceScale = glm::vec3(scale);
-  block.Anisotropy = float(this->Anisotropy);
+  block.Anisotropy = float(parameters.Anisotropy);
   block.ViewportOrigin = glm::ivec2(viewport[0], viewport[1]);
   block.ViewportSize = glm::ivec2(viewport[2], viewport[3]);
   block.LowResolutionSize = glm::ivec2(lowSize[0], lowSize[1]);
-  block.SampleDistance = this->ImageSampleDistance;
+  block.SampleDistance = parameters.ImageSampleDistance;
   block.Parallel = frame.Camera.Parallel ? 1 : 0;
-  block.ScatteringOnly = this->ScatteringOnly ? 1 : 0;
-  block.Additive = this->CurrentLight > 0 ? 1 : 0;
+  block.ScatteringOnly = parameters.ScatteringOnly ? 1 : 0;
+  block.Additive = parameters.Additive ? 1 : 0;
   block.UpsamplingTolerance = float(pss::UpsamplingOpticalDepthTolerance);
   return block;
 }
 
-void vtkScatteringPass::SetCompositeUniforms(vtkShaderProgram* program)
+void Composite::SetSamplers(vtkShaderProgram* program, const Targets& targets)
 {
-  pss::gl::BindUniformBlock(program->GetHandle(), "pssFrameBlock", pss::gl::FrameBlockBinding);
-  const int depthUnit = this->Scene->Depth()->GetTextureUnit();
-  vtkTextureObject* low = this->Upsampling->LowResolution();
+  BindUniformBlock(program->GetHandle(), "pssFrameBlock", FrameBlockBinding);
+  const int depthUnit = targets.Scene.Depth()->GetTextureUnit();
+  vtkTextureObject* low = targets.Upsampler.LowResolution();
   program->SetUniformi("pssSceneDepth", depthUnit);
-  program->SetUniformi("pssLowResolution",
-    low && low->GetTextureUnit() >= 0 ? low->GetTextureUnit() : depthUnit);
-  program->SetUniformi("pssSceneColor", this->Scene->Color()->GetTextureUnit());
+  program->SetUniformi(
+    "pssLowResolution", low && low->GetTextureUnit() >= 0 ? low->GetTextureUnit() : depthUnit);
+  program->SetUniformi("pssSceneColor", targets.Scene.Color()->GetTextureUnit());
 }
 
-void vtkScatteringPass::DrawWithScatteredFraction(
-  vtkShaderProgram* program, const FrameInput& frame, const std::function<void()>& draw)
+void Composite::DrawWithFraction(StageHost& host, vtkShaderProgram* program,
+  const FrameInput& frame, const Targets& targets, ScatteredFraction& fraction,
+  const std::function<void()>& draw)
 {
   const bool patterned = frame.InScattering && frame.Light.HasPattern();
   if (patterned)
   {
-    const int unit = this->Current().Pattern.Activate(this->Context, frame.Light);
-    pss::gl::LightPatternTexture::Set(
-      program, pss::gl::LightPatternTexture::MakeUniforms(frame.Light, frame.Camera.Eye), unit);
+    const int unit = targets.Pattern.Activate(host.Context(), frame.Light);
+    LightPatternTexture::Set(
+      program, LightPatternTexture::MakeUniforms(frame.Light, frame.Camera.Eye), unit);
   }
   if (frame.InScattering)
   {
-    this->SetScatteredFractionUniforms(program, frame);
+    fraction.SetUniforms(program, frame);
   }
   draw();
   if (frame.InScattering)
   {
-    this->FinishComposite();
+    fraction.Finish();
   }
   if (patterned)
   {
-    this->Current().Pattern.Deactivate();
+    targets.Pattern.Deactivate();
   }
 }
 
-bool vtkScatteringPass::PrepareUpsampling(const FrameInput& frame, const int viewport[4],
-  const int lowSize[2], vtkOpenGLQuadHelper* lowResolution)
+bool Composite::PrepareUpsampling(StageHost& host, const FrameInput& frame,
+  const int viewport[4], const int lowSize[2], vtkOpenGLQuadHelper* lowResolution,
+  const Targets& targets, ScatteredFraction& fraction)
 {
+  vtkOpenGLRenderWindow* context = host.Context();
   // 1. The in-scattering of one ray per block (DepthAwareUpsampling.h SamplePixel).
-  this->Upsampling->RenderLowResolution(this->Context, lowSize[0], lowSize[1], [&] {
+  targets.Upsampler.RenderLowResolution(context, lowSize[0], lowSize[1], [&] {
     vtkShaderProgram* program = lowResolution->Program;
-    this->Context->GetShaderCache()->ReadyShaderProgram(program);
-    this->SetCompositeUniforms(program);
-    this->DrawWithScatteredFraction(program, frame, [lowResolution] { lowResolution->Render(); });
+    context->GetShaderCache()->ReadyShaderProgram(program);
+    SetSamplers(program, targets);
+    DrawWithFraction(
+      host, program, frame, targets, fraction, [lowResolution] { lowResolution->Render(); });
   });
   // 2. The pixels none of whose taps is near their ray.
-  vtkTextureObject* low = this->Upsampling->LowResolution();
+  vtkTextureObject* low = targets.Upsampler.LowResolution();
   low->Activate();
   std::string error;
-  const bool listed = this->Upsampling->FindSilhouettes(this->Context,
-    pss::gl::ComputeSource("pssFindSilhouettes.comp.glsl"), viewport[2], viewport[3],
-    [&](pss::gl::ComputeProgram& program) {
-      program.BindUniformBlock("pssFrameBlock", pss::gl::FrameBlockBinding);
-      program.SetInt("pssSceneDepth", this->Scene->Depth()->GetTextureUnit());
+  const bool listed = targets.Upsampler.FindSilhouettes(context,
+    ComputeSource("pssFindSilhouettes.comp.glsl"), viewport[2], viewport[3],
+    [&](ComputeProgram& program) {
+      program.BindUniformBlock("pssFrameBlock", FrameBlockBinding);
+      program.SetInt("pssSceneDepth", targets.Scene.Depth()->GetTextureUnit());
       program.SetInt("pssLowResolution", low->GetTextureUnit());
     },
     error);
   low->Deactivate();
   if (!listed)
   {
-    vtkErrorMacro("could not build the silhouettes' compute program: " << error);
+    host.Error("could not build the silhouettes' compute program: " + error);
   }
   return listed;
 }
 
-void vtkScatteringPass::Composite(const FrameInput& frame)
+bool Composite::Draw(StageHost& host, const FrameInput& frame, const Parameters& parameters,
+  const Targets& targets, ScatteredFraction& fraction)
 {
-  vtkOpenGLState* state = this->Context->GetState();
-  vtkTextureObject* color = this->Scene->Color();
-  vtkTextureObject* depth = this->Scene->Depth();
+  vtkOpenGLRenderWindow* context = host.Context();
+  vtkOpenGLState* state = context->GetState();
+  vtkTextureObject* color = targets.Scene.Color();
+  vtkTextureObject* depth = targets.Scene.Depth();
   int viewport[4];
   state->vtkglGetIntegerv(GL_VIEWPORT, viewport); // vtkOpenGLState's cache: no GL round trip
   // Fewer rays (ImageSampleDistance) only where there is in-scattering to evaluate; the list
   // of silhouettes needs compute shaders.
-  int f = frame.InScattering ? this->ImageSampleDistance : 1;
-  if (f > 1 && !pss::gl::QueryCapabilities().HasComputeShaders())
+  int f = frame.InScattering ? parameters.ImageSampleDistance : 1;
+  if (f > 1 && !QueryCapabilities().HasComputeShaders())
   {
-    this->WarnOnce("ImageSampleDistance " + std::to_string(f) + " needs OpenGL 4.3 (compute "
+    host.WarnOnce("ImageSampleDistance " + std::to_string(f) + " needs OpenGL 4.3 (compute "
       "shaders): every pixel evaluates its own ray", "sample distance");
     f = 1;
   }
-  this->LastFrameUpsampled = false;
-  vtkOpenGLQuadHelper* full = this->ReadyComposite(COMPOSITE_FULL, frame);
-  vtkOpenGLQuadHelper* lowResolution = f > 1 ? this->ReadyComposite(COMPOSITE_LOW_RESOLUTION, frame) : nullptr;
-  vtkOpenGLQuadHelper* upsampled = f > 1 ? this->ReadyComposite(COMPOSITE_UPSAMPLED, frame) : nullptr;
+  vtkOpenGLQuadHelper* full = this->Ready(host, FULL, frame, fraction);
+  vtkOpenGLQuadHelper* lowResolution =
+    f > 1 ? this->Ready(host, LOW_RESOLUTION, frame, fraction) : nullptr;
+  vtkOpenGLQuadHelper* upsampled = f > 1 ? this->Ready(host, UPSAMPLED, frame, fraction) : nullptr;
   vtkShaderProgram* points = f > 1 && full
-    ? this->Context->GetShaderCache()->ReadyShaderProgram(pss::gl::Upsampling::PointsVertexShader(),
-        this->Current().Programs[COMPOSITE_FULL].FragmentCode.c_str(), "")
+    ? context->GetShaderCache()->ReadyShaderProgram(
+        Upsampling::PointsVertexShader(), this->Programs[FULL].FragmentCode.c_str(), "")
     : nullptr;
   if (!full)
   {
-    return;
+    return false;
   }
   if (f > 1 && (!lowResolution || !upsampled || !points || !points->GetCompiled()))
   {
-    vtkErrorMacro("could not build the upsampling's shader programs: every pixel evaluates its own ray");
+    host.Error("could not build the upsampling's shader programs: every pixel evaluates its own ray");
     f = 1;
   }
   color->Activate();
   depth->Activate();
-  const int lowSize[2] = { pss::LowResolutionSize(viewport[2], f), pss::LowResolutionSize(viewport[3], f) };
-  const pss::gl::FrameBlock block = this->MakeFrameBlock(frame, viewport, lowSize);
-  const pss::gl::ScopedUniformBuffer frameBlock(&block, sizeof(block), pss::gl::FrameBlockBinding);
-  const bool upsampling = f > 1 && this->PrepareUpsampling(frame, viewport, lowSize, lowResolution);
+  const int lowSize[2] = { pss::LowResolutionSize(viewport[2], f),
+    pss::LowResolutionSize(viewport[3], f) };
+  const FrameBlock block = MakeFrameBlock(frame, parameters, viewport, lowSize);
+  const ScopedUniformBuffer frameBlock(&block, sizeof(block), FrameBlockBinding);
+  const bool upsampling = f > 1 &&
+    PrepareUpsampling(host, frame, viewport, lowSize, lowResolution, targets, fraction);
 
   vtkOpenGLState::ScopedglDepthMask depthMask(state);
   vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
-  if (this->CurrentLight > 0)
+  if (parameters.Additive)
   {
     // A further light: its in-scattering added onto the frame, colour only.
     state->vtkglDisable(GL_DEPTH_TEST);
@@ -217,36 +240,34 @@ void vtkScatteringPass::Composite(const FrameInput& frame)
   }
   if (!upsampling)
   {
-    this->Context->GetShaderCache()->ReadyShaderProgram(full->Program);
-    this->SetCompositeUniforms(full->Program);
-    this->DrawWithScatteredFraction(full->Program, frame, [full] { full->Render(); });
+    context->GetShaderCache()->ReadyShaderProgram(full->Program);
+    SetSamplers(full->Program, targets);
+    DrawWithFraction(host, full->Program, frame, targets, fraction, [full] { full->Render(); });
   }
   else
   {
     // 3. Each pixel the blend, but the listed ones, which the full program draws as points:
     // every pixel written once.
-    vtkTextureObject* low = this->Upsampling->LowResolution();
-    vtkTextureObject* flags = this->Upsampling->SilhouetteFlags();
+    vtkTextureObject* low = targets.Upsampler.LowResolution();
+    vtkTextureObject* flags = targets.Upsampler.SilhouetteFlags();
     low->Activate();
     flags->Activate();
-    this->Context->GetShaderCache()->ReadyShaderProgram(upsampled->Program);
-    this->SetCompositeUniforms(upsampled->Program);
+    context->GetShaderCache()->ReadyShaderProgram(upsampled->Program);
+    SetSamplers(upsampled->Program, targets);
     upsampled->Program->SetUniformi("pssSilhouetteFlags", flags->GetTextureUnit());
     upsampled->Render();
     flags->Deactivate();
     low->Deactivate();
-    this->Context->GetShaderCache()->ReadyShaderProgram(points);
-    this->SetCompositeUniforms(points);
-    this->DrawWithScatteredFraction(
-      points, frame, [this, points] { this->Upsampling->DrawSilhouettes(this->Context, points); });
-    this->LastFrameUpsampled = true;
+    context->GetShaderCache()->ReadyShaderProgram(points);
+    SetSamplers(points, targets);
+    Upsampling& upsampler = targets.Upsampler;
+    DrawWithFraction(host, points, frame, targets, fraction,
+      [&upsampler, context, points] { upsampler.DrawSilhouettes(context, points); });
   }
   depth->Deactivate();
   color->Deactivate();
+  return upsampling;
 }
 
-int vtkScatteringPass::ReadSilhouettePixelCount()
-{
-  return this->LastFrameUpsampled ? this->Upsampling->ReadSilhouetteCount() : -1;
-}
-
+} // namespace gl
+} // namespace pss

@@ -1,12 +1,13 @@
-// The frame's input (vtkScatteringPass::MakeFrameInput): the medium's sigma_t from the scene's
-// bounds (reduced over MPI ranks), the camera and light in the core's types, the cache key of
-// the light-space stages, the light's pattern, and the diagnostics of the medium.
-#include "vtkScatteringPass.h"
-
+// The frame's input (pss::gl::MakeFrameInput): the medium's sigma_t from the scene's bounds
+// (reduced over MPI ranks), the camera and light in the core's types, the cache key of the
+// light-space stages, the light's pattern, and the diagnostics of the medium.
 #include "vtkScatteringFrameInput.h"
+
 #include "vtkScatteringGeometry.h"
-#include "vtkScatteringLightState.h"
+#include "vtkScatteringLightPattern.h"
 #include "vtkScatteringParallel.h"
+#include "vtkScatteringPass.h"
+#include "vtkScatteringStageHost.h"
 
 #include "MediumScale.h"
 
@@ -29,6 +30,10 @@
 #include <cmath>
 #include <cstdint>
 
+namespace pss
+{
+namespace gl
+{
 namespace
 {
 glm::dmat4 ToGlm(vtkMatrix4x4* m)
@@ -59,39 +64,108 @@ bool IsFinite(const glm::dmat4& m)
   return true;
 }
 
+/// Gives frame.Light the request's pattern, placed for the frame; reports an image it cannot
+/// use.
+void AttachLightPattern(StageHost& host, const FrameRequest& request, FrameInput& frame)
+{
+  vtkImageData* image = request.PatternImage;
+  if (!image)
+  {
+    return;
+  }
+  if (frame.Light.Type == pss::LightType::Point)
+  {
+    host.WarnOnce("a point light (cone angle above 90) cannot project a light texture: it "
+                  "scatters without one (make it a spot, or use a directional light)",
+      "point pattern");
+    return;
+  }
+  std::string error, warning;
+  frame.Light.Pattern = request.Pattern->FromImage(image, error, warning);
+  if (!frame.Light.Pattern)
+  {
+    host.ErrorOnce(error + ": the light scatters without it", "pattern error " + error);
+    return;
+  }
+  if (!warning.empty())
+  {
+    host.WarnOnce(warning);
+  }
+  if (frame.Light.Type == pss::LightType::Directional)
+  {
+    pss::PlaceDirectionalPattern(frame.Light, frame.Camera,
+      frame.HasSceneBounds ? frame.SceneBounds : nullptr, request.PatternWidth);
+  }
 }
 
-bool vtkScatteringPass::MakeFrameInput(
-  const vtkRenderState* s, vtkLight* light, int width, int height, FrameInput& frame)
+/// The opaque and invisible warnings, from bounds of the frame's look.
+void DiagnoseMedium(StageHost& host, const FrameRequest& request, const FrameInput& frame)
 {
-  const bool vacuum = this->ExtinctionMode == EXTINCTION_ABSOLUTE ? this->Extinction <= 0.0
-                                                                   : this->OpticalDepth <= 0.0;
-  const bool first = this->CurrentLight == 0;
-  if (first)
+  // Say once why an image looks as it does. Bounds from the box and the camera only
+  // (MediumScale.h): they are sure when they speak, and cost no read-back.
+  const char* remedy = request.AbsoluteExtinction
+    ? "Extinction (per world unit; or use the relative mode, OpticalDepth)"
+    : "OpticalDepth";
+  const double nearest =
+    frame.HasSceneBounds ? pss::NearestRayDistance(frame.Camera, frame.SceneBounds) : 0.0;
+  if (pss::IsMediumOpaque(frame.SigmaT, nearest))
   {
-    this->EffectiveExtinction = 0.0;
+    host.WarnOnce(std::string("the medium is effectively opaque: the transmittance to every "
+                              "visible prop is under 1e-3 (sigma_t ") +
+        std::to_string(frame.SigmaT) + " per world unit, the nearest prop " +
+        std::to_string(nearest) + " units away); lower " + remedy,
+      "opaque");
+    return;
   }
+  if (!frame.InScattering || frame.Light.IsPositional())
+  {
+    // An absorbing medium: invisible in-scattering is what was asked for. A positional light:
+    // its falloff can make it brighter or dimmer than the bound says, which is then not sure.
+    return;
+  }
+  // The frame's far plane is already at MaxDistance where that is nearer.
+  const double longest = frame.Camera.LongestRay();
+  const glm::dvec3& scale = frame.RadianceScale;
+  const double brightest = pss::MaxInScatteredRadiance(
+    std::max({ scale.x, scale.y, scale.z }), frame.SigmaT, request.Anisotropy, longest);
+  if (brightest < pss::InvisibleRadiance)
+  {
+    host.WarnOnce(std::string("the in-scattered light is under 1/255 everywhere (at most ") +
+        std::to_string(brightest) + "): raise " + remedy + " or ScatteringScale",
+      "invisible");
+  }
+}
+
+} // namespace
+
+bool MakeFrameInput(StageHost& host, const FrameRequest& request, FrameInput& frame)
+{
+  vtkLight* light = request.Light;
+  const int width = request.Width, height = request.Height;
+  frame.MaxTextureSize = request.MaxTextureSize;
+  const bool vacuum =
+    request.AbsoluteExtinction ? request.Extinction <= 0.0 : request.OpticalDepth <= 0.0;
   if (vacuum)
   {
     return false; // no medium: copying the scene is the whole frame
   }
   // A medium that scatters nothing (albedo 0, a pure absorber, or ScatteringScale 0) still
   // attenuates: the composite runs without the subclass's stages.
-  frame.InScattering = this->Albedo > 0.0 && this->ScatteringScale > 0.0;
-  vtkRenderer* renderer = s->GetRenderer();
+  frame.InScattering = request.Albedo > 0.0 && request.ScatteringScale > 0.0;
+  vtkRenderer* renderer = request.State->GetRenderer();
   if (!frame.InScattering)
   {
     light = nullptr;
   }
   if (!light && frame.InScattering)
   {
-    this->WarnOnce(vtkScatteringGeometry::DescribeMissingLight(renderer) +
+    host.WarnOnce(vtkScatteringGeometry::DescribeMissingLight(renderer) +
         "; rendering without scattering", "no light");
     return false;
   }
-  if (light && light->GetPositional() && !this->SupportsPositionalLights())
+  if (light && light->GetPositional() && !request.SupportsPositionalLights)
   {
-    this->WarnOnce(std::string(this->GetClassName()) +
+    host.WarnOnce(std::string(request.PassName) +
       " does not scatter positional (point and spot) lights: rendering without scattering");
     return false;
   }
@@ -99,7 +173,7 @@ bool vtkScatteringPass::MakeFrameInput(
   double direction[3] = { 0.0, 0.0, -1.0 }; // for an absorbing medium, any
   if (light && !vtkScatteringGeometry::GetLightTravelDirection(light, direction))
   {
-    this->WarnOnce("the light's position and focal point coincide: it has no direction");
+    host.WarnOnce("the light's position and focal point coincide: it has no direction");
     return false;
   }
   frame.Renderer = renderer;
@@ -107,10 +181,10 @@ bool vtkScatteringPass::MakeFrameInput(
   frame.Height = height;
   const double aspect = renderer->GetTiledAspectRatio();
   frame.Camera = vtkScatteringGeometry::GetCameraFrustum(camera, aspect);
-  if (this->MaxDistance > 0.0)
+  if (request.MaxDistance > 0.0)
   {
     frame.Camera.Far =
-      std::max(std::min(frame.Camera.Far, this->MaxDistance), 1.001 * frame.Camera.Near);
+      std::max(std::min(frame.Camera.Far, request.MaxDistance), 1.001 * frame.Camera.Near);
   }
   if (light)
   {
@@ -127,16 +201,16 @@ bool vtkScatteringPass::MakeFrameInput(
   {
     // A prop with NaN or infinite points: its bounds would make the medium and the light's
     // frustum NaN. The camera's clipping range stands in for them.
-    this->WarnOnce("the visible props' bounds are not finite (a prop has NaN or infinite "
-                   "coordinates): the medium and the light's frustum follow the clipping range",
+    host.WarnOnce("the visible props' bounds are not finite (a prop has NaN or infinite "
+                  "coordinates): the medium and the light's frustum follow the clipping range",
       "bounds");
     frame.HasSceneBounds = false;
   }
   // Under MPI: every rank's pieces (collective, vtkScatteringParallel.h).
-  pss::parallel::ReduceBounds(this->Controller, frame.SceneBounds, frame.HasSceneBounds);
-  frame.SigmaT = this->ExtinctionMode == EXTINCTION_ABSOLUTE
-    ? this->Extinction
-    : pss::ExtinctionFromOpticalDepth(this->OpticalDepth,
+  pss::parallel::ReduceBounds(request.Controller, frame.SceneBounds, frame.HasSceneBounds);
+  frame.SigmaT = request.AbsoluteExtinction
+    ? request.Extinction
+    : pss::ExtinctionFromOpticalDepth(request.OpticalDepth,
         frame.HasSceneBounds ? pss::DistanceToFarthestCorner(frame.Camera.Eye, frame.SceneBounds) : 0.0,
         frame.Camera.Far - frame.Camera.Near);
   if (!(frame.SigmaT > 0.0 && std::isfinite(frame.SigmaT)))
@@ -158,8 +232,8 @@ bool vtkScatteringPass::MakeFrameInput(
     [](const pss::PositionalShadowFace& f) { return IsFinite(f.WorldToClip); });
   if (!IsFinite(frame.ClipToEye) || !IsFinite(frame.LightEyeToClip) || !facesFinite)
   {
-    this->WarnOnce("the camera or light matrices are not finite (degenerate camera or scene "
-                   "bounds): rendering without scattering");
+    host.WarnOnce("the camera or light matrices are not finite (degenerate camera or scene "
+                  "bounds): rendering without scattering");
     return false;
   }
 
@@ -172,13 +246,13 @@ bool vtkScatteringPass::MakeFrameInput(
   }
   // Under MPI the ranks' time stamps differ: their sum changes when any rank's geometry does,
   // and is the same on every rank, which must all decide alike whether to re-render the maps.
-  const double geometryChange = pss::parallel::Sum(this->Controller, double(geometryTime));
+  const double geometryChange = pss::parallel::Sum(request.Controller, double(geometryTime));
   if (light)
   {
-    this->AttachLightPattern(light, frame);
+    AttachLightPattern(host, request, frame);
   }
   const pss::CameraFrustum& c = frame.Camera;
-  frame.Key = { geometryChange, double(this->GetMTime()), double(width), double(height),
+  frame.Key = { geometryChange, request.ParametersTime, double(width), double(height),
     c.ViewAngle, c.Aspect, c.Near, c.Far, c.WindowCenter.x, c.WindowCenter.y, double(c.Parallel),
     c.ParallelScale, frame.SigmaT };
   const pss::SceneLight& l = frame.Light;
@@ -195,95 +269,15 @@ bool vtkScatteringPass::MakeFrameInput(
   }
   // The factor on E sigma_s f F per channel: ScatteringScale, albedo, E, and pi unless
   // ScatteringOnly (GetSurfaceShadingFactor).
-  frame.RadianceScale = (this->ScatteringOnly ? 1.0 : GetSurfaceShadingFactor()) *
-    this->ScatteringScale * this->Albedo * frame.Light.Irradiance;
-  if (first)
+  const double shading = request.ScatteringOnly ? 1.0 : vtkScatteringPass::GetSurfaceShadingFactor();
+  frame.RadianceScale = shading * request.ScatteringScale * request.Albedo * frame.Light.Irradiance;
+  if (request.FirstLight)
   {
     // The first light speaks for the medium: a further light would repeat its warnings.
-    this->EffectiveExtinction = frame.SigmaT;
-    this->DiagnoseMedium(frame);
+    DiagnoseMedium(host, request, frame);
   }
   return true;
 }
 
-vtkImageData* vtkScatteringPass::LightTextureOf(vtkLight* light) const
-{
-  vtkInformation* info = light->GetInformation();
-  return info && info->Has(LIGHT_TEXTURE()) ? vtkImageData::SafeDownCast(info->Get(LIGHT_TEXTURE()))
-    : this->CurrentLight == 0               ? this->LightTexture
-                                            : nullptr;
-}
-
-void vtkScatteringPass::AttachLightPattern(vtkLight* light, FrameInput& frame)
-{
-  vtkImageData* image = this->LightTextureOf(light);
-  if (!image)
-  {
-    return;
-  }
-  if (frame.Light.Type == pss::LightType::Point)
-  {
-    this->WarnOnce("a point light (cone angle above 90) cannot project a light texture: it "
-                   "scatters without one (make it a spot, or use a directional light)",
-      "point pattern");
-    return;
-  }
-  std::string error, warning;
-  frame.Light.Pattern = this->Current().Pattern.FromImage(image, error, warning);
-  if (!frame.Light.Pattern)
-  {
-    // An error, said once until a parameter changes (as WarnOnce says its warnings).
-    if (this->Warned.insert("pattern error " + error).second)
-    {
-      vtkErrorMacro(<< error << ": the light scatters without it");
-    }
-    return;
-  }
-  if (!warning.empty())
-  {
-    this->WarnOnce(warning);
-  }
-  if (frame.Light.Type == pss::LightType::Directional)
-  {
-    pss::PlaceDirectionalPattern(frame.Light, frame.Camera,
-      frame.HasSceneBounds ? frame.SceneBounds : nullptr, this->LightTextureWidth);
-  }
-}
-
-void vtkScatteringPass::DiagnoseMedium(const FrameInput& frame)
-{
-  // Say once why an image looks as it does. Bounds from the box and the camera only
-  // (MediumScale.h): they are sure when they speak, and cost no read-back.
-  const char* remedy = this->ExtinctionMode == EXTINCTION_ABSOLUTE
-    ? "Extinction (per world unit; or use the relative mode, OpticalDepth)"
-    : "OpticalDepth";
-  const double nearest =
-    frame.HasSceneBounds ? pss::NearestRayDistance(frame.Camera, frame.SceneBounds) : 0.0;
-  if (pss::IsMediumOpaque(frame.SigmaT, nearest))
-  {
-    this->WarnOnce(std::string("the medium is effectively opaque: the transmittance to every "
-                               "visible prop is under 1e-3 (sigma_t ") +
-        std::to_string(frame.SigmaT) + " per world unit, the nearest prop " +
-        std::to_string(nearest) + " units away); lower " + remedy,
-      "opaque");
-    return;
-  }
-  if (!frame.InScattering || frame.Light.IsPositional())
-  {
-    // An absorbing medium: invisible in-scattering is what was asked for. A positional light:
-    // its falloff can make it brighter or dimmer than the bound says, which is then not sure.
-    return;
-  }
-  // The frame's far plane is already at MaxDistance where that is nearer.
-  const double longest = frame.Camera.LongestRay();
-  const glm::dvec3& scale = frame.RadianceScale;
-  const double brightest = pss::MaxInScatteredRadiance(
-    std::max({ scale.x, scale.y, scale.z }), frame.SigmaT, this->Anisotropy, longest);
-  if (brightest < pss::InvisibleRadiance)
-  {
-    this->WarnOnce(std::string("the in-scattered light is under 1/255 everywhere (at most ") +
-        std::to_string(brightest) + "): raise " + remedy + " or ScatteringScale",
-      "invisible");
-  }
-}
-
+} // namespace gl
+} // namespace pss

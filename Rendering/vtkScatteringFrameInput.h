@@ -11,12 +11,18 @@
 
 #include <vector>
 
+class vtkImageData;
+class vtkLight;
+class vtkMultiProcessController;
+class vtkRenderState;
 class vtkRenderer;
 
 namespace pss
 {
 namespace gl
 {
+class LightPatternTexture;
+class StageHost;
 
 struct FrameInput
 {
@@ -57,6 +63,46 @@ struct FrameInput
    */
   std::vector<double> Key;
 };
+
+/// What a frame is made from: the renderer, its light, and the pass's parameters.
+struct FrameRequest
+{
+  const vtkRenderState* State = nullptr;
+  vtkLight* Light = nullptr; ///< null: none on (and then no scattering, only attenuation)
+  int Width = 0;
+  int Height = 0;
+  int MaxTextureSize = 16384;
+  /// The medium (vtkScatteringPass's parameters of the same names).
+  bool AbsoluteExtinction = false;
+  double OpticalDepth = 1.0;
+  double Extinction = 0.05;
+  double Albedo = 1.0;
+  double Anisotropy = 0.0;
+  double MaxDistance = 0.0;
+  double ScatteringScale = 2.0;
+  bool ScatteringOnly = false;
+  /// The light's pattern (none: nullptr), the width of a directional one, and the light's
+  /// texture to hold it.
+  vtkImageData* PatternImage = nullptr;
+  double PatternWidth = 0.0;
+  LightPatternTexture* Pattern = nullptr;
+  /// The processes the bounds and time stamps are reduced over (collective).
+  vtkMultiProcessController* Controller = nullptr;
+  /// The pass's modification time: a parameter's change is one of the key's.
+  double ParametersTime = 0.0;
+  const char* PassName = "";
+  bool SupportsPositionalLights = false;
+  /// The first light speaks for the medium (its diagnostics).
+  bool FirstLight = true;
+};
+
+/**
+ * The frame's input for a request: the medium's sigma_t from the scene's bounds (reduced over
+ * the ranks), the camera and light in the core's types, the light's pattern, the cache key of
+ * the light-space stages, and the medium's diagnostics (the first light's). False (after a
+ * warning where one is due) to render without scattering.
+ */
+bool MakeFrameInput(StageHost& host, const FrameRequest& request, FrameInput& frame);
 
 } // namespace gl
 } // namespace pss

@@ -4,7 +4,6 @@
 
 #include "vtkScatteringLightState.h"
 
-#include "vtkOpenGLQuadHelper.h"
 #include "vtkTextureObject.h"
 #include "vtkScatteringVolumeShadow.h"
 
@@ -38,14 +37,6 @@ pss::gl::LightPatternTexture& vtkScatteringPass::GetLightPattern()
   return this->Current().Pattern;
 }
 
-vtkScatteringPass::LightState::~LightState()
-{
-  for (CompositeProgram& composite : this->Programs)
-  {
-    delete composite.Quad;
-  }
-}
-
 void vtkScatteringPass::LightState::Release(vtkWindow* w, bool contextCurrent)
 {
   if (this->Method)
@@ -55,11 +46,7 @@ void vtkScatteringPass::LightState::Release(vtkWindow* w, bool contextCurrent)
   this->Maps.Release(w);
   this->March.Release();
   this->Pattern.Release();
-  for (CompositeProgram& composite : this->Programs)
-  {
-    delete composite.Quad;
-    composite = CompositeProgram();
-  }
+  this->Composite.Release();
 }
 
 long long vtkScatteringPass::LightState::Bytes() const

@@ -5,6 +5,7 @@
 
 #include "vtkScatteringPass.h"
 
+#include "vtkScatteringComposite.h"
 #include "vtkScatteringLightPattern.h"
 #include "vtkScatteringRayMarch.h"
 #include "vtkScatteringShadowMaps.h"
@@ -13,8 +14,6 @@
 #include <memory>
 #include <string>
 #include <vector>
-
-class vtkOpenGLQuadHelper;
 
 /**
  * One light's maps and programs: the pass loops over its lights, each with its own state, so
@@ -25,20 +24,13 @@ struct vtkScatteringPass::LightState
   pss::gl::ShadowMaps Maps;
   pss::gl::RayMarch March{ this->Maps };
   pss::gl::LightPatternTexture Pattern;
-  struct CompositeProgram
-  {
-    vtkOpenGLQuadHelper* Quad = nullptr;
-    std::string Source;       ///< the declarations it was built with (the defines, the fraction)
-    std::string FragmentCode; ///< its fragment shader (the points' program shares the full one's)
-  };
-  CompositeProgram Programs[COMPOSITE_KINDS];
+  pss::gl::Composite Composite;
   /// The method's own stages (NewMethodState).
   std::unique_ptr<MethodState> Method;
 
   LightState() = default;
   LightState(const LightState&) = delete;
   LightState& operator=(const LightState&) = delete;
-  ~LightState();
   /// Releases every GL object it holds (raw ones only when @p contextCurrent).
   void Release(vtkWindow* w, bool contextCurrent);
   long long Bytes() const;

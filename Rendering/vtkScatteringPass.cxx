@@ -1,12 +1,13 @@
 #include "vtkScatteringPass.h"
 
 #include "vtkScatteringColorRangePass.h"
+#include "vtkScatteringComposite.h"
 #include "vtkScatteringDelegateTarget.h"
 #include "vtkScatteringFrameInput.h"
-#include "vtkScatteringStageHost.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringGeometry.h"
 #include "vtkScatteringLightState.h"
+#include "vtkScatteringStageHost.h"
 #include "vtkScatteringStageTimer.h"
 #include "vtkScatteringUpsampling.h"
 #include "vtkScatteringVolumeShadow.h"
@@ -105,7 +106,9 @@ void vtkScatteringPass::SetVolumeShadowThreshold(double threshold)
 }
 
 /// The pass as its stage objects see it.
-class vtkScatteringPass::Host : public pss::gl::StageHost
+class vtkScatteringPass::Host
+  : public pss::gl::StageHost
+  , public pss::gl::ScatteredFraction
 {
 public:
   explicit Host(vtkScatteringPass* pass)
@@ -123,6 +126,25 @@ public:
   {
     this->Pass->WarnOnce(message, key);
   }
+  void Error(const std::string& message) override
+  {
+    vtkErrorWithObjectMacro(this->Pass, << message);
+  }
+  void ErrorOnce(const std::string& message, const std::string& key) override
+  {
+    if (this->Pass->Warned.insert(key).second)
+    {
+      this->Error(message);
+    }
+  }
+  // The composite's view of the method: the subclass's hooks.
+  std::string Defines() override { return this->Pass->GetCompositeDefines(); }
+  std::string Source() override { return this->Pass->GetScatteredFractionSource(); }
+  void SetUniforms(vtkShaderProgram* program, const FrameInput& frame) override
+  {
+    this->Pass->SetScatteredFractionUniforms(program, frame);
+  }
+  void Finish() override { this->Pass->FinishComposite(); }
 
 private:
   vtkScatteringPass* Pass;
@@ -213,16 +235,15 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   const std::vector<vtkLight*> lights = vtkScatteringGeometry::FindScatteringLights(renderer);
   this->CurrentLight = 0;
   FrameInput frame;
-  frame.MaxTextureSize = gl.MaxTextureSize;
   const bool scatter =
-    this->MakeFrameInput(s, lights.empty() ? nullptr : lights[0], width, height, frame) &&
+    this->MakeFrame(s, lights.empty() ? nullptr : lights[0], width, height, gl.MaxTextureSize, frame) &&
     (!frame.InScattering || this->PrepareScattering(s, frame));
   state->vtkglViewport(x, y, width, height);
   state->vtkglScissor(x, y, width, height);
   this->BeginStage("composite");
   if (scatter)
   {
-    this->Composite(frame);
+    this->CompositeLight(frame);
   }
   else
   {
@@ -263,20 +284,79 @@ void vtkScatteringPass::ScatterFurtherLights(
   {
     this->CurrentLight = int(i);
     FrameInput frame;
-    frame.MaxTextureSize = maxTextureSize;
-    const bool scatter = this->MakeFrameInput(s, lights[i], viewport[2], viewport[3], frame) &&
+    const bool scatter =
+      this->MakeFrame(s, lights[i], viewport[2], viewport[3], maxTextureSize, frame) &&
       frame.InScattering && this->PrepareScattering(s, frame);
     state->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     state->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
     if (scatter)
     {
       this->BeginStage("composite");
-      this->Composite(frame);
+      this->CompositeLight(frame);
       this->EndStage();
       ++this->LastFrameLightCount;
     }
   }
   this->CurrentLight = 0;
+}
+
+bool vtkScatteringPass::MakeFrame(const vtkRenderState* s, vtkLight* light, int width,
+  int height, int maxTextureSize, FrameInput& frame)
+{
+  pss::gl::FrameRequest request;
+  request.State = s;
+  request.Light = light;
+  request.Width = width;
+  request.Height = height;
+  request.MaxTextureSize = maxTextureSize;
+  request.AbsoluteExtinction = this->ExtinctionMode == EXTINCTION_ABSOLUTE;
+  request.OpticalDepth = this->OpticalDepth;
+  request.Extinction = this->Extinction;
+  request.Albedo = this->Albedo;
+  request.Anisotropy = this->Anisotropy;
+  request.MaxDistance = this->MaxDistance;
+  request.ScatteringScale = this->ScatteringScale;
+  request.ScatteringOnly = this->ScatteringOnly;
+  request.PatternImage = light ? this->LightTextureOf(light) : nullptr;
+  request.PatternWidth = this->LightTextureWidth;
+  request.Pattern = &this->Current().Pattern;
+  request.Controller = this->Controller;
+  request.ParametersTime = double(this->GetMTime());
+  request.PassName = this->GetClassName();
+  request.SupportsPositionalLights = this->SupportsPositionalLights();
+  request.FirstLight = this->CurrentLight == 0;
+  const bool made = pss::gl::MakeFrameInput(*this->StageHostOfPass, request, frame);
+  if (request.FirstLight)
+  {
+    this->EffectiveExtinction = made ? frame.SigmaT : 0.0;
+  }
+  return made;
+}
+
+vtkImageData* vtkScatteringPass::LightTextureOf(vtkLight* light) const
+{
+  vtkInformation* info = light->GetInformation();
+  return info && info->Has(LIGHT_TEXTURE()) ? vtkImageData::SafeDownCast(info->Get(LIGHT_TEXTURE()))
+    : this->CurrentLight == 0               ? this->LightTexture
+                                            : nullptr;
+}
+
+void vtkScatteringPass::CompositeLight(const FrameInput& frame)
+{
+  pss::gl::Composite::Parameters parameters;
+  parameters.MaxDistance = this->MaxDistance;
+  parameters.Anisotropy = this->Anisotropy;
+  parameters.ImageSampleDistance = this->ImageSampleDistance;
+  parameters.ScatteringOnly = this->ScatteringOnly;
+  parameters.Additive = this->CurrentLight > 0;
+  LightState& light = this->Current();
+  this->LastFrameUpsampled = light.Composite.Draw(*this->StageHostOfPass, frame, parameters,
+    { *this->Scene, *this->Upsampling, light.Pattern }, *this->StageHostOfPass);
+}
+
+int vtkScatteringPass::ReadSilhouettePixelCount()
+{
+  return this->LastFrameUpsampled ? this->Upsampling->ReadSilhouetteCount() : -1;
 }
 
 void vtkScatteringPass::WarnOnce(const std::string& message, const char* key)

@@ -24,7 +24,6 @@
 #include "vtkImageProcessingPass.h"
 #include "vtkSmartPointer.h" // for members
 
-#include <functional> // for DrawWithScatteredFraction
 #include <memory>     // for std::unique_ptr
 #include <set>    // for WarnOnce
 #include <string> // for stage names
@@ -40,11 +39,6 @@ struct FrameInput;
 class RayMarch;
 class ShadowMaps;
 class StageHost;
-namespace std140
-{
-struct FrameBlock;
-}
-using std140::FrameBlock;
 class LightPatternTexture;
 class StageTimer;
 class Upsampling;
@@ -314,9 +308,6 @@ protected:
    * repeated until a parameter of the pass changes.
    */
   void WarnOnce(const std::string& message, const char* key = nullptr);
-  /// The light texture @p light projects: its LIGHT_TEXTURE, else the pass's LightTexture
-  /// for the first light, else none.
-  vtkImageData* LightTextureOf(vtkLight* light) const;
   /// @p size, or the largest texture this OpenGL makes if that is smaller (with a warning
   /// naming @p what).
   int ClampTextureSize(const char* what, int size, const FrameInput& frame);
@@ -345,42 +336,16 @@ private:
   std::unique_ptr<Host> StageHostOfPass;
   int ReadSilhouettePixelCount();
 
-  /// The frame's input for @p light (null: none, for a medium that only absorbs); false to
+  /// The current light's frame input (pss::gl::MakeFrameInput) for @p light; false to
   /// render the light (the first: the frame) without scattering.
-  bool MakeFrameInput(const vtkRenderState* s, vtkLight* light, int width, int height, FrameInput& frame);
-  /// Gives frame.Light the pattern of @p light (its LIGHT_TEXTURE, or LightTexture for the
-  /// first light), placed for the frame; reports an image it cannot use.
-  void AttachLightPattern(vtkLight* light, FrameInput& frame);
-  /// The opaque and invisible warnings, from bounds of the frame's look.
-  void DiagnoseMedium(const FrameInput& frame);
+  bool MakeFrame(const vtkRenderState* s, vtkLight* light, int width, int height,
+    int maxTextureSize, FrameInput& frame);
+  /// The light texture @p light projects: its LIGHT_TEXTURE, else the pass's LightTexture
+  /// for the first light, else none.
+  vtkImageData* LightTextureOf(vtkLight* light) const;
 
-  void Composite(const FrameInput& frame);
-  /// The composite's programs: every pixel its own ray (ImageSampleDistance 1, and, drawn as
-  /// points, the pixels that evaluate their own ray at N > 1); at N > 1 the low-resolution
-  /// evaluation and the blend (vtkScatteringUpsampling.h).
-  enum CompositeKind
-  {
-    COMPOSITE_FULL = 0,
-    COMPOSITE_LOW_RESOLUTION,
-    COMPOSITE_UPSAMPLED,
-    COMPOSITE_KINDS
-  };
-  /// The program of @p kind for @p frame, built when its source changed; null after an error.
-  vtkOpenGLQuadHelper* ReadyComposite(CompositeKind kind, const FrameInput& frame);
-  /// The frame block (vtkScatteringFrameBlock.h) of the current light's composite, which every
-  /// one of its programs reads.
-  pss::gl::FrameBlock MakeFrameBlock(const FrameInput& frame, const int viewport[4], const int lowSize[2]) const;
-  /// Points @p program at the frame block and sets its samplers of the scene and the
-  /// low-resolution texture.
-  void SetCompositeUniforms(vtkShaderProgram* program);
-  /// Draws with @p program, current, the subclass's fraction (its uniforms, textures and the
-  /// light's pattern bound for the draw only); @p draw issues the draw call.
-  void DrawWithScatteredFraction(
-    vtkShaderProgram* program, const FrameInput& frame, const std::function<void()>& draw);
-  /// ImageSampleDistance N > 1: the low-resolution evaluation and the list of the pixels that
-  /// evaluate their own ray; false (after an error) to composite every pixel.
-  bool PrepareUpsampling(const FrameInput& frame, const int viewport[4], const int lowSize[2],
-    vtkOpenGLQuadHelper* lowResolution);
+  /// The current light's composite (pss::gl::Composite).
+  void CompositeLight(const FrameInput& frame);
   /// The second and later lights, each through its own stages, their in-scattering added
   /// onto the frame by an additive composite.
   void ScatterFurtherLights(

@@ -1,5 +1,5 @@
 // What a stage object asks of the pass that runs it (pss::gl::StageHost): its context, its
-// timer and its warnings. Internal to the passes; C++ only.
+// timer, its warnings and errors. Internal to the passes; C++ only.
 #ifndef vtkScatteringStageHost_h
 #define vtkScatteringStageHost_h
 
@@ -26,6 +26,9 @@ public:
   virtual int ClampTextureSize(const char* what, int size, const FrameInput& frame) = 0;
   /// A warning, once until a parameter of the pass changes (@p key for varying messages).
   virtual void WarnOnce(const std::string& message, const char* key = nullptr) = 0;
+  /// An error, reported by the pass (vtkErrorMacro); ErrorOnce as WarnOnce warns.
+  virtual void Error(const std::string& message) = 0;
+  virtual void ErrorOnce(const std::string& message, const std::string& key) = 0;
 };
 
 } // namespace gl
