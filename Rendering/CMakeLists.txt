@@ -20,23 +20,25 @@ set(private_classes
   vtkLightDepthMap
   vtkScatteringVolumeShadow)
 set(private_headers
-  vtkScatteringComposite.h
-  vtkScatteringDelegateTarget.h
+  vtkMinMaxStages.h
   vtkPrefilteredLightStages.h
   vtkRectifiedStages.h
+  vtkScatteringComposite.h
+  vtkScatteringDelegateTarget.h
   vtkScatteringFrameBlock.h
   vtkScatteringFrameInput.h
   vtkScatteringGL.h
   vtkScatteringLightPattern.h
   vtkScatteringLightState.h
+  vtkScatteringParallel.h
   vtkScatteringRayMarch.h
+  vtkScatteringShaderSource.h
   vtkScatteringShadowMaps.h
   vtkScatteringStageHost.h
   vtkScatteringStageTimer.h
-  vtkScatteringUpsampling.h
-  vtkScatteringParallel.h
-  vtkScatteringShaderSource.h)
+  vtkScatteringUpsampling.h)
 set(private_sources
+  vtkMinMaxHierarchy.cxx
   vtkPrefilteredComposite.cxx
   vtkPrefilteredPrefilter.cxx
   vtkRectifiedRay.cxx
@@ -47,12 +49,12 @@ set(private_sources
   vtkScatteringGL.cxx
   vtkScatteringLightPattern.cxx
   vtkScatteringLightState.cxx
+  vtkScatteringParallel.cxx
   vtkScatteringRayMarch.cxx
+  vtkScatteringShaderSource.cxx
   vtkScatteringShadowMaps.cxx
   vtkScatteringStageTimer.cxx
-  vtkScatteringUpsampling.cxx
-  vtkScatteringParallel.cxx
-  vtkScatteringShaderSource.cxx)
+  vtkScatteringUpsampling.cxx)
 
 # Shaders live as files (shaders/*.glsl) and are embedded at build time as C strings named
 # after the file (pssPrefilter.comp.glsl -> const char* pssPrefilter).

@@ -1,6 +1,6 @@
 #include "vtkMinMaxScatteringPass.h"
 
-#include "vtkRectifiedStages.h"
+#include "vtkMinMaxStages.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringShaderSource.h"
@@ -17,28 +17,6 @@
 #include <algorithm>
 
 vtkStandardNewMacro(vtkMinMaxScatteringPass);
-
-/// One light's stages: the prefiltered method's rectified map, and the rows' min-max trees
-/// with the program that builds them.
-struct vtkMinMaxScatteringPass::MinMaxStages : vtkRectifiedScatteringPass::RectifiedStages
-{
-  vtkSmartPointer<vtkTextureObject> Tree; // RG32F, MinMaxRowWidth(columns) x rows
-  pss::gl::ComputeProgram BuildProgram;
-  int Columns = 0;
-  int Rows = 0;
-
-  long long Bytes() const override
-  {
-    return RectifiedStages::Bytes() + (this->Tree ? 8LL * pss::MinMaxRowWidth(this->Columns) * this->Rows : 0LL);
-  }
-  void Release(bool contextCurrent) override
-  {
-    this->Tree = nullptr; // frees itself through its resource callback
-    this->Columns = this->Rows = 0;
-    contextCurrent ? this->BuildProgram.Release() : this->BuildProgram.Abandon();
-    RectifiedStages::Release(contextCurrent);
-  }
-};
 
 std::unique_ptr<vtkScatteringPass::MethodState> vtkMinMaxScatteringPass::NewMethodState() const
 {
@@ -71,43 +49,7 @@ std::string vtkMinMaxScatteringPass::RayMarchedBecause(const FrameInput& frame) 
 
 bool vtkMinMaxScatteringPass::ProcessRows(const FrameInput&)
 {
-  MinMaxStages& gl = this->Tree();
-  const int columns = gl.ShadowMapSize[0], rows = gl.ShadowMapSize[1];
-  const int width = pss::MinMaxRowWidth(columns);
-  if (!gl.Tree)
-  {
-    gl.Tree = vtkSmartPointer<vtkTextureObject>::New();
-    gl.Tree->SetContext(this->GetContext());
-    gl.Tree->SetFormat(GL_RG);
-    gl.Tree->SetInternalFormat(GL_RG32F);
-    gl.Tree->SetDataType(GL_FLOAT);
-    gl.Tree->Allocate2D(width, rows, 2, VTK_FLOAT);
-  }
-  gl.Tree->Resize(width, rows);
-  gl.Columns = columns;
-  gl.Rows = rows;
-  std::string log;
-  const std::string source = pss::gl::ComputeSource("pssBuildMinMax.comp.glsl");
-  if (!gl.BuildProgram.Ready(source, log))
-  {
-    vtkErrorMacro("could not build the min-max mipmap compute shader:\n" << log);
-    return false;
-  }
-  pss::gl::ComputeProgram& p = gl.BuildProgram;
-  p.Use(this->GetContext());
-  p.SetInt("pssColumns", columns);
-  p.SetInt("pssRows", rows);
-  p.SetInt("pssLevels", pss::MinMaxLevelCount(columns));
-  vtkTextureObject* map = this->GetRectifiedShadowMap();
-  map->Activate();
-  p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
-  glBindImageTexture(0, gl.Tree->GetHandle(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
-  p.Dispatch1D(rows, 64);
-  // The composite fetches the trees; tests read them back with glGetTexImage.
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
-  map->Deactivate();
-  vtkOpenGLCheckErrorMacro("failed after building the min-max mipmap");
-  return true;
+  return this->Tree().BuildTrees(this->GetStageHost(), this->GetShadowMaps());
 }
 
 std::string vtkMinMaxScatteringPass::GetRowCompositeDefines()

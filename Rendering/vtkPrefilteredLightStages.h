@@ -11,9 +11,31 @@
 #include <algorithm>
 #include <vector>
 
-/// One light's stage 2: the filtered-basis textures and the quality they were made at.
+namespace pss
+{
+namespace gl
+{
+class LightPatternTexture;
+}
+}
+
+/**
+ * One light's stage 2 (vtkPrefilteredPrefilter.cxx): the filtered-basis textures, each row's
+ * Fourier prefix sums over the rectified shadow map, the quality they were made at, and the
+ * adaptive quality's measurement of the map.
+ */
 struct vtkPrefilteredScatteringPass::LightStages : vtkRectifiedScatteringPass::RectifiedStages
 {
+  /// The adaptive mode's signals of the map stage 1 rendered (the shadow edges per row, the
+  /// view's angle to the light axis).
+  pss::SceneComplexity MeasureScene(
+    pss::gl::StageHost& host, pss::gl::ShadowMaps& maps, const FrameInput& frame);
+  /// Stage 2 in @p regionCount regions (Sec. 5), empty texels at the reconstruction's
+  /// @p depthOffset; @p pattern: the light's, with frame.Light.HasPattern() only.
+  bool Prefilter(pss::gl::StageHost& host, pss::gl::ShadowMaps& maps,
+    pss::gl::LightPatternTexture& pattern, const FrameInput& frame, int regionCount,
+    double depthOffset);
+
   pss::gl::ArrayTexture FilteredBasis; ///< RGBA x M/2 layers (3 M/2 + 1 patterned)
   pss::gl::StorageBuffer RowLines; ///< with a light pattern: each row's reference ray
   pss::gl::ComputeProgram PrefilterProgram;

@@ -9,6 +9,8 @@
 #include "vtkScatteringGL.h"
 #include "vtkScatteringShaderSource.h"
 #include "vtkScatteringLightPattern.h"
+#include "vtkScatteringShadowMaps.h"
+#include "vtkScatteringStageHost.h"
 
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -28,42 +30,42 @@
 
 #include <cmath>
 
-pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(
-  const FrameInput& frame, const std::vector<float>& rowRays)
+pss::SceneComplexity vtkPrefilteredScatteringPass::LightStages::MeasureScene(
+  pss::gl::StageHost& host, pss::gl::ShadowMaps& maps, const FrameInput& frame)
 {
   pss::SceneComplexity scene;
-  if (this->L().Is(pss::RectificationKind::Linear))
+  if (this->Is(pss::RectificationKind::Linear))
   {
     scene.AngleToLightAxis =
-      static_cast<const pss::LinearRectification&>(*this->L().Rectification).MinAngleToLightAxis();
+      static_cast<const pss::LinearRectification&>(*this->Rectification).MinAngleToLightAxis();
   }
-  else if (this->L().Is(pss::RectificationKind::Reprojection))
+  else if (this->Is(pss::RectificationKind::Reprojection))
   {
-    scene.AngleToLightAxis = static_cast<const pss::ReprojectionRectification&>(*this->L().Rectification)
+    scene.AngleToLightAxis = static_cast<const pss::ReprojectionRectification&>(*this->Rectification)
                                .Bounds()
                                .MinAngleToLightAxis();
   }
 
   // The shadow edges per row, counted on the GPU (pssMeasureEdges.comp.glsl).
-  LightStages& gl = this->L();
-  const int columns = this->L().ShadowMapSize[0], rows = this->L().ShadowMapSize[1];
+  LightStages& gl = *this;
+  const int columns = this->ShadowMapSize[0], rows = this->ShadowMapSize[1];
   std::string error;
   const std::string source = pss::gl::ComputeSource("pssMeasureEdges.comp.glsl");
   if (!gl.MeasureEdgesProgram.Ready(source, error))
   {
-    vtkErrorMacro("could not build the adaptive quality's measuring shader:\n" << error);
+    host.Error("could not build the adaptive quality's measuring shader:\n" + error);
     return scene;
   }
   std::vector<float> edges(size_t(rows), 0.0f);
   gl.RowEdges.Upload(edges);
   pss::gl::ComputeProgram& p = gl.MeasureEdgesProgram;
-  p.Use(this->GetContext());
+  p.Use(host.Context());
   p.SetInt("pssColumns", columns);
   p.SetInt("pssRows", rows);
   p.SetFloat("pssSigmaT", float(frame.SigmaT));
   p.SetFloat("pssEdgeDepthStep", float(pss::ShadowEdgeDepthStep));
-  p.SetInt("pssAngularForms", this->L().Is(pss::RectificationKind::Positional) ? 1 : 0);
-  vtkTextureObject* map = this->GetRectifiedShadowMap();
+  p.SetInt("pssAngularForms", this->Is(pss::RectificationKind::Positional) ? 1 : 0);
+  vtkTextureObject* map = this->Map(maps);
   map->Activate();
   p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
   gl.RowRays.Bind(2);
@@ -72,7 +74,7 @@ pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   map->Deactivate();
   gl.RowEdges.Read(edges);
-  vtkOpenGLCheckErrorMacro("failed after measuring the shadow edges");
+  vtkOpenGLStaticCheckErrorMacro("failed after measuring the shadow edges");
   double sum = 0.0;
   for (float e : edges)
   {
@@ -82,19 +84,21 @@ pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(
   return scene;
 }
 
-bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
+bool vtkPrefilteredScatteringPass::LightStages::Prefilter(pss::gl::StageHost& host, pss::gl::ShadowMaps& maps,
+  pss::gl::LightPatternTexture& pattern, const FrameInput& frame, int regionCount,
+  double depthOffset)
 {
-  vtkOpenGLRenderWindow* window = this->GetContext();
-  LightStages& gl = this->L();
-  const int columns = this->L().ShadowMapSize[0], rows = this->L().ShadowMapSize[1];
-  const int layers = this->L().Coefficients / 2;
+  vtkOpenGLRenderWindow* window = host.Context();
+  LightStages& gl = *this;
+  const int columns = this->ShadowMapSize[0], rows = this->ShadowMapSize[1];
+  const int layers = this->Coefficients / 2;
   // A light pattern: a set of layers per colour channel (one for a grey pattern) and the
   // pattern's own average.
   const bool patterned = frame.Light.HasPattern();
   if (patterned)
   {
     // Each texel's light ray through its reference ray's point (pssPrefilter.comp.glsl).
-    const pss::Rectification& rect = *this->L().Rectification;
+    const pss::Rectification& rect = *this->Rectification;
     std::vector<float> lines(size_t(8) * rows, 0.0f);
     for (int row = 0; row < rows; ++row)
     {
@@ -106,26 +110,26 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
     gl.RowLines.Upload(lines);
   }
   const int channels = patterned ? pss::gl::LightPatternTexture::Channels(*frame.Light.Pattern) : 1;
-  this->L().PatternChannels = patterned ? channels : 0;
+  this->PatternChannels = patterned ? channels : 0;
   std::string error;
   if (!gl.FilteredBasis.Allocate(columns, rows, patterned ? channels * layers + 1 : layers,
-        pss::gl::FilteredBasisInternalFormat(this->L().StoragePrecision), error))
+        pss::gl::FilteredBasisInternalFormat(this->StoragePrecision), error))
   {
-    vtkErrorMacro("cannot allocate the filtered-basis textures: " << error
-                                                                  << "; use a smaller ShadowMapSize or NumberOfCoefficients");
+    host.Error("cannot allocate the filtered-basis textures: " + error +
+      "; use a smaller ShadowMapSize or NumberOfCoefficients");
     return false;
   }
   const std::string source = pss::gl::ComputeSource("pssPrefilter.comp.glsl",
     "#define PSS_LAYERS " + std::to_string(layers) + "\n#define PSS_IMAGE_FORMAT " +
-      pss::gl::FilteredBasisImageFormat(this->L().StoragePrecision) + "\n" +
+      pss::gl::FilteredBasisImageFormat(this->StoragePrecision) + "\n" +
       pss::gl::LightPatternTexture::Define(frame.Light));
   if (!gl.PrefilterProgram.Ready(source, error))
   {
-    vtkErrorMacro("could not build the prefilter compute shader:\n" << error);
+    host.Error("could not build the prefilter compute shader:\n" + error);
     return false;
   }
   int regionStart[4];
-  const int regions = RegionStartUniform(columns, this->Settings.Regions, regionStart);
+  const int regions = RegionStartUniform(columns, regionCount, regionStart);
   pss::gl::ComputeProgram& p = gl.PrefilterProgram;
   p.Use(window);
   p.SetInt("pssColumns", columns);
@@ -133,10 +137,9 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   p.SetInt("pssRegions", regions);
   p.SetInts("pssRegionStart", 4, regionStart);
   p.SetFloat("pssSigmaT", float(frame.SigmaT));
-  p.SetFloat("pssEmptyDepth",
-    float(pss::EmptyTexelDepth(this->L().Coefficients, this->ReconstructionFor(this->L().Is(pss::RectificationKind::Parallel)).DepthOffset)));
-  p.SetInt("pssAngularForms", this->L().Is(pss::RectificationKind::Positional) ? 1 : 0);
-  vtkTextureObject* map = this->GetRectifiedShadowMap();
+  p.SetFloat("pssEmptyDepth", float(pss::EmptyTexelDepth(this->Coefficients, depthOffset)));
+  p.SetInt("pssAngularForms", this->Is(pss::RectificationKind::Positional) ? 1 : 0);
+  vtkTextureObject* map = this->Map(maps);
   map->Activate();
   p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
   gl.FilteredBasis.BindImage(1, GL_WRITE_ONLY);
@@ -144,19 +147,19 @@ bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
   if (patterned)
   {
     gl.RowLines.Bind(3);
-    const int unit = this->GetLightPattern().Activate(window, frame.Light);
+    const int unit = pattern.Activate(window, frame.Light);
     pss::gl::LightPatternTexture::Set(
       p, pss::gl::LightPatternTexture::MakeUniforms(frame.Light, frame.Camera.Eye), unit);
   }
   p.Dispatch1D(rows * regions, 64);
   if (patterned)
   {
-    this->GetLightPattern().Deactivate();
+    pattern.Deactivate();
   }
   map->Deactivate();
   // The composite samples the textures; tests read them back with glGetTexImage.
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
-  vtkOpenGLCheckErrorMacro("failed after the prefilter");
+  vtkOpenGLStaticCheckErrorMacro("failed after the prefilter");
   return true;
 }
 
@@ -193,3 +196,14 @@ bool vtkPrefilteredScatteringPass::ReadFilteredBasis(pss::FilteredBasis& out)
   return true;
 }
 
+pss::SceneComplexity vtkPrefilteredScatteringPass::MeasureScene(const FrameInput& frame)
+{
+  return this->L().MeasureScene(this->GetStageHost(), this->GetShadowMaps(), frame);
+}
+
+bool vtkPrefilteredScatteringPass::Prefilter(const FrameInput& frame)
+{
+  return this->L().Prefilter(this->GetStageHost(), this->GetShadowMaps(), this->GetLightPattern(),
+    frame, this->Settings.Regions,
+    this->ReconstructionFor(this->L().Is(pss::RectificationKind::Parallel)).DepthOffset);
+}

@@ -110,7 +110,7 @@ bool vtkPrefilteredScatteringPass::RefineMapQuality(
     // level renders the map again at its settings (its size, or the rectification, differ);
     // the level is kept between frames, so that happens when the scene changes, not each frame.
     this->BeginStage("adaptive");
-    const pss::SceneComplexity scene = this->MeasureScene(frame, rowRays);
+    const pss::SceneComplexity scene = this->MeasureScene(frame);
     this->EndStage();
     light.ShadowEdges = scene.ShadowEdges;
     const pss::QualityLevel level = pss::ChooseQualityLevel(scene, pss::QualityLevel(light.AdaptiveLevel));

@@ -125,7 +125,7 @@ private:
   /// A preset's (the adaptive mode's level's) stage 1.
   static MapQuality LevelQuality(int preset);
   /// The adaptive mode's signals of the map stage 1 rendered.
-  pss::SceneComplexity MeasureScene(const FrameInput& frame, const std::vector<float>& rowRays);
+  pss::SceneComplexity MeasureScene(const FrameInput& frame);
   /// Stage 2: the filtered-basis textures.
   bool Prefilter(const FrameInput& frame);
   /// The reconstruction for a perspective or a parallel camera (GetReconstruction).

@@ -147,12 +147,6 @@ private:
   void FinishComposite() final;
   bool SupportsPositionalLights() const final { return true; }
 
-  bool RenderPositionalMap(const FrameInput& frame, const MapQuality& quality, std::vector<float>& rowRays);
-  bool Rectify(const FrameInput& frame);
-  bool RectifyPositional(const FrameInput& frame);
-  void AllocateRectifiedShadowMap(int columns, int rows);
-  /// Each row's reference-ray texel distances, as stage 2's buffer (RowRays).
-  std::vector<float> MakeRowForms(const pss::Rectification& rect, int columns, int rows);
   /// The row forms' texture, then stage 2.
   bool FinishRows(const FrameInput& frame, const std::vector<float>& rowRays);
   static void SetSliceUniforms(vtkShaderProgram* program, const pss::EpipolarFrame& frame,

@@ -1,12 +1,14 @@
-// Stage 1 of the methods over the rectified shadow map (Sec. 3.2, 6.1, 6.2): the rectification chosen for the
-// frame, each row's reference ray, and the rectified shadow map, rendered through the linear
-// or parallel matrix or resampled from the light's standard map or cube faces.
+// Stage 1 of the methods over the rectified shadow map (Sec. 3.2, 6.1, 6.2), each light's
+// RectifiedStages: the rectification chosen for the frame, each row's reference ray, and the
+// rectified shadow map, rendered through the linear or parallel matrix or resampled from the
+// light's standard map or cube faces.
 #include "vtkRectifiedScatteringPass.h"
 
 #include "vtkLightDepthMap.h"
 #include "vtkRectifiedStages.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringShadowMaps.h"
+#include "vtkScatteringStageHost.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringShaderSource.h"
 #include "vtkScatteringLightPattern.h"
@@ -32,12 +34,12 @@
 #include <algorithm>
 #include <cmath>
 
-bool vtkRectifiedScatteringPass::RenderRectifiedMap(
+bool vtkRectifiedScatteringPass::RectifiedStages::RenderMap(pss::gl::StageHost& host, pss::gl::ShadowMaps& maps, 
   const FrameInput& frame, const MapQuality& quality, std::vector<float>& rowRays)
 {
   if (frame.Light.IsPositional())
   {
-    return this->RenderPositionalMap(frame, quality, rowRays);
+    return this->RenderPositionalMap(host, maps, frame, quality, rowRays);
   }
   // A light pattern: Auto takes the reprojection. The linear map's first column holds the
   // whole stretch from the eye to its near plane (fitted to the scene), where the pattern
@@ -51,19 +53,19 @@ bool vtkRectifiedScatteringPass::RenderRectifiedMap(
     mode, frame.HasSceneBounds ? frame.SceneBounds : nullptr);
   if (choice.FellBack)
   {
-    this->WarnOnce("the linear rectification cannot be built for this view (the light axis is "
+    host.WarnOnce("the linear rectification cannot be built for this view (the light axis is "
                    "in the view cone): using the reprojection");
   }
   if (!choice.Chosen->IsValid() && frame.Camera.Parallel)
   {
-    this->WarnOnce("the parallel camera looks within 1 degree of the light's axis, where the "
+    host.WarnOnce("the parallel camera looks within 1 degree of the light's axis, where the "
                    "epipolar slices are undefined: rendering without scattering (the ray-marched "
                    "pass renders this view)");
     return false;
   }
   if (!choice.Chosen->IsValid())
   {
-    this->WarnOnce("the rectification is degenerate for this camera and light: rendering "
+    host.WarnOnce("the rectification is degenerate for this camera and light: rendering "
                    "without scattering");
     return false;
   }
@@ -78,34 +80,34 @@ bool vtkRectifiedScatteringPass::RenderRectifiedMap(
   {
     rows = std::min(rect.SliceCount(frame.Width, frame.Height), 1024);
   }
-  columns = this->ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
-  rows = this->ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);
-  this->MapState().ShadowMapSize[0] = columns;
-  this->MapState().ShadowMapSize[1] = rows;
+  columns = host.ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
+  rows = host.ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);
+  this->ShadowMapSize[0] = columns;
+  this->ShadowMapSize[1] = rows;
 
   rowRays = this->MakeRowForms(rect, columns, rows);
-  this->MapState().Rectification = std::move(choice.Chosen);
+  this->Rectification = std::move(choice.Chosen);
 
-  if (const glm::dmat4* matrix = this->MapState().Rectification->RenderMatrix())
+  if (const glm::dmat4* matrix = this->Rectification->RenderMatrix())
   {
     // Stage 1 (Sec. 6.1): the shadow map is born rectified (the linear matrix, or the parallel
     // camera's affine one); no resampling stage.
-    this->BeginStage("shadow map");
-    this->GetShadowMaps().Directional()->Render(frame.Renderer, *matrix, columns, rows);
-    this->EndStage();
+    host.BeginStage("shadow map");
+    maps.Directional()->Render(frame.Renderer, *matrix, columns, rows);
+    host.EndStage();
   }
   else
   {
     // Stage 1: the light's standard shadow map, as fine as the rectified map needs it.
     const int lightMapSize =
       std::min(pss::StandardShadowMapSize(std::max(columns, rows), false), frame.MaxTextureSize);
-    this->BeginStage("shadow map");
-    this->GetShadowMaps().Directional()->Render(frame.Renderer, frame.Shadow.WorldToClip,
+    host.BeginStage("shadow map");
+    maps.Directional()->Render(frame.Renderer, frame.Shadow.WorldToClip,
       lightMapSize, lightMapSize, frame.Shadow.HasBlockers);
-    this->EndStage();
-    this->BeginStage("rectification");
-    const bool rectified = this->Rectify(frame);
-    this->EndStage();
+    host.EndStage();
+    host.BeginStage("rectification");
+    const bool rectified = this->Rectify(host, maps, frame);
+    host.EndStage();
     if (!rectified)
     {
       return false;
@@ -114,7 +116,7 @@ bool vtkRectifiedScatteringPass::RenderRectifiedMap(
   return true;
 }
 
-bool vtkRectifiedScatteringPass::RenderPositionalMap(
+bool vtkRectifiedScatteringPass::RectifiedStages::RenderPositionalMap(pss::gl::StageHost& host, pss::gl::ShadowMaps& maps, 
   const FrameInput& frame, const MapQuality& quality, std::vector<float>& rowRays)
 {
   // Sec. 6.2: the rectification around the light's position (PositionalRectification), the
@@ -122,7 +124,7 @@ bool vtkRectifiedScatteringPass::RenderPositionalMap(
   auto rect = std::make_unique<pss::PositionalRectification>(frame.Camera, frame.Light.Position);
   if (!rect->IsValid())
   {
-    this->WarnOnce("the rectification around the light is degenerate (the light at the eye?): "
+    host.WarnOnce("the rectification around the light is degenerate (the light at the eye?): "
                    "rendering without scattering");
     return false;
   }
@@ -130,20 +132,20 @@ bool vtkRectifiedScatteringPass::RenderPositionalMap(
   columns = columns > 0 ? columns
                       : pss::DefaultRectifiedColumns(frame.Width, frame.Height, quality.Coefficients);
   rows = rows > 0 ? rows : std::min(rect->SliceCount(frame.Width, frame.Height), 1024);
-  columns = this->ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
-  rows = this->ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);
-  this->MapState().ShadowMapSize[0] = columns;
-  this->MapState().ShadowMapSize[1] = rows;
+  columns = host.ClampTextureSize("the rectified shadow map's columns", std::max(columns, 4), frame);
+  rows = host.ClampTextureSize("the rectified shadow map's rows", std::max(rows, 2), frame);
+  this->ShadowMapSize[0] = columns;
+  this->ShadowMapSize[1] = rows;
   rowRays = this->MakeRowForms(*rect, columns, rows);
-  this->MapState().Rectification = std::move(rect);
+  this->Rectification = std::move(rect);
 
-  this->BeginStage("shadow map");
-  this->GetShadowMaps().RenderFaces(frame, this->ClampTextureSize("a shadow face's size",
+  host.BeginStage("shadow map");
+  maps.RenderFaces(frame, host.ClampTextureSize("a shadow face's size",
     pss::StandardShadowMapSize(std::max(columns, rows), true), frame));
-  this->EndStage();
-  this->BeginStage("rectification");
-  const bool rectified = this->RectifyPositional(frame);
-  this->EndStage();
+  host.EndStage();
+  host.BeginStage("rectification");
+  const bool rectified = this->RectifyPositional(host, maps, frame);
+  host.EndStage();
   if (!rectified)
   {
     return false;
@@ -151,13 +153,13 @@ bool vtkRectifiedScatteringPass::RenderPositionalMap(
   return true;
 }
 
-std::vector<float> vtkRectifiedScatteringPass::MakeRowForms(
+std::vector<float> vtkRectifiedScatteringPass::RectifiedStages::MakeRowForms(
   const pss::Rectification& rect, int columns, int rows)
 {
   // Sec. 4.1: one reference ray per slice, the bisectrix of its limit rays; its texel
   // distances (uniform steps Delta_opt, the linear map's harmonic ones, the law of sines
   // around a positional light) weight the row.
-  this->MapState().RowForms.resize(size_t(4) * rows);
+  this->RowForms.resize(size_t(4) * rows);
   std::vector<float> rowRays(size_t(4) * rows);
   for (int row = 0; row < rows; ++row)
   {
@@ -165,33 +167,32 @@ std::vector<float> vtkRectifiedScatteringPass::MakeRowForms(
     for (int k = 0; k < 4; ++k)
     {
       const double value = std::isfinite(form[k]) ? std::clamp(form[k], -1e30, 1e30) : 1e30;
-      this->MapState().RowForms[4 * row + k] = value;
+      this->RowForms[4 * row + k] = value;
       rowRays[4 * row + k] = float(value);
     }
   }
-  this->MapState().RowRays.Upload(rowRays); // read by the measurement and the prefilter
+  this->RowRays.Upload(rowRays); // read by the measurement and the prefilter
   return rowRays;
 }
 
-bool vtkRectifiedScatteringPass::Rectify(const FrameInput& frame)
+bool vtkRectifiedScatteringPass::RectifiedStages::Rectify(pss::gl::StageHost& host, pss::gl::ShadowMaps& maps, const FrameInput& frame)
 {
-  vtkOpenGLRenderWindow* window = this->GetContext();
-  const int columns = this->MapState().ShadowMapSize[0], rows = this->MapState().ShadowMapSize[1];
-  RectifiedStages& gl = this->MapState();
-  this->AllocateRectifiedShadowMap(columns, rows);
+  vtkOpenGLRenderWindow* window = host.Context();
+  const int columns = this->ShadowMapSize[0], rows = this->ShadowMapSize[1];
+  RectifiedStages& gl = *this;
+  this->AllocateRectifiedShadowMap(host.Context(), columns, rows);
 
   std::string log;
   const std::string source = pss::gl::ComputeSource("pssRectifyReprojection.comp.glsl");
   if (!gl.RectifyProgram.Ready(source, log))
   {
-    vtkErrorMacro("could not build the rectification compute shader:\n" << log);
+    host.Error("could not build the rectification compute shader:\n" + log);
     return false;
   }
-  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->MapState().Rectification);
+  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->Rectification);
   const pss::ReprojectionBounds& b = rect.Bounds();
   pss::gl::ComputeProgram& p = gl.RectifyProgram;
   p.Use(window);
-  pss::gl::ShadowMaps& maps = this->GetShadowMaps();
   p.SetInt("pssLightDepth", maps.BindDirectional());
   const glm::mat4 lightEyeToClip(frame.LightEyeToClip);
   p.SetMat4("pssLightEyeToClip", glm::value_ptr(lightEyeToClip));
@@ -218,20 +219,20 @@ bool vtkRectifiedScatteringPass::Rectify(const FrameInput& frame)
   return true;
 }
 
-bool vtkRectifiedScatteringPass::RectifyPositional(const FrameInput& frame)
+bool vtkRectifiedScatteringPass::RectifiedStages::RectifyPositional(pss::gl::StageHost& host, pss::gl::ShadowMaps& maps, const FrameInput& frame)
 {
-  vtkOpenGLRenderWindow* window = this->GetContext();
-  const int columns = this->MapState().ShadowMapSize[0], rows = this->MapState().ShadowMapSize[1];
-  RectifiedStages& gl = this->MapState();
-  this->AllocateRectifiedShadowMap(columns, rows);
+  vtkOpenGLRenderWindow* window = host.Context();
+  const int columns = this->ShadowMapSize[0], rows = this->ShadowMapSize[1];
+  RectifiedStages& gl = *this;
+  this->AllocateRectifiedShadowMap(host.Context(), columns, rows);
   std::string log;
   const std::string source = pss::gl::ComputeSource("pssRectifyPositional.comp.glsl");
   if (!gl.RectifyPositionalProgram.Ready(source, log))
   {
-    vtkErrorMacro("could not build the positional rectification compute shader:\n" << log);
+    host.Error("could not build the positional rectification compute shader:\n" + log);
     return false;
   }
-  const auto& rect = static_cast<const pss::PositionalRectification&>(*this->MapState().Rectification);
+  const auto& rect = static_cast<const pss::PositionalRectification&>(*this->Rectification);
   const pss::ReprojectionBounds& b = rect.Bounds();
   const pss::gl::PositionalLightUniforms u = pss::gl::MakePositionalLightUniforms(frame);
   pss::gl::ComputeProgram& p = gl.RectifyPositionalProgram;
@@ -250,7 +251,6 @@ bool vtkRectifiedScatteringPass::RectifyPositional(const FrameInput& frame)
   p.SetInt("pssRows", rows);
   p.SetInts("pssFaceSlot", 6, u.FaceSlot);
   p.SetMat4s("pssFaceEyeToClip", 6, u.FaceEyeToClip);
-  pss::gl::ShadowMaps& maps = this->GetShadowMaps();
   const std::vector<int> faceUnits = maps.BindFaces();
   for (size_t i = 0; i < faceUnits.size(); ++i)
   {
@@ -264,13 +264,13 @@ bool vtkRectifiedScatteringPass::RectifyPositional(const FrameInput& frame)
   return true;
 }
 
-void vtkRectifiedScatteringPass::AllocateRectifiedShadowMap(int columns, int rows)
+void vtkRectifiedScatteringPass::RectifiedStages::AllocateRectifiedShadowMap(vtkOpenGLRenderWindow* context, int columns, int rows)
 {
-  RectifiedStages& gl = this->MapState();
+  RectifiedStages& gl = *this;
   if (!gl.RectifiedShadowMap)
   {
     gl.RectifiedShadowMap = vtkSmartPointer<vtkTextureObject>::New();
-    gl.RectifiedShadowMap->SetContext(this->GetContext());
+    gl.RectifiedShadowMap->SetContext(context);
     gl.RectifiedShadowMap->SetFormat(GL_RED);
     gl.RectifiedShadowMap->SetInternalFormat(GL_R32F);
     gl.RectifiedShadowMap->SetDataType(GL_FLOAT);
@@ -279,10 +279,21 @@ void vtkRectifiedScatteringPass::AllocateRectifiedShadowMap(int columns, int row
   gl.RectifiedShadowMap->Resize(columns, rows);
 }
 
+vtkTextureObject* vtkRectifiedScatteringPass::RectifiedStages::Map(pss::gl::ShadowMaps& maps)
+{
+  return this->RenderedDirectly() ? maps.Directional()->GetDepthTexture()
+                                  : this->RectifiedShadowMap.GetPointer();
+}
+
+bool vtkRectifiedScatteringPass::RenderRectifiedMap(
+  const FrameInput& frame, const MapQuality& quality, std::vector<float>& rowRays)
+{
+  return this->MapState().RenderMap(this->GetStageHost(), this->GetShadowMaps(), frame, quality, rowRays);
+}
+
 vtkTextureObject* vtkRectifiedScatteringPass::GetRectifiedShadowMap()
 {
-  return this->MapState().RenderedDirectly() ? this->GetShadowMaps().Directional()->GetDepthTexture()
-                               : this->MapState().RectifiedShadowMap.GetPointer();
+  return this->MapState().Map(this->GetShadowMaps());
 }
 
 bool vtkRectifiedScatteringPass::ReadRectifiedShadowMap(pss::RectifiedShadowMap& out)

@@ -14,9 +14,31 @@
 #include <memory>
 #include <vector>
 
-/// One light's stage 1: its GL objects, the rectification it used, the cache key of stages 1-2.
+namespace pss
+{
+namespace gl
+{
+class ShadowMaps;
+class StageHost;
+}
+}
+class vtkOpenGLRenderWindow;
+
+/**
+ * One light's stage 1 (vtkRectifiedShadowMap.cxx): the rectification chosen for the frame,
+ * each row's reference ray, and the rectified shadow map, rendered through the linear or
+ * parallel matrix or resampled from the light's standard map or cube faces; its GL objects
+ * and the cache key of stages 1-2.
+ */
 struct vtkRectifiedScatteringPass::RectifiedStages : vtkScatteringPass::MethodState
 {
+  /// Stage 1 at @p quality into this light's maps; @p rowRays: each row's reference form, also
+  /// uploaded as RowRays. False (after a warning or error) to render without scattering.
+  bool RenderMap(pss::gl::StageHost& host, pss::gl::ShadowMaps& maps, const FrameInput& frame,
+    const MapQuality& quality, std::vector<float>& rowRays);
+  /// The rectified shadow map stage 2 reads (R32F, or the depth map rendered rectified).
+  vtkTextureObject* Map(pss::gl::ShadowMaps& maps);
+
   vtkSmartPointer<vtkTextureObject> RectifiedShadowMap; ///< R32F, columns x rows (resampled)
   pss::gl::StorageBuffer RowRays; ///< each row's reference form, for stage 2
   vtkSmartPointer<vtkTextureObject> RowFormsTexture; ///< the same, rows x 1 RGBA32F, for the composite
@@ -46,6 +68,16 @@ struct vtkRectifiedScatteringPass::RectifiedStages : vtkScatteringPass::MethodSt
   }
   void Release(bool contextCurrent) override;
   long long Bytes() const override;
+
+private:
+  bool RenderPositionalMap(pss::gl::StageHost& host, pss::gl::ShadowMaps& maps,
+    const FrameInput& frame, const MapQuality& quality, std::vector<float>& rowRays);
+  bool Rectify(pss::gl::StageHost& host, pss::gl::ShadowMaps& maps, const FrameInput& frame);
+  bool RectifyPositional(
+    pss::gl::StageHost& host, pss::gl::ShadowMaps& maps, const FrameInput& frame);
+  void AllocateRectifiedShadowMap(vtkOpenGLRenderWindow* context, int columns, int rows);
+  /// Each row's reference-ray texel distances (RowForms), as stage 2's buffer (RowRays).
+  std::vector<float> MakeRowForms(const pss::Rectification& rect, int columns, int rows);
 };
 
 #endif
