@@ -72,15 +72,10 @@ struct FrameRequest
   int Width = 0;
   int Height = 0;
   int MaxTextureSize = 16384;
-  /// The medium (vtkScatteringPass's parameters of the same names).
-  bool AbsoluteExtinction = false;
-  double OpticalDepth = 1.0;
-  double Extinction = 0.05;
-  double Albedo = 1.0;
-  double Anisotropy = 0.0;
-  double MaxDistance = 0.0;
-  double ScatteringScale = 2.0;
-  bool ScatteringOnly = false;
+  /// The medium: vtkScatteringPass's parameters of the same names, which hold the defaults
+  /// (the pass sets every one).
+  bool AbsoluteExtinction, ScatteringOnly;
+  double OpticalDepth, Extinction, Albedo, Anisotropy, MaxDistance, ScatteringScale;
   /// The light's pattern (none: nullptr), the width of a directional one, and the light's
   /// texture to hold it.
   vtkImageData* PatternImage = nullptr;
