@@ -9,11 +9,8 @@
 #include "vtkScatteringLightPattern.h"
 #include "vtkScatteringRayMarch.h"
 #include "vtkScatteringShadowMaps.h"
-#include "vtkSmartPointer.h"
 
 #include <memory>
-#include <string>
-#include <vector>
 
 /**
  * One light's maps and programs: the pass loops over its lights, each with its own state, so

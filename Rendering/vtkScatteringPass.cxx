@@ -235,8 +235,8 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   const std::vector<vtkLight*> lights = vtkScatteringGeometry::FindScatteringLights(renderer);
   this->CurrentLight = 0;
   FrameInput frame;
-  const bool scatter =
-    this->MakeFrame(s, lights.empty() ? nullptr : lights[0], width, height, gl.MaxTextureSize, frame) &&
+  vtkLight* first = lights.empty() ? nullptr : lights[0];
+  const bool scatter = this->MakeFrame(s, first, width, height, gl.MaxTextureSize, frame) &&
     (!frame.InScattering || this->PrepareScattering(s, frame));
   state->vtkglViewport(x, y, width, height);
   state->vtkglScissor(x, y, width, height);

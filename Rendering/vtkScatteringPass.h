@@ -36,10 +36,10 @@ namespace gl
 {
 class DelegateTarget;
 struct FrameInput;
+class LightPatternTexture;
 class RayMarch;
 class ShadowMaps;
 class StageHost;
-class LightPatternTexture;
 class StageTimer;
 class Upsampling;
 }
@@ -48,13 +48,10 @@ class Upsampling;
 class vtkImageData;
 class vtkInformationObjectBaseKey;
 class vtkLight;
-class vtkLightDepthMap;
 class vtkMultiProcessController;
 class vtkScatteringVolumeShadow;
-class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
-class vtkTextureObject;
 
 class PSSRENDERINGSCATTERING_EXPORT vtkScatteringPass : public vtkImageProcessingPass
 {
