@@ -5,6 +5,7 @@ set(classes
   vtkPrefilterSettings
   vtkPrefilteredScatteringPass
   vtkRayMarchedScatteringPass
+  vtkRectifiedMapSettings
   vtkRectifiedScatteringPass
   vtkScatteringCapturePass
   vtkScatteringColorRangePass

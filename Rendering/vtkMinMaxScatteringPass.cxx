@@ -6,6 +6,7 @@
 #include "vtkScatteringShaderSource.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkRectifiedMapSettings.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkShaderProgram.h"
@@ -31,6 +32,31 @@ vtkMinMaxScatteringPass::MinMaxStages& vtkMinMaxScatteringPass::Tree()
 vtkMinMaxScatteringPass::vtkMinMaxScatteringPass() = default;
 
 vtkMinMaxScatteringPass::~vtkMinMaxScatteringPass() = default;
+
+void vtkMinMaxScatteringPass::SetSettings(const pss::RectifiedMapSettings& settings)
+{
+  this->SetCheckedSettings(settings, this->Settings);
+}
+
+void vtkMinMaxScatteringPass::SetSettings(vtkRectifiedMapSettings* settings)
+{
+  if (!settings)
+  {
+    vtkErrorMacro("SetSettings: no settings given");
+    return;
+  }
+  this->SetSettings(settings->Get());
+}
+
+void vtkMinMaxScatteringPass::GetSettings(vtkRectifiedMapSettings* settings)
+{
+  if (!settings)
+  {
+    vtkErrorMacro("GetSettings: no settings given");
+    return;
+  }
+  settings->Set(this->Settings);
+}
 
 std::string vtkMinMaxScatteringPass::RayMarchedBecause(const FrameInput& frame) const
 {

@@ -32,6 +32,8 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkRectifiedMapSettings;
+
 #ifndef __VTK_WRAP__
 namespace pss
 {
@@ -48,6 +50,24 @@ public:
 
   ///@{
   /**
+   * The tuning knobs of the rectified map (vtkRectifiedMapSettings, or the map's part of a
+   * vtkPrefilterSettings), copied in and out, each value checked as the settings' setters
+   * check it. The map's size is the method's quality.
+   */
+  void SetSettings(vtkRectifiedMapSettings* settings);
+  void GetSettings(vtkRectifiedMapSettings* settings);
+  ///@}
+
+#ifndef __VTK_WRAP__
+  ///@{
+  /// The same as the core's struct.
+  void SetSettings(const pss::RectifiedMapSettings& settings);
+  const pss::RectifiedMapSettings& GetSettings() const { return this->Settings; }
+  ///@}
+#endif
+
+  ///@{
+  /**
    * Diagnostic: with ScatteringOnly, the image holds each pixel's hierarchy steps (loop
    * iterations of the march, the same in every channel) instead of its light; the
    * benchmark's figure of a scene's complexity. Default off.
@@ -61,6 +81,7 @@ protected:
   vtkMinMaxScatteringPass();
   ~vtkMinMaxScatteringPass() override;
 
+  const pss::RectifiedMapSettings& GetMapSettings() const override { return this->Settings; }
   bool ProcessRows(const FrameInput& frame) override;
   const char* RowStageName() const override { return "min-max mipmap"; }
   std::string RayMarchedBecause(const FrameInput& frame) const override;
@@ -71,6 +92,8 @@ protected:
   std::unique_ptr<MethodState> NewMethodState() const override;
 
   bool HierarchyStepsImage = false;
+  /// The rectified map's knobs, their defaults written once (PrefilterSettings.h).
+  pss::RectifiedMapSettings Settings;
 
 private:
   vtkMinMaxScatteringPass(const vtkMinMaxScatteringPass&) = delete;

@@ -1,12 +1,11 @@
 /**
  * @class   vtkPrefilterSettings
- * @brief   The tuning knobs of the methods over a rectified shadow map, for their Custom
- *          quality: the map, the Fourier basis and the reconstruction.
+ * @brief   The tuning knobs of the prefiltered method, for its Custom quality: the rectified
+ *          map's (vtkRectifiedMapSettings), the Fourier basis's and the reconstruction's.
  *
- * The passes' SetSettings copies them in (vtkPrefilteredScatteringPass reads all of them,
- * vtkMinMaxScatteringPass the rectified map's). Each setter checks its value as the passes
- * do (pss::CheckSettings): a value no pass runs is refused with an error, a number outside
- * its range clamped with a warning. docs/usage.md has what each one trades.
+ * vtkPrefilteredScatteringPass::SetSettings copies them in. Each setter checks its value as
+ * the pass does (pss::CheckSettings): a value no pass runs is refused with an error, a number
+ * outside its range clamped with a warning. docs/usage.md has what each one trades.
  *
  * @sa vtkPrefilteredScatteringPass::SetQuality
  */
@@ -14,57 +13,24 @@
 #define vtkPrefilterSettings_h
 
 #include "pssRenderingScatteringModule.h" // for export macro
-#include "vtkObject.h"
+#include "vtkRectifiedMapSettings.h"
 
 #include <memory> // for std::unique_ptr
 
 #ifndef __VTK_WRAP__
 namespace pss
 {
+struct FilteredBasisSettings;
 struct PrefilterSettings;
 }
 #endif
 
-class PSSRENDERINGSCATTERING_EXPORT vtkPrefilterSettings : public vtkObject
+class PSSRENDERINGSCATTERING_EXPORT vtkPrefilterSettings : public vtkRectifiedMapSettings
 {
 public:
   static vtkPrefilterSettings* New();
-  vtkTypeMacro(vtkPrefilterSettings, vtkObject);
+  vtkTypeMacro(vtkPrefilterSettings, vtkRectifiedMapSettings);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /// Rectified shadow map size: columns along the view rays, rows (epipolar slices); 0
-  /// derives it from the screen. Default (0, 0), range [0, 8192] each.
-  void SetShadowMapSize(int columns, int rows);
-  int* GetShadowMapSize() VTK_SIZEHINT(2);
-  ///@}
-
-  enum RectificationModes
-  {
-    RECTIFICATION_AUTO = 0,
-    RECTIFICATION_LINEAR = 1,
-    RECTIFICATION_REPROJECTION = 2
-  };
-  ///@{
-  /// Auto renders the map through the linear rectification's matrix while the view rays stay
-  /// clear of the light's axis and resamples a standard map (reprojection) otherwise; Linear
-  /// and Reprojection force one. Default Auto.
-  void SetRectification(int mode);
-  int GetRectification();
-  void SetRectificationToAuto() { this->SetRectification(RECTIFICATION_AUTO); }
-  void SetRectificationToLinear() { this->SetRectification(RECTIFICATION_LINEAR); }
-  void SetRectificationToReprojection() { this->SetRectification(RECTIFICATION_REPROJECTION); }
-  ///@}
-
-  ///@{
-  /// Radius in degrees of the disc around the epipole where the composite ray-marches the
-  /// standard shadow map instead, and its steps per ray. 0: off. Default 4 (range [0, 20])
-  /// and 64 steps (range [8, 1024]).
-  void SetEpipoleDiscRadius(double degrees);
-  double GetEpipoleDiscRadius();
-  void SetEpipoleDiscSteps(int steps);
-  int GetEpipoleDiscSteps();
-  ///@}
 
   ///@{
   /// M, the Fourier frequencies: 8, 16, 32 or 64. More is sharper shadows at more memory and
@@ -118,23 +84,16 @@ public:
   ///@}
 
   /// Resets every knob to its default.
-  void Reset();
+  void Reset() override;
 
 #ifndef __VTK_WRAP__
   ///@{
   /// The knobs as the core's struct; Set checks them as the setters do.
-  const pss::PrefilterSettings& Get() const { return *this->Settings; }
+  pss::PrefilterSettings Get() const;
   void Set(const pss::PrefilterSettings& settings);
   ///@}
-  ///@{
-  /// Prints the rectified map's part of @p settings, and the Fourier basis's and the
-  /// reconstruction's, as PrintSelf does (the passes print the parts they read).
-  static void PrintMap(ostream& os, vtkIndent indent, const pss::PrefilterSettings& settings);
-  static void PrintBasis(ostream& os, vtkIndent indent, const pss::PrefilterSettings& settings);
-  ///@}
-  /// pss::CheckSettings, its problems reported as @p reporter's errors and warnings.
-  static pss::PrefilterSettings Checked(vtkObject* reporter,
-    const pss::PrefilterSettings& requested, const pss::PrefilterSettings& current);
+  /// Prints the filtered basis's part of @p settings as PrintSelf does.
+  static void PrintBasis(ostream& os, vtkIndent indent, const pss::FilteredBasisSettings& settings);
 #endif
 
 protected:
@@ -145,7 +104,8 @@ private:
   vtkPrefilterSettings(const vtkPrefilterSettings&) = delete;
   void operator=(const vtkPrefilterSettings&) = delete;
 
-  std::unique_ptr<pss::PrefilterSettings> Settings;
+  std::unique_ptr<pss::FilteredBasisSettings> Basis;
+  void SetBasis(const pss::FilteredBasisSettings& basis);
 };
 
 #endif

@@ -26,8 +26,28 @@ vtkPrefilteredScatteringPass::~vtkPrefilteredScatteringPass() = default;
 
 void vtkPrefilteredScatteringPass::SetSettings(const pss::PrefilterSettings& settings)
 {
-  this->Superclass::SetSettings(settings);
+  this->SetCheckedSettings(settings, this->Settings);
   this->SetQualityToCustom();
+}
+
+void vtkPrefilteredScatteringPass::SetSettings(vtkPrefilterSettings* settings)
+{
+  if (!settings)
+  {
+    vtkErrorMacro("SetSettings: no settings given");
+    return;
+  }
+  this->SetSettings(settings->Get());
+}
+
+void vtkPrefilteredScatteringPass::GetSettings(vtkPrefilterSettings* settings)
+{
+  if (!settings)
+  {
+    vtkErrorMacro("GetSettings: no settings given");
+    return;
+  }
+  settings->Set(this->Settings);
 }
 
 pss::Reconstruction vtkPrefilteredScatteringPass::GetReconstruction() const
@@ -65,7 +85,8 @@ void vtkPrefilteredScatteringPass::SetQuality(int quality)
   {
     // A preset's settings are its adaptive level's (AdaptiveQuality.h), each with the default
     // reconstruction (docs/accuracy.md); the epipole disc stays as set.
-    this->Superclass::SetSettings(pss::PresetSettings(pss::QualityLevel(this->Quality), this->Settings));
+    this->SetCheckedSettings(
+      pss::PresetSettings(pss::QualityLevel(this->Quality), this->Settings), this->Settings);
   }
 }
 

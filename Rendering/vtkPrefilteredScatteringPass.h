@@ -35,6 +35,8 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkPrefilterSettings;
+
 #ifndef __VTK_WRAP__
 namespace pss
 {
@@ -85,16 +87,29 @@ public:
   /// (pss::RowShadowEdges, transmittance-weighted), measured on the map it rendered first.
   double GetLastFrameShadowEdges() const;
 
+  ///@{
+  /**
+   * The tuning knobs (vtkPrefilterSettings: the rectified map, the Fourier basis and the
+   * reconstruction), copied in and out, each value checked as the settings' setters check
+   * it. SetSettings selects the Custom quality.
+   */
+  void SetSettings(vtkPrefilterSettings* settings);
+  void GetSettings(vtkPrefilterSettings* settings);
+  ///@}
+
 #ifndef __VTK_WRAP__
-  using vtkRectifiedScatteringPass::SetSettings;
-  /// Every knob of pss::PrefilterSettings, and the quality to Custom.
-  void SetSettings(const pss::PrefilterSettings& settings) override;
+  ///@{
+  /// The same as the core's struct.
+  void SetSettings(const pss::PrefilterSettings& settings);
+  const pss::PrefilterSettings& GetSettings() const { return this->Settings; }
+  ///@}
 #endif
 
 protected:
   vtkPrefilteredScatteringPass();
   ~vtkPrefilteredScatteringPass() override;
 
+  const pss::RectifiedMapSettings& GetMapSettings() const override { return this->Settings; }
   MapQuality GetMapQuality() override;
   bool RefineMapQuality(const FrameInput& frame, MapQuality& quality, std::vector<float>& rowRays) override;
   bool ProcessRows(const FrameInput& frame) override { return this->Prefilter(frame); }
@@ -113,6 +128,8 @@ protected:
   const LightStages* FirstLight() const;
 
   int Quality = QUALITY_ADAPTIVE;
+  /// The tuning knobs, their defaults written once (PrefilterSettings.h).
+  pss::PrefilterSettings Settings;
 
 private:
   vtkPrefilteredScatteringPass(const vtkPrefilteredScatteringPass&) = delete;

@@ -31,7 +31,7 @@ std::string vtkRectifiedScatteringPass::GetRectifiedRayDefines()
   {
     const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->MapState().Rectification);
     this->MapState().EpipoleDisc = pss::EpipoleDiscOnScreen(
-      rect.Bounds().MinAngleToLightAxis(), glm::radians(this->Settings.EpipoleDiscRadius));
+      rect.Bounds().MinAngleToLightAxis(), glm::radians(this->GetMapSettings().EpipoleDiscRadius));
   }
   return this->MapState().EpipoleDisc ? "#define PSS_EPIPOLE_DISC\n" : "";
 }
@@ -80,10 +80,10 @@ void vtkRectifiedScatteringPass::SetRectifiedRayUniforms(vtkShaderProgram* progr
     program->SetUniformi("pssLightDepth", this->GetShadowMaps().BindDirectional());
     const glm::mat4 lightEyeToClip(frame.LightEyeToClip);
     program->SetUniformMatrix4x4("pssLightEyeToClip", const_cast<float*>(glm::value_ptr(lightEyeToClip)));
-    const double radius = glm::radians(this->Settings.EpipoleDiscRadius);
+    const double radius = glm::radians(this->GetMapSettings().EpipoleDiscRadius);
     program->SetUniformf("pssEpipoleRadius", float(radius));
     program->SetUniformf("pssEpipoleInner", float(pss::EpipoleDiscInnerFraction * radius));
-    program->SetUniformi("pssEpipoleSteps", this->Settings.EpipoleDiscSteps);
+    program->SetUniformi("pssEpipoleSteps", this->GetMapSettings().EpipoleDiscSteps);
   }
 }
 

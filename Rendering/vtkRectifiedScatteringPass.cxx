@@ -7,41 +7,29 @@
 #include "vtkScatteringGL.h"
 
 #include "vtkObjectFactory.h"
-#include "vtkPrefilterSettings.h"
+#include "vtkRectifiedMapSettings.h"
 
 vtkRectifiedScatteringPass::vtkRectifiedScatteringPass() = default;
 
 vtkRectifiedScatteringPass::~vtkRectifiedScatteringPass() = default;
 
-void vtkRectifiedScatteringPass::SetSettings(const pss::PrefilterSettings& settings)
+template <typename Settings>
+void vtkRectifiedScatteringPass::SetCheckedSettings(const Settings& requested, Settings& settings)
 {
-  const pss::PrefilterSettings checked = vtkPrefilterSettings::Checked(this, settings, this->Settings);
-  if (checked != this->Settings)
+  std::vector<pss::SettingsProblem> problems;
+  const Settings checked = pss::CheckSettings(requested, settings, problems);
+  vtkRectifiedMapSettings::Report(this, problems);
+  if (checked != settings)
   {
-    this->Settings = checked;
+    settings = checked;
     this->Modified();
   }
 }
-
-void vtkRectifiedScatteringPass::SetSettings(vtkPrefilterSettings* settings)
-{
-  if (!settings)
-  {
-    vtkErrorMacro("SetSettings: no settings given");
-    return;
-  }
-  this->SetSettings(settings->Get());
-}
-
-void vtkRectifiedScatteringPass::GetSettings(vtkPrefilterSettings* settings)
-{
-  if (!settings)
-  {
-    vtkErrorMacro("GetSettings: no settings given");
-    return;
-  }
-  settings->Set(this->Settings);
-}
+// The two methods' settings.
+template void vtkRectifiedScatteringPass::SetCheckedSettings(
+  const pss::RectifiedMapSettings&, pss::RectifiedMapSettings&);
+template void vtkRectifiedScatteringPass::SetCheckedSettings(
+  const pss::PrefilterSettings&, pss::PrefilterSettings&);
 
 std::string vtkRectifiedScatteringPass::RayMarchedBecause(const FrameInput& frame) const
 {
@@ -70,7 +58,8 @@ const vtkRectifiedScatteringPass::RectifiedStages* vtkRectifiedScatteringPass::F
 
 vtkRectifiedScatteringPass::MapQuality vtkRectifiedScatteringPass::GetMapQuality()
 {
-  return { 16, this->Settings.ShadowMapSize[0], this->Settings.ShadowMapSize[1], int(this->Settings.Rectification) };
+  const pss::RectifiedMapSettings& s = this->GetMapSettings();
+  return { 16, s.ShadowMapSize[0], s.ShadowMapSize[1], int(s.Rectification) };
 }
 
 bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
@@ -246,7 +235,7 @@ void vtkRectifiedScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Settings (the rectified map):\n";
-  vtkPrefilterSettings::PrintMap(os, indent.GetNextIndent(), this->Settings);
+  vtkRectifiedMapSettings::PrintMap(os, indent.GetNextIndent(), this->GetMapSettings());
   os << indent << "LastFrameRectification: "
      << (this->GetLastFrameParallel() ? "parallel camera"
           : this->GetLastFrameLinear() ? "linear"

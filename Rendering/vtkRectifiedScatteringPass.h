@@ -28,8 +28,6 @@
 #include <memory> // for std::unique_ptr
 #include <vector> // for the row forms
 
-class vtkPrefilterSettings;
-
 #ifndef __VTK_WRAP__
 namespace pss
 {
@@ -45,16 +43,6 @@ class PSSRENDERINGSCATTERING_EXPORT vtkRectifiedScatteringPass : public vtkScatt
 public:
   vtkTypeMacro(vtkRectifiedScatteringPass, vtkScatteringPass);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * The tuning knobs (vtkPrefilterSettings: the rectified map, the Fourier basis and the
-   * reconstruction), copied in and out, each value checked as the settings' setters check
-   * it. This class reads the rectified map's part; vtkPrefilteredScatteringPass all of them.
-   */
-  void SetSettings(vtkPrefilterSettings* settings);
-  void GetSettings(vtkPrefilterSettings* settings);
-  ///@}
 
   // The last frame's results below are its first light's.
   /// True if the last frame used the linear rectification.
@@ -72,14 +60,6 @@ public:
   /// Times stages 1 and 2 ran (they are skipped when nothing changed).
   int GetPrefilterCount() const;
 
-#ifndef __VTK_WRAP__
-  ///@{
-  /// The same as the core's struct (pss::PrefilterSettings).
-  virtual void SetSettings(const pss::PrefilterSettings& settings);
-  const pss::PrefilterSettings& GetSettings() const { return this->Settings; }
-  ///@}
-#endif
-
 protected:
   vtkRectifiedScatteringPass();
   ~vtkRectifiedScatteringPass() override;
@@ -90,6 +70,15 @@ protected:
   RectifiedStages& MapState();
   const RectifiedStages* FirstMapState() const;
 
+  /// The rectified map's knobs, which the method's settings hold (the only ones of min-max).
+  virtual const pss::RectifiedMapSettings& GetMapSettings() const = 0;
+#ifndef __VTK_WRAP__
+  /// @p requested, checked as the settings objects check it, into @p settings (Modified
+  /// when they change; errors and warnings as the settings' setters give them).
+  template <typename Settings>
+  void SetCheckedSettings(const Settings& requested, Settings& settings);
+#endif
+
   /// What stage 1 is rendered at: M (the columns double from M 32 on), the map's size
   /// (0: from the screen) and the rectification mode.
   struct MapQuality
@@ -99,7 +88,7 @@ protected:
     int Rows;
     int Rectification; ///< a pss::RectificationMode
   };
-  /// The quality of this frame's stage 1 (by default the pass's parameters at M 16).
+  /// The quality of this frame's stage 1 (by default the map's settings, at M 16).
   virtual MapQuality GetMapQuality();
   /// After stage 1, before stage 2: may change @p quality and render the map again (the
   /// prefiltered method's adaptive mode); false to render without scattering.
@@ -128,9 +117,6 @@ protected:
   std::string GetRectifiedRayDefines();
   void SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame);
   void FinishRectifiedRay();
-
-  /// The tuning knobs, their defaults written once (PrefilterSettings.h).
-  pss::PrefilterSettings Settings;
 
 private:
   vtkRectifiedScatteringPass(const vtkRectifiedScatteringPass&) = delete;

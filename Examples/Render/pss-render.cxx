@@ -516,7 +516,7 @@ int main(int argc, char* argv[])
     }
     // The settings select the Custom quality; the adaptive one keeps their disc and
     // reconstruction.
-    rectified->SetSettings(tune);
+    isMinMax ? minmax->SetSettings(tune) : prefiltered->SetSettings(tune);
     if (isPrefiltered && quality == "adaptive")
     {
       prefiltered->SetQualityToAdaptive();

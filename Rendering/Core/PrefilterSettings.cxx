@@ -34,21 +34,32 @@ T Checked(const char* name, T value, T current, T lo, T hi, std::vector<Settings
 
 } // namespace
 
-bool operator==(const PrefilterSettings& a, const PrefilterSettings& b)
+bool operator==(const RectifiedMapSettings& a, const RectifiedMapSettings& b)
 {
   return a.ShadowMapSize[0] == b.ShadowMapSize[0] && a.ShadowMapSize[1] == b.ShadowMapSize[1] &&
     a.Rectification == b.Rectification && a.EpipoleDiscRadius == b.EpipoleDiscRadius &&
-    a.EpipoleDiscSteps == b.EpipoleDiscSteps && a.Coefficients == b.Coefficients &&
-    a.StoragePrecision == b.StoragePrecision && a.Regions == b.Regions &&
-    a.RingingSuppression == b.RingingSuppression && a.DepthOffset == b.DepthOffset &&
-    a.LanczosSigma == b.LanczosSigma && a.MaximumPieces == b.MaximumPieces;
+    a.EpipoleDiscSteps == b.EpipoleDiscSteps;
 }
 
-PrefilterSettings CheckSettings(const PrefilterSettings& requested,
-  const PrefilterSettings& current, std::vector<SettingsProblem>& problems)
+bool operator==(const FilteredBasisSettings& a, const FilteredBasisSettings& b)
+{
+  return a.Coefficients == b.Coefficients && a.StoragePrecision == b.StoragePrecision &&
+    a.Regions == b.Regions && a.RingingSuppression == b.RingingSuppression &&
+    a.DepthOffset == b.DepthOffset && a.LanczosSigma == b.LanczosSigma &&
+    a.MaximumPieces == b.MaximumPieces;
+}
+
+bool operator==(const PrefilterSettings& a, const PrefilterSettings& b)
+{
+  return static_cast<const RectifiedMapSettings&>(a) == b &&
+    static_cast<const FilteredBasisSettings&>(a) == b;
+}
+
+RectifiedMapSettings CheckSettings(const RectifiedMapSettings& requested,
+  const RectifiedMapSettings& current, std::vector<SettingsProblem>& problems)
 {
   using R = SettingsRanges;
-  PrefilterSettings s = requested;
+  RectifiedMapSettings s = requested;
   s.ShadowMapSize[0] = Checked("ShadowMapSize[0]", requested.ShadowMapSize[0],
     current.ShadowMapSize[0], 0, R::MaximumShadowMapSize, problems);
   s.ShadowMapSize[1] = Checked("ShadowMapSize[1]", requested.ShadowMapSize[1],
@@ -60,6 +71,14 @@ PrefilterSettings CheckSettings(const PrefilterSettings& requested,
     current.EpipoleDiscRadius, 0.0, R::MaximumEpipoleDiscRadius, problems);
   s.EpipoleDiscSteps = Checked("EpipoleDiscSteps", requested.EpipoleDiscSteps,
     current.EpipoleDiscSteps, R::MinimumEpipoleDiscSteps, R::MaximumEpipoleDiscSteps, problems);
+  return s;
+}
+
+FilteredBasisSettings CheckSettings(const FilteredBasisSettings& requested,
+  const FilteredBasisSettings& current, std::vector<SettingsProblem>& problems)
+{
+  using R = SettingsRanges;
+  FilteredBasisSettings s = requested;
   if (!IsSupportedCoefficientCount(requested.Coefficients))
   {
     problems.push_back({ true,
@@ -80,7 +99,18 @@ PrefilterSettings CheckSettings(const PrefilterSettings& requested,
   return s;
 }
 
-PrefilterSettings PresetSettings(QualityLevel level, const PrefilterSettings& disc)
+PrefilterSettings CheckSettings(const PrefilterSettings& requested,
+  const PrefilterSettings& current, std::vector<SettingsProblem>& problems)
+{
+  PrefilterSettings s;
+  static_cast<RectifiedMapSettings&>(s) = CheckSettings(
+    static_cast<const RectifiedMapSettings&>(requested), current, problems);
+  static_cast<FilteredBasisSettings&>(s) = CheckSettings(
+    static_cast<const FilteredBasisSettings&>(requested), current, problems);
+  return s;
+}
+
+PrefilterSettings PresetSettings(QualityLevel level, const RectifiedMapSettings& disc)
 {
   const QualitySettings q = QualityLevelSettings(level);
   PrefilterSettings s;

@@ -1,9 +1,10 @@
 /**
  * @file PrefilterSettings.h
- * @brief The prefiltered method's tuning knobs in one place, with their defaults: what the
- * pass's Custom quality, the presets (PresetSettings), the CLI's expert flags and the benchmark
- * set as a whole. Ranges and meanings: vtkPrefilteredScatteringPass and
- * vtkRectifiedScatteringPass (the min-max method reads the rectified map's part).
+ * @brief The tuning knobs of the methods over a rectified shadow map, with their defaults:
+ * what a pass's Custom quality, the presets (PresetSettings), the CLI's expert flags and the
+ * benchmark set as a whole. The min-max method has the rectified map's (RectifiedMapSettings),
+ * the prefiltered method those and the filtered basis's (PrefilterSettings). Ranges and
+ * meanings: vtkRectifiedMapSettings and vtkPrefilterSettings.
  */
 #ifndef pss_PrefilterSettings_h
 #define pss_PrefilterSettings_h
@@ -17,15 +18,20 @@
 namespace pss
 {
 
-struct PrefilterSettings
+/// The rectified shadow map (stage 1) and the composite's epipole disc: both methods over it.
+struct RectifiedMapSettings
 {
-  // The rectified shadow map (stage 1), for both methods over it.
   int ShadowMapSize[2] = { 0, 0 }; ///< columns, rows; 0: from the screen
   RectificationMode Rectification = RectificationMode::Auto;
   double EpipoleDiscRadius = 4.0; ///< degrees
   int EpipoleDiscSteps = 64;
-  // The Fourier basis (stage 2) and the reconstruction (the composite).
-  int Coefficients = 16;    ///< M
+};
+
+/// The Fourier basis (stage 2, the filtered-basis texture) and the reconstruction (the
+/// composite): the prefiltered method's only.
+struct FilteredBasisSettings
+{
+  int Coefficients = 16;     ///< M
   int StoragePrecision = 16; ///< bits per filtered-basis value
   int Regions = 1;
   bool RingingSuppression = false;
@@ -34,7 +40,24 @@ struct PrefilterSettings
   int MaximumPieces = 8;
 };
 
+/// Every knob of the prefiltered method.
+struct PrefilterSettings
+  : RectifiedMapSettings
+  , FilteredBasisSettings
+{
+};
+
+bool operator==(const RectifiedMapSettings& a, const RectifiedMapSettings& b);
+bool operator==(const FilteredBasisSettings& a, const FilteredBasisSettings& b);
 bool operator==(const PrefilterSettings& a, const PrefilterSettings& b);
+inline bool operator!=(const RectifiedMapSettings& a, const RectifiedMapSettings& b)
+{
+  return !(a == b);
+}
+inline bool operator!=(const FilteredBasisSettings& a, const FilteredBasisSettings& b)
+{
+  return !(a == b);
+}
 inline bool operator!=(const PrefilterSettings& a, const PrefilterSettings& b)
 {
   return !(a == b);
@@ -60,17 +83,24 @@ struct SettingsProblem
   std::string Message;
 };
 
+///@{
 /**
  * @p requested as the pass can run it, starting from @p current: a NaN, an M other than 8, 16,
  * 32 or 64 and a precision other than 8, 16 or 32 bits are refused (@p current's kept); a
  * number outside SettingsRanges is clamped. Each appends one message to @p problems.
  */
+RectifiedMapSettings CheckSettings(const RectifiedMapSettings& requested,
+  const RectifiedMapSettings& current, std::vector<SettingsProblem>& problems);
+FilteredBasisSettings CheckSettings(const FilteredBasisSettings& requested,
+  const FilteredBasisSettings& current, std::vector<SettingsProblem>& problems);
 PrefilterSettings CheckSettings(const PrefilterSettings& requested,
   const PrefilterSettings& current, std::vector<SettingsProblem>& problems);
+///@}
 
 /// A preset's settings (the adaptive mode's levels, QualityLevelSettings) with the default
 /// reconstruction; the epipole disc is @p disc's.
-PrefilterSettings PresetSettings(QualityLevel level, const PrefilterSettings& disc = PrefilterSettings());
+PrefilterSettings PresetSettings(
+  QualityLevel level, const RectifiedMapSettings& disc = RectifiedMapSettings());
 
 } // namespace pss
 

@@ -112,3 +112,43 @@ TEST(PrefilterSettings, CheckRefusesWhatNoPassRunsAndClampsTheRest)
   pss::CheckSettings(c, c, problems);
   EXPECT_TRUE(problems.empty());
 }
+
+TEST(PrefilterSettings, TheWholeIsCheckedAsItsTwoParts)
+{
+  // The min-max method checks the map's part alone; the prefiltered method the whole.
+  pss::PrefilterSettings s;
+  s.ShadowMapSize[0] = 9000;   // clamped to 8192
+  s.EpipoleDiscRadius = std::nan(""); // refused: 4 kept
+  s.Coefficients = 7;          // refused: 16 kept
+  s.Regions = 9;               // clamped to 3
+  const pss::PrefilterSettings current;
+  std::vector<pss::SettingsProblem> whole, map, basis;
+  const pss::PrefilterSettings checked = pss::CheckSettings(s, current, whole);
+  const pss::RectifiedMapSettings m =
+    pss::CheckSettings(static_cast<const pss::RectifiedMapSettings&>(s), current, map);
+  const pss::FilteredBasisSettings b =
+    pss::CheckSettings(static_cast<const pss::FilteredBasisSettings&>(s), current, basis);
+  EXPECT_EQ(m.ShadowMapSize[0], 8192);
+  EXPECT_DOUBLE_EQ(m.EpipoleDiscRadius, 4.0);
+  EXPECT_EQ(b.Coefficients, 16);
+  EXPECT_EQ(b.Regions, 3);
+  EXPECT_TRUE(static_cast<const pss::RectifiedMapSettings&>(checked) == m);
+  EXPECT_TRUE(static_cast<const pss::FilteredBasisSettings&>(checked) == b);
+  ASSERT_EQ(map.size(), 2u);
+  ASSERT_EQ(basis.size(), 2u);
+  ASSERT_EQ(whole.size(), 4u);
+  for (size_t i = 0; i < 2; ++i)
+  {
+    EXPECT_EQ(whole[i].Message, map[i].Message);
+    EXPECT_EQ(whole[2 + i].Message, basis[i].Message);
+  }
+  // The whole's equality sees both parts.
+  pss::PrefilterSettings other = checked;
+  other.MaximumPieces = 2;
+  EXPECT_TRUE(other != checked);
+  EXPECT_TRUE(static_cast<const pss::RectifiedMapSettings&>(other) == checked);
+  other = checked;
+  other.EpipoleDiscSteps = 128;
+  EXPECT_TRUE(other != checked);
+  EXPECT_TRUE(static_cast<const pss::FilteredBasisSettings&>(other) == checked);
+}

@@ -11,8 +11,9 @@ from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkWindowToImageFilter
 from vtkmodules.vtkRenderingOpenGL2 import vtkOpenGLRenderer
 
-from prefilteredscattering import (vtkPrefilterSettings, vtkPrefilteredScatteringPass,
-                                   vtkRayMarchedScatteringPass,
+from prefilteredscattering import (vtkMinMaxScatteringPass, vtkPrefilterSettings,
+                                   vtkPrefilteredScatteringPass,
+                                   vtkRayMarchedScatteringPass, vtkRectifiedMapSettings,
                                    vtkScatteringCapturePass, vtkScatteringImageIO,
                                    vtkScatteringImageMetrics)
 
@@ -90,6 +91,37 @@ class TestPythonPass(Testing.vtkTest):
         self.assertEqual(r.GetStepCount(), 256)
         r.SetStepCount(0)
         self.assertEqual(r.GetStepCount(), 1)
+
+    def test_min_max_has_the_map_settings_only(self):
+        """The min-max pass's knobs are the rectified map's (vtkRectifiedMapSettings); a
+        vtkPrefilterSettings is one too, and gives it its map part."""
+        m = vtkMinMaxScatteringPass()
+        s = vtkRectifiedMapSettings()
+        self.assertFalse(hasattr(s, "SetNumberOfCoefficients"))
+        s.SetShadowMapSize(512, 256)
+        s.SetRectificationToLinear()
+        s.SetEpipoleDiscSteps(5000)  # clamped to 1024
+        self.assertEqual(s.GetEpipoleDiscSteps(), 1024)
+        m.SetSettings(s)
+        back = vtkRectifiedMapSettings()
+        m.GetSettings(back)
+        self.assertEqual(back.GetShadowMapSize(), (512, 256))
+        self.assertEqual(back.GetRectification(), back.RECTIFICATION_LINEAR)
+        self.assertEqual(back.GetEpipoleDiscSteps(), 1024)
+        full = vtkPrefilterSettings()
+        full.SetEpipoleDiscRadius(8)
+        full.SetNumberOfCoefficients(32)
+        m.SetSettings(full)
+        m.GetSettings(back)
+        self.assertEqual((back.GetEpipoleDiscRadius(), back.GetShadowMapSize()), (8, (0, 0)))
+        # Reading the min-max pass's into a full settings object changes its map part only.
+        full.SetShadowMapSize(64, 64)
+        m.GetSettings(full)
+        self.assertEqual((full.GetShadowMapSize(), full.GetNumberOfCoefficients()), ((0, 0), 32))
+        errors = vtkErrorObserver()
+        m.AddObserver("ErrorEvent", errors)
+        m.SetSettings(None)
+        errors.check_error("no settings given")
 
     def test_plugin_defaults_are_the_passes(self):
         """The ParaView view's XML states the passes' defaults (one parameter, one place)."""

@@ -56,7 +56,7 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkImageData> ref = r.Render();
 
   vtkNew<vtkMinMaxScatteringPass> pass;
-  Tune(pass, [&](pss::PrefilterSettings& s) {
+  Tune(pass, [&](pss::RectifiedMapSettings& s) {
     s.Rectification = linear ? pss::RectificationMode::Linear : pss::RectificationMode::Reprojection;
     s.ShadowMapSize[0] = Columns;
     s.ShadowMapSize[1] = Rows;

@@ -52,18 +52,18 @@ inline int GLErrors(vtkRenderWindow* window)
   return n;
 }
 
-/// The renderer's camera turned to parallel projection, its window as high as the
-/// perspective view is at the focal point.
 /// Changes @p pass's tuning knobs through @p change, as a whole (SetSettings; a prefiltered
 /// pass's quality becomes Custom).
-template <typename Change>
-void Tune(vtkRectifiedScatteringPass* pass, Change change)
+template <typename Pass, typename Change>
+void Tune(const Pass& pass, Change change)
 {
-  pss::PrefilterSettings settings = pass->GetSettings();
+  auto settings = pass->GetSettings();
   change(settings);
   pass->SetSettings(settings);
 }
 
+/// The renderer's camera turned to parallel projection, its window as high as the
+/// perspective view is at the focal point.
 inline void MakeCameraParallel(vtkRenderer* renderer)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
