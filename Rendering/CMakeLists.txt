@@ -23,6 +23,7 @@ set(private_classes
 set(private_headers
   vtkMinMaxStages.h
   vtkPrefilteredLightStages.h
+  vtkRectifiedRayBlock.h
   vtkRectifiedStages.h
   vtkScatteringComposite.h
   vtkScatteringDelegateTarget.h

@@ -4,6 +4,7 @@
 #include "vtkRectifiedScatteringPass.h"
 
 #include "vtkLightDepthMap.h"
+#include "vtkRectifiedRayBlock.h"
 #include "vtkRectifiedStages.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringShadowMaps.h"
@@ -12,98 +13,81 @@
 #include "vtkTextureObject.h"
 
 #include "EpipoleDisc.h"
-#include "LinearRectification.h"
-#include "ParallelRectification.h"
-#include "PositionalRectification.h"
-#include "ReprojectionRectification.h"
+#include "Rectification.h"
 
-
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+
+pss::gl::RectifiedRayBlock pss::gl::MakeRectifiedRayBlock(
+  const pss::RectifiedRayForm& form, int columns, double radius, int steps)
+{
+  RectifiedRayBlock block;
+  block.Rectification = glm::mat4(form.EyeToClip);
+  block.FrameE1 = glm::vec3(form.FrameE1);
+  block.PhiMid = float(form.PhiMid);
+  block.FrameE2 = glm::vec3(form.FrameE2);
+  block.PhiRange = float(form.PhiRange);
+  block.SliceAxis = glm::vec3(form.SliceAxis);
+  block.RMax = float(form.RMax);
+  block.ThetaMax = float(form.ThetaMax);
+  block.ThetaSpan = float(form.ThetaSpan);
+  block.Margin = float(form.Margin);
+  block.Near = float(form.Near);
+  block.Far = float(form.Far);
+  block.TexelLength = float(form.TexelLength);
+  block.BetaStep = float(form.BetaStep);
+  block.LightDistance = float(form.LightDistance);
+  block.Columns = columns;
+  block.EpipoleRadius = float(radius);
+  block.EpipoleInner = float(pss::EpipoleDiscInnerFraction * radius);
+  block.EpipoleSteps = steps;
+  return block;
+}
 
 std::string vtkRectifiedScatteringPass::GetRectifiedRayDefines()
 {
-  // The epipole disc (EpipoleDisc.h) where the reprojection's light axis comes within its
-  // radius of the view; compiled out otherwise, so that it costs nothing off screen.
-  this->MapState().EpipoleDisc = false;
-  if (this->MapState().Is(pss::RectificationKind::Reprojection) &&
-    this->MapState().Rectification)
-  {
-    const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->MapState().Rectification);
-    this->MapState().EpipoleDisc = pss::EpipoleDiscOnScreen(
-      rect.Bounds().MinAngleToLightAxis(), glm::radians(this->GetMapSettings().EpipoleDiscRadius));
-  }
-  return this->MapState().EpipoleDisc ? "#define PSS_EPIPOLE_DISC\n" : "";
+  // The epipole disc (EpipoleDisc.h) where the light's axis comes within its radius of the
+  // view (the reprojection's); compiled out otherwise, so that it costs nothing off screen.
+  RectifiedStages& light = this->MapState();
+  light.EpipoleDisc = light.Rectification &&
+    pss::EpipoleDiscOnScreen(light.Rectification->RayForm(light.ShadowMapSize[0]).EpipoleAngle,
+      glm::radians(this->GetMapSettings().EpipoleDiscRadius));
+  return light.EpipoleDisc ? "#define PSS_EPIPOLE_DISC\n" : "";
 }
 
 void vtkRectifiedScatteringPass::SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame)
 {
-  const int columns = this->MapState().ShadowMapSize[0];
-  program->SetUniformi("pssColumns", columns);
+  RectifiedStages& light = this->MapState();
+  const int columns = light.ShadowMapSize[0];
+  const pss::RectifiedMapSettings& settings = this->GetMapSettings();
+  const pss::gl::RectifiedRayBlock block =
+    pss::gl::MakeRectifiedRayBlock(light.Rectification->RayForm(columns), columns,
+      light.EpipoleDisc ? glm::radians(settings.EpipoleDiscRadius) : 0.0, settings.EpipoleDiscSteps);
+  light.RayBlock = std::make_unique<pss::gl::ScopedUniformBuffer>(
+    &block, sizeof(block), pss::gl::RectifiedRayBlockBinding);
+  pss::gl::BindUniformBlock(
+    program->GetHandle(), "pssRectifiedRayBlock", pss::gl::RectifiedRayBlockBinding);
   // The rows' reference-ray distances (pssRowForms) and the weights they were made with.
-  this->MapState().RowFormsTexture->Activate();
-  program->SetUniformi("pssRowForms", this->MapState().RowFormsTexture->GetTextureUnit());
-  this->MapState().RowFormsBound = true;
-  if (this->MapState().Is(pss::RectificationKind::Positional))
+  light.RowFormsTexture->Activate();
+  program->SetUniformi("pssRowForms", light.RowFormsTexture->GetTextureUnit());
+  light.RowFormsBound = true;
+  if (light.Is(pss::RectificationKind::Positional))
   {
-    const auto& rect = static_cast<const pss::PositionalRectification&>(*this->MapState().Rectification);
     pss::gl::SetPositionalLightUniforms(program, pss::gl::MakePositionalLightUniforms(frame));
-    program->SetUniform3f("pssSliceAxis", glm::value_ptr(glm::vec3(rect.LightDirection())));
-    program->SetUniformf("pssBetaStep", float(rect.BetaMax() / columns));
-    program->SetUniformf("pssLightDistance", float(rect.LightDistance()));
-    this->SetSliceUniforms(program, rect.Frame(), rect.Bounds(), rect.DepthMargin());
-    return;
   }
-  if (const glm::dmat4* matrix = this->MapState().Rectification->RenderMatrix())
-  {
-    glm::mat4 eyeToClip(*matrix * glm::translate(glm::dmat4(1.0), this->MapState().Rectification->Camera().Eye));
-    program->SetUniformMatrix4x4("pssRectification", glm::value_ptr(eyeToClip));
-  }
-  if (this->MapState().Is(pss::RectificationKind::Parallel))
-  {
-    const auto& parallel = static_cast<const pss::ParallelRectification&>(*this->MapState().Rectification);
-    program->SetUniformf("pssTexelLength", float(parallel.ColumnLength() / columns));
-    return;
-  }
-  if (this->MapState().Is(pss::RectificationKind::Linear))
-  {
-    const auto& linear = static_cast<const pss::LinearRectification&>(*this->MapState().Rectification);
-    program->SetUniformf("pssNear", float(linear.NearDistance()));
-    program->SetUniformf("pssFar", float(linear.FarDistance()));
-    return;
-  }
-  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->MapState().Rectification);
-  this->SetSliceUniforms(program, rect.Frame(), rect.Bounds(), rect.DepthMargin());
-  if (this->MapState().EpipoleDisc)
+  if (light.EpipoleDisc)
   {
     // The standard shadow map the reprojection resampled, marched inside the disc.
     program->SetUniformi("pssLightDepth", this->GetShadowMaps().BindDirectional());
     const glm::mat4 lightEyeToClip(frame.LightEyeToClip);
     program->SetUniformMatrix4x4("pssLightEyeToClip", const_cast<float*>(glm::value_ptr(lightEyeToClip)));
-    const double radius = glm::radians(this->GetMapSettings().EpipoleDiscRadius);
-    program->SetUniformf("pssEpipoleRadius", float(radius));
-    program->SetUniformf("pssEpipoleInner", float(pss::EpipoleDiscInnerFraction * radius));
-    program->SetUniformi("pssEpipoleSteps", this->GetMapSettings().EpipoleDiscSteps);
   }
-}
-
-void vtkRectifiedScatteringPass::SetSliceUniforms(vtkShaderProgram* program,
-  const pss::EpipolarFrame& frame, const pss::ReprojectionBounds& b, double margin)
-{
-  program->SetUniform3f("pssFrameE1", glm::value_ptr(glm::vec3(frame.E1)));
-  program->SetUniform3f("pssFrameE2", glm::value_ptr(glm::vec3(frame.E2)));
-  program->SetUniformf("pssPhiMid", float(0.5 * (b.PhiMin + b.PhiMax)));
-  program->SetUniformf("pssPhiRange", float(b.PhiMax - b.PhiMin));
-  program->SetUniformf("pssRMax", float(b.RMax));
-  program->SetUniformf("pssThetaMax", float(b.ThetaMax));
-  program->SetUniformf("pssThetaSpan", float(b.ThetaMax - b.ThetaMin));
-  program->SetUniformf("pssMargin", float(margin));
 }
 
 void vtkRectifiedScatteringPass::FinishRectifiedRay()
 {
   RectifiedStages& light = this->MapState();
   this->GetShadowMaps().Unbind();
+  light.RayBlock.reset();
   if (light.RowFormsBound)
   {
     light.RowFormsTexture->Deactivate();

@@ -54,6 +54,9 @@ struct vtkRectifiedScatteringPass::RectifiedStages : vtkScatteringPass::MethodSt
   std::vector<double> PrefilterKey;
   int PrefilterCount = 0;
   bool RowFormsBound = false; ///< by the composite, released by FinishRectifiedRay
+  /// The composite's pssRectifiedRayBlock while it draws (SetRectifiedRayUniforms to
+  /// FinishRectifiedRay).
+  std::unique_ptr<pss::gl::ScopedUniformBuffer> RayBlock;
 
   /// The kind of the last rectification made (the reprojection before the first).
   pss::RectificationKind Kind() const

@@ -3,7 +3,8 @@
  * @brief The per-frame values of the composite programs and the silhouettes' pass as one
  * std140 uniform block, declared once (PSS_FRAME_BLOCK) for both sides: FrameBlock is its C++
  * mirror, FrameBlockSource its GLSL (the shader file pssFrameBlock.glsl), and a static_assert
- * checks the mirror's offsets and size against std140's rules.
+ * checks the mirror's offsets and size against std140's rules (IsStd140, which the methods'
+ * blocks use too: vtkRectifiedRayBlock.h).
  */
 #ifndef vtkScatteringFrameBlock_h
 #define vtkScatteringFrameBlock_h
@@ -41,14 +42,16 @@ using mat4 = glm::mat4;
 using vec3 = glm::vec3;
 using ivec2 = glm::ivec2;
 
-#define PSS_FRAME_BLOCK_MEMBER(type, name) type name;
+/// A block's member in its C++ mirror, and its GLSL declaration (pss<name>).
+#define PSS_STD140_MEMBER(type, name) type name;
+#define PSS_STD140_GLSL(type, name) "  " #type " pss" #name ";\n"
+
 /// The block's C++ mirror: filled per light, uploaded once, read by every program of its
 /// composite.
 struct alignas(16) FrameBlock
 {
-  PSS_FRAME_BLOCK(PSS_FRAME_BLOCK_MEMBER)
+  PSS_FRAME_BLOCK(PSS_STD140_MEMBER)
 };
-#undef PSS_FRAME_BLOCK_MEMBER
 
 constexpr size_t Alignment(const float*) { return 4; }
 constexpr size_t Alignment(const int*) { return 4; }
@@ -57,20 +60,37 @@ constexpr size_t Alignment(const vec3*) { return 16; }
 constexpr size_t Alignment(const mat4*) { return 16; }
 constexpr size_t AlignUp(size_t at, size_t alignment) { return (at + alignment - 1) / alignment * alignment; }
 
-/// True if every member of FrameBlock sits where std140 puts it, and its size is the block's.
-constexpr bool FrameBlockIsStd140()
+/// Where a mirror's member is, and where std140 wants it.
+struct Member
+{
+  size_t Offset;
+  size_t Alignment;
+  size_t Size;
+};
+#define PSS_STD140_LAYOUT(Block, type, name)                                                 \
+  Member{ offsetof(Block, name), Alignment(static_cast<const type*>(nullptr)), sizeof(type) },
+
+/// True if every member sits where std140 puts it, and @p size is the block's.
+template <size_t N>
+constexpr bool IsStd140(const Member (&members)[N], size_t size)
 {
   size_t at = 0;
-  bool laidOut = true;
-#define PSS_FRAME_BLOCK_CHECK(type, name)                                                     \
-  at = AlignUp(at, Alignment(static_cast<const type*>(nullptr)));                             \
-  laidOut = laidOut && offsetof(FrameBlock, name) == at;                                      \
-  at += sizeof(type);
-  PSS_FRAME_BLOCK(PSS_FRAME_BLOCK_CHECK)
-#undef PSS_FRAME_BLOCK_CHECK
-  return laidOut && sizeof(FrameBlock) == AlignUp(at, 16);
+  for (const Member& m : members)
+  {
+    at = AlignUp(at, m.Alignment);
+    if (m.Offset != at)
+    {
+      return false;
+    }
+    at += m.Size;
+  }
+  return size == AlignUp(at, 16);
 }
-static_assert(FrameBlockIsStd140(), "FrameBlock must be laid out as its std140 block");
+
+#define PSS_FRAME_BLOCK_LAYOUT(type, name) PSS_STD140_LAYOUT(FrameBlock, type, name)
+constexpr Member FrameBlockLayout[] = { PSS_FRAME_BLOCK(PSS_FRAME_BLOCK_LAYOUT) };
+#undef PSS_FRAME_BLOCK_LAYOUT
+static_assert(IsStd140(FrameBlockLayout, sizeof(FrameBlock)), "FrameBlock must be laid out as its std140 block");
 } // namespace std140
 
 using std140::FrameBlock;

@@ -1,6 +1,7 @@
 #include "vtkScatteringShaderSource.h"
 
 #include "ShaderIncludes.h"
+#include "vtkRectifiedRayBlock.h"
 #include "vtkScatteringFrameBlock.h"
 
 #include "pssBuildMinMax.h"
@@ -66,15 +67,21 @@ const char* ShaderFile(const std::string& name)
       return file.Text;
     }
   }
-  return name == "pssFrameBlock.glsl" ? FrameBlockSource() : nullptr;
+  return name == "pssFrameBlock.glsl" ? FrameBlockSource()
+    : name == "pssRectifiedRayBlock.glsl" ? RectifiedRayBlockSource()
+                                          : nullptr;
 }
 } // namespace
 
 const char* FrameBlockSource()
 {
-#define PSS_FRAME_BLOCK_GLSL(type, name) "  " #type " pss" #name ";\n"
-  return "layout(std140) uniform pssFrameBlock\n{\n" PSS_FRAME_BLOCK(PSS_FRAME_BLOCK_GLSL) "};\n";
-#undef PSS_FRAME_BLOCK_GLSL
+  return "layout(std140) uniform pssFrameBlock\n{\n" PSS_FRAME_BLOCK(PSS_STD140_GLSL) "};\n";
+}
+
+const char* RectifiedRayBlockSource()
+{
+  return "layout(std140) uniform pssRectifiedRayBlock\n{\n" PSS_RECTIFIED_RAY_BLOCK(
+    PSS_STD140_GLSL) "};\n";
 }
 
 std::string ShaderSource(const std::string& text)

@@ -198,4 +198,12 @@ glm::dvec3 LinearRectification::ReferenceRay(double row) const
   return SliceRayDirection(this->Light, u, 0.5 * (lo + hi));
 }
 
+RectifiedRayForm LinearRectification::RayForm(int) const
+{
+  RectifiedRayForm form = this->RenderedForm();
+  form.Near = this->N;
+  form.Far = this->F;
+  return form;
+}
+
 } // namespace pss

@@ -97,4 +97,11 @@ glm::dvec3 ParallelRectification::ReferenceRay(double) const
   return this->View.Forward;
 }
 
+RectifiedRayForm ParallelRectification::RayForm(int columns) const
+{
+  RectifiedRayForm form = this->RenderedForm();
+  form.TexelLength = this->ColumnLength() / columns;
+  return form;
+}
+
 } // namespace pss

@@ -43,6 +43,7 @@ public:
   std::vector<double> RayTexelBoundaries(const glm::dvec3& omega, int columns) const override;
   /// (0, Delta, 1, 0): uniform steps from column 0.
   glm::dvec4 TexelDistanceForm(const glm::dvec3& omega, int columns) const override;
+  RectifiedRayForm RayForm(int columns) const override;
   /// Forward: every ray of every slice.
   glm::dvec3 ReferenceRay(double row) const override;
   /// The row's point at column 0: eye + r n + UMin w.

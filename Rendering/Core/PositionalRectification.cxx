@@ -96,4 +96,13 @@ glm::dvec3 PositionalRectification::ReferenceRay(double row) const
   return this->Slices.ReferenceRay(row);
 }
 
+RectifiedRayForm PositionalRectification::RayForm(int columns) const
+{
+  RectifiedRayForm form = SliceForm(this->Frame(), this->Bounds(), this->Margin);
+  form.SliceAxis = this->Light;
+  form.BetaStep = this->ColumnRange / columns;
+  form.LightDistance = this->Distance;
+  return form;
+}
+
 } // namespace pss

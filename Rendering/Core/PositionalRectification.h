@@ -39,6 +39,7 @@ public:
   RectifiedCoordinates ToRectified(const glm::dvec3& x) const override;
   std::vector<double> RayTexelBoundaries(const glm::dvec3& omega, int columns) const override;
   glm::dvec4 TexelDistanceForm(const glm::dvec3& omega, int columns) const override;
+  RectifiedRayForm RayForm(int columns) const override;
   double TexelDistanceOf(const glm::dvec4& form, double u) const override;
   glm::dvec3 ReferenceRay(double row) const override;
 

@@ -1,5 +1,7 @@
 #include "Rectification.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -67,6 +69,29 @@ int Rectification::SliceCount(int width, int height, int maxSlices) const
   }
   const double n = std::ceil(1.0 / minGradient);
   return static_cast<int>(std::clamp(n, 1.0, double(maxSlices)));
+}
+
+RectifiedRayForm Rectification::SliceForm(
+  const EpipolarFrame& frame, const ReprojectionBounds& b, double margin)
+{
+  RectifiedRayForm form;
+  form.FrameE1 = frame.E1;
+  form.FrameE2 = frame.E2;
+  form.PhiMid = 0.5 * (b.PhiMin + b.PhiMax);
+  form.PhiRange = b.PhiMax - b.PhiMin;
+  form.RMax = b.RMax;
+  form.ThetaMax = b.ThetaMax;
+  form.ThetaSpan = b.ThetaMax - b.ThetaMin;
+  form.Margin = margin;
+  return form;
+}
+
+RectifiedRayForm Rectification::RenderedForm() const
+{
+  // Eye-relative, so that the composite's single-precision positions stay small.
+  RectifiedRayForm form;
+  form.EyeToClip = *this->RenderMatrix() * glm::translate(glm::dmat4(1.0), this->View.Eye);
+  return form;
 }
 
 } // namespace pss

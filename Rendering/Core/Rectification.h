@@ -39,6 +39,41 @@ enum class RectificationKind
   Positional = 3    ///< Sec. 6.2: around a spot or point light, resampled from cube faces
 };
 
+/**
+ * What the composite needs to place a view ray in the map (pssRectifiedRay.glsl, whose block
+ * mirrors it), for a map of a given number of columns. Each kind fills its own fields; the
+ * others keep these defaults.
+ */
+struct RectifiedRayForm
+{
+  /// Eye-relative world to clip space of the map rendered rectified (RenderMatrix).
+  glm::dmat4 EyeToClip{ 1.0 };
+  /// The epipolar slices (reprojection, positional): the frame, the slices' angle phi about
+  /// the axis (their middle and span), the largest distance from the axis, the view rays'
+  /// angles theta to it (the largest and the span) and the depth margin (pssDepthOfTheta).
+  glm::dvec3 FrameE1{ 0.0 };
+  glm::dvec3 FrameE2{ 0.0 };
+  double PhiMid = 0.0;
+  double PhiRange = 0.0;
+  double RMax = 0.0;
+  double ThetaMax = 0.0;
+  double ThetaSpan = 0.0;
+  double Margin = 0.0;
+  /// The linear rectification's near and far distances (Sec. 6.1).
+  double Near = 0.0;
+  double Far = 0.0;
+  /// The parallel camera's world length of one column.
+  double TexelLength = 0.0;
+  /// Around a positional light: the slices' axis (E - P) / D, the angle at the light of one
+  /// column, and D.
+  glm::dvec3 SliceAxis{ 0.0 };
+  double BetaStep = 0.0;
+  double LightDistance = 0.0;
+  /// The view's smallest angle to the light's axis where the epipole disc may be on screen
+  /// (EpipoleDiscOnScreen); infinite for the kinds that need no disc.
+  double EpipoleAngle = 1e300;
+};
+
 class Rectification
 {
 public:
@@ -112,7 +147,16 @@ public:
   /// Clamp of a blocker's depth into the map (Sec. 3.2; GL_DEPTH_CLAMP on the GPU).
   static double ClampBlockerDepth(double z);
 
+  /// The composite's view of this rectification for a map of @p columns.
+  virtual RectifiedRayForm RayForm(int columns) const = 0;
+
 protected:
+  /// The slices' part of a RayForm (reprojection, positional).
+  static RectifiedRayForm SliceForm(
+    const EpipolarFrame& frame, const ReprojectionBounds& bounds, double margin);
+  /// The rendered map's part of a RayForm (linear, parallel).
+  RectifiedRayForm RenderedForm() const;
+
   CameraFrustum View;
   glm::dvec3 Light{ 0.0, 0.0, -1.0 };
   double Margin = 0.1;

@@ -81,4 +81,11 @@ glm::dvec3 ReprojectionRectification::ReferenceRay(double row) const
   return SliceRayDirection(this->Light, u, 0.5 * (lo + hi));
 }
 
+RectifiedRayForm ReprojectionRectification::RayForm(int) const
+{
+  RectifiedRayForm form = SliceForm(this->EpiFrame, this->Extent, this->Margin);
+  form.EpipoleAngle = this->Extent.MinAngleToLightAxis();
+  return form;
+}
+
 } // namespace pss

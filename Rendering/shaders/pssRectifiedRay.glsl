@@ -8,29 +8,15 @@
 #ifdef PSS_EPIPOLE_DISC
 #include "pssShadowMarch.glsl"
 #endif
-uniform vec3 pssFrameE1;
-uniform vec3 pssFrameE2;
-uniform float pssPhiMid;
-uniform float pssPhiRange;
-uniform float pssRMax;
-uniform float pssThetaMax;
-uniform float pssThetaSpan;
-uniform float pssMargin;
-uniform int pssColumns;
-// 0: the reprojection; 1: the linear rectification (Sec. 6.1); 2: the parallel camera's; 3:
-// around a positional light (Sec. 6.2), its slices along pssSliceAxis = (E - P) / D, its
-// columns the angle of a light ray at the light in steps of pssBetaStep.
-// The kind is compiled in (PSS_RECTIFICATION_KIND), so that a frame runs only its own.
-// The rest: the matrix from eye-relative world to the rectified map's clip space; the linear
-// one's near and far planes; the parallel one's texel length along every ray.
+// The rectification's values (vtkRectifiedRayBlock.h, pss::RectifiedRayForm): the epipolar
+// slices' frame and bounds (the reprojection's, 0, and around a positional light, 3, its
+// slices along pssSliceAxis = (E - P) / D, its columns the angle of a light ray at the light
+// in steps of pssBetaStep); the matrix from eye-relative world to the rectified map's clip
+// space and the linear one's near and far planes (1); the parallel one's texel length along
+// every ray (2). The kind is compiled in (PSS_RECTIFICATION_KIND), so that a frame runs only
+// its own.
+#include "pssRectifiedRayBlock.glsl"
 const int pssRectificationKind = PSS_RECTIFICATION_KIND;
-uniform mat4 pssRectification;
-uniform float pssNear;
-uniform float pssFar;
-uniform float pssTexelLength;
-uniform vec3 pssSliceAxis;
-uniform float pssBetaStep;
-uniform float pssLightDistance;
 
 // EpipolarGeometry WrapAngle, to [-pi, pi).
 float pssWrapAngle(float a)
@@ -116,9 +102,8 @@ vec4 pssRowForm(float row)
 // every lane, and a second, inlined copy of the prefiltered estimate inside the branch cost
 // 35% of the composite everywhere (960x540, the spheres with the light behind: 175 against
 // 130 ms); the march's loop is skipped where no lane of a group needs it.
-uniform float pssEpipoleRadius; // radians (vtkPrefilteredScatteringPass EpipoleDiscRadius)
-uniform float pssEpipoleInner;  // where the blend starts: EpipoleDiscInnerFraction of it
-uniform int pssEpipoleSteps;
+// pssEpipoleRadius (radians), pssEpipoleInner (where the blend starts) and pssEpipoleSteps
+// are the block's.
 
 pssValue pssEpipoleDisc(vec3 origin, vec3 omega, float s, pssValue fraction)
 {

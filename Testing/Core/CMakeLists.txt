@@ -17,6 +17,7 @@ add_executable(pssCoreTests
   TestParallelRectification.cxx
   TestPrefilterSettings.cxx
   TestPositionalRectification.cxx
+  TestRectifiedRayForm.cxx
   TestRectificationChoice.cxx
   TestReprojectionRectification.cxx
   TestScatteringOracle.cxx
