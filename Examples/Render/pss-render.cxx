@@ -126,467 +126,475 @@ double Median(std::vector<double> v)
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
+
+// The scene, its camera and lights (--scene, --camera-*, --light-*, --add-light).
+void BuildView(const Flags& flags, vtkRenderer* renderer)
+{
+  renderer->SetBackground(0.02, 0.02, 0.03);
+  pss::scenes::SceneDefaults view;
+  std::string error;
+  const std::string scene = flags.Get("--scene", "scaffold");
+  const std::vector<std::string> names = pss::scenes::SceneNames();
+  const bool builtIn = std::find(names.begin(), names.end(), scene) != names.end() ||
+    scene.rfind("forest:", 0) == 0;
+  const bool vdb = EndsWith(scene, ".vdb") || scene == "plume";
+  if ((flags.Has("--grid") || flags.Has("--iso") || flags.Has("--volume")) && !vdb)
+  {
+    throw BadFlag("--grid, --iso and --volume need --scene FILE.vdb (or plume)");
+  }
+  if (vdb)
+  {
+    pss::scenes::VdbSceneOptions options;
+    options.File = scene == "plume" ? pss::scenes::DataDirectory() + "/plume.vdb" : scene;
+    options.Grid = flags.Get("--grid");
+    options.Iso = flags.Has("--iso") ? flags.Number("--iso") : options.Iso;
+    options.Volume = flags.Has("--volume");
+    if (!pss::scenes::BuildVdbScene(options, renderer, view, error))
+    {
+      throw BadFlag("--scene " + error);
+    }
+    std::fprintf(stderr, "pss-render: %s\n", view.Description.c_str());
+  }
+  else if (!(builtIn ? pss::scenes::BuildScene(scene, renderer, view, error)
+                     : BuildMeshScene(scene, renderer, view, error)))
+  {
+    throw BadFlag(builtIn ? "--scene " + error : error);
+  }
+  const auto vec3 = [&](const char* f, double* out) {
+    if (flags.Has(f))
+    {
+      const std::vector<double> v = flags.Numbers(f, 3);
+      std::copy(v.begin(), v.end(), out);
+    }
+  };
+  vec3("--camera-position", view.CameraPosition);
+  vec3("--camera-focal-point", view.CameraFocalPoint);
+  vec3("--camera-view-up", view.CameraViewUp);
+  vec3("--light-direction", view.LightDirection);
+  vec3("--light-color", view.LightColor);
+  if (flags.Has("--camera-view-angle"))
+  {
+    view.CameraViewAngle = flags.Number("--camera-view-angle");
+    if (view.CameraViewAngle <= 0.0 || view.CameraViewAngle >= 180.0)
+    {
+      throw BadFlag("--camera-view-angle: must be in (0, 180) degrees");
+    }
+  }
+  if (flags.Has("--light-intensity"))
+  {
+    view.LightIntensity = flags.Number("--light-intensity");
+  }
+  const double* ld = view.LightDirection;
+  if (ld[0] * ld[0] + ld[1] * ld[1] + ld[2] * ld[2] <= 0.0)
+  {
+    throw BadFlag("--light-direction: must not be the zero vector");
+  }
+  pss::scenes::ApplyCamera(view, renderer);
+  if (flags.Has("--parallel-projection"))
+  {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetParallelScale(camera->GetDistance() *
+      std::tan(vtkMath::RadiansFromDegrees(0.5 * camera->GetViewAngle())));
+    camera->ParallelProjectionOn();
+  }
+  if (flags.Has("--clipping-range"))
+  {
+    const std::vector<double> r = flags.Numbers("--clipping-range", 2);
+    if (!(r[0] > 0.0 && r[1] > r[0]))
+    {
+      throw BadFlag("--clipping-range: needs 0 < NEAR < FAR");
+    }
+    renderer->GetActiveCamera()->SetClippingRange(r[0], r[1]);
+  }
+  if (flags.Has("--scene-scale"))
+  {
+    // The whole scene in another unit: props, camera and clipping range scaled about the
+    // origin; the light's direction is a direction and stays.
+    const double k = flags.Number("--scene-scale");
+    if (!(k >= 1e-12 && k <= 1e12))
+    {
+      throw BadFlag("--scene-scale " + flags.Get("--scene-scale") + ": must be in [1e-12, 1e12]");
+    }
+    pss::scenes::ScaleScene(renderer, k);
+  }
+  vtkLight* light = vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(0));
+  light->SetPosition(-ld[0], -ld[1], -ld[2]);
+  light->SetFocalPoint(0, 0, 0);
+  light->SetIntensity(view.LightIntensity);
+  light->SetColor(view.LightColor);
+  // The light's type and positional settings (--light-*), then any further lights
+  // (--add-light "TYPE key=value ...", the same keys), through one function.
+  std::map<std::string, std::string> mainKeys;
+  for (const char* key : { "position", "focal-point", "cone-angle", "exponent", "attenuation", "texture" })
+  {
+    if (flags.Has("--light-" + std::string(key)))
+    {
+      mainKeys[key] = flags.Get("--light-" + std::string(key));
+    }
+  }
+  ConfigureLight(light, flags.Get("--light-type", "directional"), mainKeys, "--light-");
+  for (const std::string& spec : flags.AddedLights())
+  {
+    std::istringstream words(spec);
+    std::string type, word;
+    words >> type;
+    std::map<std::string, std::string> keys;
+    while (words >> word)
+    {
+      const size_t eq = word.find('=');
+      if (eq == std::string::npos)
+      {
+        throw BadFlag("--add-light \"" + spec + "\": expected TYPE key=value ...");
+      }
+      keys[word.substr(0, eq)] = word.substr(eq + 1);
+    }
+    vtkNew<vtkLight> added;
+    added->SetLightTypeToSceneLight();
+    ConfigureLight(added, type, keys, "--add-light ");
+    renderer->AddLight(added);
+  }
 }
 
-int main(int argc, char* argv[])
+// The three methods' passes and the one --method chose.
+struct Passes
 {
-  std::map<std::string, std::string> flags;
-  std::vector<std::string> addedLights; // --add-light, repeatable
-  const std::vector<std::string> valued = { "--scene", "--size", "--camera-position",
-    "--camera-focal-point", "--camera-view-up", "--camera-view-angle", "--clipping-range",
-    "--light-direction", "--light-intensity", "--light-color", "--extinction", "--optical-depth", "--albedo",
-    "--anisotropy", "--max-distance", "--scattering-scale", "--method", "--coefficients",
-    "--shadow-map", "--precision", "--regions", "--steps", "--output", "--frames",
-    "--rectification", "--rectified-map", "--preset", "--scene-scale", "--light-type",
-    "--light-position", "--light-focal-point", "--light-cone-angle", "--light-exponent",
-    "--light-attenuation", "--light-texture", "--light-texture-width", "--grid", "--iso", "--volume-shadow-threshold",
-    "--epipole-disc", "--epipole-steps", "--depth-offset", "--max-pieces", "--quality",
-    "--image-sample-distance" };
-  const std::vector<std::string> switches = { "--no-ringing-suppression", "--ringing-suppression", "--no-lanczos", "--scattering-only",
-    "--timing", "--help", "--no-shadows", "--parallel-projection", "--volume", "--hierarchy-steps" };
-  try
+  vtkNew<vtkPrefilteredScatteringPass> Prefiltered;
+  vtkNew<vtkMinMaxScatteringPass> MinMax;
+  vtkNew<vtkRayMarchedScatteringPass> RayMarched;
+  std::string Method;
+  vtkScatteringPass* Scattering = nullptr;
+  /// The chosen method over the rectified map (prefiltered or min-max), else null.
+  vtkRectifiedScatteringPass* Rectified = nullptr;
+
+  explicit Passes(const std::string& method)
+    : Method(method)
   {
-    for (int i = 1; i < argc; ++i)
+    if (method == "prefiltered" || method == "minmax")
     {
-      const std::string a = argv[i];
-      if (std::find(switches.begin(), switches.end(), a) != switches.end())
-      {
-        flags[a] = "1";
-      }
-      else if (a == "--add-light")
-      {
-        if (i + 1 >= argc)
-        {
-          throw BadFlag(a + ": missing value");
-        }
-        addedLights.push_back(argv[++i]);
-      }
-      else if (std::find(valued.begin(), valued.end(), a) != valued.end())
-      {
-        if (i + 1 >= argc)
-        {
-          throw BadFlag(a + ": missing value");
-        }
-        flags[a] = argv[++i];
-      }
-      else
-      {
-        throw BadFlag(a + ": unknown flag (see --help)");
-      }
-    }
-    if (flags.count("--help"))
-    {
-      std::printf("%s", Usage);
-      return 0;
-    }
-    const auto has = [&](const char* f) { return flags.count(f) > 0; };
-    const auto get = [&](const char* f, const char* fallback) {
-      return has(f) ? flags[f] : std::string(fallback);
-    };
-
-    // The scene.
-    vtkNew<vtkOpenGLRenderer> renderer;
-    renderer->SetBackground(0.02, 0.02, 0.03);
-    pss::scenes::SceneDefaults view;
-    std::string error;
-    const std::string scene = get("--scene", "scaffold");
-    const std::vector<std::string> names = pss::scenes::SceneNames();
-    const bool builtIn = std::find(names.begin(), names.end(), scene) != names.end() ||
-      scene.rfind("forest:", 0) == 0;
-    const bool vdb = EndsWith(scene, ".vdb") || scene == "plume";
-    if ((has("--grid") || has("--iso") || has("--volume")) && !vdb)
-    {
-      throw BadFlag("--grid, --iso and --volume need --scene FILE.vdb (or plume)");
-    }
-    if (vdb)
-    {
-      pss::scenes::VdbSceneOptions options;
-      options.File = scene == "plume" ? pss::scenes::DataDirectory() + "/plume.vdb" : scene;
-      options.Grid = get("--grid", "");
-      options.Iso = has("--iso") ? Numbers("--iso", flags["--iso"], 1)[0] : options.Iso;
-      options.Volume = has("--volume");
-      if (!pss::scenes::BuildVdbScene(options, renderer, view, error))
-      {
-        throw BadFlag("--scene " + error);
-      }
-      std::fprintf(stderr, "pss-render: %s\n", view.Description.c_str());
-    }
-    else if (!(builtIn ? pss::scenes::BuildScene(scene, renderer, view, error)
-                       : BuildMeshScene(scene, renderer, view, error)))
-    {
-      throw BadFlag(builtIn ? "--scene " + error : error);
-    }
-    const std::vector<double> size = Numbers("--size", get("--size", "1280x720"), 2, 'x');
-    if (size[0] < 1 || size[1] < 1 || size[0] > 16384 || size[1] > 16384)
-    {
-      throw BadFlag("--size " + flags["--size"] + ": width and height must be in [1, 16384]");
-    }
-    const auto vec3 = [&](const char* f, double* out) {
-      if (has(f))
-      {
-        const std::vector<double> v = Numbers(f, flags[f], 3);
-        std::copy(v.begin(), v.end(), out);
-      }
-    };
-    vec3("--camera-position", view.CameraPosition);
-    vec3("--camera-focal-point", view.CameraFocalPoint);
-    vec3("--camera-view-up", view.CameraViewUp);
-    vec3("--light-direction", view.LightDirection);
-    vec3("--light-color", view.LightColor);
-    if (has("--camera-view-angle"))
-    {
-      view.CameraViewAngle = Numbers("--camera-view-angle", flags["--camera-view-angle"], 1)[0];
-      if (view.CameraViewAngle <= 0.0 || view.CameraViewAngle >= 180.0)
-      {
-        throw BadFlag("--camera-view-angle: must be in (0, 180) degrees");
-      }
-    }
-    if (has("--light-intensity"))
-    {
-      view.LightIntensity = Numbers("--light-intensity", flags["--light-intensity"], 1)[0];
-    }
-    const double* ld = view.LightDirection;
-    if (ld[0] * ld[0] + ld[1] * ld[1] + ld[2] * ld[2] <= 0.0)
-    {
-      throw BadFlag("--light-direction: must not be the zero vector");
-    }
-    pss::scenes::ApplyCamera(view, renderer);
-    if (has("--parallel-projection"))
-    {
-      vtkCamera* camera = renderer->GetActiveCamera();
-      camera->SetParallelScale(camera->GetDistance() *
-        std::tan(vtkMath::RadiansFromDegrees(0.5 * camera->GetViewAngle())));
-      camera->ParallelProjectionOn();
-    }
-    if (has("--clipping-range"))
-    {
-      const std::vector<double> r = Numbers("--clipping-range", flags["--clipping-range"], 2);
-      if (!(r[0] > 0.0 && r[1] > r[0]))
-      {
-        throw BadFlag("--clipping-range: needs 0 < NEAR < FAR");
-      }
-      renderer->GetActiveCamera()->SetClippingRange(r[0], r[1]);
-    }
-    if (has("--scene-scale"))
-    {
-      // The whole scene in another unit: props, camera and clipping range scaled about the
-      // origin; the light's direction is a direction and stays.
-      const double k = Numbers("--scene-scale", flags["--scene-scale"], 1)[0];
-      if (!(k >= 1e-12 && k <= 1e12))
-      {
-        throw BadFlag("--scene-scale " + flags["--scene-scale"] + ": must be in [1e-12, 1e12]");
-      }
-      pss::scenes::ScaleScene(renderer, k);
-    }
-    vtkLight* light = vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(0));
-    light->SetPosition(-ld[0], -ld[1], -ld[2]);
-    light->SetFocalPoint(0, 0, 0);
-    light->SetIntensity(view.LightIntensity);
-    light->SetColor(view.LightColor);
-    // The light's type and positional settings (--light-*), then any further lights
-    // (--add-light "TYPE key=value ...", the same keys), through one function.
-    std::map<std::string, std::string> mainKeys;
-    for (const char* key : { "position", "focal-point", "cone-angle", "exponent", "attenuation", "texture" })
-    {
-      if (has(("--light-" + std::string(key)).c_str()))
-      {
-        mainKeys[key] = flags["--light-" + std::string(key)];
-      }
-    }
-    ConfigureLight(light, get("--light-type", "directional"), mainKeys, "--light-");
-    for (const std::string& spec : addedLights)
-    {
-      std::istringstream words(spec);
-      std::string type, word;
-      words >> type;
-      std::map<std::string, std::string> keys;
-      while (words >> word)
-      {
-        const size_t eq = word.find('=');
-        if (eq == std::string::npos)
-        {
-          throw BadFlag("--add-light \"" + spec + "\": expected TYPE key=value ...");
-        }
-        keys[word.substr(0, eq)] = word.substr(eq + 1);
-      }
-      vtkNew<vtkLight> added;
-      added->SetLightTypeToSceneLight();
-      ConfigureLight(added, type, keys, "--add-light ");
-      renderer->AddLight(added);
-    }
-
-    // The passes: capture (float) -> scattering -> the scene.
-    const std::string method = get("--method", "prefiltered");
-    vtkSmartPointer<vtkScatteringPass> scattering;
-    // The min-max march runs over the same rectified map as the prefiltered method: the
-    // map's flags apply to both.
-    const bool isMinMax = method == "minmax";
-    vtkNew<vtkPrefilteredScatteringPass> prefiltered;
-    vtkNew<vtkMinMaxScatteringPass> minmax;
-    vtkRectifiedScatteringPass* rectified =
-      isMinMax ? static_cast<vtkRectifiedScatteringPass*>(minmax) : prefiltered.GetPointer();
-    vtkNew<vtkRayMarchedScatteringPass> raymarched;
-    if (method == "prefiltered" || isMinMax)
-    {
-      scattering = rectified;
+      this->Rectified = method == "minmax"
+        ? static_cast<vtkRectifiedScatteringPass*>(this->MinMax)
+        : this->Prefiltered.GetPointer();
+      this->Scattering = this->Rectified;
     }
     else if (method == "raymarch")
     {
-      scattering = raymarched.GetPointer();
+      this->Scattering = this->RayMarched;
     }
     else
     {
       throw BadFlag("--method " + method + ": expected prefiltered, minmax or raymarch");
     }
-    // Sets a pass parameter and checks the pass kept it (it clamps or refuses bad values).
-    const auto setChecked = [&](const char* f, double value, auto set, auto getBack) {
-      set(value);
-      if (!(std::abs(getBack() - value) <= 1e-12 * std::max(1.0, std::abs(value)))) // NaN too
-      {
-        throw BadFlag(std::string(f) + " " + flags[f] + ": out of range (the pass kept " +
-          std::to_string(getBack()) + ")");
-      }
-    };
-    const auto number = [&](const char* f) { return Numbers(f, flags[f], 1)[0]; };
-    if (has("--extinction") && has("--optical-depth"))
-      throw BadFlag("--extinction and --optical-depth: give one (absolute or relative medium)");
-    if (has("--extinction"))
-    {
-      scattering->SetExtinctionModeToAbsolute();
-      setChecked("--extinction", number("--extinction"), [&](double v) { scattering->SetExtinction(v); },
-        [&] { return scattering->GetExtinction(); });
-    }
-    if (has("--optical-depth"))
-      setChecked("--optical-depth", number("--optical-depth"),
-        [&](double v) { scattering->SetOpticalDepth(v); }, [&] { return scattering->GetOpticalDepth(); });
-    if (has("--volume-shadow-threshold"))
-      setChecked("--volume-shadow-threshold", number("--volume-shadow-threshold"),
-        [&](double v) { scattering->SetVolumeShadowThreshold(v); },
-        [&] { return scattering->GetVolumeShadowThreshold(); });
-    if (has("--albedo"))
-      setChecked("--albedo", number("--albedo"), [&](double v) { scattering->SetAlbedo(v); },
-        [&] { return scattering->GetAlbedo(); });
-    if (has("--anisotropy"))
-      setChecked("--anisotropy", number("--anisotropy"), [&](double v) { scattering->SetAnisotropy(v); },
-        [&] { return scattering->GetAnisotropy(); });
-    if (has("--max-distance"))
-      setChecked("--max-distance", number("--max-distance"), [&](double v) { scattering->SetMaxDistance(v); },
-        [&] { return scattering->GetMaxDistance(); });
-    if (has("--scattering-scale"))
-      setChecked("--scattering-scale", number("--scattering-scale"),
-        [&](double v) { scattering->SetScatteringScale(v); }, [&] { return scattering->GetScatteringScale(); });
-    if (has("--light-texture-width"))
-      setChecked("--light-texture-width", number("--light-texture-width"),
-        [&](double v) { scattering->SetLightTextureWidth(v); },
-        [&] { return scattering->GetLightTextureWidth(); });
-    if (has("--image-sample-distance"))
-      setChecked("--image-sample-distance", Integer("--image-sample-distance", flags["--image-sample-distance"]),
-        [&](double v) { scattering->SetImageSampleDistance(int(v)); },
-        [&] { return scattering->GetImageSampleDistance(); });
-    scattering->SetScatteringOnly(has("--scattering-only"));
+  }
+};
 
-    const bool isPrefiltered = method == "prefiltered";
-    for (const char* f :
-      { "--coefficients", "--precision", "--regions", "--no-ringing-suppression", "--preset",
-        "--depth-offset", "--ringing-suppression", "--no-lanczos", "--max-pieces", "--quality" })
+// Sets a pass parameter from @p flag and checks the pass kept it (it clamps or refuses bad
+// values).
+template <typename Set, typename Get>
+void SetChecked(const Flags& flags, const char* flag, double value, Set set, Get getBack)
+{
+  set(value);
+  if (!(std::abs(getBack() - value) <= 1e-12 * std::max(1.0, std::abs(value)))) // NaN too
+  {
+    throw BadFlag(std::string(flag) + " " + flags.Get(flag) + ": out of range (the pass kept " +
+      std::to_string(getBack()) + ")");
+  }
+}
+
+// The medium and the parameters every method has (the pass's own parameters).
+void SetMedium(const Flags& flags, vtkScatteringPass* p)
+{
+  if (flags.Has("--extinction") && flags.Has("--optical-depth"))
+  {
+    throw BadFlag("--extinction and --optical-depth: give one (absolute or relative medium)");
+  }
+  if (flags.Has("--extinction"))
+  {
+    p->SetExtinctionModeToAbsolute();
+  }
+  using Setter = void (vtkScatteringPass::*)(double);
+  using Getter = double (vtkScatteringPass::*)();
+  const struct
+  {
+    const char* Flag;
+    Setter Set;
+    Getter Get;
+  } numbers[] = {
+    { "--extinction", &vtkScatteringPass::SetExtinction, &vtkScatteringPass::GetExtinction },
+    { "--optical-depth", &vtkScatteringPass::SetOpticalDepth, &vtkScatteringPass::GetOpticalDepth },
+    { "--volume-shadow-threshold", &vtkScatteringPass::SetVolumeShadowThreshold,
+      &vtkScatteringPass::GetVolumeShadowThreshold },
+    { "--albedo", &vtkScatteringPass::SetAlbedo, &vtkScatteringPass::GetAlbedo },
+    { "--anisotropy", &vtkScatteringPass::SetAnisotropy, &vtkScatteringPass::GetAnisotropy },
+    { "--max-distance", &vtkScatteringPass::SetMaxDistance, &vtkScatteringPass::GetMaxDistance },
+    { "--scattering-scale", &vtkScatteringPass::SetScatteringScale,
+      &vtkScatteringPass::GetScatteringScale },
+    { "--light-texture-width", &vtkScatteringPass::SetLightTextureWidth,
+      &vtkScatteringPass::GetLightTextureWidth },
+  };
+  for (const auto& n : numbers)
+  {
+    if (flags.Has(n.Flag))
     {
-      if (has(f) && !isPrefiltered)
+      SetChecked(flags, n.Flag, flags.Number(n.Flag), [&](double v) { (p->*n.Set)(v); },
+        [&] { return (p->*n.Get)(); });
+    }
+  }
+  if (flags.Has("--image-sample-distance"))
+  {
+    SetChecked(flags, "--image-sample-distance", flags.Int("--image-sample-distance"),
+      [&](double v) { p->SetImageSampleDistance(int(v)); },
+      [&] { return p->GetImageSampleDistance(); });
+  }
+  p->SetScatteringOnly(flags.Has("--scattering-only"));
+}
+
+// The methods' own flags: the prefiltered method's quality and tuning knobs
+// (pss::PrefilterSettings, each flag checked as the pass checks it, a value it would change
+// refused), the map's of min-max, the ray march's steps.
+void SetMethod(const Flags& flags, Passes& passes)
+{
+  const bool isPrefiltered = passes.Method == "prefiltered";
+  const bool isMinMax = passes.Method == "minmax";
+  flags.OnlyFor({ "--coefficients", "--precision", "--regions", "--no-ringing-suppression",
+                  "--preset", "--depth-offset", "--ringing-suppression", "--no-lanczos",
+                  "--max-pieces", "--quality" },
+    isPrefiltered, "--method prefiltered");
+  flags.OnlyFor({ "--rectification", "--rectified-map", "--epipole-disc", "--epipole-steps" },
+    isPrefiltered || isMinMax, "--method prefiltered or minmax");
+  flags.OnlyFor({ "--hierarchy-steps" }, isMinMax, "--method minmax");
+  if (flags.Has("--hierarchy-steps") && !flags.Has("--scattering-only"))
+  {
+    throw BadFlag("--hierarchy-steps: needs --scattering-only (the image holds the steps)");
+  }
+  passes.MinMax->SetHierarchyStepsImage(flags.Has("--hierarchy-steps"));
+  flags.OnlyFor({ "--steps", "--no-shadows" }, passes.Method == "raymarch", "--method raymarch");
+  passes.RayMarched->SetShadows(!flags.Has("--no-shadows"));
+
+  pss::PrefilterSettings tune;
+  if (flags.Has("--preset"))
+  {
+    tune = pss::PresetSettings(
+      pss::QualityLevel(flags.Choice("--preset", { "fast", "balanced", "accurate" })));
+  }
+  const auto setTuned = [&](const char* f, auto change) {
+    if (!flags.Has(f))
+    {
+      return;
+    }
+    pss::PrefilterSettings asked = tune;
+    change(asked);
+    std::vector<pss::SettingsProblem> problems;
+    tune = pss::CheckSettings(asked, tune, problems);
+    if (!problems.empty())
+    {
+      throw BadFlag(std::string(f) + " " + flags.Get(f) + ": " + problems.front().Message);
+    }
+  };
+  using S = pss::PrefilterSettings;
+  setTuned("--coefficients", [&](S& s) { s.Coefficients = flags.Int("--coefficients"); });
+  setTuned("--precision", [&](S& s) { s.StoragePrecision = flags.Int("--precision"); });
+  setTuned("--regions", [&](S& s) { s.Regions = flags.Int("--regions"); });
+  if (flags.Has("--no-ringing-suppression") && flags.Has("--ringing-suppression"))
+  {
+    throw BadFlag("--ringing-suppression and --no-ringing-suppression: give one");
+  }
+  if (flags.Has("--no-ringing-suppression") || flags.Has("--ringing-suppression"))
+  {
+    tune.RingingSuppression = flags.Has("--ringing-suppression");
+  }
+  tune.LanczosSigma = tune.LanczosSigma && !flags.Has("--no-lanczos");
+  setTuned("--max-pieces", [&](S& s) { s.MaximumPieces = flags.Int("--max-pieces"); });
+  setTuned("--depth-offset", [&](S& s) { s.DepthOffset = flags.Number("--depth-offset"); });
+  setTuned("--epipole-disc", [&](S& s) { s.EpipoleDiscRadius = flags.Number("--epipole-disc"); });
+  setTuned("--epipole-steps", [&](S& s) { s.EpipoleDiscSteps = flags.Int("--epipole-steps"); });
+  if (flags.Has("--rectification"))
+  {
+    tune.Rectification =
+      pss::RectificationMode(flags.Choice("--rectification", { "auto", "linear", "reprojection" }));
+  }
+  if (flags.Has("--shadow-map"))
+  {
+    const std::vector<double> m = flags.Numbers("--shadow-map", 2, 'x');
+    if (m[0] != std::floor(m[0]) || m[1] != std::floor(m[1]) || std::abs(m[0]) > 1e9 ||
+      std::abs(m[1]) > 1e9)
+    {
+      throw BadFlag("--shadow-map " + flags.Get("--shadow-map") +
+        ": expected WxH, integers (0: the pass's default)");
+    }
+    setTuned("--shadow-map", [&](S& s) {
+      s.ShadowMapSize[0] = int(m[0]);
+      s.ShadowMapSize[1] = int(m[1]);
+    });
+    passes.RayMarched->SetShadowMapSize(int(m[0]), int(m[1]));
+  }
+  // The flags of M, the precision and the map choose the quality: they imply the fixed
+  // quality (the adaptive one would ignore them), and contradict an explicit --quality adaptive.
+  const char* fixedBy = nullptr;
+  for (const char* f : { "--coefficients", "--precision", "--shadow-map", "--rectification", "--preset" })
+  {
+    fixedBy = fixedBy ? fixedBy : flags.Has(f) ? f : nullptr;
+  }
+  const std::string quality = flags.Get("--quality", fixedBy ? "fixed" : "adaptive");
+  if (quality != "adaptive" && quality != "fixed")
+  {
+    throw BadFlag("--quality " + quality + ": expected adaptive or fixed");
+  }
+  if (quality == "adaptive" && fixedBy)
+  {
+    throw BadFlag(std::string("--quality adaptive and ") + fixedBy +
+      ": the adaptive mode chooses M, the precision, the map and the rectification itself");
+  }
+  // The settings select the Custom quality; the adaptive one keeps their disc and
+  // reconstruction.
+  isMinMax ? passes.MinMax->SetSettings(tune) : passes.Prefiltered->SetSettings(tune);
+  if (isPrefiltered && quality == "adaptive")
+  {
+    passes.Prefiltered->SetQualityToAdaptive();
+  }
+  if (flags.Has("--steps"))
+  {
+    vtkRayMarchedScatteringPass* r = passes.RayMarched;
+    SetChecked(flags, "--steps", flags.Int("--steps"), [&](double v) { r->SetStepCount(int(v)); },
+      [&] { return double(r->GetStepCount()); });
+  }
+}
+
+// --timing: @p frames frames, each recomputing every stage, and the median of each stage.
+void PrintStageTimes(vtkRenderWindow* window, vtkScatteringPass* scattering, int frames, double pixels)
+{
+  scattering->TimingOn();
+  std::map<std::string, std::vector<double>> times, wall, query;
+  std::vector<std::string> order;
+  for (int f = 0; f < frames; ++f)
+  {
+    scattering->Modified();
+    window->Render();
+    for (int i = 0; i < scattering->GetNumberOfStages(); ++i)
+    {
+      const std::string name = scattering->GetStageName(i);
+      if (!times.count(name))
       {
-        throw BadFlag(std::string(f) + ": only for --method prefiltered");
+        order.push_back(name);
       }
+      times[name].push_back(scattering->GetStageMilliseconds(i));
+      wall[name].push_back(scattering->GetStageWallMilliseconds(i));
+      query[name].push_back(scattering->GetStageQueryMilliseconds(i));
     }
-    for (const char* f : { "--rectification", "--rectified-map", "--epipole-disc", "--epipole-steps" })
+  }
+  double total = 0.0;
+  for (const std::string& name : order)
+  {
+    const double ms = Median(times[name]);
+    total += ms;
+    std::printf("stage %-14s %10.3f ms   (wall clock %.3f, timer query %.3f)\n", name.c_str(), ms,
+      Median(wall[name]), Median(query[name]));
+  }
+  std::printf("stage %-14s %10.3f ms\n", "total", total);
+  std::printf("timer: %s, median of %d frame(s); texture memory %lld bytes\n",
+    scattering->GetStageTimerKind(), frames, scattering->GetTextureMemoryBytes());
+  window->MakeCurrent();
+  const int own = vtkScatteringReadBack::SilhouettePixelCount(scattering);
+  if (own >= 0)
+  {
+    std::printf("image sample distance %d: %d pixels (%.2f%%) evaluated their own ray\n",
+      scattering->GetImageSampleDistance(), own, 100.0 * own / pixels);
+  }
+}
+
+// --rectified-map: the rectified shadow map stage 1 rendered, as an image of its depths.
+bool WriteRectifiedMap(vtkRenderWindow* window, vtkRectifiedScatteringPass* rectified,
+  vtkScatteringImageIO* io, const std::string& file)
+{
+  window->MakeCurrent();
+  pss::RectifiedShadowMap map;
+  if (!rectified->GetLastFrameScattered() ||
+    !vtkScatteringReadBack::RectifiedShadowMap(rectified, map))
+  {
+    std::fprintf(stderr, "pss-render: no rectified shadow map to write\n");
+    return false;
+  }
+  vtkNew<vtkFloatArray> depth;
+  depth->SetNumberOfTuples(vtkIdType(map.Depth.size()));
+  std::copy(map.Depth.begin(), map.Depth.end(), depth->GetPointer(0));
+  vtkNew<vtkImageData> mapImage;
+  mapImage->SetDimensions(map.Columns, map.Rows, 1);
+  mapImage->GetPointData()->SetScalars(depth);
+  return io->Write(mapImage, file.c_str());
+}
+
+// The log line's method: the method and what the last frame ran.
+std::string FrameDescription(const Passes& passes)
+{
+  vtkRectifiedScatteringPass* r = passes.Rectified;
+  if (!r)
+  {
+    return passes.Method;
+  }
+  std::string text = passes.Method + (r->GetLastFrameRayMarched() ? ", ray marched (see the warnings)"
+      : r->GetLastFrameParallel()                               ? ", parallel camera"
+      : r->GetLastFrameLinear()                                 ? ", linear rectification"
+      : r->GetLastFrameEpipoleDisc()                            ? ", reprojection, epipole disc"
+                                                                : ", reprojection");
+  vtkPrefilteredScatteringPass* p = passes.Prefiltered;
+  if (r == p && p->GetLastFrameQualityLevel() >= 0)
+  {
+    const char* levels[] = { "fast", "balanced", "accurate" };
+    char adaptive[160];
+    std::snprintf(adaptive, sizeof(adaptive), ", adaptive: %s (M %d; %.2f shadow edges per row)",
+      levels[p->GetLastFrameQualityLevel()], p->GetLastFrameCoefficients(),
+      p->GetLastFrameShadowEdges());
+    text += adaptive;
+  }
+  return text;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  try
+  {
+    const Flags flags(argc, argv);
+    if (flags.Has("--help"))
     {
-      if (has(f) && !isPrefiltered && !isMinMax)
-      {
-        throw BadFlag(std::string(f) + ": only for --method prefiltered or minmax");
-      }
+      std::printf("%s", Usage);
+      return 0;
     }
-    if (has("--hierarchy-steps") && !isMinMax)
+    vtkNew<vtkOpenGLRenderer> renderer;
+    BuildView(flags, renderer);
+    const std::vector<double> size = Numbers("--size", flags.Get("--size", "1280x720"), 2, 'x');
+    if (size[0] < 1 || size[1] < 1 || size[0] > 16384 || size[1] > 16384)
     {
-      throw BadFlag("--hierarchy-steps: only for --method minmax");
+      throw BadFlag("--size " + flags.Get("--size") + ": width and height must be in [1, 16384]");
     }
-    if (has("--hierarchy-steps") && !has("--scattering-only"))
-    {
-      throw BadFlag("--hierarchy-steps: needs --scattering-only (the image holds the steps)");
-    }
-    if (isMinMax)
-    {
-      minmax->SetHierarchyStepsImage(has("--hierarchy-steps"));
-    }
-    for (const char* f : { "--steps", "--no-shadows" })
-    {
-      if (has(f) && method != "raymarch")
-      {
-        throw BadFlag(std::string(f) + ": only for --method raymarch");
-      }
-    }
-    raymarched->SetShadows(!has("--no-shadows"));
-    // The tuning knobs (pss::PrefilterSettings): a preset's or the defaults, each flag checked
-    // as the passes check it (pss::CheckSettings), a value they would change refused.
-    pss::PrefilterSettings tune;
-    const auto choose = [&](const char* f, std::initializer_list<const char*> names) {
-      const std::string value = flags[f];
-      int i = 0;
-      for (const char* name : names)
-      {
-        if (value == name)
-          return i;
-        ++i;
-      }
-      std::string expected;
-      for (const char* name : names)
-        expected += std::string(expected.empty() ? "" : ", ") + name;
-      throw BadFlag(std::string(f) + " " + value + ": expected " + expected);
-    };
-    if (has("--preset"))
-    {
-      tune = pss::PresetSettings(pss::QualityLevel(choose("--preset", { "fast", "balanced", "accurate" })));
-    }
-    const auto setTuned = [&](const char* f, auto change) {
-      pss::PrefilterSettings asked = tune;
-      change(asked);
-      std::vector<pss::SettingsProblem> problems;
-      tune = pss::CheckSettings(asked, tune, problems);
-      if (!problems.empty())
-        throw BadFlag(std::string(f) + " " + flags[f] + ": " + problems.front().Message);
-    };
-    const auto integer = [&](const char* f) { return Integer(f, flags[f]); };
-    if (has("--coefficients"))
-      setTuned("--coefficients", [&](pss::PrefilterSettings& s) { s.Coefficients = integer("--coefficients"); });
-    if (has("--precision"))
-      setTuned("--precision", [&](pss::PrefilterSettings& s) { s.StoragePrecision = integer("--precision"); });
-    if (has("--regions"))
-      setTuned("--regions", [&](pss::PrefilterSettings& s) { s.Regions = integer("--regions"); });
-    if (has("--no-ringing-suppression") && has("--ringing-suppression"))
-    {
-      throw BadFlag("--ringing-suppression and --no-ringing-suppression: give one");
-    }
-    if (has("--no-ringing-suppression") || has("--ringing-suppression"))
-    {
-      tune.RingingSuppression = has("--ringing-suppression");
-    }
-    if (has("--no-lanczos"))
-    {
-      tune.LanczosSigma = false;
-    }
-    if (has("--max-pieces"))
-      setTuned("--max-pieces", [&](pss::PrefilterSettings& s) { s.MaximumPieces = integer("--max-pieces"); });
-    if (has("--depth-offset"))
-      setTuned("--depth-offset", [&](pss::PrefilterSettings& s) { s.DepthOffset = number("--depth-offset"); });
-    if (has("--epipole-disc"))
-      setTuned("--epipole-disc", [&](pss::PrefilterSettings& s) { s.EpipoleDiscRadius = number("--epipole-disc"); });
-    if (has("--epipole-steps"))
-      setTuned("--epipole-steps", [&](pss::PrefilterSettings& s) { s.EpipoleDiscSteps = integer("--epipole-steps"); });
-    if (has("--rectification"))
-    {
-      tune.Rectification =
-        pss::RectificationMode(choose("--rectification", { "auto", "linear", "reprojection" }));
-    }
-    if (has("--shadow-map"))
-    {
-      const std::vector<double> m = Numbers("--shadow-map", flags["--shadow-map"], 2, 'x');
-      if (m[0] != std::floor(m[0]) || m[1] != std::floor(m[1]) || std::abs(m[0]) > 1e9 ||
-        std::abs(m[1]) > 1e9)
-      {
-        throw BadFlag("--shadow-map " + flags["--shadow-map"] + ": expected WxH, integers (0: the pass's default)");
-      }
-      setTuned("--shadow-map", [&](pss::PrefilterSettings& s) {
-        s.ShadowMapSize[0] = int(m[0]);
-        s.ShadowMapSize[1] = int(m[1]);
-      });
-      raymarched->SetShadowMapSize(int(m[0]), int(m[1]));
-    }
-    // The flags of M, the precision and the map choose the quality: they imply the fixed
-    // quality (the adaptive one would ignore them), and contradict an explicit --quality adaptive.
-    const char* fixedBy = nullptr;
-    for (const char* f : { "--coefficients", "--precision", "--shadow-map", "--rectification", "--preset" })
-    {
-      fixedBy = fixedBy ? fixedBy : has(f) ? f : nullptr;
-    }
-    const std::string quality = get("--quality", fixedBy ? "fixed" : "adaptive");
-    if (quality != "adaptive" && quality != "fixed")
-    {
-      throw BadFlag("--quality " + quality + ": expected adaptive or fixed");
-    }
-    if (quality == "adaptive" && fixedBy)
-    {
-      throw BadFlag(std::string("--quality adaptive and ") + fixedBy +
-        ": the adaptive mode chooses M, the precision, the map and the rectification itself");
-    }
-    // The settings select the Custom quality; the adaptive one keeps their disc and
-    // reconstruction.
-    isMinMax ? minmax->SetSettings(tune) : prefiltered->SetSettings(tune);
-    if (isPrefiltered && quality == "adaptive")
-    {
-      prefiltered->SetQualityToAdaptive();
-    }
-    if (has("--steps"))
-      setChecked("--steps", Integer("--steps", flags["--steps"]),
-        [&](double v) { raymarched->SetStepCount(int(v)); }, [&] { return double(raymarched->GetStepCount()); });
-    const int frames = has("--frames") ? Integer("--frames", flags["--frames"]) : 1;
+    Passes passes(flags.Get("--method", "prefiltered"));
+    vtkScatteringPass* scattering = passes.Scattering;
+    SetMedium(flags, scattering);
+    SetMethod(flags, passes);
+    const int frames = flags.Has("--frames") ? flags.Int("--frames") : 1;
     if (frames < 1 || frames > 10000)
     {
       throw BadFlag("--frames: must be in [1, 10000]");
     }
-    const std::string output = get("--output", "pss-render.png");
+    const std::string output = flags.Get("--output", "pss-render.png");
     if (!EndsWith(output, ".png") && !EndsWith(output, ".exr") && !EndsWith(output, ".hdr"))
     {
       throw BadFlag("--output " + output + ": the name must end in .png, .exr or .hdr");
     }
 
+    // The passes: capture (float) -> scattering -> the scene.
     vtkNew<vtkRenderStepsPass> sceneSteps;
     scattering->SetDelegatePass(sceneSteps);
     vtkNew<vtkScatteringCapturePass> capture;
     capture->SetDelegatePass(scattering);
     renderer->SetPass(capture);
-
     vtkNew<vtkRenderWindow> window;
     window->SetOffScreenRendering(1);
     window->SetSize(int(size[0]), int(size[1]));
     window->AddRenderer(renderer);
-    window->Render();
-
-    if (has("--timing"))
+    window->Render(); // also the warm-up of --timing (shader compiles)
+    if (flags.Has("--timing"))
     {
-      // Warm-up done (shader compiles); each timed frame recomputes every stage.
-      scattering->TimingOn();
-      std::map<std::string, std::vector<double>> times, wall, query;
-      std::vector<std::string> order;
-      for (int f = 0; f < frames; ++f)
-      {
-        scattering->Modified();
-        window->Render();
-        for (int i = 0; i < scattering->GetNumberOfStages(); ++i)
-        {
-          const std::string name = scattering->GetStageName(i);
-          if (!times.count(name))
-          {
-            order.push_back(name);
-          }
-          times[name].push_back(scattering->GetStageMilliseconds(i));
-          wall[name].push_back(scattering->GetStageWallMilliseconds(i));
-          query[name].push_back(scattering->GetStageQueryMilliseconds(i));
-        }
-      }
-      double total = 0.0;
-      for (const std::string& name : order)
-      {
-        const double ms = Median(times[name]);
-        total += ms;
-        std::printf("stage %-14s %10.3f ms   (wall clock %.3f, timer query %.3f)\n", name.c_str(), ms,
-          Median(wall[name]), Median(query[name]));
-      }
-      std::printf("stage %-14s %10.3f ms\n", "total", total);
-      std::printf("timer: %s, median of %d frame(s); texture memory %lld bytes\n",
-        scattering->GetStageTimerKind(), frames, scattering->GetTextureMemoryBytes());
-      window->MakeCurrent();
-      const int own = vtkScatteringReadBack::SilhouettePixelCount(scattering);
-      if (own >= 0)
-      {
-        std::printf("image sample distance %d: %d pixels (%.2f%%) evaluated their own ray\n",
-          scattering->GetImageSampleDistance(), own, 100.0 * own / (size[0] * size[1]));
-      }
+      PrintStageTimes(window, scattering, frames, size[0] * size[1]);
     }
     if (!scattering->GetLastFrameScattered())
     {
@@ -595,25 +603,10 @@ int main(int argc, char* argv[])
 
     vtkNew<vtkImageData> image;
     vtkNew<vtkScatteringImageIO> io;
-    if (has("--rectified-map"))
+    if (flags.Has("--rectified-map") &&
+      !WriteRectifiedMap(window, passes.Rectified, io, flags.Get("--rectified-map")))
     {
-      window->MakeCurrent();
-      pss::RectifiedShadowMap map;
-      if (!rectified->GetLastFrameScattered() || !vtkScatteringReadBack::RectifiedShadowMap(rectified, map))
-      {
-        std::fprintf(stderr, "pss-render: no rectified shadow map to write\n");
-        return 1;
-      }
-      vtkNew<vtkFloatArray> depth;
-      depth->SetNumberOfTuples(vtkIdType(map.Depth.size()));
-      std::copy(map.Depth.begin(), map.Depth.end(), depth->GetPointer(0));
-      vtkNew<vtkImageData> mapImage;
-      mapImage->SetDimensions(map.Columns, map.Rows, 1);
-      mapImage->GetPointData()->SetScalars(depth);
-      if (!io->Write(mapImage, flags["--rectified-map"].c_str()))
-      {
-        return 1;
-      }
+      return 1;
     }
     if (!capture->GetColorImage(image, 3) || !io->Write(image, output.c_str()))
     {
@@ -633,38 +626,21 @@ int main(int argc, char* argv[])
         static_cast<long long>(nonFinite), output.c_str());
       return 3;
     }
-    if (has("--hierarchy-steps"))
+    if (flags.Has("--hierarchy-steps"))
     {
       double sum = 0.0, most = 0.0;
       for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
       {
-        const double steps = pixels->GetComponent(i, 0);
-        sum += steps;
-        most = std::max(most, steps);
+        sum += pixels->GetComponent(i, 0);
+        most = std::max(most, pixels->GetComponent(i, 0));
       }
       std::printf("hierarchy steps per pixel: mean %.2f, max %.0f\n",
         sum / std::max<vtkIdType>(pixels->GetNumberOfTuples(), 1), most);
     }
-    const std::string name = isMinMax ? "minmax" : "prefiltered";
-    const std::string methodName = method == "raymarch" ? method
-      : rectified->GetLastFrameRayMarched()       ? name + ", ray marched (see the warnings)"
-      : rectified->GetLastFrameParallel()         ? name + ", parallel camera"
-      : rectified->GetLastFrameLinear()           ? name + ", linear rectification"
-      : rectified->GetLastFrameEpipoleDisc()      ? name + ", reprojection, epipole disc"
-                                                    : name + ", reprojection";
-    std::string qualityName;
-    if (isPrefiltered && prefiltered->GetLastFrameQualityLevel() >= 0)
-    {
-      const char* levels[] = { "fast", "balanced", "accurate" };
-      char text[160];
-      std::snprintf(text, sizeof(text), ", adaptive: %s (M %d; %.2f shadow edges per row)",
-        levels[prefiltered->GetLastFrameQualityLevel()], prefiltered->GetLastFrameCoefficients(),
-        prefiltered->GetLastFrameShadowEdges());
-      qualityName = text;
-    }
-    std::printf("wrote %s (%dx%d, %s%s, %s, sigma_t %g per world unit)\n", output.c_str(),
-      int(size[0]), int(size[1]), methodName.c_str(), qualityName.c_str(),
-      has("--scattering-only") ? "scattering only" : "composited", scattering->GetEffectiveExtinction());
+    std::printf("wrote %s (%dx%d, %s, %s, sigma_t %g per world unit)\n", output.c_str(),
+      int(size[0]), int(size[1]), FrameDescription(passes).c_str(),
+      flags.Has("--scattering-only") ? "scattering only" : "composited",
+      scattering->GetEffectiveExtinction());
     return 0;
   }
   catch (const BadFlag& e)
