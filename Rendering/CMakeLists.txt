@@ -33,6 +33,7 @@ set(private_headers
   vtkScatteringLightPattern.h
   vtkScatteringLightState.h
   vtkScatteringParallel.h
+  vtkScatteringPassHost.h
   vtkScatteringRayMarch.h
   vtkScatteringShaderSource.h
   vtkScatteringShadowMaps.h

@@ -35,7 +35,10 @@ vtkMinMaxScatteringPass::~vtkMinMaxScatteringPass() = default;
 
 void vtkMinMaxScatteringPass::SetSettings(const pss::RectifiedMapSettings& settings)
 {
-  this->SetCheckedSettings(settings, this->Settings);
+  if (vtkRectifiedMapSettings::CheckInto(this, settings, this->Settings))
+  {
+    this->Modified();
+  }
 }
 
 void vtkMinMaxScatteringPass::SetSettings(vtkRectifiedMapSettings* settings)

@@ -29,12 +29,8 @@ void vtkPrefilterSettings::Set(const pss::PrefilterSettings& settings)
 
 void vtkPrefilterSettings::SetBasis(const pss::FilteredBasisSettings& basis)
 {
-  std::vector<pss::SettingsProblem> problems;
-  const pss::FilteredBasisSettings checked = pss::CheckSettings(basis, *this->Basis, problems);
-  Report(this, problems);
-  if (checked != *this->Basis)
+  if (CheckInto(this, basis, *this->Basis))
   {
-    *this->Basis = checked;
     this->Modified();
   }
 }

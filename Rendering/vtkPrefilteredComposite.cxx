@@ -5,6 +5,7 @@
 
 #include "vtkPrefilteredLightStages.h"
 #include "vtkScatteringFrameInput.h"
+#include "vtkScatteringStageHost.h"
 
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
@@ -39,8 +40,8 @@ void vtkPrefilteredScatteringPass::SetRowCompositeUniforms(
   vtkShaderProgram* program, const FrameInput& frame)
 {
   const int columns = this->L().ShadowMapSize[0];
-  this->L().BasisTextureUnit = this->GetContext()->GetTextureUnitManager()->Allocate();
-  this->L().FilteredBasis.BindSampler(this->GetContext()->GetState(), this->L().BasisTextureUnit);
+  this->L().BasisTextureUnit = this->GetStageHost().Context()->GetTextureUnitManager()->Allocate();
+  this->L().FilteredBasis.BindSampler(this->GetStageHost().Context()->GetState(), this->L().BasisTextureUnit);
   program->SetUniformi("pssFilteredBasis", this->L().BasisTextureUnit);
   int regionStart[4];
   RegionStartUniform(columns, this->Settings.Regions, regionStart);
@@ -65,10 +66,10 @@ void vtkPrefilteredScatteringPass::FinishRowComposite()
   LightStages& light = this->L();
   if (light.BasisTextureUnit >= 0)
   {
-    vtkOpenGLState* state = this->GetContext()->GetState();
+    vtkOpenGLState* state = this->GetStageHost().Context()->GetState();
     state->vtkglActiveTexture(GL_TEXTURE0 + light.BasisTextureUnit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
-    this->GetContext()->GetTextureUnitManager()->Free(light.BasisTextureUnit);
+    this->GetStageHost().Context()->GetTextureUnitManager()->Free(light.BasisTextureUnit);
     light.BasisTextureUnit = -1;
   }
 }

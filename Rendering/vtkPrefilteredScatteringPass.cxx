@@ -2,6 +2,7 @@
 
 #include "vtkPrefilteredLightStages.h"
 #include "vtkScatteringFrameInput.h"
+#include "vtkScatteringStageHost.h"
 #include "vtkScatteringGL.h"
 
 #include "vtkObjectFactory.h"
@@ -26,7 +27,10 @@ vtkPrefilteredScatteringPass::~vtkPrefilteredScatteringPass() = default;
 
 void vtkPrefilteredScatteringPass::SetSettings(const pss::PrefilterSettings& settings)
 {
-  this->SetCheckedSettings(settings, this->Settings);
+  if (vtkRectifiedMapSettings::CheckInto(this, settings, this->Settings))
+  {
+    this->Modified();
+  }
   this->SetQualityToCustom();
 }
 
@@ -85,8 +89,11 @@ void vtkPrefilteredScatteringPass::SetQuality(int quality)
   {
     // A preset's settings are its adaptive level's (AdaptiveQuality.h), each with the default
     // reconstruction (docs/accuracy.md); the epipole disc stays as set.
-    this->SetCheckedSettings(
-      pss::PresetSettings(pss::QualityLevel(this->Quality), this->Settings), this->Settings);
+    if (vtkRectifiedMapSettings::CheckInto(this,
+          pss::PresetSettings(pss::QualityLevel(this->Quality), this->Settings), this->Settings))
+    {
+      this->Modified();
+    }
   }
 }
 
@@ -130,9 +137,9 @@ bool vtkPrefilteredScatteringPass::RefineMapQuality(
     // The adaptive mode (AdaptiveQuality.h): the level for what this map contains. Another
     // level renders the map again at its settings (its size, or the rectification, differ);
     // the level is kept between frames, so that happens when the scene changes, not each frame.
-    this->BeginStage("adaptive");
+    this->GetStageHost().BeginStage("adaptive");
     const pss::SceneComplexity scene = this->MeasureScene(frame);
-    this->EndStage();
+    this->GetStageHost().EndStage();
     light.ShadowEdges = scene.ShadowEdges;
     const pss::QualityLevel level = pss::ChooseQualityLevel(scene, pss::QualityLevel(light.AdaptiveLevel));
     if (int(level) != light.AdaptiveLevel)

@@ -17,9 +17,12 @@ vtkRectifiedMapSettings::vtkRectifiedMapSettings()
 
 vtkRectifiedMapSettings::~vtkRectifiedMapSettings() = default;
 
-void vtkRectifiedMapSettings::Report(
-  vtkObject* reporter, const std::vector<pss::SettingsProblem>& problems)
+template <typename Settings>
+bool vtkRectifiedMapSettings::CheckInto(
+  vtkObject* reporter, const Settings& requested, Settings& settings)
 {
+  std::vector<pss::SettingsProblem> problems;
+  const Settings checked = pss::CheckSettings(requested, settings, problems);
   for (const pss::SettingsProblem& p : problems)
   {
     if (p.Refused)
@@ -31,16 +34,21 @@ void vtkRectifiedMapSettings::Report(
       vtkWarningWithObjectMacro(reporter, << p.Message);
     }
   }
+  const bool changed = checked != settings;
+  settings = checked;
+  return changed;
 }
+template bool vtkRectifiedMapSettings::CheckInto(
+  vtkObject*, const pss::RectifiedMapSettings&, pss::RectifiedMapSettings&);
+template bool vtkRectifiedMapSettings::CheckInto(
+  vtkObject*, const pss::FilteredBasisSettings&, pss::FilteredBasisSettings&);
+template bool vtkRectifiedMapSettings::CheckInto(
+  vtkObject*, const pss::PrefilterSettings&, pss::PrefilterSettings&);
 
 void vtkRectifiedMapSettings::Set(const pss::RectifiedMapSettings& settings)
 {
-  std::vector<pss::SettingsProblem> problems;
-  const pss::RectifiedMapSettings checked = pss::CheckSettings(settings, *this->Map, problems);
-  Report(this, problems);
-  if (checked != *this->Map)
+  if (CheckInto(this, settings, *this->Map))
   {
-    *this->Map = checked;
     this->Modified();
   }
 }

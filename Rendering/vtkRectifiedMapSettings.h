@@ -18,13 +18,11 @@
 #include "vtkObject.h"
 
 #include <memory> // for std::unique_ptr
-#include <vector> // for Report
 
 #ifndef __VTK_WRAP__
 namespace pss
 {
 struct RectifiedMapSettings;
-struct SettingsProblem;
 }
 #endif
 
@@ -80,8 +78,13 @@ public:
   ///@}
   /// Prints @p settings as PrintSelf does.
   static void PrintMap(ostream& os, vtkIndent indent, const pss::RectifiedMapSettings& settings);
-  /// pss::CheckSettings's @p problems as @p reporter's errors (refused) and warnings (clamped).
-  static void Report(vtkObject* reporter, const std::vector<pss::SettingsProblem>& problems);
+  /**
+   * @p requested, checked as the setters check it (pss::CheckSettings), into @p settings: its
+   * problems as @p reporter's errors (refused) and warnings (clamped); true if @p settings
+   * changed. For the core's RectifiedMapSettings, FilteredBasisSettings and PrefilterSettings.
+   */
+  template <typename Settings>
+  static bool CheckInto(vtkObject* reporter, const Settings& requested, Settings& settings);
 #endif
 
 protected:

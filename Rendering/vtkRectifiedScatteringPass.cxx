@@ -13,24 +13,6 @@ vtkRectifiedScatteringPass::vtkRectifiedScatteringPass() = default;
 
 vtkRectifiedScatteringPass::~vtkRectifiedScatteringPass() = default;
 
-template <typename Settings>
-void vtkRectifiedScatteringPass::SetCheckedSettings(const Settings& requested, Settings& settings)
-{
-  std::vector<pss::SettingsProblem> problems;
-  const Settings checked = pss::CheckSettings(requested, settings, problems);
-  vtkRectifiedMapSettings::Report(this, problems);
-  if (checked != settings)
-  {
-    settings = checked;
-    this->Modified();
-  }
-}
-// The two methods' settings.
-template void vtkRectifiedScatteringPass::SetCheckedSettings(
-  const pss::RectifiedMapSettings&, pss::RectifiedMapSettings&);
-template void vtkRectifiedScatteringPass::SetCheckedSettings(
-  const pss::PrefilterSettings&, pss::PrefilterSettings&);
-
 std::string vtkRectifiedScatteringPass::RayMarchedBecause(const FrameInput& frame) const
 {
   // The rectification around a light's position assumes rays from one eye (Sec. 6.2): the
@@ -74,14 +56,14 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
   {
     if (!gl.HasComputeShaders())
     {
-      this->WarnOnce("OpenGL " + gl.VersionString() +
+      this->GetStageHost().WarnOnce("OpenGL " + gl.VersionString() +
           " has no compute shaders (4.3 and later have them), which the prefilter needs: "
           "ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
         "no compute");
     }
     else
     {
-      this->WarnOnce(because + ": ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
+      this->GetStageHost().WarnOnce(because + ": ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
         "ray marched light");
     }
     this->GetRayMarch().Prepare(this->GetStageHost(), frame, pss::gl::RayMarch::Settings());
@@ -107,13 +89,13 @@ bool vtkRectifiedScatteringPass::FinishRows(const FrameInput& frame, const std::
   if (!light.RowFormsTexture)
   {
     light.RowFormsTexture = vtkSmartPointer<vtkTextureObject>::New();
-    light.RowFormsTexture->SetContext(this->GetContext());
+    light.RowFormsTexture->SetContext(this->GetStageHost().Context());
   }
   light.RowFormsTexture->Create2DFromRaw(light.ShadowMapSize[1], 1, 4, VTK_FLOAT,
     const_cast<float*>(rowRays.data()));
-  this->BeginStage(this->RowStageName());
+  this->GetStageHost().BeginStage(this->RowStageName());
   const bool processed = this->ProcessRows(frame);
-  this->EndStage();
+  this->GetStageHost().EndStage();
   if (!processed)
   {
     return false;

@@ -72,12 +72,6 @@ protected:
 
   /// The rectified map's knobs, which the method's settings hold (the only ones of min-max).
   virtual const pss::RectifiedMapSettings& GetMapSettings() const = 0;
-#ifndef __VTK_WRAP__
-  /// @p requested, checked as the settings objects check it, into @p settings (Modified
-  /// when they change; errors and warnings as the settings' setters give them).
-  template <typename Settings>
-  void SetCheckedSettings(const Settings& requested, Settings& settings);
-#endif
 
   /// What stage 1 is rendered at: M (the columns double from M 32 on), the map's size
   /// (0: from the screen) and the rectification mode.

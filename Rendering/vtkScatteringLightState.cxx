@@ -3,11 +3,11 @@
 #include "vtkScatteringPass.h"
 
 #include "vtkScatteringLightState.h"
+#include "vtkScatteringPassHost.h"
 
 #include "vtkTextureObject.h"
-#include "vtkScatteringVolumeShadow.h"
 
-vtkScatteringPass::LightState& vtkScatteringPass::Current()
+vtkScatteringPass::LightState& vtkScatteringPass::Host::Current()
 {
   while (this->Lights.size() <= size_t(this->CurrentLight))
   {
@@ -18,7 +18,7 @@ vtkScatteringPass::LightState& vtkScatteringPass::Current()
 
 vtkScatteringPass::MethodState* vtkScatteringPass::GetMethodState()
 {
-  LightState& light = this->Current();
+  LightState& light = this->Internal->Current();
   if (!light.Method)
   {
     light.Method = this->NewMethodState();
@@ -28,13 +28,13 @@ vtkScatteringPass::MethodState* vtkScatteringPass::GetMethodState()
 
 vtkScatteringPass::MethodState* vtkScatteringPass::GetMethodStateOf(int index) const
 {
-  return index >= 0 && size_t(index) < this->Lights.size() ? this->Lights[index]->Method.get()
+  return index >= 0 && size_t(index) < this->Internal->Lights.size() ? this->Internal->Lights[index]->Method.get()
                                                            : nullptr;
 }
 
 pss::gl::LightPatternTexture& vtkScatteringPass::GetLightPattern()
 {
-  return this->Current().Pattern;
+  return this->Internal->Current().Pattern;
 }
 
 void vtkScatteringPass::LightState::Release(vtkWindow* w, bool contextCurrent)
@@ -56,13 +56,13 @@ long long vtkScatteringPass::LightState::Bytes() const
 
 pss::gl::ShadowMaps& vtkScatteringPass::GetShadowMaps()
 {
-  pss::gl::ShadowMaps& maps = this->Current().Maps;
-  maps.Configure(this->Controller, this->VolumeShadow, this->VolumeShadowThreshold);
+  pss::gl::ShadowMaps& maps = this->Internal->Current().Maps;
+  maps.Configure(this->Controller, this->Internal->VolumeShadow, this->VolumeShadowThreshold);
   return maps;
 }
 
 pss::gl::RayMarch& vtkScatteringPass::GetRayMarch()
 {
   this->GetShadowMaps(); // configured for the pass
-  return this->Current().March;
+  return this->Internal->Current().March;
 }

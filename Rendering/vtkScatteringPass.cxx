@@ -1,16 +1,10 @@
 #include "vtkScatteringPass.h"
 
 #include "vtkScatteringColorRangePass.h"
-#include "vtkScatteringComposite.h"
-#include "vtkScatteringDelegateTarget.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringGeometry.h"
-#include "vtkScatteringLightState.h"
-#include "vtkScatteringStageHost.h"
-#include "vtkScatteringStageTimer.h"
-#include "vtkScatteringUpsampling.h"
-#include "vtkScatteringVolumeShadow.h"
+#include "vtkScatteringPassHost.h"
 
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -105,58 +99,58 @@ void vtkScatteringPass::SetVolumeShadowThreshold(double threshold)
   this->SetParameter("VolumeShadowThreshold", threshold, 0.0, 1.0, this->VolumeShadowThreshold);
 }
 
-/// The pass as its stage objects see it.
-class vtkScatteringPass::Host
-  : public pss::gl::StageHost
-  , public pss::gl::ScatteredFraction
+vtkScatteringPass::Host::Host(vtkScatteringPass* pass)
+  // Half float colour: a tone-mapping pass after this one gets the scene's full range.
+  : Scene(GL_RGBA16F)
+  , VolumeShadow(vtkSmartPointer<vtkScatteringVolumeShadow>::New())
+  , Pass(pass)
 {
-public:
-  explicit Host(vtkScatteringPass* pass)
-    : Pass(pass)
-  {
-  }
-  vtkOpenGLRenderWindow* Context() override { return this->Pass->GetContext(); }
-  void BeginStage(const char* name) override { this->Pass->BeginStage(name); }
-  void EndStage() override { this->Pass->EndStage(); }
-  int ClampTextureSize(const char* what, int size, const FrameInput& frame) override
-  {
-    return this->Pass->ClampTextureSize(what, size, frame);
-  }
-  void WarnOnce(const std::string& message, const char* key) override
-  {
-    this->Pass->WarnOnce(message, key);
-  }
-  void Error(const std::string& message) override
-  {
-    vtkErrorWithObjectMacro(this->Pass, << message);
-  }
-  void ErrorOnce(const std::string& message, const std::string& key) override
-  {
-    if (this->Pass->Warned.insert(key).second)
-    {
-      this->Error(message);
-    }
-  }
-  // The composite's view of the method: the subclass's hooks.
-  std::string Defines() override { return this->Pass->GetCompositeDefines(); }
-  std::string Source() override { return this->Pass->GetScatteredFractionSource(); }
-  void SetUniforms(vtkShaderProgram* program, const FrameInput& frame) override
-  {
-    this->Pass->SetScatteredFractionUniforms(program, frame);
-  }
-  void Finish() override { this->Pass->FinishComposite(); }
+}
 
-private:
-  vtkScatteringPass* Pass;
-};
+void vtkScatteringPass::Host::BeginStage(const char* name)
+{
+  // A further light's stages carry its number: "light 2 shadow map".
+  this->Timer.SetEnabled(this->Pass->Timing);
+  this->Timer.Begin(
+    this->CurrentLight > 0 ? "light " + std::to_string(this->CurrentLight + 1) + " " + name : name);
+}
+
+int vtkScatteringPass::Host::ClampTextureSize(const char* what, int size, const FrameInput& frame)
+{
+  if (size <= frame.MaxTextureSize)
+  {
+    return size;
+  }
+  this->WarnOnce(std::string(what) + " of " + std::to_string(size) +
+      " texels is larger than the largest texture this OpenGL makes: clamped to " +
+      std::to_string(frame.MaxTextureSize),
+    what);
+  return frame.MaxTextureSize;
+}
+
+void vtkScatteringPass::Host::WarnOnce(const std::string& message, const char* key)
+{
+  if (this->Warned.insert(key ? key : message).second)
+  {
+    vtkWarningWithObjectMacro(this->Pass, << message);
+  }
+}
+
+void vtkScatteringPass::Host::Error(const std::string& message)
+{
+  vtkErrorWithObjectMacro(this->Pass, << message);
+}
+
+void vtkScatteringPass::Host::ErrorOnce(const std::string& message, const std::string& key)
+{
+  if (this->Warned.insert(key).second)
+  {
+    this->Error(message);
+  }
+}
 
 vtkScatteringPass::vtkScatteringPass()
-  : StageHostOfPass(new Host(this))
-  // Half float colour: a tone-mapping pass after this one gets the scene's full range.
-  , Scene(new pss::gl::DelegateTarget(GL_RGBA16F))
-  , VolumeShadow(vtkSmartPointer<vtkScatteringVolumeShadow>::New())
-  , Upsampling(new pss::gl::Upsampling)
-  , Timer(new pss::gl::StageTimer)
+  : Internal(new Host(this))
 {
   this->SetController(vtkMultiProcessController::GetGlobalController());
 }
@@ -171,7 +165,7 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
-  this->Timer->Clear();
+  this->Internal->Timer.Clear();
   if (!this->DelegatePass)
   {
     vtkWarningMacro("no delegate pass: nothing to render");
@@ -179,18 +173,18 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   }
   vtkRenderer* renderer = s->GetRenderer();
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
-  if (this->Context && this->Context != window)
+  if (this->Internal->Window && this->Internal->Window != window)
   {
     // Resources live in one context; a pass moved to another window starts afresh.
-    this->ReleaseGraphicsResources(this->Context);
+    this->ReleaseGraphicsResources(this->Internal->Window);
   }
-  this->Context = window;
-  if (this->GetMTime() != this->WarnedAtMTime)
+  this->Internal->Window = window;
+  if (this->GetMTime() != this->Internal->WarnedAtMTime)
   {
     // A parameter changed: the user is acting, and a condition that holds again deserves
     // its warning again.
-    this->Warned.clear();
-    this->WarnedAtMTime = this->GetMTime();
+    this->Internal->Warned.clear();
+    this->Internal->WarnedAtMTime = this->GetMTime();
   }
   const pss::gl::Capabilities gl = pss::gl::QueryCapabilities();
   const int* actual = window->GetActualSize();
@@ -198,7 +192,7 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   {
     // The scene's colour and depth cannot be textures this large: the frame is the
     // delegate's own, without scattering.
-    this->WarnOnce("the window (" + std::to_string(actual[0]) + "x" + std::to_string(actual[1]) +
+    this->Internal->WarnOnce("the window (" + std::to_string(actual[0]) + "x" + std::to_string(actual[1]) +
         ") is larger than the largest texture this OpenGL makes (" +
         std::to_string(gl.MaxTextureSize) + "): rendering the scene without scattering",
       "window size");
@@ -212,35 +206,35 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
 
-  this->BeginStage("scene");
-  this->NumberOfRenderedProps += this->Scene->Render(s, this->DelegatePass);
+  this->Internal->BeginStage("scene");
+  this->NumberOfRenderedProps += this->Internal->Scene.Render(s, this->DelegatePass);
   vtkInformation* info = renderer->GetInformation();
   if (info->Has(vtkScatteringColorRangePass::COLOR_SCALE()))
   {
     // Under IceT the ranks' colours were divided by this to pass its 8 bits: restore them.
-    this->Scene->MultiplyColor(float(info->Get(vtkScatteringColorRangePass::COLOR_SCALE())));
+    this->Internal->Scene.MultiplyColor(float(info->Get(vtkScatteringColorRangePass::COLOR_SCALE())));
     info->Remove(vtkScatteringColorRangePass::COLOR_SCALE());
   }
   if (auto* depth = vtkTextureObject::SafeDownCast(info->Get(vtkScatteringColorRangePass::SCENE_DEPTH())))
   {
     // A blended composite carries no depth: the ranks' nearest surfaces, reduced.
-    this->Scene->CopyDepthFrom(depth);
+    this->Internal->Scene.CopyDepthFrom(depth);
     info->Remove(vtkScatteringColorRangePass::SCENE_DEPTH());
   }
-  this->EndStage();
-  const int* viewport = this->Scene->GetLastViewport();
+  this->Internal->EndStage();
+  const int* viewport = this->Internal->Scene.GetLastViewport();
   const int x = viewport[0], y = viewport[1], width = viewport[2], height = viewport[3];
 
   // The first light's frame decides whether the frame scatters; the others add theirs.
   const std::vector<vtkLight*> lights = vtkScatteringGeometry::FindScatteringLights(renderer);
-  this->CurrentLight = 0;
+  this->Internal->CurrentLight = 0;
   FrameInput frame;
   vtkLight* first = lights.empty() ? nullptr : lights[0];
   const bool scatter = this->MakeFrame(s, first, width, height, gl.MaxTextureSize, frame) &&
     (!frame.InScattering || this->PrepareScattering(s, frame));
   state->vtkglViewport(x, y, width, height);
   state->vtkglScissor(x, y, width, height);
-  this->BeginStage("composite");
+  this->Internal->BeginStage("composite");
   if (scatter)
   {
     this->CompositeLight(frame);
@@ -248,9 +242,9 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   else
   {
     // No scattering this frame: the scene as it is (or, scattering only, black).
-    this->Scene->CopyToFramebuffer(this->ScatteringOnly);
+    this->Internal->Scene.CopyToFramebuffer(this->ScatteringOnly);
   }
-  this->EndStage();
+  this->Internal->EndStage();
   this->LastFrameScattered = scatter;
   this->LastFrameLightCount = scatter && frame.InScattering ? 1 : 0;
   if (scatter && frame.InScattering)
@@ -258,7 +252,7 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
     this->ScatterFurtherLights(s, lights, gl.MaxTextureSize);
   }
 
-  this->Timer->ReadQueries();
+  this->Internal->Timer.ReadQueries();
   vtkOpenGLCheckErrorMacro("failed after Render");
 }
 
@@ -273,16 +267,16 @@ void vtkScatteringPass::ScatterFurtherLights(
   const size_t count = std::min(lights.size(), size_t(MAXIMUM_NUMBER_OF_LIGHTS));
   if (lights.size() > count)
   {
-    this->WarnOnce(std::to_string(lights.size()) + " lights are on: the first " +
+    this->Internal->WarnOnce(std::to_string(lights.size()) + " lights are on: the first " +
         std::to_string(count) + " scatter (MAXIMUM_NUMBER_OF_LIGHTS), the others light the "
         "surfaces only",
       "lights");
   }
-  const int* viewport = this->Scene->GetLastViewport();
-  vtkOpenGLState* state = this->Context->GetState();
+  const int* viewport = this->Internal->Scene.GetLastViewport();
+  vtkOpenGLState* state = this->Internal->Window->GetState();
   for (size_t i = 1; i < count; ++i)
   {
-    this->CurrentLight = int(i);
+    this->Internal->CurrentLight = int(i);
     FrameInput frame;
     const bool scatter =
       this->MakeFrame(s, lights[i], viewport[2], viewport[3], maxTextureSize, frame) &&
@@ -291,13 +285,13 @@ void vtkScatteringPass::ScatterFurtherLights(
     state->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
     if (scatter)
     {
-      this->BeginStage("composite");
+      this->Internal->BeginStage("composite");
       this->CompositeLight(frame);
-      this->EndStage();
+      this->Internal->EndStage();
       ++this->LastFrameLightCount;
     }
   }
-  this->CurrentLight = 0;
+  this->Internal->CurrentLight = 0;
 }
 
 bool vtkScatteringPass::MakeFrame(const vtkRenderState* s, vtkLight* light, int width,
@@ -319,13 +313,13 @@ bool vtkScatteringPass::MakeFrame(const vtkRenderState* s, vtkLight* light, int 
   request.ScatteringOnly = this->ScatteringOnly;
   request.PatternImage = light ? this->LightTextureOf(light) : nullptr;
   request.PatternWidth = this->LightTextureWidth;
-  request.Pattern = &this->Current().Pattern;
+  request.Pattern = &this->Internal->Current().Pattern;
   request.Controller = this->Controller;
   request.ParametersTime = double(this->GetMTime());
   request.PassName = this->GetClassName();
   request.SupportsPositionalLights = this->SupportsPositionalLights();
-  request.FirstLight = this->CurrentLight == 0;
-  const bool made = pss::gl::MakeFrameInput(*this->StageHostOfPass, request, frame);
+  request.FirstLight = this->Internal->CurrentLight == 0;
+  const bool made = pss::gl::MakeFrameInput(*this->Internal, request, frame);
   if (request.FirstLight)
   {
     this->EffectiveExtinction = made ? frame.SigmaT : 0.0;
@@ -337,7 +331,7 @@ vtkImageData* vtkScatteringPass::LightTextureOf(vtkLight* light) const
 {
   vtkInformation* info = light->GetInformation();
   return info && info->Has(LIGHT_TEXTURE()) ? vtkImageData::SafeDownCast(info->Get(LIGHT_TEXTURE()))
-    : this->CurrentLight == 0               ? this->LightTexture
+    : this->Internal->CurrentLight == 0               ? this->LightTexture
                                             : nullptr;
 }
 
@@ -348,90 +342,56 @@ void vtkScatteringPass::CompositeLight(const FrameInput& frame)
   parameters.Anisotropy = this->Anisotropy;
   parameters.ImageSampleDistance = this->ImageSampleDistance;
   parameters.ScatteringOnly = this->ScatteringOnly;
-  parameters.Additive = this->CurrentLight > 0;
-  LightState& light = this->Current();
-  this->LastFrameUpsampled = light.Composite.Draw(*this->StageHostOfPass, frame, parameters,
-    { *this->Scene, *this->Upsampling, light.Pattern }, *this->StageHostOfPass);
+  parameters.Additive = this->Internal->CurrentLight > 0;
+  LightState& light = this->Internal->Current();
+  this->Internal->LastFrameUpsampled = light.Composite.Draw(*this->Internal, frame, parameters,
+    { this->Internal->Scene, this->Internal->Upsampling, light.Pattern }, *this->Internal);
 }
 
 int vtkScatteringPass::ReadSilhouettePixelCount()
 {
-  return this->LastFrameUpsampled ? this->Upsampling->ReadSilhouetteCount() : -1;
-}
-
-void vtkScatteringPass::WarnOnce(const std::string& message, const char* key)
-{
-  if (this->Warned.insert(key ? key : message).second)
-  {
-    vtkWarningMacro(<< message);
-  }
-}
-
-int vtkScatteringPass::ClampTextureSize(const char* what, int size, const FrameInput& frame)
-{
-  if (size <= frame.MaxTextureSize)
-  {
-    return size;
-  }
-  this->WarnOnce(std::string(what) + " of " + std::to_string(size) +
-      " texels is larger than the largest texture this OpenGL makes: clamped to " +
-      std::to_string(frame.MaxTextureSize),
-    what);
-  return frame.MaxTextureSize;
+  return this->Internal->LastFrameUpsampled ? this->Internal->Upsampling.ReadSilhouetteCount() : -1;
 }
 
 pss::gl::StageHost& vtkScatteringPass::GetStageHost()
 {
-  return *this->StageHostOfPass;
-}
-
-void vtkScatteringPass::BeginStage(const char* name)
-{
-  // A further light's stages carry its number: "light 2 shadow map".
-  this->Timer->SetEnabled(this->Timing);
-  this->Timer->Begin(
-    this->CurrentLight > 0 ? "light " + std::to_string(this->CurrentLight + 1) + " " + name : name);
-}
-
-void vtkScatteringPass::EndStage()
-{
-  this->Timer->End();
+  return *this->Internal;
 }
 
 int vtkScatteringPass::GetNumberOfStages() const
 {
-  return this->Timer->Count();
+  return this->Internal->Timer.Count();
 }
 
 const char* vtkScatteringPass::GetStageName(int i) const
 {
-  return this->Timer->Name(i);
+  return this->Internal->Timer.Name(i);
 }
 
 const char* vtkScatteringPass::GetStageTimerKind() const
 {
-  return this->Timer->Kind();
+  return this->Internal->Timer.Kind();
 }
 
 double vtkScatteringPass::GetStageMilliseconds(int i) const
 {
-  return this->Timer->Milliseconds(i);
+  return this->Internal->Timer.Milliseconds(i);
 }
 
 double vtkScatteringPass::GetStageWallMilliseconds(int i) const
 {
-  return this->Timer->WallMilliseconds(i);
+  return this->Internal->Timer.WallMilliseconds(i);
 }
 
 double vtkScatteringPass::GetStageQueryMilliseconds(int i) const
 {
-  return this->Timer->QueryMilliseconds(i);
+  return this->Internal->Timer.QueryMilliseconds(i);
 }
 
 long long vtkScatteringPass::GetTextureMemoryBytes()
 {
-  long long bytes = this->Scene->Bytes() + this->Upsampling->Bytes();
-  for (const auto& light : this->Lights)
+  long long bytes = this->Internal->Scene.Bytes() + this->Internal->Upsampling.Bytes();
+  for (const auto& light : this->Internal->Lights)
   {
     bytes += light->Bytes();
   }
@@ -446,16 +406,16 @@ void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
   // callbacks when they are deleted; raw GL objects are deleted only with a live context.
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(w);
   const bool contextCurrent = window && window->IsCurrent();
-  for (const auto& light : this->Lights)
+  for (const auto& light : this->Internal->Lights)
   {
     light->Release(w, contextCurrent);
   }
-  this->VolumeShadow->ReleaseGraphicsResources(w);
-  this->Upsampling->Release(contextCurrent);
-  this->LastFrameUpsampled = false;
-  this->Scene->Release();
-  this->Timer->Release(contextCurrent);
-  this->Context = nullptr;
+  this->Internal->VolumeShadow->ReleaseGraphicsResources(w);
+  this->Internal->Upsampling.Release(contextCurrent);
+  this->Internal->LastFrameUpsampled = false;
+  this->Internal->Scene.Release();
+  this->Internal->Timer.Release(contextCurrent);
+  this->Internal->Window = nullptr;
 }
 
 void vtkScatteringPass::PrintSelf(ostream& os, vtkIndent indent)

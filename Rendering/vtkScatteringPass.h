@@ -22,11 +22,9 @@
 
 #include "pssRenderingScatteringModule.h" // for export macro
 #include "vtkImageProcessingPass.h"
-#include "vtkSmartPointer.h" // for members
 
-#include <memory>     // for std::unique_ptr
-#include <set>    // for WarnOnce
-#include <string> // for stage names
+#include <memory> // for std::unique_ptr
+#include <string> // for the method's sources
 #include <vector> // for lights
 
 #ifndef __VTK_WRAP__
@@ -34,14 +32,11 @@ namespace pss
 {
 namespace gl
 {
-class DelegateTarget;
 struct FrameInput;
 class LightPatternTexture;
 class RayMarch;
 class ShadowMaps;
 class StageHost;
-class StageTimer;
-class Upsampling;
 }
 }
 #endif
@@ -49,8 +44,6 @@ class vtkImageData;
 class vtkInformationObjectBaseKey;
 class vtkLight;
 class vtkMultiProcessController;
-class vtkScatteringVolumeShadow;
-class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 
 class PSSRENDERINGSCATTERING_EXPORT vtkScatteringPass : public vtkImageProcessingPass
@@ -256,10 +249,6 @@ protected:
   /// Releases the textures bound by SetScatteredFractionUniforms.
   virtual void FinishComposite() {}
 
-  /// Stage timing: call BeginStage before and EndStage after each stage.
-  void BeginStage(const char* name);
-  void EndStage();
-
   /**
    * Sets @p member to @p value and calls Modified when it changes: a NaN is refused with an
    * error naming @p name (the value is kept); a value outside [@p min, @p max] is clamped, with
@@ -287,28 +276,18 @@ protected:
   MethodState* GetMethodState();
   /// The state of light @p index (0: the first), null where it has none yet.
   MethodState* GetMethodStateOf(int index) const;
-  /// Which of the frame's scattering lights the stages are working on (0: the first).
-  int GetCurrentLight() const { return this->CurrentLight; }
 
   ///@{
   /**
    * The current light's stage objects: its shadow maps (the one shadow path of every
    * method), its ray march (the reference method, and the stand-in of a method for a light
-   * it cannot scatter), and what they ask of the pass (its context, timer and warnings).
+   * it cannot scatter), and what they ask of the pass (its context, the stage timer's
+   * BeginStage and EndStage, warnings once, errors).
    */
   pss::gl::ShadowMaps& GetShadowMaps();
   pss::gl::RayMarch& GetRayMarch();
   pss::gl::StageHost& GetStageHost();
   ///@}
-  /**
-   * A warning, once: a message (or, given, a @p key for messages whose numbers vary) is not
-   * repeated until a parameter of the pass changes.
-   */
-  void WarnOnce(const std::string& message, const char* key = nullptr);
-  /// @p size, or the largest texture this OpenGL makes if that is smaller (with a warning
-  /// naming @p what).
-  int ClampTextureSize(const char* what, int size, const FrameInput& frame);
-  vtkOpenGLRenderWindow* GetContext() { return this->Context; }
 
   int ExtinctionMode = EXTINCTION_RELATIVE;
   double OpticalDepth = 1.0;
@@ -329,8 +308,11 @@ private:
   vtkScatteringPass(const vtkScatteringPass&) = delete;
   void operator=(const vtkScatteringPass&) = delete;
   friend class vtkScatteringReadBack;
+  /// The pass's context, scene textures, lights' states (LightState), upsampling, timer and
+  /// warnings; what the stage objects ask of it (vtkScatteringPassHost.h).
   class Host;
-  std::unique_ptr<Host> StageHostOfPass;
+  struct LightState;
+  std::unique_ptr<Host> Internal;
   int ReadSilhouettePixelCount();
 
   /// The current light's frame input (pss::gl::MakeFrameInput) for @p light; false to
@@ -340,7 +322,6 @@ private:
   /// The light texture @p light projects: its LIGHT_TEXTURE, else the pass's LightTexture
   /// for the first light, else none.
   vtkImageData* LightTextureOf(vtkLight* light) const;
-
   /// The current light's composite (pss::gl::Composite).
   void CompositeLight(const FrameInput& frame);
   /// The second and later lights, each through its own stages, their in-scattering added
@@ -348,26 +329,9 @@ private:
   void ScatterFurtherLights(
     const vtkRenderState* s, const std::vector<vtkLight*>& lights, int maxTextureSize);
 
-  vtkOpenGLRenderWindow* Context = nullptr;
-  std::unique_ptr<pss::gl::DelegateTarget> Scene; ///< the delegate's colour and depth
-  /// Volumes' shadow casters, shared by every light's depth maps.
-  vtkSmartPointer<vtkScatteringVolumeShadow> VolumeShadow;
-  /// Each scattering light's maps, pattern, composite programs and method state
-  /// (vtkScatteringLightState.h), and the one the stages work on.
-  struct LightState;
-  std::vector<std::unique_ptr<LightState>> Lights;
-  int CurrentLight = 0;
-  LightState& Current();
-  /// The lights share one: they composite one after the other.
-  std::unique_ptr<pss::gl::Upsampling> Upsampling; ///< ImageSampleDistance > 1
-  bool LastFrameUpsampled = false;
-  std::set<std::string> Warned; ///< WarnOnce's keys since WarnedAtMTime
-  vtkMTimeType WarnedAtMTime = 0;
   double EffectiveExtinction = 0.0;
   bool LastFrameScattered = false;
   int LastFrameLightCount = 0;
-
-  std::unique_ptr<pss::gl::StageTimer> Timer;
 };
 
 #endif

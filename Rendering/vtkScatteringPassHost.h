@@ -1,0 +1,71 @@
+// What vtkScatteringPass keeps between frames apart from its parameters (vtkScatteringPass::
+// Host): its context, the scene's textures, the lights' states, the upsampling, the stage
+// timer and the warnings given; and what its stage objects ask of it (pss::gl::StageHost) and
+// the composite's view of its method (pss::gl::ScatteredFraction). Internal to the passes;
+// C++ only.
+#ifndef vtkScatteringPassHost_h
+#define vtkScatteringPassHost_h
+
+#include "vtkScatteringPass.h"
+
+#include "vtkScatteringComposite.h"
+#include "vtkScatteringDelegateTarget.h"
+#include "vtkScatteringLightState.h"
+#include "vtkScatteringStageHost.h"
+#include "vtkScatteringStageTimer.h"
+#include "vtkScatteringUpsampling.h"
+#include "vtkScatteringVolumeShadow.h"
+
+#include "vtkSmartPointer.h"
+
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+class vtkScatteringPass::Host
+  : public pss::gl::StageHost
+  , public pss::gl::ScatteredFraction
+{
+public:
+  explicit Host(vtkScatteringPass* pass);
+
+  vtkOpenGLRenderWindow* Context() override { return this->Window; }
+  void BeginStage(const char* name) override;
+  void EndStage() override { this->Timer.End(); }
+  int ClampTextureSize(const char* what, int size, const FrameInput& frame) override;
+  void WarnOnce(const std::string& message, const char* key = nullptr) override;
+  void Error(const std::string& message) override;
+  void ErrorOnce(const std::string& message, const std::string& key) override;
+
+  // The composite's view of the method: the subclass's hooks.
+  std::string Defines() override { return this->Pass->GetCompositeDefines(); }
+  std::string Source() override { return this->Pass->GetScatteredFractionSource(); }
+  void SetUniforms(vtkShaderProgram* program, const FrameInput& frame) override
+  {
+    this->Pass->SetScatteredFractionUniforms(program, frame);
+  }
+  void Finish() override { this->Pass->FinishComposite(); }
+
+  /// The light the stages work on (made on first use).
+  LightState& Current();
+
+  vtkOpenGLRenderWindow* Window = nullptr;
+  pss::gl::DelegateTarget Scene; ///< the delegate's colour and depth
+  /// Volumes' shadow casters, shared by every light's depth maps.
+  vtkSmartPointer<vtkScatteringVolumeShadow> VolumeShadow;
+  /// Each scattering light's maps, pattern, composite programs and method state.
+  std::vector<std::unique_ptr<LightState>> Lights;
+  int CurrentLight = 0;
+  /// The lights share one: they composite one after the other.
+  pss::gl::Upsampling Upsampling; ///< ImageSampleDistance > 1
+  bool LastFrameUpsampled = false;
+  std::set<std::string> Warned; ///< WarnOnce's keys since WarnedAtMTime
+  vtkMTimeType WarnedAtMTime = 0;
+  pss::gl::StageTimer Timer;
+
+private:
+  vtkScatteringPass* Pass;
+};
+
+#endif
