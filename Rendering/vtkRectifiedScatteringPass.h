@@ -22,7 +22,7 @@
 #include "vtkScatteringPass.h"
 
 #ifndef __VTK_WRAP__
-#include "PrefilterSettings.h" // for Settings (the wrappers need not parse the core)
+#include "PrefilterSettings.h" // for GetMapSettings (the wrappers need not parse the core)
 #endif
 
 #include <memory> // for std::unique_ptr
