@@ -21,8 +21,7 @@
 
 #include "AdaptiveQuality.h"
 #include "FourierBasis.h"
-#include "LinearRectification.h"
-#include "ReprojectionRectification.h"
+#include "Rectification.h"
 #include "ScatteringOracle.h"
 
 
@@ -34,16 +33,10 @@ pss::SceneComplexity vtkPrefilteredScatteringPass::LightStages::MeasureScene(
   pss::gl::StageHost& host, pss::gl::ShadowMaps& maps, const FrameInput& frame)
 {
   pss::SceneComplexity scene;
-  if (this->Is(pss::RectificationKind::Linear))
+  const double angle = this->Rectification->RayForm(this->ShadowMapSize[0]).AngleToLightAxis;
+  if (std::isfinite(angle))
   {
-    scene.AngleToLightAxis =
-      static_cast<const pss::LinearRectification&>(*this->Rectification).MinAngleToLightAxis();
-  }
-  else if (this->Is(pss::RectificationKind::Reprojection))
-  {
-    scene.AngleToLightAxis = static_cast<const pss::ReprojectionRectification&>(*this->Rectification)
-                               .Bounds()
-                               .MinAngleToLightAxis();
+    scene.AngleToLightAxis = angle;
   }
 
   // The shadow edges per row, counted on the GPU (pssMeasureEdges.comp.glsl).

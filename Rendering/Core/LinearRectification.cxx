@@ -203,6 +203,7 @@ RectifiedRayForm LinearRectification::RayForm(int) const
   RectifiedRayForm form = this->RenderedForm();
   form.Near = this->N;
   form.Far = this->F;
+  form.AngleToLightAxis = this->MinAngle;
   return form;
 }
 

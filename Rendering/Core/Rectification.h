@@ -17,6 +17,8 @@
 
 #include <glm/glm.hpp>
 
+#include <limits>
+
 #include <vector>
 
 namespace pss
@@ -41,8 +43,8 @@ enum class RectificationKind
 
 /**
  * What the composite needs to place a view ray in the map (pssRectifiedRay.glsl, whose block
- * mirrors it), for a map of a given number of columns. Each kind fills its own fields; the
- * others keep these defaults.
+ * mirrors it), for a map of a given number of columns, and the view's angle to the light's
+ * axis. Each kind fills its own fields; the others keep these defaults.
  */
 struct RectifiedRayForm
 {
@@ -71,7 +73,11 @@ struct RectifiedRayForm
   double LightDistance = 0.0;
   /// The view's smallest angle to the light's axis where the epipole disc may be on screen
   /// (EpipoleDiscOnScreen); infinite for the kinds that need no disc.
-  double EpipoleAngle = 1e300;
+  double EpipoleAngle = std::numeric_limits<double>::infinity();
+  /// The smallest angle between a view ray and the light's axis, either way (the adaptive
+  /// quality's signal), where the kind has it (the reprojection, the linear rectification);
+  /// infinite elsewhere.
+  double AngleToLightAxis = std::numeric_limits<double>::infinity();
 };
 
 class Rectification

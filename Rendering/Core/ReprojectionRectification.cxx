@@ -85,6 +85,7 @@ RectifiedRayForm ReprojectionRectification::RayForm(int) const
 {
   RectifiedRayForm form = SliceForm(this->EpiFrame, this->Extent, this->Margin);
   form.EpipoleAngle = this->Extent.MinAngleToLightAxis();
+  form.AngleToLightAxis = form.EpipoleAngle;
   return form;
 }
 

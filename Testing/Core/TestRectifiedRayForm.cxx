@@ -61,6 +61,7 @@ TEST(RectifiedRayForm, TheReprojectionsSlicesGiveRowDepthAndColumn)
   const RectifiedRayForm f = rect.RayForm(Columns);
   EXPECT_LT(f.EpipoleAngle, Pi);
   EXPECT_DOUBLE_EQ(f.EpipoleAngle, rect.Bounds().MinAngleToLightAxis());
+  EXPECT_DOUBLE_EQ(f.AngleToLightAxis, rect.Bounds().MinAngleToLightAxis());
   ForPixels([&](double x, double y) {
     const glm::dvec3 omega = camera.PixelDirection(x, y, W, H);
     const RectifiedCoordinates c = SliceRowAndDepth(f, rect.LightDirection(), omega);
@@ -83,7 +84,8 @@ TEST(RectifiedRayForm, ThePositionalSlicesAndAnglesGiveRowDepthAndColumn)
   const PositionalRectification rect(camera, light);
   ASSERT_TRUE(rect.IsValid());
   const RectifiedRayForm f = rect.RayForm(Columns);
-  EXPECT_GT(f.EpipoleAngle, 1e100); // no disc
+  EXPECT_TRUE(std::isinf(f.EpipoleAngle)); // no disc
+  EXPECT_TRUE(std::isinf(f.AngleToLightAxis));
   EXPECT_NEAR(f.LightDistance, glm::length(camera.Eye - light), 1e-12);
   ForPixels([&](double x, double y) {
     const glm::dvec3 omega = camera.PixelDirection(x, y, W, H);
@@ -107,7 +109,8 @@ TEST(RectifiedRayForm, TheLinearMatrixGivesRowDepthAndColumn)
   const LinearRectification rect(camera, { 0.6, -0.3, -0.74 });
   ASSERT_TRUE(rect.IsValid());
   const RectifiedRayForm f = rect.RayForm(Columns);
-  EXPECT_GT(f.EpipoleAngle, 1e100);
+  EXPECT_TRUE(std::isinf(f.EpipoleAngle));
+  EXPECT_DOUBLE_EQ(f.AngleToLightAxis, rect.MinAngleToLightAxis());
   EXPECT_DOUBLE_EQ(f.Near, rect.NearDistance());
   EXPECT_DOUBLE_EQ(f.Far, rect.FarDistance());
   ForPixels([&](double x, double y) {
@@ -135,6 +138,7 @@ TEST(RectifiedRayForm, TheParallelMatrixAndTexelLengthGiveRowDepthAndColumn)
   ASSERT_TRUE(rect.IsValid());
   const RectifiedRayForm f = rect.RayForm(Columns);
   EXPECT_NEAR(f.TexelLength * Columns, rect.ColumnLength(), 1e-12);
+  EXPECT_TRUE(std::isinf(f.EpipoleAngle) && std::isinf(f.AngleToLightAxis));
   ForPixels([&](double x, double y) {
     const glm::dvec3 origin = camera.PixelOrigin(x, y, W, H) - camera.Eye; // eye-relative
     const glm::dvec4 clip = f.EyeToClip * glm::dvec4(origin, 1.0);
