@@ -14,6 +14,7 @@ set(pss_core_sources
   LinearRectification.cxx
   MediumScale.cxx
   ParallelRectification.cxx
+  PositionalMarch.cxx
   PositionalRectification.cxx
   Rectification.cxx
   RectificationSelection.cxx
@@ -36,6 +37,7 @@ set(pss_core_headers
   LinearRectification.h
   MediumScale.h
   ParallelRectification.h
+  PositionalMarch.h
   PositionalRectification.h
   Rectification.h
   RectificationSelection.h

@@ -10,11 +10,13 @@ pssValue pssScatteredFraction(vec3 rayOrigin, vec3 omega, float s)
   return pssMarchedFraction(rayOrigin, omega, s, pssSteps, pssShadows != 0);
 }
 
-// A positional light (docs/physics.md, pss::SceneLight): the phase, the falloff and the
-// medium between the light and each point vary along the ray, so each segment's exact view
-// weight is multiplied by them at its midpoint (pssPositionalLight); the shadow test reads the
-// cube face of the light's shadow maps that holds the point (pss::CubeFaceOf,
-// MakePositionalShadowFaces).
+// A positional light (docs/physics.md, pss::SceneLight): the march of PositionalMarch.h, its
+// twin. The part of the ray inside the cone in segments of equal angle u seen from the light,
+// t = t0 + w tan u (pssClosestApproach), so that the falloff's peak near the light is not
+// missed; each segment where its angular midpoint is lit adds sigma_t exp(-sigma_t t) times
+// the light there (pssPositionalLight) times dt/du du = (w + (t - t0)^2 / w) du: the midpoint
+// rule in u. The shadow test reads the cube face of the light's shadow maps that holds the
+// point (pss::CubeFaceOf, MakePositionalShadowFaces).
 uniform int pssPositional;
 bool pssLitFromPosition(vec3 x, vec3 q)
 {
@@ -35,16 +37,36 @@ bool pssLitFromPosition(vec3 x, vec3 q)
 
 vec3 pssPositionalInScattered(vec3 rayOrigin, vec3 omega, float s)
 {
-  float dt = s / float(pssSteps);
+  // A spot's cone is convex: the ray is inside it over one interval at most.
+  float cuts[4];
+  int n;
+  pssConeCuts(rayOrigin, omega, s, cuts, n);
+  float a = s, b = 0.0;
+  for (int i = 0; i + 1 < n; ++i)
+  {
+    if (pssInCone(rayOrigin, omega, cuts[i], cuts[i + 1]))
+    {
+      a = min(a, cuts[i]);
+      b = max(b, cuts[i + 1]);
+    }
+  }
+  if (b <= a)
+  {
+    return vec3(0.0);
+  }
+  float t0, w;
+  pssClosestApproach(rayOrigin, omega, b - a, t0, w);
+  float ua = atan((a - t0) / w);
+  float du = (atan((b - t0) / w) - ua) / float(pssSteps);
   pssValue sum = pssValue(0.0);
   for (int j = 0; j < pssSteps; ++j)
   {
-    float ta = float(j) * dt;
-    vec3 x = rayOrigin + (ta + 0.5 * dt) * omega;
+    float r = w * tan(ua + (float(j) + 0.5) * du); // t - t0
+    vec3 x = rayOrigin + (t0 + r) * omega;
     float light = pssPositionalLight(x, omega);
     if (light > 0.0 && pssLitFromPosition(x, x - pssLightPosition))
     {
-      sum += pssSegmentWeight(pssSigmaT, ta, ta + dt) * light
+      sum += pssSigmaT * exp(-pssSigmaT * (t0 + r)) * (w + r * r / w) * du * light
 #ifdef PSS_PATTERNED
         * pssPatternAt(x)
 #endif

@@ -15,6 +15,7 @@ add_executable(pssCoreTests
   TestMediumScale.cxx
   TestMinMaxHierarchy.cxx
   TestParallelRectification.cxx
+  TestPositionalMarch.cxx
   TestPrefilterSettings.cxx
   TestPositionalRectification.cxx
   TestRectifiedRayForm.cxx

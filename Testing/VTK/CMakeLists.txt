@@ -176,13 +176,13 @@ target_link_libraries(TestPositionalLights PRIVATE pssScenes PSS::RenderingScatt
   PSS::FiltersScattering VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
   VTK::CommonDataModel VTK::CommonMath VTK::opengl)
 vtk_module_autoinit(TARGETS TestPositionalLights MODULES VTK::RenderingOpenGL2)
-# Ray marching against the core, measured 0.0069 (a 30-degree spot: its hard cone edge is
-# first order for the midpoint rule), 0.00019 (an 80-degree spot), 0.00004 (a point light);
-# the prefiltered pass at its defaults against 4096 steps, 0.0057, 0.0042, 0.0078 with the
-# current reconstruction (Lanczos' factors and the depth offset instead of ringing suppression;
-# 0.050, 0.022, 0.0088 before). A point light with VTK's default attenuation (1, 0, 0), as
-# ParaView's Light Inspector makes it: 0.00004 and 0.045.
-foreach (case spot:0.0105:0.0086 wide-spot:0.0003:0.0063 point:0.0001:0.012 point-unattenuated:0.0001:0.068)
+# Ray marching (equi-angular, 1024 steps) against the core, measured 0.00003 (a 30-degree
+# spot), 0.00002 (VTK's default attenuation (1, 0, 0), as ParaView's Light Inspector makes
+# it), below 0.00001 for an 80-degree spot, a point light and one whose peak is 0.03 wide
+# (point-near); bounds there at 0.0001. The prefiltered pass at its defaults against 4096
+# steps: 0.0051, 0.0042, 0.0078, 0.045, 0.0031 in the order below.
+foreach (case spot:0.0001:0.0077 wide-spot:0.0001:0.0063 point:0.0001:0.012
+    point-unattenuated:0.0001:0.068 point-near:0.0001:0.0046)
   string(REPLACE ":" ";" parts ${case})
   list(GET parts 0 light)
   list(GET parts 1 bound)

@@ -2,13 +2,15 @@
 // type, against the core's exact quadrature where unshadowed (pss::UnshadowedInScattering),
 // its shadows from the cube faces; the prefiltered pass (the rectification around the light,
 // Sec. 6.2) against the ray-marched one.
-// Usage: TestPositionalLights spot|point|point-unattenuated|wide-spot BOUND PREFILTERED_BOUND
+// Usage: TestPositionalLights spot|point|point-near|point-unattenuated|wide-spot BOUND
+//   PREFILTERED_BOUND
 //   BOUND: on rms(GPU - core) / rms(core) of the unshadowed image (1024 steps);
 //   PREFILTERED_BOUND: on the prefiltered pass's relative RMSE against 4096 steps.
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
 
+#include "PositionalMarch.h"
 #include "SceneLight.h"
 
 #include <cstdio>
@@ -18,8 +20,9 @@ using namespace pss::test;
 
 namespace
 {
-/// The lights' attenuation values: (0.2, 0, 0.1), or VTK's default (1, 0, 0), no falloff, for
-/// "point-unattenuated" (what ParaView's Light Inspector makes).
+/// The lights' attenuation values: (0.2, 0, 0.1); VTK's default (1, 0, 0), no falloff, for
+/// "point-unattenuated" (what ParaView's Light Inspector makes); (0.001, 0, 1) for "point-near",
+/// an inverse-square peak about 0.03 wide around the light, far narrower than a uniform step.
 double Attenuation[3] = { 0.2, 0.0, 0.1 };
 
 /// Makes the view's scene light positional: a spot (cone <= 90) or a point light (above).
@@ -36,7 +39,7 @@ void MakePositional(ScatteringView& v, const glm::dvec3& position, const glm::dv
 }
 
 /// The core's exact unshadowed in-scattering of the view's light for every pixel.
-vtkSmartPointer<vtkImageData> CoreImage(ScatteringView& v, vtkScatteringPass* pass)
+vtkSmartPointer<vtkImageData> ExactImage(ScatteringView& v, vtkScatteringPass* pass)
 {
   return pss::test::CoreImage(v,
     vtkScatteringGeometry::GetSceneLight(vtkScatteringGeometry::FindScatteringLight(v.Renderer)),
@@ -50,18 +53,25 @@ int main(int argc, char* argv[])
   const std::string which = argc > 1 ? argv[1] : "";
   const double bound = argc > 2 ? std::atof(argv[2]) : 0.0;
   const double prefilteredBound = argc > 3 ? std::atof(argv[3]) : 1.0;
-  const bool unattenuated = which == "point-unattenuated";
+  const bool unattenuated = which == "point-unattenuated", near = which == "point-near";
   if (unattenuated)
   {
     Attenuation[0] = 1.0;
     Attenuation[2] = 0.0;
   }
-  if ((which != "spot" && which != "point" && which != "wide-spot" && !unattenuated) || !(bound > 0.0))
+  if (near)
   {
-    std::fprintf(stderr, "usage: TestPositionalLights spot|point|point-unattenuated|wide-spot BOUND PREFILTERED_BOUND\n");
+    Attenuation[0] = 0.001;
+    Attenuation[2] = 1.0;
+  }
+  if ((which != "spot" && which != "point" && which != "wide-spot" && !unattenuated && !near) ||
+    !(bound > 0.0))
+  {
+    std::fprintf(stderr, "usage: TestPositionalLights spot|point|point-near|point-unattenuated|"
+                         "wide-spot BOUND PREFILTERED_BOUND\n");
     return 2;
   }
-  const bool point = which == "point" || unattenuated;
+  const bool point = which == "point" || unattenuated || near;
   const glm::dvec3 position = point ? glm::dvec3(0.5, 3.5, 2.0) : glm::dvec3(0.5, 4.5, 0.5);
   const double cone = point ? 180.0 : which == "spot" ? 30.0 : 80.0;
   vtkNew<EventCounter> events;
@@ -82,13 +92,32 @@ int main(int argc, char* argv[])
     Check(Finite(gpu), "finite");
     Check(GLErrors(v.Window) == 0, "no GL error");
     Check(pass->GetLastFrameScattered(), "a positional light scatters");
-    vtkSmartPointer<vtkImageData> core = CoreImage(v, pass);
+    vtkSmartPointer<vtkImageData> core = ExactImage(v, pass);
     const double error = RelativeError(gpu, core);
     std::printf("%s, unshadowed: relative RMSE %.5f against the core's quadrature (bound %.5f); "
                 "mean %.5g against %.5g\n",
       which.c_str(), error, bound, MeanValue(gpu), MeanValue(core));
     Check(error <= bound, "the march converges to the exact integral");
     Check(MeanValue(core) > 1e-4, "the light reaches the view");
+
+    // The twin: the GPU's equi-angular march against the core's (PositionalMarch.h) at a
+    // step count where the segments are long; float against double, measured at most 4e-5.
+    pass->SetStepCount(24);
+    vtkSmartPointer<vtkImageData> coarse = v.Render();
+    const pss::SceneLight light =
+      vtkScatteringGeometry::GetSceneLight(vtkScatteringGeometry::FindScatteringLight(v.Renderer));
+    const double sigmaT = pass->GetEffectiveExtinction();
+    const auto everywhere = [](const glm::dvec3&) { return true; };
+    vtkSmartPointer<vtkImageData> twin =
+      pss::test::CoreImage(v, [&](const glm::dvec3& eye, const glm::dvec3& omega, double s) {
+        return pss::MarchedInScattering(
+          light, eye, omega, s, sigmaT, pass->GetAnisotropy(), 24, everywhere);
+      });
+    const double twinError = RelativeError(coarse, twin), coarseError = RelativeError(coarse, core);
+    std::printf("%s, unshadowed at 24 steps: relative RMSE %.6f against the core's march, %.5f "
+                "against the exact integral\n",
+      which.c_str(), twinError, coarseError);
+    Check(twinError <= 1e-4, "the GPU's march is the core's");
 
     // The prefiltered pass where nothing casts a shadow: its per-pixel quadrature of the
     // unshadowed in-scattering (pssSceneLight.glsl) against the core's adaptive one.

@@ -274,12 +274,11 @@ void ForEachPixelRay(ScatteringView& v, Visit visit)
 }
 
 /**
- * The core's exact unshadowed in-scattering of @p light (pss::UnshadowedInScattering) for every
- * pixel of the last captured frame, its rays ending at the captured depth: the reference of
- * the light tests where nothing shadows.
+ * The core's radiance per pixel of the last captured frame, @p radiance(eye, omega, s) for each
+ * pixel's ray, the rays ending at the captured depth.
  */
-inline vtkSmartPointer<vtkImageData> CoreImage(ScatteringView& v, const pss::SceneLight& light,
-  double sigmaT, double g, double tolerance)
+template <typename Radiance>
+vtkSmartPointer<vtkImageData> CoreImage(ScatteringView& v, const Radiance& radiance)
 {
   int size[2];
   v.Capture->GetSize(size);
@@ -287,13 +286,25 @@ inline vtkSmartPointer<vtkImageData> CoreImage(ScatteringView& v, const pss::Sce
   values->SetNumberOfComponents(3);
   values->SetNumberOfTuples(vtkIdType(size[0]) * size[1]);
   ForEachPixelRay(v, [&](vtkIdType i, const glm::dvec3& eye, const glm::dvec3& omega, double s) {
-    const glm::dvec3 l = pss::UnshadowedInScattering(light, eye, omega, s, sigmaT, g, tolerance);
+    const glm::dvec3 l = radiance(eye, omega, s);
     values->SetTuple3(i, l.x, l.y, l.z);
   });
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(size[0], size[1], 1);
   image->GetPointData()->SetScalars(values);
   return image;
+}
+
+/**
+ * The core's exact unshadowed in-scattering of @p light (pss::UnshadowedInScattering) for every
+ * pixel: the reference of the light tests where nothing shadows.
+ */
+inline vtkSmartPointer<vtkImageData> CoreImage(ScatteringView& v, const pss::SceneLight& light,
+  double sigmaT, double g, double tolerance)
+{
+  return CoreImage(v, [&](const glm::dvec3& eye, const glm::dvec3& omega, double s) {
+    return pss::UnshadowedInScattering(light, eye, omega, s, sigmaT, g, tolerance);
+  });
 }
 
 } // namespace test
