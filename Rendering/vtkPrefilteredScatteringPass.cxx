@@ -12,6 +12,8 @@
 #include "FourierBasis.h"
 #include "PrefilterSettings.h"
 
+#include <algorithm>
+
 vtkStandardNewMacro(vtkPrefilteredScatteringPass);
 
 // The adaptive quality's levels are the presets.
@@ -176,6 +178,15 @@ void vtkPrefilteredScatteringPass::LightStages::Release(bool contextCurrent)
   }
   contextCurrent ? this->FilteredBasis.Release() : this->FilteredBasis.Abandon();
   RectifiedStages::Release(contextCurrent);
+}
+
+int vtkPrefilteredScatteringPass::GetFrameSampleDistance(const FrameInput& frame)
+{
+  const int n = this->Superclass::GetFrameSampleDistance(frame);
+  return this->Quality == QUALITY_ADAPTIVE
+    ? std::max(n,
+        pss::AdaptiveSampleDistance(pss::QualityLevel(this->L().AdaptiveLevel), frame.Width, frame.Height))
+    : n;
 }
 
 int vtkPrefilteredScatteringPass::GetLastFrameQualityLevel() const

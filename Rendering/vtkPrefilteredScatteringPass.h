@@ -67,7 +67,10 @@ public:
    * Adaptive (the default): each time stages 1 and 2 run, Fast, Balanced or Accurate is chosen
    * from the rectified map's shadow edges and the light's angle to the view (docs/accuracy.md).
    * Fast: M 8, 8 bit, a 256x256 map; Balanced: M 16, 16 bit, the map from the screen;
-   * Accurate: M 32, the reprojection. Custom: the settings SetSettings gave (which selects it).
+   * Accurate: M 32, the reprojection. At Balanced and Accurate, Adaptive also evaluates at
+   * most about a million rays (ImageSampleDistance at least pss::AdaptiveSampleDistance: 2 at
+   * 1920x1080), which takes about a sixth off those frames there (docs/performance.md). Custom:
+   * the settings SetSettings gave (which selects it).
    */
   virtual void SetQuality(int quality);
   vtkGetMacro(Quality, int);
@@ -118,6 +121,7 @@ protected:
   std::string GetRowCompositeSource() override;
   void SetRowCompositeUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishRowComposite() override;
+  int GetFrameSampleDistance(const FrameInput& frame) override;
 
   /// Each light's stages 1 and 2 (vtkPrefilteredLightStages.h).
   struct LightStages;

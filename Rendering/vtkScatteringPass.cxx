@@ -340,9 +340,13 @@ void vtkScatteringPass::CompositeLight(const FrameInput& frame)
   pss::gl::Composite::Parameters parameters;
   parameters.MaxDistance = this->MaxDistance;
   parameters.Anisotropy = this->Anisotropy;
-  parameters.ImageSampleDistance = this->ImageSampleDistance;
+  parameters.ImageSampleDistance = this->GetFrameSampleDistance(frame);
   parameters.ScatteringOnly = this->ScatteringOnly;
   parameters.Additive = this->Internal->CurrentLight > 0;
+  if (!parameters.Additive)
+  {
+    this->LastFrameImageSampleDistance = parameters.ImageSampleDistance;
+  }
   LightState& light = this->Internal->Current();
   this->Internal->LastFrameUpsampled = light.Composite.Draw(*this->Internal, frame, parameters,
     { this->Internal->Scene, this->Internal->Upsampling, light.Pattern }, *this->Internal);
@@ -431,7 +435,8 @@ void vtkScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxDistance: " << this->MaxDistance << "\n";
   os << indent << "ScatteringScale: " << this->ScatteringScale << "\n";
   os << indent << "ScatteringOnly: " << (this->ScatteringOnly ? "On" : "Off") << "\n";
-  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance
+     << " (last frame: " << this->LastFrameImageSampleDistance << ")\n";
   os << indent << "Timing: " << (this->Timing ? "On" : "Off") << "\n";
   os << indent << "LightTexture: " << this->LightTexture << "\n";
   os << indent << "Controller: " << this->Controller << "\n";

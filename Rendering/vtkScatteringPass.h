@@ -132,11 +132,16 @@ public:
   /**
    * Pixels between the rays that evaluate the in-scattering, as vtkGPUVolumeRayCastMapper's:
    * N > 1 evaluates one ray per N x N block and blends it by depth, and pixels with no near
-   * ray evaluate their own (needs compute shaders). Default 1, range [1, 8].
+   * ray evaluate their own (needs compute shaders). Default 1, range [1, 8]. The prefiltered
+   * pass's adaptive quality (its default) uses at least pss::AdaptiveSampleDistance at its
+   * Balanced and Accurate levels: about a million rays at most, so 2 at 1920x1080.
    */
   virtual void SetImageSampleDistance(int distance);
   vtkGetMacro(ImageSampleDistance, int);
   ///@}
+
+  /// The ImageSampleDistance the last frame's first light used.
+  vtkGetMacro(LastFrameImageSampleDistance, int);
 
   ///@{
   /// Time each stage of a frame (glFinish around it, a GL timer query inside). Default off.
@@ -248,6 +253,12 @@ protected:
   virtual bool SupportsPositionalLights() const { return false; }
   /// Releases the textures bound by SetScatteredFractionUniforms.
   virtual void FinishComposite() {}
+  /// The frame's ImageSampleDistance: the parameter's, unless the method chooses more.
+  virtual int GetFrameSampleDistance(const FrameInput& frame)
+  {
+    (void)frame;
+    return this->ImageSampleDistance;
+  }
 
   /**
    * Sets @p member to @p value and calls Modified when it changes: a NaN is refused with an
@@ -332,6 +343,7 @@ private:
   double EffectiveExtinction = 0.0;
   bool LastFrameScattered = false;
   int LastFrameLightCount = 0;
+  int LastFrameImageSampleDistance = 1;
 };
 
 #endif

@@ -90,7 +90,9 @@ const char* Usage = R"(usage: pss-render [flags]
   --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
   --image-sample-distance N  one ray per N x N pixels evaluates the in-scattering, upsampled
                              with the depth buffer (silhouettes evaluate their own; default 1:
-                             every pixel; 1 to 8)
+                             every pixel, but the prefiltered method's adaptive quality keeps
+                             the rays under about a million at its balanced and accurate
+                             levels: 2 at 1920x1080; 1 to 8)
   --method prefiltered|minmax|raymarch   minmax: Chen et al. 2011's min-max mipmap march over
                              the prefiltered method's rectified map (directional lights)
   --hierarchy-steps          (minmax, with --scattering-only) the image holds each pixel's
@@ -540,9 +542,11 @@ std::string FrameDescription(const Passes& passes)
   {
     const char* levels[] = { "fast", "balanced", "accurate" };
     char adaptive[160];
-    std::snprintf(adaptive, sizeof(adaptive), ", adaptive: %s (M %d; %.2f shadow edges per row)",
+    std::snprintf(adaptive, sizeof(adaptive),
+      ", adaptive: %s (M %d; %.2f shadow edges per row; one ray per %dx%d pixels)",
       levels[p->GetLastFrameQualityLevel()], p->GetLastFrameCoefficients(),
-      p->GetLastFrameShadowEdges());
+      p->GetLastFrameShadowEdges(), p->GetLastFrameImageSampleDistance(),
+      p->GetLastFrameImageSampleDistance());
     text += adaptive;
   }
   return text;

@@ -1,5 +1,7 @@
 #include "AdaptiveQuality.h"
 
+#include <algorithm>
+
 namespace pss
 {
 
@@ -50,6 +52,21 @@ const char* QualityLevelName(QualityLevel level)
   return level == QualityLevel::Fast ? "Fast"
     : level == QualityLevel::Balanced ? "Balanced"
                                       : "Accurate";
+}
+
+int AdaptiveSampleDistance(QualityLevel level, int width, int height)
+{
+  if (level == QualityLevel::Fast)
+  {
+    return 1;
+  }
+  const long long w = std::max(width, 1), h = std::max(height, 1);
+  int n = 1;
+  while (n < 8 && ((w + n - 1) / n) * ((h + n - 1) / n) > AdaptiveRayBudget)
+  {
+    ++n;
+  }
+  return n;
 }
 
 } // namespace pss

@@ -81,3 +81,32 @@ TEST(AdaptiveQuality, RowShadowEdgesCountsStepsWeightedByTransmittance)
     std::exp(-sigma * 6.0) + std::exp(-sigma * 12.0) + std::exp(-sigma * 16.0), 1e-12);
   EXPECT_DOUBLE_EQ(pss::RowShadowEdges(row.data(), 1, 0.0, distance), 0.0);
 }
+
+TEST(AdaptiveQuality, SampleDistanceKeepsTheRaysWithinTheBudget)
+{
+  const auto n = [](int width, int height) {
+    return pss::AdaptiveSampleDistance(pss::QualityLevel::Balanced, width, height);
+  };
+  EXPECT_EQ(n(960, 540), 1);
+  EXPECT_EQ(n(1280, 800), 1);
+  EXPECT_EQ(n(1920, 1080), 2);
+  EXPECT_EQ(n(3840, 2160), 3);
+  EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Accurate, 1920, 1080), 2);
+  EXPECT_EQ(n(100000, 100000), 8); // ImageSampleDistance's range
+  EXPECT_EQ(n(0, -5), 1);
+  for (int width : { 1500, 2560, 4097, 7680 })
+  {
+    const int d = n(width, width / 2);
+    ASSERT_GT(d, 1) << width;
+    const long long rays = ((width + d - 1) / d) * (((width / 2) + d - 1) / d);
+    EXPECT_LE(rays, pss::AdaptiveRayBudget) << width;
+    const long long fewer = ((width + d - 2) / (d - 1)) * (((width / 2) + d - 2) / (d - 1));
+    EXPECT_GT(fewer, pss::AdaptiveRayBudget) << width << ": the smallest N that fits";
+  }
+}
+
+TEST(AdaptiveQuality, FastEvaluatesEveryPixel)
+{
+  EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Fast, 1920, 1080), 1);
+  EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Fast, 7680, 4320), 1);
+}

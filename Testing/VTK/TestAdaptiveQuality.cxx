@@ -3,7 +3,7 @@
 // of a few smooth shadows (the spheres: Fast), a forest (Accurate) and a thick medium (Fast),
 // in which a dense forest still gets Accurate,
 // with the settings of that level actually used. Custom quality uses the settings and measures
-// nothing.
+// nothing. Above about a million pixels it evaluates one ray per N x N block.
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkScatteringReadBack.h"
@@ -63,6 +63,7 @@ void CheckLevel(const std::string& scene, double extinction, int expected)
     scene.c_str(), pass->GetEffectiveExtinction(), level, pass->GetLastFrameCoefficients(),
     pass->GetLastShadowMapSize()[0], pass->GetLastShadowMapSize()[1], pass->GetLastFrameShadowEdges());
   Check(level == expected, ("the level chosen for " + scene).c_str());
+  Check(pass->GetLastFrameImageSampleDistance() == 1, "every pixel's ray in a small view");
   // The level's settings are the ones the frame used.
   const int m[] = { 8, 16, 32 };
   Check(pass->GetLastFrameCoefficients() == m[expected], "M of the chosen level");
@@ -125,6 +126,44 @@ int main()
       "a preset's settings");
     pass->SetQualityToAdaptive();
     Check(pass->GetSettings().Coefficients == 8, "the adaptive quality keeps the settings");
+  }
+
+  // The adaptive quality's rays: at Balanced and Accurate about a million at most
+  // (pss::AdaptiveSampleDistance), so 1400x760 takes N 2 for the forest (Accurate); a larger
+  // ImageSampleDistance is kept; a preset evaluates every pixel, and so does Fast (the spheres).
+  {
+    vtkNew<vtkPrefilteredScatteringPass> pass;
+    pass->ScatteringOnlyOn();
+    ScatteringView v;
+    v.Adaptive = true;
+    if (v.Setup("forest", pass, 1400, 760))
+    {
+      v.Render();
+      Check(pass->GetLastFrameQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_ACCURATE,
+        "the forest is Accurate at 1400x760");
+      Check(pass->GetLastFrameImageSampleDistance() == 2, "the adaptive quality's rays at 1400x760");
+      Check(pass->GetLastFrameScattered(), "it scatters");
+      pass->SetImageSampleDistance(3);
+      v.Render();
+      Check(pass->GetLastFrameImageSampleDistance() == 3, "a larger ImageSampleDistance is kept");
+      pass->SetImageSampleDistance(1);
+      pass->SetQualityToAccurate();
+      v.Render();
+      Check(pass->GetLastFrameImageSampleDistance() == 1, "a preset evaluates every pixel");
+    }
+  }
+  {
+    vtkNew<vtkPrefilteredScatteringPass> pass;
+    pass->ScatteringOnlyOn();
+    ScatteringView v;
+    v.Adaptive = true;
+    if (v.Setup("spheres", pass, 1400, 760))
+    {
+      v.Render();
+      Check(pass->GetLastFrameQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_FAST &&
+          pass->GetLastFrameImageSampleDistance() == 1,
+        "Fast evaluates every pixel at 1400x760");
+    }
   }
   return Failures() != 0;
 }
