@@ -8,8 +8,9 @@ pss-compare (OpenImageIO), and writes results.csv, report.md and plots into the 
 --quick: two scenes at 960x540, a reduced sweep (under ten minutes on a 2-core machine).
 default: every scene at 960x540 and 1920x1080, the full sweep.  --full: also 3840x2160.
 --size WxH: that screen size instead (e.g. --quick --size 1920x1080: the quick sweep there).
+--scenes A,B: those scenes instead of the mode's (SCENES names them).
 Times are medians over 20 frames (--frames) after a warm-up frame, per stage, from pss-render --timing
-(GL timer queries where they measure, else glFinish and the wall clock: the report says which).
+(GL timer queries on a GPU; on a software rasterizer glFinish and the wall clock, for every row).
 """
 import argparse
 import csv
@@ -23,6 +24,23 @@ import time
 
 FRAMES = 20
 
+# The bench's scenes: pss-render's built-in scene and the light it is lit by. The spot and the
+# point light are the spheres under VTK's positional lights, inverse-square, the point light
+# among the spheres (where a uniform march misses the falloff's peak).
+SCENES = {
+    "spheres": ("spheres", []),
+    "scaffold": ("scaffold", []),
+    "colonnade": ("colonnade", []),
+    "forest": ("forest", []),
+    "spot": ("spheres", ["--light-type", "spot", "--light-position", "0.5,4.5,0.5",
+                         "--light-cone-angle", "30", "--light-exponent", "2",
+                         "--light-attenuation", "0,0,1", "--light-intensity", "20"]),
+    "point": ("spheres", ["--light-type", "point", "--light-position", "1.5,2.2,-0.8",
+                          "--light-attenuation", "0,0,1", "--light-intensity", "5"]),
+}
+# The min-max march handles directional lights only (it ray-marches the others): not swept there.
+POSITIONAL = ("spot", "point")
+
 
 def parse_args():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -32,6 +50,10 @@ def parse_args():
     mode.add_argument("--quick", action="store_true")
     mode.add_argument("--full", action="store_true")
     p.add_argument("--size", help="one screen size WxH instead of the mode's")
+    p.add_argument("--scenes", help="comma-separated scenes instead of the mode's: " +
+                   " ".join(SCENES))
+    p.add_argument("--no-scaling", action="store_true",
+                   help="skip the scaling runs (screen, map and forest sizes)")
     p.add_argument("--frames", type=int, default=FRAMES, help="frames per timing (median)")
     return p.parse_args()
 
@@ -48,6 +70,10 @@ class Bench:
         self.done = 0
         self.total = 0
         self.started = time.time()
+        # One clock for every row, or a comparison measures the clocks: the GL timer queries
+        # on a GPU; on a software rasterizer, whose queries miss compute work, each stage
+        # bracketed by glFinish on the wall clock.
+        self.clock = "wall clock" if environment()["device"].startswith("CPU") else "timer query"
 
     def progress(self, text):
         elapsed = time.time() - self.started
@@ -58,24 +84,30 @@ class Bench:
         """One pss-render run: stage medians (ms), memory, and the EXR it wrote."""
         frames = self.frames if frames is None else frames
         out = os.path.join(self.images, name + ".exr")
-        cmd = [self.render_exe, "--scene", scene, "--size", size, "--method", method,
-               "--scattering-only", "--output", out] + options
+        builtin, light = SCENES.get(scene.split(":")[0], (scene, []))
+        if ":" in scene:
+            builtin += scene[scene.index(":"):]
+        cmd = [self.render_exe, "--scene", builtin, "--size", size, "--method", method,
+               "--scattering-only", "--output", out] + light + options
         if frames:
             cmd += ["--timing", "--frames", str(frames)]
         result = subprocess.run(cmd, capture_output=True, text=True)
         if result.returncode != 0:
             raise RuntimeError("%s failed:\n%s%s" % (" ".join(cmd), result.stdout, result.stderr))
-        stages, kind, memory = {}, "", 0
+        stages, memory = {}, 0
         for line in result.stdout.splitlines():
-            m = re.match(r"stage (.+?)\s+([0-9.]+) ms", line)
+            m = re.match(r"stage (.+?)\s+[0-9.]+ ms\s+\(wall clock ([0-9.]+), timer query ([0-9.]+)\)",
+                         line)
             if m:
-                stages[m.group(1).strip()] = float(m.group(2))
-            m = re.match(r"timer: (.+?), median.*texture memory (\d+) bytes", line)
+                stages[m.group(1).strip()] = float(m.group(2 if self.clock == "wall clock" else 3))
+            m = re.match(r"timer: .+?, median.*texture memory (\d+) bytes", line)
             if m:
-                kind, memory = m.group(1), int(m.group(2))
+                memory = int(m.group(1))
+        if stages:
+            stages["total"] = sum(stages.values())
         level = re.search(r"adaptive: (\w+)", result.stdout)
         steps = re.search(r"hierarchy steps per pixel: mean ([0-9.]+)", result.stdout)
-        return {"exr": out, "stages": stages, "timer": kind, "memory": memory,
+        return {"exr": out, "stages": stages, "timer": self.clock, "memory": memory,
                 "linear": "linear rectification" in result.stdout,
                 "level": level.group(1) if level else "",
                 "steps": float(steps.group(1)) if steps else float("nan")}
@@ -203,21 +235,21 @@ def headline(rows, scene, size):
 
 def landing(rows, scene, size):
     """Where the default (the adaptive mode) lands against every other configuration of
-    every method: on the Pareto front when none is both faster and more accurate; otherwise
-    the most accurate of those that beat it."""
+    every method: on the Pareto front when none is both at most its error and more than 1.1x
+    faster (the margin is the machines' noise); the fastest configuration at or below its
+    error is its nearest competitor either way."""
     mine = [r for r in rows if r["scene"] == scene and r["size"] == size and
             not r["config"].startswith("scaling")]
     default = next(r for r in mine if r["method"] == "prefiltered" and r["config"] == "default")
-    beaters = [r for r in mine if r is not default and
-               r["scattering_ms"] < default["scattering_ms"] and
-               r["relative_rmse"] < default["relative_rmse"]]
-    best = min(beaters, key=lambda r: r["relative_rmse"]) if beaters else None
+    rivals = [r for r in mine if r is not default and
+              r["relative_rmse"] <= default["relative_rmse"]]
+    best = min(rivals, key=lambda r: r["scattering_ms"]) if rivals else None
     return {"scene": scene, "size": size, "level": default["adaptive_level"],
             "error": default["relative_rmse"], "ms": default["scattering_ms"],
-            "on_front": not beaters,
-            "beaten_by": "%s %s (%.4f at %.1f ms)" % (best["method"], best["config"],
-                                                     best["relative_rmse"], best["scattering_ms"])
-            if best else ""}
+            "on_front": not best or best["scattering_ms"] * 1.1 >= default["scattering_ms"],
+            "nearest": "%s %s (%.4f at %.1f ms, %.2fx the default's time)" % (
+                best["method"], best["config"], best["relative_rmse"], best["scattering_ms"],
+                best["scattering_ms"] / default["scattering_ms"]) if best else "none"}
 
 
 def environment():
@@ -246,7 +278,14 @@ def main():
     args = parse_args()
     quick = args.quick
     bench = Bench(args)
-    scenes = ("spheres", "forest") if quick else ("spheres", "scaffold", "colonnade", "forest")
+    scenes = ("spheres", "forest") if quick else \
+        ("spheres", "scaffold", "colonnade", "forest", "spot", "point")
+    if args.scenes:
+        scenes = tuple(args.scenes.split(","))
+        unknown = [s for s in scenes if s.split(":")[0] not in SCENES]
+        if unknown:
+            sys.exit("pss_bench.py: --scenes: unknown %s; the scenes are %s" %
+                     (", ".join(unknown), " ".join(SCENES)))
     sizes = ("960x540",) if quick else ("960x540", "1920x1080") + (("3840x2160",) if args.full else ())
     if args.size:
         if not re.fullmatch(r"[1-9][0-9]*x[1-9][0-9]*", args.size):
@@ -256,7 +295,10 @@ def main():
     forest_sizes = (250, 1000, 4000) if quick else (250, 1000, 4000, 16000)
     map_sizes = (256, 512, 1024, 2048) if quick else (256, 512, 1024, 2048, 4096)
     screens = ("480x270", "960x540") if quick else ("480x270", "960x540", "1920x1080")
-    bench.total = len(scenes) * len(sizes) * (len(pre) + len(ray) + len(mm)) + \
+    if args.no_scaling:
+        forest_sizes, map_sizes, screens = (), (), ()
+    bench.total = len(sizes) * sum(len(pre) + len(ray) + (0 if s in POSITIONAL else len(mm))
+                                   for s in scenes) + \
         3 * len(forest_sizes) + len(map_sizes) + 3 * len(screens)
     complexity = {}
     convergence, signals = {}, {}
@@ -289,6 +331,8 @@ def main():
                 bench.measure(scene, size, "prefiltered", options, label, ref, signal)
             for label, options in ray:
                 bench.measure(scene, size, "raymarch", options, label, ref, signal)
+            if scene in POSITIONAL:
+                continue
             for label, options in mm:
                 bench.measure(scene, size, "minmax", options, label, ref, signal)
             # The scene's complexity as the min-max march sees it: hierarchy steps per pixel.
@@ -337,10 +381,10 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick, comple
              "## Machine", ""]
     for k, v in env.items():
         lines.append("- %s: %s" % (k, v))
-    kinds = sorted({r["timer"] for r in rows})
-    lines += ["- stage timing: %s (medians of %d frames after a warm-up frame; on Mesa llvmpipe "
-              "the GL timer queries read about 0 for compute, so each stage is bracketed by "
-              "glFinish and timed by the wall clock there)" % (", ".join(kinds), bench.frames), "",
+    lines += ["- stage timing: %s for every configuration (medians of %d frames after a warm-up "
+              "frame; on a software rasterizer the GL timer queries miss compute work, so each "
+              "stage is bracketed by glFinish and timed by the wall clock there)" %
+              (bench.clock, bench.frames), "",
               "Absolute times on a software rasterizer mean little; ratios measured side by side "
               "mean a lot.", "", "## References", "",
               "| scene | size | steps | map | change when both are doubled |", "|---|---|---|---|---|"]
@@ -367,14 +411,16 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick, comple
     lines += ["", "## Where the adaptive default lands", "",
               "The default (the adaptive quality mode) picks a preset per scene from the shadow "
               "edges per rectified row and the light's angle (docs/performance.md, \"Quality "
-              "that follows the scene\"). On the front: no configuration of either method is "
-              "both faster and more accurate.", "",
-              "| scene | size | level chosen | rel. RMSE | scattering ms | on the Pareto front |",
-              "|---|---|---|---|---|---|"]
+              "that follows the scene\"). On the front: no configuration of any method is both "
+              "at most the default's error and more than 1.1x faster. The fastest at or below "
+              "the default's error is named either way.", "",
+              "| scene | size | level chosen | rel. RMSE | scattering ms | on the Pareto front "
+              "| fastest at or below its error |",
+              "|---|---|---|---|---|---|---|"]
     for l in lands:
-        lines.append("| %s | %s | %s | %.4f | %.1f | %s |" % (
+        lines.append("| %s | %s | %s | %.4f | %.1f | %s | %s |" % (
             l["scene"], l["size"], l["level"], l["error"], l["ms"],
-            "yes" if l["on_front"] else "no: " + l["beaten_by"]))
+            "yes" if l["on_front"] else "no", l["nearest"]))
     lines += ["", "The ratios are the baseline's time over the prefiltered method's. The paper "
               "reports about 20x against min-max ray marching on a complex scene, 1.8x on a simple "
               "one, and 2.24 ms at 1920x1080 with a 1024² map and M 16 on a 2013 GPU (Fig. 7).", "",
@@ -447,6 +493,8 @@ def make_plots(out, rows, scenes, sizes, scaling):
             fig.savefig(os.path.join(out, name), dpi=110)
             plt.close(fig)
             names.append(name)
+    if not scaling["screen"]:
+        return names
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
     for method in ("prefiltered", "raymarch", "minmax"):
         pts = [(int(s.split("x")[0]) * int(s.split("x")[1]), ms) for s, m, ms in scaling["screen"]
