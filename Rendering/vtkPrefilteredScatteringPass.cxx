@@ -184,8 +184,8 @@ int vtkPrefilteredScatteringPass::GetFrameSampleDistance(const FrameInput& frame
 {
   const int n = this->Superclass::GetFrameSampleDistance(frame);
   return this->Quality == QUALITY_ADAPTIVE
-    ? std::max(n,
-        pss::AdaptiveSampleDistance(pss::QualityLevel(this->L().AdaptiveLevel), frame.Width, frame.Height))
+    ? std::max(n, pss::AdaptiveSampleDistance(pss::QualityLevel(this->L().AdaptiveLevel),
+                    frame.Light.IsPositional(), frame.Width, frame.Height))
     : n;
 }
 

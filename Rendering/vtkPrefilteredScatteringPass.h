@@ -67,9 +67,10 @@ public:
    * Adaptive (the default): each time stages 1 and 2 run, Fast, Balanced or Accurate is chosen
    * from the rectified map's shadow edges and the light's angle to the view (docs/accuracy.md).
    * Fast: M 8, 8 bit, a 256x256 map; Balanced: M 16, 16 bit, the map from the screen;
-   * Accurate: M 32, the reprojection. At Balanced and Accurate, Adaptive also evaluates at
-   * most about a million rays (ImageSampleDistance at least pss::AdaptiveSampleDistance: 2 at
-   * 1920x1080), which takes about a sixth off those frames there (docs/performance.md). Custom:
+   * Accurate: M 32, the reprojection. At Balanced and Accurate, for a directional light,
+   * Adaptive also evaluates at most about a million rays (ImageSampleDistance at least
+   * pss::AdaptiveSampleDistance: 2 at 1920x1080), where the depth-aware upsampling keeps the
+   * error (docs/accuracy.md, "Fewer rays"). Custom:
    * the settings SetSettings gave (which selects it).
    */
   virtual void SetQuality(int quality);

@@ -54,9 +54,9 @@ const char* QualityLevelName(QualityLevel level)
                                       : "Accurate";
 }
 
-int AdaptiveSampleDistance(QualityLevel level, int width, int height)
+int AdaptiveSampleDistance(QualityLevel level, bool positional, int width, int height)
 {
-  if (level == QualityLevel::Fast)
+  if (level == QualityLevel::Fast || positional)
   {
     return 1;
   }

@@ -100,10 +100,11 @@ constexpr long long AdaptiveRayBudget = 1LL << 20;
  * The adaptive mode's ImageSampleDistance for a @p width x @p height view at @p level: at
  * Balanced and Accurate the smallest N whose ceil(width / N) x ceil(height / N) rays fit
  * AdaptiveRayBudget (1 up to 1280x800 and a little more, 2 at 1920x1080, 3 at 3840x2160; at
- * most 8); 1 at Fast, whose M 8 composite costs less than N > 1's silhouettes and blend
- * (docs/performance.md, "Fewer rays by default").
+ * most 8). 1 at Fast, whose M 8 composite costs less than N > 1's silhouettes and blend, and
+ * for a @p positional light, whose glow peaks at the light, where blending blocks loses it
+ * (docs/accuracy.md, "Fewer rays").
  */
-int AdaptiveSampleDistance(QualityLevel level, int width, int height);
+int AdaptiveSampleDistance(QualityLevel level, bool positional, int width, int height);
 
 // ---------------------------------------------------------------------------------------------
 

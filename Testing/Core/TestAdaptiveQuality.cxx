@@ -85,13 +85,13 @@ TEST(AdaptiveQuality, RowShadowEdgesCountsStepsWeightedByTransmittance)
 TEST(AdaptiveQuality, SampleDistanceKeepsTheRaysWithinTheBudget)
 {
   const auto n = [](int width, int height) {
-    return pss::AdaptiveSampleDistance(pss::QualityLevel::Balanced, width, height);
+    return pss::AdaptiveSampleDistance(pss::QualityLevel::Balanced, false, width, height);
   };
   EXPECT_EQ(n(960, 540), 1);
   EXPECT_EQ(n(1280, 800), 1);
   EXPECT_EQ(n(1920, 1080), 2);
   EXPECT_EQ(n(3840, 2160), 3);
-  EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Accurate, 1920, 1080), 2);
+  EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Accurate, false, 1920, 1080), 2);
   EXPECT_EQ(n(100000, 100000), 8); // ImageSampleDistance's range
   EXPECT_EQ(n(0, -5), 1);
   for (int width : { 1500, 2560, 4097, 7680 })
@@ -105,8 +105,10 @@ TEST(AdaptiveQuality, SampleDistanceKeepsTheRaysWithinTheBudget)
   }
 }
 
-TEST(AdaptiveQuality, FastEvaluatesEveryPixel)
+TEST(AdaptiveQuality, FastAndPositionalLightsEvaluateEveryPixel)
 {
-  EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Fast, 1920, 1080), 1);
-  EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Fast, 7680, 4320), 1);
+  EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Fast, false, 1920, 1080), 1);
+  EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Fast, false, 7680, 4320), 1);
+  EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Balanced, true, 1920, 1080), 1);
+  EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Accurate, true, 7680, 4320), 1);
 }

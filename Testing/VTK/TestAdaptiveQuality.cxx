@@ -130,7 +130,8 @@ int main()
 
   // The adaptive quality's rays: at Balanced and Accurate about a million at most
   // (pss::AdaptiveSampleDistance), so 1400x760 takes N 2 for the forest (Accurate); a larger
-  // ImageSampleDistance is kept; a preset evaluates every pixel, and so does Fast (the spheres).
+  // ImageSampleDistance is kept; a point light, a preset and Fast (the spheres) evaluate every
+  // pixel.
   {
     vtkNew<vtkPrefilteredScatteringPass> pass;
     pass->ScatteringOnlyOn();
@@ -147,6 +148,17 @@ int main()
       v.Render();
       Check(pass->GetLastFrameImageSampleDistance() == 3, "a larger ImageSampleDistance is kept");
       pass->SetImageSampleDistance(1);
+      // A point light above the trees: its glow peaks at the light, so every pixel.
+      vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
+      light->PositionalOn();
+      light->SetConeAngle(180.0);
+      light->SetPosition(0.0, 8.0, 0.0);
+      v.Render();
+      Check(pass->GetLastFrameQualityLevel() != vtkPrefilteredScatteringPass::QUALITY_FAST,
+        "the point light's forest is not Fast (where N is 1 anyway)");
+      Check(pass->GetLastFrameScattered() && pass->GetLastFrameImageSampleDistance() == 1,
+        "a point light evaluates every pixel");
+      light->PositionalOff();
       pass->SetQualityToAccurate();
       v.Render();
       Check(pass->GetLastFrameImageSampleDistance() == 1, "a preset evaluates every pixel");

@@ -87,8 +87,8 @@
           buffer's help; a pixel at a silhouette evaluates its own ray. Surfaces, their
           attenuation and silhouettes stay sharp, the shafts' edges soften over the block, and
           the scattering costs about 1/N^2 as much (needs OpenGL 4.3). The prefiltered
-          method's Adaptive preset, at its Balanced and Accurate levels, uses at least what
-          keeps the rays under about a million (2 at 1920x1080).</Documentation>
+          method's Adaptive preset, at its Balanced and Accurate levels and for the sun, uses
+          at least what keeps the rays under about a million (2 at 1920x1080).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ScatteringOnly" command="SetScatteringOnly"
           number_of_elements="1" default_values="0" panel_visibility="advanced">
