@@ -15,8 +15,8 @@
  * and attenuation and the medium between the light and each point (docs/physics.md). A
  * positional light's shadows come from the cube faces around it that its light reaches
  * (90-degree perspective depth maps, ShadowMapSize each, default 1024). Towards a positional
- * light the segments are equal in the angle seen from the light (equi-angular, Kulla and
- * Fajardo 2012; pss::MarchedInScattering), over the part of the ray inside the cone, so that
+ * light the segments are equal in the angle seen from it (equi-angular, Kulla and Fajardo
+ * 2012; pss::MarchedInScattering) over the part of the ray inside the cone, so that
  * the falloff's peak where a ray passes near the light is not missed.
  *
  * @sa vtkPrefilteredScatteringPass

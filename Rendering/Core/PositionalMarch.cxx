@@ -37,7 +37,8 @@ glm::dvec3 MarchedInScattering(const SceneLight& light, const glm::dvec3& origin
     return glm::dvec3(0.0);
   }
   const double a = inside.front().x, b = inside.back().y;
-  const FalloffPeak peak = FalloffPeakAlong(light, origin, omega, b - a);
+  FalloffPeak peak = FalloffPeakAlong(light, origin, omega, b - a);
+  peak.Width = std::max({ peak.Width, a - peak.T0, peak.T0 - b });
   const double ua = std::atan((a - peak.T0) / peak.Width);
   const double du = (std::atan((b - peak.T0) / peak.Width) - ua) / steps;
   glm::dvec3 sum(0.0);

@@ -7,19 +7,18 @@
  *
  * A positional light's falloff 1 / (c0 + c1 d + c2 d^2) peaks where the view ray passes the
  * light, and uniform segments miss the peak of a light near the ray. The march instead cuts
- * the part of the ray inside the light's cone into segments of equal angle u, t = t0 + w tan u
- * (FalloffPeak: t0 the closest approach, w the peak's width), which makes the falloff flat
- * in u: the midpoint rule in u,
+ * the part of the ray inside the light's cone into equal steps of u, t = t0 + w tan u
+ * (FalloffPeak: t0 the closest approach, w the peak's width; for an inverse-square light u is
+ * the angle seen from the light), which makes the falloff flat in u: the midpoint rule in u,
  *
  *   sum_j V(x_j) sigma_t exp(-sigma_t t_j) L(x_j) (dt/du)_j du,  dt/du = w / cos^2 u_j,
  *
  * L the light per unit of sigma_s (phase, falloff, the medium from the light) and x_j the
  * point at the segment's angular midpoint u_j. Where the falloff has no peak (w far longer
  * than the ray) the segments are uniform and this is the midpoint rule in t. It converges to
- * the exact integral (UnshadowedInScattering where nothing shadows). (Weighting each segment
- * by its exact view weight instead, exp(-sigma_t a) - exp(-sigma_t b), was first order where
- * segments are long and the falloff changes over them: 0.5% off at 64 steps on the test's
- * light near a ray.) pssCompositeRayMarched.glsl is the
+ * the exact integral (UnshadowedInScattering where nothing shadows) for any w > 0; w only
+ * places the samples. A peak outside the interval by more than its width widens to that
+ * distance, so that the ends' angles stay apart in float. pssCompositeRayMarched.glsl is the
  * twin on the GPU.
  */
 

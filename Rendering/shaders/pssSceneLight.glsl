@@ -32,8 +32,8 @@ float pssFalloff(vec3 direction, float d)
 // SceneLight: the light at x scattered along -omega towards the eye, per unit of sigma_s and
 // of E: the phase f(cos), the falloff, and the medium's transmittance from the light
 // exp(-sigma_t d). The one positional integrand: the quadrature weights it by
-// sigma_t exp(-sigma_t t) (pssPositionalIntegrand), the ray march by each segment's exact view
-// weight (pssCompositeRayMarched.glsl).
+// sigma_t exp(-sigma_t t) (pssPositionalIntegrand), and so does the ray march, times its
+// equi-angular dt/du (pssCompositeRayMarched.glsl).
 float pssPositionalLight(vec3 x, vec3 omega)
 {
   vec3 q = x - pssLightPosition;
@@ -108,15 +108,22 @@ void pssConeCuts(vec3 origin, vec3 omega, float s, out float cuts[4], out int n)
     float qa = dot(q0, pssSpotAxis), wa = dot(omega, pssSpotAxis);
     float A = wa * wa - c2, B = 2.0 * (qa * wa - c2 * dot(q0, omega)), C = qa * qa - c2 * dot(q0, q0);
     float disc = B * B - 4.0 * A * C;
-    if (abs(A) > 1e-12 && disc >= 0.0)
+    if (abs(A) > 1e-12)
     {
-      float root = sqrt(disc);
-      float r1 = (-B - root) / (2.0 * A), r2 = (-B + root) / (2.0 * A);
-      float lo = min(r1, r2), hi = max(r1, r2);
-      cuts[1] = clamp(lo, 0.0, s);
-      cuts[2] = clamp(hi, 0.0, s);
-      cuts[3] = s;
-      n = 4;
+      if (disc >= 0.0)
+      {
+        float root = sqrt(disc);
+        float r1 = (-B - root) / (2.0 * A), r2 = (-B + root) / (2.0 * A);
+        cuts[1] = clamp(min(r1, r2), 0.0, s);
+        cuts[2] = clamp(max(r1, r2), 0.0, s);
+        n = 4;
+      }
+    }
+    else if (B != 0.0)
+    {
+      // A ray parallel to the cone's surface crosses it once.
+      cuts[1] = clamp(-C / B, 0.0, s);
+      n = 3;
     }
   }
 }

@@ -23,7 +23,7 @@ pss::SceneLight PointLight(const glm::dvec3& position, const glm::dvec3& attenua
   return light;
 }
 
-/// What the march did before: `steps` uniform segments over [0, s], the light at midpoints.
+/// Uniform segments over [0, s], the light at their midpoints, each the view's exact weight.
 double UniformMarch(const pss::SceneLight& light, const glm::dvec3& origin, const glm::dvec3& omega,
   double s, double sigmaT, double g, int steps)
 {
@@ -60,6 +60,21 @@ TEST(PositionalMarch, ConvergesWhereUniformStepsMissTheLight)
   // The scene has the peak the feature is for: uniform segments are far off even at 512
   // (18%, and 50% at 64).
   EXPECT_GT(std::abs(UniformMarch(light, o, omega, s, sigma, g, 512) / exact - 1.0), 0.1);
+}
+
+TEST(PositionalMarch, ConvergesWhereThePeakIsBehindTheRay)
+{
+  // The ray's line passes 0.001 from the light, 10 behind its origin: the peak (0.01 wide) is
+  // outside the interval, whose ends' angles about it would both be within 1e-3 of pi / 2.
+  const pss::SceneLight light = PointLight({ -10.0, 0.001, 0.0 }, { 1e-4, 0.0, 1.0 });
+  const glm::dvec3 o(0.0), omega(1.0, 0.0, 0.0);
+  const double exact = pss::UnshadowedInScattering(light, o, omega, 20.0, 0.05, 0.3).x;
+  ASSERT_GT(exact, 0.0);
+  for (int steps : { 16, 64 })
+  {
+    EXPECT_NEAR(pss::MarchedInScattering(light, o, omega, 20.0, 0.05, 0.3, steps, Everywhere).x / exact,
+      1.0, 1e-3) << steps << " steps";
+  }
 }
 
 TEST(PositionalMarch, UniformWithoutAnInverseSquareTerm)
