@@ -73,7 +73,7 @@ class Bench:
         # One clock for every row, or a comparison measures the clocks: the GL timer queries
         # on a GPU; on a software rasterizer, whose queries miss compute work, each stage
         # bracketed by glFinish on the wall clock.
-        self.clock = "wall clock" if environment()["device"].startswith("CPU") else "timer query"
+        self.clock = "timer query" if environment()["device"] == "GPU" else "wall clock"
 
     def progress(self, text):
         elapsed = time.time() - self.started
@@ -84,9 +84,9 @@ class Bench:
         """One pss-render run: stage medians (ms), memory, and the EXR it wrote."""
         frames = self.frames if frames is None else frames
         out = os.path.join(self.images, name + ".exr")
-        builtin, light = SCENES.get(scene.split(":")[0], (scene, []))
-        if ":" in scene:
-            builtin += scene[scene.index(":"):]
+        base, colon, suffix = scene.partition(":")
+        builtin, light = SCENES[base]
+        builtin += colon + suffix
         cmd = [self.render_exe, "--scene", builtin, "--size", size, "--method", method,
                "--scattering-only", "--output", out] + light + options
         if frames:
@@ -103,13 +103,16 @@ class Bench:
             m = re.match(r"timer: .+?, median.*texture memory (\d+) bytes", line)
             if m:
                 memory = int(m.group(1))
-        if stages:
-            stages["total"] = sum(stages.values())
+        if frames and not stages:
+            raise RuntimeError("%s printed no stage times:\n%s" % (" ".join(cmd), result.stdout))
+        stages["total"] = sum(stages.values())
         level = re.search(r"adaptive: (\w+)", result.stdout)
+        distance = re.search(r"one ray per (\d+)x", result.stdout)
         steps = re.search(r"hierarchy steps per pixel: mean ([0-9.]+)", result.stdout)
         return {"exr": out, "stages": stages, "timer": self.clock, "memory": memory,
                 "linear": "linear rectification" in result.stdout,
                 "level": level.group(1) if level else "",
+                "sample_distance": int(distance.group(1)) if distance else 1,
                 "steps": float(steps.group(1)) if steps else float("nan")}
 
     def compare(self, image, reference):
@@ -134,7 +137,8 @@ class Bench:
                "relative_rmse": c["relative_rmse"], "relative_max": c["relative_max"],
                "shadow_relative_rmse": c["rmse"] / signal if signal > 0 else float("nan"),
                "scattering_ms": scattering_ms, "total_ms": stages.get("total", 0.0),
-               "timer": r["timer"], "texture_bytes": r["memory"], "adaptive_level": r["level"]}
+               "timer": r["timer"], "texture_bytes": r["memory"], "adaptive_level": r["level"],
+               "sample_distance": r["sample_distance"]}
         for stage in ("scene", "shadow map", "rectification", "adaptive", "prefilter",
                       "min-max mipmap", "composite"):
             row[stage.replace(" ", "_") + "_ms"] = stages.get(stage, 0.0)
@@ -210,23 +214,29 @@ def pareto(rows):
     return front
 
 
+def scene_rows(rows, scene, size):
+    """The scene's swept configurations at that size, and the prefiltered default's row."""
+    mine = [r for r in rows if r["scene"] == scene and r["size"] == size and
+            not r["config"].startswith("scaling")]
+    return mine, next(r for r in mine if r["method"] == "prefiltered" and r["config"] == "default")
+
+
+def fastest(rows, target, method=None):
+    """The fastest row at most `target`'s error (of `method` when given), or None."""
+    hits = [r for r in rows if r["relative_rmse"] <= target and method in (None, r["method"])]
+    return min(hits, key=lambda r: r["scattering_ms"]) if hits else None
+
+
 def headline(rows, scene, size):
     """Fastest prefiltered run at least as accurate as the prefiltered default, and the
     fastest run of each baseline (ray marching; the min-max march) that reaches it too."""
-    mine = [r for r in rows if r["scene"] == scene and r["size"] == size and
-            not r["config"].startswith("scaling")]
-    default = next(r for r in mine if r["method"] == "prefiltered" and r["config"] == "default")
+    mine, default = scene_rows(rows, scene, size)
     target = default["relative_rmse"]
-
-    def fastest(method):
-        hits = [r for r in mine if r["method"] == method and r["relative_rmse"] <= target]
-        return min(hits, key=lambda r: r["scattering_ms"]) if hits else None
-
-    best_pre = fastest("prefiltered")
+    best_pre = fastest(mine, target, "prefiltered")
     out = {"scene": scene, "size": size, "target_error": target,
            "prefiltered": best_pre["config"], "prefiltered_ms": best_pre["scattering_ms"]}
     for method in ("raymarch", "minmax"):
-        best = fastest(method)
+        best = fastest(mine, target, method)
         out[method] = best["config"] if best else None
         out[method + "_ms"] = best["scattering_ms"] if best else None
         out[method + "_ratio"] = best["scattering_ms"] / best_pre["scattering_ms"] if best else None
@@ -237,19 +247,23 @@ def landing(rows, scene, size):
     """Where the default (the adaptive mode) lands against every other configuration of
     every method: on the Pareto front when none is both at most its error and more than 1.1x
     faster (the margin is the machines' noise); the fastest configuration at or below its
-    error is its nearest competitor either way."""
-    mine = [r for r in rows if r["scene"] == scene and r["size"] == size and
-            not r["config"].startswith("scaling")]
-    default = next(r for r in mine if r["method"] == "prefiltered" and r["config"] == "default")
-    rivals = [r for r in mine if r is not default and
-              r["relative_rmse"] <= default["relative_rmse"]]
-    best = min(rivals, key=lambda r: r["scattering_ms"]) if rivals else None
+    error is its nearest competitor either way. The default with an ImageSampleDistance it
+    already uses is the default itself, not a rival."""
+    mine, default = scene_rows(rows, scene, size)
+    same = {"default-isd%d" % n for n in range(1, default["sample_distance"] + 1)}
+    best = fastest([r for r in mine if r is not default and not
+                    (r["method"] == "prefiltered" and r["config"] in same)],
+                   default["relative_rmse"])
     return {"scene": scene, "size": size, "level": default["adaptive_level"],
+            "sample_distance": default["sample_distance"],
             "error": default["relative_rmse"], "ms": default["scattering_ms"],
             "on_front": not best or best["scattering_ms"] * 1.1 >= default["scattering_ms"],
             "nearest": "%s %s (%.4f at %.1f ms, %.2fx the default's time)" % (
                 best["method"], best["config"], best["relative_rmse"], best["scattering_ms"],
                 best["scattering_ms"] / default["scattering_ms"]) if best else "none"}
+
+
+SOFTWARE_RENDERER = re.compile("llvmpipe|softpipe|swrast")
 
 
 def environment():
@@ -269,8 +283,8 @@ def environment():
     except (OSError, AttributeError):
         pass
     renderer = info.get("OpenGL renderer string", "")
-    info["device"] = "CPU (software rasterizer)" if re.search("llvmpipe|softpipe|swrast", renderer) \
-        else "GPU"
+    info["device"] = "CPU (software rasterizer)" if SOFTWARE_RENDERER.search(renderer) else \
+        "GPU" if renderer else "unknown (no glxinfo)"
     return info
 
 
