@@ -428,13 +428,13 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick, comple
               "that follows the scene\"). On the front: no configuration of any method is both "
               "at most the default's error and more than 1.1x faster. The fastest at or below "
               "the default's error is named either way.", "",
-              "| scene | size | level chosen | rel. RMSE | scattering ms | on the Pareto front "
+              "| scene | size | level chosen, ImageSampleDistance | rel. RMSE | scattering ms | on the Pareto front "
               "| fastest at or below its error |",
               "|---|---|---|---|---|---|---|"]
     for l in lands:
         lines.append("| %s | %s | %s | %.4f | %.1f | %s | %s |" % (
-            l["scene"], l["size"], l["level"], l["error"], l["ms"],
-            "yes" if l["on_front"] else "no", l["nearest"]))
+            l["scene"], l["size"], "%s, N %d" % (l["level"], l["sample_distance"]), l["error"],
+            l["ms"], "yes" if l["on_front"] else "no", l["nearest"]))
     lines += ["", "The ratios are the baseline's time over the prefiltered method's. The paper "
               "reports about 20x against min-max ray marching on a complex scene, 1.8x on a simple "
               "one, and 2.24 ms at 1920x1080 with a 1024² map and M 16 on a 2013 GPU (Fig. 7).", "",
