@@ -4,6 +4,7 @@
 #include "PositionalMarch.h"
 
 #include "ScatteringPhysics.h"
+#include "TestLights.h"
 
 #include <gtest/gtest.h>
 
@@ -13,15 +14,6 @@
 namespace
 {
 const auto Everywhere = [](const glm::dvec3&) { return true; };
-
-pss::SceneLight PointLight(const glm::dvec3& position, const glm::dvec3& attenuation)
-{
-  pss::SceneLight light;
-  light.Type = pss::LightType::Point;
-  light.Position = position;
-  light.Attenuation = attenuation;
-  return light;
-}
 
 /// Uniform segments over [0, s], the light at their midpoints, each the view's exact weight.
 double UniformMarch(const pss::SceneLight& light, const glm::dvec3& origin, const glm::dvec3& omega,

@@ -3,6 +3,7 @@
 #include "SceneLight.h"
 
 #include "ScatteringPhysics.h"
+#include "TestLights.h"
 
 #include <gtest/gtest.h>
 
@@ -11,15 +12,6 @@
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
-
-pss::SceneLight PointLight(const glm::dvec3& position, const glm::dvec3& attenuation)
-{
-  pss::SceneLight light;
-  light.Type = pss::LightType::Point;
-  light.Position = position;
-  light.Attenuation = attenuation;
-  return light;
-}
 }
 
 TEST(SceneLight, FalloffIsVtksSurfaceShading)
