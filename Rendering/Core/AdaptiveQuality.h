@@ -93,7 +93,8 @@ QualityLevel ChooseQualityLevel(const SceneComplexity& scene, QualityLevel previ
 /// "Fast", "Balanced" or "Accurate".
 const char* QualityLevelName(QualityLevel level);
 
-/// The most rays the adaptive mode evaluates per frame and light (2^20, 1280x800 and a little more).
+/// The most rays the adaptive mode evaluates per frame and light: 2^20 (1280x800 and a little
+/// more).
 constexpr long long AdaptiveRayBudget = 1LL << 20;
 
 /**

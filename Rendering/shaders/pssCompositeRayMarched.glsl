@@ -13,10 +13,11 @@ pssValue pssScatteredFraction(vec3 rayOrigin, vec3 omega, float s)
 // A positional light (docs/physics.md, pss::SceneLight): the march of PositionalMarch.h, its
 // twin. The part of the ray inside the cone in equal steps of u, t = t0 + w tan u
 // (pssClosestApproach; w at least the peak's distance outside the interval, for float), so
-// that the falloff's peak near the light is not missed; each segment where its angular midpoint is lit adds sigma_t exp(-sigma_t t) times
-// the light there (pssPositionalLight) times dt/du du = (w + (t - t0)^2 / w) du: the midpoint
-// rule in u. The shadow test reads the cube face of the light's shadow maps that holds the
-// point (pss::CubeFaceOf, MakePositionalShadowFaces).
+// that the falloff's peak near the light is not missed; each segment where its angular
+// midpoint is lit adds sigma_t exp(-sigma_t t) times the light there (pssPositionalLight)
+// times dt/du du = (w + (t - t0)^2 / w) du: the midpoint rule in u. The shadow test reads the
+// cube face of the light's shadow maps that holds the point (pss::CubeFaceOf,
+// MakePositionalShadowFaces).
 uniform int pssPositional;
 bool pssLitFromPosition(vec3 x, vec3 q)
 {
