@@ -23,7 +23,8 @@ set(pss_core_sources
   ScatteringPhysics.cxx
   SceneLight.cxx
   ShaderIncludes.cxx
-  TransmittanceWeights.cxx)
+  TransmittanceWeights.cxx
+  VolumeTransmittance.cxx)
 set(pss_core_headers
   EpipolarGeometry.h
   AdaptiveQuality.h
@@ -46,7 +47,8 @@ set(pss_core_headers
   ScatteringPhysics.h
   SceneLight.h
   ShaderIncludes.h
-  TransmittanceWeights.h)
+  TransmittanceWeights.h
+  VolumeTransmittance.h)
 
 add_library(pssScatteringCore ${pss_core_sources} ${pss_core_headers})
 add_library(PSS::ScatteringCore ALIAS pssScatteringCore)

@@ -16,6 +16,7 @@ add_executable(pssCoreTests
   TestMinMaxHierarchy.cxx
   TestParallelRectification.cxx
   TestPositionalMarch.cxx
+  TestVolumeTransmittance.cxx
   TestPrefilterSettings.cxx
   TestPositionalRectification.cxx
   TestRectifiedRayForm.cxx
