@@ -181,15 +181,18 @@ def prefiltered_sweep(quick):
     return configs
 
 
-def raymarch_sweep(quick):
+def raymarch_sweep(quick, positional=False):
     # Fine enough that "the fastest configuration reaching the error" is not a coarse step.
-    steps = (16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512) if quick else \
+    # A positional light's equi-angular march is within 0.05% of the reference at 512 steps
+    # (its cube-face shadows make a step dear): no more there.
+    steps = (16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512) if quick or positional else \
         (16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 1024, 2048)
     # And some with one ray per N x N pixels (ImageSampleDistance), as every method can: each
-    # method is compared at its best, fewer rays included.
+    # method is compared at its best, fewer rays included; not for a positional light, whose
+    # glow N > 1 loses (docs/accuracy.md, "Fewer rays").
     return [("steps%d" % s, ["--steps", str(s)]) for s in steps] + \
         [("steps%d-isd%d" % (s, n), ["--steps", str(s), "--image-sample-distance", str(n)])
-         for s in (64, 256, 384) for n in (2, 3)]
+         for s in (64, 256, 384) for n in (2, 3) if not positional]
 
 
 def minmax_sweep(quick):
@@ -305,13 +308,14 @@ def main():
         if not re.fullmatch(r"[1-9][0-9]*x[1-9][0-9]*", args.size):
             sys.exit("pss_bench.py: --size %s: expected WxH, e.g. 1920x1080" % args.size)
         sizes = (args.size,)
-    pre, ray, mm = prefiltered_sweep(quick), raymarch_sweep(quick), minmax_sweep(quick)
+    pre, mm = prefiltered_sweep(quick), minmax_sweep(quick)
+    ray = {s: raymarch_sweep(quick, s in POSITIONAL) for s in scenes}
     forest_sizes = (250, 1000, 4000) if quick else (250, 1000, 4000, 16000)
     map_sizes = (256, 512, 1024, 2048) if quick else (256, 512, 1024, 2048, 4096)
     screens = ("480x270", "960x540") if quick else ("480x270", "960x540", "1920x1080")
     if args.no_scaling:
         forest_sizes, map_sizes, screens = (), (), ()
-    bench.total = len(sizes) * sum(len(pre) + len(ray) + (0 if s in POSITIONAL else len(mm))
+    bench.total = len(sizes) * sum(len(pre) + len(ray[s]) + (0 if s in POSITIONAL else len(mm))
                                    for s in scenes) + \
         3 * len(forest_sizes) + len(map_sizes) + 3 * len(screens)
     complexity = {}
@@ -343,7 +347,7 @@ def main():
             ref, signal = reference(scene, size)
             for label, options in pre:
                 bench.measure(scene, size, "prefiltered", options, label, ref, signal)
-            for label, options in ray:
+            for label, options in ray[scene]:
                 bench.measure(scene, size, "raymarch", options, label, ref, signal)
             if scene in POSITIONAL:
                 continue
