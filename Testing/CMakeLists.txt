@@ -8,3 +8,12 @@ if (PSS_WITH_PARAVIEW)
 elseif (PSS_WITH_PYTHON)
   add_subdirectory(Python)
 endif ()
+
+# ./pss refuses a configuration it does not know before it installs or builds anything (it
+# would otherwise run every configuration's tests).
+foreach (pss_command IN ITEMS "test" "build" "env")
+  add_test(NAME Tools.pss.UnknownConfiguration.${pss_command}
+    COMMAND ${PROJECT_SOURCE_DIR}/pss ${pss_command} no-such-configuration)
+  set_tests_properties(Tools.pss.UnknownConfiguration.${pss_command} PROPERTIES TIMEOUT 30
+    PASS_REGULAR_EXPRESSION "unknown configuration 'no-such-configuration' \\(expected one of: vtk9.1 paraview5.11 vtk9.1-osmesa\\)")
+endforeach ()
