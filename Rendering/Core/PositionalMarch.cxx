@@ -1,7 +1,5 @@
 #include "PositionalMarch.h"
 
-#include "ScatteringPhysics.h"
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -49,9 +47,8 @@ glm::dvec3 MarchedInScattering(const SceneLight& light, const glm::dvec3& origin
     if (lit(x))
     {
       const double dtdu = peak.Width + r * r / peak.Width; // w / cos^2 u
-      const double phase = HenyeyGreensteinPhase(g, glm::dot(light.TravelDirectionAt(x), -omega));
-      sum += sigmaT * std::exp(-sigmaT * (peak.T0 + r)) * dtdu * du * phase * light.FalloffAt(x) *
-        std::exp(-sigmaT * light.DistanceTo(x)) * light.PatternAt(x);
+      sum += sigmaT * std::exp(-sigmaT * (peak.T0 + r)) * dtdu * du *
+        light.ScatteredTowards(x, omega, sigmaT, g);
     }
   }
   return light.Irradiance * sum;

@@ -122,6 +122,13 @@ glm::dvec3 SceneLight::PatternAt(const glm::dvec3& x) const
   return this->Pattern->Sample(this->PatternCoordinates(x), this->Type == LightType::Directional);
 }
 
+glm::dvec3 SceneLight::ScatteredTowards(
+  const glm::dvec3& x, const glm::dvec3& omega, double sigmaT, double g) const
+{
+  const double phase = HenyeyGreensteinPhase(g, glm::dot(this->TravelDirectionAt(x), -omega));
+  return phase * this->FalloffAt(x) * std::exp(-sigmaT * this->DistanceTo(x)) * this->PatternAt(x);
+}
+
 std::vector<glm::dvec2> SceneLight::InsideIntervals(
   const glm::dvec3& origin, const glm::dvec3& omega, double s) const
 {
@@ -191,11 +198,8 @@ glm::dvec3 UnshadowedInScattering(const SceneLight& light, const glm::dvec3& ori
   for (int channel = 0; channel < (light.HasPattern() ? 3 : 1); ++channel)
   {
     const auto integrand = [&](double t) {
-      const glm::dvec3 x = origin + t * omega;
-      const double phase = HenyeyGreensteinPhase(g, glm::dot(light.TravelDirectionAt(x), -omega));
-      const double pattern = light.HasPattern() ? light.PatternAt(x)[channel] : 1.0;
-      return sigmaT * phase * pattern * light.FalloffAt(x) *
-        std::exp(-sigmaT * (light.DistanceTo(x) + t));
+      return sigmaT * std::exp(-sigmaT * t) *
+        light.ScatteredTowards(origin + t * omega, omega, sigmaT, g)[channel];
     };
     for (const glm::dvec2& interval : light.InsideIntervals(origin, omega, s))
     {

@@ -89,6 +89,10 @@ struct SceneLight
   {
     return this->IrradianceAt(x) * this->PatternAt(x);
   }
+  /// The light at @p x per unit Irradiance and sigma_s that scatters along -@p omega (towards
+  /// the eye): phase f(g, cos) * FalloffAt * exp(-sigma_t DistanceTo) * PatternAt, the
+  /// integrand of every march and quadrature (the twin: pssPositionalLight times the pattern).
+  glm::dvec3 ScatteredTowards(const glm::dvec3& x, const glm::dvec3& omega, double sigmaT, double g) const;
 
   /**
    * The distances t in [0, s] along origin + t omega where the ray enters and leaves a spot's
