@@ -47,6 +47,8 @@ struct vtkPrefilteredScatteringPass::LightStages : vtkRectifiedScatteringPass::R
   int StoragePrecision = 16;
   int AdaptiveLevel = QUALITY_BALANCED; ///< the adaptive quality's level, kept between frames
   double ShadowEdges = 0.0;
+  /// The timed choice's measure for this light: the prefiltered time over the march's (0: none).
+  double MarchSpeedup = 0.0;
   int BasisTextureUnit = -1; ///< bound by the composite, released by FinishRowComposite
 
   void Release(bool contextCurrent) override;

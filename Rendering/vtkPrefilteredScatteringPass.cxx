@@ -5,6 +5,7 @@
 #include "vtkScatteringStageHost.h"
 #include "vtkScatteringGL.h"
 
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPrefilterSettings.h"
 
@@ -13,6 +14,9 @@
 #include "PrefilterSettings.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
 
 vtkStandardNewMacro(vtkPrefilteredScatteringPass);
 
@@ -23,7 +27,16 @@ static_assert(int(pss::QualityLevel::Fast) == vtkPrefilteredScatteringPass::QUAL
   "QualityLevel and Qualities must agree");
 
 
-vtkPrefilteredScatteringPass::vtkPrefilteredScatteringPass() = default;
+struct vtkPrefilteredScatteringPass::MethodPlans
+{
+  /// (width, height, level, light type) -> prefiltered seconds over marched seconds.
+  std::map<std::array<int, 4>, double> Speedups;
+};
+
+vtkPrefilteredScatteringPass::vtkPrefilteredScatteringPass()
+  : Plans(new MethodPlans)
+{
+}
 
 vtkPrefilteredScatteringPass::~vtkPrefilteredScatteringPass() = default;
 
@@ -189,6 +202,71 @@ int vtkPrefilteredScatteringPass::GetFrameSampleDistance(const FrameInput& frame
     : n;
 }
 
+namespace
+{
+std::array<int, 4> PlanKey(int width, int height, int level, pss::LightType type)
+{
+  return { width, height, level, int(type) };
+}
+}
+
+int vtkPrefilteredScatteringPass::MarchInsteadSteps(const FrameInput& frame)
+{
+  LightStages& light = this->L();
+  light.MarchSpeedup = 0.0;
+  // Ranks that timed differently would each run their own method: parallel views keep theirs.
+  const bool parallel = this->Controller && this->Controller->GetNumberOfProcesses() > 1;
+  if (this->Quality != QUALITY_ADAPTIVE || !this->TimedMethodChoice || parallel ||
+    !frame.Light.IsPositional())
+  {
+    return 0;
+  }
+  const int steps = pss::PositionalMarchSteps(pss::QualityLevel(light.AdaptiveLevel));
+  const auto plan =
+    this->Plans->Speedups.find(PlanKey(frame.Width, frame.Height, light.AdaptiveLevel, frame.Light.Type));
+  if (plan == this->Plans->Speedups.end())
+  {
+    // Only the first light's composite can be timed (the others add to it).
+    return frame.FirstLight ? -steps : 0;
+  }
+  light.MarchSpeedup = plan->second;
+  return pss::MarchIsFaster(plan->second, 1.0) ? steps : 0;
+}
+
+bool vtkPrefilteredScatteringPass::GetCompositePlan(const FrameInput& frame, CompositePlan& plan)
+{
+  LightStages& light = this->L();
+  if (!light.Planning)
+  {
+    return false;
+  }
+  // The march first: the prefiltered level, drawn last, need not be drawn again when kept.
+  plan.Candidates = { [&light] { light.RayMarched = true; }, [&light] { light.RayMarched = false; } };
+  const std::array<int, 4> key = PlanKey(frame.Width, frame.Height, light.AdaptiveLevel, frame.Light.Type);
+  plan.Keep = [this, &light, key](const std::vector<double>& seconds) {
+    light.Planning = false;
+    light.MarchSpeedup = seconds[1] / seconds[0];
+    light.MarchedByChoice = pss::MarchIsFaster(seconds[1], seconds[0]);
+    light.RayMarched = light.MarchedByChoice;
+    // A failed measurement keeps the prefiltered level for this key, not a plan each frame.
+    this->Plans->Speedups[key] = std::isfinite(light.MarchSpeedup) ? light.MarchSpeedup : 0.0;
+    return light.MarchedByChoice ? 0 : 1;
+  };
+  return true;
+}
+
+double vtkPrefilteredScatteringPass::GetLastFrameMarchSpeedup() const
+{
+  const LightStages* light = this->FirstLight();
+  return light ? light->MarchSpeedup : 0.0;
+}
+
+void vtkPrefilteredScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Plans->Speedups.clear();
+  this->Superclass::ReleaseGraphicsResources(w);
+}
+
 int vtkPrefilteredScatteringPass::GetLastFrameQualityLevel() const
 {
   const LightStages* light = this->FirstLight();
@@ -217,6 +295,14 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
     os << " (last frame: " << pss::QualityLevelName(pss::QualityLevel(this->GetLastFrameQualityLevel()))
        << ", M " << this->GetLastFrameCoefficients() << ", shadow edges per row "
        << this->GetLastFrameShadowEdges() << "; it chooses M, the precision and the map)";
+  }
+  os << "\n";
+  os << indent << "TimedMethodChoice: " << (this->TimedMethodChoice ? "on" : "off");
+  if (this->GetLastFrameMarchSpeedup() > 0.0)
+  {
+    os << " (last frame: the ray march timed " << this->GetLastFrameMarchSpeedup()
+       << "x the prefiltered level's speed; " << (this->GetLastFrameRayMarched() ? "marched" : "prefiltered")
+       << ")";
   }
   os << "\n";
   os << indent << "Settings (the Fourier basis and the reconstruction):\n";

@@ -52,6 +52,8 @@ public:
   static vtkPrefilteredScatteringPass* New();
   vtkTypeMacro(vtkPrefilteredScatteringPass, vtkRectifiedScatteringPass);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  /// Also forgets the timed choices (they are the context's).
+  void ReleaseGraphicsResources(vtkWindow* w) override;
 
   enum Qualities
   {
@@ -81,6 +83,23 @@ public:
   void SetQualityToAccurate() { this->SetQuality(QUALITY_ACCURATE); }
   void SetQualityToCustom() { this->SetQuality(QUALITY_CUSTOM); }
   ///@}
+
+  ///@{
+  /**
+   * On (the default): in the adaptive quality, a spot or point light is ray-marched instead
+   * (equi-angular, at pss::PositionalMarchSteps, at or below its level's error) where that
+   * times at least 1.1x faster. Both are timed once per view size, level and kind of light, on
+   * the first light's composite of the first such frame (a plan, as FFTW makes; docs/
+   * performance.md); not across the ranks of a Controller. Off: the prefiltered method always.
+   */
+  vtkSetMacro(TimedMethodChoice, bool);
+  vtkGetMacro(TimedMethodChoice, bool);
+  vtkBooleanMacro(TimedMethodChoice, bool);
+  ///@}
+  /// How many times faster the ray march timed than the prefiltered level, for the last
+  /// frame's first light, where the timed choice was made (GetLastFrameRayMarched says which
+  /// it kept); 0 where it was not.
+  double GetLastFrameMarchSpeedup() const;
 
   /// The level the adaptive quality chose for the last frame (QUALITY_FAST, QUALITY_BALANCED
   /// or QUALITY_ACCURATE), or -1 when the quality is not adaptive.
@@ -123,6 +142,8 @@ protected:
   void SetRowCompositeUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishRowComposite() override;
   int GetFrameSampleDistance(const FrameInput& frame) override;
+  int MarchInsteadSteps(const FrameInput& frame) override;
+  bool GetCompositePlan(const FrameInput& frame, CompositePlan& plan) override;
 
   /// Each light's stages 1 and 2 (vtkPrefilteredLightStages.h).
   struct LightStages;
@@ -133,6 +154,7 @@ protected:
   const LightStages* FirstLight() const;
 
   int Quality = QUALITY_ADAPTIVE;
+  bool TimedMethodChoice = true;
   /// The tuning knobs, their defaults written once (PrefilterSettings.h).
   pss::PrefilterSettings Settings;
 
@@ -152,6 +174,11 @@ private:
   bool Prefilter(const FrameInput& frame);
   /// The reconstruction for a perspective or a parallel camera (GetReconstruction).
   pss::Reconstruction ReconstructionFor(bool parallelCamera) const;
+
+  /// The timed choices of this context: prefiltered over marched seconds, per view size,
+  /// level and kind of light.
+  struct MethodPlans;
+  std::unique_ptr<MethodPlans> Plans;
 };
 
 #endif

@@ -9,6 +9,18 @@
 #include "vtkObjectFactory.h"
 #include "vtkRectifiedMapSettings.h"
 
+#include <cstdlib>
+
+namespace
+{
+pss::gl::RayMarch::Settings MarchSettings(int steps)
+{
+  pss::gl::RayMarch::Settings settings;
+  settings.Steps = steps;
+  return settings;
+}
+}
+
 vtkRectifiedScatteringPass::vtkRectifiedScatteringPass() = default;
 
 vtkRectifiedScatteringPass::~vtkRectifiedScatteringPass() = default;
@@ -51,9 +63,9 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
   RectifiedStages& light = this->MapState();
   const pss::gl::Capabilities gl = pss::gl::QueryCapabilities();
   const std::string because = gl.HasComputeShaders() ? this->RayMarchedBecause(frame) : "";
-  light.RayMarched = !gl.HasComputeShaders() || !because.empty();
-  if (light.RayMarched)
+  if (!gl.HasComputeShaders() || !because.empty())
   {
+    light.Planning = false;
     if (!gl.HasComputeShaders())
     {
       this->GetStageHost().WarnOnce("OpenGL " + gl.VersionString() +
@@ -66,19 +78,41 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
       this->GetStageHost().WarnOnce(because + ": ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
         "ray marched light");
     }
+    light.RayMarched = true;
+    light.MarchSteps = pss::gl::RayMarch::Settings().Steps;
     this->GetRayMarch().Prepare(this->GetStageHost(), frame, pss::gl::RayMarch::Settings());
     return true;
   }
   // Stages 1 and 2 depend on what the frame key holds only: when it did not change, their
-  // textures (and the rectification they were made with) are still right.
-  if (!light.PrefilterKey.empty() && frame.Key == light.PrefilterKey)
+  // textures (and the rectification they were made with, and the choice of method) are right.
+  if (light.PrefilterKey.empty() || frame.Key != light.PrefilterKey)
   {
-    return true;
+    MapQuality quality = this->GetMapQuality();
+    std::vector<float> rowRays;
+    if (!this->RenderRectifiedMap(frame, quality, rowRays) ||
+      !this->RefineMapQuality(frame, quality, rowRays))
+    {
+      return false;
+    }
+    const int march = this->MarchInsteadSteps(frame);
+    light.MarchedByChoice = march > 0;
+    light.Planning = march < 0;
+    light.MarchSteps = march != 0 ? std::abs(march) : pss::gl::RayMarch::Settings().Steps;
+    if (march > 0)
+    {
+      light.PrefilterKey = frame.Key; // stage 2 is not needed
+    }
+    else if (!this->FinishRows(frame, rowRays))
+    {
+      return false;
+    }
   }
-  MapQuality quality = this->GetMapQuality();
-  std::vector<float> rowRays;
-  return this->RenderRectifiedMap(frame, quality, rowRays) &&
-    this->RefineMapQuality(frame, quality, rowRays) && this->FinishRows(frame, rowRays);
+  light.RayMarched = light.MarchedByChoice;
+  if (light.RayMarched || light.Planning)
+  {
+    this->GetRayMarch().Prepare(this->GetStageHost(), frame, MarchSettings(light.MarchSteps));
+  }
+  return true;
 }
 
 bool vtkRectifiedScatteringPass::FinishRows(const FrameInput& frame, const std::vector<float>& rowRays)
@@ -120,7 +154,7 @@ void vtkRectifiedScatteringPass::SetScatteredFractionUniforms(
 {
   if (this->MapState().RayMarched)
   {
-    this->GetRayMarch().SetUniforms(program, frame, pss::gl::RayMarch::Settings());
+    this->GetRayMarch().SetUniforms(program, frame, MarchSettings(this->MapState().MarchSteps));
   }
   else
   {

@@ -92,6 +92,14 @@ protected:
   virtual const char* RowStageName() const = 0;
   /// Why the method ray-marches this light instead (empty: it does not).
   virtual std::string RayMarchedBecause(const FrameInput& frame) const;
+  /// After stage 1 (the map's quality known): the steps of a ray march the method keeps for
+  /// this light instead of its stage 2 and composite; 0: its own; negative: both are made
+  /// ready, with -steps, for a plan of this frame's composite.
+  virtual int MarchInsteadSteps(const FrameInput& frame)
+  {
+    (void)frame;
+    return 0;
+  }
   ///@{
   /// The composite's part that reads the processed rows (the ray march's where the light is
   /// ray-marched): defines, source, uniforms, release.

@@ -6,6 +6,7 @@
 #include "vtkRectifiedScatteringPass.h"
 
 #include "vtkScatteringGL.h"
+#include "vtkScatteringRayMarch.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 
@@ -45,8 +46,13 @@ struct vtkRectifiedScatteringPass::RectifiedStages : vtkScatteringPass::MethodSt
   pss::gl::ComputeProgram RectifyProgram;
   pss::gl::ComputeProgram RectifyPositionalProgram;
 
-  /// The light is ray-marched this frame (RayMarchedBecause, or no compute shaders).
+  /// The light is ray-marched this frame (RayMarchedBecause, no compute shaders, or the
+  /// method's choice after stage 1: MarchedByChoice), in MarchSteps steps.
   bool RayMarched = false;
+  bool MarchedByChoice = false;
+  int MarchSteps = pss::gl::RayMarch::Settings().Steps;
+  /// This frame's composite times both (vtkScatteringPass::CompositePlan).
+  bool Planning = false;
   std::unique_ptr<pss::Rectification> Rectification;
   std::vector<double> RowForms; ///< each row's 4 texel-distance numbers (TexelDistanceForm)
   bool EpipoleDisc = false;

@@ -179,6 +179,7 @@ bool MakeFrameInput(StageHost& host, const FrameRequest& request, FrameInput& fr
   frame.Renderer = renderer;
   frame.Width = width;
   frame.Height = height;
+  frame.FirstLight = request.FirstLight;
   const double aspect = renderer->GetTiledAspectRatio();
   frame.Camera = vtkScatteringGeometry::GetCameraFrustum(camera, aspect);
   if (request.MaxDistance > 0.0)

@@ -29,6 +29,8 @@ struct FrameInput
   vtkRenderer* Renderer = nullptr;
   int Width = 0;
   int Height = 0;
+  /// The frame's first scattering light (whose composite writes every pixel; the others add).
+  bool FirstLight = true;
   /// The largest texture side this context makes (pss::gl::Capabilities); the passes clamp
   /// their maps to it (ClampTextureSize).
   int MaxTextureSize = 16384;

@@ -21,6 +21,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <chrono>
 
 template <typename T>
 void vtkScatteringPass::SetParameter(const char* name, T value, T min, T max, T& member)
@@ -348,8 +349,47 @@ void vtkScatteringPass::CompositeLight(const FrameInput& frame)
     this->LastFrameImageSampleDistance = parameters.ImageSampleDistance;
   }
   LightState& light = this->Internal->Current();
-  this->Internal->LastFrameUpsampled = light.Composite.Draw(*this->Internal, frame, parameters,
-    { this->Internal->Scene, this->Internal->Upsampling, light.Pattern }, *this->Internal);
+  const auto draw = [&] {
+    this->Internal->LastFrameUpsampled = light.Composite.Draw(*this->Internal, frame, parameters,
+      { this->Internal->Scene, this->Internal->Upsampling, light.Pattern }, *this->Internal);
+  };
+  CompositePlan plan;
+  if (parameters.Additive || !this->GetCompositePlan(frame, plan) || plan.Candidates.empty())
+  {
+    draw();
+    return;
+  }
+  // The first light's composite writes every pixel, so each candidate's draw replaces the
+  // last one's. A one-pixel scissor builds each program first, so that none is timed compiling.
+  vtkOpenGLState* state = this->Internal->Window->GetState();
+  const int* viewport = this->Internal->Scene.GetLastViewport();
+  {
+    vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+    state->vtkglEnable(GL_SCISSOR_TEST);
+    state->vtkglScissor(viewport[0], viewport[1], 1, 1);
+    for (const std::function<void()>& candidate : plan.Candidates)
+    {
+      candidate();
+      draw();
+    }
+    state->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
+  }
+  std::vector<double> seconds;
+  for (const std::function<void()>& candidate : plan.Candidates)
+  {
+    candidate();
+    glFinish();
+    const auto start = std::chrono::steady_clock::now();
+    draw();
+    glFinish();
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  const int kept = plan.Keep(seconds);
+  if (kept >= 0 && kept + 1 < int(plan.Candidates.size()))
+  {
+    plan.Candidates[kept]();
+    draw();
+  }
 }
 
 int vtkScatteringPass::ReadSilhouettePixelCount()

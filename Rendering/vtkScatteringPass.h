@@ -23,7 +23,8 @@
 #include "pssRenderingScatteringModule.h" // for export macro
 #include "vtkImageProcessingPass.h"
 
-#include <memory> // for std::unique_ptr
+#include <functional> // for the composite's plan
+#include <memory>     // for std::unique_ptr
 #include <string> // for the method's sources
 #include <vector> // for lights
 
@@ -259,6 +260,24 @@ protected:
   {
     (void)frame;
     return this->ImageSampleDistance;
+  }
+  /**
+   * A choice the method makes by timing the first light's composite once, as FFTW plans:
+   * each candidate's set-up (drawn in turn, every one at full size after a warm-up draw of
+   * one pixel that builds its program), and what to keep given their seconds. The last
+   * candidate should be the likelier one: the kept one is drawn again unless it was last.
+   */
+  struct CompositePlan
+  {
+    std::vector<std::function<void()>> Candidates;
+    std::function<int(const std::vector<double>& seconds)> Keep; ///< returns the kept index
+  };
+  /// False (the default): no plan this frame.
+  virtual bool GetCompositePlan(const FrameInput& frame, CompositePlan& plan)
+  {
+    (void)frame;
+    (void)plan;
+    return false;
   }
 
   /**

@@ -112,7 +112,10 @@ const char* Usage = R"(usage: pss-render [flags]
   --quality adaptive|fixed   (prefiltered) adaptive (the default) chooses M, the precision,
                              the map and the rectification per frame from the scene (one of
                              the presets' settings); --coefficients, --precision,
-                             --shadow-map, --rectification and --preset imply fixed
+                             --shadow-map, --rectification and --preset imply fixed; for
+                             a spot or point light it ray-marches instead where one timed
+                             frame shows the march (at or below the level's error) faster
+  --no-timed-choice          (prefiltered, adaptive) the prefiltered method for every light
   --rectified-map FILE.png|exr    also write the rectified shadow map (prefiltered; a row per
                                   epipolar slice, columns along the rays, depth as grey)
   --output FILE.png|.exr|.hdr     default pss-render.png; PNG 8 bit (clamped to [0, 1]),
@@ -359,7 +362,7 @@ void SetMethod(const Flags& flags, Passes& passes)
   const bool isMinMax = passes.Method == "minmax";
   flags.OnlyFor({ "--coefficients", "--precision", "--regions", "--no-ringing-suppression",
                   "--preset", "--depth-offset", "--ringing-suppression", "--no-lanczos",
-                  "--max-pieces", "--quality" },
+                  "--max-pieces", "--quality", "--no-timed-choice" },
     isPrefiltered, "--method prefiltered");
   flags.OnlyFor({ "--rectification", "--rectified-map", "--epipole-disc", "--epipole-steps" },
     isPrefiltered || isMinMax, "--method prefiltered or minmax");
@@ -453,6 +456,10 @@ void SetMethod(const Flags& flags, Passes& passes)
   {
     passes.Prefiltered->SetQualityToAdaptive();
   }
+  if (isPrefiltered)
+  {
+    passes.Prefiltered->SetTimedMethodChoice(!flags.Has("--no-timed-choice"));
+  }
   if (flags.Has("--steps"))
   {
     vtkRayMarchedScatteringPass* r = passes.RayMarched;
@@ -532,12 +539,14 @@ std::string FrameDescription(const Passes& passes)
   {
     return passes.Method;
   }
-  std::string text = passes.Method + (r->GetLastFrameRayMarched() ? ", ray marched (see the warnings)"
+  vtkPrefilteredScatteringPass* p = passes.Prefiltered;
+  const bool timed = r == p && p->GetLastFrameMarchSpeedup() > 0.0;
+  std::string text = passes.Method + (timed && r->GetLastFrameRayMarched() ? ", ray marched"
+      : r->GetLastFrameRayMarched()                                     ? ", ray marched (see the warnings)"
       : r->GetLastFrameParallel()                               ? ", parallel camera"
       : r->GetLastFrameLinear()                                 ? ", linear rectification"
       : r->GetLastFrameEpipoleDisc()                            ? ", reprojection, epipole disc"
                                                                 : ", reprojection");
-  vtkPrefilteredScatteringPass* p = passes.Prefiltered;
   if (r == p && p->GetLastFrameQualityLevel() >= 0)
   {
     const char* levels[] = { "fast", "balanced", "accurate" };
@@ -548,6 +557,14 @@ std::string FrameDescription(const Passes& passes)
       p->GetLastFrameShadowEdges(), p->GetLastFrameImageSampleDistance(),
       p->GetLastFrameImageSampleDistance());
     text += adaptive;
+  }
+  if (timed)
+  {
+    char choice[160];
+    std::snprintf(choice, sizeof(choice), ", timed: the ray march (%d steps) ran %.2fx the speed of the prefiltered level, so %s",
+      pss::PositionalMarchSteps(pss::QualityLevel(p->GetLastFrameQualityLevel())),
+      p->GetLastFrameMarchSpeedup(), r->GetLastFrameRayMarched() ? "it marches" : "it prefilters");
+    text += choice;
   }
   return text;
 }

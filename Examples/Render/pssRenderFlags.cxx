@@ -62,7 +62,7 @@ Flags::Flags(int argc, char* argv[])
     "--max-pieces", "--quality", "--image-sample-distance" };
   static const std::vector<std::string> switches = { "--no-ringing-suppression",
     "--ringing-suppression", "--no-lanczos", "--scattering-only", "--timing", "--help",
-    "--no-shadows", "--parallel-projection", "--volume", "--hierarchy-steps" };
+    "--no-shadows", "--parallel-projection", "--volume", "--hierarchy-steps", "--no-timed-choice" };
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];

@@ -1,6 +1,7 @@
 #include "AdaptiveQuality.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pss
 {
@@ -67,6 +68,26 @@ int AdaptiveSampleDistance(QualityLevel level, bool positional, int width, int h
     ++n;
   }
   return n;
+}
+
+int PositionalMarchSteps(QualityLevel level)
+{
+  switch (level)
+  {
+    case QualityLevel::Fast:
+      return 16;
+    case QualityLevel::Balanced:
+      return 64;
+    default:
+      return 128;
+  }
+}
+
+bool MarchIsFaster(double prefilteredSeconds, double marchedSeconds)
+{
+  const auto measured = [](double t) { return std::isfinite(t) && t > 0.0; };
+  return measured(prefilteredSeconds) && measured(marchedSeconds) &&
+    marchedSeconds * PlanMargin < prefilteredSeconds;
 }
 
 } // namespace pss

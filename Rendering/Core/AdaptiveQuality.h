@@ -107,6 +107,22 @@ constexpr long long AdaptiveRayBudget = 1LL << 20;
  */
 int AdaptiveSampleDistance(QualityLevel level, bool positional, int width, int height);
 
+/**
+ * The ray march's steps (equi-angular, PositionalMarch.h) that the adaptive mode may use for
+ * a spot or point light instead of @p level's prefiltered settings: the fewest of the bench's
+ * sweep at or below that level's error on both its positional scenes (16 at Fast, 64 at
+ * Balanced, 128 at Accurate; docs/performance.md, "The method chosen by timing").
+ */
+int PositionalMarchSteps(QualityLevel level);
+
+/// How much faster the alternative must time to be kept over the method's own: timings of one
+/// frame are noisy, and the Pareto front's criterion is 1.1x.
+constexpr double PlanMargin = 1.1;
+
+/// True if a plan keeps the ray march: its time is below the prefiltered one by PlanMargin.
+/// A time that is not finite or not positive (a failed measurement) keeps the method's own.
+bool MarchIsFaster(double prefilteredSeconds, double marchedSeconds);
+
 // ---------------------------------------------------------------------------------------------
 
 template <typename Distance>

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 namespace
@@ -111,4 +112,28 @@ TEST(AdaptiveQuality, FastAndPositionalLightsEvaluateEveryPixel)
   EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Fast, false, 7680, 4320), 1);
   EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Balanced, true, 1920, 1080), 1);
   EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Accurate, true, 7680, 4320), 1);
+}
+
+TEST(AdaptiveQuality, PositionalMarchStepsGrowWithTheLevel)
+{
+  const int fast = pss::PositionalMarchSteps(pss::QualityLevel::Fast);
+  const int balanced = pss::PositionalMarchSteps(pss::QualityLevel::Balanced);
+  const int accurate = pss::PositionalMarchSteps(pss::QualityLevel::Accurate);
+  EXPECT_EQ(fast, 16);
+  EXPECT_LT(fast, balanced);
+  EXPECT_LT(balanced, accurate);
+}
+
+TEST(AdaptiveQuality, ThePlanKeepsTheMarchOnlyWhenClearlyFaster)
+{
+  EXPECT_TRUE(pss::MarchIsFaster(0.374, 0.166));
+  EXPECT_FALSE(pss::MarchIsFaster(1.0, 1.0));
+  EXPECT_FALSE(pss::MarchIsFaster(1.0, 1.0 / pss::PlanMargin)) << "within the margin: its own";
+  EXPECT_TRUE(pss::MarchIsFaster(1.0, 0.99 / pss::PlanMargin));
+  EXPECT_FALSE(pss::MarchIsFaster(1.168, 1.793));
+  for (const double bad : { 0.0, -1.0, std::nan(""), HUGE_VAL })
+  {
+    EXPECT_FALSE(pss::MarchIsFaster(bad, 0.1)) << bad;
+    EXPECT_FALSE(pss::MarchIsFaster(1.0, bad)) << bad;
+  }
 }

@@ -54,6 +54,9 @@ Show(contour, view)
 Show(plane, view)
 view.ResetCamera()
 view.SunEnabled = 0
+# The baseline is the prefiltered method's: the Adaptive preset's timed choice of the ray march
+# for a spot depends on the renderer.
+view.TimedMethodChoice = 0
 spot = AddLight(view=view)
 spot.Coords = "Scene"
 spot.Type = "Positional"

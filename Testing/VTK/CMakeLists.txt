@@ -22,7 +22,7 @@ add_test(NAME Rendering.DemoWritesPNG
 # The passes, rendered (under Xvfb): GPU against the core's oracle and against closed forms.
 foreach (name TestAdaptiveQuality TestClosedForm TestImageSampleDistance TestMinMaxScattering
     TestPassRobustness TestPrefilterOracle TestRectificationModes TestRectifiedShadowMap
-    TestScatteringAccuracy)
+    TestScatteringAccuracy TestTimedMethodChoice)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
     VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::CommonMath

@@ -117,6 +117,20 @@ foreach (light "spot;--light-cone-angle;25" "point;--light-attenuation;0,0,1")
   endforeach ()
 endforeach ()
 
+# The adaptive quality's timed choice for a spot: the log line says what it timed and what it
+# kept; --no-timed-choice keeps the prefiltered method, and is the prefiltered method's flag.
+foreach (choice "" "--no-timed-choice")
+  execute_process(COMMAND "${RENDER}" --scene spheres --size 160x90 --light-type spot
+      --light-position 0.5,4.5,0.5 ${choice} --output "${WORKDIR}/cli-timed.png"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE err)
+  set(said "timed: the ray march \\([0-9]+ steps\\) ran [0-9.]+x the speed of the prefiltered level, so it (marches|prefilters)")
+  if (NOT rc EQUAL 0 OR (choice STREQUAL "" AND NOT log MATCHES "${said}") OR
+      (choice STREQUAL "--no-timed-choice" AND (log MATCHES "timed:" OR log MATCHES "ray marched")))
+    message(FATAL_ERROR "pss-render --light-type spot ${choice}: the log does not say the choice (${rc}):\n${log}\n${err}")
+  endif ()
+endforeach ()
+expect_failure(--no-timed-choice --method raymarch --no-timed-choice)
+
 # OpenVDB files as the scene: the plume's first grid at the default iso, a grid and
 # an iso by name as a volume; a missing grid, an iso outside the values, --iso without a .vdb,
 # and a truncated file exit non-zero naming what is wrong.

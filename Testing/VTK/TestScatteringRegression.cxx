@@ -89,7 +89,11 @@ int main(int argc, char* argv[])
   }
   else
   {
-    scattering = vtkSmartPointer<vtkPrefilteredScatteringPass>::New();
+    auto prefiltered = vtkSmartPointer<vtkPrefilteredScatteringPass>::New();
+    // The baseline is the prefiltered method's: the timed choice of the ray march for a
+    // positional light depends on the renderer (TestTimedMethodChoice).
+    prefiltered->TimedMethodChoiceOff();
+    scattering = prefiltered;
   }
   if (gobo)
   {

@@ -116,6 +116,14 @@
           rectification from the level it chose and the rest from the properties below.
           Custom runs the properties below as set.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="TimedMethodChoice" command="SetTimedMethodChoice"
+          number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>With the Adaptive preset, a spot or point light is ray-marched instead
+          of prefiltered where one timed frame per view size shows the ray march faster, at
+          steps within the level's error (16, 64 or 128). Serial views only: parallel ranks
+          keep the prefiltered method. Default on.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="CoefficientsInUse" command="GetCoefficientsInUse"
           information_only="1" panel_visibility="default" number_of_elements="1" default_values="16">
         <SimpleIntInformationHelper/>

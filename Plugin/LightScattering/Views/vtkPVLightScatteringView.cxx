@@ -150,6 +150,11 @@ void vtkPVLightScatteringView::SetPreset(int preset)
   this->ApplySettings();
 }
 
+void vtkPVLightScatteringView::SetTimedMethodChoice(int enabled)
+{
+  this->Prefiltered->SetTimedMethodChoice(enabled != 0);
+}
+
 void vtkPVLightScatteringView::ApplySettings()
 {
   this->MinMax->SetSettings(this->Settings);

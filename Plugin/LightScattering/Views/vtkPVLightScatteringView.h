@@ -76,6 +76,9 @@ public:
    * default) adaptive, 0, 1, 2 Fast, Balanced, Accurate, -1 Custom (the knobs above).
    */
   void SetPreset(int preset);
+  /// The adaptive preset's timed choice of the ray march for a spot or point light
+  /// (vtkPrefilteredScatteringPass::TimedMethodChoice, default on).
+  void SetTimedMethodChoice(int enabled);
   /// What the last frame of the prefiltered method ran: M and the rectified map's columns and
   /// rows, after a preset or the adaptive mode's choice (information-only properties).
   int GetCoefficientsInUse();
