@@ -49,6 +49,7 @@ struct vtkPrefilteredScatteringPass::LightStages : vtkRectifiedScatteringPass::R
   double ShadowEdges = 0.0;
   /// The timed choice's measure for this light: the prefiltered time over the march's (0: none).
   double MarchSpeedup = 0.0;
+  int TimedMarchSteps = 0; ///< the steps of the march it weighed
   int BasisTextureUnit = -1; ///< bound by the composite, released by FinishRowComposite
 
   void Release(bool contextCurrent) override;

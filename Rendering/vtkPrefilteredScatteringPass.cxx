@@ -214,6 +214,7 @@ int vtkPrefilteredScatteringPass::MarchInsteadSteps(const FrameInput& frame)
 {
   LightStages& light = this->L();
   light.MarchSpeedup = 0.0;
+  light.TimedMarchSteps = 0;
   // Ranks that timed differently would each run their own method: parallel views keep theirs.
   const bool parallel = this->Controller && this->Controller->GetNumberOfProcesses() > 1;
   if (this->Quality != QUALITY_ADAPTIVE || !this->TimedMethodChoice || parallel ||
@@ -221,7 +222,9 @@ int vtkPrefilteredScatteringPass::MarchInsteadSteps(const FrameInput& frame)
   {
     return 0;
   }
-  const int steps = pss::PositionalMarchSteps(pss::QualityLevel(light.AdaptiveLevel));
+  const int steps = pss::PositionalMarchSteps(
+    pss::QualityLevel(light.AdaptiveLevel), frame.Light.Type == pss::LightType::Point);
+  light.TimedMarchSteps = steps;
   const auto plan =
     this->Plans->Speedups.find(PlanKey(frame.Width, frame.Height, light.AdaptiveLevel, frame.Light.Type));
   if (plan == this->Plans->Speedups.end())
@@ -259,6 +262,12 @@ double vtkPrefilteredScatteringPass::GetLastFrameMarchSpeedup() const
 {
   const LightStages* light = this->FirstLight();
   return light ? light->MarchSpeedup : 0.0;
+}
+
+int vtkPrefilteredScatteringPass::GetLastFrameTimedMarchSteps() const
+{
+  const LightStages* light = this->FirstLight();
+  return light && light->MarchSpeedup > 0.0 ? light->TimedMarchSteps : 0;
 }
 
 void vtkPrefilteredScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
@@ -300,7 +309,8 @@ void vtkPrefilteredScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TimedMethodChoice: " << (this->TimedMethodChoice ? "on" : "off");
   if (this->GetLastFrameMarchSpeedup() > 0.0)
   {
-    os << " (last frame: the ray march timed " << this->GetLastFrameMarchSpeedup()
+    os << " (last frame: the ray march, " << this->GetLastFrameTimedMarchSteps() << " steps, timed "
+       << this->GetLastFrameMarchSpeedup()
        << "x the prefiltered level's speed; " << (this->GetLastFrameRayMarched() ? "marched" : "prefiltered")
        << ")";
   }

@@ -100,6 +100,8 @@ public:
   /// frame's first light, where the timed choice was made (GetLastFrameRayMarched says which
   /// it kept); 0 where it was not.
   double GetLastFrameMarchSpeedup() const;
+  /// The steps of that ray march (pss::PositionalMarchSteps), 0 where there was no choice.
+  int GetLastFrameTimedMarchSteps() const;
 
   /// The level the adaptive quality chose for the last frame (QUALITY_FAST, QUALITY_BALANCED
   /// or QUALITY_ACCURATE), or -1 when the quality is not adaptive.

@@ -562,7 +562,7 @@ std::string FrameDescription(const Passes& passes)
   {
     char choice[160];
     std::snprintf(choice, sizeof(choice), ", timed: the ray march (%d steps) ran %.2fx the speed of the prefiltered level, so %s",
-      pss::PositionalMarchSteps(pss::QualityLevel(p->GetLastFrameQualityLevel())),
+      p->GetLastFrameTimedMarchSteps(),
       p->GetLastFrameMarchSpeedup(), r->GetLastFrameRayMarched() ? "it marches" : "it prefilters");
     text += choice;
   }

@@ -70,16 +70,16 @@ int AdaptiveSampleDistance(QualityLevel level, bool positional, int width, int h
   return n;
 }
 
-int PositionalMarchSteps(QualityLevel level)
+int PositionalMarchSteps(QualityLevel level, bool point)
 {
   switch (level)
   {
     case QualityLevel::Fast:
       return 16;
     case QualityLevel::Balanced:
-      return 64;
+      return point ? 32 : 64;
     default:
-      return 128;
+      return point ? 48 : 128;
   }
 }
 

@@ -109,11 +109,13 @@ int AdaptiveSampleDistance(QualityLevel level, bool positional, int width, int h
 
 /**
  * The ray march's steps (equi-angular, PositionalMarch.h) that the adaptive mode may use for
- * a spot or point light instead of @p level's prefiltered settings: the fewest of the bench's
- * sweep at or below that level's error on both its positional scenes (16 at Fast, 64 at
- * Balanced, 128 at Accurate; docs/performance.md, "The method chosen by timing").
+ * a spot or a @p point light instead of @p level's prefiltered settings: from the bench's
+ * sweep on its spot and point scenes, steps at or below that level's error there (a spot: 16,
+ * 64, 128 at Fast, Balanced, Accurate; a point light, whose cube faces make a step dearer and
+ * whose march converges sooner: 16, 32, 48; docs/performance.md, "The method chosen by
+ * timing").
  */
-int PositionalMarchSteps(QualityLevel level);
+int PositionalMarchSteps(QualityLevel level, bool point);
 
 /// How much faster the alternative must time to be kept over the method's own: timings of one
 /// frame are noisy, and the Pareto front's criterion is 1.1x.

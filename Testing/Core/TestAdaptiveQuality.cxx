@@ -116,12 +116,17 @@ TEST(AdaptiveQuality, FastAndPositionalLightsEvaluateEveryPixel)
 
 TEST(AdaptiveQuality, PositionalMarchStepsGrowWithTheLevel)
 {
-  const int fast = pss::PositionalMarchSteps(pss::QualityLevel::Fast);
-  const int balanced = pss::PositionalMarchSteps(pss::QualityLevel::Balanced);
-  const int accurate = pss::PositionalMarchSteps(pss::QualityLevel::Accurate);
-  EXPECT_EQ(fast, 16);
-  EXPECT_LT(fast, balanced);
-  EXPECT_LT(balanced, accurate);
+  for (const bool point : { false, true })
+  {
+    const int fast = pss::PositionalMarchSteps(pss::QualityLevel::Fast, point);
+    const int balanced = pss::PositionalMarchSteps(pss::QualityLevel::Balanced, point);
+    const int accurate = pss::PositionalMarchSteps(pss::QualityLevel::Accurate, point);
+    EXPECT_EQ(fast, 16) << point;
+    EXPECT_LT(fast, balanced) << point;
+    EXPECT_LT(balanced, accurate) << point;
+  }
+  EXPECT_LT(pss::PositionalMarchSteps(pss::QualityLevel::Accurate, true),
+    pss::PositionalMarchSteps(pss::QualityLevel::Accurate, false));
 }
 
 TEST(AdaptiveQuality, ThePlanKeepsTheMarchOnlyWhenClearlyFaster)

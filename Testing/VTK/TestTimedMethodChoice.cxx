@@ -71,9 +71,11 @@ int main()
   const bool marched = pass->GetLastFrameRayMarched();
   const int level = pass->GetLastFrameQualityLevel();
   std::printf("the ray march (%d steps) timed %.3gx the prefiltered level %d's speed: %s\n",
-    pss::PositionalMarchSteps(pss::QualityLevel(level)), speedup, level,
+    pass->GetLastFrameTimedMarchSteps(), speedup, level,
     marched ? "marched" : "prefiltered");
   Check(speedup > 0.0, "a plan was made on the first frame");
+  Check(pass->GetLastFrameTimedMarchSteps() == pss::PositionalMarchSteps(pss::QualityLevel(level), false),
+    "the spot's steps at its level");
   Check(marched == pss::MarchIsFaster(speedup, 1.0), "it keeps the march only when clearly faster");
   Check(Finite(timed) && MeanValue(timed) > 0.0, "a finite, lit image");
 
@@ -82,7 +84,7 @@ int main()
   if (marched)
   {
     vtkNew<vtkRayMarchedScatteringPass> reference;
-    reference->SetStepCount(pss::PositionalMarchSteps(pss::QualityLevel(level)));
+    reference->SetStepCount(pss::PositionalMarchSteps(pss::QualityLevel(level), false));
     ScatteringView r;
     SetupSpot(r, reference);
     own = r.Render();
