@@ -260,14 +260,15 @@ bool vtkPrefilteredScatteringPass::GetCompositePlan(const FrameInput& frame, Com
 
 double vtkPrefilteredScatteringPass::GetLastFrameMarchSpeedup() const
 {
+  // A light ray-marched because the method cannot scatter it made no choice.
   const LightStages* light = this->FirstLight();
-  return light ? light->MarchSpeedup : 0.0;
+  return light && (light->MarchedByChoice || !light->RayMarched) ? light->MarchSpeedup : 0.0;
 }
 
 int vtkPrefilteredScatteringPass::GetLastFrameTimedMarchSteps() const
 {
   const LightStages* light = this->FirstLight();
-  return light && light->MarchSpeedup > 0.0 ? light->TimedMarchSteps : 0;
+  return this->GetLastFrameMarchSpeedup() > 0.0 ? light->TimedMarchSteps : 0;
 }
 
 void vtkPrefilteredScatteringPass::ReleaseGraphicsResources(vtkWindow* w)

@@ -78,6 +78,9 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
       this->GetStageHost().WarnOnce(because + ": ray marching instead (vtkRayMarchedScatteringPass, 256 steps)",
         "ray marched light");
     }
+    // Stage 1 and the method's choice are made again when the light can be scattered again.
+    light.PrefilterKey.clear();
+    light.MarchedByChoice = false;
     light.RayMarched = true;
     light.MarchSteps = pss::gl::RayMarch::Settings().Steps;
     this->GetRayMarch().Prepare(this->GetStageHost(), frame, pss::gl::RayMarch::Settings());

@@ -109,6 +109,19 @@ int main()
     Check(MaxDifference(again, timed) == 0.0, "the next frame's image is the same");
   }
 
+  // A parallel camera's spot is ray-marched because the method cannot scatter it: no choice
+  // is reported; back in perspective the kept plan applies again.
+  v.Renderer->GetActiveCamera()->ParallelProjectionOn();
+  v.Render();
+  Check(pass->GetLastFrameRayMarched() && pass->GetLastFrameMarchSpeedup() == 0.0 &&
+      pass->GetLastFrameTimedMarchSteps() == 0,
+    "a parallel camera's fallback is no timed choice");
+  v.Renderer->GetActiveCamera()->ParallelProjectionOff();
+  vtkSmartPointer<vtkImageData> back = v.Render();
+  Check(pass->GetLastFrameMarchSpeedup() == speedup && pass->GetLastFrameRayMarched() == marched &&
+      MaxDifference(back, timed) == 0.0,
+    "back in perspective, the kept plan and its image");
+
   // Where it does not apply, no plan: a preset, the option off, a directional light.
   pass->SetQualityToFast();
   v.Render();
