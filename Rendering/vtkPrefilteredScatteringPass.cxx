@@ -248,8 +248,10 @@ bool vtkPrefilteredScatteringPass::GetCompositePlan(const FrameInput& frame, Com
   const std::array<int, 4> key = PlanKey(frame.Width, frame.Height, light.AdaptiveLevel, frame.Light.Type);
   plan.Keep = [this, &light, key](const std::vector<double>& seconds) {
     light.Planning = false;
-    light.MarchSpeedup = seconds[1] / seconds[0];
-    light.MarchedByChoice = pss::MarchIsFaster(seconds[1], seconds[0]);
+    const double prefiltered = light.PlanRowsSeconds + seconds[1];
+    const double marched = light.PlanMarchMapsSeconds + seconds[0];
+    light.MarchSpeedup = prefiltered / marched;
+    light.MarchedByChoice = pss::MarchIsFaster(prefiltered, marched);
     light.RayMarched = light.MarchedByChoice;
     // A failed measurement keeps the prefiltered level for this key, not a plan each frame.
     this->Plans->Speedups[key] = std::isfinite(light.MarchSpeedup) ? light.MarchSpeedup : 0.0;

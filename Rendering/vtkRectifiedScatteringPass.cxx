@@ -8,7 +8,9 @@
 
 #include "vtkObjectFactory.h"
 #include "vtkRectifiedMapSettings.h"
+#include "vtk_glew.h"
 
+#include <chrono>
 #include <cstdlib>
 
 namespace
@@ -18,6 +20,17 @@ pss::gl::RayMarch::Settings MarchSettings(int steps)
   pss::gl::RayMarch::Settings settings;
   settings.Steps = steps;
   return settings;
+}
+
+/// The wall-clock seconds of @p work, finished (a plan's measure of a stage).
+template <typename Work>
+double FinishedSeconds(Work&& work)
+{
+  glFinish();
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  glFinish();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 }
 
@@ -105,15 +118,24 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
     {
       light.PrefilterKey = frame.Key; // stage 2 is not needed
     }
-    else if (!this->FinishRows(frame, rowRays))
+    else
     {
-      return false;
+      // A plan weighs what each method does beyond stage 1: stage 2 here, the march's own
+      // shadow maps below, and the composites.
+      bool finished = false;
+      light.PlanRowsSeconds = FinishedSeconds([&] { finished = this->FinishRows(frame, rowRays); });
+      if (!finished)
+      {
+        return false;
+      }
     }
   }
   light.RayMarched = light.MarchedByChoice;
   if (light.RayMarched || light.Planning)
   {
-    this->GetRayMarch().Prepare(this->GetStageHost(), frame, MarchSettings(light.MarchSteps));
+    light.PlanMarchMapsSeconds = FinishedSeconds([&] {
+      this->GetRayMarch().Prepare(this->GetStageHost(), frame, MarchSettings(light.MarchSteps));
+    });
   }
   return true;
 }

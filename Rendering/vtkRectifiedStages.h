@@ -51,8 +51,11 @@ struct vtkRectifiedScatteringPass::RectifiedStages : vtkScatteringPass::MethodSt
   bool RayMarched = false;
   bool MarchedByChoice = false;
   int MarchSteps = pss::gl::RayMarch::Settings().Steps;
-  /// This frame's composite times both (vtkScatteringPass::CompositePlan).
+  /// This frame's composite times both (vtkScatteringPass::CompositePlan), which adds the
+  /// seconds of what else each method ran this frame: stage 2, the march's shadow maps.
   bool Planning = false;
+  double PlanRowsSeconds = 0.0;
+  double PlanMarchMapsSeconds = 0.0;
   std::unique_ptr<pss::Rectification> Rectification;
   std::vector<double> RowForms; ///< each row's 4 texel-distance numbers (TexelDistanceForm)
   bool EpipoleDisc = false;

@@ -44,6 +44,7 @@ void vtkScatteringPass::LightState::Release(vtkWindow* w, bool contextCurrent)
     this->Method->Release(contextCurrent);
   }
   this->Maps.Release(w);
+  this->MarchMaps.Release(w);
   this->March.Release();
   this->Pattern.Release();
   this->Composite.Release();
@@ -51,7 +52,7 @@ void vtkScatteringPass::LightState::Release(vtkWindow* w, bool contextCurrent)
 
 long long vtkScatteringPass::LightState::Bytes() const
 {
-  return (this->Method ? this->Method->Bytes() : 0) + this->Maps.Bytes();
+  return (this->Method ? this->Method->Bytes() : 0) + this->Maps.Bytes() + this->MarchMaps.Bytes();
 }
 
 pss::gl::ShadowMaps& vtkScatteringPass::GetShadowMaps()
@@ -63,6 +64,7 @@ pss::gl::ShadowMaps& vtkScatteringPass::GetShadowMaps()
 
 pss::gl::RayMarch& vtkScatteringPass::GetRayMarch()
 {
-  this->GetShadowMaps(); // configured for the pass
-  return this->Internal->Current().March;
+  LightState& light = this->Internal->Current();
+  light.MarchMaps.Configure(this->Controller, this->Internal->VolumeShadow, this->VolumeShadowThreshold);
+  return light.March;
 }

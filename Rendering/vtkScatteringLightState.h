@@ -18,8 +18,12 @@
  */
 struct vtkScatteringPass::LightState
 {
+  /// The method's shadow maps, and the ray march's own: a method that ray-marches a light by
+  /// choice renders both each frame, each at its size (one set at two sizes would be
+  /// reallocated every time).
   pss::gl::ShadowMaps Maps;
-  pss::gl::RayMarch March{ this->Maps };
+  pss::gl::ShadowMaps MarchMaps;
+  pss::gl::RayMarch March{ this->MarchMaps };
   pss::gl::LightPatternTexture Pattern;
   pss::gl::Composite Composite;
   /// The method's own stages (NewMethodState).

@@ -468,7 +468,10 @@ void SetMethod(const Flags& flags, Passes& passes)
   }
 }
 
-// --timing: @p frames frames, each recomputing every stage, and the median of each stage.
+// --timing: @p frames frames, each recomputing every stage, and the median of each stage's time
+// per frame over all of them: a stage run twice in a frame (a map rendered again at another
+// level) counts as their sum, one a frame did not run (a plan's first frame runs both methods)
+// as 0.
 void PrintStageTimes(vtkRenderWindow* window, vtkScatteringPass* scattering, int frames, double pixels)
 {
   scattering->TimingOn();
@@ -485,9 +488,21 @@ void PrintStageTimes(vtkRenderWindow* window, vtkScatteringPass* scattering, int
       {
         order.push_back(name);
       }
-      times[name].push_back(scattering->GetStageMilliseconds(i));
-      wall[name].push_back(scattering->GetStageWallMilliseconds(i));
-      query[name].push_back(scattering->GetStageQueryMilliseconds(i));
+      const double ms[3] = { scattering->GetStageMilliseconds(i),
+        scattering->GetStageWallMilliseconds(i), scattering->GetStageQueryMilliseconds(i) };
+      std::vector<double>* stage[3] = { &times[name], &wall[name], &query[name] };
+      for (int k = 0; k < 3; ++k)
+      {
+        stage[k]->resize(f + 1, 0.0);
+        stage[k]->back() += ms[k];
+      }
+    }
+  }
+  for (const std::string& name : order)
+  {
+    for (auto* stage : { &times[name], &wall[name], &query[name] })
+    {
+      stage->resize(frames, 0.0);
     }
   }
   double total = 0.0;
