@@ -47,6 +47,7 @@ struct vtkPrefilteredScatteringPass::LightStages : vtkRectifiedScatteringPass::R
   int StoragePrecision = 16;
   int AdaptiveLevel = QUALITY_BALANCED; ///< the adaptive quality's level, kept between frames
   double ShadowEdges = 0.0;
+  pss::RefusedLevelChange Refused; ///< a change of level whose map disagreed
   /// The timed choice's measure for this light: the prefiltered time over the march's (0: none).
   double MarchSpeedup = 0.0;
   int TimedMarchSteps = 0; ///< the steps of the march it weighed

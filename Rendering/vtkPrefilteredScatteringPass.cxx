@@ -156,14 +156,41 @@ bool vtkPrefilteredScatteringPass::RefineMapQuality(
     const pss::SceneComplexity scene = this->MeasureScene(frame);
     this->GetStageHost().EndStage();
     light.ShadowEdges = scene.ShadowEdges;
-    const pss::QualityLevel level = pss::ChooseQualityLevel(scene, pss::QualityLevel(light.AdaptiveLevel));
-    if (int(level) != light.AdaptiveLevel)
+    const pss::QualityLevel current = pss::QualityLevel(light.AdaptiveLevel);
+    const pss::QualityLevel level = pss::ChooseQualityLevel(scene, current);
+    if (level == current)
     {
-      light.AdaptiveLevel = int(level);
-      quality = LevelQuality(light.AdaptiveLevel);
+      light.Refused = pss::RefusedLevelChange();
+    }
+    else if (!light.Refused.Refuses(current, level, scene.ShadowEdges))
+    {
+      // The new level's map must ask for it too (pss::SettleQualityLevel); a change either
+      // map refuses is remembered, so that the next frames render the map once.
+      quality = LevelQuality(int(level));
       if (!this->RenderRectifiedMap(frame, quality, rowRays))
       {
         return false;
+      }
+      this->GetStageHost().BeginStage("adaptive");
+      const pss::SceneComplexity again = this->MeasureScene(frame);
+      this->GetStageHost().EndStage();
+      const pss::QualityLevel asked = pss::ChooseQualityLevel(again, level);
+      const pss::QualityLevel settled = pss::SettleQualityLevel(current, level, asked);
+      light.AdaptiveLevel = int(settled);
+      if (settled == level)
+      {
+        light.ShadowEdges = again.ShadowEdges;
+        light.Refused = asked == level ? pss::RefusedLevelChange()
+                                       : pss::RefusedLevelChange{ int(level), int(asked), again.ShadowEdges };
+      }
+      else
+      {
+        light.Refused = { int(current), int(level), scene.ShadowEdges };
+        quality = LevelQuality(light.AdaptiveLevel);
+        if (!this->RenderRectifiedMap(frame, quality, rowRays))
+        {
+          return false;
+        }
       }
     }
   }

@@ -48,6 +48,11 @@ QualityLevel ChooseQualityLevel(
   return level;
 }
 
+QualityLevel SettleQualityLevel(QualityLevel current, QualityLevel wanted, QualityLevel wantedMapAsks)
+{
+  return wantedMapAsks == wanted ? wanted : std::max(current, wanted);
+}
+
 const char* QualityLevelName(QualityLevel level)
 {
   return level == QualityLevel::Fast ? "Fast"

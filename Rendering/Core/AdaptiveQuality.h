@@ -90,6 +90,33 @@ struct AdaptiveThresholds
 QualityLevel ChooseQualityLevel(const SceneComplexity& scene, QualityLevel previous,
   const AdaptiveThresholds& thresholds = AdaptiveThresholds());
 
+/**
+ * The level kept after the map was rendered again at @p wanted (what @p current's map asked
+ * for) and measured: @p wanted if its own map asks for it too (@p wantedMapAsks), else the
+ * better of the two. The maps of two levels can disagree (a point light's 256x256 Fast map
+ * and its Balanced map from the screen each asked for the other), and the level would then
+ * alternate from frame to frame.
+ */
+QualityLevel SettleQualityLevel(QualityLevel current, QualityLevel wanted, QualityLevel wantedMapAsks);
+
+/// A change of level whose new map disagreed (SettleQualityLevel), remembered so that the
+/// next frames do not render the map twice to find that again.
+struct RefusedLevelChange
+{
+  int From = -1;
+  int To = -1;
+  double ShadowEdges = 0.0; ///< what From's map measured when the change was refused
+  /// Within this relative change of those edges the scene is taken to be the same.
+  static constexpr double SameScene = 0.25;
+  /// True if going from @p current to @p wanted, on a map of @p current measuring @p edges, is
+  /// the refused change in the same scene.
+  bool Refuses(QualityLevel current, QualityLevel wanted, double edges) const
+  {
+    return int(current) == this->From && int(wanted) == this->To &&
+      std::abs(edges - this->ShadowEdges) <= SameScene * this->ShadowEdges;
+  }
+};
+
 /// "Fast", "Balanced" or "Accurate".
 const char* QualityLevelName(QualityLevel level);
 

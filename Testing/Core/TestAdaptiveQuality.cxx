@@ -142,3 +142,26 @@ TEST(AdaptiveQuality, ThePlanKeepsTheMarchOnlyWhenClearlyFaster)
     EXPECT_FALSE(pss::MarchIsFaster(1.0, bad)) << bad;
   }
 }
+
+TEST(AdaptiveQuality, AChangeItsOwnMapRefusesSettlesOnTheBetterLevel)
+{
+  using L = pss::QualityLevel;
+  EXPECT_EQ(pss::SettleQualityLevel(L::Balanced, L::Fast, L::Fast), L::Fast) << "agreed";
+  EXPECT_EQ(pss::SettleQualityLevel(L::Balanced, L::Fast, L::Balanced), L::Balanced)
+    << "the Fast map asks back: the better of the two";
+  EXPECT_EQ(pss::SettleQualityLevel(L::Fast, L::Balanced, L::Fast), L::Balanced);
+  EXPECT_EQ(pss::SettleQualityLevel(L::Fast, L::Accurate, L::Balanced), L::Accurate);
+}
+
+TEST(AdaptiveQuality, ARefusedChangeIsRefusedInTheSameSceneOnly)
+{
+  using L = pss::QualityLevel;
+  const pss::RefusedLevelChange refused{ int(L::Balanced), int(L::Fast), 0.65 };
+  EXPECT_TRUE(refused.Refuses(L::Balanced, L::Fast, 0.65));
+  EXPECT_TRUE(refused.Refuses(L::Balanced, L::Fast, 0.65 * 1.2));
+  EXPECT_FALSE(refused.Refuses(L::Balanced, L::Fast, 0.65 * 1.3)) << "another scene";
+  EXPECT_FALSE(refused.Refuses(L::Balanced, L::Fast, 0.65 * 0.7)) << "another scene";
+  EXPECT_FALSE(refused.Refuses(L::Accurate, L::Fast, 0.65)) << "another change";
+  EXPECT_FALSE(refused.Refuses(L::Balanced, L::Accurate, 0.65)) << "another change";
+  EXPECT_FALSE(pss::RefusedLevelChange().Refuses(L::Balanced, L::Fast, 0.0)) << "none refused";
+}

@@ -175,6 +175,32 @@ int main()
       Check(pass->GetLastFrameQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_FAST &&
           pass->GetLastFrameImageSampleDistance() == 1,
         "Fast evaluates every pixel at 1400x760");
+
+      // The bench's point light among the spheres: the Balanced map from the screen measures
+      // 0.65 shadow edges per row (Fast), Fast's 256x256 map 1.93 (Balanced). The level
+      // settles on Balanced and stays there, its map rendered once per frame after the first.
+      vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
+      light->PositionalOn();
+      light->SetConeAngle(180.0);
+      light->SetPosition(1.5, 2.2, -0.8);
+      light->SetAttenuationValues(0.0, 0.0, 1.0);
+      pass->TimingOn();
+      for (int frame = 0; frame < 4; ++frame)
+      {
+        pass->Modified(); // every stage again, as when the camera moves
+        v.Render();
+        int maps = 0;
+        for (int i = 0; i < pass->GetNumberOfStages(); ++i)
+        {
+          maps += std::string(pass->GetStageName(i)) == "rectification";
+        }
+        std::printf("point light, frame %d: %s (%.2f shadow edges per row), %d rectified maps\n",
+          frame, pss::QualityLevelName(pss::QualityLevel(pass->GetLastFrameQualityLevel())),
+          pass->GetLastFrameShadowEdges(), maps);
+        Check(pass->GetLastFrameQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_BALANCED,
+          "the point light's level settles on Balanced");
+        Check(frame == 0 || maps == 1, "its map rendered once per frame after the first");
+      }
     }
   }
   return Failures() != 0;
