@@ -130,6 +130,13 @@
         <Documentation>M of the last frame the prefiltered method rendered: what a preset or
           the adaptive mode chose.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RayMarchedInUse" command="GetRayMarchedInUse"
+          information_only="1" panel_visibility="advanced" number_of_elements="1" default_values="0">
+        <SimpleIntInformationHelper/>
+        <Documentation>1 if the last frame of the prefiltered method ray-marched its first
+          light: the timed choice of the Adaptive preset for a spot or point light, or a light
+          it cannot scatter (a positional light in a parallel view).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ShadowMapSizeInUse" command="GetShadowMapSizeInUse"
           information_only="1" panel_visibility="default" number_of_elements="2" default_values="0 0">
         <SimpleIntInformationHelper/>

@@ -191,6 +191,11 @@ int vtkPVLightScatteringView::GetCoefficientsInUse()
   return this->Prefiltered->GetLastFrameCoefficients();
 }
 
+int vtkPVLightScatteringView::GetRayMarchedInUse()
+{
+  return this->Prefiltered->GetLastFrameRayMarched() ? 1 : 0;
+}
+
 int* vtkPVLightScatteringView::GetShadowMapSizeInUse()
 {
   return this->Prefiltered->GetLastShadowMapSize();

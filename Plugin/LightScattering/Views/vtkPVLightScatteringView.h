@@ -83,6 +83,9 @@ public:
   /// rows, after a preset or the adaptive mode's choice (information-only properties).
   int GetCoefficientsInUse();
   int* GetShadowMapSizeInUse() VTK_SIZEHINT(2);
+  /// 1 if the prefiltered method's last frame ray-marched its first light (the timed choice,
+  /// or a light it cannot scatter), else 0.
+  int GetRayMarchedInUse();
   ///@}
 
   ///@{
