@@ -15,26 +15,6 @@
 
 using namespace pss::test;
 
-namespace
-{
-
-double MaxDifference(vtkImageData* a, vtkImageData* b)
-{
-  vtkDataArray* x = a->GetPointData()->GetScalars();
-  vtkDataArray* y = b->GetPointData()->GetScalars();
-  if (x->GetNumberOfValues() != y->GetNumberOfValues())
-  {
-    return 1e30;
-  }
-  double d = 0.0;
-  for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
-  {
-    d = std::max(d, std::abs(x->GetVariantValue(i).ToDouble() - y->GetVariantValue(i).ToDouble()));
-  }
-  return d;
-}
-}
-
 int main()
 {
   vtkNew<EventCounter> events;

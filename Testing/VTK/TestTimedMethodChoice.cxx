@@ -37,23 +37,6 @@ bool SetupSpot(ScatteringView& v, vtkScatteringPass* pass)
   pass->ScatteringOnlyOn();
   return true;
 }
-
-/// The largest difference between two images' values.
-double MaxDifference(vtkImageData* a, vtkImageData* b)
-{
-  vtkDataArray* x = a->GetPointData()->GetScalars();
-  vtkDataArray* y = b->GetPointData()->GetScalars();
-  if (x->GetNumberOfValues() != y->GetNumberOfValues())
-  {
-    return HUGE_VAL;
-  }
-  double worst = 0.0;
-  for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
-  {
-    worst = std::max(worst, std::abs(x->GetVariantValue(i).ToDouble() - y->GetVariantValue(i).ToDouble()));
-  }
-  return worst;
-}
 }
 
 int main()

@@ -210,6 +210,13 @@ inline double RelativeError(vtkImageData* image, vtkImageData* reference)
   return metrics->GetRelativeRMSError();
 }
 
+/// The largest absolute difference of @p image from @p reference (vtkScatteringImageMetrics).
+inline double MaxDifference(vtkImageData* image, vtkImageData* reference)
+{
+  vtkNew<vtkScatteringImageMetrics> metrics;
+  return metrics->Compare(image, reference) ? metrics->GetMaxError() : HUGE_VAL;
+}
+
 /**
  * The oracle's view of pixel (x, y) of the last captured frame: its row, depth and hit column
  * in @p rect's map of columns x rows texels, from the captured depth (in double).
