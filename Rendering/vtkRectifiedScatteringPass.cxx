@@ -8,9 +8,7 @@
 
 #include "vtkObjectFactory.h"
 #include "vtkRectifiedMapSettings.h"
-#include "vtk_glew.h"
 
-#include <chrono>
 #include <cstdlib>
 
 namespace
@@ -20,17 +18,6 @@ pss::gl::RayMarch::Settings MarchSettings(int steps)
   pss::gl::RayMarch::Settings settings;
   settings.Steps = steps;
   return settings;
-}
-
-/// The wall-clock seconds of @p work, finished (a plan's measure of a stage).
-template <typename Work>
-double FinishedSeconds(Work&& work)
-{
-  glFinish();
-  const auto start = std::chrono::steady_clock::now();
-  work();
-  glFinish();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 }
 
@@ -121,9 +108,17 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
     else
     {
       // A plan weighs what each method does beyond stage 1: stage 2 here, the march's own
-      // shadow maps below, and the composites.
+      // shadow maps below, and the composites (timed in its frame only).
       bool finished = false;
-      light.PlanRowsSeconds = FinishedSeconds([&] { finished = this->FinishRows(frame, rowRays); });
+      const auto rows = [&] { finished = this->FinishRows(frame, rowRays); };
+      if (light.Planning)
+      {
+        light.PlanRowsSeconds = pss::gl::FinishedSeconds(rows);
+      }
+      else
+      {
+        rows();
+      }
       if (!finished)
       {
         return false;
@@ -131,11 +126,16 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
     }
   }
   light.RayMarched = light.MarchedByChoice;
-  if (light.RayMarched || light.Planning)
+  const auto maps = [&] {
+    this->GetRayMarch().Prepare(this->GetStageHost(), frame, MarchSettings(light.MarchSteps));
+  };
+  if (light.Planning)
   {
-    light.PlanMarchMapsSeconds = FinishedSeconds([&] {
-      this->GetRayMarch().Prepare(this->GetStageHost(), frame, MarchSettings(light.MarchSteps));
-    });
+    light.PlanMarchMapsSeconds = pss::gl::FinishedSeconds(maps);
+  }
+  else if (light.RayMarched)
+  {
+    maps();
   }
   return true;
 }

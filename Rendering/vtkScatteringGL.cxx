@@ -6,6 +6,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -341,6 +342,15 @@ std::string ErrorName(unsigned int error)
     default:
       return "GL error " + std::to_string(error);
   }
+}
+
+double FinishedSeconds(const std::function<void()>& work)
+{
+  glFinish();
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  glFinish();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 } // namespace gl

@@ -8,6 +8,7 @@
 #ifndef vtkScatteringGL_h
 #define vtkScatteringGL_h
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -167,6 +168,10 @@ void BindUniformBlock(unsigned int program, const char* name, unsigned int bindi
 
 /// Human-readable name of a GL error code ("GL_OUT_OF_MEMORY"), for error messages.
 std::string ErrorName(unsigned int error);
+
+/// The wall-clock seconds @p work takes to finish on the GL (glFinish before and after): a
+/// plan's measure, once per plan, never per frame.
+double FinishedSeconds(const std::function<void()>& work);
 
 } // namespace gl
 } // namespace pss

@@ -21,7 +21,6 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
-#include <chrono>
 
 template <typename T>
 void vtkScatteringPass::SetParameter(const char* name, T value, T min, T max, T& member)
@@ -378,11 +377,7 @@ void vtkScatteringPass::CompositeLight(const FrameInput& frame)
   for (const std::function<void()>& candidate : plan.Candidates)
   {
     candidate();
-    glFinish();
-    const auto start = std::chrono::steady_clock::now();
-    draw();
-    glFinish();
-    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    seconds.push_back(pss::gl::FinishedSeconds(draw));
   }
   const int kept = plan.Keep(seconds);
   if (kept >= 0 && kept + 1 < int(plan.Candidates.size()))
