@@ -60,6 +60,11 @@ const char* QualityLevelName(QualityLevel level)
                                       : "Accurate";
 }
 
+long long AdaptiveRayBudget(QualityLevel level)
+{
+  return level == QualityLevel::Accurate ? 1LL << 18 : 1LL << 20;
+}
+
 int AdaptiveSampleDistance(QualityLevel level, bool positional, int width, int height)
 {
   if (level == QualityLevel::Fast || positional)
@@ -67,8 +72,9 @@ int AdaptiveSampleDistance(QualityLevel level, bool positional, int width, int h
     return 1;
   }
   const long long w = std::max(width, 1), h = std::max(height, 1);
+  const long long budget = AdaptiveRayBudget(level);
   int n = 1;
-  while (n < 8 && ((w + n - 1) / n) * ((h + n - 1) / n) > AdaptiveRayBudget)
+  while (n < 8 && ((w + n - 1) / n) * ((h + n - 1) / n) > budget)
   {
     ++n;
   }

@@ -92,7 +92,6 @@ TEST(AdaptiveQuality, SampleDistanceKeepsTheRaysWithinTheBudget)
   EXPECT_EQ(n(1280, 800), 1);
   EXPECT_EQ(n(1920, 1080), 2);
   EXPECT_EQ(n(3840, 2160), 3);
-  EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Accurate, false, 1920, 1080), 2);
   EXPECT_EQ(n(100000, 100000), 8); // ImageSampleDistance's range
   EXPECT_EQ(n(0, -5), 1);
   for (int width : { 1500, 2560, 4097, 7680 })
@@ -100,10 +99,26 @@ TEST(AdaptiveQuality, SampleDistanceKeepsTheRaysWithinTheBudget)
     const int d = n(width, width / 2);
     ASSERT_GT(d, 1) << width;
     const long long rays = ((width + d - 1) / d) * (((width / 2) + d - 1) / d);
-    EXPECT_LE(rays, pss::AdaptiveRayBudget) << width;
+    const long long budget = pss::AdaptiveRayBudget(pss::QualityLevel::Balanced);
+    EXPECT_LE(rays, budget) << width;
     const long long fewer = ((width + d - 2) / (d - 1)) * (((width / 2) + d - 2) / (d - 1));
-    EXPECT_GT(fewer, pss::AdaptiveRayBudget) << width << ": the smallest N that fits";
+    EXPECT_GT(fewer, budget) << width << ": the smallest N that fits";
   }
+}
+
+TEST(AdaptiveQuality, AccurateEvaluatesFewerRays)
+{
+  // Its M 32 composite makes a ray dear: a quarter of Balanced's budget.
+  EXPECT_EQ(pss::AdaptiveRayBudget(pss::QualityLevel::Accurate) * 4,
+    pss::AdaptiveRayBudget(pss::QualityLevel::Balanced));
+  const auto n = [](int width, int height) {
+    return pss::AdaptiveSampleDistance(pss::QualityLevel::Accurate, false, width, height);
+  };
+  EXPECT_EQ(n(512, 512), 1);
+  EXPECT_EQ(n(960, 540), 2);
+  EXPECT_EQ(n(1280, 720), 2);
+  EXPECT_EQ(n(1920, 1080), 3);
+  EXPECT_EQ(n(3840, 2160), 6);
 }
 
 TEST(AdaptiveQuality, FastAndPositionalLightsEvaluateEveryPixel)

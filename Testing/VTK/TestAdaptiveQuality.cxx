@@ -128,8 +128,8 @@ int main()
     Check(pass->GetSettings().Coefficients == 8, "the adaptive quality keeps the settings");
   }
 
-  // The adaptive quality's rays: at Balanced and Accurate about a million at most
-  // (pss::AdaptiveSampleDistance), so 1400x760 takes N 2 for the forest (Accurate); a larger
+  // The adaptive quality's rays: at Accurate about a quarter million at most
+  // (pss::AdaptiveSampleDistance), so 1400x760 takes N 3 for the forest; a larger
   // ImageSampleDistance is kept; a point light, a preset and Fast (the spheres) evaluate every
   // pixel.
   {
@@ -142,11 +142,11 @@ int main()
       v.Render();
       Check(pass->GetLastFrameQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_ACCURATE,
         "the forest is Accurate at 1400x760");
-      Check(pass->GetLastFrameImageSampleDistance() == 2, "the adaptive quality's rays at 1400x760");
+      Check(pass->GetLastFrameImageSampleDistance() == 3, "the adaptive quality's rays at 1400x760");
       Check(pass->GetLastFrameScattered(), "it scatters");
-      pass->SetImageSampleDistance(3);
+      pass->SetImageSampleDistance(4);
       v.Render();
-      Check(pass->GetLastFrameImageSampleDistance() == 3, "a larger ImageSampleDistance is kept");
+      Check(pass->GetLastFrameImageSampleDistance() == 4, "a larger ImageSampleDistance is kept");
       pass->SetImageSampleDistance(1);
       // A point light above the trees: its glow peaks at the light, so every pixel.
       vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
