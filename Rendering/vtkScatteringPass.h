@@ -135,8 +135,8 @@ public:
    * N > 1 evaluates one ray per N x N block and blends it by depth, and pixels with no near
    * ray evaluate their own (needs compute shaders). Default 1, range [1, 8]. The prefiltered
    * pass's adaptive quality (its default) uses at least pss::AdaptiveSampleDistance at its
-   * Balanced and Accurate levels for a directional light: about a million rays at most, so 2
-   * at 1920x1080. A point or spot light in view peaks at the light, where N > 1 loses the peak.
+   * Balanced and Accurate levels for a directional light: at most about a million rays at
+   * Balanced and a quarter million at Accurate, so 2 and 3 at 1920x1080. A point or spot light in view peaks at the light, where N > 1 loses the peak.
    */
   virtual void SetImageSampleDistance(int distance);
   vtkGetMacro(ImageSampleDistance, int);

@@ -91,8 +91,9 @@ const char* Usage = R"(usage: pss-render [flags]
   --image-sample-distance N  one ray per N x N pixels evaluates the in-scattering, upsampled
                              with the depth buffer (silhouettes evaluate their own; default 1:
                              every pixel, but the prefiltered method's adaptive quality keeps
-                             the rays under about a million at its balanced and accurate
-                             levels, for the sun: 2 at 1920x1080; 1 to 8)
+                             the rays under about a million at its balanced level and a
+                             quarter million at accurate, for the sun: 2 and 3 at
+                             1920x1080; 1 to 8)
   --method prefiltered|minmax|raymarch   minmax: Chen et al. 2011's min-max mipmap march over
                              the prefiltered method's rectified map (directional lights)
   --hierarchy-steps          (minmax, with --scattering-only) the image holds each pixel's
