@@ -24,7 +24,8 @@ set(pss_core_sources
   SceneLight.cxx
   ShaderIncludes.cxx
   TransmittanceWeights.cxx
-  VolumeTransmittance.cxx)
+  VolumeTransmittance.cxx
+  LightTransmittanceMap.cxx)
 set(pss_core_headers
   EpipolarGeometry.h
   AdaptiveQuality.h
@@ -48,7 +49,8 @@ set(pss_core_headers
   SceneLight.h
   ShaderIncludes.h
   TransmittanceWeights.h
-  VolumeTransmittance.h)
+  VolumeTransmittance.h
+  LightTransmittanceMap.h)
 
 add_library(pssScatteringCore ${pss_core_sources} ${pss_core_headers})
 add_library(PSS::ScatteringCore ALIAS pssScatteringCore)

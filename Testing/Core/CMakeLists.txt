@@ -11,6 +11,7 @@ add_executable(pssCoreTests
   TestExtremes.cxx
   TestFourierBasis.cxx
   TestLightShadowProjection.cxx
+  TestLightTransmittanceMap.cxx
   TestLinearRectification.cxx
   TestMediumScale.cxx
   TestMinMaxHierarchy.cxx
