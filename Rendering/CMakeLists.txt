@@ -39,6 +39,7 @@ set(private_headers
   vtkScatteringShadowMaps.h
   vtkScatteringStageHost.h
   vtkScatteringStageTimer.h
+  vtkScatteringTransmittanceMap.h
   vtkScatteringUpsampling.h)
 set(private_sources
   vtkMinMaxHierarchy.cxx
@@ -57,6 +58,7 @@ set(private_sources
   vtkScatteringShaderSource.cxx
   vtkScatteringShadowMaps.cxx
   vtkScatteringStageTimer.cxx
+  vtkScatteringTransmittanceMap.cxx
   vtkScatteringUpsampling.cxx)
 
 # Shaders live as files (shaders/*.glsl) and are embedded at build time as C strings named
@@ -80,7 +82,8 @@ set(shaders
   shaders/pssSceneLight.glsl
   shaders/pssShadowMarch.glsl
   shaders/pssShadowFaces.glsl
-  shaders/pssViewRay.glsl)
+  shaders/pssViewRay.glsl
+  shaders/pssVolumeTransmittance.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS shaders)

@@ -26,6 +26,8 @@ pss::gl::RayMarch::Settings SettingsOf(vtkRayMarchedScatteringPass* pass)
   settings.Shadows = pass->GetShadows();
   settings.ShadowMapSize[0] = pass->GetShadowMapSize()[0];
   settings.ShadowMapSize[1] = pass->GetShadowMapSize()[1];
+  settings.GradedVolumes = pass->GetVolumeShadowMode() == vtkScatteringPass::VOLUME_SHADOWS_GRADED &&
+    pass->GetVolumeShadowThreshold() > 0.0;
   return settings;
 }
 }
@@ -38,7 +40,7 @@ bool vtkRayMarchedScatteringPass::PrepareScattering(const vtkRenderState*, const
 
 std::string vtkRayMarchedScatteringPass::GetScatteredFractionSource()
 {
-  return pss::gl::RayMarch::Source();
+  return this->GetRayMarch().GradedSource();
 }
 
 void vtkRayMarchedScatteringPass::SetScatteredFractionUniforms(

@@ -72,6 +72,7 @@ protected:
   void SetScatteredFractionUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishComposite() override;
   bool SupportsPositionalLights() const override { return true; }
+  bool SupportsGradedVolumeShadows() const override { return true; }
 
   int StepCount = 256;
   bool Shadows = true;

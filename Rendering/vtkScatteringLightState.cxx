@@ -52,7 +52,8 @@ void vtkScatteringPass::LightState::Release(vtkWindow* w, bool contextCurrent)
 
 long long vtkScatteringPass::LightState::Bytes() const
 {
-  return (this->Method ? this->Method->Bytes() : 0) + this->Maps.Bytes() + this->MarchMaps.Bytes();
+  return (this->Method ? this->Method->Bytes() : 0) + this->Maps.Bytes() + this->MarchMaps.Bytes() +
+    this->March.Bytes();
 }
 
 pss::gl::ShadowMaps& vtkScatteringPass::GetShadowMaps()

@@ -99,6 +99,17 @@ void vtkScatteringPass::SetVolumeShadowThreshold(double threshold)
   this->SetParameter("VolumeShadowThreshold", threshold, 0.0, 1.0, this->VolumeShadowThreshold);
 }
 
+void vtkScatteringPass::SetVolumeShadowMode(int mode)
+{
+  this->SetParameter("VolumeShadowMode", mode, int(VOLUME_SHADOWS_THRESHOLD),
+    int(VOLUME_SHADOWS_GRADED), this->VolumeShadowMode);
+  if (this->VolumeShadowMode == VOLUME_SHADOWS_GRADED && !this->SupportsGradedVolumeShadows())
+  {
+    vtkWarningMacro("graded volume shadows are made by vtkRayMarchedScatteringPass only so far: "
+      << this->GetClassName() << "'s volumes cast VolumeShadowThreshold's binary shadow");
+  }
+}
+
 vtkScatteringPass::Host::Host(vtkScatteringPass* pass)
   // Half float colour: a tone-mapping pass after this one gets the scene's full range.
   : Scene(GL_RGBA16F)
@@ -479,6 +490,8 @@ void vtkScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
      << (this->LightTextureWidth > 0.0 ? "" : " (0: the props' bounds' diagonal)") << "\n";
   os << indent << "VolumeShadowThreshold: " << this->VolumeShadowThreshold
      << (this->VolumeShadowThreshold > 0.0 ? "" : " (volumes cast no shadow)") << "\n";
+  os << indent << "VolumeShadowMode: "
+     << (this->VolumeShadowMode == VOLUME_SHADOWS_GRADED ? "graded" : "threshold") << "\n";
   os << indent << "LastFrameScattered: " << (this->LastFrameScattered ? "yes" : "no") << "\n";
   os << indent << "LastFrameLightCount: " << this->LastFrameLightCount << "\n";
 }

@@ -198,6 +198,26 @@ public:
   virtual void SetVolumeShadowThreshold(double threshold);
   vtkGetMacro(VolumeShadowThreshold, double);
   ///@}
+
+  enum VolumeShadowModes
+  {
+    VOLUME_SHADOWS_THRESHOLD = 0,
+    VOLUME_SHADOWS_GRADED = 1
+  };
+  ///@{
+  /**
+   * How volumes shadow the medium. THRESHOLD (the default): the binary shadow of
+   * VolumeShadowThreshold. GRADED: the light is attenuated by the volumes' transmittance,
+   * exp(-integral of the extinction their scalar opacity per unit distance gives; docs/
+   * physics.md), so that a thin volume casts a faint shaft and a dense one a dark one. So far
+   * vtkRayMarchedScatteringPass grades them under directional lights; other passes and
+   * lights cast THRESHOLD's shadow, with one warning. VolumeShadowThreshold 0 turns both off.
+   */
+  virtual void SetVolumeShadowMode(int mode);
+  vtkGetMacro(VolumeShadowMode, int);
+  void SetVolumeShadowModeToThreshold() { this->SetVolumeShadowMode(VOLUME_SHADOWS_THRESHOLD); }
+  void SetVolumeShadowModeToGraded() { this->SetVolumeShadowMode(VOLUME_SHADOWS_GRADED); }
+  ///@}
   ///@{
   /**
    * The processes that render one image together (pvbatch, pvserver under MPI): what the pass
@@ -303,6 +323,8 @@ protected:
     virtual long long Bytes() const { return 0; }
   };
   virtual std::unique_ptr<MethodState> NewMethodState() const { return nullptr; }
+  /// True where the method grades volume shadows (VOLUME_SHADOWS_GRADED).
+  virtual bool SupportsGradedVolumeShadows() const { return false; }
   /// The current light's state (made on first use), null for a method without one.
   MethodState* GetMethodState();
   /// The state of light @p index (0: the first), null where it has none yet.
@@ -333,6 +355,7 @@ protected:
   vtkImageData* LightTexture = nullptr;
   double LightTextureWidth = 0.0;
   double VolumeShadowThreshold = 0.5;
+  int VolumeShadowMode = VOLUME_SHADOWS_THRESHOLD;
   vtkMultiProcessController* Controller = nullptr;
 
 private:

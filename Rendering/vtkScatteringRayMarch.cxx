@@ -22,7 +22,33 @@ void RayMarch::Prepare(StageHost& host, const FrameInput& frame, const Settings&
 {
   if (!settings.Shadows)
   {
+    this->Volumes.Release();
     return; // no shadow map needed
+  }
+  if (settings.GradedVolumes && frame.Light.IsPositional())
+  {
+    host.WarnOnce("graded volume shadows are made for directional lights only so far: a spot's "
+                  "or point light's volumes cast VolumeShadowThreshold's binary shadow",
+      "graded positional");
+  }
+  const bool graded = settings.GradedVolumes && !frame.Light.IsPositional();
+  if (graded)
+  {
+    // The volumes' transmittance replaces their casters in the depth map.
+    this->Maps.SkipVolumeCasters();
+  }
+  const bool volumesBefore = this->Volumes.Active();
+  if (graded)
+  {
+    this->Volumes.Prepare(host, frame);
+  }
+  else
+  {
+    this->Volumes.Release();
+  }
+  if (this->Volumes.Active() != volumesBefore)
+  {
+    this->Key.clear(); // the depth map draws the casters, or not
   }
   // The shadow map depends on what the frame key holds only.
   const bool mapsExist = frame.Light.IsPositional()
@@ -75,12 +101,14 @@ void RayMarch::SetUniforms(vtkShaderProgram* program, const FrameInput& frame, c
   {
     program->SetUniformi("pssLightDepth", this->Maps.BindDirectional());
   }
+  this->Volumes.SetUniforms(program, frame);
   glm::mat4 lightEyeToClip(frame.LightEyeToClip);
   program->SetUniformMatrix4x4("pssLightEyeToClip", glm::value_ptr(lightEyeToClip));
 }
 
 void RayMarch::Finish()
 {
+  this->Volumes.Finish();
   this->Maps.Unbind();
 }
 

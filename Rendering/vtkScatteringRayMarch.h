@@ -3,6 +3,8 @@
 #ifndef vtkScatteringRayMarch_h
 #define vtkScatteringRayMarch_h
 
+#include "vtkScatteringTransmittanceMap.h"
+
 #include <string>
 #include <vector>
 
@@ -18,7 +20,9 @@ class StageHost;
 
 /**
  * Its stage 1 renders the light's standard shadow map or cube faces (into the light's
- * ShadowMaps); its composite marches them (pssShadowMarch.glsl, pssCompositeRayMarched.glsl).
+ * ShadowMaps), and for graded volume shadows under a directional light the volumes'
+ * transmittance map instead of their casters; its composite marches them (pssShadowMarch.glsl,
+ * pssCompositeRayMarched.glsl).
  */
 class RayMarch
 {
@@ -28,6 +32,9 @@ public:
     int Steps = 256;
     bool Shadows = true;
     int ShadowMapSize[2] = { 0, 0 }; ///< 0: pss::StandardShadowMapSize
+    /// Volumes attenuate the light by their transmittance (a directional light's; a positional
+    /// light's cast their threshold's casters, with a warning).
+    bool GradedVolumes = false;
   };
 
   explicit RayMarch(ShadowMaps& maps)
@@ -36,16 +43,27 @@ public:
   }
   /// Stage 1, unless the maps are those of the frame's key already.
   void Prepare(StageHost& host, const FrameInput& frame, const Settings& settings);
-  /// The composite's part (pssInScattered).
+  /// The composite's part (pssInScattered); with the volumes' transmittance where the last
+  /// Prepare made their map.
   static std::string Source() { return "#include \"pssCompositeRayMarched.glsl\"\n"; }
+  std::string GradedSource() const
+  {
+    return (this->Volumes.Active() ? "#define PSS_VOLUME_TRANSMITTANCE\n" : "") + Source();
+  }
   /// Sets its uniforms on @p program and binds the maps, until Finish.
   void SetUniforms(vtkShaderProgram* program, const FrameInput& frame, const Settings& settings);
   void Finish();
   /// Forgets the maps' key (they are released with the light's ShadowMaps).
-  void Release() { this->Key.clear(); }
+  void Release()
+  {
+    this->Key.clear();
+    this->Volumes.Release();
+  }
+  long long Bytes() const { return this->Volumes.Bytes(); }
 
 private:
   ShadowMaps& Maps;
+  TransmittanceMap Volumes;
   std::vector<double> Key; ///< the frame key the maps were rendered for
 };
 

@@ -23,6 +23,7 @@
 #include "pssShadowMarch.h"
 #include "pssShadowFaces.h"
 #include "pssViewRay.h"
+#include "pssVolumeTransmittance.h"
 
 namespace pss
 {
@@ -59,6 +60,7 @@ const char* ShaderFile(const std::string& name)
     { "pssShadowMarch.glsl", pssShadowMarch },
     { "pssShadowFaces.glsl", pssShadowFaces },
     { "pssViewRay.glsl", pssViewRay },
+    { "pssVolumeTransmittance.glsl", pssVolumeTransmittance },
   };
   for (const auto& file : files)
   {

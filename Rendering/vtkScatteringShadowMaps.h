@@ -61,6 +61,10 @@ public:
   /// Deactivates what the Bind calls activated.
   void Unbind();
 
+  /// Until the next Configure the maps draw no volume casters (graded volume shadows take
+  /// the volumes' transmittance instead).
+  void SkipVolumeCasters() { this->VolumeThreshold = 0.0; }
+
   void Release(vtkWindow* w);
   long long Bytes() const;
 

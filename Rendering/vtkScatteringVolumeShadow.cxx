@@ -132,12 +132,16 @@ vtkActor* vtkScatteringVolumeShadow::GetCaster(vtkVolume* volume)
   double range[2];
   scalars->GetRange(range, 0);
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
-  if (!(range[1] > range[0]) || !opacity)
+  if (!opacity || !std::isfinite(range[0]) || !std::isfinite(range[1]))
   {
-    return nullptr; // a constant field has no surface
+    return nullptr;
   }
-  std::vector<double> table(TableSize);
-  opacity->GetTable(range[0], range[1], TableSize, table.data());
+  // A constant field is its value's opacity everywhere: the whole box, or nothing.
+  std::vector<double> table(TableSize, opacity->GetValue(range[0]));
+  if (range[1] > range[0])
+  {
+    opacity->GetTable(range[0], range[1], TableSize, table.data());
+  }
   const double largest = *std::max_element(table.begin(), table.end());
   if (largest <= 0)
   {

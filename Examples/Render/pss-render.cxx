@@ -56,6 +56,9 @@ const char* Usage = R"(usage: pss-render [flags]
                              across the iso, instead of the isosurface (it casts shadows too)
   --volume-shadow-threshold T   volumes block the light where their opacity reaches T times
                              their transfer function's largest (default 0.5; 0: no shadows)
+  --volume-shadows threshold|graded   threshold (default): that binary shadow; graded: the
+                             light attenuated by the volumes' transmittance from their opacity
+                             (so far with --method raymarch and a directional light)
   --size WxH                 default 1280x720
   --camera-position X,Y,Z  --camera-focal-point X,Y,Z  --camera-view-up X,Y,Z
   --camera-view-angle DEG    vertical, as vtkCamera   --clipping-range NEAR,FAR
@@ -350,6 +353,12 @@ void SetMedium(const Flags& flags, vtkScatteringPass* p)
     SetChecked(flags, "--image-sample-distance", flags.Int("--image-sample-distance"),
       [&](double v) { p->SetImageSampleDistance(int(v)); },
       [&] { return p->GetImageSampleDistance(); });
+  }
+  if (flags.Has("--volume-shadows"))
+  {
+    p->SetVolumeShadowMode(flags.Choice("--volume-shadows", { "threshold", "graded" }) == 1
+        ? vtkScatteringPass::VOLUME_SHADOWS_GRADED
+        : vtkScatteringPass::VOLUME_SHADOWS_THRESHOLD);
   }
   p->SetScatteringOnly(flags.Has("--scattering-only"));
 }

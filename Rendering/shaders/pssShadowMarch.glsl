@@ -4,11 +4,15 @@
 // light's standard shadow map, with its exact weight exp(-sigma_t a) - exp(-sigma_t b) (closed
 // form over the segment), so that with enough steps and a fine enough map the sum converges
 // to the exact integral of docs/physics.md. A light pattern weights each lit segment by
-// its value at the midpoint (pssLightPattern.glsl).
+// its value at the midpoint (pssLightPattern.glsl), and graded volume shadows by the volumes'
+// transmittance there (pssVolumeTransmittance.glsl).
 #include "pssScatteringCommon.glsl"
 #include "pssLightPattern.glsl"
 #include "pssViewRay.glsl"
 #include "pssLightDepth.glsl"
+#ifdef PSS_VOLUME_TRANSMITTANCE
+#include "pssVolumeTransmittance.glsl"
+#endif
 pssValue pssMarchedFraction(vec3 rayOrigin, vec3 omega, float s, int steps, bool shadows)
 {
   ivec2 size = textureSize(pssLightDepth, 0);
@@ -23,11 +27,15 @@ pssValue pssMarchedFraction(vec3 rayOrigin, vec3 omega, float s, int steps, bool
     vec3 p = 0.5 * clip.xyz + 0.5;
     if (!shadows || p.z <= pssLightDepthAt(p.xy, size))
     {
+      vec3 x = rayOrigin + (ta + 0.5 * dt) * omega;
+      fraction += pssSegmentWeight(pssSigmaT, ta, ta + dt)
 #ifdef PSS_PATTERNED
-      fraction += pssSegmentWeight(pssSigmaT, ta, ta + dt) * pssPatternAt(rayOrigin + (ta + 0.5 * dt) * omega);
-#else
-      fraction += pssSegmentWeight(pssSigmaT, ta, ta + dt);
+        * pssPatternAt(x)
 #endif
+#ifdef PSS_VOLUME_TRANSMITTANCE
+        * (shadows ? pssVolumeTransmittanceAt(x) : 1.0)
+#endif
+        ;
     }
   }
   return fraction;

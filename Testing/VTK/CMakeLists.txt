@@ -263,6 +263,15 @@ foreach (case prefiltered:0.002 raymarch:0.005)
   add_test(NAME Rendering.VolumeShadows.${method} COMMAND TestVolumeShadows ${method} ${bound})
 endforeach ()
 
+# Graded volume shadows: a slab of constant opacity against exp(-sigma d).
+add_executable(TestGradedVolumeShadows TestGradedVolumeShadows.cxx)
+target_link_libraries(TestGradedVolumeShadows PRIVATE pssScenes PSS::RenderingScattering
+  PSS::FiltersScattering  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingCore VTK::RenderingVolume
+  VTK::FiltersSources VTK::CommonCore VTK::CommonDataModel VTK::opengl)
+vtk_module_autoinit(TARGETS TestGradedVolumeShadows MODULES VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2)
+add_test(NAME Rendering.GradedVolumeShadows COMMAND TestGradedVolumeShadows)
+
 # Accuracy where the paper is weak, through pss-render and pss-compare against ray
 # marching at 2048 steps (Testing/Benchmark/pss_accuracy.py; "shadow" is the error over the
 # shadow signal). Measured at 320x180 (docs/accuracy.md):

@@ -1,0 +1,58 @@
+// Graded volume shadows for a directional light (pss::gl::TransmittanceMap): the light-space
+// transmittance map of the renderer's volumes as a 3D texture. Internal to the passes; C++ only.
+#ifndef vtkScatteringTransmittanceMap_h
+#define vtkScatteringTransmittanceMap_h
+
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+
+#include "LightTransmittanceMap.h"
+
+#include <string>
+#include <vector>
+
+class vtkRenderer;
+class vtkShaderProgram;
+class vtkVolume;
+
+namespace pss
+{
+namespace gl
+{
+struct FrameInput;
+class StageHost;
+
+/**
+ * Each visible vtkVolume with image input becomes its extinction (its scalar opacity per unit
+ * distance, pss::OpacityToExtinction, on its points, placed by its matrix and the image's
+ * origin, direction and spacing), and all of them one pss::LightTransmittanceMap for the
+ * frame's light, uploaded as an R32F 3D texture. Remade when a volume, its data or transfer
+ * function, or the light's direction changes: not when the camera moves.
+ */
+class TransmittanceMap
+{
+public:
+  /// Stage 1's part for a directional light; false (and nothing to bind) when no volume holds
+  /// light back.
+  bool Prepare(StageHost& host, const FrameInput& frame);
+  bool Active() const { return this->Texture != nullptr && !this->Map.Empty(); }
+  /// Binds the texture and sets pssVolumeTransmittance.glsl's uniforms, until Finish.
+  void SetUniforms(vtkShaderProgram* program, const FrameInput& frame);
+  void Finish();
+  void Release();
+  long long Bytes() const { return this->Active() ? 4LL * this->Map.T.size() : 0LL; }
+
+  /// A volume's extinction; false with @p why set for one it cannot read (no image input,
+  /// cell scalars, no opacity transfer function).
+  static bool Extinction(vtkVolume* volume, pss::PlacedExtinction& out, std::string& why);
+
+private:
+  vtkSmartPointer<vtkTextureObject> Texture;
+  pss::LightTransmittanceMap Map;
+  std::vector<double> Key; ///< the volumes' times and the light's direction it was made for
+};
+
+} // namespace gl
+} // namespace pss
+
+#endif

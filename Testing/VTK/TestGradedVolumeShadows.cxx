@@ -1,0 +1,174 @@
+// Graded volume shadows (vtkScatteringPass::VOLUME_SHADOWS_GRADED) against their closed form.
+// A slab of constant opacity alpha (per unit distance 1) one unit thick hangs over the view;
+// the light comes straight down, and every view ray (the camera under the slab, looking
+// horizontally at a wall, parallel projection) stays under it. The light reaching each of its
+// points has crossed the whole slab: T = exp(-sigma 1) = 1 - alpha (pss::OpacityToExtinction).
+// So the ray-marched in-scattering with graded shadows is, pixel by pixel, 1 - alpha times the
+// one with no volume shadows; with a slab over the left half of the view only (x < 0), 1 -
+// alpha on the left and 1 on the right, each column half a unit or more from the slab's edge
+// (the map blurs it over a texel, 0.5). The threshold's binary shadow is 0 there, and a pass
+// that does not grade them says so and casts that.
+#include "pssTestRendering.h"
+#include "vtkPrefilteredScatteringPass.h"
+#include "vtkRayMarchedScatteringPass.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <cstdio>
+
+using pss::test::Check;
+
+namespace
+{
+constexpr double Alpha = 0.4;
+
+struct Slab
+{
+  bool LeftHalf = false;
+  int Mode = vtkScatteringPass::VOLUME_SHADOWS_GRADED;
+  double Threshold = 0.5;
+  bool RayMarched = true;
+};
+
+vtkSmartPointer<vtkImageData> Render(const Slab& slab, int* warnings = nullptr)
+{
+  vtkSmartPointer<vtkScatteringPass> pass;
+  if (slab.RayMarched)
+  {
+    pass = vtkSmartPointer<vtkRayMarchedScatteringPass>::New();
+  }
+  else
+  {
+    pass = vtkSmartPointer<vtkPrefilteredScatteringPass>::New();
+  }
+  auto events = vtkSmartPointer<pss::test::EventCounter>::New();
+  events->Observe(pass);
+  pass->SetScatteringOnly(true);
+  pass->SetVolumeShadowThreshold(slab.Threshold);
+  pass->SetVolumeShadowMode(slab.Mode);
+  pss::test::ScatteringView v;
+  v.Setup("", pass, 160, 90);
+  vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
+  light->SetPosition(0.0, 1.0, 0.0); // travels straight down
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  vtkCamera* camera = v.Renderer->GetActiveCamera();
+  camera->SetPosition(0.0, 0.0, 6.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(0.8); // y in [-0.8, 0.8], under the slab; x in [-1.42, 1.42]
+  camera->SetClippingRange(0.5, 20.0);
+
+  vtkNew<vtkPlaneSource> wall; // edge-on to the light: it casts no shadow
+  wall->SetOrigin(-6.0, -3.0, -4.0);
+  wall->SetPoint1(6.0, -3.0, -4.0);
+  wall->SetPoint2(-6.0, 0.95, -4.0);
+  vtkNew<vtkPolyDataMapper> wallMapper;
+  wallMapper->SetInputConnection(wall->GetOutputPort());
+  vtkNew<vtkActor> wallActor;
+  wallActor->SetMapper(wallMapper);
+  v.Renderer->AddActor(wallActor);
+
+  // Points over x and z in [-10, 10] (the left half: [-10, 0]), y in [1, 2].
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(slab.LeftHalf ? 11 : 21, 3, 21);
+  image->SetSpacing(1.0, 0.5, 1.0);
+  image->SetOrigin(-10.0, 1.0, -10.0);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  image->GetPointData()->GetScalars()->Fill(1.0);
+  vtkNew<vtkGPUVolumeRayCastMapper> mapper;
+  mapper->SetInputData(image);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(1.0, Alpha);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetScalarOpacity(opacity);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  v.Renderer->AddVolume(volume);
+
+  vtkSmartPointer<vtkImageData> out = v.Render();
+  Check(events->Errors == 0, "no errors");
+  if (warnings)
+  {
+    *warnings = events->Warnings;
+  }
+  return out;
+}
+
+/// The mean ratio of @p image to @p reference over the columns in [x0, x1) of the width, where
+/// the reference scatters, and its worst deviation from @p expected.
+double MeanRatio(vtkImageData* image, vtkImageData* reference, double x0, double x1,
+  double expected, double& worst)
+{
+  int size[3];
+  image->GetDimensions(size);
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  vtkDataArray* b = reference->GetPointData()->GetScalars();
+  double sum = 0.0;
+  long long n = 0;
+  worst = 0.0;
+  for (int y = 0; y < size[1]; ++y)
+  {
+    for (int x = int(x0 * size[0]); x < int(x1 * size[0]); ++x)
+    {
+      const vtkIdType i = vtkIdType(y) * size[0] + x;
+      if (b->GetComponent(i, 0) > 1e-4)
+      {
+        const double r = a->GetComponent(i, 0) / b->GetComponent(i, 0);
+        sum += r;
+        worst = std::max(worst, std::abs(r - expected));
+        ++n;
+      }
+    }
+  }
+  Check(n > (x1 - x0) * size[0] * size[1] / 2, "most pixels scatter");
+  return n ? sum / n : 0.0;
+}
+}
+
+int main()
+{
+  const double expected = 1.0 - Alpha;
+  const auto none = Render({ false, vtkScatteringPass::VOLUME_SHADOWS_GRADED, 0.0 });
+  const auto graded = Render({ false });
+  const auto half = Render({ true });
+  const auto binary = Render({ false, vtkScatteringPass::VOLUME_SHADOWS_THRESHOLD });
+  int warnings = 0;
+  const auto prefiltered = Render({ false, vtkScatteringPass::VOLUME_SHADOWS_GRADED, 0.5, false },
+    &warnings);
+  if (!none || !graded || !half || !binary || !prefiltered)
+  {
+    return 1;
+  }
+  Check(pss::test::Finite(graded) && pss::test::Finite(half), "finite images");
+  double worst = 0.0;
+  const double whole = MeanRatio(graded, none, 0.0, 1.0, expected, worst);
+  std::printf("graded / unshadowed under the slab: mean %.5f, worst deviation %.5f (1 - alpha "
+              "%.3f)\n", whole, worst, expected);
+  Check(std::abs(whole - expected) < 0.002 && worst < 0.01, "the slab holds back alpha");
+  const double left = MeanRatio(half, none, 0.0, 0.3, expected, worst);
+  std::printf("half slab, left: mean %.5f, worst deviation %.5f\n", left, worst);
+  Check(std::abs(left - expected) < 0.002 && worst < 0.01, "under the half slab");
+  const double right = MeanRatio(half, none, 0.7, 1.0, 1.0, worst);
+  std::printf("half slab, right: mean %.5f, worst deviation %.5f\n", right, worst);
+  Check(std::abs(right - 1.0) < 0.002 && worst < 0.01, "beside the half slab");
+  const double threshold = MeanRatio(binary, none, 0.0, 1.0, 0.0, worst);
+  std::printf("threshold / unshadowed: mean %.5f\n", threshold);
+  Check(threshold < 0.01, "the threshold's shadow is binary");
+  Check(warnings > 0, "a pass that does not grade says so");
+  Check(MeanRatio(prefiltered, none, 0.0, 1.0, 0.0, worst) < 0.05,
+    "and casts the threshold's shadow");
+  return pss::test::Failures() != 0;
+}
