@@ -3,6 +3,8 @@
 // for a placed (moved, turned, scaled) volume, and its convergence with the map's texels.
 #include "LightTransmittanceMap.h"
 
+#include "TestVolumes.h"
+
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -15,24 +17,10 @@
 
 namespace
 {
-/// A Gaussian blob of peak extinction 3 on a 17^3 grid of spacing 0.25 over [-2, 2]^3.
+/// The Gaussian blob (TestVolumes.h) placed in the world.
 pss::PlacedExtinction Blob(const glm::dmat4& worldToGrid = glm::dmat4(1.0))
 {
-  pss::PlacedExtinction v;
-  pss::ExtinctionGrid& grid = v.Grid;
-  grid.Dimensions = glm::ivec3(17);
-  grid.Spacing = glm::dvec3(0.25);
-  grid.Origin = glm::dvec3(-2.0);
-  grid.Sigma.resize(17 * 17 * 17);
-  for (int z = 0; z < 17; ++z)
-    for (int y = 0; y < 17; ++y)
-      for (int x = 0; x < 17; ++x)
-      {
-        const glm::dvec3 p = grid.Origin + glm::dvec3(x, y, z) * 0.25;
-        grid.Sigma[(size_t(z) * 17 + y) * 17 + x] = 3.0 * std::exp(-glm::dot(p, p));
-      }
-  v.WorldToGrid = worldToGrid;
-  return v;
+  return { pss::test::GaussianBlob(), worldToGrid };
 }
 
 /// The oracle: the march from @p x towards the light, far past the grid (TransmittanceAlong in

@@ -3,6 +3,8 @@
 // closed form exp(-sigma chord).
 #include "VolumeTransmittance.h"
 
+#include "TestVolumes.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -130,18 +132,7 @@ TEST(VolumeTransmittance, ConvergesWithItsSteps)
 {
   // A smooth density (a Gaussian blob) on a coarse grid: the march's own error, against many
   // steps, falls about 4 times per doubling.
-  pss::ExtinctionGrid grid;
-  grid.Dimensions = glm::ivec3(17);
-  grid.Spacing = glm::dvec3(0.25);
-  grid.Origin = glm::dvec3(-2.0);
-  grid.Sigma.resize(17 * 17 * 17);
-  for (int z = 0; z < 17; ++z)
-    for (int y = 0; y < 17; ++y)
-      for (int x = 0; x < 17; ++x)
-      {
-        const glm::dvec3 p = grid.Origin + glm::dvec3(x, y, z) * 0.25;
-        grid.Sigma[(size_t(z) * 17 + y) * 17 + x] = 3.0 * std::exp(-glm::dot(p, p));
-      }
+  const pss::ExtinctionGrid grid = pss::test::GaussianBlob();
   const glm::dvec3 a(-2.0, 0.1, -0.3), b(2.0, -0.2, 0.4);
   const double reference = OpticalDepth(pss::TransmittanceAlong(grid, a, b, 512));
   const double e1 = std::abs(OpticalDepth(pss::TransmittanceAlong(grid, a, b, 1)) - reference);
