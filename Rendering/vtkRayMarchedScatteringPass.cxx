@@ -1,7 +1,9 @@
 #include "vtkRayMarchedScatteringPass.h"
 
 #include "vtkScatteringRayMarch.h"
+#include "vtkScatteringStageHost.h"
 
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 
 vtkStandardNewMacro(vtkRayMarchedScatteringPass);
@@ -19,6 +21,11 @@ void vtkRayMarchedScatteringPass::SetShadowMapSize(int width, int height)
 
 namespace
 {
+bool Parallel(vtkScatteringPass* pass)
+{
+  return pass->GetController() && pass->GetController()->GetNumberOfProcesses() > 1;
+}
+
 pss::gl::RayMarch::Settings SettingsOf(vtkRayMarchedScatteringPass* pass)
 {
   pss::gl::RayMarch::Settings settings;
@@ -27,13 +34,20 @@ pss::gl::RayMarch::Settings SettingsOf(vtkRayMarchedScatteringPass* pass)
   settings.ShadowMapSize[0] = pass->GetShadowMapSize()[0];
   settings.ShadowMapSize[1] = pass->GetShadowMapSize()[1];
   settings.GradedVolumes = pass->GetVolumeShadowMode() == vtkScatteringPass::VOLUME_SHADOWS_GRADED &&
-    pass->GetVolumeShadowThreshold() > 0.0;
+    pass->GetVolumeShadowThreshold() > 0.0 && !Parallel(pass);
   return settings;
 }
 }
 
 bool vtkRayMarchedScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
 {
+  if (this->VolumeShadowMode == VOLUME_SHADOWS_GRADED && Parallel(this))
+  {
+    // Each rank holds a piece of the volumes: their maps would need a product over the ranks.
+    this->GetStageHost().WarnOnce("graded volume shadows are made in serial views only so far: "
+                                  "in parallel the volumes cast VolumeShadowThreshold's binary shadow",
+      "graded parallel");
+  }
   this->GetRayMarch().Prepare(this->GetStageHost(), frame, SettingsOf(this));
   return true;
 }
