@@ -2,10 +2,9 @@
 
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringStageHost.h"
+#include "vtkScatteringVolumeShadow.h"
 
-#include "vtkAbstractMapper.h"
 #include "vtkAbstractVolumeMapper.h"
-#include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
@@ -63,20 +62,11 @@ std::vector<vtkVolume*> VisibleVolumes(vtkRenderer* renderer)
 
 bool TransmittanceMap::Extinction(vtkVolume* volume, pss::PlacedExtinction& out, std::string& why)
 {
-  auto* mapper = vtkAbstractVolumeMapper::SafeDownCast(volume->GetMapper());
+  vtkImageData* image = nullptr;
+  vtkDataArray* scalars = vtkScatteringVolumeShadow::GetPointScalars(volume, image);
   vtkVolumeProperty* property = volume->GetProperty();
-  if (vtkAlgorithm* source = mapper ? mapper->GetInputAlgorithm() : nullptr)
-  {
-    source->Update(); // as the volume's own render brings it up to date
-  }
-  auto* image = mapper ? vtkImageData::SafeDownCast(mapper->GetDataSetInput()) : nullptr;
-  int cellFlag = 0;
-  vtkDataArray* scalars = image ? vtkAbstractMapper::GetScalars(image, mapper->GetScalarMode(),
-                                    mapper->GetArrayAccessMode(), mapper->GetArrayId(),
-                                    mapper->GetArrayName(), cellFlag)
-                                : nullptr;
   vtkPiecewiseFunction* opacity = property ? property->GetScalarOpacity(0) : nullptr;
-  if (!image || !scalars || cellFlag != 0 || !opacity)
+  if (!scalars || !opacity)
   {
     why = "a volume whose input is not vtkImageData with point scalars and an opacity transfer "
           "function holds no light back";

@@ -76,6 +76,22 @@ long long vtkScatteringVolumeShadow::GetNumberOfTriangles() const
   return n;
 }
 
+vtkDataArray* vtkScatteringVolumeShadow::GetPointScalars(vtkVolume* volume, vtkImageData*& image)
+{
+  auto* mapper = vtkAbstractVolumeMapper::SafeDownCast(volume ? volume->GetMapper() : nullptr);
+  if (vtkAlgorithm* source = mapper ? mapper->GetInputAlgorithm() : nullptr)
+  {
+    source->Update();
+  }
+  image = mapper ? vtkImageData::SafeDownCast(mapper->GetDataSetInput()) : nullptr;
+  int cellFlag = 0;
+  vtkDataArray* scalars = image ? vtkAbstractMapper::GetScalars(image, mapper->GetScalarMode(),
+                                    mapper->GetArrayAccessMode(), mapper->GetArrayId(),
+                                    mapper->GetArrayName(), cellFlag)
+                                : nullptr;
+  return cellFlag == 0 ? scalars : nullptr;
+}
+
 vtkActor* vtkScatteringVolumeShadow::GetCaster(vtkVolume* volume)
 {
   auto* mapper = vtkAbstractVolumeMapper::SafeDownCast(volume ? volume->GetMapper() : nullptr);
@@ -96,12 +112,8 @@ vtkActor* vtkScatteringVolumeShadow::GetCaster(vtkVolume* volume)
     c.Actor->SetMapper(c.Mapper);
     c.Actor->SetUserMatrix(c.Matrix);
   }
-  // The input as the volume's own render brings it up to date.
-  if (vtkAlgorithm* source = mapper->GetInputAlgorithm())
-  {
-    source->Update();
-  }
-  auto* image = vtkImageData::SafeDownCast(mapper->GetDataSetInput());
+  vtkImageData* image = nullptr;
+  vtkDataArray* scalars = GetPointScalars(volume, image);
   const vtkMTimeType key = std::max(volume->GetRedrawMTime(), image ? image->GetMTime() : 0);
   c.Matrix->DeepCopy(volume->GetMatrix());
   if (c.BuiltAt == key && c.BuiltThreshold == this->Threshold)
@@ -113,12 +125,7 @@ vtkActor* vtkScatteringVolumeShadow::GetCaster(vtkVolume* volume)
   c.Empty = true;
   c.Triangles = 0;
 
-  int cellFlag = 0;
-  vtkDataArray* scalars = image ? vtkAbstractMapper::GetScalars(image, mapper->GetScalarMode(),
-                                    mapper->GetArrayAccessMode(), mapper->GetArrayId(),
-                                    mapper->GetArrayName(), cellFlag)
-                                : nullptr;
-  if (!image || !scalars || cellFlag != 0)
+  if (!scalars)
   {
     if (!c.Warned)
     {

@@ -25,6 +25,8 @@
 #include <memory> // for std::unique_ptr
 
 class vtkActor;
+class vtkDataArray;
+class vtkImageData;
 class vtkVolume;
 class vtkWindow;
 
@@ -45,6 +47,13 @@ public:
    * when the volume casts no shadow (threshold 0, no image input, nothing above threshold).
    */
   vtkActor* GetCaster(vtkVolume* volume);
+
+  /**
+   * The point scalars of @p volume's vtkImageData input, brought up to date as the volume's
+   * own render does, and that image in @p image; nullptr for a volume without them (no image
+   * input, cell scalars). Shared by the casters and the graded shadows' extinction.
+   */
+  static vtkDataArray* GetPointScalars(vtkVolume* volume, vtkImageData*& image);
 
   /// Triangles of the casters built so far, and the seconds the last rebuild took.
   long long GetNumberOfTriangles() const;
