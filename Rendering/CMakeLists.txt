@@ -21,7 +21,7 @@ set(private_classes
   vtkLightDepthMap
   vtkScatteringVolumeShadow)
 set(private_headers
-  vtkMinMaxStages.h
+  vtkMinMaxTrees.h
   vtkPrefilteredLightStages.h
   vtkRectifiedRayBlock.h
   vtkRectifiedStages.h
@@ -42,7 +42,7 @@ set(private_headers
   vtkScatteringTransmittanceMap.h
   vtkScatteringUpsampling.h)
 set(private_sources
-  vtkMinMaxHierarchy.cxx
+  vtkMinMaxTrees.cxx
   vtkPrefilteredComposite.cxx
   vtkPrefilteredPrefilter.cxx
   vtkRectifiedRay.cxx

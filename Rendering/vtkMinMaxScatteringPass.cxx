@@ -1,23 +1,26 @@
 #include "vtkMinMaxScatteringPass.h"
 
-#include "vtkMinMaxStages.h"
+#include "vtkMinMaxTrees.h"
+#include "vtkRectifiedMapSettings.h"
+#include "vtkRectifiedStages.h"
 #include "vtkScatteringFrameInput.h"
-#include "vtkScatteringGL.h"
-#include "vtkScatteringShaderSource.h"
 
 #include "vtkObjectFactory.h"
-#include "vtkRectifiedMapSettings.h"
-#include "vtkOpenGLError.h"
-#include "vtkOpenGLRenderWindow.h"
-#include "vtkShaderProgram.h"
-#include "vtkTextureObject.h"
-#include "vtk_glew.h"
-
-#include "MinMaxHierarchy.h"
-
-#include <algorithm>
 
 vtkStandardNewMacro(vtkMinMaxScatteringPass);
+
+/// One light's stages: the rectified map of stage 1 and its rows' min-max trees.
+struct vtkMinMaxScatteringPass::MinMaxStages : vtkRectifiedScatteringPass::RectifiedStages
+{
+  pss::gl::MinMaxTrees Trees;
+
+  long long Bytes() const override { return RectifiedStages::Bytes() + this->Trees.Bytes(); }
+  void Release(bool contextCurrent) override
+  {
+    this->Trees.Release(contextCurrent);
+    RectifiedStages::Release(contextCurrent);
+  }
+};
 
 std::unique_ptr<vtkScatteringPass::MethodState> vtkMinMaxScatteringPass::NewMethodState() const
 {
@@ -78,7 +81,9 @@ std::string vtkMinMaxScatteringPass::RayMarchedBecause(const FrameInput& frame) 
 
 bool vtkMinMaxScatteringPass::ProcessRows(const FrameInput&)
 {
-  return this->Tree().BuildTrees(this->GetStageHost(), this->GetShadowMaps());
+  MinMaxStages& light = this->Tree();
+  return light.Trees.Build(this->GetStageHost(), light.Map(this->GetShadowMaps()),
+    light.ShadowMapSize[0], light.ShadowMapSize[1]);
 }
 
 std::string vtkMinMaxScatteringPass::GetRowCompositeDefines()
@@ -89,54 +94,30 @@ std::string vtkMinMaxScatteringPass::GetRowCompositeDefines()
 
 std::string vtkMinMaxScatteringPass::GetRowCompositeSource()
 {
-  return std::string(this->HierarchyStepsImage ? "#define PSS_HIERARCHY_STEPS\n" : "") +
-    this->GetRectifiedRayDefines() + "#include \"pssCompositeMinMax.glsl\"\n";
+  return this->GetRectifiedRayDefines() + pss::gl::MinMaxTrees::Source(this->HierarchyStepsImage);
 }
 
 void vtkMinMaxScatteringPass::SetRowCompositeUniforms(
   vtkShaderProgram* program, const FrameInput& frame)
 {
   this->SetRectifiedRayUniforms(program, frame);
-  MinMaxStages& gl = this->Tree();
-  gl.Tree->Activate();
-  program->SetUniformi("pssMinMax", gl.Tree->GetTextureUnit());
-  const int levels = pss::MinMaxLevelCount(gl.Columns);
-  int offsets[16] = {};
-  for (int l = 0; l < std::min(levels, 16); ++l)
-  {
-    offsets[l] = pss::MinMaxLevelOffset(gl.Columns, l);
-  }
-  // 16 levels hold 32768 columns; the map's are at most 8192 (pss::SettingsRanges).
-  program->SetUniformi("pssLevels", std::min(levels, 16));
-  program->SetUniform1iv("pssLevelOffset", 16, offsets);
+  this->Tree().Trees.SetUniforms(program);
 }
 
 void vtkMinMaxScatteringPass::FinishRowComposite()
 {
-  if (this->Tree().Tree)
-  {
-    this->Tree().Tree->Deactivate();
-  }
+  this->Tree().Trees.Finish();
   this->FinishRectifiedRay();
 }
 
 bool vtkMinMaxScatteringPass::ReadMinMaxHierarchy(pss::MinMaxHierarchy& out)
 {
   const auto* first = static_cast<const MinMaxStages*>(this->FirstMapState());
-  if (!first || !first->Tree || first->Columns <= 0)
+  if (!first || !first->Trees.Read(out))
   {
     vtkErrorMacro("no min-max mipmap: render a frame with scattering first");
     return false;
   }
-  const MinMaxStages& gl = *first;
-  out.Columns = gl.Columns;
-  out.Rows = gl.Rows;
-  out.Width = pss::MinMaxRowWidth(gl.Columns);
-  out.Nodes.assign(size_t(out.Width) * out.Rows, glm::vec2(0.0f));
-  glBindTexture(GL_TEXTURE_2D, gl.Tree->GetHandle());
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glGetTexImage(GL_TEXTURE_2D, 0, GL_RG, GL_FLOAT, out.Nodes.data());
-  glBindTexture(GL_TEXTURE_2D, 0);
   return true;
 }
 
