@@ -89,7 +89,7 @@ bool vtkMinMaxScatteringPass::ProcessRows(const FrameInput&)
 std::string vtkMinMaxScatteringPass::GetRowCompositeDefines()
 {
   // The march reads the rectified map directly: no Fourier settings enter its program.
-  return "#define PSS_RECTIFICATION_KIND " + std::to_string(int(this->MapState().Kind())) + "\n";
+  return this->GetRectificationKindDefine();
 }
 
 std::string vtkMinMaxScatteringPass::GetRowCompositeSource()

@@ -83,7 +83,7 @@ protected:
 
   const pss::RectifiedMapSettings& GetMapSettings() const override { return this->Settings; }
   bool ProcessRows(const FrameInput& frame) override;
-  const char* RowStageName() const override { return "min-max mipmap"; }
+  const char* RowStageName() override { return "min-max mipmap"; }
   std::string RayMarchedBecause(const FrameInput& frame) const override;
   std::string GetRowCompositeDefines() override;
   std::string GetRowCompositeSource() override;

@@ -1,6 +1,7 @@
 // Stage 3 of the prefiltered method (Sec. 4.2, 5): the composite's part that reads the
 // filtered basis at the pixel's ray in the rectified map (pssCompositePrefiltered.glsl after
-// pssRectifiedRay.glsl), as preprocessor variants of the frame.
+// pssRectifiedRay.glsl), as preprocessor variants of the frame; or, where the timed choice
+// keeps it, the min-max march over the same map (pss::gl::MinMaxTrees).
 #include "vtkPrefilteredScatteringPass.h"
 
 #include "vtkPrefilteredLightStages.h"
@@ -20,12 +21,15 @@ std::string vtkPrefilteredScatteringPass::GetRowCompositeDefines()
 {
   // What is fixed for the frame is compiled in, so that a frame runs none of the branches of
   // the others: the rectification kind, M, regions, pieces, ringing suppression.
+  if (this->L().MinMax)
+  {
+    return this->GetRectificationKindDefine();
+  }
   int regionStart[4];
   const int regions =
     RegionStartUniform(this->L().ShadowMapSize[0], this->Settings.Regions, regionStart);
   const pss::Reconstruction how = this->ReconstructionFor(this->L().Is(pss::RectificationKind::Parallel));
-  return "#define PSS_RECTIFICATION_KIND " + std::to_string(int(this->L().Kind())) + "\n" +
-    "#define PSS_LAYERS " + std::to_string(this->L().Coefficients / 2) + "\n" +
+  return this->GetRectificationKindDefine() + "#define PSS_LAYERS " + std::to_string(this->L().Coefficients / 2) + "\n" +
     "#define PSS_REGIONS " + std::to_string(regions) + "\n" +
     "#define PSS_MAX_PIECES " + std::to_string(how.MaximumPieces) + "\n" +
     "#define PSS_RINGING_SUPPRESSION " + (how.RingingSuppression ? "1" : "0") + "\n";
@@ -33,12 +37,20 @@ std::string vtkPrefilteredScatteringPass::GetRowCompositeDefines()
 
 std::string vtkPrefilteredScatteringPass::GetRowCompositeSource()
 {
-  return this->GetRectifiedRayDefines() + "#include \"pssCompositePrefiltered.glsl\"\n";
+  return this->GetRectifiedRayDefines() +
+    (this->L().MinMax ? pss::gl::MinMaxTrees::Source(false)
+                      : std::string("#include \"pssCompositePrefiltered.glsl\"\n"));
 }
 
 void vtkPrefilteredScatteringPass::SetRowCompositeUniforms(
   vtkShaderProgram* program, const FrameInput& frame)
 {
+  if (this->L().MinMax)
+  {
+    this->SetRectifiedRayUniforms(program, frame);
+    this->L().Trees.SetUniforms(program);
+    return;
+  }
   const int columns = this->L().ShadowMapSize[0];
   this->L().BasisTextureUnit = this->GetStageHost().Context()->GetTextureUnitManager()->Allocate();
   this->L().FilteredBasis.BindSampler(this->GetStageHost().Context()->GetState(), this->L().BasisTextureUnit);
@@ -64,6 +76,10 @@ void vtkPrefilteredScatteringPass::FinishRowComposite()
 {
   this->FinishRectifiedRay();
   LightStages& light = this->L();
+  if (light.MinMax)
+  {
+    light.Trees.Finish();
+  }
   if (light.BasisTextureUnit >= 0)
   {
     vtkOpenGLState* state = this->GetStageHost().Context()->GetState();

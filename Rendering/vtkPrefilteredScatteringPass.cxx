@@ -203,7 +203,7 @@ bool vtkPrefilteredScatteringPass::RefineMapQuality(
 
 long long vtkPrefilteredScatteringPass::LightStages::Bytes() const
 {
-  return RectifiedStages::Bytes() + this->FilteredBasis.Bytes();
+  return RectifiedStages::Bytes() + this->FilteredBasis.Bytes() + this->Trees.Bytes();
 }
 
 void vtkPrefilteredScatteringPass::LightStages::Release(bool contextCurrent)
@@ -217,6 +217,7 @@ void vtkPrefilteredScatteringPass::LightStages::Release(bool contextCurrent)
     contextCurrent ? buffer->Release() : buffer->Abandon();
   }
   contextCurrent ? this->FilteredBasis.Release() : this->FilteredBasis.Abandon();
+  this->Trees.Release(contextCurrent);
   RectifiedStages::Release(contextCurrent);
 }
 
@@ -242,47 +243,104 @@ int vtkPrefilteredScatteringPass::MarchInsteadSteps(const FrameInput& frame)
   LightStages& light = this->L();
   light.MarchSpeedup = 0.0;
   light.TimedMarchSteps = 0;
+  light.MinMax = light.PlanningMinMax = false;
   // Ranks that timed differently would each run their own method: parallel views keep theirs.
   const bool parallel = this->Controller && this->Controller->GetNumberOfProcesses() > 1;
-  if (this->Quality != QUALITY_ADAPTIVE || !this->TimedMethodChoice || parallel ||
-    !frame.Light.IsPositional())
+  const pss::QualityLevel level = pss::QualityLevel(light.AdaptiveLevel);
+  const pss::TimedAlternative alternative =
+    this->Quality != QUALITY_ADAPTIVE || !this->TimedMethodChoice || parallel
+    ? pss::TimedAlternative::None
+    : pss::TimedAlternativeFor(level, frame.Light.IsPositional(), frame.Light.HasPattern());
+  if (alternative == pss::TimedAlternative::None)
   {
     return 0;
   }
-  const int steps = pss::PositionalMarchSteps(
-    pss::QualityLevel(light.AdaptiveLevel), frame.Light.Type == pss::LightType::Point);
-  light.TimedMarchSteps = steps;
   const auto plan =
     this->Plans->Speedups.find(PlanKey(frame.Width, frame.Height, light.AdaptiveLevel, frame.Light.Type));
-  if (plan == this->Plans->Speedups.end())
+  const bool planned = plan != this->Plans->Speedups.end();
+  light.MarchSpeedup = planned ? plan->second : 0.0;
+  // Only the first light's composite can be timed (the others add to it).
+  if (alternative == pss::TimedAlternative::MinMaxMarch)
   {
-    // Only the first light's composite can be timed (the others add to it).
+    // Stage 2 and the composite change; stage 1 and its map stay the level's.
+    light.PlanningMinMax = !planned && frame.FirstLight;
+    light.MinMax = planned && pss::MarchIsFaster(plan->second, 1.0);
+    return 0;
+  }
+  const int steps = pss::PositionalMarchSteps(level, frame.Light.Type == pss::LightType::Point);
+  light.TimedMarchSteps = steps;
+  if (!planned)
+  {
     return frame.FirstLight ? -steps : 0;
   }
-  light.MarchSpeedup = plan->second;
   return pss::MarchIsFaster(plan->second, 1.0) ? steps : 0;
+}
+
+bool vtkPrefilteredScatteringPass::ProcessRows(const FrameInput& frame)
+{
+  LightStages& light = this->L();
+  const auto trees = [&] {
+    return light.Trees.Build(this->GetStageHost(), light.Map(this->GetShadowMaps()),
+      light.ShadowMapSize[0], light.ShadowMapSize[1]);
+  };
+  // What the kept method does not read is released: the M 32 basis is the larger by far.
+  if (light.MinMax)
+  {
+    light.FilteredBasis.Release();
+    return trees();
+  }
+  if (!light.Planning && !light.PlanningMinMax)
+  {
+    light.Trees.Release(true);
+    return this->Prefilter(frame);
+  }
+  // A plan weighs each method's stage 2 with its composite (GetCompositePlan), timed the
+  // second time each runs, so that no program is timed compiling.
+  const auto prefilter = [&] { return this->Prefilter(frame); };
+  if (!prefilter() || (light.PlanningMinMax && !trees()))
+  {
+    return false;
+  }
+  light.PlanRowsSeconds = pss::gl::FinishedSeconds(prefilter);
+  light.PlanTreesSeconds = light.PlanningMinMax ? pss::gl::FinishedSeconds(trees) : 0.0;
+  return true;
+}
+
+const char* vtkPrefilteredScatteringPass::RowStageName()
+{
+  return this->L().MinMax ? "min-max mipmap" : "prefilter";
 }
 
 bool vtkPrefilteredScatteringPass::GetCompositePlan(const FrameInput& frame, CompositePlan& plan)
 {
   LightStages& light = this->L();
-  if (!light.Planning)
+  if (!light.Planning && !light.PlanningMinMax)
   {
     return false;
   }
-  // The march first: the prefiltered level, drawn last, need not be drawn again when kept.
-  plan.Candidates = { [&light] { light.RayMarched = true; }, [&light] { light.RayMarched = false; } };
+  // The alternative first: the prefiltered level, drawn last, need not be drawn again when kept.
+  const bool minMax = light.PlanningMinMax;
+  const auto use = [&light, minMax](bool alternative) {
+    (minMax ? light.MinMax : light.RayMarched) = alternative;
+  };
+  plan.Candidates = { [use] { use(true); }, [use] { use(false); } };
   const std::array<int, 4> key = PlanKey(frame.Width, frame.Height, light.AdaptiveLevel, frame.Light.Type);
-  plan.Keep = [this, &light, key](const std::vector<double>& seconds) {
-    light.Planning = false;
+  plan.Keep = [this, &light, key, minMax, use](const std::vector<double>& seconds) {
+    light.Planning = light.PlanningMinMax = false;
     const double prefiltered = light.PlanRowsSeconds + seconds[1];
-    const double marched = light.PlanMarchMapsSeconds + seconds[0];
-    light.MarchSpeedup = prefiltered / marched;
-    light.MarchedByChoice = pss::MarchIsFaster(prefiltered, marched);
-    light.RayMarched = light.MarchedByChoice;
+    const double alternative =
+      (minMax ? light.PlanTreesSeconds : light.PlanMarchMapsSeconds) + seconds[0];
+    light.MarchSpeedup = prefiltered / alternative;
+    const bool kept = pss::MarchIsFaster(prefiltered, alternative);
+    light.MarchedByChoice = kept && !minMax;
+    use(kept);
+    if (minMax)
+    {
+      kept ? light.FilteredBasis.Release() : light.Trees.Release(true);
+    }
     // A failed measurement keeps the prefiltered level for this key, not a plan each frame.
     this->Plans->Speedups[key] = std::isfinite(light.MarchSpeedup) ? light.MarchSpeedup : 0.0;
-    return light.MarchedByChoice ? 0 : 1;
+    return kept ? 0 : 1;
   };
   return true;
 }
@@ -292,6 +350,12 @@ double vtkPrefilteredScatteringPass::GetLastFrameMarchSpeedup() const
   // A light ray-marched because the method cannot scatter it made no choice.
   const LightStages* light = this->FirstLight();
   return light && (light->MarchedByChoice || !light->RayMarched) ? light->MarchSpeedup : 0.0;
+}
+
+bool vtkPrefilteredScatteringPass::GetLastFrameMinMax() const
+{
+  const LightStages* light = this->FirstLight();
+  return light && light->MinMax && !light->RayMarched;
 }
 
 int vtkPrefilteredScatteringPass::GetLastFrameTimedMarchSteps() const

@@ -88,19 +88,25 @@ public:
   ///@{
   /**
    * On (the default): in the adaptive quality, a spot or point light is ray-marched instead
-   * (equi-angular, at pss::PositionalMarchSteps, at or below its level's error) where that
-   * times at least 1.1x faster. Both are timed once per view size, level and kind of light, on
-   * the first light's composite of the first such frame (a plan, as FFTW makes; docs/
-   * performance.md); not across the ranks of a Controller. Off: the prefiltered method always.
+   * (equi-angular, at pss::PositionalMarchSteps, at or below its level's error), and a
+   * directional light at Accurate composites with the min-max march over the same rectified
+   * map (vtkMinMaxScatteringPass's, at a smaller error than M 32), where that times at least
+   * 1.1x faster (pss::TimedAlternativeFor). Both are timed once per view size, level and kind
+   * of light, on the first light's composite of the first such frame (a plan, as FFTW makes;
+   * docs/performance.md); not across the ranks of a Controller. Off: the prefiltered method
+   * always.
    */
   vtkSetMacro(TimedMethodChoice, bool);
   vtkGetMacro(TimedMethodChoice, bool);
   vtkBooleanMacro(TimedMethodChoice, bool);
   ///@}
-  /// How many times faster the ray march timed than the prefiltered level, for the last
-  /// frame's first light, where the timed choice was made (GetLastFrameRayMarched says which
-  /// it kept); 0 where it was not.
+  /// How many times faster the alternative (the ray march, or the min-max march) timed than
+  /// the prefiltered level, for the last frame's first light, where the timed choice was made
+  /// (GetLastFrameRayMarched and GetLastFrameMinMax say which it kept); 0 where it was not.
   double GetLastFrameMarchSpeedup() const;
+  /// True if the last frame's first light composited with the min-max march (the timed
+  /// choice at Accurate) instead of the filtered basis.
+  bool GetLastFrameMinMax() const;
   /// The steps of that ray march (pss::PositionalMarchSteps), 0 where there was no choice.
   int GetLastFrameTimedMarchSteps() const;
 
@@ -138,8 +144,8 @@ protected:
   const pss::RectifiedMapSettings& GetMapSettings() const override { return this->Settings; }
   MapQuality GetMapQuality() override;
   bool RefineMapQuality(const FrameInput& frame, MapQuality& quality, std::vector<float>& rowRays) override;
-  bool ProcessRows(const FrameInput& frame) override { return this->Prefilter(frame); }
-  const char* RowStageName() const override { return "prefilter"; }
+  bool ProcessRows(const FrameInput& frame) override;
+  const char* RowStageName() override;
   std::string GetRowCompositeDefines() override;
   std::string GetRowCompositeSource() override;
   void SetRowCompositeUniforms(vtkShaderProgram* program, const FrameInput& frame) override;

@@ -54,6 +54,11 @@ std::string vtkRectifiedScatteringPass::GetRectifiedRayDefines()
   return light.EpipoleDisc ? "#define PSS_EPIPOLE_DISC\n" : "";
 }
 
+std::string vtkRectifiedScatteringPass::GetRectificationKindDefine()
+{
+  return "#define PSS_RECTIFICATION_KIND " + std::to_string(int(this->MapState().Kind())) + "\n";
+}
+
 void vtkRectifiedScatteringPass::SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame)
 {
   RectifiedStages& light = this->MapState();

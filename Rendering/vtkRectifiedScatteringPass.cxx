@@ -107,19 +107,9 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
     }
     else
     {
-      // A plan weighs what each method does beyond stage 1: stage 2 here, the march's own
-      // shadow maps below, and the composites (timed in its frame only).
-      bool finished = false;
-      const auto rows = [&] { finished = this->FinishRows(frame, rowRays); };
-      if (light.Planning)
-      {
-        light.PlanRowsSeconds = pss::gl::FinishedSeconds(rows);
-      }
-      else
-      {
-        rows();
-      }
-      if (!finished)
+      // A plan weighs what each method does beyond stage 1: stage 2 (timed by ProcessRows),
+      // the march's own shadow maps below, and the composites (timed in its frame only).
+      if (!this->FinishRows(frame, rowRays))
       {
         return false;
       }
@@ -131,6 +121,8 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
   };
   if (light.Planning)
   {
+    // Timed the second time, as stage 2 is: the first renders through new shaders.
+    maps();
     light.PlanMarchMapsSeconds = pss::gl::FinishedSeconds(maps);
   }
   else if (light.RayMarched)

@@ -87,9 +87,9 @@ protected:
   /// After stage 1, before stage 2: may change @p quality and render the map again (the
   /// prefiltered method's adaptive mode); false to render without scattering.
   virtual bool RefineMapQuality(const FrameInput&, MapQuality&, std::vector<float>&) { return true; }
-  /// Stage 2 on the map, and its stage's name.
+  /// Stage 2 on the map, and its stage's name (asked first).
   virtual bool ProcessRows(const FrameInput& frame) = 0;
-  virtual const char* RowStageName() const = 0;
+  virtual const char* RowStageName() = 0;
   /// Why the method ray-marches this light instead (empty: it does not).
   virtual std::string RayMarchedBecause(const FrameInput& frame) const;
   /// After stage 1 (the map's quality known): the steps of a ray march the method keeps for
@@ -117,6 +117,8 @@ protected:
   /// include): its defines (the epipole disc where the frame needs it), its uniforms;
   /// FinishRectifiedRay releases its textures.
   std::string GetRectifiedRayDefines();
+  /// The composites' define of the rectification kind, which their common part reads.
+  std::string GetRectificationKindDefine();
   void SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame);
   void FinishRectifiedRay();
 

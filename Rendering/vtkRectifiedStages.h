@@ -52,7 +52,8 @@ struct vtkRectifiedScatteringPass::RectifiedStages : vtkScatteringPass::MethodSt
   bool MarchedByChoice = false;
   int MarchSteps = pss::gl::RayMarch::Settings().Steps;
   /// This frame's composite times both (vtkScatteringPass::CompositePlan), which adds the
-  /// seconds of what else each method ran this frame: stage 2, the march's shadow maps.
+  /// seconds of what else each method ran this frame: stage 2 (the subclass's ProcessRows
+  /// times it), the march's shadow maps.
   bool Planning = false;
   double PlanRowsSeconds = 0.0;
   double PlanMarchMapsSeconds = 0.0;

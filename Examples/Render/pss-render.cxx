@@ -566,12 +566,17 @@ std::string FrameDescription(const Passes& passes)
   }
   vtkPrefilteredScatteringPass* p = passes.Prefiltered;
   const bool timed = r == p && p->GetLastFrameMarchSpeedup() > 0.0;
+  const bool minMax = r == p && p->GetLastFrameMinMax();
   std::string text = passes.Method + (timed && r->GetLastFrameRayMarched() ? ", ray marched"
       : r->GetLastFrameRayMarched()                                     ? ", ray marched (see the warnings)"
       : r->GetLastFrameParallel()                               ? ", parallel camera"
       : r->GetLastFrameLinear()                                 ? ", linear rectification"
       : r->GetLastFrameEpipoleDisc()                            ? ", reprojection, epipole disc"
                                                                 : ", reprojection");
+  if (minMax)
+  {
+    text += ", min-max march";
+  }
   if (r == p && p->GetLastFrameQualityLevel() >= 0)
   {
     const char* levels[] = { "fast", "balanced", "accurate" };
@@ -585,10 +590,13 @@ std::string FrameDescription(const Passes& passes)
   }
   if (timed)
   {
-    char choice[160];
-    std::snprintf(choice, sizeof(choice), ", timed: the ray march (%d steps) ran %.2fx the speed of the prefiltered level, so %s",
-      p->GetLastFrameTimedMarchSteps(),
-      p->GetLastFrameMarchSpeedup(), r->GetLastFrameRayMarched() ? "it marches" : "it prefilters");
+    const int steps = p->GetLastFrameTimedMarchSteps();
+    const std::string alternative =
+      steps > 0 ? "the ray march (" + std::to_string(steps) + " steps)" : "the min-max march";
+    char choice[200];
+    std::snprintf(choice, sizeof(choice), ", timed: %s ran %.2fx the speed of the prefiltered level, so %s",
+      alternative.c_str(), p->GetLastFrameMarchSpeedup(),
+      r->GetLastFrameRayMarched() || minMax ? "it marches" : "it prefilters");
     text += choice;
   }
   return text;

@@ -94,6 +94,18 @@ int PositionalMarchSteps(QualityLevel level, bool point)
   }
 }
 
+TimedAlternative TimedAlternativeFor(QualityLevel level, bool positional, bool patterned)
+{
+  if (positional)
+  {
+    return TimedAlternative::RayMarch;
+  }
+  // Balanced's map is the screen's (1024 columns): the min-max march over it is not below
+  // Balanced's error on every bench scene (the forest's 1.39%), while Accurate's is.
+  return level == QualityLevel::Accurate && !patterned ? TimedAlternative::MinMaxMarch
+                                                       : TimedAlternative::None;
+}
+
 bool MarchIsFaster(double prefilteredSeconds, double marchedSeconds)
 {
   const auto measured = [](double t) { return std::isfinite(t) && t > 0.0; };

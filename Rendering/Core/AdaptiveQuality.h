@@ -148,6 +148,22 @@ int AdaptiveSampleDistance(QualityLevel level, bool positional, int width, int h
  */
 int PositionalMarchSteps(QualityLevel level, bool point);
 
+/**
+ * What the adaptive mode's timed choice weighs against @p level's prefiltered stage 2 and
+ * composite: for a @p positional light the equi-angular ray march (PositionalMarchSteps); for
+ * a directional one at Accurate the min-max march (Chen et al. 2011) over the same rectified
+ * map, exact up to the map where M 32 truncates its series (on the bench's colonnade 0.26%
+ * against 0.63%, its forest 0.66% against 0.92%: docs/performance.md); none otherwise, and
+ * none for a light with a pattern at Accurate (the min-max march sums whole intervals).
+ */
+enum class TimedAlternative
+{
+  None,
+  RayMarch,
+  MinMaxMarch
+};
+TimedAlternative TimedAlternativeFor(QualityLevel level, bool positional, bool patterned);
+
 /// How much faster the alternative must time to be kept over the method's own: timings of one
 /// frame are noisy, and the Pareto front's criterion is 1.1x.
 constexpr double PlanMargin = 1.1;

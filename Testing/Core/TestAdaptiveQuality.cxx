@@ -129,6 +129,25 @@ TEST(AdaptiveQuality, FastAndPositionalLightsEvaluateEveryPixel)
   EXPECT_EQ(pss::AdaptiveSampleDistance(pss::QualityLevel::Accurate, true, 7680, 4320), 1);
 }
 
+TEST(AdaptiveQuality, TimedAlternativeIsTheMarchForPositionalLightsAndMinMaxAtAccurate)
+{
+  using pss::QualityLevel;
+  using pss::TimedAlternative;
+  for (QualityLevel level : { QualityLevel::Fast, QualityLevel::Balanced, QualityLevel::Accurate })
+  {
+    for (bool patterned : { false, true })
+    {
+      EXPECT_EQ(pss::TimedAlternativeFor(level, true, patterned), TimedAlternative::RayMarch);
+    }
+  }
+  EXPECT_EQ(pss::TimedAlternativeFor(QualityLevel::Accurate, false, false),
+    TimedAlternative::MinMaxMarch);
+  EXPECT_EQ(pss::TimedAlternativeFor(QualityLevel::Accurate, false, true), TimedAlternative::None)
+    << "the min-max march cannot carry a light pattern";
+  EXPECT_EQ(pss::TimedAlternativeFor(QualityLevel::Balanced, false, false), TimedAlternative::None);
+  EXPECT_EQ(pss::TimedAlternativeFor(QualityLevel::Fast, false, false), TimedAlternative::None);
+}
+
 TEST(AdaptiveQuality, PositionalMarchStepsGrowWithTheLevel)
 {
   for (const bool point : { false, true })

@@ -1,10 +1,12 @@
-// The adaptive quality's timed choice for a spot light (vtkPrefilteredScatteringPass::
-// TimedMethodChoice): one frame times the ray march at pss::PositionalMarchSteps against the
-// prefiltered level, the image is the kept method's own to the last bit, the plan is kept for
+// The adaptive quality's timed choice (vtkPrefilteredScatteringPass::TimedMethodChoice): for
+// a spot light one frame times the ray march at pss::PositionalMarchSteps against the
+// prefiltered level, for the colonnade's sun at Accurate the min-max march over the same
+// rectified map; the image is the kept method's own to the last bit, the plan is kept for
 // the view size (no second timing), and it is made only where it applies (the adaptive
-// quality, a positional light, the option on). Which method wins depends on the renderer, so
-// the test asserts what each outcome must look like, not the outcome.
+// quality, the option on). Which method wins depends on the renderer, so the test asserts
+// what each outcome must look like, not the outcome.
 #include "pssTestRendering.h"
+#include "vtkMinMaxScatteringPass.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
 
@@ -36,6 +38,87 @@ bool SetupSpot(ScatteringView& v, vtkScatteringPass* pass)
   light->SetIntensity(20.0);
   pass->ScatteringOnlyOn();
   return true;
+}
+
+/// The colonnade under its sun, which the adaptive quality renders at Accurate.
+bool SetupColonnade(ScatteringView& v, vtkScatteringPass* pass)
+{
+  v.Adaptive = true;
+  if (!v.Setup("colonnade", pass, Width, Height))
+  {
+    return false;
+  }
+  pass->ScatteringOnlyOn();
+  return true;
+}
+
+/// A directional light at Accurate: the min-max march over Accurate's own map, or M 32.
+void CheckMinMaxChoice()
+{
+  vtkNew<vtkPrefilteredScatteringPass> pass;
+  ScatteringView v;
+  if (!SetupColonnade(v, pass))
+  {
+    Check(false, "set up the colonnade");
+    return;
+  }
+  vtkSmartPointer<vtkImageData> timed = v.Render();
+  const double speedup = pass->GetLastFrameMarchSpeedup();
+  const bool minMax = pass->GetLastFrameMinMax();
+  std::printf("the min-max march timed %.3gx the speed of Accurate's M 32: %s\n", speedup,
+    minMax ? "min-max" : "prefiltered");
+  Check(pass->GetLastFrameQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_ACCURATE,
+    "the colonnade is at Accurate");
+  Check(speedup > 0.0 && pass->GetLastFrameTimedMarchSteps() == 0, "a plan of the min-max march");
+  Check(minMax == pss::MarchIsFaster(speedup, 1.0) && !pass->GetLastFrameRayMarched(),
+    "it keeps the min-max march only when clearly faster");
+  Check(Finite(timed) && MeanValue(timed) > 0.0, "a finite, lit image");
+
+  vtkSmartPointer<vtkImageData> own;
+  long long ownBytes = 0;
+  if (minMax)
+  {
+    // Accurate's map: M 32's doubled columns, the rows from the screen, the reprojection.
+    vtkNew<vtkMinMaxScatteringPass> reference;
+    pss::RectifiedMapSettings map = reference->GetSettings();
+    map.ShadowMapSize[0] = pss::DefaultRectifiedColumns(Width, Height, 32);
+    map.Rectification = pss::RectificationMode::Reprojection;
+    reference->SetSettings(map);
+    ScatteringView r;
+    SetupColonnade(r, reference);
+    own = r.Render();
+    ownBytes = reference->GetTextureMemoryBytes();
+  }
+  else
+  {
+    vtkNew<vtkPrefilteredScatteringPass> prefiltered;
+    prefiltered->TimedMethodChoiceOff();
+    ScatteringView p;
+    SetupColonnade(p, prefiltered);
+    own = p.Render();
+    ownBytes = prefiltered->GetTextureMemoryBytes();
+  }
+  const double difference = MaxDifference(timed, own);
+  std::printf("largest difference from the kept method's own image: %g\n", difference);
+  Check(difference <= 1e-6, "the image is the kept method's");
+  // The other method's stage 2 is released: the frame holds what the kept method holds, and
+  // the prefiltered pass's scene and upsampling targets (the min-max pass has the same).
+  std::printf("texture memory %lld bytes, the kept method's own %lld\n",
+    pass->GetTextureMemoryBytes(), ownBytes);
+  Check(pass->GetTextureMemoryBytes() == ownBytes, "what the other method built is released");
+
+  for (int i = 0; i < 2; ++i)
+  {
+    pass->Modified(); // stages 1 and 2 run again, from the plan
+    vtkSmartPointer<vtkImageData> again = v.Render();
+    Check(pass->GetLastFrameMarchSpeedup() == speedup && pass->GetLastFrameMinMax() == minMax,
+      "the plan is kept for this size");
+    Check(MaxDifference(again, timed) == 0.0, "the next frame's image is the same");
+  }
+  pass->TimedMethodChoiceOff();
+  v.Render();
+  Check(pass->GetLastFrameMarchSpeedup() == 0.0 && !pass->GetLastFrameMinMax(),
+    "with the option off it prefilters");
 }
 }
 
@@ -126,5 +209,7 @@ int main()
   pass->ReleaseGraphicsResources(v.Window);
   v.Render();
   Check(pass->GetLastFrameMarchSpeedup() > 0.0, "planned again after the resources were released");
+
+  CheckMinMaxChoice();
   return Failures() != 0;
 }

@@ -122,7 +122,9 @@
         <BooleanDomain name="bool"/>
         <Documentation>With the Adaptive preset, a spot or point light is ray-marched instead
           of prefiltered where one timed frame per view size shows the ray march faster, at
-          steps within the level's error (16, 64 or 128). Serial views only: parallel ranks
+          steps within the level's error (16, 64 or 128); a sun at the Accurate level
+          composites with the min-max march over the same rectified map where that times
+          faster (its error is smaller than M 32's). Serial views only: parallel ranks
           keep the prefiltered method. Default on.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CoefficientsInUse" command="GetCoefficientsInUse"
@@ -137,6 +139,13 @@
         <Documentation>1 if the last frame of the prefiltered method ray-marched its first
           light: the timed choice of the Adaptive preset for a spot or point light, or a light
           it cannot scatter (a positional light in a parallel view).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MinMaxInUse" command="GetMinMaxInUse"
+          information_only="1" panel_visibility="advanced" number_of_elements="1" default_values="0">
+        <SimpleIntInformationHelper/>
+        <Documentation>1 if the last frame of the prefiltered method composited its first
+          light with the min-max march: the timed choice of the Adaptive preset for a sun at
+          the Accurate level.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ShadowMapSizeInUse" command="GetShadowMapSizeInUse"
           information_only="1" panel_visibility="default" number_of_elements="2" default_values="0 0">

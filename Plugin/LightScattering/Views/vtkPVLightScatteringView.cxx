@@ -196,6 +196,11 @@ int vtkPVLightScatteringView::GetRayMarchedInUse()
   return this->Prefiltered->GetLastFrameRayMarched() ? 1 : 0;
 }
 
+int vtkPVLightScatteringView::GetMinMaxInUse()
+{
+  return this->Prefiltered->GetLastFrameMinMax() ? 1 : 0;
+}
+
 int* vtkPVLightScatteringView::GetShadowMapSizeInUse()
 {
   return this->Prefiltered->GetLastShadowMapSize();

@@ -76,8 +76,9 @@ public:
    * default) adaptive, 0, 1, 2 Fast, Balanced, Accurate, -1 Custom (the knobs above).
    */
   void SetPreset(int preset);
-  /// The adaptive preset's timed choice of the ray march for a spot or point light
-  /// (vtkPrefilteredScatteringPass::TimedMethodChoice, default on).
+  /// The adaptive preset's timed choice of the ray march for a spot or point light, and of
+  /// the min-max march for a sun at Accurate (vtkPrefilteredScatteringPass::TimedMethodChoice,
+  /// default on).
   void SetTimedMethodChoice(int enabled);
   /// What the last frame of the prefiltered method ran: M and the rectified map's columns and
   /// rows, after a preset or the adaptive mode's choice (information-only properties).
@@ -86,6 +87,8 @@ public:
   /// 1 if the prefiltered method's last frame ray-marched its first light (the timed choice,
   /// or a light it cannot scatter), else 0.
   int GetRayMarchedInUse();
+  /// 1 if it composited its first light with the min-max march (the timed choice), else 0.
+  int GetMinMaxInUse();
   ///@}
 
   ///@{
