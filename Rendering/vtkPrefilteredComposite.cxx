@@ -76,10 +76,7 @@ void vtkPrefilteredScatteringPass::FinishRowComposite()
 {
   this->FinishRectifiedRay();
   LightStages& light = this->L();
-  if (light.MinMax)
-  {
-    light.Trees.Finish();
-  }
+  light.Trees.Finish();
   if (light.BasisTextureUnit >= 0)
   {
     vtkOpenGLState* state = this->GetStageHost().Context()->GetState();

@@ -123,6 +123,7 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
   {
     // Timed the second time, as stage 2 is: the first renders through new shaders.
     maps();
+    this->GetRayMarch().Invalidate();
     light.PlanMarchMapsSeconds = pss::gl::FinishedSeconds(maps);
   }
   else if (light.RayMarched)

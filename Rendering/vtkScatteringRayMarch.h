@@ -53,6 +53,8 @@ public:
   /// Sets its uniforms on @p program and binds the maps, until Finish.
   void SetUniforms(vtkShaderProgram* program, const FrameInput& frame, const Settings& settings);
   void Finish();
+  /// The next Prepare renders the maps again (a plan times that second render).
+  void Invalidate() { this->Key.clear(); }
   /// Forgets the maps' key (they are released with the light's ShadowMaps).
   void Release()
   {
