@@ -70,10 +70,9 @@ public:
    * from the rectified map's shadow edges and the light's angle to the view (docs/accuracy.md).
    * Fast: M 8, 8 bit, a 256x256 map; Balanced: M 16, 16 bit, the map from the screen;
    * Accurate: M 32, the reprojection. At Balanced and Accurate, for a directional light,
-   * Adaptive also evaluates at most about a million rays at Balanced and a quarter million at
-   * Accurate (ImageSampleDistance at least pss::AdaptiveSampleDistance: 2 and 3 at
-   * 1920x1080), where the depth-aware upsampling keeps the
-   * error (docs/accuracy.md, "Fewer rays"). Custom:
+   * Adaptive also evaluates at most about 131,000 rays at Balanced and 262,000 at Accurate
+   * (ImageSampleDistance at least pss::AdaptiveSampleDistance: 4 and 3 at 1920x1080), where
+   * the depth-aware upsampling keeps the error (docs/accuracy.md, "Fewer rays"). Custom:
    * the settings SetSettings gave (which selects it).
    */
   virtual void SetQuality(int quality);

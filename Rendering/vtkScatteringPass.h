@@ -135,8 +135,9 @@ public:
    * N > 1 evaluates one ray per N x N block and blends it by depth, and pixels with no near
    * ray evaluate their own (needs compute shaders). Default 1, range [1, 8]. The prefiltered
    * pass's adaptive quality (its default) uses at least pss::AdaptiveSampleDistance at its
-   * Balanced and Accurate levels for a directional light: at most about a million rays at
-   * Balanced and a quarter million at Accurate, so 2 and 3 at 1920x1080. A point or spot light in view peaks at the light, where N > 1 loses the peak.
+   * Balanced and Accurate levels for a directional light: at most 2^17 rays at Balanced and
+   * 2^18 at Accurate, so 4 and 3 at 1920x1080. A point or spot light in view peaks at the
+   * light, where N > 1 loses the peak.
    */
   virtual void SetImageSampleDistance(int distance);
   vtkGetMacro(ImageSampleDistance, int);
@@ -210,8 +211,9 @@ public:
    * VolumeShadowThreshold. GRADED: the light is attenuated by the volumes' transmittance,
    * exp(-integral of the extinction their scalar opacity per unit distance gives; docs/
    * physics.md), so that a thin volume casts a faint shaft and a dense one a dark one. So far
-   * vtkRayMarchedScatteringPass grades them under directional lights; other passes and
-   * lights cast THRESHOLD's shadow, with one warning. VolumeShadowThreshold 0 turns both off.
+   * vtkRayMarchedScatteringPass grades them (directional, spot and point lights, serial
+   * views); other passes cast THRESHOLD's shadow, with one warning. VolumeShadowThreshold 0
+   * turns both off.
    */
   virtual void SetVolumeShadowMode(int mode);
   vtkGetMacro(VolumeShadowMode, int);

@@ -62,7 +62,7 @@ const char* QualityLevelName(QualityLevel level)
 
 long long AdaptiveRayBudget(QualityLevel level)
 {
-  return level == QualityLevel::Accurate ? 1LL << 18 : 1LL << 20;
+  return level == QualityLevel::Accurate ? 1LL << 18 : 1LL << 17;
 }
 
 int AdaptiveSampleDistance(QualityLevel level, bool positional, int width, int height)

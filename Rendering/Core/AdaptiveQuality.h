@@ -121,17 +121,18 @@ struct RefusedLevelChange
 const char* QualityLevelName(QualityLevel level);
 
 /**
- * The most rays the adaptive mode evaluates per frame and light at @p level: 2^20 at Balanced
- * (1280x800 and a little more), 2^18 at Accurate, whose M 32 composite makes a ray dearer
- * than the blend that fewer of them need (docs/accuracy.md, "Fewer rays"); Fast evaluates
- * every pixel.
+ * The most rays the adaptive mode evaluates per frame and light at @p level: 2^18 at Accurate,
+ * whose M 32 composite makes a ray dearer than the blend that fewer of them need, and 2^17 at
+ * Balanced, whose scenes have fewer shadow edges, so that blocks lose less of them (on the
+ * scaffold the error falls from N 2 to 4 at 1920x1080, and the frame's time by 13%;
+ * docs/accuracy.md, "Fewer rays"); Fast evaluates every pixel.
  */
 long long AdaptiveRayBudget(QualityLevel level);
 
 /**
  * The adaptive mode's ImageSampleDistance for a @p width x @p height view at @p level: the
  * smallest N whose ceil(width / N) x ceil(height / N) rays fit AdaptiveRayBudget (at most 8):
- * at Balanced 1 up to 1280x800, 2 at 1920x1080, 3 at 3840x2160; at Accurate 1 up to 512x512,
+ * at Balanced 2 at 960x540, 3 at 1280x720, 4 at 1920x1080; at Accurate 1 up to 512x512,
  * 2 at 1280x720, 3 at 1920x1080. 1 at Fast, whose M 8 composite costs less than N > 1's
  * silhouettes and blend, and for a @p positional light, whose glow peaks at the light, where
  * blending blocks loses it (docs/accuracy.md, "Fewer rays").

@@ -88,13 +88,13 @@ TEST(AdaptiveQuality, SampleDistanceKeepsTheRaysWithinTheBudget)
   const auto n = [](int width, int height) {
     return pss::AdaptiveSampleDistance(pss::QualityLevel::Balanced, false, width, height);
   };
-  EXPECT_EQ(n(960, 540), 1);
-  EXPECT_EQ(n(1280, 800), 1);
-  EXPECT_EQ(n(1920, 1080), 2);
-  EXPECT_EQ(n(3840, 2160), 3);
+  EXPECT_EQ(n(320, 240), 1);
+  EXPECT_EQ(n(960, 540), 2);
+  EXPECT_EQ(n(1280, 720), 3);
+  EXPECT_EQ(n(1920, 1080), 4);
   EXPECT_EQ(n(100000, 100000), 8); // ImageSampleDistance's range
   EXPECT_EQ(n(0, -5), 1);
-  for (int width : { 1500, 2560, 4097, 7680 })
+  for (int width : { 1500, 2560, 3000 })
   {
     const int d = n(width, width / 2);
     ASSERT_GT(d, 1) << width;
@@ -106,11 +106,12 @@ TEST(AdaptiveQuality, SampleDistanceKeepsTheRaysWithinTheBudget)
   }
 }
 
-TEST(AdaptiveQuality, AccurateEvaluatesFewerRays)
+TEST(AdaptiveQuality, AccurateEvaluatesAQuarterMillionRays)
 {
-  // Its M 32 composite makes a ray dear: a quarter of Balanced's budget.
-  EXPECT_EQ(pss::AdaptiveRayBudget(pss::QualityLevel::Accurate) * 4,
-    pss::AdaptiveRayBudget(pss::QualityLevel::Balanced));
+  // Its M 32 composite makes a ray dear; Balanced's smoother scenes take half as many.
+  EXPECT_EQ(pss::AdaptiveRayBudget(pss::QualityLevel::Accurate), 1LL << 18);
+  EXPECT_EQ(pss::AdaptiveRayBudget(pss::QualityLevel::Balanced) * 2,
+    pss::AdaptiveRayBudget(pss::QualityLevel::Accurate));
   const auto n = [](int width, int height) {
     return pss::AdaptiveSampleDistance(pss::QualityLevel::Accurate, false, width, height);
   };
