@@ -47,7 +47,9 @@ namespace
 const char* Usage = R"(usage: pss-render [flags]
   --scene NAME|FILE          built-in scene (scaffold spheres colonnade forest forest:N plume),
                              a mesh file (.vtp .vtk .ply .obj .stl), or an OpenVDB file (.vdb:
-                             a scalar grid's isosurface over a floor); default scaffold
+                             a scalar grid's isosurface); a file is drawn y up over a floor,
+                             under a sun from behind and above that casts its shadow towards
+                             the camera, the camera framing it; default scaffold
   --grid NAME                with a .vdb: the grid to draw (default: the first float grid)
   --iso VALUE                with a .vdb: the isosurface's value (default: a level set's 0,
                              else a quarter of the way from the grid's smallest value to its

@@ -233,24 +233,12 @@ bool BuildMeshScene(const std::string& file, vtkRenderer* renderer, pss::scenes:
   actor->SetMapper(mapper);
   actor->GetProperty()->SetAmbient(0.2);
   renderer->AddActor(actor);
-  renderer->AutomaticLightCreationOff();
-
+  // A mesh gets what a .vdb's grid gets: a floor to catch its shadow and a light that casts
+  // it across the view.
   double b[6];
   surface->GetOutput()->GetBounds(b);
-  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  const double r = 0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-                     (b[5] - b[4]) * (b[5] - b[4]));
   d = pss::scenes::SceneDefaults();
-  std::copy(c, c + 3, d.CameraFocalPoint);
-  d.CameraPosition[0] = c[0] + 1.2 * r;
-  d.CameraPosition[1] = c[1] + 0.8 * r;
-  d.CameraPosition[2] = c[2] + 2.4 * r;
-  const double light[3] = { -0.3, -0.85, -0.43 };
-  std::copy(light, light + 3, d.LightDirection);
-  vtkNew<vtkLight> sun;
-  sun->SetLightTypeToSceneLight();
-  sun->SetPositional(false);
-  renderer->AddLight(sun);
+  pss::scenes::StageOverFloor(b, renderer, d);
   return true;
 }
 

@@ -372,19 +372,25 @@ bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneD
     AddIsosurface(renderer, image, iso, { 0.92, 0.92, 0.95 });
   }
 
-  // A floor below the data and a view of the whole, in the data's own unit. The light comes
-  // from behind and above, so the shafts through the data's gaps fan out towards the camera;
-  // the floor ends before the horizon, so they stand against the dark background.
   double b[6];
   image->GetBounds(b);
+  StageOverFloor(b, renderer, d);
+  return true;
+}
+
+void StageOverFloor(const double b[6], vtkRenderer* renderer, SceneDefaults& d)
+{
+  // The light comes from behind and above, so the shafts through the data's gaps fan out
+  // towards the camera; the floor ends before the horizon, so they stand against the dark
+  // background.
   const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
   const double size = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
     (b[5] - b[4]) * (b[5] - b[4]));
   AddGround(renderer, 1.0 * size, b[2] - 0.02 * size, c[0], c[2]);
   SetView(d, { c[0] + 0.3 * size, c[1] + 0.08 * size, c[2] + 1.5 * size },
     { c[0], c[1] - 0.02 * size, c[2] }, { -0.25, -0.35, 0.9 }, 40.0);
+  renderer->AutomaticLightCreationOff();
   AddSceneLight(renderer, d);
-  return true;
 }
 
 std::vector<std::string> SceneNames()

@@ -61,6 +61,13 @@ struct VdbSceneOptions
 bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneDefaults& defaults,
   std::string& error);
 
+/**
+ * Stages data of bounds @p b (y up, in its own unit) for shafts: a floor just under it, a
+ * directional light from behind and above that casts its shadow towards the camera, and a
+ * camera framing the whole (what BuildVdbScene gives a grid, and pss-render a mesh file).
+ */
+void StageOverFloor(const double b[6], vtkRenderer* renderer, SceneDefaults& defaults);
+
 /// Names of the built-in scenes; the first is the default.
 std::vector<std::string> SceneNames();
 

@@ -58,6 +58,28 @@ execute_process(COMMAND "${RENDER}" --scene "${DATA}/porous_scaffold.vtk" --size
 if (NOT rc EQUAL 0 OR NOT EXISTS "${WORKDIR}/cli-mesh.png" OR err MATCHES "no scattering")
   message(FATAL_ERROR "pss-render --scene FILE failed (${rc}):\n${log}\n${err}")
 endif ()
+# A mesh file is staged for shafts (pss::scenes::StageOverFloor: a floor under it, a sun
+# behind it): its shadow carries a good part of the in-scattering, 0.16 of it in relative RMS
+# (0.014 when it was lit from above the camera with no floor, its shadow mostly behind it).
+foreach (shadows on off)
+  set(flag "")
+  if (shadows STREQUAL off)
+    set(flag --no-shadows)
+  endif ()
+  execute_process(COMMAND "${RENDER}" --scene "${DATA}/porous_scaffold.vtk" --size 160x90
+      --method raymarch --scattering-only ${flag} --output "${WORKDIR}/cli-mesh-${shadows}.exr"
+    RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if (NOT rc EQUAL 0)
+    message(FATAL_ERROR "pss-render --scene FILE --scattering-only ${flag} failed (${rc}):\n${err}")
+  endif ()
+endforeach ()
+execute_process(COMMAND "${COMPARE}" "${WORKDIR}/cli-mesh-on.exr" "${WORKDIR}/cli-mesh-off.exr"
+  OUTPUT_VARIABLE compared RESULT_VARIABLE rc)
+string(REGEX MATCH "relative_rmse ([0-9.e+-]+)" match "${compared}")
+if (NOT rc EQUAL 0 OR NOT match OR CMAKE_MATCH_1 LESS 0.08)
+  message(FATAL_ERROR "a mesh file's shadow carries too little of its in-scattering: ${compared}")
+endif ()
+message(STATUS "a mesh file's shadow against none: ${compared}")
 expect_failure(--scene --scene "${DATA}/generate_scaffold.py")
 
 # Missing and corrupt mesh files: exit non-zero, the message names the file. VTK 9.1's PLY
