@@ -18,6 +18,7 @@
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
 #include "vtkTextureObject.h"
+#include "vtkVolumeCollection.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -103,11 +104,6 @@ void vtkScatteringPass::SetVolumeShadowMode(int mode)
 {
   this->SetParameter("VolumeShadowMode", mode, int(VOLUME_SHADOWS_THRESHOLD),
     int(VOLUME_SHADOWS_GRADED), this->VolumeShadowMode);
-  if (this->VolumeShadowMode == VOLUME_SHADOWS_GRADED && !this->SupportsGradedVolumeShadows())
-  {
-    vtkWarningMacro("graded volume shadows are made by vtkRayMarchedScatteringPass only so far: "
-      << this->GetClassName() << "'s volumes cast VolumeShadowThreshold's binary shadow");
-  }
 }
 
 vtkScatteringPass::Host::Host(vtkScatteringPass* pass)
@@ -236,6 +232,15 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   const int* viewport = this->Internal->Scene.GetLastViewport();
   const int x = viewport[0], y = viewport[1], width = viewport[2], height = viewport[3];
 
+  // Said where it matters, so that a view holding every method can set the mode on each.
+  if (this->VolumeShadowMode == VOLUME_SHADOWS_GRADED && !this->SupportsGradedVolumeShadows() &&
+    renderer->GetVolumes()->GetNumberOfItems() > 0)
+  {
+    this->Internal->WarnOnce(std::string("graded volume shadows are made by "
+                               "vtkRayMarchedScatteringPass only so far: ") +
+        this->GetClassName() + "'s volumes cast VolumeShadowThreshold's binary shadow",
+      "graded unsupported");
+  }
   // The first light's frame decides whether the frame scatters; the others add theirs.
   const std::vector<vtkLight*> lights = vtkScatteringGeometry::FindScatteringLights(renderer);
   this->Internal->CurrentLight = 0;

@@ -25,26 +25,16 @@ void RayMarch::Prepare(StageHost& host, const FrameInput& frame, const Settings&
     this->Volumes.Release();
     return; // no shadow map needed
   }
-  if (settings.GradedVolumes && frame.Light.IsPositional())
-  {
-    host.WarnOnce("graded volume shadows are made for directional lights only so far: a spot's "
-                  "or point light's volumes cast VolumeShadowThreshold's binary shadow",
-      "graded positional");
-  }
-  const bool graded = settings.GradedVolumes && !frame.Light.IsPositional();
-  if (graded)
-  {
-    // The volumes' transmittance replaces their casters in the depth map.
-    this->Maps.SkipVolumeCasters();
-  }
   const bool volumesBefore = this->Volumes.Active();
-  if (graded)
-  {
-    this->Volumes.Prepare(host, frame);
-  }
-  else
+  if (!settings.GradedVolumes)
   {
     this->Volumes.Release();
+  }
+  else if (this->Volumes.Prepare(host, frame) || !this->Volumes.IsLightAmongVolumes())
+  {
+    // The volumes' transmittance (or, where none holds light back, nothing) replaces their
+    // casters in the depth map; for a light among them they cast the threshold's shadow.
+    this->Maps.SkipVolumeCasters();
   }
   if (this->Volumes.Active() != volumesBefore)
   {
@@ -95,6 +85,7 @@ void RayMarch::SetUniforms(vtkShaderProgram* program, const FrameInput& frame, c
         program->SetUniformi(("pssFaceDepth" + std::to_string(i)).c_str(), units[i]);
       }
     }
+    this->Volumes.SetUniforms(program, frame);
     return;
   }
   if (settings.Shadows && this->Maps.Directional()->GetDepthTexture())

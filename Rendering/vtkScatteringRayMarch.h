@@ -20,8 +20,8 @@ class StageHost;
 
 /**
  * Its stage 1 renders the light's standard shadow map or cube faces (into the light's
- * ShadowMaps), and for graded volume shadows under a directional light the volumes'
- * transmittance map instead of their casters; its composite marches them (pssShadowMarch.glsl,
+ * ShadowMaps), and for graded volume shadows the volumes' transmittance map towards the light
+ * instead of their casters; its composite marches them (pssShadowMarch.glsl,
  * pssCompositeRayMarched.glsl).
  */
 class RayMarch
@@ -48,7 +48,7 @@ public:
   static std::string Source() { return "#include \"pssCompositeRayMarched.glsl\"\n"; }
   std::string GradedSource() const
   {
-    return (this->Volumes.Active() ? "#define PSS_VOLUME_TRANSMITTANCE\n" : "") + Source();
+    return this->Volumes.Defines() + Source();
   }
   /// Sets its uniforms on @p program and binds the maps, until Finish.
   void SetUniforms(vtkShaderProgram* program, const FrameInput& frame, const Settings& settings);

@@ -90,11 +90,27 @@ bool TransmittanceMap::Extinction(vtkVolume* volume, pss::PlacedExtinction& out,
   grid.Spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
   grid.Origin = glm::dvec3(extent[0], extent[2], extent[4]) * grid.Spacing;
   grid.Sigma.resize(size_t(points));
+  vtkIdType notFinite = 0;
   for (vtkIdType i = 0; i < points; ++i)
   {
     const double s = scalars->GetComponent(i, 0);
+    notFinite += std::isfinite(s) ? 0 : 1;
     grid.Sigma[size_t(i)] = std::isfinite(s) ? pss::OpacityToExtinction(opacity->GetValue(s), unit) : 0.0;
   }
+  bool outOfRange = false;
+  for (int n = 0; n < opacity->GetSize(); ++n)
+  {
+    double node[4];
+    opacity->GetNodeValue(n, node);
+    outOfRange = outOfRange || !(node[1] >= 0.0);
+  }
+  // What the volume holds back is still right where its input is; these parts are read as
+  // empty, and said so once.
+  why = notFinite > 0 ? "a volume's scalars hold " + std::to_string(notFinite) +
+      " values that are not finite: they hold no light back"
+    : outOfRange ? "a volume's opacity transfer function has values below 0 or NaN: they are "
+                   "read as 0 (no extinction)"
+                 : "";
   // The points' frame: index times spacing, turned by the image's direction, moved to its
   // origin, then placed by the volume's matrix.
   glm::dmat4 physical(1.0);
@@ -114,8 +130,9 @@ bool TransmittanceMap::Extinction(vtkVolume* volume, pss::PlacedExtinction& out,
 bool TransmittanceMap::Prepare(StageHost& host, const FrameInput& frame)
 {
   const std::vector<vtkVolume*> volumes = VisibleVolumes(frame.Renderer);
-  std::vector<double> key = { frame.Light.Direction.x, frame.Light.Direction.y,
-    frame.Light.Direction.z };
+  const bool positional = frame.Light.IsPositional();
+  const glm::dvec3 light = positional ? frame.Light.Position : frame.Light.Direction;
+  std::vector<double> key = { double(positional), light.x, light.y, light.z };
   for (vtkVolume* volume : volumes)
   {
     auto* mapper = vtkAbstractVolumeMapper::SafeDownCast(volume->GetMapper());
@@ -134,16 +151,27 @@ bool TransmittanceMap::Prepare(StageHost& host, const FrameInput& frame)
   {
     pss::PlacedExtinction extinction;
     std::string why;
-    if (Extinction(volume, extinction, why))
+    const bool read = Extinction(volume, extinction, why);
+    if (!why.empty())
+    {
+      host.WarnOnce(why, read ? "volume extinction input" : "volume extinction");
+    }
+    if (read)
     {
       placed.push_back(std::move(extinction));
     }
-    else
-    {
-      host.WarnOnce(why, "volume extinction");
-    }
   }
-  this->Map = pss::MakeDirectionalTransmittanceMap(placed, frame.Light.Direction);
+  bool& among = this->LightAmongVolumes;
+  among = false;
+  this->Map = positional
+    ? pss::MakePositionalTransmittanceMap(placed, light, pss::MaxTransmittanceTexels, &among)
+    : pss::MakeDirectionalTransmittanceMap(placed, light);
+  if (among)
+  {
+    host.WarnOnce("the light is among the volumes (within their bounds seen from it): their "
+                  "graded shadows are not made, they cast VolumeShadowThreshold's binary shadow",
+      "light among volumes");
+  }
   if (!this->Map.Empty())
   {
     if (!this->Texture)
@@ -175,6 +203,13 @@ void TransmittanceMap::SetUniforms(vtkShaderProgram* program, const FrameInput& 
   const glm::mat4 eyeToTexture(
     this->Map.WorldToTexture() * glm::translate(glm::dmat4(1.0), frame.Camera.Eye));
   program->SetUniformMatrix4x4("pssEyeToTransmittance", const_cast<float*>(glm::value_ptr(eyeToTexture)));
+  if (this->Map.Positional)
+  {
+    const glm::vec3 light(this->Map.Light - frame.Camera.Eye);
+    program->SetUniform3f("pssTransmittanceLight", glm::value_ptr(light));
+    const glm::vec3 distance(this->Map.DistanceToTexture());
+    program->SetUniform3f("pssTransmittanceDistance", glm::value_ptr(distance));
+  }
 }
 
 void TransmittanceMap::Finish()
@@ -190,6 +225,7 @@ void TransmittanceMap::Release()
   this->Texture = nullptr; // frees itself through its resource callback
   this->Map = pss::LightTransmittanceMap();
   this->Key.clear();
+  this->LightAmongVolumes = false;
 }
 
 } // namespace gl

@@ -72,6 +72,9 @@ vec3 pssPositionalInScattered(vec3 rayOrigin, vec3 omega, float s)
 #ifdef PSS_PATTERNED
         * pssPatternAt(x)
 #endif
+#ifdef PSS_VOLUME_TRANSMITTANCE
+        * (pssShadows != 0 ? pssVolumeTransmittanceAt(x) : 1.0)
+#endif
         ;
     }
   }

@@ -1,6 +1,7 @@
 // The volumes' light-space transmittance map (LightTransmittanceMap.h) against the oracle's
 // march to the light (VolumeTransmittance.h): in front of, inside, beside and behind a volume,
-// for a placed (moved, turned, scaled) volume, and its convergence with the map's texels.
+// for a placed (moved, turned, scaled) volume, and its convergence with the map's texels; for a
+// spot's or point light's map likewise, and a light among the volumes.
 #include "LightTransmittanceMap.h"
 
 #include "TestVolumes.h"
@@ -177,4 +178,108 @@ TEST(LightTransmittanceMap, NothingToHoldBackIsEmpty)
   pss::PlacedExtinction singular = Blob(glm::dmat4(0.0));
   EXPECT_TRUE(pss::MakeDirectionalTransmittanceMap({ singular }, down).Empty());
   EXPECT_EQ(pss::LightTransmittanceMap().At({ 0.0, 0.0, 0.0 }), 1.0);
+}
+
+namespace
+{
+/// The oracle for a spot or point light at @p light: the march from @p x to it.
+double OracleToPoint(const pss::PlacedExtinction& v, const glm::dvec3& x, const glm::dvec3& light)
+{
+  const double length = glm::length(light - x);
+  const int steps = std::max(1, int(std::ceil(length / 0.005)));
+  const double ds = length / steps;
+  double depth = 0.0;
+  for (int k = 0; k < steps; ++k)
+  {
+    const glm::dvec3 p = x + (light - x) * ((k + 0.5) / steps);
+    depth += v.Grid.At(glm::dvec3(v.WorldToGrid * glm::dvec4(p, 1.0))) * ds;
+  }
+  return std::exp(-depth);
+}
+}
+
+TEST(LightTransmittanceMap, PositionalAgreesWithTheMarchToTheLight)
+{
+  const glm::dvec3 light(5.0, 6.0, 4.0);
+  const pss::PlacedExtinction blob = Blob();
+  bool among = true;
+  const pss::LightTransmittanceMap map =
+    pss::MakePositionalTransmittanceMap({ blob }, light, pss::MaxTransmittanceTexels, &among);
+  ASSERT_FALSE(map.Empty());
+  EXPECT_FALSE(among);
+  EXPECT_TRUE(map.Positional);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
+  Errors e;
+  const int n = 2000;
+  for (int k = 0; k < n; ++k)
+  {
+    const glm::dvec3 x(coordinate(random), coordinate(random), coordinate(random));
+    const double error = std::abs(map.At(x) - OracleToPoint(blob, x, light));
+    e.Worst = std::max(e.Worst, error);
+    e.Mean += error / n;
+  }
+  std::printf("positional map %dx%dx%d against the oracle: mean %.5f, worst %.5f\n", map.Size.x,
+    map.Size.y, map.Size.z, e.Mean, e.Worst);
+  EXPECT_LT(e.Mean, 0.004);
+  EXPECT_LT(e.Worst, 0.04);
+}
+
+TEST(LightTransmittanceMap, PositionalInFrontBesideAndBehind)
+{
+  const glm::dvec3 light(0.0, 8.0, 0.0); // above the blob
+  const pss::PlacedExtinction blob = Blob();
+  const pss::LightTransmittanceMap map = pss::MakePositionalTransmittanceMap({ blob }, light);
+  // Between the light and the grid, beside the grid's cone, behind the light: whole.
+  EXPECT_DOUBLE_EQ(map.At({ 0.1, 3.0, -0.2 }), 1.0);
+  EXPECT_DOUBLE_EQ(map.At({ 6.0, -1.0, 0.0 }), 1.0);
+  EXPECT_DOUBLE_EQ(map.At({ 0.0, 20.0, 0.0 }), 1.0);
+  // Under the grid, along one light ray: the whole ray's transmittance at any distance.
+  const glm::dvec3 under(0.3, -3.0, 0.2);
+  const double through = map.At(under);
+  EXPECT_NEAR(through, OracleToPoint(blob, under, light), 0.01);
+  EXPECT_LT(through, 0.01);
+  EXPECT_NEAR(map.At(light + (under - light) * 5.0), through, 1e-6);
+}
+
+TEST(LightTransmittanceMap, PositionalTexelCentresAreTheTexturesCoordinates)
+{
+  const pss::LightTransmittanceMap map =
+    pss::MakePositionalTransmittanceMap({ Blob() }, glm::dvec3(-4.0, 5.0, 6.0));
+  ASSERT_FALSE(map.Empty());
+  const glm::dvec3 n(map.Size);
+  const glm::dvec3 distance = map.DistanceToTexture();
+  // A point whose map coordinates are r: texture coordinates through the shaders' formula.
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> coordinate(-2.0, 2.0);
+  for (int k = 0; k < 20; ++k)
+  {
+    const glm::dvec3 x(coordinate(random), coordinate(random), coordinate(random));
+    glm::dvec3 r;
+    ASSERT_TRUE(map.MapCoordinates(x, r));
+    const glm::dvec4 c = map.WorldToTexture() * glm::dvec4(x, 1.0);
+    const glm::dvec3 texture(c.x / c.w, c.y / c.w, distance.x * (glm::length(x - map.Light) - distance.y) + distance.z);
+    const glm::dvec3 expected = (r * (n - 1.0) + 0.5) / n;
+    for (int a = 0; a < 3; ++a)
+    {
+      EXPECT_NEAR(texture[a], expected[a], 1e-12);
+    }
+  }
+}
+
+TEST(LightTransmittanceMap, LightAmongTheVolumesIsEmptyAndSaidSo)
+{
+  for (const glm::dvec3 light : { glm::dvec3(0.0), glm::dvec3(2.1, 0.0, 0.0) })
+  {
+    bool among = false;
+    EXPECT_TRUE(pss::MakePositionalTransmittanceMap({ Blob() }, light, 128, &among).Empty());
+    EXPECT_TRUE(among) << light.x;
+  }
+  bool among = true;
+  pss::PlacedExtinction clear = Blob();
+  std::fill(clear.Grid.Sigma.begin(), clear.Grid.Sigma.end(), 0.0);
+  EXPECT_TRUE(pss::MakePositionalTransmittanceMap({ clear }, glm::dvec3(0.0), 128, &among).Empty());
+  EXPECT_FALSE(among) << "nothing to hold back is not the light among volumes";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(pss::MakePositionalTransmittanceMap({ Blob() }, glm::dvec3(nan, 9.0, 0.0)).Empty());
 }

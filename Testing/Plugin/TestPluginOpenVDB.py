@@ -12,6 +12,9 @@ Checks:
   vacuum), the view with the contour is darker than without it over many pixels;
 - the plume as a volume (Volume representation) casts that shadow too (VolumeShadowThreshold),
   and with VolumeShadowThreshold 0 it does not;
+- with the ray-marched method and VolumeShadowMode Graded the volume's own transmittance
+  shadows the medium: a thin plume (peak opacity 0.05) darkens it, much less than the
+  threshold's binary shadow does;
 - a truncated file gives an error and an empty output, and the session goes on.
 """
 import argparse
@@ -118,6 +121,27 @@ print("volume: %d pixels outside the contour's darker by more than 2 levels with
       % volume_shaft)
 check(volume_shaft > 0.5 * shaft, "the volume casts the shadow too (%d of the contour's %d pixels)"
       % (volume_shaft, shaft))
+
+# Graded volume shadows: the ray-marched method attenuates the light by the volume's
+# transmittance instead of the threshold's binary shadow. A thin plume (its opacity at most
+# 0.05) holds back little light; the threshold, relative to its largest opacity, casts the
+# same hard shaft as for the dense one.
+opacity.Points = [0.0, 0.0, 0.5, 0.0, rng[1], 0.05, 0.5, 0.0]
+view.ScatteringMethod = 1
+view.VolumeShadowThreshold = 0.0
+marched_unshadowed = shot("volume-marched-no-shadow")
+view.VolumeShadowThreshold = 0.5
+marched_threshold = shot("volume-marched")
+view.VolumeShadowMode = 1
+marched_graded = shot("volume-marched-graded")
+view.VolumeShadowMode = 0
+view.ScatteringMethod = 0
+threshold_darker = (marched_unshadowed - marched_threshold).mean(axis=2)[outside].mean()
+graded_darker = (marched_unshadowed - marched_graded).mean(axis=2)[outside].mean()
+print("thin plume, mean darkening outside the contour's pixels: threshold %.3f, graded %.3f levels"
+      % (threshold_darker, graded_darker))
+check(graded_darker > 0.01, "graded volume shadows darken the medium")
+check(graded_darker < 0.5 * threshold_darker, "a thin volume's graded shadow is fainter than the threshold's")
 Hide(reader, view)
 
 # A truncated file: an error, an empty output, and the session goes on.

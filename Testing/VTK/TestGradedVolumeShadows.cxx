@@ -6,8 +6,13 @@
 // So the ray-marched in-scattering with graded shadows is, pixel by pixel, 1 - alpha times the
 // one with no volume shadows; with a slab over the left half of the view only (x < 0), 1 -
 // alpha on the left and 1 on the right, each column half a unit or more from the slab's edge
-// (the map blurs it over a texel, 0.5). The threshold's binary shadow is 0 there, and a pass
-// that does not grade them says so and casts that.
+// (the map blurs it over a texel, 0.5). Under a point light 100 units straight above, the light
+// crosses the slab at most 3.6 degrees off the vertical: 1 - alpha to 0.001. The threshold's
+// binary shadow is 0 there, and a pass
+// that does not grade them says so and casts that. Bad input, each a finite image with no
+// error: scalars that are all NaN, and opacities below 0, hold nothing back (one warning
+// each); an opacity of 0 holds nothing back and one of 1 nearly all, silently; a slab moved
+// beside the view casts no shadow into it.
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
@@ -38,6 +43,11 @@ struct Slab
   int Mode = vtkScatteringPass::VOLUME_SHADOWS_GRADED;
   double Threshold = 0.5;
   bool RayMarched = true;
+  double Scalar = 1.0; ///< every point's
+  double Peak = Alpha; ///< the opacity at the scalar 1
+  double ShiftX = 0.0; ///< moves the slab along x
+  bool Point = false; ///< a point light above instead of the directional one
+  double LightY = 100.0; ///< the point light's height
 };
 
 vtkSmartPointer<vtkImageData> Render(const Slab& slab, int* warnings = nullptr)
@@ -59,8 +69,10 @@ vtkSmartPointer<vtkImageData> Render(const Slab& slab, int* warnings = nullptr)
   pss::test::ScatteringView v;
   v.Setup("", pass, 160, 90);
   vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
-  light->SetPosition(0.0, 1.0, 0.0); // travels straight down
+  light->SetPosition(0.0, slab.Point ? slab.LightY : 1.0, 0.0); // travels straight down
   light->SetFocalPoint(0.0, 0.0, 0.0);
+  light->SetPositional(slab.Point);
+  light->SetConeAngle(180.0); // a point light, unattenuated
   vtkCamera* camera = v.Renderer->GetActiveCamera();
   camera->SetPosition(0.0, 0.0, 6.0);
   camera->SetFocalPoint(0.0, 0.0, 0.0);
@@ -83,14 +95,14 @@ vtkSmartPointer<vtkImageData> Render(const Slab& slab, int* warnings = nullptr)
   vtkNew<vtkImageData> image;
   image->SetDimensions(slab.LeftHalf ? 11 : 21, 3, 21);
   image->SetSpacing(1.0, 0.5, 1.0);
-  image->SetOrigin(-10.0, 1.0, -10.0);
+  image->SetOrigin(-10.0 + slab.ShiftX, 1.0, -10.0);
   image->AllocateScalars(VTK_FLOAT, 1);
-  image->GetPointData()->GetScalars()->Fill(1.0);
+  image->GetPointData()->GetScalars()->Fill(slab.Scalar);
   vtkNew<vtkGPUVolumeRayCastMapper> mapper;
   mapper->SetInputData(image);
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(0.0, 0.0);
-  opacity->AddPoint(1.0, Alpha);
+  opacity->AddPoint(1.0, slab.Peak);
   vtkNew<vtkVolumeProperty> property;
   property->SetScalarOpacity(opacity);
   vtkNew<vtkVolume> volume;
@@ -136,6 +148,29 @@ double MeanRatio(vtkImageData* image, vtkImageData* reference, double x0, double
   Check(n > (x1 - x0) * size[0] * size[1] / 2, "most pixels scatter");
   return n ? sum / n : 0.0;
 }
+
+/// @p slab's image over its unshadowed twin's (the same scene, VolumeShadowThreshold 0: the
+/// medium and the light's maps follow the scene's bounds), as MeanRatio; @p warnings: the
+/// slab's render's.
+double SlabRatio(const Slab& slab, double x0, double x1, double expected, double& worst,
+  int* warnings = nullptr, vtkSmartPointer<vtkImageData>* image = nullptr)
+{
+  Slab unshadowed = slab;
+  unshadowed.Threshold = 0.0;
+  const auto shadowed = Render(slab, warnings);
+  const auto reference = Render(unshadowed);
+  if (!shadowed || !reference)
+  {
+    Check(false, "rendered");
+    return -1.0;
+  }
+  Check(pss::test::Finite(shadowed), "a finite image");
+  if (image)
+  {
+    *image = shadowed;
+  }
+  return MeanRatio(shadowed, reference, x0, x1, expected, worst);
+}
 }
 
 int main()
@@ -167,8 +202,65 @@ int main()
   const double threshold = MeanRatio(binary, none, 0.0, 1.0, 0.0, worst);
   std::printf("threshold / unshadowed: mean %.5f\n", threshold);
   Check(threshold < 0.01, "the threshold's shadow is binary");
+  Slab point;
+  point.Point = true;
+  const double underPoint = SlabRatio(point, 0.0, 1.0, expected, worst);
+  std::printf("point light, graded / unshadowed under the slab: mean %.5f, worst deviation %.5f\n",
+    underPoint, worst);
+  Check(std::abs(underPoint - expected) < 0.003 && worst < 0.02,
+    "the slab holds back alpha of a point light");
+  Slab pointHalf = point;
+  pointHalf.LeftHalf = true;
+  double worstRight = 0.0;
+  const double pointLeft = SlabRatio(pointHalf, 0.0, 0.3, expected, worst);
+  const double pointRight = SlabRatio(pointHalf, 0.7, 1.0, 1.0, worstRight);
+  std::printf("point light, half slab: left %.5f (worst %.5f), right %.5f (worst %.5f)\n",
+    pointLeft, worst, pointRight, worstRight);
+  Check(std::abs(pointLeft - expected) < 0.003 && std::abs(pointRight - 1.0) < 0.003,
+    "under and beside the half slab, under a point light");
+  // A light among the volumes (inside the slab) gets no map: one warning, the threshold's.
+  Slab among = point;
+  among.LightY = 1.5;
+  Slab amongThreshold = among;
+  amongThreshold.Mode = vtkScatteringPass::VOLUME_SHADOWS_THRESHOLD;
+  int amongWarnings = 0;
+  const auto amongGraded = Render(among, &amongWarnings);
+  const auto amongBinary = Render(amongThreshold);
+  if (!amongGraded || !amongBinary)
+  {
+    return 1;
+  }
+  std::printf("a light among the volumes: %d warning(s), largest difference from the "
+              "threshold's image %g\n", amongWarnings, pss::test::MaxDifference(amongGraded, amongBinary));
+  Check(amongWarnings == 1 && pss::test::MaxDifference(amongGraded, amongBinary) <= 1e-6,
+    "a light among the volumes casts the threshold's shadow, and says so");
   Check(warnings > 0, "a pass that does not grade says so");
   Check(MeanRatio(prefiltered, none, 0.0, 1.0, 0.0, worst) < 0.05,
     "and casts the threshold's shadow");
+
+  struct BadInput
+  {
+    const char* Name;
+    Slab Input;
+    double Ratio; ///< graded over unshadowed
+    bool Warns;
+  };
+  Slab nan, negative, clear, opaque, beside;
+  nan.Scalar = std::nan("");
+  negative.Peak = -0.5;
+  clear.Peak = 0.0;
+  opaque.Peak = 1.0;
+  beside.ShiftX = 100.0;
+  for (const BadInput& bad : { BadInput{ "NaN scalars", nan, 1.0, true },
+         BadInput{ "a negative opacity", negative, 1.0, true },
+         BadInput{ "no opacity", clear, 1.0, false }, BadInput{ "all opaque", opaque, 0.0, false },
+         BadInput{ "beside the view", beside, 1.0, false } })
+  {
+    int said = 0;
+    const double ratio = SlabRatio(bad.Input, 0.0, 1.0, bad.Ratio, worst, &said);
+    std::printf("%s: graded / unshadowed %.5f, %d warning(s)\n", bad.Name, ratio, said);
+    Check(std::abs(ratio - bad.Ratio) < 0.01, bad.Name);
+    Check(bad.Warns ? said == 1 : said == 0, bad.Name);
+  }
   return pss::test::Failures() != 0;
 }

@@ -292,6 +292,18 @@
           largest opacity: a binary shadow, as the isosurface at that opacity would cast.
           Default 0.5; 0 lets the light through volumes.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="VolumeShadowMode" command="SetVolumeShadowMode"
+          number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry text="Threshold" value="0"/>
+          <Entry text="Graded" value="1"/>
+        </EnumerationDomain>
+        <Documentation>Threshold (the default): volumes cast the binary shadow of
+          VolumeShadowThreshold. Graded: the light is attenuated by the volumes' own
+          transmittance, exp(-integral of the extinction), the extinction being their scalar
+          opacity per unit distance; made by the ray-marched method in serial views; elsewhere
+          a warning and the threshold's shadow.</Documentation>
+      </IntVectorProperty>
 
       <PropertyGroup label="Light Scattering">
         <Property name="ScatteringMethod"/>
@@ -318,6 +330,7 @@
         <Property name="Rectification"/>
         <Property name="StepCount"/>
         <Property name="VolumeShadowThreshold"/>
+        <Property name="VolumeShadowMode"/>
       </PropertyGroup>
       <PropertyGroup label="Sun">
         <Property name="SunEnabled"/>

@@ -280,6 +280,13 @@ void vtkPVLightScatteringView::SetVolumeShadowThreshold(double threshold)
   this->MinMax->SetVolumeShadowThreshold(threshold);
 }
 
+void vtkPVLightScatteringView::SetVolumeShadowMode(int mode)
+{
+  this->Prefiltered->SetVolumeShadowMode(mode);
+  this->RayMarched->SetVolumeShadowMode(mode);
+  this->MinMax->SetVolumeShadowMode(mode);
+}
+
 void vtkPVLightScatteringView::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -117,6 +117,9 @@ public:
 
   /// Volumes' shadows into the medium (vtkScatteringPass::VolumeShadowThreshold, default 0.5).
   void SetVolumeShadowThreshold(double threshold);
+  /// Threshold (0, the default) or graded (1) volume shadows (vtkScatteringPass::
+  /// VolumeShadowMode).
+  void SetVolumeShadowMode(int mode);
 
 protected:
   vtkPVLightScatteringView();
