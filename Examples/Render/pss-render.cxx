@@ -119,8 +119,10 @@ const char* Usage = R"(usage: pss-render [flags]
                              the map and the rectification per frame from the scene (one of
                              the presets' settings); --coefficients, --precision,
                              --shadow-map, --rectification and --preset imply fixed; for
-                             a spot or point light it ray-marches instead where one timed
-                             frame shows the march (at or below the level's error) faster
+                             a spot or point light it ray-marches instead, and at Accurate
+                             a sun composites with the min-max march over its map, where
+                             one timed frame shows that (at or below the level's error)
+                             faster
   --no-timed-choice          (prefiltered, adaptive) the prefiltered method for every light
   --rectified-map FILE.png|exr    also write the rectified shadow map (prefiltered; a row per
                                   epipolar slice, columns along the rays, depth as grey)

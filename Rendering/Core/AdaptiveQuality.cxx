@@ -101,7 +101,8 @@ TimedAlternative TimedAlternativeFor(QualityLevel level, bool positional, bool p
     return TimedAlternative::RayMarch;
   }
   // Balanced's map is the screen's (1024 columns): the min-max march over it is not below
-  // Balanced's error on every bench scene (the forest's 1.39%), while Accurate's is.
+  // Balanced's error on every bench scene (the scaffold's 0.59% against 0.48%), while over
+  // Accurate's map it is below Accurate's.
   return level == QualityLevel::Accurate && !patterned ? TimedAlternative::MinMaxMarch
                                                        : TimedAlternative::None;
 }

@@ -109,8 +109,11 @@ class Bench:
         level = re.search(r"adaptive: (\w+)", result.stdout)
         distance = re.search(r"one ray per (\d+)x", result.stdout)
         steps = re.search(r"hierarchy steps per pixel: mean ([0-9.]+)", result.stdout)
+        # What composited the image: the method's own, or what its timed choice kept.
+        composite = "min-max march" if ", min-max march" in result.stdout else \
+            "ray march" if ", ray marched" in result.stdout and method != "raymarch" else method
         return {"exr": out, "stages": stages, "timer": self.clock, "memory": memory,
-                "linear": "linear rectification" in result.stdout,
+                "linear": "linear rectification" in result.stdout, "composite": composite,
                 "level": level.group(1) if level else "",
                 "sample_distance": int(distance.group(1)) if distance else 1,
                 "steps": float(steps.group(1)) if steps else float("nan")}
@@ -138,7 +141,7 @@ class Bench:
                "shadow_relative_rmse": c["rmse"] / signal if signal > 0 else float("nan"),
                "scattering_ms": scattering_ms, "total_ms": stages.get("total", 0.0),
                "timer": r["timer"], "texture_bytes": r["memory"], "adaptive_level": r["level"],
-               "sample_distance": r["sample_distance"]}
+               "sample_distance": r["sample_distance"], "composite": r["composite"]}
         for stage in ("scene", "shadow map", "rectification", "adaptive", "prefilter",
                       "min-max mipmap", "composite"):
             row[stage.replace(" ", "_") + "_ms"] = stages.get(stage, 0.0)
@@ -499,7 +502,9 @@ def make_plots(out, rows, scenes, sizes, scaling):
                 if default and method == "prefiltered":
                     ax.scatter([default[0]["scattering_ms"]], [default[0]["relative_rmse"]],
                                marker="*", s=160, color="red", zorder=5,
-                               label="default: adaptive (%s)" % default[0]["adaptive_level"])
+                               label="default: adaptive (%s%s)" % (default[0]["adaptive_level"],
+                                   "" if default[0]["composite"] == method else
+                                   ", timed: the " + default[0]["composite"]))
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.set_xlabel("scattering time per frame (ms)")
