@@ -488,7 +488,7 @@ def make_plots(out, rows, scenes, sizes, scaling):
     names = []
     for scene in scenes:
         for size in sizes:
-            fig, ax = plt.subplots(figsize=(6, 4))
+            fig, ax = plt.subplots(figsize=(8, 4))
             for method, marker in (("prefiltered", "o"), ("raymarch", "s"), ("minmax", "^")):
                 mine = [r for r in rows if r["scene"] == scene and r["size"] == size and
                         r["method"] == method and not r["config"].startswith("scaling")]
@@ -510,7 +510,8 @@ def make_plots(out, rows, scenes, sizes, scaling):
             ax.set_xlabel("scattering time per frame (ms)")
             ax.set_ylabel("relative RMSE against the reference")
             ax.set_title("%s %s: error against time" % (scene, size))
-            ax.legend()
+            # Outside the axes: the front and the default sit where a legend inside would go.
+            ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)
             name = "pareto-%s-%s.png" % (scene.replace(":", ""), size)
             fig.tight_layout()
             fig.savefig(os.path.join(out, name), dpi=110)
