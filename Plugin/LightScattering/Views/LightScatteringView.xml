@@ -88,8 +88,8 @@
           attenuation and silhouettes stay sharp, the shafts' edges soften over the block, and
           the scattering costs about 1/N^2 as much (needs OpenGL 4.3). The prefiltered
           method's Adaptive preset, at its Balanced and Accurate levels and for the sun, uses
-          at least what keeps the rays under about a million at Balanced and a quarter million
-          at Accurate (2 and 3 at 1920x1080).</Documentation>
+          at least what keeps the rays under 2^17 at Balanced and 2^18 at Accurate (4 and 3 at
+          1920x1080).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ScatteringOnly" command="SetScatteringOnly"
           number_of_elements="1" default_values="0" panel_visibility="advanced">
