@@ -74,6 +74,7 @@ set(shaders
   shaders/pssLightDepth.glsl
   shaders/pssLightPattern.glsl
   shaders/pssMeasureEdges.comp.glsl
+  shaders/pssRectifiedDepth.glsl
   shaders/pssRectifiedRay.glsl
   shaders/pssPrefilter.comp.glsl
   shaders/pssRectifyReprojection.comp.glsl

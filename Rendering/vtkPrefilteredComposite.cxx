@@ -37,9 +37,14 @@ std::string vtkPrefilteredScatteringPass::GetRowCompositeDefines()
 
 std::string vtkPrefilteredScatteringPass::GetRowCompositeSource()
 {
-  return this->GetRectifiedRayDefines() +
-    (this->L().MinMax ? pss::gl::MinMaxTrees::Source(false)
-                      : std::string("#include \"pssCompositePrefiltered.glsl\"\n"));
+  const std::string disc = this->GetRectifiedRayDefines();
+  if (this->L().MinMax)
+  {
+    return disc + pss::gl::MinMaxTrees::Source(false);
+  }
+  // The epipole disc's march reads the volumes' transmittance as the ray march does.
+  return disc + (this->L().EpipoleDisc ? this->L().Volumes.Defines() : std::string()) +
+    "#include \"pssCompositePrefiltered.glsl\"\n";
 }
 
 void vtkPrefilteredScatteringPass::SetRowCompositeUniforms(
@@ -70,6 +75,10 @@ void vtkPrefilteredScatteringPass::SetRowCompositeUniforms(
   program->SetUniformf("pssDepthOffset", float(how.DepthOffset / this->L().Coefficients));
   program->SetUniformf("pssPieceDepth", float(how.PieceDepth));
   this->SetRectifiedRayUniforms(program, frame);
+  if (this->L().EpipoleDisc)
+  {
+    this->L().Volumes.SetUniforms(program, frame);
+  }
 }
 
 void vtkPrefilteredScatteringPass::FinishRowComposite()
@@ -77,6 +86,7 @@ void vtkPrefilteredScatteringPass::FinishRowComposite()
   this->FinishRectifiedRay();
   LightStages& light = this->L();
   light.Trees.Finish();
+  light.Volumes.Finish();
   if (light.BasisTextureUnit >= 0)
   {
     vtkOpenGLState* state = this->GetStageHost().Context()->GetState();

@@ -5,6 +5,7 @@
 
 #include "vtkLightDepthMap.h"
 #include "vtkPrefilteredLightStages.h"
+#include "vtkRectifiedRayBlock.h"
 #include "vtkScatteringFrameInput.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringShaderSource.h"
@@ -23,11 +24,13 @@
 #include "FourierBasis.h"
 #include "Rectification.h"
 #include "ScatteringOracle.h"
+#include "VolumeVisibility.h"
 
 
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
+#include <memory>
 
 pss::SceneComplexity vtkPrefilteredScatteringPass::LightStages::MeasureScene(
   pss::gl::StageHost& host, pss::gl::ShadowMaps& maps, const FrameInput& frame)
@@ -88,7 +91,9 @@ bool vtkPrefilteredScatteringPass::LightStages::Prefilter(pss::gl::StageHost& ho
   // A light pattern: a set of layers per colour channel (one for a grey pattern) and the
   // pattern's own average.
   const bool patterned = frame.Light.HasPattern();
-  if (patterned)
+  // Graded volume shadows: each texel's basis is its visibility's through the volumes.
+  const bool graded = this->Volumes.Active();
+  if (patterned || graded)
   {
     // Each texel's light ray through its reference ray's point (pssPrefilter.comp.glsl).
     const pss::Rectification& rect = *this->Rectification;
@@ -115,7 +120,11 @@ bool vtkPrefilteredScatteringPass::LightStages::Prefilter(pss::gl::StageHost& ho
   const std::string source = pss::gl::ComputeSource("pssPrefilter.comp.glsl",
     "#define PSS_LAYERS " + std::to_string(layers) + "\n#define PSS_IMAGE_FORMAT " +
       pss::gl::FilteredBasisImageFormat(this->StoragePrecision) + "\n" +
-      pss::gl::LightPatternTexture::Define(frame.Light));
+      pss::gl::LightPatternTexture::Define(frame.Light) +
+      (graded ? this->Volumes.Defines() + "#define PSS_RECTIFICATION_KIND " +
+            std::to_string(int(this->Kind())) + "\n#define PSS_VOLUME_STEPS " +
+            std::to_string(pss::VolumeStepsPerFrequency) + "\n"
+              : std::string()));
   if (!gl.PrefilterProgram.Ready(source, error))
   {
     host.Error("could not build the prefilter compute shader:\n" + error);
@@ -137,9 +146,25 @@ bool vtkPrefilteredScatteringPass::LightStages::Prefilter(pss::gl::StageHost& ho
   p.SetInt("pssRectifiedShadowMap", map->GetTextureUnit());
   gl.FilteredBasis.BindImage(1, GL_WRITE_ONLY);
   gl.RowRays.Bind(2);
-  if (patterned)
+  if (patterned || graded)
   {
     gl.RowLines.Bind(3);
+  }
+  // The texels' depths along their light rays are the rectification's (pssRectifiedDepth.glsl).
+  std::unique_ptr<pss::gl::ScopedUniformBuffer> rayBlock;
+  if (graded)
+  {
+    const pss::gl::RectifiedRayBlock block =
+      pss::gl::MakeRectifiedRayBlock(this->Rectification->RayForm(columns), columns, 0.0, 0);
+    rayBlock = std::make_unique<pss::gl::ScopedUniformBuffer>(
+      &block, sizeof(block), pss::gl::RectifiedRayBlockBinding);
+    p.BindUniformBlock("pssRectifiedRayBlock", pss::gl::RectifiedRayBlockBinding);
+    const glm::vec3 travel(frame.Light.Direction);
+    p.SetVec3("pssLightAxis", glm::value_ptr(travel));
+    this->Volumes.SetUniforms(p, frame);
+  }
+  if (patterned)
+  {
     const int unit = pattern.Activate(window, frame.Light);
     pss::gl::LightPatternTexture::Set(
       p, pss::gl::LightPatternTexture::MakeUniforms(frame.Light, frame.Camera.Eye), unit);
@@ -149,6 +174,7 @@ bool vtkPrefilteredScatteringPass::LightStages::Prefilter(pss::gl::StageHost& ho
   {
     pattern.Deactivate();
   }
+  this->Volumes.Finish();
   map->Deactivate();
   // The composite samples the textures; tests read them back with glGetTexImage.
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);

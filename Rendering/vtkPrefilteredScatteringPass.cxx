@@ -250,7 +250,8 @@ int vtkPrefilteredScatteringPass::MarchInsteadSteps(const FrameInput& frame)
   const pss::TimedAlternative alternative =
     this->Quality != QUALITY_ADAPTIVE || !this->TimedMethodChoice || parallel
     ? pss::TimedAlternative::None
-    : pss::TimedAlternativeFor(level, frame.Light.IsPositional(), frame.Light.HasPattern());
+    : pss::TimedAlternativeFor(
+        level, frame.Light.IsPositional(), frame.Light.HasPattern() || light.Volumes.Active());
   if (alternative == pss::TimedAlternative::None)
   {
     return 0;

@@ -141,6 +141,7 @@ protected:
   ~vtkPrefilteredScatteringPass() override;
 
   const pss::RectifiedMapSettings& GetMapSettings() const override { return this->Settings; }
+  bool SupportsGradedVolumeShadows() const override { return true; }
   MapQuality GetMapQuality() override;
   bool RefineMapQuality(const FrameInput& frame, MapQuality& quality, std::vector<float>& rowRays) override;
   bool ProcessRows(const FrameInput& frame) override;

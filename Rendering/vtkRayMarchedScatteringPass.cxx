@@ -3,7 +3,6 @@
 #include "vtkScatteringRayMarch.h"
 #include "vtkScatteringStageHost.h"
 
-#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 
 vtkStandardNewMacro(vtkRayMarchedScatteringPass);
@@ -21,34 +20,21 @@ void vtkRayMarchedScatteringPass::SetShadowMapSize(int width, int height)
 
 namespace
 {
-bool Parallel(vtkScatteringPass* pass)
-{
-  return pass->GetController() && pass->GetController()->GetNumberOfProcesses() > 1;
-}
-
-pss::gl::RayMarch::Settings SettingsOf(vtkRayMarchedScatteringPass* pass)
+pss::gl::RayMarch::Settings SettingsOf(vtkRayMarchedScatteringPass* pass, bool gradedVolumes)
 {
   pss::gl::RayMarch::Settings settings;
   settings.Steps = pass->GetStepCount();
   settings.Shadows = pass->GetShadows();
   settings.ShadowMapSize[0] = pass->GetShadowMapSize()[0];
   settings.ShadowMapSize[1] = pass->GetShadowMapSize()[1];
-  settings.GradedVolumes = pass->GetVolumeShadowMode() == vtkScatteringPass::VOLUME_SHADOWS_GRADED &&
-    pass->GetVolumeShadowThreshold() > 0.0 && !Parallel(pass);
+  settings.GradedVolumes = gradedVolumes;
   return settings;
 }
 }
 
 bool vtkRayMarchedScatteringPass::PrepareScattering(const vtkRenderState*, const FrameInput& frame)
 {
-  if (this->VolumeShadowMode == VOLUME_SHADOWS_GRADED && Parallel(this))
-  {
-    // Each rank holds a piece of the volumes: their maps would need a product over the ranks.
-    this->GetStageHost().WarnOnce("graded volume shadows are made in serial views only so far: "
-                                  "in parallel the volumes cast VolumeShadowThreshold's binary shadow",
-      "graded parallel");
-  }
-  this->GetRayMarch().Prepare(this->GetStageHost(), frame, SettingsOf(this));
+  this->GetRayMarch().Prepare(this->GetStageHost(), frame, SettingsOf(this, this->GradesVolumeShadows()));
   return true;
 }
 
@@ -60,7 +46,7 @@ std::string vtkRayMarchedScatteringPass::GetScatteredFractionSource()
 void vtkRayMarchedScatteringPass::SetScatteredFractionUniforms(
   vtkShaderProgram* program, const FrameInput& frame)
 {
-  this->GetRayMarch().SetUniforms(program, frame, SettingsOf(this));
+  this->GetRayMarch().SetUniforms(program, frame, SettingsOf(this, this->GradesVolumeShadows()));
 }
 
 void vtkRayMarchedScatteringPass::FinishComposite()

@@ -13,10 +13,11 @@
 
 namespace
 {
-pss::gl::RayMarch::Settings MarchSettings(int steps)
+pss::gl::RayMarch::Settings MarchSettings(int steps, bool gradedVolumes)
 {
   pss::gl::RayMarch::Settings settings;
   settings.Steps = steps;
+  settings.GradedVolumes = gradedVolumes;
   return settings;
 }
 }
@@ -83,13 +84,17 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
     light.MarchedByChoice = false;
     light.RayMarched = true;
     light.MarchSteps = pss::gl::RayMarch::Settings().Steps;
-    this->GetRayMarch().Prepare(this->GetStageHost(), frame, pss::gl::RayMarch::Settings());
+    this->GetRayMarch().Prepare(
+      this->GetStageHost(), frame, MarchSettings(light.MarchSteps, this->GradesVolumeShadows()));
     return true;
   }
   // Stages 1 and 2 depend on what the frame key holds only: when it did not change, their
   // textures (and the rectification they were made with, and the choice of method) are right.
   if (light.PrefilterKey.empty() || frame.Key != light.PrefilterKey)
   {
+    // Graded volume shadows: the volumes' transmittance map stands for their casters.
+    light.VolumeCastersSkipped =
+      light.Volumes.ReplacesCasters(this->GetStageHost(), frame, this->GradesVolumeShadows());
     MapQuality quality = this->GetMapQuality();
     std::vector<float> rowRays;
     if (!this->RenderRectifiedMap(frame, quality, rowRays) ||
@@ -117,7 +122,8 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
   }
   light.RayMarched = light.MarchedByChoice;
   const auto maps = [&] {
-    this->GetRayMarch().Prepare(this->GetStageHost(), frame, MarchSettings(light.MarchSteps));
+    this->GetRayMarch().Prepare(
+      this->GetStageHost(), frame, MarchSettings(light.MarchSteps, this->GradesVolumeShadows()));
   };
   if (light.Planning)
   {
@@ -164,7 +170,7 @@ std::string vtkRectifiedScatteringPass::GetCompositeDefines()
 
 std::string vtkRectifiedScatteringPass::GetScatteredFractionSource()
 {
-  return this->MapState().RayMarched ? pss::gl::RayMarch::Source() : this->GetRowCompositeSource();
+  return this->MapState().RayMarched ? this->GetRayMarch().GradedSource() : this->GetRowCompositeSource();
 }
 
 void vtkRectifiedScatteringPass::SetScatteredFractionUniforms(
@@ -172,7 +178,8 @@ void vtkRectifiedScatteringPass::SetScatteredFractionUniforms(
 {
   if (this->MapState().RayMarched)
   {
-    this->GetRayMarch().SetUniforms(program, frame, MarchSettings(this->MapState().MarchSteps));
+    this->GetRayMarch().SetUniforms(
+      program, frame, MarchSettings(this->MapState().MarchSteps, this->GradesVolumeShadows()));
   }
   else
   {
@@ -194,7 +201,8 @@ void vtkRectifiedScatteringPass::FinishComposite()
 
 long long vtkRectifiedScatteringPass::RectifiedStages::Bytes() const
 {
-  return this->RectifiedShadowMap ? 4LL * this->ShadowMapSize[0] * this->ShadowMapSize[1] : 0LL;
+  return (this->RectifiedShadowMap ? 4LL * this->ShadowMapSize[0] * this->ShadowMapSize[1] : 0LL) +
+    this->Volumes.Bytes();
 }
 
 void vtkRectifiedScatteringPass::RectifiedStages::Release(bool contextCurrent)
@@ -206,6 +214,7 @@ void vtkRectifiedScatteringPass::RectifiedStages::Release(bool contextCurrent)
     contextCurrent ? program->Release() : program->Abandon();
   }
   contextCurrent ? this->RowRays.Release() : this->RowRays.Abandon();
+  this->Volumes.Release();
   this->PrefilterKey.clear();
 }
 
@@ -256,6 +265,12 @@ const pss::Rectification* vtkRectifiedScatteringPass::GetLastRectification() con
 {
   const RectifiedStages* light = this->FirstMapState();
   return light ? light->Rectification.get() : nullptr;
+}
+
+const pss::LightTransmittanceMap* vtkRectifiedScatteringPass::GetVolumeTransmittance() const
+{
+  const RectifiedStages* light = this->FirstMapState();
+  return light ? light->Volumes.Light() : nullptr;
 }
 
 const std::vector<double>& vtkRectifiedScatteringPass::GetRowTexelDistanceForms() const

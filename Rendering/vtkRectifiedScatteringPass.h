@@ -32,6 +32,7 @@
 namespace pss
 {
 class Rectification;
+struct LightTransmittanceMap;
 struct EpipolarFrame;
 struct RectifiedShadowMap;
 struct ReprojectionBounds;
@@ -127,6 +128,7 @@ private:
   void operator=(const vtkRectifiedScatteringPass&) = delete;
   friend class vtkScatteringReadBack;
   const pss::Rectification* GetLastRectification() const;
+  const pss::LightTransmittanceMap* GetVolumeTransmittance() const;
   const std::vector<double>& GetRowTexelDistanceForms() const;
   bool ReadRectifiedShadowMap(pss::RectifiedShadowMap& out);
 

@@ -37,6 +37,10 @@
 bool vtkRectifiedScatteringPass::RectifiedStages::RenderMap(pss::gl::StageHost& host, pss::gl::ShadowMaps& maps, 
   const FrameInput& frame, const MapQuality& quality, std::vector<float>& rowRays)
 {
+  if (this->VolumeCastersSkipped)
+  {
+    maps.SkipVolumeCasters();
+  }
   if (frame.Light.IsPositional())
   {
     return this->RenderPositionalMap(host, maps, frame, quality, rowRays);

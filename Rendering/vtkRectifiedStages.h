@@ -45,6 +45,10 @@ struct vtkRectifiedScatteringPass::RectifiedStages : vtkScatteringPass::MethodSt
   vtkSmartPointer<vtkTextureObject> RowFormsTexture; ///< the same, rows x 1 RGBA32F, for the composite
   pss::gl::ComputeProgram RectifyProgram;
   pss::gl::ComputeProgram RectifyPositionalProgram;
+  /// Graded volume shadows: the volumes' transmittance towards the light, which stage 2
+  /// integrates along each texel's light ray; their casters are then left out of the map.
+  pss::gl::TransmittanceMap Volumes;
+  bool VolumeCastersSkipped = false;
 
   /// The light is ray-marched this frame (RayMarchedBecause, no compute shaders, or the
   /// method's choice after stage 1: MarchedByChoice), in MarchSteps steps.

@@ -100,6 +100,13 @@ void vtkScatteringPass::SetVolumeShadowThreshold(double threshold)
   this->SetParameter("VolumeShadowThreshold", threshold, 0.0, 1.0, this->VolumeShadowThreshold);
 }
 
+bool vtkScatteringPass::GradesVolumeShadows() const
+{
+  const bool parallel = this->Controller && this->Controller->GetNumberOfProcesses() > 1;
+  return this->SupportsGradedVolumeShadows() && this->VolumeShadowMode == VOLUME_SHADOWS_GRADED &&
+    this->VolumeShadowThreshold > 0.0 && !parallel;
+}
+
 void vtkScatteringPass::SetVolumeShadowMode(int mode)
 {
   this->SetParameter("VolumeShadowMode", mode, int(VOLUME_SHADOWS_THRESHOLD),
@@ -233,13 +240,22 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   const int x = viewport[0], y = viewport[1], width = viewport[2], height = viewport[3];
 
   // Said where it matters, so that a view holding every method can set the mode on each.
-  if (this->VolumeShadowMode == VOLUME_SHADOWS_GRADED && !this->SupportsGradedVolumeShadows() &&
-    renderer->GetVolumes()->GetNumberOfItems() > 0)
+  if (this->VolumeShadowMode == VOLUME_SHADOWS_GRADED && renderer->GetVolumes()->GetNumberOfItems() > 0)
   {
-    this->Internal->WarnOnce(std::string("graded volume shadows are made by "
-                               "vtkRayMarchedScatteringPass only so far: ") +
-        this->GetClassName() + "'s volumes cast VolumeShadowThreshold's binary shadow",
-      "graded unsupported");
+    if (!this->SupportsGradedVolumeShadows())
+    {
+      this->Internal->WarnOnce(std::string(this->GetClassName()) +
+          " marches binary visibility: its volumes cast VolumeShadowThreshold's binary shadow "
+          "(the ray-marched and prefiltered passes grade them)",
+        "graded unsupported");
+    }
+    else if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+    {
+      // Each rank holds a piece of the volumes: their maps would need a product over the ranks.
+      this->Internal->WarnOnce("graded volume shadows are made in serial views only so far: "
+                               "in parallel the volumes cast VolumeShadowThreshold's binary shadow",
+        "graded parallel");
+    }
   }
   // The first light's frame decides whether the frame scatters; the others add theirs.
   const std::vector<vtkLight*> lights = vtkScatteringGeometry::FindScatteringLights(renderer);

@@ -210,10 +210,10 @@ public:
    * How volumes shadow the medium. THRESHOLD (the default): the binary shadow of
    * VolumeShadowThreshold. GRADED: the light is attenuated by the volumes' transmittance,
    * exp(-integral of the extinction their scalar opacity per unit distance gives; docs/
-   * physics.md), so that a thin volume casts a faint shaft and a dense one a dark one. So far
-   * vtkRayMarchedScatteringPass grades them (directional, spot and point lights, serial
-   * views); other passes cast THRESHOLD's shadow, with one warning. VolumeShadowThreshold 0
-   * turns both off.
+   * physics.md), so that a thin volume casts a faint shaft and a dense one a dark one. The
+   * ray-marched and prefiltered passes grade them (directional, spot and point lights, serial
+   * views); the min-max pass casts THRESHOLD's shadow, with one warning. VolumeShadowThreshold
+   * 0 turns both off.
    */
   virtual void SetVolumeShadowMode(int mode);
   vtkGetMacro(VolumeShadowMode, int);
@@ -327,6 +327,9 @@ protected:
   virtual std::unique_ptr<MethodState> NewMethodState() const { return nullptr; }
   /// True where the method grades volume shadows (VOLUME_SHADOWS_GRADED).
   virtual bool SupportsGradedVolumeShadows() const { return false; }
+  /// This frame's volumes shadow by their transmittance: the method grades them, the mode asks
+  /// for it, the threshold is not 0, and the view is serial.
+  bool GradesVolumeShadows() const;
   /// The current light's state (made on first use), null for a method without one.
   MethodState* GetMethodState();
   /// The state of light @p index (0: the first), null where it has none yet.

@@ -26,14 +26,8 @@ void RayMarch::Prepare(StageHost& host, const FrameInput& frame, const Settings&
     return; // no shadow map needed
   }
   const bool volumesBefore = this->Volumes.Active();
-  if (!settings.GradedVolumes)
+  if (this->Volumes.ReplacesCasters(host, frame, settings.GradedVolumes))
   {
-    this->Volumes.Release();
-  }
-  else if (this->Volumes.Prepare(host, frame) || !this->Volumes.IsLightAmongVolumes())
-  {
-    // The volumes' transmittance (or, where none holds light back, nothing) replaces their
-    // casters in the depth map; for a light among them they cast the threshold's shadow.
     this->Maps.SkipVolumeCasters();
   }
   if (this->Volumes.Active() != volumesBefore)

@@ -15,6 +15,11 @@ const pss::Rectification* vtkScatteringReadBack::LastRectification(vtkRectifiedS
   return pass->GetLastRectification();
 }
 
+const pss::LightTransmittanceMap* vtkScatteringReadBack::VolumeTransmittance(vtkRectifiedScatteringPass* pass)
+{
+  return pass->GetVolumeTransmittance();
+}
+
 const std::vector<double>& vtkScatteringReadBack::RowTexelDistanceForms(vtkRectifiedScatteringPass* pass)
 {
   return pass->GetRowTexelDistanceForms();

@@ -21,6 +21,7 @@ class vtkScatteringPass;
 namespace pss
 {
 class Rectification;
+struct LightTransmittanceMap;
 struct FilteredBasis;
 struct MinMaxHierarchy;
 struct Reconstruction;
@@ -39,6 +40,8 @@ public:
   /// numbers per row).
   static const std::vector<double>& RowTexelDistanceForms(vtkRectifiedScatteringPass* pass);
   static bool RectifiedShadowMap(vtkRectifiedScatteringPass* pass, pss::RectifiedShadowMap& out);
+  /// The first light's volume transmittance map with graded volume shadows (else null).
+  static const pss::LightTransmittanceMap* VolumeTransmittance(vtkRectifiedScatteringPass* pass);
   /**
    * The reconstruction as the core's oracle takes it: the settings' for a perspective camera;
    * a parallel camera's is the paper's (ringing suppression where ringing suppression or

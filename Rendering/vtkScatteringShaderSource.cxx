@@ -14,6 +14,7 @@
 #include "pssLightDepth.h"
 #include "pssLightPattern.h"
 #include "pssMeasureEdges.h"
+#include "pssRectifiedDepth.h"
 #include "pssRectifiedRay.h"
 #include "pssPrefilter.h"
 #include "pssRectifyReprojection.h"
@@ -51,6 +52,7 @@ const char* ShaderFile(const std::string& name)
     { "pssLightDepth.glsl", pssLightDepth },
     { "pssLightPattern.glsl", pssLightPattern },
     { "pssMeasureEdges.comp.glsl", pssMeasureEdges },
+    { "pssRectifiedDepth.glsl", pssRectifiedDepth },
     { "pssRectifiedRay.glsl", pssRectifiedRay },
     { "pssPrefilter.comp.glsl", pssPrefilter },
     { "pssRectifyReprojection.comp.glsl", pssRectifyReprojection },

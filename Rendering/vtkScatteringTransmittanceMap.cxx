@@ -1,6 +1,7 @@
 #include "vtkScatteringTransmittanceMap.h"
 
 #include "vtkScatteringFrameInput.h"
+#include "vtkScatteringGL.h"
 #include "vtkScatteringStageHost.h"
 #include "vtkScatteringVolumeShadow.h"
 
@@ -191,24 +192,54 @@ bool TransmittanceMap::Prepare(StageHost& host, const FrameInput& frame)
   return this->Active();
 }
 
+TransmittanceMap::Uniforms TransmittanceMap::Bind(const FrameInput& frame)
+{
+  Uniforms u;
+  this->Texture->Activate();
+  u.Unit = this->Texture->GetTextureUnit();
+  // The shaders' points are relative to the eye.
+  const glm::dmat4 eyeToTexture =
+    this->Map.WorldToTexture() * glm::translate(glm::dmat4(1.0), frame.Camera.Eye);
+  u.EyeToTexture = glm::mat4(eyeToTexture);
+  u.TextureToEye = glm::mat4(glm::inverse(eyeToTexture));
+  u.Light = glm::vec3(this->Map.Light - frame.Camera.Eye);
+  u.Distance = glm::vec3(this->Map.DistanceToTexture());
+  return u;
+}
+
 void TransmittanceMap::SetUniforms(vtkShaderProgram* program, const FrameInput& frame)
 {
   if (!this->Active())
   {
     return;
   }
-  this->Texture->Activate();
-  program->SetUniformi("pssVolumeTransmittance", this->Texture->GetTextureUnit());
-  // The shaders' points are relative to the eye.
-  const glm::mat4 eyeToTexture(
-    this->Map.WorldToTexture() * glm::translate(glm::dmat4(1.0), frame.Camera.Eye));
-  program->SetUniformMatrix4x4("pssEyeToTransmittance", const_cast<float*>(glm::value_ptr(eyeToTexture)));
+  Uniforms u = this->Bind(frame);
+  program->SetUniformi("pssVolumeTransmittance", u.Unit);
+  program->SetUniformMatrix4x4("pssEyeToTransmittance", glm::value_ptr(u.EyeToTexture));
   if (this->Map.Positional)
   {
-    const glm::vec3 light(this->Map.Light - frame.Camera.Eye);
-    program->SetUniform3f("pssTransmittanceLight", glm::value_ptr(light));
-    const glm::vec3 distance(this->Map.DistanceToTexture());
-    program->SetUniform3f("pssTransmittanceDistance", glm::value_ptr(distance));
+    program->SetUniform3f("pssTransmittanceLight", glm::value_ptr(u.Light));
+    program->SetUniform3f("pssTransmittanceDistance", glm::value_ptr(u.Distance));
+  }
+}
+
+void TransmittanceMap::SetUniforms(ComputeProgram& program, const FrameInput& frame)
+{
+  if (!this->Active())
+  {
+    return;
+  }
+  const Uniforms u = this->Bind(frame);
+  program.SetInt("pssVolumeTransmittance", u.Unit);
+  program.SetMat4("pssEyeToTransmittance", glm::value_ptr(u.EyeToTexture));
+  if (this->Map.Positional)
+  {
+    program.SetVec3("pssTransmittanceLight", glm::value_ptr(u.Light));
+    program.SetVec3("pssTransmittanceDistance", glm::value_ptr(u.Distance));
+  }
+  else
+  {
+    program.SetMat4("pssTransmittanceToEye", glm::value_ptr(u.TextureToEye));
   }
 }
 

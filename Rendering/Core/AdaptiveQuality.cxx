@@ -94,7 +94,7 @@ int PositionalMarchSteps(QualityLevel level, bool point)
   }
 }
 
-TimedAlternative TimedAlternativeFor(QualityLevel level, bool positional, bool patterned)
+TimedAlternative TimedAlternativeFor(QualityLevel level, bool positional, bool graded)
 {
   if (positional)
   {
@@ -103,7 +103,7 @@ TimedAlternative TimedAlternativeFor(QualityLevel level, bool positional, bool p
   // Balanced's map is the screen's (1024 columns): the min-max march over it is not below
   // Balanced's error on every bench scene (the scaffold's 0.59% against 0.48%), while over
   // Accurate's map it is below Accurate's.
-  return level == QualityLevel::Accurate && !patterned ? TimedAlternative::MinMaxMarch
+  return level == QualityLevel::Accurate && !graded ? TimedAlternative::MinMaxMarch
                                                        : TimedAlternative::None;
 }
 

@@ -155,7 +155,8 @@ int PositionalMarchSteps(QualityLevel level, bool point);
  * a directional one at Accurate the min-max march (Chen et al. 2011) over the same rectified
  * map, exact up to the map where M 32 truncates its series (on the bench's colonnade 0.26%
  * against 0.63%, its forest 0.66% against 0.92%: docs/performance.md); none otherwise, and
- * none for a light with a pattern at Accurate (the min-max march sums whole intervals).
+ * none at Accurate where the visibility is @p graded (a light pattern, graded volume shadows:
+ * the min-max march sums whole lit intervals).
  */
 enum class TimedAlternative
 {
@@ -163,7 +164,7 @@ enum class TimedAlternative
   RayMarch,
   MinMaxMarch
 };
-TimedAlternative TimedAlternativeFor(QualityLevel level, bool positional, bool patterned);
+TimedAlternative TimedAlternativeFor(QualityLevel level, bool positional, bool graded);
 
 /// How much faster the alternative must time to be kept over the method's own: timings of one
 /// frame are noisy, and the Pareto front's criterion is 1.1x.

@@ -25,7 +25,8 @@ set(pss_core_sources
   ShaderIncludes.cxx
   TransmittanceWeights.cxx
   VolumeTransmittance.cxx
-  LightTransmittanceMap.cxx)
+  LightTransmittanceMap.cxx
+  VolumeVisibility.cxx)
 set(pss_core_headers
   EpipolarGeometry.h
   AdaptiveQuality.h
@@ -50,7 +51,8 @@ set(pss_core_headers
   ShaderIncludes.h
   TransmittanceWeights.h
   VolumeTransmittance.h
-  LightTransmittanceMap.h)
+  LightTransmittanceMap.h
+  VolumeVisibility.h)
 
 add_library(pssScatteringCore ${pss_core_sources} ${pss_core_headers})
 add_library(PSS::ScatteringCore ALIAS pssScatteringCore)

@@ -63,7 +63,7 @@ double EmptyTexelDepth(int m, double depthOffset)
 }
 
 void PrefilterRow(const RectifiedShadowMap& map, int row, const std::vector<double>& boundaries,
-  double sigmaT, FilteredBasis& out, double depthOffset)
+  double sigmaT, FilteredBasis& out, double depthOffset, const TexelBasis& texelBasis)
 {
   const double empty = EmptyTexelDepth(out.Coefficients, depthOffset);
   const int n = 2 * out.Coefficients;
@@ -77,7 +77,8 @@ void PrefilterRow(const RectifiedShadowMap& map, int row, const std::vector<doub
     for (int i = begin; i < end; ++i)
     {
       const float depth = map.At(i, row);
-      FourierBasis(depth >= 1.0f ? empty : double(depth), out.Coefficients, basis);
+      const double z = depth >= 1.0f ? empty : double(depth);
+      texelBasis ? texelBasis(i, row, z, basis) : FourierBasis(z, out.Coefficients, basis);
       // Sec. 5: running weighted average; the share of texel i in the weight of [begin, i].
       const double share =
         NormalisedTexelShare(boundaries[begin], boundaries[i], boundaries[i + 1], sigmaT);

@@ -23,6 +23,7 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace pss
@@ -65,13 +66,20 @@ struct FilteredBasis
 };
 
 /**
+ * A texel's basis where it is not its depth's FourierBasis (graded volume shadows,
+ * VolumeVisibility.h): (column, row, the depth the prefilter takes, out: 2M values).
+ */
+using TexelBasis = std::function<void(int, int, double, std::vector<double>&)>;
+
+/**
  * Stage 2 (Sec. 5): prefilter a rectified shadow map. @p rowBoundaries(row) gives the
  * reference ray's distances at the Columns + 1 texel boundaries of that row (uniform steps of
  * Delta_opt for the reprojection rectification, exact harmonic steps for the linear one).
  */
 template <typename RowBoundaries>
 FilteredBasis Prefilter(const RectifiedShadowMap& map, const RowBoundaries& rowBoundaries,
-  int coefficients, int regions, double sigmaT, double depthOffset = 0.0);
+  int coefficients, int regions, double sigmaT, double depthOffset = 0.0,
+  const TexelBasis& texelBasis = nullptr);
 
 /**
  * Prefilter of one row: @p boundaries has map.Columns + 1 entries. A texel with nothing on
@@ -80,7 +88,8 @@ FilteredBasis Prefilter(const RectifiedShadowMap& map, const RowBoundaries& rowB
  * them towards the series' wrap-around at depth 0.
  */
 void PrefilterRow(const RectifiedShadowMap& map, int row, const std::vector<double>& boundaries,
-  double sigmaT, FilteredBasis& out, double depthOffset = 0.0);
+  double sigmaT, FilteredBasis& out, double depthOffset = 0.0,
+  const TexelBasis& texelBasis = nullptr);
 
 /// 1 - offset / M: where an empty texel's basis is taken, as far from the rays' offset
 /// depths (z - offset / M in [margin - offset / M, 1 - margin - offset / M]) as depth 1 is
@@ -152,7 +161,7 @@ double MarchRay(const RectifiedShadowMap& map, const OracleRay& ray, double sigm
 
 template <typename RowBoundaries>
 FilteredBasis Prefilter(const RectifiedShadowMap& map, const RowBoundaries& rowBoundaries,
-  int coefficients, int regions, double sigmaT, double depthOffset)
+  int coefficients, int regions, double sigmaT, double depthOffset, const TexelBasis& texelBasis)
 {
   FilteredBasis out;
   out.Columns = map.Columns;
@@ -162,7 +171,7 @@ FilteredBasis Prefilter(const RectifiedShadowMap& map, const RowBoundaries& rowB
   out.Values.assign(std::size_t(map.Columns) * map.Rows * 2 * coefficients, 0.0f);
   for (int row = 0; row < map.Rows; ++row)
   {
-    PrefilterRow(map, row, rowBoundaries(row), sigmaT, out, depthOffset);
+    PrefilterRow(map, row, rowBoundaries(row), sigmaT, out, depthOffset, texelBasis);
   }
   return out;
 }

@@ -6,7 +6,8 @@
 // (PSS_PATTERNED, Sec. 6.2) each texel's basis is weighted by the pattern on its light ray, one
 // set of layers per colour channel (layer l + c PSS_LAYERS; one set for a grey pattern), and the
 // layer after them holds the running average of the pattern itself (the constant term of the
-// series).
+// series). With graded volume shadows (PSS_VOLUME_TRANSMITTANCE) each texel's basis is that of
+// its visibility through the volumes (pssGradedBasis).
 #include "pssScatteringCommon.glsl"
 #include "pssLightPattern.glsl"
 layout(local_size_x = 64) in;
@@ -22,23 +23,85 @@ layout(std430, binding = 2) readonly buffer pssRowRays
 {
   vec4 pssRowRay[];
 };
-#ifdef PSS_PATTERNED
+#if defined(PSS_PATTERNED) || defined(PSS_VOLUME_TRANSMITTANCE)
 // Per row, the reference ray's origin (eye-relative) and direction: the texel's light ray
 // runs through the reference ray's point at the texel's centre.
 layout(std430, binding = 3) readonly buffer pssRowLines
 {
   vec4 pssRowLine[];
 };
+#endif
+#ifdef PSS_PATTERNED
 const int pssChannels = pssPatternChannels;
 #else
 const int pssChannels = 1;
 #endif
+#ifdef PSS_VOLUME_TRANSMITTANCE
+#include "pssRectifiedDepth.glsl" // its block holds pssColumns
+#include "pssVolumeTransmittance.glsl"
+#else
 uniform int pssColumns;
+#endif
 uniform int pssRows;
 uniform int pssRegions;
 uniform int pssRegionStart[4];
 uniform float pssSigmaT;
 uniform float pssEmptyDepth; // ScatteringOracle EmptyTexelDepth: 1 - offset / M
+
+#ifdef PSS_VOLUME_TRANSMITTANCE
+uniform vec3 pssLightAxis; // the direction the light travels, for the reprojection's depth
+vec4 pssGraded[PSS_LAYERS];
+
+// FourierBasis of depth z times weight, added to pssGraded (the recurrence of main's).
+void pssAddStepBasis(float z, float weight)
+{
+  vec2 e = vec2(cos(pssPi * z), sin(pssPi * z));
+  vec2 step = vec2(cos(2.0 * pssPi * z), sin(2.0 * pssPi * z));
+  for (int l = 0; l < PSS_LAYERS; ++l)
+  {
+    vec2 next = vec2(e.x * step.x - e.y * step.y, e.x * step.y + e.y * step.x);
+    pssGraded[l] += weight * vec4(e.y, e.x, next.y, next.x);
+    e = vec2(next.x * step.x - next.y * step.y, next.x * step.y + next.y * step.x);
+  }
+}
+
+// VolumeVisibility TexelVisibilitySteps and FourierBasisOfSteps: the visibility of the texel
+// whose light ray runs through eye-relative point x and whose surface is at depth zi, as steps
+// of the light the volumes hold back along its column (PSS_VOLUME_STEPS M per unit depth,
+// each at its middle), then the rest at the surface; their bases summed into pssGraded.
+void pssGradedBasis(vec3 x, float zi)
+{
+  for (int l = 0; l < PSS_LAYERS; ++l)
+  {
+    pssGraded[l] = vec4(0.0);
+  }
+  float rest = 1.0;
+  vec2 uv;
+  vec3 near, far;
+  if (pssTransmittanceColumn(x, uv, near, far))
+  {
+    float zNear = pssRectifiedDepthAt(near, pssLightAxis);
+    if (zi > zNear)
+    {
+      float m = float(2 * PSS_LAYERS);
+      int count = int(clamp(ceil(PSS_VOLUME_STEPS * m * abs(pssRectifiedDepthAt(far, pssLightAxis) - zNear)), 1.0, PSS_VOLUME_STEPS * m));
+      float h = 0.5 / float(textureSize(pssVolumeTransmittance, 0).z);
+      for (int j = 0; j < count; ++j)
+      {
+        float middle = pssRectifiedDepthAt(mix(near, far, (float(j) + 0.5) / float(count)), pssLightAxis);
+        if (middle >= zi)
+        {
+          break; // the surface holds back what is left
+        }
+        float t = texture(pssVolumeTransmittance, vec3(uv, mix(h, 1.0 - h, float(j + 1) / float(count)))).r;
+        pssAddStepBasis(middle, rest - t);
+        rest = t;
+      }
+    }
+  }
+  pssAddStepBasis(zi, rest);
+}
+#endif
 
 
 void main()
@@ -60,8 +123,10 @@ void main()
   {
     average[l] = vec4(0.0);
   }
-#ifdef PSS_PATTERNED
+#if defined(PSS_PATTERNED) || defined(PSS_VOLUME_TRANSMITTANCE)
   vec3 lineOrigin = pssRowLine[2 * row].xyz, lineDirection = pssRowLine[2 * row + 1].xyz;
+#endif
+#ifdef PSS_PATTERNED
   vec4 patternAverage = vec4(0.0);
 #endif
   for (int i = begin; i < end; ++i)
@@ -75,15 +140,23 @@ void main()
     patternAverage += (vec4(vec3(pattern), 0.0) - patternAverage) * share;
     imageStore(pssFilteredBasis, ivec3(i, row, pssChannels * PSS_LAYERS), patternAverage);
 #endif
+#ifdef PSS_VOLUME_TRANSMITTANCE
+    pssGradedBasis(lineOrigin + 0.5 * (tPrev + tCur) * lineDirection, z);
+#else
     // The basis' angles c_k z = (2k - 1) pi z by the angle-addition recurrence, as the
     // composite's ray coefficients: two sin/cos pairs per texel instead of 2M.
     vec2 e = vec2(cos(pssPi * z), sin(pssPi * z));
     vec2 step = vec2(cos(2.0 * pssPi * z), sin(2.0 * pssPi * z));
+#endif
     for (int l = 0; l < PSS_LAYERS; ++l)
     {
+#ifdef PSS_VOLUME_TRANSMITTANCE
+      vec4 basis = pssGraded[l];
+#else
       vec2 next = vec2(e.x * step.x - e.y * step.y, e.x * step.y + e.y * step.x);
       vec4 basis = vec4(e.y, e.x, next.y, next.x);
       e = vec2(next.x * step.x - next.y * step.y, next.x * step.y + next.y * step.x);
+#endif
 #ifdef PSS_PATTERNED
       for (int channel = 0; channel < pssChannels; ++channel)
       {

@@ -18,6 +18,7 @@ add_executable(pssCoreTests
   TestParallelRectification.cxx
   TestPositionalMarch.cxx
   TestVolumeTransmittance.cxx
+  TestVolumeVisibility.cxx
   TestPrefilterSettings.cxx
   TestPositionalRectification.cxx
   TestRectifiedRayForm.cxx

@@ -272,6 +272,22 @@ vtk_module_autoinit(TARGETS TestGradedVolumeShadows MODULES VTK::RenderingOpenGL
   VTK::RenderingVolumeOpenGL2)
 add_test(NAME Rendering.GradedVolumeShadows COMMAND TestGradedVolumeShadows)
 
+# The prefiltered pass's graded volume shadows against ray marching with them, at M 16 and
+# M 32: bounds on the RMSE over the volume's shadow (measured at M 16 / 32: the sphere 0.199 /
+# 0.104, the plume 0.117 / 0.073, the thin plume 0.114 / 0.069; docs/accuracy.md), and its
+# stage 2 against the core's graded texels (oracle).
+add_executable(TestGradedVolumeAccuracy TestGradedVolumeAccuracy.cxx)
+target_link_libraries(TestGradedVolumeAccuracy PRIVATE pssScenes PSS::RenderingScattering
+  PSS::FiltersScattering VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingCore
+  VTK::RenderingVolume VTK::FiltersSources VTK::CommonCore VTK::CommonDataModel VTK::opengl)
+vtk_module_autoinit(TARGETS TestGradedVolumeAccuracy MODULES VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2)
+foreach (case IN ITEMS "sphere 0.25 0.13" "plume 0.15 0.1" "thinplume 0.15 0.09" "oracle")
+  string(REPLACE " " ";" args "${case}")
+  list(GET args 0 name)
+  add_test(NAME Rendering.GradedAccuracy.${name} COMMAND TestGradedVolumeAccuracy ${args})
+endforeach ()
+
 # Accuracy where the paper is weak, through pss-render and pss-compare against ray
 # marching at 2048 steps (Testing/Benchmark/pss_accuracy.py; "shadow" is the error over the
 # shadow signal). Measured at 320x180 (docs/accuracy.md):

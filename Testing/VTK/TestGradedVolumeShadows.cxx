@@ -14,6 +14,7 @@
 // each); an opacity of 0 holds nothing back and one of 1 nearly all, silently; a slab moved
 // beside the view casts no shadow into it.
 #include "pssTestRendering.h"
+#include "vtkMinMaxScatteringPass.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
 
@@ -27,6 +28,8 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+
+#include "FourierBasis.h"
 
 #include <cmath>
 #include <cstdio>
@@ -43,11 +46,13 @@ struct Slab
   int Mode = vtkScatteringPass::VOLUME_SHADOWS_GRADED;
   double Threshold = 0.5;
   bool RayMarched = true;
+  bool MinMax = false; ///< the min-max pass, where RayMarched is false
   double Scalar = 1.0; ///< every point's
   double Peak = Alpha; ///< the opacity at the scalar 1
   double ShiftX = 0.0; ///< moves the slab along x
   bool Point = false; ///< a point light above instead of the directional one
   double LightY = 100.0; ///< the point light's height
+  bool Perspective = false; ///< a narrow perspective view (8 degrees) in place of the parallel one
 };
 
 vtkSmartPointer<vtkImageData> Render(const Slab& slab, int* warnings = nullptr)
@@ -56,6 +61,10 @@ vtkSmartPointer<vtkImageData> Render(const Slab& slab, int* warnings = nullptr)
   if (slab.RayMarched)
   {
     pass = vtkSmartPointer<vtkRayMarchedScatteringPass>::New();
+  }
+  else if (slab.MinMax)
+  {
+    pass = vtkSmartPointer<vtkMinMaxScatteringPass>::New();
   }
   else
   {
@@ -77,8 +86,9 @@ vtkSmartPointer<vtkImageData> Render(const Slab& slab, int* warnings = nullptr)
   camera->SetPosition(0.0, 0.0, 6.0);
   camera->SetFocalPoint(0.0, 0.0, 0.0);
   camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->ParallelProjectionOn();
+  camera->SetParallelProjection(!slab.Perspective);
   camera->SetParallelScale(0.8); // y in [-0.8, 0.8], under the slab; x in [-1.42, 1.42]
+  camera->SetViewAngle(8.0);     // perspective: y within 0.7 of 0 at the wall, 10 units away
   camera->SetClippingRange(0.5, 20.0);
 
   vtkNew<vtkPlaneSource> wall; // edge-on to the light: it casts no shadow
@@ -180,10 +190,12 @@ int main()
   const auto graded = Render({ false });
   const auto half = Render({ true });
   const auto binary = Render({ false, vtkScatteringPass::VOLUME_SHADOWS_THRESHOLD });
+  Slab minMaxSlab;
+  minMaxSlab.RayMarched = false;
+  minMaxSlab.MinMax = true;
   int warnings = 0;
-  const auto prefiltered = Render({ false, vtkScatteringPass::VOLUME_SHADOWS_GRADED, 0.5, false },
-    &warnings);
-  if (!none || !graded || !half || !binary || !prefiltered)
+  const auto minMax = Render(minMaxSlab, &warnings);
+  if (!none || !graded || !half || !binary || !minMax)
   {
     return 1;
   }
@@ -235,8 +247,25 @@ int main()
   Check(amongWarnings == 1 && pss::test::MaxDifference(amongGraded, amongBinary) <= 1e-6,
     "a light among the volumes casts the threshold's shadow, and says so");
   Check(warnings > 0, "a pass that does not grade says so");
-  Check(MeanRatio(prefiltered, none, 0.0, 1.0, 0.0, worst) < 0.05,
-    "and casts the threshold's shadow");
+  Check(SlabRatio(minMaxSlab, 0.0, 1.0, 0.0, worst) < 0.05, "and casts the threshold's shadow");
+
+  // The prefiltered pass's graded texels (VolumeVisibility.h), under the sun and the point
+  // light, in a perspective view. The parallel view's reconstruction is the paper's, whose
+  // ringing suppression maps 1 - alpha to 1.04 (0.6 - 0.5) + 0.52 = 0.624.
+  for (int view = 0; view < 3; ++view)
+  {
+    Slab prefiltered;
+    prefiltered.RayMarched = false;
+    prefiltered.Perspective = view > 0;
+    prefiltered.Point = view == 2;
+    const double value = view == 0 ? pss::SuppressRinging(expected) : expected;
+    int said = 0;
+    const double ratio = SlabRatio(prefiltered, 0.0, 1.0, value, worst, &said);
+    std::printf("prefiltered, %s: graded / unshadowed %.5f, worst deviation %.5f (%.3f), %d "
+                "warning(s)\n", view == 0 ? "sun, parallel view" : view == 1 ? "sun" : "point light",
+      ratio, worst, value, said);
+    Check(std::abs(ratio - value) < 0.005 && said == 0, "the prefiltered pass grades the slab");
+  }
 
   struct BadInput
   {

@@ -1,25 +1,36 @@
 #!/usr/bin/env bash
-# Builds the VTK 9.1 of the vtk9.1-osmesa configuration: Debian's own VTK source
-# package, configured for OSMesa with no X at all and only the modules the project uses, into a
-# machine-wide cache keyed by the source version and the flags, so that a second clone or CI on
-# the same machine reuses it. Prints the install prefix (VTK_DIR is PREFIX/lib/cmake/vtk-9.1).
+# Builds the VTK 9.1 of a headless configuration (vtk9.1-osmesa, vtk9.1-egl): Debian's own VTK
+# source package, configured for OSMesa or EGL with no X at all and only the modules the project
+# uses, into a machine-wide cache keyed by the source version, the platform and the flags, so
+# that a second clone or CI on the same machine reuses it. Prints the install prefix (VTK_DIR is
+# PREFIX/lib/cmake/vtk-9.1).
 #
-#   cmake/build-osmesa-vtk.sh [--print-prefix]   (--print-prefix: only say where it would be)
+#   cmake/build-headless-vtk.sh osmesa|egl [--print-prefix]   (--print-prefix: only say where)
 #
 # Environment: PSS_CACHE_DIR (default /var/cache/pss as root, else ~/.cache/pss), PSS_JOBS.
 #
 # Why each step (measured and verified on these machines):
-# - Debian's VTK is built for X11 only; its source package builds for OSMesa with
-#   VTK_OPENGL_HAS_OSMESA, VTK_USE_X off and offscreen windows by default.
+# - Debian's VTK is built for X11 only; its source package builds for OSMesa
+#   (VTK_OPENGL_HAS_OSMESA) or EGL (VTK_OPENGL_HAS_EGL) with VTK_USE_X off and offscreen
+#   windows by default.
 # - The dfsg tarball leaves some ThirdParty sources out, so the system libraries Debian uses are
 #   taken instead (VTK_MODULE_USE_EXTERNAL_VTK_*), exprtk internal.
 # - Debian's libGLEW is built for GLX: linked against it the OSMesa window fails ("GLEW could not
-#   be initialized: Missing GL version"). Debian's glew source builds for OSMesa as a static
-#   library in seconds (make SYSTEM=linux-osmesa).
+#   be initialized: Missing GL version"), and an EGL one has no GLX to ask. Debian's glew source
+#   builds for either as a static library in seconds (make SYSTEM=linux-osmesa | linux-egl).
 set -euo pipefail
 
-log() { printf '[pss osmesa] %s\n' "$*" >&2; }
-die() { printf '[pss osmesa] error: %s\n' "$*" >&2; exit 1; }
+PLATFORM=${1:-}
+case "$PLATFORM" in
+  osmesa) PLATFORM_FLAG=VTK_OPENGL_HAS_OSMESA PACKAGES="libosmesa6-dev" ;;
+  # glvnd's libEGL and libOpenGL; Mesa's EGL vendor library drives llvmpipe without a display.
+  egl) PLATFORM_FLAG=VTK_OPENGL_HAS_EGL PACKAGES="libegl-dev libopengl-dev libegl-mesa0" ;;
+  *) printf '[pss headless] error: the platform must be osmesa or egl, not "%s"\n' "$PLATFORM" >&2; exit 2 ;;
+esac
+shift
+
+log() { printf '[pss %s] %s\n' "$PLATFORM" "$*" >&2; }
+die() { printf '[pss %s] error: %s\n' "$PLATFORM" "$*" >&2; exit 1; }
 
 JOBS=${PSS_JOBS:-$(nproc)}
 if [ -n "${PSS_CACHE_DIR:-}" ]; then
@@ -42,19 +53,20 @@ vtk_flags() {
   local g m e
   echo "-DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON -DVTK_BUILD_TESTING=OFF"
   echo "-DVTK_WRAP_PYTHON=OFF -DVTK_WRAP_JAVA=OFF -DVTK_ENABLE_REMOTE_MODULES=OFF"
-  echo "-DVTK_OPENGL_HAS_OSMESA=ON -DVTK_USE_X=OFF -DVTK_DEFAULT_RENDER_WINDOW_OFFSCREEN=ON"
+  echo "-D$PLATFORM_FLAG=ON -DVTK_USE_X=OFF -DVTK_DEFAULT_RENDER_WINDOW_OFFSCREEN=ON"
   for g in Imaging MPI Qt Rendering StandAlone Views Web; do echo "-DVTK_GROUP_ENABLE_$g=DONT_WANT"; done
   for m in $MODULES; do echo "-DVTK_MODULE_ENABLE_VTK_$m=YES"; done
   for e in $EXTERNAL; do echo "-DVTK_MODULE_USE_EXTERNAL_VTK_$e=ON"; done
   echo "-DVTK_MODULE_USE_EXTERNAL_VTK_exprtk=OFF"
 }
 
-# The key: Debian's VTK version (the binary package's, which is the source's) and the flags.
+# The key: Debian's VTK version (the binary package's, which is the source's), the platform and
+# the flags. The OSMesa recipe's text is the one its cached builds were keyed by.
 VERSION=$(dpkg-query -W -f='${Version}' libvtk9.1 2>/dev/null || true)
 [ -n "$VERSION" ] || die "libvtk9.1 is not installed (./pss deps installs it)"
 RECIPE="recipe 1; $(vtk_flags | tr '\n' ' ')"
 HASH=$(printf '%s' "$RECIPE" | sha1sum | cut -c1-10)
-KEY="vtk-$(printf '%s' "$VERSION" | tr -c 'A-Za-z0-9.\n' '_')-osmesa-$HASH"
+KEY="vtk-$(printf '%s' "$VERSION" | tr -c 'A-Za-z0-9.\n' '_')-$PLATFORM-$HASH"
 PREFIX=$CACHE/$KEY/prefix
 if [ "${1:-}" = --print-prefix ]; then
   echo "$PREFIX"
@@ -66,9 +78,9 @@ if [ -f "$CACHE/$KEY/.complete" ]; then
   exit 0
 fi
 
-# Packages: OSMesa's headers and library, and dpkg-dev for apt-get source.
+# Packages: the platform's headers and libraries, and dpkg-dev for apt-get source.
 missing=""
-for p in libosmesa6-dev dpkg-dev; do
+for p in $PACKAGES dpkg-dev; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing="$missing $p"
 done
 if [ -n "$missing" ]; then
@@ -105,29 +117,28 @@ if [ ! -f "$SRC/.fetched" ]; then
   (cd "$SRC" && apt-get source -q "vtk9=$VERSION" glew >&2) || die "apt-get source vtk9 glew failed"
   touch "$SRC/.fetched"
 fi
-[ -z "${PSS_OSMESA_FETCH_ONLY:-}" ] || exit 0
 VTK_SRC=$(ls -d "$SRC"/vtk9-*/ | head -n 1)
 GLEW_SRC=$(ls -d "$SRC"/glew-*/ | head -n 1)
 [ -d "$VTK_SRC" ] && [ -d "$GLEW_SRC" ] || die "unpacked sources not found in $SRC"
 
-log "building glew for OSMesa (static)"
-make -C "$GLEW_SRC" -j "$JOBS" SYSTEM=linux-osmesa glew.lib.static >&2
+log "building glew for $PLATFORM (static)"
+make -C "$GLEW_SRC" -j "$JOBS" SYSTEM=linux-$PLATFORM glew.lib.static >&2
 GLEW_LIB=$(ls "$GLEW_SRC"/lib/libGLEW.a)
 
-log "configuring VTK $VERSION for OSMesa (no X)"
+log "configuring VTK $VERSION for $PLATFORM (no X)"
 # shellcheck disable=SC2046
 cmake -S "$VTK_SRC" -B "$CACHE/$KEY/build" -G Ninja -DCMAKE_INSTALL_PREFIX="$PREFIX" \
   -DGLEW_INCLUDE_DIR="$GLEW_SRC/include" -DGLEW_LIBRARY="$GLEW_LIB" \
   $(vtk_flags) > "$CACHE/$KEY/configure.log" 2>&1 ||
   { tail -n 40 "$CACHE/$KEY/configure.log" >&2; die "VTK's configuration failed ($CACHE/$KEY/configure.log)"; }
 
-log "building VTK for OSMesa, $JOBS jobs (about 30 min on 2 cores; progress every 100 steps)"
+log "building VTK for $PLATFORM, $JOBS jobs (about 30 min on 2 cores; progress every 100 steps)"
 started=$(date +%s)
 set +e
 cmake --build "$CACHE/$KEY/build" -j "$JOBS" 2>&1 | tee "$CACHE/$KEY/build.log" |
-  awk -v t0="$started" '/^\[[0-9]+\/[0-9]+\]/ { split(substr($1, 2), a, "/"); n = a[1] + 0;
+  awk -v t0="$started" -v p="$PLATFORM" '/^\[[0-9]+\/[0-9]+\]/ { split(substr($1, 2), a, "/"); n = a[1] + 0;
     if (n % 100 == 0 || n == a[2] + 0) { cmd = "date +%s"; cmd | getline now; close(cmd);
-      printf "[pss osmesa] VTK %d/%d steps, %d s\n", n, a[2], now - t0 > "/dev/stderr" } }'
+      printf "[pss %s] VTK %d/%d steps, %d s\n", p, n, a[2], now - t0 > "/dev/stderr" } }'
 rc=${PIPESTATUS[0]}
 set -e
 if [ "$rc" != 0 ]; then
