@@ -16,10 +16,17 @@ target_link_libraries(pss-demo PRIVATE pssScenes PSS::RenderingScattering
   VTK::RenderingOpenGL2 VTK::IOImage VTK::RenderingCore VTK::CommonCore)
 vtk_module_autoinit(TARGETS pss-demo MODULES VTK::RenderingOpenGL2)
 
-add_executable(pss-render Render/pss-render.cxx Render/pssRenderFlags.cxx Render/pssRenderScene.cxx)
+add_executable(pss-render Render/pss-render.cxx Render/pssRenderFlags.cxx Render/pssRenderScene.cxx
+  Render/pssRenderDisplay.cxx)
 target_link_libraries(pss-render PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
   VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel
   VTK::FiltersGeometry VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML)
+if (VTK_OPENGL_HAS_EGL)
+  # A VTK built for EGL (vtk9.1-egl): pss-render checks its device first (pssRenderDisplay).
+  find_package(OpenGL REQUIRED COMPONENTS EGL)
+  target_link_libraries(pss-render PRIVATE OpenGL::EGL)
+  target_compile_definitions(pss-render PRIVATE PSS_WITH_EGL)
+endif ()
 vtk_module_autoinit(TARGETS pss-render MODULES VTK::RenderingOpenGL2)
 
 add_executable(pss-compare Compare/pss-compare.cxx)

@@ -207,10 +207,10 @@ public:
   };
   ///@{
   /**
-   * How volumes shadow the medium. THRESHOLD (the default): the binary shadow of
-   * VolumeShadowThreshold. GRADED: the light is attenuated by the volumes' transmittance,
-   * exp(-integral of the extinction their scalar opacity per unit distance gives; docs/
-   * physics.md), so that a thin volume casts a faint shaft and a dense one a dark one. The
+   * How volumes shadow the medium. GRADED (the default): the light is attenuated by the
+   * volumes' transmittance, exp(-integral of the extinction their scalar opacity per unit
+   * distance gives; docs/physics.md), so that a thin volume casts a faint shaft and a dense one
+   * a dark one. THRESHOLD: the binary shadow of VolumeShadowThreshold. The
    * ray-marched and prefiltered passes grade them (directional, spot and point lights, serial
    * views); the min-max pass casts THRESHOLD's shadow, with one warning. VolumeShadowThreshold
    * 0 turns both off.
@@ -360,7 +360,7 @@ protected:
   vtkImageData* LightTexture = nullptr;
   double LightTextureWidth = 0.0;
   double VolumeShadowThreshold = 0.5;
-  int VolumeShadowMode = VOLUME_SHADOWS_THRESHOLD;
+  int VolumeShadowMode = VOLUME_SHADOWS_GRADED;
   vtkMultiProcessController* Controller = nullptr;
 
 private:

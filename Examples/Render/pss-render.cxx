@@ -2,6 +2,7 @@
 // users, the benchmark and external checks drive the passes; `pss-render --help` lists the
 // flags. Each medium flag sets the pass's own parameter; the quality flags build its settings
 // (pss::PrefilterSettings), checked as the pass checks them.
+#include "pssRenderDisplay.h"
 #include "pssRenderFlags.h"
 #include "pssRenderScene.h"
 #include "pssScenes.h"
@@ -56,11 +57,14 @@ const char* Usage = R"(usage: pss-render [flags]
                              largest, e.g. a quarter of a fog volume's densest voxel)
   --volume                   with a .vdb or plume: the grid as a GPU ray-cast volume, opaque
                              across the iso, instead of the isosurface (it casts shadows too)
-  --volume-shadow-threshold T   volumes block the light where their opacity reaches T times
-                             their transfer function's largest (default 0.5; 0: no shadows)
-  --volume-shadows threshold|graded   threshold (default): that binary shadow; graded: the
-                             light attenuated by the volumes' transmittance from their opacity
-                             (so far with --method raymarch and a directional light)
+  --volume-opacity A         with --volume: its opacity per unit distance (the voxel size)
+                             above the iso, in (0, 1] (default 1): 0.05 gives a thin plume
+  --volume-shadow-threshold T   threshold shadows: volumes block the light where their opacity
+                             reaches T times their transfer function's largest (default 0.5;
+                             0: no volume shadows in either mode)
+  --volume-shadows graded|threshold   graded (default): the light attenuated by the
+                             volumes' transmittance from their opacity (min-max: threshold);
+                             threshold: the binary shadow of --volume-shadow-threshold
   --size WxH                 default 1280x720
   --camera-position X,Y,Z  --camera-focal-point X,Y,Z  --camera-view-up X,Y,Z
   --camera-view-angle DEG    vertical, as vtkCamera   --clipping-range NEAR,FAR
@@ -155,6 +159,10 @@ void BuildView(const Flags& flags, vtkRenderer* renderer)
   {
     throw BadFlag("--grid, --iso and --volume need --scene FILE.vdb (or plume)");
   }
+  if (flags.Has("--volume-opacity") && !flags.Has("--volume"))
+  {
+    throw BadFlag("--volume-opacity needs --volume");
+  }
   if (vdb)
   {
     pss::scenes::VdbSceneOptions options;
@@ -162,6 +170,14 @@ void BuildView(const Flags& flags, vtkRenderer* renderer)
     options.Grid = flags.Get("--grid");
     options.Iso = flags.Has("--iso") ? flags.Number("--iso") : options.Iso;
     options.Volume = flags.Has("--volume");
+    if (flags.Has("--volume-opacity"))
+    {
+      options.Opacity = flags.Number("--volume-opacity");
+      if (!(options.Opacity > 0.0 && options.Opacity <= 1.0))
+      {
+        throw BadFlag("--volume-opacity must be in (0, 1]");
+      }
+    }
     if (!pss::scenes::BuildVdbScene(options, renderer, view, error))
     {
       throw BadFlag("--scene " + error);
@@ -616,6 +632,12 @@ int main(int argc, char* argv[])
     {
       std::printf("%s", Usage);
       return 0;
+    }
+    std::string display;
+    if (!pss::render::CheckDisplay(display))
+    {
+      std::fprintf(stderr, "pss-render: error: %s\n", display.c_str());
+      return 4;
     }
     vtkNew<vtkOpenGLRenderer> renderer;
     BuildView(flags, renderer);

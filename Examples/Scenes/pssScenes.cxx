@@ -339,9 +339,9 @@ bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneD
   d.Description = "grid '" + name + "' of " + options.File + " at iso " + std::to_string(iso) +
     (options.Volume ? " (volume)" : " (isosurface)");
 
-  // The grid drawn as its isosurface, or as a volume whose opacity ramps from 0 to 1 across
-  // the iso, reaching 1/2 at it (over 10% of the range for a fog volume, two voxels for a level
-  // set): its shadow caster at the pass's default threshold is the isosurface itself.
+  // The grid drawn as its isosurface, or as a volume whose opacity ramps from 0 to Opacity
+  // across the iso, reaching half of it there (over 10% of the range for a fog volume, two
+  // voxels for a level set): its threshold caster at the pass's default is the isosurface.
   const double halfWidth = levelSet ? image->GetSpacing()[0] : 0.05 * (range[1] - range[0]);
   if (options.Volume)
   {
@@ -351,7 +351,7 @@ bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneD
     // A level set is inside below its iso, a fog volume above.
     const double inside = levelSet ? -1 : 1;
     opacity->AddPoint(iso - inside * halfWidth, 0.0);
-    opacity->AddPoint(iso + inside * halfWidth, 1.0);
+    opacity->AddPoint(iso + inside * halfWidth, options.Opacity);
     vtkNew<vtkColorTransferFunction> colour;
     colour->AddRGBPoint(range[0], 0.92, 0.92, 0.95);
     colour->AddRGBPoint(range[1], 0.92, 0.92, 0.95);

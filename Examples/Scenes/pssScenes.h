@@ -45,14 +45,15 @@ struct VdbSceneOptions
   std::string Grid;                                    ///< empty: the file's first scalar grid
   double Iso = std::numeric_limits<double>::quiet_NaN(); ///< NaN: the default (BuildVdbScene)
   bool Volume = false; ///< a GPU ray-cast volume instead of the isosurface
+  double Opacity = 1.0; ///< the volume's opacity per voxel size above the iso, (0, 1]
 };
 
 /**
  * A scalar grid of an OpenVDB file over a floor, lit by a directional light, the camera
  * framing it (in the data's own unit). Drawn as the isosurface at Iso or, with Volume, as a
- * volume whose opacity ramps from 0 to 1 across the iso, 1/2 at it (over 10% of the range for a
- * fog volume, two voxels for a level set): its shadow caster at the pass's default
- * VolumeShadowThreshold (0.5) is that isosurface.
+ * volume whose opacity ramps from 0 to Opacity across the iso, half of it at the iso (over 10%
+ * of the range for a fog volume, two voxels for a level set): its threshold shadow caster at
+ * the pass's default VolumeShadowThreshold (0.5) is that isosurface.
  * The default iso is a level set's zero crossing, else a quarter of the way from the grid's
  * smallest value to its largest (for a fog volume, a quarter of its densest voxel's).
  * Returns false with a message in @p error for an unreadable file, a grid that is missing or

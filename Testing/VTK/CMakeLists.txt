@@ -128,6 +128,29 @@ add_test(NAME Rendering.RenderCLI.Extremes
   COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:pss-render> -DWORKDIR=${pss_test_temp}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderExtremes.cmake)
 
+# A VTK built for EGL (vtk9.1-egl): the device VTK_DEFAULT_EGL_DEVICE_INDEX names renders; an
+# index out of range and a machine with no EGL device (glvnd pointed at no vendor library) are
+# refused with one message each, where VTK 9.1's window would crash.
+if (VTK_OPENGL_HAS_EGL)
+  foreach (case IN ITEMS "Device0@0@wrote .*egl-Device0.png"
+      "DeviceIndex@7@error: VTK_DEFAULT_EGL_DEVICE_INDEX=7: there (is|are) [0-9]+ EGL device"
+      "NoDevice@0@error: no EGL device")
+    string(REPLACE "@" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 index)
+    list(GET parts 2 expected)
+    set(vendors "")
+    if (name STREQUAL "NoDevice")
+      set(vendors "__EGL_VENDOR_LIBRARY_FILENAMES=${pss_test_temp}/no-such-vendor.json")
+    endif ()
+    add_test(NAME Rendering.EGL.${name}
+      COMMAND ${CMAKE_COMMAND} -E env VTK_DEFAULT_EGL_DEVICE_INDEX=${index} ${vendors}
+        $<TARGET_FILE:pss-render> --scene spheres --size 64x36 --output ${pss_test_temp}/egl-${name}.png)
+    set_tests_properties(Rendering.EGL.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}"
+      TIMEOUT 60)
+  endforeach ()
+endif ()
+
 # Parallel projection: bounds on the defaults' relative RMSE against ray marching,
 # about 1.3 times what was measured (0.0080, 0.0135, 0.0339, 0.0371): a parallel camera keeps
 # the paper's reconstruction (vtkPrefilteredScatteringPass::GetReconstruction).

@@ -47,6 +47,7 @@ Frame RenderPlume(const std::string& method, bool volume, double threshold)
   }
   pass->SetScatteringOnly(true);
   pass->SetVolumeShadowThreshold(threshold);
+  pass->SetVolumeShadowModeToThreshold(); // the binary casters are what this test checks
   auto events = vtkSmartPointer<pss::test::EventCounter>::New();
   events->Observe(pass);
   Frame f;

@@ -287,22 +287,24 @@
       <DoubleVectorProperty name="VolumeShadowThreshold" command="SetVolumeShadowThreshold"
           number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>Volumes (Volume representation of image data) cast shadows into the
-          medium where their opacity reaches this fraction of their transfer function's
-          largest opacity: a binary shadow, as the isosurface at that opacity would cast.
-          Default 0.5; 0 lets the light through volumes.</Documentation>
+        <Documentation>With VolumeShadowMode Threshold, volumes (Volume representation of
+          image data) cast shadows into the medium where their opacity reaches this fraction of
+          their transfer function's largest opacity: a binary shadow, as the isosurface at that
+          opacity would cast. Default 0.5; 0 lets the light through volumes in either
+          mode.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="VolumeShadowMode" command="SetVolumeShadowMode"
-          number_of_elements="1" default_values="0" panel_visibility="advanced">
+          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry text="Threshold" value="0"/>
           <Entry text="Graded" value="1"/>
         </EnumerationDomain>
-        <Documentation>Threshold (the default): volumes cast the binary shadow of
-          VolumeShadowThreshold. Graded: the light is attenuated by the volumes' own
+        <Documentation>Graded (the default): the light is attenuated by the volumes' own
           transmittance, exp(-integral of the extinction), the extinction being their scalar
-          opacity per unit distance; made by the ray-marched method in serial views; elsewhere
-          a warning and the threshold's shadow.</Documentation>
+          opacity per unit distance, in serial views, by the prefiltered and ray-marched
+          methods. Threshold: volumes cast the binary shadow of VolumeShadowThreshold, as the
+          min-max method and parallel views always do (with a warning where Graded was
+          asked).</Documentation>
       </IntVectorProperty>
 
       <PropertyGroup label="Light Scattering">
