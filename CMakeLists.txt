@@ -22,6 +22,15 @@ option(BUILD_TESTING "Build the tests" ON)
 # The Python package needs a VTK wrapped for Python (Debian's is; the OSMesa VTK of the
 # vtk9.1-osmesa configuration is not).
 option(PSS_WITH_PYTHON "Wrap the modules for Python (VTK 9.1 only)" ON)
+# Both on but for the GPU bundle (./pss gpu-bundle), whose pss-render must travel light:
+# Debian's OpenImageIO brings 300 libraries (ffmpeg, GDAL, OpenCV), OpenVDB 57 MB. Off, images
+# are PNG only (through VTK's own reader and writer), there is no image comparison
+# (vtkScatteringImageMetrics, pss-compare) and no .vdb scene; the tests need both.
+option(PSS_WITH_OPENIMAGEIO "Image files (PNG, EXR, HDR) and comparisons through OpenImageIO" ON)
+option(PSS_WITH_OPENVDB "The OpenVDB reader and .vdb scenes" ON)
+if (BUILD_TESTING AND NOT (PSS_WITH_OPENIMAGEIO AND PSS_WITH_OPENVDB))
+  message(FATAL_ERROR "the tests need PSS_WITH_OPENIMAGEIO and PSS_WITH_OPENVDB (or BUILD_TESTING OFF)")
+endif ()
 include(CTest)
 
 find_package(glm REQUIRED)
@@ -55,11 +64,13 @@ message(STATUS "PrefilteredScattering: building against ${pss_vtk_flavour}")
 # Debian's OpenVDB 10 ships a FindOpenVDB.cmake that requires libboost-iostreams-dev for a
 # feature (delayed loading through memory-mapped files) the project does not use: link the
 # library directly. Its headers use Imath's half, whose symbols must be linked too, and TBB.
-find_path(PSS_OPENVDB_INCLUDE_DIR openvdb/openvdb.h REQUIRED)
-find_library(PSS_OPENVDB_LIBRARY openvdb REQUIRED)
-find_library(PSS_IMATH_LIBRARY NAMES Imath-3_1 Imath REQUIRED)
-find_package(TBB REQUIRED)
-set(PSS_OPENVDB_LIBRARIES ${PSS_OPENVDB_LIBRARY} ${PSS_IMATH_LIBRARY} TBB::tbb)
+if (PSS_WITH_OPENVDB)
+  find_path(PSS_OPENVDB_INCLUDE_DIR openvdb/openvdb.h REQUIRED)
+  find_library(PSS_OPENVDB_LIBRARY openvdb REQUIRED)
+  find_library(PSS_IMATH_LIBRARY NAMES Imath-3_1 Imath REQUIRED)
+  find_package(TBB REQUIRED)
+  set(PSS_OPENVDB_LIBRARIES ${PSS_OPENVDB_LIBRARY} ${PSS_IMATH_LIBRARY} TBB::tbb)
+endif ()
 
 set(pss_cmake_destination ${CMAKE_INSTALL_LIBDIR}/cmake/PrefilteredScattering)
 # The OpenVDB reader (PSS::IOOpenVDB) is a module of ours too; in the ParaView configuration
@@ -69,7 +80,7 @@ set(pss_module_files
   ${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module
   ${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module)
 set(pss_requested_modules PSS::RenderingScattering PSS::FiltersScattering)
-if (NOT PSS_WITH_PARAVIEW)
+if (NOT PSS_WITH_PARAVIEW AND PSS_WITH_OPENVDB)
   list(APPEND pss_module_files ${CMAKE_CURRENT_SOURCE_DIR}/Filters/OpenVDB/vtk.module)
   list(APPEND pss_requested_modules PSS::IOOpenVDB)
 endif ()

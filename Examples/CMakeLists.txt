@@ -8,8 +8,11 @@ target_compile_definitions(pssScenes PRIVATE PSS_DATA_DIR="${pss_data_dir}")
 target_link_libraries(pssScenes PUBLIC
   VTK::CommonCore VTK::RenderingCore
   PRIVATE VTK::FiltersCore VTK::FiltersSources VTK::IOLegacy VTK::CommonDataModel
-    VTK::CommonExecutionModel PSS::IOOpenVDB
-    VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+    VTK::CommonExecutionModel VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+if (PSS_WITH_OPENVDB)
+  target_link_libraries(pssScenes PRIVATE PSS::IOOpenVDB)
+  target_compile_definitions(pssScenes PRIVATE PSS_WITH_OPENVDB)
+endif ()
 
 add_executable(pss-demo Demo/pss-demo.cxx)
 target_link_libraries(pss-demo PRIVATE pssScenes PSS::RenderingScattering
@@ -29,10 +32,14 @@ if (VTK_OPENGL_HAS_EGL)
 endif ()
 vtk_module_autoinit(TARGETS pss-render MODULES VTK::RenderingOpenGL2)
 
-add_executable(pss-compare Compare/pss-compare.cxx)
-target_link_libraries(pss-compare PRIVATE PSS::FiltersScattering VTK::CommonCore VTK::CommonDataModel)
+if (PSS_WITH_OPENIMAGEIO)
+  add_executable(pss-compare Compare/pss-compare.cxx)
+  target_link_libraries(pss-compare PRIVATE PSS::FiltersScattering VTK::CommonCore VTK::CommonDataModel)
+endif ()
 
-# The generator of Data/plume.vdb (through OpenVDB's API; Data.PlumeGenerator checks the file).
-add_executable(pss-generate-plume ${PROJECT_SOURCE_DIR}/Data/generate_plume.cxx)
-target_include_directories(pss-generate-plume PRIVATE ${PSS_OPENVDB_INCLUDE_DIR})
-target_link_libraries(pss-generate-plume PRIVATE ${PSS_OPENVDB_LIBRARIES})
+if (PSS_WITH_OPENVDB)
+  # The generator of Data/plume.vdb (through OpenVDB's API; Data.PlumeGenerator checks the file).
+  add_executable(pss-generate-plume ${PROJECT_SOURCE_DIR}/Data/generate_plume.cxx)
+  target_include_directories(pss-generate-plume PRIVATE ${PSS_OPENVDB_INCLUDE_DIR})
+  target_link_libraries(pss-generate-plume PRIVATE ${PSS_OPENVDB_LIBRARIES})
+endif ()

@@ -7,7 +7,13 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 
+#include "vtkPNGReader.h"
+#include "vtkPNGWriter.h"
+#include "vtkUnsignedCharArray.h"
+
+#ifdef PSS_WITH_OPENIMAGEIO
 #include <OpenImageIO/imageio.h>
+#endif
 
 #include <algorithm>
 #include <cctype>
@@ -66,6 +72,7 @@ bool vtkScatteringImageIO::Write(vtkImageData* image, const char* fileName)
       }
     }
   }
+#ifdef PSS_WITH_OPENIMAGEIO
   auto out = OIIO::ImageOutput::create(fileName);
   if (!out)
   {
@@ -82,6 +89,39 @@ bool vtkScatteringImageIO::Write(vtkImageData* image, const char* fileName)
     return false;
   }
   return true;
+#else
+  if (ext != "png")
+  {
+    vtkErrorMacro("cannot write '" << fileName << "': built without OpenImageIO, PNG only");
+    return false;
+  }
+  // As OpenImageIO does: clamped to [0, 1] and rounded to 8 bits (VTK's rows, bottom first).
+  vtkNew<vtkImageData> bytes;
+  bytes->SetDimensions(width, height, 1);
+  vtkNew<vtkUnsignedCharArray> values;
+  values->SetNumberOfComponents(channels);
+  values->SetNumberOfTuples(vtkIdType(width) * height);
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width * channels; ++x)
+    {
+      const float v = pixels[size_t(height - 1 - y) * width * channels + x];
+      values->SetValue(vtkIdType(y) * width * channels + x,
+        static_cast<unsigned char>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f));
+    }
+  }
+  bytes->GetPointData()->SetScalars(values);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(fileName);
+  writer->SetInputData(bytes);
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    vtkErrorMacro("cannot write '" << fileName << "'");
+    return false;
+  }
+  return true;
+#endif
 }
 
 bool vtkScatteringImageIO::Read(const char* fileName, vtkImageData* image)
@@ -91,6 +131,7 @@ bool vtkScatteringImageIO::Read(const char* fileName, vtkImageData* image)
     vtkErrorMacro("Read needs a file name and an image");
     return false;
   }
+#ifdef PSS_WITH_OPENIMAGEIO
   auto in = OIIO::ImageInput::open(fileName);
   if (!in)
   {
@@ -115,4 +156,27 @@ bool vtkScatteringImageIO::Read(const char* fileName, vtkImageData* image)
   image->SetDimensions(spec.width, spec.height, 1);
   image->GetPointData()->SetScalars(scalars);
   return true;
+#else
+  vtkNew<vtkPNGReader> reader;
+  if (Extension(fileName) != "png" || !reader->CanReadFile(fileName))
+  {
+    vtkErrorMacro("cannot read '" << fileName << "': built without OpenImageIO, PNG only");
+    return false;
+  }
+  reader->SetFileName(fileName);
+  reader->Update();
+  vtkDataArray* bytes = reader->GetOutput()->GetPointData()->GetScalars();
+  vtkNew<vtkFloatArray> scalars;
+  scalars->SetNumberOfComponents(bytes->GetNumberOfComponents());
+  scalars->SetNumberOfTuples(bytes->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < bytes->GetNumberOfValues(); ++i)
+  {
+    scalars->SetValue(i, float(bytes->GetVariantValue(i).ToDouble() / 255.0));
+  }
+  int dims[3];
+  reader->GetOutput()->GetDimensions(dims);
+  image->SetDimensions(dims[0], dims[1], 1);
+  image->GetPointData()->SetScalars(scalars);
+  return true;
+#endif
 }

@@ -5,7 +5,9 @@
  *          Radiance HDR (RGBE: 8-bit mantissas with a shared exponent, RGB only).
  *
  * vtkImageData rows run bottom to top (as OpenGL's); image files store the top row first, and
- * both functions flip accordingly. The format follows the file name's extension.
+ * both functions flip accordingly. The format follows the file name's extension. Built
+ * without OpenImageIO (PSS_WITH_OPENIMAGEIO off, the GPU bundle's build): PNG only, through
+ * VTK's vtkPNGWriter and vtkPNGReader.
  */
 #ifndef vtkScatteringImageIO_h
 #define vtkScatteringImageIO_h

@@ -17,3 +17,12 @@ foreach (pss_command IN ITEMS "test" "build" "env")
   set_tests_properties(Tools.pss.UnknownConfiguration.${pss_command} PROPERTIES TIMEOUT 30
     PASS_REGULAR_EXPRESSION "unknown configuration 'no-such-configuration' \\(expected one of: vtk9.1 paraview5.11 vtk9.1-osmesa vtk9.1-egl\\)")
 endforeach ()
+
+# The GPU bundle (./pss gpu-bundle) built, unpacked and its run.sh --smoke run on llvmpipe
+# through EGL: in the EGL configuration only, whose VTK the bundle is built against.
+if (VTK_OPENGL_HAS_EGL)
+  add_test(NAME Tools.GpuBundle
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/Benchmark/gpu/test_bundle.sh ${PROJECT_SOURCE_DIR}
+      ${CMAKE_BINARY_DIR}/Testing/Temporary)
+  set_tests_properties(Tools.GpuBundle PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE)
+endif ()

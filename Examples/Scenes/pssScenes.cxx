@@ -25,7 +25,9 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArraySelection.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#ifdef PSS_WITH_OPENVDB
 #include "vtkOpenVDBReader.h"
+#endif
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkVolume.h"
@@ -279,6 +281,11 @@ bool BuildForest(vtkRenderer* renderer, SceneDefaults& d, int trees)
 bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneDefaults& d, std::string& error)
 {
   d = SceneDefaults();
+#ifndef PSS_WITH_OPENVDB
+  (void)renderer;
+  error = "cannot read " + options.File + ": built without OpenVDB (PSS_WITH_OPENVDB off)";
+  return false;
+#else
   renderer->AutomaticLightCreationOff();
   vtkNew<vtkOpenVDBReader> reader;
   reader->SetFileName(options.File.c_str());
@@ -376,6 +383,7 @@ bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneD
   image->GetBounds(b);
   StageOverFloor(b, renderer, d);
   return true;
+#endif
 }
 
 void StageOverFloor(const double b[6], vtkRenderer* renderer, SceneDefaults& d)

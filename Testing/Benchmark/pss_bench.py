@@ -55,6 +55,12 @@ def parse_args():
     p.add_argument("--no-scaling", action="store_true",
                    help="skip the scaling runs (screen, map and forest sizes)")
     p.add_argument("--frames", type=int, default=FRAMES, help="frames per timing (median)")
+    p.add_argument("--errors-from", metavar="CSV",
+                   help="time only: each configuration's error from CSV, a run of the same sweep "
+                        "on another machine (the error does not depend on the device); no "
+                        "references, images as PNG (the GPU bundle's run)")
+    p.add_argument("--clock", choices=("auto", "timer query", "wall clock"), default="auto",
+                   help="the stage clock for every row (auto: timer queries on a GPU)")
     return p.parse_args()
 
 
@@ -73,7 +79,15 @@ class Bench:
         # One clock for every row, or a comparison measures the clocks: the GL timer queries
         # on a GPU; on a software rasterizer, whose queries miss compute work, each stage
         # bracketed by glFinish on the wall clock.
-        self.clock = "timer query" if environment()["device"] == "GPU" else "wall clock"
+        self.clock = args.clock if args.clock != "auto" else \
+            "timer query" if environment()["device"] == "GPU" else "wall clock"
+        # Without references: the errors another machine measured for the same configurations.
+        self.errors = {}
+        if args.errors_from:
+            with open(args.errors_from, newline="") as f:
+                for r in csv.DictReader(f):
+                    self.errors[(r["scene"], r["size"], r["method"], r["config"])] = r
+        self.extension = ".png" if args.errors_from else ".exr"
 
     def progress(self, text):
         elapsed = time.time() - self.started
@@ -83,7 +97,7 @@ class Bench:
     def render(self, scene, size, method, options, name, frames=None):
         """One pss-render run: stage medians (ms), memory, and the EXR it wrote."""
         frames = self.frames if frames is None else frames
-        out = os.path.join(self.images, name + ".exr")
+        out = os.path.join(self.images, name + self.extension)
         base, colon, suffix = scene.partition(":")
         builtin, light = SCENES[base]
         builtin += colon + suffix
@@ -130,7 +144,10 @@ class Bench:
         name = "%s-%s-%s-%s" % (scene.replace(":", ""), size, method, label)
         r = self.render(scene, size, method, options, name)
         nan = float("nan")
+        known = self.errors.get((scene, size, method, label))
         c = self.compare(r["exr"], reference) if reference else \
+            {"relative_rmse": float(known["relative_rmse"]), "relative_max":
+             float(known["relative_max"]), "rmse": nan} if known else \
             {"relative_rmse": nan, "relative_max": nan, "rmse": nan}
         stages = r["stages"]
         scattering_ms = stages.get("total", 0.0) - stages.get("scene", 0.0)
@@ -138,7 +155,8 @@ class Bench:
                "options": " ".join(options), "rectification": "linear" if r["linear"] else
                ("reprojection" if method in ("prefiltered", "minmax") else ""),
                "relative_rmse": c["relative_rmse"], "relative_max": c["relative_max"],
-               "shadow_relative_rmse": c["rmse"] / signal if signal > 0 else float("nan"),
+               "shadow_relative_rmse": c["rmse"] / signal if signal > 0 else
+               float(known["shadow_relative_rmse"]) if known else nan,
                "scattering_ms": scattering_ms, "total_ms": stages.get("total", 0.0),
                "timer": r["timer"], "texture_bytes": r["memory"], "adaptive_level": r["level"],
                "sample_distance": r["sample_distance"], "composite": r["composite"]}
@@ -288,9 +306,17 @@ def environment():
         info["cores"] = str(cpu.count("processor\t:"))
     except (OSError, AttributeError):
         pass
+    try:
+        # Under EGL there is no glxinfo: NVIDIA's tool names the GPU and its driver.
+        out = subprocess.run(["nvidia-smi", "--query-gpu=name,driver_version",
+                              "--format=csv,noheader"], capture_output=True, text=True)
+        if out.returncode == 0 and out.stdout.strip():
+            info["nvidia-smi"] = out.stdout.strip().splitlines()[0]
+    except OSError:
+        pass
     renderer = info.get("OpenGL renderer string", "")
     info["device"] = "CPU (software rasterizer)" if SOFTWARE_RENDERER.search(renderer) else \
-        "GPU" if renderer else "unknown (no glxinfo)"
+        "GPU" if renderer or "nvidia-smi" in info else "unknown (no glxinfo)"
     return info
 
 
@@ -327,6 +353,8 @@ def main():
     def reference(scene, size):
         """Ray marching well past convergence, checked by doubling steps and map."""
         key = (scene, size)
+        if args.errors_from:
+            return None, 0.0  # the errors are read, not measured
         if key not in signals:
             # Past every swept configuration (ray marching up to 1024 / 2048 steps, 2048^2 map).
             steps, n = (2048, 4096) if quick else (4096, 4096)

@@ -12,8 +12,8 @@ Checks:
   vacuum), the view with the contour is darker than without it over many pixels;
 - the plume as a volume (Volume representation) casts that shadow too (VolumeShadowThreshold),
   and with VolumeShadowThreshold 0 it does not;
-- with the ray-marched method and VolumeShadowMode Graded the volume's own transmittance
-  shadows the medium: a thin plume (peak opacity 0.05) darkens it, much less than the
+- with VolumeShadowMode Graded (the default), ray-marched and prefiltered, the volume's own
+  transmittance shadows the medium: a thin plume (peak opacity 0.05) darkens it, much less than the
   threshold's binary shadow does;
 - a truncated file gives an error and an empty output, and the session goes on.
 """
@@ -104,8 +104,10 @@ print("contour: %d pixels its own, %d outside it darker by more than 2 levels (m
 check(footprint.sum() > 500, "the contour is in view")
 check(shaft > 1000, "the plume's isosurface casts a shadow shaft into the medium")
 
-# The plume as a volume: it casts the shadow through its opacity-thresholded caster.
+# The plume as a volume: it casts the shadow through its opacity-thresholded caster (the
+# threshold mode; graded, the default, is measured below).
 Hide(contour, view)
+view.VolumeShadowMode = 0
 volume = Show(reader, view)
 volume.SetRepresentationType("Volume")
 ColorBy(volume, ("POINTS", "density"))
@@ -134,7 +136,6 @@ view.VolumeShadowThreshold = 0.5
 marched_threshold = shot("volume-marched")
 view.VolumeShadowMode = 1
 marched_graded = shot("volume-marched-graded")
-view.VolumeShadowMode = 0
 view.ScatteringMethod = 0
 threshold_darker = (marched_unshadowed - marched_threshold).mean(axis=2)[outside].mean()
 graded_darker = (marched_unshadowed - marched_graded).mean(axis=2)[outside].mean()
@@ -142,6 +143,20 @@ print("thin plume, mean darkening outside the contour's pixels: threshold %.3f, 
       % (threshold_darker, graded_darker))
 check(graded_darker > 0.01, "graded volume shadows darken the medium")
 check(graded_darker < 0.5 * threshold_darker, "a thin volume's graded shadow is fainter than the threshold's")
+# The prefiltered method (the view's default) grades them too: its texels' visibility
+# through the volume in the filtered basis.
+view.VolumeShadowThreshold = 0.0
+prefiltered_unshadowed = shot("volume-prefiltered-no-shadow")
+view.VolumeShadowThreshold = 0.5
+prefiltered_graded = shot("volume-prefiltered-graded")
+view.VolumeShadowMode = 0
+prefiltered_threshold = shot("volume-prefiltered")
+view.VolumeShadowMode = 1
+p_threshold = (prefiltered_unshadowed - prefiltered_threshold).mean(axis=2)[outside].mean()
+p_graded = (prefiltered_unshadowed - prefiltered_graded).mean(axis=2)[outside].mean()
+print("thin plume, prefiltered: threshold %.3f, graded %.3f levels" % (p_threshold, p_graded))
+check(p_graded > 0.01 and p_graded < 0.5 * p_threshold,
+      "the prefiltered method's graded shadow is faint, and fainter than the threshold's")
 Hide(reader, view)
 
 # A truncated file: an error, an empty output, and the session goes on.
