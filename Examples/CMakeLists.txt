@@ -23,7 +23,7 @@ add_executable(pss-render Render/pss-render.cxx Render/pssRenderFlags.cxx Render
   Render/pssRenderDisplay.cxx)
 target_link_libraries(pss-render PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
   VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel
-  VTK::FiltersGeometry VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML)
+  VTK::FiltersGeometry VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::opengl)
 if (VTK_OPENGL_HAS_EGL)
   # A VTK built for EGL (vtk9.1-egl): pss-render checks its device first (pssRenderDisplay).
   find_package(OpenGL REQUIRED COMPONENTS EGL)

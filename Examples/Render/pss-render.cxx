@@ -28,6 +28,7 @@
 #include "vtkPointData.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkSmartPointer.h"
+#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>
@@ -547,6 +548,12 @@ void PrintStageTimes(vtkRenderWindow* window, vtkScatteringPass* scattering, int
   std::printf("timer: %s, median of %d frame(s); texture memory %lld bytes\n",
     scattering->GetStageTimerKind(), frames, scattering->GetTextureMemoryBytes());
   window->MakeCurrent();
+  // The device that rendered (an EGL machine has no glxinfo to ask).
+  const auto text = [](GLenum name) {
+    const char* s = reinterpret_cast<const char*>(glGetString(name));
+    return s ? s : "?";
+  };
+  std::printf("OpenGL: %s; %s; %s\n", text(GL_VENDOR), text(GL_RENDERER), text(GL_VERSION));
   const int own = vtkScatteringReadBack::SilhouettePixelCount(scattering);
   if (own >= 0)
   {

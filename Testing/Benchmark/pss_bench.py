@@ -11,10 +11,13 @@ default: every scene at 960x540 and 1920x1080, the full sweep.  --full: also 384
 --scenes A,B: those scenes instead of the mode's (SCENES names them).
 Times are medians over 20 frames (--frames) after a warm-up frame, per stage, from pss-render --timing
 (GL timer queries on a GPU; on a software rasterizer glFinish and the wall clock, for every row).
+--errors-from CSV: times only, each configuration's error read from a run of the same sweep on
+another machine (the GPU bundle's run.sh: the error does not depend on the device).
 """
 import argparse
 import csv
 import json
+import math
 import os
 import platform
 import re
@@ -88,6 +91,7 @@ class Bench:
                 for r in csv.DictReader(f):
                     self.errors[(r["scene"], r["size"], r["method"], r["config"])] = r
         self.extension = ".png" if args.errors_from else ".exr"
+        self.opengl = ""  # pss-render's "OpenGL:" line: vendor; renderer; version
 
     def progress(self, text):
         elapsed = time.time() - self.started
@@ -120,6 +124,9 @@ class Bench:
         if frames and not stages:
             raise RuntimeError("%s printed no stage times:\n%s" % (" ".join(cmd), result.stdout))
         stages["total"] = sum(stages.values())
+        gl = re.search(r"^OpenGL: (.*)$", result.stdout, re.M)
+        if gl:
+            self.opengl = gl.group(1).strip()
         level = re.search(r"adaptive: (\w+)", result.stdout)
         distance = re.search(r"one ray per (\d+)x", result.stdout)
         steps = re.search(r"hierarchy steps per pixel: mean ([0-9.]+)", result.stdout)
@@ -419,8 +426,11 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick, comple
         writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         writer.writeheader()
         writer.writerows(rows)
-    heads = [headline(rows, s, z) for s in scenes for z in sizes]
-    lands = [landing(rows, s, z) for s in scenes for z in sizes]
+    # A scene and size without errors (--errors-from a file without them) has times only.
+    pairs = [(s, z) for s in scenes for z in sizes
+             if not math.isnan(scene_rows(rows, s, z)[1]["relative_rmse"])]
+    heads = [headline(rows, s, z) for s, z in pairs]
+    lands = [landing(rows, s, z) for s, z in pairs]
     env = environment()
     plots = make_plots(out, rows, scenes, sizes, scaling)
 
@@ -430,6 +440,11 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick, comple
              "## Machine", ""]
     for k, v in env.items():
         lines.append("- %s: %s" % (k, v))
+    if bench.opengl:
+        lines.append("- OpenGL as pss-render saw it (vendor; renderer; version): %s" % bench.opengl)
+    if bench.args.errors_from:
+        lines.append("- errors: read from %s (the same configurations measured on another "
+                     "machine; no references rendered here)" % os.path.basename(bench.args.errors_from))
     lines += ["- stage timing: %s for every configuration (medians of %d frames after a warm-up "
               "frame; on a software rasterizer the GL timer queries miss compute work, so each "
               "stage is bracketed by glFinish and timed by the wall clock there)" %
@@ -501,7 +516,7 @@ def write_outputs(out, bench, scenes, sizes, convergence, scaling, quick, comple
     summary = {"rows": len(rows), "headline": heads, "adaptive": lands,
                "hierarchy_steps": {"%s %s" % k: v for k, v in complexity.items()},
                "device": env.get("device"),
-               "renderer": env.get("OpenGL renderer string")}
+               "renderer": env.get("OpenGL renderer string") or bench.opengl or None}
     print("PSS_BENCH_SUMMARY " + json.dumps(summary))
 
 
@@ -516,6 +531,8 @@ def make_plots(out, rows, scenes, sizes, scaling):
     names = []
     for scene in scenes:
         for size in sizes:
+            if math.isnan(scene_rows(rows, scene, size)[1]["relative_rmse"]):
+                continue  # times without errors: no error-against-time plot
             fig, ax = plt.subplots(figsize=(8, 4))
             for method, marker in (("prefiltered", "o"), ("raymarch", "s"), ("minmax", "^")):
                 mine = [r for r in rows if r["scene"] == scene and r["size"] == size and

@@ -207,15 +207,7 @@ int Oracle()
   }
   const pss::Rectification& rect = *vtkScatteringReadBack::LastRectification(pass);
   const std::vector<double>& forms = vtkScatteringReadBack::RowTexelDistanceForms(pass);
-  const auto rowBoundaries = [&](int row) {
-    const glm::dvec4 form(forms[4 * row], forms[4 * row + 1], forms[4 * row + 2], forms[4 * row + 3]);
-    std::vector<double> t(size_t(columns) + 1);
-    for (int u = 0; u <= columns; ++u)
-    {
-      t[u] = pss::Rectification::TexelDistance(form, u);
-    }
-    return t;
-  };
+  const auto rowBoundaries = RowBoundaries(forms, columns);
   const int m = pass->GetSettings().Coefficients;
   const pss::FilteredBasis plain = pss::Prefilter(map, rowBoundaries, m,
     pass->GetSettings().Regions, pass->GetExtinction(), pass->GetSettings().DepthOffset);

@@ -10,8 +10,8 @@
 // crosses the slab at most 3.6 degrees off the vertical: 1 - alpha to 0.001. The threshold's
 // binary shadow is 0 there, and a pass
 // that does not grade them says so and casts that. Bad input, each a finite image with no
-// error: scalars that are all NaN, and opacities below 0, hold nothing back (one warning
-// each); an opacity of 0 holds nothing back and one of 1 nearly all, silently; a slab moved
+// error: scalars that are all NaN, and opacities below 0 or NaN, hold nothing back (one
+// warning each); an opacity of 0 holds nothing back and one of 1 nearly all, silently; a slab moved
 // beside the view casts no shadow into it.
 #include "pssTestRendering.h"
 #include "vtkMinMaxScatteringPass.h"
@@ -274,14 +274,16 @@ int main()
     double Ratio; ///< graded over unshadowed
     bool Warns;
   };
-  Slab nan, negative, clear, opaque, beside;
+  Slab nan, negative, nanOpacity, clear, opaque, beside;
   nan.Scalar = std::nan("");
   negative.Peak = -0.5;
+  nanOpacity.Peak = std::nan("");
   clear.Peak = 0.0;
   opaque.Peak = 1.0;
   beside.ShiftX = 100.0;
   for (const BadInput& bad : { BadInput{ "NaN scalars", nan, 1.0, true },
          BadInput{ "a negative opacity", negative, 1.0, true },
+         BadInput{ "a NaN opacity", nanOpacity, 1.0, true },
          BadInput{ "no opacity", clear, 1.0, false }, BadInput{ "all opaque", opaque, 0.0, false },
          BadInput{ "beside the view", beside, 1.0, false } })
   {

@@ -75,15 +75,7 @@ int main()
       }
       const long shadowed = std::count_if(map.Depth.begin(), map.Depth.end(), [](float z) { return z < 1.0f; });
       const std::vector<double>& forms = vtkScatteringReadBack::RowTexelDistanceForms(pass);
-      const auto rowBoundaries = [&](int row) {
-        const glm::dvec4 form(forms[4 * row], forms[4 * row + 1], forms[4 * row + 2], forms[4 * row + 3]);
-        std::vector<double> t(size_t(columns) + 1);
-        for (int u = 0; u <= columns; ++u)
-        {
-          t[u] = pss::Rectification::TexelDistance(form, u);
-        }
-        return t;
-      };
+      const auto rowBoundaries = RowBoundaries(forms, columns);
       const pss::FilteredBasis cpu = pss::Prefilter(map, rowBoundaries,
         pass->GetSettings().Coefficients, regions, pass->GetExtinction(), pass->GetSettings().DepthOffset);
       double basisError = 0.0;

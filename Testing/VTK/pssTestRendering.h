@@ -33,7 +33,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
+#include <vector>
 
 namespace pss
 {
@@ -221,6 +223,22 @@ inline double MaxDifference(vtkImageData* image, vtkImageData* reference)
  * The oracle's view of pixel (x, y) of the last captured frame: its row, depth and hit column
  * in @p rect's map of columns x rows texels, from the captured depth (in double).
  */
+/// Each row's reference-ray distances at its columns + 1 texel boundaries, from the row forms
+/// a pass read back (vtkScatteringReadBack::RowTexelDistanceForms): the oracle's Prefilter input.
+inline std::function<std::vector<double>(int)> RowBoundaries(
+  const std::vector<double>& forms, int columns)
+{
+  return [&forms, columns](int row) {
+    const glm::dvec4 form(forms[4 * row], forms[4 * row + 1], forms[4 * row + 2], forms[4 * row + 3]);
+    std::vector<double> t(size_t(columns) + 1);
+    for (int u = 0; u <= columns; ++u)
+    {
+      t[u] = pss::Rectification::TexelDistance(form, u);
+    }
+    return t;
+  };
+}
+
 inline pss::OracleRay PixelOracleRay(ScatteringView& v, const pss::Rectification& rect,
   int columns, int rows, int x, int y)
 {
