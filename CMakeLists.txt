@@ -31,6 +31,10 @@ option(PSS_WITH_OPENVDB "The OpenVDB reader and .vdb scenes" ON)
 if (BUILD_TESTING AND NOT (PSS_WITH_OPENIMAGEIO AND PSS_WITH_OPENVDB))
   message(FATAL_ERROR "the tests need PSS_WITH_OPENIMAGEIO and PSS_WITH_OPENVDB (or BUILD_TESTING OFF)")
 endif ()
+if (NOT PSS_WITH_OPENVDB AND (PSS_WITH_PYTHON OR PSS_WITH_PARAVIEW))
+  # The Python package and the plugin hold the OpenVDB reader.
+  message(FATAL_ERROR "PSS_WITH_OPENVDB OFF needs PSS_WITH_PYTHON and PSS_WITH_PARAVIEW OFF")
+endif ()
 include(CTest)
 
 find_package(glm REQUIRED)

@@ -166,12 +166,19 @@ bool vtkScatteringImageIO::Read(const char* fileName, vtkImageData* image)
   reader->SetFileName(fileName);
   reader->Update();
   vtkDataArray* bytes = reader->GetOutput()->GetPointData()->GetScalars();
+  if (!bytes)
+  {
+    vtkErrorMacro("cannot read '" << fileName << "'");
+    return false;
+  }
+  // 8- or 16-bit PNG to [0, 1], as OpenImageIO reads them.
+  const double top = bytes->GetDataType() == VTK_UNSIGNED_SHORT ? 65535.0 : 255.0;
   vtkNew<vtkFloatArray> scalars;
   scalars->SetNumberOfComponents(bytes->GetNumberOfComponents());
   scalars->SetNumberOfTuples(bytes->GetNumberOfTuples());
   for (vtkIdType i = 0; i < bytes->GetNumberOfValues(); ++i)
   {
-    scalars->SetValue(i, float(bytes->GetVariantValue(i).ToDouble() / 255.0));
+    scalars->SetValue(i, float(bytes->GetVariantValue(i).ToDouble() / top));
   }
   int dims[3];
   reader->GetOutput()->GetDimensions(dims);

@@ -84,7 +84,8 @@ void pssGradedBasis(vec3 x, float zi)
     if (zi > zNear)
     {
       float m = float(2 * PSS_LAYERS);
-      int count = int(clamp(ceil(PSS_VOLUME_STEPS * m * abs(pssRectifiedDepthAt(far, pssLightAxis) - zNear)), 1.0, PSS_VOLUME_STEPS * m));
+      float steps = ceil(PSS_VOLUME_STEPS * m * abs(pssRectifiedDepthAt(far, pssLightAxis) - zNear));
+      int count = steps >= 1.0 ? int(min(steps, PSS_VOLUME_STEPS * m)) : 1; // NaN: 1, as the core
       float h = 0.5 / float(textureSize(pssVolumeTransmittance, 0).z);
       for (int j = 0; j < count; ++j)
       {

@@ -41,7 +41,9 @@ bool pssTransmittanceColumn(vec3 x, out vec2 uv, out vec3 near, out vec3 far)
     return false;
   }
   uv = c.xy / c.w;
-  vec3 direction = normalize(x - pssTransmittanceLight);
+  // Scaled first: a texel no light ray reaches lies ~1e30 away, whose square overflows a float.
+  vec3 d = x - pssTransmittanceLight;
+  vec3 direction = normalize(d / max(max(abs(d.x), abs(d.y)), max(abs(d.z), 1e-30)));
   float first = pssTransmittanceDistance.y;
   float span = (1.0 - 2.0 * h.z) / pssTransmittanceDistance.x;
   near = pssTransmittanceLight + first * direction;

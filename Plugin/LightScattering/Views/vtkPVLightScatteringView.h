@@ -117,7 +117,7 @@ public:
 
   /// Volumes' shadows into the medium (vtkScatteringPass::VolumeShadowThreshold, default 0.5).
   void SetVolumeShadowThreshold(double threshold);
-  /// Threshold (0, the default) or graded (1) volume shadows (vtkScatteringPass::
+  /// Threshold (0) or graded (1, the default) volume shadows (vtkScatteringPass::
   /// VolumeShadowMode).
   void SetVolumeShadowMode(int mode);
 

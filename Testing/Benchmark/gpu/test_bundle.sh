@@ -11,6 +11,10 @@ rm -rf "$temp"
 mkdir -p "$temp"
 archive=$("$root/pss" gpu-bundle "$temp/pss-gpu-bench.tar.xz")
 tar -C "$temp" -xJf "$archive"
+# Every library from the bundle or the system's folders, none from a build or the VTK cache.
+strays=$(LD_LIBRARY_PATH="$temp/pss-gpu-bench/lib" ldd "$temp/pss-gpu-bench/bin/pss-render" |
+  awk '/=>/ {print $3}' | grep -v -e "^$temp/pss-gpu-bench/lib/" -e '^/lib/' -e '^/usr/lib/' || true)
+[ -z "$strays" ] || { echo "libraries from outside the bundle: $strays"; exit 1; }
 # Only the unpacked folder: no LD_LIBRARY_PATH or PATH from the configuration.
 env -u LD_LIBRARY_PATH -u DISPLAY PATH=/usr/bin:/bin sh "$temp/pss-gpu-bench/run.sh" --smoke "$temp/out"
 rows=$(tail -n +2 "$temp/out/results.csv" | wc -l)
