@@ -5,8 +5,9 @@
 # times from the GL timer queries, each configuration's error from errors-1920x1080.csv (this
 # project's llvmpipe run of the same configurations: the error does not depend on the device).
 #
-#   run.sh [OUT]           the benchmark into OUT (default ./out): results.csv, report.md, plots,
-#                          gpu.txt, and three images to check against a CPU run
+#   run.sh [OUT]           the benchmark; into OUT (default ./out) 8 files: results.csv,
+#                          report.md, the 2 plots, gpu.txt and three images to check against a
+#                          CPU run (the rest of the run stays in a temporary folder)
 #   run.sh --smoke [OUT]   the spheres at 320x180 alone, one frame each (the bundle's own test)
 #
 # Needs python3 with numpy and matplotlib (the plots; without it, no plots) and the GPU driver's
@@ -20,6 +21,7 @@ if [ "${1:-}" = --smoke ]; then
 fi
 out=${1:-$PWD/out}
 mkdir -p "$out"
+work=$(mktemp -d "${TMPDIR:-/tmp}/pss-gpu-bench.XXXXXX")
 export LD_LIBRARY_PATH="$here/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 # NVIDIA's driver where a container mounts it; glvnd otherwise finds the vendors it knows.
 for d in /usr/local/nvidia/lib64 /usr/local/nvidia/lib; do
@@ -37,17 +39,17 @@ unset DISPLAY
 rm -f "$out/check.png"
 started=$(date +%s)
 if [ "$smoke" = 1 ]; then
-  python3 "$here/bench/pss_bench.py" --bin "$here/bin" --out "$out/bench" --quick --size 320x180 \
+  python3 "$here/bench/pss_bench.py" --bin "$here/bin" --out "$work" --quick --size 320x180 \
     --scenes spheres --frames 1 --no-scaling --errors-from "$here/bench/errors-1920x1080.csv"
 else
-  python3 "$here/bench/pss_bench.py" --bin "$here/bin" --out "$out/bench" --quick --size 1920x1080 \
+  python3 "$here/bench/pss_bench.py" --bin "$here/bin" --out "$work" --quick --size 1920x1080 \
     --scenes forest,spheres --frames 5 --no-scaling --errors-from "$here/bench/errors-1920x1080.csv"
 fi
 echo "bench: $(( $(date +%s) - started )) s" >> "$out/gpu.txt"
 # What comes back: the table, the report, the plots and three images beside gpu.txt.
-cp "$out/bench/results.csv" "$out/bench/report.md" "$out/"
-for f in "$out"/bench/pareto-*.png "$out"/bench/images/*-prefiltered-default.png \
-  "$out"/bench/images/forest-*-minmax-default.png; do
+cp "$work/results.csv" "$work/report.md" "$out/"
+for f in "$work"/pareto-*.png "$work"/images/*-prefiltered-default.png \
+  "$work"/images/forest-*-minmax-default.png; do
   [ -f "$f" ] && cp "$f" "$out/"
 done
 echo "$out"
