@@ -79,11 +79,15 @@ double StageTimer::QueryMilliseconds(int i) const
 const char* StageTimer::Kind() const
 {
   // A timer query that reads about 0 while the wall clock measured the stage measures
-  // nothing (Mesa llvmpipe runs compute synchronously, outside its queries): trust the
-  // queries only when every stage's reads at least 5% of its wall-clock time.
+  // nothing (Mesa llvmpipe runs compute synchronously, outside its queries); one that reads
+  // more than the wall clock, which brackets the stage with glFinish, was broken by a query of
+  // VTK's own inside it (the GPU volume mapper's in the scene stage read 44,506 s, a
+  // timestamp). Trust the queries only when every stage's lies between the two.
   const bool queries = !this->Stages.empty() &&
-    std::all_of(this->Stages.begin(), this->Stages.end(),
-      [](const Stage& s) { return s.QueryMilliseconds >= 0.05 * s.WallMilliseconds; });
+    std::all_of(this->Stages.begin(), this->Stages.end(), [](const Stage& s) {
+      return s.QueryMilliseconds >= 0.05 * s.WallMilliseconds &&
+        s.QueryMilliseconds <= 1.05 * s.WallMilliseconds + 0.5;
+    });
   return queries ? "timer query" : "wall clock";
 }
 

@@ -170,10 +170,12 @@ vtkSmartPointer<vtkImageData> Render(const std::string& name, vtkScatteringPass*
   if (stages12)
   {
     *stages12 = Stages12(pass); // while the window, and its timer queries, live
-    for (int i = 0; getenv("PSS_TEST_STAGES") && i < pass->GetNumberOfStages(); ++i)
+    std::printf("   ");
+    for (int i = 0; i < pass->GetNumberOfStages(); ++i)
     {
-      std::printf("    %s %.1f ms\n", pass->GetStageName(i), pass->GetStageMilliseconds(i));
+      std::printf(" %s %.1f ms;", pass->GetStageName(i), pass->GetStageMilliseconds(i));
     }
+    std::printf("\n");
   }
   return image;
 }
