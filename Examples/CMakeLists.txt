@@ -20,7 +20,7 @@ target_link_libraries(pss-demo PRIVATE pssScenes PSS::RenderingScattering
 vtk_module_autoinit(TARGETS pss-demo MODULES VTK::RenderingOpenGL2)
 
 add_executable(pss-render Render/pss-render.cxx Render/pssRenderFlags.cxx Render/pssRenderScene.cxx
-  Render/pssRenderDisplay.cxx)
+  Render/pssRenderDisplay.cxx Render/pssRenderTiming.cxx)
 target_link_libraries(pss-render PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
   VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel
   VTK::FiltersGeometry VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::opengl)

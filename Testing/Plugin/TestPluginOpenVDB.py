@@ -129,34 +129,30 @@ check(volume_shaft > 0.5 * shaft, "the volume casts the shadow too (%d of the co
 # 0.05) holds back little light; the threshold, relative to its largest opacity, casts the
 # same hard shaft as for the dense one.
 opacity.Points = [0.0, 0.0, 0.5, 0.0, rng[1], 0.05, 0.5, 0.0]
-view.ScatteringMethod = 1
-view.VolumeShadowThreshold = 0.0
-marched_unshadowed = shot("volume-marched-no-shadow")
-view.VolumeShadowThreshold = 0.5
-marched_threshold = shot("volume-marched")
-view.VolumeShadowMode = 1
-marched_graded = shot("volume-marched-graded")
-view.ScatteringMethod = 0
-threshold_darker = (marched_unshadowed - marched_threshold).mean(axis=2)[outside].mean()
-graded_darker = (marched_unshadowed - marched_graded).mean(axis=2)[outside].mean()
-print("thin plume, mean darkening outside the contour's pixels: threshold %.3f, graded %.3f levels"
-      % (threshold_darker, graded_darker))
-check(graded_darker > 0.01, "graded volume shadows darken the medium")
-check(graded_darker < 0.5 * threshold_darker, "a thin volume's graded shadow is fainter than the threshold's")
-# The prefiltered method (the view's default) grades them too: its texels' visibility
-# through the volume in the filtered basis.
-view.VolumeShadowThreshold = 0.0
-prefiltered_unshadowed = shot("volume-prefiltered-no-shadow")
-view.VolumeShadowThreshold = 0.5
-prefiltered_graded = shot("volume-prefiltered-graded")
-view.VolumeShadowMode = 0
-prefiltered_threshold = shot("volume-prefiltered")
-view.VolumeShadowMode = 1
-p_threshold = (prefiltered_unshadowed - prefiltered_threshold).mean(axis=2)[outside].mean()
-p_graded = (prefiltered_unshadowed - prefiltered_graded).mean(axis=2)[outside].mean()
-print("thin plume, prefiltered: threshold %.3f, graded %.3f levels" % (p_threshold, p_graded))
-check(p_graded > 0.01 and p_graded < 0.5 * p_threshold,
-      "the prefiltered method's graded shadow is faint, and fainter than the threshold's")
+
+
+def darkening(method, name):
+    """The thin plume's mean darkening outside the contour's pixels, (threshold, graded)."""
+    view.ScatteringMethod = method
+    view.VolumeShadowThreshold = 0.0
+    unshadowed = shot("volume-%s-no-shadow" % name)
+    view.VolumeShadowThreshold = 0.5
+    view.VolumeShadowMode = 0
+    threshold = shot("volume-%s" % name)
+    view.VolumeShadowMode = 1
+    graded = shot("volume-%s-graded" % name)
+    return tuple((unshadowed - image).mean(axis=2)[outside].mean() for image in (threshold, graded))
+
+
+# Both methods that grade: the ray march, and the prefiltered method (the view's default),
+# whose texels carry their visibility through the volume in the filtered basis.
+for method, name in ((1, "marched"), (0, "prefiltered")):
+    threshold_darker, graded_darker = darkening(method, name)
+    print("thin plume, %s, mean darkening outside the contour's pixels: threshold %.3f, graded "
+          "%.3f levels" % (name, threshold_darker, graded_darker))
+    check(graded_darker > 0.01, "graded volume shadows darken the medium (%s)" % name)
+    check(graded_darker < 0.5 * threshold_darker,
+          "a thin volume's graded shadow is fainter than the threshold's (%s)" % name)
 Hide(reader, view)
 
 # A truncated file: an error, an empty output, and the session goes on.
