@@ -49,9 +49,15 @@ namespace
 const char* Usage = R"(usage: pss-render [flags]
   --scene NAME|FILE          built-in scene (scaffold spheres colonnade forest forest:N plume),
                              a mesh file (.vtp .vtk .ply .obj .stl), or an OpenVDB file (.vdb:
-                             a scalar grid's isosurface); a file is drawn y up over a floor,
-                             under a sun from behind and above that casts its shadow towards
-                             the camera, the camera framing it; default scaffold
+                             a scalar grid's isosurface); default scaffold. A file is staged
+                             where the flags say nothing: over a floor just under it along its
+                             up (--up), under a sun from behind and above that casts its shadow
+                             towards the camera, the camera framing it. A given camera, light or
+                             --floor none replaces that part; the floor is left out (with a
+                             note) where a given light would reach the data from below it
+  --up x|y|z                 with a file: the data's up axis for the staging (default: the
+                             --camera-view-up given, else y)
+  --floor under|none         with a file: lay the staged floor under the data (default under)
   --grid NAME                with a .vdb: the grid to draw (default: the first float grid)
   --iso VALUE                with a .vdb: the isosurface's value (default: a level set's 0,
                              else a quarter of the way from the grid's smallest value to its
@@ -139,6 +145,43 @@ const char* Usage = R"(usage: pss-render [flags]
 Unset camera and light flags take the scene's defaults.
 )";
 
+// How a file's data is staged (--up, --floor, or the given camera's view-up); a built-in
+// scene has its own staging and refuses both flags.
+pss::scenes::Staging StagingOf(const Flags& flags, bool builtInScene)
+{
+  pss::scenes::Staging staging;
+  if (builtInScene && (flags.Has("--up") || flags.Has("--floor")))
+  {
+    throw BadFlag("--up and --floor stage a file's data: they need --scene FILE");
+  }
+  if (flags.Has("--up"))
+  {
+    const std::string axis = flags.Get("--up");
+    if (axis != "x" && axis != "y" && axis != "z")
+    {
+      throw BadFlag("--up " + axis + ": expected x, y or z");
+    }
+    std::fill(staging.Up, staging.Up + 3, 0.0);
+    staging.Up[axis[0] - 'x'] = 1.0;
+  }
+  else if (flags.Has("--camera-view-up"))
+  {
+    const std::vector<double> up = flags.Numbers("--camera-view-up", 3);
+    if (!(up[0] * up[0] + up[1] * up[1] + up[2] * up[2] > 0.0))
+    {
+      throw BadFlag("--camera-view-up: must not be the zero vector");
+    }
+    std::copy(up.begin(), up.end(), staging.Up);
+  }
+  const std::string floor = flags.Get("--floor", "under");
+  if (floor != "under" && floor != "none")
+  {
+    throw BadFlag("--floor " + floor + ": expected under or none");
+  }
+  staging.Floor = floor == "under";
+  return staging;
+}
+
 // The scene, its camera and lights (--scene, --camera-*, --light-*, --add-light).
 void BuildView(const Flags& flags, vtkRenderer* renderer)
 {
@@ -158,6 +201,7 @@ void BuildView(const Flags& flags, vtkRenderer* renderer)
   {
     throw BadFlag("--volume-opacity needs --volume");
   }
+  const pss::scenes::Staging staging = StagingOf(flags, builtIn);
   if (vdb)
   {
     pss::scenes::VdbSceneOptions options;
@@ -165,6 +209,7 @@ void BuildView(const Flags& flags, vtkRenderer* renderer)
     options.Grid = flags.Get("--grid");
     options.Iso = flags.Has("--iso") ? flags.Number("--iso") : options.Iso;
     options.Volume = flags.Has("--volume");
+    options.Stage = staging;
     if (flags.Has("--volume-opacity"))
     {
       options.Opacity = flags.Number("--volume-opacity");
@@ -180,7 +225,7 @@ void BuildView(const Flags& flags, vtkRenderer* renderer)
     std::fprintf(stderr, "pss-render: %s\n", view.Description.c_str());
   }
   else if (!(builtIn ? pss::scenes::BuildScene(scene, renderer, view, error)
-                     : BuildMeshScene(scene, renderer, view, error)))
+                     : BuildMeshScene(scene, staging, renderer, view, error)))
   {
     throw BadFlag(builtIn ? "--scene " + error : error);
   }
@@ -276,6 +321,26 @@ void BuildView(const Flags& flags, vtkRenderer* renderer)
     added->SetLightTypeToSceneLight();
     ConfigureLight(added, type, keys, "--add-light ");
     renderer->AddLight(added);
+  }
+  // The staged floor is an aid for bare data: it never stands between a given light and the
+  // data it lights.
+  vtkCollectionSimpleIterator it;
+  renderer->GetLights()->InitTraversal(it);
+  int index = 0;
+  while (vtkLight* l = renderer->GetLights()->GetNextLight(it))
+  {
+    ++index;
+    if (view.StagedFloor && pss::scenes::FloorBlocksLight(view, l))
+    {
+      renderer->RemoveActor(view.StagedFloor);
+      view.StagedFloor = nullptr;
+      std::fprintf(stderr, "pss-render: no staged floor: light %d reaches the data from below it "
+        "(--up names the data's up axis)\n", index);
+      if (!flags.Has("--clipping-range"))
+      {
+        renderer->ResetCameraClippingRange(); // as if the floor had never been laid
+      }
+    }
   }
 }
 

@@ -143,8 +143,8 @@ public:
 
 } // namespace
 
-bool BuildMeshScene(const std::string& file, vtkRenderer* renderer, pss::scenes::SceneDefaults& d,
-  std::string& error)
+bool BuildMeshScene(const std::string& file, const pss::scenes::Staging& staging,
+  vtkRenderer* renderer, pss::scenes::SceneDefaults& d, std::string& error)
 {
   if (!std::ifstream(file).good())
   {
@@ -234,11 +234,11 @@ bool BuildMeshScene(const std::string& file, vtkRenderer* renderer, pss::scenes:
   actor->GetProperty()->SetAmbient(0.2);
   renderer->AddActor(actor);
   // A mesh gets what a .vdb's grid gets: a floor to catch its shadow and a light that casts
-  // it across the view.
+  // it across the view, along the up the user gave.
   double b[6];
   surface->GetOutput()->GetBounds(b);
   d = pss::scenes::SceneDefaults();
-  pss::scenes::StageOverFloor(b, renderer, d);
+  pss::scenes::StageOverFloor(b, renderer, d, staging);
   return true;
 }
 

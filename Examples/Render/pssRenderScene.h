@@ -15,10 +15,11 @@ namespace pss
 namespace render
 {
 
-/// A mesh file (.ply, .obj, .stl, .vtp, .vtk) as the scene: its surface, a light from above,
-/// the camera framing it; false with @p error naming the file when it cannot be read.
-bool BuildMeshScene(const std::string& file, vtkRenderer* renderer, pss::scenes::SceneDefaults& d,
-  std::string& error);
+/// A mesh file (.ply, .obj, .stl, .vtp, .vtk) as the scene: its surface, staged as @p staging
+/// says (pss::scenes::StageOverFloor); false with @p error naming the file when it cannot be
+/// read.
+bool BuildMeshScene(const std::string& file, const pss::scenes::Staging& staging,
+  vtkRenderer* renderer, pss::scenes::SceneDefaults& d, std::string& error);
 
 /**
  * Sets @p light from a type (directional, spot, point) and the settings of the --light-* flags

@@ -33,6 +33,11 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#define GLM_ENABLE_EXPERIMENTAL // glm::rotation (gtx/quaternion.hpp)
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/gtx/quaternion.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -46,18 +51,27 @@ namespace scenes
 {
 namespace
 {
-void AddGround(vtkRenderer* renderer, double halfSize, double height, double cx = 0, double cz = 0)
+// A floor quad through three corners (the fourth is point1 + point2 - origin).
+vtkActor* AddFloor(vtkRenderer* renderer, const glm::dvec3& origin, const glm::dvec3& point1,
+  const glm::dvec3& point2)
 {
   vtkNew<vtkPlaneSource> plane;
-  plane->SetOrigin(cx - halfSize, height, cz - halfSize);
-  plane->SetPoint1(cx + halfSize, height, cz - halfSize);
-  plane->SetPoint2(cx - halfSize, height, cz + halfSize);
+  plane->SetOrigin(origin.x, origin.y, origin.z);
+  plane->SetPoint1(point1.x, point1.y, point1.z);
+  plane->SetPoint2(point2.x, point2.y, point2.z);
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(plane->GetOutputPort());
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(0.55, 0.52, 0.48);
   renderer->AddActor(actor);
+  return actor;
+}
+
+void AddGround(vtkRenderer* renderer, double halfSize, double height, double cx = 0, double cz = 0)
+{
+  AddFloor(renderer, { cx - halfSize, height, cz - halfSize }, { cx + halfSize, height, cz - halfSize },
+    { cx - halfSize, height, cz + halfSize });
 }
 
 // A scene's default camera and the direction its light travels.
@@ -381,24 +395,64 @@ bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneD
 
   double b[6];
   image->GetBounds(b);
-  StageOverFloor(b, renderer, d);
+  StageOverFloor(b, renderer, d, options.Stage);
   return true;
 #endif
 }
 
-void StageOverFloor(const double b[6], vtkRenderer* renderer, SceneDefaults& d)
+void StageOverFloor(const double b[6], vtkRenderer* renderer, SceneDefaults& d, const Staging& staging)
 {
-  // The light comes from behind and above, so the shafts through the data's gaps fan out
-  // towards the camera; the floor ends before the horizon, so they stand against the dark
-  // background.
-  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  // The staging is written for +y up and turned onto the data's up: the rotation taking +y to
+  // it (the identity for +y, so the built-in convention is unchanged).
+  const glm::dvec3 up = glm::normalize(glm::dvec3(staging.Up[0], staging.Up[1], staging.Up[2]));
+  const glm::dmat3 turn = glm::mat3_cast(glm::rotation(glm::dvec3(0, 1, 0), up));
+  const glm::dvec3 c(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
   const double size = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
     (b[5] - b[4]) * (b[5] - b[4]));
-  AddGround(renderer, 1.0 * size, b[2] - 0.02 * size, c[0], c[2]);
-  SetView(d, { c[0] + 0.3 * size, c[1] + 0.08 * size, c[2] + 1.5 * size },
-    { c[0], c[1] - 0.02 * size, c[2] }, { -0.25, -0.35, 0.9 }, 40.0);
+  // The data's lowest point along up: the smallest projection of the box's corners.
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const glm::dvec3 p(b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)]);
+    lowest = std::min(lowest, glm::dot(p, up));
+  }
+  // In the turned frame: the light comes from behind and above, so the shafts through the
+  // data's gaps fan out towards the camera; the floor ends before the horizon, so they stand
+  // against the dark background.
+  const auto at = [&](double x, double y, double z) { return c + turn * (size * glm::dvec3(x, y, z)); };
+  const glm::dvec3 eye = at(0.3, 0.08, 1.5), focal = at(0.0, -0.02, 0.0);
+  const glm::dvec3 light = turn * glm::dvec3(-0.25, -0.35, 0.9);
+  SetView(d, { eye.x, eye.y, eye.z }, { focal.x, focal.y, focal.z }, { light.x, light.y, light.z }, 40.0);
+  std::copy(glm::value_ptr(up), glm::value_ptr(up) + 3, d.CameraViewUp);
+  std::copy(glm::value_ptr(up), glm::value_ptr(up) + 3, d.StagedUp);
+  d.StagedFloorHeight = lowest - 0.02 * size;
+  d.StagedFloor = nullptr;
+  if (staging.Floor)
+  {
+    // A square of half-size `size` under the box's centre, its sides along the turned x and z.
+    const glm::dvec3 centre = c + (d.StagedFloorHeight - glm::dot(c, up)) * up;
+    const glm::dvec3 ex = turn * glm::dvec3(size, 0, 0), ez = turn * glm::dvec3(0, 0, size);
+    d.StagedFloor = AddFloor(renderer, centre - ex - ez, centre + ex - ez, centre - ex + ez);
+  }
   renderer->AutomaticLightCreationOff();
   AddSceneLight(renderer, d);
+}
+
+bool FloorBlocksLight(const SceneDefaults& d, vtkLight* light)
+{
+  if (!d.StagedFloor || !light)
+  {
+    return false;
+  }
+  const glm::dvec3 up(d.StagedUp[0], d.StagedUp[1], d.StagedUp[2]);
+  const double* p = light->GetPosition();
+  const double* f = light->GetFocalPoint();
+  if (light->GetPositional())
+  {
+    return glm::dot(glm::dvec3(p[0], p[1], p[2]), up) <= d.StagedFloorHeight;
+  }
+  // A directional light travels from its position towards its focal point.
+  return glm::dot(glm::dvec3(f[0] - p[0], f[1] - p[1], f[2] - p[2]), up) >= 0.0;
 }
 
 std::vector<std::string> SceneNames()

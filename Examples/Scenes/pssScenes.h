@@ -14,10 +14,14 @@
 #ifndef pssScenes_h
 #define pssScenes_h
 
+#include "vtkActor.h"
+#include "vtkSmartPointer.h"
+
 #include <limits>
 #include <string>
 #include <vector>
 
+class vtkLight;
 class vtkRenderer;
 
 namespace pss
@@ -36,6 +40,18 @@ struct SceneDefaults
   double LightIntensity = 1.0;
   double LightColor[3] = { 1, 1, 1 };
   std::string Description; ///< what was drawn, where a scene chose it (the grid and its iso)
+  /// The floor StageOverFloor laid under a file's data (null when none): a caller that adds
+  /// the user's own lights takes it out where it would stand between one of them and the data.
+  vtkSmartPointer<vtkActor> StagedFloor;
+  double StagedUp[3] = { 0, 1, 0 }; ///< the up direction the staging used (unit)
+  double StagedFloorHeight = 0.0;   ///< the staged floor's height along StagedUp
+};
+
+/// How StageOverFloor stages a file's data: which way is up, and whether to lay a floor.
+struct Staging
+{
+  double Up[3] = { 0, 1, 0 }; ///< the data's up direction (any length but 0); default +y
+  bool Floor = true;          ///< lay a floor under the data to catch its shadow
 };
 
 /// What BuildVdbScene draws from a .vdb file.
@@ -46,6 +62,7 @@ struct VdbSceneOptions
   double Iso = std::numeric_limits<double>::quiet_NaN(); ///< NaN: the default (BuildVdbScene)
   bool Volume = false; ///< a GPU ray-cast volume instead of the isosurface
   double Opacity = 1.0; ///< the volume's opacity per voxel size above the iso, (0, 1]
+  Staging Stage;        ///< how the grid is staged (StageOverFloor)
 };
 
 /**
@@ -63,11 +80,22 @@ bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneD
   std::string& error);
 
 /**
- * Stages data of bounds @p b (y up, in its own unit) for shafts: a floor just under it, a
- * directional light from behind and above that casts its shadow towards the camera, and a
- * camera framing the whole (what BuildVdbScene gives a grid, and pss-render a mesh file).
+ * Stages data of bounds @p b (in its own unit) for shafts, in the frame of @p staging's up
+ * direction: a floor just under it along that up (unless staging.Floor is off; its actor in
+ * defaults.StagedFloor), a directional light from behind and above that casts its shadow
+ * towards the camera, and a camera framing the whole with that up as its view-up (what
+ * BuildVdbScene gives a grid, and pss-render a mesh file). With +y up (the default) the
+ * staging is the built-in scenes' convention; any other up is the same staging turned.
  */
-void StageOverFloor(const double b[6], vtkRenderer* renderer, SceneDefaults& defaults);
+void StageOverFloor(const double b[6], vtkRenderer* renderer, SceneDefaults& defaults,
+  const Staging& staging = Staging());
+
+/**
+ * Whether @p light reaches the data from below the floor StageOverFloor laid in @p defaults
+ * (a directional light that does not travel downwards along the staged up, a positional one
+ * under the floor's height): that floor would stand between it and everything.
+ */
+bool FloorBlocksLight(const SceneDefaults& defaults, vtkLight* light);
 
 /// Names of the built-in scenes; the first is the default.
 std::vector<std::string> SceneNames();

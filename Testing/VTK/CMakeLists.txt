@@ -124,6 +124,20 @@ add_test(NAME Rendering.RenderCLI
     -DDATA=${PROJECT_SOURCE_DIR}/Data -DPYTHON=${Python3_EXECUTABLE}
     -DCOMPARE=$<TARGET_FILE:pss-compare> -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderCLI.cmake)
 
+# A user's file is the user's scene: a z-up mesh with the user's camera and light renders as its
+# y-up twin does; a staged floor never stands between a given light and the data.
+add_test(NAME Rendering.RenderCLI.UserStaging
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/user_staging.py $<TARGET_FILE:pss-render>
+    $<TARGET_FILE:pss-compare> ${pss_test_temp}/user-staging)
+
+# Every input tried: pss-render under seeded random flags (valid, at and past each range,
+# malformed): no crash, hang or non-finite pixel, each refusal one message (PSS_FUZZ_CASES for
+# a longer run).
+add_test(NAME Rendering.RenderCLI.Fuzz
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_render.py $<TARGET_FILE:pss-render>
+    ${pss_test_temp}/fuzz)
+set_tests_properties(Rendering.RenderCLI.Fuzz PROPERTIES TIMEOUT 1200)
+
 add_test(NAME Rendering.RenderCLI.Extremes
   COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:pss-render> -DWORKDIR=${pss_test_temp}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunRenderExtremes.cmake)
