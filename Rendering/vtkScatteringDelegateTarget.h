@@ -8,6 +8,7 @@
 #define vtkScatteringDelegateTarget_h
 
 #include "vtkSmartPointer.h"
+#include "vtkWeakPointer.h"
 
 #include <functional>
 
@@ -81,7 +82,7 @@ private:
   unsigned int ColorFormat;
   bool DepthStencil = false;
   int Viewport[4] = { 0, 0, 0, 0 };
-  vtkOpenGLRenderWindow* Context = nullptr;
+  vtkWeakPointer<vtkOpenGLRenderWindow> Context; ///< weak: a deleted window reads null
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkTextureObject> ColorTexture;
   vtkSmartPointer<vtkTextureObject> DepthTexture;

@@ -6,6 +6,7 @@
 #include "vtkScatteringGeometry.h"
 #include "vtkScatteringPassHost.h"
 
+#include "vtkCommand.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseKey.h"
@@ -171,8 +172,36 @@ vtkScatteringPass::vtkScatteringPass()
 
 vtkScatteringPass::~vtkScatteringPass()
 {
+  // A window that outlives the pass would otherwise call a deleted pass on its deletion.
+  if (this->Internal->Window)
+  {
+    this->ReleaseGraphicsResources(this->Internal->Window);
+  }
   this->SetLightTexture(nullptr);
   this->SetController(nullptr);
+}
+
+void vtkScatteringPass::WatchWindow(vtkOpenGLRenderWindow* window)
+{
+  if (this->Internal->Window == window)
+  {
+    return;
+  }
+  if (this->Internal->Window)
+  {
+    // Resources live in one context; a pass moved to another window starts afresh.
+    this->ReleaseGraphicsResources(this->Internal->Window);
+  }
+  this->Internal->Window = window;
+  this->Internal->WindowObserver =
+    window ? window->AddObserver(vtkCommand::DeleteEvent, this, &vtkScatteringPass::WindowDeleted) : 0;
+}
+
+void vtkScatteringPass::WindowDeleted(vtkObject* window, unsigned long, void*)
+{
+  // The window is still whole (VTK fires DeleteEvent before its destructor runs), and so is
+  // its context: the last moment the objects can be freed in it.
+  this->ReleaseGraphicsResources(vtkWindow::SafeDownCast(window));
 }
 
 void vtkScatteringPass::Render(const vtkRenderState* s)
@@ -187,12 +216,7 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   }
   vtkRenderer* renderer = s->GetRenderer();
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
-  if (this->Internal->Window && this->Internal->Window != window)
-  {
-    // Resources live in one context; a pass moved to another window starts afresh.
-    this->ReleaseGraphicsResources(this->Internal->Window);
-  }
-  this->Internal->Window = window;
+  this->WatchWindow(window);
   if (this->GetMTime() != this->Internal->WarnedAtMTime)
   {
     // A parameter changed: the user is acting, and a condition that holds again deserves
@@ -473,20 +497,36 @@ void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->Superclass::ReleaseGraphicsResources(w);
   // VTK calls this with the context current, or (ParaView tearing a view down) after the
-  // window has been finalized. VTK's own GL objects free themselves through their resource
-  // callbacks when they are deleted; raw GL objects are deleted only with a live context.
-  auto* window = vtkOpenGLRenderWindow::SafeDownCast(w);
-  const bool contextCurrent = window && window->IsCurrent();
+  // window has been finalized, or with another window than the one the objects were made in.
+  // They are freed in their own window's context, made current for it where it still has one.
+  // VTK's own GL objects free themselves through their resource callbacks when they are
+  // deleted; raw GL objects are deleted only with that context current, else abandoned.
+  vtkOpenGLRenderWindow* home =
+    this->Internal->Window ? this->Internal->Window.Get() : vtkOpenGLRenderWindow::SafeDownCast(w);
+  if (home)
+  {
+    home->PushContext();
+  }
+  const bool contextCurrent = home && home->IsCurrent();
   for (const auto& light : this->Internal->Lights)
   {
-    light->Release(w, contextCurrent);
+    light->Release(home, contextCurrent);
   }
-  this->Internal->VolumeShadow->ReleaseGraphicsResources(w);
+  this->Internal->VolumeShadow->ReleaseGraphicsResources(home);
   this->Internal->Upsampling.Release(contextCurrent);
   this->Internal->LastFrameUpsampled = false;
   this->Internal->Scene.Release();
   this->Internal->Timer.Release(contextCurrent);
+  if (home)
+  {
+    home->PopContext();
+  }
+  if (this->Internal->Window)
+  {
+    this->Internal->Window->RemoveObserver(this->Internal->WindowObserver);
+  }
   this->Internal->Window = nullptr;
+  this->Internal->WindowObserver = 0;
 }
 
 void vtkScatteringPass::PrintSelf(ostream& os, vtkIndent indent)

@@ -243,6 +243,13 @@ public:
   long long GetTextureMemoryBytes();
 
   void Render(const vtkRenderState* s) override;
+  /**
+   * Releases the pass's GL objects in the context they were made in (the last frame's window,
+   * made current for it), whichever window @p w VTK names; raw GL objects are abandoned, not
+   * touched, where that context is gone. The pass also does it by itself when that window is
+   * deleted or the pass renders in another, so that no order of a script's or an
+   * application's teardown can make it touch a window that is gone.
+   */
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
 protected:
@@ -373,6 +380,9 @@ private:
   struct LightState;
   std::unique_ptr<Host> Internal;
   int ReadSilhouettePixelCount();
+  /// Makes @p window the one the pass's GL objects live in, observing its deletion.
+  void WatchWindow(vtkOpenGLRenderWindow* window);
+  void WindowDeleted(vtkObject* window, unsigned long, void*);
 
   /// The current light's frame input (pss::gl::MakeFrameInput) for @p light; false to
   /// render the light (the first: the frame) without scattering.

@@ -17,6 +17,8 @@
 #include "vtkScatteringVolumeShadow.h"
 
 #include "vtkSmartPointer.h"
+#include "vtkOpenGLRenderWindow.h" // vtkWeakPointer converts to it
+#include "vtkWeakPointer.h"
 
 #include <memory>
 #include <set>
@@ -50,7 +52,12 @@ public:
   /// The light the stages work on (made on first use).
   LightState& Current();
 
-  vtkOpenGLRenderWindow* Window = nullptr;
+  /// The window whose context holds the pass's GL objects (the last frame's). Weak: a window
+  /// deleted while the pass was not in it (the pass moved, or detached from its renderer)
+  /// reads null, never freed memory; its DeleteEvent, which the pass observes, released the
+  /// objects first while its context could still be made current.
+  vtkWeakPointer<vtkOpenGLRenderWindow> Window;
+  unsigned long WindowObserver = 0; ///< the DeleteEvent observer's tag on Window
   pss::gl::DelegateTarget Scene; ///< the delegate's colour and depth
   /// Volumes' shadow casters, shared by every light's depth maps.
   vtkSmartPointer<vtkScatteringVolumeShadow> VolumeShadow;

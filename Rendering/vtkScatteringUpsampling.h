@@ -19,6 +19,7 @@
 
 #include "vtkScatteringGL.h"
 #include "vtkSmartPointer.h"
+#include "vtkWeakPointer.h"
 
 #include <functional>
 #include <string>
@@ -75,7 +76,7 @@ public:
   void Release(bool contextCurrent);
 
 private:
-  vtkOpenGLRenderWindow* Context = nullptr;
+  vtkWeakPointer<vtkOpenGLRenderWindow> Context; ///< weak: a deleted window reads null
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkTextureObject> Low;
   vtkSmartPointer<vtkTextureObject> Flags;
