@@ -37,6 +37,26 @@ if (NOT PSS_WITH_OPENVDB AND (PSS_WITH_PYTHON OR PSS_WITH_PARAVIEW))
 endif ()
 include(CTest)
 
+# The sanitized configuration (./pss test asan): the project's own libraries, programs and
+# tests under AddressSanitizer and UndefinedBehaviorSanitizer, VTK and the other dependencies
+# as they are. The run-time options and suppressions are Testing/Sanitizers' (./pss env asan).
+option(PSS_SANITIZE "Build the project with -fsanitize=address,undefined" OFF)
+if (PSS_SANITIZE)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "PSS_SANITIZE needs GCC or Clang")
+  endif ()
+  if (PSS_WITH_PYTHON OR PSS_WITH_PARAVIEW)
+    # A sanitized library loaded into an unsanitized python3 or ParaView needs the runtime
+    # preloaded into that process; the configuration tests the C++ side alone.
+    message(FATAL_ERROR "PSS_SANITIZE needs PSS_WITH_PYTHON and PSS_WITH_PARAVIEW OFF")
+  endif ()
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  # The core's own sanitized test executable would repeat what the whole build now is.
+  set(PSS_SANITIZE_CORE_TESTS OFF CACHE BOOL "" FORCE)
+endif ()
+
 find_package(glm REQUIRED)
 
 # The GPU-free core first: it needs neither VTK nor GL.

@@ -15,7 +15,7 @@ foreach (pss_command IN ITEMS "test" "build" "env")
   add_test(NAME Tools.pss.UnknownConfiguration.${pss_command}
     COMMAND ${PROJECT_SOURCE_DIR}/pss ${pss_command} no-such-configuration)
   set_tests_properties(Tools.pss.UnknownConfiguration.${pss_command} PROPERTIES TIMEOUT 30
-    PASS_REGULAR_EXPRESSION "unknown configuration 'no-such-configuration' \\(expected one of: vtk9.1 paraview5.11 vtk9.1-osmesa vtk9.1-egl\\)")
+    PASS_REGULAR_EXPRESSION "unknown configuration 'no-such-configuration' \\(expected one of: vtk9.1 paraview5.11 vtk9.1-osmesa vtk9.1-egl vtk9.1-asan vtk9.1-osmesa-asan\\)")
 endforeach ()
 
 # The GPU bundle (./pss gpu-bundle) built, unpacked and its run.sh --smoke run on llvmpipe

@@ -78,6 +78,22 @@ if [ -f "$CACHE/$KEY/.complete" ]; then
   exit 0
 fi
 
+# One build of a key at a time on the machine: a second clone (or CI beside a developer) waits
+# for the first and reuses what it built, instead of rebuilding the same folder under it. The
+# lock is the kernel's (flock), so a build that dies releases it; .complete is written last, so
+# a build that failed half-way is never taken for a built one.
+mkdir -p "$CACHE"
+exec 9>"$CACHE/$KEY.lock"
+if ! flock -n 9; then
+  log "another build of $KEY is running on this machine: waiting for it"
+  flock 9
+fi
+if [ -f "$CACHE/$KEY/.complete" ]; then
+  log "built by the run we waited for: $PREFIX"
+  echo "$PREFIX"
+  exit 0
+fi
+
 # Packages: the platform's headers and libraries, and dpkg-dev for apt-get source.
 missing=""
 for p in $PACKAGES dpkg-dev; do
@@ -86,7 +102,8 @@ done
 if [ -n "$missing" ]; then
   [ "$(id -u)" = 0 ] || die "missing Debian packages; as root run: apt-get install -y$missing"
   log "installing:$missing"
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing >&2
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
+    -o DPkg::Lock::Timeout=1800 $missing >&2
 fi
 
 # Debian's source list, mirrored as deb-src (deb822 .sources or one-line .list entries).

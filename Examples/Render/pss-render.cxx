@@ -728,7 +728,7 @@ int main(int argc, char* argv[])
   }
   catch (const BadFlag& e)
   {
-    std::fprintf(stderr, "pss-render: %s\n", e.what());
+    std::fprintf(stderr, "pss-render: error: %s\n", e.what());
     return 2;
   }
 }

@@ -30,7 +30,11 @@ add_executable(pssCoreTests
   TestSliceCount.cxx
   TestTransmittanceWeights.cxx)
 target_link_libraries(pssCoreTests PRIVATE PSS::ScatteringCore GTest::gtest_main)
-gtest_discover_tests(pssCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
+if (PSS_SANITIZE)
+  # The core opens no OpenGL context: its leaks are checked too (docs/environment.md).
+  set(pss_core_test_properties PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=1")
+endif ()
+gtest_discover_tests(pssCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60 ${pss_core_test_properties})
 
 # The same tests under AddressSanitizer and UndefinedBehaviorSanitizer: the core's
 # sources compiled again with both, into one more executable, in the VTK 9.1 configuration

@@ -5,6 +5,10 @@ if (PSS_WITH_PARAVIEW)
 else ()
   set(pss_consumer_args -DVTK_DIR=${VTK_DIR} -DPSS_WITH_PARAVIEW=OFF)
 endif ()
+if (PSS_SANITIZE)
+  # A program linked against sanitized libraries must be sanitized itself (the runtime first).
+  list(APPEND pss_consumer_args "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined")
+endif ()
 add_test(NAME Install.FindPackageConsumer
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${CMAKE_BINARY_DIR}

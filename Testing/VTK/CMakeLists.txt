@@ -22,7 +22,7 @@ add_test(NAME Rendering.DemoWritesPNG
 # The passes, rendered (under Xvfb): GPU against the core's oracle and against closed forms.
 foreach (name TestAdaptiveQuality TestClosedForm TestImageSampleDistance TestMinMaxScattering
     TestPassRobustness TestPrefilterOracle TestRectificationModes TestRectifiedShadowMap
-    TestScatteringAccuracy TestTimedMethodChoice)
+    TestScatteringAccuracy TestTimedMethodChoice TestWindowLifetime)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE pssScenes PSS::RenderingScattering PSS::FiltersScattering
     VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore VTK::CommonDataModel VTK::CommonMath
@@ -119,6 +119,16 @@ add_executable(TestScatteringImageIO TestScatteringImageIO.cxx)
 target_link_libraries(TestScatteringImageIO PRIVATE PSS::FiltersScattering VTK::CommonCore
   VTK::CommonDataModel PkgConfig::pss_test_oiio)
 add_test(NAME VTK.TestScatteringImageIO COMMAND TestScatteringImageIO ${pss_test_temp})
+if (PSS_SANITIZE)
+  # These open no OpenGL context: their leaks are checked too (docs/environment.md).
+  set_tests_properties(VTK.TestScatteringGeometry VTK.TestScatteringImageMetrics
+    VTK.TestScatteringImageIO PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=1")
+  # The sanitizers' sweep of pss-render over the benchmark's configurations.
+  add_test(NAME Sanitizers.RenderSweep
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/Testing/Sanitizers/sweep_render.py
+      $<TARGET_FILE:pss-render> ${pss_test_temp}/sweep)
+  set_tests_properties(Sanitizers.RenderSweep PROPERTIES TIMEOUT 3000)
+endif ()
 add_test(NAME Rendering.RenderCLI
   COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:pss-render> -DWORKDIR=${pss_test_temp}
     -DDATA=${PROJECT_SOURCE_DIR}/Data -DPYTHON=${Python3_EXECUTABLE}

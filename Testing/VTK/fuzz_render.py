@@ -104,10 +104,24 @@ FLAGS = {
 }
 
 
-def random_case():
+def write_mesh(path):
+    """A user's file: a small tetrahedron-studded slab as ASCII PLY."""
+    points = [(-2, 0, -2), (2, 0, -2), (2, 0, 2), (-2, 0, 2), (0, 1.5, 0), (-1, 0.4, 1), (1, 0.6, -1)]
+    faces = [(0, 1, 2), (0, 2, 3), (0, 1, 4), (1, 2, 4), (2, 3, 4), (3, 0, 4), (5, 6, 4)]
+    with open(path, "w") as f:
+        f.write("ply\nformat ascii 1.0\nelement vertex %d\nproperty float x\nproperty float y\n"
+                "property float z\nelement face %d\nproperty list uchar int vertex_indices\nend_header\n"
+                % (len(points), len(faces)))
+        f.writelines("%g %g %g\n" % p for p in points)
+        f.writelines("3 %d %d %d\n" % t for t in faces)
+
+
+def random_case(mesh):
     """A scene at a small size and 1 to 5 more flags, some values malformed."""
-    args = ["--scene", random.choice(("spheres", "spheres", "colonnade", "forest:20", "scaffold")),
-            "--size", random.choice(("48x27", "64x36", "33x17"))]
+    scene = random.choice(("spheres", "spheres", "colonnade", "forest:20", "scaffold", "plume", mesh, mesh))
+    args = ["--scene", scene, "--size", random.choice(("48x27", "64x36", "33x17"))]
+    if scene == "plume" and random.random() < 0.5:
+        args.append("--volume")
     for flag in random.sample(sorted(FLAGS), random.randint(1, 5)):
         value = FLAGS[flag]
         args.append(flag)
@@ -128,11 +142,13 @@ def main():
     opts = parser.parse_args()
     random.seed(opts.seed)
     os.makedirs(opts.workdir, exist_ok=True)
+    mesh = os.path.join(opts.workdir, "user-mesh.ply")
+    write_mesh(mesh)
     counts = {"rendered": 0, "refused": 0}
     failures = []
     reasons = {}
     for case in range(opts.cases):
-        args = random_case()
+        args = random_case(mesh)
         ext = ".png"
         if "--output-ext" in args:
             at = args.index("--output-ext")
@@ -150,12 +166,12 @@ def main():
         if rc == 0:
             counts["rendered"] += 1
         elif rc == 2:
-            lines = [l for l in run.stderr.splitlines() if l.startswith("pss-render:")]
+            lines = [l for l in run.stderr.splitlines() if l.startswith("pss-render: error:")]
             if len(lines) != 1 or "--" not in lines[0]:
                 failures.append("case %d: a refusal must be one message naming a flag: pss-render %s\n%s"
                                 % (case, shown, run.stderr))
             counts["refused"] += 1
-            flag = lines[0].split()[1] if lines and len(lines[0].split()) > 1 else "?"
+            flag = lines[0].split()[2].rstrip(":,") if lines and len(lines[0].split()) > 2 else "?"
             reasons[flag] = reasons.get(flag, 0) + 1
         elif rc == 3:
             failures.append("case %d: non-finite pixels: pss-render %s\n%s" % (case, shown, run.stderr[-2000:]))
