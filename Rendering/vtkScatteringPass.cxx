@@ -497,17 +497,19 @@ void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->Superclass::ReleaseGraphicsResources(w);
   // VTK calls this with the context current, or (ParaView tearing a view down) after the
-  // window has been finalized, or with another window than the one the objects were made in.
-  // They are freed in their own window's context, made current for it where it still has one.
-  // VTK's own GL objects free themselves through their resource callbacks when they are
-  // deleted; raw GL objects are deleted only with that context current, else abandoned.
-  vtkOpenGLRenderWindow* home =
-    this->Internal->Window ? this->Internal->Window.Get() : vtkOpenGLRenderWindow::SafeDownCast(w);
-  if (home)
+  // context may be gone, or with another window than the one the objects were made in. They
+  // are freed in their own window's context, made current for it. Without a frame since the
+  // last release the pass holds nothing, and touches no window: the one VTK names may have
+  // lost its context. VTK's own GL objects free themselves through their resource callbacks
+  // when they are deleted; raw GL objects are deleted only with the context current, else
+  // abandoned.
+  vtkOpenGLRenderWindow* home = this->Internal->Window;
+  if (!home)
   {
-    home->PushContext();
+    return;
   }
-  const bool contextCurrent = home && home->IsCurrent();
+  home->PushContext();
+  const bool contextCurrent = home->IsCurrent();
   for (const auto& light : this->Internal->Lights)
   {
     light->Release(home, contextCurrent);
@@ -517,14 +519,8 @@ void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
   this->Internal->LastFrameUpsampled = false;
   this->Internal->Scene.Release();
   this->Internal->Timer.Release(contextCurrent);
-  if (home)
-  {
-    home->PopContext();
-  }
-  if (this->Internal->Window)
-  {
-    this->Internal->Window->RemoveObserver(this->Internal->WindowObserver);
-  }
+  home->PopContext();
+  home->RemoveObserver(this->Internal->WindowObserver);
   this->Internal->Window = nullptr;
   this->Internal->WindowObserver = 0;
 }

@@ -49,6 +49,19 @@ add_test(NAME Plugin.Exit.pvpython COMMAND ${checked} "TestPluginExit passed"
 add_test(NAME Plugin.Exit.mpi2 COMMAND ${checked} "TestPluginExit passed"
   mpiexec --allow-run-as-root --oversubscribe -np 2 -x DISPLAY -x LD_LIBRARY_PATH -x PYTHONPATH
   ${PSS_PVBATCH} --mpi ${pss_exit} --output-dir ${temp}/exit-mpi2 --delete)
+add_test(NAME Plugin.Exit.mpi3 COMMAND ${checked} "TestPluginExit passed"
+  mpiexec --allow-run-as-root --oversubscribe -np 3 -x DISPLAY -x LD_LIBRARY_PATH -x PYTHONPATH
+  ${PSS_PVBATCH} --mpi ${pss_exit} --output-dir ${temp}/exit-mpi3)
+add_test(NAME Plugin.Exit.short.pvbatch COMMAND ${checked} "TestPluginExit passed"
+  ${PSS_PVBATCH} ${pss_exit} --output-dir ${temp}/exit-short --short)
+add_test(NAME Plugin.Exit.short.mpi3 COMMAND ${checked} "TestPluginExit passed"
+  mpiexec --allow-run-as-root --oversubscribe -np 3 -x DISPLAY -x LD_LIBRARY_PATH -x PYTHONPATH
+  ${PSS_PVBATCH} --mpi ${pss_exit} --output-dir ${temp}/exit-short-mpi3 --short)
+# Every property of the view tried, within and past its XML domain, rendering between changes.
+add_test(NAME Plugin.Fuzz.pvpython COMMAND ${checked} "FuzzPluginView passed"
+  ${PSS_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/FuzzPluginView.py --plugin ${plugin}
+    --xml ${PROJECT_SOURCE_DIR}/Plugin/LightScattering/Views/LightScatteringView.xml
+    --output-dir ${temp}/fuzz-view)
 # Parallel ParaView: serial pvbatch renders the reference images (a fixture), then
 # mpiexec pvbatch --mpi on 2 and 3 ranks and a pvpython client of a 2-rank pvserver render the
 # same cases, compared by TestPluginParallel.py.
@@ -71,8 +84,10 @@ set_tests_properties(Plugin.GUI PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=${PSS_PLU
 # These load the plugin themselves: with PV_PLUGIN_PATH set (./pss env sets it) ParaView would
 # load it at startup already, and a second LoadPlugin of the same plugin fails on the server.
 set_tests_properties(Plugin.pvpython Plugin.pvbatch Plugin.ClientServer Plugin.UserScene
-  Plugin.Lights Plugin.Exit.pvbatch Plugin.Exit.pvpython Plugin.Exit.mpi2
+  Plugin.Lights Plugin.Exit.pvbatch Plugin.Exit.pvpython Plugin.Exit.mpi2 Plugin.Exit.mpi3
+  Plugin.Exit.short.pvbatch Plugin.Exit.short.mpi3 Plugin.Fuzz.pvpython
   PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=")
 # ParaView's session and ports: one at a time.
 set_tests_properties(Plugin.pvpython Plugin.pvbatch Plugin.ClientServer Plugin.UserScene Plugin.GUI
-  Plugin.Lights Plugin.Exit.pvbatch Plugin.Exit.pvpython Plugin.Exit.mpi2 PROPERTIES RUN_SERIAL ON)
+  Plugin.Lights Plugin.Exit.pvbatch Plugin.Exit.pvpython Plugin.Exit.mpi2 Plugin.Exit.mpi3
+  Plugin.Exit.short.pvbatch Plugin.Exit.short.mpi3 Plugin.Fuzz.pvpython PROPERTIES RUN_SERIAL ON)

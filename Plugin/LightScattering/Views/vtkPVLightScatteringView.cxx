@@ -7,6 +7,9 @@
 #include "vtkRenderer.h"
 #include "vtkRenderWindow.h"
 #include "vtkObjectFactory.h"
+#include "vtkCommand.h"
+#include "vtkPVProcessWindow.h"
+#include "vtkProcessModule.h"
 #include "vtkMinMaxScatteringPass.h"
 #include "vtkMultiProcessController.h"
 #include "vtkPVDefaultPass.h"
@@ -18,6 +21,7 @@
 #include "vtkScatteringImageIO.h"
 
 #include <string>
+
 
 vtkStandardNewMacro(vtkPVLightScatteringView);
 
@@ -55,19 +59,50 @@ vtkPVLightScatteringView::vtkPVLightScatteringView()
 
 vtkPVLightScatteringView::~vtkPVLightScatteringView()
 {
-  // The passes' GL objects are released here, against the window while it lives: the base
-  // view's destructor releases its renderer's passes only after it may have been finalized,
-  // and a texture freed then makes a window current that is gone.
-  vtkRenderWindow* window = this->GetRenderWindow();
-  if (window && window->GetGenericContext())
+  // The passes' GL objects go now while the context's owner lives; if it went first, they
+  // went with it (ReleasePasses). Either way nothing is left for the base view's destructor,
+  // which releases its renderer's passes only after the context may be gone: a texture freed
+  // then would make a window current that is gone.
+  if (this->ContextOwner)
   {
-    window->MakeCurrent();
-    this->Prefiltered->ReleaseGraphicsResources(window);
-    this->RayMarched->ReleaseGraphicsResources(window);
-    this->MinMax->ReleaseGraphicsResources(window);
-    this->ColorRange->ReleaseGraphicsResources(window);
+    this->ReleasePasses();
+    this->ContextOwner->RemoveObserver(this->ContextOwnerObserver);
   }
   this->RemoveLight(this->Sun);
+}
+
+void vtkPVLightScatteringView::WatchContextOwner()
+{
+  // In pvbatch and pvserver each view's window is an offscreen one that borrows the process
+  // window's context; in the client (pvpython, the GUI) the view's window owns its own.
+  vtkRenderWindow* owner = this->GetRenderWindow();
+  vtkProcessModule* pm = vtkProcessModule::GetProcessModule();
+  if (pm && pm->GetProcessType() != vtkProcessModule::PROCESS_CLIENT && vtkPVProcessWindow::GetRenderWindow())
+  {
+    owner = vtkPVProcessWindow::GetRenderWindow();
+  }
+  if (owner == this->ContextOwner)
+  {
+    return;
+  }
+  if (this->ContextOwner)
+  {
+    this->ContextOwner->RemoveObserver(this->ContextOwnerObserver);
+  }
+  this->ContextOwner = owner;
+  this->ContextOwnerObserver =
+    owner ? owner->AddObserver(vtkCommand::DeleteEvent, this, &vtkPVLightScatteringView::ReleasePasses) : 0;
+}
+
+void vtkPVLightScatteringView::ReleasePasses(vtkObject*, unsigned long, void*)
+{
+  // Each pass makes its own window's context current for it (vtkScatteringPass::
+  // ReleaseGraphicsResources); a pass that holds nothing touches no window.
+  vtkRenderWindow* window = this->GetRenderWindow();
+  this->Prefiltered->ReleaseGraphicsResources(window);
+  this->RayMarched->ReleaseGraphicsResources(window);
+  this->MinMax->ReleaseGraphicsResources(window);
+  this->ColorRange->ReleaseGraphicsResources(window);
 }
 
 void vtkPVLightScatteringView::SetScatteringMethod(int method)
@@ -216,6 +251,7 @@ void vtkPVLightScatteringView::Render(bool interactive, bool skip_rendering)
   const bool blended = this->ParallelColorRange && this->GetUseOrderedCompositing();
   this->ColorRange->SetReduceDepth(blended);
   this->SynchronizedRenderers->SetUseDepthBuffer(!blended);
+  this->WatchContextOwner();
   this->Superclass::Render(interactive, skip_rendering);
 }
 

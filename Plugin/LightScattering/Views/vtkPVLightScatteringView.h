@@ -15,6 +15,7 @@
 #include "pssLightScatteringViewModule.h" // for export macro
 #include "vtkNew.h"                       // for members
 #include "vtkSmartPointer.h"               // for members
+#include "vtkWeakPointer.h"                // for members
 #include "vtkPVRenderView.h"
 
 class vtkImageData;
@@ -121,12 +122,21 @@ public:
   /// VolumeShadowMode).
   void SetVolumeShadowMode(int mode);
 
+  /**
+   * Releases the four passes' GL objects while the GL context is usable: on the DeleteEvent of
+   * the window that owns it (in pvbatch and pvserver each view's window borrows the process
+   * window's context, vtkPVProcessWindow) or in the view's destructor; a pass that holds
+   * nothing touches no window.
+   */
+  void ReleasePasses(vtkObject* = nullptr, unsigned long = 0, void* = nullptr);
+
 protected:
   vtkPVLightScatteringView();
   ~vtkPVLightScatteringView() override;
 
   /// Makes IceT render empty images where the colour range pass is installed, then renders.
   void Render(bool interactive, bool skip_rendering) override;
+
 
 private:
   vtkPVLightScatteringView(const vtkPVLightScatteringView&) = delete;
@@ -137,6 +147,10 @@ private:
   vtkNew<vtkMinMaxScatteringPass> MinMax;
   vtkNew<vtkScatteringColorRangePass> ColorRange; // IceT's geometry pass, in parallel only
   bool ParallelColorRange = false;
+  /// The window that owns the GL context, observed for its deletion (ReleasePasses).
+  vtkWeakPointer<vtkRenderWindow> ContextOwner;
+  unsigned long ContextOwnerObserver = 0;
+  void WatchContextOwner();
   /// The light kit's key light; nullptr for a kit of another make.
   static vtkLight* FindKeyLight(vtkLightKit* kit);
 
