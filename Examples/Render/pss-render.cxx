@@ -145,43 +145,6 @@ const char* Usage = R"(usage: pss-render [flags]
 Unset camera and light flags take the scene's defaults.
 )";
 
-// How a file's data is staged (--up, --floor, or the given camera's view-up); a built-in
-// scene has its own staging and refuses both flags.
-pss::scenes::Staging StagingOf(const Flags& flags, bool builtInScene)
-{
-  pss::scenes::Staging staging;
-  if (builtInScene && (flags.Has("--up") || flags.Has("--floor")))
-  {
-    throw BadFlag("--up and --floor stage a file's data: they need --scene FILE");
-  }
-  if (flags.Has("--up"))
-  {
-    const std::string axis = flags.Get("--up");
-    if (axis != "x" && axis != "y" && axis != "z")
-    {
-      throw BadFlag("--up " + axis + ": expected x, y or z");
-    }
-    std::fill(staging.Up, staging.Up + 3, 0.0);
-    staging.Up[axis[0] - 'x'] = 1.0;
-  }
-  else if (flags.Has("--camera-view-up"))
-  {
-    const std::vector<double> up = flags.Numbers("--camera-view-up", 3);
-    if (!(up[0] * up[0] + up[1] * up[1] + up[2] * up[2] > 0.0))
-    {
-      throw BadFlag("--camera-view-up: must not be the zero vector");
-    }
-    std::copy(up.begin(), up.end(), staging.Up);
-  }
-  const std::string floor = flags.Get("--floor", "under");
-  if (floor != "under" && floor != "none")
-  {
-    throw BadFlag("--floor " + floor + ": expected under or none");
-  }
-  staging.Floor = floor == "under";
-  return staging;
-}
-
 // The scene, its camera and lights (--scene, --camera-*, --light-*, --add-light).
 void BuildView(const Flags& flags, vtkRenderer* renderer)
 {
@@ -324,24 +287,7 @@ void BuildView(const Flags& flags, vtkRenderer* renderer)
   }
   // The staged floor is an aid for bare data: it never stands between a given light and the
   // data it lights.
-  vtkCollectionSimpleIterator it;
-  renderer->GetLights()->InitTraversal(it);
-  int index = 0;
-  while (vtkLight* l = renderer->GetLights()->GetNextLight(it))
-  {
-    ++index;
-    if (view.StagedFloor && pss::scenes::FloorBlocksLight(view, l))
-    {
-      renderer->RemoveActor(view.StagedFloor);
-      view.StagedFloor = nullptr;
-      std::fprintf(stderr, "pss-render: no staged floor: light %d reaches the data from below it "
-        "(--up names the data's up axis)\n", index);
-      if (!flags.Has("--clipping-range"))
-      {
-        renderer->ResetCameraClippingRange(); // as if the floor had never been laid
-      }
-    }
-  }
+  LeaveOutBlockingFloor(view, renderer, !flags.Has("--clipping-range"));
 }
 
 // The three methods' passes and the one --method chose.

@@ -12,6 +12,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
@@ -29,6 +30,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -347,6 +349,64 @@ void ConfigureLight(vtkLight* light, const std::string& type, const std::map<std
       throw BadFlag(prefix + "attenuation: C0,C1,C2 must be non-negative, not all 0");
     }
     light->SetAttenuationValues(c[0], c[1], c[2]);
+  }
+}
+
+pss::scenes::Staging StagingOf(const Flags& flags, bool builtInScene)
+{
+  pss::scenes::Staging staging;
+  if (builtInScene && (flags.Has("--up") || flags.Has("--floor")))
+  {
+    throw BadFlag("--up and --floor stage a file's data: they need --scene FILE");
+  }
+  if (flags.Has("--up"))
+  {
+    const std::string axis = flags.Get("--up");
+    if (axis != "x" && axis != "y" && axis != "z")
+    {
+      throw BadFlag("--up " + axis + ": expected x, y or z");
+    }
+    std::fill(staging.Up, staging.Up + 3, 0.0);
+    staging.Up[axis[0] - 'x'] = 1.0;
+  }
+  else if (flags.Has("--camera-view-up"))
+  {
+    const std::vector<double> up = flags.Numbers("--camera-view-up", 3);
+    if (!(up[0] * up[0] + up[1] * up[1] + up[2] * up[2] > 0.0))
+    {
+      throw BadFlag("--camera-view-up: must not be the zero vector");
+    }
+    std::copy(up.begin(), up.end(), staging.Up);
+  }
+  const std::string floor = flags.Get("--floor", "under");
+  if (floor != "under" && floor != "none")
+  {
+    throw BadFlag("--floor " + floor + ": expected under or none");
+  }
+  staging.Floor = floor == "under";
+  return staging;
+}
+
+
+void LeaveOutBlockingFloor(pss::scenes::SceneDefaults& view, vtkRenderer* renderer, bool resetClipping)
+{
+  vtkCollectionSimpleIterator it;
+  renderer->GetLights()->InitTraversal(it);
+  int index = 0;
+  while (vtkLight* l = renderer->GetLights()->GetNextLight(it))
+  {
+    ++index;
+    if (view.StagedFloor && pss::scenes::FloorBlocksLight(view, l))
+    {
+      renderer->RemoveActor(view.StagedFloor);
+      view.StagedFloor = nullptr;
+      std::fprintf(stderr, "pss-render: no staged floor: light %d reaches the data from below it "
+        "(--up names the data's up axis)\n", index);
+      if (resetClipping)
+      {
+        renderer->ResetCameraClippingRange(); // as if the floor had never been laid
+      }
+    }
   }
 }
 

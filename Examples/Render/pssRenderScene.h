@@ -2,6 +2,7 @@
 #ifndef pssRenderScene_h
 #define pssRenderScene_h
 
+#include "pssRenderFlags.h"
 #include "pssScenes.h"
 
 #include <map>
@@ -30,6 +31,15 @@ bool BuildMeshScene(const std::string& file, const pss::scenes::Staging& staging
  */
 void ConfigureLight(vtkLight* light, const std::string& type,
   const std::map<std::string, std::string>& keys, const std::string& prefix);
+
+/// How a file's data is staged (--up, --floor, else the given --camera-view-up's up); a
+/// built-in scene has its own staging and refuses both flags (BadFlag).
+pss::scenes::Staging StagingOf(const Flags& flags, bool builtInScene);
+
+/// Removes @p view's staged floor where it would stand between one of the renderer's lights
+/// and the data (pss::scenes::FloorBlocksLight), with a note, and then resets the clipping
+/// range if @p resetClipping.
+void LeaveOutBlockingFloor(pss::scenes::SceneDefaults& view, vtkRenderer* renderer, bool resetClipping);
 
 } // namespace render
 } // namespace pss
