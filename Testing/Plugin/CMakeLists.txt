@@ -57,6 +57,8 @@ add_test(NAME Plugin.Exit.short.pvbatch COMMAND ${checked} "TestPluginExit passe
 add_test(NAME Plugin.Exit.short.mpi3 COMMAND ${checked} "TestPluginExit passed"
   mpiexec --allow-run-as-root --oversubscribe -np 3 -x DISPLAY -x LD_LIBRARY_PATH -x PYTHONPATH
   ${PSS_PVBATCH} --mpi ${pss_exit} --output-dir ${temp}/exit-short-mpi3 --short)
+add_test(NAME Plugin.Exit.sysexit.pvbatch COMMAND ${checked} "TestPluginExit passed"
+  ${PSS_PVBATCH} ${pss_exit} --output-dir ${temp}/exit-sysexit --short --sys-exit)
 # Every property of the view tried, within and past its XML domain, rendering between changes.
 add_test(NAME Plugin.Fuzz.pvpython COMMAND ${checked} "FuzzPluginView passed"
   ${PSS_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/FuzzPluginView.py --plugin ${plugin}
@@ -85,9 +87,9 @@ set_tests_properties(Plugin.GUI PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=${PSS_PLU
 # load it at startup already, and a second LoadPlugin of the same plugin fails on the server.
 set_tests_properties(Plugin.pvpython Plugin.pvbatch Plugin.ClientServer Plugin.UserScene
   Plugin.Lights Plugin.Exit.pvbatch Plugin.Exit.pvpython Plugin.Exit.mpi2 Plugin.Exit.mpi3
-  Plugin.Exit.short.pvbatch Plugin.Exit.short.mpi3 Plugin.Fuzz.pvpython
+  Plugin.Exit.short.pvbatch Plugin.Exit.short.mpi3 Plugin.Exit.sysexit.pvbatch Plugin.Fuzz.pvpython
   PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=")
 # ParaView's session and ports: one at a time.
 set_tests_properties(Plugin.pvpython Plugin.pvbatch Plugin.ClientServer Plugin.UserScene Plugin.GUI
   Plugin.Lights Plugin.Exit.pvbatch Plugin.Exit.pvpython Plugin.Exit.mpi2 Plugin.Exit.mpi3
-  Plugin.Exit.short.pvbatch Plugin.Exit.short.mpi3 Plugin.Fuzz.pvpython PROPERTIES RUN_SERIAL ON)
+  Plugin.Exit.short.pvbatch Plugin.Exit.short.mpi3 Plugin.Exit.sysexit.pvbatch Plugin.Fuzz.pvpython PROPERTIES RUN_SERIAL ON)

@@ -9,10 +9,14 @@ render, ScatteringScale 0, a render, screenshots; then every method, a preset, a
 transparent screenshot. With --delete the view is deleted by Delete(view); without, by the end
 of the script. With --short, a user's script that ended in the crash too: a contour over a
 plane, screenshots at the view's size and at 4x, parallel projection and one, ScatteringScale 0
-and one, the end. ctest runs it through RunChecked.sh, which fails on a non-zero exit code.
+and one, the end. With --sys-exit the script ends in sys.exit(0) after deleting its views, the
+way ParaView 5.11 needs for any view: without the Delete, pvbatch exits 1 after sys.exit for
+its own Render View too (an X error, GLXBadContext, from a view deleted after exit() has begun).
+ctest runs it through RunChecked.sh, which fails on a non-zero exit code.
 """
 import argparse
 import os
+import sys
 
 from paraview.simple import *  # noqa: F401,F403
 
@@ -23,6 +27,8 @@ parser.add_argument("--delete", action="store_true")
 parser.add_argument("--short", action="store_true",
                     help="the user's script: screenshots at the view's size and at 4x, a parallel "
                     "projection and one, the scattering off and one, then the end")
+parser.add_argument("--sys-exit", action="store_true",
+                    help="end in sys.exit(0) after Delete of every view")
 args = parser.parse_args()
 LoadPlugin(args.plugin, remote=False, ns=globals())
 os.makedirs(args.output_dir, exist_ok=True)
@@ -67,3 +73,7 @@ else:
         Delete(view)
         del view
 print("TestPluginExit passed", flush=True)
+if args.sys_exit:
+    for v in GetViews():
+        Delete(v)
+    sys.exit(0)
