@@ -75,6 +75,8 @@ void MinMaxTrees::SetUniforms(vtkShaderProgram* program)
   // 16 levels hold 32768 columns; the map's are at most 8192 (pss::SettingsRanges).
   program->SetUniformi("pssLevels", std::min(levels, 16));
   program->SetUniform1iv("pssLevelOffset", 16, offsets);
+  program->SetUniformf("pssRowSilhouetteStep", pss::RowSilhouetteStep);
+  program->SetUniformf("pssReceiverDepthStep", pss::ReceiverDepthStep);
 }
 
 void MinMaxTrees::Finish()

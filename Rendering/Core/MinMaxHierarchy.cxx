@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace pss
 {
@@ -13,6 +14,27 @@ namespace
 int NodesAt(int columns, int level)
 {
   return (columns + (1 << level) - 1) >> level;
+}
+
+// The ray's distance from its start at column boundary u (an integer), its hit past it.
+double DistanceAt(const OracleRay& ray, double hit, int u)
+{
+  return u >= hit ? ray.HitDistance : std::max(ray.Boundaries[u], 0.0);
+}
+
+// The last stretch of the ray, from the hit's own column's boundary to the hit, where the ray
+// reaches into that column: its weight where HitColumnLit (depth: the column's, between rows).
+double HitColumnWeight(const OracleRay& ray, double hit, int columns, double sigmaT,
+  const std::function<float(int)>& depth)
+{
+  const int column = int(std::floor(hit));
+  if (column >= columns || double(column) >= hit)
+  {
+    return 0.0;
+  }
+  return HitColumnLit(float(ray.Depth), depth(column))
+    ? SegmentScatteringWeight(sigmaT, DistanceAt(ray, hit, column), ray.HitDistance)
+    : 0.0;
 }
 }
 
@@ -72,17 +94,44 @@ MinMaxHierarchy BuildMinMaxHierarchy(const RectifiedShadowMap& map)
   return tree;
 }
 
+RowPair RowsAround(double row, int rows)
+{
+  const double u = row - 0.5; // row j's centre is at j + 0.5
+  const double below = std::floor(u);
+  RowPair pair;
+  pair.First = std::clamp(int(below), 0, rows - 1);
+  pair.Second = std::clamp(int(below) + 1, 0, rows - 1);
+  pair.Weight = u - below;
+  return pair;
+}
+
+double MarchRayBetweenRows(const RectifiedShadowMap& map, const OracleRay& ray, double sigmaT)
+{
+  const RowPair rows = RowsAround(ray.Row, map.Rows);
+  const double start = std::clamp(ray.StartColumn, 0.0, double(map.Columns));
+  const double hit = std::clamp(ray.HitColumn, start, double(map.Columns));
+  double fraction = 0.0;
+  for (int i = int(std::floor(start)); i + 1 <= hit && i < map.Columns; ++i)
+  {
+    const float depth = BetweenRows(map.At(i, rows.First), map.At(i, rows.Second), float(rows.Weight));
+    if (ray.Depth < depth)
+    {
+      fraction += SegmentScatteringWeight(sigmaT, DistanceAt(ray, hit, i), DistanceAt(ray, hit, i + 1));
+    }
+  }
+  return fraction + HitColumnWeight(ray, hit, map.Columns, sigmaT, [&](int column) {
+    return BetweenRows(map.At(column, rows.First), map.At(column, rows.Second), float(rows.Weight));
+  });
+}
+
 MinMaxMarch MarchRayMinMax(const MinMaxHierarchy& tree, const OracleRay& ray, double sigmaT)
 {
   MinMaxMarch result;
-  const int row = std::clamp(int(std::floor(ray.Row)), 0, tree.Rows - 1);
+  const RowPair rows = RowsAround(ray.Row, tree.Rows);
   const double start = std::clamp(ray.StartColumn, 0.0, double(tree.Columns));
   const double hit = std::clamp(ray.HitColumn, start, double(tree.Columns));
+  const int whole = int(std::floor(hit)); // the columns before the hit's own
   const int top = MinMaxLevelCount(tree.Columns) - 1;
-  // The ray's distance at column boundary u (an integer), its start and its hit: MarchRay's.
-  const auto distance = [&](int u) {
-    return u >= hit ? ray.HitDistance : std::max(ray.Boundaries[u], 0.0);
-  };
   int i = int(std::floor(start));
   int level = 0;
   // Up while column i starts a larger node (to the root for i = 0).
@@ -93,26 +142,40 @@ MinMaxMarch MarchRayMinMax(const MinMaxHierarchy& tree, const OracleRay& ray, do
     }
   };
   climb();
-  while (i < hit && i < tree.Columns)
+  while (i < whole && i < tree.Columns)
   {
     ++result.Steps;
     const int node = i >> level;
-    const glm::vec2 range = tree.At(node, level, row);
+    const glm::vec2 a = tree.At(node, level, rows.First);
+    const glm::vec2 b = tree.At(node, level, rows.Second);
     const int end = std::min((node + 1) << level, tree.Columns);
-    const bool lit = ray.Depth < range.x;
-    const bool shadowed = ray.Depth >= range.y;
+    bool lit, shadowed;
+    if (level == 0)
+    {
+      lit = ray.Depth < BetweenRows(a.x, b.x, float(rows.Weight));
+      shadowed = !lit;
+    }
+    else
+    {
+      lit = ray.Depth < std::min(a.x, b.x);
+      shadowed = ray.Depth >= std::max(a.y, b.y);
+    }
     if (!lit && !shadowed)
     {
-      --level; // mixed: never at level 0, where min = max
+      --level; // mixed: never at level 0, which decides
       continue;
     }
     if (lit)
     {
-      result.Fraction += SegmentScatteringWeight(sigmaT, distance(i), distance(end));
+      result.Fraction += SegmentScatteringWeight(
+        sigmaT, DistanceAt(ray, hit, i), DistanceAt(ray, hit, std::min(end, whole)));
     }
     i = end;
     climb();
   }
+  result.Fraction += HitColumnWeight(ray, hit, tree.Columns, sigmaT, [&](int column) {
+    return BetweenRows(tree.At(column, 0, rows.First).x, tree.At(column, 0, rows.Second).x, float(rows.Weight));
+  });
   return result;
 }
 

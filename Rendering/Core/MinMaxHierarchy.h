@@ -6,7 +6,7 @@
  *        over the rectified shadow map, the baseline of vtkMinMaxScatteringPass.
  *
  * In the rectified map a view ray keeps one depth z along its row and is lit at column i iff
- * z < z_i (ScatteringOracle MarchRay). Chen et al. build, per epipolar row, a binary tree of
+ * z < z_i (ScatteringOracle MarchRay; here z_i between the two nearest rows, RowsAround). Chen et al. build, per epipolar row, a binary tree of
  * the minimum and maximum blocker depth over 2^l columns: where z lies below a node's minimum
  * the node's whole interval is lit and adds its exact weight at once (the weights telescope:
  * exp(-sigma_t t_a) - exp(-sigma_t t_b)); where z lies at or above its maximum the interval is
@@ -24,6 +24,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
 #include <vector>
 
 namespace pss
@@ -53,8 +54,69 @@ struct MinMaxHierarchy
 /// min and max of nodes 2n and 2n + 1 of level l - 1 (n alone at an odd end).
 MinMaxHierarchy BuildMinMaxHierarchy(const RectifiedShadowMap& map);
 
-/// MarchRay through the hierarchy: the same integral, and the loop iterations it took
-/// (the bench's "hierarchy steps per pixel").
+/**
+ * The two rows a ray reads and the weight of the second: the ray's depth is compared with the
+ * blockers' depth interpolated linearly between the centres of the rows on either side of it
+ * (clamped at the map's first and last row). With the nearest row alone, a receiver whose
+ * depth changes across rows (a floor the light grazes) shadows the stretch of the ray before
+ * it by up to half a row's change, and that stretch jumps from row to row: bands in the haze
+ * at the rows' spacing. Interpolated, a plane's depth is exact across rows.
+ */
+struct RowPair
+{
+  int First = 0;
+  int Second = 0;
+  double Weight = 0.0; ///< of Second, in [0, 1)
+};
+RowPair RowsAround(double row, int rows);
+
+/// A depth step across two rows larger than this (in the map's normalised depth) is a
+/// silhouette between them (each row sees another blocker: a branch beside the floor), read
+/// from the nearer row (BetweenRows): interpolated, a thin occluder's shadow would widen for
+/// rays near the far blocker (Rendering.MinMax.forest against ray marching: 0.0702
+/// interpolated everywhere, 0.0660 with this rule). The adaptive quality's shadow-edge step
+/// along a row (ShadowEdgeDepthStep).
+constexpr float RowSilhouetteStep = 1.0f / 32.0f;
+
+/**
+ * In the hit's own column a blocker within this of the ray's depth is the receiver, the
+ * surface the ray ends on (HitColumnLit): the texel holds the blocker nearest the light, so
+ * nothing shadows the ray's last stretch there. Tested unbiased, the receiver's depth at the
+ * texel's centre, up to half a texel beyond or before the hit, shadows that stretch by its
+ * slope: rings across a floor at the columns' spacing. Measured (pss_accuracy.py at 640x360,
+ * min-max over the linear map): a step of 1/32 lit a blocker's shadow on the bunny's back
+ * (3.42% against 3.17% unbiased), 1/128 does not (3.18%) and removes the rings as well
+ * (the grazing floor 0.03%).
+ */
+constexpr float ReceiverDepthStep = 1.0f / 128.0f;
+
+/// A blocker depth between the two rows (RowPair): (1 - w) first + w second, the nearer row's
+/// across a silhouette (RowSilhouetteStep).
+inline float BetweenRows(float first, float second, float weight)
+{
+  if (std::abs(second - first) > RowSilhouetteStep)
+  {
+    return weight < 0.5f ? first : second;
+  }
+  return first + (second - first) * weight;
+}
+
+/// The lit test of the hit's own column (ReceiverDepthStep); the other columns are lit iff
+/// z < depth.
+inline bool HitColumnLit(float z, float depth)
+{
+  return z < depth + ReceiverDepthStep;
+}
+
+/// The march's reference: the brute force over every column of the two rows' interpolated
+/// depth (lit at column i iff z < BetweenRows; HitColumnLit in the hit's column), as
+/// ScatteringOracle MarchRay over one row.
+double MarchRayBetweenRows(const RectifiedShadowMap& map, const OracleRay& ray, double sigmaT);
+
+/// MarchRayBetweenRows through the hierarchy: a node is lit where the ray's depth lies below
+/// both rows' minima, in shadow at or above both maxima, descended otherwise; at level 0 the
+/// interpolated depth decides. The same integral, and the loop iterations it took (the bench's
+/// "hierarchy steps per pixel").
 struct MinMaxMarch
 {
   double Fraction = 0.0;

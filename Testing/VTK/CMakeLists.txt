@@ -359,5 +359,21 @@ add_test(NAME Rendering.Accuracy.thick COMMAND ${pss_accuracy} --out ${pss_test_
 add_test(NAME Rendering.Accuracy.presets COMMAND ${pss_accuracy} --out ${pss_test_temp}/accuracy-presets
   --cases spheres,scaffold,colonnade,forest,plume,front-3,behind-3 --configs fast,balanced,accurate
   --ordered fast,balanced,accurate)
+# Scenes nobody tuned the method for, at 640x360 (docs/accuracy.md,
+# "Scenes nobody tuned: a scan and a grazing floor"):
+#  - the Stanford bunny (glmark2-data's scan) over the staged floor: the default within 1% of
+#    ray marching (measured 0.37%), and with the light behind the camera (1 and 10 degrees
+#    below the view) Accurate at most 0.15 of the shadow signal (measured 0.100 and 0.066);
+#  - a cone and a sphere on a floor of one quad seen at a grazing angle: the min-max march
+#    within 0.1% over either map (measured 0.04% over the reprojection, 0.03% over the linear
+#    map; 0.12% and 0.21%, in bands and rings, when each ray read its nearest row and tested
+#    the receiver's own column unbiased).
+add_test(NAME Rendering.Accuracy.scans COMMAND ${pss_accuracy} --out ${pss_test_temp}/accuracy-scans
+  --size 640x360 --cases bunny,bunny-behind-1,bunny-behind --configs default,fast,balanced,accurate
+  --bound-rel bunny:default:0.01 --bound bunny-behind-1:accurate:0.15
+  --bound bunny-behind:accurate:0.15 --ordered fast,balanced,accurate)
+add_test(NAME Rendering.Accuracy.grazing COMMAND ${pss_accuracy} --out ${pss_test_temp}/accuracy-grazing
+  --size 640x360 --cases grazing --configs minmax-reprojection,minmax-linear
+  --bound-rel grazing:minmax-reprojection:0.001 --bound-rel grazing:minmax-linear:0.001)
 set_tests_properties(Rendering.Accuracy.epipole Rendering.Accuracy.thick Rendering.Accuracy.presets
-  PROPERTIES TIMEOUT 600)
+  Rendering.Accuracy.scans Rendering.Accuracy.grazing PROPERTIES TIMEOUT 600)

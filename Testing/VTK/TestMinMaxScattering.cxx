@@ -2,10 +2,10 @@
 //   TestMinMaxScattering SCENE BOUND [linear]
 // - its min-max mipmap equals the core's build (pss::BuildMinMaxHierarchy) of the read-back
 //   rectified map, node by node;
-// - its image equals the oracle's brute-force march over that map (ScatteringOracle
-//   MarchRay), pixel by pixel, to fp32 (relative RMSE under 2e-3: measured 1.4e-4 to 8.5e-4
-//   through the reprojection, whose per-pixel angle in fp32 moves a ray's depth across a
-//   blocker's now and then, 2e-7 through the linear map);
+// - its image equals the core's brute-force march over that map (MarchRayBetweenRows: the
+//   two rows around each ray, the receiver's own column), pixel by pixel, to fp32 (relative
+//   RMSE under 2e-3: measured 9e-6 to 9.7e-4 through the reprojection, whose per-pixel angle
+//   in fp32 moves a ray's depth across a blocker's now and then, 2e-7 through the linear map);
 // - against ray marching (1024 steps, a 4096^2 map) it is within BOUND (the map's resolution,
 //   as Rendering.RectifiedMap.* measures for the same map);
 // - its hierarchy steps per pixel (HierarchyStepsImage) stay well under the columns;
@@ -90,7 +90,8 @@ int main(int argc, char* argv[])
     scene.c_str(), gpu.Width, gpu.Rows, differ, core.Nodes.size());
   Check(gpu.Width == core.Width && differ == 0, "the GPU's min-max mipmap equals the core's");
 
-  // The image against the oracle's march over the same map, and against ray marching.
+  // The image against the brute force over the same map (between the two rows around each
+  // ray, MarchRayBetweenRows), and against ray marching.
   const double radiance = pass->GetAlbedo() * pss::IsotropicPhase();
   vtkFloatArray* rgb = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
   double se = 0.0, sr = 0.0;
@@ -99,7 +100,7 @@ int main(int argc, char* argv[])
     for (int x = 0; x < Width; ++x)
     {
       const pss::OracleRay o = PixelOracleRay(v, *vtkScatteringReadBack::LastRectification(pass), Columns, Rows, x, y);
-      const double march = pss::MarchRay(map, o, Sigma);
+      const double march = pss::MarchRayBetweenRows(map, o, Sigma);
       const double got = rgb->GetComponent(vtkIdType(y) * Width + x, 0) / radiance;
       se += (got - march) * (got - march);
       sr += march * march;
@@ -107,7 +108,7 @@ int main(int argc, char* argv[])
   }
   const double oracleError = std::sqrt(se / std::max(sr, 1e-300));
   const double error = RelativeError(image, ref);
-  std::printf("%s, %s: against the oracle's march over the map %.2e; against ray marching %.4f "
+  std::printf("%s, %s: against the brute force over the map %.2e; against ray marching %.4f "
               "(bound %.3f)\n",
     scene.c_str(), linear ? "linear" : "reprojection", oracleError, error, bound);
   Check(oracleError < 2e-3, "the min-max march equals the brute force over the same map");
