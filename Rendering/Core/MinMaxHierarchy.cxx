@@ -74,9 +74,10 @@ MinMaxHierarchy BuildMinMaxHierarchy(const RectifiedShadowMap& map)
   for (int row = 0; row < map.Rows; ++row)
   {
     glm::vec2* out = &tree.Nodes[std::size_t(row) * tree.Width];
+    const int next = std::min(row + 1, map.Rows - 1);
     for (int i = 0; i < map.Columns; ++i)
     {
-      out[i] = glm::vec2(map.At(i, row));
+      out[i] = glm::vec2(map.At(i, row), map.At(i, next));
     }
     for (int l = 1; l < levels; ++l)
     {
@@ -87,7 +88,8 @@ MinMaxHierarchy BuildMinMaxHierarchy(const RectifiedShadowMap& map)
       {
         const glm::vec2 a = below[2 * n];
         const glm::vec2 b = 2 * n + 1 < belowNodes ? below[2 * n + 1] : a;
-        level[n] = glm::vec2(std::min(a.x, b.x), std::max(a.y, b.y));
+        // both components: level 0's two depths, a higher level's (min, max)
+        level[n] = glm::vec2(std::min({ a.x, a.y, b.x, b.y }), std::max({ a.x, a.y, b.x, b.y }));
       }
     }
   }
@@ -100,8 +102,8 @@ RowPair RowsAround(double row, int rows)
   const double below = std::floor(u);
   RowPair pair;
   pair.First = std::clamp(int(below), 0, rows - 1);
-  pair.Second = std::clamp(int(below) + 1, 0, rows - 1);
-  pair.Weight = u - below;
+  pair.Second = std::min(pair.First + 1, rows - 1);
+  pair.Weight = below < 0.0 ? 0.0 : u - below;
   return pair;
 }
 
@@ -146,19 +148,18 @@ MinMaxMarch MarchRayMinMax(const MinMaxHierarchy& tree, const OracleRay& ray, do
   {
     ++result.Steps;
     const int node = i >> level;
-    const glm::vec2 a = tree.At(node, level, rows.First);
-    const glm::vec2 b = tree.At(node, level, rows.Second);
+    const glm::vec2 range = tree.At(node, level, rows.First);
     const int end = std::min((node + 1) << level, tree.Columns);
     bool lit, shadowed;
     if (level == 0)
     {
-      lit = ray.Depth < BetweenRows(a.x, b.x, float(rows.Weight));
+      lit = ray.Depth < BetweenRows(range.x, range.y, float(rows.Weight));
       shadowed = !lit;
     }
     else
     {
-      lit = ray.Depth < std::min(a.x, b.x);
-      shadowed = ray.Depth >= std::max(a.y, b.y);
+      lit = ray.Depth < range.x;
+      shadowed = ray.Depth >= range.y;
     }
     if (!lit && !shadowed)
     {
@@ -174,7 +175,8 @@ MinMaxMarch MarchRayMinMax(const MinMaxHierarchy& tree, const OracleRay& ray, do
     climb();
   }
   result.Fraction += HitColumnWeight(ray, hit, tree.Columns, sigmaT, [&](int column) {
-    return BetweenRows(tree.At(column, 0, rows.First).x, tree.At(column, 0, rows.Second).x, float(rows.Weight));
+    const glm::vec2 depths = tree.At(column, 0, rows.First);
+    return BetweenRows(depths.x, depths.y, float(rows.Weight));
   });
   return result;
 }

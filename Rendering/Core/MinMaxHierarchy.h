@@ -6,7 +6,8 @@
  *        over the rectified shadow map, the baseline of vtkMinMaxScatteringPass.
  *
  * In the rectified map a view ray keeps one depth z along its row and is lit at column i iff
- * z < z_i (ScatteringOracle MarchRay; here z_i between the two nearest rows, RowsAround). Chen et al. build, per epipolar row, a binary tree of
+ * z < z_i (ScatteringOracle MarchRay; here z_i between the two rows around the ray,
+ * RowsAround). Chen et al. build, per epipolar row, a binary tree of
  * the minimum and maximum blocker depth over 2^l columns: where z lies below a node's minimum
  * the node's whole interval is lit and adds its exact weight at once (the weights telescope:
  * exp(-sigma_t t_a) - exp(-sigma_t t_b)); where z lies at or above its maximum the interval is
@@ -14,8 +15,10 @@
  * march over the same map (MarchRay) up to round-off, in a number of steps that grows with
  * the shadow edges the ray crosses, not with the columns.
  *
- * Layout (the GPU's pssBuildMinMax.comp.glsl and pssCompositeMinMax.glsl use the same): a
- * row's levels side by side, level 0 (the map itself) at [0, C), level l at
+ * Layout (the GPU's pssBuildMinMax.comp.glsl and pssCompositeMinMax.glsl use the same): one
+ * tree per pair of neighbouring rows (row r and r + 1, the last row with itself), so that a
+ * ray between two rows reads one node per step; a tree's levels side by side, level 0 (the
+ * two rows' depths) at [0, C), level l (the min and max over both rows) at
  * [MinMaxLevelOffset(C, l), + ceil(C / 2^l)), C columns; MinMaxLevelCount levels, the last a
  * single node.
  */
@@ -37,21 +40,23 @@ int MinMaxLevelOffset(int columns, int level);
 /// Texels per row of the layout: the sum of every level's nodes (< 2 columns + levels).
 int MinMaxRowWidth(int columns);
 
-/// The min-max mipmap of every row of a rectified shadow map.
+/// The min-max mipmap of every pair of neighbouring rows of a rectified shadow map.
 struct MinMaxHierarchy
 {
   int Columns = 0;
   int Rows = 0;
   int Width = 0;                 ///< MinMaxRowWidth(Columns)
-  std::vector<glm::vec2> Nodes;  ///< (min, max), Rows x Width
+  /// Rows x Width: tree r over rows r and r + 1; level 0 their depths, the others (min, max)
+  std::vector<glm::vec2> Nodes;
   const glm::vec2& At(int node, int level, int row) const
   {
     return this->Nodes[std::size_t(row) * this->Width + MinMaxLevelOffset(this->Columns, level) + node];
   }
 };
 
-/// Builds it (as the GPU's compute pass does): level 0 is the map; node n of level l is the
-/// min and max of nodes 2n and 2n + 1 of level l - 1 (n alone at an odd end).
+/// Builds it (as the GPU's compute pass does): level 0 holds rows r and r + 1; node n of level
+/// l is the min and max of both components of nodes 2n and 2n + 1 of level l - 1 (n alone at
+/// an odd end).
 MinMaxHierarchy BuildMinMaxHierarchy(const RectifiedShadowMap& map);
 
 /**
@@ -64,9 +69,9 @@ MinMaxHierarchy BuildMinMaxHierarchy(const RectifiedShadowMap& map);
  */
 struct RowPair
 {
-  int First = 0;
-  int Second = 0;
-  double Weight = 0.0; ///< of Second, in [0, 1)
+  int First = 0;       ///< also the tree that holds both (MinMaxHierarchy)
+  int Second = 0;      ///< First + 1, or First at the map's last row
+  double Weight = 0.0; ///< of Second, in [0, 1); 0 before the first row's centre
 };
 RowPair RowsAround(double row, int rows);
 

@@ -1,10 +1,10 @@
 // Stage 3 of the min-max march (Chen et al. 2011), over pssRectifiedRay.glsl: each view ray
-// through the min-max trees of the two rows around it (MinMaxHierarchy.h MarchRayMinMax, the
-// same loop; RowsAround): a node whose minima both lie above the ray's depth is lit and adds
-// the exact weight of its columns' stretch of the ray, one whose maxima both lie at or below
-// it is in shadow, a mixed one is descended, and at level 0 the depth between the rows
-// (BetweenRows) decides; after a node the march climbs while the next column starts a larger
-// node; the hit's own column, the receiver's, last (HitColumnLit).
+// through the min-max tree of the two rows around it (MinMaxHierarchy.h MarchRayMinMax, the
+// same loop; RowsAround): a node whose minimum lies above the ray's depth is lit and adds the
+// exact weight of its columns' stretch of the ray, one whose maximum lies at or below it is in
+// shadow, a mixed one is descended, and at level 0 the depth between the rows (BetweenRows)
+// decides; after a node the march climbs while the next column starts a larger node; the
+// hit's own column, the receiver's, last (HitColumnLit).
 #include "pssRectifiedRay.glsl"
 uniform sampler2D pssMinMax; // RG32F, MinMaxRowWidth(columns) x rows
 uniform int pssLevels;
@@ -25,9 +25,8 @@ pssValue pssMarchMinMax(float rowCoordinate, float z, float start, float hit, ve
   int rows = textureSize(pssMinMax, 0).y;
   float u = rowCoordinate * float(rows) - 0.5; // RowsAround: row j's centre at j + 0.5
   float below = floor(u);
-  int first = clamp(int(below), 0, rows - 1);
-  int second = clamp(int(below) + 1, 0, rows - 1);
-  float weight = u - below;
+  int pair = clamp(int(below), 0, rows - 1); // the tree of rows pair and pair + 1
+  float weight = below < 0.0 ? 0.0 : u - below;
   float tOrigin = pssFormDistance(form, start); // distances count from the ray's start
   int top = pssLevels - 1;
   int i = int(floor(start));
@@ -45,11 +44,10 @@ pssValue pssMarchMinMax(float rowCoordinate, float z, float start, float hit, ve
     ++steps;
     int node = i >> level;
     int column = pssLevelOffset[level] + node;
-    vec2 a = texelFetch(pssMinMax, ivec2(column, first), 0).xy;
-    vec2 b = texelFetch(pssMinMax, ivec2(column, second), 0).xy;
+    vec2 range = texelFetch(pssMinMax, ivec2(column, pair), 0).xy;
     int end = min((node + 1) << level, pssColumns);
-    bool lit = level == 0 ? z < pssBetweenRows(a.x, b.x, weight) : z < min(a.x, b.x);
-    if (!lit && level > 0 && z < max(a.y, b.y))
+    bool lit = level == 0 ? z < pssBetweenRows(range.x, range.y, weight) : z < range.x;
+    if (!lit && level > 0 && z < range.y)
     {
       --level; // mixed: never at level 0, which decides
       continue;
@@ -70,8 +68,8 @@ pssValue pssMarchMinMax(float rowCoordinate, float z, float start, float hit, ve
   // The hit's own column (HitColumnWeight): the receiver's texel.
   if (whole < pssColumns && float(whole) < hit)
   {
-    float depth = pssBetweenRows(texelFetch(pssMinMax, ivec2(whole, first), 0).x,
-      texelFetch(pssMinMax, ivec2(whole, second), 0).x, weight);
+    vec2 depths = texelFetch(pssMinMax, ivec2(whole, pair), 0).xy;
+    float depth = pssBetweenRows(depths.x, depths.y, weight);
     if (z < depth + pssReceiverDepthStep) // HitColumnLit
     {
       float ta = max(pssFormDistance(form, float(whole)) - tOrigin, 0.0);

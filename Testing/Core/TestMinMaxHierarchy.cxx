@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -43,7 +44,7 @@ TEST(MinMaxHierarchy, LayoutHoldsEveryLevel)
   EXPECT_LT(pss::MinMaxRowWidth(1000), 2 * 1000 + 11);
 }
 
-TEST(MinMaxHierarchy, NodesAreTheMinimumAndMaximumOfTheirColumns)
+TEST(MinMaxHierarchy, NodesAreTheMinimumAndMaximumOfTheirColumnsInBothRows)
 {
   std::mt19937 random(7);
   std::uniform_real_distribution<float> depth(0.0f, 1.0f);
@@ -55,15 +56,20 @@ TEST(MinMaxHierarchy, NodesAreTheMinimumAndMaximumOfTheirColumns)
   const pss::MinMaxHierarchy tree = pss::BuildMinMaxHierarchy(map);
   for (int row = 0; row < map.Rows; ++row)
   {
-    for (int level = 0; level < pss::MinMaxLevelCount(map.Columns); ++level)
+    const int next = std::min(row + 1, map.Rows - 1); // the last row pairs with itself
+    for (int i = 0; i < map.Columns; ++i)
+    {
+      ASSERT_EQ(tree.At(i, 0, row), glm::vec2(map.At(i, row), map.At(i, next)));
+    }
+    for (int level = 1; level < pss::MinMaxLevelCount(map.Columns); ++level)
     {
       for (int node = 0; node << level < map.Columns; ++node)
       {
         float lo = 2.0f, hi = -1.0f;
         for (int i = node << level; i < std::min((node + 1) << level, map.Columns); ++i)
         {
-          lo = std::min(lo, map.At(i, row));
-          hi = std::max(hi, map.At(i, row));
+          lo = std::min({ lo, map.At(i, row), map.At(i, next) });
+          hi = std::max({ hi, map.At(i, row), map.At(i, next) });
         }
         ASSERT_EQ(tree.At(node, level, row).x, lo);
         ASSERT_EQ(tree.At(node, level, row).y, hi);
@@ -124,9 +130,9 @@ TEST(MinMaxHierarchy, RowsAroundARay)
   EXPECT_EQ(between.First, 2);
   EXPECT_EQ(between.Second, 3);
   EXPECT_DOUBLE_EQ(between.Weight, 0.75);
-  const pss::RowPair first = pss::RowsAround(0.1, 4); // below the first centre: row 0 alone
+  const pss::RowPair first = pss::RowsAround(0.1, 4); // before the first centre: row 0 alone
   EXPECT_EQ(first.First, 0);
-  EXPECT_EQ(first.Second, 0);
+  EXPECT_EQ(first.Weight, 0.0);
   const pss::RowPair last = pss::RowsAround(3.9, 4);
   EXPECT_EQ(last.First, 3);
   EXPECT_EQ(last.Second, 3);
