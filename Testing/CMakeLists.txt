@@ -9,6 +9,10 @@ elseif (PSS_WITH_PYTHON)
   add_subdirectory(Python)
 endif ()
 
+# Every doc section the code and the docs cite (`docs/X.md, "Heading"`) exists.
+add_test(NAME Tools.DocCitations
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/Docs/check_doc_citations.py ${PROJECT_SOURCE_DIR})
+
 # ./pss refuses a configuration it does not know before it installs or builds anything (it
 # would otherwise run every configuration's tests).
 foreach (pss_command IN ITEMS "test" "build" "env")

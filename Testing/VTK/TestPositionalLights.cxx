@@ -219,7 +219,7 @@ int main(int argc, char* argv[])
     // (the 80-degree spot 0.0042 and 0.0036; with the paper's ringing suppression
     // 0.050 at M 16). The point lights keep a floor that M does not lower (0.0078 ->
     // 0.0080, 0.045 -> 0.045): the factorisation and the resampling of the cube faces
-    // (docs/status.md).
+    // (docs/status.md, "Lights").
     Tune(prefiltered, [](pss::PrefilterSettings& s) { s.Coefficients = 64; });
     const double error64 = RelativeError(p.Render(), reference);
     std::printf("%s, prefiltered at M 64: %.5f\n", which.c_str(), error64);
