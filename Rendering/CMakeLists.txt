@@ -70,6 +70,7 @@ set(shaders
   shaders/pssCompositePrefiltered.glsl
   shaders/pssCompositeRayMarched.glsl
   shaders/pssFindSilhouettes.comp.glsl
+  shaders/pssFourierBasis.glsl
   shaders/pssLargestColor.comp.glsl
   shaders/pssLightDepth.glsl
   shaders/pssLightPattern.glsl

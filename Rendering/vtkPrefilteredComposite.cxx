@@ -21,7 +21,7 @@ std::string vtkPrefilteredScatteringPass::GetRowCompositeDefines()
 {
   // What is fixed for the frame is compiled in, so that a frame runs none of the branches of
   // the others: the rectification kind, M, regions, pieces, ringing suppression.
-  if (this->L().MinMax)
+  if (this->L().Method.Draws(pss::gl::LightMethod::Technique::MinMax))
   {
     return this->GetRectificationKindDefine();
   }
@@ -38,7 +38,7 @@ std::string vtkPrefilteredScatteringPass::GetRowCompositeDefines()
 std::string vtkPrefilteredScatteringPass::GetRowCompositeSource()
 {
   const std::string disc = this->GetRectifiedRayDefines();
-  if (this->L().MinMax)
+  if (this->L().Method.Draws(pss::gl::LightMethod::Technique::MinMax))
   {
     return disc + pss::gl::MinMaxTrees::Source(false);
   }
@@ -50,7 +50,7 @@ std::string vtkPrefilteredScatteringPass::GetRowCompositeSource()
 void vtkPrefilteredScatteringPass::SetRowCompositeUniforms(
   vtkShaderProgram* program, const FrameInput& frame)
 {
-  if (this->L().MinMax)
+  if (this->L().Method.Draws(pss::gl::LightMethod::Technique::MinMax))
   {
     this->SetRectifiedRayUniforms(program, frame);
     this->L().Trees.SetUniforms(program);
@@ -68,8 +68,8 @@ void vtkPrefilteredScatteringPass::SetRowCompositeUniforms(
   std::vector<float> scale(size_t(this->L().Coefficients));
   for (int k = 1; k <= this->L().Coefficients; ++k)
   {
-    const double c = 3.14159265358979323846 * (2 * k - 1);
-    scale[k - 1] = float(2.0 / c * (how.Lanczos ? pss::LanczosSigma(k, this->L().Coefficients) : 1.0));
+    scale[k - 1] = float(2.0 / pss::FourierFrequency(k) *
+      (how.Lanczos ? pss::LanczosSigma(k, this->L().Coefficients) : 1.0));
   }
   program->SetUniform1fv("pssCoefficientScale", this->L().Coefficients, scale.data());
   program->SetUniformf("pssDepthOffset", float(how.DepthOffset / this->L().Coefficients));

@@ -49,16 +49,10 @@ struct vtkPrefilteredScatteringPass::LightStages : vtkRectifiedScatteringPass::R
   int AdaptiveLevel = QUALITY_BALANCED; ///< the adaptive quality's level, kept between frames
   double ShadowEdges = 0.0;
   pss::RefusedLevelChange Refused; ///< a change of level whose map disagreed
-  /// The min-max march instead of the filtered basis (the timed choice at Accurate,
-  /// pss::TimedAlternative::MinMaxMarch): stage 2 builds Trees, the composite marches them.
-  bool MinMax = false;
-  bool PlanningMinMax = false; ///< this frame builds both and times their composites
+  /// The min-max march's trees, where Method draws or times it instead of the filtered basis
+  /// (the timed choice at Accurate, pss::TimedAlternative::MinMaxMarch).
   double PlanTreesSeconds = 0.0;
   pss::gl::MinMaxTrees Trees;
-  /// The timed choice's measure for this light: the prefiltered time over the alternative's
-  /// (0: none).
-  double MarchSpeedup = 0.0;
-  int TimedMarchSteps = 0; ///< the steps of the march it weighed
   int BasisTextureUnit = -1; ///< bound by the composite, released by FinishRowComposite
 
   void Release(bool contextCurrent) override;

@@ -121,9 +121,8 @@ bool vtkPrefilteredScatteringPass::LightStages::Prefilter(pss::gl::StageHost& ho
     "#define PSS_LAYERS " + std::to_string(layers) + "\n#define PSS_IMAGE_FORMAT " +
       pss::gl::FilteredBasisImageFormat(this->StoragePrecision) + "\n" +
       pss::gl::LightPatternTexture::Define(frame.Light) +
-      (graded ? this->Volumes.Defines() + "#define PSS_RECTIFICATION_KIND " +
-            std::to_string(int(this->Kind())) + "\n#define PSS_VOLUME_STEPS " +
-            std::to_string(pss::VolumeStepsPerFrequency) + "\n"
+      (graded ? this->Volumes.Defines() + pss::gl::RectificationKindDefines(this->Kind()) +
+            "#define PSS_VOLUME_STEPS " + std::to_string(pss::VolumeStepsPerFrequency) + "\n"
               : std::string()));
   if (!gl.PrefilterProgram.Ready(source, error))
   {

@@ -232,18 +232,17 @@ int vtkPrefilteredScatteringPass::GetFrameSampleDistance(const FrameInput& frame
 
 namespace
 {
+using Technique = pss::gl::LightMethod::Technique;
+
 std::array<int, 4> PlanKey(int width, int height, int level, pss::LightType type)
 {
   return { width, height, level, int(type) };
 }
 }
 
-int vtkPrefilteredScatteringPass::MarchInsteadSteps(const FrameInput& frame)
+pss::gl::LightMethod vtkPrefilteredScatteringPass::ChooseMethod(const FrameInput& frame)
 {
   LightStages& light = this->L();
-  light.MarchSpeedup = 0.0;
-  light.TimedMarchSteps = 0;
-  light.MinMax = light.PlanningMinMax = false;
   // Ranks that timed differently would each run their own method: parallel views keep theirs.
   const bool parallel = this->Controller && this->Controller->GetNumberOfProcesses() > 1;
   const pss::QualityLevel level = pss::QualityLevel(light.AdaptiveLevel);
@@ -254,27 +253,29 @@ int vtkPrefilteredScatteringPass::MarchInsteadSteps(const FrameInput& frame)
         level, frame.Light.IsPositional(), frame.Light.HasPattern() || light.Volumes.Active());
   if (alternative == pss::TimedAlternative::None)
   {
-    return 0;
+    return pss::gl::LightMethod();
   }
   const auto plan =
     this->Plans->Speedups.find(PlanKey(frame.Width, frame.Height, light.AdaptiveLevel, frame.Light.Type));
   const bool planned = plan != this->Plans->Speedups.end();
-  light.MarchSpeedup = planned ? plan->second : 0.0;
-  // Only the first light's composite can be timed (the others add to it).
-  if (alternative == pss::TimedAlternative::MinMaxMarch)
+  // The min-max march changes stage 2 and the composite (stage 1 and its map stay the
+  // level's); a positional light's ray march takes the level's steps.
+  const bool minMax = alternative == pss::TimedAlternative::MinMaxMarch;
+  const Technique technique = minMax ? Technique::MinMax : Technique::RayMarch;
+  const int steps = minMax ? pss::gl::RayMarch::Settings().Steps
+                           : pss::PositionalMarchSteps(level, frame.Light.Type == pss::LightType::Point);
+  pss::gl::LightMethod method;
+  if (!planned && frame.FirstLight) // only the first light's composite can be timed
   {
-    // Stage 2 and the composite change; stage 1 and its map stay the level's.
-    light.PlanningMinMax = !planned && frame.FirstLight;
-    light.MinMax = planned && pss::MarchIsFaster(plan->second, 1.0);
-    return 0;
+    method = pss::gl::LightMethod::Plan(technique, steps);
   }
-  const int steps = pss::PositionalMarchSteps(level, frame.Light.Type == pss::LightType::Point);
-  light.TimedMarchSteps = steps;
-  if (!planned)
+  else if (planned && pss::MarchIsFaster(plan->second, 1.0))
   {
-    return frame.FirstLight ? -steps : 0;
+    method = pss::gl::LightMethod::Chosen(technique, steps);
   }
-  return pss::MarchIsFaster(plan->second, 1.0) ? steps : 0;
+  method.TimedMarchSteps = minMax ? 0 : steps;
+  method.Speedup = planned ? plan->second : 0.0;
+  return method;
 }
 
 bool vtkPrefilteredScatteringPass::ProcessRows(const FrameInput& frame)
@@ -285,12 +286,12 @@ bool vtkPrefilteredScatteringPass::ProcessRows(const FrameInput& frame)
       light.ShadowMapSize[0], light.ShadowMapSize[1]);
   };
   // What the kept method does not read is released: the M 32 basis is the larger by far.
-  if (light.MinMax)
+  if (light.Method.Draws(Technique::MinMax))
   {
     light.FilteredBasis.Release();
     return trees();
   }
-  if (!light.Planning && !light.PlanningMinMax)
+  if (!light.Method.Planning())
   {
     light.Trees.Release(true);
     return this->Prefilter(frame);
@@ -298,49 +299,51 @@ bool vtkPrefilteredScatteringPass::ProcessRows(const FrameInput& frame)
   // A plan weighs each method's stage 2 with its composite (GetCompositePlan), timed the
   // second time each runs, so that no program is timed compiling.
   const auto prefilter = [&] { return this->Prefilter(frame); };
-  if (!prefilter() || (light.PlanningMinMax && !trees()))
+  const bool minMax = light.Method.Times(Technique::MinMax);
+  if (!prefilter() || (minMax && !trees()))
   {
     return false;
   }
   light.PlanRowsSeconds = pss::gl::FinishedSeconds(prefilter);
-  light.PlanTreesSeconds = light.PlanningMinMax ? pss::gl::FinishedSeconds(trees) : 0.0;
+  light.PlanTreesSeconds = minMax ? pss::gl::FinishedSeconds(trees) : 0.0;
   return true;
 }
 
 const char* vtkPrefilteredScatteringPass::RowStageName()
 {
-  return this->L().MinMax ? "min-max mipmap" : "prefilter";
+  return this->L().Method.Draws(Technique::MinMax) ? "min-max mipmap" : "prefilter";
 }
 
 bool vtkPrefilteredScatteringPass::GetCompositePlan(const FrameInput& frame, CompositePlan& plan)
 {
   LightStages& light = this->L();
-  if (!light.Planning && !light.PlanningMinMax)
+  if (!light.Method.Planning())
   {
     return false;
   }
   // The alternative first: the prefiltered level, drawn last, need not be drawn again when kept.
-  const bool minMax = light.PlanningMinMax;
-  const auto use = [&light, minMax](bool alternative) {
-    (minMax ? light.MinMax : light.RayMarched) = alternative;
+  const Technique timed = light.Method.Timed;
+  const bool minMax = timed == Technique::MinMax;
+  const auto use = [&light, timed](bool alternative) {
+    light.Method.Drawn = alternative ? timed : Technique::Own;
   };
   plan.Candidates = { [use] { use(true); }, [use] { use(false); } };
   const std::array<int, 4> key = PlanKey(frame.Width, frame.Height, light.AdaptiveLevel, frame.Light.Type);
   plan.Keep = [this, &light, key, minMax, use](const std::vector<double>& seconds) {
-    light.Planning = light.PlanningMinMax = false;
+    light.Method.Timed = Technique::Own;
     const double prefiltered = light.PlanRowsSeconds + seconds[1];
     const double alternative =
       (minMax ? light.PlanTreesSeconds : light.PlanMarchMapsSeconds) + seconds[0];
-    light.MarchSpeedup = prefiltered / alternative;
+    light.Method.Speedup = prefiltered / alternative;
     const bool kept = pss::MarchIsFaster(prefiltered, alternative);
-    light.MarchedByChoice = kept && !minMax;
+    light.Method.ByChoice = kept && !minMax;
     use(kept);
     if (minMax)
     {
       kept ? light.FilteredBasis.Release() : light.Trees.Release(true);
     }
     // A failed measurement keeps the prefiltered level for this key, not a plan each frame.
-    this->Plans->Speedups[key] = std::isfinite(light.MarchSpeedup) ? light.MarchSpeedup : 0.0;
+    this->Plans->Speedups[key] = std::isfinite(light.Method.Speedup) ? light.Method.Speedup : 0.0;
     return kept ? 0 : 1;
   };
   return true;
@@ -350,19 +353,21 @@ double vtkPrefilteredScatteringPass::GetLastFrameMarchSpeedup() const
 {
   // A light ray-marched because the method cannot scatter it made no choice.
   const LightStages* light = this->FirstLight();
-  return light && (light->MarchedByChoice || !light->RayMarched) ? light->MarchSpeedup : 0.0;
+  return light && (light->Method.ByChoice || !light->Method.Draws(Technique::RayMarch))
+    ? light->Method.Speedup
+    : 0.0;
 }
 
 bool vtkPrefilteredScatteringPass::GetLastFrameMinMax() const
 {
   const LightStages* light = this->FirstLight();
-  return light && light->MinMax && !light->RayMarched;
+  return light && light->Method.Draws(Technique::MinMax);
 }
 
 int vtkPrefilteredScatteringPass::GetLastFrameTimedMarchSteps() const
 {
   const LightStages* light = this->FirstLight();
-  return this->GetLastFrameMarchSpeedup() > 0.0 ? light->TimedMarchSteps : 0;
+  return this->GetLastFrameMarchSpeedup() > 0.0 ? light->Method.TimedMarchSteps : 0;
 }
 
 void vtkPrefilteredScatteringPass::ReleaseGraphicsResources(vtkWindow* w)

@@ -151,7 +151,7 @@ protected:
   void SetRowCompositeUniforms(vtkShaderProgram* program, const FrameInput& frame) override;
   void FinishRowComposite() override;
   int GetFrameSampleDistance(const FrameInput& frame) override;
-  int MarchInsteadSteps(const FrameInput& frame) override;
+  pss::gl::LightMethod ChooseMethod(const FrameInput& frame) override;
   bool GetCompositePlan(const FrameInput& frame, CompositePlan& plan) override;
 
   /// Each light's stages 1 and 2 (vtkPrefilteredLightStages.h).

@@ -7,6 +7,7 @@
 #include "vtkRectifiedRayBlock.h"
 #include "vtkRectifiedStages.h"
 #include "vtkScatteringFrameInput.h"
+#include "vtkScatteringShaderSource.h"
 #include "vtkScatteringShadowMaps.h"
 
 #include "vtkShaderProgram.h"
@@ -45,18 +46,13 @@ pss::gl::RectifiedRayBlock pss::gl::MakeRectifiedRayBlock(
 
 std::string vtkRectifiedScatteringPass::GetRectifiedRayDefines()
 {
-  // The epipole disc (EpipoleDisc.h) where the light's axis comes within its radius of the
-  // view (the reprojection's); compiled out otherwise, so that it costs nothing off screen.
-  RectifiedStages& light = this->MapState();
-  light.EpipoleDisc = light.Rectification &&
-    pss::EpipoleDiscOnScreen(light.Rectification->RayForm(light.ShadowMapSize[0]).EpipoleAngle,
-      glm::radians(this->GetMapSettings().EpipoleDiscRadius));
-  return light.EpipoleDisc ? "#define PSS_EPIPOLE_DISC\n" : "";
+  // The epipole disc is compiled out where it is off screen, so that it costs nothing there.
+  return this->MapState().EpipoleDisc ? "#define PSS_EPIPOLE_DISC\n" : "";
 }
 
 std::string vtkRectifiedScatteringPass::GetRectificationKindDefine()
 {
-  return "#define PSS_RECTIFICATION_KIND " + std::to_string(int(this->MapState().Kind())) + "\n";
+  return pss::gl::RectificationKindDefines(this->MapState().Kind());
 }
 
 void vtkRectifiedScatteringPass::SetRectifiedRayUniforms(vtkShaderProgram* program, const FrameInput& frame)

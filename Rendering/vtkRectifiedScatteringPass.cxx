@@ -9,10 +9,16 @@
 #include "vtkObjectFactory.h"
 #include "vtkRectifiedMapSettings.h"
 
+#include "EpipoleDisc.h"
+#include "Rectification.h"
+
+#include <glm/glm.hpp>
+
 #include <cstdlib>
 
 namespace
 {
+using Technique = pss::gl::LightMethod::Technique;
 pss::gl::RayMarch::Settings MarchSettings(int steps, bool gradedVolumes)
 {
   pss::gl::RayMarch::Settings settings;
@@ -34,6 +40,11 @@ std::string vtkRectifiedScatteringPass::RayMarchedBecause(const FrameInput& fram
     ? std::string(this->GetClassName()) + " handles positional (spot and point) lights for "
       "perspective cameras only"
     : "";
+}
+
+pss::gl::LightMethod vtkRectifiedScatteringPass::ChooseMethod(const FrameInput&)
+{
+  return pss::gl::LightMethod();
 }
 
 std::unique_ptr<vtkScatteringPass::MethodState> vtkRectifiedScatteringPass::NewMethodState() const
@@ -66,7 +77,6 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
   const std::string because = gl.HasComputeShaders() ? this->RayMarchedBecause(frame) : "";
   if (!gl.HasComputeShaders() || !because.empty())
   {
-    light.Planning = false;
     if (!gl.HasComputeShaders())
     {
       this->GetStageHost().WarnOnce("OpenGL " + gl.VersionString() +
@@ -81,11 +91,9 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
     }
     // Stage 1 and the method's choice are made again when the light can be scattered again.
     light.PrefilterKey.clear();
-    light.MarchedByChoice = false;
-    light.RayMarched = true;
-    light.MarchSteps = pss::gl::RayMarch::Settings().Steps;
+    light.Method = pss::gl::LightMethod::NeededMarch();
     this->GetRayMarch().Prepare(
-      this->GetStageHost(), frame, MarchSettings(light.MarchSteps, this->GradesVolumeShadows()));
+      this->GetStageHost(), frame, MarchSettings(light.Method.MarchSteps, this->GradesVolumeShadows()));
     return true;
   }
   // Stages 1 and 2 depend on what the frame key holds only: when it did not change, their
@@ -102,11 +110,8 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
     {
       return false;
     }
-    const int march = this->MarchInsteadSteps(frame);
-    light.MarchedByChoice = march > 0;
-    light.Planning = march < 0;
-    light.MarchSteps = march != 0 ? std::abs(march) : pss::gl::RayMarch::Settings().Steps;
-    if (march > 0)
+    light.Method = this->ChooseMethod(frame);
+    if (light.Method.ByChoice)
     {
       light.PrefilterKey = frame.Key; // stage 2 is not needed
     }
@@ -120,19 +125,27 @@ bool vtkRectifiedScatteringPass::PrepareScattering(const vtkRenderState*, const 
       }
     }
   }
-  light.RayMarched = light.MarchedByChoice;
+  if (light.Method.Draws(Technique::RayMarch) && !light.Method.ByChoice)
+  {
+    light.Method.Drawn = Technique::Own; // a plan's candidate, whose frame kept none
+  }
+  // The epipole disc (EpipoleDisc.h) where the light's axis comes within its radius of the
+  // view (the reprojection's), for this frame's settings.
+  light.EpipoleDisc = light.Rectification &&
+    pss::EpipoleDiscOnScreen(light.Rectification->RayForm(light.ShadowMapSize[0]).EpipoleAngle,
+      glm::radians(this->GetMapSettings().EpipoleDiscRadius));
   const auto maps = [&] {
     this->GetRayMarch().Prepare(
-      this->GetStageHost(), frame, MarchSettings(light.MarchSteps, this->GradesVolumeShadows()));
+      this->GetStageHost(), frame, MarchSettings(light.Method.MarchSteps, this->GradesVolumeShadows()));
   };
-  if (light.Planning)
+  if (light.Method.Times(Technique::RayMarch))
   {
     // Timed the second time, as stage 2 is: the first renders through new shaders.
     maps();
     this->GetRayMarch().Invalidate();
     light.PlanMarchMapsSeconds = pss::gl::FinishedSeconds(maps);
   }
-  else if (light.RayMarched)
+  else if (light.Method.Draws(Technique::RayMarch))
   {
     maps();
   }
@@ -165,21 +178,22 @@ bool vtkRectifiedScatteringPass::FinishRows(const FrameInput& frame, const std::
 
 std::string vtkRectifiedScatteringPass::GetCompositeDefines()
 {
-  return this->MapState().RayMarched ? std::string() : this->GetRowCompositeDefines();
+  return this->MapState().Method.Draws(Technique::RayMarch) ? std::string() : this->GetRowCompositeDefines();
 }
 
 std::string vtkRectifiedScatteringPass::GetScatteredFractionSource()
 {
-  return this->MapState().RayMarched ? this->GetRayMarch().GradedSource() : this->GetRowCompositeSource();
+  return this->MapState().Method.Draws(Technique::RayMarch) ? this->GetRayMarch().GradedSource()
+                                                           : this->GetRowCompositeSource();
 }
 
 void vtkRectifiedScatteringPass::SetScatteredFractionUniforms(
   vtkShaderProgram* program, const FrameInput& frame)
 {
-  if (this->MapState().RayMarched)
+  if (this->MapState().Method.Draws(Technique::RayMarch))
   {
     this->GetRayMarch().SetUniforms(
-      program, frame, MarchSettings(this->MapState().MarchSteps, this->GradesVolumeShadows()));
+      program, frame, MarchSettings(this->MapState().Method.MarchSteps, this->GradesVolumeShadows()));
   }
   else
   {
@@ -189,7 +203,7 @@ void vtkRectifiedScatteringPass::SetScatteredFractionUniforms(
 
 void vtkRectifiedScatteringPass::FinishComposite()
 {
-  if (this->MapState().RayMarched)
+  if (this->MapState().Method.Draws(Technique::RayMarch))
   {
     this->GetRayMarch().Finish();
   }
@@ -245,7 +259,7 @@ bool vtkRectifiedScatteringPass::GetLastFramePositional() const
 bool vtkRectifiedScatteringPass::GetLastFrameRayMarched() const
 {
   const RectifiedStages* light = this->FirstMapState();
-  return light && light->RayMarched;
+  return light && light->Method.Draws(Technique::RayMarch);
 }
 
 int* vtkRectifiedScatteringPass::GetLastShadowMapSize()

@@ -33,9 +33,11 @@ namespace pss
 {
 class Rectification;
 struct LightTransmittanceMap;
-struct EpipolarFrame;
 struct RectifiedShadowMap;
-struct ReprojectionBounds;
+namespace gl
+{
+struct LightMethod;
+}
 }
 #endif
 
@@ -93,14 +95,9 @@ protected:
   virtual const char* RowStageName() = 0;
   /// Why the method ray-marches this light instead (empty: it does not).
   virtual std::string RayMarchedBecause(const FrameInput& frame) const;
-  /// After stage 1 (the map's quality known): the steps of a ray march the method keeps for
-  /// this light instead of its stage 2 and composite; 0: its own; negative: both are made
-  /// ready, with -steps, for a plan of this frame's composite.
-  virtual int MarchInsteadSteps(const FrameInput& frame)
-  {
-    (void)frame;
-    return 0;
-  }
+  /// After stage 1 (the map's quality known): how the method scatters this light (its own
+  /// technique by default), or the plan that times its own against an alternative.
+  virtual pss::gl::LightMethod ChooseMethod(const FrameInput& frame);
   ///@{
   /// The composite's part that reads the processed rows (the ray march's where the light is
   /// ray-marched): defines, source, uniforms, release.
@@ -141,8 +138,6 @@ private:
 
   /// The row forms' texture, then stage 2.
   bool FinishRows(const FrameInput& frame, const std::vector<float>& rowRays);
-  static void SetSliceUniforms(vtkShaderProgram* program, const pss::EpipolarFrame& frame,
-    const pss::ReprojectionBounds& bounds, double margin);
 };
 
 #endif

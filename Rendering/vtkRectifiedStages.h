@@ -5,6 +5,7 @@
 
 #include "vtkRectifiedScatteringPass.h"
 
+#include "vtkLightMethod.h"
 #include "vtkScatteringGL.h"
 #include "vtkScatteringRayMarch.h"
 #include "vtkSmartPointer.h"
@@ -50,15 +51,11 @@ struct vtkRectifiedScatteringPass::RectifiedStages : vtkScatteringPass::MethodSt
   pss::gl::TransmittanceMap Volumes;
   bool VolumeCastersSkipped = false;
 
-  /// The light is ray-marched this frame (RayMarchedBecause, no compute shaders, or the
-  /// method's choice after stage 1: MarchedByChoice), in MarchSteps steps.
-  bool RayMarched = false;
-  bool MarchedByChoice = false;
-  int MarchSteps = pss::gl::RayMarch::Settings().Steps;
-  /// This frame's composite times both (vtkScatteringPass::CompositePlan), which adds the
-  /// seconds of what else each method ran this frame: stage 2 (the subclass's ProcessRows
-  /// times it), the march's shadow maps.
-  bool Planning = false;
+  /// How the light is scattered: its technique (the pass's own, the min-max march, the ray
+  /// march: RayMarchedBecause, no compute shaders, or the choice after stage 1), and the plan.
+  pss::gl::LightMethod Method;
+  /// A plan adds to each composite's time the seconds of what else its technique ran this
+  /// frame: stage 2 (the subclass's ProcessRows times it), the march's shadow maps.
   double PlanRowsSeconds = 0.0;
   double PlanMarchMapsSeconds = 0.0;
   std::unique_ptr<pss::Rectification> Rectification;

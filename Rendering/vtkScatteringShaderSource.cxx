@@ -1,5 +1,6 @@
 #include "vtkScatteringShaderSource.h"
 
+#include "Rectification.h"
 #include "ShaderIncludes.h"
 #include "vtkRectifiedRayBlock.h"
 #include "vtkScatteringFrameBlock.h"
@@ -10,6 +11,7 @@
 #include "pssCompositePrefiltered.h"
 #include "pssCompositeRayMarched.h"
 #include "pssFindSilhouettes.h"
+#include "pssFourierBasis.h"
 #include "pssLargestColor.h"
 #include "pssLightDepth.h"
 #include "pssLightPattern.h"
@@ -48,6 +50,7 @@ const char* ShaderFile(const std::string& name)
     { "pssCompositePrefiltered.glsl", pssCompositePrefiltered },
     { "pssCompositeRayMarched.glsl", pssCompositeRayMarched },
     { "pssFindSilhouettes.comp.glsl", pssFindSilhouettes },
+    { "pssFourierBasis.glsl", pssFourierBasis },
     { "pssLargestColor.comp.glsl", pssLargestColor },
     { "pssLightDepth.glsl", pssLightDepth },
     { "pssLightPattern.glsl", pssLightPattern },
@@ -86,6 +89,18 @@ const char* RectifiedRayBlockSource()
 {
   return "layout(std140) uniform pssRectifiedRayBlock\n{\n" PSS_RECTIFIED_RAY_BLOCK(
     PSS_STD140_GLSL) "};\n";
+}
+
+std::string RectificationKindDefines(RectificationKind kind)
+{
+  const auto define = [](const char* name, RectificationKind value) {
+    return std::string("#define ") + name + " " + std::to_string(int(value)) + "\n";
+  };
+  return define("PSS_RECTIFICATION_REPROJECTION", RectificationKind::Reprojection) +
+    define("PSS_RECTIFICATION_LINEAR", RectificationKind::Linear) +
+    define("PSS_RECTIFICATION_PARALLEL", RectificationKind::Parallel) +
+    define("PSS_RECTIFICATION_POSITIONAL", RectificationKind::Positional) +
+    define("PSS_RECTIFICATION_KIND", kind);
 }
 
 std::string ShaderSource(const std::string& text)

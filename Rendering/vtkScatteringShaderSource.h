@@ -7,8 +7,16 @@
 
 namespace pss
 {
+enum class RectificationKind;
 namespace gl
 {
+
+/**
+ * The defines that compile a program for one rectification kind: PSS_RECTIFICATION_KIND and
+ * the kinds' names (PSS_RECTIFICATION_REPROJECTION, _LINEAR, _PARALLEL, _POSITIONAL), their
+ * values the core's pss::RectificationKind, so that the shaders compare names, not numbers.
+ */
+std::string RectificationKindDefines(RectificationKind kind);
 
 /// @p text with its includes of the shader files expanded (pss::ExpandIncludes).
 std::string ShaderSource(const std::string& text);

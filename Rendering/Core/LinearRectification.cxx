@@ -176,19 +176,6 @@ glm::dvec4 LinearRectification::TexelDistanceForm(const glm::dvec3& omega, int c
   return { f * n / wb, 0.0, f, -(f - n) / columns };
 }
 
-std::vector<double> LinearRectification::RayTexelBoundaries(
-  const glm::dvec3& omega, int columns) const
-{
-  // Boundary 0 is the eye: the stretch from it to w = n belongs to the first column.
-  const glm::dvec4 form = this->TexelDistanceForm(omega, columns);
-  std::vector<double> t(static_cast<size_t>(columns) + 1);
-  for (int i = 0; i <= columns; ++i)
-  {
-    t[i] = TexelDistance(form, i);
-  }
-  return t;
-}
-
 glm::dvec3 LinearRectification::ReferenceRay(double row) const
 {
   const double q = this->QMin + row * (this->QMax - this->QMin);

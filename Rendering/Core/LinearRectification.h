@@ -49,7 +49,6 @@ public:
     double margin = 0.1, double nearRatio = 0.0, const double* sceneBounds = nullptr);
 
   RectifiedCoordinates ToRectified(const glm::dvec3& x) const override;
-  std::vector<double> RayTexelBoundaries(const glm::dvec3& omega, int columns) const override;
   glm::dvec4 TexelDistanceForm(const glm::dvec3& omega, int columns) const override;
   RectifiedRayForm RayForm(int columns) const override;
   glm::dvec3 ReferenceRay(double row) const override;

@@ -75,17 +75,6 @@ glm::dvec4 ParallelRectification::TexelDistanceForm(const glm::dvec3&, int colum
   return { 0.0, this->ColumnLength() / columns, 1.0, 0.0 };
 }
 
-std::vector<double> ParallelRectification::RayTexelBoundaries(const glm::dvec3& omega, int columns) const
-{
-  const glm::dvec4 form = this->TexelDistanceForm(omega, columns);
-  std::vector<double> t(static_cast<size_t>(columns) + 1);
-  for (int i = 0; i <= columns; ++i)
-  {
-    t[i] = TexelDistance(form, i);
-  }
-  return t;
-}
-
 glm::dvec3 ParallelRectification::RowOrigin(double row) const
 {
   const double r = this->RMin + row * (this->RMax - this->RMin);

@@ -40,7 +40,6 @@ public:
 
   RectifiedCoordinates ToRectified(const glm::dvec3& x) const override;
   /// Boundaries from the row's column 0 (t = Delta u): a ray subtracts its start's distance.
-  std::vector<double> RayTexelBoundaries(const glm::dvec3& omega, int columns) const override;
   /// (0, Delta, 1, 0): uniform steps from column 0.
   glm::dvec4 TexelDistanceForm(const glm::dvec3& omega, int columns) const override;
   RectifiedRayForm RayForm(int columns) const override;

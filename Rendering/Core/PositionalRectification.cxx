@@ -80,17 +80,6 @@ glm::dvec4 PositionalRectification::TexelDistanceForm(const glm::dvec3& omega, i
   return { this->Distance, this->BetaMax() / columns, AngleToLight(omega, this->Light), 0.0 };
 }
 
-std::vector<double> PositionalRectification::RayTexelBoundaries(const glm::dvec3& omega, int columns) const
-{
-  const glm::dvec4 form = this->TexelDistanceForm(omega, columns);
-  std::vector<double> t(static_cast<size_t>(columns) + 1);
-  for (int i = 0; i <= columns; ++i)
-  {
-    t[i] = AngularTexelDistance(form, i);
-  }
-  return t;
-}
-
 glm::dvec3 PositionalRectification::ReferenceRay(double row) const
 {
   return this->Slices.ReferenceRay(row);

@@ -37,7 +37,6 @@ public:
   PositionalRectification(const CameraFrustum& camera, const glm::dvec3& lightPosition, double margin = 0.1);
 
   RectifiedCoordinates ToRectified(const glm::dvec3& x) const override;
-  std::vector<double> RayTexelBoundaries(const glm::dvec3& omega, int columns) const override;
   glm::dvec4 TexelDistanceForm(const glm::dvec3& omega, int columns) const override;
   RectifiedRayForm RayForm(int columns) const override;
   double TexelDistanceOf(const glm::dvec4& form, double u) const override;

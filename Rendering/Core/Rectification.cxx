@@ -14,6 +14,17 @@ double Rectification::DeltaOpt(double row, int columns) const
   return t[1] - t[0];
 }
 
+std::vector<double> Rectification::RayTexelBoundaries(const glm::dvec3& omega, int columns) const
+{
+  const glm::dvec4 form = this->TexelDistanceForm(omega, columns);
+  std::vector<double> t(static_cast<size_t>(columns) + 1);
+  for (int i = 0; i <= columns; ++i)
+  {
+    t[i] = this->TexelDistanceOf(form, i);
+  }
+  return t;
+}
+
 double Rectification::TexelDistance(const glm::dvec4& form, double u)
 {
   return u <= 0.0 ? 0.0 : (form.x + form.y * u) / (form.z + form.w * u);

@@ -32,7 +32,8 @@ struct RectifiedCoordinates
   double Depth = 0.0;
 };
 
-/// The kinds of rectification, numbered as the composite's PSS_RECTIFICATION_KIND is.
+/// The kinds of rectification; the shaders see them as PSS_RECTIFICATION_REPROJECTION, _LINEAR,
+/// _PARALLEL and _POSITIONAL (pss::gl::RectificationKindDefines).
 enum class RectificationKind
 {
   Reprojection = 0, ///< Sec. 3.2: a standard shadow map resampled along epipolar slices
@@ -100,9 +101,9 @@ public:
   /**
    * Distances from the eye along unit view direction @p omega at the boundaries of the
    * @p columns texels of its row: columns + 1 values, the first 0 (every ray is integrated from
-   * the eye, docs/physics.md).
+   * the eye, docs/physics.md): TexelDistanceOf its TexelDistanceForm at u = 0..columns.
    */
-  virtual std::vector<double> RayTexelBoundaries(const glm::dvec3& omega, int columns) const = 0;
+  std::vector<double> RayTexelBoundaries(const glm::dvec3& omega, int columns) const;
 
   /**
    * The same distances in closed form, as the shaders evaluate them: boundary u >= 1 of the

@@ -56,18 +56,6 @@ glm::dvec4 ReprojectionRectification::TexelDistanceForm(const glm::dvec3& omega,
   return { 0.0, sinTheta > 0.0 ? std::min(deltaR / sinTheta, 1e30) : 1e30, 1.0, 0.0 };
 }
 
-std::vector<double> ReprojectionRectification::RayTexelBoundaries(
-  const glm::dvec3& omega, int columns) const
-{
-  const glm::dvec4 form = this->TexelDistanceForm(omega, columns);
-  std::vector<double> t(static_cast<size_t>(columns) + 1);
-  for (int i = 0; i <= columns; ++i)
-  {
-    t[i] = TexelDistance(form, i);
-  }
-  return t;
-}
-
 glm::dvec3 ReprojectionRectification::ReferenceRay(double row) const
 {
   const glm::dvec3 u = this->EpiFrame.SliceDirection(this->PhiOfRow(row));

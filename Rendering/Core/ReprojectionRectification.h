@@ -26,7 +26,6 @@ public:
     const CameraFrustum& camera, const glm::dvec3& lightDirection, double margin = 0.1);
 
   RectifiedCoordinates ToRectified(const glm::dvec3& x) const override;
-  std::vector<double> RayTexelBoundaries(const glm::dvec3& omega, int columns) const override;
   glm::dvec4 TexelDistanceForm(const glm::dvec3& omega, int columns) const override;
   RectifiedRayForm RayForm(int columns) const override;
   glm::dvec3 ReferenceRay(double row) const override;

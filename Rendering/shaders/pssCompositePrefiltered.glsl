@@ -6,6 +6,7 @@
 // (ParallelRectification.h). Compiled in for the frame: PSS_LAYERS = M/2, PSS_REGIONS,
 // PSS_MAX_PIECES, PSS_RINGING_SUPPRESSION.
 #include "pssRectifiedRay.glsl"
+#include "pssFourierBasis.glsl"
 uniform sampler2DArray pssFilteredBasis;
 const int pssRegions = PSS_REGIONS;
 uniform int pssRegionStart[4];
@@ -58,24 +59,20 @@ pssValue pssClampVisibility(pssValue v, pssValue bound)
   return clamp(pssSuppressRinging(v, bound), pssValue(0.0), bound);
 }
 
-// FourierRayCoefficients of depth z, layer by layer like the basis: constant along a ray.
-// a_k = f_k (cos c_k z, -sin c_k z), f_k = 2 / c_k, times Lanczos' sigma factor where it is on:
-// the pass sets f_k (pssCoefficientScale, FourierBasis LanczosSigma). The angles c_k z =
-// (2k - 1) pi z by the angle-addition recurrence: two sin/cos pairs instead of 2M, each step
-// one complex product (its rounding, about k 1e-7, is below fp32 sin's own at
-// arguments up to 127 pi).
+// FourierRayCoefficients of depth z, layer by layer like the basis (pssFourierBasis.glsl):
+// constant along a ray. a_k = f_k (cos c_k z, -sin c_k z), f_k = 2 / c_k, times Lanczos' sigma
+// factor where it is on: the pass sets f_k (pssCoefficientScale, FourierFrequency and
+// LanczosSigma).
 uniform float pssCoefficientScale[2 * PSS_LAYERS];
 void pssRayCoefficients(float z, out vec4 a[PSS_LAYERS])
 {
-  vec2 e = vec2(cos(pssPi * z), sin(pssPi * z));
-  vec2 step = vec2(cos(2.0 * pssPi * z), sin(2.0 * pssPi * z));
+  pssFourierAngles angles = pssFourierStart(z);
   for (int l = 0; l < PSS_LAYERS; ++l)
   {
-    vec2 next = vec2(e.x * step.x - e.y * step.y, e.x * step.y + e.y * step.x);
-    a[l] = vec4(e.x, -e.y, next.x, -next.y) *
+    vec4 layer = pssFourierLayer(angles);
+    a[l] = vec4(layer.x, -layer.y, layer.z, -layer.w) *
       vec4(pssCoefficientScale[2 * l], pssCoefficientScale[2 * l], pssCoefficientScale[2 * l + 1],
         pssCoefficientScale[2 * l + 1]);
-    e = vec2(next.x * step.x - next.y * step.y, next.x * step.y + next.y * step.x);
   }
 }
 
@@ -137,7 +134,8 @@ pssValue pssFractionInPieces(vec4 a[PSS_LAYERS], float row, float hit, vec4 form
 // alone, since a SIMD rasteriser (llvmpipe) runs a branch's body for every lane.
 pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit, vec4 form, float s)
 {
-#if PSS_MAX_PIECES > 1 && PSS_REGIONS == 1 && PSS_RECTIFICATION_KIND <= 1
+#if PSS_MAX_PIECES > 1 && PSS_REGIONS == 1 && \
+  (PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_REPROJECTION || PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_LINEAR)
   vec4 reference = pssRowForm(row);
   int pieces = pssPieceCount(reference, hit, s);
   if (pieces > 1)
@@ -145,7 +143,7 @@ pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit,
     return pssFractionInPieces(a, row, hit, form, s, reference, pieces);
   }
 #endif
-#if PSS_RECTIFICATION_KIND == 2
+#if PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_PARALLEL
   float tOrigin = pssFormDistance(form, start); // the ray's distances count from its start
 #else
   const float tOrigin = 0.0;
@@ -155,7 +153,7 @@ pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit,
   {
     float begin = float(pssRegionStart[j]);
     float end = float(pssRegionStart[j + 1]);
-#if PSS_RECTIFICATION_KIND == 2
+#if PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_PARALLEL
     if (end <= start && j + 1 < pssRegions)
     {
       continue; // the region lies behind the ray's start
@@ -171,7 +169,7 @@ pssValue pssFractionInRow(vec4 a[PSS_LAYERS], float row, float start, float hit,
     pssValue bound;
     pssValue v = pssVisibility(a, whole ? end : hit, row, begin, end, bound);
     float tStart = tBegin;
-#if PSS_RECTIFICATION_KIND == 2
+#if PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_PARALLEL
     if (start > begin)
     {
       // The ray starts inside the region: the average over [start, b] from the prefixes at
@@ -241,7 +239,7 @@ pssValue pssScatteredFraction(vec3 origin, vec3 omega, float s)
 
 vec3 pssInScattered(vec3 origin, vec3 omega, float s)
 {
-  if (pssRectificationKind == 3)
+  if (pssRectificationKind == PSS_RECTIFICATION_POSITIONAL)
   {
     // Sec. 6.2: visibility factored out of the unoccluded in-scattering (Pegoraro and Parker
     // 2009, as in Wyman 2011), piece by piece: the ray's part inside the cone in 8 pieces

@@ -9,6 +9,7 @@
 // series). With graded volume shadows (PSS_VOLUME_TRANSMITTANCE) each texel's basis is that of
 // its visibility through the volumes (pssGradedBasis).
 #include "pssScatteringCommon.glsl"
+#include "pssFourierBasis.glsl"
 #include "pssLightPattern.glsl"
 layout(local_size_x = 64) in;
 // The rectified shadow map: the R32F texture of the reprojection, or the depth texture the
@@ -52,16 +53,13 @@ uniform float pssEmptyDepth; // ScatteringOracle EmptyTexelDepth: 1 - offset / M
 uniform vec3 pssLightAxis; // the direction the light travels, for the reprojection's depth
 vec4 pssGraded[PSS_LAYERS];
 
-// FourierBasis of depth z times weight, added to pssGraded (the recurrence of main's).
+// FourierBasis of depth z times weight, added to pssGraded.
 void pssAddStepBasis(float z, float weight)
 {
-  vec2 e = vec2(cos(pssPi * z), sin(pssPi * z));
-  vec2 step = vec2(cos(2.0 * pssPi * z), sin(2.0 * pssPi * z));
+  pssFourierAngles angles = pssFourierStart(z);
   for (int l = 0; l < PSS_LAYERS; ++l)
   {
-    vec2 next = vec2(e.x * step.x - e.y * step.y, e.x * step.y + e.y * step.x);
-    pssGraded[l] += weight * vec4(e.y, e.x, next.y, next.x);
-    e = vec2(next.x * step.x - next.y * step.y, next.x * step.y + next.y * step.x);
+    pssGraded[l] += weight * pssFourierLayer(angles).yxwz;
   }
 }
 
@@ -144,19 +142,14 @@ void main()
 #ifdef PSS_VOLUME_TRANSMITTANCE
     pssGradedBasis(lineOrigin + 0.5 * (tPrev + tCur) * lineDirection, z);
 #else
-    // The basis' angles c_k z = (2k - 1) pi z by the angle-addition recurrence, as the
-    // composite's ray coefficients: two sin/cos pairs per texel instead of 2M.
-    vec2 e = vec2(cos(pssPi * z), sin(pssPi * z));
-    vec2 step = vec2(cos(2.0 * pssPi * z), sin(2.0 * pssPi * z));
+    pssFourierAngles angles = pssFourierStart(z);
 #endif
     for (int l = 0; l < PSS_LAYERS; ++l)
     {
 #ifdef PSS_VOLUME_TRANSMITTANCE
       vec4 basis = pssGraded[l];
 #else
-      vec2 next = vec2(e.x * step.x - e.y * step.y, e.x * step.y + e.y * step.x);
-      vec4 basis = vec4(e.y, e.x, next.y, next.x);
-      e = vec2(next.x * step.x - next.y * step.y, next.x * step.y + next.y * step.x);
+      vec4 basis = pssFourierLayer(angles).yxwz; // (sin c1 z, cos c1 z, sin c2 z, cos c2 z)
 #endif
 #ifdef PSS_PATTERNED
       for (int channel = 0; channel < pssChannels; ++channel)

@@ -8,14 +8,14 @@
 
 float pssRectifiedDepthAt(vec3 p, vec3 lightAxis)
 {
-#if PSS_RECTIFICATION_KIND == 1 || PSS_RECTIFICATION_KIND == 2
+#if PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_LINEAR || PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_PARALLEL
   // Rendered rectified (LinearRectification, ParallelRectification): the map's clip depth.
   vec4 c = pssRectification * vec4(p, 1.0);
-  float z = 0.5 * ((PSS_RECTIFICATION_KIND == 1 ? c.z / c.w : c.z) + 1.0);
+  float z = 0.5 * ((PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_LINEAR ? c.z / c.w : c.z) + 1.0);
 #else
   // Around the light's axis (ReprojectionRectification, PositionalRectification): the angle of
   // the view ray through the point.
-  vec3 axis = PSS_RECTIFICATION_KIND == 3 ? pssSliceAxis : lightAxis;
+  vec3 axis = PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_POSITIONAL ? pssSliceAxis : lightAxis;
   float theta = acos(clamp(dot(normalize(p), axis), -1.0, 1.0));
   float z = pssDepthOfTheta(theta, pssThetaMax, pssThetaSpan, pssMargin);
 #endif

@@ -9,12 +9,13 @@
 #include "pssShadowMarch.glsl"
 #endif
 // The rectification's values (vtkRectifiedRayBlock.h, pss::RectifiedRayForm): the epipolar
-// slices' frame and bounds (the reprojection's, 0, and around a positional light, 3, its
-// slices along pssSliceAxis = (E - P) / D, its columns the angle of a light ray at the light
-// in steps of pssBetaStep); the matrix from eye-relative world to the rectified map's clip
-// space and the linear one's near and far planes (1); the parallel one's texel length along
-// every ray (2). The kind is compiled in (PSS_RECTIFICATION_KIND), so that a frame runs only
-// its own.
+// slices' frame and bounds (the reprojection's, and around a positional light its slices
+// along pssSliceAxis = (E - P) / D, its columns the angle of a light ray at the light in steps
+// of pssBetaStep); the matrix from eye-relative world to the rectified map's clip space and
+// the linear one's near and far planes; the parallel one's texel length along every ray. The
+// kind is compiled in (PSS_RECTIFICATION_KIND, one of the PSS_RECTIFICATION_* names that
+// pss::gl::RectificationKindDefines emits from the core's RectificationKind), so that a frame
+// runs only its own.
 #include "pssRectifiedRayBlock.glsl"
 const int pssRectificationKind = PSS_RECTIFICATION_KIND;
 
@@ -42,7 +43,7 @@ void pssRayInMap(vec3 origin, vec3 omega, float s, out float row, out float z, o
 {
   float columns = float(pssColumns);
   start = 0.0;
-  if (pssRectificationKind == 2)
+  if (pssRectificationKind == PSS_RECTIFICATION_PARALLEL)
   {
     // Affine (ParallelRectification): row and depth at the origin, uniform columns.
     vec4 c = pssRectification * vec4(origin, 1.0);
@@ -53,7 +54,7 @@ void pssRayInMap(vec3 origin, vec3 omega, float s, out float row, out float z, o
     form = vec4(0.0, pssTexelLength, 1.0, 0.0);
     return;
   }
-  if (pssRectificationKind == 1)
+  if (pssRectificationKind == PSS_RECTIFICATION_LINEAR)
   {
     // Row and depth are constant along the ray: read them at distance 1 (LinearRectification).
     vec4 c = pssRectification * vec4(omega, 1.0);
@@ -65,14 +66,14 @@ void pssRayInMap(vec3 origin, vec3 omega, float s, out float row, out float z, o
     form = vec4(pssFar * pssNear / wb, 0.0, pssFar, -(pssFar - pssNear) / columns);
     return;
   }
-  vec3 axis = pssRectificationKind == 3 ? pssSliceAxis : pssLight;
+  vec3 axis = pssRectificationKind == PSS_RECTIFICATION_POSITIONAL ? pssSliceAxis : pssLight;
   float cosTheta = clamp(dot(omega, axis), -1.0, 1.0);
   float theta = acos(cosTheta);
   float sinTheta = sqrt(max(1.0 - cosTheta * cosTheta, 0.0));
   float phi = atan(dot(omega, pssFrameE2), dot(omega, pssFrameE1));
   row = (pssWrapAngle(phi - pssPhiMid) + 0.5 * pssPhiRange) / pssPhiRange;
   z = pssDepthOfTheta(theta, pssThetaMax, pssThetaSpan, pssMargin);
-  if (pssRectificationKind == 3)
+  if (pssRectificationKind == PSS_RECTIFICATION_POSITIONAL)
   {
     // PositionalRectification: the hit's light ray, by its angle beta to the axis at the light.
     hit = pssPositionalColumn(origin, omega, s);

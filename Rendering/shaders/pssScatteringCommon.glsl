@@ -47,17 +47,13 @@ float pssTexelShare(float tStart, float tPrev, float tCur, float sigmaT)
   return pssSegmentWeight(sigmaT, tPrev - tStart, tCur - tStart) / wholeWeight;
 }
 
-// FourierBasis: filtered-basis layer l holds the frequencies c_k = pi (2k - 1) for k = 2l + 1
-// and 2l + 2 (Appendix A) as (sin c1 z, cos c1 z, sin c2 z, cos c2 z); the prefilter and the
-// composite step through the c_k z by the angle-addition recurrence from pi z and 2 pi z.
-
 // Rectification TexelDistanceForm, the distance from the ray's start at texel boundary u:
 // projective, t(u) = (x + y u) / (z + w u) (the reprojection's uniform steps, the linear
 // rectification's harmonic ones), or, with pssAngularForms, PositionalRectification's angular
 // t(u) = x sin(u y) / sin(z - u y) (1e30 where the ray never reaches boundary u). Compiled in
 // where the program is built for one rectification kind.
 #ifdef PSS_RECTIFICATION_KIND
-const int pssAngularForms = PSS_RECTIFICATION_KIND == 3 ? 1 : 0;
+const int pssAngularForms = PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_POSITIONAL ? 1 : 0;
 #else
 uniform int pssAngularForms;
 #endif

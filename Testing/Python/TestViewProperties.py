@@ -1,6 +1,7 @@
 """The ParaView view's XML against the passes it forwards to (and the tuning knobs' settings): every default equal to each
 pass's own, every range's minimum the pass's and its maximum within the pass's (the slider's
-span may be the useful part of the range, never more), and every enumeration value accepted.
+span may be the useful part of the range, never more), every enumeration value accepted, and
+the Preset's values the pass's QUALITY_ values of the same names.
 The passes' ranges are read by setting a value far outside and reading back the clamp. The
 view's own properties (its sun, method, preset and light file) are checked by the plugin tests.
 
@@ -45,6 +46,16 @@ def clamp_of(kind, name, value, n):
 vtkObject.GlobalWarningDisplayOff()  # the clamps below warn, as they should
 root = ET.parse(sys.argv[1]).getroot()
 checked, failures = 0, []
+# The view's Preset is the pass's Quality: each entry's value is the pass's QUALITY_ of its name.
+for prop in root.iter("IntVectorProperty"):
+    if prop.get("command") != "SetPreset":
+        continue
+    for entry in prop.iter("Entry"):
+        expected = getattr(vtkPrefilteredScatteringPass, "QUALITY_" + entry.get("text").upper(), None)
+        checked += 1
+        if expected is None or int(entry.get("value")) != expected:
+            failures.append("Preset %s: value %s, the pass's QUALITY_%s is %s"
+                            % (entry.get("text"), entry.get("value"), entry.get("text").upper(), expected))
 for prop in root.iter():
     if not prop.tag.endswith("VectorProperty") or prop.tag.startswith("String") or \
             prop.get("information_only") == "1":

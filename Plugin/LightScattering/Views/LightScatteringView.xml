@@ -104,7 +104,7 @@
           <Entry text="Fast" value="0"/>
           <Entry text="Balanced" value="1"/>
           <Entry text="Accurate" value="2"/>
-          <Entry text="Custom" value="-1"/>
+          <Entry text="Custom" value="4"/>
         </EnumerationDomain>
         <Documentation>The quality of the prefiltered method. Adaptive (the default) chooses
           Fast, Balanced or Accurate each time the light, the camera or the data change, from

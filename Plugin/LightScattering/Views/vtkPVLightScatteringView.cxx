@@ -198,7 +198,8 @@ void vtkPVLightScatteringView::ApplySettings()
   this->Prefiltered->SetSettings(this->Settings);
   switch (this->Preset)
   {
-    case -1:
+    case vtkPrefilteredScatteringPass::QUALITY_CUSTOM:
+    case -1: // Custom's value in states saved before it was the pass's
       break;
     case vtkPrefilteredScatteringPass::QUALITY_FAST:
     case vtkPrefilteredScatteringPass::QUALITY_BALANCED:

@@ -73,8 +73,9 @@ public:
   void SetRectification(int value);
   void SetStepCount(int value);
   /**
-   * The prefiltered method's quality (vtkPrefilteredScatteringPass::SetQuality): 3 (the
-   * default) adaptive, 0, 1, 2 Fast, Balanced, Accurate, -1 Custom (the knobs above).
+   * The prefiltered method's quality, vtkPrefilteredScatteringPass's values: 3 (the default)
+   * adaptive, 0, 1, 2 Fast, Balanced, Accurate, 4 Custom (the knobs above; -1, Custom in
+   * states saved before the values were the pass's, is read as Custom too).
    */
   void SetPreset(int preset);
   /// The adaptive preset's timed choice of the ray march for a spot or point light, and of
