@@ -7,13 +7,13 @@
  *
  * In the rectified map a view ray keeps one depth z along its row and is lit at column i iff
  * z < z_i (ScatteringOracle MarchRay; here z_i between the two rows around the ray,
- * RowsAround). Chen et al. build, per epipolar row, a binary tree of
- * the minimum and maximum blocker depth over 2^l columns: where z lies below a node's minimum
+ * RowsAround). Chen et al. build, per epipolar row, a binary tree of the minimum and maximum
+ * blocker depth over 2^l columns: where z lies below a node's minimum
  * the node's whole interval is lit and adds its exact weight at once (the weights telescope:
  * exp(-sigma_t t_a) - exp(-sigma_t t_b)); where z lies at or above its maximum the interval is
  * in shadow and adds nothing; otherwise the march descends. The result equals the brute-force
- * march over the same map (MarchRay) up to round-off, in a number of steps that grows with
- * the shadow edges the ray crosses, not with the columns.
+ * march over the same map (MarchRayBetweenRows) up to round-off, in a number of steps that
+ * grows with the shadow edges the ray crosses, not with the columns.
  *
  * Layout (the GPU's pssBuildMinMax.comp.glsl and pssCompositeMinMax.glsl use the same): one
  * tree per pair of neighbouring rows (row r and r + 1, the last row with itself), so that a
@@ -79,8 +79,8 @@ RowPair RowsAround(double row, int rows);
 /// silhouette between them (each row sees another blocker: a branch beside the floor), read
 /// from the nearer row (BetweenRows): interpolated, a thin occluder's shadow would widen for
 /// rays near the far blocker (Rendering.MinMax.forest against ray marching: 0.0702
-/// interpolated everywhere, 0.0660 with this rule). The adaptive quality's shadow-edge step
-/// along a row (ShadowEdgeDepthStep).
+/// interpolated everywhere, 0.0660 with this rule). The same step as the adaptive quality's
+/// shadow edge along a row (ShadowEdgeDepthStep).
 constexpr float RowSilhouetteStep = 1.0f / 32.0f;
 
 /**
@@ -118,10 +118,10 @@ inline bool HitColumnLit(float z, float depth)
 /// ScatteringOracle MarchRay over one row.
 double MarchRayBetweenRows(const RectifiedShadowMap& map, const OracleRay& ray, double sigmaT);
 
-/// MarchRayBetweenRows through the hierarchy: a node is lit where the ray's depth lies below
-/// both rows' minima, in shadow at or above both maxima, descended otherwise; at level 0 the
-/// interpolated depth decides. The same integral, and the loop iterations it took (the bench's
-/// "hierarchy steps per pixel").
+/// MarchRayBetweenRows through the tree of the ray's two rows: a node is lit where the ray's
+/// depth lies below its minimum, in shadow at or above its maximum, descended otherwise; at
+/// level 0 the depth between the rows decides, in the hit's column HitColumnLit. The same
+/// integral, and the loop iterations it took (the bench's "hierarchy steps per pixel").
 struct MinMaxMarch
 {
   double Fraction = 0.0;
