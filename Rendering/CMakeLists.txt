@@ -1,91 +1,103 @@
 # PSS::RenderingScattering: the passes and their GPU code. The GPU-free core (Core/) is a
 # plain library that this module links; it holds every formula.
+# The folders follow the architecture (docs/architecture.md):
+#   Passes/       the wrapped classes a user creates and sets (installed headers)
+#   Frame/        one frame's input, its stage timer, the lights' states and the composite
+#   Stages/       the stage objects every method shares: shadow maps, ray march, volumes, pattern
+#   Rectified/    stage 1 of the rectified methods: the rectified shadow map and its ray block
+#   Prefiltered/  stages 2 and 3 of the prefiltered method: the filtered basis and its composite
+#   MinMax/       stage 2 of the min-max march: the trees over the rectified rows
+#   GL/           OpenGL objects and the programs' sources
+#   shaders/      the GLSL: common/ (helpers, each formula once), stages/, composite/
 set(classes
-  vtkMinMaxScatteringPass
-  vtkPrefilterSettings
-  vtkPrefilteredScatteringPass
-  vtkRayMarchedScatteringPass
-  vtkRectifiedMapSettings
-  vtkRectifiedScatteringPass
-  vtkScatteringCapturePass
-  vtkScatteringColorRangePass
-  vtkScatteringPass)
+  Passes/vtkMinMaxScatteringPass
+  Passes/vtkPrefilterSettings
+  Passes/vtkPrefilteredScatteringPass
+  Passes/vtkRayMarchedScatteringPass
+  Passes/vtkRectifiedMapSettings
+  Passes/vtkRectifiedScatteringPass
+  Passes/vtkScatteringCapturePass
+  Passes/vtkScatteringColorRangePass
+  Passes/vtkScatteringFrameReport
+  Passes/vtkScatteringPass)
 
 # The adapter from VTK's camera and lights to the core, and the tests' read-backs, speak in
 # core (GLM) types: C++ only.
 set(nowrap_classes
-  vtkScatteringGeometry
-  vtkScatteringReadBack)
+  Passes/vtkScatteringGeometry
+  Passes/vtkScatteringReadBack)
 # Helpers of the passes: not wrapped, not installed.
 set(private_classes
-  vtkLightDepthMap
-  vtkScatteringVolumeShadow)
+  Stages/vtkLightDepthMap
+  Stages/vtkScatteringVolumeShadow)
 set(private_headers
-  vtkMinMaxTrees.h
-  vtkPrefilteredLightStages.h
-  vtkRectifiedRayBlock.h
-  vtkRectifiedStages.h
-  vtkScatteringComposite.h
-  vtkScatteringDelegateTarget.h
-  vtkScatteringFrameBlock.h
-  vtkScatteringFrameInput.h
-  vtkScatteringGL.h
-  vtkScatteringLightPattern.h
-  vtkScatteringLightState.h
-  vtkScatteringParallel.h
-  vtkScatteringPassHost.h
-  vtkScatteringRayMarch.h
-  vtkScatteringShaderSource.h
-  vtkScatteringShadowMaps.h
-  vtkScatteringStageHost.h
-  vtkScatteringStageTimer.h
-  vtkScatteringTransmittanceMap.h
-  vtkScatteringUpsampling.h)
+  Frame/Composite.h
+  Frame/DelegateTarget.h
+  Frame/FrameBlock.h
+  Frame/FrameInput.h
+  Frame/LightMethod.h
+  Frame/LightState.h
+  Frame/Parallel.h
+  Frame/PassHost.h
+  Frame/StageHost.h
+  Frame/StageTimer.h
+  Frame/Upsampling.h
+  GL/GLObjects.h
+  GL/ShaderSource.h
+  MinMax/MinMaxTrees.h
+  Prefiltered/PrefilteredLightStages.h
+  Rectified/RectifiedRayBlock.h
+  Rectified/RectifiedStages.h
+  Stages/LightPatternTexture.h
+  Stages/RayMarch.h
+  Stages/ShadowMaps.h
+  Stages/TransmittanceMap.h)
 set(private_sources
-  vtkMinMaxTrees.cxx
-  vtkPrefilteredComposite.cxx
-  vtkPrefilteredPrefilter.cxx
-  vtkRectifiedRay.cxx
-  vtkRectifiedShadowMap.cxx
-  vtkScatteringComposite.cxx
-  vtkScatteringDelegateTarget.cxx
-  vtkScatteringFrameInput.cxx
-  vtkScatteringGL.cxx
-  vtkScatteringLightPattern.cxx
-  vtkScatteringLightState.cxx
-  vtkScatteringParallel.cxx
-  vtkScatteringRayMarch.cxx
-  vtkScatteringShaderSource.cxx
-  vtkScatteringShadowMaps.cxx
-  vtkScatteringStageTimer.cxx
-  vtkScatteringTransmittanceMap.cxx
-  vtkScatteringUpsampling.cxx)
+  Frame/Composite.cxx
+  Frame/DelegateTarget.cxx
+  Frame/FrameInput.cxx
+  Frame/LightState.cxx
+  Frame/Parallel.cxx
+  Frame/StageTimer.cxx
+  Frame/Upsampling.cxx
+  GL/GLObjects.cxx
+  GL/ShaderSource.cxx
+  MinMax/MinMaxTrees.cxx
+  Prefiltered/Prefilter.cxx
+  Prefiltered/PrefilteredComposite.cxx
+  Rectified/RectifiedRay.cxx
+  Rectified/RectifiedShadowMap.cxx
+  Stages/LightPatternTexture.cxx
+  Stages/RayMarch.cxx
+  Stages/ShadowMaps.cxx
+  Stages/TransmittanceMap.cxx)
 
-# Shaders live as files (shaders/*.glsl) and are embedded at build time as C strings named
+# Shaders live as files (shaders/*/*.glsl) and are embedded at build time as C strings named
 # after the file (pssPrefilter.comp.glsl -> const char* pssPrefilter).
 set(shaders
-  shaders/pssBuildMinMax.comp.glsl
-  shaders/pssCompositeCommon.glsl
-  shaders/pssCompositeMinMax.glsl
-  shaders/pssCompositePrefiltered.glsl
-  shaders/pssCompositeRayMarched.glsl
-  shaders/pssFindSilhouettes.comp.glsl
-  shaders/pssFourierBasis.glsl
-  shaders/pssLargestColor.comp.glsl
-  shaders/pssLightDepth.glsl
-  shaders/pssLightPattern.glsl
-  shaders/pssMeasureEdges.comp.glsl
-  shaders/pssRectifiedDepth.glsl
-  shaders/pssRectifiedRay.glsl
-  shaders/pssPrefilter.comp.glsl
-  shaders/pssRectifyReprojection.comp.glsl
-  shaders/pssRectifyPositional.comp.glsl
-  shaders/pssScatteringCommon.glsl
-  shaders/pssSceneLight.glsl
-  shaders/pssShadowMarch.glsl
-  shaders/pssShadowFaces.glsl
-  shaders/pssViewRay.glsl
-  shaders/pssVolumeTransmittance.glsl)
+  shaders/common/pssFourierBasis.glsl
+  shaders/common/pssLightDepth.glsl
+  shaders/common/pssLightPattern.glsl
+  shaders/common/pssRectifiedDepth.glsl
+  shaders/common/pssRectifiedRay.glsl
+  shaders/common/pssRectifiedTexel.glsl
+  shaders/common/pssScatteringCommon.glsl
+  shaders/common/pssSceneLight.glsl
+  shaders/common/pssShadowFaces.glsl
+  shaders/common/pssShadowMarch.glsl
+  shaders/common/pssViewRay.glsl
+  shaders/common/pssVolumeTransmittance.glsl
+  shaders/composite/pssCompositeCommon.glsl
+  shaders/composite/pssCompositeMinMax.glsl
+  shaders/composite/pssCompositePrefiltered.glsl
+  shaders/composite/pssCompositeRayMarched.glsl
+  shaders/composite/pssFindSilhouettes.comp.glsl
+  shaders/composite/pssLargestColor.comp.glsl
+  shaders/stages/pssBuildMinMax.comp.glsl
+  shaders/stages/pssMeasureEdges.comp.glsl
+  shaders/stages/pssPrefilter.comp.glsl
+  shaders/stages/pssRectifyPositional.comp.glsl
+  shaders/stages/pssRectifyReprojection.comp.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS shaders)
@@ -101,3 +113,7 @@ vtk_module_add_module(PSS::RenderingScattering
   SOURCES ${private_sources} ${shader_sources}
   PRIVATE_HEADERS ${private_headers} ${shader_headers})
 vtk_module_link(PSS::RenderingScattering PUBLIC PSS::ScatteringCore)
+# The public headers by their names (as installed); the private ones by their folder.
+vtk_module_include(PSS::RenderingScattering
+  PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Passes>"
+  PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

@@ -77,7 +77,7 @@ def main():
             sliders[0].GetRepresentation().SetValue(value)
             sliders[0].InvokeEvent("InteractionEvent")
             print("extinction %.3f: scattered %s" % (scattering.GetExtinction(),
-                                                     scattering.GetLastFrameScattered()))
+                                                     scattering.GetLastFrame().GetScattered()))
         return
     interactor.Initialize()
     window.Render()

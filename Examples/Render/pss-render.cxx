@@ -386,7 +386,8 @@ void SetMedium(const Flags& flags, vtkScatteringPass* p)
         ? vtkScatteringPass::VOLUME_SHADOWS_GRADED
         : vtkScatteringPass::VOLUME_SHADOWS_THRESHOLD);
   }
-  p->SetScatteringOnly(flags.Has("--scattering-only"));
+  p->SetOutputMode(flags.Has("--scattering-only") ? vtkScatteringPass::OUTPUT_IN_SCATTERING
+                                                  : vtkScatteringPass::OUTPUT_IMAGE);
 }
 
 // The methods' own flags: the prefiltered method's quality and tuning knobs
@@ -407,7 +408,10 @@ void SetMethod(const Flags& flags, Passes& passes)
   {
     throw BadFlag("--hierarchy-steps: needs --scattering-only (the image holds the steps)");
   }
-  passes.MinMax->SetHierarchyStepsImage(flags.Has("--hierarchy-steps"));
+  if (flags.Has("--hierarchy-steps"))
+  {
+    passes.MinMax->SetOutputModeToHierarchySteps();
+  }
   flags.OnlyFor({ "--steps", "--no-shadows" }, passes.Method == "raymarch", "--method raymarch");
   passes.RayMarched->SetShadows(!flags.Has("--no-shadows"));
 
@@ -510,7 +514,7 @@ bool WriteRectifiedMap(vtkRenderWindow* window, vtkRectifiedScatteringPass* rect
 {
   window->MakeCurrent();
   pss::RectifiedShadowMap map;
-  if (!rectified->GetLastFrameScattered() ||
+  if (!rectified->GetLastFrame()->GetScattered() ||
     !vtkScatteringReadBack::RectifiedShadowMap(rectified, map))
   {
     std::fprintf(stderr, "pss-render: no rectified shadow map to write\n");
@@ -534,38 +538,38 @@ std::string FrameDescription(const Passes& passes)
     return passes.Method;
   }
   vtkPrefilteredScatteringPass* p = passes.Prefiltered;
-  const bool timed = r == p && p->GetLastFrameMarchSpeedup() > 0.0;
-  const bool minMax = r == p && p->GetLastFrameMinMax();
-  std::string text = passes.Method + (timed && r->GetLastFrameRayMarched() ? ", ray marched"
-      : r->GetLastFrameRayMarched()                                     ? ", ray marched (see the warnings)"
-      : r->GetLastFrameParallel()                               ? ", parallel camera"
-      : r->GetLastFrameLinear()                                 ? ", linear rectification"
-      : r->GetLastFrameEpipoleDisc()                            ? ", reprojection, epipole disc"
+  const bool timed = r == p && p->GetLastFrame()->GetMarchSpeedup() > 0.0;
+  const bool minMax = r == p && p->GetLastFrame()->GetMinMax();
+  std::string text = passes.Method + (timed && r->GetLastFrame()->GetRayMarched() ? ", ray marched"
+      : r->GetLastFrame()->GetRayMarched()                                     ? ", ray marched (see the warnings)"
+      : r->GetLastFrame()->GetParallel()                               ? ", parallel camera"
+      : r->GetLastFrame()->GetLinear()                                 ? ", linear rectification"
+      : r->GetLastFrame()->GetEpipoleDisc()                            ? ", reprojection, epipole disc"
                                                                 : ", reprojection");
   if (minMax)
   {
     text += ", min-max march";
   }
-  if (r == p && p->GetLastFrameQualityLevel() >= 0)
+  if (r == p && p->GetLastFrame()->GetQualityLevel() >= 0)
   {
     const char* levels[] = { "fast", "balanced", "accurate" };
     char adaptive[160];
     std::snprintf(adaptive, sizeof(adaptive),
       ", adaptive: %s (M %d; %.2f shadow edges per row; one ray per %dx%d pixels)",
-      levels[p->GetLastFrameQualityLevel()], p->GetLastFrameCoefficients(),
-      p->GetLastFrameShadowEdges(), p->GetLastFrameImageSampleDistance(),
-      p->GetLastFrameImageSampleDistance());
+      levels[p->GetLastFrame()->GetQualityLevel()], p->GetLastFrame()->GetCoefficients(),
+      p->GetLastFrame()->GetShadowEdges(), p->GetLastFrame()->GetImageSampleDistance(),
+      p->GetLastFrame()->GetImageSampleDistance());
     text += adaptive;
   }
   if (timed)
   {
-    const int steps = p->GetLastFrameTimedMarchSteps();
+    const int steps = p->GetLastFrame()->GetTimedMarchSteps();
     const std::string alternative =
       steps > 0 ? "the ray march (" + std::to_string(steps) + " steps)" : "the min-max march";
     char choice[200];
     std::snprintf(choice, sizeof(choice), ", timed: %s ran %.2fx the speed of the prefiltered level, so %s",
-      alternative.c_str(), p->GetLastFrameMarchSpeedup(),
-      r->GetLastFrameRayMarched() || minMax ? "it marches" : "it prefilters");
+      alternative.c_str(), p->GetLastFrame()->GetMarchSpeedup(),
+      r->GetLastFrame()->GetRayMarched() || minMax ? "it marches" : "it prefilters");
     text += choice;
   }
   return text;
@@ -625,7 +629,7 @@ int main(int argc, char* argv[])
     {
       PrintStageTimes(window, scattering, frames, size[0] * size[1]);
     }
-    if (!scattering->GetLastFrameScattered())
+    if (!scattering->GetLastFrame()->GetScattered())
     {
       std::fprintf(stderr, "pss-render: warning: the frame has no scattering (see the warnings)\n");
     }
@@ -669,7 +673,7 @@ int main(int argc, char* argv[])
     std::printf("wrote %s (%dx%d, %s, %s, sigma_t %g per world unit)\n", output.c_str(),
       int(size[0]), int(size[1]), FrameDescription(passes).c_str(),
       flags.Has("--scattering-only") ? "scattering only" : "composited",
-      scattering->GetEffectiveExtinction());
+      scattering->GetLastFrame()->GetEffectiveExtinction());
     return 0;
   }
   catch (const BadFlag& e)

@@ -33,15 +33,15 @@ void PrintStageTimes(vtkRenderWindow* window, vtkScatteringPass* scattering, int
   {
     scattering->Modified();
     window->Render();
-    for (int i = 0; i < scattering->GetNumberOfStages(); ++i)
+    for (int i = 0; i < scattering->GetLastFrame()->GetNumberOfStages(); ++i)
     {
-      const std::string name = scattering->GetStageName(i);
+      const std::string name = scattering->GetLastFrame()->GetStageName(i);
       if (!times.count(name))
       {
         order.push_back(name);
       }
-      const double ms[3] = { scattering->GetStageMilliseconds(i),
-        scattering->GetStageWallMilliseconds(i), scattering->GetStageQueryMilliseconds(i) };
+      const double ms[3] = { scattering->GetLastFrame()->GetStageMilliseconds(i),
+        scattering->GetLastFrame()->GetStageWallMilliseconds(i), scattering->GetLastFrame()->GetStageQueryMilliseconds(i) };
       std::vector<double>* stage[3] = { &times[name], &wall[name], &query[name] };
       for (int k = 0; k < 3; ++k)
       {
@@ -67,7 +67,7 @@ void PrintStageTimes(vtkRenderWindow* window, vtkScatteringPass* scattering, int
   }
   std::printf("stage %-14s %10.3f ms\n", "total", total);
   std::printf("timer: %s, median of %d frame(s); texture memory %lld bytes\n",
-    scattering->GetStageTimerKind(), frames, scattering->GetTextureMemoryBytes());
+    scattering->GetLastFrame()->GetStageTimerKind(), frames, scattering->GetTextureMemoryBytes());
   window->MakeCurrent();
   // The device that rendered (an EGL machine has no glxinfo to ask).
   const auto text = [](GLenum name) {

@@ -89,6 +89,7 @@ RectifiedRayForm PositionalRectification::RayForm(int columns) const
 {
   RectifiedRayForm form = SliceForm(this->Frame(), this->Bounds(), this->Margin);
   form.SliceAxis = this->Light;
+  form.BetaMax = this->ColumnRange;
   form.BetaStep = this->ColumnRange / columns;
   form.LightDistance = this->Distance;
   return form;

@@ -88,6 +88,7 @@ RectifiedRayForm Rectification::SliceForm(
   RectifiedRayForm form;
   form.FrameE1 = frame.E1;
   form.FrameE2 = frame.E2;
+  form.PhiMin = b.PhiMin;
   form.PhiMid = 0.5 * (b.PhiMin + b.PhiMax);
   form.PhiRange = b.PhiMax - b.PhiMin;
   form.RMax = b.RMax;

@@ -52,10 +52,12 @@ struct RectifiedRayForm
   /// Eye-relative world to clip space of the map rendered rectified (RenderMatrix).
   glm::dmat4 EyeToClip{ 1.0 };
   /// The epipolar slices (reprojection, positional): the frame, the slices' angle phi about
-  /// the axis (their middle and span), the largest distance from the axis, the view rays'
-  /// angles theta to it (the largest and the span) and the depth margin (pssDepthOfTheta).
+  /// the axis (their first, middle and span), the largest distance from the axis, the view
+  /// rays' angles theta to it (the largest and the span) and the depth margin
+  /// (pssDepthOfTheta).
   glm::dvec3 FrameE1{ 0.0 };
   glm::dvec3 FrameE2{ 0.0 };
+  double PhiMin = 0.0;
   double PhiMid = 0.0;
   double PhiRange = 0.0;
   double RMax = 0.0;
@@ -67,9 +69,10 @@ struct RectifiedRayForm
   double Far = 0.0;
   /// The parallel camera's world length of one column.
   double TexelLength = 0.0;
-  /// Around a positional light: the slices' axis (E - P) / D, the angle at the light of one
-  /// column, and D.
+  /// Around a positional light: the slices' axis (E - P) / D, the angle at the light of the
+  /// last column's end and of one column, and D.
   glm::dvec3 SliceAxis{ 0.0 };
+  double BetaMax = 0.0;
   double BetaStep = 0.0;
   double LightDistance = 0.0;
   /// The view's smallest angle to the light's axis where the epipole disc may be on screen

@@ -41,7 +41,7 @@ class TestPythonPass(Testing.vtkTest):
         # Round trips.
         for name, value in (("Extinction", 0.2), ("Albedo", 0.5), ("Anisotropy", -0.4),
                             ("MaxDistance", 12.5), ("ScatteringScale", 3.0),
-                            ("ScatteringOnly", True), ("Timing", True),
+                            ("OutputMode", p.OUTPUT_IN_SCATTERING), ("Timing", True),
                             ("Quality", p.QUALITY_ACCURATE)):
             getattr(p, "Set" + name)(value)
             self.assertEqual(getattr(p, "Get" + name)(), value, name)
@@ -181,7 +181,7 @@ class TestPythonPass(Testing.vtkTest):
         window.SetOffScreenRendering(True)
         window.AddRenderer(renderer)
         window.Render()
-        self.assertTrue(scattering.GetLastFrameScattered())
+        self.assertTrue(scattering.GetLastFrame().GetScattered())
         # VTK's own verdict (vtkmodules.test.Testing, vtkImageDifference at its default
         # threshold), then the stricter one of the C++ regression tests
         # (Testing/VTK/pssTestBaseline.h): per pixel, in 8-bit levels; VTK's thresholded image
@@ -210,7 +210,7 @@ class TestPythonPass(Testing.vtkTest):
         build_scene(renderer)
         scattering = add_god_rays(renderer)
         scattering.SetScatteringScale(1.0)
-        scattering.ScatteringOnlyOn()
+        scattering.SetOutputModeToInScattering()
         capture = vtkScatteringCapturePass()
         capture.SetDelegatePass(scattering)
         renderer.SetPass(capture)

@@ -14,8 +14,10 @@ from vtkmodules.vtkCommonCore import vtkObject
 from prefilteredscattering import (vtkMinMaxScatteringPass, vtkPrefilterSettings,
                                    vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass)
 
+# The view's own, or set on the passes in other terms: SetScatteringOnly is the passes'
+# OutputMode (IMAGE or IN_SCATTERING), SetLightTextureFileName the first light's LIGHT_TEXTURE.
 VIEW_ONLY = {"SetScatteringMethod", "SetPreset", "SetSunEnabled", "SetSunDirection",
-             "SetSunIntensity", "SetSunColor", "SetLightTextureFileName"}
+             "SetSunIntensity", "SetSunColor", "SetLightTextureFileName", "SetScatteringOnly"}
 # The tuning knobs reach the rectified methods as a vtkPrefilterSettings, which checks them.
 PASSES = [vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass, vtkMinMaxScatteringPass,
           vtkPrefilterSettings]

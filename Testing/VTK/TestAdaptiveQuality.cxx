@@ -49,7 +49,7 @@ void CheckLevel(const std::string& scene, double extinction, int expected)
     pass->SetExtinctionModeToAbsolute();
     pass->SetExtinction(extinction);
   }
-  pass->ScatteringOnlyOn();
+  pass->SetOutputModeToInScattering();
   ScatteringView v;
   v.Adaptive = true;
   if (!v.Setup(scene, pass, Width, Height))
@@ -58,36 +58,36 @@ void CheckLevel(const std::string& scene, double extinction, int expected)
     return;
   }
   v.Render();
-  const int level = pass->GetLastFrameQualityLevel();
+  const int level = pass->GetLastFrame()->GetQualityLevel();
   std::printf("%s, sigma_t %g: level %d (M %d, map %d x %d), %.3f shadow edges per row\n",
-    scene.c_str(), pass->GetEffectiveExtinction(), level, pass->GetLastFrameCoefficients(),
-    pass->GetLastShadowMapSize()[0], pass->GetLastShadowMapSize()[1], pass->GetLastFrameShadowEdges());
+    scene.c_str(), pass->GetLastFrame()->GetEffectiveExtinction(), level, pass->GetLastFrame()->GetCoefficients(),
+    pass->GetLastFrame()->GetShadowMapSize()[0], pass->GetLastFrame()->GetShadowMapSize()[1], pass->GetLastFrame()->GetShadowEdges());
   Check(level == expected, ("the level chosen for " + scene).c_str());
-  Check(pass->GetLastFrameImageSampleDistance() == 1, "every pixel's ray in a small view");
+  Check(pass->GetLastFrame()->GetImageSampleDistance() == 1, "every pixel's ray in a small view");
   // The level's settings are the ones the frame used.
   const int m[] = { 8, 16, 32 };
-  Check(pass->GetLastFrameCoefficients() == m[expected], "M of the chosen level");
+  Check(pass->GetLastFrame()->GetCoefficients() == m[expected], "M of the chosen level");
   if (expected == vtkPrefilteredScatteringPass::QUALITY_FAST)
   {
-    Check(pass->GetLastShadowMapSize()[0] == 256 && pass->GetLastShadowMapSize()[1] == 256,
+    Check(pass->GetLastFrame()->GetShadowMapSize()[0] == 256 && pass->GetLastFrame()->GetShadowMapSize()[1] == 256,
       "Fast's 256 x 256 map");
   }
   if (expected == vtkPrefilteredScatteringPass::QUALITY_ACCURATE)
   {
-    Check(!pass->GetLastFrameLinear(), "Accurate's reprojection");
+    Check(!pass->GetLastFrame()->GetLinear(), "Accurate's reprojection");
   }
   // The level is kept: a second full frame chooses the same and prefilters once.
-  const int before = pass->GetPrefilterCount();
+  const int before = pass->GetLastFrame()->GetPrefilterCount();
   pass->Modified();
   v.Render();
-  Check(pass->GetLastFrameQualityLevel() == expected, "the level is kept on the next frame");
-  Check(pass->GetPrefilterCount() == before + 1, "one prefilter per frame");
+  Check(pass->GetLastFrame()->GetQualityLevel() == expected, "the level is kept on the next frame");
+  Check(pass->GetLastFrame()->GetPrefilterCount() == before + 1, "one prefilter per frame");
   // The GPU's count against the core's over the same map (this frame's: the first frame
   // measured the map of the level it started from, then rendered the chosen level's) (fp32 against double: a depth step
   // within rounding of the threshold may count on one side only).
   v.Window->MakeCurrent();
-  const double core = CoreShadowEdges(pass, pass->GetEffectiveExtinction());
-  const double gpu = pass->GetLastFrameShadowEdges();
+  const double core = CoreShadowEdges(pass, pass->GetLastFrame()->GetEffectiveExtinction());
+  const double gpu = pass->GetLastFrame()->GetShadowEdges();
   std::printf("  GPU %.6f, core %.6f\n", gpu, core);
   Check(std::abs(gpu - core) <= 1e-3 * std::max(1.0, core), "the GPU's shadow edges equal the core's");
 }
@@ -109,15 +109,15 @@ int main()
     Check(pass->GetQuality() == vtkPrefilteredScatteringPass::QUALITY_ADAPTIVE, "Adaptive by default");
     Tune(pass, [](pss::PrefilterSettings& s) { s.Coefficients = 64; });
     Check(pass->GetQuality() == vtkPrefilteredScatteringPass::QUALITY_CUSTOM, "settings select Custom");
-    pass->ScatteringOnlyOn();
+    pass->SetOutputModeToInScattering();
     ScatteringView v;
     v.Adaptive = true; // fixed by the test itself
     if (v.Setup("forest", pass, Width, Height))
     {
       v.Render();
-      Check(pass->GetLastFrameQualityLevel() == -1, "no level in Custom quality");
-      Check(pass->GetLastFrameCoefficients() == 64, "Custom quality's M");
-      Check(pass->GetLastFrameShadowEdges() == 0.0, "Custom quality measures nothing");
+      Check(pass->GetLastFrame()->GetQualityLevel() == -1, "no level in Custom quality");
+      Check(pass->GetLastFrame()->GetCoefficients() == 64, "Custom quality's M");
+      Check(pass->GetLastFrame()->GetShadowEdges() == 0.0, "Custom quality measures nothing");
     }
     pass->SetQualityToAdaptive();
     pass->SetQualityToFast();
@@ -134,19 +134,19 @@ int main()
   // pixel.
   {
     vtkNew<vtkPrefilteredScatteringPass> pass;
-    pass->ScatteringOnlyOn();
+    pass->SetOutputModeToInScattering();
     ScatteringView v;
     v.Adaptive = true;
     if (v.Setup("forest", pass, 1400, 760))
     {
       v.Render();
-      Check(pass->GetLastFrameQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_ACCURATE,
+      Check(pass->GetLastFrame()->GetQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_ACCURATE,
         "the forest is Accurate at 1400x760");
-      Check(pass->GetLastFrameImageSampleDistance() == 3, "the adaptive quality's rays at 1400x760");
-      Check(pass->GetLastFrameScattered(), "it scatters");
+      Check(pass->GetLastFrame()->GetImageSampleDistance() == 3, "the adaptive quality's rays at 1400x760");
+      Check(pass->GetLastFrame()->GetScattered(), "it scatters");
       pass->SetImageSampleDistance(4);
       v.Render();
-      Check(pass->GetLastFrameImageSampleDistance() == 4, "a larger ImageSampleDistance is kept");
+      Check(pass->GetLastFrame()->GetImageSampleDistance() == 4, "a larger ImageSampleDistance is kept");
       pass->SetImageSampleDistance(1);
       // A point light above the trees: its glow peaks at the light, so every pixel.
       vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
@@ -154,26 +154,26 @@ int main()
       light->SetConeAngle(180.0);
       light->SetPosition(0.0, 8.0, 0.0);
       v.Render();
-      Check(pass->GetLastFrameQualityLevel() != vtkPrefilteredScatteringPass::QUALITY_FAST,
+      Check(pass->GetLastFrame()->GetQualityLevel() != vtkPrefilteredScatteringPass::QUALITY_FAST,
         "the point light's forest is not Fast (where N is 1 anyway)");
-      Check(pass->GetLastFrameScattered() && pass->GetLastFrameImageSampleDistance() == 1,
+      Check(pass->GetLastFrame()->GetScattered() && pass->GetLastFrame()->GetImageSampleDistance() == 1,
         "a point light evaluates every pixel");
       light->PositionalOff();
       pass->SetQualityToAccurate();
       v.Render();
-      Check(pass->GetLastFrameImageSampleDistance() == 1, "a preset evaluates every pixel");
+      Check(pass->GetLastFrame()->GetImageSampleDistance() == 1, "a preset evaluates every pixel");
     }
   }
   {
     vtkNew<vtkPrefilteredScatteringPass> pass;
-    pass->ScatteringOnlyOn();
+    pass->SetOutputModeToInScattering();
     ScatteringView v;
     v.Adaptive = true;
     if (v.Setup("spheres", pass, 1400, 760))
     {
       v.Render();
-      Check(pass->GetLastFrameQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_FAST &&
-          pass->GetLastFrameImageSampleDistance() == 1,
+      Check(pass->GetLastFrame()->GetQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_FAST &&
+          pass->GetLastFrame()->GetImageSampleDistance() == 1,
         "Fast evaluates every pixel at 1400x760");
 
       // The bench's point light among the spheres: the Balanced map from the screen measures
@@ -190,14 +190,14 @@ int main()
         pass->Modified(); // every stage again, as when the camera moves
         v.Render();
         int maps = 0;
-        for (int i = 0; i < pass->GetNumberOfStages(); ++i)
+        for (int i = 0; i < pass->GetLastFrame()->GetNumberOfStages(); ++i)
         {
-          maps += std::string(pass->GetStageName(i)) == "rectification";
+          maps += std::string(pass->GetLastFrame()->GetStageName(i)) == "rectification";
         }
         std::printf("point light, frame %d: %s (%.2f shadow edges per row), %d rectified maps\n",
-          frame, pss::QualityLevelName(pss::QualityLevel(pass->GetLastFrameQualityLevel())),
-          pass->GetLastFrameShadowEdges(), maps);
-        Check(pass->GetLastFrameQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_BALANCED,
+          frame, pss::QualityLevelName(pss::QualityLevel(pass->GetLastFrame()->GetQualityLevel())),
+          pass->GetLastFrame()->GetShadowEdges(), maps);
+        Check(pass->GetLastFrame()->GetQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_BALANCED,
           "the point light's level settles on Balanced");
         Check(frame == 0 || maps == 1, "its map rendered once per frame after the first");
       }

@@ -92,11 +92,11 @@ int main()
       pass->SetAlbedo(0.7);
       pass->SetAnisotropy(medium.Anisotropy);
       pass->SetMaxDistance(medium.MaxDistance);
-      pass->ScatteringOnlyOn();
+      pass->SetOutputModeToInScattering();
       const double error = MaxRelativeError(v, pass, color, intensity);
       std::printf("%s, %s, g %.1f, max distance %g: max relative error %.2e\n", pass->GetClassName(),
         parallel ? "parallel" : "perspective", medium.Anisotropy, medium.MaxDistance, error);
-      Check(pass->GetLastFrameScattered(), "the frame has scattering");
+      Check(pass->GetLastFrame()->GetScattered(), "the frame has scattering");
       if (pass != prefiltered.GetPointer())
       {
         Check(error < 1e-3, "closed form to 1e-3");

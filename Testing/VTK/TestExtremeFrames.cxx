@@ -43,7 +43,7 @@ struct Case
   int Errors = 0;         ///< VTK errors the prefiltered pass raises
   int Warnings = 0;       ///< and warnings
   const char* Says = "";  ///< a phrase its last message holds
-  bool Scattered = true;  ///< GetLastFrameScattered
+  bool Scattered = true;  ///< GetLastFrame()->GetScattered()
   /// Further checks, after the frames, with the prefiltered pass's view.
   std::function<void(ScatteringView&, vtkPrefilteredScatteringPass*)> Extra;
 };
@@ -73,7 +73,7 @@ bool Prepare(const Case& c, ScatteringView& v, vtkScatteringPass* pass)
   {
     c.View(v);
   }
-  pass->ScatteringOnlyOn();
+  pass->SetOutputModeToInScattering();
   if (c.Medium)
   {
     c.Medium(pass);
@@ -115,7 +115,7 @@ int Run(const Case& c)
     Check(Finite(image), "every pixel finite");
   }
   Check(GLErrors(v.Window) == 0, "no GL error");
-  Check(pass->GetLastFrameScattered() == c.Scattered,
+  Check(pass->GetLastFrame()->GetScattered() == c.Scattered,
     c.Scattered ? "the frame scattered" : "the frame had no scattering");
   std::printf("errors %d (expected %d), warnings %d (expected %d)%s%s\n", events->Errors, c.Errors,
     events->Warnings, c.Warnings, events->Last.empty() ? "" : "; last: ", events->Last.c_str());
@@ -143,7 +143,7 @@ int Run(const Case& c)
     }
   }
 
-  pass->ScatteringOnlyOff();
+  pass->SetOutputModeToImage();
   Check(Finite(v.Render()), "the composited frame is finite");
   Check(GLErrors(v.Window) == 0, "no GL error in the composited frame");
   if (c.Extra)
@@ -326,7 +326,7 @@ std::map<std::string, Case> Cases()
   c.Warnings = 2; // columns and rows
   c.Says = "clamped to 256";
   c.Extra = [](ScatteringView&, vtkPrefilteredScatteringPass* p) {
-    Check(p->GetLastShadowMapSize()[0] == 256 && p->GetLastShadowMapSize()[1] == 256,
+    Check(p->GetLastFrame()->GetShadowMapSize()[0] == 256 && p->GetLastFrame()->GetShadowMapSize()[1] == 256,
       "the map clamped to the largest texture");
   };
   cases["map-over-max-texture"] = c;
@@ -335,13 +335,13 @@ std::map<std::string, Case> Cases()
   c.Warnings = 1;
   c.Says = "no compute shaders";
   c.Extra = [](ScatteringView& v, vtkPrefilteredScatteringPass* p) {
-    Check(p->GetLastFrameRayMarched(), "ray marched without compute shaders");
-    p->ScatteringOnlyOn();
+    Check(p->GetLastFrame()->GetRayMarched(), "ray marched without compute shaders");
+    p->SetOutputModeToInScattering();
     vtkSmartPointer<vtkImageData> fallback = v.Render();
     vtkNew<vtkRayMarchedScatteringPass> raymarched;
     ScatteringView r;
     r.Setup("spheres", raymarched, 160, 90);
-    raymarched->ScatteringOnlyOn();
+    raymarched->SetOutputModeToInScattering();
     Check(Rms(fallback, r.Render()) == 0.0, "the image of the ray-marched pass at its defaults");
   };
   cases["no-compute-shaders"] = c;

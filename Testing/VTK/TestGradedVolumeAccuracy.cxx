@@ -141,10 +141,10 @@ bool Build(const std::string& name, ScatteringView& v, vtkScatteringPass* pass)
 double Stages12(vtkScatteringPass* pass)
 {
   double sum = 0.0;
-  for (int i = 0; i < pass->GetNumberOfStages(); ++i)
+  for (int i = 0; i < pass->GetLastFrame()->GetNumberOfStages(); ++i)
   {
-    const std::string stage = pass->GetStageName(i);
-    sum += stage != "scene" && stage != "composite" ? pass->GetStageMilliseconds(i) : 0.0;
+    const std::string stage = pass->GetLastFrame()->GetStageName(i);
+    sum += stage != "scene" && stage != "composite" ? pass->GetLastFrame()->GetStageMilliseconds(i) : 0.0;
   }
   return sum;
 }
@@ -162,18 +162,18 @@ vtkSmartPointer<vtkImageData> Render(const std::string& name, vtkScatteringPass*
   }
   pass->SetExtinctionModeToAbsolute();
   pass->SetExtinction(0.08);
-  pass->ScatteringOnlyOn();
+  pass->SetOutputModeToInScattering();
   vtkSmartPointer<vtkImageData> image = v.Render();
-  Check(pass->GetLastFrameScattered(), "the frame has scattering");
+  Check(pass->GetLastFrame()->GetScattered(), "the frame has scattering");
   Check(GLErrors(v.Window) == 0, "no GL error");
   Check(Finite(image), "a finite image");
   if (stages12)
   {
     *stages12 = Stages12(pass); // while the window, and its timer queries, live
     std::printf("   ");
-    for (int i = 0; i < pass->GetNumberOfStages(); ++i)
+    for (int i = 0; i < pass->GetLastFrame()->GetNumberOfStages(); ++i)
     {
-      std::printf(" %s %.1f ms;", pass->GetStageName(i), pass->GetStageMilliseconds(i));
+      std::printf(" %s %.1f ms;", pass->GetLastFrame()->GetStageName(i), pass->GetLastFrame()->GetStageMilliseconds(i));
     }
     std::printf("\n");
   }

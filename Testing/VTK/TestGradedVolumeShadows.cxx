@@ -72,7 +72,7 @@ vtkSmartPointer<vtkImageData> Render(const Slab& slab, int* warnings = nullptr)
   }
   auto events = vtkSmartPointer<pss::test::EventCounter>::New();
   events->Observe(pass);
-  pass->SetScatteringOnly(true);
+  pass->SetOutputModeToInScattering();
   pass->SetVolumeShadowThreshold(slab.Threshold);
   pass->SetVolumeShadowMode(slab.Mode);
   pss::test::ScatteringView v;

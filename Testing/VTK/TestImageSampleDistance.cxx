@@ -1,5 +1,5 @@
 // ImageSampleDistance: the in-scattering evaluated once per N x N block and
-// upsampled with the depth buffer (DepthAwareUpsampling.h, vtkScatteringUpsampling.h):
+// upsampled with the depth buffer (DepthAwareUpsampling.h, Frame/Upsampling.h):
 //   TestImageSampleDistance SCENE BOUND
 // Rendered at sample distance 1 (A) and 2 (B) by the same pass, scattering only:
 // - pixel by pixel, B is what the core makes of A: a pixel on a block's sample is A's (its
@@ -46,7 +46,7 @@ void Configure(vtkScatteringPass* pass)
 {
   pass->SetExtinctionModeToAbsolute();
   pass->SetExtinction(Sigma);
-  pass->ScatteringOnlyOn();
+  pass->SetOutputModeToInScattering();
 }
 
 // B against the core's upsampling of A, pixel by pixel; returns the silhouettes the core finds.
@@ -57,7 +57,7 @@ int CompareWithCore(ScatteringView& v, vtkImageData* a, vtkImageData* b, int& un
   vtkDataArray* av = a->GetPointData()->GetScalars();
   vtkDataArray* bv = b->GetPointData()->GetScalars();
   const double tolerance = 1e-4 * MaxValue(a);
-  const double sigma = v.Pass->GetEffectiveExtinction();
+  const double sigma = v.Pass->GetLastFrame()->GetEffectiveExtinction();
   int silhouettes = 0, wrong = 0, worst = -1;
   double worstError = 0.0;
   uncertain = 0;
@@ -162,7 +162,7 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkImageData> a2 = v.Render();
   pass->SetImageSampleDistance(Factor);
   vtkSmartPointer<vtkImageData> b2 = v.Render();
-  Check(pass->GetLastFrameLightCount() == 2, "two lights scatter");
+  Check(pass->GetLastFrame()->GetLightCount() == 2, "two lights scatter");
   const double error2 = RelativeError(b2, a2);
   std::printf("  two lights: relative RMSE %.5f, the second adds %.3f of the first's mean\n", error2,
     MeanValue(a2) / MeanValue(a) - 1.0);

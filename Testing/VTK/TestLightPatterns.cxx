@@ -2,8 +2,8 @@
 // weights the light along each light ray, per colour channel. The ray-marched pass against
 // the core's exact integral where nothing shadows (pss::UnshadowedInScattering with the
 // pattern), the prefiltered pass against both, the pattern's semantics (a uniform colour
-// scales the channels of the image without one; a light's own LIGHT_TEXTURE key overrides
-// the pass's LightTexture), and the messages for what cannot be used.
+// scales the channels of the image without one; the pattern is the light's LIGHT_TEXTURE key),
+// and the messages for what cannot be used.
 // Usage: TestLightPatterns directional|spot BOUND PREFILTERED_BOUND
 //   BOUND: on the relative RMSE of both passes against the core where unshadowed;
 //   PREFILTERED_BOUND: on the prefiltered pass's relative RMSE against 4096 steps, shadowed.
@@ -98,6 +98,20 @@ void MakeLight(ScatteringView& v)
 }
 
 /// A ground plane under the empty view's camera: rays end on it, nothing shadows the medium.
+/// The view's scattering light projects @p image (none for nullptr): its LIGHT_TEXTURE.
+void SetPattern(ScatteringView& v, vtkImageData* image)
+{
+  vtkInformation* info = vtkScatteringGeometry::FindScatteringLight(v.Renderer)->GetInformation();
+  if (image)
+  {
+    info->Set(vtkScatteringPass::LIGHT_TEXTURE(), image);
+  }
+  else
+  {
+    info->Remove(vtkScatteringPass::LIGHT_TEXTURE());
+  }
+}
+
 void AddGround(ScatteringView& v)
 {
   vtkNew<vtkPlaneSource> plane;
@@ -140,7 +154,7 @@ vtkSmartPointer<vtkImageData> CoreImage(ScatteringView& v, vtkScatteringPass* pa
   pss::PlaceDirectionalPattern(light,
     vtkScatteringGeometry::GetCameraFrustum(camera, double(size[0]) / size[1]), bounds,
     pass->GetLightTextureWidth());
-  return pss::test::CoreImage(v, light, pass->GetEffectiveExtinction(), pass->GetAnisotropy(), 1e-7);
+  return pss::test::CoreImage(v, light, pass->GetLastFrame()->GetEffectiveExtinction(), pass->GetAnisotropy(), 1e-7);
 }
 
 /// The mean of one channel.
@@ -196,15 +210,15 @@ int main(int argc, char* argv[])
     v.Setup("", pass, 160, 90);
     AddGround(v);
     MakeLight(v);
-    pass->ScatteringOnlyOn();
+    pass->SetOutputModeToInScattering();
     pass->ShadowsOff();
     pass->SetStepCount(1024);
     pass->SetAnisotropy(0.3);
-    pass->SetLightTexture(stripes);
+    SetPattern(v, stripes);
     vtkSmartPointer<vtkImageData> gpu = v.Render();
     Check(Finite(gpu) && GLErrors(v.Window) == 0, "finite, no GL error");
     vtkSmartPointer<vtkImageData> core = CoreImage(v, pass, stripes);
-    pass->SetLightTexture(nullptr);
+    SetPattern(v, nullptr);
     vtkSmartPointer<vtkImageData> plain = v.Render();
     const double error = RelativeError(gpu, core);
     const double change = RelativeError(plain, gpu);
@@ -224,9 +238,9 @@ int main(int argc, char* argv[])
     p.Setup("", prefiltered, 160, 90);
     AddGround(p);
     MakeLight(p);
-    prefiltered->ScatteringOnlyOn();
+    prefiltered->SetOutputModeToInScattering();
     prefiltered->SetAnisotropy(0.3);
-    prefiltered->SetLightTexture(stripes);
+    SetPattern(p, stripes);
     vtkSmartPointer<vtkImageData> composite = p.Render();
     const double prefilteredError = RelativeError(composite, core);
     std::printf("%s, unshadowed, prefiltered: relative RMSE %.5f against the core (bound %.5f)\n",
@@ -243,9 +257,9 @@ int main(int argc, char* argv[])
     ScatteringView v;
     v.Setup("spheres", pass, 160, 90);
     MakeLight(v);
-    pass->ScatteringOnlyOn();
+    pass->SetOutputModeToInScattering();
     pass->SetStepCount(4096);
-    pass->SetLightTexture(stripes);
+    SetPattern(v, stripes);
     vtkSmartPointer<vtkImageData> reference = v.Render();
 
     vtkNew<vtkPrefilteredScatteringPass> prefiltered;
@@ -253,13 +267,13 @@ int main(int argc, char* argv[])
     ScatteringView p;
     p.Setup("spheres", prefiltered, 160, 90);
     MakeLight(p);
-    prefiltered->ScatteringOnlyOn();
+    prefiltered->SetOutputModeToInScattering();
     // A directional light's pattern takes the reprojection (Auto): so does the image without.
     Tune(prefiltered, [](pss::PrefilterSettings& s) { s.Rectification = pss::RectificationMode::Reprojection; });
     vtkSmartPointer<vtkImageData> plain = p.Render();
-    pass->SetLightTexture(nullptr);
+    SetPattern(v, nullptr);
     const double plainError = RelativeError(plain, v.Render());
-    prefiltered->SetLightTexture(stripes);
+    SetPattern(p, stripes);
     vtkSmartPointer<vtkImageData> image = p.Render();
     const double error = RelativeError(image, reference);
     std::printf("%s, shadowed, prefiltered (M 16): relative RMSE %.5f against 4096 steps (bound "
@@ -269,16 +283,16 @@ int main(int argc, char* argv[])
     Check(error <= prefilteredBound, "within the bound of the reference");
 
     const double factor[3] = { 1.0, 0.5, 0.25 };
-    prefiltered->SetLightTexture(UniformPattern(factor[0], factor[1], factor[2]));
+    SetPattern(p, UniformPattern(factor[0], factor[1], factor[2]));
     const double uniform = ScaledError(p.Render(), plain, factor);
     std::printf("%s, a uniform (1, 0.5, 0.25) pattern against the image without one, scaled: "
                 "%.6f\n", which.c_str(), uniform);
     Check(uniform <= 2e-3, "a uniform pattern scales each channel");
 
     // A grey pattern takes one channel instead of three: the same image either way.
-    prefiltered->SetLightTexture(GreyPattern(false));
+    SetPattern(p, GreyPattern(false));
     vtkSmartPointer<vtkImageData> oneChannel = p.Render();
-    prefiltered->SetLightTexture(GreyPattern(true));
+    SetPattern(p, GreyPattern(true));
     vtkSmartPointer<vtkImageData> threeChannels = p.Render();
     const double channels = RelativeError(oneChannel, threeChannels);
     std::printf("%s, a grey pattern through one channel against three: %.2e\n", which.c_str(), channels);
@@ -286,14 +300,13 @@ int main(int argc, char* argv[])
 
     vtkLight* light = vtkScatteringGeometry::FindScatteringLight(p.Renderer);
     vtkSmartPointer<vtkImageData> red = UniformPattern(1.0, 0.0, 0.0);
-    light->GetInformation()->Set(vtkScatteringPass::LIGHT_TEXTURE(), red);
-    light->Modified();
+    SetPattern(p, red);
     const double one[3] = { 1.0, 0.0, 0.0 };
     const double keyed = ScaledError(p.Render(), plain, one);
-    std::printf("%s, the light's own red pattern over the pass's: %.6f\n", which.c_str(), keyed);
-    Check(keyed <= 2e-3, "a light's LIGHT_TEXTURE overrides the pass's");
-    light->GetInformation()->Remove(vtkScatteringPass::LIGHT_TEXTURE());
-    light->Modified();
+    std::printf("%s, a red pattern against the red channel of the image without one: %.6f\n",
+      which.c_str(), keyed);
+    Check(keyed <= 2e-3, "a red pattern keeps the red channel alone");
+    SetPattern(p, nullptr);
 
     // What cannot be used: a volume (one error, the light scatters without it).
     vtkNew<EventCounter> bad;
@@ -301,7 +314,7 @@ int main(int argc, char* argv[])
     auto volume = vtkSmartPointer<vtkImageData>::New();
     volume->SetDimensions(4, 4, 4);
     volume->AllocateScalars(VTK_FLOAT, 3);
-    prefiltered->SetLightTexture(volume);
+    SetPattern(p, volume);
     vtkSmartPointer<vtkImageData> without = p.Render();
     p.Render();
     std::printf("%s, a 3D light texture: %d errors (%s)\n", which.c_str(), bad->Errors, bad->Last.c_str());
@@ -310,7 +323,7 @@ int main(int argc, char* argv[])
     if (Spot)
     {
       // A point light cannot project one: a warning.
-      prefiltered->SetLightTexture(stripes);
+      SetPattern(p, stripes);
       light->SetConeAngle(120.0);
       p.Render();
       std::printf("point light: %d warnings (%s)\n", bad->Warnings, bad->Last.c_str());

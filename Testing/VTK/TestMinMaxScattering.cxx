@@ -8,7 +8,7 @@
 //   in fp32 moves a ray's depth across a blocker's now and then, 2e-7 through the linear map);
 // - against ray marching (1024 steps, a 4096^2 map) it is within BOUND (the map's resolution,
 //   as Rendering.RectifiedMap.* measures for the same map);
-// - its hierarchy steps per pixel (HierarchyStepsImage) stay well under the columns;
+// - its hierarchy steps per pixel (OutputMode OUTPUT_HIERARCHY_STEPS) stay well under the columns;
 // - a spot light is ray-marched (LastFrameRayMarched), with a warning.
 #include "pssTestRendering.h"
 #include "vtkMinMaxScatteringPass.h"
@@ -34,7 +34,7 @@ void Configure(vtkScatteringPass* pass)
 {
   pass->SetExtinctionModeToAbsolute();
   pass->SetExtinction(Sigma);
-  pass->ScatteringOnlyOn();
+  pass->SetOutputModeToInScattering();
 }
 }
 
@@ -68,8 +68,8 @@ int main(int argc, char* argv[])
     return 1;
   }
   vtkSmartPointer<vtkImageData> image = v.Render();
-  Check(pass->GetLastFrameScattered() && !pass->GetLastFrameRayMarched(), "the min-max march ran");
-  Check(pass->GetLastFrameLinear() == linear, "the rectification asked for");
+  Check(pass->GetLastFrame()->GetScattered() && !pass->GetLastFrame()->GetRayMarched(), "the min-max march ran");
+  Check(pass->GetLastFrame()->GetLinear() == linear, "the rectification asked for");
   Check(GLErrors(v.Window) == 0, "no GL error");
 
   // The GPU's tree against the core's build of the same map.
@@ -115,7 +115,7 @@ int main(int argc, char* argv[])
   Check(error < bound, "the min-max march converges to ray marching");
 
   // Hierarchy steps: far fewer than the columns a brute-force march visits.
-  pass->HierarchyStepsImageOn();
+  pass->SetOutputModeToHierarchySteps();
   vtkSmartPointer<vtkImageData> steps = v.Render();
   vtkDataArray* s = steps->GetPointData()->GetScalars();
   double sum = 0.0, most = 0.0;
@@ -131,7 +131,7 @@ int main(int argc, char* argv[])
   Check(most <= 2 * Columns + 2, "no march visits a node more than twice");
 
   // A spot light: ray-marched, with a warning.
-  pass->HierarchyStepsImageOff();
+  pass->SetOutputModeToInScattering();
   vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
   light->PositionalOn();
   light->SetPosition(0.5, 3.5, 2.0);
@@ -139,7 +139,7 @@ int main(int argc, char* argv[])
   vtkNew<EventCounter> events;
   events->Observe(pass);
   v.Render();
-  Check(pass->GetLastFrameRayMarched() && pass->GetLastFrameScattered(), "a spot light is ray-marched");
+  Check(pass->GetLastFrame()->GetRayMarched() && pass->GetLastFrame()->GetScattered(), "a spot light is ray-marched");
   Check(events->Warnings == 1 && events->Errors == 0, "with one warning");
   std::printf("spot light: %s\n", events->Last.c_str());
   return Failures() != 0;

@@ -33,26 +33,26 @@ int main()
       int dims[3];
       image->GetDimensions(dims);
       Check(dims[0] == size[0] && dims[1] == size[1], "image follows the window size");
-      Check(pass->GetLastShadowMapSize()[0] != previousColumns, "derived map size follows the screen");
-      previousColumns = pass->GetLastShadowMapSize()[0];
+      Check(pass->GetLastFrame()->GetShadowMapSize()[0] != previousColumns, "derived map size follows the screen");
+      previousColumns = pass->GetLastFrame()->GetShadowMapSize()[0];
       Check(Finite(image), "finite image after a resize");
       Check(GLErrors(v.Window) == 0, "no GL error after a resize");
     }
 
     // Caching: nothing changed, nothing recomputed; light, camera, geometry each recompute.
-    const int count = pass->GetPrefilterCount();
+    const int count = pass->GetLastFrame()->GetPrefilterCount();
     v.Render();
-    Check(pass->GetPrefilterCount() == count, "unchanged frame skips shadow map and prefilter");
+    Check(pass->GetLastFrame()->GetPrefilterCount() == count, "unchanged frame skips shadow map and prefilter");
     vtkScatteringGeometry::FindScatteringLight(v.Renderer)->SetPosition(0.2, 1.0, 0.4);
     v.Render();
-    Check(pass->GetPrefilterCount() == count + 1, "a light change recomputes");
+    Check(pass->GetLastFrame()->GetPrefilterCount() == count + 1, "a light change recomputes");
     v.Renderer->GetActiveCamera()->Azimuth(5.0);
     v.Render();
-    Check(pass->GetPrefilterCount() == count + 2, "a camera change recomputes");
+    Check(pass->GetLastFrame()->GetPrefilterCount() == count + 2, "a camera change recomputes");
     vtkActor* actor = v.Renderer->GetActors()->GetLastActor();
     actor->SetPosition(0.3, 0.0, 0.0);
     v.Render();
-    Check(pass->GetPrefilterCount() == count + 3, "a moved actor recomputes");
+    Check(pass->GetLastFrame()->GetPrefilterCount() == count + 3, "a moved actor recomputes");
 
     // ReleaseGraphicsResources, then a new frame: the same image.
     vtkSmartPointer<vtkImageData> before = v.Render();
@@ -69,13 +69,13 @@ int main()
       Tune(pass, [&](pss::PrefilterSettings& s) { s.Rectification = linear ? pss::RectificationMode::Linear : pss::RectificationMode::Reprojection; });
       v.Render();
       std::ostringstream stages;
-      for (int i = 0; i < pass->GetNumberOfStages(); ++i)
+      for (int i = 0; i < pass->GetLastFrame()->GetNumberOfStages(); ++i)
       {
-        stages << pass->GetStageName(i) << "=" << pass->GetStageMilliseconds(i) << " ";
-        Check(pass->GetStageMilliseconds(i) >= 0.0, "stage time measured");
+        stages << pass->GetLastFrame()->GetStageName(i) << "=" << pass->GetLastFrame()->GetStageMilliseconds(i) << " ";
+        Check(pass->GetLastFrame()->GetStageMilliseconds(i) >= 0.0, "stage time measured");
       }
       std::printf("%s stages (%s): %s\n", linear ? "linear" : "reprojection",
-        pass->GetStageTimerKind(), stages.str().c_str());
+        pass->GetLastFrame()->GetStageTimerKind(), stages.str().c_str());
       Check(stages.str().find("shadow map=") != std::string::npos &&
           stages.str().find("prefilter=") != std::string::npos &&
           stages.str().find("composite=") != std::string::npos,
@@ -96,9 +96,9 @@ int main()
     v.Setup("spheres", pass, 200, 120);
     pass->TimingOn();
     const auto hasShadowMapStage = [&] {
-      for (int i = 0; i < pass->GetNumberOfStages(); ++i)
+      for (int i = 0; i < pass->GetLastFrame()->GetNumberOfStages(); ++i)
       {
-        if (std::string(pass->GetStageName(i)) == "shadow map")
+        if (std::string(pass->GetLastFrame()->GetStageName(i)) == "shadow map")
         {
           return true;
         }
@@ -141,7 +141,7 @@ int main()
     fxaa->SetDelegatePass(pass);
     v.Capture->SetDelegatePass(fxaa);
     v.Render();
-    Check(pass->GetLastFrameScattered(), "scattering under FXAA");
+    Check(pass->GetLastFrame()->GetScattered(), "scattering under FXAA");
     // vtkOpenGLFXAAPass raises GL_INVALID_OPERATION on Mesa llvmpipe by itself (measured with
     // the plain scene as its delegate); the pass must add none (its own checks report any GL
     // error inside it as a VTK error, counted by the observer).
@@ -192,14 +192,14 @@ int main()
       Check(Finite(v.Render()), "finite image with a positional light");
     }
     Check(warnings->Warnings == 0, "no warning for a positional light");
-    Check(pass->GetLastFrameScattered() && pass->GetLastFramePositional() && !pass->GetLastFrameRayMarched(),
+    Check(pass->GetLastFrame()->GetScattered() && pass->GetLastFrame()->GetPositional() && !pass->GetLastFrame()->GetRayMarched(),
       "a positional light rectified around its position");
     MakeCameraParallel(v.Renderer);
     for (int i = 0; i < 3; ++i)
     {
       Check(Finite(v.Render()), "finite image with a positional light and a parallel camera");
     }
-    Check(warnings->Warnings == 1 && pass->GetLastFrameRayMarched(),
+    Check(warnings->Warnings == 1 && pass->GetLastFrame()->GetRayMarched(),
       "a parallel camera's view of a positional light ray-marched, with one warning");
     Check(GLErrors(v.Window) == 0, "no GL error with a positional light");
   }

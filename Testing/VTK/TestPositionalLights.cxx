@@ -43,7 +43,7 @@ vtkSmartPointer<vtkImageData> ExactImage(ScatteringView& v, vtkScatteringPass* p
 {
   return pss::test::CoreImage(v,
     vtkScatteringGeometry::GetSceneLight(vtkScatteringGeometry::FindScatteringLight(v.Renderer)),
-    pass->GetEffectiveExtinction(), pass->GetAnisotropy(), 1e-8);
+    pass->GetLastFrame()->GetEffectiveExtinction(), pass->GetAnisotropy(), 1e-8);
 }
 
 }
@@ -84,14 +84,14 @@ int main(int argc, char* argv[])
     ScatteringView v;
     v.Setup("", pass, 160, 90);
     MakePositional(v, position, { 0.0, 0.0, 0.0 }, cone);
-    pass->ScatteringOnlyOn();
+    pass->SetOutputModeToInScattering();
     pass->ShadowsOff();
     pass->SetStepCount(1024);
     pass->SetAnisotropy(0.3);
     vtkSmartPointer<vtkImageData> gpu = v.Render();
     Check(Finite(gpu), "finite");
     Check(GLErrors(v.Window) == 0, "no GL error");
-    Check(pass->GetLastFrameScattered(), "a positional light scatters");
+    Check(pass->GetLastFrame()->GetScattered(), "a positional light scatters");
     vtkSmartPointer<vtkImageData> core = ExactImage(v, pass);
     const double error = RelativeError(gpu, core);
     std::printf("%s, unshadowed: relative RMSE %.5f against the core's quadrature (bound %.5f); "
@@ -106,7 +106,7 @@ int main(int argc, char* argv[])
     vtkSmartPointer<vtkImageData> coarse = v.Render();
     const pss::SceneLight light =
       vtkScatteringGeometry::GetSceneLight(vtkScatteringGeometry::FindScatteringLight(v.Renderer));
-    const double sigmaT = pass->GetEffectiveExtinction();
+    const double sigmaT = pass->GetLastFrame()->GetEffectiveExtinction();
     const auto everywhere = [](const glm::dvec3&) { return true; };
     vtkSmartPointer<vtkImageData> twin =
       pss::test::CoreImage(v, [&](const glm::dvec3& eye, const glm::dvec3& omega, double s) {
@@ -126,7 +126,7 @@ int main(int argc, char* argv[])
     ScatteringView p;
     p.Setup("", prefiltered, 160, 90);
     MakePositional(p, position, { 0.0, 0.0, 0.0 }, cone);
-    prefiltered->ScatteringOnlyOn();
+    prefiltered->SetOutputModeToInScattering();
     prefiltered->SetAnisotropy(0.3);
     vtkSmartPointer<vtkImageData> composite = p.Render();
     const double quadrature = RelativeError(composite, core);
@@ -157,7 +157,7 @@ int main(int argc, char* argv[])
     ScatteringView v;
     v.Setup("spheres", pass, 160, 90);
     MakePositional(v, position, { 0.0, 0.0, 0.0 }, cone);
-    pass->ScatteringOnlyOn();
+    pass->SetOutputModeToInScattering();
     pass->SetStepCount(256);
     vtkSmartPointer<vtkImageData> coarse = v.Render();
     pass->SetStepCount(1024);
@@ -192,7 +192,7 @@ int main(int argc, char* argv[])
     ScatteringView p;
     p.Setup("spheres", prefiltered, 160, 90);
     MakePositional(p, position, { 0.0, 0.0, 0.0 }, cone);
-    prefiltered->ScatteringOnlyOn();
+    prefiltered->SetOutputModeToInScattering();
     vtkSmartPointer<vtkImageData> image;
     for (int i = 0; i < 2; ++i)
     {
@@ -207,7 +207,7 @@ int main(int argc, char* argv[])
                 "(4096 steps), bound %.5f; mean %.5g against %.5g\n",
       which.c_str(), error, prefilteredBound, MeanValue(image), MeanValue(reference));
     Check(Finite(image) && GLErrors(p.Window) == 0, "finite, no GL error");
-    Check(prefiltered->GetLastFramePositional() && !prefiltered->GetLastFrameRayMarched(),
+    Check(prefiltered->GetLastFrame()->GetPositional() && !prefiltered->GetLastFrame()->GetRayMarched(),
       "the prefiltered pass rectifies around the light");
     Check(fallback->Warnings == 0 && fallback->Errors == 0, "without a message");
     if (fallback->Warnings || fallback->Errors)

@@ -61,9 +61,9 @@ int main()
       });
       pass->SetExtinctionModeToAbsolute();
       pass->SetExtinction(0.08);
-      pass->ScatteringOnlyOn();
+      pass->SetOutputModeToInScattering();
       vtkSmartPointer<vtkImageData> image = v.Render();
-      Check(pass->GetLastFrameScattered(), "the frame has scattering");
+      Check(pass->GetLastFrame()->GetScattered(), "the frame has scattering");
       v.Window->MakeCurrent();
 
       // Stage 2, texel by texel.
@@ -111,12 +111,12 @@ int main()
         }
       }
       const double p99 = Percentile(errors, 0.99), worst = Percentile(errors, 1.0);
-      Check(pass->GetLastFrameLinear() == (mode == pss::RectificationMode::Linear),
+      Check(pass->GetLastFrame()->GetLinear() == (mode == pss::RectificationMode::Linear),
         "the rectification asked for");
       std::printf("%s, regions %d, %2d bit: %ld shadowed texels; filtered basis max |GPU - oracle| "
                   "%.2e (tolerance %.2e); scattered fraction |GPU - oracle| 99%% %.2e, max %.2e; "
                   "%d of %zu rays in pieces\n",
-        pass->GetLastFrameLinear() ? "linear" : "reprojection", regions, bits, shadowed,
+        pass->GetLastFrame()->GetLinear() ? "linear" : "reprojection", regions, bits, shadowed,
         basisError, BasisTolerance(bits), p99, worst, inPieces, errors.size());
       Check(regions > 1 || inPieces > int(errors.size()) / 20, "rays evaluated in pieces");
       Check(shadowed > columns * rows / 50, "the rectified map holds the spheres' shadows");

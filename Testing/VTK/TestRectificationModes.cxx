@@ -55,7 +55,7 @@ std::vector<vtkSmartPointer<vtkImageData>> RenderViews(vtkScatteringPass* pass,
   }
   pass->SetExtinctionModeToAbsolute();
   pass->SetExtinction(0.08);
-  pass->ScatteringOnlyOn();
+  pass->SetOutputModeToInScattering();
   std::vector<vtkSmartPointer<vtkImageData>> images;
   for (const View& view : views)
   {
@@ -237,7 +237,7 @@ int main()
       std::printf("%s with a roof out of view: error %.4f; the roof changes the image by %.4f\n",
         mode == pss::RectificationMode::Linear ? "linear" : "reprojection",
         shadowed, m->GetRelativeRMSError());
-      Check(pass->GetLastFrameLinear() == (mode == pss::RectificationMode::Linear),
+      Check(pass->GetLastFrame()->GetLinear() == (mode == pss::RectificationMode::Linear),
         "the mode asked for");
       Check(m->GetRelativeRMSError() > 0.2, "the out-of-view roof shadows the view");
       Check(shadowed < 0.05, "and as much as in the reference");

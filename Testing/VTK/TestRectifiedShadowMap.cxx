@@ -46,7 +46,7 @@ int main(int argc, char* argv[])
   reference->SetShadowMapSize(4096, 4096);
   reference->SetExtinctionModeToAbsolute();
   reference->SetExtinction(sigma);
-  reference->ScatteringOnlyOn();
+  reference->SetOutputModeToInScattering();
   ScatteringView r;
   if (!r.Setup(scene, reference, width, height))
   {
@@ -63,7 +63,7 @@ int main(int argc, char* argv[])
   });
   pass->SetExtinctionModeToAbsolute();
   pass->SetExtinction(sigma);
-  pass->ScatteringOnlyOn();
+  pass->SetOutputModeToInScattering();
   ScatteringView v;
   if (!v.Setup(scene, pass, width, height))
   {
@@ -71,7 +71,7 @@ int main(int argc, char* argv[])
   }
   placeLight(v);
   v.Render();
-  Check(pass->GetLastFrameLinear() == linear && pass->GetLastFramePositional() == positional,
+  Check(pass->GetLastFrame()->GetLinear() == linear && pass->GetLastFrame()->GetPositional() == positional,
     "the rectification asked for");
   v.Window->MakeCurrent();
   pss::RectifiedShadowMap map;

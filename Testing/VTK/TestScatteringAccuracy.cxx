@@ -39,13 +39,13 @@ vtkSmartPointer<vtkImageData> Render(const std::string& scene, vtkScatteringPass
   }
   pass->SetExtinctionModeToAbsolute();
   pass->SetExtinction(Extinction);
-  pass->ScatteringOnlyOn();
+  pass->SetOutputModeToInScattering();
   vtkSmartPointer<vtkImageData> image = v.Render();
-  Check(pass->GetLastFrameScattered(), "the frame has scattering");
+  Check(pass->GetLastFrame()->GetScattered(), "the frame has scattering");
   Check(GLErrors(v.Window) == 0, "no GL error");
   if (auto* prefiltered = vtkPrefilteredScatteringPass::SafeDownCast(pass))
   {
-    Check(prefiltered->GetLastFrameParallel() == Parallel, "the camera's rectification");
+    Check(prefiltered->GetLastFrame()->GetParallel() == Parallel, "the camera's rectification");
   }
   return image;
 }
@@ -137,7 +137,7 @@ int main(int argc, char* argv[])
     vtkNew<vtkPrefilteredScatteringPass> adaptive;
     const double adaptiveError = RelativeError(Render(scene, adaptive, true), ref);
     const char* levels[] = { "Fast", "Balanced", "Accurate" };
-    const int level = adaptive->GetLastFrameQualityLevel();
+    const int level = adaptive->GetLastFrame()->GetQualityLevel();
     std::printf("  adaptive (the default): %s, %.4f (bound %.3f)\n",
       level >= 0 ? levels[level] : "none", adaptiveError, adaptiveBound);
     Check(adaptiveError < adaptiveBound, "the adaptive default within its bound");

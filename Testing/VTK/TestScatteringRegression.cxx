@@ -14,6 +14,7 @@
 #include "pssTestBaseline.h"
 #include "pssTestCheck.h"
 #include "vtkPrefilteredScatteringPass.h"
+#include "vtkInformation.h"
 #include "vtkScatteringGeometry.h"
 #include "vtkScatteringImageIO.h"
 #include "vtkRayMarchedScatteringPass.h"
@@ -104,7 +105,8 @@ int main(int argc, char* argv[])
       std::fprintf(stderr, "FAILED: cannot read the light pattern\n");
       return 1;
     }
-    scattering->SetLightTexture(pattern);
+    vtkScatteringGeometry::FindScatteringLight(renderer)->GetInformation()->Set(
+      vtkScatteringPass::LIGHT_TEXTURE(), pattern);
   }
   // The pass's defaults: the medium relative to the scene, the composite on VTK's
   // shading scale. These images are what a user sees first.
@@ -128,7 +130,7 @@ int main(int argc, char* argv[])
   window->SetSize(400, 225);
   window->AddRenderer(renderer);
   window->Render();
-  pss::test::Check(scattering->GetLastFrameScattered(), "the frame has scattering");
+  pss::test::Check(scattering->GetLastFrame()->GetScattered(), "the frame has scattering");
 
 
   pss::test::BaselineTolerance tolerance;

@@ -59,7 +59,7 @@ vtkSmartPointer<vtkImageData> Run(vtkScatteringPass* pass, const char* name, int
   events->Observe(pass);
   ScatteringView v;
   v.Setup("spheres", pass, 160, 90);
-  pass->ScatteringOnlyOn();
+  pass->SetOutputModeToInScattering();
   vtkLight* sun = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
   vtkNew<vtkLight> spot;
   spot->SetLightTypeToSceneLight();
@@ -72,16 +72,16 @@ vtkSmartPointer<vtkImageData> Run(vtkScatteringPass* pass, const char* name, int
   v.Renderer->AddLight(spot);
 
   vtkSmartPointer<vtkImageData> both = v.Render();
-  Check(pass->GetLastFrameLightCount() == 2, "two lights scatter");
+  Check(pass->GetLastFrame()->GetLightCount() == 2, "two lights scatter");
   spot->SwitchOff();
   pass->TimingOn();
   vtkSmartPointer<vtkImageData> sunAlone = v.Render();
-  const int oneLightStages = pass->GetNumberOfStages();
-  Check(pass->GetLastFrameLightCount() == 1, "a light that is off does not scatter");
+  const int oneLightStages = pass->GetLastFrame()->GetNumberOfStages();
+  Check(pass->GetLastFrame()->GetLightCount() == 1, "a light that is off does not scatter");
   spot->SwitchOn();
   pass->Modified(); // every stage again, timed
   v.Render();
-  const int twoLightStages = pass->GetNumberOfStages();
+  const int twoLightStages = pass->GetLastFrame()->GetNumberOfStages();
   pass->TimingOff();
   sun->SwitchOff();
   vtkSmartPointer<vtkImageData> spotAlone = v.Render();
@@ -109,10 +109,10 @@ vtkSmartPointer<vtkImageData> Run(vtkScatteringPass* pass, const char* name, int
   {
     Check(Finite(v.Render()), "finite with five lights");
   }
-  Check(pass->GetLastFrameLightCount() == vtkScatteringPass::MAXIMUM_NUMBER_OF_LIGHTS, "the first four scatter");
+  Check(pass->GetLastFrame()->GetLightCount() == vtkScatteringPass::MAXIMUM_NUMBER_OF_LIGHTS, "the first four scatter");
   Check(events->Warnings == 1 + standInWarnings && events->Last.find("lights are on") != std::string::npos,
     "one warning beyond the maximum");
-  pass->ScatteringOnlyOff();
+  pass->SetOutputModeToImage();
   Check(Finite(v.Render()), "the composited frame is finite");
   Check(GLErrors(v.Window) == 0, "no GL error");
   Check(events->Errors == 0, "no VTK error");

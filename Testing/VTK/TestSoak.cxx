@@ -83,7 +83,7 @@ int main(int argc, char* argv[])
   vtkLight* lightB = vtkScatteringGeometry::FindScatteringLight(b.Renderer);
   int objectsA = 0, objectsB = 0;
   double memory = 0.0;
-  const int recomputedBefore = pass->GetPrefilterCount();
+  const int recomputedBefore = pass->GetLastFrame()->GetPrefilterCount();
   for (int f = 0; f < frames; ++f)
   {
     if (f % 50 == 0)
@@ -131,8 +131,8 @@ int main(int argc, char* argv[])
       }
     }
   }
-  std::printf("stages 1 and 2 ran %d times in %d frames\n", pass->GetPrefilterCount() - recomputedBefore, frames);
-  Check(pass->GetPrefilterCount() - recomputedBefore == frames, "every frame recomputed every stage");
+  std::printf("stages 1 and 2 ran %d times in %d frames\n", pass->GetLastFrame()->GetPrefilterCount() - recomputedBefore, frames);
+  Check(pass->GetLastFrame()->GetPrefilterCount() - recomputedBefore == frames, "every frame recomputed every stage");
   Check(events->Errors == 0 && events->Warnings == 0, "no VTK error or warning");
   if (events->Errors || events->Warnings)
   {

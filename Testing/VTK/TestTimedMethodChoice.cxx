@@ -36,7 +36,7 @@ bool SetupSpot(ScatteringView& v, vtkScatteringPass* pass)
   light->SetExponent(2.0);
   light->SetAttenuationValues(0.0, 0.0, 1.0);
   light->SetIntensity(20.0);
-  pass->ScatteringOnlyOn();
+  pass->SetOutputModeToInScattering();
   return true;
 }
 
@@ -48,7 +48,7 @@ bool SetupColonnade(ScatteringView& v, vtkScatteringPass* pass)
   {
     return false;
   }
-  pass->ScatteringOnlyOn();
+  pass->SetOutputModeToInScattering();
   return true;
 }
 
@@ -63,14 +63,14 @@ void CheckMinMaxChoice()
     return;
   }
   vtkSmartPointer<vtkImageData> timed = v.Render();
-  const double speedup = pass->GetLastFrameMarchSpeedup();
-  const bool minMax = pass->GetLastFrameMinMax();
+  const double speedup = pass->GetLastFrame()->GetMarchSpeedup();
+  const bool minMax = pass->GetLastFrame()->GetMinMax();
   std::printf("the min-max march timed %.3gx the speed of Accurate's M 32: %s\n", speedup,
     minMax ? "min-max" : "prefiltered");
-  Check(pass->GetLastFrameQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_ACCURATE,
+  Check(pass->GetLastFrame()->GetQualityLevel() == vtkPrefilteredScatteringPass::QUALITY_ACCURATE,
     "the colonnade is at Accurate");
-  Check(speedup > 0.0 && pass->GetLastFrameTimedMarchSteps() == 0, "a plan of the min-max march");
-  Check(minMax == pss::MarchIsFaster(speedup, 1.0) && !pass->GetLastFrameRayMarched(),
+  Check(speedup > 0.0 && pass->GetLastFrame()->GetTimedMarchSteps() == 0, "a plan of the min-max march");
+  Check(minMax == pss::MarchIsFaster(speedup, 1.0) && !pass->GetLastFrame()->GetRayMarched(),
     "it keeps the min-max march only when clearly faster");
   Check(Finite(timed) && MeanValue(timed) > 0.0, "a finite, lit image");
 
@@ -111,13 +111,13 @@ void CheckMinMaxChoice()
   {
     pass->Modified(); // stages 1 and 2 run again, from the plan
     vtkSmartPointer<vtkImageData> again = v.Render();
-    Check(pass->GetLastFrameMarchSpeedup() == speedup && pass->GetLastFrameMinMax() == minMax,
+    Check(pass->GetLastFrame()->GetMarchSpeedup() == speedup && pass->GetLastFrame()->GetMinMax() == minMax,
       "the plan is kept for this size");
     Check(MaxDifference(again, timed) == 0.0, "the next frame's image is the same");
   }
   pass->TimedMethodChoiceOff();
   v.Render();
-  Check(pass->GetLastFrameMarchSpeedup() == 0.0 && !pass->GetLastFrameMinMax(),
+  Check(pass->GetLastFrame()->GetMarchSpeedup() == 0.0 && !pass->GetLastFrame()->GetMinMax(),
     "with the option off it prefilters");
 }
 }
@@ -133,14 +133,14 @@ int main()
   }
   Check(pass->GetTimedMethodChoice(), "on by default");
   vtkSmartPointer<vtkImageData> timed = v.Render();
-  const double speedup = pass->GetLastFrameMarchSpeedup();
-  const bool marched = pass->GetLastFrameRayMarched();
-  const int level = pass->GetLastFrameQualityLevel();
+  const double speedup = pass->GetLastFrame()->GetMarchSpeedup();
+  const bool marched = pass->GetLastFrame()->GetRayMarched();
+  const int level = pass->GetLastFrame()->GetQualityLevel();
   std::printf("the ray march (%d steps) timed %.3gx the prefiltered level %d's speed: %s\n",
-    pass->GetLastFrameTimedMarchSteps(), speedup, level,
+    pass->GetLastFrame()->GetTimedMarchSteps(), speedup, level,
     marched ? "marched" : "prefiltered");
   Check(speedup > 0.0, "a plan was made on the first frame");
-  Check(pass->GetLastFrameTimedMarchSteps() == pss::PositionalMarchSteps(pss::QualityLevel(level), false),
+  Check(pass->GetLastFrame()->GetTimedMarchSteps() == pss::PositionalMarchSteps(pss::QualityLevel(level), false),
     "the spot's steps at its level");
   Check(marched == pss::MarchIsFaster(speedup, 1.0), "it keeps the march only when clearly faster");
   Check(Finite(timed) && MeanValue(timed) > 0.0, "a finite, lit image");
@@ -171,7 +171,7 @@ int main()
   for (int i = 0; i < 2; ++i)
   {
     vtkSmartPointer<vtkImageData> again = v.Render();
-    Check(pass->GetLastFrameMarchSpeedup() == speedup, "the plan is kept for this size");
+    Check(pass->GetLastFrame()->GetMarchSpeedup() == speedup, "the plan is kept for this size");
     Check(MaxDifference(again, timed) == 0.0, "the next frame's image is the same");
   }
 
@@ -179,36 +179,36 @@ int main()
   // is reported; back in perspective the kept plan applies again.
   v.Renderer->GetActiveCamera()->ParallelProjectionOn();
   v.Render();
-  Check(pass->GetLastFrameRayMarched() && pass->GetLastFrameMarchSpeedup() == 0.0 &&
-      pass->GetLastFrameTimedMarchSteps() == 0,
+  Check(pass->GetLastFrame()->GetRayMarched() && pass->GetLastFrame()->GetMarchSpeedup() == 0.0 &&
+      pass->GetLastFrame()->GetTimedMarchSteps() == 0,
     "a parallel camera's fallback is no timed choice");
   v.Renderer->GetActiveCamera()->ParallelProjectionOff();
   vtkSmartPointer<vtkImageData> back = v.Render();
-  Check(pass->GetLastFrameMarchSpeedup() == speedup && pass->GetLastFrameRayMarched() == marched &&
+  Check(pass->GetLastFrame()->GetMarchSpeedup() == speedup && pass->GetLastFrame()->GetRayMarched() == marched &&
       MaxDifference(back, timed) == 0.0,
     "back in perspective, the kept plan and its image");
 
   // Where it does not apply, no plan: a preset, the option off, a directional light.
   pass->SetQualityToFast();
   v.Render();
-  Check(pass->GetLastFrameMarchSpeedup() == 0.0 && !pass->GetLastFrameRayMarched(),
+  Check(pass->GetLastFrame()->GetMarchSpeedup() == 0.0 && !pass->GetLastFrame()->GetRayMarched(),
     "a preset prefilters");
   pass->SetQualityToAdaptive();
   pass->TimedMethodChoiceOff();
   v.Render();
-  Check(pass->GetLastFrameMarchSpeedup() == 0.0 && !pass->GetLastFrameRayMarched(),
+  Check(pass->GetLastFrame()->GetMarchSpeedup() == 0.0 && !pass->GetLastFrame()->GetRayMarched(),
     "with the option off it prefilters");
   pass->TimedMethodChoiceOn();
   vtkScatteringGeometry::FindScatteringLight(v.Renderer)->PositionalOff();
   v.Render();
-  Check(pass->GetLastFrameMarchSpeedup() == 0.0 && !pass->GetLastFrameRayMarched(),
+  Check(pass->GetLastFrame()->GetMarchSpeedup() == 0.0 && !pass->GetLastFrame()->GetRayMarched(),
     "a directional light prefilters");
 
   // A new context plans again.
   vtkScatteringGeometry::FindScatteringLight(v.Renderer)->PositionalOn();
   pass->ReleaseGraphicsResources(v.Window);
   v.Render();
-  Check(pass->GetLastFrameMarchSpeedup() > 0.0, "planned again after the resources were released");
+  Check(pass->GetLastFrame()->GetMarchSpeedup() > 0.0, "planned again after the resources were released");
 
   CheckMinMaxChoice();
   return Failures() != 0;

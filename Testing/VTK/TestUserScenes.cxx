@@ -176,9 +176,9 @@ void Scale()
     Window view(320, 180);
     TorusScene(view.Renderer, k);
     view.RenderWindow->Render();
-    Check(view.Pass->GetLastFrameScattered(), "the frame scatters");
+    Check(view.Pass->GetLastFrame()->GetScattered(), "the frame scatters");
     auto image = view.Image();
-    std::printf("scale %g: sigma_t %g per unit\n", k, view.Pass->GetEffectiveExtinction());
+    std::printf("scale %g: sigma_t %g per unit\n", k, view.Pass->GetLastFrame()->GetEffectiveExtinction());
     if (k == 1.0)
     {
       unit = image;
@@ -283,7 +283,7 @@ void Volume(const std::string& baselines, const std::string& temp)
   view.Renderer->ResetCameraClippingRange();
   view.RenderWindow->Render();
   Check(GLErrors(view.RenderWindow) == 0, "no GL error with a GPU volume inside the pass");
-  Check(view.Pass->GetLastFrameScattered(), "the frame scatters");
+  Check(view.Pass->GetLastFrame()->GetScattered(), "the frame scatters");
   double mean = 0.0, fail = 0.0;
   Difference(view.Image(), without, mean, fail);
   std::printf("the volume changes %.2f%% of the pixels by more than 16 levels\n", 100.0 * fail);
@@ -343,7 +343,7 @@ void Translucent(const std::string& baselines, const std::string& temp)
     view.RenderWindow->Render();
     view.RenderWindow->Render();
     Check(GLErrors(view.RenderWindow) == 0, "no GL error with translucency inside the pass");
-    Check(view.Pass->GetLastFrameScattered(), "the frame scatters");
+    Check(view.Pass->GetLastFrame()->GetScattered(), "the frame scatters");
     Check(pss::test::MatchesBaseline(view.RenderWindow,
             baselines + "/TestUserScenes-translucent.png", temp,
             std::string("TestUserScenes-translucent-") + (mode == 0 ? "peeling" : "oit")),

@@ -45,7 +45,7 @@ Frame RenderPlume(const std::string& method, bool volume, double threshold)
   {
     pass = vtkSmartPointer<vtkPrefilteredScatteringPass>::New();
   }
-  pass->SetScatteringOnly(true);
+  pass->SetOutputModeToInScattering();
   pass->SetVolumeShadowThreshold(threshold);
   pass->SetVolumeShadowModeToThreshold(); // the binary casters are what this test checks
   auto events = vtkSmartPointer<pss::test::EventCounter>::New();

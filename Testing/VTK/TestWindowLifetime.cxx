@@ -39,7 +39,7 @@ std::unique_ptr<ScatteringView> RenderIn(vtkScatteringPass* pass, const std::str
     view->Attach(pass, 96, 54);
   }
   vtkSmartPointer<vtkImageData> image = view->Render();
-  Check(pass->GetLastFrameScattered(), (what + ": the frame scatters").c_str());
+  Check(pass->GetLastFrame()->GetScattered(), (what + ": the frame scatters").c_str());
   Check(Finite(image) && MaxValue(image) > 0.0, (what + ": a finite, lit image").c_str());
   return view;
 }

@@ -1,6 +1,7 @@
 #include "vtkPVLightScatteringView.h"
 
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkLightKit.h"
@@ -18,9 +19,11 @@
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
 #include "vtkScatteringColorRangePass.h"
+#include "vtkScatteringGeometry.h"
 #include "vtkScatteringImageIO.h"
 
 #include <string>
+#include <vector>
 
 
 vtkStandardNewMacro(vtkPVLightScatteringView);
@@ -143,9 +146,10 @@ pssForwardToBoth(ImageSampleDistance, int);
 
 void vtkPVLightScatteringView::SetScatteringOnly(int value)
 {
-  this->Prefiltered->SetScatteringOnly(value != 0);
-  this->RayMarched->SetScatteringOnly(value != 0);
-  this->MinMax->SetScatteringOnly(value != 0);
+  const int mode = value ? vtkScatteringPass::OUTPUT_IN_SCATTERING : vtkScatteringPass::OUTPUT_IMAGE;
+  this->Prefiltered->SetOutputMode(mode);
+  this->RayMarched->SetOutputMode(mode);
+  this->MinMax->SetOutputMode(mode);
 }
 
 // The knobs: each property changes the view's settings, which go to the passes as a whole.
@@ -224,22 +228,22 @@ vtkLight* vtkPVLightScatteringView::FindKeyLight(vtkLightKit* kit)
 
 int vtkPVLightScatteringView::GetCoefficientsInUse()
 {
-  return this->Prefiltered->GetLastFrameCoefficients();
+  return this->Prefiltered->GetLastFrame()->GetCoefficients();
 }
 
 int vtkPVLightScatteringView::GetRayMarchedInUse()
 {
-  return this->Prefiltered->GetLastFrameRayMarched() ? 1 : 0;
+  return this->Prefiltered->GetLastFrame()->GetRayMarched() ? 1 : 0;
 }
 
 int vtkPVLightScatteringView::GetMinMaxInUse()
 {
-  return this->Prefiltered->GetLastFrameMinMax() ? 1 : 0;
+  return this->Prefiltered->GetLastFrame()->GetMinMax() ? 1 : 0;
 }
 
 int* vtkPVLightScatteringView::GetShadowMapSizeInUse()
 {
-  return this->Prefiltered->GetLastShadowMapSize();
+  return this->Prefiltered->GetLastFrame()->GetShadowMapSize();
 }
 
 void vtkPVLightScatteringView::Render(bool interactive, bool skip_rendering)
@@ -253,7 +257,31 @@ void vtkPVLightScatteringView::Render(bool interactive, bool skip_rendering)
   this->ColorRange->SetReduceDepth(blended);
   this->SynchronizedRenderers->SetUseDepthBuffer(!blended);
   this->WatchContextOwner();
+  this->ProjectLightTexture();
   this->Superclass::Render(interactive, skip_rendering);
+}
+
+void vtkPVLightScatteringView::ProjectLightTexture()
+{
+  // The first light that scatters projects the pattern, as the user's lights come and go;
+  // one with a pattern of its own keeps it.
+  const std::vector<vtkLight*> lights =
+    vtkScatteringGeometry::FindScatteringLights(this->GetRenderer());
+  vtkLight* light = this->HasLightTexture && !lights.empty() ? lights[0] : nullptr;
+  if (light && light != this->PatternLight &&
+    light->GetInformation()->Has(vtkScatteringPass::LIGHT_TEXTURE()))
+  {
+    light = nullptr;
+  }
+  if (this->PatternLight && this->PatternLight != light)
+  {
+    this->PatternLight->GetInformation()->Remove(vtkScatteringPass::LIGHT_TEXTURE());
+  }
+  if (light)
+  {
+    light->GetInformation()->Set(vtkScatteringPass::LIGHT_TEXTURE(), this->LightTexture);
+  }
+  this->PatternLight = light;
 }
 
 void vtkPVLightScatteringView::SetSunEnabled(int enabled)
@@ -284,23 +312,20 @@ void vtkPVLightScatteringView::SetSunColor(double r, double g, double b)
 
 void vtkPVLightScatteringView::SetLightTextureFileName(const char* fileName)
 {
-  vtkImageData* pattern = nullptr;
+  this->HasLightTexture = false;
   if (fileName && *fileName)
   {
     vtkNew<vtkScatteringImageIO> io;
     if (io->Read(fileName, this->LightTexture))
     {
       this->LightTexture->Modified();
-      pattern = this->LightTexture;
+      this->HasLightTexture = true;
     }
     else
     {
       vtkErrorMacro("cannot read the light texture '" << fileName << "': the light projects none");
     }
   }
-  this->Prefiltered->SetLightTexture(pattern);
-  this->RayMarched->SetLightTexture(pattern);
-  this->MinMax->SetLightTexture(pattern);
 }
 
 void vtkPVLightScatteringView::SetLightTextureWidth(double width)

@@ -109,7 +109,8 @@ public:
   /**
    * A pattern projected by the first scattering light (the Sun when it is on, else the first
    * Light Inspector light; a spot or the Sun, not a point light): an image file that
-   * OpenImageIO reads, on the machine that renders (vtkScatteringPass::LightTexture). An empty
+   * OpenImageIO reads, on the machine that renders (the light's vtkScatteringPass::
+   * LIGHT_TEXTURE, unless it has a pattern of its own). An empty
    * name removes it; a file that cannot be read is an error and removes it.
    */
   void SetLightTextureFileName(const char* fileName);
@@ -164,6 +165,10 @@ private:
   vtkNew<vtkLight> Sun;
   vtkSmartPointer<vtkLight> KeyLight; // off while the Sun is on
   vtkNew<vtkImageData> LightTexture;
+  bool HasLightTexture = false;
+  /// The light the view gave LightTexture to, and the giving, before each render.
+  vtkWeakPointer<vtkLight> PatternLight;
+  void ProjectLightTexture();
   int ScatteringMethod = 0;
 };
 
