@@ -111,6 +111,8 @@ float pssIntegratePiece(vec3 origin, vec3 omega, float a, float b, int panels)
 
 // SceneLight InsideIntervals: [0, s] cut where the ray crosses the cone (the roots of
 // (q.a)^2 - c^2 |q|^2), n cuts; a piece [cuts[i], cuts[i + 1]] is lit where pssInCone says.
+// Each integral loops over the pieces itself: a function that hands them on (flags or a list)
+// costs 3% of the prefiltered composite and 5% of the march's on llvmpipe.
 void pssConeCuts(vec3 origin, vec3 omega, float s, out float cuts[4], out int n)
 {
   cuts = float[4](0.0, s, s, s);
@@ -149,38 +151,20 @@ bool pssInCone(vec3 origin, vec3 omega, float a, float b)
   return b > a && pssFalloff(d > 0.0 ? m / d : pssSpotAxis, d) > 0.0;
 }
 
-// The pieces of [0, s] inside the cone (SceneLight InsideIntervals), nearest first:
-// [a[i], b[i]] for i below the count returned.
-int pssConePieces(vec3 origin, vec3 omega, float s, out float a[3], out float b[3])
-{
-  float cuts[4];
-  int n;
-  pssConeCuts(origin, omega, s, cuts, n);
-  a = float[3](0.0, 0.0, 0.0);
-  b = float[3](0.0, 0.0, 0.0);
-  int pieces = 0;
-  for (int i = 0; i + 1 < n; ++i)
-  {
-    if (pssInCone(origin, omega, cuts[i], cuts[i + 1]))
-    {
-      a[pieces] = cuts[i];
-      b[pieces] = cuts[i + 1];
-      ++pieces;
-    }
-  }
-  return pieces;
-}
-
 // The unshadowed in-scattering without E0 (SceneLight UnshadowedInScattering): the pieces
 // inside the cone, each integrated in 4 panels.
 float pssUnshadowedPositional(vec3 origin, vec3 omega, float s)
 {
-  float a[3], b[3];
-  int pieces = pssConePieces(origin, omega, s, a, b);
+  float cuts[4];
+  int n;
+  pssConeCuts(origin, omega, s, cuts, n);
   float sum = 0.0;
-  for (int i = 0; i < pieces; ++i)
+  for (int i = 0; i + 1 < n; ++i)
   {
-    sum += pssIntegratePiece(origin, omega, a[i], b[i], 4);
+    if (pssInCone(origin, omega, cuts[i], cuts[i + 1]))
+    {
+      sum += pssIntegratePiece(origin, omega, cuts[i], cuts[i + 1], 4);
+    }
   }
   return sum;
 }

@@ -255,18 +255,23 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
     pssRayInMap(origin, omega, s, row, z, start, hit, form);
     vec4 a[PSS_LAYERS];
     pssRayCoefficients(z - pssDepthOffset, a);
-    float pieceStart[3], pieceEnd[3];
-    int pieces = pssConePieces(origin, omega, s, pieceStart, pieceEnd);
+    float cuts[4];
+    int n;
+    pssConeCuts(origin, omega, s, cuts, n);
     // The row's reference ray (its theta; distance and step are the row's): pssPrefixSums.
     float thetaRef = pssRowForm(row).z;
     vec4 reference = vec4(form.xy, thetaRef, 0.0);
     pssValue sum = pssValue(0.0);
-    for (int i = 0; i < pieces; ++i)
+    for (int i = 0; i + 1 < n; ++i)
     {
+      if (!pssInCone(origin, omega, cuts[i], cuts[i + 1]))
+      {
+        continue;
+      }
       float t0, h;
-      pssClosestApproach(origin, omega, pieceEnd[i] - pieceStart[i], t0, h);
-      float ua = pssAngleOf(pieceStart[i], t0, h), ub = pssAngleOf(pieceEnd[i], t0, h);
-      float ta = pieceStart[i];
+      pssClosestApproach(origin, omega, cuts[i + 1] - cuts[i], t0, h);
+      float ua = pssAngleOf(cuts[i], t0, h), ub = pssAngleOf(cuts[i + 1], t0, h);
+      float ta = cuts[i];
       pssValue va, pa;
       float wa;
       pssPrefixSums(a, pssPositionalColumn(origin, omega, ta), row, reference, va, pa, wa);
@@ -274,7 +279,7 @@ vec3 pssInScattered(vec3 origin, vec3 omega, float s)
       for (int p = 1; p <= 8; ++p)
       {
         float u = ua + (ub - ua) * float(p) / 8.0;
-        float tb = p == 8 ? pieceEnd[i] : t0 + pssOffsetOf(u, h);
+        float tb = p == 8 ? cuts[i + 1] : t0 + pssOffsetOf(u, h);
         pssValue vb, pb;
         float wb;
         pssPrefixSums(a, pssPositionalColumn(origin, omega, tb), row, reference, vb, pb, wb);

@@ -39,13 +39,17 @@ bool pssLitFromPosition(vec3 x, vec3 q)
 vec3 pssPositionalInScattered(vec3 rayOrigin, vec3 omega, float s)
 {
   // A spot's cone is convex: the ray is inside it over one interval at most.
-  float pieceStart[3], pieceEnd[3];
-  int pieces = pssConePieces(rayOrigin, omega, s, pieceStart, pieceEnd);
+  float cuts[4];
+  int n;
+  pssConeCuts(rayOrigin, omega, s, cuts, n);
   float a = s, b = 0.0;
-  for (int i = 0; i < pieces; ++i)
+  for (int i = 0; i + 1 < n; ++i)
   {
-    a = min(a, pieceStart[i]);
-    b = max(b, pieceEnd[i]);
+    if (pssInCone(rayOrigin, omega, cuts[i], cuts[i + 1]))
+    {
+      a = min(a, cuts[i]);
+      b = max(b, cuts[i + 1]);
+    }
   }
   if (b <= a)
   {
