@@ -7,6 +7,7 @@ set(pss_core_sources
   DepthAwareUpsampling.cxx
   EpipoleDisc.cxx
   FourierBasis.cxx
+  HeightFog.cxx
   LightPattern.cxx
   LightShadowProjection.cxx
   MinMaxHierarchy.cxx
@@ -33,6 +34,7 @@ set(pss_core_headers
   DepthAwareUpsampling.h
   EpipoleDisc.h
   FourierBasis.h
+  HeightFog.h
   LightPattern.h
   LightShadowProjection.h
   MinMaxHierarchy.h

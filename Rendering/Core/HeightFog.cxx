@@ -1,0 +1,85 @@
+#include "HeightFog.h"
+
+#include "ScatteringPhysics.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pss
+{
+
+namespace
+{
+/// The exponent -(h - h0) / H of sigma_t at height @p h.
+double ExponentAt(const HeightFog& fog, double h)
+{
+  return -(h - fog.Height0) / fog.ScaleHeight;
+}
+}
+
+double HeightFog::ExtinctionAt(const glm::dvec3& x) const
+{
+  return this->Sigma0 * std::exp(std::min(ExponentAt(*this, glm::dot(x, this->Up)), MaximumExponent));
+}
+
+double HeightFog::OpticalDepth(
+  const glm::dvec3& origin, const glm::dvec3& omega, double a, double b) const
+{
+  if (!(b > a) || this->Sigma0 == 0.0)
+  {
+    return 0.0;
+  }
+  // The exponent falls by |k| per unit of distance d from the ray's denser end:
+  // sigma_t = sigma_t(denser end) exp(-|k| d), whose integral over the length L is
+  // sigma_t(denser end) (1 - exp(-|k| L)) / |k| (TransmittanceIntegral, with its k -> 0
+  // limit). Where the exponent is over MaximumExponent, sigma_t is its constant bound.
+  const double k = std::abs(glm::dot(omega, this->Up)) / this->ScaleHeight;
+  const double ea = ExponentAt(*this, glm::dot(origin + a * omega, this->Up));
+  const double eb = ExponentAt(*this, glm::dot(origin + b * omega, this->Up));
+  const double denser = std::max(ea, eb), length = b - a;
+  if (denser <= MaximumExponent)
+  {
+    return this->Sigma0 * std::exp(denser) * TransmittanceIntegral(k, length);
+  }
+  const double capped = std::min(length, (denser - MaximumExponent) / k); // k = 0: all of it
+  const double bound = this->Sigma0 * std::exp(MaximumExponent);
+  return bound * (capped + TransmittanceIntegral(k, length - capped));
+}
+
+double HeightFog::OpticalDepthTowardsLight(const glm::dvec3& x, const glm::dvec3& towardsLight) const
+{
+  if (this->Sigma0 == 0.0)
+  {
+    return 0.0;
+  }
+  const double cosine = glm::dot(towardsLight, this->Up);
+  if (!(cosine > 0.0))
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  return this->ExtinctionAt(x) * this->ScaleHeight / cosine;
+}
+
+double HeightFogScatteredFraction(const HeightFog& fog, double albedo, const glm::dvec3& origin,
+  const glm::dvec3& omega, double s, const glm::dvec3& towardsLight, int steps)
+{
+  if (!(s > 0.0) || steps < 1 || fog.Sigma0 == 0.0 || albedo == 0.0)
+  {
+    return 0.0;
+  }
+  const double dt = s / steps;
+  double sum = 0.0;
+  for (int i = 0; i < steps; ++i)
+  {
+    const double t = (i + 0.5) * dt;
+    const glm::dvec3 x = origin + t * omega;
+    const double tau = fog.OpticalDepth(origin, omega, 0.0, t) + fog.OpticalDepthTowardsLight(x, towardsLight);
+    sum += fog.ExtinctionAt(x) * std::exp(-tau); // exp(-inf) = 0: a light below the horizon
+  }
+  return albedo * sum * dt;
+}
+
+} // namespace pss
