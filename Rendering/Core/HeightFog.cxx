@@ -70,16 +70,19 @@ double HeightFogScatteredFraction(const HeightFog& fog, double albedo, const glm
   {
     return 0.0;
   }
+  // Segment [a, b] scatters Integral_a^b sigma_t exp(-tau_view(t)) dt = T_view(a) - T_view(b)
+  // exactly; only the light's transmittance is taken at the segment's middle.
   const double dt = s / steps;
-  double sum = 0.0;
+  double sum = 0.0, viewed = 1.0, depth = 0.0;
   for (int i = 0; i < steps; ++i)
   {
-    const double t = (i + 0.5) * dt;
-    const glm::dvec3 x = origin + t * omega;
-    const double tau = fog.OpticalDepth(origin, omega, 0.0, t) + fog.OpticalDepthTowardsLight(x, towardsLight);
-    sum += fog.ExtinctionAt(x) * std::exp(-tau); // exp(-inf) = 0: a light below the horizon
+    depth += fog.OpticalDepth(origin, omega, i * dt, (i + 1) * dt);
+    const double next = std::exp(-depth);
+    const glm::dvec3 middle = origin + (i + 0.5) * dt * omega;
+    sum += (viewed - next) * std::exp(-fog.OpticalDepthTowardsLight(middle, towardsLight));
+    viewed = next;
   }
-  return albedo * sum * dt;
+  return albedo * sum;
 }
 
 } // namespace pss

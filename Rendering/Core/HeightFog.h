@@ -51,8 +51,9 @@ struct HeightFog
  * per unit irradiance and phase (times E f for the radiance; ScatteringPhysics.h's
  * UnshadowedScatteredFraction is its homogeneous twin): Integral_0^s albedo sigma_t(x(t))
  * exp(-tau_view(t)) exp(-tau_light(x(t))) dt, x(t) = origin + t omega, the light's optical
- * depth by OpticalDepthTowardsLight. The midpoint rule over @p steps equal segments, each
- * segment's view transmittance exact at its midpoint (the ray march's twin).
+ * depth by OpticalDepthTowardsLight. Over @p steps equal segments, each scattering its exact
+ * T_view(a) - T_view(b) times the light's transmittance at its middle (the ray march's twin):
+ * exact where the light's depth is constant along the ray.
  */
 double HeightFogScatteredFraction(const HeightFog& fog, double albedo, const glm::dvec3& origin,
   const glm::dvec3& omega, double s, const glm::dvec3& towardsLight, int steps);

@@ -149,8 +149,9 @@ TEST(HeightFog, ScatteredFractionMatchesTheClosedFormsOfALevelRay)
   const glm::dvec3 origin(0.0, 1.0, 0.0), level(0.0, 0.0, 1.0);
   const double sigma = fog.ExtinctionAt(origin), s = 12.0;
   const double expected = 0.8 * pss::OneMinusExp(sigma * s) * std::exp(-sigma * 2.5);
-  EXPECT_NEAR(pss::HeightFogScatteredFraction(fog, 0.8, origin, level, s, fog.Up, 256), expected,
-    1e-5 * expected);
+  EXPECT_NEAR(pss::HeightFogScatteredFraction(fog, 0.8, origin, level, s, fog.Up, 7), expected,
+    1e-13 * expected)
+    << "each segment's view integral is exact: so is the sum, at any number of steps";
   // A light from below the horizon reaches nothing; no fog scatters nothing.
   EXPECT_EQ(pss::HeightFogScatteredFraction(fog, 0.8, origin, level, s, -fog.Up, 64), 0.0);
   EXPECT_EQ(pss::HeightFogScatteredFraction(Fog(0.0, 2.5), 0.8, origin, level, s, fog.Up, 64), 0.0);
@@ -158,7 +159,8 @@ TEST(HeightFog, ScatteredFractionMatchesTheClosedFormsOfALevelRay)
 
 TEST(HeightFog, ScatteredFractionConvergesAlongASlantedRay)
 {
-  // Midpoint rule: the error falls by about 4 when the steps double.
+  // The light's transmittance at each segment's middle: the error falls by about 4 when the
+  // steps double.
   const pss::HeightFog fog = Fog(0.4, 1.0, 0.0);
   const glm::dvec3 origin(0.0, 3.0, 0.0);
   const glm::dvec3 w = glm::normalize(glm::dvec3(1.0, -0.5, 0.0));
