@@ -71,6 +71,11 @@ vtkPVLightScatteringView::~vtkPVLightScatteringView()
     this->ReleasePasses();
     this->ContextOwner->RemoveObserver(this->ContextOwnerObserver);
   }
+  // A Light Inspector light outlives the view: it keeps no pattern of the view's.
+  if (this->PatternLight)
+  {
+    this->PatternLight->GetInformation()->Remove(vtkScatteringPass::LIGHT_TEXTURE());
+  }
   this->RemoveLight(this->Sun);
 }
 
