@@ -37,6 +37,7 @@ set(private_headers
   Frame/FrameInput.h
   Frame/LightMethod.h
   Frame/LightState.h
+  Frame/MethodState.h
   Frame/Parallel.h
   Frame/PassHost.h
   Frame/StageHost.h

@@ -60,7 +60,15 @@ double HeightFog::OpticalDepthTowardsLight(const glm::dvec3& x, const glm::dvec3
   {
     return std::numeric_limits<double>::infinity();
   }
-  return this->ExtinctionAt(x) * this->ScaleHeight / cosine;
+  // Up the light's ray the exponent falls by cos / H per unit: sigma_t(x) H / cos to infinity,
+  // plus, below the bound's height, the stretch at the bound's constant sigma_t.
+  const double exponent = ExponentAt(*this, glm::dot(x, this->Up));
+  const double reach = this->ScaleHeight / cosine;
+  if (exponent <= MaximumExponent)
+  {
+    return this->Sigma0 * std::exp(exponent) * reach;
+  }
+  return this->Sigma0 * std::exp(MaximumExponent) * ((exponent - MaximumExponent) * reach + reach);
 }
 
 double HeightFogScatteredFraction(const HeightFog& fog, double albedo, const glm::dvec3& origin,

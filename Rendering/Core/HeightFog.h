@@ -8,8 +8,8 @@
  *
  * Its optical depth along any straight ray is closed-form (the exponent is linear along the
  * ray), so the view's transmittance up to a point and the light's down to it need no march
- * (docs/physics.md, "Height fog"). Finite for finite inputs: an optical depth may be +inf
- * (opaque: a directional light below the fog's horizon), never NaN.
+ * (docs/physics.md, "Height fog"). Finite for finite inputs and ScaleHeight > 0: an optical
+ * depth may be +inf (opaque: a directional light below the fog's horizon), never NaN.
  */
 #include <glm/vec3.hpp>
 
@@ -36,13 +36,13 @@ struct HeightFog
   /**
    * The optical depth from @p x towards a directional light, Integral_0^inf sigma_t(x + s
    * towardsLight) ds, with @p towardsLight unit: sigma_t(x) H / cos, cos its angle's cosine
-   * to Up; +inf where the light comes from the horizon or below (cos <= 0) and the fog is
-   * not empty.
+   * to Up (with the bounded extinction's stretch where x lies below its height); +inf where
+   * the light comes from the horizon or below (cos <= 0) and the fog is not empty.
    */
   double OpticalDepthTowardsLight(const glm::dvec3& x, const glm::dvec3& towardsLight) const;
 
-  /// The exponent's bound: sigma_t is at most Sigma0 e^MaximumExponent (the GLSL twin's float
-  /// holds e^88).
+  /// The exponent's bound: sigma_t is at most Sigma0 e^MaximumExponent (a float holds e^88,
+  /// for a GLSL twin).
   static constexpr double MaximumExponent = 80.0;
 };
 
@@ -52,8 +52,8 @@ struct HeightFog
  * UnshadowedScatteredFraction is its homogeneous twin): Integral_0^s albedo sigma_t(x(t))
  * exp(-tau_view(t)) exp(-tau_light(x(t))) dt, x(t) = origin + t omega, the light's optical
  * depth by OpticalDepthTowardsLight. Over @p steps equal segments, each scattering its exact
- * T_view(a) - T_view(b) times the light's transmittance at its middle (the ray march's twin):
- * exact where the light's depth is constant along the ray.
+ * T_view(a) - T_view(b) times the light's transmittance at its middle (the form a ray march
+ * takes): exact where the light's depth is constant along the ray.
  */
 double HeightFogScatteredFraction(const HeightFog& fog, double albedo, const glm::dvec3& origin,
   const glm::dvec3& omega, double s, const glm::dvec3& towardsLight, int steps);

@@ -47,7 +47,6 @@ public:
   vtkTypeMacro(vtkRectifiedScatteringPass, vtkScatteringPass);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-
 protected:
   vtkRectifiedScatteringPass();
   ~vtkRectifiedScatteringPass() override;

@@ -111,8 +111,10 @@ bool vtkScatteringPass::GradesVolumeShadows() const
 
 void vtkScatteringPass::SetOutputMode(int mode)
 {
+  const int before = this->OutputMode;
   this->SetParameter("OutputMode", mode, int(OUTPUT_IMAGE), int(OUTPUT_HIERARCHY_STEPS), this->OutputMode);
-  if (this->OutputMode == OUTPUT_HIERARCHY_STEPS && !this->SupportsHierarchySteps())
+  if (this->OutputMode == OUTPUT_HIERARCHY_STEPS && before != OUTPUT_HIERARCHY_STEPS &&
+    !this->SupportsHierarchySteps())
   {
     vtkWarningMacro(<< this->GetClassName()
                     << " has no hierarchy: OUTPUT_HIERARCHY_STEPS writes the in-scattered light");
@@ -218,7 +220,11 @@ void vtkScatteringPass::WindowDeleted(vtkObject* window, unsigned long, void*)
 
 void vtkScatteringPass::ReportLastFrame()
 {
-  this->ReportFrame(this->LastFrame);
+  // The method's part is its first light's, which only a frame that scattered it has made.
+  if (this->LastFrame->LightCount > 0)
+  {
+    this->ReportFrame(this->LastFrame);
+  }
   const pss::gl::StageTimer& timer = this->Internal->Timer;
   for (int i = 0; i < timer.Count(); ++i)
   {

@@ -44,7 +44,8 @@ namespace gl
 {
 namespace std140
 {
-/// The block's C++ mirror: filled per light and frame by the method's composite.
+/// The block's C++ mirror: filled per light and frame for the method's composite, the rectify
+/// programs and the graded prefilter.
 struct alignas(16) RectifiedRayBlock
 {
   PSS_RECTIFIED_RAY_BLOCK(PSS_STD140_MEMBER)

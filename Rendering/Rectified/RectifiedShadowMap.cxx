@@ -194,8 +194,6 @@ bool vtkRectifiedScatteringPass::RectifiedStages::Rectify(pss::gl::StageHost& ho
     host.Error("could not build the rectification compute shader:\n" + log);
     return false;
   }
-  const auto& rect = static_cast<const pss::ReprojectionRectification&>(*this->Rectification);
-  const pss::ReprojectionBounds& b = rect.Bounds();
   pss::gl::ComputeProgram& p = gl.RectifyProgram;
   p.Use(window);
   p.SetInt("pssLightDepth", maps.BindDirectional());
@@ -228,8 +226,6 @@ bool vtkRectifiedScatteringPass::RectifiedStages::RectifyPositional(pss::gl::Sta
     host.Error("could not build the positional rectification compute shader:\n" + log);
     return false;
   }
-  const auto& rect = static_cast<const pss::PositionalRectification&>(*this->Rectification);
-  const pss::ReprojectionBounds& b = rect.Bounds();
   const pss::gl::PositionalLightUniforms u = pss::gl::MakePositionalLightUniforms(frame);
   pss::gl::ComputeProgram& p = gl.RectifyPositionalProgram;
   p.Use(window);

@@ -76,6 +76,11 @@ TEST(HeightFog, OpticalDepthIntegratesTheBoundedExtinction)
   EXPECT_NEAR(exact, SimpsonDepth(fog, origin, up, 0.0, 1.0, 200000), 1e-6 * exact);
   EXPECT_NEAR(fog.OpticalDepth(origin, { 1.0, 0.0, 0.0 }, 0.0, 3.0), 3.0 * bound, 1e-12 * bound)
     << "a level ray under the bound";
+  // The light's depth from there integrates the same bounded extinction, to infinity.
+  EXPECT_NEAR(fog.OpticalDepthTowardsLight(origin, up), bound * (0.2 + 0.01), 1e-12 * exact);
+  const glm::dvec3 slant = glm::normalize(glm::dvec3(1.0, 2.0, 0.0));
+  EXPECT_NEAR(fog.OpticalDepthTowardsLight(origin, slant), fog.OpticalDepth(origin, slant, 0.0, 10.0),
+    1e-12 * exact);
 }
 
 TEST(HeightFog, OpticalDepthIsAdditiveAndTheSameBothWays)

@@ -97,7 +97,6 @@ void MakeLight(ScatteringView& v)
   light->SetAttenuationValues(0.2, 0.0, 0.1);
 }
 
-/// A ground plane under the empty view's camera: rays end on it, nothing shadows the medium.
 /// The view's scattering light projects @p image (none for nullptr): its LIGHT_TEXTURE.
 void SetPattern(ScatteringView& v, vtkImageData* image)
 {
@@ -112,6 +111,7 @@ void SetPattern(ScatteringView& v, vtkImageData* image)
   }
 }
 
+/// A ground plane under the empty view's camera: rays end on it, nothing shadows the medium.
 void AddGround(ScatteringView& v)
 {
   vtkNew<vtkPlaneSource> plane;

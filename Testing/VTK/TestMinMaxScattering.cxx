@@ -9,7 +9,7 @@
 // - against ray marching (1024 steps, a 4096^2 map) it is within BOUND (the map's resolution,
 //   as Rendering.RectifiedMap.* measures for the same map);
 // - its hierarchy steps per pixel (OutputMode OUTPUT_HIERARCHY_STEPS) stay well under the columns;
-// - a spot light is ray-marched (LastFrameRayMarched), with a warning.
+// - a spot light is ray-marched (GetLastFrame()->GetRayMarched()), with a warning.
 #include "pssTestRendering.h"
 #include "vtkMinMaxScatteringPass.h"
 #include "vtkScatteringReadBack.h"

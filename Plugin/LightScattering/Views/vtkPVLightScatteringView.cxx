@@ -72,7 +72,7 @@ vtkPVLightScatteringView::~vtkPVLightScatteringView()
     this->ContextOwner->RemoveObserver(this->ContextOwnerObserver);
   }
   // A Light Inspector light outlives the view: it keeps no pattern of the view's.
-  if (this->PatternLight)
+  if (this->PatternLight && this->GavePattern(this->PatternLight))
   {
     this->PatternLight->GetInformation()->Remove(vtkScatteringPass::LIGHT_TEXTURE());
   }
@@ -273,12 +273,12 @@ void vtkPVLightScatteringView::ProjectLightTexture()
   const std::vector<vtkLight*> lights =
     vtkScatteringGeometry::FindScatteringLights(this->GetRenderer());
   vtkLight* light = this->HasLightTexture && !lights.empty() ? lights[0] : nullptr;
-  if (light && light != this->PatternLight &&
-    light->GetInformation()->Has(vtkScatteringPass::LIGHT_TEXTURE()))
+  if (light && light->GetInformation()->Has(vtkScatteringPass::LIGHT_TEXTURE()) &&
+    !this->GavePattern(light))
   {
     light = nullptr;
   }
-  if (this->PatternLight && this->PatternLight != light)
+  if (this->PatternLight && this->PatternLight != light && this->GavePattern(this->PatternLight))
   {
     this->PatternLight->GetInformation()->Remove(vtkScatteringPass::LIGHT_TEXTURE());
   }
@@ -287,6 +287,12 @@ void vtkPVLightScatteringView::ProjectLightTexture()
     light->GetInformation()->Set(vtkScatteringPass::LIGHT_TEXTURE(), this->LightTexture);
   }
   this->PatternLight = light;
+}
+
+bool vtkPVLightScatteringView::GavePattern(vtkLight* light) const
+{
+  return light->GetInformation()->Get(vtkScatteringPass::LIGHT_TEXTURE()) ==
+    this->LightTexture.GetPointer();
 }
 
 void vtkPVLightScatteringView::SetSunEnabled(int enabled)

@@ -169,6 +169,8 @@ private:
   /// The light the view gave LightTexture to, and the giving, before each render.
   vtkWeakPointer<vtkLight> PatternLight;
   void ProjectLightTexture();
+  /// True where @p light's pattern is the view's LightTexture.
+  bool GavePattern(vtkLight* light) const;
   int ScatteringMethod = 0;
 };
 

@@ -112,7 +112,7 @@ float pssIntegratePiece(vec3 origin, vec3 omega, float a, float b, int panels)
 // SceneLight InsideIntervals: [0, s] cut where the ray crosses the cone (the roots of
 // (q.a)^2 - c^2 |q|^2), n cuts; a piece [cuts[i], cuts[i + 1]] is lit where pssInCone says.
 // Each integral loops over the pieces itself: a function that hands them on (flags or a list)
-// costs 3% of the prefiltered composite and 5% of the march's on llvmpipe.
+// costs 3% of the prefiltered composite and 5-9% of the march's on llvmpipe.
 void pssConeCuts(vec3 origin, vec3 omega, float s, out float cuts[4], out int n)
 {
   cuts = float[4](0.0, s, s, s);
