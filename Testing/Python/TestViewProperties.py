@@ -1,7 +1,8 @@
 """The ParaView view's XML against the passes it forwards to (and the tuning knobs' settings): every default equal to each
 pass's own, every range's minimum the pass's and its maximum within the pass's (the slider's
 span may be the useful part of the range, never more), every enumeration value accepted, and
-the Preset's values the pass's QUALITY_ values of the same names.
+each enumeration's entries the pass's constants of their meaning (the Preset's its QUALITY_
+values, ExtinctionMode's, VolumeShadowMode's and Rectification's theirs).
 The passes' ranges are read by setting a value far outside and reading back the clamp. The
 view's own properties (its sun, method, preset and light file) are checked by the plugin tests.
 
@@ -58,6 +59,28 @@ for prop in root.iter("IntVectorProperty"):
         if expected is None or int(entry.get("value")) != expected:
             failures.append("Preset %s: value %s, the pass's QUALITY_%s is %s"
                             % (entry.get("text"), entry.get("value"), entry.get("text").upper(), expected))
+# The other enumerations: each entry's value is the pass's constant of that meaning.
+ENUMERATIONS = {
+    "SetExtinctionMode": {"Relative to the scene": "EXTINCTION_RELATIVE",
+                          "Per world unit": "EXTINCTION_ABSOLUTE"},
+    "SetVolumeShadowMode": {"Threshold": "VOLUME_SHADOWS_THRESHOLD",
+                            "Graded": "VOLUME_SHADOWS_GRADED"},
+    "SetRectification": {"Auto": "RECTIFICATION_AUTO", "Linear": "RECTIFICATION_LINEAR",
+                         "Reprojection": "RECTIFICATION_REPROJECTION"},
+}
+for prop in root.iter("IntVectorProperty"):
+    names = ENUMERATIONS.get(prop.get("command"))
+    if names is None:
+        continue
+    for entry in prop.iter("Entry"):
+        constant = names.get(entry.get("text"))
+        for kind in owners(prop.get("command")[len("Set"):]):
+            expected = getattr(kind, constant, None) if constant else None
+            checked += 1
+            if expected is None or int(entry.get("value")) != expected:
+                failures.append("%s %s: value %s, %s's %s is %s" % (
+                    prop.get("name"), entry.get("text"), entry.get("value"), kind.__name__,
+                    constant, expected))
 for prop in root.iter():
     if not prop.tag.endswith("VectorProperty") or prop.tag.startswith("String") or \
             prop.get("information_only") == "1":
