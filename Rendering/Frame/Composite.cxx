@@ -118,12 +118,14 @@ void Composite::SetSamplers(vtkShaderProgram* program, const Targets& targets)
   program->SetUniformi("pssSceneColor", targets.Scene.Color()->GetTextureUnit());
 }
 
-void Composite::DrawWithFraction(StageHost& host, vtkShaderProgram* program,
-  const FrameInput& frame, const Targets& targets, ScatteredFraction& fraction,
-  const std::function<void()>& draw)
+Composite::BoundFraction::BoundFraction(StageHost& host, vtkShaderProgram* program,
+  const FrameInput& frame, const Targets& targets, ScatteredFraction& fraction)
+  : Frame(frame)
+  , Bound(targets)
+  , Fraction(fraction)
+  , Patterned(frame.InScattering && frame.Light.HasPattern())
 {
-  const bool patterned = frame.InScattering && frame.Light.HasPattern();
-  if (patterned)
+  if (this->Patterned)
   {
     const int unit = targets.Pattern.Activate(host.Context(), frame.Light);
     LightPatternTexture::Set(
@@ -133,14 +135,17 @@ void Composite::DrawWithFraction(StageHost& host, vtkShaderProgram* program,
   {
     fraction.SetUniforms(program, frame);
   }
-  draw();
-  if (frame.InScattering)
+}
+
+Composite::BoundFraction::~BoundFraction()
+{
+  if (this->Frame.InScattering)
   {
-    fraction.Finish();
+    this->Fraction.Finish();
   }
-  if (patterned)
+  if (this->Patterned)
   {
-    targets.Pattern.Deactivate();
+    this->Bound.Pattern.Deactivate();
   }
 }
 
@@ -154,8 +159,8 @@ bool Composite::PrepareUpsampling(StageHost& host, const FrameInput& frame,
     vtkShaderProgram* program = lowResolution->Program;
     context->GetShaderCache()->ReadyShaderProgram(program);
     SetSamplers(program, targets);
-    DrawWithFraction(
-      host, program, frame, targets, fraction, [lowResolution] { lowResolution->Render(); });
+    const BoundFraction bound(host, program, frame, targets, fraction);
+    lowResolution->Render();
   });
   // 2. The pixels none of whose taps is near their ray.
   vtkTextureObject* low = targets.Upsampler.LowResolution();
@@ -242,7 +247,8 @@ bool Composite::Draw(StageHost& host, const FrameInput& frame, const Parameters&
   {
     context->GetShaderCache()->ReadyShaderProgram(full->Program);
     SetSamplers(full->Program, targets);
-    DrawWithFraction(host, full->Program, frame, targets, fraction, [full] { full->Render(); });
+    const BoundFraction bound(host, full->Program, frame, targets, fraction);
+    full->Render();
   }
   else
   {
@@ -260,9 +266,8 @@ bool Composite::Draw(StageHost& host, const FrameInput& frame, const Parameters&
     low->Deactivate();
     context->GetShaderCache()->ReadyShaderProgram(points);
     SetSamplers(points, targets);
-    Upsampling& upsampler = targets.Upsampler;
-    DrawWithFraction(host, points, frame, targets, fraction,
-      [&upsampler, context, points] { upsampler.DrawSilhouettes(context, points); });
+    const BoundFraction bound(host, points, frame, targets, fraction);
+    targets.Upsampler.DrawSilhouettes(context, points);
   }
   depth->Deactivate();
   color->Deactivate();

@@ -5,7 +5,6 @@
 
 #include "Frame/FrameBlock.h"
 
-#include <functional>
 #include <string>
 
 class vtkOpenGLQuadHelper;
@@ -95,11 +94,23 @@ private:
   /// Points @p program at the frame block and sets its samplers of the scene and the
   /// low-resolution texture.
   static void SetSamplers(vtkShaderProgram* program, const Targets& targets);
-  /// Draws with @p program, current, the method's fraction (its uniforms, textures and the
-  /// light's pattern bound for the draw only); @p draw issues the draw call.
-  static void DrawWithFraction(StageHost& host, vtkShaderProgram* program,
-    const FrameInput& frame, const Targets& targets, ScatteredFraction& fraction,
-    const std::function<void()>& draw);
+  /// The method's fraction (its uniforms and textures) and the light's pattern bound to the
+  /// current @p program for as long as it lives: the draw call is the caller's.
+  class BoundFraction
+  {
+  public:
+    BoundFraction(StageHost& host, vtkShaderProgram* program, const FrameInput& frame,
+      const Targets& targets, ScatteredFraction& fraction);
+    ~BoundFraction();
+    BoundFraction(const BoundFraction&) = delete;
+    BoundFraction& operator=(const BoundFraction&) = delete;
+
+  private:
+    const FrameInput& Frame;
+    const Targets& Bound;
+    ScatteredFraction& Fraction;
+    bool Patterned;
+  };
   /// The low-resolution evaluation and the list of the pixels that evaluate their own ray;
   /// false (after an error) to composite every pixel.
   static bool PrepareUpsampling(StageHost& host, const FrameInput& frame, const int viewport[4],
