@@ -19,6 +19,7 @@ set(classes
   Passes/vtkScatteringCapturePass
   Passes/vtkScatteringColorRangePass
   Passes/vtkScatteringFrameReport
+  Passes/vtkScatteringMedium
   Passes/vtkScatteringPass)
 
 # The adapter from VTK's camera and lights to the core, and the tests' read-backs, speak in
@@ -38,6 +39,7 @@ set(private_headers
   Frame/LightMethod.h
   Frame/LightState.h
   Frame/MethodState.h
+  Frame/Parameter.h
   Frame/Parallel.h
   Frame/PassHost.h
   Frame/StageHost.h

@@ -51,7 +51,7 @@ int main(int argc, char* argv[])
   scattering->SetDelegatePass(sceneSteps);
   // The pass's defaults for the medium (optical depth 1 along the longest view ray, scale 2):
   // the demo is what a user sees first. Forward scattering, as haze does, towards the light.
-  scattering->SetAnisotropy(0.5);
+  scattering->GetMedium()->SetAnisotropy(0.5);
   renderer->SetPass(scattering);
 
   vtkNew<vtkRenderWindow> window;

@@ -62,10 +62,10 @@ def add_god_rays(renderer, optical_depth=None, extinction=None):
     scattering = vtkPrefilteredScatteringPass()
     scattering.SetDelegatePass(vtkRenderStepsPass())
     if extinction is not None:
-        scattering.SetExtinctionModeToAbsolute()
-        scattering.SetExtinction(extinction)
+        scattering.GetMedium().SetExtinctionModeToAbsolute()
+        scattering.GetMedium().SetExtinction(extinction)
     elif optical_depth is not None:
-        scattering.SetOpticalDepth(optical_depth)
+        scattering.GetMedium().SetOpticalDepth(optical_depth)
     renderer.SetPass(scattering)
     return scattering
 

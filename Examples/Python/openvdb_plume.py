@@ -59,7 +59,7 @@ def main():
     renderer = vtkOpenGLRenderer()
     if args.volume:
         # Opacity 1/2 at the iso: in the threshold mode the volume casts the isosurface's
-        # shadow (the pass's VolumeShadowThreshold, 0.5 of the largest opacity); graded, the
+        # shadow (the medium's VolumeShadowThreshold, 0.5 of the largest opacity); graded, the
         # default, it casts its transmittance's, nearly the same for a volume this opaque.
         opacity = vtkPiecewiseFunction()
         opacity.AddPoint(iso - 0.05 * (high - low), 0.0)

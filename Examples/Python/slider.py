@@ -58,17 +58,17 @@ def main():
     interactor.SetRenderWindow(window)
 
     def set_extinction(value):
-        scattering.SetExtinctionModeToAbsolute()
-        scattering.SetExtinction(value)
+        scattering.GetMedium().SetExtinctionModeToAbsolute()
+        scattering.GetMedium().SetExtinction(value)
         window.Render()
 
     def set_anisotropy(value):
-        scattering.SetAnisotropy(value)
+        scattering.GetMedium().SetAnisotropy(value)
         window.Render()
 
-    sliders = [make_slider(interactor, "extinction", 0.0, 0.3, scattering.GetExtinction(), 0.1,
+    sliders = [make_slider(interactor, "extinction", 0.0, 0.3, scattering.GetMedium().GetExtinction(), 0.1,
                            set_extinction),
-               make_slider(interactor, "anisotropy g", -0.9, 0.9, scattering.GetAnisotropy(), 0.22,
+               make_slider(interactor, "anisotropy g", -0.9, 0.9, scattering.GetMedium().GetAnisotropy(), 0.22,
                            set_anisotropy)]
     if args.frames:
         window.Render()
@@ -76,7 +76,7 @@ def main():
             value = 0.3 * (i + 1) / args.frames
             sliders[0].GetRepresentation().SetValue(value)
             sliders[0].InvokeEvent("InteractionEvent")
-            print("extinction %.3f: scattered %s" % (scattering.GetExtinction(),
+            print("extinction %.3f: scattered %s" % (scattering.GetMedium().GetExtinction(),
                                                      scattering.GetLastFrame().GetScattered()))
         return
     interactor.Initialize()

@@ -35,6 +35,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <map>
 #include <sstream>
@@ -66,12 +67,13 @@ const char* Usage = R"(usage: pss-render [flags]
                              across the iso, instead of the isosurface (it casts shadows too)
   --volume-opacity A         with --volume: its opacity per unit distance (the voxel size)
                              above the iso, in (0, 1] (default 1): 0.05 gives a thin plume
-  --volume-shadow-threshold T   threshold shadows: volumes block the light where their opacity
-                             reaches T times their transfer function's largest (default 0.5;
-                             0: no volume shadows in either mode)
-  --volume-shadows graded|threshold   graded (default): the light attenuated by the
+  --volume-shadows graded|threshold|off   graded (default): the light attenuated by the
                              volumes' transmittance from their opacity (min-max: threshold);
-                             threshold: the binary shadow of --volume-shadow-threshold
+                             threshold: the binary shadow of --volume-shadow-threshold;
+                             off: volumes cast no shadow into the medium
+  --volume-shadow-threshold T   threshold shadows: volumes block the light where their opacity
+                             reaches T times their transfer function's largest, in
+                             [0.001, 1] (default 0.5)
   --size WxH                 default 1280x720
   --camera-position X,Y,Z  --camera-focal-point X,Y,Z  --camera-view-up X,Y,Z
   --camera-view-angle DEG    vertical, as vtkCamera   --clipping-range NEAR,FAR
@@ -344,34 +346,34 @@ void SetMedium(const Flags& flags, vtkScatteringPass* p)
   }
   if (flags.Has("--extinction"))
   {
-    p->SetExtinctionModeToAbsolute();
+    p->GetMedium()->SetExtinctionModeToAbsolute();
   }
-  using Setter = void (vtkScatteringPass::*)(double);
-  using Getter = double (vtkScatteringPass::*)();
+  vtkScatteringMedium* m = p->GetMedium();
   const struct
   {
     const char* Flag;
-    Setter Set;
-    Getter Get;
+    std::function<void(double)> Set;
+    std::function<double()> Get;
   } numbers[] = {
-    { "--extinction", &vtkScatteringPass::SetExtinction, &vtkScatteringPass::GetExtinction },
-    { "--optical-depth", &vtkScatteringPass::SetOpticalDepth, &vtkScatteringPass::GetOpticalDepth },
-    { "--volume-shadow-threshold", &vtkScatteringPass::SetVolumeShadowThreshold,
-      &vtkScatteringPass::GetVolumeShadowThreshold },
-    { "--albedo", &vtkScatteringPass::SetAlbedo, &vtkScatteringPass::GetAlbedo },
-    { "--anisotropy", &vtkScatteringPass::SetAnisotropy, &vtkScatteringPass::GetAnisotropy },
-    { "--max-distance", &vtkScatteringPass::SetMaxDistance, &vtkScatteringPass::GetMaxDistance },
-    { "--scattering-scale", &vtkScatteringPass::SetScatteringScale,
-      &vtkScatteringPass::GetScatteringScale },
-    { "--light-texture-width", &vtkScatteringPass::SetLightTextureWidth,
-      &vtkScatteringPass::GetLightTextureWidth },
+    { "--extinction", [m](double v) { m->SetExtinction(v); }, [m] { return m->GetExtinction(); } },
+    { "--optical-depth", [m](double v) { m->SetOpticalDepth(v); },
+      [m] { return m->GetOpticalDepth(); } },
+    { "--volume-shadow-threshold", [m](double v) { m->SetVolumeShadowThreshold(v); },
+      [m] { return m->GetVolumeShadowThreshold(); } },
+    { "--albedo", [m](double v) { m->SetAlbedo(v); }, [m] { return m->GetAlbedo(); } },
+    { "--anisotropy", [m](double v) { m->SetAnisotropy(v); }, [m] { return m->GetAnisotropy(); } },
+    { "--max-distance", [p](double v) { p->SetMaxDistance(v); },
+      [p] { return p->GetMaxDistance(); } },
+    { "--scattering-scale", [p](double v) { p->SetScatteringScale(v); },
+      [p] { return p->GetScatteringScale(); } },
+    { "--light-texture-width", [p](double v) { p->SetLightTextureWidth(v); },
+      [p] { return p->GetLightTextureWidth(); } },
   };
   for (const auto& n : numbers)
   {
     if (flags.Has(n.Flag))
     {
-      SetChecked(flags, n.Flag, flags.Number(n.Flag), [&](double v) { (p->*n.Set)(v); },
-        [&] { return (p->*n.Get)(); });
+      SetChecked(flags, n.Flag, flags.Number(n.Flag), n.Set, n.Get);
     }
   }
   if (flags.Has("--image-sample-distance"))
@@ -382,9 +384,8 @@ void SetMedium(const Flags& flags, vtkScatteringPass* p)
   }
   if (flags.Has("--volume-shadows"))
   {
-    p->SetVolumeShadowMode(flags.Choice("--volume-shadows", { "threshold", "graded" }) == 1
-        ? vtkScatteringPass::VOLUME_SHADOWS_GRADED
-        : vtkScatteringPass::VOLUME_SHADOWS_THRESHOLD);
+    // The choices in the order of vtkScatteringMedium's VOLUME_SHADOWS_ values.
+    m->SetVolumeShadowMode(flags.Choice("--volume-shadows", { "threshold", "graded", "off" }));
   }
   p->SetOutputMode(flags.Has("--scattering-only") ? vtkScatteringPass::OUTPUT_IN_SCATTERING
                                                   : vtkScatteringPass::OUTPUT_IMAGE);

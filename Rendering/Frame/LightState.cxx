@@ -56,16 +56,29 @@ long long vtkScatteringPass::LightState::Bytes() const
     this->March.Bytes();
 }
 
+namespace
+{
+/// The binary casters' threshold: 0 (none) when volumes cast no shadow.
+double CasterThreshold(vtkScatteringMedium* medium)
+{
+  return medium->GetVolumeShadowMode() == vtkScatteringMedium::VOLUME_SHADOWS_OFF
+    ? 0.0
+    : medium->GetVolumeShadowThreshold();
+}
+}
+
 pss::gl::ShadowMaps& vtkScatteringPass::GetShadowMaps()
 {
   pss::gl::ShadowMaps& maps = this->Internal->Current().Maps;
-  maps.Configure(this->Controller, this->Internal->VolumeShadow, this->VolumeShadowThreshold);
+  maps.Configure(this->Controller, this->Internal->VolumeShadow,
+    CasterThreshold(this->Medium));
   return maps;
 }
 
 pss::gl::RayMarch& vtkScatteringPass::GetRayMarch()
 {
   LightState& light = this->Internal->Current();
-  light.MarchMaps.Configure(this->Controller, this->Internal->VolumeShadow, this->VolumeShadowThreshold);
+  light.MarchMaps.Configure(this->Controller, this->Internal->VolumeShadow,
+    CasterThreshold(this->Medium));
   return light.March;
 }

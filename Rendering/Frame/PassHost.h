@@ -58,6 +58,9 @@ public:
   /// objects first while its context could still be made current.
   vtkWeakPointer<vtkOpenGLRenderWindow> Window;
   unsigned long WindowObserver = 0; ///< the DeleteEvent observer's tag on Window
+  /// Makes @p window the pass's (releasing what it held in another) and observes its deletion.
+  void Watch(vtkOpenGLRenderWindow* window);
+  void WindowDeleted(vtkObject* window, unsigned long, void*);
   pss::gl::DelegateTarget Scene; ///< the delegate's colour and depth
   /// Volumes' shadow casters, shared by every light's depth maps.
   vtkSmartPointer<vtkScatteringVolumeShadow> VolumeShadow;

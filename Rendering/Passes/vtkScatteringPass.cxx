@@ -4,6 +4,7 @@
 #include "vtkScatteringFrameReport.h"
 #include "Frame/FrameInput.h"
 #include "Frame/MethodState.h"
+#include "Frame/Parameter.h"
 #include "GL/GLObjects.h"
 #include "vtkScatteringGeometry.h"
 #include "Frame/PassHost.h"
@@ -29,52 +30,34 @@
 template <typename T>
 void vtkScatteringPass::SetParameter(const char* name, T value, T min, T max, T& member)
 {
-  // vtkSetClampMacro lets a NaN through (every comparison with it is false) and clamps
-  // silently: here a bad value gets one clear message, and never reaches a frame.
-  if (value != value)
-  {
-    vtkErrorMacro(<< name << " cannot be NaN: kept " << member);
-    return;
-  }
-  if (value < min || value > max)
-  {
-    const T clamped = value < min ? min : max;
-    vtkWarningMacro(<< name << " " << value << " is outside [" << min << ", " << max
-                    << "]: clamped to " << clamped);
-    value = clamped;
-  }
-  if (member != value)
-  {
-    member = value;
-    this->Modified();
-  }
+  pss::SetParameter(this, name, value, min, max, member);
 }
 template void vtkScatteringPass::SetParameter<int>(
   const char*, int, int, int, int&);
 template void vtkScatteringPass::SetParameter<double>(
   const char*, double, double, double, double&);
 
-void vtkScatteringPass::SetExtinctionMode(int mode)
+void vtkScatteringPass::SetMedium(vtkScatteringMedium* medium)
 {
-  this->SetParameter("ExtinctionMode", mode, int(EXTINCTION_RELATIVE), int(EXTINCTION_ABSOLUTE),
-    this->ExtinctionMode);
+  if (!medium)
+  {
+    vtkErrorMacro("SetMedium(nullptr): a pass always has a medium; kept the one it has");
+    return;
+  }
+  if (medium != this->Medium)
+  {
+    medium->Register(this);
+    this->Medium->UnRegister(this);
+    this->Medium = medium;
+    this->Modified();
+  }
 }
-void vtkScatteringPass::SetOpticalDepth(double depth)
+
+vtkMTimeType vtkScatteringPass::GetMTime()
 {
-  this->SetParameter("OpticalDepth", depth, 0.0, 1e4, this->OpticalDepth);
+  return std::max(this->Superclass::GetMTime(), this->Medium->GetMTime());
 }
-void vtkScatteringPass::SetExtinction(double sigmaT)
-{
-  this->SetParameter("Extinction", sigmaT, 0.0, 1e6, this->Extinction);
-}
-void vtkScatteringPass::SetAlbedo(double albedo)
-{
-  this->SetParameter("Albedo", albedo, 0.0, 1.0, this->Albedo);
-}
-void vtkScatteringPass::SetAnisotropy(double g)
-{
-  this->SetParameter("Anisotropy", g, -0.99, 0.99, this->Anisotropy);
-}
+
 void vtkScatteringPass::SetImageSampleDistance(int distance)
 {
   this->SetParameter("ImageSampleDistance", distance, 1, 8, this->ImageSampleDistance);
@@ -97,16 +80,11 @@ void vtkScatteringPass::SetLightTextureWidth(double width)
   this->SetParameter("LightTextureWidth", width, 0.0, 1e30, this->LightTextureWidth);
 }
 
-void vtkScatteringPass::SetVolumeShadowThreshold(double threshold)
-{
-  this->SetParameter("VolumeShadowThreshold", threshold, 0.0, 1.0, this->VolumeShadowThreshold);
-}
-
 bool vtkScatteringPass::GradesVolumeShadows() const
 {
   const bool parallel = this->Controller && this->Controller->GetNumberOfProcesses() > 1;
-  return this->SupportsGradedVolumeShadows() && this->VolumeShadowMode == VOLUME_SHADOWS_GRADED &&
-    this->VolumeShadowThreshold > 0.0 && !parallel;
+  return this->SupportsGradedVolumeShadows() && this->Medium->GetVolumeShadowMode() == vtkScatteringMedium::VOLUME_SHADOWS_GRADED &&
+    !parallel;
 }
 
 void vtkScatteringPass::SetOutputMode(int mode)
@@ -119,12 +97,6 @@ void vtkScatteringPass::SetOutputMode(int mode)
     vtkWarningMacro(<< this->GetClassName()
                     << " has no hierarchy: OUTPUT_HIERARCHY_STEPS writes the in-scattered light");
   }
-}
-
-void vtkScatteringPass::SetVolumeShadowMode(int mode)
-{
-  this->SetParameter("VolumeShadowMode", mode, int(VOLUME_SHADOWS_THRESHOLD),
-    int(VOLUME_SHADOWS_GRADED), this->VolumeShadowMode);
 }
 
 vtkScatteringPass::Host::Host(vtkScatteringPass* pass)
@@ -180,6 +152,7 @@ void vtkScatteringPass::Host::ErrorOnce(const std::string& message, const std::s
 vtkScatteringPass::vtkScatteringPass()
   : Internal(new Host(this))
   , LastFrame(vtkScatteringFrameReport::New())
+  , Medium(vtkScatteringMedium::New())
 {
   this->SetController(vtkMultiProcessController::GetGlobalController());
 }
@@ -193,29 +166,30 @@ vtkScatteringPass::~vtkScatteringPass()
   }
   this->SetController(nullptr);
   this->LastFrame->Delete();
+  this->Medium->UnRegister(this);
 }
 
-void vtkScatteringPass::WatchWindow(vtkOpenGLRenderWindow* window)
+void vtkScatteringPass::Host::Watch(vtkOpenGLRenderWindow* window)
 {
-  if (this->Internal->Window == window)
+  if (this->Window == window)
   {
     return;
   }
-  if (this->Internal->Window)
+  if (this->Window)
   {
     // Resources live in one context; a pass moved to another window starts afresh.
-    this->ReleaseGraphicsResources(this->Internal->Window);
+    this->Pass->ReleaseGraphicsResources(this->Window);
   }
-  this->Internal->Window = window;
-  this->Internal->WindowObserver =
-    window ? window->AddObserver(vtkCommand::DeleteEvent, this, &vtkScatteringPass::WindowDeleted) : 0;
+  this->Window = window;
+  this->WindowObserver =
+    window ? window->AddObserver(vtkCommand::DeleteEvent, this, &Host::WindowDeleted) : 0;
 }
 
-void vtkScatteringPass::WindowDeleted(vtkObject* window, unsigned long, void*)
+void vtkScatteringPass::Host::WindowDeleted(vtkObject* window, unsigned long, void*)
 {
   // The window is still whole (VTK fires DeleteEvent before its destructor runs), and so is
   // its context: the last moment the objects can be freed in it.
-  this->ReleaseGraphicsResources(vtkWindow::SafeDownCast(window));
+  this->Pass->ReleaseGraphicsResources(vtkWindow::SafeDownCast(window));
 }
 
 void vtkScatteringPass::ReportLastFrame()
@@ -248,7 +222,7 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   }
   vtkRenderer* renderer = s->GetRenderer();
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
-  this->WatchWindow(window);
+  this->Internal->Watch(window);
   if (this->GetMTime() != this->Internal->WarnedAtMTime)
   {
     // A parameter changed: the user is acting, and a condition that holds again deserves
@@ -295,7 +269,7 @@ void vtkScatteringPass::Render(const vtkRenderState* s)
   const int x = viewport[0], y = viewport[1], width = viewport[2], height = viewport[3];
 
   // Said where it matters, so that a view holding every method can set the mode on each.
-  if (this->VolumeShadowMode == VOLUME_SHADOWS_GRADED && renderer->GetVolumes()->GetNumberOfItems() > 0)
+  if (this->Medium->GetVolumeShadowMode() == vtkScatteringMedium::VOLUME_SHADOWS_GRADED && renderer->GetVolumes()->GetNumberOfItems() > 0)
   {
     if (!this->SupportsGradedVolumeShadows())
     {
@@ -401,11 +375,12 @@ bool vtkScatteringPass::MakeFrame(const vtkRenderState* s, vtkLight* light, int 
   request.Width = width;
   request.Height = height;
   request.MaxTextureSize = maxTextureSize;
-  request.AbsoluteExtinction = this->ExtinctionMode == EXTINCTION_ABSOLUTE;
-  request.OpticalDepth = this->OpticalDepth;
-  request.Extinction = this->Extinction;
-  request.Albedo = this->Albedo;
-  request.Anisotropy = this->Anisotropy;
+  vtkScatteringMedium* medium = this->Medium;
+  request.AbsoluteExtinction = medium->GetExtinctionMode() == vtkScatteringMedium::EXTINCTION_ABSOLUTE;
+  request.OpticalDepth = medium->GetOpticalDepth();
+  request.Extinction = medium->GetExtinction();
+  request.Albedo = medium->GetAlbedo();
+  request.Anisotropy = medium->GetAnisotropy();
   request.MaxDistance = this->MaxDistance;
   request.ScatteringScale = this->ScatteringScale;
   request.ScatteringOnly = this->ScatteringOnly();
@@ -431,7 +406,7 @@ void vtkScatteringPass::CompositeLight(const FrameInput& frame)
 {
   pss::gl::Composite::Parameters parameters;
   parameters.MaxDistance = this->MaxDistance;
-  parameters.Anisotropy = this->Anisotropy;
+  parameters.Anisotropy = this->Medium->GetAnisotropy();
   parameters.ImageSampleDistance = this->GetFrameSampleDistance(frame);
   parameters.ScatteringOnly = this->ScatteringOnly();
   parameters.Additive = this->Internal->CurrentLight > 0;
@@ -534,12 +509,8 @@ void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
 void vtkScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ExtinctionMode: "
-     << (this->ExtinctionMode == EXTINCTION_ABSOLUTE ? "Absolute" : "Relative") << "\n";
-  os << indent << "OpticalDepth: " << this->OpticalDepth << "\n";
-  os << indent << "Extinction: " << this->Extinction << "\n";
-  os << indent << "Albedo: " << this->Albedo << "\n";
-  os << indent << "Anisotropy: " << this->Anisotropy << "\n";
+  os << indent << "Medium:\n";
+  this->Medium->PrintSelf(os, indent.GetNextIndent());
   os << indent << "MaxDistance: " << this->MaxDistance << "\n";
   os << indent << "ScatteringScale: " << this->ScatteringScale << "\n";
   static const char* const outputs[] = { "image", "in-scattering", "hierarchy steps" };
@@ -549,10 +520,6 @@ void vtkScatteringPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "LightTextureWidth: " << this->LightTextureWidth
      << (this->LightTextureWidth > 0.0 ? "" : " (0: the props' bounds' diagonal)") << "\n";
-  os << indent << "VolumeShadowThreshold: " << this->VolumeShadowThreshold
-     << (this->VolumeShadowThreshold > 0.0 ? "" : " (volumes cast no shadow)") << "\n";
-  os << indent << "VolumeShadowMode: "
-     << (this->VolumeShadowMode == VOLUME_SHADOWS_GRADED ? "graded" : "threshold") << "\n";
   os << indent << "LastFrame:\n";
   this->LastFrame->PrintSelf(os, indent.GetNextIndent());
 }

@@ -22,6 +22,7 @@
 #include "pssRenderingScatteringModule.h" // for export macro
 #include "vtkImageProcessingPass.h"
 #include "vtkScatteringFrameReport.h" // for GetLastFrame
+#include "vtkScatteringMedium.h"      // for GetMedium
 
 #include <memory> // for std::unique_ptr
 #include <string> // for the method's sources
@@ -48,45 +49,13 @@ public:
   vtkTypeMacro(vtkScatteringPass, vtkImageProcessingPass);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum ExtinctionModes
-  {
-    EXTINCTION_RELATIVE = 0, ///< OpticalDepth across the visible scene (the default)
-    EXTINCTION_ABSOLUTE = 1  ///< Extinction per world unit, fixed in the scene
-  };
   ///@{
-  /// How the medium is stated: by OpticalDepth (it follows the scene and the view) or by
-  /// Extinction. Default EXTINCTION_RELATIVE.
-  virtual void SetExtinctionMode(int mode);
-  vtkGetMacro(ExtinctionMode, int);
-  void SetExtinctionModeToRelative() { this->SetExtinctionMode(EXTINCTION_RELATIVE); }
-  void SetExtinctionModeToAbsolute() { this->SetExtinctionMode(EXTINCTION_ABSOLUTE); }
-  ///@}
-
-  ///@{
-  /// Relative mode: the optical depth from the eye to the farthest corner of the visible
-  /// props' bounds (that surface keeps e^-OpticalDepth of its light). Default 1, range
-  /// [0, 1e4]; 0 is vacuum.
-  virtual void SetOpticalDepth(double depth);
-  vtkGetMacro(OpticalDepth, double);
-  ///@}
-
-  ///@{
-  /// Absolute mode: sigma_t per world unit. Default 0.05, range [0, 1e6]; 0 is vacuum.
-  virtual void SetExtinction(double sigmaT);
-  vtkGetMacro(Extinction, double);
-  ///@}
-
-  ///@{
-  /// Single-scattering albedo sigma_s / sigma_t. Default 1 (no absorption), range [0, 1].
-  virtual void SetAlbedo(double albedo);
-  vtkGetMacro(Albedo, double);
-  ///@}
-
-  ///@{
-  /// Henyey-Greenstein anisotropy g: 0 isotropic, g > 0 brightest looking into the light.
-  /// Default 0, range [-0.99, 0.99].
-  virtual void SetAnisotropy(double g);
-  vtkGetMacro(Anisotropy, double);
+  /**
+   * The medium the pass renders (its density, albedo and phase function). Every pass makes
+   * its own; passes given the same one render the same medium. nullptr is refused.
+   */
+  void SetMedium(vtkScatteringMedium* medium);
+  vtkScatteringMedium* GetMedium() { return this->Medium; }
   ///@}
 
   ///@{
@@ -161,32 +130,6 @@ public:
   ///@}
 
   ///@{
-  /// Volumes (vtkVolume over image data) cast shadows into the medium where their scalar
-  /// opacity reaches this fraction of their transfer function's largest (a binary shadow).
-  /// Default 0.5, range [0, 1]; 0: volumes cast none, in either mode.
-  virtual void SetVolumeShadowThreshold(double threshold);
-  vtkGetMacro(VolumeShadowThreshold, double);
-  ///@}
-
-  enum VolumeShadowModes
-  {
-    VOLUME_SHADOWS_THRESHOLD = 0, ///< VolumeShadowThreshold's binary shadow
-    VOLUME_SHADOWS_GRADED = 1     ///< the light attenuated by the volumes' transmittance
-  };
-  ///@{
-  /**
-   * How volumes shadow the medium. GRADED (the default): exp(-integral of the extinction
-   * their scalar opacity per unit distance gives; docs/physics.md), a faint shaft behind a
-   * thin volume. The ray-marched and prefiltered passes grade them in serial views; the
-   * min-max pass and parallel views cast THRESHOLD's shadow, with one warning.
-   */
-  virtual void SetVolumeShadowMode(int mode);
-  vtkGetMacro(VolumeShadowMode, int);
-  void SetVolumeShadowModeToThreshold() { this->SetVolumeShadowMode(VOLUME_SHADOWS_THRESHOLD); }
-  void SetVolumeShadowModeToGraded() { this->SetVolumeShadowMode(VOLUME_SHADOWS_GRADED); }
-  ///@}
-
-  ///@{
   /// The processes that render one image together (pvbatch, pvserver under MPI), over which
   /// the pass reduces what it derives from the scene (docs/parallel.md). Default the global
   /// controller at construction; nullptr for processes rendering images of their own.
@@ -204,6 +147,9 @@ public:
   vtkScatteringFrameReport* GetLastFrame() { return this->LastFrame; }
   /// Texture memory the pass holds now, in bytes.
   long long GetTextureMemoryBytes();
+
+  /// The pass's or its medium's, whichever changed last.
+  vtkMTimeType GetMTime() override;
 
   void Render(const vtkRenderState* s) override;
   /// Releases the GL objects in the context that made them, whichever window @p w VTK names
@@ -246,8 +192,8 @@ protected:
 
   /// Only the in-scattered light is written (OutputMode IN_SCATTERING or HIERARCHY_STEPS).
   bool ScatteringOnly() const { return this->OutputMode != OUTPUT_IMAGE; }
-  /// The frame's volumes shadow by their transmittance: the method grades them, the mode asks
-  /// for it, the threshold is not 0, and the view is serial.
+  /// The frame's volumes shadow by their transmittance: the method grades them, the medium's
+  /// VolumeShadowMode asks for it, and the view is serial.
   bool GradesVolumeShadows() const;
 
   /// Sets @p member, calling Modified on a change: a NaN is refused with an error naming
@@ -270,19 +216,13 @@ protected:
   pss::gl::StageHost& GetStageHost();
   ///@}
 
-  int ExtinctionMode = EXTINCTION_RELATIVE;
-  double OpticalDepth = 1.0;
-  double Extinction = 0.05;
-  double Albedo = 1.0;
-  double Anisotropy = 0.0;
+  vtkScatteringMedium* Medium;
   double MaxDistance = 0.0;
   double ScatteringScale = 2.0;
   int OutputMode = OUTPUT_IMAGE;
   int ImageSampleDistance = 1;
   bool Timing = false;
   double LightTextureWidth = 0.0;
-  double VolumeShadowThreshold = 0.5;
-  int VolumeShadowMode = VOLUME_SHADOWS_GRADED;
   vtkMultiProcessController* Controller = nullptr;
 
 private:
@@ -296,8 +236,6 @@ private:
   std::unique_ptr<Host> Internal;
   vtkScatteringFrameReport* LastFrame;
   int ReadSilhouettePixelCount();
-  void WatchWindow(vtkOpenGLRenderWindow* window); ///< observes its deletion
-  void WindowDeleted(vtkObject* window, unsigned long, void*);
 
   // A frame: the first light decides whether it scatters; the others add theirs.
   void ReportLastFrame(); ///< fills LastFrame, wherever Render ends

@@ -38,7 +38,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Fraction of the transfer function's largest opacity at which a voxel blocks the light;
-  /// 0 turns volume shadows off. Set by the pass (vtkScatteringPass::VolumeShadowThreshold).
+  /// 0 turns volume shadows off. Set by the pass (its VolumeShadowThreshold, 0 when its
+  /// VolumeShadowMode is OFF).
   void SetThreshold(double threshold);
   double GetThreshold() const { return this->Threshold; }
 

@@ -11,7 +11,7 @@ Checks:
   the medium: outside the contour's own pixels (where it and the view without it differ in
   vacuum), the view with the contour is darker than without it over many pixels;
 - the plume as a volume (Volume representation) casts that shadow too (VolumeShadowThreshold),
-  and with VolumeShadowThreshold 0 it does not;
+  and with VolumeShadowMode Off it does not;
 - with VolumeShadowMode Graded (the default), ray-marched and prefiltered, the volume's own
   transmittance shadows the medium: a thin plume (peak opacity 0.05) darkens it, much less than the
   threshold's binary shadow does;
@@ -114,9 +114,9 @@ ColorBy(volume, ("POINTS", "density"))
 opacity = GetOpacityTransferFunction("density")
 opacity.Points = [0.0, 0.0, 0.5, 0.0, iso - 0.05, 0.0, 0.5, 0.0, iso + 0.05, 1.0, 0.5, 0.0, rng[1], 1.0, 0.5, 0.0]
 volume_shadowed = shot("volume")
-view.VolumeShadowThreshold = 0.0
+view.VolumeShadowMode = 2
 volume_unshadowed = shot("volume-no-shadow")
-view.VolumeShadowThreshold = 0.5
+view.VolumeShadowMode = 0
 volume_darker = (volume_unshadowed - volume_shadowed).mean(axis=2)[outside]
 volume_shaft = (volume_darker > 2).sum()
 print("volume: %d pixels outside the contour's darker by more than 2 levels with volume shadows"
@@ -134,9 +134,8 @@ opacity.Points = [0.0, 0.0, 0.5, 0.0, rng[1], 0.05, 0.5, 0.0]
 def darkening(method, name):
     """The thin plume's mean darkening outside the contour's pixels, (threshold, graded)."""
     view.ScatteringMethod = method
-    view.VolumeShadowThreshold = 0.0
+    view.VolumeShadowMode = 2
     unshadowed = shot("volume-%s-no-shadow" % name)
-    view.VolumeShadowThreshold = 0.5
     view.VolumeShadowMode = 0
     threshold = shot("volume-%s" % name)
     view.VolumeShadowMode = 1

@@ -24,10 +24,13 @@ from god_rays import add_god_rays, build_scene  # noqa: E402
 class TestPythonPass(Testing.vtkTest):
     def test_parameters_round_trip_and_clamp(self):
         p = vtkPrefilteredScatteringPass()
+        m = p.GetMedium()
         # Defaults, as documented.
-        self.assertEqual((p.GetExtinction(), p.GetAlbedo(), p.GetAnisotropy()), (0.05, 1.0, 0.0))
+        self.assertEqual((m.GetExtinction(), m.GetAlbedo(), m.GetAnisotropy()), (0.05, 1.0, 0.0))
         self.assertEqual((p.GetMaxDistance(), p.GetScatteringScale()), (0.0, 2.0))
-        self.assertEqual((p.GetExtinctionMode(), p.GetOpticalDepth()), (p.EXTINCTION_RELATIVE, 1.0))
+        self.assertEqual((m.GetExtinctionMode(), m.GetOpticalDepth()), (m.EXTINCTION_RELATIVE, 1.0))
+        self.assertEqual((m.GetVolumeShadowMode(), m.GetVolumeShadowThreshold()),
+                         (m.VOLUME_SHADOWS_GRADED, 0.5))
         self.assertEqual(p.GetQuality(), p.QUALITY_ADAPTIVE)
         s = vtkPrefilterSettings()
         p.GetSettings(s)
@@ -40,7 +43,11 @@ class TestPythonPass(Testing.vtkTest):
         self.assertEqual(s.GetRectification(), s.RECTIFICATION_AUTO)
         # Round trips.
         for name, value in (("Extinction", 0.2), ("Albedo", 0.5), ("Anisotropy", -0.4),
-                            ("MaxDistance", 12.5), ("ScatteringScale", 3.0),
+                            ("VolumeShadowMode", m.VOLUME_SHADOWS_OFF),
+                            ("VolumeShadowThreshold", 0.25)):
+            getattr(m, "Set" + name)(value)
+            self.assertEqual(getattr(m, "Get" + name)(), value, name)
+        for name, value in (("MaxDistance", 12.5), ("ScatteringScale", 3.0),
                             ("OutputMode", p.OUTPUT_IN_SCATTERING), ("Timing", True),
                             ("Quality", p.QUALITY_ACCURATE)):
             getattr(p, "Set" + name)(value)
@@ -65,9 +72,12 @@ class TestPythonPass(Testing.vtkTest):
                           t.GetRectification()), (64, (512, 256), 0.5, s.RECTIFICATION_LINEAR))
         # Clamping to the documented ranges.
         for name, value, clamped in (("Extinction", -1.0, 0.0), ("Albedo", 2.0, 1.0),
-                                     ("Anisotropy", 1.0, 0.99), ("Quality", 9, p.QUALITY_CUSTOM)):
-            getattr(p, "Set" + name)(value)
-            self.assertEqual(getattr(p, "Get" + name)(), clamped, name)
+                                     ("Anisotropy", 1.0, 0.99), ("VolumeShadowThreshold", 0.0, 0.001),
+                                     ("VolumeShadowMode", 5, m.VOLUME_SHADOWS_OFF)):
+            getattr(m, "Set" + name)(value)
+            self.assertEqual(getattr(m, "Get" + name)(), clamped, name)
+        p.SetQuality(9)
+        self.assertEqual(p.GetQuality(), p.QUALITY_CUSTOM)
         for name, value, clamped in (("NumberOfRegions", 9, 3), ("MaximumPieces", 40, 16),
                                      ("EpipoleDiscRadius", 45.0, 20.0),
                                      ("Rectification", 7, s.RECTIFICATION_REPROJECTION)):
@@ -149,7 +159,7 @@ class TestPythonPass(Testing.vtkTest):
     def test_wrong_type_and_value_are_errors(self):
         p = vtkPrefilteredScatteringPass()
         with self.assertRaises(TypeError):
-            p.SetExtinction("thick")
+            p.GetMedium().SetExtinction("thick")
         s = vtkPrefilterSettings()
         with self.assertRaises(TypeError):
             s.SetNumberOfCoefficients(16.5)

@@ -13,15 +13,17 @@ import xml.etree.ElementTree as ET
 
 from vtkmodules.vtkCommonCore import vtkObject
 from prefilteredscattering import (vtkMinMaxScatteringPass, vtkPrefilterSettings,
-                                   vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass)
+                                   vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass,
+                                   vtkScatteringMedium)
 
 # The view's own, or set on the passes in other terms: SetScatteringOnly is the passes'
 # OutputMode (IMAGE or IN_SCATTERING), SetLightTextureFileName the first light's LIGHT_TEXTURE.
 VIEW_ONLY = {"SetScatteringMethod", "SetPreset", "SetSunEnabled", "SetSunDirection",
              "SetSunIntensity", "SetSunColor", "SetLightTextureFileName", "SetScatteringOnly"}
-# The tuning knobs reach the rectified methods as a vtkPrefilterSettings, which checks them.
+# The tuning knobs reach the rectified methods as a vtkPrefilterSettings, which checks them;
+# the medium's properties reach the one vtkScatteringMedium the passes share.
 PASSES = [vtkPrefilteredScatteringPass, vtkRayMarchedScatteringPass, vtkMinMaxScatteringPass,
-          vtkPrefilterSettings]
+          vtkPrefilterSettings, vtkScatteringMedium]
 
 
 def owners(name):
@@ -64,7 +66,7 @@ ENUMERATIONS = {
     "SetExtinctionMode": {"Relative to the scene": "EXTINCTION_RELATIVE",
                           "Per world unit": "EXTINCTION_ABSOLUTE"},
     "SetVolumeShadowMode": {"Threshold": "VOLUME_SHADOWS_THRESHOLD",
-                            "Graded": "VOLUME_SHADOWS_GRADED"},
+                            "Graded": "VOLUME_SHADOWS_GRADED", "Off": "VOLUME_SHADOWS_OFF"},
     "SetRectification": {"Auto": "RECTIFICATION_AUTO", "Linear": "RECTIFICATION_LINEAR",
                          "Reprojection": "RECTIFICATION_REPROJECTION"},
 }

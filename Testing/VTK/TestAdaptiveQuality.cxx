@@ -46,8 +46,8 @@ void CheckLevel(const std::string& scene, double extinction, int expected)
   vtkNew<vtkPrefilteredScatteringPass> pass;
   if (extinction > 0.0)
   {
-    pass->SetExtinctionModeToAbsolute();
-    pass->SetExtinction(extinction);
+    pass->GetMedium()->SetExtinctionModeToAbsolute();
+    pass->GetMedium()->SetExtinction(extinction);
   }
   pass->SetOutputModeToInScattering();
   ScatteringView v;

@@ -43,13 +43,13 @@ double MaxRelativeError(ScatteringView& v, vtkScatteringPass* pass, const double
       {
         s = std::min(s, pass->GetMaxDistance());
       }
-      const double f = pass->GetAnisotropy() == 0.0
+      const double f = pass->GetMedium()->GetAnisotropy() == 0.0
         ? pss::IsotropicPhase()
-        : pss::HenyeyGreensteinPhase(pass->GetAnisotropy(), glm::dot(light, -omega));
+        : pss::HenyeyGreensteinPhase(pass->GetMedium()->GetAnisotropy(), glm::dot(light, -omega));
       for (int c = 0; c < 3; ++c)
       {
-        const double expected = intensity * color[c] * pass->GetAlbedo() * f *
-          pss::OneMinusExp(pass->GetExtinction() * s);
+        const double expected = intensity * color[c] * pass->GetMedium()->GetAlbedo() * f *
+          pss::OneMinusExp(pass->GetMedium()->GetExtinction() * s);
         const double got = rgb->GetComponent(vtkIdType(y) * dims[0] + x, c);
         worst = std::max(worst, std::abs(got - expected) / expected);
       }
@@ -87,10 +87,10 @@ int main()
       vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
       light->SetColor(color[0], color[1], color[2]);
       light->SetIntensity(intensity);
-      pass->SetExtinctionModeToAbsolute();
-      pass->SetExtinction(0.08);
-      pass->SetAlbedo(0.7);
-      pass->SetAnisotropy(medium.Anisotropy);
+      pass->GetMedium()->SetExtinctionModeToAbsolute();
+      pass->GetMedium()->SetExtinction(0.08);
+      pass->GetMedium()->SetAlbedo(0.7);
+      pass->GetMedium()->SetAnisotropy(medium.Anisotropy);
       pass->SetMaxDistance(medium.MaxDistance);
       pass->SetOutputModeToInScattering();
       const double error = MaxRelativeError(v, pass, color, intensity);

@@ -99,6 +99,7 @@ int Run(const Case& c)
   vtkNew<vtkPrefilteredScatteringPass> pass;
   vtkNew<EventCounter> events;
   events->Observe(pass);
+  events->Observe(pass->GetMedium());
   ScatteringView v;
   if (!Prepare(c, v, pass))
   {
@@ -198,8 +199,8 @@ std::function<void(ScatteringView&)> Camera(glm::dvec3 position, glm::dvec3 foca
 std::function<void(vtkScatteringPass*)> Absolute(double sigmaT)
 {
   return [sigmaT](vtkScatteringPass* p) {
-    p->SetExtinctionModeToAbsolute();
-    p->SetExtinction(sigmaT);
+    p->GetMedium()->SetExtinctionModeToAbsolute();
+    p->GetMedium()->SetExtinction(sigmaT);
   };
 }
 
@@ -226,24 +227,24 @@ std::map<std::string, Case> Cases()
   c.Says = "opaque";
   cases["extinction-opaque"] = c;
   c = Case();
-  c.Medium = [](vtkScatteringPass* p) { p->SetAlbedo(0.0); };
+  c.Medium = [](vtkScatteringPass* p) { p->GetMedium()->SetAlbedo(0.0); };
   c.Extra = [](ScatteringView& v, vtkPrefilteredScatteringPass* p) {
     // A pure absorber: no in-scattering, but the surfaces are attenuated.
     const double absorbed = MeanValue(v.Render());
-    p->SetExtinction(0.0);
-    p->SetExtinctionModeToAbsolute();
+    p->GetMedium()->SetExtinction(0.0);
+    p->GetMedium()->SetExtinctionModeToAbsolute();
     const double clear = MeanValue(v.Render());
     std::printf("albedo 0: composited mean %.4f, without the medium %.4f\n", absorbed, clear);
     Check(absorbed < 0.9 * clear, "an absorbing medium attenuates the scene");
   };
   cases["albedo-0"] = c;
   c = Case();
-  c.Medium = [](vtkScatteringPass* p) { p->SetAlbedo(1.0); };
+  c.Medium = [](vtkScatteringPass* p) { p->GetMedium()->SetAlbedo(1.0); };
   cases["albedo-1"] = c;
   for (const double g : { -0.99, 0.99 })
   {
     c = Case();
-    c.Medium = [g](vtkScatteringPass* p) { p->SetAnisotropy(g); };
+    c.Medium = [g](vtkScatteringPass* p) { p->GetMedium()->SetAnisotropy(g); };
     cases[g < 0 ? "anisotropy-backward" : "anisotropy-forward"] = c;
   }
 
@@ -349,10 +350,10 @@ std::map<std::string, Case> Cases()
   // Invalid input: one message each, a sensible frame.
   c = Case();
   c.Medium = [nan](vtkScatteringPass* p) {
-    p->SetOpticalDepth(nan);
-    p->SetExtinction(nan);
-    p->SetAlbedo(nan);
-    p->SetAnisotropy(nan);
+    p->GetMedium()->SetOpticalDepth(nan);
+    p->GetMedium()->SetExtinction(nan);
+    p->GetMedium()->SetAlbedo(nan);
+    p->GetMedium()->SetAnisotropy(nan);
     p->SetMaxDistance(nan);
     p->SetScatteringScale(nan);
   };
@@ -361,12 +362,12 @@ std::map<std::string, Case> Cases()
   cases["nan-parameters"] = c;
   c = Case();
   c.Medium = [](vtkScatteringPass* p) {
-    p->SetExtinction(-1.0);
-    p->SetAlbedo(-1.0);
-    p->SetAnisotropy(-5.0);
+    p->GetMedium()->SetExtinction(-1.0);
+    p->GetMedium()->SetAlbedo(-1.0);
+    p->GetMedium()->SetAnisotropy(-5.0);
     p->SetMaxDistance(-1.0);
     p->SetScatteringScale(-1.0);
-    p->SetOpticalDepth(-1.0); // clamped to 0: no medium
+    p->GetMedium()->SetOpticalDepth(-1.0); // clamped to 0: no medium
   };
   c.Method = [](vtkPrefilteredScatteringPass* p) {
     Tune(p, [](pss::PrefilterSettings& s) {

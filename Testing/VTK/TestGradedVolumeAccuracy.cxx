@@ -150,18 +150,18 @@ double Stages12(vtkScatteringPass* pass)
 }
 
 vtkSmartPointer<vtkImageData> Render(const std::string& name, vtkScatteringPass* pass,
-  int mode = vtkScatteringPass::VOLUME_SHADOWS_GRADED, ScatteringView* view = nullptr,
+  int mode = vtkScatteringMedium::VOLUME_SHADOWS_GRADED, ScatteringView* view = nullptr,
   double* stages12 = nullptr)
 {
   ScatteringView own;
   ScatteringView& v = view ? *view : own;
-  pass->SetVolumeShadowMode(mode);
+  pass->GetMedium()->SetVolumeShadowMode(mode);
   if (!Build(name, v, pass))
   {
     return nullptr;
   }
-  pass->SetExtinctionModeToAbsolute();
-  pass->SetExtinction(0.08);
+  pass->GetMedium()->SetExtinctionModeToAbsolute();
+  pass->GetMedium()->SetExtinction(0.08);
   pass->SetOutputModeToInScattering();
   vtkSmartPointer<vtkImageData> image = v.Render();
   Check(pass->GetLastFrame()->GetScattered(), "the frame has scattering");
@@ -193,7 +193,7 @@ int Oracle()
     s.StoragePrecision = 32;
     s.Rectification = pss::RectificationMode::Reprojection;
   });
-  if (!Render("oracle", pass, vtkScatteringPass::VOLUME_SHADOWS_GRADED, &v))
+  if (!Render("oracle", pass, vtkScatteringMedium::VOLUME_SHADOWS_GRADED, &v))
   {
     return 1;
   }
@@ -212,9 +212,9 @@ int Oracle()
   const auto rowBoundaries = RowBoundaries(forms, columns);
   const int m = pass->GetSettings().Coefficients;
   const pss::FilteredBasis plain = pss::Prefilter(map, rowBoundaries, m,
-    pass->GetSettings().Regions, pass->GetExtinction(), pass->GetSettings().DepthOffset);
+    pass->GetSettings().Regions, pass->GetMedium()->GetExtinction(), pass->GetSettings().DepthOffset);
   const pss::FilteredBasis cpu = pss::Prefilter(map, rowBoundaries, m,
-    pass->GetSettings().Regions, pass->GetExtinction(), pass->GetSettings().DepthOffset,
+    pass->GetSettings().Regions, pass->GetMedium()->GetExtinction(), pass->GetSettings().DepthOffset,
     pss::GradedTexelBasis(*volumes, rect, columns, rows, m));
   std::vector<double> errors;
   double graded = 0.0;
@@ -252,12 +252,11 @@ int main(int argc, char* argv[])
   reference->SetStepCount(1024);
   reference->SetShadowMapSize(4096, 4096);
   const auto ref = Render(name, reference);
-  // The volume's shadow: the reference without it (VolumeShadowThreshold 0) against it.
+  // The volume's shadow: the reference without it (VolumeShadowMode OFF) against it.
   vtkNew<vtkRayMarchedScatteringPass> unshadowed;
   unshadowed->SetStepCount(1024);
   unshadowed->SetShadowMapSize(4096, 4096);
-  unshadowed->SetVolumeShadowThreshold(0.0);
-  const auto lit = Render(name, unshadowed);
+  const auto lit = Render(name, unshadowed, vtkScatteringMedium::VOLUME_SHADOWS_OFF);
   if (!ref || !lit)
   {
     return 1;
@@ -270,7 +269,7 @@ int main(int argc, char* argv[])
   for (int m : { 16, 32 })
   {
     double errors[2] = { 0.0, 0.0 }, milliseconds[2] = { 0.0, 0.0 };
-    for (int mode : { vtkScatteringPass::VOLUME_SHADOWS_GRADED, vtkScatteringPass::VOLUME_SHADOWS_THRESHOLD })
+    for (int mode : { vtkScatteringMedium::VOLUME_SHADOWS_GRADED, vtkScatteringMedium::VOLUME_SHADOWS_THRESHOLD })
     {
       vtkNew<vtkPrefilteredScatteringPass> pass;
       pass->TimingOn();
@@ -278,7 +277,7 @@ int main(int argc, char* argv[])
         s.Coefficients = m;
         s.StoragePrecision = 32;
       });
-      const bool graded = mode == vtkScatteringPass::VOLUME_SHADOWS_GRADED;
+      const bool graded = mode == vtkScatteringMedium::VOLUME_SHADOWS_GRADED;
       const auto image = Render(name, pass, mode, nullptr, &milliseconds[graded ? 0 : 1]);
       errors[graded ? 0 : 1] = RelativeError(image, ref) / shadow;
     }

@@ -1,4 +1,4 @@
-// Graded volume shadows (vtkScatteringPass::VOLUME_SHADOWS_GRADED) against their closed form.
+// Graded volume shadows (vtkScatteringMedium::VOLUME_SHADOWS_GRADED) against their closed form.
 // A slab of constant opacity alpha (per unit distance 1) one unit thick hangs over the view;
 // the light comes straight down, and every view ray (the camera under the slab, looking
 // horizontally at a wall, parallel projection) stays under it. The light reaching each of its
@@ -43,7 +43,7 @@ constexpr double Alpha = 0.4;
 struct Slab
 {
   bool LeftHalf = false;
-  int Mode = vtkScatteringPass::VOLUME_SHADOWS_GRADED;
+  int Mode = vtkScatteringMedium::VOLUME_SHADOWS_GRADED;
   double Threshold = 0.5;
   bool RayMarched = true;
   bool MinMax = false; ///< the min-max pass, where RayMarched is false
@@ -73,8 +73,8 @@ vtkSmartPointer<vtkImageData> Render(const Slab& slab, int* warnings = nullptr)
   auto events = vtkSmartPointer<pss::test::EventCounter>::New();
   events->Observe(pass);
   pass->SetOutputModeToInScattering();
-  pass->SetVolumeShadowThreshold(slab.Threshold);
-  pass->SetVolumeShadowMode(slab.Mode);
+  pass->GetMedium()->SetVolumeShadowThreshold(slab.Threshold);
+  pass->GetMedium()->SetVolumeShadowMode(slab.Mode);
   pss::test::ScatteringView v;
   v.Setup("", pass, 160, 90);
   vtkLight* light = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
@@ -159,14 +159,14 @@ double MeanRatio(vtkImageData* image, vtkImageData* reference, double x0, double
   return n ? sum / n : 0.0;
 }
 
-/// @p slab's image over its unshadowed twin's (the same scene, VolumeShadowThreshold 0: the
+/// @p slab's image over its unshadowed twin's (the same scene, VolumeShadowMode OFF: the
 /// medium and the light's maps follow the scene's bounds), as MeanRatio; @p warnings: the
 /// slab's render's.
 double SlabRatio(const Slab& slab, double x0, double x1, double expected, double& worst,
   int* warnings = nullptr, vtkSmartPointer<vtkImageData>* image = nullptr)
 {
   Slab unshadowed = slab;
-  unshadowed.Threshold = 0.0;
+  unshadowed.Mode = vtkScatteringMedium::VOLUME_SHADOWS_OFF;
   const auto shadowed = Render(slab, warnings);
   const auto reference = Render(unshadowed);
   if (!shadowed || !reference)
@@ -186,10 +186,10 @@ double SlabRatio(const Slab& slab, double x0, double x1, double expected, double
 int main()
 {
   const double expected = 1.0 - Alpha;
-  const auto none = Render({ false, vtkScatteringPass::VOLUME_SHADOWS_GRADED, 0.0 });
+  const auto none = Render({ false, vtkScatteringMedium::VOLUME_SHADOWS_OFF });
   const auto graded = Render({ false });
   const auto half = Render({ true });
-  const auto binary = Render({ false, vtkScatteringPass::VOLUME_SHADOWS_THRESHOLD });
+  const auto binary = Render({ false, vtkScatteringMedium::VOLUME_SHADOWS_THRESHOLD });
   Slab minMaxSlab;
   minMaxSlab.RayMarched = false;
   minMaxSlab.MinMax = true;
@@ -234,7 +234,7 @@ int main()
   Slab among = point;
   among.LightY = 1.5;
   Slab amongThreshold = among;
-  amongThreshold.Mode = vtkScatteringPass::VOLUME_SHADOWS_THRESHOLD;
+  amongThreshold.Mode = vtkScatteringMedium::VOLUME_SHADOWS_THRESHOLD;
   int amongWarnings = 0;
   const auto amongGraded = Render(among, &amongWarnings);
   const auto amongBinary = Render(amongThreshold);

@@ -44,8 +44,8 @@ std::vector<double> RayLengths(ScatteringView& v)
 
 void Configure(vtkScatteringPass* pass)
 {
-  pass->SetExtinctionModeToAbsolute();
-  pass->SetExtinction(Sigma);
+  pass->GetMedium()->SetExtinctionModeToAbsolute();
+  pass->GetMedium()->SetExtinction(Sigma);
   pass->SetOutputModeToInScattering();
 }
 

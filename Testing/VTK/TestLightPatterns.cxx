@@ -154,7 +154,7 @@ vtkSmartPointer<vtkImageData> CoreImage(ScatteringView& v, vtkScatteringPass* pa
   pss::PlaceDirectionalPattern(light,
     vtkScatteringGeometry::GetCameraFrustum(camera, double(size[0]) / size[1]), bounds,
     pass->GetLightTextureWidth());
-  return pss::test::CoreImage(v, light, pass->GetLastFrame()->GetEffectiveExtinction(), pass->GetAnisotropy(), 1e-7);
+  return pss::test::CoreImage(v, light, pass->GetLastFrame()->GetEffectiveExtinction(), pass->GetMedium()->GetAnisotropy(), 1e-7);
 }
 
 /// The mean of one channel.
@@ -213,7 +213,7 @@ int main(int argc, char* argv[])
     pass->SetOutputModeToInScattering();
     pass->ShadowsOff();
     pass->SetStepCount(1024);
-    pass->SetAnisotropy(0.3);
+    pass->GetMedium()->SetAnisotropy(0.3);
     SetPattern(v, stripes);
     vtkSmartPointer<vtkImageData> gpu = v.Render();
     Check(Finite(gpu) && GLErrors(v.Window) == 0, "finite, no GL error");
@@ -239,7 +239,7 @@ int main(int argc, char* argv[])
     AddGround(p);
     MakeLight(p);
     prefiltered->SetOutputModeToInScattering();
-    prefiltered->SetAnisotropy(0.3);
+    prefiltered->GetMedium()->SetAnisotropy(0.3);
     SetPattern(p, stripes);
     vtkSmartPointer<vtkImageData> composite = p.Render();
     const double prefilteredError = RelativeError(composite, core);

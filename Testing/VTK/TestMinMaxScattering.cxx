@@ -32,8 +32,8 @@ const double Sigma = 0.08;
 
 void Configure(vtkScatteringPass* pass)
 {
-  pass->SetExtinctionModeToAbsolute();
-  pass->SetExtinction(Sigma);
+  pass->GetMedium()->SetExtinctionModeToAbsolute();
+  pass->GetMedium()->SetExtinction(Sigma);
   pass->SetOutputModeToInScattering();
 }
 }
@@ -92,7 +92,7 @@ int main(int argc, char* argv[])
 
   // The image against the brute force over the same map (between the two rows around each
   // ray, MarchRayBetweenRows), and against ray marching.
-  const double radiance = pass->GetAlbedo() * pss::IsotropicPhase();
+  const double radiance = pass->GetMedium()->GetAlbedo() * pss::IsotropicPhase();
   vtkFloatArray* rgb = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
   double se = 0.0, sr = 0.0;
   for (int y = 0; y < Height; ++y)

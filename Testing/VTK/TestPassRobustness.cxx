@@ -170,11 +170,11 @@ int main()
     Check(errors->Errors == 2, "bad M and precision raise errors");
     Check(pass->GetSettings().Coefficients == 16 && pass->GetSettings().StoragePrecision == 16,
       "and are not taken");
-    pass->SetExtinction(-1.0);
+    pass->GetMedium()->SetExtinction(-1.0);
     Tune(pass, [](pss::PrefilterSettings& s) { s.Regions = 7; });
-    pass->SetAnisotropy(1.0);
-    Check(pass->GetExtinction() == 0.0 && pass->GetSettings().Regions == 3 &&
-        pass->GetAnisotropy() == 0.99,
+    pass->GetMedium()->SetAnisotropy(1.0);
+    Check(pass->GetMedium()->GetExtinction() == 0.0 && pass->GetSettings().Regions == 3 &&
+        pass->GetMedium()->GetAnisotropy() == 0.99,
       "clamped to their ranges");
   }
 

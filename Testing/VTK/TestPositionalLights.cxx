@@ -43,7 +43,7 @@ vtkSmartPointer<vtkImageData> ExactImage(ScatteringView& v, vtkScatteringPass* p
 {
   return pss::test::CoreImage(v,
     vtkScatteringGeometry::GetSceneLight(vtkScatteringGeometry::FindScatteringLight(v.Renderer)),
-    pass->GetLastFrame()->GetEffectiveExtinction(), pass->GetAnisotropy(), 1e-8);
+    pass->GetLastFrame()->GetEffectiveExtinction(), pass->GetMedium()->GetAnisotropy(), 1e-8);
 }
 
 }
@@ -87,7 +87,7 @@ int main(int argc, char* argv[])
     pass->SetOutputModeToInScattering();
     pass->ShadowsOff();
     pass->SetStepCount(1024);
-    pass->SetAnisotropy(0.3);
+    pass->GetMedium()->SetAnisotropy(0.3);
     vtkSmartPointer<vtkImageData> gpu = v.Render();
     Check(Finite(gpu), "finite");
     Check(GLErrors(v.Window) == 0, "no GL error");
@@ -111,7 +111,7 @@ int main(int argc, char* argv[])
     vtkSmartPointer<vtkImageData> twin =
       pss::test::CoreImage(v, [&](const glm::dvec3& eye, const glm::dvec3& omega, double s) {
         return pss::MarchedInScattering(
-          light, eye, omega, s, sigmaT, pass->GetAnisotropy(), 24, everywhere);
+          light, eye, omega, s, sigmaT, pass->GetMedium()->GetAnisotropy(), 24, everywhere);
       });
     const double twinError = RelativeError(coarse, twin), coarseError = RelativeError(coarse, core);
     std::printf("%s, unshadowed at 24 steps: relative RMSE %.6f against the core's march, %.5f "
@@ -127,7 +127,7 @@ int main(int argc, char* argv[])
     p.Setup("", prefiltered, 160, 90);
     MakePositional(p, position, { 0.0, 0.0, 0.0 }, cone);
     prefiltered->SetOutputModeToInScattering();
-    prefiltered->SetAnisotropy(0.3);
+    prefiltered->GetMedium()->SetAnisotropy(0.3);
     vtkSmartPointer<vtkImageData> composite = p.Render();
     const double quadrature = RelativeError(composite, core);
     // The pixels whose rays pass next to the light, where the integrand peaks, show in the

@@ -59,8 +59,8 @@ int main()
         s.StoragePrecision = bits;
         s.Regions = regions;
       });
-      pass->SetExtinctionModeToAbsolute();
-      pass->SetExtinction(0.08);
+      pass->GetMedium()->SetExtinctionModeToAbsolute();
+      pass->GetMedium()->SetExtinction(0.08);
       pass->SetOutputModeToInScattering();
       vtkSmartPointer<vtkImageData> image = v.Render();
       Check(pass->GetLastFrame()->GetScattered(), "the frame has scattering");
@@ -77,7 +77,7 @@ int main()
       const std::vector<double>& forms = vtkScatteringReadBack::RowTexelDistanceForms(pass);
       const auto rowBoundaries = RowBoundaries(forms, columns);
       const pss::FilteredBasis cpu = pss::Prefilter(map, rowBoundaries,
-        pass->GetSettings().Coefficients, regions, pass->GetExtinction(), pass->GetSettings().DepthOffset);
+        pass->GetSettings().Coefficients, regions, pass->GetMedium()->GetExtinction(), pass->GetSettings().DepthOffset);
       double basisError = 0.0;
       for (size_t i = 0; i < cpu.Values.size(); ++i)
       {
@@ -86,7 +86,7 @@ int main()
 
       // Stage 3, pixel by pixel: the oracle's EvaluateRay on the GPU's textures.
       const pss::Rectification& rect = *vtkScatteringReadBack::LastRectification(pass);
-      const double radiance = pass->GetAlbedo() * pss::IsotropicPhase(); // E = 1, white
+      const double radiance = pass->GetMedium()->GetAlbedo() * pss::IsotropicPhase(); // E = 1, white
       vtkFloatArray* rgb = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
       // The pass's reconstruction (the depth offset, Lanczos' factors, the pieces of rays
       // whose weights differ from their row's reference ray's).
@@ -102,7 +102,7 @@ int main()
           o.HasForms = true;
           o.ReferenceForm =
             glm::dvec4(forms[4 * row], forms[4 * row + 1], forms[4 * row + 2], forms[4 * row + 3]);
-          const double sigma = pass->GetExtinction();
+          const double sigma = pass->GetMedium()->GetExtinction();
           inPieces += regions == 1 &&
             pss::PieceCount(sigma * o.HitDistance,
               sigma * pss::Rectification::TexelDistance(o.ReferenceForm, o.HitColumn), how) > 1;

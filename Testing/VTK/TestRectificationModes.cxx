@@ -53,8 +53,8 @@ std::vector<vtkSmartPointer<vtkImageData>> RenderViews(vtkScatteringPass* pass,
   {
     v.Renderer->AddActor(extra);
   }
-  pass->SetExtinctionModeToAbsolute();
-  pass->SetExtinction(0.08);
+  pass->GetMedium()->SetExtinctionModeToAbsolute();
+  pass->GetMedium()->SetExtinction(0.08);
   pass->SetOutputModeToInScattering();
   std::vector<vtkSmartPointer<vtkImageData>> images;
   for (const View& view : views)

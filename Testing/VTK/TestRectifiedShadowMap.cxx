@@ -44,8 +44,8 @@ int main(int argc, char* argv[])
   vtkNew<vtkRayMarchedScatteringPass> reference;
   reference->SetStepCount(1024);
   reference->SetShadowMapSize(4096, 4096);
-  reference->SetExtinctionModeToAbsolute();
-  reference->SetExtinction(sigma);
+  reference->GetMedium()->SetExtinctionModeToAbsolute();
+  reference->GetMedium()->SetExtinction(sigma);
   reference->SetOutputModeToInScattering();
   ScatteringView r;
   if (!r.Setup(scene, reference, width, height))
@@ -61,8 +61,8 @@ int main(int argc, char* argv[])
     s.ShadowMapSize[0] = columns;
     s.ShadowMapSize[1] = rows;
   });
-  pass->SetExtinctionModeToAbsolute();
-  pass->SetExtinction(sigma);
+  pass->GetMedium()->SetExtinctionModeToAbsolute();
+  pass->GetMedium()->SetExtinction(sigma);
   pass->SetOutputModeToInScattering();
   ScatteringView v;
   if (!v.Setup(scene, pass, width, height))
@@ -79,7 +79,7 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  const double radiance = pass->GetAlbedo() * pss::IsotropicPhase();
+  const double radiance = pass->GetMedium()->GetAlbedo() * pss::IsotropicPhase();
   vtkFloatArray* rgb = vtkFloatArray::SafeDownCast(ref->GetPointData()->GetScalars());
   double se = 0.0, sr = 0.0;
   for (int y = 0; y < height; ++y)

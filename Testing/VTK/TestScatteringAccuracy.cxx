@@ -37,8 +37,8 @@ vtkSmartPointer<vtkImageData> Render(const std::string& scene, vtkScatteringPass
   {
     MakeCameraParallel(v.Renderer);
   }
-  pass->SetExtinctionModeToAbsolute();
-  pass->SetExtinction(Extinction);
+  pass->GetMedium()->SetExtinctionModeToAbsolute();
+  pass->GetMedium()->SetExtinction(Extinction);
   pass->SetOutputModeToInScattering();
   vtkSmartPointer<vtkImageData> image = v.Render();
   Check(pass->GetLastFrame()->GetScattered(), "the frame has scattering");

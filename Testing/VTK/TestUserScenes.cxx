@@ -186,7 +186,7 @@ void Scale()
       // Not fogged out: the image keeps most of the plain view's structure.
       Window plain(320, 180);
       TorusScene(plain.Renderer, k);
-      plain.Pass->SetOpticalDepth(0.0);
+      plain.Pass->GetMedium()->SetOpticalDepth(0.0);
       plain.RenderWindow->Render();
       Save(plain.Image(), "scale-plain");
       const double kept = Contrast(image) / Contrast(plain.Image());

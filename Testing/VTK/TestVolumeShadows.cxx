@@ -4,7 +4,7 @@
 // The three images, scattering only, at the scene's defaults:
 //   A  the isosurface (an opaque actor: it casts shadows and ends the view rays on it);
 //   B  the volume, VolumeShadowThreshold 0.5 (the default);
-//   C  the volume, VolumeShadowThreshold 0 (no volume shadows).
+//   C  the volume, VolumeShadowMode OFF (no volume shadows).
 // The volume writes no depth, so its view rays run on through the plume: the three are compared
 // where A's and B's depth agree (the plume is not in front). There, C - A is the shadow the plume
 // casts into the medium, and B - A what the volume's shadow gets wrong. Both passes share the
@@ -46,8 +46,16 @@ Frame RenderPlume(const std::string& method, bool volume, double threshold)
     pass = vtkSmartPointer<vtkPrefilteredScatteringPass>::New();
   }
   pass->SetOutputModeToInScattering();
-  pass->SetVolumeShadowThreshold(threshold);
-  pass->SetVolumeShadowModeToThreshold(); // the binary casters are what this test checks
+  // The binary casters are what this test checks; a threshold of 0 is no shadow at all.
+  if (threshold > 0.0)
+  {
+    pass->GetMedium()->SetVolumeShadowThreshold(threshold);
+    pass->GetMedium()->SetVolumeShadowModeToThreshold();
+  }
+  else
+  {
+    pass->GetMedium()->SetVolumeShadowModeToOff();
+  }
   auto events = vtkSmartPointer<pss::test::EventCounter>::New();
   events->Observe(pass);
   Frame f;

@@ -5,11 +5,12 @@
 
     scattering = vtkPrefilteredScatteringPass()
     scattering.SetDelegatePass(vtkRenderStepsPass())
-    scattering.SetOpticalDepth(1.0)   # along the longest view ray: any unit
+    scattering.GetMedium().SetOpticalDepth(1.0)   # along the longest view ray: any unit
     renderer.SetPass(scattering)
 
 Every class of the C++ modules is here: the passes (vtkPrefilteredScatteringPass,
-vtkRayMarchedScatteringPass, their base vtkScatteringPass, vtkScatteringCapturePass) and the
+vtkRayMarchedScatteringPass, their base vtkScatteringPass, vtkScatteringCapturePass), the
+medium they render (vtkScatteringMedium) and the
 image helpers (vtkScatteringImageIO, vtkScatteringImageMetrics) and the OpenVDB reader
 (vtkOpenVDBReader).
 """

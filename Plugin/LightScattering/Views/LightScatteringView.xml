@@ -284,28 +284,28 @@
         <Documentation>The width of the Sun's pattern in world units. Default 0: the
           diagonal of the scene's bounds (the image spans the scene once).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="VolumeShadowThreshold" command="SetVolumeShadowThreshold"
-          number_of_elements="1" default_values="0.5" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>With VolumeShadowMode Threshold, volumes (Volume representation of
-          image data) cast shadows into the medium where their opacity reaches this fraction of
-          their transfer function's largest opacity: a binary shadow, as the isosurface at that
-          opacity would cast. Default 0.5; 0 lets the light through volumes in either
-          mode.</Documentation>
-      </DoubleVectorProperty>
       <IntVectorProperty name="VolumeShadowMode" command="SetVolumeShadowMode"
           number_of_elements="1" default_values="1" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry text="Threshold" value="0"/>
           <Entry text="Graded" value="1"/>
+          <Entry text="Off" value="2"/>
         </EnumerationDomain>
-        <Documentation>Graded (the default): the light is attenuated by the volumes' own
-          transmittance, exp(-integral of the extinction), the extinction being their scalar
-          opacity per unit distance, in serial views, by the prefiltered and ray-marched
-          methods. Threshold: volumes cast the binary shadow of VolumeShadowThreshold, as the
-          min-max method and parallel views always do (with a warning where Graded was
-          asked).</Documentation>
+        <Documentation>How volumes (Volume representation of image data) shadow the medium.
+          Graded (the default): the light is attenuated by the volumes' own transmittance,
+          exp(-integral of the extinction), the extinction being their scalar opacity per unit
+          distance, in serial views, by the prefiltered and ray-marched methods. Threshold:
+          volumes cast the binary shadow of VolumeShadowThreshold, as the min-max method and
+          parallel views always do (with a warning where Graded was asked). Off: the light
+          passes through volumes.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="VolumeShadowThreshold" command="SetVolumeShadowThreshold"
+          number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <Documentation>The Threshold shadow's opacity, a fraction of the volume's transfer
+          function's largest: volumes block the light where their opacity reaches it, as the
+          isosurface at that opacity would. Default 0.5, in [0.001, 1].</Documentation>
+      </DoubleVectorProperty>
 
       <PropertyGroup label="Light Scattering">
         <Property name="ScatteringMethod"/>
@@ -331,8 +331,8 @@
         <Property name="EpipoleDiscSteps"/>
         <Property name="Rectification"/>
         <Property name="StepCount"/>
-        <Property name="VolumeShadowThreshold"/>
         <Property name="VolumeShadowMode"/>
+        <Property name="VolumeShadowThreshold"/>
       </PropertyGroup>
       <PropertyGroup label="Sun">
         <Property name="SunEnabled"/>

@@ -16,6 +16,7 @@
 #include "vtkPVDefaultPass.h"
 #include "vtkPVSynchronizedRenderer.h"
 #include "vtkPrefilterSettings.h"
+#include "vtkScatteringMedium.h"
 #include "vtkPrefilteredScatteringPass.h"
 #include "vtkRayMarchedScatteringPass.h"
 #include "vtkScatteringColorRangePass.h"
@@ -43,6 +44,10 @@ vtkPVLightScatteringView::vtkPVLightScatteringView()
     vtkWarningMacro("unexpected light kit: the sun is added to all of it");
   }
   this->SetSunEnabled(1);
+  // One medium for every method, so that switching the method compares like with like.
+  this->Prefiltered->SetMedium(this->Medium);
+  this->RayMarched->SetMedium(this->Medium);
+  this->MinMax->SetMedium(this->Medium);
   // ParaView sets the pass's delegate (its camera pass and the geometry). In parallel that
   // delegate composites the ranks' images through IceT, and the pass needs the composited
   // depth as well as the colour.
@@ -131,7 +136,18 @@ vtkScatteringPass* vtkPVLightScatteringView::GetScatteringPass()
                                       : static_cast<vtkScatteringPass*>(this->Prefiltered);
 }
 
-// The medium: the same on every pass, so that switching the method compares like with like.
+#define pssForwardToMedium(Name, Type)                                                          \
+  void vtkPVLightScatteringView::Set##Name(Type value) { this->Medium->Set##Name(value); }
+pssForwardToMedium(ExtinctionMode, int);
+pssForwardToMedium(OpticalDepth, double);
+pssForwardToMedium(Extinction, double);
+pssForwardToMedium(Albedo, double);
+pssForwardToMedium(Anisotropy, double);
+pssForwardToMedium(VolumeShadowThreshold, double);
+pssForwardToMedium(VolumeShadowMode, int);
+#undef pssForwardToMedium
+
+// The rendering parameters: the same on every pass.
 #define pssForwardToBoth(Name, Type)                                                            \
   void vtkPVLightScatteringView::Set##Name(Type value)                                          \
   {                                                                                              \
@@ -139,11 +155,6 @@ vtkScatteringPass* vtkPVLightScatteringView::GetScatteringPass()
     this->RayMarched->Set##Name(value);                                                          \
     this->MinMax->Set##Name(value);                                                              \
   }
-pssForwardToBoth(ExtinctionMode, int);
-pssForwardToBoth(OpticalDepth, double);
-pssForwardToBoth(Extinction, double);
-pssForwardToBoth(Albedo, double);
-pssForwardToBoth(Anisotropy, double);
 pssForwardToBoth(MaxDistance, double);
 pssForwardToBoth(ScatteringScale, double);
 pssForwardToBoth(ImageSampleDistance, int);
@@ -346,19 +357,6 @@ void vtkPVLightScatteringView::SetLightTextureWidth(double width)
   this->MinMax->SetLightTextureWidth(width);
 }
 
-void vtkPVLightScatteringView::SetVolumeShadowThreshold(double threshold)
-{
-  this->Prefiltered->SetVolumeShadowThreshold(threshold);
-  this->RayMarched->SetVolumeShadowThreshold(threshold);
-  this->MinMax->SetVolumeShadowThreshold(threshold);
-}
-
-void vtkPVLightScatteringView::SetVolumeShadowMode(int mode)
-{
-  this->Prefiltered->SetVolumeShadowMode(mode);
-  this->RayMarched->SetVolumeShadowMode(mode);
-  this->MinMax->SetVolumeShadowMode(mode);
-}
 
 void vtkPVLightScatteringView::PrintSelf(ostream& os, vtkIndent indent)
 {

@@ -26,6 +26,7 @@ class vtkPrefilterSettings;
 class vtkPrefilteredScatteringPass;
 class vtkRayMarchedScatteringPass;
 class vtkScatteringColorRangePass;
+class vtkScatteringMedium;
 class vtkScatteringPass;
 
 class PSSLIGHTSCATTERINGVIEW_EXPORT vtkPVLightScatteringView : public vtkPVRenderView
@@ -41,7 +42,7 @@ public:
   vtkScatteringPass* GetScatteringPass();
 
   ///@{
-  /// Medium (vtkScatteringPass), forwarded to both passes.
+  /// The medium (vtkScatteringMedium, one for every method) and the passes' parameters.
   void SetExtinctionMode(int value);
   void SetOpticalDepth(double value);
   void SetExtinction(double value);
@@ -118,11 +119,10 @@ public:
   void SetLightTextureWidth(double width);
   ///@}
 
-  /// Volumes' shadows into the medium (vtkScatteringPass::VolumeShadowThreshold, default 0.5).
-  void SetVolumeShadowThreshold(double threshold);
-  /// Threshold (0) or graded (1, the default) volume shadows (vtkScatteringPass::
-  /// VolumeShadowMode).
+  /// Volumes' shadows into the medium: threshold (0), graded (1, the default) or off (2),
+  /// and the threshold's opacity (vtkScatteringMedium::VolumeShadowMode, default 0.5).
   void SetVolumeShadowMode(int mode);
+  void SetVolumeShadowThreshold(double threshold);
 
   /**
    * Releases the four passes' GL objects while the GL context is usable: on the DeleteEvent of
@@ -144,6 +144,7 @@ private:
   vtkPVLightScatteringView(const vtkPVLightScatteringView&) = delete;
   void operator=(const vtkPVLightScatteringView&) = delete;
 
+  vtkNew<vtkScatteringMedium> Medium;
   vtkNew<vtkPrefilteredScatteringPass> Prefiltered;
   vtkNew<vtkRayMarchedScatteringPass> RayMarched;
   vtkNew<vtkMinMaxScatteringPass> MinMax;
