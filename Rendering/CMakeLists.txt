@@ -81,6 +81,7 @@ set(shaders
   shaders/common/pssFourierBasis.glsl
   shaders/common/pssLightDepth.glsl
   shaders/common/pssLightPattern.glsl
+  shaders/common/pssMedium.glsl
   shaders/common/pssRectifiedDepth.glsl
   shaders/common/pssRectifiedRay.glsl
   shaders/common/pssRectifiedTexel.glsl

@@ -103,6 +103,10 @@ const char* Usage = R"(usage: pss-render [flags]
                              the farthest corner of the visible bounds (the pass's default
                              mode, T = 1)
   --extinction S             the medium in world units: sigma_t S per unit (absolute mode)
+  --height-fog H[,h0]        the medium as height fog: sigma_t(y) = sigma_0 exp(-(y - h0) / H)
+                             along +y (h0 default 0; H 0: a quarter of the visible props'
+                             height), sigma_0 the --extinction (or the
+                             relative mode's); the min-max method ray-marches it
   --scene-scale K            the scene in another unit: props, camera and clipping range
                              scaled by K about the origin, in [1e-12, 1e12]
   --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
@@ -381,6 +385,21 @@ void SetMedium(const Flags& flags, vtkScatteringPass* p)
     SetChecked(flags, "--image-sample-distance", flags.Int("--image-sample-distance"),
       [&](double v) { p->SetImageSampleDistance(int(v)); },
       [&] { return p->GetImageSampleDistance(); });
+  }
+  if (flags.Has("--height-fog"))
+  {
+    // H[,h0]: sigma_t(y) = sigma_0 exp(-(y - h0) / H), sigma_0 the medium's extinction.
+    const bool based = flags.Get("--height-fog").find(',') != std::string::npos;
+    const std::vector<double> fog = flags.Numbers("--height-fog", based ? 2 : 1);
+    if (!(fog[0] >= 0.0))
+    {
+      throw BadFlag("--height-fog " + flags.Get("--height-fog") + ": the scale height H must be >= 0");
+    }
+    m->SetDensityModeToHeightFog();
+    SetChecked(flags, "--height-fog", fog[0], [m](double v) { m->SetScaleHeight(v); },
+      [m] { return m->GetScaleHeight(); });
+    SetChecked(flags, "--height-fog", based ? fog[1] : 0.0, [m](double v) { m->SetHeightFogBase(v); },
+      [m] { return m->GetHeightFogBase(); });
   }
   if (flags.Has("--volume-shadows"))
   {
@@ -671,10 +690,17 @@ int main(int argc, char* argv[])
       std::printf("hierarchy steps per pixel: mean %.2f, max %.0f\n",
         sum / std::max<vtkIdType>(pixels->GetNumberOfTuples(), 1), most);
     }
-    std::printf("wrote %s (%dx%d, %s, %s, sigma_t %g per world unit)\n", output.c_str(),
+    vtkScatteringFrameReport* frame = scattering->GetLastFrame();
+    char fog[128] = "";
+    if (frame->GetScaleHeight() > 0.0)
+    {
+      std::snprintf(fog, sizeof(fog), " at y = %g, falling by e per %g up (height fog)",
+        scattering->GetMedium()->GetHeightFogBase(), frame->GetScaleHeight());
+    }
+    std::printf("wrote %s (%dx%d, %s, %s, sigma_t %g per world unit%s)\n", output.c_str(),
       int(size[0]), int(size[1]), FrameDescription(passes).c_str(),
       flags.Has("--scattering-only") ? "scattering only" : "composited",
-      scattering->GetLastFrame()->GetEffectiveExtinction());
+      frame->GetEffectiveExtinction(), fog);
     return 0;
   }
   catch (const BadFlag& e)

@@ -155,8 +155,8 @@ int PositionalMarchSteps(QualityLevel level, bool point);
  * a directional one at Accurate the min-max march (Chen et al. 2011) over the same rectified
  * map, exact up to the map where M 32 truncates its series (on the bench's colonnade 0.26%
  * against 0.63%, its forest 0.66% against 0.92%: docs/performance.md); none otherwise, and
- * none at Accurate where the visibility is @p graded (a light pattern, graded volume shadows:
- * the min-max march sums whole lit intervals).
+ * none at Accurate where the visibility is @p graded (a light pattern, graded volume shadows,
+ * a height fog: the min-max march sums whole lit intervals of a homogeneous medium).
  */
 enum class TimedAlternative
 {

@@ -71,6 +71,29 @@ double HeightFog::OpticalDepthTowardsLight(const glm::dvec3& x, const glm::dvec3
   return this->Sigma0 * std::exp(MaximumExponent) * ((exponent - MaximumExponent) * reach + reach);
 }
 
+double HeightFogSegment(const HeightFog& fog, const glm::dvec3& origin, const glm::dvec3& omega,
+  double a, double b, const glm::dvec3& towardsLight, double& viewed)
+{
+  const double depth = fog.OpticalDepth(origin, omega, a, b);
+  const glm::dvec3 middle = origin + 0.5 * (a + b) * omega;
+  const double share =
+    viewed * OneMinusExp(depth) * std::exp(-fog.OpticalDepthTowardsLight(middle, towardsLight));
+  viewed *= std::exp(-depth);
+  return share;
+}
+
+double DefaultScaleHeight(const double* bounds, const glm::dvec3& up, double fallbackLength)
+{
+  double extent = 0.0;
+  if (bounds)
+  {
+    // The box's extent along up: the sum of its sides' projections.
+    extent = std::abs(up.x) * (bounds[1] - bounds[0]) + std::abs(up.y) * (bounds[3] - bounds[2]) +
+      std::abs(up.z) * (bounds[5] - bounds[4]);
+  }
+  return 0.25 * (extent > 0.0 && std::isfinite(extent) ? extent : fallbackLength);
+}
+
 double HeightFogScatteredFraction(const HeightFog& fog, double albedo, const glm::dvec3& origin,
   const glm::dvec3& omega, double s, const glm::dvec3& towardsLight, int steps)
 {
@@ -78,17 +101,11 @@ double HeightFogScatteredFraction(const HeightFog& fog, double albedo, const glm
   {
     return 0.0;
   }
-  // Segment [a, b] scatters Integral_a^b sigma_t exp(-tau_view(t)) dt = T_view(a) - T_view(b)
-  // exactly; only the light's transmittance is taken at the segment's middle.
   const double dt = s / steps;
-  double sum = 0.0, viewed = 1.0, depth = 0.0;
+  double sum = 0.0, viewed = 1.0;
   for (int i = 0; i < steps; ++i)
   {
-    depth += fog.OpticalDepth(origin, omega, i * dt, (i + 1) * dt);
-    const double next = std::exp(-depth);
-    const glm::dvec3 middle = origin + (i + 0.5) * dt * omega;
-    sum += (viewed - next) * std::exp(-fog.OpticalDepthTowardsLight(middle, towardsLight));
-    viewed = next;
+    sum += HeightFogSegment(fog, origin, omega, i * dt, (i + 1) * dt, towardsLight, viewed);
   }
   return albedo * sum;
 }

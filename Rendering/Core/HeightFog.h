@@ -47,13 +47,30 @@ struct HeightFog
 };
 
 /**
+ * The scale height a fog takes when none is given: a quarter of the extent of @p bounds
+ * (xmin, xmax, ymin, ymax, zmin, zmax; nullptr: none) along the unit @p up, or of
+ * @p fallbackLength where the bounds are absent or flat along it, so that the fog thins across
+ * the scene in any unit. Positive for a positive @p fallbackLength.
+ */
+double DefaultScaleHeight(const double* bounds, const glm::dvec3& up, double fallbackLength);
+
+/**
+ * The share of a ray's single scattering of a directional light through the fog on its
+ * segment [a, b], per unit irradiance, phase and albedo: Integral_a^b sigma_t exp(-tau_view(t))
+ * dt = T_view(a) (1 - exp(-tau_ab)) exactly (the form that keeps a thin segment's precision),
+ * times the light's transmittance at the segment's middle. @p viewed is T_view(a) on entry
+ * and T_view(b) on return.
+ */
+double HeightFogSegment(const HeightFog& fog, const glm::dvec3& origin, const glm::dvec3& omega,
+  double a, double b, const glm::dvec3& towardsLight, double& viewed);
+
+/**
  * The single-scattering fraction of a directional light through the fog, without shadows and
  * per unit irradiance and phase (times E f for the radiance; ScatteringPhysics.h's
  * UnshadowedScatteredFraction is its homogeneous twin): Integral_0^s albedo sigma_t(x(t))
  * exp(-tau_view(t)) exp(-tau_light(x(t))) dt, x(t) = origin + t omega, the light's optical
- * depth by OpticalDepthTowardsLight. Over @p steps equal segments, each scattering its exact
- * T_view(a) - T_view(b) times the light's transmittance at its middle (the form a ray march
- * takes): exact where the light's depth is constant along the ray.
+ * depth by OpticalDepthTowardsLight. Over @p steps equal segments (HeightFogSegment, the
+ * form a ray march takes): exact where the light's depth is constant along the ray.
  */
 double HeightFogScatteredFraction(const HeightFog& fog, double albedo, const glm::dvec3& origin,
   const glm::dvec3& omega, double s, const glm::dvec3& towardsLight, int steps);

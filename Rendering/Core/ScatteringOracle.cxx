@@ -110,6 +110,77 @@ double FormColumn(const glm::dvec4& f, double t)
 {
   return (t * f.z - f.x) / std::max(f.y - t * f.w, 1e-300);
 }
+
+/**
+ * EvaluateRay's pieces (a ray from the eye, one region, forms): piece j ends at distance
+ * end(j) (the ray's end for the last) and weighs weight(t_(j-1), t_j); its average visibility
+ * comes from the normalised prefix sums at its ends, W(u), the reference's weight up to column
+ * u, undoing the normalisation (the prefix sum is V(u) W(u)).
+ */
+template <typename End, typename Weight>
+double SumPieces(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
+  const std::vector<double>& a, const Reconstruction& how, int pieces, End end, Weight weight)
+{
+  const double s = ray.HitDistance;
+  const double hit = std::clamp(ray.HitColumn, 0.0, double(basis.Columns));
+  std::vector<double> p;
+  double fraction = 0.0, vPrev = 0.0, wPrev = 0.0, tPrev = 0.0;
+  for (int j = 1; j <= pieces; ++j)
+  {
+    const double t = j == pieces ? s : end(j);
+    const double u = j == pieces ? hit : std::clamp(FormColumn(ray.Form, t), 0.0, hit);
+    const double w = -std::expm1(-sigmaT * Rectification::TexelDistance(ray.ReferenceForm, u));
+    basis.Fetch(u - 0.5, ray.Row, 0.5, basis.Columns - 0.5, p);
+    const double v = ReconstructVisibility(a, p.data());
+    const double dw = w - wPrev;
+    const double average = dw > 1e-6 * w ? (v * w - vPrev * wPrev) / dw : v;
+    fraction += weight(tPrev, t) * ClampVisibility(average, how.RingingSuppression);
+    vPrev = v;
+    wPrev = w;
+    tPrev = t;
+  }
+  return fraction;
+}
+}
+
+int FogPieceCount(const FogRay& fog, double s, double referenceDepth, const Reconstruction& how)
+{
+  const HeightFog& f = *fog.Fog;
+  const double view = f.OpticalDepth(fog.Origin, fog.Omega, 0.0, s);
+  const double light = std::abs(f.OpticalDepthTowardsLight(fog.Origin, fog.TowardsLight) -
+    f.OpticalDepthTowardsLight(fog.Origin + s * fog.Omega, fog.TowardsLight));
+  // A light from the fog's horizon or below reaches nothing: one piece.
+  return glm::dot(fog.TowardsLight, f.Up) > 0.0
+    ? PieceCount(std::abs(view - referenceDepth) + light, 0.0, how)
+    : 1;
+}
+
+double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
+  const Reconstruction& how, const FogRay& fog)
+{
+  if (basis.Regions.size() != 2 || ray.StartColumn != 0.0 || !ray.HasForms || !fog.Fog)
+  {
+    return 0.0;
+  }
+  std::vector<double> a;
+  FourierRayCoefficients(
+    OffsetRayDepth(ray.Depth, basis.Coefficients, how.DepthOffset), basis.Coefficients, a, how.Lanczos);
+  const double s = ray.HitDistance;
+  const double hit = std::clamp(ray.HitColumn, 0.0, double(basis.Columns));
+  const int pieces =
+    FogPieceCount(fog, s, sigmaT * Rectification::TexelDistance(ray.ReferenceForm, hit), how);
+  const int segments = std::max(1, FogRaySegments / pieces);
+  double viewed = 1.0;
+  return SumPieces(basis, ray, sigmaT, a, how, pieces, [&](int j) { return s * j / pieces; },
+    [&](double tPrev, double t) {
+      double share = 0.0;
+      for (int k = 0; k < segments; ++k)
+      {
+        share += HeightFogSegment(*fog.Fog, fog.Origin, fog.Omega, tPrev + (t - tPrev) * k / segments,
+          tPrev + (t - tPrev) * (k + 1) / segments, fog.TowardsLight, viewed);
+      }
+      return share;
+    });
 }
 
 double EvaluateRay(
@@ -144,25 +215,11 @@ double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigm
       PieceCount(sigmaT * s, sigmaT * Rectification::TexelDistance(ray.ReferenceForm, hit), how);
     if (pieces > 1)
     {
-      // Pieces of equal own weight; W(u), the reference's weight up to column u, undoes the
-      // normalisation: the prefix sum is V(u) W(u).
+      // Pieces of equal own weight.
       const double total = -std::expm1(-sigmaT * s);
-      double fraction = 0.0, vPrev = 0.0, wPrev = 0.0, tPrev = 0.0;
-      for (int j = 1; j <= pieces; ++j)
-      {
-        const double share = double(j) / pieces;
-        const double t = j == pieces ? s : -std::log1p(-share * total) / sigmaT;
-        const double u = j == pieces ? hit : std::clamp(FormColumn(ray.Form, t), 0.0, hit);
-        const double w = -std::expm1(-sigmaT * Rectification::TexelDistance(ray.ReferenceForm, u));
-        const double v = visibility(u, 0, basis.Columns);
-        const double dw = w - wPrev;
-        const double average = dw > 1e-6 * w ? (v * w - vPrev * wPrev) / dw : v;
-        fraction += SegmentScatteringWeight(sigmaT, tPrev, t) * ClampVisibility(average, ringingSuppression);
-        vPrev = v;
-        wPrev = w;
-        tPrev = t;
-      }
-      return fraction;
+      return SumPieces(basis, ray, sigmaT, a, how, pieces,
+        [&](int j) { return -std::log1p(-double(j) / pieces * total) / sigmaT; },
+        [&](double tPrev, double t) { return SegmentScatteringWeight(sigmaT, tPrev, t); });
     }
   }
   double fraction = 0.0;

@@ -20,6 +20,8 @@
  *   (t - t_begin)) dt, the weights the region's normalised sums were made with.
  */
 
+#include "HeightFog.h"
+
 #include <glm/glm.hpp>
 
 #include <cstddef>
@@ -151,6 +153,39 @@ double EvaluateRay(
 /// How many pieces EvaluateRay takes for a ray of optical depth @p rayDepth (sigma_t times
 /// its length) whose reference ray's optical depth at the same column is @p referenceDepth.
 int PieceCount(double rayDepth, double referenceDepth, const Reconstruction& how);
+
+/// A view ray through a height fog (HeightFog.h) for EvaluateRay: its origin and unit
+/// direction (the ray starts at the eye, column 0), and the unit direction towards the
+/// directional light.
+struct FogRay
+{
+  const HeightFog* Fog = nullptr;
+  glm::dvec3 Origin{ 0.0 };
+  glm::dvec3 Omega{ 0.0, 0.0, -1.0 };
+  glm::dvec3 TowardsLight{ 0.0, 1.0, 0.0 };
+};
+
+/// The fog's segments per ray in EvaluateRay: its weight's quadrature (HeightFogSegment), 0.07%
+/// from the exact integral (relative RMS) over a view of a fog 1.5 scale heights deep.
+constexpr int FogRaySegments = 16;
+
+/**
+ * How many pieces EvaluateRay takes through a height fog: the optical-depth mismatch between
+ * the ray's own view weights and its row's reference ray's (@p referenceDepth, sigma_t times
+ * its distance at the hit), plus how much the light's optical depth changes along the ray, in
+ * Reconstruction::PieceDepth, at most MaximumPieces.
+ */
+int FogPieceCount(const FogRay& fog, double s, double referenceDepth, const Reconstruction& how);
+
+/**
+ * Stage 3 through a height fog (the prefix sums are the homogeneous medium's, with the fog's
+ * Sigma0): the ray in FogPieceCount pieces of equal length, each its average visibility from
+ * the prefix sums at its ends (undone from the reference weights) times its own weight, the
+ * fog's single scattering over the piece in HeightFogSegment's segments (FogRaySegments over the
+ * ray). For a ray from the eye in a map of one region with forms (HasForms); otherwise 0.
+ */
+double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
+  const Reconstruction& how, const FogRay& fog);
 
 /**
  * Brute force over the same map: the exact integral of sigma_t exp(-sigma_t t) V(t) along the

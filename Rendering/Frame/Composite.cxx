@@ -44,8 +44,9 @@ vtkOpenGLQuadHelper* Composite::Ready(
   // texture none either: none of the method's textures (whose samplers would otherwise
   // share unit 0 with the scene's, an error at draw time).
   const bool scatters = frame.InScattering && kind != UPSAMPLED;
-  const std::string defines =
-    LightPatternTexture::Define(frame.Light) + (scatters ? fraction.Defines() : std::string());
+  const std::string defines = LightPatternTexture::Define(frame.Light) +
+    (frame.HeightFog ? "#define PSS_HEIGHT_FOG\n" : "") +
+    (scatters ? fraction.Defines() : std::string());
   const std::string fractionSource = scatters ? fraction.Source()
     : "vec3 pssInScattered(vec3 origin, vec3 omega, float s) { return vec3(0.0); }\n";
   // Rebuilt only when the method's part (its defines, M, the method) or the light pattern's
@@ -104,6 +105,11 @@ FrameBlock Composite::MakeFrameBlock(const FrameInput& frame, const Parameters& 
   block.ScatteringOnly = parameters.ScatteringOnly ? 1 : 0;
   block.Additive = parameters.Additive ? 1 : 0;
   block.UpsamplingTolerance = float(pss::UpsamplingOpticalDepthTolerance);
+  // Height fog (read under PSS_HEIGHT_FOG only): heights relative to the eye's, as the
+  // shaders' positions are.
+  block.FogUp = glm::vec3(frame.Fog.Up);
+  block.FogInverseScale = float(1.0 / frame.Fog.ScaleHeight);
+  block.FogBase = float(frame.Fog.Height0 - glm::dot(frame.Camera.Eye, frame.Fog.Up));
   return block;
 }
 

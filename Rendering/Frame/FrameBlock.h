@@ -30,7 +30,10 @@
   X(int, Parallel)              /* 1: parallel projection, every ray along ViewDirection */    \
   X(int, ScatteringOnly)                                                                       \
   X(int, Additive)              /* 1: a further light's in-scattering, added onto the frame */ \
-  X(float, UpsamplingTolerance) /* pss::UpsamplingOpticalDepthTolerance */
+  X(float, UpsamplingTolerance) /* pss::UpsamplingOpticalDepthTolerance */                     \
+  X(float, FogInverseScale)     /* height fog: 1 / scale height */                             \
+  X(vec3, FogUp)                /* height fog: the unit direction of increasing height */      \
+  X(float, FogBase)             /* height fog: the base's height above the eye's */
 
 namespace pss
 {

@@ -219,6 +219,16 @@ bool MakeFrameInput(StageHost& host, const FrameRequest& request, FrameInput& fr
     return false; // a scene without extent and a degenerate camera: vacuum
   }
   const double* bounds = frame.HasSceneBounds ? frame.SceneBounds : nullptr;
+  frame.HeightFog = request.HeightFog;
+  if (frame.HeightFog)
+  {
+    frame.Fog.Up = request.FogUp;
+    frame.Fog.Sigma0 = frame.SigmaT;
+    frame.Fog.Height0 = request.FogBase;
+    frame.Fog.ScaleHeight = request.ScaleHeight > 0.0
+      ? request.ScaleHeight
+      : pss::DefaultScaleHeight(bounds, request.FogUp, frame.Camera.Far - frame.Camera.Near);
+  }
   if (frame.Light.IsPositional())
   {
     frame.Faces = pss::MakePositionalShadowFaces(frame.Light, frame.Camera, bounds);
@@ -272,9 +282,10 @@ bool MakeFrameInput(StageHost& host, const FrameRequest& request, FrameInput& fr
   // ScatteringOnly (GetSurfaceShadingFactor).
   const double shading = request.ScatteringOnly ? 1.0 : vtkScatteringPass::GetSurfaceShadingFactor();
   frame.RadianceScale = shading * request.ScatteringScale * request.Albedo * frame.Light.Irradiance;
-  if (request.FirstLight)
+  if (request.FirstLight && !frame.HeightFog)
   {
     // The first light speaks for the medium: a further light would repeat its warnings.
+    // Their bounds are the homogeneous medium's; a height fog's density is not one number.
     DiagnoseMedium(host, request, frame);
   }
   return true;

@@ -4,6 +4,7 @@
 #define pssFrameInput_h
 
 #include "EpipolarGeometry.h"
+#include "HeightFog.h"
 #include "LightShadowProjection.h"
 #include "SceneLight.h"
 
@@ -47,6 +48,10 @@ struct FrameInput
   /// sigma_t per world unit: Extinction, or OpticalDepth along the longest view ray through
   /// the visible props (MediumScale.h).
   double SigmaT = 0.0;
+  /// Height fog (vtkScatteringMedium DENSITY_HEIGHT_FOG): sigma_t falls with height from
+  /// SigmaT at the fog's base (Fog.Sigma0 is SigmaT), in world coordinates.
+  bool HeightFog = false;
+  pss::HeightFog Fog;
   /// The factor on E sigma_s f F per channel that the composite applies (ScatteringScale,
   /// albedo, the light's E, and pi unless ScatteringOnly).
   glm::dvec3 RadianceScale{ 0.0 };
@@ -78,6 +83,10 @@ struct FrameRequest
   /// (the pass sets every one).
   bool AbsoluteExtinction, ScatteringOnly;
   double OpticalDepth, Extinction, Albedo, Anisotropy, MaxDistance, ScatteringScale;
+  /// Height fog: its scale height (0: a quarter of the props' extent along FogUp), base and up.
+  bool HeightFog = false;
+  double ScaleHeight = 0.0, FogBase = 0.0;
+  glm::dvec3 FogUp{ 0.0, 1.0, 0.0 };
   /// The light's pattern (none: nullptr), the width of a directional one, and the light's
   /// texture to hold it.
   vtkImageData* PatternImage = nullptr;

@@ -16,6 +16,7 @@
 #include "pssLightDepth.h"
 #include "pssLightPattern.h"
 #include "pssMeasureEdges.h"
+#include "pssMedium.h"
 #include "pssRectifiedDepth.h"
 #include "pssRectifiedRay.h"
 #include "pssRectifiedTexel.h"
@@ -56,6 +57,7 @@ const char* ShaderFile(const std::string& name)
     { "pssLightDepth.glsl", pssLightDepth },
     { "pssLightPattern.glsl", pssLightPattern },
     { "pssMeasureEdges.comp.glsl", pssMeasureEdges },
+    { "pssMedium.glsl", pssMedium },
     { "pssRectifiedDepth.glsl", pssRectifiedDepth },
     { "pssRectifiedRay.glsl", pssRectifiedRay },
     { "pssRectifiedTexel.glsl", pssRectifiedTexel },

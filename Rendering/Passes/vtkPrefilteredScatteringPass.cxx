@@ -242,6 +242,18 @@ std::array<int, 4> PlanKey(int width, int height, int level, pss::LightType type
 }
 }
 
+std::string vtkPrefilteredScatteringPass::RayMarchedBecause(const FrameInput& frame) const
+{
+  // The composite carries a height fog in its pieces (pssFractionInFog) for a directional
+  // light seen by a perspective camera in one region; the rest ray-marches it.
+  if (frame.HeightFog && !frame.Light.IsPositional() && !frame.Camera.Parallel &&
+    this->Settings.Regions == 1)
+  {
+    return "";
+  }
+  return this->Superclass::RayMarchedBecause(frame);
+}
+
 pss::gl::LightMethod vtkPrefilteredScatteringPass::ChooseMethod(const FrameInput& frame)
 {
   LightStages& light = this->L();
@@ -252,7 +264,8 @@ pss::gl::LightMethod vtkPrefilteredScatteringPass::ChooseMethod(const FrameInput
     this->Quality != QUALITY_ADAPTIVE || !this->TimedMethodChoice || parallel
     ? pss::TimedAlternative::None
     : pss::TimedAlternativeFor(
-        level, frame.Light.IsPositional(), frame.Light.HasPattern() || light.Volumes.Active());
+        level, frame.Light.IsPositional(),
+        frame.Light.HasPattern() || light.Volumes.Active() || frame.HeightFog);
   if (alternative == pss::TimedAlternative::None)
   {
     return pss::gl::LightMethod();

@@ -133,6 +133,7 @@ protected:
   void FinishRowComposite() override;
   int GetFrameSampleDistance(const FrameInput& frame) override;
   pss::gl::LightMethod ChooseMethod(const FrameInput& frame) override;
+  std::string RayMarchedBecause(const FrameInput& frame) const override;
   bool GetCompositePlan(const FrameInput& frame, CompositePlan& plan) override;
 
   /// Each light's stages 1 and 2 (Prefiltered/PrefilteredLightStages.h).

@@ -10,7 +10,7 @@ void vtkScatteringFrameReport::Clear()
   this->Scattered = this->RayMarched = this->Linear = this->Parallel = this->Positional = false;
   this->EpipoleDisc = this->MinMax = false;
   this->LightCount = this->PrefilterCount = this->Coefficients = this->TimedMarchSteps = 0;
-  this->EffectiveExtinction = this->ShadowEdges = this->MarchSpeedup = 0.0;
+  this->EffectiveExtinction = this->ScaleHeight = this->ShadowEdges = this->MarchSpeedup = 0.0;
   this->ImageSampleDistance = 1;
   this->QualityLevel = -1;
   this->Stages.clear();
@@ -44,6 +44,7 @@ void vtkScatteringFrameReport::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Scattered: " << yes(this->Scattered) << "\n";
   os << indent << "LightCount: " << this->LightCount << "\n";
   os << indent << "EffectiveExtinction: " << this->EffectiveExtinction << "\n";
+  os << indent << "ScaleHeight: " << this->ScaleHeight << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
   os << indent << "RayMarched: " << yes(this->RayMarched) << "\n";
   os << indent << "Linear: " << yes(this->Linear) << ", Parallel: " << yes(this->Parallel)

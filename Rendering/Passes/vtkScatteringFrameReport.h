@@ -31,6 +31,9 @@ public:
   vtkGetMacro(LightCount, int);
   /// sigma_t per world unit the frame used (either extinction mode); 0 without scattering.
   vtkGetMacro(EffectiveExtinction, double);
+  /// The height fog's scale height in world units the frame used (the medium's, or the one
+  /// derived from the props' bounds); 0 for a homogeneous medium.
+  vtkGetMacro(ScaleHeight, double);
   /// The ImageSampleDistance the first light used (the method may choose more).
   vtkGetMacro(ImageSampleDistance, int);
 
@@ -104,6 +107,7 @@ private:
   bool Scattered = false;
   int LightCount = 0;
   double EffectiveExtinction = 0.0;
+  double ScaleHeight = 0.0;
   int ImageSampleDistance = 1;
   bool RayMarched = false;
   bool Linear = false;

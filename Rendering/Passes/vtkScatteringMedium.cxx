@@ -4,6 +4,9 @@
 
 #include "vtkObjectFactory.h"
 
+#include <algorithm>
+#include <cmath>
+
 vtkStandardNewMacro(vtkScatteringMedium);
 
 void vtkScatteringMedium::SetExtinctionMode(int mode)
@@ -18,6 +21,36 @@ void vtkScatteringMedium::SetOpticalDepth(double depth)
 void vtkScatteringMedium::SetExtinction(double sigmaT)
 {
   pss::SetParameter(this, "Extinction", sigmaT, 0.0, 1e6, this->Extinction);
+}
+void vtkScatteringMedium::SetDensityMode(int mode)
+{
+  pss::SetParameter(this, "DensityMode", mode, int(DENSITY_HOMOGENEOUS), int(DENSITY_HEIGHT_FOG),
+    this->DensityMode);
+}
+void vtkScatteringMedium::SetScaleHeight(double height)
+{
+  pss::SetParameter(this, "ScaleHeight", height, 0.0, 1e30, this->ScaleHeight);
+}
+void vtkScatteringMedium::SetHeightFogBase(double height)
+{
+  pss::SetParameter(this, "HeightFogBase", height, -1e30, 1e30, this->HeightFogBase);
+}
+void vtkScatteringMedium::SetHeightFogUp(double x, double y, double z)
+{
+  const double length = std::sqrt(x * x + y * y + z * z);
+  if (!(length > 0.0) || !std::isfinite(length))
+  {
+    vtkErrorMacro("HeightFogUp (" << x << ", " << y << ", " << z
+                                  << ") has no direction: kept (" << this->HeightFogUp[0] << ", "
+                                  << this->HeightFogUp[1] << ", " << this->HeightFogUp[2] << ")");
+    return;
+  }
+  const double up[3] = { x / length, y / length, z / length };
+  if (up[0] != this->HeightFogUp[0] || up[1] != this->HeightFogUp[1] || up[2] != this->HeightFogUp[2])
+  {
+    std::copy(up, up + 3, this->HeightFogUp);
+    this->Modified();
+  }
 }
 void vtkScatteringMedium::SetAlbedo(double albedo)
 {
@@ -45,6 +78,13 @@ void vtkScatteringMedium::PrintSelf(ostream& os, vtkIndent indent)
      << (this->ExtinctionMode == EXTINCTION_ABSOLUTE ? "Absolute" : "Relative") << "\n";
   os << indent << "OpticalDepth: " << this->OpticalDepth << "\n";
   os << indent << "Extinction: " << this->Extinction << "\n";
+  os << indent << "DensityMode: "
+     << (this->DensityMode == DENSITY_HEIGHT_FOG ? "height fog" : "homogeneous") << "\n";
+  os << indent << "ScaleHeight: " << this->ScaleHeight
+     << (this->ScaleHeight > 0.0 ? "" : " (a quarter of the props' height)") << "\n";
+  os << indent << "HeightFogBase: " << this->HeightFogBase << "\n";
+  os << indent << "HeightFogUp: (" << this->HeightFogUp[0] << ", " << this->HeightFogUp[1] << ", "
+     << this->HeightFogUp[2] << ")\n";
   os << indent << "Albedo: " << this->Albedo << "\n";
   os << indent << "Anisotropy: " << this->Anisotropy << "\n";
   static const char* const volumeShadows[] = { "threshold", "graded", "off" };

@@ -3,14 +3,14 @@
  * @brief   The participating medium a scattering pass renders: how dense it is, how much of
  *          what it removes it scatters, and in which directions.
  *
- * A homogeneous medium of extinction sigma_t, stated per world unit (EXTINCTION_ABSOLUTE) or
- * as the optical depth across the visible scene (EXTINCTION_RELATIVE, the default, which
- * follows the scene's size and the view). It scatters albedo * sigma_t with the
- * Henyey-Greenstein phase function of Anisotropy g (docs/physics.md). The scene's volumes
- * (vtkVolume) shadow the light in it, graded by their opacity or at a threshold. Every pass has one
- * (vtkScatteringPass::GetMedium); passes given the same one render the same medium, as the
- * ParaView view's methods do. A value outside its range is clamped with one warning; a NaN
- * is refused with an error.
+ * A medium of extinction sigma_t, stated per world unit (EXTINCTION_ABSOLUTE) or as the
+ * optical depth across the visible scene (EXTINCTION_RELATIVE, the default, which follows the
+ * scene's size and the view), the same everywhere or falling with height (DensityMode
+ * HEIGHT_FOG). It scatters albedo * sigma_t with the Henyey-Greenstein phase function of
+ * Anisotropy g (docs/physics.md). The scene's volumes (vtkVolume) shadow the light in it,
+ * graded by their opacity or at a threshold. Every pass has one (vtkScatteringPass::
+ * GetMedium); passes given the same one render the same medium, as the ParaView view's methods
+ * do. A value outside its range is clamped with one warning; a NaN is refused with an error.
  *
  * @sa vtkScatteringPass
  */
@@ -53,6 +53,50 @@ public:
   /// Absolute mode: sigma_t per world unit. Default 0.05, range [0, 1e6]; 0 is vacuum.
   void SetExtinction(double sigmaT);
   vtkGetMacro(Extinction, double);
+  ///@}
+
+  enum DensityModes
+  {
+    DENSITY_HOMOGENEOUS = 0, ///< sigma_t the same everywhere (the default)
+    DENSITY_HEIGHT_FOG = 1   ///< sigma_t falling exponentially with height
+  };
+  ///@{
+  /**
+   * How dense the medium is where. HOMOGENEOUS (the default): sigma_t everywhere, a directional
+   * light reaching every point unattenuated by it. HEIGHT_FOG, the atmosphere's form:
+   * sigma_t(x) = sigma_0 exp(-(dot(x, HeightFogUp) - HeightFogBase) / ScaleHeight), sigma_0
+   * the Extinction (absolute mode) or the relative mode's sigma_t; the light is attenuated by
+   * the fog on its way to each point, the view by the fog up to it (both in closed form;
+   * docs/physics.md, "Height fog"). The ray-marched and prefiltered passes render it; the
+   * min-max pass, and the prefiltered pass for a positional light, a parallel camera or more
+   * than one region, ray-march it with one warning.
+   */
+  void SetDensityMode(int mode);
+  vtkGetMacro(DensityMode, int);
+  void SetDensityModeToHomogeneous() { this->SetDensityMode(DENSITY_HOMOGENEOUS); }
+  void SetDensityModeToHeightFog() { this->SetDensityMode(DENSITY_HEIGHT_FOG); }
+  ///@}
+
+  ///@{
+  /// Height fog: the height over which sigma_t falls by a factor e, in world units; 0: a
+  /// quarter of the visible props' extent along HeightFogUp. Default 0, range [0, 1e30].
+  void SetScaleHeight(double height);
+  vtkGetMacro(ScaleHeight, double);
+  ///@}
+
+  ///@{
+  /// Height fog: the height along HeightFogUp where sigma_t is sigma_0, in world units.
+  /// Default 0, range [-1e30, 1e30].
+  void SetHeightFogBase(double height);
+  vtkGetMacro(HeightFogBase, double);
+  ///@}
+
+  ///@{
+  /// Height fog: the direction of increasing height, normalised; a zero or non-finite vector
+  /// is refused with an error. Default (0, 1, 0).
+  void SetHeightFogUp(double x, double y, double z);
+  void SetHeightFogUp(const double up[3]) { this->SetHeightFogUp(up[0], up[1], up[2]); }
+  vtkGetVector3Macro(HeightFogUp, double);
   ///@}
 
   ///@{
@@ -106,6 +150,10 @@ protected:
   double Extinction = 0.05;
   double Albedo = 1.0;
   double Anisotropy = 0.0;
+  int DensityMode = DENSITY_HOMOGENEOUS;
+  double ScaleHeight = 0.0;
+  double HeightFogBase = 0.0;
+  double HeightFogUp[3] = { 0.0, 1.0, 0.0 };
   int VolumeShadowMode = VOLUME_SHADOWS_GRADED;
   double VolumeShadowThreshold = 0.5;
 

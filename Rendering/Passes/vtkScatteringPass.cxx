@@ -25,6 +25,8 @@
 #include "vtkVolumeCollection.h"
 #include "vtk_glew.h"
 
+#include <glm/vec3.hpp>
+
 #include <algorithm>
 
 template <typename T>
@@ -381,6 +383,11 @@ bool vtkScatteringPass::MakeFrame(const vtkRenderState* s, vtkLight* light, int 
   request.Extinction = medium->GetExtinction();
   request.Albedo = medium->GetAlbedo();
   request.Anisotropy = medium->GetAnisotropy();
+  request.HeightFog = medium->GetDensityMode() == vtkScatteringMedium::DENSITY_HEIGHT_FOG;
+  request.ScaleHeight = medium->GetScaleHeight();
+  request.FogBase = medium->GetHeightFogBase();
+  const double* up = medium->GetHeightFogUp();
+  request.FogUp = glm::dvec3(up[0], up[1], up[2]);
   request.MaxDistance = this->MaxDistance;
   request.ScatteringScale = this->ScatteringScale;
   request.ScatteringOnly = this->ScatteringOnly();
@@ -398,6 +405,7 @@ bool vtkScatteringPass::MakeFrame(const vtkRenderState* s, vtkLight* light, int 
   if (request.FirstLight)
   {
     this->LastFrame->EffectiveExtinction = made ? frame.SigmaT : 0.0;
+    this->LastFrame->ScaleHeight = made && frame.HeightFog ? frame.Fog.ScaleHeight : 0.0;
   }
   return made;
 }

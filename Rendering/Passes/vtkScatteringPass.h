@@ -1,14 +1,15 @@
 /**
  * @class   vtkScatteringPass
  * @brief   Base of the single-scattering passes: renders the scene, then adds the light
- *          in-scattered by a homogeneous medium from the renderer's lights.
+ *          in-scattered by its medium (vtkScatteringMedium) from the renderer's lights.
  *
  * A vtkImageProcessingPass: its delegate renders the scene into textures, the method computes
  * the in-scattered light per pixel, and the composite writes colour and depth:
  *
  *   L = L_surface exp(-sigma_t s) + pi * ScatteringScale * E * albedo * f * F
  *
- * with F the scattered fraction along the pixel's ray up to its surface (docs/physics.md).
+ * with F the scattered fraction along the pixel's ray up to its surface (docs/physics.md; in
+ * a height fog exp(-sigma_t s) is the fog's transmittance).
  * Every light that is on and is not a headlight scatters (directional, spot and point), up
  * to MAXIMUM_NUMBER_OF_LIGHTS, each through its own stages. In vacuum the pass copies the
  * scene. A parameter outside its range is clamped with one warning; a NaN is refused with an

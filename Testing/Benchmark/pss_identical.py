@@ -9,7 +9,9 @@ behaviour (a refactoring) must leave every image as it was.
 Each configuration renders with both builds: the composited image as PNG (compared byte for
 byte) and the in-scattered term alone as OpenEXR (32-bit float, the stricter of the two;
 compared pixel for pixel by pss-compare beside NEW_PSS_RENDER, as its header holds the time it
-was written). Prints each configuration that differs and the counts; exits 1 if any does.
+was written). Prints each configuration that differs and the counts; exits 1 if any does. A
+configuration whose flags OLD does not know (it exits 2, a bad flag: a feature added since) is
+skipped and counted.
 """
 import argparse
 import filecmp
@@ -22,9 +24,15 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from sweep_render import cases  # noqa: E402
 
 
+class UnknownFlags(Exception):
+    pass
+
+
 def render(exe, flags, out):
     run = subprocess.run([exe] + flags + ["--output", out], capture_output=True, text=True,
                          errors="replace")
+    if run.returncode == 2:
+        raise UnknownFlags(run.stderr.strip())
     if run.returncode != 0:
         raise RuntimeError("%s %s: exit %d\n%s" % (exe, " ".join(flags), run.returncode, run.stderr))
 
@@ -46,7 +54,7 @@ def main():
     os.makedirs(opts.workdir, exist_ok=True)
     compare = os.path.join(os.path.dirname(os.path.abspath(opts.new)), "pss-compare")
     started = time.time()
-    differ, compared = [], 0
+    differ, skipped, compared = [], [], 0
     runs = cases()
     for i, (name, flags) in enumerate(runs):
         if "--output-ext" in flags:  # the sweep's EXR-only case: the scattering-only run has it
@@ -58,6 +66,13 @@ def main():
         else:
             outputs = [("png", flags), ("exr", flags + ["--scattering-only"])]
         same = True
+        try:
+            render(opts.old, outputs[0][1], os.path.join(opts.workdir, "old.%s" % outputs[0][0]))
+        except UnknownFlags as e:
+            skipped.append(name)
+            print("[%d/%d] %s: skipped, the old build refuses it (%s)" % (i + 1, len(runs), name, e),
+                  flush=True)
+            continue
         for ext, f in outputs:
             a = os.path.join(opts.workdir, "old.%s" % ext)
             b = os.path.join(opts.workdir, "new.%s" % ext)
@@ -69,9 +84,10 @@ def main():
         if not same:
             differ.append(name)
         print("[%d/%d] %s: %s" % (i + 1, len(runs), name, "same" if same else "DIFFERS"), flush=True)
-    print("%d configurations, %d images compared in %.0f s: %d differ%s"
+    print("%d configurations, %d images compared in %.0f s: %d differ%s; %d skipped%s"
           % (len(runs), compared, time.time() - started, len(differ),
-             (": " + ", ".join(differ)) if differ else ""))
+             (": " + ", ".join(differ)) if differ else "", len(skipped),
+             (" (" + ", ".join(skipped) + ")") if skipped else ""))
     return 1 if differ else 0
 
 

@@ -177,3 +177,17 @@ TEST(HeightFog, ScatteredFractionConvergesAlongASlantedRay)
   EXPECT_LT(coarse, 1e-3 * reference);
   EXPECT_NEAR(coarse / fine, 4.0, 0.5);
 }
+
+TEST(HeightFog, TheDefaultScaleHeightIsAQuarterOfTheBoundsAlongUp)
+{
+  const double bounds[6] = { -1.0, 3.0, 10.0, 18.0, 0.0, 2.0 };
+  EXPECT_DOUBLE_EQ(pss::DefaultScaleHeight(bounds, { 0.0, 1.0, 0.0 }, 100.0), 2.0);
+  EXPECT_DOUBLE_EQ(pss::DefaultScaleHeight(bounds, { 1.0, 0.0, 0.0 }, 100.0), 1.0);
+  // Along a diagonal the box's extent is its sides' projections summed.
+  const glm::dvec3 diagonal = glm::normalize(glm::dvec3(1.0, 1.0, 0.0));
+  EXPECT_NEAR(pss::DefaultScaleHeight(bounds, diagonal, 100.0), 0.25 * 12.0 / std::sqrt(2.0), 1e-12);
+  // No bounds, or bounds flat along up: the fallback's quarter.
+  EXPECT_DOUBLE_EQ(pss::DefaultScaleHeight(nullptr, { 0.0, 1.0, 0.0 }, 100.0), 25.0);
+  const double flat[6] = { -1.0, 3.0, 5.0, 5.0, 0.0, 2.0 };
+  EXPECT_DOUBLE_EQ(pss::DefaultScaleHeight(flat, { 0.0, 1.0, 0.0 }, 100.0), 25.0);
+}

@@ -408,3 +408,63 @@ TEST(ScatteringOracle, UnshadowedRaysDoNotFeelTheDepthOffset)
     EXPECT_LE(worstOffset, worstPlain * 1.01 + 1e-9) << m;
   }
 }
+
+TEST(ScatteringOracle, ThroughAHeightFogTheRayTakesItsOwnWeights)
+{
+  // A ray looking down into a fog 2 units deep per e, from 4 units above its base, under a
+  // light from above: its own weights (the fog's scattering, densest at the far end) differ
+  // from the row's homogeneous reference weights. Without occluders the pieces give the fog's
+  // unshadowed fraction (HeightFogScatteredFraction, to its 16 segments and Lanczos' ripple);
+  // with a comb of shafts they follow the brute-force march of the fog's own weights over the
+  // same map.
+  const int columns = 512;
+  const double delta = 0.02;
+  HeightFog fog;
+  fog.Sigma0 = 0.2;
+  fog.ScaleHeight = 2.0;
+  FogRay fogRay;
+  fogRay.Fog = &fog;
+  fogRay.Origin = glm::dvec3(0.0, 4.0, 0.0);
+  fogRay.Omega = glm::normalize(glm::dvec3(1.0, -0.5, 0.0));
+  fogRay.TowardsLight = glm::normalize(glm::dvec3(0.3, 0.9, 0.2));
+  const std::vector<double> reference = UniformTexelBoundaries(columns, delta);
+  OracleRay ray = UniformRay(columns, delta, columns, 0.5);
+  ray.HasForms = true;
+  ray.Form = ray.ReferenceForm = glm::dvec4(0.0, delta, 1.0, 0.0);
+  const double s = ray.HitDistance;
+  Reconstruction how;
+  how.Lanczos = true;
+  how.MaximumPieces = 8;
+  EXPECT_GT(FogPieceCount(fogRay, s, fog.Sigma0 * s, how), 1);
+
+  const RectifiedShadowMap empty(columns, 1, 1.0f);
+  const FilteredBasis lit = Prefilter(empty, [&](int) { return reference; }, 16, 1, fog.Sigma0);
+  const double unshadowed =
+    HeightFogScatteredFraction(fog, 1.0, fogRay.Origin, fogRay.Omega, s, fogRay.TowardsLight, 4096);
+  const double got = EvaluateRay(lit, ray, fog.Sigma0, how, fogRay);
+  std::printf("height fog, no occluders: %.6f against %.6f\n", got, unshadowed);
+  EXPECT_NEAR(got, unshadowed, 5e-3 * unshadowed);
+
+  // The comb: the fog's own weights over each lit texel, 64 segments each.
+  const RectifiedShadowMap comb = CombRow(columns);
+  const FilteredBasis basis = Prefilter(comb, [&](int) { return reference; }, 32, 1, fog.Sigma0);
+  double exact = 0.0, viewed = 1.0;
+  for (int i = 0; i < columns; ++i)
+  {
+    double share = 0.0;
+    for (int k = 0; k < 64; ++k)
+    {
+      share += HeightFogSegment(fog, fogRay.Origin, fogRay.Omega, (i + k / 64.0) * delta,
+        (i + (k + 1) / 64.0) * delta, fogRay.TowardsLight, viewed);
+    }
+    exact += ray.Depth < comb.At(i, 0) ? share : 0.0;
+  }
+  Reconstruction one = how;
+  one.MaximumPieces = 1;
+  const double ePieces = std::abs(EvaluateRay(basis, ray, fog.Sigma0, how, fogRay) - exact);
+  const double eOne = std::abs(EvaluateRay(basis, ray, fog.Sigma0, one, fogRay) - exact);
+  std::printf("height fog, a comb of shafts: |error| one piece %.5f, in pieces %.5f (exact %.5f)\n",
+    eOne, ePieces, exact);
+  EXPECT_LT(ePieces, 0.02 * exact);
+  EXPECT_LT(ePieces, eOne);
+}

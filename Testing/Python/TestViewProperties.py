@@ -65,6 +65,7 @@ for prop in root.iter("IntVectorProperty"):
 ENUMERATIONS = {
     "SetExtinctionMode": {"Relative to the scene": "EXTINCTION_RELATIVE",
                           "Per world unit": "EXTINCTION_ABSOLUTE"},
+    "SetDensityMode": {"Homogeneous": "DENSITY_HOMOGENEOUS", "Height fog": "DENSITY_HEIGHT_FOG"},
     "SetVolumeShadowMode": {"Threshold": "VOLUME_SHADOWS_THRESHOLD",
                             "Graded": "VOLUME_SHADOWS_GRADED", "Off": "VOLUME_SHADOWS_OFF"},
     "SetRectification": {"Auto": "RECTIFICATION_AUTO", "Linear": "RECTIFICATION_LINEAR",

@@ -48,6 +48,9 @@ def cases():
         "parallel camera": spheres + ["--parallel-projection"],
         "volume graded": ["--scene", "plume", "--volume", "--volume-shadows", "graded"],
         "volume threshold": ["--scene", "plume", "--volume", "--volume-shadows", "threshold"],
+        "height fog": ["--scene", "scaffold", "--height-fog", "1"],
+        "height fog spot": spheres + ["--light-type", "spot", "--light-position", "0.5,4.5,0.5",
+                                      "--light-cone-angle", "25", "--height-fog", "0.5,0.2"],
     }
     for name, flags in extra.items():
         for method in ("prefiltered", "minmax", "raymarch"):

@@ -38,6 +38,19 @@ expect_failure(--image-sample-distance --image-sample-distance 1.5)
 expect_failure(--depth-offset --depth-offset nan)
 expect_failure(--ringing-suppression --ringing-suppression --no-ringing-suppression)
 expect_failure(--no-lanczos --method raymarch --no-lanczos)
+expect_failure(--height-fog --height-fog -1)
+expect_failure(--height-fog --height-fog 1,2,3)
+expect_failure(--height-fog --height-fog fog)
+
+# Height fog: the log names it, with the scale height the frame used (H 0: derived).
+foreach (fog 1 0,0.5)
+  execute_process(COMMAND "${RENDER}" --scene spheres --size 160x90 --height-fog ${fog}
+      --output "${WORKDIR}/cli-fog.png"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE err)
+  if (NOT rc EQUAL 0 OR NOT log MATCHES "falling by e per [0-9.e+-]+ up \\(height fog\\)")
+    message(FATAL_ERROR "pss-render --height-fog ${fog} (${rc}):\n${log}\n${err}")
+  endif ()
+endforeach ()
 
 # The light 3 degrees off the spheres' view direction, behind the camera: the anti-epipole is
 # on screen and the composite ray-marches its disc; with --epipole-disc 0 it does not.

@@ -93,6 +93,7 @@ FLAGS = {
     "--no-timed-choice": None,
     "--volume": None,
     "--volume-opacity": lambda: number(0, 1),
+    "--height-fog": lambda: random.choice((number(0, 10), "%s,%s" % (number(0, 10), number(-5, 5)))),
     "--volume-shadows": choice("graded", "threshold", "off"),
     "--volume-shadow-threshold": lambda: number(0.001, 1),
     "--hierarchy-steps": None,

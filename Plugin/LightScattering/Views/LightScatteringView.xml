@@ -52,6 +52,50 @@
           Mode: per world unit). 0 is vacuum. Default 0.05. The slider spans 0 to 2; typed values
           up to 1e6.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="DensityMode" command="SetDensityMode"
+          number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry text="Homogeneous" value="0"/>
+          <Entry text="Height fog" value="1"/>
+        </EnumerationDomain>
+        <Documentation>
+          Homogeneous (the default): the medium is as dense everywhere. Height fog: its
+          extinction falls by a factor e per Scale Height above Height Fog Base, along Height
+          Fog Up, from the extinction above (or the relative mode's) at the base, as the
+          atmosphere's does; the light is attenuated by the fog on its way to each point. The
+          min-max method ray-marches it, as the prefiltered method does for a spot or point
+          light.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ScaleHeight" command="SetScaleHeight"
+          number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="DensityMode" value="1"/>
+        </Hints>
+        <Documentation>Height fog: the height over which the extinction falls by a factor e, in
+          world units. Default 0: a quarter of the visible data's extent along Height Fog
+          Up.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="HeightFogBase" command="SetHeightFogBase"
+          number_of_elements="1" default_values="0">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="DensityMode" value="1"/>
+        </Hints>
+        <Documentation>Height fog: the height, along Height Fog Up in world units, where the
+          extinction is the medium's. Default 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="HeightFogUp" command="SetHeightFogUp"
+          number_of_elements="3" default_values="0 1 0">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="DensityMode" value="1"/>
+        </Hints>
+        <Documentation>Height fog: the direction of increasing height (normalised). Default
+          +y.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Albedo" command="SetAlbedo"
           number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" max="1"/>
@@ -312,6 +356,10 @@
         <Property name="ExtinctionMode"/>
         <Property name="OpticalDepth"/>
         <Property name="Extinction"/>
+        <Property name="DensityMode"/>
+        <Property name="ScaleHeight"/>
+        <Property name="HeightFogBase"/>
+        <Property name="HeightFogUp"/>
         <Property name="Albedo"/>
         <Property name="Anisotropy"/>
         <Property name="MaxDistance"/>

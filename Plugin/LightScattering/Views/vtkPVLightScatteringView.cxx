@@ -141,11 +141,18 @@ vtkScatteringPass* vtkPVLightScatteringView::GetScatteringPass()
 pssForwardToMedium(ExtinctionMode, int);
 pssForwardToMedium(OpticalDepth, double);
 pssForwardToMedium(Extinction, double);
+pssForwardToMedium(DensityMode, int);
+pssForwardToMedium(ScaleHeight, double);
+pssForwardToMedium(HeightFogBase, double);
 pssForwardToMedium(Albedo, double);
 pssForwardToMedium(Anisotropy, double);
 pssForwardToMedium(VolumeShadowThreshold, double);
 pssForwardToMedium(VolumeShadowMode, int);
 #undef pssForwardToMedium
+void vtkPVLightScatteringView::SetHeightFogUp(double x, double y, double z)
+{
+  this->Medium->SetHeightFogUp(x, y, z);
+}
 
 // The rendering parameters: the same on every pass.
 #define pssForwardToBoth(Name, Type)                                                            \

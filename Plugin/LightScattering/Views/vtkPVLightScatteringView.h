@@ -46,6 +46,10 @@ public:
   void SetExtinctionMode(int value);
   void SetOpticalDepth(double value);
   void SetExtinction(double value);
+  void SetDensityMode(int value);
+  void SetScaleHeight(double value);
+  void SetHeightFogBase(double value);
+  void SetHeightFogUp(double x, double y, double z);
   void SetAlbedo(double value);
   void SetAnisotropy(double value);
   void SetMaxDistance(double value);

@@ -31,7 +31,7 @@ float pssFalloff(vec3 direction, float d)
 
 // SceneLight: the light at x scattered along -omega towards the eye, per unit of sigma_s and
 // of E: the phase f(cos), the falloff, and the medium's transmittance from the light
-// exp(-sigma_t d). The one positional integrand: the quadrature weights it by
+// exp(-sigma_t d) (in a height fog, its optical depth from the light, pssMedium.glsl). The one positional integrand: the quadrature weights it by
 // sigma_t exp(-sigma_t t) (pssPositionalIntegrand), and so does the ray march, times its
 // equi-angular dt/du (pssCompositeRayMarched.glsl).
 float pssPositionalLight(vec3 x, vec3 omega)
@@ -39,13 +39,24 @@ float pssPositionalLight(vec3 x, vec3 omega)
   vec3 q = x - pssLightPosition;
   float d = length(q);
   vec3 direction = d > 0.0 ? q / d : pssSpotAxis;
-  return pssPhase(pssAnisotropy, dot(direction, -omega)) * pssFalloff(direction, d) * exp(-pssSigmaT * d);
+#ifdef PSS_HEIGHT_FOG
+  float depth = pssOpticalDepth(pssLightPosition, direction, 0.0, d);
+#else
+  float depth = pssSigmaT * d;
+#endif
+  return pssPhase(pssAnisotropy, dot(direction, -omega)) * pssFalloff(direction, d) * exp(-depth);
 }
 
-// sigma_t exp(-sigma_t t) times the light (pssPositionalLight) at distance t along the ray.
+// sigma_t exp(-sigma_t t) times the light (pssPositionalLight) at distance t along the ray (in
+// a height fog, sigma_t(x) exp(-tau_view(t))).
 float pssPositionalIntegrand(vec3 origin, vec3 omega, float t)
 {
+  vec3 x = origin + t * omega;
+#ifdef PSS_HEIGHT_FOG
+  return pssExtinctionAt(x) * exp(-pssOpticalDepth(origin, omega, 0.0, t)) * pssPositionalLight(x, omega);
+#else
   return pssSigmaT * exp(-pssSigmaT * t) * pssPositionalLight(origin + t * omega, omega);
+#endif
 }
 
 const float pssGaussNodes[4] = float[4](0.1834346425, 0.5255324099, 0.7966664774, 0.9602898565);

@@ -5,11 +5,14 @@
 // form over the segment), so that with enough steps and a fine enough map the sum converges
 // to the exact integral of docs/physics.md. A light pattern weights each lit segment by
 // its value at the midpoint (pssLightPattern.glsl), and graded volume shadows by the volumes'
-// transmittance there (pssVolumeTransmittance.glsl).
+// transmittance there (pssVolumeTransmittance.glsl). In a height fog (pssMedium.glsl) the
+// segment's weight is its exact T_view(a) - T_view(b), times the light's transmittance
+// through the fog at its midpoint (HeightFogScatteredFraction, its twin).
 #include "pssScatteringCommon.glsl"
 #include "pssLightPattern.glsl"
 #include "pssViewRay.glsl"
 #include "pssLightDepth.glsl"
+#include "pssMedium.glsl"
 #ifdef PSS_VOLUME_TRANSMITTANCE
 #include "pssVolumeTransmittance.glsl"
 #endif
@@ -20,15 +23,26 @@ pssValue pssMarchedFraction(vec3 rayOrigin, vec3 omega, float s, int steps, bool
   vec4 direction = pssLightEyeToClip * vec4(omega, 0.0);
   float dt = s / float(steps);
   pssValue fraction = pssValue(0.0);
+#ifdef PSS_HEIGHT_FOG
+  float viewed = 1.0; // the view's transmittance up to the segment
+#endif
   for (int j = 0; j < steps; ++j)
   {
     float ta = float(j) * dt;
+#ifdef PSS_HEIGHT_FOG
+    vec3 x = rayOrigin + (ta + 0.5 * dt) * omega;
+    float weight = pssFogSegment(rayOrigin, omega, ta, ta + dt, viewed);
+#endif
     vec4 clip = origin + (ta + 0.5 * dt) * direction;
     vec3 p = 0.5 * clip.xyz + 0.5;
     if (!shadows || p.z <= pssLightDepthAt(p.xy, size))
     {
+#ifdef PSS_HEIGHT_FOG
+      fraction += weight
+#else
       vec3 x = rayOrigin + (ta + 0.5 * dt) * omega;
       fraction += pssSegmentWeight(pssSigmaT, ta, ta + dt)
+#endif
 #ifdef PSS_PATTERNED
         * pssPatternAt(x)
 #endif

@@ -1,6 +1,6 @@
 // Stage 3, shared by every pass: the composite of docs/physics.md,
 // L = L_surface exp(-sigma_t s) + E sigma_s f Integral_0^s exp(-sigma_t t) V dt, over each
-// pixel's view ray (pssViewRay.glsl).
+// pixel's view ray (pssViewRay.glsl), the transmittances the medium's (pssMedium.glsl).
 // The pass provides vec3 pssInScattered(vec3 origin, vec3 omega, float s), the in-scattered
 // radiance along the ray from origin (eye-relative: 0 for a perspective camera, the pixel's
 // point on the camera plane for a parallel one); for a directional light, through
@@ -9,6 +9,7 @@
 #include "pssScatteringCommon.glsl"
 #include "pssLightPattern.glsl"
 #include "pssViewRay.glsl"
+#include "pssMedium.glsl"
 uniform sampler2D pssSceneColor;
 
 // ScatteringPhysics HenyeyGreensteinPhase (isotropic for g = 0).
@@ -31,7 +32,7 @@ vec3 pssDirectionalInScattered(vec3 omega, pssValue fraction)
 }
 
 // The composite's output for the pixel, from its in-scattered radiance.
-void pssWriteComposite(ivec2 pixel, vec3 inscatter, float s, float depth)
+void pssWriteComposite(ivec2 pixel, vec3 inscatter, vec3 origin, vec3 omega, float s, float depth)
 {
   vec4 surface = texelFetch(pssSceneColor, pssViewportOrigin + pixel, 0);
   if (pssAdditive != 0)
@@ -45,7 +46,7 @@ void pssWriteComposite(ivec2 pixel, vec3 inscatter, float s, float depth)
   // process VTK's background is in the colour already; under IceT (ParaView in parallel) the
   // composited image has a transparent background that ParaView adds after this pass, and
   // with alpha a alone it came through undimmed.
-  float transmittance = exp(-pssSigmaT * s);
+  float transmittance = pssViewTransmittance(origin, omega, s);
   gl_FragData[0] = pssScatteringOnly != 0
     ? vec4(inscatter, 1.0)
     : vec4(surface.rgb * transmittance + inscatter, 1.0 - transmittance * (1.0 - surface.a));
@@ -61,7 +62,7 @@ void pssComposite(vec2 tc)
   float s;
   float depth;
   pssPixelRay(pixel, origin, omega, s, depth);
-  pssWriteComposite(pixel, pssInScattered(origin, omega, s), s, depth);
+  pssWriteComposite(pixel, pssInScattered(origin, omega, s), origin, omega, s, depth);
 }
 
 // ImageSampleDistance f > 1. The low-resolution pass: texel q evaluates the ray of its sample
@@ -97,5 +98,5 @@ void pssCompositeUpsampled(vec2 tc)
   pssPixelRay(pixel, origin, omega, s, depth);
   vec3 inscatter;
   pssUpsampledInScattering(pixel, s, inscatter);
-  pssWriteComposite(pixel, inscatter, s, depth);
+  pssWriteComposite(pixel, inscatter, origin, omega, s, depth);
 }

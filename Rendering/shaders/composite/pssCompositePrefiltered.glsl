@@ -97,10 +97,28 @@ int pssPieceCount(vec4 reference, float hit, float s)
   return clamp(int(ceil(mismatch / pssPieceDepth)), 1, pssMaxPieces);
 }
 
+// A piece ending at column u (ScatteringOracle SumPieces): its average visibility from the
+// normalised prefix sums at its ends, undone from the reference weights W(u) (the prefix sum
+// is V(u) W(u)), suppressed and clamped to its bound's average; the previous end's values
+// carried in vPrev, bPrev and wPrev.
+pssValue pssPieceVisibility(vec4 a[PSS_LAYERS], float row, float u, vec4 reference,
+  inout pssValue vPrev, inout pssValue bPrev, inout float wPrev)
+{
+  float w = pssOneMinusExp(pssSigmaT * pssFormDistance(reference, u));
+  pssValue bound;
+  pssValue v = pssVisibility(a, u, row, 0.0, float(pssColumns), bound);
+  float dw = w - wPrev;
+  pssValue average = dw > 1e-6 * w ? (v * w - vPrev * wPrev) / dw : v;
+  pssValue averageBound = dw > 1e-6 * w ? (bound * w - bPrev * wPrev) / dw : bound;
+  vPrev = v;
+  bPrev = bound;
+  wPrev = w;
+  return clamp(pssSuppressRinging(average, averageBound), pssValue(0.0), max(averageBound, pssValue(0.0)));
+}
+
 pssValue pssFractionInPieces(vec4 a[PSS_LAYERS], float row, float hit, vec4 form, float s,
   vec4 reference, int pieces)
 {
-  float columns = float(pssColumns);
   float total = pssOneMinusExp(pssSigmaT * s);
   pssValue fraction = pssValue(0.0);
   pssValue vPrev = pssValue(0.0), bPrev = pssValue(0.0);
@@ -112,21 +130,51 @@ pssValue pssFractionInPieces(vec4 a[PSS_LAYERS], float row, float hit, vec4 form
     float t = j == pieces ? s
       : (pssSigmaT * s < 1e-3 ? share * s : -log(1.0 - share * total) / pssSigmaT);
     float u = j == pieces ? hit : clamp(pssFormColumn(form, t), 0.0, hit);
-    float w = pssOneMinusExp(pssSigmaT * pssFormDistance(reference, u));
-    pssValue bound;
-    pssValue v = pssVisibility(a, u, row, 0.0, columns, bound);
-    float dw = w - wPrev;
-    pssValue average = dw > 1e-6 * w ? (v * w - vPrev * wPrev) / dw : v;
-    pssValue averageBound = dw > 1e-6 * w ? (bound * w - bPrev * wPrev) / dw : bound;
     fraction += pssSegmentWeight(pssSigmaT, tPrev, t) *
-      clamp(pssSuppressRinging(average, averageBound), pssValue(0.0), max(averageBound, pssValue(0.0)));
-    vPrev = v;
-    bPrev = bound;
-    wPrev = w;
+      pssPieceVisibility(a, row, u, reference, vPrev, bPrev, wPrev);
     tPrev = t;
   }
   return fraction;
 }
+
+#if defined(PSS_HEIGHT_FOG) && PSS_REGIONS == 1 && \
+  (PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_REPROJECTION || PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_LINEAR)
+// ScatteringOracle EvaluateRay through a height fog (FogPieceCount, FogRaySegments): pieces of
+// equal length, each its average visibility times its own weight, the fog's single scattering
+// over it in pssFogSegment's segments.
+const int pssFogRaySegments = 16;
+pssValue pssFractionInFog(vec4 a[PSS_LAYERS], float row, float hit, vec4 form, float s,
+  vec3 origin, vec3 omega)
+{
+  vec4 reference = pssRowForm(row);
+  float view = pssOpticalDepth(origin, omega, 0.0, s);
+  float light = abs(pssOpticalDepthTowardsLight(origin, -pssLight) -
+    pssOpticalDepthTowardsLight(origin + s * omega, -pssLight));
+  float mismatch = abs(view - pssSigmaT * pssFormDistance(reference, hit)) + light;
+  // A light from the fog's horizon or below reaches nothing: one piece.
+  int pieces = dot(-pssLight, pssFogUp) > 0.0
+    ? int(clamp(ceil(mismatch / pssPieceDepth), 1.0, float(pssMaxPieces)))
+    : 1;
+  int segments = max(1, pssFogRaySegments / pieces);
+  pssValue fraction = pssValue(0.0);
+  pssValue vPrev = pssValue(0.0), bPrev = pssValue(0.0);
+  float wPrev = 0.0, tPrev = 0.0, viewed = 1.0;
+  for (int j = 1; j <= pieces; ++j)
+  {
+    float t = j == pieces ? s : s * float(j) / float(pieces);
+    float u = j == pieces ? hit : clamp(pssFormColumn(form, t), 0.0, hit);
+    float weight = 0.0;
+    for (int k = 0; k < segments; ++k)
+    {
+      weight += pssFogSegment(origin, omega, mix(tPrev, t, float(k) / float(segments)),
+        mix(tPrev, t, float(k + 1) / float(segments)), viewed);
+    }
+    fraction += weight * pssPieceVisibility(a, row, u, reference, vPrev, bPrev, wPrev);
+    tPrev = t;
+  }
+  return fraction;
+}
+#endif
 
 // ScatteringOracle EvaluateRay: the scattered fraction of a ray of length s in its row, from
 // its coefficients, its start and hit columns and its texel distances. Only the parallel
@@ -234,7 +282,12 @@ pssValue pssScatteredFraction(vec3 origin, vec3 omega, float s)
   pssRayInMap(origin, omega, s, row, z, start, hit, form);
   vec4 a[PSS_LAYERS];
   pssRayCoefficients(z - pssDepthOffset, a);
+#if defined(PSS_HEIGHT_FOG) && PSS_REGIONS == 1 && \
+  (PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_REPROJECTION || PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_LINEAR)
+  return pssFractionInFog(a, row, hit, form, s, origin, omega);
+#else
   return pssFractionInRow(a, row, start, hit, form, s);
+#endif
 }
 
 vec3 pssInScattered(vec3 origin, vec3 omega, float s)

@@ -14,7 +14,8 @@ pssValue pssScatteredFraction(vec3 rayOrigin, vec3 omega, float s)
 // twin. The part of the ray inside the cone in equal steps of u, t = t0 + w tan u
 // (pssClosestApproach; w at least the peak's distance outside the interval, for float), so
 // that the falloff's peak near the light is not missed; each segment where its angular
-// midpoint is lit adds sigma_t exp(-sigma_t t) times the light there (pssPositionalLight)
+// midpoint is lit adds sigma_t exp(-sigma_t t) (in a height fog sigma_t(x) exp(-tau_view(t)),
+// pssMedium.glsl) times the light there (pssPositionalLight)
 // times dt/du du = (w + (t - t0)^2 / w) du: the midpoint rule in u. The shadow test reads the
 // cube face of the light's shadow maps that holds the point (pss::CubeFaceOf,
 // MakePositionalShadowFaces).
@@ -68,7 +69,11 @@ vec3 pssPositionalInScattered(vec3 rayOrigin, vec3 omega, float s)
     float light = pssPositionalLight(x, omega);
     if (light > 0.0 && pssLitFromPosition(x, x - pssLightPosition))
     {
+#ifdef PSS_HEIGHT_FOG
+      sum += pssExtinctionAt(x) * exp(-pssOpticalDepth(rayOrigin, omega, 0.0, t0 + r)) * (w + r * r / w) * du * light
+#else
       sum += pssSigmaT * exp(-pssSigmaT * (t0 + r)) * (w + r * r / w) * du * light
+#endif
 #ifdef PSS_PATTERNED
         * pssPatternAt(x)
 #endif

@@ -1,0 +1,94 @@
+// The medium along a ray: its extinction at a point and its optical depths, homogeneous
+// (sigma_t = pssSigmaT everywhere) or, under PSS_HEIGHT_FOG, a height fog (HeightFog.h, its
+// twin): sigma_t(x) = pssSigmaT exp(-(dot(x, pssFogUp) - pssFogBase) / H), x eye-relative, in
+// closed form. The frame block (pssFrameBlock.glsl) holds both.
+#include "pssScatteringCommon.glsl"
+#include "pssFrameBlock.glsl"
+
+#ifdef PSS_HEIGHT_FOG
+const float pssFogMaximumExponent = 80.0; // HeightFog::MaximumExponent
+// HeightFog ExponentAt: -(h - h0) / H at the eye-relative x.
+float pssFogExponentAt(vec3 x)
+{
+  return -(dot(x, pssFogUp) - pssFogBase) * pssFogInverseScale;
+}
+#endif
+
+// HeightFog ExtinctionAt: sigma_t at the eye-relative x.
+float pssExtinctionAt(vec3 x)
+{
+#ifdef PSS_HEIGHT_FOG
+  return pssSigmaT * exp(min(pssFogExponentAt(x), pssFogMaximumExponent));
+#else
+  return pssSigmaT;
+#endif
+}
+
+// HeightFog OpticalDepth: Integral_a^b sigma_t(origin + t omega) dt for the unit omega, 0 where
+// b <= a; the fog's factored at the denser end (its sigma_t there times
+// pssTransmittanceIntegral of the exponent's fall per unit length).
+float pssOpticalDepth(vec3 origin, vec3 omega, float a, float b)
+{
+  if (!(b > a))
+  {
+    return 0.0;
+  }
+#ifdef PSS_HEIGHT_FOG
+  float k = abs(dot(omega, pssFogUp)) * pssFogInverseScale;
+  float denser = max(pssFogExponentAt(origin + a * omega), pssFogExponentAt(origin + b * omega));
+  float len = b - a;
+  if (denser <= pssFogMaximumExponent)
+  {
+    return pssSigmaT * exp(denser) * pssTransmittanceIntegral(k, len);
+  }
+  float capped = k > 0.0 ? min(len, (denser - pssFogMaximumExponent) / k) : len;
+  return pssSigmaT * exp(pssFogMaximumExponent) * (capped + pssTransmittanceIntegral(k, len - capped));
+#else
+  return pssSigmaT * (b - a);
+#endif
+}
+
+#ifdef PSS_HEIGHT_FOG
+// HeightFog OpticalDepthTowardsLight: from x up the directional light's ray towardsLight to
+// infinity, sigma_t(x) H / cos (and the bounded extinction's stretch below its height); 1e30,
+// opaque, where the light comes from the fog's horizon or below.
+float pssOpticalDepthTowardsLight(vec3 x, vec3 towardsLight)
+{
+  float cosine = dot(towardsLight, pssFogUp);
+  if (!(cosine > 0.0))
+  {
+    return 1e30;
+  }
+  float exponent = pssFogExponentAt(x);
+  float reach = 1.0 / (pssFogInverseScale * cosine);
+  if (exponent <= pssFogMaximumExponent)
+  {
+    return pssSigmaT * exp(exponent) * reach;
+  }
+  return pssSigmaT * exp(pssFogMaximumExponent) * ((exponent - pssFogMaximumExponent) * reach + reach);
+}
+#endif
+
+#ifdef PSS_HEIGHT_FOG
+// HeightFogSegment: the segment [a, b]'s share of a directional light's single scattering,
+// T_view(a) (1 - exp(-tau_ab)) times the light's transmittance through the fog at its middle;
+// viewed is T_view(a) on entry and T_view(b) on return.
+float pssFogSegment(vec3 origin, vec3 omega, float a, float b, inout float viewed)
+{
+  float depth = pssOpticalDepth(origin, omega, a, b);
+  float share = viewed * pssOneMinusExp(depth) *
+    exp(-pssOpticalDepthTowardsLight(origin + 0.5 * (a + b) * omega, -pssLight));
+  viewed *= exp(-depth);
+  return share;
+}
+#endif
+
+// The view's transmittance from the ray's origin to distance s.
+float pssViewTransmittance(vec3 origin, vec3 omega, float s)
+{
+#ifdef PSS_HEIGHT_FOG
+  return exp(-pssOpticalDepth(origin, omega, 0.0, s));
+#else
+  return exp(-pssSigmaT * s);
+#endif
+}
