@@ -143,20 +143,8 @@ double SumPieces(const FilteredBasis& basis, const OracleRay& ray, double sigmaT
 }
 }
 
-int FogPieceCount(const FogRay& fog, double s, double referenceDepth, const Reconstruction& how)
-{
-  const HeightFog& f = *fog.Fog;
-  const double view = f.OpticalDepth(fog.Origin, fog.Omega, 0.0, s);
-  const double light = std::abs(f.OpticalDepthTowardsLight(fog.Origin, fog.TowardsLight) -
-    f.OpticalDepthTowardsLight(fog.Origin + s * fog.Omega, fog.TowardsLight));
-  // A light from the fog's horizon or below reaches nothing: one piece.
-  return glm::dot(fog.TowardsLight, f.Up) > 0.0
-    ? PieceCount(std::abs(view - referenceDepth) + light, 0.0, how)
-    : 1;
-}
-
 double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
-  const Reconstruction& how, const FogRay& fog)
+  const Reconstruction& how, const FogRay& fog, int* pieceCount)
 {
   if (basis.Regions.size() != 2 || ray.StartColumn != 0.0 || !ray.HasForms || !fog.Fog)
   {
@@ -167,19 +155,50 @@ double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigm
     OffsetRayDepth(ray.Depth, basis.Coefficients, how.DepthOffset), basis.Coefficients, a, how.Lanczos);
   const double s = ray.HitDistance;
   const double hit = std::clamp(ray.HitColumn, 0.0, double(basis.Columns));
-  const int pieces =
-    FogPieceCount(fog, s, sigmaT * Rectification::TexelDistance(ray.ReferenceForm, hit), how);
-  const int segments = std::max(1, FogRaySegments / pieces);
+  // The ray's own cumulative weight at the segments' ends, and how far its share runs from the
+  // reference's, 1 - exp(-sigma_t t_ref(u)) normalised at the hit, at the same columns.
+  const auto reference = [&](double t) {
+    const double u = std::clamp(FormColumn(ray.Form, t), 0.0, hit);
+    return -std::expm1(-sigmaT * Rectification::TexelDistance(ray.ReferenceForm, u));
+  };
+  double cumulative[FogRaySegments + 1] = { 0.0 };
   double viewed = 1.0;
-  return SumPieces(basis, ray, sigmaT, a, how, pieces, [&](int j) { return s * j / pieces; },
-    [&](double tPrev, double t) {
-      double share = 0.0;
-      for (int k = 0; k < segments; ++k)
-      {
-        share += HeightFogSegment(*fog.Fog, fog.Origin, fog.Omega, tPrev + (t - tPrev) * k / segments,
-          tPrev + (t - tPrev) * (k + 1) / segments, fog.TowardsLight, viewed);
-      }
-      return share;
+  for (int k = 0; k < FogRaySegments; ++k)
+  {
+    cumulative[k + 1] = cumulative[k] +
+      HeightFogSegment(*fog.Fog, fog.Origin, fog.Omega, s * k / FogRaySegments,
+        s * (k + 1) / FogRaySegments, fog.TowardsLight, viewed);
+  }
+  const double total = cumulative[FogRaySegments];
+  const double referenceTotal = reference(s);
+  double mismatch = 0.0;
+  for (int k = 1; k < FogRaySegments && total > 0.0 && referenceTotal > 0.0; ++k)
+  {
+    mismatch = std::max(mismatch,
+      std::abs(cumulative[k] / total - reference(s * k / FogRaySegments) / referenceTotal));
+  }
+  // Pieces of whole segments: a power of two up to the mismatch's count, within MaximumPieces.
+  const double wanted = std::clamp(std::ceil(mismatch / FogPieceShare), 1.0, double(FogRaySegments));
+  int pieces = 1;
+  while (pieces < wanted && 2 * pieces <= how.MaximumPieces)
+  {
+    pieces *= 2;
+  }
+  if (pieceCount)
+  {
+    *pieceCount = pieces;
+  }
+  if (!(total > 0.0))
+  {
+    return 0.0;
+  }
+  const int per = FogRaySegments / pieces;
+  int j = 0;
+  return SumPieces(basis, ray, sigmaT, a, how, pieces,
+    [&](int piece) { return s * piece * per / FogRaySegments; },
+    [&](double, double) {
+      ++j;
+      return cumulative[j * per] - cumulative[(j - 1) * per];
     });
 }
 

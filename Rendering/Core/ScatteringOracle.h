@@ -169,23 +169,22 @@ struct FogRay
 /// from the exact integral (relative RMS) over a view of a fog 1.5 scale heights deep.
 constexpr int FogRaySegments = 16;
 
-/**
- * How many pieces EvaluateRay takes through a height fog: the optical-depth mismatch between
- * the ray's own view weights and its row's reference ray's (@p referenceDepth, sigma_t times
- * its distance at the hit), plus how much the light's optical depth changes along the ray, in
- * Reconstruction::PieceDepth, at most MaximumPieces.
- */
-int FogPieceCount(const FogRay& fog, double s, double referenceDepth, const Reconstruction& how);
+/// How far, as a share of the ray's weight, the ray's own weights in a fog may run from its
+/// row's reference weights before EvaluateRay takes one more piece.
+constexpr double FogPieceShare = 0.05;
 
 /**
  * Stage 3 through a height fog (the prefix sums are the homogeneous medium's, with the fog's
- * Sigma0): the ray in FogPieceCount pieces of equal length, each its average visibility from
- * the prefix sums at its ends (undone from the reference weights) times its own weight, the
- * fog's single scattering over the piece in HeightFogSegment's segments (FogRaySegments over the
- * ray). For a ray from the eye in a map of one region with forms (HasForms); otherwise 0.
+ * Sigma0 as the reference weights). The ray's own weight, the fog's single scattering, is
+ * summed over FogRaySegments equal segments (HeightFogSegment); where its cumulative share runs
+ * from the reference ray's at the same columns by at most d, the ray takes ceil(d /
+ * FogPieceShare) pieces of whole segments (rounded up to a power of two, at most
+ * MaximumPieces), each its average visibility from the prefix sums at its ends, undone from
+ * the reference weights, times its own weight. For a ray from the eye in a map of one region
+ * with forms (HasForms); otherwise 0. @p pieces, if given, receives the count.
  */
 double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
-  const Reconstruction& how, const FogRay& fog);
+  const Reconstruction& how, const FogRay& fog, int* pieces = nullptr);
 
 /**
  * Brute force over the same map: the exact integral of sigma_t exp(-sigma_t t) V(t) along the

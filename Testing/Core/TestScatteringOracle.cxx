@@ -415,8 +415,8 @@ TEST(ScatteringOracle, ThroughAHeightFogTheRayTakesItsOwnWeights)
   // light from above: its own weights (the fog's scattering, densest at the far end) differ
   // from the row's homogeneous reference weights. Without occluders the pieces give the fog's
   // unshadowed fraction (HeightFogScatteredFraction, to its 16 segments and Lanczos' ripple);
-  // with a comb of shafts they follow the brute-force march of the fog's own weights over the
-  // same map.
+  // with a shadow over the ray's far half they follow the brute-force march of the fog's own
+  // weights over the same map, where one lookup does not.
   const int columns = 512;
   const double delta = 0.02;
   HeightFog fog;
@@ -435,7 +435,6 @@ TEST(ScatteringOracle, ThroughAHeightFogTheRayTakesItsOwnWeights)
   Reconstruction how;
   how.Lanczos = true;
   how.MaximumPieces = 8;
-  EXPECT_GT(FogPieceCount(fogRay, s, fog.Sigma0 * s, how), 1);
 
   const RectifiedShadowMap empty(columns, 1, 1.0f);
   const FilteredBasis lit = Prefilter(empty, [&](int) { return reference; }, 16, 1, fog.Sigma0);
@@ -445,9 +444,15 @@ TEST(ScatteringOracle, ThroughAHeightFogTheRayTakesItsOwnWeights)
   std::printf("height fog, no occluders: %.6f against %.6f\n", got, unshadowed);
   EXPECT_NEAR(got, unshadowed, 5e-3 * unshadowed);
 
-  // The comb: the fog's own weights over each lit texel, 64 segments each.
-  const RectifiedShadowMap comb = CombRow(columns);
-  const FilteredBasis basis = Prefilter(comb, [&](int) { return reference; }, 32, 1, fog.Sigma0);
+  // The far half of the ray in shadow (as the floor under an occluder): the fog's weight is
+  // there, the reference weights' near the eye, so one lookup sees the ray mostly lit. The
+  // exact fraction: the fog's own weights over each lit texel, 64 segments each.
+  RectifiedShadowMap shadowed(columns, 1, 1.0f);
+  for (int i = columns / 2; i < columns; ++i)
+  {
+    shadowed.At(i, 0) = 0.3f; // in front of the ray's depth 0.5
+  }
+  const FilteredBasis basis = Prefilter(shadowed, [&](int) { return reference; }, 16, 1, fog.Sigma0);
   double exact = 0.0, viewed = 1.0;
   for (int i = 0; i < columns; ++i)
   {
@@ -457,14 +462,16 @@ TEST(ScatteringOracle, ThroughAHeightFogTheRayTakesItsOwnWeights)
       share += HeightFogSegment(fog, fogRay.Origin, fogRay.Omega, (i + k / 64.0) * delta,
         (i + (k + 1) / 64.0) * delta, fogRay.TowardsLight, viewed);
     }
-    exact += ray.Depth < comb.At(i, 0) ? share : 0.0;
+    exact += ray.Depth < shadowed.At(i, 0) ? share : 0.0;
   }
   Reconstruction one = how;
   one.MaximumPieces = 1;
-  const double ePieces = std::abs(EvaluateRay(basis, ray, fog.Sigma0, how, fogRay) - exact);
+  int pieces = 0;
+  const double ePieces = std::abs(EvaluateRay(basis, ray, fog.Sigma0, how, fogRay, &pieces) - exact);
   const double eOne = std::abs(EvaluateRay(basis, ray, fog.Sigma0, one, fogRay) - exact);
-  std::printf("height fog, a comb of shafts: |error| one piece %.5f, in pieces %.5f (exact %.5f)\n",
-    eOne, ePieces, exact);
-  EXPECT_LT(ePieces, 0.02 * exact);
-  EXPECT_LT(ePieces, eOne);
+  std::printf("height fog, the far half shadowed: |error| one piece %.5f, in %d pieces %.5f "
+              "(exact %.5f)\n", eOne, pieces, ePieces, exact);
+  EXPECT_GT(pieces, 1); // the fog's weights are not the reference's
+  EXPECT_GT(eOne, 0.5 * exact);
+  EXPECT_LT(ePieces, 0.005 * exact);
 }

@@ -8,6 +8,7 @@ Cases (PREFIX-CASE.png, 320 x 180):
 - wavelet, wavelet-raymarch: Wavelet's contour at 150 over a plane (Wavelet is split over the
   ranks by extent), the view's defaults (the medium relative to the scene), both methods;
 - wavelet-absolute: the same with a user's medium, Extinction 0.004 and ScatteringScale 3;
+- wavelet-height-fog: the same in a height fog (DensityMode 1, its base at the data's bottom);
 - wavelet-scattering-only: the in-scattered light alone (ScatteringOnly, ScatteringScale 12),
   which IceT's 8-bit colour does not enter: the shafts, where a rank's pieces missing from the
   light's map show;
@@ -115,6 +116,13 @@ view.ScatteringOnly = 1
 view.ScatteringScale = 12
 render(view, "wavelet-scattering-only")
 view.ScatteringOnly = 0
+# Height fog at its default scale height (a quarter of the data's height), its base at the
+# data's bottom (y = -10).
+view.ScatteringScale = 3
+view.DensityMode = 1
+view.HeightFogBase = -10
+render(view, "wavelet-height-fog")
+view.DensityMode = 0
 Delete(view)
 del view
 

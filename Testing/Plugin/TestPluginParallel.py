@@ -32,6 +32,7 @@ BRIGHT = (1.5, 3.0, 8, 255)
 CASES = {"wavelet": (1.0, 2.0, 255, 255), "wavelet-raymarch": (1.0, 2.0, 255, 255),
          "wavelet-minmax": (1.0, 2.0, 255, 255),
          "wavelet-absolute": (1.0, 2.0, 255, 255), "wavelet-scattering-only": (0.1, 0.1, 2, 2),
+         "wavelet-height-fog": (1.0, 2.0, 255, 255),
          "reader": (1.0, 2.0, 255, 255), "reader-vacuum": (1.0, 2.0, 255, 255),
          "white": BRIGHT, "light-coloured": BRIGHT, "hdr": BRIGHT, "floor": BRIGHT,
          # IceT's ordered compositing carries no depth: the colour range pass reduces it

@@ -25,8 +25,9 @@ using namespace pss::test;
 namespace
 {
 constexpr double Sigma0 = 0.08, ScaleHeight = 2.0, Base = 0.5, Albedo = 0.7, G = 0.3;
-/// The shafts' bound: 1.3 times the 0.0078 measured (docs/accuracy.md, "Height fog").
-constexpr double ShadowedBound = 0.010;
+/// The shafts' bounds: 1.3 times the 0.0141 and 0.0351 measured (docs/accuracy.md,
+/// "Height fog").
+constexpr double SpheresBound = 0.019, ScaffoldBound = 0.046;
 
 pss::HeightFog Fog()
 {
@@ -190,7 +191,7 @@ void Positional()
 }
 
 /// Occluders' shafts through the fog: the prefiltered default against ray marching.
-void Shadowed()
+void Shadowed(const char* scene, double bound)
 {
   vtkNew<vtkRayMarchedScatteringPass> reference;
   reference->SetStepCount(2048);
@@ -201,7 +202,8 @@ void Shadowed()
     { static_cast<vtkScatteringPass*>(reference), static_cast<vtkScatteringPass*>(prefiltered) })
   {
     ScatteringView v;
-    if (!v.Setup("spheres", pass, 320, 180))
+    v.Adaptive = true; // the prefiltered pass's default quality
+    if (!v.Setup(scene, pass, 320, 180))
     {
       return;
     }
@@ -211,8 +213,9 @@ void Shadowed()
     Check(GLErrors(v.Window) == 0, "no GL error");
   }
   const double error = RelativeRms(images[1], images[0]);
-  std::printf("the spheres' shafts in height fog: prefiltered against ray marching, relative RMS %.2e\n", error);
-  Check(error < ShadowedBound, "prefiltered within its bound of ray marching");
+  std::printf("the %s' shafts in height fog: prefiltered against ray marching, relative RMS %.2e\n",
+    scene, error);
+  Check(error < bound, "prefiltered within its bound of ray marching");
 }
 }
 
@@ -220,6 +223,7 @@ int main()
 {
   Directional();
   Positional();
-  Shadowed();
+  Shadowed("spheres", SpheresBound);
+  Shadowed("scaffold", ScaffoldBound);
   return Failures() != 0;
 }

@@ -139,38 +139,58 @@ pssValue pssFractionInPieces(vec4 a[PSS_LAYERS], float row, float hit, vec4 form
 
 #if defined(PSS_HEIGHT_FOG) && PSS_REGIONS == 1 && \
   (PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_REPROJECTION || PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_LINEAR)
-// ScatteringOracle EvaluateRay through a height fog (FogPieceCount, FogRaySegments): pieces of
-// equal length, each its average visibility times its own weight, the fog's single scattering
-// over it in pssFogSegment's segments.
-const int pssFogRaySegments = 16;
+// ScatteringOracle EvaluateRay through a height fog: the ray's own weight, the fog's single
+// scattering, over pssFogRaySegments equal segments (pssFogSegment); where its cumulative
+// share runs from the reference ray's at the same columns by d, ceil(d / pssFogPieceShare)
+// pieces of whole segments (a power of two, at most pssMaxPieces), each its average visibility
+// times its own weight.
+const int pssFogRaySegments = 16;   // FogRaySegments
+const float pssFogPieceShare = 0.05; // FogPieceShare
 pssValue pssFractionInFog(vec4 a[PSS_LAYERS], float row, float hit, vec4 form, float s,
   vec3 origin, vec3 omega)
 {
   vec4 reference = pssRowForm(row);
-  float view = pssOpticalDepth(origin, omega, 0.0, s);
-  float light = abs(pssOpticalDepthTowardsLight(origin, -pssLight) -
-    pssOpticalDepthTowardsLight(origin + s * omega, -pssLight));
-  float mismatch = abs(view - pssSigmaT * pssFormDistance(reference, hit)) + light;
-  // A light from the fog's horizon or below reaches nothing: one piece.
-  int pieces = dot(-pssLight, pssFogUp) > 0.0
-    ? int(clamp(ceil(mismatch / pssPieceDepth), 1.0, float(pssMaxPieces)))
-    : 1;
-  int segments = max(1, pssFogRaySegments / pieces);
+  float cumulative[pssFogRaySegments + 1];
+  cumulative[0] = 0.0;
+  float viewed = 1.0;
+  for (int k = 0; k < pssFogRaySegments; ++k)
+  {
+    cumulative[k + 1] = cumulative[k] + pssFogSegment(origin, omega,
+      s * float(k) / float(pssFogRaySegments), s * float(k + 1) / float(pssFogRaySegments), viewed);
+  }
+  float total = cumulative[pssFogRaySegments];
+  float referenceTotal = pssOneMinusExp(pssSigmaT * pssFormDistance(reference, hit));
+  float mismatch = 0.0;
+  if (total > 0.0 && referenceTotal > 0.0)
+  {
+    for (int k = 1; k < pssFogRaySegments; ++k)
+    {
+      float u = clamp(pssFormColumn(form, s * float(k) / float(pssFogRaySegments)), 0.0, hit);
+      float share = pssOneMinusExp(pssSigmaT * pssFormDistance(reference, u)) / referenceTotal;
+      mismatch = max(mismatch, abs(cumulative[k] / total - share));
+    }
+  }
+  if (!(total > 0.0))
+  {
+    return pssValue(0.0);
+  }
+  // Pieces of whole segments: a power of two up to the mismatch's count, within pssMaxPieces.
+  int wanted = int(clamp(ceil(mismatch / pssFogPieceShare), 1.0, float(pssFogRaySegments)));
+  int pieces = 1;
+  while (pieces < wanted && 2 * pieces <= pssMaxPieces)
+  {
+    pieces *= 2;
+  }
+  int per = pssFogRaySegments / pieces;
   pssValue fraction = pssValue(0.0);
   pssValue vPrev = pssValue(0.0), bPrev = pssValue(0.0);
-  float wPrev = 0.0, tPrev = 0.0, viewed = 1.0;
+  float wPrev = 0.0;
   for (int j = 1; j <= pieces; ++j)
   {
-    float t = j == pieces ? s : s * float(j) / float(pieces);
-    float u = j == pieces ? hit : clamp(pssFormColumn(form, t), 0.0, hit);
-    float weight = 0.0;
-    for (int k = 0; k < segments; ++k)
-    {
-      weight += pssFogSegment(origin, omega, mix(tPrev, t, float(k) / float(segments)),
-        mix(tPrev, t, float(k + 1) / float(segments)), viewed);
-    }
-    fraction += weight * pssPieceVisibility(a, row, u, reference, vPrev, bPrev, wPrev);
-    tPrev = t;
+    float u = j == pieces ? hit
+      : clamp(pssFormColumn(form, s * float(j * per) / float(pssFogRaySegments)), 0.0, hit);
+    fraction += (cumulative[j * per] - cumulative[(j - 1) * per]) *
+      pssPieceVisibility(a, row, u, reference, vPrev, bPrev, wPrev);
   }
   return fraction;
 }
