@@ -82,6 +82,51 @@ double HeightFogSegment(const HeightFog& fog, const glm::dvec3& origin, const gl
   return share;
 }
 
+HeightFogMarch::HeightFogMarch(const HeightFog& fog, const glm::dvec3& origin,
+  const glm::dvec3& omega, double s, int segments, const glm::dvec3& towardsLight)
+  : Fog(fog)
+  , Origin(origin)
+  , Omega(omega)
+  , TowardsLight(towardsLight)
+  , Length(s / std::max(segments, 1))
+{
+  const double cosine = glm::dot(towardsLight, fog.Up);
+  const double e0 = ExponentAt(fog, glm::dot(origin, fog.Up));
+  const double e1 = ExponentAt(fog, glm::dot(origin + s * omega, fog.Up));
+  // sigma_t(t) = sigma_t(0) exp(beta t): a segment of length d holds sigma_t(start) g, g =
+  // (exp(beta d) - 1) / beta, and the light's depth at its middle is sigma_t(start)
+  // exp(beta d / 2) H / cos. Within +-MaximumExponent along the ray, so that neither the
+  // extinction nor the factor leaves a float's range (the GLSL twin's).
+  const double beta = -glm::dot(omega, fog.Up) / fog.ScaleHeight;
+  const double d = this->Length;
+  const double bound = HeightFog::MaximumExponent;
+  this->Recurrent = cosine > 0.0 && std::max(e0, e1) <= bound && std::min(e0, e1) >= -bound &&
+    std::abs(beta * d) <= bound;
+  if (this->Recurrent)
+  {
+    this->Ratio = std::exp(beta * d);
+    this->DepthFactor = std::abs(beta * d) < 1e-9 ? d : std::expm1(beta * d) / beta;
+    this->LightFactor = std::exp(0.5 * beta * d) * fog.ScaleHeight / cosine;
+    this->Extinction = fog.Sigma0 * std::exp(e0);
+  }
+}
+
+double HeightFogMarch::Next()
+{
+  const int i = this->Index++;
+  if (!this->Recurrent)
+  {
+    return HeightFogSegment(this->Fog, this->Origin, this->Omega, i * this->Length,
+      (i + 1) * this->Length, this->TowardsLight, this->Viewed);
+  }
+  const double depth = this->Extinction * this->DepthFactor;
+  const double share =
+    this->Viewed * OneMinusExp(depth) * std::exp(-this->Extinction * this->LightFactor);
+  this->Viewed *= std::exp(-depth);
+  this->Extinction *= this->Ratio;
+  return share;
+}
+
 double DefaultScaleHeight(const double* bounds, const glm::dvec3& up, double fallbackLength)
 {
   double extent = 0.0;
@@ -101,11 +146,11 @@ double HeightFogScatteredFraction(const HeightFog& fog, double albedo, const glm
   {
     return 0.0;
   }
-  const double dt = s / steps;
-  double sum = 0.0, viewed = 1.0;
+  HeightFogMarch march(fog, origin, omega, s, steps, towardsLight);
+  double sum = 0.0;
   for (int i = 0; i < steps; ++i)
   {
-    sum += HeightFogSegment(fog, origin, omega, i * dt, (i + 1) * dt, towardsLight, viewed);
+    sum += march.Next();
   }
   return albedo * sum;
 }

@@ -65,12 +65,37 @@ double HeightFogSegment(const HeightFog& fog, const glm::dvec3& origin, const gl
   double a, double b, const glm::dvec3& towardsLight, double& viewed);
 
 /**
+ * HeightFogSegment over a ray's equal segments from its origin, in a recurrence: along a
+ * straight ray the fog's extinction is exponential in the distance, so each segment's optical
+ * depth, and the light's at its middle, is the last one's times one factor (two exponentials a
+ * segment where HeightFogSegment takes five). Where the ray's exponent leaves
+ * +-MaximumExponent (the bounded extinction, or one a float cannot hold), or a segment's
+ * factor would, each segment is HeightFogSegment's own.
+ */
+class HeightFogMarch
+{
+public:
+  HeightFogMarch(const HeightFog& fog, const glm::dvec3& origin, const glm::dvec3& omega,
+    double s, int segments, const glm::dvec3& towardsLight);
+  /// The next segment's share (HeightFogSegment's).
+  double Next();
+
+private:
+  const HeightFog& Fog;
+  glm::dvec3 Origin, Omega, TowardsLight;
+  double Length;
+  int Index = 0;
+  bool Recurrent = false;
+  double Extinction = 0.0, Ratio = 1.0, DepthFactor = 0.0, LightFactor = 0.0, Viewed = 1.0;
+};
+
+/**
  * The single-scattering fraction of a directional light through the fog, without shadows and
  * per unit irradiance and phase (times E f for the radiance; ScatteringPhysics.h's
  * UnshadowedScatteredFraction is its homogeneous twin): Integral_0^s albedo sigma_t(x(t))
  * exp(-tau_view(t)) exp(-tau_light(x(t))) dt, x(t) = origin + t omega, the light's optical
- * depth by OpticalDepthTowardsLight. Over @p steps equal segments (HeightFogSegment, the
- * form a ray march takes): exact where the light's depth is constant along the ray.
+ * depth by OpticalDepthTowardsLight. Over @p steps equal segments (HeightFogMarch, the form
+ * a ray march takes): exact where the light's depth is constant along the ray.
  */
 double HeightFogScatteredFraction(const HeightFog& fog, double albedo, const glm::dvec3& origin,
   const glm::dvec3& omega, double s, const glm::dvec3& towardsLight, int steps);

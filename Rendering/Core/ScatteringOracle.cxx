@@ -162,12 +162,10 @@ double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigm
     return -std::expm1(-sigmaT * Rectification::TexelDistance(ray.ReferenceForm, u));
   };
   double cumulative[FogRaySegments + 1] = { 0.0 };
-  double viewed = 1.0;
+  HeightFogMarch march(*fog.Fog, fog.Origin, fog.Omega, s, FogRaySegments, fog.TowardsLight);
   for (int k = 0; k < FogRaySegments; ++k)
   {
-    cumulative[k + 1] = cumulative[k] +
-      HeightFogSegment(*fog.Fog, fog.Origin, fog.Omega, s * k / FogRaySegments,
-        s * (k + 1) / FogRaySegments, fog.TowardsLight, viewed);
+    cumulative[k + 1] = cumulative[k] + march.Next();
   }
   const double total = cumulative[FogRaySegments];
   const double referenceTotal = reference(s);

@@ -165,7 +165,7 @@ struct FogRay
   glm::dvec3 TowardsLight{ 0.0, 1.0, 0.0 };
 };
 
-/// The fog's segments per ray in EvaluateRay: its weight's quadrature (HeightFogSegment), 0.07%
+/// The fog's segments per ray in EvaluateRay: its weight's quadrature (HeightFogMarch), 0.07%
 /// from the exact integral (relative RMS) over a view of a fog 1.5 scale heights deep.
 constexpr int FogRaySegments = 16;
 
@@ -176,7 +176,7 @@ constexpr double FogPieceShare = 0.05;
 /**
  * Stage 3 through a height fog (the prefix sums are the homogeneous medium's, with the fog's
  * Sigma0 as the reference weights). The ray's own weight, the fog's single scattering, is
- * summed over FogRaySegments equal segments (HeightFogSegment); where its cumulative share runs
+ * summed over FogRaySegments equal segments (HeightFogMarch); where its cumulative share runs
  * from the reference ray's at the same columns by at most d, the ray takes ceil(d /
  * FogPieceShare) pieces of whole segments (rounded up to a power of two, at most
  * MaximumPieces), each its average visibility from the prefix sums at its ends, undone from

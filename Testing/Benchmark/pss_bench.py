@@ -40,9 +40,13 @@ SCENES = {
                          "--light-attenuation", "0,0,1", "--light-intensity", "20"]),
     "point": ("spheres", ["--light-type", "point", "--light-position", "1.5,2.2,-0.8",
                           "--light-attenuation", "0,0,1", "--light-intensity", "5"]),
+    # The scaffold in a height fog at its default scale height (a quarter of its height).
+    "scaffold-fog": ("scaffold", ["--height-fog", "0"]),
 }
-# The min-max march handles directional lights only (it ray-marches the others): not swept there.
 POSITIONAL = ("spot", "point")
+# The min-max march handles directional lights in a homogeneous medium only (it ray-marches
+# the others): not swept there.
+NO_MINMAX = POSITIONAL + ("scaffold-fog",)
 
 
 def parse_args():
@@ -332,7 +336,7 @@ def main():
     quick = args.quick
     bench = Bench(args)
     scenes = ("spheres", "forest") if quick else \
-        ("spheres", "scaffold", "colonnade", "forest", "spot", "point")
+        ("spheres", "scaffold", "colonnade", "forest", "spot", "point", "scaffold-fog")
     if args.scenes:
         scenes = tuple(args.scenes.split(","))
         unknown = [s for s in scenes if s.split(":")[0] not in SCENES]
@@ -351,7 +355,7 @@ def main():
     screens = ("480x270", "960x540") if quick else ("480x270", "960x540", "1920x1080")
     if args.no_scaling:
         forest_sizes, map_sizes, screens = (), (), ()
-    bench.total = len(sizes) * sum(len(pre) + len(ray[s]) + (0 if s in POSITIONAL else len(mm))
+    bench.total = len(sizes) * sum(len(pre) + len(ray[s]) + (0 if s in NO_MINMAX else len(mm))
                                    for s in scenes) + \
         3 * len(forest_sizes) + len(map_sizes) + 3 * len(screens)
     complexity = {}
@@ -387,7 +391,7 @@ def main():
                 bench.measure(scene, size, "prefiltered", options, label, ref, signal)
             for label, options in ray[scene]:
                 bench.measure(scene, size, "raymarch", options, label, ref, signal)
-            if scene in POSITIONAL:
+            if scene in NO_MINMAX:
                 continue
             for label, options in mm:
                 bench.measure(scene, size, "minmax", options, label, ref, signal)

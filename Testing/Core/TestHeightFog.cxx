@@ -191,3 +191,31 @@ TEST(HeightFog, TheDefaultScaleHeightIsAQuarterOfTheBoundsAlongUp)
   const double flat[6] = { -1.0, 3.0, 5.0, 5.0, 0.0, 2.0 };
   EXPECT_DOUBLE_EQ(pss::DefaultScaleHeight(flat, { 0.0, 1.0, 0.0 }, 100.0), 25.0);
 }
+
+TEST(HeightFog, TheMarchsRecurrenceIsTheSegmentsClosedForm)
+{
+  // Below the bounded extinction the recurrence gives HeightFogSegment's shares; where the ray
+  // reaches the bound, and for a light from below the horizon, it takes them as they are.
+  const pss::HeightFog fog = Fog(0.3, 1.5, 0.5);
+  const glm::dvec3 light = glm::normalize(glm::dvec3(0.2, 0.8, -0.3));
+  for (const glm::dvec3& omega : { glm::normalize(glm::dvec3(1.0, -0.4, 0.2)),
+         glm::normalize(glm::dvec3(0.3, 0.9, 0.0)), glm::dvec3(1.0, 0.0, 0.0) })
+  {
+    for (const glm::dvec3& towards : { light, -light })
+    {
+      for (double top : { 3.0, -200.0 }) // -200: deep under the fog's bound
+      {
+        const glm::dvec3 origin(0.0, top, 0.0);
+        pss::HeightFogMarch march(fog, origin, omega, 12.0, 24, towards);
+        double viewed = 1.0;
+        for (int i = 0; i < 24; ++i)
+        {
+          const double expected =
+            pss::HeightFogSegment(fog, origin, omega, i * 0.5, (i + 1) * 0.5, towards, viewed);
+          const double got = march.Next();
+          EXPECT_NEAR(got, expected, 1e-12 + 1e-10 * expected) << "segment " << i;
+        }
+      }
+    }
+  }
+}

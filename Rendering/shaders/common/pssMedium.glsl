@@ -81,6 +81,63 @@ float pssFogSegment(vec3 origin, vec3 omega, float a, float b, inout float viewe
   viewed *= exp(-depth);
   return share;
 }
+
+// HeightFogMarch: pssFogSegment over a ray's equal segments of length d from its origin, in a
+// recurrence where the ray stays below the bounded extinction (each segment's optical depth,
+// and the light's at its middle, the last one's times one factor), else pssFogSegment's own.
+struct pssFogMarch
+{
+  vec3 origin, omega;
+  float d, extinction, ratio, depthFactor, lightFactor, viewed;
+  int index;
+  bool recurrent;
+};
+
+pssFogMarch pssFogMarchStart(vec3 origin, vec3 omega, float s, int segments)
+{
+  pssFogMarch m;
+  m.origin = origin;
+  m.omega = omega;
+  m.d = s / float(segments);
+  m.viewed = 1.0;
+  m.index = 0;
+  float cosine = dot(-pssLight, pssFogUp);
+  float e0 = pssFogExponentAt(origin);
+  float e1 = pssFogExponentAt(origin + s * omega);
+  float beta = -dot(omega, pssFogUp) * pssFogInverseScale;
+  float bound = pssFogMaximumExponent;
+  m.recurrent = cosine > 0.0 && max(e0, e1) <= bound && min(e0, e1) >= -bound &&
+    abs(beta * m.d) <= bound;
+  m.ratio = exp(beta * m.d);
+  float x = beta * m.d; // (exp(x) - 1) / beta, in its series where float would cancel
+  m.depthFactor = abs(x) < 1e-2 ? m.d * (1.0 + x * (0.5 + x / 6.0)) : (m.ratio - 1.0) / beta;
+  m.lightFactor = exp(0.5 * beta * m.d) / (pssFogInverseScale * max(cosine, 1e-30));
+  m.extinction = pssSigmaT * exp(min(e0, pssFogMaximumExponent));
+  return m;
+}
+
+// The next segment's share by the recurrence (m.recurrent), and by pssFogSegment (any ray).
+float pssFogMarchRecurrent(inout pssFogMarch m)
+{
+  float depth = m.extinction * m.depthFactor;
+  float share = m.viewed * pssOneMinusExp(depth) * exp(-m.extinction * m.lightFactor);
+  m.viewed *= exp(-depth);
+  m.extinction *= m.ratio;
+  return share;
+}
+
+float pssFogMarchExact(inout pssFogMarch m)
+{
+  float a = float(m.index) * m.d;
+  m.index += 1;
+  return pssFogSegment(m.origin, m.omega, a, a + m.d, m.viewed);
+}
+
+// HeightFogMarch Next: the next segment's share.
+float pssFogMarchNext(inout pssFogMarch m)
+{
+  return m.recurrent ? pssFogMarchRecurrent(m) : pssFogMarchExact(m);
+}
 #endif
 
 // The view's transmittance from the ray's origin to distance s.

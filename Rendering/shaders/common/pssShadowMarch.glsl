@@ -24,14 +24,14 @@ pssValue pssMarchedFraction(vec3 rayOrigin, vec3 omega, float s, int steps, bool
   float dt = s / float(steps);
   pssValue fraction = pssValue(0.0);
 #ifdef PSS_HEIGHT_FOG
-  float viewed = 1.0; // the view's transmittance up to the segment
+  pssFogMarch fog = pssFogMarchStart(rayOrigin, omega, s, steps);
 #endif
   for (int j = 0; j < steps; ++j)
   {
     float ta = float(j) * dt;
 #ifdef PSS_HEIGHT_FOG
     vec3 x = rayOrigin + (ta + 0.5 * dt) * omega;
-    float weight = pssFogSegment(rayOrigin, omega, ta, ta + dt, viewed);
+    float weight = pssFogMarchNext(fog);
 #endif
     vec4 clip = origin + (ta + 0.5 * dt) * direction;
     vec3 p = 0.5 * clip.xyz + 0.5;

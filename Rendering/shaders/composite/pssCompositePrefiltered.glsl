@@ -140,7 +140,7 @@ pssValue pssFractionInPieces(vec4 a[PSS_LAYERS], float row, float hit, vec4 form
 #if defined(PSS_HEIGHT_FOG) && PSS_REGIONS == 1 && \
   (PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_REPROJECTION || PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_LINEAR)
 // ScatteringOracle EvaluateRay through a height fog: the ray's own weight, the fog's single
-// scattering, over pssFogRaySegments equal segments (pssFogSegment); where its cumulative
+// scattering, over pssFogRaySegments equal segments (pssFogMarch); where its cumulative
 // share runs from the reference ray's at the same columns by d, ceil(d / pssFogPieceShare)
 // pieces of whole segments (a power of two, at most pssMaxPieces), each its average visibility
 // times its own weight.
@@ -152,11 +152,20 @@ pssValue pssFractionInFog(vec4 a[PSS_LAYERS], float row, float hit, vec4 form, f
   vec4 reference = pssRowForm(row);
   float cumulative[pssFogRaySegments + 1];
   cumulative[0] = 0.0;
-  float viewed = 1.0;
-  for (int k = 0; k < pssFogRaySegments; ++k)
+  pssFogMarch fog = pssFogMarchStart(origin, omega, s, pssFogRaySegments);
+  if (fog.recurrent) // once per ray: a SIMD rasteriser runs a branch's body for every lane
   {
-    cumulative[k + 1] = cumulative[k] + pssFogSegment(origin, omega,
-      s * float(k) / float(pssFogRaySegments), s * float(k + 1) / float(pssFogRaySegments), viewed);
+    for (int k = 0; k < pssFogRaySegments; ++k)
+    {
+      cumulative[k + 1] = cumulative[k] + pssFogMarchRecurrent(fog);
+    }
+  }
+  else
+  {
+    for (int k = 0; k < pssFogRaySegments; ++k)
+    {
+      cumulative[k + 1] = cumulative[k] + pssFogMarchExact(fog);
+    }
   }
   float total = cumulative[pssFogRaySegments];
   float referenceTotal = pssOneMinusExp(pssSigmaT * pssFormDistance(reference, hit));
