@@ -113,7 +113,7 @@ double FormColumn(const glm::dvec4& f, double t)
 
 /**
  * EvaluateRay's pieces (a ray from the eye, one region, forms): piece j ends at distance
- * end(j) (the ray's end for the last) and weighs weight(t_(j-1), t_j); its average visibility
+ * end(j) (the ray's end for the last) and weighs weight(j, t_(j-1), t_j); its average visibility
  * comes from the normalised prefix sums at its ends, W(u), the reference's weight up to column
  * u, undoing the normalisation (the prefix sum is V(u) W(u)).
  */
@@ -134,7 +134,7 @@ double SumPieces(const FilteredBasis& basis, const OracleRay& ray, double sigmaT
     const double v = ReconstructVisibility(a, p.data());
     const double dw = w - wPrev;
     const double average = dw > 1e-6 * w ? (v * w - vPrev * wPrev) / dw : v;
-    fraction += weight(tPrev, t) * ClampVisibility(average, how.RingingSuppression);
+    fraction += weight(j, tPrev, t) * ClampVisibility(average, how.RingingSuppression);
     vPrev = v;
     wPrev = w;
     tPrev = t;
@@ -191,13 +191,9 @@ double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigm
     return 0.0;
   }
   const int per = FogRaySegments / pieces;
-  int j = 0;
   return SumPieces(basis, ray, sigmaT, a, how, pieces,
-    [&](int piece) { return s * piece * per / FogRaySegments; },
-    [&](double, double) {
-      ++j;
-      return cumulative[j * per] - cumulative[(j - 1) * per];
-    });
+    [&](int j) { return s * j * per / FogRaySegments; },
+    [&](int j, double, double) { return cumulative[j * per] - cumulative[(j - 1) * per]; });
 }
 
 double EvaluateRay(
@@ -236,7 +232,7 @@ double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigm
       const double total = -std::expm1(-sigmaT * s);
       return SumPieces(basis, ray, sigmaT, a, how, pieces,
         [&](int j) { return -std::log1p(-double(j) / pieces * total) / sigmaT; },
-        [&](double tPrev, double t) { return SegmentScatteringWeight(sigmaT, tPrev, t); });
+        [&](int, double tPrev, double t) { return SegmentScatteringWeight(sigmaT, tPrev, t); });
     }
   }
   double fraction = 0.0;
