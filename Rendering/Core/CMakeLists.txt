@@ -7,6 +7,7 @@ set(pss_core_sources
   DepthAwareUpsampling.cxx
   EpipoleDisc.cxx
   FourierBasis.cxx
+  DensityVolume.cxx
   HeightFog.cxx
   LightPattern.cxx
   LightShadowProjection.cxx
@@ -34,6 +35,7 @@ set(pss_core_headers
   DepthAwareUpsampling.h
   EpipoleDisc.h
   FourierBasis.h
+  DensityVolume.h
   HeightFog.h
   LightPattern.h
   LightShadowProjection.h

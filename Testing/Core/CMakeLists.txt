@@ -10,6 +10,7 @@ add_executable(pssCoreTests
   TestEpipoleDisc.cxx
   TestExtremes.cxx
   TestFourierBasis.cxx
+  TestDensityVolume.cxx
   TestHeightFog.cxx
   TestLightShadowProjection.cxx
   TestLightTransmittanceMap.cxx
