@@ -51,6 +51,7 @@ set(private_headers
   Prefiltered/PrefilteredLightStages.h
   Rectified/RectifiedRayBlock.h
   Rectified/RectifiedStages.h
+  Stages/DensityTexture.h
   Stages/LightPatternTexture.h
   Stages/RayMarch.h
   Stages/ShadowMaps.h
@@ -70,6 +71,7 @@ set(private_sources
   Prefiltered/PrefilteredComposite.cxx
   Rectified/RectifiedRay.cxx
   Rectified/RectifiedShadowMap.cxx
+  Stages/DensityTexture.cxx
   Stages/LightPatternTexture.cxx
   Stages/RayMarch.cxx
   Stages/ShadowMaps.cxx

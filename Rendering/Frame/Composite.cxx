@@ -5,6 +5,7 @@
 #include "Frame/DelegateTarget.h"
 #include "Frame/FrameInput.h"
 #include "GL/GLObjects.h"
+#include "Stages/DensityTexture.h"
 #include "Stages/LightPatternTexture.h"
 #include "GL/ShaderSource.h"
 #include "Frame/StageHost.h"
@@ -46,6 +47,7 @@ vtkOpenGLQuadHelper* Composite::Ready(
   const bool scatters = frame.InScattering && kind != UPSAMPLED;
   const std::string defines = LightPatternTexture::Define(frame.Light) +
     (frame.HeightFog ? "#define PSS_HEIGHT_FOG\n" : "") +
+    (frame.Density ? "#define PSS_DENSITY_VOLUME\n" : "") +
     (scatters ? fraction.Defines() : std::string());
   const std::string fractionSource = scatters ? fraction.Source()
     : "vec3 pssInScattered(vec3 origin, vec3 omega, float s) { return vec3(0.0); }\n";
@@ -137,6 +139,11 @@ Composite::BoundFraction::BoundFraction(StageHost& host, vtkShaderProgram* progr
     LightPatternTexture::Set(
       program, LightPatternTexture::MakeUniforms(frame.Light, frame.Camera.Eye), unit);
   }
+  if (frame.Density)
+  {
+    // Every kind reads it: the view's transmittance to each pixel's surface too.
+    targets.Density.SetUniforms(host.Context(), program, frame.Camera.Eye);
+  }
   if (frame.InScattering)
   {
     fraction.SetUniforms(program, frame);
@@ -152,6 +159,10 @@ Composite::BoundFraction::~BoundFraction()
   if (this->Patterned)
   {
     this->Bound.Pattern.Deactivate();
+  }
+  if (this->Frame.Density)
+  {
+    this->Bound.Density.Finish();
   }
 }
 

@@ -16,6 +16,7 @@ namespace gl
 {
 class DelegateTarget;
 struct FrameInput;
+class DensityTexture;
 class LightPatternTexture;
 class StageHost;
 class Upsampling;
@@ -59,6 +60,7 @@ public:
     DelegateTarget& Scene;
     Upsampling& Upsampler;
     LightPatternTexture& Pattern;
+    DensityTexture& Density;
   };
 
   Composite() = default;

@@ -4,6 +4,7 @@
 #include "Frame/FrameInput.h"
 
 #include "vtkScatteringGeometry.h"
+#include "Stages/DensityTexture.h"
 #include "Stages/LightPatternTexture.h"
 #include "Frame/Parallel.h"
 #include "vtkScatteringPass.h"
@@ -95,6 +96,44 @@ void AttachLightPattern(StageHost& host, const FrameRequest& request, FrameInput
   {
     pss::PlaceDirectionalPattern(frame.Light, frame.Camera,
       frame.HasSceneBounds ? frame.SceneBounds : nullptr, request.PatternWidth);
+  }
+}
+
+/// Gives the frame the request's density volume; where it has none it can read (said once),
+/// the medium is its outside density everywhere. Says once where the grid lies outside the
+/// view (its shadow still counts).
+void AttachDensity(StageHost& host, const FrameRequest& request, FrameInput& frame)
+{
+  frame.Density = request.Density->Update(host, request.DensityImage, request.DensityArray,
+    request.DensityScale, request.OutsideDensity);
+  if (!frame.Density)
+  {
+    frame.SigmaT *= request.DensityScale * request.OutsideDensity;
+    return;
+  }
+  frame.DensityVersion = request.Density->Version();
+  // The grid's corners in the camera's clip space: outside the view where all of them lie
+  // beyond one of its planes.
+  const pss::DensityVolume& v = *frame.Density;
+  const glm::dmat4 gridToClip = glm::inverse(frame.ClipToEye) *
+    glm::translate(glm::dmat4(1.0), -frame.Camera.Eye) * glm::inverse(v.WorldToGrid);
+  int outside[6] = { 0, 0, 0, 0, 0, 0 };
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const glm::dvec3 pick(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+    const glm::dvec4 c =
+      gridToClip * glm::dvec4(v.Grid.Lower() + pick * (v.Grid.Upper() - v.Grid.Lower()), 1.0);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      outside[2 * axis] += c[axis] < -c.w ? 1 : 0;
+      outside[2 * axis + 1] += c[axis] > c.w ? 1 : 0;
+    }
+  }
+  if (std::any_of(outside, outside + 6, [](int n) { return n == 8; }))
+  {
+    host.WarnOnce("the density volume lies outside the view: only its shadow on the medium "
+                  "beyond it shows (OutsideDensity fills the view)",
+      "density outside view");
   }
 }
 
@@ -214,6 +253,10 @@ bool MakeFrameInput(StageHost& host, const FrameRequest& request, FrameInput& fr
     : pss::ExtinctionFromOpticalDepth(request.OpticalDepth,
         frame.HasSceneBounds ? pss::DistanceToFarthestCorner(frame.Camera.Eye, frame.SceneBounds) : 0.0,
         frame.Camera.Far - frame.Camera.Near);
+  if (request.DensityVolume)
+  {
+    AttachDensity(host, request, frame);
+  }
   if (!(frame.SigmaT > 0.0 && std::isfinite(frame.SigmaT)))
   {
     return false; // a scene without extent and a degenerate camera: vacuum
@@ -282,7 +325,7 @@ bool MakeFrameInput(StageHost& host, const FrameRequest& request, FrameInput& fr
   // ScatteringOnly (GetSurfaceShadingFactor).
   const double shading = request.ScatteringOnly ? 1.0 : vtkScatteringPass::GetSurfaceShadingFactor();
   frame.RadianceScale = shading * request.ScatteringScale * request.Albedo * frame.Light.Irradiance;
-  if (request.FirstLight && !frame.HeightFog)
+  if (request.FirstLight && !frame.HeightFog && !frame.Density)
   {
     // The first light speaks for the medium: a further light would repeat its warnings.
     // Their bounds are the homogeneous medium's; a height fog's density is not one number.

@@ -3,6 +3,7 @@
 #ifndef pssFrameInput_h
 #define pssFrameInput_h
 
+#include "DensityVolume.h"
 #include "EpipolarGeometry.h"
 #include "HeightFog.h"
 #include "LightShadowProjection.h"
@@ -22,6 +23,7 @@ namespace pss
 {
 namespace gl
 {
+class DensityTexture;
 class LightPatternTexture;
 class StageHost;
 
@@ -52,6 +54,12 @@ struct FrameInput
   /// SigmaT at the fog's base (Fog.Sigma0 is SigmaT), in world coordinates.
   bool HeightFog = false;
   pss::HeightFog Fog;
+  /// A density volume medium (vtkScatteringMedium DENSITY_VOLUME): rho in units of SigmaT,
+  /// held by the pass's DensityTexture, and that grid's version; null where the medium is
+  /// not one, or its volume could not be read (then OutsideDensity everywhere: a homogeneous
+  /// medium of that density, SigmaT already scaled).
+  const pss::DensityVolume* Density = nullptr;
+  unsigned long DensityVersion = 0;
   /// The factor on E sigma_s f F per channel that the composite applies (ScatteringScale,
   /// albedo, the light's E, and pi unless ScatteringOnly).
   glm::dvec3 RadianceScale{ 0.0 };
@@ -87,6 +95,13 @@ struct FrameRequest
   bool HeightFog = false;
   double ScaleHeight = 0.0, FogBase = 0.0;
   glm::dvec3 FogUp{ 0.0, 1.0, 0.0 };
+  /// A density volume: the image, its array (null: the active scalars), the scale and the
+  /// outside density, and the pass's texture to hold it.
+  bool DensityVolume = false;
+  vtkImageData* DensityImage = nullptr;
+  const char* DensityArray = nullptr;
+  double DensityScale = 1.0, OutsideDensity = 0.0;
+  DensityTexture* Density = nullptr;
   /// The light's pattern (none: nullptr), the width of a directional one, and the light's
   /// texture to hold it.
   vtkImageData* PatternImage = nullptr;

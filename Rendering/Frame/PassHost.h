@@ -14,6 +14,7 @@
 #include "Frame/StageHost.h"
 #include "Frame/StageTimer.h"
 #include "Frame/Upsampling.h"
+#include "Stages/DensityTexture.h"
 #include "Stages/vtkScatteringVolumeShadow.h"
 
 #include "vtkSmartPointer.h"
@@ -69,6 +70,8 @@ public:
   int CurrentLight = 0;
   /// The lights share one: they composite one after the other.
   pss::gl::Upsampling Upsampling; ///< ImageSampleDistance > 1
+  /// A density volume medium's grid and texture, which every light reads.
+  pss::gl::DensityTexture Density;
   bool LastFrameUpsampled = false;
   std::set<std::string> Warned; ///< WarnOnce's keys since WarnedAtMTime
   vtkMTimeType WarnedAtMTime = 0;

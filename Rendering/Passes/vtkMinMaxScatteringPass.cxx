@@ -66,6 +66,11 @@ void vtkMinMaxScatteringPass::GetSettings(vtkRectifiedMapSettings* settings)
 
 std::string vtkMinMaxScatteringPass::RayMarchedBecause(const FrameInput& frame) const
 {
+  if (frame.Density)
+  {
+    return "the min-max pass does not render a density volume medium (it sums whole lit "
+           "intervals of a homogeneous medium)";
+  }
   if (frame.HeightFog)
   {
     return "the min-max pass does not render a height fog (it sums whole lit intervals of a "

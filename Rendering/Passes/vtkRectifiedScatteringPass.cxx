@@ -38,6 +38,11 @@ std::string vtkRectifiedScatteringPass::RayMarchedBecause(const FrameInput& fram
   // The map's sums weight a ray by a homogeneous medium's transmittance: a height fog is
   // ray-marched through, exactly, where the method does not weight it itself (docs/physics.md,
   // "Height fog").
+  if (frame.Density)
+  {
+    return std::string(this->GetClassName()) + " does not render a density volume medium (its "
+      "rectified map carries a medium the same along each light ray)";
+  }
   if (frame.HeightFog)
   {
     return std::string(this->GetClassName()) + " renders a height fog for a directional light, "

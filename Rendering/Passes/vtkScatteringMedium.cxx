@@ -2,12 +2,26 @@
 
 #include "Frame/Parameter.h"
 
+#include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 
 #include <algorithm>
 #include <cmath>
 
 vtkStandardNewMacro(vtkScatteringMedium);
+vtkCxxSetObjectMacro(vtkScatteringMedium, DensityVolume, vtkImageData);
+
+vtkScatteringMedium::~vtkScatteringMedium()
+{
+  this->SetDensityVolume(nullptr);
+  this->SetDensityArray(nullptr);
+}
+
+vtkMTimeType vtkScatteringMedium::GetMTime()
+{
+  const vtkMTimeType own = this->Superclass::GetMTime();
+  return this->DensityVolume ? std::max(own, this->DensityVolume->GetMTime()) : own;
+}
 
 void vtkScatteringMedium::SetExtinctionMode(int mode)
 {
@@ -24,8 +38,16 @@ void vtkScatteringMedium::SetExtinction(double sigmaT)
 }
 void vtkScatteringMedium::SetDensityMode(int mode)
 {
-  pss::SetParameter(this, "DensityMode", mode, int(DENSITY_HOMOGENEOUS), int(DENSITY_HEIGHT_FOG),
+  pss::SetParameter(this, "DensityMode", mode, int(DENSITY_HOMOGENEOUS), int(DENSITY_VOLUME),
     this->DensityMode);
+}
+void vtkScatteringMedium::SetDensityScale(double scale)
+{
+  pss::SetParameter(this, "DensityScale", scale, 0.0, 1e30, this->DensityScale);
+}
+void vtkScatteringMedium::SetOutsideDensity(double density)
+{
+  pss::SetParameter(this, "OutsideDensity", density, 0.0, 1e30, this->OutsideDensity);
 }
 void vtkScatteringMedium::SetScaleHeight(double height)
 {
@@ -78,13 +100,18 @@ void vtkScatteringMedium::PrintSelf(ostream& os, vtkIndent indent)
      << (this->ExtinctionMode == EXTINCTION_ABSOLUTE ? "Absolute" : "Relative") << "\n";
   os << indent << "OpticalDepth: " << this->OpticalDepth << "\n";
   os << indent << "Extinction: " << this->Extinction << "\n";
-  os << indent << "DensityMode: "
-     << (this->DensityMode == DENSITY_HEIGHT_FOG ? "height fog" : "homogeneous") << "\n";
+  static const char* const densities[] = { "homogeneous", "height fog", "volume" };
+  os << indent << "DensityMode: " << densities[this->DensityMode] << "\n";
   os << indent << "ScaleHeight: " << this->ScaleHeight
      << (this->ScaleHeight > 0.0 ? "" : " (a quarter of the props' height)") << "\n";
   os << indent << "HeightFogBase: " << this->HeightFogBase << "\n";
   os << indent << "HeightFogUp: (" << this->HeightFogUp[0] << ", " << this->HeightFogUp[1] << ", "
      << this->HeightFogUp[2] << ")\n";
+  os << indent << "DensityVolume: " << static_cast<void*>(this->DensityVolume) << "\n";
+  os << indent << "DensityArray: " << (this->DensityArray ? this->DensityArray : "(the active scalars)")
+     << "\n";
+  os << indent << "DensityScale: " << this->DensityScale << "\n";
+  os << indent << "OutsideDensity: " << this->OutsideDensity << "\n";
   os << indent << "Albedo: " << this->Albedo << "\n";
   os << indent << "Anisotropy: " << this->Anisotropy << "\n";
   static const char* const volumeShadows[] = { "threshold", "graded", "off" };

@@ -5,8 +5,8 @@
  *
  * A medium of extinction sigma_t, stated per world unit (EXTINCTION_ABSOLUTE) or as the
  * optical depth across the visible scene (EXTINCTION_RELATIVE, the default, which follows the
- * scene's size and the view), the same everywhere or falling with height (DensityMode
- * HEIGHT_FOG). It scatters albedo * sigma_t with the Henyey-Greenstein phase function of
+ * scene's size and the view), the same everywhere, falling with height (DensityMode
+ * HEIGHT_FOG) or following a scalar field (DensityMode VOLUME, a vtkImageData). It scatters albedo * sigma_t with the Henyey-Greenstein phase function of
  * Anisotropy g (docs/physics.md). The scene's volumes (vtkVolume) shadow the light in it,
  * graded by their opacity or at a threshold. Every pass has one (vtkScatteringPass::
  * GetMedium); passes given the same one render the same medium, as the ParaView view's methods
@@ -19,6 +19,8 @@
 
 #include "pssRenderingScatteringModule.h" // for export macro
 #include "vtkObject.h"
+
+class vtkImageData;
 
 class PSSRENDERINGSCATTERING_EXPORT vtkScatteringMedium : public vtkObject
 {
@@ -58,7 +60,8 @@ public:
   enum DensityModes
   {
     DENSITY_HOMOGENEOUS = 0, ///< sigma_t the same everywhere (the default)
-    DENSITY_HEIGHT_FOG = 1   ///< sigma_t falling exponentially with height
+    DENSITY_HEIGHT_FOG = 1,  ///< sigma_t falling exponentially with height
+    DENSITY_VOLUME = 2       ///< sigma_t following DensityVolume's scalars
   };
   ///@{
   /**
@@ -69,13 +72,52 @@ public:
    * the fog on its way to each point, the view by the fog up to it (both in closed form;
    * docs/physics.md, "Height fog"). The ray-marched and prefiltered passes render it; the
    * min-max pass, and the prefiltered pass for a positional light, a parallel camera or more
-   * than one region, ray-march it with one warning.
+   * than one region, ray-march it with one warning. VOLUME: sigma_t(x) = sigma_0 DensityScale
+   * rho(x), rho DensityVolume's scalars, trilinear inside its points' bounds and
+   * OutsideDensity beyond them; the light is attenuated by the grid on its way to each point,
+   * the view by the whole medium (docs/physics.md, "Density volume"). The ray-marched pass
+   * renders it; the others ray-march it with one warning.
    */
   void SetDensityMode(int mode);
   vtkGetMacro(DensityMode, int);
   void SetDensityModeToHomogeneous() { this->SetDensityMode(DENSITY_HOMOGENEOUS); }
   void SetDensityModeToHeightFog() { this->SetDensityMode(DENSITY_HEIGHT_FOG); }
+  void SetDensityModeToVolume() { this->SetDensityMode(DENSITY_VOLUME); }
   ///@}
+
+  ///@{
+  /**
+   * Density volume: the image whose point scalars are the density, placed by its origin,
+   * spacing and direction in world coordinates. Default none (a VOLUME medium without one, or
+   * with one it cannot read, renders OutsideDensity everywhere, with one warning).
+   */
+  virtual void SetDensityVolume(vtkImageData* image);
+  vtkGetObjectMacro(DensityVolume, vtkImageData);
+  ///@}
+
+  ///@{
+  /// Density volume: the point array that holds the density (its first component); none or
+  /// empty: the active point scalars. Default none.
+  vtkSetStringMacro(DensityArray);
+  vtkGetStringMacro(DensityArray);
+  ///@}
+
+  ///@{
+  /// Density volume: sigma_t per unit density, in units of sigma_0 (density 1 is the
+  /// Extinction, or the relative mode's sigma_t). Default 1, range [0, 1e30].
+  void SetDensityScale(double scale);
+  vtkGetMacro(DensityScale, double);
+  ///@}
+
+  ///@{
+  /// Density volume: the density beyond the image's bounds (times DensityScale, as inside).
+  /// Default 0 (vacuum), range [0, 1e30].
+  void SetOutsideDensity(double density);
+  vtkGetMacro(OutsideDensity, double);
+  ///@}
+
+  /// Includes the density volume's.
+  vtkMTimeType GetMTime() override;
 
   ///@{
   /// Height fog: the height over which sigma_t falls by a factor e, in world units; 0: a
@@ -143,7 +185,7 @@ public:
 
 protected:
   vtkScatteringMedium() = default;
-  ~vtkScatteringMedium() override = default;
+  ~vtkScatteringMedium() override;
 
   int ExtinctionMode = EXTINCTION_RELATIVE;
   double OpticalDepth = 1.0;
@@ -154,6 +196,10 @@ protected:
   double ScaleHeight = 0.0;
   double HeightFogBase = 0.0;
   double HeightFogUp[3] = { 0.0, 1.0, 0.0 };
+  vtkImageData* DensityVolume = nullptr;
+  char* DensityArray = nullptr;
+  double DensityScale = 1.0;
+  double OutsideDensity = 0.0;
   int VolumeShadowMode = VOLUME_SHADOWS_GRADED;
   double VolumeShadowThreshold = 0.5;
 

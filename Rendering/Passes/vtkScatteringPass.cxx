@@ -388,6 +388,12 @@ bool vtkScatteringPass::MakeFrame(const vtkRenderState* s, vtkLight* light, int 
   request.FogBase = medium->GetHeightFogBase();
   const double* up = medium->GetHeightFogUp();
   request.FogUp = glm::dvec3(up[0], up[1], up[2]);
+  request.DensityVolume = medium->GetDensityMode() == vtkScatteringMedium::DENSITY_VOLUME;
+  request.DensityImage = medium->GetDensityVolume();
+  request.DensityArray = medium->GetDensityArray();
+  request.DensityScale = medium->GetDensityScale();
+  request.OutsideDensity = medium->GetOutsideDensity();
+  request.Density = &this->Internal->Density;
   request.MaxDistance = this->MaxDistance;
   request.ScatteringScale = this->ScatteringScale;
   request.ScatteringOnly = this->ScatteringOnly();
@@ -425,7 +431,7 @@ void vtkScatteringPass::CompositeLight(const FrameInput& frame)
   LightState& light = this->Internal->Current();
   const auto draw = [&] {
     this->Internal->LastFrameUpsampled = light.Composite.Draw(*this->Internal, frame, parameters,
-      { this->Internal->Scene, this->Internal->Upsampling, light.Pattern }, *this->Internal);
+      { this->Internal->Scene, this->Internal->Upsampling, light.Pattern, this->Internal->Density }, *this->Internal);
   };
   CompositePlan plan;
   if (parameters.Additive || !this->GetCompositePlan(frame, plan) || plan.Candidates.empty())
@@ -474,7 +480,8 @@ pss::gl::StageHost& vtkScatteringPass::GetStageHost()
 
 long long vtkScatteringPass::GetTextureMemoryBytes()
 {
-  long long bytes = this->Internal->Scene.Bytes() + this->Internal->Upsampling.Bytes();
+  long long bytes = this->Internal->Scene.Bytes() + this->Internal->Upsampling.Bytes() +
+    this->Internal->Density.Bytes();
   for (const auto& light : this->Internal->Lights)
   {
     bytes += light->Bytes();
@@ -505,6 +512,7 @@ void vtkScatteringPass::ReleaseGraphicsResources(vtkWindow* w)
   }
   this->Internal->VolumeShadow->ReleaseGraphicsResources(home);
   this->Internal->Upsampling.Release(contextCurrent);
+  this->Internal->Density.Release();
   this->Internal->LastFrameUpsampled = false;
   this->Internal->Scene.Release();
   this->Internal->Timer.Release(contextCurrent);

@@ -73,11 +73,9 @@ bool TransmittanceMap::Extinction(vtkVolume* volume, pss::PlacedExtinction& out,
           "function holds no light back";
     return false;
   }
-  int dims[3], extent[6];
-  image->GetDimensions(dims);
-  image->GetExtent(extent);
-  const double* spacing = image->GetSpacing();
-  const vtkIdType points = vtkIdType(dims[0]) * dims[1] * dims[2];
+  pss::ExtinctionGrid& grid = out.Grid;
+  out.WorldToGrid = PlaceImage(image, ToGlm(volume->GetMatrix()), grid);
+  const vtkIdType points = vtkIdType(grid.Dimensions.x) * grid.Dimensions.y * grid.Dimensions.z;
   if (points <= 0 || scalars->GetNumberOfTuples() != points)
   {
     why = "a volume's scalars do not match its image's points: it holds no light back";
@@ -86,10 +84,6 @@ bool TransmittanceMap::Extinction(vtkVolume* volume, pss::PlacedExtinction& out,
   // VTK's opacity per unit distance (vtkVolumeProperty::SetScalarOpacityUnitDistance) as
   // extinction per world unit; a NaN scalar or opacity holds nothing back.
   const double unit = property->GetScalarOpacityUnitDistance(0);
-  pss::ExtinctionGrid& grid = out.Grid;
-  grid.Dimensions = glm::ivec3(dims[0], dims[1], dims[2]);
-  grid.Spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
-  grid.Origin = glm::dvec3(extent[0], extent[2], extent[4]) * grid.Spacing;
   grid.Sigma.resize(size_t(points));
   vtkIdType notFinite = 0;
   for (vtkIdType i = 0; i < points; ++i)
@@ -112,8 +106,21 @@ bool TransmittanceMap::Extinction(vtkVolume* volume, pss::PlacedExtinction& out,
     : outOfRange ? "a volume's opacity transfer function has values below 0 or NaN: they are "
                    "read as 0 (no extinction)"
                  : "";
+  return true;
+}
+
+glm::dmat4 TransmittanceMap::PlaceImage(
+  vtkImageData* image, const glm::dmat4& propToWorld, pss::ExtinctionGrid& grid)
+{
+  int dims[3], extent[6];
+  image->GetDimensions(dims);
+  image->GetExtent(extent);
+  const double* spacing = image->GetSpacing();
+  grid.Dimensions = glm::ivec3(dims[0], dims[1], dims[2]);
+  grid.Spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
+  grid.Origin = glm::dvec3(extent[0], extent[2], extent[4]) * grid.Spacing;
   // The points' frame: index times spacing, turned by the image's direction, moved to its
-  // origin, then placed by the volume's matrix.
+  // origin, then placed by the prop's matrix.
   glm::dmat4 physical(1.0);
   vtkMatrix3x3* direction = image->GetDirectionMatrix();
   for (int r = 0; r < 3; ++r)
@@ -124,16 +131,30 @@ bool TransmittanceMap::Extinction(vtkVolume* volume, pss::PlacedExtinction& out,
     }
     physical[3][r] = image->GetOrigin()[r];
   }
-  out.WorldToGrid = glm::inverse(ToGlm(volume->GetMatrix()) * physical);
-  return true;
+  return glm::inverse(propToWorld * physical);
 }
 
-bool TransmittanceMap::Prepare(StageHost& host, const FrameInput& frame)
+bool TransmittanceMap::ReplacesCasters(StageHost& host, const FrameInput& frame, bool graded)
 {
-  const std::vector<vtkVolume*> volumes = VisibleVolumes(frame.Renderer);
+  if (!graded && !frame.Density)
+  {
+    this->Release();
+    return false;
+  }
+  const bool made = this->Prepare(host, frame, graded);
+  return graded && (made || !this->LightAmongVolumes);
+}
+
+bool TransmittanceMap::Prepare(StageHost& host, const FrameInput& frame, bool withVolumes)
+{
+  const std::vector<vtkVolume*> volumes =
+    withVolumes ? VisibleVolumes(frame.Renderer) : std::vector<vtkVolume*>();
   const bool positional = frame.Light.IsPositional();
   const glm::dvec3 light = positional ? frame.Light.Position : frame.Light.Direction;
-  std::vector<double> key = { double(positional), light.x, light.y, light.z };
+  // The density's version names its grid; its extinction is that times the frame's sigma_0.
+  std::vector<double> key = { double(positional), light.x, light.y, light.z,
+    double(withVolumes), frame.Density ? double(frame.DensityVersion) : -1.0,
+    frame.Density ? frame.SigmaT : 0.0 };
   for (vtkVolume* volume : volumes)
   {
     auto* mapper = vtkAbstractVolumeMapper::SafeDownCast(volume->GetMapper());
@@ -161,6 +182,10 @@ bool TransmittanceMap::Prepare(StageHost& host, const FrameInput& frame)
     {
       placed.push_back(std::move(extinction));
     }
+  }
+  if (frame.Density)
+  {
+    placed.push_back(frame.Density->Extinction(frame.SigmaT));
   }
   bool& among = this->LightAmongVolumes;
   among = false;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+class vtkImageData;
 class vtkRenderer;
 class vtkShaderProgram;
 class vtkVolume;
@@ -34,21 +35,15 @@ class StageHost;
 class TransmittanceMap
 {
 public:
-  /// Stage 1's part; false (and nothing to bind) when no volume holds light back, or the
-  /// light is among them (LightAmongVolumes).
-  bool Prepare(StageHost& host, const FrameInput& frame);
-  /// Prepare where @p graded (Release otherwise); true where the volumes' casters are to be
-  /// left out of the light's depth maps: the map stands for them, or none holds light back.
-  /// For a light among the volumes their threshold casters stay.
-  bool ReplacesCasters(StageHost& host, const FrameInput& frame, bool graded)
-  {
-    if (!graded)
-    {
-      this->Release();
-      return false;
-    }
-    return this->Prepare(host, frame) || !this->LightAmongVolumes;
-  }
+  /// Stage 1's part: the map of the renderer's volumes (where @p volumes) and the frame's
+  /// density volume medium (FrameInput::Density); false (and nothing to bind) when neither
+  /// holds light back, or the light is among them (LightAmongVolumes).
+  bool Prepare(StageHost& host, const FrameInput& frame, bool volumes = true);
+  /// Prepare where @p graded or the frame has a density volume (Release otherwise); true
+  /// where the volumes' casters are to be left out of the light's depth maps: graded, and the
+  /// map stands for them or none holds light back. For a light among the volumes their
+  /// threshold casters stay.
+  bool ReplacesCasters(StageHost& host, const FrameInput& frame, bool graded);
   /// The last Prepare made no map because the light is within the volumes' bounds seen from it
   /// (pss::MakePositionalTransmittanceMap): their threshold casters stand in.
   bool IsLightAmongVolumes() const { return this->LightAmongVolumes; }
@@ -75,6 +70,10 @@ public:
   /// cell scalars, no opacity transfer function); true with @p why set where it read part of
   /// it as empty (scalars that are not finite, opacities below 0 or NaN).
   static bool Extinction(vtkVolume* volume, pss::PlacedExtinction& out, std::string& why);
+  /// @p image's points as @p grid's (its dimensions, spacing and origin; not its values) and
+  /// world coordinates to the grid's, through @p propToWorld (a prop's matrix) and the image's
+  /// origin and direction.
+  static glm::dmat4 PlaceImage(vtkImageData* image, const glm::dmat4& propToWorld, pss::ExtinctionGrid& grid);
 
 private:
   struct Uniforms

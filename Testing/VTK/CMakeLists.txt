@@ -20,7 +20,7 @@ add_test(NAME Rendering.DemoWritesPNG
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/demo-test.png -P ${CMAKE_CURRENT_SOURCE_DIR}/RunDemo.cmake)
 
 # The passes, rendered (under Xvfb): GPU against the core's oracle and against closed forms.
-foreach (name TestAdaptiveQuality TestClosedForm TestHeightFog TestImageSampleDistance TestMinMaxScattering
+foreach (name TestAdaptiveQuality TestClosedForm TestDensityMedium TestHeightFog TestImageSampleDistance TestMinMaxScattering
     TestPassRobustness TestPrefilterOracle TestRectificationModes TestRectifiedShadowMap
     TestScatteringAccuracy TestTimedMethodChoice TestWindowLifetime)
   add_executable(${name} ${name}.cxx)

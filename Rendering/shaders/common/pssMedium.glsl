@@ -1,9 +1,97 @@
 // The medium along a ray: its extinction at a point and its optical depths, homogeneous
-// (sigma_t = pssSigmaT everywhere) or, under PSS_HEIGHT_FOG, a height fog (HeightFog.h, its
+// (sigma_t = pssSigmaT everywhere); under PSS_HEIGHT_FOG a height fog (HeightFog.h, its
 // twin): sigma_t(x) = pssSigmaT exp(-(dot(x, pssFogUp) - pssFogBase) / H), x eye-relative, in
-// closed form. The frame block (pssFrameBlock.glsl) holds both.
+// closed form; under PSS_DENSITY_VOLUME a density volume (DensityVolume.h, its twin):
+// sigma_t(x) = pssSigmaT rho(x), rho the grid's trilinear density inside its points' bounds
+// and pssOutsideDensity beyond them. The frame block (pssFrameBlock.glsl) holds sigma_t and
+// the fog's terms. Either is PSS_HETEROGENEOUS: its segments' weights are their own.
 #include "pssScatteringCommon.glsl"
 #include "pssFrameBlock.glsl"
+
+#if defined(PSS_HEIGHT_FOG) || defined(PSS_DENSITY_VOLUME)
+#define PSS_HETEROGENEOUS
+#endif
+
+#ifdef PSS_DENSITY_VOLUME
+uniform sampler3D pssDensity;
+uniform mat4 pssEyeToDensity; // eye-relative to the grid's points, 0 to n - 1 inside
+uniform float pssOutsideDensity;
+const int pssMaxDensitySteps = 256; // MaxDensitySteps
+
+// DensityVolume DensityAt: trilinear inside (the texture's centres on the points), outside
+// beyond.
+float pssDensityAt(vec3 x)
+{
+  vec3 p = (pssEyeToDensity * vec4(x, 1.0)).xyz;
+  vec3 n = vec3(textureSize(pssDensity, 0));
+  if (any(lessThan(p, vec3(0.0))) || any(greaterThan(p, n - 1.0)))
+  {
+    return pssOutsideDensity;
+  }
+  return texture(pssDensity, (p + 0.5) / n).r;
+}
+
+// DensityVolume Clip: the part [t0, t1] of [a, b] inside the points' bounds.
+bool pssDensityClip(vec3 origin, vec3 omega, float a, float b, out float t0, out float t1)
+{
+  vec3 p0 = (pssEyeToDensity * vec4(origin, 1.0)).xyz;
+  vec3 p1 = (pssEyeToDensity * vec4(omega, 0.0)).xyz;
+  vec3 top = vec3(textureSize(pssDensity, 0)) - 1.0;
+  t0 = a;
+  t1 = b;
+  for (int i = 0; i < 3; ++i)
+  {
+    if (p1[i] == 0.0)
+    {
+      if (p0[i] < 0.0 || p0[i] > top[i])
+      {
+        return false;
+      }
+      continue;
+    }
+    float u = -p0[i] / p1[i];
+    float w = (top[i] - p0[i]) / p1[i];
+    t0 = max(t0, min(u, w));
+    t1 = min(t1, max(u, w));
+  }
+  return t1 > t0;
+}
+
+// DensityVolume DepthAlong: Integral_a^b rho, outside times the length beyond the bounds and
+// the midpoint rule inside in DensitySteps steps (two per cell crossed).
+float pssDensityDepth(vec3 origin, vec3 omega, float a, float b)
+{
+  float t0, t1;
+  if (!pssDensityClip(origin, omega, a, b, t0, t1))
+  {
+    return pssOutsideDensity * (b - a);
+  }
+  vec3 p1 = (pssEyeToDensity * vec4(omega, 0.0)).xyz;
+  int steps = int(clamp(ceil(2.0 * length(p1) * (t1 - t0)), 1.0, float(pssMaxDensitySteps)));
+  float dt = (t1 - t0) / float(steps);
+  vec3 n = vec3(textureSize(pssDensity, 0));
+  vec3 p = (pssEyeToDensity * vec4(origin + (t0 + 0.5 * dt) * omega, 1.0)).xyz;
+  vec3 step = p1 * dt;
+  float inside = 0.0;
+  for (int j = 0; j < steps; ++j)
+  {
+    inside += texture(pssDensity, (p + 0.5) / n).r;
+    p += step;
+  }
+  return pssOutsideDensity * ((b - a) - (t1 - t0)) + inside * dt;
+}
+#endif
+
+#ifdef PSS_HETEROGENEOUS
+// HeterogeneousSegment with the light's transmittance 1 (the caller multiplies it):
+// T_view(a) (1 - exp(-depth)); viewed is T_view(a) on entry and T_view(b) on return.
+float pssHeterogeneousSegment(float depth, inout float viewed)
+{
+  float share = viewed * pssOneMinusExp(depth);
+  viewed *= exp(-depth);
+  return share;
+}
+#endif
 
 #ifdef PSS_HEIGHT_FOG
 const float pssFogMaximumExponent = 80.0; // HeightFog::MaximumExponent
@@ -17,8 +105,10 @@ float pssFogExponentAt(vec3 x)
 // HeightFog ExtinctionAt: sigma_t at the eye-relative x.
 float pssExtinctionAt(vec3 x)
 {
-#ifdef PSS_HEIGHT_FOG
+#if defined(PSS_HEIGHT_FOG)
   return pssSigmaT * exp(min(pssFogExponentAt(x), pssFogMaximumExponent));
+#elif defined(PSS_DENSITY_VOLUME)
+  return pssSigmaT * pssDensityAt(x);
 #else
   return pssSigmaT;
 #endif
@@ -43,6 +133,8 @@ float pssOpticalDepth(vec3 origin, vec3 omega, float a, float b)
   }
   float capped = k > 0.0 ? min(len, (denser - pssFogMaximumExponent) / k) : len;
   return pssSigmaT * exp(pssFogMaximumExponent) * (capped + pssTransmittanceIntegral(k, len - capped));
+#elif defined(PSS_DENSITY_VOLUME)
+  return pssSigmaT * pssDensityDepth(origin, omega, a, b);
 #else
   return pssSigmaT * (b - a);
 #endif
@@ -143,7 +235,7 @@ float pssFogMarchNext(inout pssFogMarch m)
 // The view's transmittance from the ray's origin to distance s.
 float pssViewTransmittance(vec3 origin, vec3 omega, float s)
 {
-#ifdef PSS_HEIGHT_FOG
+#ifdef PSS_HETEROGENEOUS
   return exp(-pssOpticalDepth(origin, omega, 0.0, s));
 #else
   return exp(-pssSigmaT * s);

@@ -31,7 +31,8 @@ float pssFalloff(vec3 direction, float d)
 
 // SceneLight: the light at x scattered along -omega towards the eye, per unit of sigma_s and
 // of E: the phase f(cos), the falloff, and the medium's transmittance from the light
-// exp(-sigma_t d) (in a height fog, its optical depth from the light, pssMedium.glsl). The one positional integrand: the quadrature weights it by
+// exp(-sigma_t d) (in a height fog, its optical depth from the light, pssMedium.glsl; in a
+// density volume the outside density's, the grid's in the volumes' map). The one positional integrand: the quadrature weights it by
 // sigma_t exp(-sigma_t t) (pssPositionalIntegrand), and so does the ray march, times its
 // equi-angular dt/du (pssCompositeRayMarched.glsl).
 float pssPositionalLight(vec3 x, vec3 omega)
@@ -39,8 +40,11 @@ float pssPositionalLight(vec3 x, vec3 omega)
   vec3 q = x - pssLightPosition;
   float d = length(q);
   vec3 direction = d > 0.0 ? q / d : pssSpotAxis;
-#ifdef PSS_HEIGHT_FOG
+#if defined(PSS_HEIGHT_FOG)
   float depth = pssOpticalDepth(pssLightPosition, direction, 0.0, d);
+#elif defined(PSS_DENSITY_VOLUME)
+  // The outside density over the whole distance; the grid's own is in the volumes' map.
+  float depth = pssSigmaT * pssOutsideDensity * d;
 #else
   float depth = pssSigmaT * d;
 #endif
@@ -52,7 +56,7 @@ float pssPositionalLight(vec3 x, vec3 omega)
 float pssPositionalIntegrand(vec3 origin, vec3 omega, float t)
 {
   vec3 x = origin + t * omega;
-#ifdef PSS_HEIGHT_FOG
+#ifdef PSS_HETEROGENEOUS
   return pssExtinctionAt(x) * exp(-pssOpticalDepth(origin, omega, 0.0, t)) * pssPositionalLight(x, omega);
 #else
   return pssSigmaT * exp(-pssSigmaT * t) * pssPositionalLight(origin + t * omega, omega);

@@ -7,7 +7,9 @@
 // its value at the midpoint (pssLightPattern.glsl), and graded volume shadows by the volumes'
 // transmittance there (pssVolumeTransmittance.glsl). In a height fog (pssMedium.glsl) the
 // segment's weight is its exact T_view(a) - T_view(b), times the light's transmittance
-// through the fog at its midpoint (HeightFogScatteredFraction, its twin).
+// through the fog at its midpoint (HeightFogScatteredFraction, its twin). In a density volume
+// it is T_view(a) (1 - exp(-sigma_t(m) dt)) at its midpoint m (HeterogeneousSegment), the
+// light's transmittance through the grid in the volumes' map.
 #include "pssScatteringCommon.glsl"
 #include "pssLightPattern.glsl"
 #include "pssViewRay.glsl"
@@ -23,21 +25,27 @@ pssValue pssMarchedFraction(vec3 rayOrigin, vec3 omega, float s, int steps, bool
   vec4 direction = pssLightEyeToClip * vec4(omega, 0.0);
   float dt = s / float(steps);
   pssValue fraction = pssValue(0.0);
-#ifdef PSS_HEIGHT_FOG
+#if defined(PSS_HEIGHT_FOG)
   pssFogMarch fog = pssFogMarchStart(rayOrigin, omega, s, steps);
+#elif defined(PSS_DENSITY_VOLUME)
+  float viewed = 1.0;
 #endif
   for (int j = 0; j < steps; ++j)
   {
     float ta = float(j) * dt;
-#ifdef PSS_HEIGHT_FOG
+#ifdef PSS_HETEROGENEOUS
     vec3 x = rayOrigin + (ta + 0.5 * dt) * omega;
+#ifdef PSS_HEIGHT_FOG
     float weight = pssFogMarchNext(fog);
+#else
+    float weight = pssHeterogeneousSegment(pssExtinctionAt(x) * dt, viewed);
+#endif
 #endif
     vec4 clip = origin + (ta + 0.5 * dt) * direction;
     vec3 p = 0.5 * clip.xyz + 0.5;
     if (!shadows || p.z <= pssLightDepthAt(p.xy, size))
     {
-#ifdef PSS_HEIGHT_FOG
+#ifdef PSS_HETEROGENEOUS
       fraction += weight
 #else
       vec3 x = rayOrigin + (ta + 0.5 * dt) * omega;

@@ -14,8 +14,9 @@ pssValue pssScatteredFraction(vec3 rayOrigin, vec3 omega, float s)
 // twin. The part of the ray inside the cone in equal steps of u, t = t0 + w tan u
 // (pssClosestApproach; w at least the peak's distance outside the interval, for float), so
 // that the falloff's peak near the light is not missed; each segment where its angular
-// midpoint is lit adds sigma_t exp(-sigma_t t) (in a height fog sigma_t(x) exp(-tau_view(t)),
-// pssMedium.glsl) times the light there (pssPositionalLight)
+// midpoint is lit adds sigma_t exp(-sigma_t t) (in a height fog or a density volume
+// sigma_t(x) exp(-tau_view(t)), pssMedium.glsl; the density's tau_view summed piece by piece
+// along the march) times the light there (pssPositionalLight)
 // times dt/du du = (w + (t - t0)^2 / w) du: the midpoint rule in u. The shadow test reads the
 // cube face of the light's shadow maps that holds the point (pss::CubeFaceOf,
 // MakePositionalShadowFaces).
@@ -62,15 +63,24 @@ vec3 pssPositionalInScattered(vec3 rayOrigin, vec3 omega, float s)
   float ua = pssAngleOf(a, t0, w);
   float du = (pssAngleOf(b, t0, w) - ua) / float(pssSteps);
   pssValue sum = pssValue(0.0);
+#ifdef PSS_DENSITY_VOLUME
+  float viewDepth = 0.0, reached = 0.0;
+#endif
   for (int j = 0; j < pssSteps; ++j)
   {
     float r = pssOffsetOf(ua + (float(j) + 0.5) * du, w); // t - t0
     vec3 x = rayOrigin + (t0 + r) * omega;
+#ifdef PSS_DENSITY_VOLUME
+    viewDepth += pssOpticalDepth(rayOrigin, omega, reached, t0 + r);
+    reached = max(reached, t0 + r);
+#endif
     float light = pssPositionalLight(x, omega);
     if (light > 0.0 && pssLitFromPosition(x, x - pssLightPosition))
     {
-#ifdef PSS_HEIGHT_FOG
+#if defined(PSS_HEIGHT_FOG)
       sum += pssExtinctionAt(x) * exp(-pssOpticalDepth(rayOrigin, omega, 0.0, t0 + r)) * (w + r * r / w) * du * light
+#elif defined(PSS_DENSITY_VOLUME)
+      sum += pssExtinctionAt(x) * exp(-viewDepth) * (w + r * r / w) * du * light
 #else
       sum += pssSigmaT * exp(-pssSigmaT * (t0 + r)) * (w + r * r / w) * du * light
 #endif

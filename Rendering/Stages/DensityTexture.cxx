@@ -1,0 +1,143 @@
+#include "Stages/DensityTexture.h"
+
+#include "Frame/StageHost.h"
+#include "Stages/TransmittanceMap.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPointData.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cmath>
+#include <vector>
+
+namespace pss
+{
+namespace gl
+{
+
+const pss::DensityVolume* DensityTexture::Update(
+  StageHost& host, vtkImageData* image, const char* array, double scale, double outside)
+{
+  const std::string name = array ? array : "";
+  if (image == this->Source && image && image->GetMTime() == this->SourceTime &&
+    name == this->SourceArray && scale == this->SourceScale && outside == this->SourceOutside)
+  {
+    return this->Current();
+  }
+  this->Source = image;
+  this->SourceTime = image ? image->GetMTime() : 0;
+  this->SourceArray = name;
+  this->SourceScale = scale;
+  this->SourceOutside = outside;
+  this->Valid = false;
+  this->Volume = pss::DensityVolume();
+  ++this->Made;
+  const char* fallback = ": the medium is OutsideDensity everywhere";
+  if (!image)
+  {
+    host.WarnOnce(std::string("DensityMode is VOLUME but the medium has no DensityVolume") + fallback,
+      "density none");
+    return nullptr;
+  }
+  vtkDataArray* density = name.empty() ? image->GetPointData()->GetScalars()
+                                       : image->GetPointData()->GetArray(name.c_str());
+  if (!density)
+  {
+    host.WarnOnce((name.empty() ? std::string("the density volume has no point scalars")
+                                : "the density volume has no point array \"" + name + "\"") +
+        fallback,
+      "density array");
+    return nullptr;
+  }
+  pss::DensityVolume& v = this->Volume;
+  v.WorldToGrid = TransmittanceMap::PlaceImage(image, glm::dmat4(1.0), v.Grid);
+  const glm::ivec3 n = v.Grid.Dimensions;
+  if (glm::any(glm::lessThan(n, glm::ivec3(2))) ||
+    density->GetNumberOfTuples() != vtkIdType(n.x) * n.y * n.z)
+  {
+    host.WarnOnce("the density volume has " + std::to_string(n.x) + " x " + std::to_string(n.y) +
+        " x " + std::to_string(n.z) +
+        " points: it needs at least 2 along each axis, with one value each" + fallback,
+      "density grid");
+    return nullptr;
+  }
+  // The grid's values in units of sigma_0; what is not a density (NaN, below 0) is none.
+  v.Grid.Sigma.resize(size_t(density->GetNumberOfTuples()));
+  vtkIdType bad = 0;
+  for (vtkIdType i = 0; i < density->GetNumberOfTuples(); ++i)
+  {
+    const double rho = density->GetComponent(i, 0);
+    const bool usable = rho >= 0.0 && std::isfinite(rho);
+    bad += usable ? 0 : 1;
+    v.Grid.Sigma[size_t(i)] = usable ? scale * rho : 0.0;
+  }
+  if (bad > 0)
+  {
+    host.WarnOnce("the density volume holds " + std::to_string(bad) +
+        " values that are NaN, infinite or below 0: they are read as 0",
+      "density values");
+  }
+  v.Outside = scale * outside;
+  this->Valid = true;
+  return &this->Volume;
+}
+
+void DensityTexture::SetUniforms(
+  vtkOpenGLRenderWindow* context, vtkShaderProgram* program, const glm::dvec3& eye)
+{
+  if (!this->Valid)
+  {
+    return;
+  }
+  if (!this->Texture || this->Uploaded != this->Made)
+  {
+    if (!this->Texture)
+    {
+      this->Texture = vtkSmartPointer<vtkTextureObject>::New();
+    }
+    this->Texture->SetContext(context);
+    const glm::ivec3 n = this->Volume.Grid.Dimensions;
+    const std::vector<float> values(this->Volume.Grid.Sigma.begin(), this->Volume.Grid.Sigma.end());
+    this->Texture->Create3DFromRaw(n.x, n.y, n.z, 1, VTK_FLOAT, const_cast<float*>(values.data()));
+    this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
+    this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
+    this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->Uploaded = this->Made;
+  }
+  this->Texture->Activate();
+  // Eye-relative points to the grid's points (0 to n - 1 inside), as pss::DensityVolume reads
+  // them: the grid's placement after the eye's translation, in the grid's spacing.
+  const pss::ExtinctionGrid& g = this->Volume.Grid;
+  const glm::dmat4 eyeToPoints = glm::scale(glm::dmat4(1.0), 1.0 / g.Spacing) *
+    glm::translate(glm::dmat4(1.0), -g.Origin) * this->Volume.WorldToGrid *
+    glm::translate(glm::dmat4(1.0), eye);
+  const glm::mat4 m(eyeToPoints);
+  program->SetUniformi("pssDensity", this->Texture->GetTextureUnit());
+  program->SetUniformMatrix4x4("pssEyeToDensity", const_cast<float*>(glm::value_ptr(m)));
+  program->SetUniformf("pssOutsideDensity", float(this->Volume.Outside));
+}
+
+void DensityTexture::Finish()
+{
+  if (this->Texture)
+  {
+    this->Texture->Deactivate();
+  }
+}
+
+void DensityTexture::Release()
+{
+  this->Texture = nullptr; // frees itself through its resource callback
+  this->Uploaded = 0;
+}
+
+} // namespace gl
+} // namespace pss

@@ -1,0 +1,65 @@
+/**
+ * @file Stages/DensityTexture.h
+ * @brief A density volume medium on the GPU (pss::DensityVolume in the core): from the user's
+ * vtkImageData to the core's grid, its R32F 3D texture, and the uniforms of pssMedium.glsl
+ * under PSS_DENSITY_VOLUME. One per pass. Internal to the passes; C++ only.
+ */
+#ifndef pssStagesDensityTexture_h
+#define pssStagesDensityTexture_h
+
+#include "DensityVolume.h"
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <string>
+
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkTextureObject;
+
+namespace pss
+{
+namespace gl
+{
+class StageHost;
+
+class DensityTexture
+{
+public:
+  /**
+   * The core's density of @p image's @p array (null or empty: its active point scalars) times
+   * @p scale, @p outside beyond its bounds: cached on the image, its MTime and the three.
+   * Null, with one warning through @p host, for an image it cannot use (none, no such array,
+   * fewer than 2 points along an axis); values that are NaN or below 0 are read as 0, with one
+   * warning.
+   */
+  const pss::DensityVolume* Update(
+    StageHost& host, vtkImageData* image, const char* array, double scale, double outside);
+  /// The last Update's grid (null where it had none); a new one gets a new Version.
+  const pss::DensityVolume* Current() const { return this->Valid ? &this->Volume : nullptr; }
+  unsigned long Version() const { return this->Made; }
+
+  /// Uploads the grid where it changed, binds it and sets pssMedium.glsl's uniforms for a
+  /// frame whose eye is at @p eye; until Finish.
+  void SetUniforms(vtkOpenGLRenderWindow* context, vtkShaderProgram* program, const glm::dvec3& eye);
+  void Finish();
+  void Release();
+  long long Bytes() const { return this->Valid ? 4LL * (long long)this->Volume.Grid.Sigma.size() : 0LL; }
+
+private:
+  vtkImageData* Source = nullptr; ///< not held: compared with the next image only
+  vtkMTimeType SourceTime = 0;
+  std::string SourceArray;
+  double SourceScale = -1.0, SourceOutside = -1.0;
+  pss::DensityVolume Volume;
+  bool Valid = false;
+  unsigned long Made = 0, Uploaded = 0;
+  vtkSmartPointer<vtkTextureObject> Texture;
+};
+
+} // namespace gl
+} // namespace pss
+
+#endif

@@ -1,0 +1,261 @@
+// A density volume medium (vtkScatteringMedium DENSITY_VOLUME) against the test's own
+// quadrature. A box of constant density sigma_t around the camera, a sun from straight above,
+// no occluders: each pixel's in-scattering is
+//   E albedo f Integral_0^min(s, t_exit) sigma exp(-sigma t) exp(-sigma (y_top - y(t))) dt,
+// the light attenuated from the box's top face, the view from the eye; 8-point Gauss-Legendre
+// over 64 panels in double. Ray-marched within 0.2% relative RMS; the prefiltered pass
+// ray-marches the medium with one warning. Density 0 is vacuum, and each bad input (none, no
+// such array, 1 point, NaN and negative values, a grid outside the view) gives one warning
+// and a finite image.
+#include "pssTestEvents.h"
+#include "pssTestRendering.h"
+#include "vtkPrefilteredScatteringPass.h"
+#include "vtkRayMarchedScatteringPass.h"
+
+#include "ScatteringPhysics.h"
+
+#include "vtkFloatArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+
+using namespace pss::test;
+
+namespace
+{
+constexpr double Sigma = 0.08, Albedo = 0.7, G = 0.3;
+// The box: the camera (0, 4, 11) inside, its top at y 6.
+const glm::dvec3 Lower(-15.0, -10.0, -15.0), Upper(15.0, 6.0, 15.0);
+
+/// A density image over [Lower, Upper], @p n points along each axis, every value @p rho.
+vtkSmartPointer<vtkImageData> Box(int n, double rho, const char* name = "density")
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetOrigin(Lower.x, Lower.y, Lower.z);
+  const glm::dvec3 spacing = (Upper - Lower) / double(std::max(n - 1, 1));
+  image->SetSpacing(spacing.x, spacing.y, spacing.z);
+  vtkNew<vtkFloatArray> values;
+  values->SetName(name);
+  values->SetNumberOfTuples(vtkIdType(n) * n * n);
+  values->FillValue(float(rho));
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+/// Integral_0^s f(t) dt by 8-point Gauss-Legendre on 64 equal panels.
+double Integrate(const std::function<double(double)>& f, double s)
+{
+  static const double nodes[4] = { 0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+    0.9602898564975363 };
+  static const double weights[4] = { 0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+    0.1012285362903763 };
+  const int panels = 64;
+  const double h = s / panels;
+  double sum = 0.0;
+  for (int p = 0; p < panels; ++p)
+  {
+    const double mid = (p + 0.5) * h;
+    for (int i = 0; i < 4; ++i)
+    {
+      sum += weights[i] * (f(mid - 0.5 * h * nodes[i]) + f(mid + 0.5 * h * nodes[i]));
+    }
+  }
+  return 0.5 * h * sum;
+}
+
+/// Where the ray from @p eye (inside the box) along @p omega leaves it.
+double ExitDistance(const glm::dvec3& eye, const glm::dvec3& omega)
+{
+  double t = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i)
+  {
+    if (omega[i] != 0.0)
+    {
+      t = std::min(t, ((omega[i] > 0.0 ? Upper[i] : Lower[i]) - eye[i]) / omega[i]);
+    }
+  }
+  return t;
+}
+
+double RelativeRms(vtkImageData* got, vtkImageData* expected)
+{
+  vtkDataArray* a = got->GetPointData()->GetScalars();
+  vtkDataArray* b = expected->GetPointData()->GetScalars();
+  double d = 0.0, n = 0.0;
+  for (vtkIdType i = 0; i < b->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double x = a->GetComponent(i, c), y = b->GetComponent(i, c);
+      d += (x - y) * (x - y);
+      n += y * y;
+    }
+  }
+  return std::sqrt(d / n);
+}
+
+bool Finite(vtkImageData* image)
+{
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    if (!std::isfinite(a->GetComponent(i / a->GetNumberOfComponents(), i % a->GetNumberOfComponents())))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+double Largest(vtkImageData* image)
+{
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  double largest = 0.0;
+  for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+  {
+    largest = std::max(largest, a->GetRange(c)[1]);
+  }
+  return largest;
+}
+
+void SetMedium(vtkScatteringPass* pass, vtkImageData* density)
+{
+  vtkScatteringMedium* medium = pass->GetMedium();
+  medium->SetExtinctionModeToAbsolute();
+  medium->SetExtinction(Sigma);
+  medium->SetAlbedo(Albedo);
+  medium->SetAnisotropy(G);
+  medium->SetDensityModeToVolume();
+  medium->SetDensityVolume(density);
+  pass->SetOutputModeToInScattering();
+}
+
+/// The sun from straight above.
+void Overhead(ScatteringView& v)
+{
+  vtkLight* l = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
+  l->SetPosition(0.0, 1.0, 0.0);
+  l->SetFocalPoint(0.0, 0.0, 0.0);
+  l->SetColor(1.0, 0.8, 0.5);
+  l->SetIntensity(1.5);
+}
+
+/// The constant box against its closed form: ray-marched 0.2%; the prefiltered pass
+/// ray-marches it, saying so once.
+void ConstantBox()
+{
+  const glm::dvec3 irradiance(1.5, 1.2, 0.75);
+  vtkNew<vtkRayMarchedScatteringPass> raymarched;
+  raymarched->SetStepCount(1024);
+  vtkNew<vtkPrefilteredScatteringPass> prefiltered;
+  for (vtkScatteringPass* pass :
+    { static_cast<vtkScatteringPass*>(raymarched), static_cast<vtkScatteringPass*>(prefiltered) })
+  {
+    ScatteringView v;
+    if (!v.Setup("", pass, 160, 90))
+    {
+      return;
+    }
+    Overhead(v);
+    SetMedium(pass, Box(33, 1.0));
+    vtkNew<EventCounter> events;
+    events->Observe(pass);
+    const auto image = v.Render();
+    v.Render();
+    const glm::dvec3 travel = v.LightDirection();
+    const auto expected = CoreImage(v, [&](const glm::dvec3& eye, const glm::dvec3& omega, double s) {
+      const double phase = pss::HenyeyGreensteinPhase(G, glm::dot(travel, -omega));
+      const double integral = Integrate(
+        [&](double t) {
+          const double y = eye.y + t * omega.y;
+          return Sigma * std::exp(-Sigma * t) * std::exp(-Sigma * (Upper.y - y));
+        },
+        std::min(s, ExitDistance(eye, omega)));
+      return Albedo * irradiance * phase * integral;
+    });
+    const double error = RelativeRms(image, expected);
+    const bool marched = pass == raymarched.GetPointer();
+    std::printf("%s, a constant density box under the sun: relative RMS %.2e\n", pass->GetClassName(), error);
+    Check(pass->GetLastFrame()->GetScattered(), "the frame scattered");
+    Check(error < (marched ? 2e-3 : 1e-2), marched ? "ray-marched within 0.2%" : "its stand-in within 1%");
+    if (marched)
+    {
+      Check(events->Warnings == 0 && events->Errors == 0, "the medium renders silently");
+    }
+    else
+    {
+      Check(pass->GetLastFrame()->GetRayMarched(), "the prefiltered pass ray-marches it");
+      Check(events->Warnings == 1 && events->Last.find("density volume") != std::string::npos,
+        "one warning, naming the density volume");
+    }
+    Check(GLErrors(v.Window) == 0, "no GL error");
+  }
+}
+
+/// Density 0 everywhere scatters nothing.
+void Vacuum()
+{
+  vtkNew<vtkRayMarchedScatteringPass> pass;
+  ScatteringView v;
+  if (!v.Setup("", pass, 64, 36))
+  {
+    return;
+  }
+  Overhead(v);
+  SetMedium(pass, Box(9, 0.0));
+  const auto image = v.Render();
+  std::printf("density 0: the largest in-scattering %g\n", Largest(image));
+  Check(Largest(image) == 0.0, "density 0 is vacuum");
+}
+
+/// One bad input: one warning naming @p what, a finite image.
+void Bad(const char* label, vtkImageData* density, const char* array, const std::string& what)
+{
+  vtkNew<vtkRayMarchedScatteringPass> pass;
+  ScatteringView v;
+  if (!v.Setup("", pass, 64, 36))
+  {
+    return;
+  }
+  Overhead(v);
+  SetMedium(pass, density);
+  pass->GetMedium()->SetDensityArray(array);
+  pass->GetMedium()->SetOutsideDensity(0.5);
+  vtkNew<EventCounter> events;
+  events->Observe(pass);
+  const auto image = v.Render();
+  v.Render();
+  std::printf("%s: %d warning(s), \"%s\"\n", label, events->Warnings, events->Last.c_str());
+  Check(Finite(image), "a finite image");
+  Check(events->Warnings == 1 && events->Errors == 0 && events->Last.find(what) != std::string::npos,
+    "one warning, saying what is wrong");
+  Check(GLErrors(v.Window) == 0, "no GL error");
+}
+
+void BadInputs()
+{
+  Bad("no density volume", nullptr, nullptr, "no DensityVolume");
+  Bad("no such array", Box(5, 1.0), "smoke", "no point array \"smoke\"");
+  Bad("one point", Box(1, 1.0), nullptr, "at least 2 along each axis");
+  auto spoilt = Box(5, 1.0);
+  auto* values = vtkFloatArray::SafeDownCast(spoilt->GetPointData()->GetScalars());
+  values->SetValue(3, std::numeric_limits<float>::quiet_NaN());
+  values->SetValue(7, -2.0f);
+  Bad("NaN and negative densities", spoilt, nullptr, "2 values that are NaN, infinite or below 0");
+  auto away = Box(5, 1.0);
+  away->SetOrigin(500.0, 500.0, 500.0);
+  Bad("a grid outside the view", away, nullptr, "outside the view");
+}
+}
+
+int main()
+{
+  ConstantBox();
+  Vacuum();
+  BadInputs();
+  return Failures() != 0;
+}
