@@ -7,7 +7,7 @@ target_include_directories(pssScenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Scenes)
 target_compile_definitions(pssScenes PRIVATE PSS_DATA_DIR="${pss_data_dir}")
 target_link_libraries(pssScenes PUBLIC
   VTK::CommonCore VTK::RenderingCore
-  PRIVATE glm::glm VTK::FiltersCore VTK::FiltersSources VTK::IOLegacy VTK::CommonDataModel
+  PRIVATE glm::glm VTK::FiltersCore VTK::FiltersSources VTK::IOLegacy VTK::IOXML VTK::CommonDataModel
     VTK::CommonExecutionModel VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 if (PSS_WITH_OPENVDB)
   target_link_libraries(pssScenes PRIVATE PSS::IOOpenVDB)

@@ -107,6 +107,15 @@ const char* Usage = R"(usage: pss-render [flags]
                              along +y (h0 default 0; H 0: a quarter of the visible props'
                              height), sigma_0 the --extinction (or the
                              relative mode's); the min-max method ray-marches it
+  --medium FILE              the medium as a density volume: a .vti's point scalars or a .vdb's
+                             float grid (plume: Data/plume.vdb), sigma_t = S density inside the
+                             grid's bounds (--medium-scale S, default 1, per world unit) and
+                             the --extinction outside (default 0); the ray-marched method
+                             renders it, the others ray-march it
+  --medium-array NAME        with --medium: the .vti's point array or the .vdb's grid (default:
+                             the active scalars, the first float grid)
+  --medium-scale S           with --medium: sigma_t per world unit of density 1 (S > 0); with
+                             --optical-depth, of the relative mode's sigma_t instead
   --scene-scale K            the scene in another unit: props, camera and clipping range
                              scaled by K about the origin, in [1e-12, 1e12]
   --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
@@ -400,6 +409,40 @@ void SetMedium(const Flags& flags, vtkScatteringPass* p)
       [m] { return m->GetScaleHeight(); });
     SetChecked(flags, "--height-fog", based ? fog[1] : 0.0, [m](double v) { m->SetHeightFogBase(v); },
       [m] { return m->GetHeightFogBase(); });
+  }
+  flags.OnlyFor({ "--medium-array", "--medium-scale" }, flags.Has("--medium"), "--medium FILE");
+  if (flags.Has("--medium"))
+  {
+    if (flags.Has("--height-fog"))
+    {
+      throw BadFlag("--medium and --height-fog: give one (the medium is a density volume or a height fog)");
+    }
+    const double scale = flags.Has("--medium-scale") ? flags.Number("--medium-scale") : 1.0;
+    if (!(scale > 0.0 && scale <= 1e30))
+    {
+      throw BadFlag("--medium-scale " + flags.Get("--medium-scale") + ": must be in (0, 1e30]");
+    }
+    std::string error;
+    const vtkSmartPointer<vtkImageData> density = pss::scenes::ReadDensityVolume(
+      flags.Get("--medium"), flags.Has("--medium-array") ? flags.Get("--medium-array") : "", error);
+    if (!density)
+    {
+      throw BadFlag("--medium: " + error);
+    }
+    m->SetDensityModeToVolume();
+    m->SetDensityVolume(density);
+    if (flags.Has("--optical-depth"))
+    {
+      m->SetDensityScale(scale); // in units of the relative mode's sigma_t
+    }
+    else
+    {
+      // sigma_t = S rho inside, and the --extinction E outside: sigma_0 S, E / S the density there.
+      const double outside = flags.Has("--extinction") ? m->GetExtinction() : 0.0;
+      m->SetExtinctionModeToAbsolute();
+      m->SetExtinction(scale);
+      m->SetOutsideDensity(outside / scale);
+    }
   }
   if (flags.Has("--volume-shadows"))
   {
@@ -696,6 +739,13 @@ int main(int argc, char* argv[])
     {
       std::snprintf(fog, sizeof(fog), " at y = %g, falling by e per %g up (height fog)",
         scattering->GetMedium()->GetHeightFogBase(), frame->GetScaleHeight());
+    }
+    vtkScatteringMedium* medium = scattering->GetMedium();
+    if (medium->GetDensityMode() == vtkScatteringMedium::DENSITY_VOLUME && medium->GetDensityVolume())
+    {
+      const int* n = medium->GetDensityVolume()->GetDimensions();
+      std::snprintf(fog, sizeof(fog), " times the density of %d x %d x %d points (density volume)",
+        n[0], n[1], n[2]);
     }
     std::printf("wrote %s (%dx%d, %s, %s, sigma_t %g per world unit%s)\n", output.c_str(),
       int(size[0]), int(size[1]), FrameDescription(passes).c_str(),

@@ -60,7 +60,8 @@ Flags::Flags(int argc, char* argv[])
     "--light-attenuation", "--light-texture", "--light-texture-width", "--grid", "--iso",
     "--volume-shadow-threshold", "--epipole-disc", "--epipole-steps", "--depth-offset",
     "--max-pieces", "--quality", "--image-sample-distance", "--volume-shadows",
-    "--volume-opacity", "--up", "--floor", "--height-fog" };
+    "--volume-opacity", "--up", "--floor", "--height-fog", "--medium", "--medium-array",
+    "--medium-scale" };
   static const std::vector<std::string> switches = { "--no-ringing-suppression",
     "--ringing-suppression", "--no-lanczos", "--scattering-only", "--timing", "--help",
     "--no-shadows", "--parallel-projection", "--volume", "--hierarchy-steps", "--no-timed-choice" };

@@ -29,6 +29,7 @@
 #include "vtkOpenVDBReader.h"
 #endif
 #include "vtkPiecewiseFunction.h"
+#include "vtkXMLImageDataReader.h"
 #include "vtkPointData.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -398,6 +399,89 @@ bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneD
   StageOverFloor(b, renderer, d, options.Stage);
   return true;
 #endif
+}
+
+vtkSmartPointer<vtkImageData> ReadDensityVolume(
+  const std::string& name, const std::string& array, std::string& error)
+{
+  const std::string file = name == "plume" ? DataDirectory() + "/plume.vdb" : name;
+  const auto endsWith = [&](const char* tail) {
+    const std::string t = tail;
+    return file.size() >= t.size() && file.compare(file.size() - t.size(), t.size(), t) == 0;
+  };
+  vtkSmartPointer<vtkImageData> image;
+  if (endsWith(".vti"))
+  {
+    vtkNew<vtkXMLImageDataReader> reader;
+    if (!reader->CanReadFile(file.c_str()))
+    {
+      error = "cannot read " + file + " as a VTK image (.vti)";
+      return nullptr;
+    }
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    image = reader->GetOutput();
+  }
+  else if (endsWith(".vdb"))
+  {
+#ifndef PSS_WITH_OPENVDB
+    error = file + ": this build reads no OpenVDB files (built without OpenVDB)";
+    return nullptr;
+#else
+    vtkNew<vtkOpenVDBReader> reader;
+    reader->SetFileName(file.c_str());
+    reader->UpdateInformation();
+    if (reader->GetNumberOfGrids() == 0)
+    {
+      error = "cannot read " + file + " as an OpenVDB file (the reader's error says why)";
+      return nullptr;
+    }
+    int chosen = array.empty() ? reader->GetFirstScalarGrid() : -1;
+    std::string grids;
+    for (int i = 0; i < reader->GetNumberOfGrids(); ++i)
+    {
+      grids += std::string(grids.empty() ? "" : ", ") + reader->GetGridName(i);
+      chosen = array == reader->GetGridName(i) ? i : chosen;
+    }
+    if (chosen < 0 || !reader->IsGridReadable(chosen) ||
+      std::string(reader->GetGridType(chosen)).rfind("vec3", 0) == 0)
+    {
+      error = (array.empty() ? file + " has no float or double grid" : "'" + array + "' is not a float or double grid of " + file) +
+        "; its grids: " + grids;
+      return nullptr;
+    }
+    reader->GetGridSelection()->DisableAllArrays();
+    reader->GetGridSelection()->EnableArray(reader->GetGridName(chosen));
+    reader->Update();
+    image = reader->GetOutput();
+    if (image->GetNumberOfPoints() == 0)
+    {
+      error = "cannot read grid '" + std::string(reader->GetGridName(chosen)) + "' of " + file;
+      return nullptr;
+    }
+    return image;
+#endif
+  }
+  else
+  {
+    error = file + ": a density volume is a .vti or .vdb file (or plume)";
+    return nullptr;
+  }
+  vtkPointData* points = image->GetPointData();
+  vtkDataArray* values = array.empty() ? points->GetScalars() : points->GetArray(array.c_str());
+  if (!values)
+  {
+    std::string arrays;
+    for (int i = 0; i < points->GetNumberOfArrays(); ++i)
+    {
+      arrays += std::string(arrays.empty() ? "" : ", ") + (points->GetArrayName(i) ? points->GetArrayName(i) : "(unnamed)");
+    }
+    error = file + (array.empty() ? " has no active point scalars" : " has no point array '" + array + "'") +
+      "; its point arrays: " + (arrays.empty() ? "none" : arrays);
+    return nullptr;
+  }
+  points->SetActiveScalars(values->GetName());
+  return image;
 }
 
 void StageOverFloor(const double b[6], vtkRenderer* renderer, SceneDefaults& d, const Staging& staging)

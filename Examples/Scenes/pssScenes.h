@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+class vtkImageData;
 class vtkLight;
 class vtkRenderer;
 
@@ -77,6 +78,16 @@ struct VdbSceneOptions
  * not scalar (the message lists the file's grids), or an iso outside the grid's values.
  */
 bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneDefaults& defaults,
+  std::string& error);
+
+/**
+ * A density field for a density volume medium (vtkScatteringMedium DENSITY_VOLUME) from @p file:
+ * a .vti's point array @p array (empty: its active scalars), or a .vdb's scalar grid of that
+ * name (empty: its first scalar grid), read as vtkImageData whose active scalars it is; "plume"
+ * names Data/plume.vdb. Null with a message in @p error for a file it cannot read, another
+ * extension, or a missing array (the message lists the file's).
+ */
+vtkSmartPointer<vtkImageData> ReadDensityVolume(const std::string& file, const std::string& array,
   std::string& error);
 
 /**

@@ -27,6 +27,12 @@ foreach (mode surface volume)
   set_tests_properties(Python.ExampleOpenVDB.${mode} PROPERTIES ENVIRONMENT "${pss_python_env}"
     PASS_REGULAR_EXPRESSION "grids: \\[\\('density', 'float', 'fog volume'\\)\\].*wrote ")
 endforeach ()
+# Smoke as the medium: the plume's density over buildings, ray-marched.
+add_test(NAME Python.ExampleSmokeMedium
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/Examples/Python/smoke_medium.py
+    --output ${CMAKE_BINARY_DIR}/Testing/Temporary/smoke_medium.png --size 320 180 --steps 64)
+set_tests_properties(Python.ExampleSmokeMedium PROPERTIES ENVIRONMENT "${pss_python_env}"
+  PASS_REGULAR_EXPRESSION "wrote .*67 x 125 x 64 points, as the medium")
 # The ParaView view's XML defaults and ranges against the passes (no ParaView needed).
 add_test(NAME Python.TestViewProperties
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/TestViewProperties.py

@@ -41,6 +41,20 @@ expect_failure(--no-lanczos --method raymarch --no-lanczos)
 expect_failure(--height-fog --height-fog -1)
 expect_failure(--height-fog --height-fog 1,2,3)
 expect_failure(--height-fog --height-fog fog)
+expect_failure(--medium --medium "${WORKDIR}/no-such-density.vti")
+expect_failure(--medium --medium "${DATA}/porous_scaffold.vtk")
+expect_failure(--medium-scale --medium-scale 2)
+expect_failure(--medium-scale --medium plume --medium-scale 0)
+expect_failure(--medium --medium plume --medium-array smoke)
+expect_failure(--height-fog --medium plume --height-fog 1)
+
+# A density volume: the log names it, with its grid.
+execute_process(COMMAND "${RENDER}" --scene spheres --size 160x90 --medium plume --medium-scale 3
+    --method raymarch --output "${WORKDIR}/cli-medium.png"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE err)
+if (NOT rc EQUAL 0 OR NOT log MATCHES "sigma_t 3 per world unit times the density of 67 x 125 x 64 points \\(density volume\\)")
+  message(FATAL_ERROR "pss-render --medium plume (${rc}):\n${log}\n${err}")
+endif ()
 
 # Height fog: the log names it, with the scale height the frame used (H 0: derived).
 foreach (fog 1 0,0.5)
