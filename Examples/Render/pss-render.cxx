@@ -108,10 +108,11 @@ const char* Usage = R"(usage: pss-render [flags]
                              height), sigma_0 the --extinction (or the
                              relative mode's); the min-max method ray-marches it
   --medium FILE              the medium as a density volume: a .vti's point scalars or a .vdb's
-                             float grid (plume: Data/plume.vdb), sigma_t = S density inside the
+                             float grid (plume: Data/plume.vdb; smoke[:N]: a procedural smoke
+                             of N^3 points over the scene's bounds), sigma_t = S density inside the
                              grid's bounds (--medium-scale S, default 1, per world unit) and
-                             the --extinction outside (default 0); the ray-marched method
-                             renders it, the others ray-march it
+                             the --extinction outside (default 0); the min-max method
+                             ray-marches it
   --medium-array NAME        with --medium: the .vti's point array or the .vdb's grid (default:
                              the active scalars, the first float grid)
   --medium-scale S           with --medium: sigma_t per world unit of density 1 (S > 0); with
@@ -351,7 +352,7 @@ void SetChecked(const Flags& flags, const char* flag, double value, Set set, Get
 }
 
 // The medium and the parameters every method has (the pass's own parameters).
-void SetMedium(const Flags& flags, vtkScatteringPass* p)
+void SetMedium(const Flags& flags, vtkScatteringPass* p, vtkRenderer* renderer)
 {
   if (flags.Has("--extinction") && flags.Has("--optical-depth"))
   {
@@ -423,8 +424,10 @@ void SetMedium(const Flags& flags, vtkScatteringPass* p)
       throw BadFlag("--medium-scale " + flags.Get("--medium-scale") + ": must be in (0, 1e30]");
     }
     std::string error;
-    const vtkSmartPointer<vtkImageData> density = pss::scenes::ReadDensityVolume(
-      flags.Get("--medium"), flags.Has("--medium-array") ? flags.Get("--medium-array") : "", error);
+    double bounds[6];
+    renderer->ComputeVisiblePropBounds(bounds);
+    const vtkSmartPointer<vtkImageData> density = pss::scenes::MakeDensityVolume(flags.Get("--medium"),
+      flags.Has("--medium-array") ? flags.Get("--medium-array") : "", bounds, error);
     if (!density)
     {
       throw BadFlag("--medium: " + error);
@@ -664,7 +667,7 @@ int main(int argc, char* argv[])
     }
     Passes passes(flags.Get("--method", "prefiltered"));
     vtkScatteringPass* scattering = passes.Scattering;
-    SetMedium(flags, scattering);
+    SetMedium(flags, scattering, renderer);
     SetMethod(flags, passes);
     const int frames = flags.Has("--frames") ? flags.Int("--frames") : 1;
     if (frames < 1 || frames > 10000)

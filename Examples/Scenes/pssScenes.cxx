@@ -28,6 +28,7 @@
 #ifdef PSS_WITH_OPENVDB
 #include "vtkOpenVDBReader.h"
 #endif
+#include "vtkFloatArray.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkPointData.h"
@@ -401,9 +402,39 @@ bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneD
 #endif
 }
 
-vtkSmartPointer<vtkImageData> ReadDensityVolume(
-  const std::string& name, const std::string& array, std::string& error)
+vtkSmartPointer<vtkImageData> SmokeField(const double b[6], int n)
 {
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetOrigin(b[0], b[2], b[4]);
+  image->SetSpacing((b[1] - b[0]) / (n - 1), (b[3] - b[2]) / (n - 1), (b[5] - b[4]) / (n - 1));
+  vtkNew<vtkFloatArray> values;
+  values->SetName("smoke");
+  values->SetNumberOfTuples(vtkIdType(n) * n * n);
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    double p[3];
+    image->GetPoint(i, p);
+    const double w = 0.5 + 0.5 * std::sin(0.9 * p[0] + 0.4 * p[2]) * std::cos(0.7 * p[1] - 0.3 * p[2]);
+    values->SetValue(i, float(w * w));
+  }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+vtkSmartPointer<vtkImageData> MakeDensityVolume(
+  const std::string& name, const std::string& array, const double bounds[6], std::string& error)
+{
+  if (name == "smoke" || name.rfind("smoke:", 0) == 0)
+  {
+    const int n = name == "smoke" ? 64 : std::atoi(name.c_str() + 6);
+    if (n < 2 || n > 512)
+    {
+      error = "smoke:N needs 2 <= N <= 512 points along each axis, got '" + name + "'";
+      return nullptr;
+    }
+    return SmokeField(bounds, n);
+  }
   const std::string file = name == "plume" ? DataDirectory() + "/plume.vdb" : name;
   const auto endsWith = [&](const char* tail) {
     const std::string t = tail;
@@ -464,7 +495,7 @@ vtkSmartPointer<vtkImageData> ReadDensityVolume(
   }
   else
   {
-    error = file + ": a density volume is a .vti or .vdb file (or plume)";
+    error = file + ": a density volume is a .vti or .vdb file, plume or smoke[:N]";
     return nullptr;
   }
   vtkPointData* points = image->GetPointData();

@@ -81,14 +81,22 @@ bool BuildVdbScene(const VdbSceneOptions& options, vtkRenderer* renderer, SceneD
   std::string& error);
 
 /**
- * A density field for a density volume medium (vtkScatteringMedium DENSITY_VOLUME) from @p file:
- * a .vti's point array @p array (empty: its active scalars), or a .vdb's scalar grid of that
- * name (empty: its first scalar grid), read as vtkImageData whose active scalars it is; "plume"
- * names Data/plume.vdb. Null with a message in @p error for a file it cannot read, another
- * extension, or a missing array (the message lists the file's).
+ * A density field for a density volume medium (vtkScatteringMedium DENSITY_VOLUME) from
+ * @p name: a .vti's point array @p array (empty: its active scalars), or a .vdb's scalar grid
+ * of that name (empty: its first scalar grid), read as vtkImageData whose active scalars it
+ * is; "plume" names Data/plume.vdb, and "smoke" or "smoke:N" the procedural SmokeField over
+ * @p bounds (N^3 points, default 64). Null with a message in @p error for a file it cannot
+ * read, another name, or a missing array (the message lists the file's).
  */
-vtkSmartPointer<vtkImageData> ReadDensityVolume(const std::string& file, const std::string& array,
-  std::string& error);
+vtkSmartPointer<vtkImageData> MakeDensityVolume(const std::string& name, const std::string& array,
+  const double bounds[6], std::string& error);
+
+/**
+ * A smoke-like density over @p bounds on @p n^3 points: rho = w^2, w = 0.5 + 0.5
+ * sin(0.9 x + 0.4 z) cos(0.7 y - 0.3 z), in [0, 1], varying over a few units in every
+ * direction (the tests' and the benchmark's density volume).
+ */
+vtkSmartPointer<vtkImageData> SmokeField(const double bounds[6], int n);
 
 /**
  * Stages data of bounds @p b (in its own unit) for shafts, in the frame of @p staging's up

@@ -102,6 +102,19 @@ PlacedExtinction DensityVolume::Extinction(double sigma0) const
   return out;
 }
 
+void DensityVolume::ViewWeights(double sigma0, const glm::dvec3& origin, const glm::dvec3& omega,
+  double s, int segments, std::vector<double>& cumulative) const
+{
+  cumulative.assign(size_t(segments) + 1, 0.0);
+  double viewed = 1.0;
+  const double d = s / segments;
+  for (int k = 0; k < segments; ++k)
+  {
+    const double depth = sigma0 * this->DepthAlong(origin, omega, k * d, (k + 1) * d);
+    cumulative[size_t(k) + 1] = cumulative[size_t(k)] + HeterogeneousSegment(depth, 1.0, viewed);
+  }
+}
+
 double HeterogeneousSegment(double depth, double lightTransmittance, double& viewed)
 {
   const double share = viewed * OneMinusExp(depth) * lightTransmittance;

@@ -49,6 +49,14 @@ struct DensityVolume
     double& t1) const;
   /// The grid with each density times @p sigma0: the extinction the light's map marches.
   PlacedExtinction Extinction(double sigma0) const;
+  /**
+   * The view's part of a ray's single scattering over @p segments equal segments of [0, s]:
+   * their HeterogeneousSegment shares T_view(a) (1 - exp(-tau_ab)) (the light's
+   * transmittance 1: the prefiltered method carries it in the texels' basis), summed, at the
+   * segments' ends: @p cumulative[0] = 0 to [segments].
+   */
+  void ViewWeights(double sigma0, const glm::dvec3& origin, const glm::dvec3& omega, double s,
+    int segments, std::vector<double>& cumulative) const;
 };
 
 /// The most steps DepthAlong takes inside the grid.

@@ -146,7 +146,24 @@ double SumPieces(const FilteredBasis& basis, const OracleRay& ray, double sigmaT
 double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
   const Reconstruction& how, const FogRay& fog, int* pieceCount)
 {
-  if (basis.Regions.size() != 2 || ray.StartColumn != 0.0 || !ray.HasForms || !fog.Fog)
+  if (!fog.Fog)
+  {
+    return 0.0;
+  }
+  std::vector<double> cumulative(MediumRaySegments + 1, 0.0);
+  HeightFogMarch march(*fog.Fog, fog.Origin, fog.Omega, ray.HitDistance, MediumRaySegments, fog.TowardsLight);
+  for (int k = 0; k < MediumRaySegments; ++k)
+  {
+    cumulative[size_t(k) + 1] = cumulative[size_t(k)] + march.Next();
+  }
+  return EvaluateRay(basis, ray, sigmaT, how, cumulative, pieceCount);
+}
+
+double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
+  const Reconstruction& how, const std::vector<double>& cumulative, int* pieceCount)
+{
+  if (basis.Regions.size() != 2 || ray.StartColumn != 0.0 || !ray.HasForms ||
+    cumulative.size() != size_t(MediumRaySegments) + 1)
   {
     return 0.0;
   }
@@ -155,28 +172,22 @@ double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigm
     OffsetRayDepth(ray.Depth, basis.Coefficients, how.DepthOffset), basis.Coefficients, a, how.Lanczos);
   const double s = ray.HitDistance;
   const double hit = std::clamp(ray.HitColumn, 0.0, double(basis.Columns));
-  // The ray's own cumulative weight at the segments' ends, and how far its share runs from the
-  // reference's, 1 - exp(-sigma_t t_ref(u)) normalised at the hit, at the same columns.
+  // How far the ray's own share runs from the reference's, 1 - exp(-sigma_t t_ref(u))
+  // normalised at the hit, at the same columns.
   const auto reference = [&](double t) {
     const double u = std::clamp(FormColumn(ray.Form, t), 0.0, hit);
     return -std::expm1(-sigmaT * Rectification::TexelDistance(ray.ReferenceForm, u));
   };
-  double cumulative[FogRaySegments + 1] = { 0.0 };
-  HeightFogMarch march(*fog.Fog, fog.Origin, fog.Omega, s, FogRaySegments, fog.TowardsLight);
-  for (int k = 0; k < FogRaySegments; ++k)
-  {
-    cumulative[k + 1] = cumulative[k] + march.Next();
-  }
-  const double total = cumulative[FogRaySegments];
+  const double total = cumulative[MediumRaySegments];
   const double referenceTotal = reference(s);
   double mismatch = 0.0;
-  for (int k = 1; k < FogRaySegments && total > 0.0 && referenceTotal > 0.0; ++k)
+  for (int k = 1; k < MediumRaySegments && total > 0.0 && referenceTotal > 0.0; ++k)
   {
     mismatch = std::max(mismatch,
-      std::abs(cumulative[k] / total - reference(s * k / FogRaySegments) / referenceTotal));
+      std::abs(cumulative[size_t(k)] / total - reference(s * k / MediumRaySegments) / referenceTotal));
   }
   // Pieces of whole segments: a power of two up to the mismatch's count, within MaximumPieces.
-  const double wanted = std::clamp(std::ceil(mismatch / FogPieceShare), 1.0, double(FogRaySegments));
+  const double wanted = std::clamp(std::ceil(mismatch / MediumPieceShare), 1.0, double(MediumRaySegments));
   int pieces = 1;
   while (pieces < wanted && 2 * pieces <= how.MaximumPieces)
   {
@@ -190,10 +201,10 @@ double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigm
   {
     return 0.0;
   }
-  const int per = FogRaySegments / pieces;
+  const int per = MediumRaySegments / pieces;
   return SumPieces(basis, ray, sigmaT, a, how, pieces,
-    [&](int j) { return s * j * per / FogRaySegments; },
-    [&](int j, double, double) { return cumulative[j * per] - cumulative[(j - 1) * per]; });
+    [&](int j) { return s * j * per / MediumRaySegments; },
+    [&](int j, double, double) { return cumulative[size_t(j * per)] - cumulative[size_t((j - 1) * per)]; });
 }
 
 double EvaluateRay(

@@ -167,24 +167,33 @@ struct FogRay
 
 /// The fog's segments per ray in EvaluateRay: its weight's quadrature (HeightFogMarch), 0.07%
 /// from the exact integral (relative RMS) over a view of a fog 1.5 scale heights deep.
-constexpr int FogRaySegments = 16;
+constexpr int MediumRaySegments = 16;
 
 /// How far, as a share of the ray's weight, the ray's own weights in a fog may run from its
 /// row's reference weights before EvaluateRay takes one more piece.
-constexpr double FogPieceShare = 0.05;
+constexpr double MediumPieceShare = 0.05;
 
 /**
  * Stage 3 through a height fog (the prefix sums are the homogeneous medium's, with the fog's
  * Sigma0 as the reference weights). The ray's own weight, the fog's single scattering, is
- * summed over FogRaySegments equal segments (HeightFogMarch); where its cumulative share runs
+ * summed over MediumRaySegments equal segments (HeightFogMarch); where its cumulative share runs
  * from the reference ray's at the same columns by at most d, the ray takes ceil(d /
- * FogPieceShare) pieces of whole segments (rounded up to a power of two, at most
+ * MediumPieceShare) pieces of whole segments (rounded up to a power of two, at most
  * MaximumPieces), each its average visibility from the prefix sums at its ends, undone from
  * the reference weights, times its own weight. For a ray from the eye in a map of one region
  * with forms (HasForms); otherwise 0. @p pieces, if given, receives the count.
  */
 double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
   const Reconstruction& how, const FogRay& fog, int* pieces = nullptr);
+
+/**
+ * Stage 3 for a ray whose own weights are given, in any heterogeneous medium: @p cumulative
+ * its weight summed at the ends of MediumRaySegments equal segments (MediumRaySegments + 1
+ * values from 0; a density volume's DensityVolume::ViewWeights); the pieces as above. 0 for
+ * another count.
+ */
+double EvaluateRay(const FilteredBasis& basis, const OracleRay& ray, double sigmaT,
+  const Reconstruction& how, const std::vector<double>& cumulative, int* pieces = nullptr);
 
 /**
  * Brute force over the same map: the exact integral of sigma_t exp(-sigma_t t) V(t) along the

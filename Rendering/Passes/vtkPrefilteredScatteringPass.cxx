@@ -244,9 +244,11 @@ std::array<int, 4> PlanKey(int width, int height, int level, pss::LightType type
 
 std::string vtkPrefilteredScatteringPass::RayMarchedBecause(const FrameInput& frame) const
 {
-  // The composite carries a height fog in its pieces (pssFractionInFog) for a directional
-  // light seen by a perspective camera in one region; the rest ray-marches it.
-  if (frame.HeightFog && !frame.Light.IsPositional() && !frame.Camera.Parallel &&
+  // The composite carries a height fog or a density volume in its pieces (pssFractionInMedium)
+  // for a directional light seen by a perspective camera in one region; the rest ray-marches
+  // it. A density volume's light side is in the volumes' transmittance map, which the
+  // prefilter bakes into the texels' basis.
+  if ((frame.HeightFog || frame.Density) && !frame.Light.IsPositional() && !frame.Camera.Parallel &&
     this->Settings.Regions == 1)
   {
     return "";
@@ -265,7 +267,7 @@ pss::gl::LightMethod vtkPrefilteredScatteringPass::ChooseMethod(const FrameInput
     ? pss::TimedAlternative::None
     : pss::TimedAlternativeFor(
         level, frame.Light.IsPositional(),
-        frame.Light.HasPattern() || light.Volumes.Active() || frame.HeightFog);
+        frame.Light.HasPattern() || light.Volumes.Active() || frame.HeightFog || frame.Density);
   if (alternative == pss::TimedAlternative::None)
   {
     return pss::gl::LightMethod();

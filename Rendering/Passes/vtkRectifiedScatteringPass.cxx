@@ -38,15 +38,11 @@ std::string vtkRectifiedScatteringPass::RayMarchedBecause(const FrameInput& fram
   // The map's sums weight a ray by a homogeneous medium's transmittance: a height fog is
   // ray-marched through, exactly, where the method does not weight it itself (docs/physics.md,
   // "Height fog").
-  if (frame.Density)
+  if (frame.HeightFog || frame.Density)
   {
-    return std::string(this->GetClassName()) + " does not render a density volume medium (its "
-      "rectified map carries a medium the same along each light ray)";
-  }
-  if (frame.HeightFog)
-  {
-    return std::string(this->GetClassName()) + " renders a height fog for a directional light, "
-      "a perspective camera and one region only";
+    return std::string(this->GetClassName()) + " renders a " +
+      (frame.Density ? "density volume" : "height fog") +
+      " for a directional light, a perspective camera and one region only";
   }
   // The rectification around a light's position assumes rays from one eye (Sec. 6.2): the
   // reference renders a parallel camera's view of these lights, at its cost.

@@ -75,8 +75,9 @@ public:
    * than one region, ray-march it with one warning. VOLUME: sigma_t(x) = sigma_0 DensityScale
    * rho(x), rho DensityVolume's scalars, trilinear inside its points' bounds and
    * OutsideDensity beyond them; the light is attenuated by the grid on its way to each point,
-   * the view by the whole medium (docs/physics.md, "Density volume"). The ray-marched pass
-   * renders it; the others ray-march it with one warning.
+   * the view by the whole medium (docs/physics.md, "Density volume"). The ray-marched and
+   * prefiltered passes render it as they render a height fog; the others ray-march it with
+   * one warning.
    */
   void SetDensityMode(int mode);
   vtkGetMacro(DensityMode, int);

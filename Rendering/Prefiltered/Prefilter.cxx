@@ -91,8 +91,12 @@ bool vtkPrefilteredScatteringPass::LightStages::Prefilter(pss::gl::StageHost& ho
   // A light pattern: a set of layers per colour channel (one for a grey pattern) and the
   // pattern's own average.
   const bool patterned = frame.Light.HasPattern();
-  // Graded volume shadows: each texel's basis is its visibility's through the volumes.
-  const bool graded = this->Volumes.Active();
+  // Graded volume shadows: each texel's basis is its visibility's through the volumes. In a
+  // density volume medium the map (the grid's and the volumes' transmittance) is smooth along
+  // the view rays, which the basis resolves to 1/M only (4% off a constant box of smoke): the
+  // composite reads it in each segment's weight instead.
+  this->TransmittanceInWeights = this->Volumes.Active() && frame.Density;
+  const bool graded = this->Volumes.Active() && !frame.Density;
   if (patterned || graded)
   {
     // Each texel's light ray through its reference ray's point (pssPrefilter.comp.glsl).

@@ -42,8 +42,10 @@ std::string vtkPrefilteredScatteringPass::GetRowCompositeSource()
   {
     return disc + pss::gl::MinMaxTrees::Source(false);
   }
-  // The epipole disc's march reads the volumes' transmittance as the ray march does.
-  return disc + (this->L().EpipoleDisc ? this->L().Volumes.Defines() : std::string()) +
+  // The epipole disc's march reads the volumes' transmittance as the ray march does, and a
+  // density volume's segments in their weights.
+  const bool transmittance = this->L().EpipoleDisc || this->L().TransmittanceInWeights;
+  return disc + (transmittance ? this->L().Volumes.Defines() : std::string()) +
     "#include \"pssCompositePrefiltered.glsl\"\n";
 }
 
@@ -75,7 +77,7 @@ void vtkPrefilteredScatteringPass::SetRowCompositeUniforms(
   program->SetUniformf("pssDepthOffset", float(how.DepthOffset / this->L().Coefficients));
   program->SetUniformf("pssPieceDepth", float(how.PieceDepth));
   this->SetRectifiedRayUniforms(program, frame);
-  if (this->L().EpipoleDisc)
+  if (this->L().EpipoleDisc || this->L().TransmittanceInWeights)
   {
     this->L().Volumes.SetUniforms(program, frame);
   }

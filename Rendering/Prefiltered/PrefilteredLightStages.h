@@ -44,6 +44,9 @@ struct vtkPrefilteredScatteringPass::LightStages : vtkRectifiedScatteringPass::R
   pss::gl::StorageBuffer RowEdges;
 
   int PatternChannels = 0; ///< 0: no pattern; 1 (grey) or 3
+  /// In a density volume medium the composite reads the volumes' transmittance map in each
+  /// segment's weight (pssFractionInMedium) and the prefilter grades nothing.
+  bool TransmittanceInWeights = false;
   int Coefficients = 16;
   int StoragePrecision = 16;
   int AdaptiveLevel = QUALITY_BALANCED; ///< the adaptive quality's level, kept between frames

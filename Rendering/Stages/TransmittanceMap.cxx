@@ -194,8 +194,12 @@ bool TransmittanceMap::Prepare(StageHost& host, const FrameInput& frame, bool wi
     : pss::MakeDirectionalTransmittanceMap(placed, light);
   if (among)
   {
-    host.WarnOnce("the light is among the volumes (within their bounds seen from it): their "
-                  "graded shadows are not made, they cast VolumeShadowThreshold's binary shadow",
+    host.WarnOnce(frame.Density
+        ? "the light is inside the density volume or among the volumes (within their bounds "
+          "seen from it): the grid holds none of its light back, and volumes cast "
+          "VolumeShadowThreshold's binary shadow"
+        : "the light is among the volumes (within their bounds seen from it): their graded "
+          "shadows are not made, they cast VolumeShadowThreshold's binary shadow",
       "light among volumes");
   }
   if (!this->Map.Empty())

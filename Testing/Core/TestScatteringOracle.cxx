@@ -1,6 +1,7 @@
 // Sec. 4.1 and 5: the CPU oracle of the whole method (prefilter, evaluate) against the
 // brute-force march over the same rectified shadow map and against the exact integral.
 #include "AnalyticScene.h"
+#include "DensityVolume.h"
 #include "FourierBasis.h"
 #include "LinearRectification.h"
 #include "ReprojectionRectification.h"
@@ -474,4 +475,63 @@ TEST(ScatteringOracle, ThroughAHeightFogTheRayTakesItsOwnWeights)
   EXPECT_GT(pieces, 1); // the fog's weights are not the reference's
   EXPECT_GT(eOne, 0.5 * exact);
   EXPECT_LT(ePieces, 0.005 * exact);
+}
+
+TEST(ScatteringOracle, ThroughADensityVolumeTheRayTakesItsOwnWeights)
+{
+  // A ray along +x from the eye: no density over its first half, density 1 (sigma_t 0.2) over
+  // its far half, the light's transmittance 1 (no map). Its own weights lie in the far half,
+  // the reference weights' (the homogeneous sigma_t 0.2) near the eye. Without occluders the
+  // pieces give the closed form 1 - exp(-0.2 L / 2); with the far half shadowed they give 0,
+  // where one lookup sees the ray mostly lit. Density 1 everywhere is the homogeneous ray.
+  const int columns = 512;
+  const double delta = 0.02, sigma = 0.2;
+  const std::vector<double> reference = UniformTexelBoundaries(columns, delta);
+  OracleRay ray = UniformRay(columns, delta, columns, 0.5);
+  ray.HasForms = true;
+  ray.Form = ray.ReferenceForm = glm::dvec4(0.0, delta, 1.0, 0.0);
+  const double s = ray.HitDistance;
+  Reconstruction how;
+  how.Lanczos = true;
+  how.MaximumPieces = 8;
+  DensityVolume far;
+  far.Grid.Dimensions = glm::ivec3(2, 2, 2);
+  far.Grid.Origin = glm::dvec3(0.5 * s, -1.0, -1.0);
+  far.Grid.Spacing = glm::dvec3(0.5 * s + 1.0, 2.0, 2.0);
+  far.Grid.Sigma.assign(8, 1.0);
+  std::vector<double> weights;
+  far.ViewWeights(sigma, glm::dvec3(0.0), glm::dvec3(1.0, 0.0, 0.0), s, MediumRaySegments, weights);
+
+  const RectifiedShadowMap empty(columns, 1, 1.0f);
+  const FilteredBasis lit = Prefilter(empty, [&](int) { return reference; }, 16, 1, sigma);
+  const double unshadowed = -std::expm1(-sigma * 0.5 * s);
+  const double got = EvaluateRay(lit, ray, sigma, how, weights);
+  std::printf("density volume, no occluders: %.6f against %.6f\n", got, unshadowed);
+  EXPECT_NEAR(got, unshadowed, 5e-3 * unshadowed);
+
+  RectifiedShadowMap shadowed(columns, 1, 1.0f);
+  for (int i = columns / 2; i < columns; ++i)
+  {
+    shadowed.At(i, 0) = 0.3f; // in front of the ray's depth 0.5
+  }
+  const FilteredBasis basis = Prefilter(shadowed, [&](int) { return reference; }, 16, 1, sigma);
+  Reconstruction one = how;
+  one.MaximumPieces = 1;
+  int pieces = 0;
+  const double inPieces = EvaluateRay(basis, ray, sigma, how, weights, &pieces);
+  const double oneLookup = EvaluateRay(basis, ray, sigma, one, weights);
+  std::printf("density volume, the far half shadowed: one piece %.5f, in %d pieces %.5f (exact 0, "
+              "the lit ray %.5f)\n", oneLookup, pieces, inPieces, unshadowed);
+  EXPECT_GT(pieces, 1);
+  EXPECT_GT(oneLookup, 0.3 * unshadowed);
+  EXPECT_LT(std::abs(inPieces), 0.02 * unshadowed);
+
+  // Density 1 everywhere: the reference's own weights, one piece, the homogeneous ray's one
+  // lookup.
+  DensityVolume everywhere = far;
+  everywhere.Outside = 1.0;
+  everywhere.ViewWeights(sigma, glm::dvec3(0.0), glm::dvec3(1.0, 0.0, 0.0), s, MediumRaySegments, weights);
+  EXPECT_NEAR(EvaluateRay(basis, ray, sigma, how, weights, &pieces), EvaluateRay(basis, ray, sigma, one),
+    1e-6);
+  EXPECT_EQ(pieces, 1);
 }

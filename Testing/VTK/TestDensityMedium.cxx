@@ -29,6 +29,9 @@ namespace
 constexpr double Sigma = 0.08, Albedo = 0.7, G = 0.3;
 // The box: the camera (0, 4, 11) inside, its top at y 6.
 const glm::dvec3 Lower(-15.0, -10.0, -15.0), Upper(15.0, 6.0, 15.0);
+/// The shafts' bounds: 1.3 times the 0.0124 and 0.0373 measured (docs/accuracy.md,
+/// "Density volume").
+constexpr double SpheresBound = 0.016, ScaffoldBound = 0.049;
 
 /// A density image over [Lower, Upper], @p n points along each axis, every value @p rho.
 vtkSmartPointer<vtkImageData> Box(int n, double rho, const char* name = "density")
@@ -98,19 +101,6 @@ double RelativeRms(vtkImageData* got, vtkImageData* expected)
   return std::sqrt(d / n);
 }
 
-bool Finite(vtkImageData* image)
-{
-  vtkDataArray* a = image->GetPointData()->GetScalars();
-  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
-  {
-    if (!std::isfinite(a->GetComponent(i / a->GetNumberOfComponents(), i % a->GetNumberOfComponents())))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 double Largest(vtkImageData* image)
 {
   vtkDataArray* a = image->GetPointData()->GetScalars();
@@ -144,8 +134,7 @@ void Overhead(ScatteringView& v)
   l->SetIntensity(1.5);
 }
 
-/// The constant box against its closed form: ray-marched 0.2%; the prefiltered pass
-/// ray-marches it, saying so once.
+/// The constant box against its closed form: ray-marched 0.2%, prefiltered 1%.
 void ConstantBox()
 {
   const glm::dvec3 irradiance(1.5, 1.2, 0.75);
@@ -181,19 +170,78 @@ void ConstantBox()
     const bool marched = pass == raymarched.GetPointer();
     std::printf("%s, a constant density box under the sun: relative RMS %.2e\n", pass->GetClassName(), error);
     Check(pass->GetLastFrame()->GetScattered(), "the frame scattered");
-    Check(error < (marched ? 2e-3 : 1e-2), marched ? "ray-marched within 0.2%" : "its stand-in within 1%");
-    if (marched)
-    {
-      Check(events->Warnings == 0 && events->Errors == 0, "the medium renders silently");
-    }
-    else
-    {
-      Check(pass->GetLastFrame()->GetRayMarched(), "the prefiltered pass ray-marches it");
-      Check(events->Warnings == 1 && events->Last.find("density volume") != std::string::npos,
-        "one warning, naming the density volume");
-    }
+    Check(error < (marched ? 2e-3 : 1e-2), marched ? "ray-marched within 0.2%" : "prefiltered within 1%");
+    Check(!pass->GetLastFrame()->GetRayMarched(), "the method renders the medium itself");
+    Check(events->Warnings == 0 && events->Errors == 0, "the medium renders silently");
     Check(GLErrors(v.Window) == 0, "no GL error");
   }
+}
+
+/// The scenes' smoke over a built-in scene's bounds, 48^3 points.
+vtkSmartPointer<vtkImageData> Smoke(vtkRenderer* renderer)
+{
+  double b[6];
+  renderer->ComputeVisiblePropBounds(b);
+  return pss::scenes::SmokeField(b, 48);
+}
+
+/// Shafts through the smoke: the prefiltered default against ray marching at 2048 steps.
+void Shadowed(const char* scene, double bound)
+{
+  vtkNew<vtkRayMarchedScatteringPass> reference;
+  reference->SetStepCount(2048);
+  vtkNew<vtkPrefilteredScatteringPass> prefiltered;
+  vtkSmartPointer<vtkImageData> images[2];
+  int i = 0;
+  for (vtkScatteringPass* pass :
+    { static_cast<vtkScatteringPass*>(reference), static_cast<vtkScatteringPass*>(prefiltered) })
+  {
+    ScatteringView v;
+    v.Adaptive = true; // the prefiltered pass's default quality
+    if (!v.Setup(scene, pass, 320, 180))
+    {
+      return;
+    }
+    vtkScatteringMedium* medium = pass->GetMedium();
+    medium->SetDensityModeToVolume();
+    medium->SetDensityVolume(Smoke(v.Renderer));
+    medium->SetOpticalDepth(2.0);
+    pass->SetOutputModeToInScattering();
+    images[i++] = v.Render();
+    Check(!pass->GetLastFrame()->GetRayMarched() || pass == reference.GetPointer(),
+      "the prefiltered pass renders the medium itself");
+    Check(GLErrors(v.Window) == 0, "no GL error");
+  }
+  const double error = RelativeRms(images[1], images[0]);
+  std::printf("the %s's shafts through smoke: prefiltered against ray marching, relative RMS %.2e\n",
+    scene, error);
+  Check(error < bound, "prefiltered within its bound of ray marching");
+}
+
+/// A spot light in the smoke: the prefiltered pass ray-marches it, saying so once.
+void Positional()
+{
+  vtkNew<vtkPrefilteredScatteringPass> pass;
+  ScatteringView v;
+  if (!v.Setup("", pass, 64, 36))
+  {
+    return;
+  }
+  vtkLight* l = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
+  l->SetPositional(true);
+  l->SetConeAngle(30.0);
+  l->SetPosition(1.0, 40.0, 2.0); // far above the box: within 84 degrees of its axis, a map
+  l->SetFocalPoint(0.0, 0.0, 0.0);
+  SetMedium(pass, Box(17, 1.0));
+  vtkNew<EventCounter> events;
+  events->Observe(pass);
+  const auto image = v.Render();
+  v.Render();
+  Check(Finite(image) && Largest(image) > 0.0, "a finite image that scatters");
+  Check(pass->GetLastFrame()->GetRayMarched(), "the prefiltered pass ray-marches it");
+  std::printf("a spot light in a density volume: %d warning(s), \"%s\"\n", events->Warnings, events->Last.c_str());
+  Check(events->Warnings == 1 && events->Last.find("density volume") != std::string::npos,
+    "one warning, naming the density volume");
 }
 
 /// Density 0 everywhere scatters nothing.
@@ -255,6 +303,9 @@ void BadInputs()
 int main()
 {
   ConstantBox();
+  Shadowed("spheres", SpheresBound);
+  Shadowed("scaffold", ScaffoldBound);
+  Positional();
   Vacuum();
   BadInputs();
   return Failures() != 0;

@@ -5,6 +5,9 @@
 // parallel camera's ray starts inside its row: a second fetch at its start
 // (ParallelRectification.h). Compiled in for the frame: PSS_LAYERS = M/2, PSS_REGIONS,
 // PSS_MAX_PIECES, PSS_RINGING_SUPPRESSION.
+#ifdef PSS_VOLUME_TRANSMITTANCE
+#include "pssVolumeTransmittance.glsl" // first: a file comes in where it is first included
+#endif
 #include "pssRectifiedRay.glsl"
 #include "pssFourierBasis.glsl"
 uniform sampler2DArray pssFilteredBasis;
@@ -137,44 +140,61 @@ pssValue pssFractionInPieces(vec4 a[PSS_LAYERS], float row, float hit, vec4 form
   return fraction;
 }
 
-#if defined(PSS_HEIGHT_FOG) && PSS_REGIONS == 1 && \
+#if defined(PSS_HETEROGENEOUS) && PSS_REGIONS == 1 && \
   (PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_REPROJECTION || PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_LINEAR)
-// ScatteringOracle EvaluateRay through a height fog: the ray's own weight, the fog's single
-// scattering, over pssFogRaySegments equal segments (pssFogMarch); where its cumulative
-// share runs from the reference ray's at the same columns by d, ceil(d / pssFogPieceShare)
-// pieces of whole segments (a power of two, at most pssMaxPieces), each its average visibility
-// times its own weight.
-const int pssFogRaySegments = 16;   // FogRaySegments
-const float pssFogPieceShare = 0.05; // FogPieceShare
-pssValue pssFractionInFog(vec4 a[PSS_LAYERS], float row, float hit, vec4 form, float s,
+// ScatteringOracle EvaluateRay through a heterogeneous medium: the ray's own weight over
+// pssMediumRaySegments equal segments (in a height fog its single scattering, pssFogMarch; in
+// a density volume the view's part, T_view(a) (1 - exp(-tau_ab)), the light's transmittance
+// being in the texels' basis); where its cumulative share runs from the reference ray's at the
+// same columns by d, ceil(d / pssMediumPieceShare) pieces of whole segments (a power of two,
+// at most pssMaxPieces), each its average visibility times its own weight.
+const int pssMediumRaySegments = 16;   // MediumRaySegments
+const float pssMediumPieceShare = 0.05; // MediumPieceShare
+pssValue pssFractionInMedium(vec4 a[PSS_LAYERS], float row, float hit, vec4 form, float s,
   vec3 origin, vec3 omega)
 {
   vec4 reference = pssRowForm(row);
-  float cumulative[pssFogRaySegments + 1];
+  float cumulative[pssMediumRaySegments + 1];
   cumulative[0] = 0.0;
-  pssFogMarch fog = pssFogMarchStart(origin, omega, s, pssFogRaySegments);
+#ifdef PSS_DENSITY_VOLUME
+  // DensityVolume ViewWeights, each segment times the light's transmittance through the grid
+  // and the volumes at its middle (HeterogeneousSegment's): the map is smooth along the ray.
+  float viewed = 1.0;
+  float d = s / float(pssMediumRaySegments);
+  for (int k = 0; k < pssMediumRaySegments; ++k)
+  {
+    cumulative[k + 1] = cumulative[k] +
+      pssHeterogeneousSegment(pssOpticalDepth(origin, omega, float(k) * d, float(k + 1) * d), viewed)
+#ifdef PSS_VOLUME_TRANSMITTANCE
+      * pssVolumeTransmittanceAt(origin + (float(k) + 0.5) * d * omega)
+#endif
+      ;
+  }
+#else
+  pssFogMarch fog = pssFogMarchStart(origin, omega, s, pssMediumRaySegments);
   if (fog.recurrent) // once per ray: a SIMD rasteriser runs a branch's body for every lane
   {
-    for (int k = 0; k < pssFogRaySegments; ++k)
+    for (int k = 0; k < pssMediumRaySegments; ++k)
     {
       cumulative[k + 1] = cumulative[k] + pssFogMarchRecurrent(fog);
     }
   }
   else
   {
-    for (int k = 0; k < pssFogRaySegments; ++k)
+    for (int k = 0; k < pssMediumRaySegments; ++k)
     {
       cumulative[k + 1] = cumulative[k] + pssFogMarchExact(fog);
     }
   }
-  float total = cumulative[pssFogRaySegments];
+#endif
+  float total = cumulative[pssMediumRaySegments];
   float referenceTotal = pssOneMinusExp(pssSigmaT * pssFormDistance(reference, hit));
   float mismatch = 0.0;
   if (total > 0.0 && referenceTotal > 0.0)
   {
-    for (int k = 1; k < pssFogRaySegments; ++k)
+    for (int k = 1; k < pssMediumRaySegments; ++k)
     {
-      float u = clamp(pssFormColumn(form, s * float(k) / float(pssFogRaySegments)), 0.0, hit);
+      float u = clamp(pssFormColumn(form, s * float(k) / float(pssMediumRaySegments)), 0.0, hit);
       float share = pssOneMinusExp(pssSigmaT * pssFormDistance(reference, u)) / referenceTotal;
       mismatch = max(mismatch, abs(cumulative[k] / total - share));
     }
@@ -184,20 +204,20 @@ pssValue pssFractionInFog(vec4 a[PSS_LAYERS], float row, float hit, vec4 form, f
     return pssValue(0.0);
   }
   // Pieces of whole segments: a power of two up to the mismatch's count, within pssMaxPieces.
-  int wanted = int(clamp(ceil(mismatch / pssFogPieceShare), 1.0, float(pssFogRaySegments)));
+  int wanted = int(clamp(ceil(mismatch / pssMediumPieceShare), 1.0, float(pssMediumRaySegments)));
   int pieces = 1;
   while (pieces < wanted && 2 * pieces <= pssMaxPieces)
   {
     pieces *= 2;
   }
-  int per = pssFogRaySegments / pieces;
+  int per = pssMediumRaySegments / pieces;
   pssValue fraction = pssValue(0.0);
   pssValue vPrev = pssValue(0.0), bPrev = pssValue(0.0);
   float wPrev = 0.0;
   for (int j = 1; j <= pieces; ++j)
   {
     float u = j == pieces ? hit
-      : clamp(pssFormColumn(form, s * float(j * per) / float(pssFogRaySegments)), 0.0, hit);
+      : clamp(pssFormColumn(form, s * float(j * per) / float(pssMediumRaySegments)), 0.0, hit);
     fraction += (cumulative[j * per] - cumulative[(j - 1) * per]) *
       pssPieceVisibility(a, row, u, reference, vPrev, bPrev, wPrev);
   }
@@ -311,9 +331,9 @@ pssValue pssScatteredFraction(vec3 origin, vec3 omega, float s)
   pssRayInMap(origin, omega, s, row, z, start, hit, form);
   vec4 a[PSS_LAYERS];
   pssRayCoefficients(z - pssDepthOffset, a);
-#if defined(PSS_HEIGHT_FOG) && PSS_REGIONS == 1 && \
+#if defined(PSS_HETEROGENEOUS) && PSS_REGIONS == 1 && \
   (PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_REPROJECTION || PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_LINEAR)
-  return pssFractionInFog(a, row, hit, form, s, origin, omega);
+  return pssFractionInMedium(a, row, hit, form, s, origin, omega);
 #else
   return pssFractionInRow(a, row, start, hit, form, s);
 #endif
