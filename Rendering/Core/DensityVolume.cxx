@@ -61,13 +61,13 @@ bool DensityVolume::Clip(const glm::dvec3& origin, const glm::dvec3& omega, doub
   return t1 > t0;
 }
 
-int DensityVolume::DensitySteps(double cells)
+int DensityVolume::DensitySteps(double cells, int maxSteps)
 {
-  return int(std::clamp(std::ceil(2.0 * cells), 1.0, double(MaxDensitySteps)));
+  return int(std::clamp(std::ceil(2.0 * cells), 1.0, double(std::max(maxSteps, 1))));
 }
 
 double DensityVolume::DepthAlong(
-  const glm::dvec3& origin, const glm::dvec3& omega, double a, double b) const
+  const glm::dvec3& origin, const glm::dvec3& omega, double a, double b, int maxSteps) const
 {
   if (!(b > a))
   {
@@ -79,7 +79,7 @@ double DensityVolume::DepthAlong(
     return this->Outside * (b - a);
   }
   const glm::dvec3 p1 = StepOf(*this, omega);
-  const int steps = DensitySteps(glm::length(p1) * (t1 - t0));
+  const int steps = DensitySteps(glm::length(p1) * (t1 - t0), maxSteps);
   const double dt = (t1 - t0) / steps;
   double inside = 0.0;
   for (int j = 0; j < steps; ++j)
@@ -110,7 +110,8 @@ void DensityVolume::ViewWeights(double sigma0, const glm::dvec3& origin, const g
   const double d = s / segments;
   for (int k = 0; k < segments; ++k)
   {
-    const double depth = sigma0 * this->DepthAlong(origin, omega, k * d, (k + 1) * d);
+    const double depth =
+      sigma0 * this->DepthAlong(origin, omega, k * d, (k + 1) * d, DensitySamplesPerSegment);
     cumulative[size_t(k) + 1] = cumulative[size_t(k)] + HeterogeneousSegment(depth, 1.0, viewed);
   }
 }

@@ -21,6 +21,11 @@
 namespace pss
 {
 
+/// The most steps DepthAlong takes inside the grid by default (the ray march's view).
+constexpr int MaxDensitySteps = 256;
+/// The density's samples per segment of ViewWeights: at most 32 a ray at 16 segments.
+constexpr int DensitySamplesPerSegment = 2;
+
 struct DensityVolume
 {
   /// The density rho, in units of sigma_0 (the user's density times DensityScale), at the
@@ -36,14 +41,16 @@ struct DensityVolume
   double DensityAt(const glm::dvec3& world) const;
   /**
    * Integral_a^b rho(origin + t omega) dt: Outside times the length beyond the grid's bounds,
-   * and over the part inside the midpoint rule in DensitySteps equal steps (0 where b <= a).
+   * and over the part inside the midpoint rule in DensitySteps equal steps, at most
+   * @p maxSteps (0 where b <= a).
    */
-  double DepthAlong(const glm::dvec3& origin, const glm::dvec3& omega, double a, double b) const;
+  double DepthAlong(const glm::dvec3& origin, const glm::dvec3& omega, double a, double b,
+    int maxSteps = MaxDensitySteps) const;
   /**
    * The steps the view's optical depth takes over a piece of the grid @p cells of its cells
-   * long: two per cell crossed, 1 to MaxDensitySteps.
+   * long: two per cell crossed, 1 to @p maxSteps.
    */
-  static int DensitySteps(double cells);
+  static int DensitySteps(double cells, int maxSteps = MaxDensitySteps);
   /// The part [t0, t1] of the ray inside the grid's bounds; false where it misses them.
   bool Clip(const glm::dvec3& origin, const glm::dvec3& omega, double a, double b, double& t0,
     double& t1) const;
@@ -51,16 +58,15 @@ struct DensityVolume
   PlacedExtinction Extinction(double sigma0) const;
   /**
    * The view's part of a ray's single scattering over @p segments equal segments of [0, s]:
-   * their HeterogeneousSegment shares T_view(a) (1 - exp(-tau_ab)) (the light's
-   * transmittance 1: the prefiltered method carries it in the texels' basis), summed, at the
-   * segments' ends: @p cumulative[0] = 0 to [segments].
+   * their HeterogeneousSegment shares T_view(a) (1 - exp(-tau_ab)), tau_ab sigma0 times
+   * DepthAlong in at most DensitySamplesPerSegment steps (a cost per ray that does not grow
+   * with the grid's size beyond that), summed at the segments' ends:
+   * @p cumulative[0] = 0 to [segments]. The light's transmittance 1 (the composite multiplies
+   * each segment by the map's at its middle).
    */
   void ViewWeights(double sigma0, const glm::dvec3& origin, const glm::dvec3& omega, double s,
     int segments, std::vector<double>& cumulative) const;
 };
-
-/// The most steps DepthAlong takes inside the grid.
-constexpr int MaxDensitySteps = 256;
 
 /**
  * A segment's share of a directional light's single scattering, per unit irradiance, phase

@@ -82,6 +82,7 @@ TEST(DensityVolume, TheStepsFollowTheCellsCrossed)
   EXPECT_EQ(pss::DensityVolume::DensitySteps(0.1), 1);
   EXPECT_EQ(pss::DensityVolume::DensitySteps(10.2), 21);
   EXPECT_EQ(pss::DensityVolume::DensitySteps(1e9), pss::MaxDensitySteps);
+  EXPECT_EQ(pss::DensityVolume::DensitySteps(10.2, 4), 4);
 }
 
 TEST(DensityVolume, TheLightsMapMarchesTheDensityTimesSigma0)

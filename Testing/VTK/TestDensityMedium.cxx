@@ -29,9 +29,9 @@ namespace
 constexpr double Sigma = 0.08, Albedo = 0.7, G = 0.3;
 // The box: the camera (0, 4, 11) inside, its top at y 6.
 const glm::dvec3 Lower(-15.0, -10.0, -15.0), Upper(15.0, 6.0, 15.0);
-/// The shafts' bounds: 1.3 times the 0.0124 and 0.0373 measured (docs/accuracy.md,
+/// The shafts' bounds: 1.3 times the 0.0127 and 0.0368 measured (docs/accuracy.md,
 /// "Density volume").
-constexpr double SpheresBound = 0.016, ScaffoldBound = 0.049;
+constexpr double SpheresBound = 0.017, ScaffoldBound = 0.048;
 
 /// A density image over [Lower, Upper], @p n points along each axis, every value @p rho.
 vtkSmartPointer<vtkImageData> Box(int n, double rho, const char* name = "density")

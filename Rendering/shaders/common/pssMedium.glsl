@@ -58,8 +58,8 @@ bool pssDensityClip(vec3 origin, vec3 omega, float a, float b, out float t0, out
 }
 
 // DensityVolume DepthAlong: Integral_a^b rho, outside times the length beyond the bounds and
-// the midpoint rule inside in DensitySteps steps (two per cell crossed).
-float pssDensityDepth(vec3 origin, vec3 omega, float a, float b)
+// the midpoint rule inside in DensitySteps steps (two per cell crossed, at most maxSteps).
+float pssDensityDepth(vec3 origin, vec3 omega, float a, float b, int maxSteps)
 {
   float t0, t1;
   if (!pssDensityClip(origin, omega, a, b, t0, t1))
@@ -67,7 +67,7 @@ float pssDensityDepth(vec3 origin, vec3 omega, float a, float b)
     return pssOutsideDensity * (b - a);
   }
   vec3 p1 = (pssEyeToDensity * vec4(omega, 0.0)).xyz;
-  int steps = int(clamp(ceil(2.0 * length(p1) * (t1 - t0)), 1.0, float(pssMaxDensitySteps)));
+  int steps = int(clamp(ceil(2.0 * length(p1) * (t1 - t0)), 1.0, float(maxSteps)));
   float dt = (t1 - t0) / float(steps);
   vec3 n = vec3(textureSize(pssDensity, 0));
   vec3 p = (pssEyeToDensity * vec4(origin + (t0 + 0.5 * dt) * omega, 1.0)).xyz;
@@ -80,6 +80,56 @@ float pssDensityDepth(vec3 origin, vec3 omega, float a, float b)
   }
   return pssOutsideDensity * ((b - a) - (t1 - t0)) + inside * dt;
 }
+
+const int pssDensitySamplesPerSegment = 2; // DensitySamplesPerSegment
+
+// One ray's DepthAlong over many pieces: the ray in the grid's points (p0 + t p1), the part
+// [t0, t1] inside the points' bounds, and the texture's size, made once, so that a piece costs
+// its samples only.
+struct pssDensityRay
+{
+  vec3 p0, p1, size;
+  float t0, t1;
+};
+
+pssDensityRay pssDensityRayStart(vec3 origin, vec3 omega, float s)
+{
+  pssDensityRay r;
+  r.p0 = (pssEyeToDensity * vec4(origin, 1.0)).xyz;
+  r.p1 = (pssEyeToDensity * vec4(omega, 0.0)).xyz;
+  r.size = vec3(textureSize(pssDensity, 0));
+  if (!pssDensityClip(origin, omega, 0.0, s, r.t0, r.t1))
+  {
+    r.t0 = r.t1 = 0.0;
+  }
+  return r;
+}
+
+// pssDensityDepth over [a, b] of the ray, at most maxSteps inside.
+float pssDensityRayDepth(pssDensityRay r, float a, float b, int maxSteps)
+{
+  float t0 = max(a, r.t0), t1 = min(b, r.t1);
+  float inside = max(t1 - t0, 0.0);
+  float sum = 0.0;
+  if (inside > 0.0)
+  {
+    int steps = int(clamp(ceil(2.0 * length(r.p1) * inside), 1.0, float(maxSteps)));
+    float dt = inside / float(steps);
+    vec3 p = r.p0 + (t0 + 0.5 * dt) * r.p1;
+    for (int j = 0; j < steps; ++j)
+    {
+      sum += texture(pssDensity, (p + 0.5) / r.size).r;
+      p += dt * r.p1;
+    }
+    sum *= dt;
+  }
+  return pssOutsideDensity * ((b - a) - inside) + sum;
+}
+
+// The view's transmittance to the end of the ray the composite's own weights marched
+// (pssMarchedFraction, pssFractionInMedium), so that the surface's is not marched again;
+// negative where none did.
+float pssMarchedTransmittance = -1.0;
 #endif
 
 #ifdef PSS_HETEROGENEOUS
@@ -134,7 +184,7 @@ float pssOpticalDepth(vec3 origin, vec3 omega, float a, float b)
   float capped = k > 0.0 ? min(len, (denser - pssFogMaximumExponent) / k) : len;
   return pssSigmaT * exp(pssFogMaximumExponent) * (capped + pssTransmittanceIntegral(k, len - capped));
 #elif defined(PSS_DENSITY_VOLUME)
-  return pssSigmaT * pssDensityDepth(origin, omega, a, b);
+  return pssSigmaT * pssDensityDepth(origin, omega, a, b, pssMaxDensitySteps);
 #else
   return pssSigmaT * (b - a);
 #endif
@@ -235,6 +285,12 @@ float pssFogMarchNext(inout pssFogMarch m)
 // The view's transmittance from the ray's origin to distance s.
 float pssViewTransmittance(vec3 origin, vec3 omega, float s)
 {
+#ifdef PSS_DENSITY_VOLUME
+  if (pssMarchedTransmittance >= 0.0)
+  {
+    return pssMarchedTransmittance;
+  }
+#endif
 #ifdef PSS_HETEROGENEOUS
   return exp(-pssOpticalDepth(origin, omega, 0.0, s));
 #else

@@ -60,6 +60,9 @@ pssValue pssMarchedFraction(vec3 rayOrigin, vec3 omega, float s, int steps, bool
         ;
     }
   }
+#ifdef PSS_DENSITY_VOLUME
+  pssMarchedTransmittance = viewed;
+#endif
   return fraction;
 }
 

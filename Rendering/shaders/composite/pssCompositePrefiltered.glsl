@@ -161,15 +161,23 @@ pssValue pssFractionInMedium(vec4 a[PSS_LAYERS], float row, float hit, vec4 form
   // and the volumes at its middle (HeterogeneousSegment's): the map is smooth along the ray.
   float viewed = 1.0;
   float d = s / float(pssMediumRaySegments);
+  pssDensityRay ray = pssDensityRayStart(origin, omega, s);
+#ifdef PSS_VOLUME_TRANSMITTANCE
+  // A directional light's map is affine in the distance along the ray.
+  vec3 c0 = (pssEyeToTransmittance * vec4(origin, 1.0)).xyz;
+  vec3 c1 = (pssEyeToTransmittance * vec4(omega, 0.0)).xyz;
+#endif
   for (int k = 0; k < pssMediumRaySegments; ++k)
   {
     cumulative[k + 1] = cumulative[k] +
-      pssHeterogeneousSegment(pssOpticalDepth(origin, omega, float(k) * d, float(k + 1) * d), viewed)
+      pssHeterogeneousSegment(pssSigmaT * pssDensityRayDepth(ray, float(k) * d, float(k + 1) * d,
+        pssDensitySamplesPerSegment), viewed)
 #ifdef PSS_VOLUME_TRANSMITTANCE
-      * pssVolumeTransmittanceAt(origin + (float(k) + 0.5) * d * omega)
+      * texture(pssVolumeTransmittance, c0 + (float(k) + 0.5) * d * c1).r // pssVolumeTransmittanceAt
 #endif
       ;
   }
+  pssMarchedTransmittance = viewed;
 #else
   pssFogMarch fog = pssFogMarchStart(origin, omega, s, pssMediumRaySegments);
   if (fog.recurrent) // once per ray: a SIMD rasteriser runs a branch's body for every lane
