@@ -109,14 +109,15 @@ const char* Usage = R"(usage: pss-render [flags]
                              relative mode's); the min-max method ray-marches it
   --medium FILE              the medium as a density volume: a .vti's point scalars or a .vdb's
                              float grid (plume: Data/plume.vdb; smoke[:N]: a procedural smoke
-                             of N^3 points over the scene's bounds), sigma_t = S density inside the
-                             grid's bounds (--medium-scale S, default 1, per world unit) and
-                             the --extinction outside (default 0); the min-max method
-                             ray-marches it
+                             of N^3 points over the scene's bounds): sigma_t = density times
+                             the relative medium's sigma_t (--optical-depth, default 1) inside
+                             the grid's bounds and 0 outside, or with --medium-scale S, S per
+                             world unit times density inside and the --extinction outside
+                             (default 0); the min-max method ray-marches it
   --medium-array NAME        with --medium: the .vti's point array or the .vdb's grid (default:
                              the active scalars, the first float grid)
-  --medium-scale S           with --medium: sigma_t per world unit of density 1 (S > 0); with
-                             --optical-depth, of the relative mode's sigma_t instead
+  --medium-scale S           with --medium: sigma_t per world unit of density 1 (S > 0; not with
+                             --optical-depth)
   --scene-scale K            the scene in another unit: props, camera and clipping range
                              scaled by K about the origin, in [1e-12, 1e12]
   --albedo A  --anisotropy G  --max-distance D  --scattering-scale K
@@ -418,7 +419,18 @@ void SetMedium(const Flags& flags, vtkScatteringPass* p, vtkRenderer* renderer)
     {
       throw BadFlag("--medium and --height-fog: give one (the medium is a density volume or a height fog)");
     }
-    const double scale = flags.Has("--medium-scale") ? flags.Number("--medium-scale") : 1.0;
+    const bool scaled = flags.Has("--medium-scale");
+    if (scaled && flags.Has("--optical-depth"))
+    {
+      throw BadFlag("--medium-scale and --optical-depth: give one (density 1 is S per world unit, "
+                    "or the relative medium's sigma_t)");
+    }
+    if (!scaled && flags.Has("--extinction"))
+    {
+      throw BadFlag("--extinction with --medium is the medium outside the grid, per world unit: it "
+                    "needs --medium-scale (the grid's, per world unit) too");
+    }
+    const double scale = scaled ? flags.Number("--medium-scale") : 1.0;
     if (!(scale > 0.0 && scale <= 1e30))
     {
       throw BadFlag("--medium-scale " + flags.Get("--medium-scale") + ": must be in (0, 1e30]");
@@ -434,11 +446,7 @@ void SetMedium(const Flags& flags, vtkScatteringPass* p, vtkRenderer* renderer)
     }
     m->SetDensityModeToVolume();
     m->SetDensityVolume(density);
-    if (flags.Has("--optical-depth"))
-    {
-      m->SetDensityScale(scale); // in units of the relative mode's sigma_t
-    }
-    else
+    if (scaled)
     {
       // sigma_t = S rho inside, and the --extinction E outside: sigma_0 S, E / S the density there.
       const double outside = flags.Has("--extinction") ? m->GetExtinction() : 0.0;
@@ -446,6 +454,8 @@ void SetMedium(const Flags& flags, vtkScatteringPass* p, vtkRenderer* renderer)
       m->SetExtinction(scale);
       m->SetOutsideDensity(outside / scale);
     }
+    // Otherwise density 1 is the relative medium's sigma_t (--optical-depth, default 1), with
+    // vacuum outside the grid.
   }
   if (flags.Has("--volume-shadows"))
   {

@@ -278,7 +278,16 @@ bool Composite::Draw(StageHost& host, const FrameInput& frame, const Parameters&
     context->GetShaderCache()->ReadyShaderProgram(upsampled->Program);
     SetSamplers(upsampled->Program, targets);
     upsampled->Program->SetUniformi("pssSilhouetteFlags", flags->GetTextureUnit());
+    if (frame.Density)
+    {
+      // The blend needs no fraction, but the surfaces' transmittance through the grid.
+      targets.Density.SetUniforms(context, upsampled->Program, frame.Camera.Eye);
+    }
     upsampled->Render();
+    if (frame.Density)
+    {
+      targets.Density.Finish();
+    }
     flags->Deactivate();
     low->Deactivate();
     context->GetShaderCache()->ReadyShaderProgram(points);

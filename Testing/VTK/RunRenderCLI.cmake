@@ -47,6 +47,8 @@ expect_failure(--medium-scale --medium-scale 2)
 expect_failure(--medium-scale --medium plume --medium-scale 0)
 expect_failure(--medium --medium plume --medium-array smoke)
 expect_failure(--height-fog --medium plume --height-fog 1)
+expect_failure(--optical-depth --medium plume --medium-scale 2 --optical-depth 1)
+expect_failure(--extinction --medium plume --extinction 0.1)
 
 # A density volume: the log names it, with its grid.
 execute_process(COMMAND "${RENDER}" --scene spheres --size 160x90 --medium plume --medium-scale 3

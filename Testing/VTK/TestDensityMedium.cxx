@@ -218,6 +218,32 @@ void Shadowed(const char* scene, double bound)
   Check(error < bound, "prefiltered within its bound of ray marching");
 }
 
+/// One ray per 2x2 pixels: the blend's pixels carry the grid's transmittance to their surface
+/// too (the composited image within 2% of every pixel's own ray).
+void Upsampled()
+{
+  vtkSmartPointer<vtkImageData> images[2];
+  for (int n = 1; n <= 2; ++n)
+  {
+    vtkNew<vtkPrefilteredScatteringPass> pass;
+    ScatteringView v;
+    if (!v.Setup("spheres", pass, 320, 180))
+    {
+      return;
+    }
+    pass->GetMedium()->SetDensityModeToVolume();
+    pass->GetMedium()->SetDensityVolume(Smoke(v.Renderer));
+    pass->GetMedium()->SetOpticalDepth(2.0);
+    pass->SetImageSampleDistance(n);
+    images[n - 1] = v.Render();
+    Check(pass->GetLastFrame()->GetImageSampleDistance() == n, "the sample distance asked for");
+    Check(GLErrors(v.Window) == 0, "no GL error");
+  }
+  const double error = RelativeRms(images[1], images[0]);
+  std::printf("one ray per 2x2 pixels in smoke: relative RMS %.2e of every pixel's own\n", error);
+  Check(error < 0.02, "the upsampled image within 2% of the full one");
+}
+
 /// A spot light in the smoke: the prefiltered pass ray-marches it, saying so once.
 void Positional()
 {
@@ -305,6 +331,7 @@ int main()
   ConstantBox();
   Shadowed("spheres", SpheresBound);
   Shadowed("scaffold", ScaffoldBound);
+  Upsampled();
   Positional();
   Vacuum();
   BadInputs();

@@ -290,6 +290,9 @@ float pssViewTransmittance(vec3 origin, vec3 omega, float s)
   {
     return pssMarchedTransmittance;
   }
+  // A pixel that marched no ray of its own (the upsampled pass's): as many samples as a ray's
+  // weights take, 16 segments of pssDensitySamplesPerSegment.
+  return exp(-pssSigmaT * pssDensityDepth(origin, omega, 0.0, s, 16 * pssDensitySamplesPerSegment));
 #endif
 #ifdef PSS_HETEROGENEOUS
   return exp(-pssOpticalDepth(origin, omega, 0.0, s));
