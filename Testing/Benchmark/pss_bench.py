@@ -42,11 +42,14 @@ SCENES = {
                           "--light-attenuation", "0,0,1", "--light-intensity", "5"]),
     # The scaffold in a height fog at its default scale height (a quarter of its height).
     "scaffold-fog": ("scaffold", ["--height-fog", "0"]),
+    # The scaffold in the procedural smoke over its bounds (a density volume of 64^3 points,
+    # density 1 the relative medium's sigma_t).
+    "scaffold-smoke": ("scaffold", ["--medium", "smoke"]),
 }
 POSITIONAL = ("spot", "point")
 # The min-max march handles directional lights in a homogeneous medium only (it ray-marches
 # the others): not swept there.
-NO_MINMAX = POSITIONAL + ("scaffold-fog",)
+NO_MINMAX = POSITIONAL + ("scaffold-fog", "scaffold-smoke")
 
 
 def parse_args():
@@ -336,7 +339,7 @@ def main():
     quick = args.quick
     bench = Bench(args)
     scenes = ("spheres", "forest") if quick else \
-        ("spheres", "scaffold", "colonnade", "forest", "spot", "point", "scaffold-fog")
+        ("spheres", "scaffold", "colonnade", "forest", "spot", "point", "scaffold-fog", "scaffold-smoke")
     if args.scenes:
         scenes = tuple(args.scenes.split(","))
         unknown = [s for s in scenes if s.split(":")[0] not in SCENES]
