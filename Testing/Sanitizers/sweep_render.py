@@ -51,6 +51,9 @@ def cases():
         "height fog": ["--scene", "scaffold", "--height-fog", "1"],
         "height fog spot": spheres + ["--light-type", "spot", "--light-position", "0.5,4.5,0.5",
                                       "--light-cone-angle", "25", "--height-fog", "0.5,0.2"],
+        "density volume": ["--scene", "scaffold", "--medium", "smoke:16"],
+        "density volume upsampled": ["--scene", "scaffold", "--medium", "smoke:16", "--image-sample-distance", "2"],
+        "density volume graded": ["--scene", "plume", "--volume", "--medium", "plume", "--medium-scale", "2"],
     }
     for name, flags in extra.items():
         for method in ("prefiltered", "minmax", "raymarch"):

@@ -49,27 +49,6 @@ vtkSmartPointer<vtkImageData> Box(int n, double rho, const char* name = "density
   return image;
 }
 
-/// Integral_0^s f(t) dt by 8-point Gauss-Legendre on 64 equal panels.
-double Integrate(const std::function<double(double)>& f, double s)
-{
-  static const double nodes[4] = { 0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
-    0.9602898564975363 };
-  static const double weights[4] = { 0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
-    0.1012285362903763 };
-  const int panels = 64;
-  const double h = s / panels;
-  double sum = 0.0;
-  for (int p = 0; p < panels; ++p)
-  {
-    const double mid = (p + 0.5) * h;
-    for (int i = 0; i < 4; ++i)
-    {
-      sum += weights[i] * (f(mid - 0.5 * h * nodes[i]) + f(mid + 0.5 * h * nodes[i]));
-    }
-  }
-  return 0.5 * h * sum;
-}
-
 /// Where the ray from @p eye (inside the box) along @p omega leaves it.
 double ExitDistance(const glm::dvec3& eye, const glm::dvec3& omega)
 {
@@ -82,23 +61,6 @@ double ExitDistance(const glm::dvec3& eye, const glm::dvec3& omega)
     }
   }
   return t;
-}
-
-double RelativeRms(vtkImageData* got, vtkImageData* expected)
-{
-  vtkDataArray* a = got->GetPointData()->GetScalars();
-  vtkDataArray* b = expected->GetPointData()->GetScalars();
-  double d = 0.0, n = 0.0;
-  for (vtkIdType i = 0; i < b->GetNumberOfTuples(); ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const double x = a->GetComponent(i, c), y = b->GetComponent(i, c);
-      d += (x - y) * (x - y);
-      n += y * y;
-    }
-  }
-  return std::sqrt(d / n);
 }
 
 double Largest(vtkImageData* image)
@@ -166,7 +128,7 @@ void ConstantBox()
         std::min(s, ExitDistance(eye, omega)));
       return Albedo * irradiance * phase * integral;
     });
-    const double error = RelativeRms(image, expected);
+    const double error = RelativeError(image, expected);
     const bool marched = pass == raymarched.GetPointer();
     std::printf("%s, a constant density box under the sun: relative RMS %.2e\n", pass->GetClassName(), error);
     Check(pass->GetLastFrame()->GetScattered(), "the frame scattered");
@@ -212,7 +174,7 @@ void Shadowed(const char* scene, double bound)
       "the prefiltered pass renders the medium itself");
     Check(GLErrors(v.Window) == 0, "no GL error");
   }
-  const double error = RelativeRms(images[1], images[0]);
+  const double error = RelativeError(images[1], images[0]);
   std::printf("the %s's shafts through smoke: prefiltered against ray marching, relative RMS %.2e\n",
     scene, error);
   Check(error < bound, "prefiltered within its bound of ray marching");
@@ -239,7 +201,7 @@ void Upsampled()
     Check(pass->GetLastFrame()->GetImageSampleDistance() == n, "the sample distance asked for");
     Check(GLErrors(v.Window) == 0, "no GL error");
   }
-  const double error = RelativeRms(images[1], images[0]);
+  const double error = RelativeError(images[1], images[0]);
   std::printf("one ray per 2x2 pixels in smoke: relative RMS %.2e of every pixel's own\n", error);
   Check(error < 0.02, "the upsampled image within 2% of the full one");
 }

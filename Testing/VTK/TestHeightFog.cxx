@@ -38,27 +38,6 @@ pss::HeightFog Fog()
   return fog;
 }
 
-/// Integral_0^s f(t) dt by 8-point Gauss-Legendre on 64 equal panels.
-double Integrate(const std::function<double(double)>& f, double s)
-{
-  static const double nodes[4] = { 0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
-    0.9602898564975363 };
-  static const double weights[4] = { 0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
-    0.1012285362903763 };
-  const int panels = 64;
-  const double h = s / panels;
-  double sum = 0.0;
-  for (int p = 0; p < panels; ++p)
-  {
-    const double mid = (p + 0.5) * h;
-    for (int i = 0; i < 4; ++i)
-    {
-      sum += weights[i] * (f(mid - 0.5 * h * nodes[i]) + f(mid + 0.5 * h * nodes[i]));
-    }
-  }
-  return 0.5 * h * sum;
-}
-
 /// The in-scattering per pixel: E albedo times the integral of sigma_t(x) exp(-tau_view) and
 /// @p light(x, omega), the light's phase, falloff and transmittance at x.
 vtkSmartPointer<vtkImageData> Reference(ScatteringView& v, const glm::dvec3& irradiance,
@@ -74,24 +53,6 @@ vtkSmartPointer<vtkImageData> Reference(ScatteringView& v, const glm::dvec3& irr
       s);
     return Albedo * irradiance * integral;
   });
-}
-
-/// sqrt(sum (a - b)^2 / sum b^2) over every pixel and channel.
-double RelativeRms(vtkImageData* got, vtkImageData* expected)
-{
-  vtkDataArray* a = got->GetPointData()->GetScalars();
-  vtkDataArray* b = expected->GetPointData()->GetScalars();
-  double d = 0.0, n = 0.0;
-  for (vtkIdType i = 0; i < b->GetNumberOfTuples(); ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const double x = a->GetComponent(i, c), y = b->GetComponent(i, c);
-      d += (x - y) * (x - y);
-      n += y * y;
-    }
-  }
-  return std::sqrt(d / n);
 }
 
 void SetFog(vtkScatteringPass* pass)
@@ -134,7 +95,7 @@ void Directional()
       return pss::HenyeyGreensteinPhase(G, glm::dot(-towardsLight, -omega)) *
         std::exp(-fog.OpticalDepthTowardsLight(x, towardsLight));
     });
-    const double error = RelativeRms(image, expected);
+    const double error = RelativeError(image, expected);
     const bool marched = pass == raymarched.GetPointer();
     std::printf("%s, directional light in height fog: relative RMS %.2e\n", pass->GetClassName(), error);
     Check(pass->GetLastFrame()->GetScattered(), "the frame scattered");
@@ -172,7 +133,7 @@ void Positional()
     return light.ScatteredTowards(x, omega, 0.0, G).x *
       std::exp(-fog.OpticalDepth(x - d * from, from, 0.0, d));
   });
-  const double error = RelativeRms(image, expected);
+  const double error = RelativeError(image, expected);
   std::printf("%s, point light in height fog: relative RMS %.2e\n", pass->GetClassName(), error);
   Check(error < 1e-2, "ray-marched within 1%");
   Check(GLErrors(v.Window) == 0, "no GL error");
@@ -212,7 +173,7 @@ void Shadowed(const char* scene, double bound)
     images[i++] = v.Render();
     Check(GLErrors(v.Window) == 0, "no GL error");
   }
-  const double error = RelativeRms(images[1], images[0]);
+  const double error = RelativeError(images[1], images[0]);
   std::printf("the %s' shafts in height fog: prefiltered against ray marching, relative RMS %.2e\n",
     scene, error);
   Check(error < bound, "prefiltered within its bound of ray marching");

@@ -204,6 +204,28 @@ inline double MaxValue(vtkImageData* image)
   return m;
 }
 
+/// Integral_0^s f(t) dt by 8-point Gauss-Legendre on 64 equal panels, in double: the closed
+/// forms' quadrature.
+inline double Integrate(const std::function<double(double)>& f, double s)
+{
+  static const double nodes[4] = { 0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+    0.9602898564975363 };
+  static const double weights[4] = { 0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+    0.1012285362903763 };
+  const int panels = 64;
+  const double h = s / panels;
+  double sum = 0.0;
+  for (int p = 0; p < panels; ++p)
+  {
+    const double mid = (p + 0.5) * h;
+    for (int i = 0; i < 4; ++i)
+    {
+      sum += weights[i] * (f(mid - 0.5 * h * nodes[i]) + f(mid + 0.5 * h * nodes[i]));
+    }
+  }
+  return 0.5 * h * sum;
+}
+
 /// Relative RMSE of @p image against @p reference (vtkScatteringImageMetrics, OpenImageIO).
 inline double RelativeError(vtkImageData* image, vtkImageData* reference)
 {
