@@ -6,7 +6,7 @@
 // over 64 panels in double. Ray-marched within 0.2% relative RMS; the prefiltered pass
 // ray-marches the medium with one warning. Density 0 is vacuum, and each bad input (none, no
 // such array, 1 point, NaN and negative values, a grid outside the view) gives one warning
-// and a finite image.
+// and a finite image. A density changed in place is the next frame's, pixel for pixel.
 #include "pssTestEvents.h"
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
@@ -248,6 +248,48 @@ void Vacuum()
   Check(Largest(image) == 0.0, "density 0 is vacuum");
 }
 
+/// The density changed in place (its array's values, then Modified) is the next frame's, for
+/// every pass: none keeps a stale grid, texture or light map. The frame after the change
+/// equals a new pass's frame of the new density, pixel for pixel.
+void Changed()
+{
+  for (int method = 0; method < 2; ++method)
+  {
+    vtkSmartPointer<vtkImageData> images[2];
+    for (int fresh = 0; fresh < 2; ++fresh)
+    {
+      vtkSmartPointer<vtkScatteringPass> pass;
+      if (method == 0)
+      {
+        pass = vtkSmartPointer<vtkRayMarchedScatteringPass>::New();
+      }
+      else
+      {
+        pass = vtkSmartPointer<vtkPrefilteredScatteringPass>::New();
+      }
+      ScatteringView v;
+      if (!v.Setup("", pass, 64, 36))
+      {
+        return;
+      }
+      Overhead(v);
+      const auto density = Box(9, fresh ? 0.4 : 1.0);
+      SetMedium(pass, density);
+      v.Render();
+      if (!fresh)
+      {
+        vtkFloatArray::SafeDownCast(density->GetPointData()->GetScalars())->FillValue(0.4f);
+        density->Modified();
+      }
+      images[fresh] = v.Render();
+    }
+    const double error = RelativeError(images[0], images[1]);
+    std::printf("%s, the density changed in place: %g from a new pass's frame of it\n",
+      method == 0 ? "vtkRayMarchedScatteringPass" : "vtkPrefilteredScatteringPass", error);
+    Check(error == 0.0, "the changed density is rendered");
+  }
+}
+
 /// One bad input: one warning naming @p what, a finite image.
 void Bad(const char* label, vtkImageData* density, const char* array, const std::string& what)
 {
@@ -296,6 +338,7 @@ int main()
   Upsampled();
   Positional();
   Vacuum();
+  Changed();
   BadInputs();
   return Failures() != 0;
 }
