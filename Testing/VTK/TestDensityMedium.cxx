@@ -3,10 +3,12 @@
 // no occluders: each pixel's in-scattering is
 //   E albedo f Integral_0^min(s, t_exit) sigma exp(-sigma t) exp(-sigma (y_top - y(t))) dt,
 // the light attenuated from the box's top face, the view from the eye; 8-point Gauss-Legendre
-// over 64 panels in double. Ray-marched within 0.2% relative RMS; the prefiltered pass
-// ray-marches the medium with one warning. Density 0 is vacuum, and each bad input (none, no
-// such array, 1 point, NaN and negative values, a grid outside the view) gives one warning
-// and a finite image. A density changed in place is the next frame's, pixel for pixel.
+// over 64 panels in double. Ray-marched within 0.2% relative RMS, prefiltered within 1%. With
+// occluders in a smoke field the prefiltered default against ray marching at 2048 steps, and
+// one ray per 2x2 pixels against every pixel's own; a spot light is ray-marched by the
+// prefiltered pass with one warning. Density 0 is vacuum, a density changed in place is the
+// next frame's pixel for pixel, and each bad input (none, no such array, 1 point, NaN and
+// negative values, a grid outside the view) gives one warning and a finite image.
 #include "pssTestEvents.h"
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
