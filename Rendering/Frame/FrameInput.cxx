@@ -6,6 +6,7 @@
 #include "vtkScatteringGeometry.h"
 #include "Stages/DensityTexture.h"
 #include "Stages/LightPatternTexture.h"
+#include "Stages/vtkScatteringVolumeShadow.h"
 #include "Frame/Parallel.h"
 #include "vtkScatteringPass.h"
 #include "Frame/StageHost.h"
@@ -13,16 +14,19 @@
 #include "MediumScale.h"
 
 #include "vtkCamera.h"
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseKey.h"
 #include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
+#include "vtkPointData.h"
 #include "vtkProp.h"
 #include "vtkPropCollection.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
+#include "vtkVolume.h"
 #include "vtkTextureObject.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -99,13 +103,66 @@ void AttachLightPattern(StageHost& host, const FrameRequest& request, FrameInput
   }
 }
 
+/// The density's image, its array and its placement: the request's image, or else the first
+/// visible volume over image data (its mapper's point scalars, placed by its matrix). False,
+/// with @p why, where there is none.
+bool FindDensity(const FrameRequest& request, vtkImageData*& image, vtkDataArray*& values,
+  glm::dmat4& propToWorld, std::string& why)
+{
+  propToWorld = glm::dmat4(1.0);
+  if ((image = request.DensityImage))
+  {
+    const std::string name = request.DensityArray ? request.DensityArray : "";
+    values = name.empty() ? image->GetPointData()->GetScalars()
+                          : image->GetPointData()->GetArray(name.c_str());
+    why = values ? ""
+      : name.empty() ? std::string("the density volume has no point scalars")
+                     : "the density volume has no point array \"" + name + "\"";
+    return values != nullptr;
+  }
+  vtkRenderer* renderer = request.State->GetRenderer();
+  vtkCollectionSimpleIterator it;
+  renderer->GetViewProps()->InitTraversal(it);
+  while (vtkProp* p = renderer->GetViewProps()->GetNextProp(it))
+  {
+    auto* volume = vtkVolume::SafeDownCast(p);
+    if (volume && volume->GetVisibility() &&
+      (values = vtkScatteringVolumeShadow::GetPointScalars(volume, image)) != nullptr)
+    {
+      for (int r = 0; r < 4; ++r)
+      {
+        for (int c = 0; c < 4; ++c)
+        {
+          propToWorld[c][r] = volume->GetMatrix()->GetElement(r, c);
+        }
+      }
+      return true;
+    }
+  }
+  why = "DensityMode is VOLUME but the medium has no DensityVolume and no visible volume shows "
+        "image data with point scalars";
+  return false;
+}
+
 /// Gives the frame the request's density volume; where it has none it can read (said once),
 /// the medium is its outside density everywhere. Says once where the grid lies outside the
 /// view (its shadow still counts).
 void AttachDensity(StageHost& host, const FrameRequest& request, FrameInput& frame)
 {
-  frame.Density = request.Density->Update(host, request.DensityImage, request.DensityArray,
-    request.DensityScale, request.OutsideDensity);
+  vtkImageData* image = nullptr;
+  vtkDataArray* values = nullptr;
+  glm::dmat4 propToWorld;
+  std::string why;
+  if (FindDensity(request, image, values, propToWorld, why))
+  {
+    frame.Density = request.Density->Update(
+      host, image, values, propToWorld, request.DensityScale, request.OutsideDensity);
+  }
+  else
+  {
+    host.WarnOnce(why + ": the medium is OutsideDensity everywhere", "density none");
+    frame.Density = nullptr;
+  }
   if (!frame.Density)
   {
     frame.SigmaT *= request.DensityScale * request.OutsideDensity;

@@ -89,8 +89,11 @@ public:
   ///@{
   /**
    * Density volume: the image whose point scalars are the density, placed by its origin,
-   * spacing and direction in world coordinates. Default none (a VOLUME medium without one, or
-   * with one it cannot read, renders OutsideDensity everywhere, with one warning).
+   * spacing and direction in world coordinates. Default none: the first visible vtkVolume
+   * over image data is the density (its mapper's point scalars, placed by its matrix; it
+   * also shadows the light by its own opacity unless that is 0 or VolumeShadowMode is OFF),
+   * as ParaView's view takes a dataset shown as Volume. Without either, or with an image it
+   * cannot read, the medium is OutsideDensity everywhere, with one warning.
    */
   virtual void SetDensityVolume(vtkImageData* image);
   vtkGetObjectMacro(DensityVolume, vtkImageData);

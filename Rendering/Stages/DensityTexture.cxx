@@ -14,6 +14,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace pss
@@ -21,49 +22,31 @@ namespace pss
 namespace gl
 {
 
-const pss::DensityVolume* DensityTexture::Update(
-  StageHost& host, vtkImageData* image, const char* array, double scale, double outside)
+const pss::DensityVolume* DensityTexture::Update(StageHost& host, vtkImageData* image,
+  vtkDataArray* density, const glm::dmat4& propToWorld, double scale, double outside)
 {
-  const std::string name = array ? array : "";
-  if (image == this->Source && image && image->GetMTime() == this->SourceTime &&
-    name == this->SourceArray && scale == this->SourceScale && outside == this->SourceOutside)
+  std::vector<double> key = { double(reinterpret_cast<std::uintptr_t>(image)),
+    double(image->GetMTime()), double(reinterpret_cast<std::uintptr_t>(density)),
+    double(density->GetMTime()), scale, outside };
+  key.insert(key.end(), glm::value_ptr(propToWorld), glm::value_ptr(propToWorld) + 16);
+  if (key == this->Key)
   {
     return this->Current();
   }
-  this->Source = image;
-  this->SourceTime = image ? image->GetMTime() : 0;
-  this->SourceArray = name;
-  this->SourceScale = scale;
-  this->SourceOutside = outside;
+  this->Key = key;
   this->Valid = false;
   this->Volume = pss::DensityVolume();
   ++this->Made;
-  const char* fallback = ": the medium is OutsideDensity everywhere";
-  if (!image)
-  {
-    host.WarnOnce(std::string("DensityMode is VOLUME but the medium has no DensityVolume") + fallback,
-      "density none");
-    return nullptr;
-  }
-  vtkDataArray* density = name.empty() ? image->GetPointData()->GetScalars()
-                                       : image->GetPointData()->GetArray(name.c_str());
-  if (!density)
-  {
-    host.WarnOnce((name.empty() ? std::string("the density volume has no point scalars")
-                                : "the density volume has no point array \"" + name + "\"") +
-        fallback,
-      "density array");
-    return nullptr;
-  }
   pss::DensityVolume& v = this->Volume;
-  v.WorldToGrid = TransmittanceMap::PlaceImage(image, glm::dmat4(1.0), v.Grid);
+  v.WorldToGrid = TransmittanceMap::PlaceImage(image, propToWorld, v.Grid);
   const glm::ivec3 n = v.Grid.Dimensions;
   if (glm::any(glm::lessThan(n, glm::ivec3(2))) ||
     density->GetNumberOfTuples() != vtkIdType(n.x) * n.y * n.z)
   {
     host.WarnOnce("the density volume has " + std::to_string(n.x) + " x " + std::to_string(n.y) +
         " x " + std::to_string(n.z) +
-        " points: it needs at least 2 along each axis, with one value each" + fallback,
+        " points: it needs at least 2 along each axis, with one value each: the medium is "
+        "OutsideDensity everywhere",
       "density grid");
     return nullptr;
   }

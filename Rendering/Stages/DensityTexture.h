@@ -13,7 +13,9 @@
 #include "vtkType.h"
 
 #include <string>
+#include <vector>
 
+class vtkDataArray;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
@@ -29,14 +31,14 @@ class DensityTexture
 {
 public:
   /**
-   * The core's density of @p image's @p array (null or empty: its active point scalars) times
-   * @p scale, @p outside beyond its bounds: cached on the image, its MTime and the three.
-   * Null, with one warning through @p host, for an image it cannot use (none, no such array,
-   * fewer than 2 points along an axis); values that are NaN or below 0 are read as 0, with one
-   * warning.
+   * The core's density of @p values, a point array of @p image placed in the world by
+   * @p propToWorld (a volume's matrix, or the identity), times @p scale, @p outside beyond its
+   * bounds: cached on the image, the array, their MTimes and the rest. Null, with one warning
+   * through @p host, for a grid of fewer than 2 points along an axis; values that are NaN or
+   * below 0 are read as 0, with one warning.
    */
-  const pss::DensityVolume* Update(
-    StageHost& host, vtkImageData* image, const char* array, double scale, double outside);
+  const pss::DensityVolume* Update(StageHost& host, vtkImageData* image, vtkDataArray* values,
+    const glm::dmat4& propToWorld, double scale, double outside);
   /// The last Update's grid (null where it had none); a new one gets a new Version.
   const pss::DensityVolume* Current() const { return this->Valid ? &this->Volume : nullptr; }
   unsigned long Version() const { return this->Made; }
@@ -49,10 +51,9 @@ public:
   long long Bytes() const { return this->Valid ? 4LL * (long long)this->Volume.Grid.Sigma.size() : 0LL; }
 
 private:
-  vtkImageData* Source = nullptr; ///< not held: compared with the next image only
-  vtkMTimeType SourceTime = 0;
-  std::string SourceArray;
-  double SourceScale = -1.0, SourceOutside = -1.0;
+  /// What the grid was read from: the image and array (not held: compared with the next
+  /// only), their MTimes, the placement, scale and outside density.
+  std::vector<double> Key;
   pss::DensityVolume Volume;
   bool Valid = false;
   unsigned long Made = 0, Uploaded = 0;

@@ -32,6 +32,8 @@ foreach (name TestAdaptiveQuality TestClosedForm TestDensityMedium TestHeightFog
     add_test(NAME Rendering.${name} COMMAND ${name})
   endif ()
 endforeach ()
+# A volume in the scene as the density (vtkOpenGLGPUVolumeRayCastMapper, made directly).
+target_link_libraries(TestDensityMedium PRIVATE VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 # vtkCubeSource (an install tree's one include folder once hid the missing module).
 target_link_libraries(TestRectificationModes PRIVATE VTK::FiltersSources)
 # Bounds on the relative RMSE of the default configuration (M 16) against ray marching, per

@@ -17,6 +17,10 @@
 #include "ScatteringPhysics.h"
 
 #include "vtkFloatArray.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 
 #include <algorithm>
 #include <cmath>
@@ -234,6 +238,47 @@ void Positional()
     "one warning, naming the density volume");
 }
 
+/// Without a DensityVolume the medium is the first visible volume's image, here a volume of
+/// opacity 0 (nothing of its own shows or shadows): the same image as the image given.
+void VolumeAsMedium()
+{
+  vtkSmartPointer<vtkImageData> images[2];
+  for (int fromVolume = 0; fromVolume < 2; ++fromVolume)
+  {
+    vtkNew<vtkRayMarchedScatteringPass> pass;
+    ScatteringView v;
+    if (!v.Setup("", pass, 64, 36))
+    {
+      return;
+    }
+    Overhead(v);
+    const auto density = Box(9, 1.0);
+    SetMedium(pass, fromVolume ? nullptr : density.GetPointer());
+    if (fromVolume)
+    {
+      vtkNew<vtkOpenGLGPUVolumeRayCastMapper> mapper;
+      mapper->SetInputData(density);
+      vtkNew<vtkPiecewiseFunction> opacity;
+      opacity->AddPoint(0.0, 0.0);
+      opacity->AddPoint(2.0, 0.0);
+      vtkNew<vtkVolumeProperty> property;
+      property->SetScalarOpacity(opacity);
+      vtkNew<vtkVolume> volume;
+      volume->SetMapper(mapper);
+      volume->SetProperty(property);
+      v.Renderer->AddVolume(volume);
+    }
+    vtkNew<EventCounter> events;
+    events->Observe(pass);
+    images[fromVolume] = v.Render();
+    Check(events->Warnings == 0 && events->Errors == 0, "no warning");
+    Check(GLErrors(v.Window) == 0, "no GL error");
+  }
+  const double error = RelativeError(images[1], images[0]);
+  std::printf("a volume in the scene as the medium: %g from the image given\n", error);
+  Check(error < 1e-6, "the volume's image is the medium");
+}
+
 /// Density 0 everywhere scatters nothing.
 void Vacuum()
 {
@@ -340,6 +385,7 @@ int main()
   Upsampled();
   Positional();
   Vacuum();
+  VolumeAsMedium();
   Changed();
   BadInputs();
   return Failures() != 0;
