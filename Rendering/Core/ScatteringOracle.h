@@ -165,12 +165,13 @@ struct FogRay
   glm::dvec3 TowardsLight{ 0.0, 1.0, 0.0 };
 };
 
-/// The fog's segments per ray in EvaluateRay: its weight's quadrature (HeightFogMarch), 0.07%
-/// from the exact integral (relative RMS) over a view of a fog 1.5 scale heights deep.
+/// The segments of a ray's own weights in a heterogeneous medium's EvaluateRay: in a height
+/// fog its weight's quadrature (HeightFogMarch), 0.07% from the exact integral (relative RMS)
+/// over a view of a fog 1.5 scale heights deep.
 constexpr int MediumRaySegments = 16;
 
-/// How far, as a share of the ray's weight, the ray's own weights in a fog may run from its
-/// row's reference weights before EvaluateRay takes one more piece.
+/// How far, as a share of the ray's weight, the ray's own weights in a heterogeneous medium may
+/// run from its row's reference weights before EvaluateRay takes one more piece.
 constexpr double MediumPieceShare = 0.05;
 
 /**

@@ -160,7 +160,7 @@ void AttachDensity(StageHost& host, const FrameRequest& request, FrameInput& fra
   }
   else
   {
-    host.WarnOnce(why + ": the medium is OutsideDensity everywhere", "density none");
+    host.WarnOnce(why + ": the medium is OutsideDensity everywhere", why.c_str());
     frame.Density = nullptr;
   }
   if (!frame.Density)

@@ -247,7 +247,7 @@ std::string vtkPrefilteredScatteringPass::RayMarchedBecause(const FrameInput& fr
   // The composite carries a height fog or a density volume in its pieces (pssFractionInMedium)
   // for a directional light seen by a perspective camera in one region; the rest ray-marches
   // it. A density volume's light side is in the volumes' transmittance map, which the
-  // prefilter bakes into the texels' basis.
+  // composite reads in each segment's weight (Prefilter.cxx).
   if ((frame.HeightFog || frame.Density) && !frame.Light.IsPositional() && !frame.Camera.Parallel &&
     this->Settings.Regions == 1)
   {

@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -40,6 +41,15 @@ const pss::DensityVolume* DensityTexture::Update(StageHost& host, vtkImageData* 
   pss::DensityVolume& v = this->Volume;
   v.WorldToGrid = TransmittanceMap::PlaceImage(image, propToWorld, v.Grid);
   const glm::ivec3 n = v.Grid.Dimensions;
+  const double* placement = glm::value_ptr(v.WorldToGrid);
+  if (!(glm::all(glm::greaterThan(v.Grid.Spacing, glm::dvec3(0.0))) &&
+        std::all_of(placement, placement + 16, [](double x) { return std::isfinite(x); })))
+  {
+    host.WarnOnce("the density volume's spacing is not positive or its placement not "
+                  "invertible: the medium is OutsideDensity everywhere",
+      "density placement");
+    return nullptr;
+  }
   if (glm::any(glm::lessThan(n, glm::ivec3(2))) ||
     density->GetNumberOfTuples() != vtkIdType(n.x) * n.y * n.z)
   {
@@ -87,13 +97,23 @@ void DensityTexture::SetUniforms(
     this->Texture->SetContext(context);
     const glm::ivec3 n = this->Volume.Grid.Dimensions;
     const std::vector<float> values(this->Volume.Grid.Sigma.begin(), this->Volume.Grid.Sigma.end());
-    this->Texture->Create3DFromRaw(n.x, n.y, n.z, 1, VTK_FLOAT, const_cast<float*>(values.data()));
+    this->Uploaded = this->Made;
+    if (!this->Texture->Create3DFromRaw(n.x, n.y, n.z, 1, VTK_FLOAT, const_cast<float*>(values.data())))
+    {
+      // A grid beyond the context's 3D texture size (vtkTextureObject reports it): nothing
+      // bound, the frame's view of the grid is wrong but finite, as VTK's volume mappers'.
+      this->Texture = nullptr;
+      return;
+    }
     this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
     this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
     this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
     this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
     this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-    this->Uploaded = this->Made;
+  }
+  if (!this->Texture)
+  {
+    return;
   }
   this->Texture->Activate();
   // Eye-relative points to the grid's points (0 to n - 1 inside), as pss::DensityVolume reads

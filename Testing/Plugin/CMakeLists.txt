@@ -30,6 +30,11 @@ add_test(NAME Plugin.Lights
     ${PSS_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLights.py --plugin ${plugin}
     -B ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline -T ${temp}
     --data-dir ${PROJECT_SOURCE_DIR}/Testing/Data)
+# A dataset shown as Volume as the medium.
+add_test(NAME Plugin.Density
+  COMMAND ${checked} "TestPluginDensity passed"
+    ${PSS_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/TestPluginDensity.py --plugin ${plugin}
+    --output-dir ${temp})
 # The OpenVDB reader, in pvpython and pvbatch.
 foreach (program pvpython pvbatch)
   string(TOUPPER ${program} upper)

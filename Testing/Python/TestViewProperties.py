@@ -65,7 +65,8 @@ for prop in root.iter("IntVectorProperty"):
 ENUMERATIONS = {
     "SetExtinctionMode": {"Relative to the scene": "EXTINCTION_RELATIVE",
                           "Per world unit": "EXTINCTION_ABSOLUTE"},
-    "SetDensityMode": {"Homogeneous": "DENSITY_HOMOGENEOUS", "Height fog": "DENSITY_HEIGHT_FOG"},
+    "SetDensityMode": {"Homogeneous": "DENSITY_HOMOGENEOUS", "Height fog": "DENSITY_HEIGHT_FOG",
+                       "Density volume": "DENSITY_VOLUME"},
     "SetVolumeShadowMode": {"Threshold": "VOLUME_SHADOWS_THRESHOLD",
                             "Graded": "VOLUME_SHADOWS_GRADED", "Off": "VOLUME_SHADOWS_OFF"},
     "SetRectification": {"Auto": "RECTIFICATION_AUTO", "Linear": "RECTIFICATION_LINEAR",

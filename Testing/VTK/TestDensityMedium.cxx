@@ -8,7 +8,7 @@
 // one ray per 2x2 pixels against every pixel's own; a spot light is ray-marched by the
 // prefiltered pass with one warning. Density 0 is vacuum, a density changed in place is the
 // next frame's pixel for pixel, and each bad input (none, no such array, 1 point, NaN and
-// negative values, a grid outside the view) gives one warning and a finite image.
+// negative values, zero spacing, a grid outside the view) gives one warning and a finite image.
 #include "pssTestEvents.h"
 #include "pssTestRendering.h"
 #include "vtkPrefilteredScatteringPass.h"
@@ -371,6 +371,9 @@ void BadInputs()
   values->SetValue(3, std::numeric_limits<float>::quiet_NaN());
   values->SetValue(7, -2.0f);
   Bad("NaN and negative densities", spoilt, nullptr, "2 values that are NaN, infinite or below 0");
+  auto flat = Box(5, 1.0);
+  flat->SetSpacing(0.0, 1.0, 1.0);
+  Bad("zero spacing", flat, nullptr, "spacing is not positive");
   auto away = Box(5, 1.0);
   away->SetOrigin(500.0, 500.0, 500.0);
   Bad("a grid outside the view", away, nullptr, "outside the view");

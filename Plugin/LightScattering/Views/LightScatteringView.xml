@@ -57,14 +57,18 @@
         <EnumerationDomain name="enum">
           <Entry text="Homogeneous" value="0"/>
           <Entry text="Height fog" value="1"/>
+          <Entry text="Density volume" value="2"/>
         </EnumerationDomain>
         <Documentation>
           Homogeneous (the default): the medium is as dense everywhere. Height fog: its
           extinction falls by a factor e per Scale Height above Height Fog Base, along Height
           Fog Up, from the extinction above (or the relative mode's) at the base, as the
-          atmosphere's does; the light is attenuated by the fog on its way to each point. The
-          min-max method ray-marches it, as the prefiltered method does for a spot or point
-          light.
+          atmosphere's does; the light is attenuated by the fog on its way to each point.
+          Density volume: the first dataset shown as Volume (image data) is the medium, its
+          extinction the coloring array times Density Scale times the extinction above (set
+          its opacity to 0 to see the medium alone: its opacity also shadows the light). The
+          min-max method ray-marches either, as the prefiltered method does for a spot or
+          point light.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ScaleHeight" command="SetScaleHeight"
@@ -95,6 +99,27 @@
         </Hints>
         <Documentation>Height fog: the direction of increasing height (normalised). Default
           +y.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DensityScale" command="SetDensityScale"
+          number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1e30"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="DensityMode" value="2"/>
+        </Hints>
+        <Documentation>Density volume: the extinction per unit of the volume's array, in units
+          of the medium's extinction (1: the array's 1 is the extinction above). Default 1, in
+          [0, 1e30].</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="OutsideDensity" command="SetOutsideDensity"
+          number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1e30"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="DensityMode" value="2"/>
+        </Hints>
+        <Documentation>Density volume: the density beyond the volume's bounds, in the same
+          units. Default 0 (vacuum), in [0, 1e30].</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Albedo" command="SetAlbedo"
           number_of_elements="1" default_values="1">
@@ -360,6 +385,8 @@
         <Property name="ScaleHeight"/>
         <Property name="HeightFogBase"/>
         <Property name="HeightFogUp"/>
+        <Property name="DensityScale"/>
+        <Property name="OutsideDensity"/>
         <Property name="Albedo"/>
         <Property name="Anisotropy"/>
         <Property name="MaxDistance"/>

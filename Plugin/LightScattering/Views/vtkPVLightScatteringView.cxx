@@ -144,6 +144,8 @@ pssForwardToMedium(Extinction, double);
 pssForwardToMedium(DensityMode, int);
 pssForwardToMedium(ScaleHeight, double);
 pssForwardToMedium(HeightFogBase, double);
+pssForwardToMedium(DensityScale, double);
+pssForwardToMedium(OutsideDensity, double);
 pssForwardToMedium(Albedo, double);
 pssForwardToMedium(Anisotropy, double);
 pssForwardToMedium(VolumeShadowThreshold, double);

@@ -50,6 +50,8 @@ public:
   void SetScaleHeight(double value);
   void SetHeightFogBase(double value);
   void SetHeightFogUp(double x, double y, double z);
+  void SetDensityScale(double value);
+  void SetOutsideDensity(double value);
   void SetAlbedo(double value);
   void SetAnisotropy(double value);
   void SetMaxDistance(double value);

@@ -11,6 +11,7 @@
 #if defined(PSS_HEIGHT_FOG) || defined(PSS_DENSITY_VOLUME)
 #define PSS_HETEROGENEOUS
 #endif
+const int pssMediumRaySegments = 16; // MediumRaySegments: the segments of a ray's own weights
 
 #ifdef PSS_DENSITY_VOLUME
 uniform sampler3D pssDensity;
@@ -61,6 +62,10 @@ bool pssDensityClip(vec3 origin, vec3 omega, float a, float b, out float t0, out
 // the midpoint rule inside in DensitySteps steps (two per cell crossed, at most maxSteps).
 float pssDensityDepth(vec3 origin, vec3 omega, float a, float b, int maxSteps)
 {
+  if (!(b > a))
+  {
+    return 0.0;
+  }
   float t0, t1;
   if (!pssDensityClip(origin, omega, a, b, t0, t1))
   {
@@ -71,12 +76,12 @@ float pssDensityDepth(vec3 origin, vec3 omega, float a, float b, int maxSteps)
   float dt = (t1 - t0) / float(steps);
   vec3 n = vec3(textureSize(pssDensity, 0));
   vec3 p = (pssEyeToDensity * vec4(origin + (t0 + 0.5 * dt) * omega, 1.0)).xyz;
-  vec3 step = p1 * dt;
+  vec3 advance = p1 * dt;
   float inside = 0.0;
   for (int j = 0; j < steps; ++j)
   {
     inside += texture(pssDensity, (p + 0.5) / n).r;
-    p += step;
+    p += advance;
   }
   return pssOutsideDensity * ((b - a) - (t1 - t0)) + inside * dt;
 }
@@ -291,10 +296,10 @@ float pssViewTransmittance(vec3 origin, vec3 omega, float s)
     return pssMarchedTransmittance;
   }
   // A pixel that marched no ray of its own (the upsampled pass's): as many samples as a ray's
-  // weights take, 16 segments of pssDensitySamplesPerSegment.
-  return exp(-pssSigmaT * pssDensityDepth(origin, omega, 0.0, s, 16 * pssDensitySamplesPerSegment));
-#endif
-#ifdef PSS_HETEROGENEOUS
+  // weights take.
+  return exp(-pssSigmaT *
+    pssDensityDepth(origin, omega, 0.0, s, pssMediumRaySegments * pssDensitySamplesPerSegment));
+#elif defined(PSS_HEIGHT_FOG)
   return exp(-pssOpticalDepth(origin, omega, 0.0, s));
 #else
   return exp(-pssSigmaT * s);

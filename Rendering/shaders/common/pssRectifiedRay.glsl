@@ -112,7 +112,13 @@ pssValue pssEpipoleDisc(vec3 origin, vec3 omega, float s, pssValue fraction)
   float w = clamp((pssEpipoleRadius - angle) / (pssEpipoleRadius - pssEpipoleInner), 0.0, 1.0);
   if (w > 0.0)
   {
+#ifdef PSS_DENSITY_VOLUME
+    float weights = pssMarchedTransmittance; // the surface's, blended as the light is
+#endif
     fraction = mix(fraction, pssMarchedFraction(origin, omega, s, pssEpipoleSteps, true), w);
+#ifdef PSS_DENSITY_VOLUME
+    pssMarchedTransmittance = weights >= 0.0 ? mix(weights, pssMarchedTransmittance, w) : pssMarchedTransmittance;
+#endif
   }
   return fraction;
 }

@@ -144,11 +144,10 @@ pssValue pssFractionInPieces(vec4 a[PSS_LAYERS], float row, float hit, vec4 form
   (PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_REPROJECTION || PSS_RECTIFICATION_KIND == PSS_RECTIFICATION_LINEAR)
 // ScatteringOracle EvaluateRay through a heterogeneous medium: the ray's own weight over
 // pssMediumRaySegments equal segments (in a height fog its single scattering, pssFogMarch; in
-// a density volume the view's part, T_view(a) (1 - exp(-tau_ab)), the light's transmittance
-// being in the texels' basis); where its cumulative share runs from the reference ray's at the
+// a density volume T_view(a) (1 - exp(-tau_ab)) times the light's transmittance map at the
+// segment's middle, which the prefilter leaves out of the texels' basis); where its cumulative share runs from the reference ray's at the
 // same columns by d, ceil(d / pssMediumPieceShare) pieces of whole segments (a power of two,
 // at most pssMaxPieces), each its average visibility times its own weight.
-const int pssMediumRaySegments = 16;   // MediumRaySegments
 const float pssMediumPieceShare = 0.05; // MediumPieceShare
 pssValue pssFractionInMedium(vec4 a[PSS_LAYERS], float row, float hit, vec4 form, float s,
   vec3 origin, vec3 omega)
@@ -172,7 +171,9 @@ pssValue pssFractionInMedium(vec4 a[PSS_LAYERS], float row, float hit, vec4 form
     cumulative[k + 1] = cumulative[k] +
       pssHeterogeneousSegment(pssSigmaT * pssDensityRayDepth(ray, float(k) * d, float(k + 1) * d,
         pssDensitySamplesPerSegment), viewed)
-#ifdef PSS_VOLUME_TRANSMITTANCE
+#if defined(PSS_VOLUME_TRANSMITTANCE_POSITIONAL)
+      * pssVolumeTransmittanceAt(origin + (float(k) + 0.5) * d * omega)
+#elif defined(PSS_VOLUME_TRANSMITTANCE)
       * texture(pssVolumeTransmittance, c0 + (float(k) + 0.5) * d * c1).r // pssVolumeTransmittanceAt
 #endif
       ;
