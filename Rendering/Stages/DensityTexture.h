@@ -34,8 +34,9 @@ public:
    * The core's density of @p values, a point array of @p image placed in the world by
    * @p propToWorld (a volume's matrix, or the identity), times @p scale, @p outside beyond its
    * bounds: cached on the image, the array, their MTimes and the rest. Null, with one warning
-   * through @p host, for a grid of fewer than 2 points along an axis; values that are NaN or
-   * below 0 are read as 0, with one warning.
+   * through @p host, for a grid of fewer than 2 points along an axis, a spacing that is not
+   * positive or a placement that is not invertible; values that are NaN or below 0 are read
+   * as 0, with one warning.
    */
   const pss::DensityVolume* Update(StageHost& host, vtkImageData* image, vtkDataArray* values,
     const glm::dmat4& propToWorld, double scale, double outside);
@@ -52,7 +53,8 @@ public:
 
 private:
   /// What the grid was read from: the image and array (not held: compared with the next
-  /// only), their MTimes, the placement, scale and outside density.
+  /// only; a new object at a freed one's address has a later MTime, as vtkObject's
+  /// constructor calls Modified), their MTimes, the placement, scale and outside density.
   std::vector<double> Key;
   pss::DensityVolume Volume;
   bool Valid = false;
