@@ -212,6 +212,45 @@ void Upsampled()
   Check(error < 0.02, "the upsampled image within 2% of the full one");
 }
 
+/// A point light outside a grid of density 1 in a medium of density 1 outside it: the light
+/// crosses the outside density to the grid and the grid's in the map, which together are the
+/// homogeneous medium's exp(-sigma_t d), so the image is the homogeneous medium's.
+void PositionalThroughGrid()
+{
+  vtkSmartPointer<vtkImageData> images[2];
+  for (int density = 0; density < 2; ++density)
+  {
+    vtkNew<vtkRayMarchedScatteringPass> pass;
+    pass->SetStepCount(512);
+    ScatteringView v;
+    if (!v.Setup("", pass, 96, 54))
+    {
+      return;
+    }
+    vtkLight* l = vtkScatteringGeometry::FindScatteringLight(v.Renderer);
+    l->SetPositional(true);
+    l->SetConeAngle(30.0);
+    l->SetPosition(1.0, 40.0, 2.0); // far above the box: its map is made
+    l->SetFocalPoint(0.0, 0.0, 0.0);
+    l->SetIntensity(400.0);
+    SetMedium(pass, density ? Box(17, 1.0).GetPointer() : nullptr);
+    if (density)
+    {
+      pass->GetMedium()->SetOutsideDensity(1.0);
+    }
+    else
+    {
+      pass->GetMedium()->SetDensityModeToHomogeneous();
+    }
+    images[density] = v.Render();
+    Check(GLErrors(v.Window) == 0, "no GL error");
+  }
+  const double error = RelativeError(images[1], images[0]);
+  std::printf("a point light through a grid of density 1 in density 1 outside: %.2e of the "
+              "homogeneous medium's\n", error);
+  Check(error < 1e-2, "the light crosses the outside density and the grid once each");
+}
+
 /// A spot light in the smoke: the prefiltered pass ray-marches it, saying so once.
 void Positional()
 {
@@ -386,6 +425,7 @@ int main()
   Shadowed("spheres", SpheresBound);
   Shadowed("scaffold", ScaffoldBound);
   Upsampled();
+  PositionalThroughGrid();
   Positional();
   Vacuum();
   VolumeAsMedium();

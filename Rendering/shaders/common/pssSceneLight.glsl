@@ -32,7 +32,7 @@ float pssFalloff(vec3 direction, float d)
 // SceneLight: the light at x scattered along -omega towards the eye, per unit of sigma_s and
 // of E: the phase f(cos), the falloff, and the medium's transmittance from the light
 // exp(-sigma_t d) (in a height fog, its optical depth from the light, pssMedium.glsl; in a
-// density volume the outside density's, the grid's in the volumes' map). The one positional integrand: the quadrature weights it by
+// density volume the outside density's beyond the grid, the grid's in the volumes' map). The one positional integrand: the quadrature weights it by
 // sigma_t exp(-sigma_t t) (pssPositionalIntegrand), and so does the ray march, times its
 // equi-angular dt/du (pssCompositeRayMarched.glsl).
 float pssPositionalLight(vec3 x, vec3 omega)
@@ -43,8 +43,11 @@ float pssPositionalLight(vec3 x, vec3 omega)
 #if defined(PSS_HEIGHT_FOG)
   float depth = pssOpticalDepth(pssLightPosition, direction, 0.0, d);
 #elif defined(PSS_DENSITY_VOLUME)
-  // The outside density over the whole distance; the grid's own is in the volumes' map.
-  float depth = pssSigmaT * pssOutsideDensity * d;
+  // The outside density over the light's path beyond the grid; the grid's own is in the
+  // volumes' map.
+  float t0, t1;
+  float inside = pssDensityClip(pssLightPosition, direction, 0.0, d, t0, t1) ? t1 - t0 : 0.0;
+  float depth = pssSigmaT * pssOutsideDensity * (d - inside);
 #else
   float depth = pssSigmaT * d;
 #endif
