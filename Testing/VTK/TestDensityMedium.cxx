@@ -5,8 +5,9 @@
 // the light attenuated from the box's top face, the view from the eye; 8-point Gauss-Legendre
 // over 64 panels in double. Ray-marched within 0.2% relative RMS, prefiltered within 1%. With
 // occluders in a smoke field the prefiltered default against ray marching at 2048 steps, and
-// one ray per 2x2 pixels against every pixel's own; a spot light is ray-marched by the
-// prefiltered pass with one warning. Density 0 is vacuum, a density changed in place is the
+// one ray per 2x2 pixels against every pixel's own; a grid of density 1 in density 1 outside
+// is the homogeneous medium under a spot; a spot light is ray-marched by the prefiltered pass
+// with one warning. Density 0 is vacuum, a density changed in place is the
 // next frame's pixel for pixel, and each bad input (none, no such array, 1 point, NaN and
 // negative values, zero spacing, a grid outside the view) gives one warning and a finite image.
 #include "pssTestEvents.h"
