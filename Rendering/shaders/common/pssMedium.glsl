@@ -58,34 +58,6 @@ bool pssDensityClip(vec3 origin, vec3 omega, float a, float b, out float t0, out
   return t1 > t0;
 }
 
-// DensityVolume DepthAlong: Integral_a^b rho, outside times the length beyond the bounds and
-// the midpoint rule inside in DensitySteps steps (two per cell crossed, at most maxSteps).
-float pssDensityDepth(vec3 origin, vec3 omega, float a, float b, int maxSteps)
-{
-  if (!(b > a))
-  {
-    return 0.0;
-  }
-  float t0, t1;
-  if (!pssDensityClip(origin, omega, a, b, t0, t1))
-  {
-    return pssOutsideDensity * (b - a);
-  }
-  vec3 p1 = (pssEyeToDensity * vec4(omega, 0.0)).xyz;
-  int steps = int(clamp(ceil(2.0 * length(p1) * (t1 - t0)), 1.0, float(maxSteps)));
-  float dt = (t1 - t0) / float(steps);
-  vec3 n = vec3(textureSize(pssDensity, 0));
-  vec3 p = (pssEyeToDensity * vec4(origin + (t0 + 0.5 * dt) * omega, 1.0)).xyz;
-  vec3 advance = p1 * dt;
-  float inside = 0.0;
-  for (int j = 0; j < steps; ++j)
-  {
-    inside += texture(pssDensity, (p + 0.5) / n).r;
-    p += advance;
-  }
-  return pssOutsideDensity * ((b - a) - (t1 - t0)) + inside * dt;
-}
-
 const int pssDensitySamplesPerSegment = 2; // DensitySamplesPerSegment
 
 // One ray's DepthAlong over many pieces: the ray in the grid's points (p0 + t p1), the part
@@ -110,7 +82,7 @@ pssDensityRay pssDensityRayStart(vec3 origin, vec3 omega, float s)
   return r;
 }
 
-// pssDensityDepth over [a, b] of the ray, at most maxSteps inside.
+// DensityVolume DepthAlong over [a, b] of the ray, at most maxSteps inside.
 float pssDensityRayDepth(pssDensityRay r, float a, float b, int maxSteps)
 {
   float t0 = max(a, r.t0), t1 = min(b, r.t1);
@@ -129,6 +101,14 @@ float pssDensityRayDepth(pssDensityRay r, float a, float b, int maxSteps)
     sum *= dt;
   }
   return pssOutsideDensity * ((b - a) - inside) + sum;
+}
+
+// DensityVolume DepthAlong: Integral_a^b rho (0 <= a), outside times the length beyond the
+// bounds and the midpoint rule inside in DensitySteps steps (two per cell crossed, at most
+// maxSteps): one piece of a ray clipped for it alone.
+float pssDensityDepth(vec3 origin, vec3 omega, float a, float b, int maxSteps)
+{
+  return b > a ? pssDensityRayDepth(pssDensityRayStart(origin, omega, b), a, b, maxSteps) : 0.0;
 }
 
 // The view's transmittance to the end of the ray the composite's own weights marched
